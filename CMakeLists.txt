@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled as well as CXX: Debian's VTK 9.1 config needs it (issue 2, item 1).
+project(IndentLab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(INDENTLAB_WERROR "Treat warnings as errors" OFF)
+option(INDENTLAB_BUILD_TESTS "Build the tests" ON)
+option(INDENTLAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(INDENTLAB_BUILD_GUI "Build the Qt6/VTK GUI and renderer" ON)
+option(INDENTLAB_SANITIZE_ADDRESS "Build with ASan+UBSan" OFF)
+option(INDENTLAB_SANITIZE_THREAD "Build with TSan" OFF)
+
+include(cmake/Warnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(OpenMP COMPONENTS CXX)
+
+add_subdirectory(solver)
+if(INDENTLAB_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(INDENTLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

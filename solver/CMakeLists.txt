@@ -1,0 +1,31 @@
+# solver/: the numerical core (DESIGN.md sections 1-4). No Qt, no VTK.
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedScenes.cmake)
+indentlab_embed_scenes(${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
+                       ${PROJECT_SOURCE_DIR}/resources/scenes)
+
+add_library(indentlab_solver STATIC
+  src/analytic.cpp
+  src/diagnostics.cpp
+  src/fields.cpp
+  src/output.cpp
+  src/punch.cpp
+  src/runner.cpp
+  src/scene.cpp
+  src/simulation.cpp
+  src/stability.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp)
+add_library(IndentLab::solver ALIAS indentlab_solver)
+target_include_directories(indentlab_solver PUBLIC include PRIVATE src)
+target_include_directories(indentlab_solver SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(indentlab_solver PRIVATE ${HDF5_DEFINITIONS})
+target_link_libraries(indentlab_solver
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE Eigen3::Eigen ${HDF5_C_LIBRARIES})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(indentlab_solver PUBLIC OpenMP::OpenMP_CXX)
+endif()
+# The interior kernel is vectorised for the build machine's baseline (x86-64-v2
+# keeps the binary portable); -O3 unrolls and vectorises the fused loops.
+target_compile_options(indentlab_solver PRIVATE $<$<CONFIG:Release>:-O3>)
+set_target_properties(indentlab_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)
+indentlab_set_warnings(indentlab_solver)

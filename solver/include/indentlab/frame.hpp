@@ -1,0 +1,33 @@
+#pragma once
+/// @file frame.hpp
+/// A frame: the plain arrays that leave the solver for drawing (DESIGN.md
+/// section 5: scene -> solver -> frame -> drawing). Only the one field shown
+/// plus the surface data; no Qt, no VTK. Owned by value; copied or swapped
+/// under the hand-off lock.
+
+#include <vector>
+
+#include "indentlab/simulation.hpp"
+
+namespace indentlab {
+
+struct Frame {
+  int step = 0;      ///< steps done
+  double t = 0;      ///< time (d/c1)
+  int nx = 0, ny = 0;
+  double h = 0;      ///< grid spacing (d); node (i, j) is at x = i h, y = j h
+  double kappa = 0.3;
+  FieldKind field = FieldKind::SigmaYY;
+  std::vector<float> values; ///< the field, ny*nx, x fastest, x >= 0 only (mirror to draw)
+  std::vector<double> sigma_yy, v, u, face; ///< surface, nx each (face: punch f(x_i, t))
+  double edge = -1;          ///< contact edge, grid node (d)
+  double edge_subgrid = -1;  ///< contact edge, sub-grid (d)
+  double load = 0;           ///< P(t) ((lam+2mu) d)
+  double penetration = 0;    ///< p(t) (d)
+  int active_columns = 0, active_rows = 0;
+};
+
+/// Fill a frame from the current state; computes the one field asked for.
+void fill_frame(const Simulation& sim, FieldKind field, Frame& frame);
+
+} // namespace indentlab

@@ -1,0 +1,90 @@
+#pragma once
+/// @file output.hpp
+/// HDF5 run file (one per run) with an XDMF sidecar for ParaView.
+///
+/// Layout (documented in README.md):
+///   /                      attributes: format = "indentlab-run", version = 1,
+///                          complete (0/1), steps_done, scene_json (string),
+///                          and scene keys flattened ("material.kappa", ...)
+///   /scene_json            string dataset, the validated scene
+///   /grid/x  [nx]          node abscissae (d), /grid/y [ny] depths (d)
+///   /series/t        [n]   time of each stored step (d/c1)
+///   /series/X        [n]   contact edge, grid point (d)
+///   /series/X_subgrid[n]   contact edge, sub-grid estimate (d)
+///   /series/P        [n]   load on the punch (lam+2mu) d
+///   /series/p        [n]   punch penetration p(t) (d)
+///   /surface/sigma_yy [n x nx]  surface histories (time x points), row-major
+///   /surface/v        [n x nx]
+///   /surface/u        [n x nx]
+///   /snapshots/t      [m]
+///   /snapshots/<field> [m x ny x nx]  field snapshots, y slowest... x fastest
+///   /summary               attributes of the final summary (when complete)
+/// All extendible datasets are chunked and grow as the run goes; the file is
+/// written to "<path>.partial" and renamed to <path> by finish(). flush()
+/// is called periodically so that a killed run leaves a readable partial
+/// file whose root attribute complete = 0 and steps_done tell how far it got.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace indentlab {
+
+/// Writes one run. Not thread-safe; owned by the thread that runs the solver.
+class RunWriter {
+public:
+  /// Creates "<path>.partial" (truncating). Throws IoError if the path
+  /// cannot be created (the message names the path and the reason).
+  /// scene_json: the validated scene; flat_attributes: (key, number) pairs
+  /// written as root attributes. x: nx node abscissae, y: ny depths.
+  RunWriter(const std::string& path, const std::string& scene_json,
+            const std::vector<std::pair<std::string, double>>& flat_attributes,
+            const std::vector<double>& x, const std::vector<double>& y);
+  ~RunWriter(); ///< if finish() was not called: flushes and closes, keeps ".partial"
+  RunWriter(const RunWriter&) = delete;
+  RunWriter& operator=(const RunWriter&) = delete;
+
+  /// Append one stored step. sigma_yy, v, u: nx values each (surface, x >= 0).
+  void append_step(double t, double X, double X_subgrid, double P, double p,
+                   const std::vector<double>& sigma_yy, const std::vector<double>& v,
+                   const std::vector<double>& u);
+  /// Append one snapshot at time t: fields as (name, ny*nx values, x fastest).
+  /// Every snapshot must carry the same field names.
+  void append_snapshot(double t, const std::vector<std::pair<std::string, const std::vector<float>*>>& fields);
+  /// Update steps_done and flush to disk (H5Fflush).
+  void flush(long steps_done);
+  /// Write summary attributes (name, number or string as JSON text), mark
+  /// complete = 1 (or 0 with status when !complete), flush, close, rename
+  /// ".partial" to the final path, and write the XDMF sidecar
+  /// ("<path without .h5>.xdmf") when snapshots exist.
+  void finish(const std::string& summary_json, bool complete, long steps_done);
+
+  const std::string& final_path() const;
+  const std::string& partial_path() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Contents of a run file read back (for the GUI's replay and for tests).
+struct RunFile {
+  std::string scene_json;
+  std::string summary_json; ///< text given to finish(); empty if none (partial file)
+  bool complete = false;
+  long steps_done = 0;
+  std::vector<double> x, y;
+  std::vector<double> t, X, X_subgrid, P, p;
+  int nx = 0;
+  std::vector<double> sigma_yy, v, u; ///< t.size() x nx, row-major
+  std::vector<double> snapshot_t;
+  std::vector<std::string> snapshot_fields;
+  /// Read one snapshot of one field (ny*nx values).
+  std::vector<float> read_snapshot(const std::string& path, const std::string& field, int index) const;
+};
+
+/// Open a run file. Throws IoError with a clear message if the file is
+/// missing, not HDF5, or not an IndentLab run ("foreign file").
+RunFile read_run_file(const std::string& path);
+
+} // namespace indentlab

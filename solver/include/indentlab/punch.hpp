@@ -1,0 +1,47 @@
+#pragma once
+/// @file punch.hpp
+/// Punch face f(x,t) = p(t) - h(|x|) (DESIGN.md section 1): the profile h
+/// (wedge, parabola, power law, table) and the penetration history p(t)
+/// (constant velocity, constant acceleration, table). Tables are
+/// interpolated by monotone piecewise-cubic Hermite (Fritsch-Carlson), so h
+/// and p are C1 and keep the monotonicity of the data.
+
+#include "indentlab/scene.hpp"
+
+namespace indentlab {
+
+/// Monotone C1 cubic Hermite interpolant of a table (x_k, y_k), x increasing.
+/// Outside the table it continues linearly with the end slope.
+class MonotoneCubic {
+public:
+  MonotoneCubic() = default;
+  explicit MonotoneCubic(const PointTable& points);
+  double operator()(double x) const;
+  /// Smallest x with value(x) >= y (values are non-decreasing); x >= x_0.
+  double inverse(double y) const;
+
+private:
+  std::vector<double> x_, y_, slope_;
+};
+
+/// The punch of a scene: profile and motion together.
+class Punch {
+public:
+  explicit Punch(const Scene& scene);
+  /// Profile h(|x|) >= 0, h(0) = 0, non-decreasing (d).
+  double profile(double x) const;
+  /// Penetration p(t) (d), p(0) = 0.
+  double penetration(double t) const;
+  /// Face f(x,t) = p(t) - h(|x|) (d).
+  double face(double x, double t) const { return penetration(t) - profile(x); }
+  /// Geometric first guess of the contact edge, X0: h(X0) = p(t).
+  double geometric_edge(double t) const;
+
+private:
+  PunchShape shape_;
+  MotionKind kind_;
+  double tan_theta_, b_, k_, n_, V_, a_;
+  MonotoneCubic profile_table_, motion_table_;
+};
+
+} // namespace indentlab

@@ -1,0 +1,88 @@
+#pragma once
+/// @file runner.hpp
+/// A headless run of a scene: steps the Simulation, records the time series
+/// (DESIGN.md section 4 diagnostics), writes the HDF5 run file, and makes the
+/// summary. Used by indentlab-batch and by the GUI's worker thread.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "indentlab/simulation.hpp"
+
+namespace indentlab {
+
+class RunWriter;
+
+/// Final figures of a run (the batch runner's --summary).
+struct RunSummary {
+  double contact_speed = 0;      ///< alpha/c1, slope of the sub-grid X(t) over the second half
+  double contact_speed_grid = 0; ///< the same from the grid-node edge
+  std::optional<double> contact_speed_load; ///< subsonic wedge: slope of P over (pi A)
+  std::optional<double> contact_speed_reference; ///< (19), (P) or alpha0 where one applies
+  std::string reference_source;
+  std::string regime, regime_detail;
+  double cR = 0, c2 = 0;
+  double edge = 0, edge_subgrid = 0, load = 0, t_end = 0;
+  int steps = 0, nx = 0, ny = 0;
+  double dx = 0, dt = 0;
+  double wall_seconds = 0, cell_updates_per_second = 0;
+  bool complete = false;
+  std::string scheme, precision;
+  std::vector<std::string> warnings;
+  std::string output; ///< path of the HDF5 file written, or ""
+};
+
+nlohmann::json summary_to_json(const RunSummary& s);
+
+/// Records a run as it goes: time series in memory, the HDF5 file on disk.
+class RunRecorder {
+public:
+  /// output_path empty: no file. Throws IoError if the file cannot be created.
+  RunRecorder(const Simulation& sim, const std::string& output_path);
+  ~RunRecorder();
+  RunRecorder(const RunRecorder&) = delete;
+  RunRecorder& operator=(const RunRecorder&) = delete;
+
+  /// Call after every step: appends X, P, p; the surface every
+  /// output.surface_every steps; snapshots at output.snapshot_interval;
+  /// flushes the file every few seconds.
+  void record(const Simulation& sim);
+  /// Figures of the run so far.
+  RunSummary summary(const Simulation& sim, double wall_seconds) const;
+  /// Write the summary, close and rename the file (complete or not).
+  void finish(const RunSummary& summary);
+
+  const std::vector<double>& t() const { return t_; }
+  const std::vector<double>& edge() const { return X_; }
+  const std::vector<double>& edge_grid() const { return Xg_; }
+  const std::vector<double>& load() const { return P_; }
+
+private:
+  std::vector<double> t_, X_, Xg_, P_, p_;
+  std::unique_ptr<RunWriter> writer_;
+  std::vector<FieldKind> snapshot_fields_;
+  int snapshot_every_ = 0;
+  double last_flush_ = 0;
+  std::string path_;
+};
+
+/// Options of run_scene.
+struct RunOptions {
+  std::string output;                      ///< HDF5 path, or "" for none
+  const std::atomic<bool>* cancel = nullptr; ///< checked once per step
+  /// Called after every step (progress lines, frame export).
+  std::function<void(const Simulation&, const RunRecorder&)> after_step;
+};
+
+/// Run a validated scene to t_end (or until cancelled: complete = false).
+/// Throws InputError (scene), IoError (output), RunError (divergence; the
+/// file keeps the steps done so far).
+RunSummary run_scene(const Scene& scene, const RunOptions& options);
+
+} // namespace indentlab

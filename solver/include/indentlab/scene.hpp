@@ -1,0 +1,145 @@
+#pragma once
+/// @file scene.hpp
+/// Scene description: material, punch, motion, contact, grid, time, scheme,
+/// boundaries and output (DESIGN.md sections 1-3). A scene is read from
+/// JSON, edited by dotted `--set` keys, and validated before any run.
+/// All quantities are dimensionless (DESIGN.md section 2: lengths in d,
+/// time in d/c1, velocities over c1, stresses in lam + 2 mu).
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace indentlab {
+
+enum class PunchShape { Wedge, Parabola, Profile, Power };
+enum class MotionKind { Velocity, Acceleration, Table };
+enum class ContactKind { Smooth, Adhesive };
+/// Surface closure: the paper's first-order one-sided closure with the
+/// iterated grid-point edge (section 3), or the second-order half-cell
+/// summation-by-parts row with nodal contact (section 4, "what a probe found").
+enum class SurfaceScheme { Paper, Sbp };
+enum class Precision { Double, Float };
+/// Far boundaries x = width, y = depth: clamped (u = v = 0) or a damping layer.
+enum class FarBoundary { Fixed, Absorbing };
+
+/// A table of (abscissa, value) points, strictly increasing abscissae.
+using PointTable = std::vector<std::pair<double, double>>;
+
+struct MaterialSpec {
+  double kappa = 0.3; ///< (c2/c1)^2, in (0, 1/2]
+};
+
+struct PunchSpec {
+  PunchShape shape = PunchShape::Wedge;
+  double tan_theta = 0.1; ///< wedge: f = p - |x| tan(theta)
+  double b = 0.4;         ///< parabola: f = p - b x^2 (b in 1/d)
+  PointTable points;      ///< profile: (x, h) with h(0) = 0, h non-decreasing
+  double k = 0.1;         ///< power law h = k x^n
+  double n = 1.5;
+};
+
+struct MotionSpec {
+  MotionKind kind = MotionKind::Velocity;
+  double V = 0.0273861; ///< p = V t (V/c1)
+  double a = 0.08;      ///< p = a t^2 / 2 (a d / c1^2)
+  PointTable points;    ///< table (t, p), p non-decreasing, first t = 0, p(0) = 0
+};
+
+struct GridSpec {
+  double dx = 0.02;     ///< h = dx = dy, in d
+  double courant = 0.5; ///< c1 dt / h
+  double width = 2.0;   ///< computed half-width (x in [0, width])
+  double depth = 2.0;   ///< computed depth (y in [0, depth])
+};
+
+struct TimeSpec {
+  double t_end = 1.0; ///< end time in d/c1
+};
+
+struct SchemeSpec {
+  SurfaceScheme surface = SurfaceScheme::Sbp;
+  Precision precision = Precision::Double;
+  int threads = 0;            ///< 0: all hardware threads
+  bool active_region = true;  ///< skip cells no wave can have reached yet
+};
+
+struct BoundarySpec {
+  FarBoundary far = FarBoundary::Absorbing;
+  int layer_cells = 30; ///< thickness of the damping layer, in cells
+};
+
+struct OutputSpec {
+  double snapshot_interval = 0.0;     ///< time between field snapshots; 0: none
+  std::vector<std::string> fields;    ///< field names written in snapshots
+  int surface_every = 1;              ///< store surface histories every N steps
+};
+
+/// Complete scene. Construct with defaults (the Fig. 2 case), from_json,
+/// then validate().
+struct Scene {
+  MaterialSpec material;
+  PunchSpec punch;
+  MotionSpec motion;
+  ContactKind contact = ContactKind::Smooth;
+  GridSpec grid;
+  TimeSpec time;
+  SchemeSpec scheme;
+  BoundarySpec boundary;
+  OutputSpec output;
+  std::string name; ///< preset or file stem, informational
+
+  /// Number of grid points along x (x_i = i h, i = 0..nx-1) and y.
+  int nx() const;
+  int ny() const;
+  /// Time step and step count: dt = t_end / steps with steps = ceil(t_end/(courant h)).
+  int steps() const;
+  double dt() const;
+  /// Stability bound on c1 dt / h: (7), 1 / sqrt(1 + kappa), for the paper's
+  /// closure; the (lower or equal) bound of the SBP closure for "sbp".
+  double courant_limit() const;
+  /// Bytes the solver will allocate for this scene (fields, work arrays).
+  double memory_bytes() const;
+};
+
+/// Parse a scene from JSON text. Throws InputError naming the key on a type
+/// error, unknown key, or malformed document. Does not validate ranges.
+Scene scene_from_json_text(const std::string& text, const std::string& source = "scene");
+Scene scene_from_json(const nlohmann::json& j);
+/// Read a scene file (UTF-8 JSON). Throws InputError("scene", ...) if unreadable.
+Scene scene_from_file(const std::string& path);
+/// A preset by name ("fig2" ... "fig7"); throws InputError("preset", ...).
+Scene scene_from_preset(const std::string& name);
+/// Names of the presets built in.
+std::vector<std::string> preset_names();
+
+/// Serialise (every key, including defaults).
+nlohmann::json scene_to_json(const Scene& s);
+std::string scene_to_json_text(const Scene& s, int indent = 2);
+
+/// Apply one dotted assignment "punch.tan_theta=0.2". The value is parsed
+/// as JSON when it parses (numbers, arrays, true/false), else as a string.
+/// Throws InputError naming the key.
+void apply_set(Scene& s, const std::string& assignment);
+
+/// Range checks of every value (DESIGN.md sections 1-3). Throws InputError
+/// with the key, the value and the allowed range. Returns warnings (for
+/// example: a far-boundary reflection can reach the surface region before
+/// t_end) for the caller to print.
+std::vector<std::string> validate(const Scene& s);
+
+/// Field names allowed in output.fields, in schema order: u, v, speed,
+/// displacement, div, curl, sigma_xx, sigma_yy, sigma_xy, max_shear.
+const std::vector<std::string>& field_names();
+
+/// Names used in JSON for the enums.
+const char* to_string(PunchShape);
+const char* to_string(MotionKind);
+const char* to_string(ContactKind);
+const char* to_string(SurfaceScheme);
+const char* to_string(Precision);
+const char* to_string(FarBoundary);
+
+} // namespace indentlab

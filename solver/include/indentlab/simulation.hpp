@@ -1,0 +1,118 @@
+#pragma once
+/// @file simulation.hpp
+/// The time stepper of DESIGN.md section 3 (and the second-order closure of
+/// section 4), on the half domain x >= 0 with the symmetry of section 3.3.
+///
+/// Grid: nodes x_i = i h (i = 0..nx-1), y_j = j h (j = 0..ny-1), j = 0 is the
+/// surface, y points into the solid. Displacements u (along x) and v (along
+/// y) in d. Surface arrays are indexed by i; field arrays are ny*nx, x
+/// fastest (index j*nx + i).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "indentlab/scene.hpp"
+
+namespace indentlab {
+
+/// Derived fields a frame or an output can ask for (computed on demand).
+enum class FieldKind {
+  U,            ///< u (d)
+  V,            ///< v (d)
+  Displacement, ///< |(u, v)| (d)
+  Speed,        ///< particle-velocity magnitude |d(u,v)/dt| (c1)
+  Divergence,   ///< div u = u_x + v_y (P waves)
+  Curl,         ///< v_x - u_y (S waves)
+  SigmaXX,      ///< (lam+2mu) u_x + lam v_y, in lam + 2 mu
+  SigmaYY,      ///< (lam+2mu) v_y + lam u_x
+  SigmaXY,      ///< mu (u_y + v_x)
+  MaxShear      ///< sqrt(((sxx - syy)/2)^2 + sxy^2)
+};
+/// JSON/CLI name of a field ("u", "sigma_yy", ...), and back.
+const char* to_string(FieldKind);
+/// Throws InputError("field", ...) with the allowed names.
+FieldKind field_from_string(const std::string& name);
+/// True for fields that change sign (shown with a diverging colour map).
+bool field_is_signed(FieldKind);
+/// Unit label for a field ("d", "c1", "lam+2mu", "1").
+const char* field_unit(FieldKind);
+
+/// Surface state after a step (x >= 0, nx points).
+struct SurfaceState {
+  std::vector<double> sigma_yy; ///< contact stress sigma_yy(x_i, 0), in lam + 2 mu (0 where free)
+  std::vector<double> v;        ///< v(x_i, 0) (d)
+  std::vector<double> u;        ///< u(x_i, 0) (d)
+};
+
+/// One elastodynamic run. Not thread-safe: one thread steps it. Throws
+/// InputError from the constructor if the scene does not validate, and
+/// RunError from step() if the solution diverges (naming step and cell).
+class Simulation {
+public:
+  explicit Simulation(const Scene& scene);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advance one time step (dt). Does nothing once steps() are done.
+  void step();
+  bool finished() const;
+
+  const Scene& scene() const;
+  int nx() const;
+  int ny() const;
+  double h() const;
+  double dt() const;
+  int steps() const;     ///< steps of the whole run
+  int step_index() const; ///< steps done
+  double time() const;   ///< step_index() * dt
+
+  /// Contact edge on the grid: x of the last node in contact (d); -1 if none.
+  double edge_grid() const;
+  /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (DESIGN.md 4).
+  double edge_subgrid() const;
+  int edge_index() const; ///< index of the last node in contact, -1 if none
+  /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d.
+  double load() const;
+  double penetration() const; ///< p(t) (d)
+  const SurfaceState& surface() const;
+  /// Time the contact stress of surface().sigma_yy refers to. The SBP closure
+  /// obtains it as the nodal reaction of the leapfrog update from t - dt to t,
+  /// i.e. the force at level t - dt; the paper's closure at t.
+  double stress_time() const;
+  /// Punch face f(x_i, t) at the current time on the nx surface nodes.
+  std::vector<double> punch_face() const;
+  /// Surface solves this step (paper scheme: edge iterations; sbp: 1).
+  int surface_solves_last_step() const;
+
+  /// Compute one derived field at the current time into out (ny*nx, x fastest).
+  void compute_field(FieldKind kind, std::vector<float>& out) const;
+  /// Discrete energy at the half step (SBP closure: conserved exactly without
+  /// forcing and with fixed far boundaries): 1/2 |(u^n - u^{n-1})/dt|_M^2 + 1/2 a(u^n, u^{n-1}).
+  double energy() const;
+  /// Active region in cells (columns, rows) updated this step.
+  int active_columns() const;
+  int active_rows() const;
+  /// Cell updates done so far (both components of a node count as one).
+  double cell_updates() const;
+
+  /// Test access: set the two time levels of u and v (ny*nx each, x fastest)
+  /// to start from a given state instead of rest.
+  void set_state(const std::vector<double>& u_now, const std::vector<double>& v_now,
+                 const std::vector<double>& u_prev, const std::vector<double>& v_prev);
+  /// Test access: apply the acceleration operator L (without dt^2) to (u, v).
+  void apply_operator(const std::vector<double>& u, const std::vector<double>& v,
+                      std::vector<double>& Lu, std::vector<double>& Lv) const;
+  /// Test access: a free surface everywhere (no punch), for energy checks.
+  void disable_contact();
+  /// Mass weights of the SBP inner product (ny*nx): 1/2 on row 0, 1/2 on column 0.
+  std::vector<double> mass_weights() const;
+
+  struct Impl;
+
+private:
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace indentlab

@@ -1,0 +1,81 @@
+#include "indentlab/diagnostics.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "indentlab/analytic.hpp"
+
+namespace indentlab {
+
+Regime classify_speed(double alpha, double kappa) {
+  const double cR = analytic::rayleigh_speed(kappa), c2 = std::sqrt(kappa);
+  if (alpha < cR) return Regime::SubRayleigh;
+  if (alpha < c2) return Regime::TransonicRayleighShear;
+  if (alpha < 1.0) return Regime::TransonicShearDilatational;
+  return Regime::Supersonic;
+}
+
+const char* regime_name(Regime r) {
+  switch (r) {
+  case Regime::SubRayleigh: return "sub-Rayleigh";
+  case Regime::TransonicRayleighShear:
+  case Regime::TransonicShearDilatational: return "transonic";
+  case Regime::Supersonic: return "supersonic";
+  }
+  return "";
+}
+
+const char* regime_detail(Regime r) {
+  switch (r) {
+  case Regime::SubRayleigh: return "sub-Rayleigh";
+  case Regime::TransonicRayleighShear: return "transonic (cR..c2)";
+  case Regime::TransonicShearDilatational: return "transonic (c2..c1)";
+  case Regime::Supersonic: return "supersonic";
+  }
+  return "";
+}
+
+// Ordinary least squares y = a + s t, centred sums for accuracy.
+double fit_slope(const std::vector<double>& t, const std::vector<double>& y, double t_from) {
+  double n = 0, mt = 0, my = 0;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_from && std::isfinite(y[k])) {
+      n += 1;
+      mt += t[k];
+      my += y[k];
+    }
+  if (n < 2) return std::numeric_limits<double>::quiet_NaN();
+  mt /= n;
+  my /= n;
+  double stt = 0, sty = 0;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_from && std::isfinite(y[k])) {
+      stt += (t[k] - mt) * (t[k] - mt);
+      sty += (t[k] - mt) * (y[k] - my);
+    }
+  return stt > 0 ? sty / stt : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::optional<double> reference_contact_speed(const Scene& s) {
+  if (s.contact != ContactKind::Smooth) return std::nullopt;
+  const double kappa = s.material.kappa;
+  if (s.punch.shape == PunchShape::Wedge && s.motion.kind == MotionKind::Velocity) {
+    if (auto a = analytic::wedge_alpha(kappa, s.punch.tan_theta, s.motion.V)) return a;
+    const double a0 = analytic::wedge_alpha0(s.punch.tan_theta, s.motion.V);
+    if (a0 >= 1.0) return a0;
+    return std::nullopt;
+  }
+  if (s.punch.shape == PunchShape::Parabola && s.motion.kind == MotionKind::Acceleration) {
+    if (auto r = analytic::parabola_reference(kappa, s.punch.b, s.motion.a)) return r->alpha;
+  }
+  return std::nullopt;
+}
+
+std::string reference_contact_speed_source(const Scene& s) {
+  if (!reference_contact_speed(s)) return "";
+  if (s.punch.shape == PunchShape::Parabola) return "relation (P)";
+  if (analytic::wedge_alpha(s.material.kappa, s.punch.tan_theta, s.motion.V)) return "relation (19)";
+  return "alpha0";
+}
+
+} // namespace indentlab

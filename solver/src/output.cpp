@@ -1,0 +1,950 @@
+/// @file output.cpp
+/// HDF5 run file and XDMF sidecar (see output.hpp for the layout).
+///
+/// Uses the HDF5 C API only. Every call is checked; failures become IoError
+/// naming the file and what failed, with the innermost HDF5 error message
+/// appended. HDF5's automatic error printing is switched off for the
+/// duration of each public entry point and restored afterwards, so other
+/// users of HDF5 in the process (VTK readers) keep their own setting.
+
+#include "indentlab/output.hpp"
+
+#include "indentlab/error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <utility>
+
+// <hdf5.h> macros (H5P_DEFAULT, H5S_ALL, H5S_UNLIMITED, H5T_NATIVE_*) expand
+// to C casts; they are only used inside the pragma region below, wrapped in
+// small functions, so the rest of the file compiles with -Wold-style-cast.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wpedantic"
+#include <hdf5.h>
+
+namespace indentlab {
+namespace {
+hid_t h5_default() { return H5P_DEFAULT; }
+hid_t h5e_default() { return H5E_DEFAULT; }
+hid_t h5_all() { return H5S_ALL; }
+hsize_t h5_unlimited() { return H5S_UNLIMITED; }
+hid_t native_double() { return H5T_NATIVE_DOUBLE; }
+hid_t native_float() { return H5T_NATIVE_FLOAT; }
+hid_t native_int() { return H5T_NATIVE_INT; }
+hid_t native_int64() { return H5T_NATIVE_INT64; }
+hid_t ieee_f64() { return H5T_IEEE_F64LE; }
+hid_t ieee_f32() { return H5T_IEEE_F32LE; }
+hid_t std_i32() { return H5T_STD_I32LE; }
+hid_t std_i64() { return H5T_STD_I64LE; }
+hid_t c_s1() { return H5T_C_S1; }
+hid_t group_create_class() { return H5P_GROUP_CREATE; }
+hid_t dataset_create_class() { return H5P_DATASET_CREATE; }
+hid_t file_access_class() { return H5P_FILE_ACCESS; }
+htri_t is_hdf5_file(const char* name) {
+#if H5_VERSION_GE(1, 12, 0)
+  return H5Fis_accessible(name, H5P_DEFAULT);
+#else
+  return H5Fis_hdf5(name);
+#endif
+}
+} // namespace
+} // namespace indentlab
+#pragma GCC diagnostic pop
+
+namespace indentlab {
+namespace {
+
+// ---------------------------------------------------------------------------
+// Plumbing: serialisation, error silencing, error text, RAII handles.
+
+/// All HDF5 work in this module is serialised (the library may be built
+/// without thread safety; H5Eset_auto2 is global in that case).
+std::recursive_mutex& h5_mutex() {
+  static std::recursive_mutex m;
+  return m;
+}
+
+/// Locks the module mutex and turns off HDF5's automatic error printing
+/// for the current thread, restoring the previous handler on exit.
+class H5Scope {
+public:
+  H5Scope() : lock_(h5_mutex()) {
+    if (H5Eget_auto2(h5e_default(), &func_, &data_) < 0) {
+      func_ = nullptr;
+      data_ = nullptr;
+    }
+    H5Eset_auto2(h5e_default(), nullptr, nullptr);
+  }
+  ~H5Scope() { H5Eset_auto2(h5e_default(), func_, data_); }
+  H5Scope(const H5Scope&) = delete;
+  H5Scope& operator=(const H5Scope&) = delete;
+
+private:
+  std::lock_guard<std::recursive_mutex> lock_;
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+herr_t innermost_error(unsigned n, const H5E_error2_t* err, void* client) {
+  if (n == 0 && err != nullptr && err->desc != nullptr)
+    *static_cast<std::string*>(client) = err->desc;
+  return 0;
+}
+
+/// The innermost message on the current HDF5 error stack (then cleared).
+std::string h5_detail() {
+  std::string msg;
+  H5Ewalk2(h5e_default(), H5E_WALK_UPWARD, innermost_error, &msg);
+  H5Eclear2(h5e_default());
+  return msg;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  const std::string detail = h5_detail();
+  throw IoError("HDF5 error on '" + path + "': " + what + " failed" +
+                (detail.empty() ? std::string() : " (" + detail + ")"));
+}
+
+void check(herr_t status, const std::string& path, const std::string& what) {
+  if (status < 0) fail(path, what);
+}
+
+/// Owning HDF5 identifier.
+class Hid {
+public:
+  using Closer = herr_t (*)(hid_t);
+  Hid() = default;
+  Hid(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  ~Hid() { reset(); }
+  Hid(Hid&& o) noexcept : id_(std::exchange(o.id_, -1)), closer_(o.closer_) {}
+  Hid& operator=(Hid&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = std::exchange(o.id_, -1);
+      closer_ = o.closer_;
+    }
+    return *this;
+  }
+  Hid(const Hid&) = delete;
+  Hid& operator=(const Hid&) = delete;
+
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  /// Closes; returns the closer's status (0 if nothing was open).
+  herr_t reset() {
+    herr_t status = 0;
+    if (id_ >= 0 && closer_ != nullptr) status = closer_(id_);
+    id_ = -1;
+    return status;
+  }
+
+private:
+  hid_t id_ = -1;
+  Closer closer_ = nullptr;
+};
+
+Hid make(hid_t id, Hid::Closer closer, const std::string& path, const std::string& what) {
+  if (id < 0) fail(path, what);
+  return Hid(id, closer);
+}
+
+constexpr const char* series_names[5] = {"t", "X", "X_subgrid", "P", "p"};
+constexpr const char* surface_names[3] = {"sigma_yy", "v", "u"};
+
+// ---------------------------------------------------------------------------
+// Writing helpers.
+
+/// Fixed-length UTF-8 string type of exactly `size` bytes (null padded).
+Hid string_type(std::size_t size, const std::string& path) {
+  Hid type = make(H5Tcopy(c_s1()), H5Tclose, path, "H5Tcopy(string type)");
+  check(H5Tset_size(type.get(), std::max<std::size_t>(size, 1)), path, "H5Tset_size");
+  check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), path, "H5Tset_strpad");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), path, "H5Tset_cset");
+  return type;
+}
+
+Hid scalar_space(const std::string& path) {
+  return make(H5Screate(H5S_SCALAR), H5Sclose, path, "H5Screate(scalar)");
+}
+
+/// Writes (creating or overwriting) a scalar attribute.
+void write_attr(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
+                const void* value, const std::string& path) {
+  const std::string what = "attribute '" + name + "'";
+  const htri_t exists = H5Aexists(obj, name.c_str());
+  if (exists < 0) fail(path, "H5Aexists " + what);
+  if (exists > 0) check(H5Adelete(obj, name.c_str()), path, "H5Adelete " + what);
+  Hid space = scalar_space(path);
+  Hid attr = make(H5Acreate2(obj, name.c_str(), file_type, space.get(), h5_default(), h5_default()),
+                  H5Aclose, path, "H5Acreate2 " + what);
+  check(H5Awrite(attr.get(), mem_type, value), path, "H5Awrite " + what);
+  check(attr.reset(), path, "H5Aclose " + what);
+}
+
+void write_attr_double(hid_t obj, const std::string& name, double v, const std::string& path) {
+  write_attr(obj, name, ieee_f64(), native_double(), &v, path);
+}
+void write_attr_int(hid_t obj, const std::string& name, int v, const std::string& path) {
+  write_attr(obj, name, std_i32(), native_int(), &v, path);
+}
+void write_attr_int64(hid_t obj, const std::string& name, long v, const std::string& path) {
+  const std::int64_t v64 = v;
+  write_attr(obj, name, std_i64(), native_int64(), &v64, path);
+}
+void write_attr_string(hid_t obj, const std::string& name, const std::string& v,
+                       const std::string& path) {
+  Hid type = string_type(v.size(), path);
+  std::string buf = v;
+  if (buf.empty()) buf.push_back('\0');
+  write_attr(obj, name, type.get(), type.get(), buf.data(), path);
+}
+
+/// Scalar fixed-length string dataset.
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& v,
+                          const std::string& path) {
+  const std::string what = "dataset '" + name + "'";
+  Hid type = string_type(v.size(), path);
+  Hid space = scalar_space(path);
+  Hid dset = make(H5Dcreate2(loc, name.c_str(), type.get(), space.get(), h5_default(), h5_default(),
+                             h5_default()),
+                  H5Dclose, path, "H5Dcreate2 " + what);
+  std::string buf = v;
+  if (buf.empty()) buf.push_back('\0');
+  check(H5Dwrite(dset.get(), type.get(), h5_all(), h5_all(), h5_default(), buf.data()), path,
+        "H5Dwrite " + what);
+}
+
+/// Fixed-size 1-D float64 dataset.
+void write_vector(hid_t loc, const std::string& name, const std::vector<double>& v,
+                  const std::string& path) {
+  const std::string what = "dataset '" + name + "'";
+  const hsize_t dims[1] = {v.size()};
+  Hid space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, path, "H5Screate_simple " + what);
+  Hid dset = make(H5Dcreate2(loc, name.c_str(), ieee_f64(), space.get(), h5_default(), h5_default(),
+                             h5_default()),
+                  H5Dclose, path, "H5Dcreate2 " + what);
+  if (!v.empty())
+    check(H5Dwrite(dset.get(), native_double(), h5_all(), h5_all(), h5_default(), v.data()), path,
+          "H5Dwrite " + what);
+}
+
+Hid make_group(hid_t loc, const std::string& name, const std::string& path, bool track_order) {
+  Hid gcpl = make(H5Pcreate(group_create_class()), H5Pclose, path, "H5Pcreate(group)");
+  if (track_order)
+    check(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
+          path, "H5Pset_link_creation_order");
+  return make(H5Gcreate2(loc, name.c_str(), h5_default(), gcpl.get(), h5_default()), H5Gclose, path,
+              "H5Gcreate2 group '" + name + "'");
+}
+
+/// Extendible dataset: first dimension unlimited (initially 0), the others
+/// given by `row` (may be empty for 1-D). Chunk: `chunk_rows` x row.
+Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type,
+                    const std::vector<hsize_t>& row, hsize_t chunk_rows, bool deflate,
+                    const std::string& path) {
+  const std::string what = "dataset '" + name + "'";
+  std::vector<hsize_t> dims{0}, maxdims{h5_unlimited()}, chunk{std::max<hsize_t>(chunk_rows, 1)};
+  for (hsize_t d : row) {
+    dims.push_back(d);
+    maxdims.push_back(d);
+    chunk.push_back(std::max<hsize_t>(d, 1));
+  }
+  const int rank = static_cast<int>(dims.size());
+  Hid space = make(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, path,
+                   "H5Screate_simple " + what);
+  Hid dcpl = make(H5Pcreate(dataset_create_class()), H5Pclose, path, "H5Pcreate(dataset)");
+  check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), path, "H5Pset_chunk " + what);
+  if (deflate) check(H5Pset_deflate(dcpl.get(), 1), path, "H5Pset_deflate " + what);
+  return make(H5Dcreate2(loc, name.c_str(), file_type, space.get(), h5_default(), dcpl.get(),
+                         h5_default()),
+              H5Dclose, path, "H5Dcreate2 " + what);
+}
+
+/// Appends one row (row_size values of mem_type) at index `rows` of an
+/// extendible dataset of rank `rank` (row dims = `row`).
+void append_row(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hid_t mem_type,
+                const void* data, const std::string& path, const std::string& name) {
+  const std::string what = "dataset '" + name + "'";
+  std::vector<hsize_t> ext{rows + 1}, start{rows}, count{1};
+  for (hsize_t d : row) {
+    ext.push_back(d);
+    start.push_back(0);
+    count.push_back(d);
+  }
+  const int rank = static_cast<int>(ext.size());
+  check(H5Dset_extent(dset, ext.data()), path, "H5Dset_extent " + what);
+  Hid fspace = make(H5Dget_space(dset), H5Sclose, path, "H5Dget_space " + what);
+  check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                            nullptr),
+        path, "H5Sselect_hyperslab " + what);
+  Hid mspace = make(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, path,
+                    "H5Screate_simple " + what);
+  check(H5Dwrite(dset, mem_type, mspace.get(), fspace.get(), h5_default(), data), path,
+        "H5Dwrite " + what);
+}
+
+bool deflate_available() {
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) return false;
+  unsigned config = 0;
+  if (H5Zget_filter_info(H5Z_FILTER_DEFLATE, &config) < 0) return false;
+  return (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
+}
+
+// ---------------------------------------------------------------------------
+// XDMF sidecar.
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+    case '&': out += "&amp;"; break;
+    case '<': out += "&lt;"; break;
+    case '>': out += "&gt;"; break;
+    case '"': out += "&quot;"; break;
+    case '\'': out += "&apos;"; break;
+    default: out += c;
+    }
+  }
+  return out;
+}
+
+/// Shortest text that reads back as exactly v ("0.1", not "0.10000000000000001").
+std::string num(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+/// True if v is uniformly spaced (relative tolerance 1e-9 of the spacing).
+bool uniform(const std::vector<double>& v) {
+  if (v.size() < 3) return true;
+  const double h = v[1] - v[0];
+  for (std::size_t i = 2; i < v.size(); ++i)
+    if (std::abs((v[i] - v[i - 1]) - h) > 1e-9 * std::abs(h)) return false;
+  return true;
+}
+
+std::string xdmf_path_for(const std::string& h5_path) {
+  const std::string ext = ".h5";
+  if (h5_path.size() > ext.size() &&
+      h5_path.compare(h5_path.size() - ext.size(), ext.size(), ext) == 0)
+    return h5_path.substr(0, h5_path.size() - ext.size()) + ".xdmf";
+  return h5_path + ".xdmf";
+}
+
+void write_xdmf(const std::string& h5_path, const std::vector<double>& x,
+                const std::vector<double>& y, const std::vector<double>& times,
+                const std::vector<std::string>& fields) {
+  const std::string xdmf = xdmf_path_for(h5_path);
+  const std::string base = xml_escape(std::filesystem::path(h5_path).filename().string());
+  const std::size_t nx = x.size(), ny = y.size(), m = times.size();
+  const std::string dims2 = std::to_string(ny) + " " + std::to_string(nx);
+  const bool corect = uniform(x) && uniform(y);
+  const double dx = nx > 1 ? x[1] - x[0] : 1.0, dy = ny > 1 ? y[1] - y[0] : 1.0;
+  const double x0 = nx > 0 ? x[0] : 0.0, y0 = ny > 0 ? y[0] : 0.0;
+
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os << "<?xml version=\"1.0\" ?>\n"
+     << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+     << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+     << "  <Domain>\n"
+     << "    <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < m; ++k) {
+    os << "      <Grid Name=\"snapshot_" << k << "\" GridType=\"Uniform\">\n"
+       << "        <Time Value=\"" << num(times[k]) << "\"/>\n";
+    if (corect) {
+      os << "        <Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"" << dims2 << "\"/>\n"
+         << "        <Geometry GeometryType=\"ORIGIN_DXDY\">\n"
+         << "          <DataItem Name=\"Origin\" Dimensions=\"2\" NumberType=\"Float\" "
+            "Precision=\"8\" Format=\"XML\">"
+         << num(y0) << " " << num(x0) << "</DataItem>\n"
+         << "          <DataItem Name=\"Spacing\" Dimensions=\"2\" NumberType=\"Float\" "
+            "Precision=\"8\" Format=\"XML\">"
+         << num(dy) << " " << num(dx) << "</DataItem>\n"
+         << "        </Geometry>\n";
+    } else {
+      os << "        <Topology TopologyType=\"2DRectMesh\" Dimensions=\"" << dims2 << "\"/>\n"
+         << "        <Geometry GeometryType=\"VXVY\">\n"
+         << "          <DataItem Dimensions=\"" << nx
+         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base
+         << ":/grid/x</DataItem>\n"
+         << "          <DataItem Dimensions=\"" << ny
+         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base
+         << ":/grid/y</DataItem>\n"
+         << "        </Geometry>\n";
+    }
+    for (const std::string& f : fields) {
+      const std::string name = xml_escape(f);
+      os << "        <Attribute Name=\"" << name
+         << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+         << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"1 " << dims2
+         << "\" Type=\"HyperSlab\">\n"
+         << "            <DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0  1 1 1  1 "
+         << dims2 << "</DataItem>\n"
+         << "            <DataItem Dimensions=\"" << m << " " << dims2
+         << "\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" << base << ":/snapshots/"
+         << name << "</DataItem>\n"
+         << "          </DataItem>\n"
+         << "        </Attribute>\n";
+    }
+    os << "      </Grid>\n";
+  }
+  os << "    </Grid>\n"
+     << "  </Domain>\n"
+     << "</Xdmf>\n";
+
+  std::ofstream out(xdmf, std::ios::binary | std::ios::trunc);
+  if (!out) throw IoError("cannot write '" + xdmf + "': " + std::strerror(errno));
+  out << os.str();
+  out.close();
+  if (!out) throw IoError("cannot write '" + xdmf + "': write failed");
+}
+
+// ---------------------------------------------------------------------------
+// Reading helpers.
+
+std::string read_string(hid_t obj, bool is_attr, const std::string& path, const std::string& what) {
+  Hid type = is_attr ? make(H5Aget_type(obj), H5Tclose, path, "H5Aget_type " + what)
+                     : make(H5Dget_type(obj), H5Tclose, path, "H5Dget_type " + what);
+  if (H5Tget_class(type.get()) != H5T_STRING) throw IoError("'" + path + "': " + what + " is not a string");
+  Hid space = is_attr ? make(H5Aget_space(obj), H5Sclose, path, "H5Aget_space " + what)
+                      : make(H5Dget_space(obj), H5Sclose, path, "H5Dget_space " + what);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    throw IoError("'" + path + "': " + what + " is not a scalar string");
+  // The file's own string type serves as memory type (same cset/padding).
+  const htri_t vlen = H5Tis_variable_str(type.get());
+  if (vlen < 0) fail(path, "H5Tis_variable_str " + what);
+  if (vlen > 0) {
+    char* buf = nullptr;
+    const herr_t st = is_attr ? H5Aread(obj, type.get(), &buf)
+                              : H5Dread(obj, type.get(), h5_all(), h5_all(), h5_default(), &buf);
+    check(st, path, "reading " + what);
+    std::string s = buf != nullptr ? std::string(buf) : std::string();
+    H5free_memory(buf);
+    return s;
+  }
+  const std::size_t size = H5Tget_size(type.get());
+  if (size == 0) fail(path, "H5Tget_size " + what);
+  std::string s(size, '\0');
+  const herr_t st = is_attr ? H5Aread(obj, type.get(), s.data())
+                            : H5Dread(obj, type.get(), h5_all(), h5_all(), h5_default(), s.data());
+  check(st, path, "reading " + what);
+  const auto end = s.find('\0');
+  if (end != std::string::npos) s.resize(end);
+  if (H5Tget_strpad(type.get()) == H5T_STR_SPACEPAD) {
+    const auto last = s.find_last_not_of(' ');
+    s.resize(last == std::string::npos ? 0 : last + 1);
+  }
+  return s;
+}
+
+bool has_attr(hid_t obj, const std::string& name, const std::string& path) {
+  const htri_t e = H5Aexists(obj, name.c_str());
+  if (e < 0) fail(path, "H5Aexists '" + name + "'");
+  return e > 0;
+}
+
+Hid open_attr(hid_t obj, const std::string& name, const std::string& path) {
+  return make(H5Aopen(obj, name.c_str(), h5_default()), H5Aclose, path,
+              "H5Aopen attribute '" + name + "'");
+}
+
+std::string read_attr_string(hid_t obj, const std::string& name, const std::string& path) {
+  Hid a = open_attr(obj, name, path);
+  return read_string(a.get(), true, path, "attribute '" + name + "'");
+}
+
+template <class T>
+T read_attr_number(hid_t obj, const std::string& name, hid_t mem_type, const std::string& path) {
+  Hid a = open_attr(obj, name, path);
+  Hid space = make(H5Aget_space(a.get()), H5Sclose, path, "H5Aget_space '" + name + "'");
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    throw IoError("'" + path + "': attribute '" + name + "' is not a scalar");
+  T v{};
+  check(H5Aread(a.get(), mem_type, &v), path, "H5Aread attribute '" + name + "'");
+  return v;
+}
+
+bool link_exists(hid_t loc, const std::string& name, const std::string& path) {
+  // Check each component so that "a/b" does not fail when "a" is missing.
+  std::string prefix;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t next = name.find('/', pos);
+    prefix = name.substr(0, next);
+    const htri_t e = H5Lexists(loc, prefix.c_str(), h5_default());
+    if (e < 0) fail(path, "H5Lexists '" + prefix + "'");
+    if (e == 0) return false;
+    if (next == std::string::npos) return true;
+    pos = next + 1;
+  }
+}
+
+Hid open_dataset(hid_t loc, const std::string& name, const std::string& path) {
+  return make(H5Dopen2(loc, name.c_str(), h5_default()), H5Dclose, path,
+              "H5Dopen2 dataset '" + name + "'");
+}
+
+std::vector<hsize_t> dataset_dims(hid_t dset, const std::string& path, const std::string& name) {
+  Hid space = make(H5Dget_space(dset), H5Sclose, path, "H5Dget_space '" + name + "'");
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail(path, "H5Sget_simple_extent_ndims '" + name + "'");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0 && H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr) < 0)
+    fail(path, "H5Sget_simple_extent_dims '" + name + "'");
+  return dims;
+}
+
+/// Reads a float64 dataset of the given rank (whole) into a vector.
+std::vector<double> read_doubles(hid_t file, const std::string& name, std::size_t rank,
+                                 std::vector<hsize_t>& dims, const std::string& path) {
+  Hid d = open_dataset(file, name, path);
+  dims = dataset_dims(d.get(), path, name);
+  if (dims.size() != rank)
+    throw IoError("'" + path + "': dataset '" + name + "' has rank " + std::to_string(dims.size()) +
+                  ", expected " + std::to_string(rank));
+  std::size_t n = 1;
+  for (hsize_t v : dims) n *= static_cast<std::size_t>(v);
+  std::vector<double> out(n);
+  if (n > 0)
+    check(H5Dread(d.get(), native_double(), h5_all(), h5_all(), h5_default(), out.data()), path,
+          "H5Dread '" + name + "'");
+  return out;
+}
+
+std::vector<double> read_doubles_1d(hid_t file, const std::string& name, const std::string& path) {
+  std::vector<hsize_t> dims;
+  return read_doubles(file, name, 1, dims, path);
+}
+
+herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* client) {
+  static_cast<std::vector<std::string>*>(client)->emplace_back(name);
+  return 0;
+}
+
+/// Opens a run file read-only after the existence / format checks.
+Hid open_run(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st))
+    throw IoError("cannot open '" + path + "': no such file");
+  if (std::filesystem::is_directory(st))
+    throw IoError("cannot open '" + path + "': is a directory");
+  const htri_t is = is_hdf5_file(path.c_str());
+  if (is == 0) {
+    H5Eclear2(h5e_default());
+    throw IoError("'" + path + "' is not an HDF5 file");
+  }
+  if (is < 0) {
+    // H5Fis_hdf5 fails both for unreadable files and for files without an
+    // HDF5 signature in some versions: tell them apart with a plain open.
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) {
+      H5Eclear2(h5e_default());
+      throw IoError("cannot open '" + path + "': " + std::strerror(errno));
+    }
+    H5Eclear2(h5e_default());
+    throw IoError("'" + path + "' is not an HDF5 file");
+  }
+  Hid file = make(H5Fopen(path.c_str(), H5F_ACC_RDONLY, h5_default()), H5Fclose, path, "H5Fopen");
+  if (!has_attr(file.get(), "format", path))
+    throw IoError("'" + path + "' is an HDF5 file but not an IndentLab run (no format attribute)");
+  const std::string format = read_attr_string(file.get(), "format", path);
+  if (format != "indentlab-run")
+    throw IoError("'" + path + "' is an HDF5 file but not an IndentLab run (format is '" + format +
+                  "')");
+  return file;
+}
+
+} // namespace
+
+// ===========================================================================
+// RunWriter
+
+struct RunWriter::Impl {
+  std::string path, partial;
+  std::vector<double> x, y;
+  hsize_t nx = 0, ny = 0;
+  bool deflate = false;
+  bool created = false; ///< the partial file exists on disk
+  bool closed = false;  ///< finish() ran (successfully or not)
+  long steps_done = 0;
+  hsize_t n_steps = 0, n_snaps = 0;
+
+  // Declared after `file` so that they are destroyed (closed) before it.
+  Hid file;
+  Hid series[5];  ///< t, X, X_subgrid, P, p
+  Hid surface[3]; ///< sigma_yy, v, u
+  Hid snap_t;
+  std::vector<std::string> field_names;
+  std::vector<Hid> snap_fields;
+  std::vector<double> snap_times;
+
+  void create(const std::string& scene_json,
+              const std::vector<std::pair<std::string, double>>& flat) {
+    const std::string& pp = partial;
+    Hid fapl = make(H5Pcreate(file_access_class()), H5Pclose, pp, "H5Pcreate(file access)");
+    // 1.8 object headers: attributes larger than 64 KiB (a big scene_json)
+    // go to dense storage instead of failing; h5py and ParaView read it.
+    check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), pp,
+          "H5Pset_libver_bounds");
+    const hid_t fid = H5Fcreate(pp.c_str(), H5F_ACC_TRUNC, h5_default(), fapl.get());
+    if (fid < 0) {
+      const std::string detail = h5_detail();
+      std::error_code ec;
+      const auto dir = std::filesystem::path(pp).parent_path();
+      std::string reason;
+      if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+        reason = "directory '" + dir.string() + "' does not exist";
+      else
+        reason = detail.empty() ? "H5Fcreate failed" : detail;
+      throw IoError("cannot create '" + pp + "': " + reason);
+    }
+    file = Hid(fid, H5Fclose);
+    created = true;
+    const hid_t root = file.get();
+
+    const std::string format = "indentlab-run";
+    write_attr_string(root, "format", format, pp);
+    write_attr_int(root, "version", 1, pp);
+    write_attr_int(root, "complete", 0, pp);
+    write_attr_int64(root, "steps_done", 0, pp);
+    write_attr_string(root, "scene_json", scene_json, pp);
+    for (const auto& [key, value] : flat) {
+      if (key.empty()) throw IoError("'" + pp + "': empty flat attribute name");
+      write_attr_double(root, key, value, pp);
+    }
+    write_string_dataset(root, "scene_json", scene_json, pp);
+
+    {
+      Hid grid = make_group(root, "grid", pp, false);
+      write_vector(grid.get(), "x", x, pp);
+      write_vector(grid.get(), "y", y, pp);
+    }
+    Hid sg = make_group(root, "series", pp, true);
+    for (int i = 0; i < 5; ++i)
+      series[i] = make_extendible(sg.get(), series_names[i], ieee_f64(), {}, 1024, false, pp);
+    Hid su = make_group(root, "surface", pp, true);
+    const hsize_t rows = std::max<hsize_t>(1, 8192 / std::max<hsize_t>(nx, 1));
+    for (int i = 0; i < 3; ++i)
+      surface[i] = make_extendible(su.get(), surface_names[i], ieee_f64(), {nx}, rows, false, pp);
+    Hid sn = make_group(root, "snapshots", pp, true);
+    snap_t = make_extendible(sn.get(), "t", ieee_f64(), {}, 256, false, pp);
+    check(H5Fflush(root, H5F_SCOPE_GLOBAL), pp, "H5Fflush");
+  }
+
+  void require_open(const char* fn) const {
+    if (closed || !file.valid())
+      throw IoError("'" + partial + "': RunWriter::" + fn + " called after finish()");
+  }
+
+  /// Closes every handle; returns false if any close failed.
+  bool close_all() {
+    bool ok = true;
+    for (auto& h : snap_fields) ok = h.reset() >= 0 && ok;
+    snap_fields.clear();
+    ok = snap_t.reset() >= 0 && ok;
+    for (auto& h : surface) ok = h.reset() >= 0 && ok;
+    for (auto& h : series) ok = h.reset() >= 0 && ok;
+    ok = file.reset() >= 0 && ok;
+    return ok;
+  }
+};
+
+RunWriter::RunWriter(const std::string& path, const std::string& scene_json,
+                     const std::vector<std::pair<std::string, double>>& flat_attributes,
+                     const std::vector<double>& x, const std::vector<double>& y)
+    : impl_(std::make_unique<Impl>()) {
+  H5Scope scope;
+  if (path.empty()) throw IoError("cannot create run file: empty path");
+  impl_->path = path;
+  impl_->partial = path + ".partial";
+  impl_->x = x;
+  impl_->y = y;
+  impl_->nx = x.size();
+  impl_->ny = y.size();
+  impl_->deflate = deflate_available();
+  try {
+    impl_->create(scene_json, flat_attributes);
+  } catch (...) {
+    impl_->close_all();
+    H5Eclear2(h5e_default());
+    if (impl_->created) {
+      std::error_code ec;
+      std::filesystem::remove(impl_->partial, ec);
+    }
+    throw;
+  }
+}
+
+RunWriter::~RunWriter() {
+  if (!impl_ || impl_->closed) return;
+  try {
+    H5Scope scope;
+    if (impl_->file.valid()) {
+      try {
+        write_attr_int64(impl_->file.get(), "steps_done", impl_->steps_done, impl_->partial);
+        H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL);
+      } catch (...) {
+      }
+    }
+    impl_->close_all();
+    H5Eclear2(h5e_default());
+  } catch (...) {
+  }
+}
+
+void RunWriter::append_step(double t, double X, double X_subgrid, double P, double p,
+                            const std::vector<double>& sigma_yy, const std::vector<double>& v,
+                            const std::vector<double>& u) {
+  H5Scope scope;
+  Impl& m = *impl_;
+  m.require_open("append_step");
+  const std::vector<double>* surf[3] = {&sigma_yy, &v, &u};
+  for (int i = 0; i < 3; ++i)
+    if (surf[i]->size() != m.nx)
+      throw IoError("'" + m.partial + "': append_step: " + surface_names[i] + " has " +
+                    std::to_string(surf[i]->size()) + " values, expected nx = " +
+                    std::to_string(m.nx));
+  // Surface first and t last: a reader truncates to the shortest series.
+  for (int i = 0; i < 3; ++i)
+    append_row(m.surface[i].get(), {m.nx}, m.n_steps, native_double(), surf[i]->data(), m.partial,
+               std::string("surface/") + surface_names[i]);
+  const double vals[5] = {t, X, X_subgrid, P, p};
+  for (int i = 4; i >= 0; --i)
+    append_row(m.series[i].get(), {}, m.n_steps, native_double(), &vals[i], m.partial,
+               std::string("series/") + series_names[i]);
+  ++m.n_steps;
+}
+
+void RunWriter::append_snapshot(
+    double t, const std::vector<std::pair<std::string, const std::vector<float>*>>& fields) {
+  H5Scope scope;
+  Impl& m = *impl_;
+  m.require_open("append_snapshot");
+  const std::size_t size = static_cast<std::size_t>(m.nx * m.ny);
+  for (const auto& [name, data] : fields) {
+    if (name.empty() || name == "t" || name.find('/') != std::string::npos || name == ".")
+      throw IoError("'" + m.partial + "': append_snapshot: invalid field name '" + name + "'");
+    if (data == nullptr || data->size() != size)
+      throw IoError("'" + m.partial + "': append_snapshot: field '" + name + "' has " +
+                    std::to_string(data ? data->size() : 0) + " values, expected ny*nx = " +
+                    std::to_string(size));
+  }
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (fields[i].first == fields[j].first)
+        throw IoError("'" + m.partial + "': append_snapshot: duplicate field '" + fields[i].first +
+                      "'");
+
+  if (m.n_snaps == 0 && m.field_names.empty()) {
+    if (fields.empty())
+      throw IoError("'" + m.partial + "': append_snapshot: no fields");
+    Hid sn = make(H5Gopen2(m.file.get(), "snapshots", h5_default()), H5Gclose, m.partial,
+                  "H5Gopen2 'snapshots'");
+    for (const auto& f : fields) {
+      m.snap_fields.push_back(
+          make_extendible(sn.get(), f.first, ieee_f32(), {m.ny, m.nx}, 1, m.deflate, m.partial));
+      m.field_names.push_back(f.first);
+    }
+  } else {
+    bool same = fields.size() == m.field_names.size();
+    for (std::size_t i = 0; same && i < fields.size(); ++i)
+      same = std::find(m.field_names.begin(), m.field_names.end(), fields[i].first) !=
+             m.field_names.end();
+    if (!same)
+      throw IoError("'" + m.partial +
+                    "': append_snapshot: field names differ from the first snapshot");
+  }
+  for (std::size_t k = 0; k < m.field_names.size(); ++k) {
+    const auto it = std::find_if(fields.begin(), fields.end(),
+                                 [&](const auto& f) { return f.first == m.field_names[k]; });
+    append_row(m.snap_fields[k].get(), {m.ny, m.nx}, m.n_snaps, native_float(),
+               it->second->data(), m.partial, "snapshots/" + m.field_names[k]);
+  }
+  // t last: it is what marks the snapshot as complete for a reader.
+  append_row(m.snap_t.get(), {}, m.n_snaps, native_double(), &t, m.partial, "snapshots/t");
+  ++m.n_snaps;
+  m.snap_times.push_back(t);
+}
+
+void RunWriter::flush(long steps_done) {
+  H5Scope scope;
+  Impl& m = *impl_;
+  m.require_open("flush");
+  m.steps_done = steps_done;
+  write_attr_int64(m.file.get(), "steps_done", steps_done, m.partial);
+  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.partial, "H5Fflush");
+}
+
+void RunWriter::finish(const std::string& summary_json, bool complete, long steps_done) {
+  H5Scope scope;
+  Impl& m = *impl_;
+  m.require_open("finish");
+  // If anything below throws before the close, the writer stays open and the
+  // destructor flushes and closes the partial file.
+  {
+    const hid_t root = m.file.get();
+    if (!summary_json.empty()) {
+      Hid g = make_group(root, "summary", m.partial, true);
+      write_attr_string(g.get(), "summary_json", summary_json, m.partial);
+      nlohmann::json j = nlohmann::json::parse(summary_json, nullptr, false);
+      if (j.is_object()) {
+        for (const auto& [key, value] : j.items()) {
+          if (key.empty() || key == "summary_json") continue;
+          if (value.is_number())
+            write_attr_double(g.get(), key, value.get<double>(), m.partial);
+          else if (value.is_boolean())
+            write_attr_int(g.get(), key, value.get<bool>() ? 1 : 0, m.partial);
+          else if (value.is_string())
+            write_attr_string(g.get(), key, value.get<std::string>(), m.partial);
+          else
+            write_attr_string(g.get(), key, value.dump(), m.partial);
+        }
+      }
+    }
+    m.steps_done = steps_done;
+    write_attr_int(root, "complete", complete ? 1 : 0, m.partial);
+    write_attr_int64(root, "steps_done", steps_done, m.partial);
+    check(H5Fflush(root, H5F_SCOPE_GLOBAL), m.partial, "H5Fflush");
+  }
+  m.closed = true;
+  if (!m.close_all()) fail(m.partial, "closing the file");
+  if (std::rename(m.partial.c_str(), m.path.c_str()) != 0)
+    throw IoError("cannot rename '" + m.partial + "' to '" + m.path + "': " +
+                  std::strerror(errno));
+  if (m.n_snaps > 0) write_xdmf(m.path, m.x, m.y, m.snap_times, m.field_names);
+}
+
+const std::string& RunWriter::final_path() const { return impl_->path; }
+const std::string& RunWriter::partial_path() const { return impl_->partial; }
+
+// ===========================================================================
+// Reading
+
+RunFile read_run_file(const std::string& path) {
+  H5Scope scope;
+  Hid file = open_run(path);
+  const hid_t f = file.get();
+  RunFile r;
+  if (has_attr(f, "version", path)) {
+    const int version = read_attr_number<int>(f, "version", native_int(), path);
+    if (version > 1)
+      throw IoError("'" + path + "': run file version " + std::to_string(version) +
+                    " is newer than this build reads (1)");
+  }
+  r.complete = has_attr(f, "complete", path) &&
+               read_attr_number<int>(f, "complete", native_int(), path) != 0;
+  if (has_attr(f, "steps_done", path))
+    r.steps_done = static_cast<long>(
+        read_attr_number<std::int64_t>(f, "steps_done", native_int64(), path));
+  if (link_exists(f, "scene_json", path)) {
+    Hid d = open_dataset(f, "scene_json", path);
+    r.scene_json = read_string(d.get(), false, path, "dataset 'scene_json'");
+  } else if (has_attr(f, "scene_json", path)) {
+    r.scene_json = read_attr_string(f, "scene_json", path);
+  }
+  if (link_exists(f, "summary", path)) {
+    Hid g = make(H5Gopen2(f, "summary", h5_default()), H5Gclose, path, "H5Gopen2 'summary'");
+    if (has_attr(g.get(), "summary_json", path))
+      r.summary_json = read_attr_string(g.get(), "summary_json", path);
+  }
+
+  r.x = read_doubles_1d(f, "grid/x", path);
+  r.y = read_doubles_1d(f, "grid/y", path);
+  r.nx = static_cast<int>(r.x.size());
+  const std::size_t nx = r.x.size();
+
+  std::vector<double>* series[5] = {&r.t, &r.X, &r.X_subgrid, &r.P, &r.p};
+  std::vector<double>* surface[3] = {&r.sigma_yy, &r.v, &r.u};
+  std::size_t n = std::numeric_limits<std::size_t>::max();
+  for (int i = 0; i < 5; ++i) {
+    *series[i] = read_doubles_1d(f, std::string("series/") + series_names[i], path);
+    n = std::min(n, series[i]->size());
+  }
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = std::string("surface/") + surface_names[i];
+    std::vector<hsize_t> dims;
+    *surface[i] = read_doubles(f, name, 2, dims, path);
+    if (dims[1] != nx)
+      throw IoError("'" + path + "': dataset '" + name + "' has " + std::to_string(dims[1]) +
+                    " columns, expected nx = " + std::to_string(nx));
+    n = std::min(n, static_cast<std::size_t>(dims[0]));
+  }
+  // A run interrupted inside append_step may leave series one row apart.
+  for (auto* s : series) s->resize(n);
+  for (auto* s : surface) s->resize(n * nx);
+
+  if (link_exists(f, "snapshots/t", path)) {
+    r.snapshot_t = read_doubles_1d(f, "snapshots/t", path);
+    Hid g = make(H5Gopen2(f, "snapshots", h5_default()), H5Gclose, path, "H5Gopen2 'snapshots'");
+    std::vector<std::string> names;
+    H5G_info_t info{};
+    check(H5Gget_info(g.get(), &info), path, "H5Gget_info 'snapshots'");
+    hsize_t idx = 0;
+    herr_t st = H5Literate(g.get(), H5_INDEX_CRT_ORDER, H5_ITER_INC, &idx, collect_link, &names);
+    if (st < 0) {
+      H5Eclear2(h5e_default());
+      names.clear();
+      idx = 0;
+      st = H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_INC, &idx, collect_link, &names);
+    }
+    check(st, path, "H5Literate 'snapshots'");
+    for (const std::string& name : names) {
+      if (name == "t") continue;
+      Hid d = open_dataset(g.get(), name, path);
+      const auto dims = dataset_dims(d.get(), path, "snapshots/" + name);
+      if (dims.size() != 3 || dims[1] != r.y.size() || dims[2] != nx)
+        throw IoError("'" + path + "': dataset 'snapshots/" + name +
+                      "' does not have shape [m x ny x nx]");
+      if (dims[0] < r.snapshot_t.size()) r.snapshot_t.resize(static_cast<std::size_t>(dims[0]));
+      r.snapshot_fields.push_back(name);
+    }
+  }
+  return r;
+}
+
+std::vector<float> RunFile::read_snapshot(const std::string& path, const std::string& field,
+                                          int index) const {
+  H5Scope scope;
+  if (std::find(snapshot_fields.begin(), snapshot_fields.end(), field) == snapshot_fields.end())
+    throw IoError("'" + path + "': no snapshot field '" + field + "'");
+  if (index < 0 || static_cast<std::size_t>(index) >= snapshot_t.size())
+    throw IoError("'" + path + "': snapshot index " + std::to_string(index) + " out of range [0, " +
+                  std::to_string(snapshot_t.size()) + ")");
+  Hid file = open_run(path);
+  const std::string name = "snapshots/" + field;
+  Hid d = open_dataset(file.get(), name, path);
+  const auto dims = dataset_dims(d.get(), path, name);
+  if (dims.size() != 3 || dims[0] <= static_cast<hsize_t>(index))
+    throw IoError("'" + path + "': dataset '" + name + "' has no snapshot " + std::to_string(index));
+  Hid fspace = make(H5Dget_space(d.get()), H5Sclose, path, "H5Dget_space '" + name + "'");
+  const hsize_t start[3] = {static_cast<hsize_t>(index), 0, 0};
+  const hsize_t count[3] = {1, dims[1], dims[2]};
+  check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), path,
+        "H5Sselect_hyperslab '" + name + "'");
+  Hid mspace = make(H5Screate_simple(3, count, nullptr), H5Sclose, path,
+                    "H5Screate_simple '" + name + "'");
+  std::vector<float> out(static_cast<std::size_t>(dims[1] * dims[2]));
+  if (!out.empty())
+    check(H5Dread(d.get(), native_float(), mspace.get(), fspace.get(), h5_default(), out.data()),
+          path, "H5Dread '" + name + "'");
+  return out;
+}
+
+} // namespace indentlab

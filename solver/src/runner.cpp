@@ -1,0 +1,217 @@
+#include "indentlab/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numbers>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/diagnostics.hpp"
+#include "indentlab/error.hpp"
+#include "indentlab/frame.hpp"
+#include "indentlab/output.hpp"
+
+namespace indentlab {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void flatten(const nlohmann::json& j, const std::string& prefix,
+             std::vector<std::pair<std::string, double>>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object()) flatten(*it, key, out);
+    else if (it->is_number()) out.emplace_back(key, it->get<double>());
+    else if (it->is_boolean()) out.emplace_back(key, it->get<bool>() ? 1.0 : 0.0);
+  }
+}
+
+double wall_now() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+nlohmann::json optional_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+} // namespace
+
+void fill_frame(const Simulation& sim, FieldKind field, Frame& f) {
+  f.step = sim.step_index();
+  f.t = sim.time();
+  f.nx = sim.nx();
+  f.ny = sim.ny();
+  f.h = sim.h();
+  f.kappa = sim.scene().material.kappa;
+  f.field = field;
+  sim.compute_field(field, f.values);
+  f.sigma_yy = sim.surface().sigma_yy;
+  f.v = sim.surface().v;
+  f.u = sim.surface().u;
+  f.face = sim.punch_face();
+  f.edge = sim.edge_grid();
+  f.edge_subgrid = sim.edge_subgrid();
+  f.load = sim.load();
+  f.penetration = sim.penetration();
+  f.active_columns = sim.active_columns();
+  f.active_rows = sim.active_rows();
+}
+
+nlohmann::json summary_to_json(const RunSummary& s) {
+  nlohmann::json j;
+  j["contact_speed"] = s.contact_speed;
+  j["contact_speed_reference"] = optional_json(s.contact_speed_reference);
+  j["contact_speed_reference_source"] = s.reference_source.empty() ? nlohmann::json(nullptr)
+                                                                   : nlohmann::json(s.reference_source);
+  j["contact_speed_error"] = s.contact_speed_reference
+                                 ? nlohmann::json((s.contact_speed - *s.contact_speed_reference) /
+                                                  *s.contact_speed_reference)
+                                 : nlohmann::json(nullptr);
+  j["contact_speed_grid"] = s.contact_speed_grid;
+  j["contact_speed_load"] = optional_json(s.contact_speed_load);
+  j["regime"] = s.regime;
+  j["regime_detail"] = s.regime_detail;
+  j["rayleigh_speed"] = s.cR;
+  j["shear_speed"] = s.c2;
+  j["edge"] = s.edge;
+  j["edge_subgrid"] = s.edge_subgrid;
+  j["load"] = s.load;
+  j["t_end"] = s.t_end;
+  j["steps"] = s.steps;
+  j["nx"] = s.nx;
+  j["ny"] = s.ny;
+  j["dx"] = s.dx;
+  j["dt"] = s.dt;
+  j["wall_seconds"] = s.wall_seconds;
+  j["cell_updates_per_second"] = s.cell_updates_per_second;
+  j["complete"] = s.complete;
+  j["scheme"] = s.scheme;
+  j["precision"] = s.precision;
+  j["warnings"] = s.warnings;
+  j["output"] = s.output.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.output);
+  return j;
+}
+
+RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path) : path_(output_path) {
+  const Scene& s = sim.scene();
+  if (s.output.snapshot_interval > 0) {
+    snapshot_every_ = std::max(1, static_cast<int>(std::lround(s.output.snapshot_interval / sim.dt())));
+    if (s.output.fields.empty())
+      snapshot_fields_ = {FieldKind::U, FieldKind::V, FieldKind::SigmaXX, FieldKind::SigmaYY,
+                          FieldKind::SigmaXY};
+    else
+      for (const auto& name : s.output.fields) snapshot_fields_.push_back(field_from_string(name));
+  }
+  if (output_path.empty()) return;
+  std::vector<std::pair<std::string, double>> flat;
+  flatten(scene_to_json(s), "", flat);
+  std::vector<double> x(sim.nx()), y(sim.ny());
+  for (int i = 0; i < sim.nx(); ++i) x[i] = i * sim.h();
+  for (int j = 0; j < sim.ny(); ++j) y[j] = j * sim.h();
+  writer_ = std::make_unique<RunWriter>(output_path, scene_to_json_text(s), flat, x, y);
+  last_flush_ = wall_now();
+}
+
+RunRecorder::~RunRecorder() = default;
+
+void RunRecorder::record(const Simulation& sim) {
+  t_.push_back(sim.time());
+  X_.push_back(sim.edge_subgrid());
+  Xg_.push_back(sim.edge_grid());
+  P_.push_back(sim.load());
+  p_.push_back(sim.penetration());
+  if (!writer_) return;
+  const int n = sim.step_index();
+  if (n % sim.scene().output.surface_every == 0 || sim.finished()) {
+    const auto& surf = sim.surface();
+    writer_->append_step(sim.time(), sim.edge_grid(), sim.edge_subgrid(), sim.load(), sim.penetration(),
+                         surf.sigma_yy, surf.v, surf.u);
+  }
+  if (snapshot_every_ > 0 && n % snapshot_every_ == 0) {
+    std::vector<std::vector<float>> data(snapshot_fields_.size());
+    std::vector<std::pair<std::string, const std::vector<float>*>> named;
+    for (size_t k = 0; k < snapshot_fields_.size(); ++k) {
+      sim.compute_field(snapshot_fields_[k], data[k]);
+      named.emplace_back(to_string(snapshot_fields_[k]), &data[k]);
+    }
+    writer_->append_snapshot(sim.time(), named);
+  }
+  const double now = wall_now();
+  if (now - last_flush_ > 2.0) {
+    writer_->flush(n);
+    last_flush_ = now;
+  }
+}
+
+RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) const {
+  const Scene& s = sim.scene();
+  RunSummary r;
+  const double t_from = 0.5 * sim.time();
+  r.contact_speed = fit_slope(t_, X_, t_from);
+  r.contact_speed_grid = fit_slope(t_, Xg_, t_from);
+  if (s.punch.shape == PunchShape::Wedge && s.motion.kind == MotionKind::Velocity &&
+      s.contact == ContactKind::Smooth &&
+      analytic::wedge_alpha(s.material.kappa, s.punch.tan_theta, s.motion.V)) {
+    // Subsonic wedge: P = pi A alpha t (DESIGN.md section 4, invariants).
+    const double A = analytic::wedge_stress_amplitude(s.material.kappa, s.punch.tan_theta);
+    r.contact_speed_load = fit_slope(t_, P_, t_from) / (std::numbers::pi * A);
+  }
+  r.contact_speed_reference = reference_contact_speed(s);
+  r.reference_source = reference_contact_speed_source(s);
+  const Regime regime = classify_speed(std::isfinite(r.contact_speed) ? r.contact_speed : 0.0,
+                                       s.material.kappa);
+  r.regime = regime_name(regime);
+  r.regime_detail = regime_detail(regime);
+  r.cR = analytic::rayleigh_speed(s.material.kappa);
+  r.c2 = std::sqrt(s.material.kappa);
+  r.edge = sim.edge_grid();
+  r.edge_subgrid = sim.edge_subgrid();
+  r.load = sim.load();
+  r.t_end = sim.time();
+  r.steps = sim.step_index();
+  r.nx = sim.nx();
+  r.ny = sim.ny();
+  r.dx = sim.h();
+  r.dt = sim.dt();
+  r.wall_seconds = wall_seconds;
+  r.cell_updates_per_second = wall_seconds > 0 ? sim.cell_updates() / wall_seconds : 0.0;
+  r.complete = sim.finished();
+  r.scheme = to_string(s.scheme.surface);
+  r.precision = to_string(s.scheme.precision);
+  r.output = writer_ ? path_ : "";
+  return r;
+}
+
+void RunRecorder::finish(const RunSummary& summary) {
+  if (!writer_) return;
+  writer_->finish(summary_to_json(summary).dump(), summary.complete, summary.steps);
+  writer_.reset();
+}
+
+RunSummary run_scene(const Scene& scene, const RunOptions& options) {
+  const auto warnings = validate(scene);
+  const auto start = Clock::now();
+  Simulation sim(scene);
+  RunRecorder recorder(sim, options.output);
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  try {
+    while (!sim.finished()) {
+      if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
+      sim.step();
+      recorder.record(sim);
+      if (options.after_step) options.after_step(sim, recorder);
+    }
+  } catch (const RunError&) {
+    RunSummary partial = recorder.summary(sim, elapsed());
+    partial.complete = false;
+    recorder.finish(partial);
+    throw;
+  }
+  RunSummary summary = recorder.summary(sim, elapsed());
+  summary.warnings = warnings;
+  recorder.finish(summary);
+  return summary;
+}
+
+} // namespace indentlab

@@ -1,0 +1,635 @@
+// Time stepping of the half-space (DESIGN.md sections 3 and 4).
+//
+// Dimensionless form (section 2, c1 = 1, rho = 1, lam + 2 mu = 1):
+//   u_tt = u_xx + kappa u_yy + (1 - kappa) v_xy
+//   v_tt = kappa v_xx + v_yy + (1 - kappa) u_xy
+// Leapfrog: w^{n+1} = 2 w^n - w^{n-1} + dt^2 L w^n, written in place over
+// w^{n-1}. With a damping layer (coefficient g, units 1/time) the update is
+// w^{n+1} = (2 w^n - (1 - g dt/2) w^{n-1} + dt^2 L w^n) / (1 + g dt/2).
+//
+// Storage: one array per component and level, rows j = 0..ny (row ny is a
+// clamped ghost row), each row has a ghost column on both sides: index
+// j*S + i + 1 with S = nx + 2. The left ghost holds the mirror image of
+// column 1 (u odd, v even in x: section 3.3), the right ghost stays 0.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "indentlab/error.hpp"
+#include "indentlab/punch.hpp"
+#include "indentlab/simulation.hpp"
+
+namespace indentlab {
+
+namespace {
+
+// Cells beyond the front c1 t + margin that the active region keeps
+// (DESIGN.md issue 5, item 4). The discrete solution ahead of the physical
+// front decays faster than exponentially; 8 cells keep it below round-off
+// for Courant numbers up to the bound (measured in test_simulation).
+constexpr int kActiveMargin = 16;
+
+// Fit X from the gaps g1 < g2 < g3 at x1, x1 + h, x1 + 2h, assuming
+// g ~ (x - X)^q: q from collinearity of g^(1/q), clamped to [1, 3]; falls
+// back to q = 3/2 (the sub-Rayleigh edge, gap ~ (x - X)^{3/2}) when the
+// three gaps do not determine it.
+double fit_edge(double x1, double h, double g1, double g2, double g3) {
+  if (!(g1 > 0.0) || !(g2 > g1)) return std::numeric_limits<double>::quiet_NaN();
+  double q = 1.5;
+  if (g3 > g2) {
+    auto bend = [&](double qq) {
+      return std::pow(g2, 1 / qq) - 0.5 * (std::pow(g1, 1 / qq) + std::pow(g3, 1 / qq));
+    };
+    double lo = 1.0, hi = 3.0;
+    const double flo = bend(lo), fhi = bend(hi);
+    if (flo * fhi < 0.0) {
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        ((bend(mid) < 0.0) == (flo < 0.0) ? lo : hi) = mid;
+      }
+      q = 0.5 * (lo + hi);
+    } else {
+      q = std::abs(flo) < std::abs(fhi) ? 1.0 : 3.0;
+    }
+  }
+  const double s1 = std::pow(g1, 1 / q), s2 = std::pow(g2, 1 / q);
+  return x1 - s1 * h / (s2 - s1);
+}
+
+} // namespace
+
+/// Precision-independent part of the state, shared by both engines.
+struct Simulation::Impl {
+  Scene scene;
+  Punch punch;
+  int nx = 0, ny = 0, steps = 0, step = 0;
+  double h = 0, dt = 0;
+  double kappa = 0, lambda = 0;
+  SurfaceState surface;
+  std::vector<double> profile; // h(x_i)
+  std::vector<char> in_contact;
+  int edge = -1;
+  double edge_sub = -1;
+  double load = 0;
+  int solves = 0;
+  int ia = 0, ja = 0; // active columns / rows
+  double front = 0;   // radius reached by waves (x direction)
+  double updates = 0;
+  int threads = 1;
+  bool contact_enabled = true;
+
+  explicit Impl(const Scene& s) : scene(s), punch(s) {}
+  virtual ~Impl() = default;
+  virtual void advance() = 0;
+  virtual void field(FieldKind kind, std::vector<float>& out) const = 0;
+  virtual double energy() const = 0;
+  virtual void set_state(const std::vector<double>&, const std::vector<double>&,
+                         const std::vector<double>&, const std::vector<double>&) = 0;
+  virtual void apply(const std::vector<double>& u, const std::vector<double>& v,
+                     std::vector<double>& Lu, std::vector<double>& Lv) = 0;
+
+  double face(int i, double t) const { return punch.penetration(t) - profile[i]; }
+
+  // Last node of the contiguous contact run from x = 0, and the sub-grid edge.
+  void update_edge(double t) {
+    int e = -1;
+    while (e + 1 < nx && in_contact[e + 1]) ++e;
+    edge = e;
+    if (e < 0) {
+      edge_sub = -1;
+      return;
+    }
+    if (e + 3 >= ia) {
+      edge_sub = e * h;
+      return;
+    }
+    auto gap = [&](int i) { return surface.v[i] - face(i, t); };
+    const double X = fit_edge((e + 1) * h, h, gap(e + 1), gap(e + 2), gap(e + 3));
+    edge_sub = std::isfinite(X) ? std::clamp(X, e * h, (e + 1) * h) : e * h;
+  }
+
+  // P = -2 Int_0^X sigma_yy dx with nodal weights (node 0 on the symmetry axis once).
+  void update_load() {
+    double sum = 0;
+    for (int i = 0; i < nx; ++i) sum += (i == 0 ? 1.0 : 2.0) * surface.sigma_yy[i];
+    load = -h * sum;
+  }
+
+  void grow_active_region(double t) {
+    if (!scene.scheme.active_region) {
+      ia = nx;
+      ja = ny;
+      return;
+    }
+    // Disturbances start where the punch touches (x <= X0(t)) and travel at c1 = 1.
+    front = std::max(front + dt, punch.geometric_edge(t + dt));
+    ia = std::min(nx, static_cast<int>(std::ceil(front / h)) + kActiveMargin);
+    ja = std::min(ny, static_cast<int>(std::ceil((t + dt) / h)) + kActiveMargin);
+  }
+};
+
+namespace {
+
+template <typename Real> class Engine final : public Simulation::Impl {
+public:
+  explicit Engine(const Scene& s) : Simulation::Impl(s) {
+    nx = s.nx();
+    ny = s.ny();
+    h = s.grid.dx;
+    steps = s.steps();
+    dt = s.dt();
+    kappa = s.material.kappa;
+    lambda = 1.0 - 2.0 * kappa;
+    S = nx + 2;
+    const size_t n = static_cast<size_t>(S) * static_cast<size_t>(ny + 1);
+    u.assign(n, Real(0));
+    v.assign(n, Real(0));
+    uo.assign(n, Real(0));
+    vo.assign(n, Real(0));
+    surface.sigma_yy.assign(nx, 0.0);
+    surface.v.assign(nx, 0.0);
+    surface.u.assign(nx, 0.0);
+    profile.resize(nx);
+    for (int i = 0; i < nx; ++i) profile[i] = punch.profile(i * h);
+    in_contact.assign(nx, 0);
+    u_frozen.assign(nx, 0.0);
+    setup_damping();
+#ifdef _OPENMP
+    threads = s.scheme.threads > 0 ? s.scheme.threads : omp_get_max_threads();
+#else
+    threads = 1;
+#endif
+    ia = ja = 0;
+    grow_active_region(-dt);
+    if (ia == 0) ia = std::min(nx, kActiveMargin);
+    if (ja == 0) ja = std::min(ny, kActiveMargin);
+  }
+
+  void advance() override {
+    const double t_new = (step + 1) * dt;
+    grow_active_region(step * dt);
+    fill_symmetry_ghosts();
+    advance_interior();
+    if (scene.scheme.surface == SurfaceScheme::Sbp) {
+      advance_surface_sbp();
+      if (contact_enabled) contact_nodal(t_new);
+      solves = 1;
+    } else {
+      contact_paper(t_new);
+    }
+    std::swap(u, uo);
+    std::swap(v, vo);
+    ++step;
+    for (int i = 0; i < nx; ++i) {
+      surface.u[i] = static_cast<double>(u[at(i, 0)]);
+      surface.v[i] = static_cast<double>(v[at(i, 0)]);
+    }
+    check_finite();
+    update_edge(t_new);
+    update_load();
+    updates += static_cast<double>(ia) * static_cast<double>(ja);
+  }
+
+  void set_state(const std::vector<double>& un, const std::vector<double>& vn,
+                 const std::vector<double>& up, const std::vector<double>& vp) override {
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const size_t k = static_cast<size_t>(j) * nx + i;
+        u[at(i, j)] = static_cast<Real>(un[k]);
+        v[at(i, j)] = static_cast<Real>(vn[k]);
+        uo[at(i, j)] = static_cast<Real>(up[k]);
+        vo[at(i, j)] = static_cast<Real>(vp[k]);
+      }
+    ia = nx;
+    ja = ny;
+    front = nx * h;
+  }
+
+  // L w = (w^{n+1} - w^n)/dt^2 for w^{n-1} = w^n, free surface, no damping.
+  void apply(const std::vector<double>& un, const std::vector<double>& vn, std::vector<double>& Lu,
+             std::vector<double>& Lv) override {
+    set_state(un, vn, un, vn);
+    const auto saved = damping_x;
+    const auto saved_y = damping_y;
+    std::fill(damping_x.begin(), damping_x.end(), 0.0);
+    std::fill(damping_y.begin(), damping_y.end(), 0.0);
+    fill_symmetry_ghosts();
+    advance_interior_rows(1, ny);
+    advance_surface_sbp();
+    damping_x = saved;
+    damping_y = saved_y;
+    Lu.assign(static_cast<size_t>(nx) * ny, 0.0);
+    Lv.assign(Lu.size(), 0.0);
+    const double r = 1.0 / (dt * dt);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const size_t k = static_cast<size_t>(j) * nx + i;
+        Lu[k] = (static_cast<double>(uo[at(i, j)]) - un[k]) * r;
+        Lv[k] = (static_cast<double>(vo[at(i, j)]) - vn[k]) * r;
+      }
+  }
+
+  double energy() const override {
+    // E^{n-1/2} = 1/2 |(w^n - w^{n-1})/dt|_M^2 - 1/2 <w^n, L w^{n-1}>_M.
+    std::vector<double> un(static_cast<size_t>(nx) * ny), vn(un.size()), up(un.size()), vp(un.size());
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const size_t k = static_cast<size_t>(j) * nx + i;
+        un[k] = static_cast<double>(u[at(i, j)]);
+        vn[k] = static_cast<double>(v[at(i, j)]);
+        up[k] = static_cast<double>(uo[at(i, j)]);
+        vp[k] = static_cast<double>(vo[at(i, j)]);
+      }
+    Engine copy(*this);
+    std::vector<double> Lu, Lv;
+    copy.apply(up, vp, Lu, Lv);
+    double kinetic = 0, potential = 0;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const size_t k = static_cast<size_t>(j) * nx + i;
+        const double w = (j == 0 ? 0.5 : 1.0) * (i == 0 ? 0.5 : 1.0);
+        const double du = (un[k] - up[k]) / dt, dv = (vn[k] - vp[k]) / dt;
+        kinetic += w * (du * du + dv * dv);
+        potential -= w * (un[k] * Lu[k] + vn[k] * Lv[k]);
+      }
+    return 0.5 * (kinetic + potential) * h * h;
+  }
+
+  void field(FieldKind kind, std::vector<float>& out) const override {
+    out.assign(static_cast<size_t>(nx) * ny, 0.0f);
+    const double r2 = 1.0 / (2.0 * h), r1 = 1.0 / h;
+    auto U = [&](int i, int j) { return static_cast<double>(u[at(i, j)]); };
+    auto Vv = [&](int i, int j) { return static_cast<double>(v[at(i, j)]); };
+    // Centred differences; one-sided (first order) on row 0 and the last row/column.
+    // x-derivative; at i = 0 from the symmetry of section 3.3 (u odd: u_x = u1/h; v even: v_x = 0).
+    auto dx_of = [&](auto& w, int i, int j, bool odd) {
+      if (i == 0) return odd ? w(1, j) * r1 : 0.0;
+      if (i == nx - 1) return (w(i, j) - w(i - 1, j)) * r1;
+      return (w(i + 1, j) - w(i - 1, j)) * r2;
+    };
+    auto dy_of = [&](auto& w, int i, int j) {
+      if (j == 0) return (w(i, 1) - w(i, 0)) * r1;
+      if (j == ny - 1) return (w(i, j) - w(i, j - 1)) * r1;
+      return (w(i, j + 1) - w(i, j - 1)) * r2;
+    };
+    const int jmax = std::min(ny, ja + 1), imax = std::min(nx, ia + 1);
+    for (int j = 0; j < jmax; ++j)
+      for (int i = 0; i < imax; ++i) {
+        double val = 0;
+        switch (kind) {
+        case FieldKind::U: val = U(i, j); break;
+        case FieldKind::V: val = Vv(i, j); break;
+        case FieldKind::Displacement: val = std::hypot(U(i, j), Vv(i, j)); break;
+        case FieldKind::Speed:
+          val = std::hypot(U(i, j) - static_cast<double>(uo[at(i, j)]),
+                           Vv(i, j) - static_cast<double>(vo[at(i, j)])) / dt;
+          break;
+        case FieldKind::Divergence: val = dx_of(U, i, j, true) + dy_of(Vv, i, j); break;
+        case FieldKind::Curl: val = dx_of(Vv, i, j, false) - dy_of(U, i, j); break;
+        case FieldKind::SigmaXX: val = dx_of(U, i, j, true) + lambda * dy_of(Vv, i, j); break;
+        case FieldKind::SigmaYY:
+          val = j == 0 ? surface.sigma_yy[i] : dy_of(Vv, i, j) + lambda * dx_of(U, i, j, true);
+          break;
+        case FieldKind::SigmaXY: val = kappa * (dy_of(U, i, j) + dx_of(Vv, i, j, false)); break;
+        case FieldKind::MaxShear: {
+          const double sxx = dx_of(U, i, j, true) + lambda * dy_of(Vv, i, j);
+          const double syy = dy_of(Vv, i, j) + lambda * dx_of(U, i, j, true);
+          const double sxy = kappa * (dy_of(U, i, j) + dx_of(Vv, i, j, false));
+          val = std::hypot(0.5 * (sxx - syy), sxy);
+          break;
+        }
+        }
+        out[static_cast<size_t>(j) * nx + i] = static_cast<float>(val);
+      }
+  }
+
+private:
+  int S = 0;
+  std::vector<Real> u, v, uo, vo;
+  std::vector<double> u_frozen;
+  std::vector<double> damping_x, damping_y; // g dt / 2 per column / row
+
+  size_t at(int i, int j) const { return static_cast<size_t>(j) * S + static_cast<size_t>(i + 1); }
+
+  // Quadratic damping profile over the last layer_cells columns and rows:
+  // g(s) = g_max s^2 with s in (0, 1] the depth into the layer, and
+  // g_max = 3 ln(1/R) c1 / (2 L) for a target normal reflection R = 1e-4.
+  void setup_damping() {
+    damping_x.assign(nx, 0.0);
+    damping_y.assign(ny, 0.0);
+    if (scene.boundary.far != FarBoundary::Absorbing) return;
+    const int L = scene.boundary.layer_cells;
+    const double thickness = L * h;
+    const double g_max = 3.0 * std::log(1.0e4) / (2.0 * thickness);
+    for (int i = std::max(0, nx - L); i < nx; ++i) {
+      const double s = static_cast<double>(i - (nx - L) + 1) / L;
+      damping_x[i] = 0.5 * dt * g_max * s * s;
+    }
+    for (int j = std::max(1, ny - L); j < ny; ++j) {
+      const double s = static_cast<double>(j - (ny - L) + 1) / L;
+      damping_y[j] = 0.5 * dt * g_max * s * s;
+    }
+  }
+
+  void fill_symmetry_ghosts() {
+    for (int j = 0; j < ja; ++j) {
+      u[at(-1, j)] = -u[at(1, j)];
+      v[at(-1, j)] = v[at(1, j)];
+    }
+  }
+
+  void advance_interior() { advance_interior_rows(1, ja); }
+
+  // Rows [j0, j1) of the interior scheme (section 3.1), columns [0, ia).
+  void advance_interior_rows(int j0, int j1) {
+    const Real C2 = static_cast<Real>((dt / h) * (dt / h));
+    const Real cu_y = static_cast<Real>(kappa) * C2;
+    const Real cxy = static_cast<Real>(0.25 * (1.0 - kappa)) * C2;
+    const int L = scene.boundary.far == FarBoundary::Absorbing ? scene.boundary.layer_cells : 0;
+    const int i_end = ia;
+    const int i_undamped = std::min(i_end, nx - L);
+    const Real* __restrict pu = u.data();
+    const Real* __restrict pv = v.data();
+    Real* __restrict qu = uo.data();
+    Real* __restrict qv = vo.data();
+    const int stride = S;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && (j1 - j0) > 16)
+    for (int j = j0; j < j1; ++j) {
+      const size_t row = static_cast<size_t>(j) * stride + 1;
+      const double gy = damping_y[j];
+      const int split = gy > 0.0 ? 0 : i_undamped;
+      // Undamped part: fused update of u and v, no branches.
+#pragma omp simd
+      for (int i = 0; i < split; ++i) {
+        const size_t k = row + i;
+        const Real lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) +
+                        cu_y * (pu[k + stride] - 2 * pu[k] + pu[k - stride]) +
+                        cxy * (pv[k + 1 + stride] - pv[k - 1 + stride] - pv[k + 1 - stride] +
+                               pv[k - 1 - stride]);
+        const Real lv = cu_y * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) +
+                        C2 * (pv[k + stride] - 2 * pv[k] + pv[k - stride]) +
+                        cxy * (pu[k + 1 + stride] - pu[k - 1 + stride] - pu[k + 1 - stride] +
+                               pu[k - 1 - stride]);
+        qu[k] = 2 * pu[k] - qu[k] + lu;
+        qv[k] = 2 * pv[k] - qv[k] + lv;
+      }
+      for (int i = split; i < i_end; ++i) {
+        const size_t k = row + i;
+        const Real g = static_cast<Real>(damping_x[i] + gy);
+        const Real lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) +
+                        cu_y * (pu[k + stride] - 2 * pu[k] + pu[k - stride]) +
+                        cxy * (pv[k + 1 + stride] - pv[k - 1 + stride] - pv[k + 1 - stride] +
+                               pv[k - 1 - stride]);
+        const Real lv = cu_y * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) +
+                        C2 * (pv[k + stride] - 2 * pv[k] + pv[k - stride]) +
+                        cxy * (pu[k + 1 + stride] - pu[k - 1 + stride] - pu[k + 1 - stride] +
+                               pu[k - 1 - stride]);
+        qu[k] = (2 * pu[k] - (1 - g) * qu[k] + lu) / (1 + g);
+        qv[k] = (2 * pv[k] - (1 - g) * qv[k] + lv) / (1 + g);
+      }
+    }
+  }
+
+  // Half-cell summation-by-parts row (DESIGN.md section 4, "what a probe
+  // found"), traction-free natural conditions; Dx centred, Dxx 3-point:
+  //  u0_tt = Dxx u0 + (2/h)[k (u1-u0)/h + k (Dx v0 + Dx v1)/2] + lam Dx(v1-v0)/h
+  //  v0_tt = k Dxx v0 + (2/h)[(v1-v0)/h + lam (Dx u0 + Dx u1)/2] + k Dx(u1-u0)/h
+  void advance_surface_sbp() {
+    const double C2 = (dt / h) * (dt / h);
+    const double k = kappa, lam = lambda;
+    for (int i = 0; i < ia; ++i) {
+      const size_t k0 = at(i, 0), k1 = at(i, 1);
+      const double u0 = u[k0], u1 = u[k1], v0 = v[k0], v1 = v[k1];
+      const double du0 = static_cast<double>(u[k0 + 1]) - u[k0 - 1];
+      const double du1 = static_cast<double>(u[k1 + 1]) - u[k1 - 1];
+      const double dv0 = static_cast<double>(v[k0 + 1]) - v[k0 - 1];
+      const double dv1 = static_cast<double>(v[k1 + 1]) - v[k1 - 1];
+      const double lu = C2 * ((static_cast<double>(u[k0 + 1]) - 2 * u0 + u[k0 - 1]) + 2 * k * (u1 - u0) +
+                              0.5 * k * (dv0 + dv1) + 0.5 * lam * (dv1 - dv0));
+      const double lv = C2 * (k * (static_cast<double>(v[k0 + 1]) - 2 * v0 + v[k0 - 1]) + 2 * (v1 - v0) +
+                              0.5 * lam * (du0 + du1) + 0.5 * k * (du1 - du0));
+      const double g = damping_x[i];
+      uo[k0] = static_cast<Real>((2 * u0 - (1 - g) * uo[k0] + lu) / (1 + g));
+      vo[k0] = static_cast<Real>((2 * v0 - (1 - g) * vo[k0] + lv) / (1 + g));
+    }
+  }
+
+  // Nodal contact (section 4): where the free update would put the surface
+  // above the punch face, v0 = f and the reaction gives
+  // sigma_yy = -(h/2)(f - v_free)/dt^2 <= 0; conditions (a) and (b) hold
+  // node by node. Adhesive contact also freezes u0 while the node is in contact.
+  void contact_nodal(double t_new) {
+    const double p = punch.penetration(t_new);
+    const double react = -0.5 * h / (dt * dt);
+    const bool adhesive = scene.contact == ContactKind::Adhesive;
+    for (int i = 0; i < nx; ++i) {
+      const size_t k0 = at(i, 0);
+      const double f = p - profile[i];
+      const double v_free = vo[k0];
+      if (i < ia && v_free < f) {
+        surface.sigma_yy[i] = react * (f - v_free);
+        vo[k0] = static_cast<Real>(f);
+        if (adhesive) {
+          if (!in_contact[i]) u_frozen[i] = uo[k0];
+          uo[k0] = static_cast<Real>(u_frozen[i]);
+        }
+        in_contact[i] = 1;
+      } else {
+        surface.sigma_yy[i] = 0.0;
+        in_contact[i] = 0;
+      }
+    }
+  }
+
+  // The paper's closure (section 3.2) at the new level for a given edge i0,
+  // by Gauss-Seidel over the surface chains, started from the values in the
+  // new-level arrays. eps = dy/(2 dx) = 1/2, delta = lam/(lam+2mu).
+  void solve_surface_paper(int i0, double p, bool adhesive) {
+    const double eps = 0.5, delta = lambda;
+    const int n = ia;
+    double scale = 1e-300;
+    for (int i = 0; i < n; ++i) scale = std::max(scale, std::abs(static_cast<double>(vo[at(i, 1)])));
+    scale = std::max(scale, std::abs(p));
+    for (int sweep = 0; sweep < 2000; ++sweep) {
+      double change = 0;
+      for (int i = 0; i < n; ++i) {
+        const size_t k0 = at(i, 0), k1 = at(i, 1);
+        if (i == 0) {
+          vo[k0 - 1] = vo[k0 + 1];
+          uo[k0 - 1] = -uo[k0 + 1];
+        }
+        double un, vn;
+        if (i == 0) {
+          un = 0.0;
+        } else if (i <= i0 && adhesive) {
+          un = u_frozen[i];
+        } else {
+          un = static_cast<double>(uo[k1]) + eps * (static_cast<double>(vo[k0 + 1]) - vo[k0 - 1]);
+        }
+        if (i <= i0) {
+          vn = p - profile[i];
+        } else {
+          vn = static_cast<double>(vo[k1]) + eps * delta * (static_cast<double>(uo[k0 + 1]) - uo[k0 - 1]);
+        }
+        change = std::max({change, std::abs(un - uo[k0]), std::abs(vn - vo[k0])});
+        uo[k0] = static_cast<Real>(un);
+        vo[k0] = static_cast<Real>(vn);
+        if (i == 1) {
+          vo[k0 - 2] = vo[k0];
+          uo[k0 - 2] = -uo[k0];
+        }
+      }
+      if (change <= 1e-13 * scale) break;
+    }
+  }
+
+  double paper_stress(int i) const {
+    // sigma_yy = (v1 - v0)/h + delta (u0_{i+1} - u0_{i-1})/(2h), new level.
+    const size_t k0 = at(i, 0), k1 = at(i, 1);
+    return (static_cast<double>(vo[k1]) - vo[k0]) / h +
+           lambda * (static_cast<double>(uo[k0 + 1]) - uo[k0 - 1]) / (2 * h);
+  }
+
+  // Contact-edge iteration of section 3.4, started from the previous edge:
+  // (b) fails just outside -> move out; (a) fails at the edge -> move in.
+  void contact_paper(double t_new) {
+    const double p = punch.penetration(t_new);
+    const bool adhesive = scene.contact == ContactKind::Adhesive;
+    for (int i = 0; i < ia; ++i) {
+      uo[at(i, 0)] = u[at(i, 0)];
+      vo[at(i, 0)] = v[at(i, 0)];
+    }
+    int i0 = edge;
+    if (p > 0.0 && i0 < 0) i0 = 0;
+    if (!contact_enabled) {
+      solve_surface_paper(-1, p, false);
+      solves = 1;
+      for (int i = 0; i < nx; ++i) surface.sigma_yy[i] = 0.0;
+      return;
+    }
+    std::vector<char> tried(static_cast<size_t>(nx) + 1, 0);
+    solves = 0;
+    int moved_out_from = -2;
+    for (int iter = 0; iter < 4 * nx; ++iter) {
+      if (adhesive)
+        for (int i = 0; i <= i0 && i < nx; ++i)
+          if (!in_contact[i]) {
+            u_frozen[i] = uo[at(i, 0)];
+            in_contact[i] = 1;
+          }
+      solve_surface_paper(i0, p, adhesive);
+      ++solves;
+      tried[static_cast<size_t>(i0 + 1)] = 1;
+      const int out = i0 + 1;
+      const bool b_fails = out < ia - 1 && vo[at(out, 0)] < p - profile[out];
+      const bool a_fails = i0 > 0 && paper_stress(i0) > 0.0;
+      if (b_fails && !tried[static_cast<size_t>(out + 1)]) {
+        moved_out_from = i0;
+        ++i0;
+      } else if (a_fails && !b_fails && i0 - 1 != moved_out_from && !tried[static_cast<size_t>(i0)]) {
+        --i0;
+      } else {
+        break;
+      }
+    }
+    for (int i = 0; i < nx; ++i) {
+      const bool c = i <= i0;
+      surface.sigma_yy[i] = c && i < ia ? paper_stress(i) : 0.0;
+      if (!c) in_contact[i] = 0;
+      else in_contact[i] = 1;
+    }
+  }
+
+  void check_finite() const {
+    const bool check_field = step % 50 == 0 || step == steps;
+    auto report = [&](int i, int j, double val) {
+      std::ostringstream os;
+      os << "solution diverged at step " << step << " (t = " << step * dt << "), cell (i = " << i
+         << ", j = " << j << ", x = " << i * h << ", y = " << j * h << "): value " << val
+         << "; reduce grid.courant or check the scene";
+      throw RunError(os.str());
+    };
+    for (int i = 0; i < ia; ++i) {
+      const double a = surface.v[i], b = surface.u[i];
+      if (!std::isfinite(a) || !std::isfinite(b) || std::abs(a) > 1e6 || std::abs(b) > 1e6)
+        report(i, 0, std::isfinite(a) ? b : a);
+    }
+    if (!check_field) return;
+    for (int j = 0; j < ja; ++j)
+      for (int i = 0; i < ia; ++i) {
+        const double a = u[at(i, j)], b = v[at(i, j)];
+        if (!std::isfinite(a) || !std::isfinite(b) || std::abs(a) > 1e6 || std::abs(b) > 1e6)
+          report(i, j, std::isfinite(a) ? b : a);
+      }
+  }
+};
+
+} // namespace
+
+Simulation::Simulation(const Scene& scene) {
+  validate(scene);
+  if (scene.scheme.precision == Precision::Float)
+    impl_ = std::make_unique<Engine<float>>(scene);
+  else
+    impl_ = std::make_unique<Engine<double>>(scene);
+}
+Simulation::~Simulation() = default;
+
+void Simulation::step() {
+  if (!finished()) impl_->advance();
+}
+bool Simulation::finished() const { return impl_->step >= impl_->steps; }
+const Scene& Simulation::scene() const { return impl_->scene; }
+int Simulation::nx() const { return impl_->nx; }
+int Simulation::ny() const { return impl_->ny; }
+double Simulation::h() const { return impl_->h; }
+double Simulation::dt() const { return impl_->dt; }
+int Simulation::steps() const { return impl_->steps; }
+int Simulation::step_index() const { return impl_->step; }
+double Simulation::time() const { return impl_->step * impl_->dt; }
+double Simulation::edge_grid() const { return impl_->edge < 0 ? -1.0 : impl_->edge * impl_->h; }
+double Simulation::edge_subgrid() const { return impl_->edge_sub; }
+int Simulation::edge_index() const { return impl_->edge; }
+double Simulation::load() const { return impl_->load; }
+double Simulation::penetration() const { return impl_->punch.penetration(time()); }
+const SurfaceState& Simulation::surface() const { return impl_->surface; }
+double Simulation::stress_time() const {
+  const bool lagged = impl_->scene.scheme.surface == SurfaceScheme::Sbp && impl_->step > 0;
+  return time() - (lagged ? impl_->dt : 0.0);
+}
+std::vector<double> Simulation::punch_face() const {
+  std::vector<double> f(impl_->nx);
+  for (int i = 0; i < impl_->nx; ++i) f[i] = impl_->face(i, time());
+  return f;
+}
+int Simulation::surface_solves_last_step() const { return impl_->solves; }
+void Simulation::compute_field(FieldKind kind, std::vector<float>& out) const { impl_->field(kind, out); }
+double Simulation::energy() const { return impl_->energy(); }
+int Simulation::active_columns() const { return impl_->ia; }
+int Simulation::active_rows() const { return impl_->ja; }
+double Simulation::cell_updates() const { return impl_->updates; }
+void Simulation::disable_contact() { impl_->contact_enabled = false; }
+void Simulation::set_state(const std::vector<double>& un, const std::vector<double>& vn,
+                           const std::vector<double>& up, const std::vector<double>& vp) {
+  impl_->set_state(un, vn, up, vp);
+}
+void Simulation::apply_operator(const std::vector<double>& u, const std::vector<double>& v,
+                                std::vector<double>& Lu, std::vector<double>& Lv) const {
+  impl_->apply(u, v, Lu, Lv);
+}
+std::vector<double> Simulation::mass_weights() const {
+  std::vector<double> w(static_cast<size_t>(impl_->nx) * impl_->ny);
+  for (int j = 0; j < impl_->ny; ++j)
+    for (int i = 0; i < impl_->nx; ++i)
+      w[static_cast<size_t>(j) * impl_->nx + i] = (j == 0 ? 0.5 : 1.0) * (i == 0 ? 0.5 : 1.0);
+  return w;
+}
+
+} // namespace indentlab

@@ -1,0 +1,28 @@
+# Tests: GoogleTest, registered per test case with labels.
+#   quick   - unit tests, seconds in all (ctest -L quick while you work)
+#   slow    - validation at fine grids and long runs
+#   render  - offscreen rendering (OSMesa/EGL)
+#   gui     - the Qt GUI under Xvfb
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(indentlab_add_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE IndentLab::solver GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    INDENTLAB_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>"
+    INDENTLAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
+  target_include_directories(${name} SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_link_libraries(${name} PRIVATE ${HDF5_C_LIBRARIES})
+  indentlab_set_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+indentlab_add_test(test_analytic quick test_analytic.cpp)
+indentlab_add_test(test_scene quick test_scene.cpp)
+indentlab_add_test(test_output quick test_output.cpp)
+indentlab_add_test(test_simulation quick test_simulation.cpp)
+indentlab_add_test(test_validation slow test_validation.cpp)
+indentlab_add_test(test_batch quick test_batch.cpp)
+add_dependencies(test_batch indentlab-batch)

@@ -1,0 +1,416 @@
+/// @file test_output.cpp
+/// RunWriter / read_run_file: round trip, partial files, foreign files,
+/// unwritable paths, XDMF sidecar, and (when available) h5py compatibility.
+
+#include "indentlab/error.hpp"
+#include "indentlab/output.hpp"
+
+#include <gtest/gtest.h>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#include <hdf5.h>
+namespace {
+hid_t test_h5_default() { return H5P_DEFAULT; }
+hid_t test_h5e_default() { return H5E_DEFAULT; }
+} // namespace
+#pragma GCC diagnostic pop
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace fs = std::filesystem;
+using indentlab::IoError;
+using indentlab::read_run_file;
+using indentlab::RunFile;
+using indentlab::RunWriter;
+
+namespace {
+
+constexpr int kNx = 7, kNy = 5, kSteps = 10, kSnaps = 2;
+const char* const kScene = R"({"grid":{"dx":0.5,"nx":7},"material":{"kappa":1.7}})";
+
+/// A fresh directory per test, removed at the end.
+class OutputTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    static std::atomic<int> counter{0};
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) /
+           ("indentlab_output_" + std::to_string(::getpid()) + "_" +
+            std::to_string(counter++) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+std::vector<double> grid_x() {
+  std::vector<double> x(kNx);
+  for (int i = 0; i < kNx; ++i) x[i] = 0.5 * i;
+  return x;
+}
+std::vector<double> grid_y() {
+  std::vector<double> y(kNy);
+  for (int j = 0; j < kNy; ++j) y[j] = 0.25 * j;
+  return y;
+}
+
+/// Deterministic, non-trivial values (not exactly representable in decimal).
+double value(int step, int kind, int i) { return (step + 1) * 0.1 + kind / 3.0 + i * 1e-3; }
+float fvalue(int snap, int field, int k) {
+  return static_cast<float>(snap * 1.1 + field * 0.7 + k / 7.0);
+}
+
+std::vector<double> row(int step, int kind) {
+  std::vector<double> r(kNx);
+  for (int i = 0; i < kNx; ++i) r[i] = value(step, kind, i);
+  return r;
+}
+
+const std::vector<std::string> kFields = {"sigma_xx", "sigma_yy", "v"};
+
+std::vector<float> snap_field(int snap, int field) {
+  std::vector<float> f(kNx * kNy);
+  for (int k = 0; k < kNx * kNy; ++k) f[k] = fvalue(snap, field, k);
+  return f;
+}
+
+void write_steps(RunWriter& w, int from, int to) {
+  for (int s = from; s < to; ++s)
+    w.append_step(value(s, 0, 0), value(s, 1, 0), value(s, 2, 0), value(s, 3, 0), value(s, 4, 0),
+                  row(s, 5), row(s, 6), row(s, 7));
+}
+
+void write_snapshot(RunWriter& w, int snap) {
+  std::vector<std::vector<float>> data;
+  for (std::size_t f = 0; f < kFields.size(); ++f) data.push_back(snap_field(snap, int(f)));
+  std::vector<std::pair<std::string, const std::vector<float>*>> fields;
+  for (std::size_t f = 0; f < kFields.size(); ++f) fields.emplace_back(kFields[f], &data[f]);
+  w.append_snapshot(0.5 + snap, fields);
+}
+
+/// Writes the standard small run (10 steps, 2 snapshots), without finish().
+void write_run(RunWriter& w) {
+  write_steps(w, 0, 5);
+  write_snapshot(w, 0);
+  w.flush(5);
+  write_steps(w, 5, kSteps);
+  write_snapshot(w, 1);
+  w.flush(kSteps);
+}
+
+std::vector<std::pair<std::string, double>> flat() {
+  return {{"material.kappa", 1.7}, {"grid.dx", 0.5}, {"grid.nx", 7.0}};
+}
+
+void expect_steps(const RunFile& r, int n) {
+  ASSERT_EQ(r.t.size(), std::size_t(n));
+  ASSERT_EQ(r.X.size(), std::size_t(n));
+  ASSERT_EQ(r.X_subgrid.size(), std::size_t(n));
+  ASSERT_EQ(r.P.size(), std::size_t(n));
+  ASSERT_EQ(r.p.size(), std::size_t(n));
+  ASSERT_EQ(r.nx, kNx);
+  ASSERT_EQ(r.sigma_yy.size(), std::size_t(n * kNx));
+  ASSERT_EQ(r.v.size(), std::size_t(n * kNx));
+  ASSERT_EQ(r.u.size(), std::size_t(n * kNx));
+  for (int s = 0; s < n; ++s) {
+    EXPECT_EQ(r.t[s], value(s, 0, 0));
+    EXPECT_EQ(r.X[s], value(s, 1, 0));
+    EXPECT_EQ(r.X_subgrid[s], value(s, 2, 0));
+    EXPECT_EQ(r.P[s], value(s, 3, 0));
+    EXPECT_EQ(r.p[s], value(s, 4, 0));
+    for (int i = 0; i < kNx; ++i) {
+      EXPECT_EQ(r.sigma_yy[s * kNx + i], value(s, 5, i));
+      EXPECT_EQ(r.v[s * kNx + i], value(s, 6, i));
+      EXPECT_EQ(r.u[s * kNx + i], value(s, 7, i));
+    }
+  }
+}
+
+void expect_snapshots(const RunFile& r, const std::string& path, int m) {
+  ASSERT_EQ(r.snapshot_t.size(), std::size_t(m));
+  ASSERT_EQ(r.snapshot_fields, kFields); // creation order is kept
+  for (int k = 0; k < m; ++k) {
+    EXPECT_EQ(r.snapshot_t[k], 0.5 + k);
+    for (std::size_t f = 0; f < kFields.size(); ++f)
+      EXPECT_EQ(r.read_snapshot(path, kFields[f], k), snap_field(k, int(f)))
+          << kFields[f] << " snapshot " << k;
+  }
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+template <class F> std::string io_error_message(F&& f) {
+  try {
+    f();
+  } catch (const IoError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("wrong exception type: ") + e.what();
+  }
+  return "no exception";
+}
+
+/// A python3 that has h5py, or "" (the PATH one may be a pyenv without it).
+std::string python_with_h5py() {
+  for (const char* py : {"python3", "/usr/bin/python3"}) {
+    const std::string cmd = std::string(py) + " -c 'import h5py' >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) return py;
+  }
+  return "";
+}
+
+} // namespace
+
+TEST_F(OutputTest, RoundTripIsExact) {
+  const std::string path = file("run.h5");
+  {
+    RunWriter w(path, kScene, flat(), grid_x(), grid_y());
+    EXPECT_EQ(w.final_path(), path);
+    EXPECT_EQ(w.partial_path(), path + ".partial");
+    write_run(w);
+    EXPECT_TRUE(fs::exists(path + ".partial"));
+    EXPECT_FALSE(fs::exists(path));
+    w.finish(R"({"status":"complete","P_max":3.25,"converged":true,"list":[1,2]})", true, kSteps);
+    EXPECT_FALSE(fs::exists(path + ".partial"));
+    EXPECT_TRUE(fs::exists(path));
+  }
+  const RunFile r = read_run_file(path);
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.steps_done, kSteps);
+  EXPECT_EQ(r.scene_json, kScene);
+  EXPECT_EQ(r.summary_json,
+            R"({"status":"complete","P_max":3.25,"converged":true,"list":[1,2]})");
+  EXPECT_EQ(r.x, grid_x());
+  EXPECT_EQ(r.y, grid_y());
+  expect_steps(r, kSteps);
+  expect_snapshots(r, path, kSnaps);
+
+  EXPECT_NE(io_error_message([&] { (void)r.read_snapshot(path, "nope", 0); }).find("nope"),
+            std::string::npos);
+  EXPECT_NE(io_error_message([&] { (void)r.read_snapshot(path, "v", 2); }).find("out of range"),
+            std::string::npos);
+}
+
+TEST_F(OutputTest, RootAttributesWithRawApi) {
+  const std::string path = file("attrs.h5");
+  {
+    RunWriter w(path, kScene, flat(), grid_x(), grid_y());
+    write_run(w);
+    w.finish("{}", true, kSteps);
+  }
+  H5Eset_auto2(test_h5e_default(), nullptr, nullptr);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, test_h5_default());
+  ASSERT_GE(f, 0);
+  for (const char* name : {"format", "version", "complete", "steps_done", "scene_json",
+                           "material.kappa", "grid.dx", "grid.nx"})
+    EXPECT_GT(H5Aexists(f, name), 0) << name;
+  const hid_t a = H5Aopen(f, "material.kappa", test_h5_default());
+  ASSERT_GE(a, 0);
+  const hid_t t = H5Aget_type(a);
+  EXPECT_EQ(H5Tget_class(t), H5T_FLOAT);
+  EXPECT_EQ(H5Tget_size(t), 8u);
+  H5Tclose(t);
+  H5Aclose(a);
+  H5Fclose(f);
+}
+
+TEST_F(OutputTest, DestructorWithoutFinishLeavesReadablePartial) {
+  const std::string path = file("killed.h5");
+  {
+    RunWriter w(path, kScene, flat(), grid_x(), grid_y());
+    write_steps(w, 0, 4);
+    write_snapshot(w, 0);
+    w.flush(4);
+    write_steps(w, 4, 6); // appended but never flushed explicitly
+  }
+  EXPECT_FALSE(fs::exists(path));
+  ASSERT_TRUE(fs::exists(path + ".partial"));
+  const RunFile r = read_run_file(path + ".partial");
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.steps_done, 4);
+  EXPECT_EQ(r.scene_json, kScene);
+  EXPECT_TRUE(r.summary_json.empty());
+  expect_steps(r, 6); // the destructor flushed what had been appended
+  expect_snapshots(r, path + ".partial", 1);
+}
+
+TEST_F(OutputTest, PartialFileIsReadableAfterFlushOnly) {
+  const std::string path = file("flushed.h5");
+  RunWriter w(path, kScene, flat(), grid_x(), grid_y());
+  write_steps(w, 0, 3);
+  w.flush(3);
+  // HDF5 file locking forbids opening the file while the writer holds it,
+  // so only check the file exists and has data on disk.
+  EXPECT_TRUE(fs::exists(path + ".partial"));
+  EXPECT_GT(fs::file_size(path + ".partial"), 0u);
+}
+
+TEST_F(OutputTest, IncompleteFinishStillRenames) {
+  const std::string path = file("stopped.h5");
+  {
+    RunWriter w(path, kScene, {}, grid_x(), grid_y());
+    write_steps(w, 0, 3);
+    w.finish(R"({"status":"diverged"})", false, 3);
+  }
+  const RunFile r = read_run_file(path);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.steps_done, 3);
+  expect_steps(r, 3);
+  EXPECT_TRUE(r.snapshot_t.empty());
+  EXPECT_TRUE(r.snapshot_fields.empty());
+  EXPECT_FALSE(fs::exists(file("stopped.xdmf"))); // no snapshots, no sidecar
+}
+
+TEST_F(OutputTest, MisuseThrowsIoError) {
+  const std::string path = file("misuse.h5");
+  RunWriter w(path, kScene, {}, grid_x(), grid_y());
+  EXPECT_THROW(w.append_step(0, 0, 0, 0, 0, std::vector<double>(3), row(0, 0), row(0, 0)), IoError);
+  std::vector<float> small(3);
+  EXPECT_THROW(w.append_snapshot(0.0, {{"a", &small}}), IoError);
+  write_snapshot(w, 0);
+  std::vector<float> ok(kNx * kNy);
+  EXPECT_THROW(w.append_snapshot(1.0, {{"other", &ok}}), IoError);
+  w.finish("", true, 0);
+  EXPECT_THROW(w.flush(1), IoError);
+  EXPECT_THROW(w.finish("", true, 0), IoError);
+}
+
+TEST_F(OutputTest, ForeignTextAndMissingFiles) {
+  // HDF5 file without the format attribute, made with the raw C API.
+  const std::string foreign = file("foreign.h5");
+  {
+    const hid_t f =
+        H5Fcreate(foreign.c_str(), H5F_ACC_TRUNC, test_h5_default(), test_h5_default());
+    ASSERT_GE(f, 0);
+    const hid_t g = H5Gcreate2(f, "data", test_h5_default(), test_h5_default(), test_h5_default());
+    ASSERT_GE(g, 0);
+    H5Gclose(g);
+    H5Fclose(f);
+  }
+  EXPECT_EQ(io_error_message([&] { (void)read_run_file(foreign); }),
+            "'" + foreign + "' is an HDF5 file but not an IndentLab run (no format attribute)");
+
+  const std::string text = file("notes.txt");
+  std::ofstream(text) << "this is not HDF5\n";
+  EXPECT_EQ(io_error_message([&] { (void)read_run_file(text); }),
+            "'" + text + "' is not an HDF5 file");
+
+  const std::string missing = file("missing.h5");
+  EXPECT_EQ(io_error_message([&] { (void)read_run_file(missing); }),
+            "cannot open '" + missing + "': no such file");
+}
+
+TEST_F(OutputTest, UnwritablePathNamesThePath) {
+  for (const std::string& path :
+       {file("no/such/dir/run.h5"), std::string("/proc/indentlab/x.h5")}) {
+    const std::string msg =
+        io_error_message([&] { RunWriter w(path, kScene, {}, grid_x(), grid_y()); });
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    std::printf("  message: %s\n", msg.c_str());
+    EXPECT_EQ(msg.find("no exception"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("wrong exception type"), std::string::npos) << msg;
+  }
+}
+
+TEST_F(OutputTest, XdmfSidecar) {
+  const std::string path = file("run.h5");
+  {
+    RunWriter w(path, kScene, flat(), grid_x(), grid_y());
+    write_run(w);
+    w.finish("{}", true, kSteps);
+  }
+  const std::string xdmf = file("run.xdmf");
+  ASSERT_TRUE(fs::exists(xdmf));
+  const std::string x = slurp(xdmf);
+  EXPECT_EQ(x.rfind("<?xml", 0), 0u);
+  EXPECT_NE(x.find("<Xdmf"), std::string::npos);
+  EXPECT_NE(x.find("</Xdmf>"), std::string::npos);
+  EXPECT_NE(x.find("CollectionType=\"Temporal\""), std::string::npos);
+  EXPECT_NE(x.find("<Time Value=\"0.5\"/>"), std::string::npos);
+  EXPECT_NE(x.find("<Time Value=\"1.5\"/>"), std::string::npos);
+  EXPECT_NE(x.find("2DCoRectMesh"), std::string::npos);
+  EXPECT_NE(x.find("Dimensions=\"5 7\""), std::string::npos);
+  EXPECT_NE(x.find("ItemType=\"HyperSlab\""), std::string::npos);
+  EXPECT_NE(x.find(">run.h5:/snapshots/sigma_xx<"), std::string::npos);
+  EXPECT_EQ(x.find(dir_.string()), std::string::npos); // relative reference only
+  // Balanced elements (cheap well-formedness check).
+  auto count = [&](const std::string& s) {
+    std::size_t n = 0;
+    for (auto p = x.find(s); p != std::string::npos; p = x.find(s, p + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<Grid "), count("</Grid>"));
+  EXPECT_EQ(count("<Attribute "), count("</Attribute>"));
+  EXPECT_EQ(count("<Attribute "), std::size_t(kSnaps) * kFields.size());
+  if (std::system("xmllint --version >/dev/null 2>&1") == 0) {
+    EXPECT_EQ(std::system(("xmllint --noout '" + xdmf + "'").c_str()), 0);
+  }
+}
+
+TEST_F(OutputTest, LargeSceneJsonFits) {
+  const std::string path = file("big.h5");
+  std::string big = "{\"pad\":\"" + std::string(200000, 'x') + "\"}";
+  {
+    RunWriter w(path, big, flat(), grid_x(), grid_y());
+    write_steps(w, 0, 1);
+    w.finish("{}", true, 1);
+  }
+  EXPECT_EQ(read_run_file(path).scene_json, big);
+}
+
+TEST_F(OutputTest, ReadableByH5py) {
+  // The C++ reading checks above are unconditional; this one needs h5py.
+  const std::string path = file("run.h5");
+  {
+    RunWriter w(path, kScene, flat(), grid_x(), grid_y());
+    write_run(w);
+    w.finish(R"({"status":"complete"})", true, kSteps);
+  }
+  const std::string py = python_with_h5py();
+  if (py.empty()) GTEST_SKIP() << "python3 with h5py not available";
+  const std::string script =
+      "import h5py, sys\n"
+      "f = h5py.File(sys.argv[1], 'r')\n"
+      "a = f.attrs\n"
+      "fmt = a['format']\n"
+      "fmt = fmt.decode() if isinstance(fmt, bytes) else str(fmt)\n"
+      "assert fmt == 'indentlab-run', fmt\n"
+      "assert int(a['version']) == 1 and int(a['complete']) == 1\n"
+      "assert int(a['steps_done']) == 10\n"
+      "assert abs(float(a['material.kappa']) - 1.7) == 0\n"
+      "assert 'kappa' in (a['scene_json'].decode() if isinstance(a['scene_json'], bytes) "
+      "else str(a['scene_json']))\n"
+      "assert f['grid/x'].shape == (7,) and f['grid/y'].shape == (5,)\n"
+      "for k in ('t', 'X', 'X_subgrid', 'P', 'p'): assert f['series/' + k].shape == (10,), k\n"
+      "for k in ('sigma_yy', 'v', 'u'): assert f['surface/' + k].shape == (10, 7), k\n"
+      "assert f['snapshots/t'].shape == (2,)\n"
+      "for k in ('sigma_xx', 'sigma_yy', 'v'):\n"
+      "    d = f['snapshots/' + k]\n"
+      "    assert d.shape == (2, 5, 7) and d.dtype == 'float32', (k, d.shape, d.dtype)\n"
+      "assert f['summary'].attrs['status'] in (b'complete', 'complete')\n"
+      "assert f['series/t'][3] == 0.4 + 0.0\n";
+  const std::string script_path = file("check.py");
+  std::ofstream(script_path) << script;
+  const std::string cmd = py + " '" + script_path + "' '" + path + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}

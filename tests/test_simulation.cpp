@@ -1,0 +1,261 @@
+// Unit tests of the time stepper: operator symmetry (summation by parts),
+// discrete energy, symmetry at x = 0, active region, threads and precision,
+// the contact conditions (a) and (b) of DESIGN.md section 1.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/error.hpp"
+#include "indentlab/simulation.hpp"
+
+using namespace indentlab;
+
+namespace {
+
+Scene small_scene(double kappa = 0.3) {
+  Scene s;
+  s.material.kappa = kappa;
+  s.grid.dx = 0.05;
+  s.grid.width = 1.5;
+  s.grid.depth = 1.0;
+  s.boundary.far = FarBoundary::Fixed;
+  s.scheme.active_region = false;
+  return s;
+}
+
+// Random field, odd u at x = 0 (u = 0 on column 0), as the symmetry requires.
+void random_state(const Simulation& sim, unsigned seed, std::vector<double>& u, std::vector<double>& v) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> N;
+  const int nx = sim.nx(), ny = sim.ny();
+  u.assign(static_cast<size_t>(nx) * ny, 0.0);
+  v.assign(u.size(), 0.0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      u[static_cast<size_t>(j) * nx + i] = i == 0 ? 0.0 : N(rng);
+      v[static_cast<size_t>(j) * nx + i] = N(rng);
+    }
+}
+
+double weighted_dot(const std::vector<double>& w, const std::vector<double>& a1, const std::vector<double>& b1,
+                    const std::vector<double>& a2, const std::vector<double>& b2) {
+  double s = 0;
+  for (size_t k = 0; k < w.size(); ++k) s += w[k] * (a1[k] * a2[k] + b1[k] * b2[k]);
+  return s;
+}
+
+} // namespace
+
+// The SBP closure's operator is self-adjoint and negative in the M inner
+// product: <a, L b>_M = <b, L a>_M and <a, L a>_M < 0.
+TEST(Operator, SbpIsSelfAdjointAndNegative) {
+  for (double kappa : {0.05, 0.3, 0.5}) {
+    Simulation sim(small_scene(kappa));
+    std::vector<double> ua, va, ub, vb, Lua, Lva, Lub, Lvb;
+    random_state(sim, 1, ua, va);
+    random_state(sim, 2, ub, vb);
+    sim.apply_operator(ua, va, Lua, Lva);
+    sim.apply_operator(ub, vb, Lub, Lvb);
+    const auto w = sim.mass_weights();
+    const double ab = weighted_dot(w, ua, va, Lub, Lvb), ba = weighted_dot(w, ub, vb, Lua, Lva);
+    const double aa = weighted_dot(w, ua, va, Lua, Lva);
+    EXPECT_NEAR(ab, ba, 1e-11 * std::abs(aa)) << "kappa " << kappa;
+    EXPECT_LT(aa, 0.0);
+  }
+}
+
+// Without contact and with clamped far boundaries, the leapfrog energy of the
+// SBP closure is conserved to round-off and never grows.
+TEST(Energy, ConservedWithoutForcing) {
+  for (double kappa : {0.05, 0.3, 0.5}) {
+    Scene s = small_scene(kappa);
+    s.grid.courant = 0.999 * s.courant_limit();
+    s.time.t_end = 2000 * s.grid.courant * s.grid.dx;
+    Simulation sim(s);
+    sim.disable_contact();
+    std::vector<double> u, v;
+    random_state(sim, 3, u, v);
+    sim.set_state(u, v, u, v);
+    const double E0 = sim.energy();
+    ASSERT_GT(E0, 0.0);
+    double Emax = E0;
+    while (!sim.finished()) {
+      for (int k = 0; k < 100 && !sim.finished(); ++k) sim.step();
+      Emax = std::max(Emax, sim.energy());
+    }
+    EXPECT_LE((Emax - E0) / E0, 1e-12) << "kappa " << kappa;
+    EXPECT_NEAR(sim.energy(), E0, 1e-11 * E0);
+  }
+}
+
+// u is odd and v even in x: u(0, y) = 0 at every step.
+TEST(Symmetry, UVanishesOnAxis) {
+  Scene s = small_scene();
+  s.time.t_end = 0.5;
+  Simulation sim(s);
+  while (!sim.finished()) sim.step();
+  std::vector<float> u;
+  sim.compute_field(FieldKind::U, u);
+  for (int j = 0; j < sim.ny(); ++j) EXPECT_EQ(u[static_cast<size_t>(j) * sim.nx()], 0.0f);
+}
+
+// Skipping cells that no wave can have reached changes nothing measurable.
+TEST(ActiveRegion, MatchesFullDomain) {
+  for (auto scheme : {SurfaceScheme::Sbp, SurfaceScheme::Paper}) {
+    Scene s;
+    s.grid.dx = 0.02;
+    s.grid.width = 2.0;
+    s.grid.depth = 2.0;
+    s.time.t_end = 0.8;
+    s.scheme.surface = scheme;
+    s.scheme.active_region = false;
+    Simulation full(s);
+    s.scheme.active_region = true;
+    Simulation active(s);
+    while (!full.finished()) {
+      full.step();
+      active.step();
+    }
+    EXPECT_LT(active.cell_updates(), 0.5 * full.cell_updates());
+    double vmax = 0, diff = 0;
+    for (int i = 0; i < full.nx(); ++i) {
+      vmax = std::max(vmax, std::abs(full.surface().v[i]));
+      diff = std::max(diff, std::abs(full.surface().v[i] - active.surface().v[i]));
+    }
+    EXPECT_LT(diff, 1e-12 * vmax);
+    EXPECT_EQ(full.edge_index(), active.edge_index());
+  }
+}
+
+// Threads over rows give the same numbers as one thread.
+TEST(Threads, SameResultAsSerial) {
+  Scene s;
+  s.time.t_end = 0.5;
+  s.scheme.threads = 1;
+  Simulation one(s);
+  s.scheme.threads = 2;
+  Simulation two(s);
+  while (!one.finished()) {
+    one.step();
+    two.step();
+  }
+  for (int i = 0; i < one.nx(); ++i) EXPECT_EQ(one.surface().v[i], two.surface().v[i]);
+}
+
+// The float kernel agrees with the double kernel to single precision.
+TEST(Precision, FloatMatchesDouble) {
+  Scene s;
+  s.time.t_end = 1.0;
+  Simulation d(s);
+  s.scheme.precision = Precision::Float;
+  Simulation f(s);
+  while (!d.finished()) {
+    d.step();
+    f.step();
+  }
+  EXPECT_NEAR(f.load(), d.load(), 1e-4 * d.load());
+  EXPECT_NEAR(f.edge_subgrid(), d.edge_subgrid(), 1e-3 * d.edge_subgrid());
+}
+
+// Conditions (a) and (b) at every step, for both closures and both contacts:
+// compressive stress under the punch, no interpenetration outside.
+TEST(Contact, ConditionsHoldEveryStep) {
+  for (auto scheme : {SurfaceScheme::Sbp, SurfaceScheme::Paper})
+    for (auto contact : {ContactKind::Smooth, ContactKind::Adhesive}) {
+      Scene s;
+      s.scheme.surface = scheme;
+      s.contact = contact;
+      s.time.t_end = 0.6;
+      Simulation sim(s);
+      while (!sim.finished()) {
+        sim.step();
+        const auto f = sim.punch_face();
+        const auto& surf = sim.surface();
+        const int e = sim.edge_index();
+        ASSERT_GE(e, 0);
+        for (int i = 0; i <= e; ++i) {
+          EXPECT_LE(surf.sigma_yy[i], 1e-12) << "step " << sim.step_index() << " i " << i;
+          EXPECT_NEAR(surf.v[i], f[i], 1e-12);
+        }
+        // The paper's scheme checks (b) just outside the edge; the nodal closure everywhere.
+        const int i_end = scheme == SurfaceScheme::Sbp ? sim.nx() : e + 2;
+        for (int i = e + 1; i < i_end; ++i) EXPECT_GE(surf.v[i], f[i] - 1e-12) << "i " << i;
+        EXPECT_EQ(surf.sigma_yy[static_cast<size_t>(e + 1)], 0.0);
+      }
+    }
+}
+
+// Supersonic wedge (Fig. 4): no surface motion outside the contact region.
+// Discretely the stencil reaches one cell per step ahead of the edge; that
+// residue is measured at 3e-5 p at d/50 and falls like h.
+TEST(Contact, SupersonicSurfaceAtRestOutside) {
+  std::vector<double> residue;
+  for (double dx : {0.02, 0.01}) {
+    Scene s;
+    s.motion.V = 0.12;
+    s.grid.dx = dx;
+    s.grid.width = 2.0;
+    s.time.t_end = 1.0;
+    Simulation sim(s);
+    while (!sim.finished()) sim.step();
+    const int e = sim.edge_index();
+    double vmax = 0;
+    for (int i = e + 2; i < sim.nx(); ++i) vmax = std::max(vmax, std::abs(sim.surface().v[i]));
+    residue.push_back(vmax / sim.penetration());
+    EXPECT_NEAR(sim.edge_subgrid(), 1.2, 0.1 * dx);
+  }
+  EXPECT_LT(residue[0], 1e-4);
+  EXPECT_LT(residue[1], 0.6 * residue[0]);
+}
+
+// Self-similarity of the constant-speed wedge: X/t is the same at t and 2t
+// (up to the grid), and the load grows like t.
+TEST(SelfSimilar, EdgeAndLoadScaleWithTime) {
+  Scene s;
+  s.grid.dx = 0.01;
+  s.grid.width = s.grid.depth = 1.2;
+  s.time.t_end = 1.0;
+  Simulation sim(s);
+  double X_half = 0, P_half = 0;
+  while (!sim.finished()) {
+    sim.step();
+    if (sim.step_index() == sim.steps() / 2) {
+      X_half = sim.edge_subgrid();
+      P_half = sim.load();
+    }
+  }
+  // X(t) = alpha t up to the sub-grid estimator's error (a fraction of h).
+  EXPECT_NEAR(sim.edge_subgrid(), 2.0 * X_half, 0.5 * s.grid.dx);
+  EXPECT_NEAR(sim.load() / P_half, 2.0, 0.01);
+}
+
+TEST(Fields, NamesRoundTripAndUnknownNameIsRefused) {
+  for (auto k : {FieldKind::U, FieldKind::V, FieldKind::Displacement, FieldKind::Speed, FieldKind::Divergence,
+                 FieldKind::Curl, FieldKind::SigmaXX, FieldKind::SigmaYY, FieldKind::SigmaXY, FieldKind::MaxShear})
+    EXPECT_EQ(field_from_string(to_string(k)), k);
+  try {
+    field_from_string("pressure");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "field");
+    EXPECT_NE(std::string(e.what()).find("sigma_yy"), std::string::npos);
+  }
+}
+
+// Derived fields: sigma_yy on the surface is the contact stress; the field
+// is finite everywhere and zero beyond the P-wave front.
+TEST(Fields, StressFieldConsistentWithSurface) {
+  Scene s;
+  s.time.t_end = 0.5;
+  Simulation sim(s);
+  while (!sim.finished()) sim.step();
+  std::vector<float> f;
+  sim.compute_field(FieldKind::SigmaYY, f);
+  for (int i = 0; i < sim.nx(); ++i) EXPECT_FLOAT_EQ(f[i], static_cast<float>(sim.surface().sigma_yy[i]));
+  for (float x : f) EXPECT_TRUE(std::isfinite(x));
+  const int far = static_cast<int>(0.9 / s.grid.dx);
+  EXPECT_EQ(f[static_cast<size_t>(far) * sim.nx() + 1], 0.0f);
+}

@@ -1,0 +1,137 @@
+// Validation against the analytic references of DESIGN.md section 4, and
+// convergence orders measured at three resolutions (label: slow).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/runner.hpp"
+#include "indentlab/simulation.hpp"
+
+using namespace indentlab;
+
+namespace {
+
+Scene fig2(double dx, SurfaceScheme scheme) {
+  Scene s = scene_from_preset("fig2");
+  s.grid.dx = dx;
+  s.grid.width = s.grid.depth = 1.3;
+  s.scheme.surface = scheme;
+  s.output.snapshot_interval = 0;
+  return s;
+}
+
+// RMS error of the contact stress on the window [0.25 X, 0.75 X] against
+// (18), in units of A (DESIGN.md section 4: the tip singularity is excluded).
+double window_stress_error(double dx, SurfaceScheme scheme) {
+  const Scene s = fig2(dx, scheme);
+  Simulation sim(s);
+  while (!sim.finished()) sim.step();
+  const double kappa = s.material.kappa, tn = s.punch.tan_theta;
+  const double alpha = *analytic::wedge_alpha(kappa, tn, s.motion.V);
+  const double A = analytic::wedge_stress_amplitude(kappa, tn);
+  const double t = sim.stress_time(), X = alpha * t;
+  double e2 = 0;
+  int n = 0;
+  for (int i = 1; i < sim.nx(); ++i) {
+    const double x = i * dx;
+    if (x < 0.25 * X || x > 0.75 * X) continue;
+    const double d = sim.surface().sigma_yy[i] - analytic::wedge_stress(kappa, tn, alpha, x, t);
+    e2 += d * d;
+    ++n;
+  }
+  return std::sqrt(e2 / n) / A;
+}
+
+// Least-squares slope of log(err) against log(h).
+double observed_order(const std::vector<double>& h, const std::vector<double>& err) {
+  double mx = 0, my = 0;
+  for (size_t k = 0; k < h.size(); ++k) {
+    mx += std::log(h[k]);
+    my += std::log(err[k]);
+  }
+  const double n = static_cast<double>(h.size());
+  mx /= n;
+  my /= n;
+  double sxx = 0, sxy = 0;
+  for (size_t k = 0; k < h.size(); ++k) {
+    sxx += (std::log(h[k]) - mx) * (std::log(h[k]) - mx);
+    sxy += (std::log(h[k]) - mx) * (std::log(err[k]) - my);
+  }
+  return sxy / sxx;
+}
+
+double contact_speed(const Scene& s) { return run_scene(s, {}).contact_speed; }
+
+} // namespace
+
+// The SBP closure's contact stress converges at second order on the window
+// (measured: 2.08 over h = d/100 .. d/400); the paper's closure at first
+// order (measured: 1.1).
+TEST(Convergence, ContactStressOrder) {
+  const std::vector<double> h{0.01, 0.005, 0.0025};
+  std::vector<double> sbp, paper;
+  for (double dx : h) {
+    sbp.push_back(window_stress_error(dx, SurfaceScheme::Sbp));
+    paper.push_back(window_stress_error(dx, SurfaceScheme::Paper));
+  }
+  const double rate_sbp = observed_order(h, sbp), rate_paper = observed_order(h, paper);
+  EXPECT_GT(rate_sbp + 0.1, 2.0) << "sbp errors " << sbp[0] << " " << sbp[1] << " " << sbp[2];
+  EXPECT_GT(rate_paper + 0.2, 1.0);
+  EXPECT_LT(sbp.back(), paper.back());
+}
+
+// Fig. 2: the contact speed converges to relation (19). The paper's scheme:
+// first order (about 1 % low at d/50, DESIGN.md section 3); SBP with the
+// sub-grid edge: within 0.1 % from d/100 on.
+TEST(Convergence, SubsonicContactSpeed) {
+  const double ref = *analytic::wedge_alpha(0.3, 0.1, 0.0273861);
+  double prev_paper = 1.0;
+  for (double dx : {0.02, 0.01, 0.005}) {
+    const double e_paper = std::abs(contact_speed(fig2(dx, SurfaceScheme::Paper)) - ref) / ref;
+    EXPECT_LT(e_paper, 0.015) << "dx " << dx;
+    EXPECT_LT(e_paper, prev_paper) << "dx " << dx;
+    prev_paper = e_paper;
+  }
+  for (double dx : {0.01, 0.005, 0.0025}) {
+    const double e = std::abs(contact_speed(fig2(dx, SurfaceScheme::Sbp)) - ref) / ref;
+    EXPECT_LT(e, 1e-3) << "dx " << dx;
+  }
+}
+
+// Fig. 4, supersonic: alpha = alpha0 = V/tan(theta) = 1.2.
+TEST(Convergence, SupersonicContactSpeed) {
+  for (auto scheme : {SurfaceScheme::Sbp, SurfaceScheme::Paper}) {
+    Scene s = scene_from_preset("fig4");
+    s.scheme.surface = scheme;
+    s.output.snapshot_interval = 0;
+    const double a = contact_speed(s);
+    EXPECT_NEAR(a, 1.2, 2e-3);
+  }
+}
+
+// Fig. 3, transonic: no closed form; converged value 0.72626 (DESIGN.md 4).
+TEST(Convergence, TransonicContactSpeed) {
+  Scene s = scene_from_preset("fig3");
+  s.output.snapshot_interval = 0;
+  s.grid.width = s.grid.depth = 1.2;
+  s.grid.dx = 0.005;
+  EXPECT_NEAR(contact_speed(s), 0.72626, 1e-3 * 0.72626);
+}
+
+// Fig. 7, accelerated parabola: relation (P), alpha = 0.2096452. Measured
+// errors: 1.8e-3 at d/50, then 1.4e-4 and 1.8e-4 at d/100 and d/200 (the
+// sub-grid edge's own floor at t = 1).
+TEST(Convergence, ParabolaContactSpeed) {
+  Scene s = scene_from_preset("fig7");
+  s.output.snapshot_interval = 0;
+  s.grid.width = s.grid.depth = 1.5;
+  const double ref = 0.2096452;
+  s.grid.dx = 0.02;
+  EXPECT_LT(std::abs(contact_speed(s) - ref) / ref, 3e-3);
+  for (double dx : {0.01, 0.005}) {
+    s.grid.dx = dx;
+    EXPECT_LT(std::abs(contact_speed(s) - ref) / ref, 5e-4) << "dx " << dx;
+  }
+}
