@@ -106,6 +106,7 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path) 
   if (output_path.empty()) return;
   std::vector<std::pair<std::string, double>> flat;
   flatten(scene_to_json(s), "", flat);
+  flat.emplace_back("sigma_yy_time_lag", s.scheme.surface == SurfaceScheme::Sbp ? sim.dt() : 0.0);
   std::vector<double> x(sim.nx()), y(sim.ny());
   for (int i = 0; i < sim.nx(); ++i) x[i] = i * sim.h();
   for (int j = 0; j < sim.ny(); ++j) y[j] = j * sim.h();

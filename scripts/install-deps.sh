@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs IndentLab's build and test dependencies from Debian 12's packages.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libvtk9-dev qt6-base-dev qt6-charts-dev libqt6opengl6-dev
+  libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri
+  xvfb xauth python3 python3-h5py python3-numpy python3-matplotlib
+  clang libclang-rt-14-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

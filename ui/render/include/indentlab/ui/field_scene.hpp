@@ -1,0 +1,58 @@
+#pragma once
+/// @file field_scene.hpp
+/// The VTK scene of the half-space (DESIGN.md section 5): one module, no Qt,
+/// used by the GUI's field view and by the headless frame exporter alike.
+/// VTK types stay behind the implementation (F3D's _impl pattern).
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "indentlab/frame.hpp"
+
+class vtkRenderWindow;
+class vtkRenderer;
+
+namespace indentlab::ui {
+
+/// What the field view shows and how.
+struct ViewOptions {
+  bool mirror = true;             ///< draw x < 0 too (u odd, v even; stresses by parity)
+  bool follow_range = true;       ///< colour range follows the data
+  double range_min = -1, range_max = 1; ///< used when !follow_range
+  bool show_punch = true;         ///< punch face in its current position
+  bool show_contact = true;       ///< contact region on the surface
+  bool show_wavefronts = false;   ///< P (c1 t) and S (c2 t) fronts
+  bool show_rayleigh = false;     ///< Rayleigh point cR t on the surface
+  bool show_colour_bar = true;
+  bool show_time_label = true;
+  double view_depth = 0;          ///< depth shown (d); 0: the whole grid
+  std::array<double, 3> background{0.10, 0.11, 0.13};
+};
+
+/// Builds and updates the VTK pipeline of one field view.
+class FieldScene {
+public:
+  FieldScene();
+  ~FieldScene();
+  FieldScene(const FieldScene&) = delete;
+  FieldScene& operator=(const FieldScene&) = delete;
+
+  /// Add this scene's renderer to a render window (not owned).
+  void attach(vtkRenderWindow* window);
+  vtkRenderer* renderer();
+
+  /// Rebuild the data from a frame (colour map, punch, guides, labels).
+  /// Call on the thread that owns the render window, outside any lock.
+  void update(const Frame& frame, const ViewOptions& options);
+  /// Colour range used by the last update.
+  std::array<double, 2> colour_range() const;
+  /// Reset the camera to show the computed half-space.
+  void reset_camera();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace indentlab::ui
