@@ -31,6 +31,10 @@ if(INDENTLAB_BUILD_GUI)
 endif()
 add_subdirectory(app)
 
+if(INDENTLAB_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()
+
 if(INDENTLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

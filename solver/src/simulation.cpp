@@ -176,9 +176,10 @@ public:
     const double t_new = (step + 1) * dt;
     grow_active_region(step * dt);
     fill_symmetry_ghosts();
-    advance_interior();
-    if (scene.scheme.surface == SurfaceScheme::Sbp) {
-      advance_surface_sbp();
+    const bool sbp = scene.scheme.surface == SurfaceScheme::Sbp;
+    // SBP: the surface row is one more row of the same parallel sweep.
+    advance_rows(sbp ? 0 : 1, ja);
+    if (sbp) {
       if (contact_enabled) contact_nodal(t_new);
       solves = 1;
     } else {
@@ -216,15 +217,11 @@ public:
   void apply(const std::vector<double>& un, const std::vector<double>& vn, std::vector<double>& Lu,
              std::vector<double>& Lv) override {
     set_state(un, vn, un, vn);
-    const auto saved = damping_x;
-    const auto saved_y = damping_y;
-    std::fill(damping_x.begin(), damping_x.end(), 0.0);
-    std::fill(damping_y.begin(), damping_y.end(), 0.0);
+    const bool saved = damping_on;
+    damping_on = false;
     fill_symmetry_ghosts();
-    advance_interior_rows(1, ny);
-    advance_surface_sbp();
-    damping_x = saved;
-    damping_y = saved_y;
+    advance_rows(0, ny);
+    damping_on = saved;
     Lu.assign(static_cast<size_t>(nx) * ny, 0.0);
     Lv.assign(Lu.size(), 0.0);
     const double r = 1.0 / (dt * dt);
@@ -315,27 +312,49 @@ private:
   std::vector<Real> u, v, uo, vo;
   std::vector<double> u_frozen;
   std::vector<double> damping_x, damping_y; // g dt / 2 per column / row
+  std::vector<Real> keep_x, scale_x, keep_bottom, scale_bottom;
+  int layer = 0, first_bottom_row = 0;
+  bool damping_on = false;
 
   size_t at(int i, int j) const { return static_cast<size_t>(j) * S + static_cast<size_t>(i + 1); }
 
   // Quadratic damping profile over the last layer_cells columns and rows:
   // g(s) = g_max s^2 with s in (0, 1] the depth into the layer, and
   // g_max = 3 ln(1/R) c1 / (2 L) for a target normal reflection R = 1e-4.
+  // Stored as the update's coefficients keep = 1 - g dt/2 and
+  // scale = 1 / (1 + g dt/2): per column, and per cell in the bottom layer
+  // (where the column and row profiles add), so the kernel never divides.
   void setup_damping() {
     damping_x.assign(nx, 0.0);
     damping_y.assign(ny, 0.0);
-    if (scene.boundary.far != FarBoundary::Absorbing) return;
-    const int L = scene.boundary.layer_cells;
-    const double thickness = L * h;
+    damping_on = scene.boundary.far == FarBoundary::Absorbing;
+    layer = damping_on ? std::min(scene.boundary.layer_cells, std::min(nx, ny) - 1) : 0;
+    const double thickness = std::max(layer, 1) * h;
     const double g_max = 3.0 * std::log(1.0e4) / (2.0 * thickness);
-    for (int i = std::max(0, nx - L); i < nx; ++i) {
-      const double s = static_cast<double>(i - (nx - L) + 1) / L;
-      damping_x[i] = 0.5 * dt * g_max * s * s;
+    for (int i = nx - layer; i < nx; ++i) {
+      const double sx = static_cast<double>(i - (nx - layer) + 1) / layer;
+      damping_x[i] = 0.5 * dt * g_max * sx * sx;
     }
-    for (int j = std::max(1, ny - L); j < ny; ++j) {
-      const double s = static_cast<double>(j - (ny - L) + 1) / L;
-      damping_y[j] = 0.5 * dt * g_max * s * s;
+    for (int j = std::max(1, ny - layer); j < ny; ++j) {
+      const double sy = static_cast<double>(j - (ny - layer) + 1) / layer;
+      damping_y[j] = 0.5 * dt * g_max * sy * sy;
     }
+    keep_x.resize(nx);
+    scale_x.resize(nx);
+    for (int i = 0; i < nx; ++i) {
+      keep_x[i] = static_cast<Real>(1.0 - damping_x[i]);
+      scale_x[i] = static_cast<Real>(1.0 / (1.0 + damping_x[i]));
+    }
+    first_bottom_row = ny - layer;
+    keep_bottom.assign(static_cast<size_t>(layer) * nx, Real(1));
+    scale_bottom.assign(keep_bottom.size(), Real(1));
+    for (int j = first_bottom_row; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double g = damping_x[i] + damping_y[j];
+        const size_t k = static_cast<size_t>(j - first_bottom_row) * nx + i;
+        keep_bottom[k] = static_cast<Real>(1.0 - g);
+        scale_bottom[k] = static_cast<Real>(1.0 / (1.0 + g));
+      }
   }
 
   void fill_symmetry_ghosts() {
@@ -345,27 +364,29 @@ private:
     }
   }
 
-  void advance_interior() { advance_interior_rows(1, ja); }
-
-  // Rows [j0, j1) of the interior scheme (section 3.1), columns [0, ia).
-  void advance_interior_rows(int j0, int j1) {
+  // Rows [j0, j1) of the interior scheme (section 3.1), columns [0, ia);
+  // row 0, when asked for, is the SBP surface row.
+  void advance_rows(int j0, int j1) {
     const Real C2 = static_cast<Real>((dt / h) * (dt / h));
     const Real cu_y = static_cast<Real>(kappa) * C2;
     const Real cxy = static_cast<Real>(0.25 * (1.0 - kappa)) * C2;
-    const int L = scene.boundary.far == FarBoundary::Absorbing ? scene.boundary.layer_cells : 0;
     const int i_end = ia;
-    const int i_undamped = std::min(i_end, nx - L);
+    const int i_undamped = damping_on ? std::min(i_end, nx - layer) : i_end;
+    const int bottom = damping_on ? first_bottom_row : ny;
+    const int stride = S;
     const Real* __restrict pu = u.data();
     const Real* __restrict pv = v.data();
     Real* __restrict qu = uo.data();
     Real* __restrict qv = vo.data();
-    const int stride = S;
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && (j1 - j0) > 16)
     for (int j = j0; j < j1; ++j) {
+      if (j == 0) {
+        advance_surface_sbp();
+        continue;
+      }
       const size_t row = static_cast<size_t>(j) * stride + 1;
-      const double gy = damping_y[j];
-      const int split = gy > 0.0 ? 0 : i_undamped;
       // Undamped part: fused update of u and v, no branches.
+      const int split = j >= bottom ? 0 : i_undamped;
 #pragma omp simd
       for (int i = 0; i < split; ++i) {
         const size_t k = row + i;
@@ -380,9 +401,12 @@ private:
         qu[k] = 2 * pu[k] - qu[k] + lu;
         qv[k] = 2 * pv[k] - qv[k] + lv;
       }
+      // Damping layer: w_new = (2 w - keep w_old + dt^2 L w) * scale.
+      const Real* keep = j >= bottom ? &keep_bottom[static_cast<size_t>(j - bottom) * nx] : keep_x.data();
+      const Real* scale = j >= bottom ? &scale_bottom[static_cast<size_t>(j - bottom) * nx] : scale_x.data();
+#pragma omp simd
       for (int i = split; i < i_end; ++i) {
         const size_t k = row + i;
-        const Real g = static_cast<Real>(damping_x[i] + gy);
         const Real lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) +
                         cu_y * (pu[k + stride] - 2 * pu[k] + pu[k - stride]) +
                         cxy * (pv[k + 1 + stride] - pv[k - 1 + stride] - pv[k + 1 - stride] +
@@ -391,8 +415,8 @@ private:
                         C2 * (pv[k + stride] - 2 * pv[k] + pv[k - stride]) +
                         cxy * (pu[k + 1 + stride] - pu[k - 1 + stride] - pu[k + 1 - stride] +
                                pu[k - 1 - stride]);
-        qu[k] = (2 * pu[k] - (1 - g) * qu[k] + lu) / (1 + g);
-        qv[k] = (2 * pv[k] - (1 - g) * qv[k] + lv) / (1 + g);
+        qu[k] = (2 * pu[k] - keep[i] * qu[k] + lu) * scale[i];
+        qv[k] = (2 * pv[k] - keep[i] * qv[k] + lv) * scale[i];
       }
     }
   }
@@ -415,9 +439,10 @@ private:
                               0.5 * k * (dv0 + dv1) + 0.5 * lam * (dv1 - dv0));
       const double lv = C2 * (k * (static_cast<double>(v[k0 + 1]) - 2 * v0 + v[k0 - 1]) + 2 * (v1 - v0) +
                               0.5 * lam * (du0 + du1) + 0.5 * k * (du1 - du0));
-      const double g = damping_x[i];
-      uo[k0] = static_cast<Real>((2 * u0 - (1 - g) * uo[k0] + lu) / (1 + g));
-      vo[k0] = static_cast<Real>((2 * v0 - (1 - g) * vo[k0] + lv) / (1 + g));
+      const double keep = damping_on ? static_cast<double>(keep_x[i]) : 1.0;
+      const double scale = damping_on ? static_cast<double>(scale_x[i]) : 1.0;
+      uo[k0] = static_cast<Real>((2 * u0 - keep * uo[k0] + lu) * scale);
+      vo[k0] = static_cast<Real>((2 * v0 - keep * vo[k0] + lv) * scale);
     }
   }
 
@@ -548,7 +573,7 @@ private:
   }
 
   void check_finite() const {
-    const bool check_field = step % 50 == 0 || step == steps;
+    const bool check_field = step % 100 == 0 || step == steps;
     auto report = [&](int i, int j, double val) {
       std::ostringstream os;
       os << "solution diverged at step " << step << " (t = " << step * dt << "), cell (i = " << i
@@ -558,16 +583,26 @@ private:
     };
     for (int i = 0; i < ia; ++i) {
       const double a = surface.v[i], b = surface.u[i];
-      if (!std::isfinite(a) || !std::isfinite(b) || std::abs(a) > 1e6 || std::abs(b) > 1e6)
-        report(i, 0, std::isfinite(a) ? b : a);
+      if (!(std::abs(a) <= 1e6 && std::abs(b) <= 1e6)) report(i, 0, std::abs(a) <= 1e6 ? b : a);
     }
     if (!check_field) return;
-    for (int j = 0; j < ja; ++j)
+    // Whole active field: rows in parallel, the report from the first bad row.
+    int bad_row = -1;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : bad_row) if (threads > 1)
+    for (int j = 0; j < ja; ++j) {
+      bool ok = true;
       for (int i = 0; i < ia; ++i) {
         const double a = u[at(i, j)], b = v[at(i, j)];
-        if (!std::isfinite(a) || !std::isfinite(b) || std::abs(a) > 1e6 || std::abs(b) > 1e6)
-          report(i, j, std::isfinite(a) ? b : a);
+        ok = ok && std::abs(a) <= 1e6 && std::abs(b) <= 1e6; // false for NaN too
       }
+      if (!ok) bad_row = std::max(bad_row, ja - j);
+    }
+    if (bad_row < 0) return;
+    const int j = ja - bad_row;
+    for (int i = 0; i < ia; ++i) {
+      const double a = u[at(i, j)], b = v[at(i, j)];
+      if (!(std::abs(a) <= 1e6 && std::abs(b) <= 1e6)) report(i, j, std::abs(a) <= 1e6 ? b : a);
+    }
   }
 };
 
