@@ -1,12 +1,12 @@
 // Run time against error (issue 5, item 6): Fig. 2 (subsonic), Fig. 4
 // (supersonic) and the Fig. 7 parabola, both surface closures, h from d/25
-// to d/800. For each run: wall time, contact-speed error against (19),
+// to d/1600. For each run: wall time, contact-speed error against (19),
 // alpha0 or (P), and the contact-stress error on the window [0.25 X, 0.75 X]
 // against (18) or the Cherepanov-Afanasev form. Writes CSV; plot with
 // scripts/plot_bench.py. Also prints, per case and closure, the run time
 // needed to reach a 0.1 % contact-speed error (log-log interpolation).
 //
-//   bench_accuracy [--out bench_accuracy.csv] [--max-n 800] [--cases fig2,fig4,fig7]
+//   bench_accuracy [--out bench_accuracy.csv] [--max-n 1600] [--cases fig2,fig4,fig7]
 //                  [--precision double|float]
 
 #include <chrono>
@@ -53,14 +53,17 @@ Row run_case(const std::string& name, SurfaceScheme scheme, int n, Precision pre
   s.grid.dx = 1.0 / n;
   s.scheme.surface = scheme;
   s.scheme.precision = precision;
+  s.scheme.threads = 1; // one core: comparable times, no scheduling noise
   s.output.snapshot_interval = 0;
-  s.boundary.layer_cells = std::max(8, std::min(30, n / 4));
   const double ref = *reference_contact_speed(s);
-  // The domain just holds what is measured: the contact region and the waves
-  // reaching the surface near it (the damping layer absorbs the rest).
-  const double reach = std::max(ref, 1.0) * s.time.t_end;
-  s.grid.width = reach + 0.2 + s.boundary.layer_cells * s.grid.dx;
-  s.grid.depth = std::max(0.5, 2.5 * s.boundary.layer_cells * s.grid.dx);
+  // The domain just holds what is measured: clamped far boundaries placed so
+  // that no reflection reaches the surface region x <= X before t_end
+  // (2 depth > c1 t_end, 2 width - X > c1 t_end); the active region skips
+  // what waves have not reached.
+  const double t_end = s.time.t_end, X_end = ref * t_end;
+  s.boundary.far = FarBoundary::Fixed;
+  s.grid.depth = 0.55 * t_end + 0.05;
+  s.grid.width = std::max(X_end, 0.5 * (t_end + X_end)) + 0.1;
   Row row;
   row.scene = name;
   row.scheme = to_string(scheme);
@@ -109,7 +112,7 @@ double time_to_reach(const std::vector<Row>& rows, double target) {
 
 int main(int argc, char** argv) {
   std::string out = "bench_accuracy.csv", cases = "fig2,fig4,fig7";
-  int max_n = 800;
+  int max_n = 1600;
   Precision precision = Precision::Double;
   for (int k = 1; k + 1 < argc; k += 2) {
     if (!std::strcmp(argv[k], "--out")) out = argv[k + 1];
