@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/runner.hpp"
@@ -134,4 +135,78 @@ TEST(Convergence, ParabolaContactSpeed) {
     s.grid.dx = dx;
     EXPECT_LT(std::abs(contact_speed(s) - ref) / ref, 5e-4) << "dx " << dx;
   }
+}
+
+namespace {
+
+// Standing Rayleigh wave, an exact solution of the traction-free half-space
+// (SW4-style verification with a known solution): potentials
+//   phi = A e^{-k p y} cos(k x - w t) + (w -> -w),  psi = B e^{-k s y} sin(k x - w t) + (w -> -w)
+// with p = sqrt(1 - cR^2), s = sqrt(1 - cR^2/kappa), w = k cR, B = -2 p A / (1 + s^2)
+// (sigma_xy = 0; sigma_yy = 0 is the Rayleigh equation), u = phi_x + psi_y, v = phi_y - psi_x:
+//   u = -2k (A e^{-kpy} + B s e^{-ksy}) sin(kx) cos(wt),  v = -2k (A p e^{-kpy} + B e^{-ksy}) cos(kx) cos(wt).
+struct RayleighWave {
+  double kappa, k, A = 1e-3;
+  double cR = analytic::rayleigh_speed(kappa);
+  double p = std::sqrt(1 - cR * cR), s = std::sqrt(1 - cR * cR / kappa);
+  double B = -2 * p * A / (1 + s * s);
+  double u(double x, double y, double t) const {
+    return -2 * k * (A * std::exp(-k * p * y) + B * s * std::exp(-k * s * y)) * std::sin(k * x) * std::cos(k * cR * t);
+  }
+  double v(double x, double y, double t) const {
+    return -2 * k * (A * p * std::exp(-k * p * y) + B * std::exp(-k * s * y)) * std::cos(k * x) * std::cos(k * cR * t);
+  }
+};
+
+// Max error of the surface displacement on x <= 1 at t = 0.5, where no
+// disturbance from the clamped far boundaries (x = 2, y = 1.5) has arrived.
+double rayleigh_error(double dx, SurfaceScheme scheme) {
+  const RayleighWave w{0.3, 2 * std::numbers::pi / 0.5};
+  Scene s;
+  s.grid.dx = dx;
+  s.grid.width = 2.0;
+  s.grid.depth = 1.5;
+  s.boundary.far = FarBoundary::Fixed;
+  s.scheme.surface = scheme;
+  s.scheme.active_region = false;
+  s.time.t_end = 0.5;
+  Simulation sim(s);
+  sim.disable_contact();
+  const int nx = sim.nx(), ny = sim.ny();
+  std::vector<double> u(static_cast<size_t>(nx) * ny), v(u.size()), up(u.size()), vp(u.size());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const size_t k = static_cast<size_t>(j) * nx + i;
+      u[k] = w.u(i * dx, j * dx, 0.0);
+      v[k] = w.v(i * dx, j * dx, 0.0);
+      up[k] = w.u(i * dx, j * dx, -sim.dt());
+      vp[k] = w.v(i * dx, j * dx, -sim.dt());
+    }
+  sim.set_state(u, v, up, vp);
+  while (!sim.finished()) sim.step();
+  double err = 0, scale = 0;
+  for (int i = 0; i * dx <= 1.0; ++i) {
+    const double x = i * dx;
+    err = std::max({err, std::abs(sim.surface().u[i] - w.u(x, 0, sim.time())),
+                    std::abs(sim.surface().v[i] - w.v(x, 0, sim.time()))});
+    scale = std::max(scale, std::abs(w.v(x, 0, 0)));
+  }
+  return err / scale;
+}
+
+} // namespace
+
+// The exact Rayleigh wave at three resolutions: the SBP closure converges at
+// second order (measured errors 2.5e-2, 6.6e-3, 1.65e-3 at d/50..d/200:
+// order 1.96), the paper's closure at first (0.17, 0.083, 0.041: order 1.03).
+TEST(Convergence, RayleighWaveOrder) {
+  const std::vector<double> h{0.02, 0.01, 0.005};
+  std::vector<double> sbp, paper;
+  for (double dx : h) {
+    sbp.push_back(rayleigh_error(dx, SurfaceScheme::Sbp));
+    paper.push_back(rayleigh_error(dx, SurfaceScheme::Paper));
+  }
+  EXPECT_GT(observed_order(h, sbp) + 0.1, 2.0) << sbp[0] << " " << sbp[1] << " " << sbp[2];
+  EXPECT_GT(observed_order(h, paper) + 0.2, 1.0) << paper[0] << " " << paper[1] << " " << paper[2];
+  EXPECT_LT(sbp.back(), 0.01);
 }
