@@ -385,19 +385,20 @@ private:
         continue;
       }
       const size_t row = static_cast<size_t>(j) * stride + 1;
-      // Undamped part: fused update of u and v, no branches.
+      // dt^2 L w at k: the interior operator, both components (fused).
+      auto accel = [=](size_t k, Real& lu, Real& lv) {
+        lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) + cu_y * (pu[k + stride] - 2 * pu[k] + pu[k - stride]) +
+             cxy * (pv[k + 1 + stride] - pv[k - 1 + stride] - pv[k + 1 - stride] + pv[k - 1 - stride]);
+        lv = cu_y * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) + C2 * (pv[k + stride] - 2 * pv[k] + pv[k - stride]) +
+             cxy * (pu[k + 1 + stride] - pu[k - 1 + stride] - pu[k + 1 - stride] + pu[k - 1 - stride]);
+      };
+      // Undamped part: no branches, contiguous, vectorised.
       const int split = j >= bottom ? 0 : i_undamped;
 #pragma omp simd
       for (int i = 0; i < split; ++i) {
         const size_t k = row + i;
-        const Real lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) +
-                        cu_y * (pu[k + stride] - 2 * pu[k] + pu[k - stride]) +
-                        cxy * (pv[k + 1 + stride] - pv[k - 1 + stride] - pv[k + 1 - stride] +
-                               pv[k - 1 - stride]);
-        const Real lv = cu_y * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) +
-                        C2 * (pv[k + stride] - 2 * pv[k] + pv[k - stride]) +
-                        cxy * (pu[k + 1 + stride] - pu[k - 1 + stride] - pu[k + 1 - stride] +
-                               pu[k - 1 - stride]);
+        Real lu, lv;
+        accel(k, lu, lv);
         qu[k] = 2 * pu[k] - qu[k] + lu;
         qv[k] = 2 * pv[k] - qv[k] + lv;
       }
@@ -407,14 +408,8 @@ private:
 #pragma omp simd
       for (int i = split; i < i_end; ++i) {
         const size_t k = row + i;
-        const Real lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) +
-                        cu_y * (pu[k + stride] - 2 * pu[k] + pu[k - stride]) +
-                        cxy * (pv[k + 1 + stride] - pv[k - 1 + stride] - pv[k + 1 - stride] +
-                               pv[k - 1 - stride]);
-        const Real lv = cu_y * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) +
-                        C2 * (pv[k + stride] - 2 * pv[k] + pv[k - stride]) +
-                        cxy * (pu[k + 1 + stride] - pu[k - 1 + stride] - pu[k + 1 - stride] +
-                               pu[k - 1 - stride]);
+        Real lu, lv;
+        accel(k, lu, lv);
         qu[k] = (2 * pu[k] - keep[i] * qu[k] + lu) * scale[i];
         qv[k] = (2 * pv[k] - keep[i] * qv[k] + lv) * scale[i];
       }
