@@ -1,5 +1,10 @@
 # app/: thin executables. They parse and start; no physics, no drawing.
 add_executable(indentlab-batch batch_main.cpp)
+if(INDENTLAB_HAVE_RENDER)
+  # Frame export (--frames, issue 4): the GL shims, libOSMesa ahead of libGL,
+  # -rdynamic, and INDENTLAB_HAVE_RENDER. Must come before other links.
+  indentlab_use_offscreen(indentlab-batch)
+endif()
 target_link_libraries(indentlab-batch PRIVATE IndentLab::solver)
 indentlab_set_warnings(indentlab-batch)
 install(TARGETS indentlab-batch RUNTIME DESTINATION bin)

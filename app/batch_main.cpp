@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@
 #include "indentlab/error.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
+#ifdef INDENTLAB_HAVE_RENDER
+#include "indentlab/ui/frame_export.hpp"
+#include "indentlab/ui/offscreen.hpp"
+#endif
 
 namespace {
 
@@ -24,6 +29,8 @@ extern "C" void on_sigint(int) { g_interrupted.store(true); }
 
 constexpr const char* kUsage = R"(usage: indentlab-batch [SCENE.json | --preset NAME] [--set KEY=VALUE]...
                        [--output RUN.h5] [--summary PATH|-] [--quiet]
+                       [--frames DIR [--field NAME[,NAME...]] [--every N] [--size WxH]
+                        [--backend osmesa|egl|auto] [--layout field|plots] [--video FILE.mp4]]
 
 Runs one IndentLab scene headless: the dynamic indentation of an elastic
 half-space by a rigid punch (J. Aboudi 1977), dimensionless units (c1 = 1,
@@ -41,6 +48,17 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         half), contact_speed_reference ((19), (P) or alpha0, else
                         null), regime, edge, load, t_end, steps, nx, ny, dx, dt,
                         wall_seconds, cell_updates_per_second, and more
+  --frames DIR        write PNG frames DIR/<field>_<step>.png (no X server
+                        needed; offscreen through OSMesa or EGL)
+  --field NAME[,...]  fields to draw (default sigma_yy): u, v, displacement,
+                        speed, div, curl, sigma_xx, sigma_yy, sigma_xy, max_shear
+  --every N           a frame every N steps, and at the last step (default 10)
+  --size WxH          frame size in pixels (default 1280x720)
+  --backend NAME      osmesa, egl, or auto (default: the first that works)
+  --layout NAME       field (default), or plots: sigma_yy(x,0,t), v(x,0,t) with
+                        the punch face, and X(t) beside the field
+  --video FILE.mp4    assemble a film of the frames with ffmpeg (one per field
+                        when there are several: FILE_<field>.mp4)
   --print-scene       print the resolved scene JSON and exit
   --quiet             no progress line and no warnings on stderr
   --help              this text
@@ -54,6 +72,9 @@ struct Args {
   std::string scene_file, preset, output, summary;
   std::vector<std::string> sets;
   bool quiet = false, print_scene = false, help = false;
+  // Frame export (--frames ...): the raw values, checked in check_frames().
+  std::string frames, field, every, size, backend, layout, video;
+  std::string first_frame_option; ///< the first frame option seen (for "needs --frames")
 };
 
 Args parse(int argc, char** argv) {
@@ -71,14 +92,49 @@ Args parse(int argc, char** argv) {
     else if (arg == "--summary") a.summary = value(k, arg);
     else if (arg == "--quiet" || arg == "-q") a.quiet = true;
     else if (arg == "--print-scene") a.print_scene = true;
+    else if (arg == "--frames" || arg == "--field" || arg == "--every" || arg == "--size" ||
+             arg == "--backend" || arg == "--layout" || arg == "--video") {
+      const std::string v = value(k, arg);
+      if (arg != "--frames" && a.first_frame_option.empty()) a.first_frame_option = arg;
+      (arg == "--frames"    ? a.frames
+       : arg == "--field"   ? a.field
+       : arg == "--every"   ? a.every
+       : arg == "--size"    ? a.size
+       : arg == "--backend" ? a.backend
+       : arg == "--layout"  ? a.layout
+                            : a.video) = v;
+    }
     else if (!arg.empty() && arg[0] == '-') throw indentlab::InputError(arg, "unknown option; see --help");
     else if (a.scene_file.empty()) a.scene_file = arg;
     else throw indentlab::InputError(arg, "more than one scene file given");
   }
   if (!a.scene_file.empty() && !a.preset.empty())
     throw indentlab::InputError("--preset", "give either a scene file or --preset, not both");
+  if (a.frames.empty() && !a.first_frame_option.empty())
+    throw indentlab::InputError(a.first_frame_option, "only with --frames DIR");
   return a;
 }
+
+#ifdef INDENTLAB_HAVE_RENDER
+/// The frame-export options from the command line; InputError names the option.
+indentlab::ui::FrameExportOptions check_frames(const Args& a) {
+  namespace ui = indentlab::ui;
+  ui::FrameExportOptions o;
+  o.dir = a.frames;
+  if (!a.field.empty()) o.fields = ui::parse_field_list(a.field, "--field");
+  if (!a.every.empty()) o.every = ui::parse_positive_int(a.every, "--every");
+  if (!a.size.empty()) ui::parse_size(a.size, "--size", o.width, o.height);
+  if (!a.backend.empty()) o.backend = ui::parse_backend(a.backend, "--backend");
+  if (!a.layout.empty()) o.layout = ui::parse_layout(a.layout, "--layout");
+  if (!a.video.empty()) {
+    const auto dot = a.video.rfind('.');
+    if (dot == std::string::npos || a.video.substr(dot) != ".mp4")
+      throw indentlab::InputError("--video", "the film is an .mp4 file; got '" + a.video + "'");
+    o.video = a.video;
+  }
+  return o;
+}
+#endif
 
 std::string preset_list() {
   std::string s;
@@ -93,6 +149,10 @@ int main(int argc, char** argv) {
   Args args;
   Scene scene;
   std::vector<std::string> warnings;
+#ifdef INDENTLAB_HAVE_RENDER
+  ui::FrameExportOptions frame_options;
+  std::unique_ptr<ui::FrameExporter> exporter;
+#endif
   try {
     args = parse(argc, argv);
     if (args.help) {
@@ -103,6 +163,12 @@ int main(int argc, char** argv) {
                                      : scene_from_preset(args.preset.empty() ? "fig2" : args.preset);
     for (const auto& s : args.sets) apply_set(scene, s);
     warnings = validate(scene);
+#ifdef INDENTLAB_HAVE_RENDER
+    if (!args.frames.empty()) frame_options = check_frames(args);
+#else
+    if (!args.frames.empty())
+      throw InputError("--frames", "this build has no renderer (VTK was not found when it was built)");
+#endif
     if (args.print_scene) {
       std::cout << scene_to_json_text(scene) << "\n";
       return 0;
@@ -114,6 +180,21 @@ int main(int argc, char** argv) {
   if (!args.quiet)
     for (const auto& w : warnings) std::cerr << "indentlab-batch: warning: " << w << "\n";
 
+#ifdef INDENTLAB_HAVE_RENDER
+  if (!args.frames.empty()) {
+    try {
+      exporter = std::make_unique<ui::FrameExporter>(frame_options, scene);
+    } catch (const InputError& e) {
+      std::cerr << "indentlab-batch: " << e.what() << "\n";
+      return 2;
+    } catch (const Error& e) {
+      std::cerr << "indentlab-batch: frames: " << e.what() << "\n";
+      return 1;
+    }
+    if (!args.quiet) std::cerr << "frames: backend " << exporter->backend_description() << "\n";
+  }
+#endif
+
   std::signal(SIGINT, on_sigint);
   std::signal(SIGTERM, on_sigint);
   const auto start = std::chrono::steady_clock::now();
@@ -122,7 +203,12 @@ int main(int argc, char** argv) {
   RunOptions options;
   options.output = args.output;
   options.cancel = &g_interrupted;
-  options.after_step = [&](const Simulation& sim, const RunRecorder&) {
+  options.after_step = [&](const Simulation& sim, const RunRecorder& recorder) {
+#ifdef INDENTLAB_HAVE_RENDER
+    if (exporter) exporter->after_step(sim, recorder);
+#else
+    (void)recorder;
+#endif
     if (args.quiet) return;
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (el < 1.0 || el - last_progress < 0.5) return;
@@ -164,6 +250,16 @@ int main(int argc, char** argv) {
       }
     }
   }
+#ifdef INDENTLAB_HAVE_RENDER
+  if (exporter) {
+    if (!args.quiet)
+      std::cerr << "frames: wrote " << exporter->written().size() << " to " << frame_options.dir << "\n";
+    std::string message;
+    const bool ok = exporter->make_videos(message);
+    if (!message.empty()) std::cerr << (ok ? "" : "indentlab-batch: ") << message << "\n";
+    if (!ok && !g_interrupted.load()) return 1;
+  }
+#endif
   if (g_interrupted.load()) {
     std::cerr << "indentlab-batch: interrupted at step " << summary.steps << "; partial results written\n";
     return 130;

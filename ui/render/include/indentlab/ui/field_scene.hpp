@@ -18,7 +18,8 @@ namespace indentlab::ui {
 /// What the field view shows and how.
 struct ViewOptions {
   bool mirror = true;             ///< draw x < 0 too (u odd, v even; stresses by parity)
-  bool follow_range = true;       ///< colour range follows the data
+  bool follow_range = true;       ///< colour range follows the data (99.5th percentile of |value|,
+                                  ///< symmetric about zero for signed fields; the rest saturates)
   double range_min = -1, range_max = 1; ///< used when !follow_range
   bool show_punch = true;         ///< punch face in its current position
   bool show_contact = true;       ///< contact region on the surface
@@ -47,8 +48,12 @@ public:
   void update(const Frame& frame, const ViewOptions& options);
   /// Colour range used by the last update.
   std::array<double, 2> colour_range() const;
-  /// Reset the camera to show the computed half-space.
+  /// Reset the camera to show the computed half-space (also done by update()
+  /// when the grid, the mirror or the view depth change; pan/zoom otherwise
+  /// stay as the user left them).
   void reset_camera();
+  /// Part of the window this scene draws in, normalised (default: all of it).
+  void set_viewport(double xmin, double ymin, double xmax, double ymax);
 
 private:
   struct Impl;

@@ -1,0 +1,26 @@
+# Render tests (issue 4): offscreen frames through OSMesa and EGL, without an
+# X server. Label "render".
+add_executable(test_render test_render.cpp)
+indentlab_use_offscreen(test_render)
+target_link_libraries(test_render PRIVATE IndentLab::solver GTest::gtest_main)
+target_compile_definitions(test_render PRIVATE
+  INDENTLAB_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
+  INDENTLAB_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out"
+  INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
+indentlab_set_warnings(test_render)
+add_dependencies(test_render indentlab-batch)
+gtest_discover_tests(test_render
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)
+
+# The renderer in an executable with libGL AHEAD of libOSMesa: the osmesa
+# backend must refuse with a clear message instead of drawing blank frames.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+add_executable(test_render_glfirst test_render_glfirst.cpp $<TARGET_OBJECTS:indentlab_gl_shims>)
+target_link_libraries(test_render_glfirst PRIVATE
+  -Wl,--push-state,--no-as-needed OpenGL::GL -Wl,--pop-state IndentLab::render GTest::gtest_main)
+set_target_properties(test_render_glfirst PROPERTIES ENABLE_EXPORTS ON)
+indentlab_set_warnings(test_render_glfirst)
+gtest_discover_tests(test_render_glfirst
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)

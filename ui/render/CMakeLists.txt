@@ -1,0 +1,66 @@
+# ui/render/: the VTK scene of the half-space (no Qt), shared by the GUI's
+# field view and the headless frame exporter (DESIGN.md section 5), and the
+# offscreen renderer (OSMesa / EGL, issue 4).
+find_path(INDENTLAB_OSMESA_INCLUDE_DIR GL/osmesa.h)
+find_library(INDENTLAB_OSMESA_LIBRARY NAMES OSMesa)
+find_path(INDENTLAB_EGL_INCLUDE_DIR EGL/egl.h)
+find_library(INDENTLAB_EGL_LIBRARY NAMES EGL)
+
+add_library(indentlab_render STATIC
+  src/field_scene.cpp
+  src/colour_maps.cpp
+  src/surface_plots.cpp
+  src/offscreen.cpp
+  src/offscreen_osmesa.cpp
+  src/offscreen_egl.cpp
+  src/image_compare.cpp
+  src/frame_export.cpp)
+add_library(IndentLab::render ALIAS indentlab_render)
+target_include_directories(indentlab_render PUBLIC include PRIVATE src)
+target_link_libraries(indentlab_render PUBLIC IndentLab::solver PRIVATE ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
+if(INDENTLAB_OSMESA_LIBRARY AND INDENTLAB_OSMESA_INCLUDE_DIR)
+  target_compile_definitions(indentlab_render PRIVATE INDENTLAB_HAVE_OSMESA)
+  target_include_directories(indentlab_render SYSTEM PRIVATE ${INDENTLAB_OSMESA_INCLUDE_DIR})
+  target_link_libraries(indentlab_render PRIVATE ${INDENTLAB_OSMESA_LIBRARY})
+else()
+  message(WARNING "OSMesa not found: the offscreen renderer has no osmesa backend")
+endif()
+if(INDENTLAB_EGL_LIBRARY AND INDENTLAB_EGL_INCLUDE_DIR)
+  target_compile_definitions(indentlab_render PRIVATE INDENTLAB_HAVE_EGL)
+  target_include_directories(indentlab_render SYSTEM PRIVATE ${INDENTLAB_EGL_INCLUDE_DIR})
+  target_link_libraries(indentlab_render PRIVATE ${INDENTLAB_EGL_LIBRARY})
+else()
+  message(WARNING "EGL not found: the offscreen renderer has no egl backend")
+endif()
+set_target_properties(indentlab_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+indentlab_set_warnings(indentlab_render)
+# Without autoinit, vtkRenderWindow::New() and the font/annotation factories
+# return null (or crash).
+vtk_module_autoinit(TARGETS indentlab_render MODULES ${VTK_LIBRARIES})
+
+# The GL symbol shims of the offscreen renderer (issue 4): compiled into the
+# executable that renders offscreen (never into the GUI), exported with
+# -rdynamic, and libOSMesa put ahead of libGL in the lookup order.
+add_library(indentlab_gl_shims OBJECT src/gl_shims.cpp)
+target_include_directories(indentlab_gl_shims SYSTEM PRIVATE
+  ${INDENTLAB_OSMESA_INCLUDE_DIR} ${INDENTLAB_EGL_INCLUDE_DIR})
+if(INDENTLAB_OSMESA_LIBRARY)
+  target_compile_definitions(indentlab_gl_shims PRIVATE INDENTLAB_HAVE_OSMESA)
+endif()
+if(INDENTLAB_EGL_LIBRARY)
+  target_compile_definitions(indentlab_gl_shims PRIVATE INDENTLAB_HAVE_EGL)
+endif()
+indentlab_set_warnings(indentlab_gl_shims)
+
+# indentlab_use_offscreen(<exe>): make <exe> able to render offscreen. Call it
+# BEFORE any other target_link_libraries of <exe> that pulls in VTK, so that
+# libOSMesa comes ahead of libGL in the executable's DT_NEEDED list (else the
+# OSMesa frames are silently blank).
+function(indentlab_use_offscreen target)
+  target_sources(${target} PRIVATE $<TARGET_OBJECTS:indentlab_gl_shims>)
+  target_link_libraries(${target} PRIVATE
+    -Wl,--push-state,--no-as-needed ${INDENTLAB_OSMESA_LIBRARY} ${INDENTLAB_EGL_LIBRARY} -Wl,--pop-state
+    IndentLab::render ${CMAKE_DL_LIBS})
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  target_compile_definitions(${target} PRIVATE INDENTLAB_HAVE_RENDER)
+endfunction()

@@ -1,0 +1,37 @@
+#pragma once
+/// @file surface_plots.hpp
+/// Surface plots beside the field (the frame exporter's "--layout plots"):
+/// sigma_yy(x, 0, t); v(x, 0, t) with the punch face f(x, t); X(t). VTK
+/// charts in renderers of their own, sharing the render window through
+/// viewports. No Qt.
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "indentlab/frame.hpp"
+
+class vtkRenderWindow;
+
+namespace indentlab::ui {
+
+class SurfacePlots {
+public:
+  SurfacePlots();
+  ~SurfacePlots();
+  SurfacePlots(const SurfacePlots&) = delete;
+  SurfacePlots& operator=(const SurfacePlots&) = delete;
+
+  /// Add the three chart renderers to a window (not owned), stacked in the
+  /// normalised viewport {xmin, ymin, xmax, ymax}.
+  void attach(vtkRenderWindow* window, const std::array<double, 4>& viewport);
+  /// Redraw from a frame and the contact-edge history (t[k], X[k]); t_end
+  /// fixes the time axis. Axis ranges only grow during a run (no jumping).
+  void update(const Frame& frame, const std::vector<double>& t, const std::vector<double>& X, double t_end);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace indentlab::ui

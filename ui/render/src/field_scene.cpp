@@ -1,0 +1,477 @@
+// FieldScene: the VTK scene of the half-space (DESIGN.md section 5). No Qt.
+//
+// World coordinates: x across (d), world Y = -depth (d), so the solid lies
+// below the surface Y = 0 on screen and the punch above it. The field is an
+// image (linear interpolation between nodes), mirrored to x < 0 by parity.
+
+#include "indentlab/ui/field_scene.hpp"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCoordinate.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkImageProperty.h>
+#include <vtkImageSlice.h>
+#include <vtkImageSliceMapper.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "colour_maps.hpp"
+#include "indentlab/analytic.hpp"
+
+namespace indentlab::ui {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Parity of a field under x -> -x (u odd, v even; DESIGN.md section 3.3).
+bool field_is_odd(FieldKind k) {
+  return k == FieldKind::U || k == FieldKind::SigmaXY || k == FieldKind::Curl;
+}
+
+const char* field_title(FieldKind k) {
+  switch (k) {
+  case FieldKind::U: return "u";
+  case FieldKind::V: return "v";
+  case FieldKind::Displacement: return "|u|";
+  case FieldKind::Speed: return "speed";
+  case FieldKind::Divergence: return "div u";
+  case FieldKind::Curl: return "curl u";
+  case FieldKind::SigmaXX: return "sigma_xx";
+  case FieldKind::SigmaYY: return "sigma_yy";
+  case FieldKind::SigmaXY: return "sigma_xy";
+  case FieldKind::MaxShear: return "max shear";
+  }
+  return "";
+}
+
+void style_text(vtkTextProperty* p, int size, double r, double g, double b, bool bold = false) {
+  p->SetFontFamilyToArial();
+  p->SetFontSize(size);
+  p->SetColor(r, g, b);
+  p->SetBold(bold);
+  p->SetItalic(false);
+  p->SetShadow(false);
+}
+
+/// A polyline actor (possibly several pieces) with its own points.
+struct Lines {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkPolyData> data;
+  vtkNew<vtkPolyDataMapper> mapper;
+  vtkNew<vtkActor> actor;
+
+  Lines(double r, double g, double b, double width, double z) : z_(z) {
+    data->SetPoints(points);
+    data->SetLines(cells);
+    mapper->SetInputData(data);
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(r, g, b);
+    actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+    actor->GetProperty()->SetLighting(false);
+  }
+  void clear() {
+    points->Reset();
+    cells->Reset();
+  }
+  /// Add one polyline; pieces outside the clip box are cut away.
+  void add(const std::vector<std::array<double, 2>>& pts, const std::array<double, 4>& clip) {
+    std::vector<vtkIdType> ids;
+    auto flush = [&] {
+      if (ids.size() >= 2) cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      ids.clear();
+    };
+    for (const auto& p : pts) {
+      if (p[0] < clip[0] || p[0] > clip[1] || p[1] < clip[2] || p[1] > clip[3]) {
+        flush();
+        continue;
+      }
+      ids.push_back(points->InsertNextPoint(p[0], p[1], z_));
+    }
+    flush();
+  }
+  void done() {
+    points->Modified();
+    cells->Modified();
+    data->Modified();
+  }
+
+private:
+  double z_;
+};
+
+} // namespace
+
+struct FieldScene::Impl {
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkImageData> image;
+  vtkNew<vtkImageSliceMapper> image_mapper;
+  vtkNew<vtkImageSlice> image_slice;
+  vtkSmartPointer<vtkLookupTable> diverging = detail::diverging_lookup_table();
+  vtkSmartPointer<vtkLookupTable> sequential = detail::sequential_lookup_table();
+  vtkNew<vtkScalarBarActor> bar;
+  vtkNew<vtkLookupTable> bar_lut;
+  vtkNew<vtkTextActor> bar_title, time_label, front_p, front_s, rayleigh_label;
+
+  // Punch body: a triangle strip between its face and the top of the view.
+  vtkNew<vtkPoints> punch_points;
+  vtkNew<vtkCellArray> punch_strip;
+  vtkNew<vtkPolyData> punch_data;
+  vtkNew<vtkPolyDataMapper> punch_mapper;
+  vtkNew<vtkActor> punch_actor;
+  Lines punch_face{0.80, 0.83, 0.88, 2.0, 0.3};
+  Lines surface{0.72, 0.74, 0.78, 1.5, 0.2};
+  Lines contact{1.00, 0.82, 0.25, 5.0, 0.4};
+  Lines wave_p{0.55, 0.95, 0.85, 1.5, 0.25};
+  Lines wave_s{0.98, 0.55, 0.85, 1.5, 0.25};
+  Lines rayleigh{1.0, 1.0, 1.0, 3.0, 0.45};
+
+  std::array<double, 2> range{-1, 1};
+  // Geometry that fixes the camera: the data rectangle (world) and a key.
+  std::array<double, 4> rect{-1, 1, -1, 0.1}; // xmin, xmax, ymin, ymax
+  std::string geometry_key;
+  bool attached_once = false;
+
+  Impl() {
+    renderer->SetBackground(0.10, 0.11, 0.13);
+    image_mapper->SetInputData(image);
+    image_mapper->SliceAtFocalPointOff();
+    image_mapper->SliceFacesCameraOff();
+    image_slice->SetMapper(image_mapper);
+    auto* ip = image_slice->GetProperty();
+    ip->SetInterpolationTypeToLinear();
+    ip->SetUseLookupTableScalarRange(true);
+    ip->SetLookupTable(diverging);
+    renderer->AddViewProp(image_slice);
+
+    punch_data->SetPoints(punch_points);
+    punch_data->SetStrips(punch_strip);
+    punch_mapper->SetInputData(punch_data);
+    punch_actor->SetMapper(punch_mapper);
+    punch_actor->GetProperty()->SetColor(0.46, 0.50, 0.58);
+    punch_actor->GetProperty()->SetOpacity(0.85);
+    punch_actor->GetProperty()->SetLighting(false);
+    renderer->AddActor(punch_actor);
+    for (Lines* l : {&surface, &wave_p, &wave_s, &punch_face, &contact, &rayleigh}) renderer->AddActor(l->actor);
+
+    bar->SetOrientationToVertical();
+    bar->SetNumberOfLabels(5);
+    bar->SetMaximumNumberOfColors(256);
+    bar->SetDrawFrame(false);
+    bar->SetUnconstrainedFontSize(true);
+    bar->SetTextPositionToSucceedScalarBar();
+    bar->SetPosition(0.875, 0.08);
+    bar->SetPosition2(0.115, 0.74);
+    bar->SetBarRatio(0.28);
+    bar->SetLookupTable(diverging);
+    renderer->AddActor2D(bar);
+
+    bar_title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    bar_title->SetPosition(0.875, 0.86);
+    renderer->AddActor2D(bar_title);
+
+    time_label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    time_label->SetPosition(0.02, 0.935);
+    renderer->AddActor2D(time_label);
+
+    for (vtkTextActor* a : {front_p.Get(), front_s.Get(), rayleigh_label.Get()}) {
+      a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+      renderer->AddActor2D(a);
+    }
+    apply_font_sizes(720);
+  }
+
+  int viewport_height() {
+    vtkRenderWindow* w = renderer->GetRenderWindow();
+    const int* size = w ? w->GetSize() : nullptr;
+    const double* vp = renderer->GetViewport();
+    const int h = size && size[1] > 0 ? size[1] : 720;
+    return std::max(1, static_cast<int>(std::lround(h * (vp[3] - vp[1]))));
+  }
+  int viewport_width() {
+    vtkRenderWindow* w = renderer->GetRenderWindow();
+    const int* size = w ? w->GetSize() : nullptr;
+    const double* vp = renderer->GetViewport();
+    const int wd = size && size[0] > 0 ? size[0] : 1280;
+    return std::max(1, static_cast<int>(std::lround(wd * (vp[2] - vp[0]))));
+  }
+
+  void apply_font_sizes(int vh) {
+    const int base = std::max(11, vh / 38);
+    style_text(time_label->GetTextProperty(), std::max(13, vh / 28), 0.93, 0.94, 0.96, true);
+    style_text(bar_title->GetTextProperty(), base, 0.93, 0.94, 0.96, true);
+    style_text(bar->GetLabelTextProperty(), base, 0.85, 0.86, 0.90);
+    style_text(bar->GetTitleTextProperty(), base, 0.85, 0.86, 0.90);
+    style_text(front_p->GetTextProperty(), base, 0.55, 0.95, 0.85, true);
+    style_text(front_s->GetTextProperty(), base, 0.98, 0.55, 0.85, true);
+    style_text(rayleigh_label->GetTextProperty(), base, 1.0, 1.0, 1.0, true);
+  }
+
+  void reset_camera() {
+    const int vw = viewport_width(), vh = viewport_height();
+    // Room: right 16 % for the colour bar, top 9 % for the time label.
+    const double ax0 = 0.02 * vw, ax1 = (bar->GetVisibility() ? 0.84 : 0.98) * vw;
+    const double ay0 = 0.03 * vh, ay1 = (time_label->GetVisibility() ? 0.90 : 0.97) * vh;
+    const double rw = rect[1] - rect[0], rh = rect[3] - rect[2];
+    const double s = std::min((ax1 - ax0) / rw, (ay1 - ay0) / rh); // pixels per d
+    const double cx = 0.5 * (rect[0] + rect[1]) + (0.5 * vw - 0.5 * (ax0 + ax1)) / s;
+    const double cy = 0.5 * (rect[2] + rect[3]) + (0.5 * vh - 0.5 * (ay0 + ay1)) / s;
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->ParallelProjectionOn();
+    cam->SetFocalPoint(cx, cy, 0);
+    cam->SetPosition(cx, cy, 10);
+    cam->SetViewUp(0, 1, 0);
+    cam->SetParallelScale(0.5 * vh / s);
+    cam->SetClippingRange(1, 20);
+  }
+
+  void update(const Frame& f, const ViewOptions& o);
+};
+
+void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
+  renderer->SetBackground(o.background[0], o.background[1], o.background[2]);
+  const int nx = std::max(f.nx, 1), ny = std::max(f.ny, 1);
+  const double h = f.h > 0 ? f.h : 1.0;
+  const bool have_values = f.values.size() == static_cast<size_t>(nx) * static_cast<size_t>(ny);
+  int jmax = ny - 1;
+  if (o.view_depth > 0) jmax = std::clamp(static_cast<int>(std::ceil(o.view_depth / h)), 1, ny - 1);
+  const bool mirror = o.mirror;
+  const int cols = mirror ? 2 * nx - 1 : nx;
+  const int rows = jmax + 1;
+  const double xmax = (nx - 1) * h, depth = jmax * h;
+  const double top = 0.16 * std::max(depth, xmax * 0.5);
+
+  // --- field image -------------------------------------------------------
+  image->SetDimensions(cols, rows, 1);
+  image->SetSpacing(h, h, 1);
+  image->SetOrigin(mirror ? -xmax : 0.0, -depth, 0);
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetName(to_string(f.field));
+  scalars->SetNumberOfTuples(static_cast<vtkIdType>(cols) * rows);
+  float* out = scalars->GetPointer(0);
+  const float sign = field_is_odd(f.field) ? -1.0f : 1.0f;
+  for (int r = 0; r < rows; ++r) {
+    const int j = jmax - r;
+    const float* src = have_values ? f.values.data() + static_cast<size_t>(j) * static_cast<size_t>(nx) : nullptr;
+    float* dst = out + static_cast<size_t>(r) * static_cast<size_t>(cols);
+    for (int c = 0; c < cols; ++c) {
+      const int i = mirror ? c - (nx - 1) : c;
+      dst[c] = !src ? 0.0f : i >= 0 ? src[i] : sign * src[-i];
+    }
+  }
+  image->GetPointData()->SetScalars(scalars);
+  image->Modified();
+
+  // --- colour range and map ------------------------------------------------
+  const bool is_signed = field_is_signed(f.field);
+  if (o.follow_range) {
+    std::vector<float> sample;
+    const size_t n = have_values ? static_cast<size_t>(nx) * static_cast<size_t>(rows) : 0;
+    const size_t stride = std::max<size_t>(1, n / 200000);
+    sample.reserve(n / stride + 1);
+    for (size_t k = 0; k < n; k += stride) {
+      const float v = f.values[k];
+      if (std::isfinite(v)) sample.push_back(is_signed ? std::fabs(v) : v);
+    }
+    double m = 0;
+    if (!sample.empty()) {
+      const size_t q = std::min(sample.size() - 1, static_cast<size_t>(0.995 * static_cast<double>(sample.size())));
+      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(q), sample.end());
+      m = sample[q];
+      if (m <= 0) m = *std::max_element(sample.begin(), sample.end());
+    }
+    if (!(m > 0)) m = 1e-6;
+    range = is_signed ? std::array<double, 2>{-m, m} : std::array<double, 2>{0.0, m};
+  } else {
+    range = {o.range_min, o.range_max > o.range_min ? o.range_max : o.range_min + 1e-12};
+  }
+  vtkLookupTable* lut = is_signed ? diverging : sequential;
+  lut->SetTableRange(range[0], range[1]);
+  image_slice->GetProperty()->SetLookupTable(lut);
+  // The bar shows the range in a power of ten that keeps its labels short:
+  // "u [1e-3 d]" with labels -1.33 ... 1.33.
+  const double mag = std::max(std::fabs(range[0]), std::fabs(range[1]));
+  const int p10 = mag > 0 ? static_cast<int>(std::floor(std::log10(mag))) : 0;
+  const int shift = p10 < -1 || p10 > 2 ? p10 : 0;
+  const double scale = std::pow(10.0, -shift);
+  bar_lut->DeepCopy(lut);
+  bar_lut->SetTableRange(range[0] * scale, range[1] * scale);
+  bar->SetLookupTable(bar_lut);
+  bar->SetLabelFormat("%-#6.3g");
+  bar->SetVisibility(o.show_colour_bar);
+  bar_title->SetVisibility(o.show_colour_bar);
+  std::string unit = field_unit(f.field);
+  if (shift != 0) unit = "1e" + std::to_string(shift) + (unit == "1" ? std::string() : " " + unit);
+  bar_title->SetInput((std::string(field_title(f.field)) + "\n[" + unit + "]").c_str());
+
+  // --- geometry, camera --------------------------------------------------
+  rect = {mirror ? -xmax : 0.0, xmax, -depth, top};
+  const std::array<double, 4> clip{rect[0] - 1e-9, rect[1] + 1e-9, rect[2] - 1e-9, rect[3] + 1e-9};
+  char key[160];
+  std::snprintf(key, sizeof key, "%d %d %.9g %d %d %d %d", nx, rows, h, int(mirror), viewport_width(),
+                viewport_height(), int(o.show_colour_bar) * 2 + int(o.show_time_label));
+  if (geometry_key != key) {
+    geometry_key = key;
+    apply_font_sizes(viewport_height());
+    reset_camera();
+  }
+
+  // --- punch -------------------------------------------------------------
+  const bool have_face = f.face.size() == static_cast<size_t>(nx);
+  auto face_y = [&](int i) { return std::min(-f.face[static_cast<size_t>(std::abs(i))], top); };
+  punch_points->Reset();
+  punch_strip->Reset();
+  punch_face.clear();
+  const int i0 = mirror ? -(nx - 1) : 0;
+  if (o.show_punch && have_face) {
+    std::vector<vtkIdType> strip;
+    std::vector<std::array<double, 2>> face;
+    for (int i = i0; i < nx; ++i) {
+      const double x = i * h, y = face_y(i);
+      strip.push_back(punch_points->InsertNextPoint(x, y, 0.3));
+      strip.push_back(punch_points->InsertNextPoint(x, top, 0.3));
+      face.push_back({x, y});
+    }
+    punch_strip->InsertNextCell(static_cast<vtkIdType>(strip.size()), strip.data());
+    punch_face.add(face, clip);
+  }
+  punch_points->Modified();
+  punch_strip->Modified();
+  punch_data->Modified();
+  punch_face.done();
+
+  // --- surface and contact ----------------------------------------------
+  surface.clear();
+  contact.clear();
+  const bool have_v = f.v.size() == static_cast<size_t>(nx);
+  {
+    std::vector<std::array<double, 2>> line;
+    for (int i = i0; i < nx; ++i) line.push_back({i * h, have_v ? -f.v[static_cast<size_t>(std::abs(i))] : 0.0});
+    surface.add(line, clip);
+  }
+  const double X = f.edge_subgrid >= 0 ? f.edge_subgrid : f.edge;
+  if (o.show_contact && X >= 0 && have_face) {
+    std::vector<std::array<double, 2>> line;
+    const int ie = std::min(nx - 1, static_cast<int>(std::floor(X / h)));
+    auto fy = [&](double x) { // the face between nodes, linear
+      const double s = std::fabs(x) / h;
+      const int a = std::min(nx - 1, static_cast<int>(s));
+      const int b = std::min(nx - 1, a + 1);
+      const double w = s - a;
+      return -((1 - w) * f.face[static_cast<size_t>(a)] + w * f.face[static_cast<size_t>(b)]);
+    };
+    if (mirror) line.push_back({-X, fy(X)});
+    for (int i = mirror ? -ie : 0; i <= ie; ++i) line.push_back({i * h, fy(i * h)});
+    line.push_back({X, fy(X)});
+    if (X < 0.5 * h) { // a point contact: show a short mark
+      line = {{-0.5 * h, fy(0)}, {0.5 * h, fy(0)}};
+    }
+    contact.add(line, clip);
+  }
+  surface.done();
+  contact.done();
+
+  // --- wavefronts: the envelope of the fronts from the contact region ------
+  // For an edge moving at alpha = X/t: a circle c t about the origin while
+  // alpha <= c; else the circle plus its tangents from (+-X, 0) (head waves).
+  auto front = [&](Lines& lines, double c) {
+    lines.clear();
+    const double R = c * f.t;
+    if (R <= 0) {
+      lines.done();
+      return std::array<double, 2>{0, 0};
+    }
+    const double Xe = std::max(0.0, X);
+    const double phi_t = Xe > R ? std::acos(R / Xe) : 0.0; // tangent point angle from the surface
+    std::vector<std::array<double, 2>> pts;
+    if (phi_t > 0) pts.push_back({Xe, 0.0});
+    const double phi_end = mirror ? kPi - phi_t : 0.5 * kPi;
+    const int n = 180;
+    for (int k = 0; k <= n; ++k) {
+      const double phi = phi_t + (phi_end - phi_t) * k / n;
+      pts.push_back({R * std::cos(phi), -R * std::sin(phi)});
+    }
+    if (phi_t > 0 && mirror) pts.push_back({-Xe, 0.0});
+    lines.add(pts, clip);
+    lines.done();
+    const double phi_label = std::max(phi_t, 0.30);
+    return std::array<double, 2>{R * std::cos(phi_label), -R * std::sin(phi_label)};
+  };
+  const double c2 = std::sqrt(f.kappa);
+  auto place = [&](vtkTextActor* a, const std::array<double, 2>& p, bool visible, const char* text) {
+    const bool inside = p[0] >= rect[0] && p[0] <= rect[1] && p[1] >= rect[2] && p[1] <= rect[3];
+    a->SetVisibility(visible && inside && f.t > 0);
+    a->SetInput(text);
+    a->SetPosition(p[0] + 0.012 * (rect[1] - rect[0]), p[1] - 0.01 * (rect[1] - rect[0]));
+  };
+  const auto lp = front(wave_p, 1.0);
+  const auto ls = front(wave_s, c2);
+  wave_p.actor->SetVisibility(o.show_wavefronts);
+  wave_s.actor->SetVisibility(o.show_wavefronts);
+  place(front_p, lp, o.show_wavefronts, "P");
+  place(front_s, ls, o.show_wavefronts, "S");
+
+  // --- Rayleigh point cR t -------------------------------------------------
+  rayleigh.clear();
+  const double xr = analytic::rayleigh_speed(f.kappa) * f.t;
+  if (o.show_rayleigh && f.t > 0) {
+    const double m = 0.018 * (rect[1] - rect[0]);
+    for (double sx : {1.0, -1.0}) {
+      if (sx < 0 && !mirror) continue;
+      const double x = sx * xr;
+      rayleigh.add({{x - 0.6 * m, 1.6 * m}, {x, 0.2 * m}, {x + 0.6 * m, 1.6 * m}, {x - 0.6 * m, 1.6 * m}}, clip);
+    }
+  }
+  rayleigh.done();
+  rayleigh.actor->SetVisibility(o.show_rayleigh);
+  place(rayleigh_label, {xr, 0.026 * (rect[1] - rect[0])}, o.show_rayleigh, "R");
+
+  // --- time label ------------------------------------------------------------
+  char text[160];
+  if (X >= 0)
+    std::snprintf(text, sizeof text, "t = %.3f d/c1   X = %.4f d", f.t, X);
+  else
+    std::snprintf(text, sizeof text, "t = %.3f d/c1   X = -", f.t);
+  time_label->SetInput(text);
+  time_label->SetVisibility(o.show_time_label);
+}
+
+FieldScene::FieldScene() : impl_(std::make_unique<Impl>()) {}
+FieldScene::~FieldScene() = default;
+
+void FieldScene::attach(vtkRenderWindow* window) {
+  if (window) window->AddRenderer(impl_->renderer);
+  impl_->geometry_key.clear(); // the viewport size may differ now
+}
+vtkRenderer* FieldScene::renderer() { return impl_->renderer; }
+void FieldScene::update(const Frame& frame, const ViewOptions& options) { impl_->update(frame, options); }
+std::array<double, 2> FieldScene::colour_range() const { return impl_->range; }
+void FieldScene::reset_camera() { impl_->reset_camera(); }
+void FieldScene::set_viewport(double xmin, double ymin, double xmax, double ymax) {
+  impl_->renderer->SetViewport(xmin, ymin, xmax, ymax);
+  impl_->geometry_key.clear();
+}
+
+} // namespace indentlab::ui

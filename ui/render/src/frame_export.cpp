@@ -1,0 +1,210 @@
+// FrameExporter: frames (and films) of a run, see frame_export.hpp.
+
+#include "indentlab/ui/frame_export.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "indentlab/error.hpp"
+#include "indentlab/frame.hpp"
+#include "indentlab/ui/offscreen.hpp"
+#include "indentlab/ui/surface_plots.hpp"
+
+namespace indentlab::ui {
+
+ViewOptions FrameExportOptions::default_export_view() {
+  ViewOptions v;
+  v.show_wavefronts = true;
+  v.show_rayleigh = true;
+  return v;
+}
+
+std::vector<FieldKind> parse_field_list(const std::string& value, const std::string& option) {
+  std::vector<FieldKind> fields;
+  std::stringstream ss(value);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    try {
+      fields.push_back(field_from_string(name));
+    } catch (const InputError& e) {
+      std::string msg = e.what();
+      if (msg.rfind("field: ", 0) == 0) msg = msg.substr(7);
+      throw InputError(option, msg);
+    }
+  }
+  INDENTLAB_VERIFY(!fields.empty(), option, "needs at least one field name");
+  return fields;
+}
+
+int parse_positive_int(const std::string& value, const std::string& option) {
+  size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  INDENTLAB_VERIFY(used == value.size() && v >= 1 && v <= 1000000000, option,
+                   "must be a positive integer, got '" << value << "'");
+  return static_cast<int>(v);
+}
+
+void parse_size(const std::string& value, const std::string& option, int& width, int& height) {
+  const auto x = value.find('x');
+  bool ok = x != std::string::npos;
+  int w = 0, h = 0;
+  if (ok) {
+    try {
+      size_t u1 = 0, u2 = 0;
+      const std::string a = value.substr(0, x), b = value.substr(x + 1);
+      w = std::stoi(a, &u1);
+      h = std::stoi(b, &u2);
+      ok = u1 == a.size() && u2 == b.size();
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  INDENTLAB_VERIFY(ok && w >= 16 && h >= 16 && w <= 8192 && h <= 8192, option,
+                   "must be WIDTHxHEIGHT with 16..8192 pixels each, e.g. 1280x720; got '" << value << "'");
+  width = w;
+  height = h;
+}
+
+std::string parse_backend(const std::string& value, const std::string& option) {
+  INDENTLAB_VERIFY(value == "osmesa" || value == "egl" || value == "auto", option,
+                   "'" << value << "' is not a backend; allowed: osmesa, egl, auto");
+  return value;
+}
+
+std::string parse_layout(const std::string& value, const std::string& option) {
+  INDENTLAB_VERIFY(value == "field" || value == "plots", option,
+                   "'" << value << "' is not a layout; allowed: field, plots");
+  return value;
+}
+
+std::string frame_path(const std::string& dir, FieldKind field, int step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%05d.png", to_string(field), step);
+  return (std::filesystem::path(dir) / name).string();
+}
+
+bool ffmpeg_available() {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::stringstream ss(path);
+  std::string d;
+  while (std::getline(ss, d, ':')) {
+    if (d.empty()) continue;
+    const auto p = std::filesystem::path(d) / "ffmpeg";
+    if (::access(p.c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+struct FrameExporter::Impl {
+  FrameExportOptions options;
+  double t_end = 1;
+  std::unique_ptr<OffscreenRenderer> renderer;
+  FieldScene scene;
+  std::unique_ptr<SurfacePlots> plots;
+  Frame frame;
+  std::vector<std::string> written;
+  int last_written_step = -1;
+};
+
+FrameExporter::FrameExporter(const FrameExportOptions& options, const Scene& scene)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+  impl_->t_end = scene.time.t_end;
+  std::error_code ec;
+  std::filesystem::create_directories(options.dir, ec);
+  if (ec || !std::filesystem::is_directory(options.dir))
+    throw InputError("--frames", "cannot create the directory '" + options.dir + "'");
+  impl_->renderer = std::make_unique<OffscreenRenderer>(options.width, options.height, options.backend);
+  vtkRenderWindow* win = impl_->renderer->window();
+  if (options.layout == "plots") {
+    impl_->scene.set_viewport(0.0, 0.0, 0.6, 1.0);
+    impl_->scene.attach(win);
+    impl_->plots = std::make_unique<SurfacePlots>();
+    impl_->plots->attach(win, {0.6, 0.0, 1.0, 1.0});
+  } else {
+    impl_->scene.attach(win);
+  }
+}
+
+FrameExporter::~FrameExporter() = default;
+
+std::string FrameExporter::backend_description() const { return impl_->renderer->backend_description(); }
+const std::vector<std::string>& FrameExporter::written() const { return impl_->written; }
+
+void FrameExporter::after_step(const Simulation& sim, const RunRecorder& recorder) {
+  const int step = sim.step_index();
+  if (step % impl_->options.every == 0 || sim.finished()) write_frames(sim, &recorder);
+}
+
+void FrameExporter::write_frames(const Simulation& sim, const RunRecorder* recorder) {
+  const int step = sim.step_index();
+  if (step == impl_->last_written_step) return;
+  impl_->last_written_step = step;
+  for (FieldKind field : impl_->options.fields) {
+    fill_frame(sim, field, impl_->frame);
+    impl_->scene.update(impl_->frame, impl_->options.view);
+    if (impl_->plots) {
+      static const std::vector<double> none;
+      impl_->plots->update(impl_->frame, recorder ? recorder->t() : none, recorder ? recorder->edge() : none,
+                           impl_->t_end);
+    }
+    const std::string path = frame_path(impl_->options.dir, field, step);
+    impl_->renderer->render_png(path);
+    impl_->written.push_back(path);
+  }
+}
+
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+} // namespace
+
+bool FrameExporter::make_videos(std::string& message) const {
+  const auto& o = impl_->options;
+  if (o.video.empty()) {
+    message = "";
+    return true;
+  }
+  if (!ffmpeg_available()) {
+    message = "--video: ffmpeg is not installed (not on PATH); no film written, the frames are in " + o.dir;
+    return false;
+  }
+  std::string done;
+  for (FieldKind field : o.fields) {
+    std::filesystem::path out(o.video);
+    if (o.fields.size() > 1)
+      out = out.parent_path() / (out.stem().string() + "_" + to_string(field) + out.extension().string());
+    const std::string pattern = (std::filesystem::path(o.dir) / (std::string(to_string(field)) + "_*.png")).string();
+    const std::string cmd = "ffmpeg -nostdin -y -loglevel error -framerate " + std::to_string(o.fps) +
+                            " -pattern_type glob -i " + shell_quote(pattern) +
+                            " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -movflags +faststart " +
+                            shell_quote(out.string());
+    const int rc = std::system(cmd.c_str());
+    if (rc != 0) {
+      message = "--video: ffmpeg failed (exit " + std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) +
+                ") making " + out.string();
+      return false;
+    }
+    done += (done.empty() ? "" : ", ") + out.string();
+  }
+  message = "video: wrote " + done;
+  return true;
+}
+
+} // namespace indentlab::ui

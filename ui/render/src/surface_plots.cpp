@@ -1,0 +1,173 @@
+// SurfacePlots: three vtkChartXY in vtkContextActors (see surface_plots.hpp).
+
+#include "indentlab/ui/surface_plots.hpp"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace indentlab::ui {
+
+namespace {
+
+struct Chart {
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkContextActor> actor;
+  vtkNew<vtkChartXY> chart;
+  vtkNew<vtkTable> table;
+  std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
+  std::vector<vtkPlot*> plots;
+  double ymin = 0, ymax = 0;
+
+  Chart(const char* title, const char* xlabel, const char* ylabel, int series) {
+    renderer->SetBackground(0.10, 0.11, 0.13);
+    actor->GetScene()->AddItem(chart);
+    renderer->AddActor(actor);
+    chart->SetTitle(title);
+    chart->GetTitleProperties()->SetColor(0.93, 0.94, 0.96);
+    chart->GetTitleProperties()->SetBold(true);
+    chart->GetBackgroundBrush()->SetColorF(0.10, 0.11, 0.13);
+    chart->SetShowLegend(false);
+    for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+      vtkAxis* axis = chart->GetAxis(a);
+      axis->SetTitle(a == vtkAxis::BOTTOM ? xlabel : ylabel);
+      axis->GetTitleProperties()->SetColor(0.85, 0.86, 0.90);
+      axis->GetTitleProperties()->SetBold(false);
+      axis->GetLabelProperties()->SetColor(0.80, 0.81, 0.85);
+      axis->GetPen()->SetColorF(0.6, 0.62, 0.66);
+      axis->GetGridPen()->SetColorF(0.22, 0.23, 0.27);
+      axis->SetBehavior(vtkAxis::FIXED);
+    }
+    for (int k = 0; k <= series; ++k) {
+      auto c = vtkSmartPointer<vtkDoubleArray>::New();
+      char name[16];
+      std::snprintf(name, sizeof name, k == 0 ? "x" : "y%d", k);
+      c->SetName(name);
+      table->AddColumn(c);
+      columns.push_back(c);
+    }
+  }
+  void fonts(int size) {
+    chart->GetTitleProperties()->SetFontSize(size + 2);
+    for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+      chart->GetAxis(a)->GetTitleProperties()->SetFontSize(size);
+      chart->GetAxis(a)->GetLabelProperties()->SetFontSize(size - 2);
+    }
+  }
+  vtkPlot* add_plot(int column, double r, double g, double b, float width) {
+    vtkPlot* p = chart->AddPlot(vtkChart::LINE);
+    p->SetInputData(table, 0, column);
+    p->SetColor(r, g, b);
+    p->SetWidth(width);
+    plots.push_back(p);
+    return p;
+  }
+  void set_rows(vtkIdType n) {
+    for (auto& c : columns) c->SetNumberOfTuples(n);
+  }
+  void finish(double x0, double x1, double lo, double hi) {
+    // Axis ranges grow, never shrink, so the plots do not jump between frames.
+    ymin = std::min(ymin, lo);
+    ymax = std::max(ymax, hi);
+    double a = ymin, b = ymax;
+    if (b - a < 1e-12) b = a + 1e-12;
+    const double pad = 0.06 * (b - a);
+    chart->GetAxis(vtkAxis::BOTTOM)->SetRange(x0, x1);
+    chart->GetAxis(vtkAxis::LEFT)->SetRange(a - pad, b + pad);
+    for (auto& c : columns) c->Modified();
+    table->Modified();
+    chart->RecalculateBounds();
+  }
+};
+
+} // namespace
+
+struct SurfacePlots::Impl {
+  Chart stress{"sigma_yy(x, 0, t)", "x / d", "lam+2mu", 1};
+  Chart surface{"surface -v(x, 0, t), punch -f(x, t)", "x / d", "d", 2};
+  Chart edge{"contact edge X(t)", "t / (d/c1)", "d", 1};
+  Impl() {
+    stress.add_plot(1, 0.62, 0.86, 1.0, 2.5);
+    surface.add_plot(1, 0.90, 0.92, 0.95, 2.5);
+    surface.add_plot(2, 1.0, 0.82, 0.25, 2.0);
+    edge.add_plot(1, 0.55, 0.95, 0.85, 2.5);
+  }
+};
+
+SurfacePlots::SurfacePlots() : impl_(std::make_unique<Impl>()) {}
+SurfacePlots::~SurfacePlots() = default;
+
+void SurfacePlots::attach(vtkRenderWindow* window, const std::array<double, 4>& vp) {
+  Chart* charts[] = {&impl_->stress, &impl_->surface, &impl_->edge};
+  const double hgt = (vp[3] - vp[1]) / 3;
+  for (int k = 0; k < 3; ++k) {
+    charts[k]->renderer->SetViewport(vp[0], vp[3] - (k + 1) * hgt, vp[2], vp[3] - k * hgt);
+    window->AddRenderer(charts[k]->renderer);
+  }
+  const int* size = window->GetSize();
+  const int h = size && size[1] > 0 ? size[1] : 720;
+  for (Chart* c : charts) c->fonts(std::max(11, h / 48));
+}
+
+void SurfacePlots::update(const Frame& f, const std::vector<double>& t, const std::vector<double>& X, double t_end) {
+  const int nx = f.nx;
+  const double h = f.h;
+  const double W = (nx - 1) * h;
+  auto mirrored = [&](Chart& c, const std::vector<std::vector<double>>& ys, double& lo, double& hi) {
+    const vtkIdType n = nx > 0 ? 2 * nx - 1 : 0;
+    c.set_rows(n);
+    lo = 0;
+    hi = 0;
+    for (vtkIdType r = 0; r < n; ++r) {
+      const int i = static_cast<int>(r) - (nx - 1);
+      c.columns[0]->SetValue(r, i * h);
+      for (size_t s = 0; s < ys.size(); ++s) {
+        const auto& y = ys[s];
+        const double v = y.size() == static_cast<size_t>(nx) ? y[static_cast<size_t>(std::abs(i))] : 0.0;
+        c.columns[s + 1]->SetValue(r, v);
+        if (s == 0 || std::fabs(i * h) <= std::max(0.0, f.edge) * 2 + 2 * h) { // the face only near contact
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+      }
+    }
+  };
+  double lo, hi;
+  mirrored(impl_->stress, {f.sigma_yy}, lo, hi);
+  impl_->stress.finish(-W, W, lo, hi);
+  // v is positive into the solid: plot -v and -f so that up is up on screen.
+  std::vector<double> mv(f.v.size()), mf(f.face.size());
+  std::transform(f.v.begin(), f.v.end(), mv.begin(), [](double v) { return -v; });
+  std::transform(f.face.begin(), f.face.end(), mf.begin(), [](double v) { return -v; });
+  mirrored(impl_->surface, {mv, mf}, lo, hi);
+  impl_->surface.finish(-W, W, lo, hi);
+
+  Chart& e = impl_->edge;
+  const size_t n = std::min(t.size(), X.size());
+  e.set_rows(static_cast<vtkIdType>(n));
+  double xmax = 0;
+  for (size_t k = 0; k < n; ++k) {
+    e.columns[0]->SetValue(static_cast<vtkIdType>(k), t[k]);
+    e.columns[1]->SetValue(static_cast<vtkIdType>(k), std::max(0.0, X[k]));
+    xmax = std::max(xmax, X[k]);
+  }
+  e.finish(0, t_end > 0 ? t_end : 1, 0, xmax);
+}
+
+} // namespace indentlab::ui
