@@ -189,7 +189,7 @@ struct FieldScene::Impl {
     renderer->AddActor2D(bar);
 
     bar_title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-    bar_title->SetPosition(0.875, 0.86);
+    bar_title->SetPosition(0.985, 0.86);
     renderer->AddActor2D(bar_title);
 
     time_label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -222,6 +222,7 @@ struct FieldScene::Impl {
     const int base = std::max(11, vh / 38);
     style_text(time_label->GetTextProperty(), std::max(13, vh / 28), 0.93, 0.94, 0.96, true);
     style_text(bar_title->GetTextProperty(), base, 0.93, 0.94, 0.96, true);
+    bar_title->GetTextProperty()->SetJustificationToRight();
     style_text(bar->GetLabelTextProperty(), base, 0.85, 0.86, 0.90);
     style_text(bar->GetTitleTextProperty(), base, 0.85, 0.86, 0.90);
     style_text(front_p->GetTextProperty(), base, 0.55, 0.95, 0.85, true);
@@ -323,7 +324,11 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   bar->SetVisibility(o.show_colour_bar);
   bar_title->SetVisibility(o.show_colour_bar);
   std::string unit = field_unit(f.field);
-  if (shift != 0) unit = "1e" + std::to_string(shift) + (unit == "1" ? std::string() : " " + unit);
+  if (shift != 0) {
+    const bool compound = unit.find('+') != std::string::npos;
+    unit = "1e" + std::to_string(shift) +
+           (unit == "1" ? std::string() : compound ? " (" + unit + ")" : " " + unit);
+  }
   bar_title->SetInput((std::string(field_title(f.field)) + "\n[" + unit + "]").c_str());
 
   // --- geometry, camera --------------------------------------------------
