@@ -3,13 +3,18 @@
 
 #include <atomic>
 #include <chrono>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -81,6 +86,7 @@ Args parse(int argc, char** argv) {
   Args a;
   auto value = [&](int& k, const std::string& opt) -> std::string {
     if (k + 1 >= argc) throw indentlab::InputError(opt, "needs a value");
+    if (argv[k + 1][0] == '\0') throw indentlab::InputError(opt, "needs a non-empty value");
     return argv[++k];
   };
   for (int k = 1; k < argc; ++k) {
@@ -136,6 +142,25 @@ indentlab::ui::FrameExportOptions check_frames(const Args& a) {
 }
 #endif
 
+/// Refuses, before the run, a file path that cannot be written: a missing
+/// parent directory, a parent that is not a directory, or a directory.
+void check_writable(const std::string& option, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw indentlab::InputError(option, "cannot write '" + path + "': is a directory");
+  const fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) return;
+  if (!fs::exists(dir, ec))
+    throw indentlab::InputError(option, "cannot write '" + path + "': directory '" + dir.string() +
+                                            "' does not exist");
+  if (!fs::is_directory(dir, ec))
+    throw indentlab::InputError(option, "cannot write '" + path + "': '" + dir.string() + "' is not a directory");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw indentlab::InputError(option, "cannot write '" + path + "': directory '" + dir.string() +
+                                            "': " + std::strerror(errno));
+}
+
 std::string preset_list() {
   std::string s;
   for (const auto& n : indentlab::preset_names()) s += (s.empty() ? "" : ", ") + n;
@@ -169,6 +194,7 @@ int main(int argc, char** argv) {
     if (!args.frames.empty())
       throw InputError("--frames", "this build has no renderer (VTK was not found when it was built)");
 #endif
+    if (!args.summary.empty() && args.summary != "-") check_writable("--summary", args.summary);
     if (args.print_scene) {
       std::cout << scene_to_json_text(scene) << "\n";
       return 0;
@@ -200,10 +226,12 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   double last_progress = 0;
   bool progress_shown = false;
+  int steps_done = 0; // an I/O failure before the first step is bad input (exit 2)
   RunOptions options;
   options.output = args.output;
   options.cancel = &g_interrupted;
   options.after_step = [&](const Simulation& sim, const RunRecorder& recorder) {
+    steps_done = sim.step_index();
 #ifdef INDENTLAB_HAVE_RENDER
     if (exporter) exporter->after_step(sim, recorder);
 #else
@@ -230,7 +258,7 @@ int main(int argc, char** argv) {
   } catch (const IoError& e) {
     if (progress_shown) std::fputc('\n', stderr);
     std::cerr << "indentlab-batch: " << e.what() << "\n";
-    return summary.steps == 0 ? 2 : 1;
+    return steps_done == 0 ? 2 : 1;
   } catch (const Error& e) {
     if (progress_shown) std::fputc('\n', stderr);
     std::cerr << "indentlab-batch: run failed: " << e.what() << "\n";

@@ -603,13 +603,21 @@ struct RunWriter::Impl {
     // go to dense storage instead of failing; h5py and ParaView read it.
     check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), pp,
           "H5Pset_libver_bounds");
+    {
+      // The final rename would fail after the whole run: refuse now.
+      std::error_code ec;
+      if (std::filesystem::is_directory(path, ec))
+        throw IoError("cannot create '" + path + "': is a directory");
+    }
     const hid_t fid = H5Fcreate(pp.c_str(), H5F_ACC_TRUNC, h5_default(), fapl.get());
     if (fid < 0) {
       const std::string detail = h5_detail();
       std::error_code ec;
       const auto dir = std::filesystem::path(pp).parent_path();
       std::string reason;
-      if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
+      if (!dir.empty() && std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+        reason = "'" + dir.string() + "' is not a directory";
+      else if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
         reason = "directory '" + dir.string() + "' does not exist";
       else
         reason = detail.empty() ? "H5Fcreate failed" : detail;

@@ -206,6 +206,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   } catch (const RunError&) {
     RunSummary partial = recorder.summary(sim, elapsed());
     partial.complete = false;
+    // The step that diverged counts in sim.step_index() but was not recorded.
+    partial.steps = static_cast<int>(recorder.t().size());
     recorder.finish(partial);
     throw;
   }

@@ -124,22 +124,33 @@ std::string fmt_gib(double bytes) {
 /// A JSON value for a message: compact, never throwing on bad UTF-8, truncated.
 std::string show(const json& v) {
   std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (s.size() > 80)
-    s = s.substr(0, 77) + "...";
+  if (s.size() > 80) {
+    // Cut at a character boundary: never inside a multi-byte UTF-8 sequence.
+    std::size_t n = 77;
+    while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80)
+      --n;
+    s = s.substr(0, n) + "...";
+  }
   return s;
 }
 
 bool valid_utf8(std::string_view s);
 
-/// User text for a message or key: unchanged if valid UTF-8, else every byte
-/// >= 0x80 written as \xNN, so that messages are always valid UTF-8.
+/// User text for a message or key: control characters (newlines, tabs, ...)
+/// are written as \xNN, and if the text is not valid UTF-8 every byte >= 0x80
+/// as well, so that messages are always one line of valid UTF-8.
 std::string sanitize(std::string_view s) {
-  if (valid_utf8(s))
+  const bool utf8 = valid_utf8(s);
+  const bool has_control = std::any_of(s.begin(), s.end(), [](char ch) {
+    const auto c = static_cast<unsigned char>(ch);
+    return c < 0x20 || c == 0x7f;
+  });
+  if (utf8 && !has_control)
     return std::string(s);
   std::string out;
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c < 0x80) {
+    if ((c >= 0x20 && c < 0x7f) || (c >= 0x80 && utf8)) {
       out += ch;
     } else {
       char buf[8];
@@ -428,7 +439,7 @@ public:
         Frame& f = frames_.back();
         const auto& k = parsed.get_ref<const std::string&>();
         if (std::find(f.keys.begin(), f.keys.end(), k) != f.keys.end())
-          throw InputError(f.name.empty() ? k : f.name + "." + k, "duplicate key");
+          throw InputError(sanitize(f.name.empty() ? k : f.name + "." + k), "duplicate key");
         f.keys.push_back(k);
         f.last_key = k;
       }
@@ -437,6 +448,20 @@ public:
       break;
     }
     return true;
+  }
+
+  /// Dotted key at the current parse position ("time.t_end", "motion.points"),
+  /// for messages about a parse failure; empty at the top level.
+  std::string where() const {
+    if (frames_.empty())
+      return {};
+    const Frame& f = frames_.back();
+    std::string w = f.name;
+    if (f.is_object && !f.last_key.empty())
+      w = w.empty() ? f.last_key : w + "." + f.last_key;
+    while (w.size() >= 2 && w.compare(w.size() - 2, 2, "[]") == 0)
+      w.resize(w.size() - 2);
+    return sanitize(w);
   }
 
 private:
@@ -450,16 +475,23 @@ private:
 };
 
 json parse_text(const std::string& text, const std::string& source) {
+  DuplicateKeyCheck check;
+  auto near = [&check] {
+    const std::string w = check.where();
+    return w.empty() ? std::string() : " near " + w;
+  };
   try {
-    DuplicateKeyCheck check;
     return json::parse(
         text, [&check](int d, json::parse_event_t e, json& p) { return check(d, e, p); }, true,
         false);
   } catch (const json::parse_error& e) {
     throw InputError("scene", sanitize(source) + ": not valid JSON at byte " +
-                                  std::to_string(e.byte) + ": " + strip_nlohmann(e.what()));
+                                  std::to_string(e.byte) + near() + ": " +
+                                  strip_nlohmann(e.what()));
   } catch (const json::exception& e) {
-    throw InputError("scene", sanitize(source) + ": " + strip_nlohmann(e.what()));
+    // Out-of-range numbers (1e999) land here: name the key they belong to.
+    throw InputError("scene", sanitize(source) + ": not valid JSON" + near() + ": " +
+                                  strip_nlohmann(e.what()));
   }
 }
 
