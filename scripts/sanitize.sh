@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Builds IndentLab with sanitizers and runs the test suite under each
+# (issue 6, item 4).
+#   scripts/sanitize.sh            ASan+UBSan, then TSan
+#   scripts/sanitize.sh asan       only ASan+UBSan (build-asan)
+#   scripts/sanitize.sh tsan       only TSan (build-tsan)
+# Environment:
+#   BUILD_ROOT=/tmp     where build-asan / build-tsan go (default: the checkout)
+#   LABEL=quick         ctest -L LABEL (default: every test)
+#   EXCLUDE=regex       ctest -LE regex (e.g. EXCLUDE=slow)
+#   GUI=ON|OFF|auto     build the Qt GUI and its tests (default auto: ON when
+#                       the GUI sources and tests/gui exist). The TSan run then
+#                       covers the worker-thread frame hand-off (tests labelled
+#                       gui, run under xvfb-run when there is no display).
+#   JOBS=N              parallel build and test jobs (default nproc)
+# Options come from cmake/Warnings.cmake: INDENTLAB_SANITIZE_ADDRESS (ASan +
+# UBSan, -fno-sanitize-recover) and INDENTLAB_SANITIZE_THREAD. The TSan build
+# disables OpenMP: libgomp is not instrumented and TSan reports its internal
+# synchronisation as races; the solver then runs serially and TSan checks the
+# threads the project creates itself (the GUI's run controller).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+src=$(pwd)
+which=${1:-all}
+root=${BUILD_ROOT:-$src}
+jobs=${JOBS:-$(nproc)}
+gui=${GUI:-auto}
+if [ "$gui" = auto ]; then
+  if [ -f "$src/tests/gui/CMakeLists.txt" ] && ls "$src"/ui/qt/src/*.cpp >/dev/null 2>&1; then gui=ON; else gui=OFF; fi
+fi
+ctest_args=(--output-on-failure -j "$jobs" --timeout 1800)
+[ -n "${LABEL:-}" ] && ctest_args+=(-L "$LABEL")
+[ -n "${EXCLUDE:-}" ] && ctest_args+=(-LE "$EXCLUDE")
+
+run_ctest() { # dir
+  if [ "$gui" = ON ] && [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
+    xvfb-run -a ctest --test-dir "$1" "${ctest_args[@]}"
+  else
+    ctest --test-dir "$1" "${ctest_args[@]}"
+  fi
+}
+
+status=0
+if [ "$which" = all ] || [ "$which" = asan ]; then
+  dir="$root/build-asan"
+  start=$(date +%s)
+  cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINDENTLAB_SANITIZE_ADDRESS=ON \
+    -DINDENTLAB_BUILD_GUI="$gui" -DINDENTLAB_BUILD_BENCHMARKS=OFF -DINDENTLAB_WERROR=OFF >/dev/null
+  cmake --build "$dir" -j "$jobs"
+  built=$(date +%s)
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  run_ctest "$dir" || status=1
+  echo "sanitize.sh: ASan+UBSan: build $((built - start)) s, tests $(($(date +%s) - built)) s, $([ $status = 0 ] && echo passed || echo FAILED)"
+fi
+if [ "$which" = all ] || [ "$which" = tsan ]; then
+  dir="$root/build-tsan"
+  start=$(date +%s)
+  cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINDENTLAB_SANITIZE_THREAD=ON \
+    -DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON -DINDENTLAB_BUILD_GUI="$gui" -DINDENTLAB_BUILD_BENCHMARKS=OFF \
+    -DINDENTLAB_WERROR=OFF >/dev/null
+  cmake --build "$dir" -j "$jobs"
+  built=$(date +%s)
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+  tstatus=0
+  run_ctest "$dir" || tstatus=1
+  [ "$gui" = ON ] || echo "sanitize.sh: TSan: no GUI built (GUI=$gui); the GUI worker-thread hand-off was not covered"
+  echo "sanitize.sh: TSan: build $((built - start)) s, tests $(($(date +%s) - built)) s, $([ $tstatus = 0 ] && echo passed || echo FAILED)"
+  [ $tstatus = 0 ] || status=1
+fi
+exit $status

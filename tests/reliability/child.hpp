@@ -1,0 +1,140 @@
+#pragma once
+// A real child process for the reliability tests: indentlab-batch started
+// with fork/exec (no shell), stdout and stderr to files, optional address
+// space limit, wait with a deadline, signals.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace reliability {
+
+namespace fs = std::filesystem;
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// A fresh, empty directory per test (removed first if left over).
+inline fs::path fresh_dir(const std::string& tag = "") {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "_" + info->name() + tag;
+  for (char& c : name)
+    if (c == '/') c = '_';
+  const fs::path d = fs::temp_directory_path() / ("indentlab_rel_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+class Child {
+public:
+  /// Starts INDENTLAB_BATCH_EXE with args; stdout/stderr go to dir/out, dir/err.
+  /// as_limit_bytes > 0 caps the address space (not under sanitizers, which
+  /// reserve terabytes of shadow memory).
+  Child(const std::vector<std::string>& args, const fs::path& dir, double as_limit_bytes = 0)
+      : out_(dir / "out"), err_(dir / "err") {
+    std::vector<std::string> argv_s{INDENTLAB_BATCH_EXE};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    // Everything allocated before fork(): the child only calls async-signal-safe functions.
+    std::vector<char*> argv;
+    for (auto& s : argv_s) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    const std::string out_s = out_.string(), err_s = err_.string();
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const int o = ::open(out_s.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(err_s.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (o < 0 || e < 0) ::_exit(127);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      if (as_limit_bytes > 0 && !kSanitized) {
+        rlimit r{};
+        r.rlim_cur = r.rlim_max = static_cast<rlim_t>(as_limit_bytes);
+        ::setrlimit(RLIMIT_AS, &r);
+      }
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    start_ = std::chrono::steady_clock::now();
+  }
+  ~Child() {
+    if (pid_ > 0 && !reaped_) {
+      ::kill(pid_, SIGKILL);
+      int st = 0;
+      ::waitpid(pid_, &st, 0);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  pid_t pid() const { return pid_; }
+  void signal(int sig) const { ::kill(pid_, sig); }
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  /// Waits up to `seconds`; on timeout kills the child and returns false.
+  bool wait(double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (true) {
+      const pid_t r = ::waitpid(pid_, &status_, WNOHANG);
+      if (r == pid_) {
+        reaped_ = true;
+        return true;
+      }
+      if (std::chrono::steady_clock::now() > deadline) {
+        ::kill(pid_, SIGKILL);
+        ::waitpid(pid_, &status_, 0);
+        reaped_ = true;
+        return false;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  bool running() {
+    if (reaped_) return false;
+    const pid_t r = ::waitpid(pid_, &status_, WNOHANG);
+    if (r == pid_) reaped_ = true;
+    return !reaped_;
+  }
+  /// Exit code, or -signal if killed by a signal.
+  int code() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : WIFSIGNALED(status_) ? -WTERMSIG(status_) : -1000; }
+  std::string out() const { return slurp(out_); }
+  std::string err() const { return slurp(err_); }
+
+private:
+  fs::path out_, err_;
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool reaped_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+} // namespace reliability

@@ -1,0 +1,168 @@
+// Numerical stress matrix (issue 6, item 3): every surface closure, contact
+// type and punch shape (one test each), and within each kappa in
+// {0.05, 0.3, 0.5}, Courant number 0.5 and exactly at Scene::courant_limit(),
+// every motion kind, slow and fast indentation. At every step: the surface
+// state is finite and bounded by the penetration, the contact conditions (a)
+// and (b) hold (as in tests/test_simulation.cpp Contact.ConditionsHoldEveryStep),
+// and the discrete energy stays below the work done by the punch.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <tuple>
+
+#include "indentlab/error.hpp"
+#include "indentlab/simulation.hpp"
+
+using namespace indentlab;
+
+namespace {
+
+std::atomic<int> g_cases{0};
+
+struct Stats {
+  double v_over_p = 0, u_over_p = 0, e_over_w = 0;
+};
+
+Scene stress_scene(SurfaceScheme scheme, ContactKind contact, PunchShape shape, double kappa, double courant_fraction,
+                   MotionKind motion, bool fast) {
+  Scene s;
+  s.material.kappa = kappa;
+  s.scheme.surface = scheme;
+  s.scheme.threads = 1;
+  s.contact = contact;
+  // The contact stays inside the computed half-width: the fastest case (wedge,
+  // a = 1) reaches X0 = 1.25 at t_end.
+  s.grid.dx = 0.025;
+  s.grid.width = 1.6;
+  s.grid.depth = 1.6;
+  s.boundary.far = FarBoundary::Fixed;
+  s.time.t_end = 0.5;
+  s.punch.shape = shape;
+  s.punch.tan_theta = 0.1;
+  s.punch.b = 0.4;
+  s.punch.k = 0.1;
+  s.punch.n = 1.5;
+  s.punch.points = {{0, 0}, {0.2, 0.004}, {0.5, 0.03}, {1.0, 0.12}, {2.0, 0.5}};
+  s.motion.kind = motion;
+  s.motion.V = fast ? 0.2 : 0.01;  // fast: supersonic for the wedge (alpha0 = 2 c1)
+  s.motion.a = fast ? 1.0 : 0.02;
+  s.motion.points = fast ? PointTable{{0, 0}, {0.2, 0.02}, {0.4, 0.1}, {1.0, 0.2}}
+                         : PointTable{{0, 0}, {0.2, 0.001}, {0.4, 0.002}, {1.0, 0.008}};
+  // A fraction of the bound; 1 is exactly Scene::courant_limit().
+  s.grid.courant = courant_fraction == 1.0 ? s.courant_limit() : courant_fraction * s.courant_limit();
+  return s;
+}
+
+std::string describe(const Scene& s) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s %s %s kappa=%g courant=%.17g motion=%s V=%g a=%g", to_string(s.scheme.surface),
+                to_string(s.contact), to_string(s.punch.shape), s.material.kappa, s.grid.courant,
+                to_string(s.motion.kind), s.motion.V, s.motion.a);
+  return buf;
+}
+
+void run_case(const Scene& s, Stats& stats) {
+  SCOPED_TRACE(describe(s));
+  Simulation sim(s);
+  const bool sbp = s.scheme.surface == SurfaceScheme::Sbp;
+  double work = 0;  // work of the punch on the half domain, sum of (P/2) dp
+  double p_prev = 0, P_prev = 0;
+  double E_max_seen = 0;
+  while (!sim.finished()) {
+    sim.step();
+    const int n = sim.step_index();
+    const auto& surf = sim.surface();
+    const auto f = sim.punch_face();
+    const double p = sim.penetration();
+    const double P = sim.load();
+    ASSERT_TRUE(std::isfinite(P)) << "step " << n;
+    const double tol = 1e-12 * std::max(1.0, p);
+    double vmax = 0, umax = 0;
+    for (int i = 0; i < sim.nx(); ++i) {
+      ASSERT_TRUE(std::isfinite(surf.v[i]) && std::isfinite(surf.u[i]) && std::isfinite(surf.sigma_yy[i]))
+          << "step " << n << " i " << i;
+      vmax = std::max(vmax, std::abs(surf.v[i]));
+      umax = std::max(umax, std::abs(surf.u[i]));
+    }
+    // Bounded: no surface point moves by more than twice the penetration.
+    ASSERT_LE(vmax, 2.0 * p + 1e-12) << "step " << n;
+    ASSERT_LE(umax, 2.0 * p + 1e-12) << "step " << n;
+    if (p > 0) {
+      stats.v_over_p = std::max(stats.v_over_p, vmax / p);
+      stats.u_over_p = std::max(stats.u_over_p, umax / p);
+    }
+    // Contact conditions (a) and (b).
+    const int e = sim.edge_index();
+    if (p > 0) {
+      ASSERT_GE(e, 0) << "step " << n;
+    }
+    for (int i = 0; i <= e; ++i) {
+      ASSERT_LE(surf.sigma_yy[i], tol) << "(a) fails: step " << n << " i " << i;
+      ASSERT_NEAR(surf.v[i], f[i], tol) << "step " << n << " i " << i;
+    }
+    const int i_end = sbp ? sim.nx() : std::min(sim.nx(), e + 2);
+    for (int i = e + 1; i < i_end; ++i) ASSERT_GE(surf.v[i], f[i] - tol) << "(b) fails: step " << n << " i " << i;
+    if (e + 1 < sim.nx()) {
+      ASSERT_EQ(surf.sigma_yy[static_cast<size_t>(e + 1)], 0.0) << "step " << n;
+    }
+    // Energy below the work done (trapezoidal in the load; the SBP stress
+    // refers to the previous level, DESIGN.md section 4).
+    work += 0.25 * (P + P_prev) * (p - p_prev);
+    p_prev = p;
+    P_prev = P;
+    if (n % 10 == 0 || sim.finished()) {
+      const double E = sim.energy();
+      ASSERT_TRUE(std::isfinite(E));
+      ASSERT_GE(E, -1e-12 * std::max(1.0, work)) << "step " << n;
+      E_max_seen = std::max(E_max_seen, E);
+      if (work > 0) stats.e_over_w = std::max(stats.e_over_w, E / work);
+      // The SBP closure's energy identity makes E the work done (up to the
+      // one-step stress lag); the paper's closure has no discrete energy
+      // identity, and E (in the SBP form) is only bounded by a multiple.
+      ASSERT_LE(E, (sbp ? 1.25 : 3.0) * work + 1e-15) << "energy above the punch's work: step " << n;
+    }
+  }
+  ++g_cases;
+}
+
+using Param = std::tuple<SurfaceScheme, ContactKind, PunchShape>;
+
+class Stress : public ::testing::TestWithParam<Param> {};
+
+TEST_P(Stress, FiniteBoundedAndContactConditionsHold) {
+  const auto [scheme, contact, shape] = GetParam();
+  Stats stats;
+  int runs = 0;
+  for (double kappa : {0.05, 0.15, 0.3, 0.4, 0.5})
+    for (double courant : {0.5, 0.9, 1.0})
+      for (auto motion : {MotionKind::Velocity, MotionKind::Acceleration, MotionKind::Table})
+        for (bool fast : {false, true}) {
+          const Scene s = stress_scene(scheme, contact, shape, kappa, courant, motion, fast);
+          ASSERT_NO_THROW(validate(s)) << describe(s);
+          run_case(s, stats);
+          ++runs;
+          if (HasFatalFailure()) return;
+        }
+  EXPECT_EQ(runs, 90);
+  std::printf("%d stress cases: max |v|/p %.3f, max |u|/p %.3f, max E/W %.3f\n", runs, stats.v_over_p,
+              stats.u_over_p, stats.e_over_w);
+}
+
+std::string param_name(const ::testing::TestParamInfo<Param>& info) {
+  return std::string(to_string(std::get<0>(info.param))) + "_" + to_string(std::get<1>(info.param)) + "_" +
+         to_string(std::get<2>(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, Stress,
+                         ::testing::Combine(::testing::Values(SurfaceScheme::Sbp, SurfaceScheme::Paper),
+                                            ::testing::Values(ContactKind::Smooth, ContactKind::Adhesive),
+                                            ::testing::Values(PunchShape::Wedge, PunchShape::Parabola,
+                                                              PunchShape::Profile, PunchShape::Power)),
+                         param_name);
+
+} // namespace
