@@ -348,7 +348,7 @@ TEST_F(OutputTest, XdmfSidecar) {
   EXPECT_NE(x.find("CollectionType=\"Temporal\""), std::string::npos);
   EXPECT_NE(x.find("<Time Value=\"0.5\"/>"), std::string::npos);
   EXPECT_NE(x.find("<Time Value=\"1.5\"/>"), std::string::npos);
-  EXPECT_NE(x.find("2DCoRectMesh"), std::string::npos);
+  EXPECT_NE(x.find("3DCoRectMesh"), std::string::npos);
   EXPECT_NE(x.find("Dimensions=\"5 7\""), std::string::npos);
   EXPECT_NE(x.find("ItemType=\"HyperSlab\""), std::string::npos);
   EXPECT_NE(x.find(">run.h5:/snapshots/sigma_xx<"), std::string::npos);

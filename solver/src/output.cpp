@@ -368,13 +368,15 @@ void write_xdmf(const std::string& h5_path, const std::vector<double>& x,
     os << "      <Grid Name=\"snapshot_" << k << "\" GridType=\"Uniform\">\n"
        << "        <Time Value=\"" << num(times[k]) << "\"/>\n";
     if (corect) {
-      os << "        <Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"" << dims2 << "\"/>\n"
-         << "        <Geometry GeometryType=\"ORIGIN_DXDY\">\n"
-         << "          <DataItem Name=\"Origin\" Dimensions=\"2\" NumberType=\"Float\" "
-            "Precision=\"8\" Format=\"XML\">"
+      // A 3-D mesh one node thick, so that ParaView puts x along X and the
+      // depth y along Y (a 2DCoRectMesh lands in the Y-Z plane); z, y, x order.
+      os << "        <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"1 " << dims2 << "\"/>\n"
+         << "        <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+         << "          <DataItem Name=\"Origin\" Dimensions=\"3\" NumberType=\"Float\" "
+            "Precision=\"8\" Format=\"XML\">0 "
          << num(y0) << " " << num(x0) << "</DataItem>\n"
-         << "          <DataItem Name=\"Spacing\" Dimensions=\"2\" NumberType=\"Float\" "
-            "Precision=\"8\" Format=\"XML\">"
+         << "          <DataItem Name=\"Spacing\" Dimensions=\"3\" NumberType=\"Float\" "
+            "Precision=\"8\" Format=\"XML\">1 "
          << num(dy) << " " << num(dx) << "</DataItem>\n"
          << "        </Geometry>\n";
     } else {
