@@ -349,7 +349,7 @@ TEST_F(OutputTest, XdmfSidecar) {
   EXPECT_NE(x.find("<Time Value=\"0.5\"/>"), std::string::npos);
   EXPECT_NE(x.find("<Time Value=\"1.5\"/>"), std::string::npos);
   EXPECT_NE(x.find("3DCoRectMesh"), std::string::npos);
-  EXPECT_NE(x.find("Dimensions=\"5 7\""), std::string::npos);
+  EXPECT_NE(x.find("Dimensions=\"1 5 7\""), std::string::npos);
   EXPECT_NE(x.find("ItemType=\"HyperSlab\""), std::string::npos);
   EXPECT_NE(x.find(">run.h5:/snapshots/sigma_xx<"), std::string::npos);
   EXPECT_EQ(x.find(dir_.string()), std::string::npos); // relative reference only
