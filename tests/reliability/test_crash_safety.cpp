@@ -216,22 +216,46 @@ TEST(CorruptFiles, ClearIoErrorNeverACrash) {
     }
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
-  // Bytes flipped at random places: an IoError or a consistent read, never a crash.
-  std::mt19937 rng(7);
-  int errors = 0, reads = 0;
-  for (int trial = 0; trial < 60; ++trial) {
-    std::string b = bytes;
-    for (int k = 0; k < 16; ++k) b[std::uniform_int_distribution<std::size_t>(0, b.size() - 1)(rng)] ^= static_cast<char>(1 + rng() % 255);
-    const std::string p = write("flipped.h5", b);
-    try {
-      const RunFile f = read_run_file(p);
-      EXPECT_EQ(f.sigma_yy.size(), f.t.size() * static_cast<std::size_t>(f.nx));
-      ++reads;
-    } catch (const IoError& e) {
-      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
-      ++errors;
+  // Bytes flipped at random places: an IoError naming the file or a
+  // consistent read, never a crash. Run in a forked child that leaves with
+  // _exit: HDF5 1.10 leaks (LeakSanitizer) and cannot shut down cleanly
+  // ("HDF5: infinite loop closing library") after reading metadata with a
+  // bad checksum, which would fail this process at exit under ASan.
+  int pipefd[2];
+  ASSERT_EQ(::pipe(pipefd), 0);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::close(pipefd[0]);
+    std::mt19937 rng(7);
+    int counts[3] = {0, 0, 0}; // IoError, read, contract violated
+    for (int trial = 0; trial < 60; ++trial) {
+      std::string b = bytes;
+      for (int k = 0; k < 16; ++k)
+        b[std::uniform_int_distribution<std::size_t>(0, b.size() - 1)(rng)] ^= static_cast<char>(1 + rng() % 255);
+      const std::string p = write("flipped.h5", b);
+      try {
+        const RunFile f = read_run_file(p);
+        ++counts[f.sigma_yy.size() == f.t.size() * static_cast<std::size_t>(f.nx) ? 1 : 2];
+      } catch (const IoError& e) {
+        ++counts[std::string(e.what()).find(p) != std::string::npos ? 0 : 2];
+      } catch (...) {
+        ++counts[2];
+      }
     }
+    if (::write(pipefd[1], counts, sizeof counts) != static_cast<ssize_t>(sizeof counts)) ::_exit(3);
+    ::_exit(0);
   }
+  ::close(pipefd[1]);
+  int counts[3] = {-1, -1, -1};
+  const ssize_t got = ::read(pipefd[0], counts, sizeof counts);
+  ::close(pipefd[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the reader crashed: status " << status;
+  ASSERT_EQ(got, static_cast<ssize_t>(sizeof counts));
+  EXPECT_EQ(counts[2], 0) << "unclear error or inconsistent read";
+  const int errors = counts[0], reads = counts[1];
   std::printf("flipped bytes: %d IoError, %d read\n", errors, reads);
   fs::remove_all(dir);
 }
