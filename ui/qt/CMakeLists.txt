@@ -1,0 +1,29 @@
+# ui/qt/: the Qt6 widgets on top of the VTK scene (DESIGN.md section 5): the
+# run controller (worker thread), the field view (QOpenGLWidget hosting a
+# vtkGenericOpenGLRenderWindow; VTK's own Qt module is Qt5 on Debian and is
+# never used), the plots, the parameter panels and the main window.
+set(CMAKE_AUTOMOC ON)
+
+add_library(indentlab_gui STATIC
+  include/indentlab/gui/field_view.hpp
+  include/indentlab/gui/main_window.hpp
+  include/indentlab/gui/plots.hpp
+  include/indentlab/gui/run_controller.hpp
+  include/indentlab/gui/scene_panel.hpp
+  include/indentlab/gui/speed_gauge.hpp
+  include/indentlab/gui/vtk_widget.hpp
+  src/field_view.cpp
+  src/main_window.cpp
+  src/plots.cpp
+  src/run_controller.cpp
+  src/scene_panel.cpp
+  src/speed_gauge.cpp
+  src/vtk_widget.cpp)
+add_library(IndentLab::gui ALIAS indentlab_gui)
+target_include_directories(indentlab_gui PUBLIC include)
+target_link_libraries(indentlab_gui
+  PUBLIC IndentLab::solver IndentLab::render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
+         VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
+indentlab_set_warnings(indentlab_gui)
+vtk_module_autoinit(TARGETS indentlab_gui MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
+                    VTK::InteractionStyle VTK::RenderingContextOpenGL2)

@@ -1,0 +1,157 @@
+#pragma once
+/// @file main_window.hpp
+/// The IndentLab main window (issue 3): field view, live plots, speed
+/// readout, parameter panels, run controls, time slider, save/open/export,
+/// status bar. The solver runs in the RunController's worker; this window
+/// only takes frames (coalesced by a short timer) and draws them.
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QTimer>
+
+#include "indentlab/frame.hpp"
+#include "indentlab/gui/run_controller.hpp"
+#include "indentlab/output.hpp"
+#include "indentlab/scene.hpp"
+
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QSlider;
+class QSpinBox;
+
+namespace indentlab::gui {
+
+class FieldView;
+class PlotPanel;
+class ScenePanel;
+class SpeedGauge;
+
+struct MainWindowOptions {
+  bool use_settings = true; ///< read and write QSettings (off in tests)
+  bool autostart = true;    ///< start running the scene at once
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit MainWindow(const Scene& scene, MainWindowOptions options = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Actions (also bound to the toolbar and shortcuts).
+  void runOrPause();
+  void stepOnce();
+  void reset();
+  /// A new scene: restart the run cleanly (keeps running if it was).
+  void setScene(const Scene& scene);
+  void setField(FieldKind field);
+  bool saveRun(const QString& path);
+  bool openRun(const QString& path);
+  bool exportView(const QString& path);
+  bool exportPlotData(const QString& path);
+
+  /// Run exactly `steps` more steps (pausing the run first) and wait, with
+  /// events processed, until the frame of that step is shown. False on
+  /// timeout or failure. For tests and the --screenshot path.
+  bool runSteps(int steps, int timeout_ms = 30000);
+  /// The headless screenshot path (--screenshot): run `steps` steps, let the
+  /// window settle, grab it and write a PNG. False on failure.
+  bool screenshot(const QString& path, int steps);
+  /// Wait (events processed) until the run has left Running. For tests.
+  bool waitUntilStopped(int timeout_ms);
+
+  RunController& controller() { return controller_; }
+  FieldView* fieldView() const { return view_; }
+  PlotPanel* plots() const { return plots_; }
+  ScenePanel* scenePanel() const { return panel_; }
+  SpeedGauge* speedGauge() const { return gauge_; }
+  QSlider* timeSlider() const { return slider_; }
+  /// The frame shown (nullopt before the first).
+  const Frame* shownFrame() const;
+  size_t historySize() const { return history_.size(); }
+  bool replaying() const { return replay_.has_value(); }
+  QString bannerText() const;
+  /// Redraws so far and the redraw rate over the last second.
+  long redraws() const { return redraws_; }
+  double redrawRate() const { return fps_; }
+  /// Smoothed wall time of one redraw (data, VTK render, charts), ms.
+  double redrawCost() const { return redraw_cost_ms_; }
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+
+private:
+  void build_actions();
+  void build_field_bar(QWidget* host);
+  void on_frame_ready();
+  void take_frame();
+  void on_state(RunState state);
+  void show_index(int index);
+  void push_history(Frame frame);
+  void update_status();
+  void update_speed(size_t samples);
+  void show_banner(const QString& text);
+  void apply_view_options();
+  void load_settings();
+  void save_settings();
+  void start_run(bool paused);
+  QString dialog_dir() const;
+
+  MainWindowOptions options_;
+  RunController controller_;
+  Scene scene_;
+
+  FieldView* view_ = nullptr;
+  PlotPanel* plots_ = nullptr;
+  ScenePanel* panel_ = nullptr;
+  SpeedGauge* gauge_ = nullptr;
+  QLabel *speed_label_ = nullptr, *banner_ = nullptr;
+  QSlider* slider_ = nullptr;
+  QLabel* slider_label_ = nullptr;
+  QSpinBox* steps_per_frame_ = nullptr;
+  QCheckBox* paced_ = nullptr;
+  QComboBox* field_ = nullptr;
+  QCheckBox *follow_ = nullptr, *mirror_ = nullptr, *punch_ = nullptr, *contact_ = nullptr,
+            *fronts_ = nullptr, *rayleigh_ = nullptr;
+  QLineEdit *range_lo_ = nullptr, *range_hi_ = nullptr;
+  QLabel *status_state_ = nullptr, *status_step_ = nullptr, *status_rate_ = nullptr, *status_fps_ = nullptr;
+  QAction *act_run_ = nullptr, *act_step_ = nullptr, *act_reset_ = nullptr;
+
+  QTimer coalesce_;
+  FramePacket packet_;
+  std::deque<Frame> history_;
+  size_t history_capacity_ = 256;
+  int shown_ = -1;       // index into history_
+  bool live_ = true;     // follow the newest frame
+  std::vector<double> edge_t_, edge_X_; // X(t) of the whole run
+  double steps_per_second_ = 0, cells_per_second_ = 0;
+  int total_steps_ = 0;
+
+  // Replay of a saved run.
+  struct Replay {
+    std::string path;
+    RunFile file;
+    std::vector<size_t> rows; // stored step of each history frame
+  };
+  std::optional<Replay> replay_;
+  void replay_fill_field(Frame& frame, size_t row);
+
+  // Redraw budget: while the solver runs flat out, redraws take at most
+  // about a tenth of the wall time (the GUI must not slow the solver).
+  QElapsedTimer redraw_clock_;
+  qint64 redraw_started_ns_ = -1, last_redraw_ms_ = 0;
+  double redraw_cost_ms_ = 20;
+  long redraws_ = 0;
+  double fps_ = 0;
+  long fps_count_ = 0;
+  QElapsedTimer fps_clock_;
+};
+
+} // namespace indentlab::gui

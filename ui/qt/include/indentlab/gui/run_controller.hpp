@@ -1,0 +1,136 @@
+#pragma once
+/// @file run_controller.hpp
+/// The run controller (issue 3, item 1; DESIGN.md section 5): owns the worker
+/// thread that steps an indentlab::Simulation and records the run with an
+/// indentlab::RunRecorder (HDF5, the batch runner's format). After every N
+/// steps the worker fills a mutex-guarded latest-frame slot and signals; the
+/// GUI swaps the slot out under a short lock (takeFrame) and draws outside it.
+/// The worker never waits for the GUI: an untaken frame is overwritten, and
+/// at most one frameReady notification is pending at any time.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "indentlab/frame.hpp"
+#include "indentlab/scene.hpp"
+
+namespace indentlab::gui {
+
+enum class RunState { Idle, Running, Paused, Finished, Failed };
+const char* to_string(RunState state);
+
+/// What the worker hands over: the latest frame, plus the contact-edge
+/// samples of every step since the previous packet was taken (so that X(t)
+/// is complete even when frames are dropped).
+struct FramePacket {
+  Frame frame;
+  std::vector<double> t, X, X_grid; ///< per step: time, sub-grid edge, grid edge
+  double steps_per_second = 0;      ///< solver throughput (stepping time only)
+  double cell_updates_per_second = 0;
+  int total_steps = 0;              ///< steps of the whole run
+};
+
+class RunController : public QObject {
+  Q_OBJECT
+public:
+  explicit RunController(QObject* parent = nullptr);
+  /// Cancels the run and joins the worker.
+  ~RunController() override;
+  RunController(const RunController&) = delete;
+  RunController& operator=(const RunController&) = delete;
+
+  /// Stop the current run (if any) and start a new one on `scene` (validated
+  /// by the caller; an invalid scene ends in Failed with the message).
+  /// paused: stop after the initial frame (step 0) and wait for resume/step.
+  /// A finished run keeps its worker (idle) until the next start or stop, so
+  /// that a change of field can still be computed from the final state.
+  void start(const Scene& scene, bool paused = false);
+  void pause();
+  void resume();
+  /// Advance `steps` steps while paused, then publish a frame and pause.
+  /// Returns the step index the run will then have reached (before clamping
+  /// to the run's length), or -1 if not paused.
+  int step(int steps = 1);
+  /// Cancel the run and join the worker (state Idle unless it had finished
+  /// or failed). Returns within one solver step.
+  void stop();
+
+  RunState state() const { return state_; }
+  bool active() const { return state_ == RunState::Running || state_ == RunState::Paused; }
+  const Scene& scene() const { return scene_; }
+  QString errorMessage() const { return error_; }
+
+  void setStepsPerFrame(int n);
+  int stepsPerFrame() const { return steps_per_frame_.load(); }
+  /// Paced: at most `max_fps` frames a second (the worker sleeps between
+  /// frames); not paced: the solver runs flat out and frames are dropped.
+  void setPaced(bool paced);
+  bool paced() const { return paced_.load(); }
+  static constexpr double max_fps = 30.0;
+  /// Field the worker computes for the next frames. A paused or finished run
+  /// publishes a frame of the new field at once.
+  void setField(FieldKind field);
+  FieldKind field() const { return static_cast<FieldKind>(field_.load()); }
+
+  /// Swap the latest frame out (short lock). False if nothing new.
+  bool takeFrame(FramePacket& out);
+  /// Frames published and frames taken so far in this run (tests, benchmark).
+  long framesPublished() const { return frames_published_.load(); }
+
+  /// The HDF5 file of the current run: complete once finished, "" while the
+  /// run is still being written. recordingPartialPath(): while running.
+  std::string recordingPath() const;
+  /// Write the run to `path` (HDF5). Stops a run still in progress (the
+  /// file is then marked incomplete). Throws indentlab::IoError.
+  void saveRun(const std::string& path);
+
+signals:
+  void frameReady();
+  void stateChanged(indentlab::gui::RunState state);
+  void failed(const QString& message);
+
+private:
+  void worker_main(Scene scene, std::string path, std::uint64_t generation);
+  void post_state(std::uint64_t generation, RunState state, const QString& message = {});
+  void remove_recording();
+
+  Scene scene_;
+  RunState state_ = RunState::Idle;
+  QString error_;
+  std::thread worker_;
+  std::uint64_t generation_ = 0;
+  std::string recording_;      // final path of the current run's file
+  bool recording_complete_ = false;
+
+  std::atomic<bool> cancel_{false};
+  std::atomic<int> steps_per_frame_{1};
+  std::atomic<bool> paced_{true};
+  std::atomic<int> field_{static_cast<int>(FieldKind::SigmaYY)};
+  std::atomic<long> frames_published_{0};
+
+  // Pause / single step: guarded by control_mutex_.
+  std::mutex control_mutex_;
+  std::condition_variable control_cv_;
+  bool paused_ = false;
+  int step_budget_ = 0;
+  bool republish_ = false; // publish a frame now (new field while waiting)
+  int committed_ = 0;       // steps the worker has done or begun
+
+  // The latest-frame slot: guarded by slot_mutex_.
+  std::mutex slot_mutex_;
+  FramePacket slot_;
+  bool slot_full_ = false;
+  std::atomic<bool> notify_pending_{false};
+};
+
+} // namespace indentlab::gui
+
+Q_DECLARE_METATYPE(indentlab::gui::RunState)

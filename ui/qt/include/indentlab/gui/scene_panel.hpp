@@ -1,0 +1,79 @@
+#pragma once
+/// @file scene_panel.hpp
+/// Parameter panels (issue 3, item 4): preset, punch shape, motion, contact,
+/// material, grid and time, scheme. Every edit is checked by
+/// indentlab::validate on a candidate scene: a value that does not validate
+/// is refused at its field (marked, with the InputError message naming the
+/// allowed range) and the scene is left unchanged. The stability bound
+/// (Scene::courant_limit) is shown with the grid.
+
+#include <functional>
+#include <vector>
+
+#include <QLineEdit>
+#include <QWidget>
+
+#include "indentlab/scene.hpp"
+
+class QComboBox;
+class QFormLayout;
+class QLabel;
+class QStackedWidget;
+
+namespace indentlab::gui {
+
+/// A numeric field bound to one scene value.
+class NumberField : public QLineEdit {
+  Q_OBJECT
+public:
+  using Getter = std::function<double(const Scene&)>;
+  using Setter = std::function<void(Scene&, double)>;
+  NumberField(QString key, Getter get, Setter set, QWidget* parent = nullptr);
+  const QString& key() const { return key_; }
+  void load(const Scene& scene);
+  /// Try the text on a copy of `scene`: the candidate on success, else throws
+  /// InputError (unparsable text or a range the scene refuses).
+  Scene candidate(const Scene& scene) const;
+  void setInvalid(const QString& message);
+
+private:
+  QString key_;
+  Getter get_;
+  Setter set_;
+};
+
+class ScenePanel : public QWidget {
+  Q_OBJECT
+public:
+  explicit ScenePanel(QWidget* parent = nullptr);
+
+  const Scene& scene() const { return scene_; }
+  /// Show a scene (preset, file, replayed run) without emitting sceneChanged.
+  void setScene(const Scene& scene);
+  /// Enter a value in a field as the user would (tests): returns false and
+  /// shows the message if refused.
+  bool enter(const QString& key, const QString& text);
+  /// The message of the last refused value ("" if the last edit was accepted).
+  QString lastError() const;
+  NumberField* field(const QString& key) const;
+
+signals:
+  void sceneChanged(const indentlab::Scene& scene);
+
+private:
+  void add_field(QFormLayout* form, const QString& label, NumberField* f, const QString& unit = {});
+  bool try_apply(const Scene& candidate, QWidget* origin);
+  void on_field_edited(NumberField* f);
+  void on_preset(int index);
+  void refresh_labels();
+  void load_all();
+
+  Scene scene_;
+  std::vector<NumberField*> fields_;
+  QComboBox *preset_, *shape_, *motion_, *contact_, *scheme_;
+  QStackedWidget *shape_stack_, *motion_stack_;
+  QLabel *tan_label_, *material_label_, *grid_label_, *error_label_;
+  bool loading_ = false;
+};
+
+} // namespace indentlab::gui

@@ -1,0 +1,37 @@
+#pragma once
+/// @file speed_gauge.hpp
+/// Readout of the contact-edge speed alpha = dX/dt against cR, c2 and c1
+/// (DESIGN.md section 2): a scale with the three speeds marked and the
+/// current speed as a marker coloured by its regime.
+
+#include <optional>
+
+#include <QWidget>
+
+#include "indentlab/diagnostics.hpp"
+
+namespace indentlab::gui {
+
+class SpeedGauge : public QWidget {
+  Q_OBJECT
+public:
+  explicit SpeedGauge(QWidget* parent = nullptr);
+  void setMaterial(double kappa);
+  /// Current speed (nullopt: not known yet) and the reference where one applies.
+  void setSpeed(std::optional<double> alpha, std::optional<double> reference);
+  std::optional<double> speed() const { return alpha_; }
+  Regime regime() const { return regime_; }
+  /// Colour of each regime (also used by the text readout).
+  static QColor colour(Regime regime);
+  QSize sizeHint() const override { return {320, 56}; }
+
+protected:
+  void paintEvent(QPaintEvent* event) override;
+
+private:
+  double kappa_ = 0.3, cR_ = 0, c2_ = 0;
+  std::optional<double> alpha_, reference_;
+  Regime regime_ = Regime::SubRayleigh;
+};
+
+} // namespace indentlab::gui

@@ -1,0 +1,765 @@
+#include "indentlab/gui/main_window.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QEventLoop>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QPainter>
+#include <QPixmap>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/diagnostics.hpp"
+#include "indentlab/error.hpp"
+#include "indentlab/gui/field_view.hpp"
+#include "indentlab/gui/plots.hpp"
+#include "indentlab/gui/scene_panel.hpp"
+#include "indentlab/gui/speed_gauge.hpp"
+#include "indentlab/punch.hpp"
+
+namespace indentlab::gui {
+
+namespace {
+
+struct FieldChoice {
+  FieldKind kind;
+  const char* label;
+};
+constexpr FieldChoice kFields[] = {
+    {FieldKind::Displacement, "displacement |u|"},
+    {FieldKind::U, "u (along x)"},
+    {FieldKind::V, "v (into the solid)"},
+    {FieldKind::Divergence, "div u (P waves)"},
+    {FieldKind::Curl, "curl u (S waves)"},
+    {FieldKind::Speed, "particle speed"},
+    {FieldKind::SigmaXX, "σxx"},
+    {FieldKind::SigmaYY, "σyy"},
+    {FieldKind::SigmaXY, "σxy"},
+    {FieldKind::MaxShear, "maximum shear"},
+};
+
+constexpr int kCoalesceMs = 16;
+constexpr double kHistoryBytes = 256e6; // frames kept for the time slider
+
+QString fmt(double v, int digits = 4) { return QString::number(v, 'g', digits); }
+
+/// The icon of resources/icons/indentlab.svg, painted (Qt's SVG module is not
+/// a dependency): a wedge pressed into a half-space, with two wavefronts.
+QIcon make_icon() {
+  QPixmap pm(128, 128);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor("#1b1e24"));
+  p.drawRoundedRect(QRectF(4, 4, 120, 120), 18, 18);
+  p.save();
+  p.setClipRect(QRectF(4, 58, 120, 62));
+  p.fillRect(QRectF(4, 58, 120, 62), QColor("#24415f"));
+  p.setBrush(Qt::NoBrush);
+  p.setPen(QPen(QColor("#e8a33a"), 5));
+  p.drawEllipse(QPointF(64, 58), 52, 52);
+  p.setPen(QPen(QColor("#d95f3b"), 5));
+  p.drawEllipse(QPointF(64, 58), 32, 32);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor("#f2e6c9"));
+  p.drawEllipse(QPointF(64, 58), 14, 14);
+  p.restore();
+  p.setPen(QPen(QColor("#9fb3c8"), 3));
+  p.drawLine(QPointF(8, 58), QPointF(120, 58));
+  p.setPen(QPen(Qt::white, 2));
+  p.setBrush(QColor("#c9ced6"));
+  const QPointF wedge[] = {{30, 18}, {98, 18}, {64, 64}};
+  p.drawPolygon(wedge, 3);
+  return QIcon(pm);
+}
+
+} // namespace
+
+MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* parent)
+    : QMainWindow(parent), options_(options), scene_(scene) {
+  setWindowTitle(tr("IndentLab"));
+  setWindowIcon(make_icon());
+
+  // Centre: field view over the plots.
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  auto* field_host = new QWidget(splitter);
+  auto* fl = new QVBoxLayout(field_host);
+  fl->setContentsMargins(0, 0, 0, 0);
+  fl->setSpacing(2);
+  banner_ = new QLabel(field_host);
+  banner_->setObjectName("banner");
+  banner_->setWordWrap(true);
+  banner_->setStyleSheet("QLabel { background: #fbe3e4; color: #8a1f24; padding: 4px; }");
+  banner_->hide();
+  fl->addWidget(banner_);
+  build_field_bar(field_host);
+  view_ = new FieldView(field_host);
+  fl->addWidget(view_, 1);
+  // Time slider, then the speed readout, under the view.
+  auto* under = new QWidget(field_host);
+  auto* ul = new QHBoxLayout(under);
+  ul->setContentsMargins(4, 0, 4, 0);
+  slider_ = new QSlider(Qt::Horizontal, under);
+  slider_->setObjectName("time_slider");
+  slider_->setRange(0, 0);
+  slider_->setToolTip(tr("Scrub back through the frames of this run (Left/Right, Home/End)"));
+  slider_label_ = new QLabel(tr("t = 0"), under);
+  slider_label_->setMinimumWidth(150);
+  ul->addWidget(new QLabel(tr("Time"), under));
+  ul->addWidget(slider_, 1);
+  ul->addWidget(slider_label_);
+  fl->addWidget(under);
+  auto* readout = new QWidget(field_host);
+  auto* rl = new QHBoxLayout(readout);
+  rl->setContentsMargins(4, 0, 4, 2);
+  gauge_ = new SpeedGauge(readout);
+  gauge_->setMinimumWidth(300);
+  speed_label_ = new QLabel(readout);
+  speed_label_->setObjectName("speed_readout");
+  speed_label_->setTextFormat(Qt::RichText);
+  rl->addWidget(new QLabel(tr("Contact edge"), readout));
+  rl->addWidget(gauge_, 3);
+  rl->addWidget(speed_label_, 2);
+  fl->addWidget(readout);
+  plots_ = new PlotPanel(splitter);
+  splitter->addWidget(field_host);
+  splitter->addWidget(plots_);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 2);
+  setCentralWidget(splitter);
+
+  // Left: parameter panels.
+  panel_ = new ScenePanel;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panel_);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumWidth(300);
+  auto* dock = new QDockWidget(tr("Parameters"), this);
+  dock->setObjectName("parameters");
+  dock->setWidget(scroll);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+  build_actions();
+
+  // Status bar.
+  status_state_ = new QLabel;
+  status_step_ = new QLabel;
+  status_rate_ = new QLabel;
+  status_fps_ = new QLabel;
+  for (auto* l : {status_state_, status_step_, status_rate_, status_fps_}) statusBar()->addPermanentWidget(l);
+
+  // Wiring. Worker signals arrive queued (they are emitted on the worker thread).
+  coalesce_.setSingleShot(true);
+  coalesce_.setInterval(kCoalesceMs);
+  connect(&coalesce_, &QTimer::timeout, this, &MainWindow::take_frame);
+  connect(&controller_, &RunController::frameReady, this, &MainWindow::on_frame_ready);
+  connect(&controller_, &RunController::stateChanged, this, &MainWindow::on_state);
+  connect(&controller_, &RunController::failed, this,
+          [this](const QString& m) { show_banner(tr("Run failed: %1").arg(m)); });
+  connect(panel_, &ScenePanel::sceneChanged, this, &MainWindow::setScene);
+  connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+    live_ = v >= slider_->maximum();
+    show_index(v);
+  });
+  connect(view_, &FieldView::colourRangeChanged, this, [this](double lo, double hi) {
+    if (follow_->isChecked()) {
+      range_lo_->setText(fmt(lo));
+      range_hi_->setText(fmt(hi));
+    }
+  });
+  fps_clock_.start();
+  redraw_clock_.start();
+  connect(view_, &VtkWidget::rendered, this, [this] {
+    if (redraw_started_ns_ < 0) return;
+    const double ms = static_cast<double>(redraw_clock_.nsecsElapsed() - redraw_started_ns_) / 1e6;
+    redraw_cost_ms_ = 0.7 * redraw_cost_ms_ + 0.3 * ms;
+    redraw_started_ns_ = -1;
+  });
+
+  if (options_.use_settings) load_settings();
+  apply_view_options();
+  panel_->setScene(scene_);
+  plots_->setScene(scene_);
+  gauge_->setMaterial(scene_.material.kappa);
+  controller_.setField(static_cast<FieldKind>(field_->currentData().toInt()));
+  start_run(!options_.autostart);
+  resize(1400, 900);
+  if (options_.use_settings) restoreGeometry(QSettings().value("window/geometry").toByteArray());
+  update_status();
+}
+
+MainWindow::~MainWindow() { controller_.stop(); }
+
+void MainWindow::build_field_bar(QWidget* host) {
+  auto* bar = new QWidget(host);
+  auto* l = new QHBoxLayout(bar);
+  l->setContentsMargins(4, 0, 4, 0);
+  field_ = new QComboBox(bar);
+  field_->setObjectName("field");
+  for (const auto& f : kFields) field_->addItem(tr(f.label), static_cast<int>(f.kind));
+  field_->setCurrentIndex(field_->findData(static_cast<int>(FieldKind::SigmaYY)));
+  l->addWidget(new QLabel(tr("Field"), bar));
+  l->addWidget(field_);
+  follow_ = new QCheckBox(tr("range follows data"), bar);
+  follow_->setChecked(true);
+  range_lo_ = new QLineEdit(bar);
+  range_hi_ = new QLineEdit(bar);
+  for (auto* e : {range_lo_, range_hi_}) {
+    e->setMaximumWidth(80);
+    e->setEnabled(false);
+  }
+  l->addWidget(follow_);
+  l->addWidget(range_lo_);
+  l->addWidget(new QLabel(QStringLiteral("…"), bar));
+  l->addWidget(range_hi_);
+  mirror_ = new QCheckBox(tr("mirror"), bar);
+  punch_ = new QCheckBox(tr("punch"), bar);
+  contact_ = new QCheckBox(tr("contact"), bar);
+  fronts_ = new QCheckBox(tr("P/S fronts"), bar);
+  rayleigh_ = new QCheckBox(tr("Rayleigh point"), bar);
+  mirror_->setChecked(true);
+  punch_->setChecked(true);
+  contact_->setChecked(true);
+  fronts_->setChecked(true);
+  rayleigh_->setChecked(true);
+  l->addSpacing(12);
+  for (auto* c : {mirror_, punch_, contact_, fronts_, rayleigh_}) {
+    l->addWidget(c);
+    connect(c, &QCheckBox::toggled, this, &MainWindow::apply_view_options);
+  }
+  l->addStretch(1);
+  connect(follow_, &QCheckBox::toggled, this, [this](bool on) {
+    range_lo_->setEnabled(!on);
+    range_hi_->setEnabled(!on);
+    apply_view_options();
+  });
+  for (auto* e : {range_lo_, range_hi_}) connect(e, &QLineEdit::editingFinished, this, &MainWindow::apply_view_options);
+  connect(field_, &QComboBox::activated, this,
+          [this](int) { setField(static_cast<FieldKind>(field_->currentData().toInt())); });
+  host->layout()->addWidget(bar);
+}
+
+void MainWindow::build_actions() {
+  QToolBar* tb = addToolBar(tr("Run"));
+  tb->setObjectName("run_toolbar");
+  auto add = [&](const QString& text, QStyle::StandardPixmap icon, const QKeySequence& key, auto slot) {
+    auto* a = new QAction(style()->standardIcon(icon), text, this);
+    a->setShortcut(key);
+    a->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
+    connect(a, &QAction::triggered, this, slot);
+    tb->addAction(a);
+    addAction(a);
+    return a;
+  };
+  act_run_ = add(tr("Run"), QStyle::SP_MediaPlay, QKeySequence(Qt::Key_Space), [this] { runOrPause(); });
+  act_step_ = add(tr("Step"), QStyle::SP_MediaSkipForward, QKeySequence(Qt::Key_Period), [this] { stepOnce(); });
+  act_reset_ = add(tr("Reset"), QStyle::SP_MediaSkipBackward, QKeySequence(Qt::CTRL | Qt::Key_R), [this] { reset(); });
+  tb->addSeparator();
+  tb->addWidget(new QLabel(tr(" Steps/frame ")));
+  steps_per_frame_ = new QSpinBox;
+  steps_per_frame_->setObjectName("steps_per_frame");
+  steps_per_frame_->setRange(1, 10000);
+  steps_per_frame_->setValue(1);
+  steps_per_frame_->setToolTip(tr("Simulation speed: solver steps between frames"));
+  tb->addWidget(steps_per_frame_);
+  connect(steps_per_frame_, &QSpinBox::valueChanged, this, [this](int n) { controller_.setStepsPerFrame(n); });
+  paced_ = new QCheckBox(tr("≤ %1 frames/s").arg(RunController::max_fps));
+  paced_->setChecked(true);
+  paced_->setToolTip(tr("Pace the solver to at most %1 frames a second; off: as fast as it goes")
+                         .arg(RunController::max_fps));
+  tb->addWidget(paced_);
+  connect(paced_, &QCheckBox::toggled, this, [this](bool on) { controller_.setPaced(on); });
+  tb->addSeparator();
+  add(tr("Open run…"), QStyle::SP_DialogOpenButton, QKeySequence::Open, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open a saved run"), dialog_dir(),
+                                                   tr("IndentLab runs (*.h5);;All files (*)"));
+    if (!p.isEmpty()) openRun(p);
+  });
+  add(tr("Save run…"), QStyle::SP_DialogSaveButton, QKeySequence::Save, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Save the run (HDF5)"), dialog_dir(),
+                                                   tr("IndentLab runs (*.h5)"));
+    if (!p.isEmpty()) saveRun(p);
+  });
+  add(tr("Export view as PNG…"), QStyle::SP_DesktopIcon, QKeySequence(Qt::CTRL | Qt::Key_E), [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export the view"), dialog_dir(), tr("PNG (*.png)"));
+    if (!p.isEmpty()) exportView(p);
+  });
+  add(tr("Export plot data as CSV…"), QStyle::SP_FileIcon, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Export the plot data"), dialog_dir(), tr("CSV (*.csv)"));
+    if (!p.isEmpty()) exportPlotData(p);
+  });
+  // Keyboard-only actions.
+  auto key = [this](const QKeySequence& k, auto slot) {
+    auto* a = new QAction(this);
+    a->setShortcut(k);
+    connect(a, &QAction::triggered, this, slot);
+    addAction(a);
+  };
+  key(QKeySequence(Qt::Key_Left), [this] { slider_->setValue(slider_->value() - 1); });
+  key(QKeySequence(Qt::Key_Right), [this] { slider_->setValue(slider_->value() + 1); });
+  key(QKeySequence(Qt::Key_Home), [this] { slider_->setValue(0); });
+  key(QKeySequence(Qt::Key_End), [this] { slider_->setValue(slider_->maximum()); });
+  key(QKeySequence(Qt::Key_F), [this] { view_->resetCamera(); });
+  key(QKeySequence::Quit, [this] { close(); });
+}
+
+QString MainWindow::dialog_dir() const {
+  return options_.use_settings ? QSettings().value("dialogs/dir").toString() : QString();
+}
+
+// --- run control -----------------------------------------------------------
+
+void MainWindow::start_run(bool paused) {
+  replay_.reset();
+  history_.clear();
+  edge_t_.clear();
+  edge_X_.clear();
+  shown_ = -1;
+  live_ = true;
+  slider_->blockSignals(true);
+  slider_->setRange(0, 0);
+  slider_->blockSignals(false);
+  banner_->hide();
+  // Frames kept: a memory budget, at least 16.
+  const double frame_bytes = 4.0 * scene_.nx() * scene_.ny() + 32.0 * scene_.nx() + 256;
+  history_capacity_ = static_cast<size_t>(std::clamp(kHistoryBytes / frame_bytes, 16.0, 4000.0));
+  plots_->setScene(scene_);
+  gauge_->setMaterial(scene_.material.kappa);
+  gauge_->setSpeed(std::nullopt, reference_contact_speed(scene_));
+  speed_label_->clear();
+  setWindowTitle(tr("IndentLab — %1").arg(QString::fromStdString(scene_.name)));
+  controller_.setStepsPerFrame(steps_per_frame_->value());
+  controller_.setPaced(paced_->isChecked());
+  controller_.start(scene_, paused);
+}
+
+void MainWindow::runOrPause() {
+  switch (controller_.state()) {
+  case RunState::Running: controller_.pause(); break;
+  case RunState::Paused: controller_.resume(); break;
+  default:
+    if (replay_) scene_ = panel_->scene();
+    start_run(false);
+  }
+}
+
+void MainWindow::stepOnce() {
+  if (controller_.state() == RunState::Running) controller_.pause();
+  else if (controller_.state() != RunState::Paused) start_run(true);
+  live_ = true;
+  controller_.step(1);
+}
+
+void MainWindow::reset() {
+  if (replay_) scene_ = panel_->scene();
+  start_run(true);
+}
+
+void MainWindow::setScene(const Scene& scene) {
+  const RunState before = controller_.state();
+  scene_ = scene;
+  if (panel_->scene().name != scene.name || scene_to_json_text(panel_->scene()) != scene_to_json_text(scene))
+    panel_->setScene(scene);
+  // Restart cleanly; keep running if it ran (or had run to the end).
+  const bool run = before == RunState::Running || before == RunState::Finished;
+  start_run(!run);
+}
+
+void MainWindow::setField(FieldKind field) {
+  const int idx = field_->findData(static_cast<int>(field));
+  if (idx >= 0 && idx != field_->currentIndex()) field_->setCurrentIndex(idx);
+  controller_.setField(field);
+  if (replay_) { // recompute the replay frames' field from the snapshots
+    for (size_t k = 0; k < history_.size(); ++k) replay_fill_field(history_[k], replay_->rows[k]);
+    show_index(shown_);
+  }
+}
+
+bool MainWindow::runSteps(int steps, int timeout_ms) {
+  if (controller_.state() == RunState::Running) controller_.pause();
+  if (controller_.state() != RunState::Paused) return false;
+  live_ = true;
+  const int target = std::min(controller_.step(steps), scene_.steps());
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < timeout_ms) {
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+    const Frame* f = shownFrame();
+    if (f && f->step == target && !coalesce_.isActive()) return true;
+    if (controller_.state() == RunState::Failed) return false;
+  }
+  return false;
+}
+
+bool MainWindow::screenshot(const QString& path, int steps) {
+  if (controller_.state() != RunState::Paused) start_run(true);
+  // Let the window be laid out and the first frame (step 0) be shown.
+  auto settle = [](int ms) {
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  };
+  settle(300);
+  if (steps > 0 && !runSteps(steps)) return false;
+  settle(300);
+  const QPixmap shot = grab();
+  return !shot.isNull() && shot.save(path, "PNG");
+}
+
+bool MainWindow::waitUntilStopped(int timeout_ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < timeout_ms) {
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+    if (controller_.state() != RunState::Running && !coalesce_.isActive()) return true;
+  }
+  return false;
+}
+
+// --- frames ------------------------------------------------------------------
+
+void MainWindow::on_frame_ready() {
+  if (coalesce_.isActive()) return;
+  // Coalesce for a short time; while the solver runs, keep the redraws to a
+  // share of the time (a tenth unpaced, a half paced) so that a slow display
+  // (software OpenGL) never slows the solver much.
+  double wait = kCoalesceMs;
+  if (controller_.state() == RunState::Running) {
+    const double duty = controller_.paced() ? 2.0 : 10.0;
+    const double since = static_cast<double>(redraw_clock_.elapsed() - last_redraw_ms_);
+    wait = std::max(wait, std::min(1000.0, duty * redraw_cost_ms_ - since));
+  }
+  coalesce_.start(static_cast<int>(wait));
+}
+
+void MainWindow::take_frame() {
+  if (replay_ || !controller_.takeFrame(packet_)) return;
+  edge_t_.insert(edge_t_.end(), packet_.t.begin(), packet_.t.end());
+  edge_X_.insert(edge_X_.end(), packet_.X.begin(), packet_.X.end());
+  steps_per_second_ = packet_.steps_per_second;
+  cells_per_second_ = packet_.cell_updates_per_second;
+  total_steps_ = packet_.total_steps;
+  push_history(packet_.frame); // a copy: packet_.frame goes back to the worker
+}
+
+void MainWindow::push_history(Frame frame) {
+  if (!history_.empty() && history_.back().step == frame.step && history_.back().field == frame.field &&
+      !replay_)
+    history_.back() = std::move(frame); // the same step again (e.g. pause): replace
+  else
+    history_.push_back(std::move(frame));
+  bool dropped = false;
+  while (history_.size() > history_capacity_) {
+    history_.pop_front();
+    dropped = true;
+  }
+  const int last = static_cast<int>(history_.size()) - 1;
+  slider_->blockSignals(true);
+  slider_->setRange(0, last);
+  if (live_) slider_->setValue(last);
+  else if (dropped) slider_->setValue(std::max(0, shown_ - 1));
+  slider_->blockSignals(false);
+  if (live_) show_index(last);
+  else if (dropped) shown_ = slider_->value();
+}
+
+const Frame* MainWindow::shownFrame() const {
+  return shown_ >= 0 && shown_ < static_cast<int>(history_.size()) ? &history_[shown_] : nullptr;
+}
+
+void MainWindow::show_index(int index) {
+  if (index < 0 || index >= static_cast<int>(history_.size())) return;
+  shown_ = index;
+  const Frame& f = history_[index];
+  redraw_started_ns_ = redraw_clock_.nsecsElapsed();
+  last_redraw_ms_ = redraw_clock_.elapsed();
+  view_->showFrame(f);
+  plots_->showFrame(f);
+  // X(t) up to the frame shown.
+  const auto upto = static_cast<size_t>(
+      std::upper_bound(edge_t_.begin(), edge_t_.end(), f.t + 1e-12) - edge_t_.begin());
+  plots_->setEdgeHistory(edge_t_, edge_X_, upto);
+  update_speed(upto);
+  slider_label_->setText(tr("t = %1  (step %2)").arg(f.t, 0, 'f', 4).arg(f.step));
+  ++redraws_;
+  ++fps_count_;
+  if (fps_clock_.elapsed() >= 1000) {
+    fps_ = 1000.0 * static_cast<double>(fps_count_) / static_cast<double>(fps_clock_.restart());
+    fps_count_ = 0;
+  }
+  update_status();
+}
+
+void MainWindow::update_speed(size_t n) {
+  // alpha = dX/dt: least-squares slope over the last fifth of the time so far.
+  std::optional<double> alpha;
+  if (n >= 8) {
+    const double t_now = edge_t_[n - 1];
+    const std::vector<double> t(edge_t_.begin(), edge_t_.begin() + static_cast<long>(n));
+    const std::vector<double> X(edge_X_.begin(), edge_X_.begin() + static_cast<long>(n));
+    const double window = std::max(0.2 * t_now, 8 * scene_.dt());
+    const double a = fit_slope(t, X, t_now - window);
+    if (std::isfinite(a) && X[n - 1] > 0) alpha = a;
+  }
+  const auto ref = reference_contact_speed(scene_);
+  gauge_->setSpeed(alpha, ref);
+  const double kappa = scene_.material.kappa;
+  QString text;
+  if (alpha) {
+    const Regime r = classify_speed(*alpha, kappa);
+    text = tr("α = dX/dt = <b>%1</b> c1 &nbsp; <span style='color:%2'><b>%3</b></span>")
+               .arg(*alpha, 0, 'f', 4)
+               .arg(SpeedGauge::colour(r).name(), QString::fromUtf8(regime_detail(r)));
+  } else {
+    text = tr("α = dX/dt: —");
+  }
+  text += tr("<br>cR = %1, c2 = %2, c1 = 1").arg(analytic::rayleigh_speed(kappa), 0, 'f', 4).arg(std::sqrt(kappa), 0, 'f', 4);
+  if (ref)
+    text += tr(" &nbsp; (reference, %1: %2 c1)")
+                .arg(QString::fromStdString(reference_contact_speed_source(scene_)))
+                .arg(*ref, 0, 'f', 4);
+  speed_label_->setText(text);
+}
+
+void MainWindow::on_state(RunState state) {
+  const bool running = state == RunState::Running;
+  act_run_->setText(running ? tr("Pause") : tr("Run"));
+  act_run_->setIcon(style()->standardIcon(running ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  if (state == RunState::Failed) show_banner(tr("Run failed: %1").arg(controller_.errorMessage()));
+  update_status();
+}
+
+void MainWindow::update_status() {
+  status_state_->setText(replay_ ? tr("replay: %1").arg(QFileInfo(QString::fromStdString(replay_->path)).fileName())
+                                 : QString::fromLatin1(to_string(controller_.state())));
+  const Frame* f = shownFrame();
+  const int total = replay_ ? static_cast<int>(replay_->file.steps_done) : scene_.steps();
+  status_step_->setText(tr("step %1/%2   t = %3").arg(f ? f->step : 0).arg(total).arg(f ? f->t : 0.0, 0, 'f', 4));
+  status_rate_->setText(replay_ ? QString()
+                                : tr("solver %1 steps/s, %2 Mcell/s")
+                                      .arg(steps_per_second_, 0, 'f', 0)
+                                      .arg(cells_per_second_ / 1e6, 0, 'f', 1));
+  status_fps_->setText(tr("redraw %1/s").arg(fps_, 0, 'f', 0));
+}
+
+void MainWindow::show_banner(const QString& text) {
+  banner_->setText(text);
+  banner_->setVisible(!text.isEmpty());
+  if (!text.isEmpty()) statusBar()->showMessage(text, 10000);
+}
+
+QString MainWindow::bannerText() const { return banner_->isVisible() ? banner_->text() : QString(); }
+
+void MainWindow::apply_view_options() {
+  auto& o = view_->options();
+  o.mirror = mirror_->isChecked();
+  o.show_punch = punch_->isChecked();
+  o.show_contact = contact_->isChecked();
+  o.show_wavefronts = fronts_->isChecked();
+  o.show_rayleigh = rayleigh_->isChecked();
+  o.follow_range = follow_->isChecked();
+  if (!o.follow_range) {
+    bool ok1 = false, ok2 = false;
+    const double lo = QLocale::c().toDouble(range_lo_->text(), &ok1);
+    const double hi = QLocale::c().toDouble(range_hi_->text(), &ok2);
+    if (ok1 && ok2 && lo < hi) {
+      o.range_min = lo;
+      o.range_max = hi;
+      statusBar()->clearMessage();
+    } else {
+      statusBar()->showMessage(tr("Colour range refused: give two numbers, min < max"), 5000);
+    }
+  }
+  view_->refresh();
+}
+
+// --- files -------------------------------------------------------------------
+
+bool MainWindow::saveRun(const QString& path) {
+  try {
+    if (replay_) {
+      std::filesystem::copy_file(replay_->path, path.toStdString(),
+                                 std::filesystem::copy_options::overwrite_existing);
+    } else {
+      controller_.saveRun(path.toStdString());
+    }
+  } catch (const std::exception& e) {
+    show_banner(tr("Save failed: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  statusBar()->showMessage(tr("Run saved to %1").arg(path), 5000);
+  if (options_.use_settings) QSettings().setValue("dialogs/dir", QFileInfo(path).absolutePath());
+  return true;
+}
+
+bool MainWindow::openRun(const QString& path) {
+  Replay r;
+  Scene scene;
+  try {
+    r.path = path.toStdString();
+    r.file = read_run_file(r.path);
+    scene = scene_from_json_text(r.file.scene_json, r.path);
+    if (r.file.t.empty() || r.file.nx <= 0) throw IoError(r.path + ": the run holds no stored steps");
+  } catch (const std::exception& e) {
+    show_banner(tr("Cannot open the run: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  controller_.stop();
+  scene_ = scene;
+  panel_->setScene(scene_);
+  start_run(true); // resets the views; the paused run is replaced by the replay below
+  controller_.stop();
+  // Frames: up to the history capacity, evenly spaced over the stored steps.
+  const size_t n = r.file.t.size();
+  const size_t count = std::min(n, history_capacity_);
+  for (size_t k = 0; k < count; ++k)
+    r.rows.push_back(count == 1 ? n - 1 : static_cast<size_t>(std::llround(static_cast<double>(k * (n - 1)) / static_cast<double>(count - 1))));
+  replay_ = std::move(r);
+  const RunFile& file = replay_->file;
+  // The field: the one chosen if the file has it, else the first stored.
+  FieldKind field = static_cast<FieldKind>(field_->currentData().toInt());
+  const auto& names = file.snapshot_fields;
+  if (!names.empty() && std::find(names.begin(), names.end(), to_string(field)) == names.end()) {
+    field = field_from_string(names.front());
+    field_->setCurrentIndex(field_->findData(static_cast<int>(field)));
+  }
+  edge_t_ = file.t;
+  edge_X_ = file.X_subgrid;
+  const Punch punch(scene_);
+  const int nx = file.nx, ny = static_cast<int>(file.y.size());
+  const double h = nx > 1 ? file.x[1] - file.x[0] : scene_.grid.dx;
+  for (size_t row : replay_->rows) {
+    Frame f;
+    f.t = file.t[row];
+    f.step = static_cast<int>(std::lround(f.t / scene_.dt()));
+    f.nx = nx;
+    f.ny = ny;
+    f.h = h;
+    f.kappa = scene_.material.kappa;
+    f.field = field;
+    const auto off = static_cast<long>(row * nx);
+    f.sigma_yy.assign(file.sigma_yy.begin() + off, file.sigma_yy.begin() + off + nx);
+    f.v.assign(file.v.begin() + off, file.v.begin() + off + nx);
+    f.u.assign(file.u.begin() + off, file.u.begin() + off + nx);
+    f.face.resize(nx);
+    for (int i = 0; i < nx; ++i) f.face[i] = punch.face(file.x[i], f.t);
+    f.edge = file.X[row];
+    f.edge_subgrid = file.X_subgrid[row];
+    f.load = file.P[row];
+    f.penetration = file.p[row];
+    history_.push_back(std::move(f));
+  }
+  for (size_t k = 0; k < history_.size(); ++k) replay_fill_field(history_[k], replay_->rows[k]);
+  if (file.snapshot_t.empty())
+    show_banner(tr("This run holds no field snapshots: only the surface data is replayed "
+                   "(record snapshots with output.snapshot_interval > 0)."));
+  slider_->blockSignals(true);
+  slider_->setRange(0, static_cast<int>(history_.size()) - 1);
+  slider_->setValue(slider_->maximum());
+  slider_->blockSignals(false);
+  live_ = true;
+  show_index(slider_->maximum());
+  on_state(controller_.state());
+  if (options_.use_settings) QSettings().setValue("dialogs/dir", QFileInfo(path).absolutePath());
+  return true;
+}
+
+void MainWindow::replay_fill_field(Frame& f, size_t row) {
+  const RunFile& file = replay_->file;
+  const FieldKind field = static_cast<FieldKind>(field_->currentData().toInt());
+  const auto& names = file.snapshot_fields;
+  f.field = field;
+  f.values.assign(static_cast<size_t>(f.nx) * f.ny, 0.0f);
+  if (file.snapshot_t.empty() || std::find(names.begin(), names.end(), to_string(field)) == names.end()) return;
+  // The last snapshot at or before the stored step.
+  const double t = file.t[row];
+  auto it = std::upper_bound(file.snapshot_t.begin(), file.snapshot_t.end(), t + 1e-9);
+  if (it == file.snapshot_t.begin()) return;
+  const int index = static_cast<int>(it - file.snapshot_t.begin()) - 1;
+  try {
+    f.values = file.read_snapshot(replay_->path, to_string(field), index);
+  } catch (const std::exception& e) {
+    show_banner(QString::fromStdString(e.what()));
+  }
+}
+
+bool MainWindow::exportView(const QString& path) {
+  const QImage image = view_->grabView();
+  if (image.isNull() || !image.save(path, "PNG")) {
+    show_banner(tr("Cannot write %1").arg(path));
+    return false;
+  }
+  statusBar()->showMessage(tr("View exported to %1").arg(path), 5000);
+  return true;
+}
+
+bool MainWindow::exportPlotData(const QString& path) {
+  std::ofstream out(path.toStdString());
+  out << plots_->csv();
+  if (!out) {
+    show_banner(tr("Cannot write %1").arg(path));
+    return false;
+  }
+  statusBar()->showMessage(tr("Plot data exported to %1").arg(path), 5000);
+  return true;
+}
+
+// --- settings, closing -------------------------------------------------------
+
+void MainWindow::load_settings() {
+  QSettings s;
+  steps_per_frame_->setValue(s.value("run/steps_per_frame", 1).toInt());
+  paced_->setChecked(s.value("run/paced", true).toBool());
+  const int field = s.value("view/field", static_cast<int>(FieldKind::SigmaYY)).toInt();
+  if (const int idx = field_->findData(field); idx >= 0) field_->setCurrentIndex(idx);
+  fronts_->setChecked(s.value("view/wavefronts", true).toBool());
+  rayleigh_->setChecked(s.value("view/rayleigh", true).toBool());
+  mirror_->setChecked(s.value("view/mirror", true).toBool());
+  restoreState(s.value("window/state").toByteArray());
+}
+
+void MainWindow::save_settings() {
+  QSettings s;
+  s.setValue("run/steps_per_frame", steps_per_frame_->value());
+  s.setValue("run/paced", paced_->isChecked());
+  s.setValue("view/field", field_->currentData());
+  s.setValue("view/wavefronts", fronts_->isChecked());
+  s.setValue("view/rayleigh", rayleigh_->isChecked());
+  s.setValue("view/mirror", mirror_->isChecked());
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  coalesce_.stop();
+  controller_.stop(); // cancel flag: the worker ends within one step
+  if (options_.use_settings) save_settings();
+  event->accept();
+}
+
+} // namespace indentlab::gui

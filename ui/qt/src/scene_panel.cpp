@@ -1,0 +1,322 @@
+#include "indentlab/gui/scene_panel.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLocale>
+#include <QStackedWidget>
+#include <QVBoxLayout>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/error.hpp"
+
+namespace indentlab::gui {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+QString num(double v, int digits = 6) { return QString::number(v, 'g', digits); }
+
+} // namespace
+
+// --- NumberField ---------------------------------------------------------
+
+NumberField::NumberField(QString key, Getter get, Setter set, QWidget* parent)
+    : QLineEdit(parent), key_(std::move(key)), get_(std::move(get)), set_(std::move(set)) {
+  setObjectName(key_);
+  setAlignment(Qt::AlignRight);
+}
+
+void NumberField::load(const Scene& scene) {
+  setText(num(get_(scene)));
+  setInvalid({});
+}
+
+Scene NumberField::candidate(const Scene& scene) const {
+  bool ok = false;
+  const double v = QLocale::c().toDouble(text().trimmed(), &ok);
+  if (!ok || !std::isfinite(v))
+    throw InputError(key_.toStdString(), "'" + text().toStdString() + "' is not a number");
+  Scene c = scene;
+  set_(c, v);
+  validate(c);
+  return c;
+}
+
+void NumberField::setInvalid(const QString& message) {
+  setStyleSheet(message.isEmpty() ? QString() : QStringLiteral("QLineEdit { border: 2px solid #c8282e; }"));
+  setToolTip(message);
+}
+
+// --- ScenePanel ----------------------------------------------------------
+
+ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
+  auto* top = new QVBoxLayout(this);
+  top->setContentsMargins(4, 4, 4, 4);
+
+  auto group = [&](const QString& title) {
+    auto* g = new QGroupBox(title, this);
+    auto* form = new QFormLayout(g);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    top->addWidget(g);
+    return form;
+  };
+  auto field = [&](const char* key, NumberField::Getter get, NumberField::Setter set) {
+    auto* f = new NumberField(QString::fromLatin1(key), std::move(get), std::move(set), this);
+    fields_.push_back(f);
+    connect(f, &QLineEdit::editingFinished, this, [this, f] { on_field_edited(f); });
+    return f;
+  };
+
+  // Preset.
+  QFormLayout* pf = group(tr("Scene"));
+  preset_ = new QComboBox(this);
+  preset_->setObjectName("preset");
+  for (const auto& n : preset_names()) preset_->addItem(QString::fromStdString(n));
+  preset_->addItem(tr("custom"));
+  pf->addRow(tr("Preset"), preset_);
+  connect(preset_, &QComboBox::activated, this, &ScenePanel::on_preset);
+
+  // Punch.
+  QFormLayout* punch = group(tr("Punch"));
+  shape_ = new QComboBox(this);
+  shape_->setObjectName("punch.shape");
+  shape_->addItem(tr("wedge"), static_cast<int>(PunchShape::Wedge));
+  shape_->addItem(tr("parabola"), static_cast<int>(PunchShape::Parabola));
+  shape_->addItem(tr("power law h = k xⁿ"), static_cast<int>(PunchShape::Power));
+  shape_->addItem(tr("profile table"), static_cast<int>(PunchShape::Profile));
+  punch->addRow(tr("Shape"), shape_);
+  shape_stack_ = new QStackedWidget(this);
+  {
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->setContentsMargins(0, 0, 0, 0);
+    add_field(f, tr("θ (degrees)"),
+              field("punch.theta_deg", [](const Scene& s) { return std::atan(s.punch.tan_theta) / kDeg; },
+                    [](Scene& s, double deg) { s.punch.tan_theta = std::tan(deg * kDeg); }));
+    tan_label_ = new QLabel;
+    f->addRow(tr("tan θ"), tan_label_);
+    shape_stack_->addWidget(w);
+  }
+  {
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->setContentsMargins(0, 0, 0, 0);
+    add_field(f, tr("b d"), field("punch.b", [](const Scene& s) { return s.punch.b; },
+                                  [](Scene& s, double v) { s.punch.b = v; }),
+              tr("f = p − b x²"));
+    shape_stack_->addWidget(w);
+  }
+  {
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->setContentsMargins(0, 0, 0, 0);
+    add_field(f, tr("k"), field("punch.k", [](const Scene& s) { return s.punch.k; },
+                                [](Scene& s, double v) { s.punch.k = v; }));
+    add_field(f, tr("n"), field("punch.n", [](const Scene& s) { return s.punch.n; },
+                                [](Scene& s, double v) { s.punch.n = v; }));
+    shape_stack_->addWidget(w);
+  }
+  shape_stack_->addWidget(new QLabel(tr("table from the scene file")));
+  punch->addRow(shape_stack_);
+
+  // Motion and contact.
+  QFormLayout* motion = group(tr("Motion and contact"));
+  motion_ = new QComboBox(this);
+  motion_->setObjectName("motion.kind");
+  motion_->addItem(tr("constant speed, p = V t"), static_cast<int>(MotionKind::Velocity));
+  motion_->addItem(tr("constant acceleration, p = a t²/2"), static_cast<int>(MotionKind::Acceleration));
+  motion_->addItem(tr("table (t, p)"), static_cast<int>(MotionKind::Table));
+  motion->addRow(tr("Motion"), motion_);
+  motion_stack_ = new QStackedWidget(this);
+  {
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->setContentsMargins(0, 0, 0, 0);
+    add_field(f, tr("V / c1"), field("motion.V", [](const Scene& s) { return s.motion.V; },
+                                     [](Scene& s, double v) { s.motion.V = v; }));
+    motion_stack_->addWidget(w);
+  }
+  {
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->setContentsMargins(0, 0, 0, 0);
+    add_field(f, tr("a d / c1²"), field("motion.a", [](const Scene& s) { return s.motion.a; },
+                                        [](Scene& s, double v) { s.motion.a = v; }));
+    motion_stack_->addWidget(w);
+  }
+  motion_stack_->addWidget(new QLabel(tr("table from the scene file")));
+  motion->addRow(motion_stack_);
+  contact_ = new QComboBox(this);
+  contact_->setObjectName("contact");
+  contact_->addItem(tr("smooth (σyx = 0)"), static_cast<int>(ContactKind::Smooth));
+  contact_->addItem(tr("adhesive (no slip)"), static_cast<int>(ContactKind::Adhesive));
+  motion->addRow(tr("Contact"), contact_);
+
+  // Material.
+  QFormLayout* mat = group(tr("Material"));
+  add_field(mat, tr("c2 / c1"),
+            field("material.c2_over_c1", [](const Scene& s) { return std::sqrt(s.material.kappa); },
+                  [](Scene& s, double r) { s.material.kappa = r * r; }));
+  material_label_ = new QLabel;
+  material_label_->setWordWrap(true);
+  mat->addRow(material_label_);
+
+  // Grid, time and scheme.
+  QFormLayout* grid = group(tr("Grid and time"));
+  add_field(grid, tr("dx = dy (d)"), field("grid.dx", [](const Scene& s) { return s.grid.dx; },
+                                           [](Scene& s, double v) { s.grid.dx = v; }));
+  add_field(grid, tr("c1 dt / h"), field("grid.courant", [](const Scene& s) { return s.grid.courant; },
+                                         [](Scene& s, double v) { s.grid.courant = v; }));
+  add_field(grid, tr("half-width (d)"), field("grid.width", [](const Scene& s) { return s.grid.width; },
+                                              [](Scene& s, double v) { s.grid.width = v; }));
+  add_field(grid, tr("depth (d)"), field("grid.depth", [](const Scene& s) { return s.grid.depth; },
+                                         [](Scene& s, double v) { s.grid.depth = v; }));
+  add_field(grid, tr("end time (d/c1)"), field("time.t_end", [](const Scene& s) { return s.time.t_end; },
+                                               [](Scene& s, double v) { s.time.t_end = v; }));
+  scheme_ = new QComboBox(this);
+  scheme_->setObjectName("scheme.surface");
+  scheme_->addItem(tr("sbp (second order)"), static_cast<int>(SurfaceScheme::Sbp));
+  scheme_->addItem(tr("paper (Aboudi 1977)"), static_cast<int>(SurfaceScheme::Paper));
+  grid->addRow(tr("Surface scheme"), scheme_);
+  grid_label_ = new QLabel;
+  grid_label_->setWordWrap(true);
+  grid->addRow(grid_label_);
+
+  error_label_ = new QLabel;
+  error_label_->setObjectName("scene_error");
+  error_label_->setWordWrap(true);
+  error_label_->setStyleSheet("QLabel { color: #c8282e; }");
+  top->addWidget(error_label_);
+  top->addStretch(1);
+
+  auto combo = [this](QComboBox* box, std::function<void(Scene&, int)> set) {
+    connect(box, &QComboBox::activated, this, [this, box, set](int) {
+      if (loading_) return;
+      Scene c = scene_;
+      set(c, box->currentData().toInt());
+      try_apply(c, box);
+    });
+  };
+  combo(shape_, [](Scene& s, int v) { s.punch.shape = static_cast<PunchShape>(v); });
+  combo(motion_, [](Scene& s, int v) { s.motion.kind = static_cast<MotionKind>(v); });
+  combo(contact_, [](Scene& s, int v) { s.contact = static_cast<ContactKind>(v); });
+  combo(scheme_, [](Scene& s, int v) { s.scheme.surface = static_cast<SurfaceScheme>(v); });
+
+  setScene(scene_from_preset(preset_names().front()));
+}
+
+void ScenePanel::add_field(QFormLayout* form, const QString& label, NumberField* f, const QString& unit) {
+  if (!unit.isEmpty()) f->setPlaceholderText(unit);
+  form->addRow(label, f);
+}
+
+NumberField* ScenePanel::field(const QString& key) const {
+  for (auto* f : fields_)
+    if (f->key() == key) return f;
+  return nullptr;
+}
+
+void ScenePanel::setScene(const Scene& scene) {
+  scene_ = scene;
+  load_all();
+  error_label_->clear();
+}
+
+void ScenePanel::load_all() {
+  loading_ = true;
+  for (auto* f : fields_) f->load(scene_);
+  const int p = preset_->findText(QString::fromStdString(scene_.name));
+  preset_->setCurrentIndex(p >= 0 ? p : preset_->count() - 1);
+  auto select = [](QComboBox* box, int v) { box->setCurrentIndex(std::max(0, box->findData(v))); };
+  select(shape_, static_cast<int>(scene_.punch.shape));
+  select(motion_, static_cast<int>(scene_.motion.kind));
+  select(contact_, static_cast<int>(scene_.contact));
+  select(scheme_, static_cast<int>(scene_.scheme.surface));
+  const int shape_page[] = {0, 1, 3, 2}; // Wedge, Parabola, Profile, Power
+  shape_stack_->setCurrentIndex(shape_page[static_cast<int>(scene_.punch.shape)]);
+  motion_stack_->setCurrentIndex(static_cast<int>(scene_.motion.kind));
+  loading_ = false;
+  refresh_labels();
+}
+
+void ScenePanel::refresh_labels() {
+  const double kappa = scene_.material.kappa;
+  const double nu = (1 - 2 * kappa) / (2 * (1 - kappa));
+  tan_label_->setText(num(scene_.punch.tan_theta, 6));
+  material_label_->setText(tr("κ = (c2/c1)² = %1,  Poisson's ratio ν = %2,  cR/c1 = %3\n"
+                              "allowed: 0 < c2/c1 ≤ 1/√2 (κ ≤ 1/2, λ ≥ 0)")
+                               .arg(num(kappa, 5), num(nu, 4), num(analytic::rayleigh_speed(kappa), 5)));
+  const double limit = scene_.courant_limit();
+  grid_label_->setText(tr("%1 × %2 nodes, %3 steps of dt = %4;  c1 dt/h = %5, stable up to %6 (%7).  "
+                          "Memory %8 MB.")
+                           .arg(scene_.nx())
+                           .arg(scene_.ny())
+                           .arg(scene_.steps())
+                           .arg(num(scene_.dt(), 4), num(scene_.grid.courant, 4), num(limit, 4),
+                                scene_.scheme.surface == SurfaceScheme::Paper ? tr("bound (7)")
+                                                                              : tr("SBP closure"))
+                           .arg(scene_.memory_bytes() / 1e6, 0, 'f', 1));
+}
+
+bool ScenePanel::try_apply(const Scene& candidate, QWidget* origin) {
+  try {
+    validate(candidate);
+  } catch (const Error& e) {
+    error_label_->setText(QString::fromStdString(e.what()));
+    // A combo box goes back to the scene's value; a field keeps the text, marked.
+    load_all();
+    if (auto* f = qobject_cast<NumberField*>(origin)) f->setInvalid(error_label_->text());
+    return false;
+  }
+  scene_ = candidate;
+  if (preset_->currentIndex() != preset_->count() - 1 && scene_.name.find(" (edited)") == std::string::npos)
+    scene_.name += " (edited)";
+  error_label_->clear();
+  load_all();
+  emit sceneChanged(scene_);
+  return true;
+}
+
+void ScenePanel::on_field_edited(NumberField* f) {
+  if (loading_) return;
+  Scene c;
+  try {
+    c = f->candidate(scene_);
+  } catch (const Error& e) {
+    error_label_->setText(QString::fromStdString(e.what()));
+    f->setInvalid(error_label_->text());
+    return; // refused: the scene is unchanged, the field keeps what was typed
+  }
+  // Unchanged value (e.g. focus left the field): nothing to do.
+  if (scene_to_json_text(c) == scene_to_json_text(scene_)) {
+    f->setInvalid({});
+    error_label_->clear();
+    return;
+  }
+  try_apply(c, f);
+}
+
+void ScenePanel::on_preset(int index) {
+  if (loading_ || index < 0 || index >= preset_->count() - 1) return;
+  Scene s = scene_from_preset(preset_->itemText(index).toStdString());
+  setScene(s);
+  emit sceneChanged(scene_);
+}
+
+bool ScenePanel::enter(const QString& key, const QString& text) {
+  NumberField* f = field(key);
+  if (!f) return false;
+  f->setText(text);
+  on_field_edited(f);
+  return error_label_->text().isEmpty();
+}
+
+QString ScenePanel::lastError() const { return error_label_->text(); }
+
+} // namespace indentlab::gui

@@ -1,0 +1,87 @@
+#include "indentlab/gui/speed_gauge.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QPainter>
+#include <QPainterPath>
+
+#include "indentlab/analytic.hpp"
+
+namespace indentlab::gui {
+
+SpeedGauge::SpeedGauge(QWidget* parent) : QWidget(parent) {
+  setMinimumHeight(52);
+  setMaterial(0.3);
+}
+
+QColor SpeedGauge::colour(Regime regime) {
+  switch (regime) {
+  case Regime::SubRayleigh: return {30, 130, 60};
+  case Regime::TransonicRayleighShear: return {220, 150, 20};
+  case Regime::TransonicShearDilatational: return {225, 95, 20};
+  case Regime::Supersonic: return {200, 30, 40};
+  }
+  return Qt::black;
+}
+
+void SpeedGauge::setMaterial(double kappa) {
+  kappa_ = kappa;
+  cR_ = analytic::rayleigh_speed(kappa);
+  c2_ = std::sqrt(kappa);
+  update();
+}
+
+void SpeedGauge::setSpeed(std::optional<double> alpha, std::optional<double> reference) {
+  alpha_ = alpha;
+  reference_ = reference;
+  if (alpha_) regime_ = classify_speed(*alpha_, kappa_);
+  update();
+}
+
+void SpeedGauge::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  const double vmax = std::max({1.3, alpha_.value_or(0) * 1.1, reference_.value_or(0) * 1.1});
+  const double left = 8, right = width() - 8.0, y = height() * 0.45;
+  auto X = [&](double s) { return left + (right - left) * std::clamp(s / vmax, 0.0, 1.0); };
+  // Coloured bands of the regimes.
+  struct Band { double a, b; Regime r; };
+  const Band bands[] = {{0, cR_, Regime::SubRayleigh},
+                        {cR_, c2_, Regime::TransonicRayleighShear},
+                        {c2_, 1.0, Regime::TransonicShearDilatational},
+                        {1.0, vmax, Regime::Supersonic}};
+  for (const auto& b : bands) {
+    QColor c = colour(b.r);
+    c.setAlpha(70);
+    p.fillRect(QRectF(X(b.a), y - 6, X(b.b) - X(b.a), 12), c);
+  }
+  p.setPen(QPen(palette().color(QPalette::WindowText), 1));
+  QFont f = font();
+  f.setPointSizeF(f.pointSizeF() * 0.85);
+  p.setFont(f);
+  const struct { double s; const char* name; } marks[] = {{cR_, "cR"}, {c2_, "c2"}, {1.0, "c1"}};
+  for (const auto& m : marks) {
+    p.drawLine(QPointF(X(m.s), y - 9), QPointF(X(m.s), y + 9));
+    p.drawText(QRectF(X(m.s) - 20, y + 9, 40, 16), Qt::AlignHCenter | Qt::AlignTop, m.name);
+  }
+  if (reference_) { // reference speed: open triangle
+    QPainterPath tri;
+    const double x = X(*reference_);
+    tri.moveTo(x, y - 8);
+    tri.lineTo(x - 5, y - 17);
+    tri.lineTo(x + 5, y - 17);
+    tri.closeSubpath();
+    p.setPen(QPen(Qt::black, 1.2));
+    p.setBrush(Qt::NoBrush);
+    p.drawPath(tri);
+  }
+  if (alpha_) { // current speed: filled marker in the regime's colour
+    const double x = X(*alpha_);
+    p.setPen(QPen(Qt::black, 1));
+    p.setBrush(colour(regime_));
+    p.drawEllipse(QPointF(x, y), 6, 6);
+  }
+}
+
+} // namespace indentlab::gui
