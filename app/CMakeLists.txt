@@ -8,3 +8,14 @@ endif()
 target_link_libraries(indentlab-batch PRIVATE IndentLab::solver)
 indentlab_set_warnings(indentlab-batch)
 install(TARGETS indentlab-batch RUNTIME DESTINATION bin)
+
+if(INDENTLAB_HAVE_GUI)
+  # The visualiser (issue 3): Qt6 widgets and the VTK field view.
+  add_executable(indentlab gui_main.cpp)
+  target_link_libraries(indentlab PRIVATE IndentLab::gui)
+  indentlab_set_warnings(indentlab)
+  install(TARGETS indentlab RUNTIME DESTINATION bin)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/indentlab.desktop DESTINATION share/applications)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/indentlab.svg
+          DESTINATION share/icons/hicolor/scalable/apps)
+endif()

@@ -1,0 +1,150 @@
+// indentlab: the interactive visualiser (issue 3). Parses the command line,
+// builds the scene and starts the main window; no physics and no drawing here.
+
+#include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <QApplication>
+#include <QSurfaceFormat>
+
+#include "indentlab/error.hpp"
+#include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/vtk_widget.hpp"
+#include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: indentlab [SCENE.json | --preset NAME] [--set KEY=VALUE]... [--field NAME]
+                 [--paused] [--screenshot FILE.png [--steps N] [--size WxH]]
+
+The IndentLab visualiser: a rigid punch indenting an elastic half-space
+(J. Aboudi 1977), simulated and shown live. Dimensionless units (c1 = 1,
+lengths in d, time in d/c1, stresses in lam + 2 mu).
+
+  SCENE.json          scene file (JSON); without it and without --preset: fig2
+  --preset NAME       a built-in scene: %s
+  --set KEY=VALUE     change one scene key, dotted (repeatable), as for
+                        indentlab-batch: --set punch.tan_theta=0.2
+  --field NAME        field shown: %s
+  --paused            open the window without starting the run
+  --screenshot FILE   run --steps N steps (default: the whole run), write a
+                        PNG of the window to FILE and exit (no settings read)
+  --size WxH          window size for --screenshot (default 1500x950)
+  --help              this text
+
+Keys: Space run/pause, . step, Ctrl+R reset, Left/Right/Home/End scrub,
+F reset the view, Ctrl+S save run, Ctrl+O open run, Ctrl+E export PNG,
+Ctrl+Shift+E export CSV, Ctrl+Q quit.
+)";
+
+struct Args {
+  std::string scene_file, preset, field, screenshot;
+  std::vector<std::string> sets;
+  int steps = -1, width = 1500, height = 950;
+  bool paused = false, help = false;
+};
+
+Args parse(const std::vector<std::string>& argv) {
+  Args a;
+  auto value = [&](int& k, const std::string& opt) -> std::string {
+    if (k + 1 >= static_cast<int>(argv.size())) throw indentlab::InputError(opt, "needs a value");
+    return argv[++k];
+  };
+  for (int k = 1; k < static_cast<int>(argv.size()); ++k) {
+    const std::string arg = argv[k];
+    if (arg == "--help" || arg == "-h") a.help = true;
+    else if (arg == "--preset") a.preset = value(k, arg);
+    else if (arg == "--set") a.sets.push_back(value(k, arg));
+    else if (arg == "--field") a.field = value(k, arg);
+    else if (arg == "--paused") a.paused = true;
+    else if (arg == "--screenshot") a.screenshot = value(k, arg);
+    else if (arg == "--steps") {
+      const std::string v = value(k, arg);
+      try {
+        a.steps = std::stoi(v);
+      } catch (const std::exception&) {
+        throw indentlab::InputError(arg, "'" + v + "' is not a whole number");
+      }
+    } else if (arg == "--size") {
+      const std::string v = value(k, arg);
+      if (std::sscanf(v.c_str(), "%dx%d", &a.width, &a.height) != 2 || a.width < 200 || a.height < 200)
+        throw indentlab::InputError(arg, "'" + v + "': give WxH, at least 200x200");
+    } else if (!arg.empty() && arg[0] == '-') throw indentlab::InputError(arg, "unknown option; see --help");
+    else if (a.scene_file.empty()) a.scene_file = arg;
+    else throw indentlab::InputError(arg, "more than one scene file given");
+  }
+  if (!a.scene_file.empty() && !a.preset.empty())
+    throw indentlab::InputError("--preset", "give either a scene file or --preset, not both");
+  return a;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  using namespace indentlab;
+  // The solver's OpenMP threads should sleep between parallel regions, not
+  // spin: spinning workers take the CPU from the GUI thread and from the HDF5
+  // writes on a machine with few cores (a run can be several times slower).
+  // libgomp reads the policy when it is loaded, before main: re-execute once
+  // with it set, unless the user chose one.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "passive", 1);
+    execv("/proc/self/exe", argv);
+    // If that fails, run on with the default policy.
+  }
+  Args args;
+  Scene scene;
+  FieldKind field = FieldKind::SigmaYY;
+  try {
+    args = parse(std::vector<std::string>(argv, argv + argc));
+    if (args.help) {
+      std::printf(kUsage, join(preset_names()).c_str(), join(field_names()).c_str());
+      return 0;
+    }
+    scene = !args.scene_file.empty() ? scene_from_file(args.scene_file)
+                                     : scene_from_preset(args.preset.empty() ? "fig2" : args.preset);
+    for (const auto& s : args.sets) apply_set(scene, s);
+    validate(scene);
+    if (!args.field.empty()) field = field_from_string(args.field);
+  } catch (const Error& e) {
+    std::cerr << "indentlab: " << e.what() << "\n";
+    return 2;
+  }
+
+  // VTK needs an OpenGL 3.2 core context; set before QApplication exists.
+  QSurfaceFormat::setDefaultFormat(gui::VtkWidget::defaultFormat());
+  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("IndentLab");
+  QApplication::setApplicationName("indentlab");
+  QApplication::setApplicationVersion("0.1.0");
+
+  const bool shot = !args.screenshot.empty();
+  gui::MainWindowOptions options;
+  options.use_settings = !shot;
+  options.autostart = !shot && !args.paused;
+  gui::MainWindow window(scene, options);
+  if (!args.field.empty()) window.setField(field);
+  if (shot) window.resize(args.width, args.height);
+  window.show();
+  if (shot) {
+    const int steps = args.steps >= 0 ? args.steps : scene.steps();
+    if (!window.screenshot(QString::fromStdString(args.screenshot), steps)) {
+      std::cerr << "indentlab: screenshot failed\n";
+      return 1;
+    }
+    return 0;
+  }
+  return QApplication::exec();
+}
