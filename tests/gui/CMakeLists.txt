@@ -1,0 +1,38 @@
+# GUI tests (label gui): the main window under Xvfb. Qt's offscreen platform
+# has no QOpenGLWidget, so every test command runs through xvfb-run (the
+# CROSSCOMPILING_EMULATOR is used for discovery and for the test commands).
+find_program(INDENTLAB_XVFB_RUN xvfb-run)
+if(NOT INDENTLAB_XVFB_RUN)
+  message(WARNING "xvfb-run not found: the GUI tests are not registered")
+  return()
+endif()
+set(_xvfb ${INDENTLAB_XVFB_RUN} -a -s "-screen 0 1600x1200x24")
+
+add_executable(test_gui test_gui.cpp)
+target_link_libraries(test_gui PRIVATE IndentLab::gui GTest::gtest)
+indentlab_set_warnings(test_gui)
+set_target_properties(test_gui PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+# OMP_WAIT_POLICY=passive: as the indentlab executable runs the solver.
+gtest_discover_tests(test_gui
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)
+
+# The headless screenshot path of the executable (--screenshot).
+add_test(NAME gui.ScreenshotOption
+  COMMAND ${_xvfb} $<TARGET_FILE:indentlab> --preset fig3 --screenshot
+          ${CMAKE_CURRENT_BINARY_DIR}/screenshot_test.png --steps 40 --size 1200x800)
+set_tests_properties(gui.ScreenshotOption PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120)
+# Bad input is refused before any window opens: exit code 2, the key named.
+add_test(NAME gui.BadInputExitsTwo
+  COMMAND sh -c "$<TARGET_FILE:indentlab> --set grid.dx=5 2>&1 | grep -q grid.dx && { $<TARGET_FILE:indentlab> --set grid.dx=5 2>/dev/null; test $? -eq 2; }")
+set_tests_properties(gui.BadInputExitsTwo PROPERTIES LABELS gui)
+
+# Benchmark (not a test): solver throughput with the GUI attached against
+# run_scene headless, and the redraw rate at the default grid.
+if(INDENTLAB_BUILD_BENCHMARKS)
+  add_executable(bench_gui bench_gui.cpp)
+  target_link_libraries(bench_gui PRIVATE IndentLab::gui)
+  target_compile_definitions(bench_gui PRIVATE INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
+  add_dependencies(bench_gui indentlab-batch)
+  indentlab_set_warnings(bench_gui)
+endif()

@@ -1,0 +1,305 @@
+// GUI tests (issue 3, "done when"): run under Xvfb (xvfb-run, see CMakeLists).
+//  - the plots of the main window hold the same surface data as a batch run
+//    (indentlab::Simulation stepped directly) of the same scene;
+//  - a grab of the field view is not blank;
+//  - changing a parameter mid-run restarts without a crash or a leak;
+//  - closing the window while running exits within a second;
+//  - save, open and replay; exports; refused values.
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QLineSeries>
+#include <QSlider>
+#include <QSurfaceFormat>
+
+#include "indentlab/gui/field_view.hpp"
+#include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/plots.hpp"
+#include "indentlab/gui/scene_panel.hpp"
+#include "indentlab/gui/vtk_widget.hpp"
+#include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
+
+namespace {
+
+using namespace indentlab;
+using gui::MainWindow;
+using gui::MainWindowOptions;
+using gui::RunState;
+
+MainWindowOptions test_options() {
+  MainWindowOptions o;
+  o.use_settings = false;
+  o.autostart = false;
+  return o;
+}
+
+std::unique_ptr<MainWindow> open_window(const Scene& scene) {
+  auto w = std::make_unique<MainWindow>(scene, test_options());
+  w->resize(1280, 860);
+  w->show();
+  QElapsedTimer c;
+  c.start();
+  while (c.elapsed() < 200) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  return w;
+}
+
+void pump(int ms) {
+  QElapsedTimer c;
+  c.start();
+  while (c.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+/// Threads of this process (/proc/self/task).
+int thread_count() {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/task")) ++n;
+  return n;
+}
+
+/// Resident set size in MB.
+double rss_mb() {
+  std::ifstream in("/proc/self/statm");
+  long pages = 0, resident = 0;
+  in >> pages >> resident;
+  return static_cast<double>(resident) * 4096.0 / 1e6;
+}
+
+int count_recordings() {
+  int n = 0;
+  const std::string prefix = "indentlab-gui-" + std::to_string(QCoreApplication::applicationPid()) + "-";
+  for (const auto& e : std::filesystem::directory_iterator(QDir::tempPath().toStdString()))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) ++n;
+  return n;
+}
+
+/// x >= 0 half of a mirrored series: point i is at index nx - 1 + i.
+double series_y(const QLineSeries* s, int nx, int i) { return s->at(nx - 1 + i).y(); }
+
+TEST(Gui, PlotsHoldTheSameSurfaceDataAsABatchRun) {
+  const Scene scene = scene_from_preset("fig2");
+  auto w = open_window(scene);
+  const int steps = 40;
+  ASSERT_TRUE(w->runSteps(steps));
+  ASSERT_NE(w->shownFrame(), nullptr);
+  EXPECT_EQ(w->shownFrame()->step, steps);
+  EXPECT_EQ(w->timeSlider()->value(), w->timeSlider()->maximum()) << "the slider follows the run";
+  EXPECT_GT(w->timeSlider()->maximum(), 0);
+
+  Simulation batch(scene);
+  for (int k = 0; k < steps; ++k) batch.step();
+  const int nx = batch.nx();
+  const auto& surf = batch.surface();
+  const auto face = batch.punch_face();
+  gui::PlotPanel* plots = w->plots();
+  ASSERT_EQ(plots->displacementSeries()->count(), 2 * nx - 1);
+  ASSERT_EQ(plots->stressSeries()->count(), 2 * nx - 1);
+  double vmax = 0, smax = 0;
+  for (int i = 0; i < nx; ++i) {
+    vmax = std::max(vmax, std::abs(surf.v[i]));
+    smax = std::max(smax, std::abs(surf.sigma_yy[i]));
+  }
+  ASSERT_GT(vmax, 0);
+  ASSERT_GT(smax, 0);
+  for (int i = 0; i < nx; ++i) {
+    EXPECT_NEAR(plots->displacementSeries()->at(nx - 1 + i).x(), i * batch.h(), 1e-12);
+    EXPECT_NEAR(series_y(plots->displacementSeries(), nx, i), surf.v[i], 1e-12 * vmax) << "i = " << i;
+    EXPECT_NEAR(series_y(plots->stressSeries(), nx, i), surf.sigma_yy[i], 1e-12 * smax) << "i = " << i;
+    EXPECT_NEAR(series_y(plots->faceSeries(), nx, i), face[i], 1e-14);
+    // Mirror: v and sigma_yy are even in x.
+    EXPECT_EQ(plots->displacementSeries()->at(nx - 1 - i).y(), series_y(plots->displacementSeries(), nx, i));
+  }
+  // X(t): one sample per step, the last one the batch run's edge.
+  ASSERT_EQ(plots->edgeSeries()->count(), steps);
+  EXPECT_NEAR(plots->edgeSeries()->at(steps - 1).x(), batch.time(), 1e-12);
+  EXPECT_NEAR(plots->edgeSeries()->at(steps - 1).y(), std::max(0.0, batch.edge_subgrid()), 1e-12);
+  // The reference line alpha t of relation (19) is shown for fig2.
+  EXPECT_TRUE(plots->edgeReferenceSeries()->isVisible());
+}
+
+TEST(Gui, FieldViewGrabIsNotBlank) {
+  Scene scene = scene_from_preset("fig2");
+  auto w = open_window(scene);
+  w->setField(FieldKind::Displacement);
+  ASSERT_TRUE(w->runSteps(60));
+  pump(100);
+  const QImage image = w->fieldView()->grabView();
+  ASSERT_FALSE(image.isNull());
+  EXPECT_GE(image.width(), 200);
+  std::set<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y) | 0xff000000u);
+  EXPECT_GT(colours.size(), 100u) << "distinct colours in the field view";
+  // Opaque: the alpha of VTK's background is cleared to 1 in the blit.
+  EXPECT_EQ(qAlpha(image.pixel(image.width() / 2, image.height() / 2)), 255);
+  EXPECT_GT(w->fieldView()->renders(), 0);
+}
+
+TEST(Gui, ChangingAParameterMidRunRestartsWithoutCrashOrLeak) {
+  Scene scene = scene_from_preset("fig2");
+  scene.time.t_end = 50; // long enough to be running whenever we change it
+  auto w = open_window(scene);
+  w->controller().setPaced(false);
+  w->runOrPause();
+  pump(300);
+  ASSERT_EQ(w->controller().state(), RunState::Running);
+  // Warm up once (thread pools, caches) before taking the baseline.
+  ASSERT_TRUE(w->scenePanel()->enter("punch.theta_deg", "6"));
+  pump(300);
+  const int threads0 = thread_count();
+  const double rss0 = rss_mb();
+  for (int k = 0; k < 12; ++k) {
+    const double theta = 5.0 + 0.25 * (k % 4);
+    ASSERT_TRUE(w->scenePanel()->enter("punch.theta_deg", QString::number(theta))) << w->scenePanel()->lastError().toStdString();
+    EXPECT_EQ(w->controller().state(), RunState::Running);
+    EXPECT_NEAR(w->controller().scene().punch.tan_theta, std::tan(theta * M_PI / 180), 1e-12);
+    pump(120);
+    ASSERT_NE(w->shownFrame(), nullptr);
+    EXPECT_GT(w->shownFrame()->step, 0) << "the restarted run produces frames";
+    EXPECT_TRUE(w->bannerText().isEmpty()) << w->bannerText().toStdString();
+  }
+  pump(200);
+  EXPECT_LE(thread_count(), threads0) << "worker threads are joined";
+  EXPECT_LT(rss_mb() - rss0, 60.0) << "resident memory after 12 restarts";
+  EXPECT_LE(count_recordings(), 1) << "recordings of replaced runs are removed";
+  EXPECT_EQ(w->controller().state(), RunState::Running);
+}
+
+TEST(Gui, InvalidValuesAreRefusedAtTheField) {
+  auto w = open_window(scene_from_preset("fig2"));
+  const std::string before = scene_to_json_text(w->scenePanel()->scene());
+  EXPECT_FALSE(w->scenePanel()->enter("grid.dx", "5"));
+  EXPECT_NE(w->scenePanel()->lastError().indexOf("grid.dx"), -1) << w->scenePanel()->lastError().toStdString();
+  EXPECT_NE(w->scenePanel()->lastError().indexOf("allowed"), -1);
+  EXPECT_FALSE(w->scenePanel()->enter("material.c2_over_c1", "0.9"));
+  EXPECT_NE(w->scenePanel()->lastError().indexOf("kappa"), -1) << w->scenePanel()->lastError().toStdString();
+  EXPECT_FALSE(w->scenePanel()->enter("motion.V", "abc"));
+  EXPECT_EQ(scene_to_json_text(w->scenePanel()->scene()), before) << "a refused value leaves the scene";
+  EXPECT_FALSE(w->scenePanel()->field("grid.dx")->toolTip().isEmpty()) << "the field shows why";
+  EXPECT_TRUE(w->scenePanel()->enter("grid.dx", "0.025"));
+  EXPECT_DOUBLE_EQ(w->controller().scene().grid.dx, 0.025);
+}
+
+TEST(Gui, ClosingTheWindowWhileRunningExitsWithinASecond) {
+  Scene scene = scene_from_preset("fig2");
+  scene.grid.dx = 0.01;
+  scene.time.t_end = 100;
+  auto w = open_window(scene);
+  w->controller().setPaced(false);
+  w->runOrPause();
+  pump(500);
+  ASSERT_EQ(w->controller().state(), RunState::Running);
+  const int threads_running = thread_count();
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(w->close());
+  w.reset();
+  QApplication::processEvents();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 1.0) << "close and destroy took " << seconds << " s";
+  EXPECT_LT(thread_count(), threads_running);
+  EXPECT_EQ(count_recordings(), 0);
+}
+
+TEST(Gui, SaveOpenAndReplayARun) {
+  Scene scene = scene_from_preset("fig2");
+  scene.time.t_end = 0.5;
+  auto w = open_window(scene);
+  w->controller().setPaced(false);
+  w->runOrPause();
+  QElapsedTimer c;
+  c.start();
+  while (w->controller().state() != RunState::Finished && c.elapsed() < 30000)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  ASSERT_EQ(w->controller().state(), RunState::Finished);
+  pump(100);
+  const std::string dir = QDir::tempPath().toStdString() + "/indentlab_test_gui_" +
+                          std::to_string(QCoreApplication::applicationPid());
+  std::filesystem::create_directories(dir);
+  const QString path = QString::fromStdString(dir + "/run.h5");
+  ASSERT_TRUE(w->saveRun(path)) << w->bannerText().toStdString();
+  ASSERT_TRUE(std::filesystem::exists(path.toStdString()));
+  const Frame last = *w->shownFrame();
+
+  ASSERT_TRUE(w->openRun(path)) << w->bannerText().toStdString();
+  EXPECT_TRUE(w->replaying());
+  EXPECT_GT(w->historySize(), 10u);
+  // The end of the replay is the end of the run.
+  ASSERT_NE(w->shownFrame(), nullptr);
+  EXPECT_NEAR(w->shownFrame()->t, last.t, 1e-12);
+  ASSERT_EQ(w->shownFrame()->v.size(), last.v.size());
+  for (size_t i = 0; i < last.v.size(); ++i) EXPECT_DOUBLE_EQ(w->shownFrame()->v[i], last.v[i]);
+  // Scrub to the middle: an earlier time, a field from the snapshots.
+  w->timeSlider()->setValue(w->timeSlider()->maximum() / 2);
+  EXPECT_LT(w->shownFrame()->t, last.t);
+  w->setField(FieldKind::V);
+  bool nonzero = false;
+  for (float v : w->shownFrame()->values) nonzero = nonzero || v != 0.0f;
+  EXPECT_TRUE(nonzero) << "replayed field from the run's snapshots";
+  // Exports.
+  EXPECT_TRUE(w->exportView(QString::fromStdString(dir + "/view.png")));
+  EXPECT_TRUE(w->exportPlotData(QString::fromStdString(dir + "/plots.csv")));
+  EXPECT_GT(std::filesystem::file_size(dir + "/view.png"), 1000u);
+  std::ifstream csv(dir + "/plots.csv");
+  std::string first;
+  std::getline(csv, first);
+  EXPECT_NE(first.find("IndentLab"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Gui, FieldChangeWhilePausedShowsTheNewField) {
+  auto w = open_window(scene_from_preset("fig4"));
+  ASSERT_TRUE(w->runSteps(30));
+  w->setField(FieldKind::Curl);
+  QElapsedTimer c;
+  c.start();
+  while (w->shownFrame()->field != FieldKind::Curl && c.elapsed() < 5000)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  EXPECT_EQ(w->shownFrame()->field, FieldKind::Curl);
+  EXPECT_EQ(w->shownFrame()->step, 30);
+  EXPECT_EQ(w->controller().state(), RunState::Paused);
+}
+
+TEST(Gui, WorkerErrorsAreShown) {
+  // A scene that does not validate reaches the worker only through the
+  // controller: the message is shown and the state is Failed.
+  Scene bad = scene_from_preset("fig2");
+  bad.grid.dx = -1;
+  auto w = open_window(scene_from_preset("fig2"));
+  w->controller().start(bad);
+  QElapsedTimer c;
+  c.start();
+  while (w->controller().state() != RunState::Failed && c.elapsed() < 5000)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  EXPECT_EQ(w->controller().state(), RunState::Failed);
+  EXPECT_NE(w->controller().errorMessage().indexOf("grid.dx"), -1);
+  pump(50);
+  EXPECT_NE(w->bannerText().indexOf("grid.dx"), -1) << w->bannerText().toStdString();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  for (int k = 1; k < argc; ++k)
+    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
+  // Settings of the tests stay out of the user's configuration.
+  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_gui_config";
+  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  QSurfaceFormat::setDefaultFormat(indentlab::gui::VtkWidget::defaultFormat());
+  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QApplication app(argc, argv);
+  return RUN_ALL_TESTS();
+}
