@@ -225,6 +225,7 @@ TEST(Gui, SaveOpenAndReplayARun) {
     QApplication::processEvents(QEventLoop::AllEvents, 10);
   ASSERT_EQ(w->controller().state(), RunState::Finished);
   pump(100);
+  ASSERT_EQ(w->shownFrame()->step, scene.steps()) << "the final frame is shown once the run ends";
   const std::string dir = QDir::tempPath().toStdString() + "/indentlab_test_gui_" +
                           std::to_string(QCoreApplication::applicationPid());
   std::filesystem::create_directories(dir);

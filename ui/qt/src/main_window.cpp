@@ -548,6 +548,8 @@ void MainWindow::update_speed(size_t n) {
 
 void MainWindow::on_state(RunState state) {
   const bool running = state == RunState::Running;
+  // Out of the redraw budget's long waits: show the last frame at once.
+  if (!running && coalesce_.isActive() && coalesce_.remainingTime() > kCoalesceMs) coalesce_.start(kCoalesceMs);
   act_run_->setText(running ? tr("Pause") : tr("Run"));
   act_run_->setIcon(style()->standardIcon(running ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   if (state == RunState::Failed) show_banner(tr("Run failed: %1").arg(controller_.errorMessage()));
