@@ -209,6 +209,8 @@ TEST(Gui, ClosingTheWindowWhileRunningExitsWithinASecond) {
   QApplication::processEvents();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LT(seconds, 1.0) << "close and destroy took " << seconds << " s";
+  RecordProperty("close_seconds", std::to_string(seconds));
+  std::printf("close and destroy while running: %.3f s\n", seconds);
   EXPECT_LT(thread_count(), threads_running);
   EXPECT_EQ(count_recordings(), 0);
 }
