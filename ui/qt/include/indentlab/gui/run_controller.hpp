@@ -85,8 +85,9 @@ public:
   /// Frames published and frames taken so far in this run (tests, benchmark).
   long framesPublished() const { return frames_published_.load(); }
 
-  /// The HDF5 file of the current run: complete once finished, "" while the
-  /// run is still being written. recordingPartialPath(): while running.
+  /// The HDF5 file of the current run (a temporary file, removed with the
+  /// run): its path once the recorder has finished it, "" while it is still
+  /// being written (as "<path>.partial").
   std::string recordingPath() const;
   /// Write the run to `path` (HDF5). Stops a run still in progress (the
   /// file is then marked incomplete). Throws indentlab::IoError.
