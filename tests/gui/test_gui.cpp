@@ -166,7 +166,11 @@ TEST(Gui, ChangingAParameterMidRunRestartsWithoutCrashOrLeak) {
     ASSERT_TRUE(w->scenePanel()->enter("punch.theta_deg", QString::number(theta))) << w->scenePanel()->lastError().toStdString();
     EXPECT_EQ(w->controller().state(), RunState::Running);
     EXPECT_NEAR(w->controller().scene().punch.tan_theta, std::tan(theta * M_PI / 180), 1e-12);
-    pump(120);
+    // The restarted run shows its first frames (within the redraw budget).
+    QElapsedTimer c;
+    c.start();
+    while ((!w->shownFrame() || w->shownFrame()->step == 0) && c.elapsed() < 3000)
+      QApplication::processEvents(QEventLoop::AllEvents, 10);
     ASSERT_NE(w->shownFrame(), nullptr);
     EXPECT_GT(w->shownFrame()->step, 0) << "the restarted run produces frames";
     EXPECT_TRUE(w->bannerText().isEmpty()) << w->bannerText().toStdString();

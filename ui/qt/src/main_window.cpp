@@ -449,7 +449,7 @@ void MainWindow::on_frame_ready() {
   // share of the time (a tenth unpaced, a half paced) so that a slow display
   // (software OpenGL) never slows the solver much.
   double wait = kCoalesceMs;
-  if (controller_.state() == RunState::Running) {
+  if (controller_.state() == RunState::Running && shown_ >= 0) { // the first frame of a run at once
     const double duty = controller_.paced() ? 2.0 : 10.0;
     const double since = static_cast<double>(redraw_clock_.elapsed() - last_redraw_ms_);
     wait = std::max(wait, std::min(1000.0, duty * redraw_cost_ms_ - since));
