@@ -32,9 +32,12 @@ namespace {
 
 // Cells beyond the front c1 t + margin that the active region keeps
 // (DESIGN.md issue 5, item 4). The discrete solution ahead of the physical
-// front decays faster than exponentially; 8 cells keep it below round-off
-// for Courant numbers up to the bound (measured in test_simulation).
+// front decays faster than exponentially; 16 cells keep the difference from a
+// full-domain run at round-off (ActiveRegion.MatchesFullDomain).
 constexpr int kActiveMargin = 16;
+
+// Cells per step below which the sweep runs on one thread.
+constexpr double kParallelCells = 1.0e5;
 
 // Fit X from the gaps g1 < g2 < g3 at x1, x1 + h, x1 + 2h, assuming
 // g ~ (x - X)^q: q from collinearity of g^(1/q), clamped to [1, 3]; falls
@@ -378,7 +381,10 @@ private:
     const Real* __restrict pv = v.data();
     Real* __restrict qu = uo.data();
     Real* __restrict qv = vo.data();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && (j1 - j0) > 16)
+    // Threads only pay off above a few hundred microseconds of work a step;
+    // below, the fork/join (and spinning workers on a busy machine) cost more.
+    const bool parallel = threads > 1 && static_cast<double>(i_end) * (j1 - j0) >= kParallelCells;
+#pragma omp parallel for schedule(static) num_threads(threads) if (parallel)
     for (int j = j0; j < j1; ++j) {
       if (j == 0) {
         advance_surface_sbp();
@@ -583,7 +589,8 @@ private:
     if (!check_field) return;
     // Whole active field: rows in parallel, the report from the first bad row.
     int bad_row = -1;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : bad_row) if (threads > 1)
+    const bool parallel = threads > 1 && static_cast<double>(ia) * ja >= kParallelCells;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : bad_row) if (parallel)
     for (int j = 0; j < ja; ++j) {
       bool ok = true;
       for (int i = 0; i < ia; ++i) {
