@@ -133,7 +133,8 @@ TEST(ActiveRegion, MatchesFullDomain) {
 // Threads over rows give the same numbers as one thread.
 TEST(Threads, SameResultAsSerial) {
   Scene s;
-  s.grid.dx = 0.004; // 501 x 501: above the size where the sweep goes parallel
+  s.grid.dx = 0.004; // 501 x 501, whole grid: above the size where the sweep goes parallel
+  s.scheme.active_region = false;
   s.time.t_end = 0.2;
   s.scheme.threads = 1;
   Simulation one(s);

@@ -31,7 +31,7 @@ namespace indentlab {
 namespace {
 
 // Cells beyond the front c1 t + margin that the active region keeps
-// (DESIGN.md issue 5, item 4). The discrete solution ahead of the physical
+// (issue 5, item 4: work only where waves can have reached). The discrete solution ahead of the physical
 // front decays faster than exponentially; 16 cells keep the difference from a
 // full-domain run at round-off (ActiveRegion.MatchesFullDomain).
 constexpr int kActiveMargin = 16;
