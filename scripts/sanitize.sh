@@ -44,26 +44,29 @@ status=0
 if [ "$which" = all ] || [ "$which" = asan ]; then
   dir="$root/build-asan"
   start=$(date +%s)
+  # Set before the build: gtest discovery runs the test binaries at build time.
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINDENTLAB_SANITIZE_ADDRESS=ON \
     -DINDENTLAB_BUILD_GUI="$gui" -DINDENTLAB_BUILD_BENCHMARKS=OFF -DINDENTLAB_WERROR=OFF >/dev/null
   cmake --build "$dir" -j "$jobs"
   built=$(date +%s)
-  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1}
-  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   run_ctest "$dir" || status=1
   echo "sanitize.sh: ASan+UBSan: build $((built - start)) s, tests $(($(date +%s) - built)) s, $([ $status = 0 ] && echo passed || echo FAILED)"
 fi
 if [ "$which" = all ] || [ "$which" = tsan ]; then
   dir="$root/build-tsan"
   start=$(date +%s)
+  # Set before the build: gtest discovery runs the test binaries at build time.
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$src/scripts/tsan.supp}
   cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINDENTLAB_SANITIZE_THREAD=ON \
     -DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON -DINDENTLAB_BUILD_GUI="$gui" -DINDENTLAB_BUILD_BENCHMARKS=OFF \
     -DINDENTLAB_WERROR=OFF >/dev/null
   cmake --build "$dir" -j "$jobs"
   built=$(date +%s)
-  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
   tstatus=0
   run_ctest "$dir" || tstatus=1
+  [ "$gui" = ON ] && echo "sanitize.sh: TSan: Qt and Mesa are not instrumented; reports whose racing accesses are inside libQt6*/swrast_dri (Qt's futex-based QMutex is invisible to TSan) are not IndentLab races"
   [ "$gui" = ON ] || echo "sanitize.sh: TSan: no GUI built (GUI=$gui); the GUI worker-thread hand-off was not covered"
   echo "sanitize.sh: TSan: build $((built - start)) s, tests $(($(date +%s) - built)) s, $([ $tstatus = 0 ] && echo passed || echo FAILED)"
   [ $tstatus = 0 ] || status=1
