@@ -23,6 +23,7 @@ Scene small_scene(double kappa = 0.3) {
   s.grid.depth = 1.0;
   s.boundary.far = FarBoundary::Fixed;
   s.scheme.active_region = false;
+  s.motion.V = 1e-6; // long runs keep the punch's contact region inside the domain
   return s;
 }
 
@@ -276,6 +277,7 @@ TEST(AbsorbingBoundary, ReflectedEnergyBelowHalfAPercent) {
     s.boundary.far = far;
     s.scheme.active_region = false;
     s.time.t_end = 8.0;
+    s.motion.V = 0.001; // the punch stays inside the domain (it is not used: contact is off)
     Simulation sim(s);
     sim.disable_contact();
     const int nx = sim.nx(), ny = sim.ny();

@@ -6,6 +6,7 @@
 #include "indentlab/stability.hpp"
 
 #include "indentlab/error.hpp"
+#include "indentlab/punch.hpp"
 #include "presets.hpp"
 
 #include <nlohmann/json.hpp>
@@ -934,6 +935,21 @@ std::vector<std::string> validate(const Scene& s) {
                                          "time.t_end or a larger grid.dx");
   }
 
+  // The contact region must stay inside the computed domain (clear of the
+  // damping layer): the edge can grow up to the geometric X0(t_end).
+  {
+    const double x0 = Punch(s).geometric_edge(s.time.t_end);
+    const double layer =
+        s.boundary.far == FarBoundary::Absorbing ? s.boundary.layer_cells * s.grid.dx : 0.0;
+    const double room = s.grid.width - layer - 4.0 * s.grid.dx;
+    if (!(x0 <= room))
+      throw InputError("grid.width",
+                       "grid.width = " + fmt(s.grid.width) + ": the punch's contact region reaches x = " +
+                           fmt(x0) + " (where h(x) = p(time.t_end)); the domain must extend beyond it " +
+                           "by the damping layer and 4 cells, i.e. grid.width > " +
+                           fmt(x0 + layer + 4.0 * s.grid.dx));
+  }
+
   // Warnings.
   if (s.boundary.far == FarBoundary::Fixed) {
     // P waves (c1 = 1) leave the contact region near x = 0 at t = 0; the
@@ -949,9 +965,6 @@ std::vector<std::string> validate(const Scene& s) {
                        ": a damping layer under 10 cells thick reflects noticeably; use at "
                        "least 10 (default 30)");
   }
-  if (s.output.snapshot_interval > 0.0 && s.output.fields.empty())
-    warnings.push_back("output.snapshot_interval = " + fmt(s.output.snapshot_interval) +
-                       " but output.fields is empty: no snapshots will be written");
   return warnings;
 }
 

@@ -582,9 +582,12 @@ private:
          << "; reduce grid.courant or check the scene";
       throw RunError(os.str());
     };
+    // The surface, stress included (under the punch v and u are imposed, so
+    // a blow-up below shows in the reaction first), every step.
     for (int i = 0; i < ia; ++i) {
-      const double a = surface.v[i], b = surface.u[i];
-      if (!(std::abs(a) <= 1e6 && std::abs(b) <= 1e6)) report(i, 0, std::abs(a) <= 1e6 ? b : a);
+      const double a = surface.v[i], b = surface.u[i], c = surface.sigma_yy[i];
+      if (!(std::abs(a) <= 1e6 && std::abs(b) <= 1e6 && std::abs(c) <= 1e12))
+        report(i, 0, !(std::abs(a) <= 1e6) ? a : !(std::abs(b) <= 1e6) ? b : c);
     }
     if (!check_field) return;
     // Whole active field: rows in parallel, the report from the first bad row.

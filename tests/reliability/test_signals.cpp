@@ -43,7 +43,7 @@ namespace {
 
 /// A batch run of 16000 steps (about 10 s on one thread), surface history every step.
 std::vector<std::string> long_run_args(const fs::path& out) {
-  return {"--preset", "fig2", "--set", "grid.dx=0.005", "--set", "time.t_end=40", "--set", "scheme.threads=1",
+  return {"--preset", "fig2", "--set", "grid.dx=0.005", "--set", "time.t_end=40", "--set", "motion.V=0.004", "--set", "scheme.threads=1",
           "--set", "output.snapshot_interval=0", "--output", out.string()};
 }
 
