@@ -18,15 +18,23 @@ styles = {"paper": ("tab:red", "o"), "sbp": ("tab:blue", "s")}
 for col, scene in enumerate(scenes):
     for row, (key, label) in enumerate([("alpha_error", "contact-speed error"), ("stress_error", "stress error on [0.25X, 0.75X]")]):
         ax = axes[row][col]
+        drawn = False
         for scheme, (colour, marker) in styles.items():
             pts = [(float(r["wall_seconds"]), float(r[key]), int(r["n"])) for r in rows
                    if r["scene"] == scene and r["scheme"] == scheme and r[key] not in ("nan", "")]
             pts = [p for p in pts if p[1] == p[1] and p[1] > 0]
             if not pts:
                 continue
+            drawn = True
             ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker=marker, color=colour, label=scheme)
             for t, e, n in pts:
                 ax.annotate(f"d/{n}", (t, e), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        if not drawn:
+            ax.set_title(f"{scene}: {label}", fontsize=10)
+            ax.text(0.5, 0.5, "no reference stress\n(supersonic: alpha = alpha0 only)", ha="center",
+                    va="center", transform=ax.transAxes)
+            ax.set_axis_off()
+            continue
         if key == "alpha_error":
             ax.axhline(1e-3, color="grey", lw=0.8, ls="--")
         ax.set_title(f"{scene}: {label}", fontsize=10)

@@ -10,6 +10,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/error.hpp"
 #include "indentlab/simulation.hpp"
+#include "indentlab/stability.hpp"
 
 using namespace indentlab;
 
@@ -324,4 +325,19 @@ TEST(Energy, NeverGrowsOverLongRuns) {
     }
     EXPECT_LE((Emax - E0) / E0, 1e-10) << "kappa " << kappa;
   }
+}
+
+// The SBP closure's own Courant bound (stability.hpp): (7) where the
+// interior binds (kappa >= 0.25), lower below it; the long-run energy test
+// above runs right at it.
+TEST(Stability, SbpBoundAgainstInteriorBound) {
+  for (double kappa : {0.25, 0.3, 0.4, 0.5})
+    EXPECT_NEAR(sbp_courant_limit(kappa), interior_courant_limit(kappa), 1e-9) << kappa;
+  EXPECT_NEAR(sbp_courant_limit(0.05), 0.939140, 2e-6);
+  EXPECT_LT(sbp_courant_limit(0.1), interior_courant_limit(0.1) - 0.01);
+  Scene s;
+  s.material.kappa = 0.05;
+  EXPECT_DOUBLE_EQ(s.courant_limit(), sbp_courant_limit(0.05));
+  s.scheme.surface = SurfaceScheme::Paper;
+  EXPECT_DOUBLE_EQ(s.courant_limit(), interior_courant_limit(0.05));
 }

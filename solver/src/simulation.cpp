@@ -477,6 +477,9 @@ private:
   // The paper's closure (section 3.2) at the new level for a given edge i0,
   // by Gauss-Seidel over the surface chains, started from the values in the
   // new-level arrays. eps = dy/(2 dx) = 1/2, delta = lam/(lam+2mu).
+  // Converged when a sweep changes nothing above a few units of round-off.
+  static constexpr double kGaussSeidelTolerance = 8.0 * std::numeric_limits<Real>::epsilon();
+
   void solve_surface_paper(int i0, double p, bool adhesive) {
     const double eps = 0.5, delta = lambda;
     const int n = ia;
@@ -512,7 +515,7 @@ private:
           uo[k0 - 2] = -uo[k0];
         }
       }
-      if (change <= 1e-13 * scale) break;
+      if (change <= kGaussSeidelTolerance * scale) break;
     }
   }
 

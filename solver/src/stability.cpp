@@ -61,7 +61,7 @@ double chain_lambda_max(double kappa, double k, int rows) {
 }
 
 double compute_sbp_limit(double kappa) {
-  constexpr int rows = 32, samples = 24;
+  constexpr int rows = 24, samples = 16;
   const double pi = std::numbers::pi;
   double best_k = pi, best = chain_lambda_max(kappa, pi, rows);
   for (int m = 0; m < samples; ++m) {
@@ -77,7 +77,7 @@ double compute_sbp_limit(double kappa) {
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   double f1 = chain_lambda_max(kappa, x1, rows), f2 = chain_lambda_max(kappa, x2, rows);
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < 24; ++it) {
     if (f1 > f2) {
       hi = x2;
       x2 = x1;

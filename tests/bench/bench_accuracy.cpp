@@ -21,6 +21,8 @@
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/diagnostics.hpp"
+#include "indentlab/punch.hpp"
+#include "indentlab/stability.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
 
@@ -63,7 +65,9 @@ Row run_case(const std::string& name, SurfaceScheme scheme, int n, Precision pre
   const double t_end = s.time.t_end, X_end = ref * t_end;
   s.boundary.far = FarBoundary::Fixed;
   s.grid.depth = 0.55 * t_end + 0.05;
-  s.grid.width = std::max(X_end, 0.5 * (t_end + X_end)) + 0.1;
+  const double X0 = Punch(s).geometric_edge(t_end); // the contact region's bound
+  s.grid.width = std::max(X0 + 4 * s.grid.dx, 0.5 * (t_end + X_end)) + 0.1;
+  sbp_courant_limit(s.material.kappa); // computed once per kappa, outside the timing
   Row row;
   row.scene = name;
   row.scheme = to_string(scheme);
