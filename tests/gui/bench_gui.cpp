@@ -111,6 +111,10 @@ int main(int argc, char** argv) {
 
   Scene scene = scene_from_preset("fig2"); // the default grid: dx = d/50, 101 x 101 nodes
   scene.time.t_end = t_end;
+  // Slow enough that the contact region (X0 = V t / tan theta) stays within
+  // x <= 1, inside the domain, until t_end.
+  const double V = std::min(scene.motion.V, scene.punch.tan_theta / t_end);
+  scene.motion.V = V;
   validate(scene);
   const std::string tmp = QDir::tempPath().toStdString() + "/bench_gui_headless.h5";
 
@@ -125,7 +129,8 @@ int main(int argc, char** argv) {
   for (int r = 0; r < reps; ++r) {
     QProcess batch;
     batch.start(QStringLiteral(INDENTLAB_BATCH_EXE),
-                {"--preset", "fig2", "--set", QString("time.t_end=%1").arg(t_end), "--output",
+                {"--preset", "fig2", "--set", QString("time.t_end=%1").arg(t_end), "--set",
+                 QString("motion.V=%1").arg(V, 0, 'g', 17), "--output",
                  QString::fromStdString(tmp), "--summary", "-", "--quiet"});
     if (!batch.waitForFinished(600000) || batch.exitCode() != 0) {
       std::fprintf(stderr, "bench_gui: indentlab-batch failed\n");

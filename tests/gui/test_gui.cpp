@@ -151,6 +151,7 @@ TEST(Gui, FieldViewGrabIsNotBlank) {
 TEST(Gui, ChangingAParameterMidRunRestartsWithoutCrashOrLeak) {
   Scene scene = scene_from_preset("fig2");
   scene.time.t_end = 50; // long enough to be running whenever we change it
+  scene.motion.V = 0.001; // slow, so that the contact region stays inside the domain
   auto w = open_window(scene);
   w->controller().setPaced(false);
   w->runOrPause();
@@ -201,6 +202,7 @@ TEST(Gui, ClosingTheWindowWhileRunningExitsWithinASecond) {
   Scene scene = scene_from_preset("fig2");
   scene.grid.dx = 0.01;
   scene.time.t_end = 100;
+  scene.motion.V = 0.001; // slow, so that the contact region stays inside the domain
   auto w = open_window(scene);
   w->controller().setPaced(false);
   w->runOrPause();
