@@ -58,7 +58,9 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   dir="$root/build-tsan"
   start=$(date +%s)
   # Set before the build: gtest discovery runs the test binaries at build time.
-  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:suppressions=$src/scripts/tsan.supp}
+  # Qt and Mesa are not instrumented: ignore accesses made inside them (their
+  # own locking is invisible to TSan); races touching IndentLab code remain.
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$src/scripts/tsan.supp}
   cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINDENTLAB_SANITIZE_THREAD=ON \
     -DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON -DINDENTLAB_BUILD_GUI="$gui" -DINDENTLAB_BUILD_BENCHMARKS=OFF \
     -DINDENTLAB_WERROR=OFF >/dev/null
