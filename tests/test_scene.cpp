@@ -715,3 +715,20 @@ TEST(ScenePresets, EmbeddedTextMatchesResourceFiles) {
   EXPECT_EQ(files, indentlab::preset_names().size());
 }
 #endif
+
+// The damping layer acts on the contact solution once waves reach it: a
+// warning says so; the presets (waves still inside at t_end) have none.
+TEST(SceneWarnings, AbsorbingLayerWithinReachIsWarned) {
+  for (const auto& name : indentlab::preset_names())
+    EXPECT_TRUE(indentlab::validate(indentlab::scene_from_preset(name)).empty()) << name;
+  indentlab::Scene s = indentlab::scene_from_preset("fig2");
+  s.grid.dx = 0.005;
+  s.grid.width = 0.6;
+  s.grid.depth = 0.5;
+  const auto warnings = indentlab::validate(s);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("quasi-static"), std::string::npos) << warnings[0];
+  s.boundary.far = indentlab::FarBoundary::Fixed;
+  ASSERT_EQ(indentlab::validate(s).size(), 1u);
+  EXPECT_NE(indentlab::validate(s)[0].find("reflections"), std::string::npos);
+}
