@@ -967,8 +967,9 @@ std::vector<std::string> validate(const Scene& s) {
                          "least 10 (default 30)");
     // The layer damps every motion, also the slowly growing deformation behind
     // the wavefronts, not only the waves: once P waves reach it, it acts on
-    // the contact solution (measured: alpha off by 1.4 % to 14 % in a 0.6 x 0.5
-    // domain at d/200, thicker layers worse; nothing when it is out of reach).
+    // the contact solution. Measured, fig2 at d/200 in a 0.45 x 0.35 interior:
+    // alpha off by 43 % with clamped edges there, 17 %, 6.5 %, 2.7 % with
+    // layers of 0.075, 0.15, 0.225 d outside it; nothing while out of reach.
     const double layer = s.boundary.layer_cells * s.grid.dx;
     const double reach = std::min(s.grid.width, s.grid.depth) - layer;
     if (s.time.t_end > reach)
