@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <set>
 #include <string>
 
@@ -296,6 +297,62 @@ TEST(Gui, WorkerErrorsAreShown) {
   EXPECT_NE(w->controller().errorMessage().indexOf("grid.dx"), -1);
   pump(50);
   EXPECT_NE(w->bannerText().indexOf("grid.dx"), -1) << w->bannerText().toStdString();
+}
+
+
+// GUI soak (issue 6, item 6): a few hundred random parameter changes (valid
+// and invalid), runs, pauses, single steps, resets and field changes, then a
+// close while running. No crash, no deadlock (each action returns), no failed
+// run, worker threads joined; under ASan (scripts/sanitize.sh asan with
+// GUI=ON) also no leak or memory error.
+TEST(Gui, SoakRandomActionsThenCloseWhileRunning) {
+  Scene scene = scene_from_preset("fig2");
+  scene.grid.dx = 0.025;
+  scene.time.t_end = 20;
+  scene.motion.V = 0.004; // X0(t_end) = 0.8: inside the domain
+  scene.output.snapshot_interval = 0;
+  auto w = open_window(scene);
+  w->controller().setPaced(false);
+  const int threads0 = thread_count();
+  std::mt19937 rng(20261213);
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  auto real = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  const FieldKind fields[] = {FieldKind::U, FieldKind::V, FieldKind::Speed, FieldKind::Divergence,
+                              FieldKind::Curl, FieldKind::SigmaYY, FieldKind::MaxShear};
+  int refused = 0, accepted = 0;
+  for (int k = 0; k < 300; ++k) {
+    switch (pick(8)) {
+    case 0: (w->scenePanel()->enter("punch.theta_deg", QString::number(real(4.0, 12.0))) ? accepted : refused)++; break;
+    case 1: (w->scenePanel()->enter("motion.V", QString::number(real(0.0005, 0.004))) ? accepted : refused)++; break;
+    case 2: (w->scenePanel()->enter("grid.dx", QString::number(0.02 + 0.005 * pick(3))) ? accepted : refused)++; break;
+    case 3: {
+      const char* bad[] = {"-5", "abc", "95", "0", "nan", "1e999", ""};
+      const char* keys[] = {"punch.theta_deg", "motion.V", "grid.dx"};
+      EXPECT_FALSE(w->scenePanel()->enter(keys[pick(3)], bad[pick(7)]));
+      ++refused;
+      break;
+    }
+    case 4: w->runOrPause(); break;
+    case 5: w->stepOnce(); break;
+    case 6: w->reset(); break;
+    default: w->setField(fields[pick(7)]); break;
+    }
+    pump(pick(25));
+    ASSERT_NE(w->controller().state(), RunState::Failed) << "action " << k << ": "
+                                                           << w->controller().errorMessage().toStdString();
+  }
+  EXPECT_GT(accepted, 20);
+  EXPECT_GT(refused, 20);
+  if (w->controller().state() != RunState::Running) w->runOrPause();
+  pump(200);
+  ASSERT_EQ(w->controller().state(), RunState::Running);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(w->close());
+  w.reset();
+  QApplication::processEvents();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  pump(100);
+  EXPECT_LE(thread_count(), threads0) << "worker threads are joined";
 }
 
 } // namespace
