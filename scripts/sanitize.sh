@@ -47,6 +47,8 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   # Set before the build: gtest discovery runs the test binaries at build time.
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  # Leaks inside system libraries only (lsan.supp: libdbus, seen with the GUI).
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$src/scripts/lsan.supp}
   cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINDENTLAB_SANITIZE_ADDRESS=ON \
     -DINDENTLAB_BUILD_GUI="$gui" -DINDENTLAB_BUILD_BENCHMARKS=OFF -DINDENTLAB_WERROR=OFF >/dev/null
   cmake --build "$dir" -j "$jobs"

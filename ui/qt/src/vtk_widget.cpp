@@ -41,6 +41,10 @@ VtkWidget::VtkWidget(QWidget* parent) : QOpenGLWidget(parent) {
 vtkGenericOpenGLRenderWindow* VtkWidget::renderWindow() const { return window_; }
 
 VtkWidget::~VtkWidget() {
+  // The context outlives this destructor's body (QOpenGLWidget destroys it):
+  // drop the aboutToBeDestroyed connection first, or its lambda would call
+  // into a half-destroyed VtkWidget.
+  if (context()) disconnect(context(), nullptr, this, nullptr);
   makeCurrent();
   cleanup();
   doneCurrent();
