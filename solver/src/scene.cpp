@@ -439,8 +439,11 @@ public:
       if (!frames_.empty() && parsed.is_string()) {
         Frame& f = frames_.back();
         const auto& k = parsed.get_ref<const std::string&>();
-        if (std::find(f.keys.begin(), f.keys.end(), k) != f.keys.end())
-          throw InputError(sanitize(f.name.empty() ? k : f.name + "." + k), "duplicate key");
+        if (std::find(f.keys.begin(), f.keys.end(), k) != f.keys.end()) {
+          // An empty key is named as it is written, "", so that the message names it.
+          const std::string shown = k.empty() ? std::string("\"\"") : k;
+          throw InputError(sanitize(f.name.empty() ? shown : f.name + "." + shown), "duplicate key");
+        }
         f.keys.push_back(k);
         f.last_key = k;
       }
