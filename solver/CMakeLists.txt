@@ -1,4 +1,4 @@
-# solver/: the numerical core (DESIGN.md sections 1-4). No Qt, no VTK.
+# solver/: the numerical core (docs/method.md sections 1-4). No Qt, no VTK.
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedScenes.cmake)
 indentlab_embed_scenes(${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
                        ${PROJECT_SOURCE_DIR}/resources/scenes)

@@ -1,5 +1,5 @@
 /// @file test_analytic.cpp
-/// Tests of the analytic references (DESIGN.md sections 2 and 4): relation (19)
+/// Tests of the analytic references (docs/method.md sections 2 and 4): relation (19)
 /// against reference/alpha_rt.csv, the Rayleigh speed, relation (P) for Fig. 7,
 /// the Hertz limit, the rationalised R(-m^2), and input validation.
 
@@ -250,7 +250,7 @@ TEST(Analytic, WedgeStress) {
   EXPECT_DOUBLE_EQ(an::wedge_stress(kappa, tan_theta, alpha, -0.1, t),
                    an::wedge_stress(kappa, tan_theta, alpha, 0.1, t));
   EXPECT_EQ(an::wedge_stress(kappa, tan_theta, alpha, 0.0, t), -std::numeric_limits<double>::infinity());
-  // Total load P = -2 Int_0^X sigma dx = pi A alpha t (DESIGN.md section 4); with
+  // Total load P = -2 Int_0^X sigma dx = pi A alpha t (docs/method.md section 4); with
   // x = X / cosh(w): Int_0^X arccosh(X/x) dx = X Int_0^inf w sinh(w)/cosh(w)^2 dw.
   double load = 0.0;
   const int n = 20000;

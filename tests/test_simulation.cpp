@@ -1,6 +1,6 @@
 // Unit tests of the time stepper: operator symmetry (summation by parts),
 // discrete energy, symmetry at x = 0, active region, threads and precision,
-// the contact conditions (a) and (b) of DESIGN.md section 1.
+// the contact conditions (a) and (b) of docs/method.md section 1.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Validation against the analytic references of DESIGN.md section 4, and
+// Validation against the analytic references of docs/method.md section 4, and
 // convergence orders measured at three resolutions (label: slow).
 
 #include <gtest/gtest.h>
@@ -24,7 +24,7 @@ Scene fig2(double dx, SurfaceScheme scheme) {
 }
 
 // RMS error of the contact stress on the window [0.25 X, 0.75 X] against
-// (18), in units of A (DESIGN.md section 4: the tip singularity is excluded).
+// (18), in units of A (docs/method.md section 4: the tip singularity is excluded).
 double window_stress_error(double dx, SurfaceScheme scheme) {
   const Scene s = fig2(dx, scheme);
   Simulation sim(s);
@@ -84,7 +84,7 @@ TEST(Convergence, ContactStressOrder) {
 }
 
 // Fig. 2: the contact speed converges to relation (19). The paper's scheme:
-// first order (about 1 % low at d/50, DESIGN.md section 3); SBP with the
+// first order (about 1 % low at d/50, docs/method.md section 3); SBP with the
 // sub-grid edge: within 0.1 % from d/100 on.
 TEST(Convergence, SubsonicContactSpeed) {
   const double ref = *analytic::wedge_alpha(0.3, 0.1, 0.0273861);
@@ -112,7 +112,7 @@ TEST(Convergence, SupersonicContactSpeed) {
   }
 }
 
-// Fig. 3, transonic: no closed form; converged value 0.72626 (DESIGN.md 4).
+// Fig. 3, transonic: no closed form; converged value 0.72626 (docs/method.md 4).
 TEST(Convergence, TransonicContactSpeed) {
   Scene s = scene_from_preset("fig3");
   s.output.snapshot_interval = 0;

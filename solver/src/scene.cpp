@@ -1,6 +1,6 @@
 /// @file scene.cpp
 /// Scene description: JSON reading and writing, dotted --set assignments and
-/// range validation (DESIGN.md sections 1-3; units of section 2).
+/// range validation (docs/method.md sections 1-3; units of section 2).
 
 #include "indentlab/scene.hpp"
 #include "indentlab/stability.hpp"

@@ -1,4 +1,4 @@
-// Time stepping of the half-space (DESIGN.md sections 3 and 4).
+// Time stepping of the half-space (docs/method.md sections 3 and 4).
 //
 // Dimensionless form (section 2, c1 = 1, rho = 1, lam + 2 mu = 1):
 //   u_tt = u_xx + kappa u_yy + (1 - kappa) v_xy
@@ -421,7 +421,7 @@ private:
     }
   }
 
-  // Half-cell summation-by-parts row (DESIGN.md section 4, "what a probe
+  // Half-cell summation-by-parts row (docs/method.md section 4, "what a probe
   // found"), traction-free natural conditions; Dx centred, Dxx 3-point:
   //  u0_tt = Dxx u0 + (2/h)[k (u1-u0)/h + k (Dx v0 + Dx v1)/2] + lam Dx(v1-v0)/h
   //  v0_tt = k Dxx v0 + (2/h)[(v1-v0)/h + lam (Dx u0 + Dx u1)/2] + k Dx(u1-u0)/h

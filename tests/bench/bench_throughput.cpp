@@ -23,7 +23,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// The interior scheme of DESIGN.md section 3.1, fused u/v update, nothing else.
+// The interior scheme of docs/method.md section 3.1, fused u/v update, nothing else.
 template <typename Real>
 double bare_stencil(int nx, int ny, int steps, int threads, double kappa, double courant) {
   const int S = nx + 2;

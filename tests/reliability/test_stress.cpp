@@ -111,7 +111,7 @@ void run_case(const Scene& s, Stats& stats) {
       ASSERT_EQ(surf.sigma_yy[static_cast<size_t>(e + 1)], 0.0) << "step " << n;
     }
     // Energy below the work done (trapezoidal in the load; the SBP stress
-    // refers to the previous level, DESIGN.md section 4).
+    // refers to the previous level, docs/method.md section 4).
     work += 0.25 * (P + P_prev) * (p - p_prev);
     p_prev = p;
     P_prev = P;

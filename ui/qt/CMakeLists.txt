@@ -1,4 +1,4 @@
-# ui/qt/: the Qt6 widgets on top of the VTK scene (DESIGN.md section 5): the
+# ui/qt/: the Qt6 widgets on top of the VTK scene (docs/method.md section 5): the
 # run controller (worker thread), the field view (QOpenGLWidget hosting a
 # vtkGenericOpenGLRenderWindow; VTK's own Qt module is Qt5 on Debian and is
 # never used), the plots, the parameter panels and the main window.

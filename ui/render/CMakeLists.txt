@@ -1,5 +1,5 @@
 # ui/render/: the VTK scene of the half-space (no Qt), shared by the GUI's
-# field view and the headless frame exporter (DESIGN.md section 5), and the
+# field view and the headless frame exporter (docs/method.md section 5), and the
 # offscreen renderer (OSMesa / EGL, issue 4).
 find_path(INDENTLAB_OSMESA_INCLUDE_DIR GL/osmesa.h)
 find_library(INDENTLAB_OSMESA_LIBRARY NAMES OSMesa)

@@ -1,6 +1,6 @@
 #pragma once
 /// @file analytic.hpp
-/// Analytic references of DESIGN.md section 4, in the dimensionless units of
+/// Analytic references of docs/method.md section 4, in the dimensionless units of
 /// section 2 (c1 = 1, lengths in d, time in d/c1, stresses in lam + 2 mu).
 /// kappa = (c2/c1)^2 in (0, 1/2].
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file diagnostics.hpp
 /// Contact-edge speed fits, regimes and the analytic reference that applies
-/// to a scene (DESIGN.md sections 2 and 4).
+/// to a scene (docs/method.md sections 2 and 4).
 
 #include <optional>
 #include <string>

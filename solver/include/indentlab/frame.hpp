@@ -1,6 +1,6 @@
 #pragma once
 /// @file frame.hpp
-/// A frame: the plain arrays that leave the solver for drawing (DESIGN.md
+/// A frame: the plain arrays that leave the solver for drawing (docs/method.md
 /// section 5: scene -> solver -> frame -> drawing). Only the one field shown
 /// plus the surface data; no Qt, no VTK. Owned by value; copied or swapped
 /// under the hand-off lock.

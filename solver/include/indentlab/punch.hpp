@@ -1,6 +1,6 @@
 #pragma once
 /// @file punch.hpp
-/// Punch face f(x,t) = p(t) - h(|x|) (DESIGN.md section 1): the profile h
+/// Punch face f(x,t) = p(t) - h(|x|) (docs/method.md section 1): the profile h
 /// (wedge, parabola, power law, table) and the penetration history p(t)
 /// (constant velocity, constant acceleration, table). Tables are
 /// interpolated by monotone piecewise-cubic Hermite (Fritsch-Carlson), so h

@@ -1,7 +1,7 @@
 #pragma once
 /// @file runner.hpp
 /// A headless run of a scene: steps the Simulation, records the time series
-/// (DESIGN.md section 4 diagnostics), writes the HDF5 run file, and makes the
+/// (docs/method.md section 4 diagnostics), writes the HDF5 run file, and makes the
 /// summary. Used by indentlab-batch and by the GUI's worker thread.
 
 #include <atomic>

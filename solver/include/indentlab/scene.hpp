@@ -1,9 +1,9 @@
 #pragma once
 /// @file scene.hpp
 /// Scene description: material, punch, motion, contact, grid, time, scheme,
-/// boundaries and output (DESIGN.md sections 1-3). A scene is read from
+/// boundaries and output (docs/method.md sections 1-3). A scene is read from
 /// JSON, edited by dotted `--set` keys, and validated before any run.
-/// All quantities are dimensionless (DESIGN.md section 2: lengths in d,
+/// All quantities are dimensionless (docs/method.md section 2: lengths in d,
 /// time in d/c1, velocities over c1, stresses in lam + 2 mu).
 
 #include <string>
@@ -124,7 +124,7 @@ std::string scene_to_json_text(const Scene& s, int indent = 2);
 /// Throws InputError naming the key.
 void apply_set(Scene& s, const std::string& assignment);
 
-/// Range checks of every value (DESIGN.md sections 1-3). Throws InputError
+/// Range checks of every value (docs/method.md sections 1-3). Throws InputError
 /// with the key, the value and the allowed range. Returns warnings (for
 /// example: a far-boundary reflection can reach the surface region before
 /// t_end) for the caller to print.

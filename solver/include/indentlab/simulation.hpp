@@ -1,6 +1,6 @@
 #pragma once
 /// @file simulation.hpp
-/// The time stepper of DESIGN.md section 3 (and the second-order closure of
+/// The time stepper of docs/method.md section 3 (and the second-order closure of
 /// section 4), on the half domain x >= 0 with the symmetry of section 3.3.
 ///
 /// Grid: nodes x_i = i h (i = 0..nx-1), y_j = j h (j = 0..ny-1), j = 0 is the
@@ -70,7 +70,7 @@ public:
 
   /// Contact edge on the grid: x of the last node in contact (d); -1 if none.
   double edge_grid() const;
-  /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (DESIGN.md 4).
+  /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (docs/method.md 4).
   double edge_subgrid() const;
   int edge_index() const; ///< index of the last node in contact, -1 if none
   /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d.

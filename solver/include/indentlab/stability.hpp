@@ -1,6 +1,6 @@
 #pragma once
 /// @file stability.hpp
-/// Time-step bounds of the explicit scheme (DESIGN.md section 3.1, bound (7),
+/// Time-step bounds of the explicit scheme (docs/method.md section 3.1, bound (7),
 /// and the half-cell surface row of section 4).
 
 namespace indentlab {

@@ -1,4 +1,4 @@
-// FieldScene: the VTK scene of the half-space (DESIGN.md section 5). No Qt.
+// FieldScene: the VTK scene of the half-space (docs/method.md section 5). No Qt.
 //
 // World coordinates: x across (d), world Y = -depth (d), so the solid lies
 // below the surface Y = 0 on screen and the punch above it. The field is an
@@ -45,7 +45,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// Parity of a field under x -> -x (u odd, v even; DESIGN.md section 3.3).
+/// Parity of a field under x -> -x (u odd, v even; docs/method.md section 3.3).
 bool field_is_odd(FieldKind k) {
   return k == FieldKind::U || k == FieldKind::SigmaXY || k == FieldKind::Curl;
 }

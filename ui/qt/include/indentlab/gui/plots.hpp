@@ -1,7 +1,7 @@
 #pragma once
 /// @file plots.hpp
 /// Live plots (Qt Charts, issue 3 item 3): sigma_yy(x,0,t); surface v(x,0,t)
-/// with the punch face f(x,t); X(t) with the reference alpha t of DESIGN.md
+/// with the punch face f(x,t); X(t) with the reference alpha t of docs/method.md
 /// section 4 where one applies and the geometric alpha0 line X0(t).
 /// Surface curves are drawn mirrored to x < 0 (sigma_yy, v even in x).
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file speed_gauge.hpp
 /// Readout of the contact-edge speed alpha = dX/dt against cR, c2 and c1
-/// (DESIGN.md section 2): a scale with the three speeds marked and the
+/// (docs/method.md section 2): a scale with the three speeds marked and the
 /// current speed as a marker coloured by its regime.
 
 #include <optional>

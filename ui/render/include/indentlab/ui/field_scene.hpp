@@ -1,6 +1,6 @@
 #pragma once
 /// @file field_scene.hpp
-/// The VTK scene of the half-space (DESIGN.md section 5): one module, no Qt,
+/// The VTK scene of the half-space (docs/method.md section 5): one module, no Qt,
 /// used by the GUI's field view and by the headless frame exporter alike.
 /// VTK types stay behind the implementation (F3D's _impl pattern).
 
