@@ -154,7 +154,7 @@ RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) cons
   if (s.punch.shape == PunchShape::Wedge && s.motion.kind == MotionKind::Velocity &&
       s.contact == ContactKind::Smooth &&
       analytic::wedge_alpha(s.material.kappa, s.punch.tan_theta, s.motion.V)) {
-    // Subsonic wedge: P = pi A alpha t (docs/method.md section 4, invariants).
+    // Subsonic wedge: P = pi A alpha t (docs/method.md section 4.2).
     const double A = analytic::wedge_stress_amplitude(s.material.kappa, s.punch.tan_theta);
     r.contact_speed_load = fit_slope(t_, P_, t_from) / (std::numbers::pi * A);
   }

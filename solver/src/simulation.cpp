@@ -421,8 +421,8 @@ private:
     }
   }
 
-  // Half-cell summation-by-parts row (docs/method.md section 4, "what a probe
-  // found"), traction-free natural conditions; Dx centred, Dxx 3-point:
+  // Half-cell summation-by-parts row (docs/method.md section 4.3), with
+  // traction-free natural conditions; Dx centred, Dxx 3-point:
   //  u0_tt = Dxx u0 + (2/h)[k (u1-u0)/h + k (Dx v0 + Dx v1)/2] + lam Dx(v1-v0)/h
   //  v0_tt = k Dxx v0 + (2/h)[(v1-v0)/h + lam (Dx u0 + Dx u1)/2] + k Dx(u1-u0)/h
   void advance_surface_sbp() {

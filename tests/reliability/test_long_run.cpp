@@ -2,7 +2,7 @@
 // closure and contact type, absorbing far boundaries, Courant number 0.95 of
 // the bound. The punch is pressed in (table motion) and then held, so that
 // after the transient nothing drives the solution: a slowly growing mode
-// (docs/method.md section 4 warns of a period-four surface mode growing 0.7 % a
+// (docs/method.md section 4.7 warns of a period-four surface mode growing 0.7 % a
 // step in a ghost-row closure) would show as growth of the energy or of the
 // surface displacement late in the run. Label slow.
 

@@ -70,7 +70,7 @@ public:
 
   /// Contact edge on the grid: x of the last node in contact (d); -1 if none.
   double edge_grid() const;
-  /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (docs/method.md 4).
+  /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (docs/method.md 4.5).
   double edge_subgrid() const;
   int edge_index() const; ///< index of the last node in contact, -1 if none
   /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d.
