@@ -24,3 +24,17 @@ indentlab_set_warnings(test_render_glfirst)
 gtest_discover_tests(test_render_glfirst
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
+
+# The chart module (ui/render chart.hpp): SVG parsed by python3's XML parser,
+# PNG drawn offscreen and compared with the SVG's geometry.
+find_package(Python3 COMPONENTS Interpreter)
+add_executable(test_chart test_chart.cpp)
+indentlab_use_offscreen(test_chart)
+target_link_libraries(test_chart PRIVATE IndentLab::solver GTest::gtest_main)
+target_compile_definitions(test_chart PRIVATE
+  INDENTLAB_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out"
+  INDENTLAB_PYTHON="${Python3_EXECUTABLE}")
+indentlab_set_warnings(test_chart)
+gtest_discover_tests(test_chart
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)

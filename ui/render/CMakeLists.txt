@@ -14,7 +14,9 @@ add_library(indentlab_render STATIC
   src/offscreen_osmesa.cpp
   src/offscreen_egl.cpp
   src/image_compare.cpp
-  src/frame_export.cpp)
+  src/frame_export.cpp
+  src/chart.cpp
+  src/chart_png.cpp)
 add_library(IndentLab::render ALIAS indentlab_render)
 target_include_directories(indentlab_render PUBLIC include PRIVATE src)
 target_link_libraries(indentlab_render PUBLIC IndentLab::solver PRIVATE ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
