@@ -19,3 +19,9 @@ if(INDENTLAB_HAVE_GUI)
   install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/indentlab.svg
           DESTINATION share/icons/hicolor/scalable/apps)
 endif()
+
+# Parameter sweeps (issue 9): local pool, --resume, Slurm job arrays.
+add_executable(indentlab-sweep sweep_main.cpp)
+target_link_libraries(indentlab-sweep PRIVATE IndentLab::solver)
+indentlab_set_warnings(indentlab-sweep)
+install(TARGETS indentlab-sweep RUNTIME DESTINATION bin)

@@ -4,6 +4,7 @@ indentlab_embed_scenes(${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
                        ${PROJECT_SOURCE_DIR}/resources/scenes)
 
 add_library(indentlab_solver STATIC
+  src/accuracy.cpp
   src/analytic.cpp
   src/diagnostics.cpp
   src/fields.cpp
@@ -13,6 +14,9 @@ add_library(indentlab_solver STATIC
   src/scene.cpp
   src/simulation.cpp
   src/stability.cpp
+  src/sweep_run.cpp
+  src/sweep_spec.cpp
+  src/sweep_table.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp)
 add_library(IndentLab::solver ALIAS indentlab_solver)
 target_include_directories(indentlab_solver PUBLIC include PRIVATE src)

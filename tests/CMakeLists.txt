@@ -35,3 +35,8 @@ if(INDENTLAB_HAVE_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
 endif()
 add_subdirectory(fuzz)
 add_subdirectory(reliability)
+
+# Parameter sweeps (issue 9): through the real indentlab-sweep binary.
+indentlab_add_test(test_sweep quick test_sweep.cpp)
+target_compile_definitions(test_sweep PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
+add_dependencies(test_sweep indentlab-sweep)

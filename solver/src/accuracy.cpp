@@ -1,0 +1,108 @@
+/// @file accuracy.cpp
+/// The resolution rule of accuracy.hpp (docs/sweeps.md).
+///
+/// Convergence it rests on (previous measurements, default sbp closure, cases
+/// of tests/data/alpha_rt.csv at kappa = 0.25, 0.3, 1/3, tan(theta) = 0.1,
+/// dx = X0(t_end) / N, clamped minimal domain): worst subsonic error against
+/// (19) 1.1e-3 at N = 40 and 4.5e-4 at N = 100, i.e. E ~ K0 / N with
+/// K0 ~ 0.045 (first order in N: the sub-grid edge is a linear fit of
+/// gap^(2/3) next to the edge). The rule takes N = 0.1 / accuracy, a factor
+/// 2.2 of margin on K0, and at least 25 cells (below that the sub-grid
+/// estimator is not reliable).
+
+#include "indentlab/accuracy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/error.hpp"
+#include "indentlab/punch.hpp"
+
+namespace indentlab {
+
+namespace {
+
+constexpr double kCellsPerAccuracy = 0.1; ///< N = kCellsPerAccuracy / accuracy
+constexpr double kMinCells = 25.0;
+
+/// The regime the analytic references predict, without running anything.
+std::string predicted_regime(const Scene& s) {
+  if (s.contact != ContactKind::Smooth) return "unknown";
+  const double kappa = s.material.kappa;
+  if (s.punch.shape == PunchShape::Wedge && s.motion.kind == MotionKind::Velocity) {
+    // docs/method.md section 6.1: sub-Rayleigh below V_R, supersonic from c1 tan(theta).
+    if (s.motion.V >= s.punch.tan_theta) return "supersonic";
+    if (s.motion.V < analytic::wedge_speed_limit(kappa, s.punch.tan_theta)) return "sub-Rayleigh";
+    return "transonic";
+  }
+  if (s.punch.shape == PunchShape::Parabola && s.motion.kind == MotionKind::Acceleration) {
+    if (analytic::parabola_reference(kappa, s.punch.b, s.motion.a)) return "sub-Rayleigh";
+    const double alpha0 = std::sqrt(s.motion.a / (2.0 * s.punch.b));
+    return alpha0 >= 1.0 ? "supersonic" : "transonic";
+  }
+  return "unknown";
+}
+
+void check_scene_keys(const Scene& s) {
+  // The rule needs a sane punch and motion; validate() checks every key but
+  // also the grid the rule is about to replace, so check only these here.
+  auto positive = [](const char* key, double v) {
+    INDENTLAB_VERIFY(std::isfinite(v) && v > 0.0, key, key << " = " << v << ": allowed range > 0");
+  };
+  INDENTLAB_VERIFY(s.material.kappa > 0.0 && s.material.kappa <= 0.5, "material.kappa",
+                   "material.kappa = " << s.material.kappa << ": allowed range (0, 0.5]");
+  positive("time.t_end", s.time.t_end);
+  if (s.punch.shape == PunchShape::Wedge) positive("punch.tan_theta", s.punch.tan_theta);
+  if (s.punch.shape == PunchShape::Parabola) positive("punch.b", s.punch.b);
+  if (s.motion.kind == MotionKind::Velocity) positive("motion.V", s.motion.V);
+  if (s.motion.kind == MotionKind::Acceleration) positive("motion.a", s.motion.a);
+}
+
+} // namespace
+
+ResolutionPlan plan_resolution(const Scene& scene, double accuracy) {
+  INDENTLAB_VERIFY(std::isfinite(accuracy) && accuracy >= kAccuracyMin && accuracy <= kAccuracyMax,
+                   "accuracy",
+                   "accuracy = " << accuracy << ": allowed range [" << kAccuracyMin << ", " << kAccuracyMax
+                                 << "] (relative error of the contact-edge speed)");
+  check_scene_keys(scene);
+  const Punch punch(scene);
+  const double t_end = scene.time.t_end;
+  ResolutionPlan p;
+  p.accuracy = accuracy;
+  p.regime = predicted_regime(scene);
+  p.x0_end = punch.geometric_edge(t_end);
+  // The speed is fitted over [t_end/2, t_end]; the contact there is at least
+  // X0(t_end/2) wide. At constant speed 2 X0(t_end/2) = X0(t_end).
+  p.contact_size = 2.0 * punch.geometric_edge(0.5 * t_end);
+  INDENTLAB_VERIFY(p.contact_size > 0.0 && std::isfinite(p.contact_size), "accuracy",
+                   "accuracy: the punch makes no contact before t_end/2 (X0 = 0); the rule needs a "
+                   "contact to resolve");
+  p.cells = std::max(kMinCells, std::ceil(kCellsPerAccuracy / accuracy));
+  p.dx = p.contact_size / p.cells;
+  const double g = (p.regime == "sub-Rayleigh" || p.regime == "supersonic") ? 1.0 : 1.1;
+  p.x_max = g * p.x0_end;
+  p.far = FarBoundary::Fixed;
+  p.depth = 0.55 * t_end + 0.05;
+  p.width = std::max(p.x_max + 8.0 * p.dx, 0.5 * (t_end + p.x_max)) + 0.1;
+  // validate() wants a domain of at least 4 cells each way.
+  p.depth = std::max(p.depth, 8.0 * p.dx);
+  return p;
+}
+
+Scene apply_resolution(const Scene& scene, const ResolutionPlan& plan) {
+  Scene s = scene;
+  s.grid.dx = plan.dx;
+  s.grid.width = plan.width;
+  s.grid.depth = plan.depth;
+  s.boundary.far = plan.far;
+  return s;
+}
+
+Scene with_accuracy(const Scene& scene, double accuracy) {
+  return apply_resolution(scene, plan_resolution(scene, accuracy));
+}
+
+} // namespace indentlab
