@@ -1,6 +1,12 @@
 # GUI tests (label gui): the main window under Xvfb. Qt's offscreen platform
 # has no QOpenGLWidget, so every test command runs through xvfb-run (the
 # CROSSCOMPILING_EMULATOR is used for discovery and for the test commands).
+# The plots' tick algorithm (no display needed).
+add_executable(test_plot_ticks test_plot_ticks.cpp)
+target_link_libraries(test_plot_ticks PRIVATE IndentLab::gui GTest::gtest_main)
+indentlab_set_warnings(test_plot_ticks)
+gtest_discover_tests(test_plot_ticks PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)
+
 find_program(INDENTLAB_XVFB_RUN xvfb-run)
 if(NOT INDENTLAB_XVFB_RUN)
   message(WARNING "xvfb-run not found: the GUI tests are not registered")

@@ -1,16 +1,30 @@
-// bench_gui: the solver's throughput with the GUI attached against run_scene
-// headless on the same scene, and the redraw rate the GUI sustains at the
-// default grid (issue 3, "done when"). Not a test; run under a display:
-//   xvfb-run -a -s "-screen 0 1600x1200x24" build/tests/gui/bench_gui [t_end]
-// Both runs record the HDF5 file (as the GUI always does) and use the scene's
-// threads (scheme.threads = 0: all cores).
+// bench_gui: the redraw rate of the main window per window size and grid, the
+// cost of one redraw split into its parts, and the solver's throughput with
+// the GUI attached against indentlab-batch on the same scene (issue 11,
+// item 1). Not a test (it prints figures); run under a display:
+//   xvfb-run -a -s "-screen 0 1600x1200x24" build/tests/gui/bench_gui [reps]
+// The machine may be shared: every figure is the median of `reps` runs
+// (default 3), and the GUI runs are interleaved with the batch runs so that
+// the load of the machine hits both alike.
+//
+// Figures, for each window size and grid:
+//  - idle: the solver idle, scrubbing between two frames of a finished run,
+//    each step waiting for the field view's render (what the window can draw);
+//  - paced: the solver running in the GUI's default mode (paced to at most
+//    RunController::max_fps frames a second, 1 step a frame);
+//  - unpaced: the solver running flat out, the GUI drawing what it can;
+//    solver throughput against indentlab-batch of the same scene (both record
+//    the HDF5 file, both use the scene's threads);
+//  - parts: one redraw split into the field scene's update (CPU), the field
+//    view's render (VTK + blit + compose), the plots' update and their paint.
 
 #include <algorithm>
 #include <chrono>
-#include <vector>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 #include <QApplication>
 #include <QDir>
@@ -19,78 +33,170 @@
 #include <QSlider>
 #include <QSurfaceFormat>
 
-#include "indentlab/gui/field_view.hpp"
-#include "indentlab/gui/main_window.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
 #include <nlohmann/json.hpp>
 
-#include "indentlab/runner.hpp"
+#include "indentlab/gui/field_view.hpp"
+#include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/plots.hpp"
+#include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/scene.hpp"
 
 using namespace indentlab;
+using Clock = std::chrono::steady_clock;
 
 namespace {
 
-struct GuiRun {
-  double seconds = 0;
-  long redraws = 0, renders = 0, frames = 0;
+struct Size {
+  int w, h;
 };
 
-GuiRun run_gui(const Scene& scene, int steps_per_frame, bool paced) {
-  gui::MainWindowOptions o;
-  o.use_settings = false;
-  o.autostart = false;
-  gui::MainWindow w(scene, o);
-  w.resize(1400, 900);
-  w.show();
-  QElapsedTimer settle;
-  settle.start();
-  while (settle.elapsed() < 300) QApplication::processEvents(QEventLoop::AllEvents, 20);
-  w.controller().setStepsPerFrame(steps_per_frame);
-  const long redraws0 = w.redraws();
+struct Grid {
+  const char* name;
+  double dx;
+  double t_end; // long enough for a few seconds of running at this grid
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void pump(int ms) {
+  QElapsedTimer c;
+  c.start();
+  while (c.elapsed() < ms)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+/// The default scene at grid spacing dx, run to t_end; the punch slowed so
+/// that its contact region (X0 = V t / tan theta) stays within x <= 1.
+Scene bench_scene(const Grid& g) {
+  Scene s = scene_from_preset("fig2");
+  s.grid.dx = g.dx;
+  s.time.t_end = g.t_end;
+  s.motion.V = std::min(s.motion.V, s.punch.tan_theta / g.t_end);
+  validate(s);
+  return s;
+}
+
+struct Window {
+  gui::MainWindow w;
+  Window(const Scene& scene, Size size) : w(scene, options()) {
+    w.resize(size.w, size.h);
+    w.show();
+    pump(300);
+  }
+  static gui::MainWindowOptions options() {
+    gui::MainWindowOptions o;
+    o.use_settings = false;
+    o.autostart = false;
+    return o;
+  }
+};
+
+struct RunFigures {
+  double seconds = 0, redraws_per_second = 0;
+};
+
+/// Run the scene to its end in the window; field renders per second.
+RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
+  Window win(scene, size);
+  gui::MainWindow& w = win.w;
+  w.controller().setStepsPerFrame(1);
   const long renders0 = w.fieldView()->renders();
-  const auto start = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   w.runOrPause();
   w.controller().setPaced(paced);
   while (w.controller().state() == gui::RunState::Running)
     QApplication::processEvents(QEventLoop::AllEvents, 5);
-  GuiRun r;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.redraws = w.redraws() - redraws0;
-  r.renders = w.fieldView()->renders() - renders0;
-  r.frames = w.controller().framesPublished();
+  RunFigures r;
+  r.seconds = seconds_since(t0);
+  r.redraws_per_second = static_cast<double>(w.fieldView()->renders() - renders0) / r.seconds;
   w.close();
   return r;
 }
 
-/// Redraw rate with the solver idle: scrub between frames of a finished run,
-/// each step waiting for the field view's render (FieldScene update, VTK
-/// render and blit, three charts).
-double idle_redraw_rate(const Scene& scene, double seconds) {
-  gui::MainWindowOptions o;
-  o.use_settings = false;
-  o.autostart = false;
-  gui::MainWindow w(scene, o);
-  w.resize(1400, 900);
-  w.show();
+struct IdleFigures {
+  double redraws_per_second = 0;
+  double scene_ms = 0, render_ms = 0, plots_update_ms = 0, plots_paint_ms = 0;
+};
+
+/// Solver idle: a finished run scrubbed between two of its frames.
+IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
+  Window win(scene, size);
+  gui::MainWindow& w = win.w;
   w.runOrPause(); // paced: every frame is kept for the slider
-  while (w.controller().state() == gui::RunState::Running) QApplication::processEvents(QEventLoop::AllEvents, 5);
-  QApplication::processEvents();
+  while (w.controller().state() == gui::RunState::Running)
+    QApplication::processEvents(QEventLoop::AllEvents, 5);
+  pump(100);
+  IdleFigures out;
   QSlider* slider = w.timeSlider();
   const int n = slider->maximum();
-  if (n < 2) return 0;
+  if (n < 2) return out;
   long count = 0;
   QElapsedTimer clock;
   clock.start();
   while (static_cast<double>(clock.elapsed()) < seconds * 1000) {
     const long before = w.fieldView()->renders();
     slider->setValue(count % 2 ? n : n / 2);
-    while (w.fieldView()->renders() == before) QApplication::processEvents(QEventLoop::AllEvents, 1);
+    while (w.fieldView()->renders() == before)
+      QApplication::processEvents(QEventLoop::AllEvents, 1);
     ++count;
   }
-  const double rate = static_cast<double>(count) / (static_cast<double>(clock.elapsed()) / 1000.0);
+  out.redraws_per_second = static_cast<double>(count) / (static_cast<double>(clock.elapsed()) / 1000.0);
+
+  // The parts of one redraw, each forced synchronously (repaint()).
+  slider->setValue(n);
+  pump(50);
+  const Frame last = *w.shownFrame();
+  slider->setValue(n / 2);
+  pump(50);
+  const Frame mid = *w.shownFrame();
+  std::vector<double> scene_ms, render_ms, pu_ms, pp_ms;
+  for (int k = 0; k < 40; ++k) {
+    const Frame& f = k % 2 ? last : mid;
+    auto t0 = Clock::now();
+    w.fieldView()->showFrame(f);
+    scene_ms.push_back(1e3 * seconds_since(t0));
+    t0 = Clock::now();
+    w.fieldView()->repaint();
+    render_ms.push_back(1e3 * seconds_since(t0));
+    t0 = Clock::now();
+    w.plots()->showFrame(f);
+    pu_ms.push_back(1e3 * seconds_since(t0));
+    t0 = Clock::now();
+    w.plots()->repaint();
+    pp_ms.push_back(1e3 * seconds_since(t0));
+  }
+  out.scene_ms = median(scene_ms);
+  out.render_ms = median(render_ms);
+  out.plots_update_ms = median(pu_ms);
+  out.plots_paint_ms = median(pp_ms);
   w.close();
-  return rate;
+  return out;
+}
+
+/// indentlab-batch on the same scene, recording the HDF5 file: wall seconds.
+double batch_seconds(const Scene& scene, nlohmann::json& summary) {
+  const std::string tmp = QDir::tempPath().toStdString() + "/bench_gui_headless.h5";
+  QProcess batch;
+  batch.start(QStringLiteral(INDENTLAB_BATCH_EXE),
+              {"--preset", "fig2", "--set", QString("grid.dx=%1").arg(scene.grid.dx, 0, 'g', 17), "--set",
+               QString("time.t_end=%1").arg(scene.time.t_end, 0, 'g', 17), "--set",
+               QString("motion.V=%1").arg(scene.motion.V, 0, 'g', 17), "--output",
+               QString::fromStdString(tmp), "--summary", "-", "--quiet"});
+  if (!batch.waitForFinished(600000) || batch.exitCode() != 0) {
+    std::fprintf(stderr, "bench_gui: indentlab-batch failed\n");
+    std::exit(1);
+  }
+  summary = nlohmann::json::parse(batch.readAllStandardOutput().toStdString());
+  std::remove(tmp.c_str());
+  return summary["wall_seconds"].get<double>();
 }
 
 } // namespace
@@ -107,69 +213,43 @@ int main(int argc, char** argv) {
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  const double t_end = argc > 1 ? std::atof(argv[1]) : 20.0;
+  const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
 
-  Scene scene = scene_from_preset("fig2"); // the default grid: dx = d/50, 101 x 101 nodes
-  scene.time.t_end = t_end;
-  // Slow enough that the contact region (X0 = V t / tan theta) stays within
-  // x <= 1, inside the domain, until t_end.
-  const double V = std::min(scene.motion.V, scene.punch.tan_theta / t_end);
-  scene.motion.V = V;
-  validate(scene);
-  const std::string tmp = QDir::tempPath().toStdString() + "/bench_gui_headless.h5";
+  const Size sizes[] = {{1400, 900}, {1500, 950}};
+  // The default grid (dx = d/50, 101 x 101 nodes) and 4x finer (dx = d/200,
+  // 401 x 401 nodes, 16x the cells).
+  const Grid grids[] = {{"default dx=0.02", 0.02, 8.0}, {"4x finer dx=0.005", 0.005, 1.5}};
 
-  // Headless: the batch runner itself (indentlab-batch, which calls
-  // run_scene on its main thread), recording the HDF5 file as the GUI's
-  // worker does; interleaved with the GUI runs so that the load of a shared
-  // machine hits both alike; medians of `reps` runs.
-  const int reps = 3;
-  std::vector<double> head, gui1, gui10;
-  std::vector<double> fps1, fps10;
-  nlohmann::json summary;
-  for (int r = 0; r < reps; ++r) {
-    QProcess batch;
-    batch.start(QStringLiteral(INDENTLAB_BATCH_EXE),
-                {"--preset", "fig2", "--set", QString("time.t_end=%1").arg(t_end), "--set",
-                 QString("motion.V=%1").arg(V, 0, 'g', 17), "--output",
-                 QString::fromStdString(tmp), "--summary", "-", "--quiet"});
-    if (!batch.waitForFinished(600000) || batch.exitCode() != 0) {
-      std::fprintf(stderr, "bench_gui: indentlab-batch failed\n");
-      return 1;
+  std::printf("bench_gui: medians of %d runs, interleaved\n", reps);
+  std::printf("%-12s %-19s %9s %9s %9s %11s | %8s %8s %8s %8s  (ms per redraw)\n", "window", "grid", "idle/s",
+              "paced/s", "unpaced/s", "solver %", "scene", "render", "plots-up", "plots-pt");
+  for (const Grid& g : grids) {
+    const Scene scene = bench_scene(g);
+    Scene paced_scene = scene; // paced: about 4 s of run
+    paced_scene.time.t_end = std::min(g.t_end, 120 * scene.dt());
+    for (const Size& s : sizes) {
+      std::vector<double> idle, paced, unpaced, share, a, b, c, d;
+      for (int r = 0; r < reps; ++r) {
+        nlohmann::json summary;
+        const double head = batch_seconds(scene, summary);
+        const RunFigures u = run_in_window(scene, s, false);
+        unpaced.push_back(u.redraws_per_second);
+        share.push_back(100 * head / u.seconds);
+        paced.push_back(run_in_window(paced_scene, s, true).redraws_per_second);
+        const IdleFigures i = idle_in_window(paced_scene, s, 3.0);
+        idle.push_back(i.redraws_per_second);
+        a.push_back(i.scene_ms);
+        b.push_back(i.render_ms);
+        c.push_back(i.plots_update_ms);
+        d.push_back(i.plots_paint_ms);
+      }
+      char window[32];
+      std::snprintf(window, sizeof window, "%dx%d", s.w, s.h);
+      std::printf("%-12s %-19s %9.1f %9.1f %9.1f %10.0f%% | %8.2f %8.2f %8.2f %8.2f\n", window, g.name,
+                  median(idle), median(paced), median(unpaced), median(share), median(a), median(b),
+                  median(c), median(d));
     }
-    summary = nlohmann::json::parse(batch.readAllStandardOutput().toStdString());
-    std::remove(tmp.c_str());
-    head.push_back(summary["wall_seconds"].get<double>());
-    const GuiRun g1 = run_gui(scene, 1, false);
-    gui1.push_back(g1.seconds);
-    fps1.push_back(static_cast<double>(g1.renders) / g1.seconds);
-    const GuiRun g10 = run_gui(scene, 10, false);
-    gui10.push_back(g10.seconds);
-    fps10.push_back(static_cast<double>(g10.renders) / g10.seconds);
   }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
-  const double cells = summary["cell_updates_per_second"].get<double>() * summary["wall_seconds"].get<double>();
-  std::printf("scene fig2 (default grid), %d x %d nodes, %d steps (t_end = %g), medians of %d runs\n",
-              summary["nx"].get<int>(), summary["ny"].get<int>(), summary["steps"].get<int>(), t_end, reps);
-  std::printf("headless indentlab-batch:             %.3f s wall, %.2f Mcell/s\n", median(head),
-              cells / median(head) / 1e6);
-  std::printf("GUI attached, 1 step/frame, unpaced:  %.3f s wall, %.2f Mcell/s = %.0f %% of headless, "
-              "%.1f redraws/s\n",
-              median(gui1), cells / median(gui1) / 1e6, 100 * median(head) / median(gui1), median(fps1));
-  std::printf("GUI attached, 10 steps/frame, unpaced: %.3f s wall, %.2f Mcell/s = %.0f %% of headless, "
-              "%.1f redraws/s\n",
-              median(gui10), cells / median(gui10) / 1e6, 100 * median(head) / median(gui10), median(fps10));
-  {
-    Scene paced = scene_from_preset("fig2");
-    paced.time.t_end = 1.5; // 150 steps at <= 30 frames/s: about 5 s
-    const GuiRun g = run_gui(paced, 1, true);
-    std::printf("GUI paced (<= %.0f frames/s, 1 step/frame), default grid: %ld field renders in %.2f s = "
-                "%.1f redraws/s\n",
-                gui::RunController::max_fps, g.renders, g.seconds, static_cast<double>(g.renders) / g.seconds);
-  }
-  std::printf("redraw rate, solver idle (scrubbing), default grid, 1400x900 window: %.1f redraws/s\n",
-              idle_redraw_rate(scene_from_preset("fig2"), 5.0));
+  std::printf("solver %%: indentlab-batch wall time / GUI (unpaced) wall time of the same scene\n");
   return 0;
 }

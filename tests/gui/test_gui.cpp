@@ -22,7 +22,6 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QImage>
-#include <QLineSeries>
 #include <QSlider>
 #include <QSurfaceFormat>
 
@@ -88,7 +87,7 @@ int count_recordings() {
 }
 
 /// x >= 0 half of a mirrored series: point i is at index nx - 1 + i.
-double series_y(const QLineSeries* s, int nx, int i) { return s->at(nx - 1 + i).y(); }
+double series_y(const gui::PlotSeries* s, int nx, int i) { return s->at(nx - 1 + i).y(); }
 
 TEST(Gui, PlotsHoldTheSameSurfaceDataAsABatchRun) {
   const Scene scene = scene_from_preset("fig2");

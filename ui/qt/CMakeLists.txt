@@ -7,6 +7,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(indentlab_gui STATIC
   include/indentlab/gui/field_view.hpp
   include/indentlab/gui/main_window.hpp
+  include/indentlab/gui/plot.hpp
   include/indentlab/gui/plots.hpp
   include/indentlab/gui/run_controller.hpp
   include/indentlab/gui/scene_panel.hpp
@@ -14,6 +15,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/vtk_widget.hpp
   src/field_view.cpp
   src/main_window.cpp
+  src/plot.cpp
   src/plots.cpp
   src/run_controller.cpp
   src/scene_panel.cpp

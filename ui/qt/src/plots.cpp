@@ -4,12 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include <QChart>
-#include <QChartView>
 #include <QHBoxLayout>
-#include <QLineSeries>
-#include <QPen>
-#include <QValueAxis>
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/diagnostics.hpp"
@@ -19,59 +14,32 @@ namespace indentlab::gui {
 
 namespace {
 
-QLineSeries* make_series(const QString& name, const QColor& colour, Qt::PenStyle style = Qt::SolidLine,
-                         qreal width = 2.0) {
-  auto* s = new QLineSeries;
-  s->setName(name);
-  QPen pen(colour);
-  pen.setWidthF(width);
-  pen.setStyle(style);
-  s->setPen(pen);
-  return s;
+const QColor kStress(200, 40, 40), kSurface(30, 90, 200), kEdge(20, 140, 60);
+
+/// The colour of a pinned reference curve: the live curve's, paler.
+QColor pale(const QColor& c) {
+  return QColor::fromHsvF(c.hsvHueF(), 0.45f * c.hsvSaturationF(), 0.75f);
 }
 
-QValueAxis* make_axis(const QString& title) {
-  auto* a = new QValueAxis;
-  a->setTitleText(title);
-  a->setLabelFormat("%.3g");
-  a->setTickCount(5);
-  return a;
-}
-
-QChart* make_chart(const QString& title) {
-  auto* c = new QChart;
-  c->setTitle(title);
-  c->setMargins(QMargins(2, 2, 2, 2));
-  c->legend()->setAlignment(Qt::AlignBottom);
-  c->setAnimationOptions(QChart::NoAnimation);
-  return c;
-}
-
-void attach(QChart* chart, QLineSeries* s, QValueAxis* x, QValueAxis* y) {
-  chart->addSeries(s);
-  s->attachAxis(x);
-  s->attachAxis(y);
-}
-
-/// Range with a margin; never empty.
-void set_range(QValueAxis* axis, double lo, double hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi)) return;
-  if (hi - lo < 1e-12) {
-    const double m = std::max(1e-6, std::abs(hi) * 0.1);
-    lo -= m;
-    hi += m;
-  } else {
-    const double m = 0.05 * (hi - lo);
-    lo -= m;
-    hi += m;
+/// A mirrored surface curve: i = nx-1 .. 1 at x < 0, then i = 0 .. nx-1.
+QList<QPointF> mirrored(const Frame& f, const std::vector<double>& values) {
+  QList<QPointF> out;
+  const int nx = f.nx;
+  if (nx <= 0 || static_cast<int>(values.size()) < nx) return out;
+  out.reserve(2 * nx - 1);
+  for (int k = 0; k < 2 * nx - 1; ++k) {
+    const int i = k < nx - 1 ? nx - 1 - k : k - (nx - 1);
+    const double x = k < nx - 1 ? -(nx - 1 - k) * f.h : (k - (nx - 1)) * f.h;
+    out.append(QPointF(x, values[static_cast<size_t>(i)]));
   }
-  axis->setRange(lo, hi);
+  return out;
 }
 
-void write_series(std::ostringstream& os, const QLineSeries* s) {
+void write_series(std::ostringstream& os, const PlotSeries* s) {
+  if (!s->isVisible()) return;
   os << "# " << s->name().toStdString() << "\n";
-  const auto pts = s->points();
-  for (const auto& p : pts) os << p.x() << "," << p.y() << "\n";
+  for (const auto& p : s->points())
+    os << p.x() << "," << p.y() << "\n";
 }
 
 } // namespace
@@ -81,50 +49,33 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
 
-  QChart* sc = make_chart(tr("Contact stress σyy(x, 0, t)"));
-  stress_x_ = make_axis(tr("x / d"));
-  stress_y_ = make_axis(tr("σyy / (λ+2μ)"));
-  sc->addAxis(stress_x_, Qt::AlignBottom);
-  sc->addAxis(stress_y_, Qt::AlignLeft);
-  stress_ = make_series(tr("numerical"), QColor(200, 40, 40));
-  stress_ref_ = make_series(tr("(18), Robinson-Thompson"), QColor(40, 40, 40), Qt::DashLine, 1.5);
-  attach(sc, stress_, stress_x_, stress_y_);
-  attach(sc, stress_ref_, stress_x_, stress_y_);
-  stress_view_ = make_view(sc);
+  stress_plot_ = new Plot(tr("Contact stress σyy(x, 0, t)"), tr("x / d"), tr("σyy / (λ+2μ)"), this);
+  stress_plot_->setAutoY(true, 0.0);
+  pin_stress_ = stress_plot_->addSeries(QString(), pale(kStress), Qt::DashLine, 1.6);
+  stress_ref_ = stress_plot_->addSeries(tr("(18), Robinson-Thompson"), QColor(40, 40, 40), Qt::DashLine, 1.5);
+  stress_ref_->setFitsRange(false); // logarithmic at the tip
+  stress_ = stress_plot_->addSeries(tr("numerical"), kStress);
 
-  QChart* vc = make_chart(tr("Surface v(x, 0, t) and punch face f(x, t)"));
-  v_x_ = make_axis(tr("x / d"));
-  v_y_ = make_axis(tr("depth / d"));
-  v_y_->setReverse(true); // y points into the solid: depth downwards
-  vc->addAxis(v_x_, Qt::AlignBottom);
-  vc->addAxis(v_y_, Qt::AlignLeft);
-  v_ = make_series(tr("surface v"), QColor(30, 90, 200));
-  face_ = make_series(tr("punch face f"), QColor(60, 60, 60), Qt::DashLine, 1.5);
-  attach(vc, v_, v_x_, v_y_);
-  attach(vc, face_, v_x_, v_y_);
-  v_view_ = make_view(vc);
+  v_plot_ = new Plot(tr("Surface v(x, 0, t) and punch face f(x, t)"), tr("x / d"),
+                     tr("v, f / d  (down: into the solid)"), this);
+  v_plot_->setYReversed(true); // y points into the solid: depth downwards, as in the field view
+  v_plot_->setAutoY(true, 0.0);
+  pin_v_ = v_plot_->addSeries(QString(), pale(kSurface), Qt::DashLine, 1.6);
+  face_ = v_plot_->addSeries(tr("punch face f"), QColor(60, 60, 60), Qt::DotLine, 1.5);
+  face_->setFitsRange(false);
+  v_ = v_plot_->addSeries(tr("surface v"), kSurface);
 
-  QChart* ec = make_chart(tr("Contact edge X(t)"));
-  edge_x_ = make_axis(tr("t c1 / d"));
-  edge_y_ = make_axis(tr("X / d"));
-  ec->addAxis(edge_x_, Qt::AlignBottom);
-  ec->addAxis(edge_y_, Qt::AlignLeft);
-  edge_ = make_series(tr("X (sub-grid)"), QColor(20, 140, 60));
-  edge_ref_ = make_series(tr("α t (reference)"), QColor(40, 40, 40), Qt::DashLine, 1.5);
-  edge_geo_ = make_series(tr("X0(t), geometric"), QColor(150, 150, 150), Qt::DotLine, 1.5);
-  attach(ec, edge_, edge_x_, edge_y_);
-  attach(ec, edge_ref_, edge_x_, edge_y_);
-  attach(ec, edge_geo_, edge_x_, edge_y_);
-  edge_view_ = make_view(ec);
+  edge_plot_ = new Plot(tr("Contact edge X(t)"), tr("t c1 / d"), tr("X / d"), this);
+  edge_plot_->setAutoY(true, 0.0);
+  pin_edge_ = edge_plot_->addSeries(QString(), pale(kEdge), Qt::DashLine, 1.6);
+  edge_ref_ = edge_plot_->addSeries(tr("α t (reference)"), QColor(40, 40, 40), Qt::DashLine, 1.5);
+  edge_geo_ = edge_plot_->addSeries(tr("X0(t), geometric"), QColor(150, 150, 150), Qt::DotLine, 1.5);
+  edge_ = edge_plot_->addSeries(tr("X (sub-grid)"), kEdge);
 
-  for (auto* v : {stress_view_, v_view_, edge_view_}) layout->addWidget(v, 1);
-}
-
-QChartView* PlotPanel::make_view(QChart* chart) {
-  auto* view = new QChartView(chart, this);
-  view->setRenderHint(QPainter::Antialiasing);
-  view->setMinimumSize(220, 180);
-  return view;
+  for (auto* s : {pin_stress_, pin_v_, pin_edge_})
+    s->setVisible(false);
+  for (auto* p : {stress_plot_, v_plot_, edge_plot_})
+    layout->addWidget(p, 1);
 }
 
 void PlotPanel::setScene(const Scene& scene) {
@@ -136,32 +87,27 @@ void PlotPanel::setScene(const Scene& scene) {
               analytic::wedge_alpha(scene.material.kappa, scene.punch.tan_theta, scene.motion.V).has_value();
   stress_ref_->setVisible(wedge_rt_);
   edge_ref_->setVisible(alpha_ref_.has_value());
-  edge_ref_->setName(alpha_ref_ ? tr("α t, %1: α = %2")
-                                      .arg(QString::fromStdString(ref_source_))
-                                      .arg(*alpha_ref_, 0, 'f', 4)
-                                : tr("no reference"));
-  for (auto* s : {stress_, stress_ref_, v_, face_, edge_, edge_ref_, edge_geo_}) s->clear();
+  edge_ref_->setName(
+      alpha_ref_ ? tr("α t, %1: α = %2").arg(QString::fromStdString(ref_source_)).arg(*alpha_ref_, 0, 'f', 4)
+                 : tr("no reference"));
+  for (auto* s : {stress_, stress_ref_, v_, face_, edge_, edge_ref_, edge_geo_})
+    s->clear();
+  for (auto* p : {stress_plot_, v_plot_, edge_plot_})
+    p->resetAutoRanges();
 
   const double t_end = scene.time.t_end;
-  edge_x_->setRange(0, t_end);
+  edge_plot_->setXRange(0, t_end);
   // Reference and geometric lines over the whole run.
   const Punch punch(scene);
   QList<QPointF> geo, ref;
   const int n = 200;
-  double ymax = 0;
   for (int k = 0; k <= n; ++k) {
     const double t = t_end * k / n;
-    const double x0 = punch.geometric_edge(t);
-    geo.append(QPointF(t, x0));
-    ymax = std::max(ymax, x0);
-    if (alpha_ref_) {
-      ref.append(QPointF(t, *alpha_ref_ * t));
-      ymax = std::max(ymax, *alpha_ref_ * t);
-    }
+    geo.append(QPointF(t, punch.geometric_edge(t)));
+    if (alpha_ref_) ref.append(QPointF(t, *alpha_ref_ * t));
   }
   edge_geo_->replace(geo);
   edge_ref_->replace(ref);
-  set_range(edge_y_, 0, std::max(ymax, 1e-3) / 1.05);
 }
 
 void PlotPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X, size_t count) {
@@ -170,45 +116,27 @@ void PlotPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<d
   // At most ~2000 points drawn; the data kept is complete.
   const size_t stride = std::max<size_t>(1, n / 2000);
   pts.reserve(static_cast<qsizetype>(n / stride + 2));
-  for (size_t k = 0; k < n; k += stride) pts.append(QPointF(t[k], std::max(0.0, X[k])));
+  for (size_t k = 0; k < n; k += stride)
+    pts.append(QPointF(t[k], std::max(0.0, X[k])));
   if (n > 0 && (n - 1) % stride != 0) pts.append(QPointF(t[n - 1], std::max(0.0, X[n - 1])));
-  edge_->replace(pts);
+  edge_->replace(std::move(pts));
 }
 
 void PlotPanel::fit_x_axes(const Frame& f) {
-  // Everything that moves lies within the P front c1 t of the punch.
+  // Everything that moves lies within the P front c1 t of the punch; the
+  // half-width is rounded up to a tick step so that the axis moves in steps.
   const double width = (f.nx - 1) * f.h;
   const double reach = std::min(width, std::max(1.1 * f.t, 10 * f.h));
-  stress_x_->setRange(-reach, reach);
-  v_x_->setRange(-reach, reach);
+  const double step = nice_ticks(0, reach, 4).step;
+  const double r = step > 0 ? std::min(width, std::ceil(reach / step - 1e-9) * step) : reach;
+  stress_plot_->setXRange(-r, r);
+  v_plot_->setXRange(-r, r);
 }
 
 void PlotPanel::showFrame(const Frame& f) {
   const int nx = f.nx;
   if (nx <= 0 || static_cast<int>(f.v.size()) < nx) return;
-  QList<QPointF> s, v, face, sref;
-  s.reserve(2 * nx);
-  v.reserve(2 * nx);
-  face.reserve(2 * nx);
-  // Mirror: i = nx-1 .. 1 at x < 0, then i = 0 .. nx-1.
-  auto x_of = [&](int k) { return k < nx - 1 ? -(nx - 1 - k) * f.h : (k - (nx - 1)) * f.h; };
-  auto i_of = [&](int k) { return k < nx - 1 ? nx - 1 - k : k - (nx - 1); };
-  double smin = 0, smax = 0, vmin = 0, vmax = 0;
-  const double width = (nx - 1) * f.h;
-  const double reach = std::min(width, std::max(1.1 * f.t, 10 * f.h));
-  for (int k = 0; k < 2 * nx - 1; ++k) {
-    const int i = i_of(k);
-    const double x = x_of(k);
-    s.append(QPointF(x, f.sigma_yy[i]));
-    v.append(QPointF(x, f.v[i]));
-    if (std::abs(x) <= reach) {
-      smin = std::min(smin, f.sigma_yy[i]);
-      smax = std::max(smax, f.sigma_yy[i]);
-      vmin = std::min(vmin, f.v[i]);
-      vmax = std::max(vmax, f.v[i]);
-    }
-    if (i < static_cast<int>(f.face.size())) face.append(QPointF(x, f.face[i])); // clipped by the axis
-  }
+  QList<QPointF> sref;
   if (wedge_rt_ && f.t > 0) {
     const double kappa = scene_.material.kappa, tan_t = scene_.punch.tan_theta;
     const auto alpha = analytic::wedge_alpha(kappa, tan_t, scene_.motion.V);
@@ -220,13 +148,43 @@ void PlotPanel::showFrame(const Frame& f) {
       sref.append(QPointF(x, analytic::wedge_stress(kappa, tan_t, *alpha, x, f.t)));
     }
   }
-  stress_->replace(s);
-  stress_ref_->replace(sref);
-  v_->replace(v);
-  face_->replace(face);
+  stress_->replace(mirrored(f, f.sigma_yy));
+  stress_ref_->replace(std::move(sref));
+  v_->replace(mirrored(f, f.v));
+  face_->replace(mirrored(f, f.face));
   fit_x_axes(f);
-  set_range(stress_y_, smin, smax);
-  set_range(v_y_, std::min(vmin, 0.0), std::max(vmax, f.penetration));
+}
+
+void PlotPanel::setReference(const QString& label, const std::vector<double>& t,
+                             const std::vector<double>& X) {
+  has_reference_ = true;
+  pin_stress_->setName(tr("σyy, %1").arg(label));
+  pin_v_->setName(tr("v, %1").arg(label));
+  pin_edge_->setName(tr("X, %1").arg(label));
+  QList<QPointF> pts;
+  const size_t n = std::min(t.size(), X.size());
+  const size_t stride = std::max<size_t>(1, n / 2000);
+  for (size_t k = 0; k < n; k += stride)
+    pts.append(QPointF(t[k], std::max(0.0, X[k])));
+  if (n > 0 && (n - 1) % stride != 0) pts.append(QPointF(t[n - 1], std::max(0.0, X[n - 1])));
+  pin_edge_->replace(std::move(pts));
+  pin_edge_->setVisible(true);
+}
+
+void PlotPanel::showReferenceFrame(const Frame* f) {
+  const bool on = has_reference_ && f;
+  pin_stress_->replace(on ? mirrored(*f, f->sigma_yy) : QList<QPointF>{});
+  pin_v_->replace(on ? mirrored(*f, f->v) : QList<QPointF>{});
+  pin_stress_->setVisible(on);
+  pin_v_->setVisible(on);
+}
+
+void PlotPanel::clearReference() {
+  has_reference_ = false;
+  for (auto* s : {pin_stress_, pin_v_, pin_edge_}) {
+    s->clear();
+    s->setVisible(false);
+  }
 }
 
 std::string PlotPanel::csv() const {
@@ -234,15 +192,14 @@ std::string PlotPanel::csv() const {
   os.precision(12);
   os << "# IndentLab plot data, scene " << scene_.name << "\n";
   os << "# sigma_yy(x,0,t): x, sigma_yy\n";
-  write_series(os, stress_);
-  if (stress_ref_->isVisible()) write_series(os, stress_ref_);
+  for (auto* s : {stress_, stress_ref_, pin_stress_})
+    write_series(os, s);
   os << "# v(x,0,t) and f(x,t): x, value\n";
-  write_series(os, v_);
-  write_series(os, face_);
+  for (auto* s : {v_, face_, pin_v_})
+    write_series(os, s);
   os << "# X(t): t, X\n";
-  write_series(os, edge_);
-  if (edge_ref_->isVisible()) write_series(os, edge_ref_);
-  write_series(os, edge_geo_);
+  for (auto* s : {edge_, edge_ref_, edge_geo_, pin_edge_})
+    write_series(os, s);
   return os.str();
 }
 

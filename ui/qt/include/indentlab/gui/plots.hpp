@@ -1,9 +1,15 @@
 #pragma once
 /// @file plots.hpp
-/// Live plots (Qt Charts, issue 3 item 3): sigma_yy(x,0,t); surface v(x,0,t)
-/// with the punch face f(x,t); X(t) with the reference alpha t of docs/method.md
-/// section 4 where one applies and the geometric alpha0 line X0(t).
-/// Surface curves are drawn mirrored to x < 0 (sigma_yy, v even in x).
+/// The live plots under the field view (three indentlab::gui::Plot): the
+/// contact stress sigma_yy(x,0,t) with Robinson-Thompson's (18) where it
+/// applies; the surface v(x,0,t) with the punch face f(x,t), depth (y, into
+/// the solid) increasing downwards as in the field view; X(t) with the
+/// reference alpha t of docs/method.md section 4 where one applies and the
+/// geometric X0(t). Surface curves are drawn mirrored to x < 0 (sigma_yy, v
+/// even in x).
+///
+/// Compare runs (issue 11, item 3): a pinned reference run's curves stay in
+/// all three plots, dashed, while the current run draws over them.
 
 #include <optional>
 #include <string>
@@ -12,12 +18,8 @@
 #include <QWidget>
 
 #include "indentlab/frame.hpp"
+#include "indentlab/gui/plot.hpp"
 #include "indentlab/scene.hpp"
-
-class QChart;
-class QChartView;
-class QLineSeries;
-class QValueAxis;
 
 namespace indentlab::gui {
 
@@ -26,38 +28,51 @@ class PlotPanel : public QWidget {
 public:
   explicit PlotPanel(QWidget* parent = nullptr);
 
-  /// A new run: references, axes, and X(t) cleared.
+  /// A new run: references, axes, and X(t) cleared (a pinned reference stays).
   void setScene(const Scene& scene);
   /// The contact-edge history to show: the first n samples of (t, sub-grid X).
   void setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X, size_t n);
   /// Surface curves of one frame.
   void showFrame(const Frame& frame);
 
-  /// The series (tests compare them with a batch run; CSV export).
-  QLineSeries* stressSeries() const { return stress_; }
-  QLineSeries* stressReferenceSeries() const { return stress_ref_; }
-  QLineSeries* displacementSeries() const { return v_; }
-  QLineSeries* faceSeries() const { return face_; }
-  QLineSeries* edgeSeries() const { return edge_; }
-  QLineSeries* edgeReferenceSeries() const { return edge_ref_; }
-  QLineSeries* edgeGeometricSeries() const { return edge_geo_; }
+  /// Pin a reference run: `label` names it in the legends; its whole X(t)
+  /// (t, sub-grid X) is drawn dashed. Its surface curves follow
+  /// showReferenceFrame.
+  void setReference(const QString& label, const std::vector<double>& t, const std::vector<double>& X);
+  /// The reference run's surface curves at the time shown (nullptr: none).
+  void showReferenceFrame(const Frame* frame);
+  void clearReference();
+  bool hasReference() const { return has_reference_; }
 
-  /// All series as CSV text (one block per plot).
+  /// The series (tests compare them with a batch run; CSV export).
+  PlotSeries* stressSeries() const { return stress_; }
+  PlotSeries* stressReferenceSeries() const { return stress_ref_; }
+  PlotSeries* displacementSeries() const { return v_; }
+  PlotSeries* faceSeries() const { return face_; }
+  PlotSeries* edgeSeries() const { return edge_; }
+  PlotSeries* edgeReferenceSeries() const { return edge_ref_; }
+  PlotSeries* edgeGeometricSeries() const { return edge_geo_; }
+  /// The pinned run's curves (empty and hidden without a reference).
+  PlotSeries* pinnedStressSeries() const { return pin_stress_; }
+  PlotSeries* pinnedDisplacementSeries() const { return pin_v_; }
+  PlotSeries* pinnedEdgeSeries() const { return pin_edge_; }
+
+  /// All visible series as CSV text (one block per plot).
   std::string csv() const;
-  /// The three chart views (PNG export of the plots).
-  std::vector<QChartView*> views() const { return {stress_view_, v_view_, edge_view_}; }
+  /// The three plots (stress, surface, X(t)).
+  std::vector<Plot*> plots() const { return {stress_plot_, v_plot_, edge_plot_}; }
 
 private:
-  QChartView* make_view(QChart* chart);
   void fit_x_axes(const Frame& frame);
 
   Scene scene_;
   std::optional<double> alpha_ref_;
   std::string ref_source_;
   bool wedge_rt_ = false; // Robinson-Thompson stress (18) applies
-  QChartView *stress_view_, *v_view_, *edge_view_;
-  QLineSeries *stress_, *stress_ref_, *v_, *face_, *edge_, *edge_ref_, *edge_geo_;
-  QValueAxis *stress_x_, *stress_y_, *v_x_, *v_y_, *edge_x_, *edge_y_;
+  bool has_reference_ = false;
+  Plot *stress_plot_, *v_plot_, *edge_plot_;
+  PlotSeries *stress_, *stress_ref_, *v_, *face_, *edge_, *edge_ref_, *edge_geo_;
+  PlotSeries *pin_stress_, *pin_v_, *pin_edge_;
 };
 
 } // namespace indentlab::gui

@@ -1,0 +1,166 @@
+#pragma once
+/// @file plot.hpp
+/// A light 2-D line plot drawn with QPainter (issue 11, items 1 and 6): series
+/// updated in place (no rebuild, one repaint), dashed or dotted reference
+/// series, vertical event markers, axis ticks at 1-2-5 multiples with a
+/// precision that follows the tick step, axis labels with units, an optional
+/// reversed y axis (depth downwards) and a legend that wraps instead of
+/// cutting its text.
+///
+/// Usage (a receiver trace with a pinned reference and arrival markers):
+///
+///     auto* plot = new Plot(tr("Receiver at (0.5, 0.3)"), tr("t c1 / d"), tr("u / d"));
+///     PlotSeries* u = plot->addSeries(tr("u"), Qt::darkRed);
+///     PlotSeries* ref = plot->addSeries(tr("u, reference"), Qt::darkRed, Qt::DashLine, 1.5);
+///     plot->setMarkers({{0.58, tr("P"), QColor(0, 120, 90)}, {1.08, tr("S"), Qt::magenta}});
+///     u->append({t, value});   // or u->replace(points): the plot repaints once, later
+///
+/// Ranges are automatic by default (nice-rounded to the tick step, kept while
+/// the data fills them, so that the axes do not jump every frame) or fixed
+/// with setXRange/setYRange. All coordinates are data units; nothing is
+/// owned by the caller (series belong to their plot).
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <QColor>
+#include <QList>
+#include <QPen>
+#include <QPointF>
+#include <QString>
+#include <QWidget>
+
+namespace indentlab::gui {
+
+/// Tick positions and labels of one axis.
+struct Ticks {
+  double step = 0;             ///< spacing, a multiple 1, 2 or 5 of a power of ten (data units)
+  std::vector<double> values;  ///< the multiples of step inside [lo, hi], ascending
+  int exponent = 0;            ///< labels show value / 10^exponent (a multiple of 3; 0: none)
+  int decimals = 0;            ///< digits after the point of every label (of the scaled values)
+  std::vector<QString> labels; ///< one per value, same precision for all
+};
+
+/// Ticks for [lo, hi] with at most `max_intervals` steps between them: the
+/// step is the smallest of 1, 2, 5 x 10^k that is at least (hi - lo) /
+/// max_intervals. Labels carry exactly the decimals the step needs; values
+/// of magnitude >= 1e4 or < 1e-2 are shown scaled by 10^exponent (exponent a
+/// multiple of 3, named in the axis label). hi <= lo: no ticks.
+Ticks nice_ticks(double lo, double hi, int max_intervals);
+
+/// [lo, hi] widened to multiples of its nice_ticks step (for auto ranges);
+/// an empty or inverted range is widened about its value.
+std::array<double, 2> nice_range(double lo, double hi, int max_intervals);
+
+class Plot;
+
+/// One polyline of a plot: points in data units, drawn in order.
+class PlotSeries {
+public:
+  const QString& name() const { return name_; }
+  void setName(const QString& name);
+  const QList<QPointF>& points() const { return points_; }
+  qsizetype count() const { return points_.size(); }
+  QPointF at(qsizetype i) const { return points_.at(i); }
+  /// Replace the points in place (one repaint of the plot, later).
+  void replace(QList<QPointF> points);
+  void append(const QPointF& p);
+  void clear();
+  bool isVisible() const { return visible_; }
+  void setVisible(bool visible);
+  const QPen& pen() const { return pen_; }
+  void setPen(const QPen& pen);
+  /// Shown in the legend (default true; an invisible series never is).
+  bool inLegend() const { return in_legend_; }
+  void setInLegend(bool on);
+  /// Counted by the automatic ranges (default true).
+  bool fitsRange() const { return fits_range_; }
+  void setFitsRange(bool on);
+
+private:
+  friend class Plot;
+  explicit PlotSeries(Plot* plot) : plot_(plot) {}
+  Plot* plot_;
+  QString name_;
+  QList<QPointF> points_;
+  QPen pen_;
+  bool visible_ = true, in_legend_ = true, fits_range_ = true;
+};
+
+/// A vertical line at x with a short label at its top (events, arrivals).
+struct PlotMarker {
+  double x = 0;
+  QString label;
+  QColor colour = QColor(90, 90, 90);
+  Qt::PenStyle style = Qt::DashLine;
+};
+
+class Plot : public QWidget {
+public:
+  Plot(const QString& title, const QString& x_label, const QString& y_label, QWidget* parent = nullptr);
+  ~Plot() override;
+
+  /// A new series (owned by the plot), drawn above the earlier ones.
+  PlotSeries* addSeries(const QString& name, const QColor& colour, Qt::PenStyle style = Qt::SolidLine,
+                        qreal width = 2.0);
+  /// Remove and delete a series of this plot.
+  void removeSeries(PlotSeries* series);
+  std::vector<PlotSeries*> series() const;
+
+  void setMarkers(std::vector<PlotMarker> markers);
+  const std::vector<PlotMarker>& markers() const { return markers_; }
+
+  /// Fixed ranges (auto off for that axis).
+  void setXRange(double lo, double hi);
+  void setYRange(double lo, double hi);
+  /// Automatic ranges from the visible series (y: over the points inside the
+  /// x range). `include` widens the automatic y range to contain it (e.g. 0).
+  void setAutoX(bool on);
+  void setAutoY(bool on, std::optional<double> include = std::nullopt);
+  /// Forget the kept automatic ranges (a new run).
+  void resetAutoRanges();
+  /// y grows downwards (depth): larger values lower on screen.
+  void setYReversed(bool on);
+  bool yReversed() const { return y_reversed_; }
+
+  void setTitle(const QString& title);
+  void setXLabel(const QString& label);
+  void setYLabel(const QString& label);
+  const QString& title() const { return title_; }
+
+  /// Ranges and ticks as the next paint draws them (data units).
+  std::array<double, 2> xRange();
+  std::array<double, 2> yRange();
+  Ticks xTicks();
+  Ticks yTicks();
+  /// Paints so far (benchmarks, tests).
+  long paints() const { return paints_; }
+
+  /// Something changed: repaint once, later (series call this themselves).
+  void changed();
+
+  QSize sizeHint() const override { return {360, 260}; }
+  QSize minimumSizeHint() const override { return {200, 160}; }
+
+protected:
+  void paintEvent(QPaintEvent* event) override;
+
+private:
+  struct Layout;
+  Layout layout_now();
+  void update_ranges();
+
+  QString title_, x_label_, y_label_;
+  std::vector<std::unique_ptr<PlotSeries>> series_;
+  std::vector<PlotMarker> markers_;
+  bool auto_x_ = true, auto_y_ = true, y_reversed_ = false;
+  std::optional<double> y_include_;
+  std::array<double, 2> x_{0, 1}, y_{0, 1};
+  bool have_auto_x_ = false, have_auto_y_ = false;
+  bool ranges_dirty_ = true;
+  long paints_ = 0;
+};
+
+} // namespace indentlab::gui

@@ -1,0 +1,479 @@
+#include "indentlab/gui/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <QFontMetrics>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPolygonF>
+
+namespace indentlab::gui {
+
+// --- ticks ---------------------------------------------------------------------
+
+namespace {
+
+/// The smallest of 1, 2, 5, 10 x 10^k at least raw: returns (mantissa, k).
+std::pair<int, int> nice_step(double raw) {
+  int k = static_cast<int>(std::floor(std::log10(raw)));
+  const double m = raw / std::pow(10.0, k);
+  constexpr double tol = 1e-9; // 0.2 / 1 is "2" even after rounding
+  int mant = m <= 1 + tol ? 1 : m <= 2 + tol ? 2 : m <= 5 + tol ? 5 : 10;
+  if (mant == 10) {
+    mant = 1;
+    ++k;
+  }
+  return {mant, k};
+}
+
+} // namespace
+
+Ticks nice_ticks(double lo, double hi, int max_intervals) {
+  Ticks t;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return t;
+  max_intervals = std::max(1, max_intervals);
+  auto [mant, k] = nice_step((hi - lo) / max_intervals);
+  // At least two ticks: a short range between two multiples of the step
+  // takes the next smaller steps (5 -> 2 -> 1 -> 0.5 ...).
+  for (int guard = 0; guard < 8; ++guard) {
+    const double step = mant * std::pow(10.0, k);
+    if (std::floor(hi / step + 1e-9) - std::ceil(lo / step - 1e-9) >= 1) break;
+    if (mant == 5)
+      mant = 2;
+    else if (mant == 2)
+      mant = 1;
+    else {
+      mant = 5;
+      --k;
+    }
+  }
+  t.step = mant * std::pow(10.0, k);
+  // Scaled labels for large and small magnitudes: x 10^e, e a multiple of 3.
+  const double M = std::max(std::fabs(lo), std::fabs(hi));
+  if (M >= 1e4 || M < 1e-2) t.exponent = 3 * static_cast<int>(std::floor(std::log10(M) / 3.0));
+  // Decimals of the scaled step mant x 10^(k - e).
+  t.decimals = std::max(0, t.exponent - k);
+  const auto first = static_cast<long long>(std::ceil(lo / t.step - 1e-9));
+  const auto last = static_cast<long long>(std::floor(hi / t.step + 1e-9));
+  const double scale = std::pow(10.0, -t.exponent);
+  for (long long n = first; n <= last; ++n) {
+    double v = static_cast<double>(n) * t.step; // n * step, not a running sum
+    if (n == 0) v = 0;
+    t.values.push_back(v);
+    QString s = QString::number(v * scale, 'f', t.decimals);
+    if (s.startsWith('-')) s.replace(0, 1, QChar(0x2212)); // typographic minus
+    t.labels.push_back(s);
+  }
+  return t;
+}
+
+std::array<double, 2> nice_range(double lo, double hi, int max_intervals) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return {0, 1};
+  if (hi < lo) std::swap(lo, hi);
+  if (hi - lo <= 1e-12 * std::max(1.0, std::fabs(hi))) {
+    const double m = lo == 0 ? 1.0 : 0.1 * std::fabs(lo);
+    lo -= m;
+    hi += m;
+  }
+  const auto [mant, k] = nice_step((hi - lo) / std::max(1, max_intervals));
+  const double step = mant * std::pow(10.0, k);
+  return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step};
+}
+
+// --- series --------------------------------------------------------------------
+
+void PlotSeries::setName(const QString& name) {
+  name_ = name;
+  plot_->changed();
+}
+void PlotSeries::replace(QList<QPointF> points) {
+  points_ = std::move(points);
+  plot_->changed();
+}
+void PlotSeries::append(const QPointF& p) {
+  points_.append(p);
+  plot_->changed();
+}
+void PlotSeries::clear() {
+  points_.clear();
+  plot_->changed();
+}
+void PlotSeries::setVisible(bool visible) {
+  visible_ = visible;
+  plot_->changed();
+}
+void PlotSeries::setPen(const QPen& pen) {
+  pen_ = pen;
+  plot_->changed();
+}
+void PlotSeries::setInLegend(bool on) {
+  in_legend_ = on;
+  plot_->changed();
+}
+void PlotSeries::setFitsRange(bool on) {
+  fits_range_ = on;
+  plot_->changed();
+}
+
+// --- plot ------------------------------------------------------------------------
+
+Plot::Plot(const QString& title, const QString& x_label, const QString& y_label, QWidget* parent)
+    : QWidget(parent), title_(title), x_label_(x_label), y_label_(y_label) {
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+}
+
+Plot::~Plot() = default;
+
+PlotSeries* Plot::addSeries(const QString& name, const QColor& colour, Qt::PenStyle style, qreal width) {
+  series_.push_back(std::unique_ptr<PlotSeries>(new PlotSeries(this)));
+  PlotSeries* s = series_.back().get();
+  s->name_ = name;
+  QPen pen(colour);
+  pen.setWidthF(width);
+  pen.setStyle(style);
+  pen.setCapStyle(Qt::FlatCap);
+  pen.setJoinStyle(Qt::RoundJoin);
+  s->pen_ = pen;
+  changed();
+  return s;
+}
+
+void Plot::removeSeries(PlotSeries* series) {
+  auto it = std::find_if(series_.begin(), series_.end(), [&](const auto& p) { return p.get() == series; });
+  if (it == series_.end()) return;
+  series_.erase(it);
+  changed();
+}
+
+std::vector<PlotSeries*> Plot::series() const {
+  std::vector<PlotSeries*> out;
+  for (const auto& s : series_)
+    out.push_back(s.get());
+  return out;
+}
+
+void Plot::setMarkers(std::vector<PlotMarker> markers) {
+  markers_ = std::move(markers);
+  changed();
+}
+
+void Plot::setXRange(double lo, double hi) {
+  auto_x_ = false;
+  if (!(hi > lo)) hi = lo + 1e-12;
+  x_ = {lo, hi};
+  changed();
+}
+
+void Plot::setYRange(double lo, double hi) {
+  auto_y_ = false;
+  if (!(hi > lo)) hi = lo + 1e-12;
+  y_ = {lo, hi};
+  changed();
+}
+
+void Plot::setAutoX(bool on) {
+  auto_x_ = on;
+  have_auto_x_ = false;
+  changed();
+}
+
+void Plot::setAutoY(bool on, std::optional<double> include) {
+  auto_y_ = on;
+  y_include_ = include;
+  have_auto_y_ = false;
+  changed();
+}
+
+void Plot::resetAutoRanges() {
+  have_auto_x_ = have_auto_y_ = false;
+  changed();
+}
+
+void Plot::setYReversed(bool on) {
+  y_reversed_ = on;
+  changed();
+}
+
+void Plot::setTitle(const QString& title) {
+  title_ = title;
+  changed();
+}
+void Plot::setXLabel(const QString& label) {
+  x_label_ = label;
+  changed();
+}
+void Plot::setYLabel(const QString& label) {
+  y_label_ = label;
+  changed();
+}
+
+void Plot::changed() {
+  ranges_dirty_ = true;
+  update();
+}
+
+std::array<double, 2> Plot::xRange() {
+  update_ranges();
+  return x_;
+}
+std::array<double, 2> Plot::yRange() {
+  update_ranges();
+  return y_;
+}
+
+void Plot::update_ranges() {
+  if (!ranges_dirty_) return;
+  ranges_dirty_ = false;
+  // An automatic range is kept while it holds the data and the data spans
+  // at least half of it: the axes stay still while a wave grows.
+  auto keep_or_fit = [](std::array<double, 2>& range, bool& have, double lo, double hi) {
+    if (!(hi >= lo)) return;
+    const bool holds = have && lo >= range[0] && hi <= range[1];
+    const bool fills = (hi - lo) >= 0.5 * (range[1] - range[0]);
+    if (holds && fills) return;
+    range = nice_range(lo, hi, 5);
+    have = true;
+  };
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (auto_x_) {
+    double lo = inf, hi = -inf;
+    for (const auto& s : series_) {
+      if (!s->visible_ || !s->fits_range_) continue;
+      for (const QPointF& p : s->points_)
+        if (std::isfinite(p.x())) {
+          lo = std::min(lo, p.x());
+          hi = std::max(hi, p.x());
+        }
+    }
+    // x: the data's own extent (a time axis from 0 to now, a profile over x).
+    if (hi > lo) x_ = {lo, hi};
+    have_auto_x_ = hi > lo;
+  }
+  if (auto_y_) {
+    double lo = inf, hi = -inf;
+    for (const auto& s : series_) {
+      if (!s->visible_ || !s->fits_range_) continue;
+      for (const QPointF& p : s->points_)
+        if (p.x() >= x_[0] && p.x() <= x_[1] && std::isfinite(p.y())) {
+          lo = std::min(lo, p.y());
+          hi = std::max(hi, p.y());
+        }
+    }
+    if (y_include_) {
+      lo = std::min(lo, *y_include_);
+      hi = std::max(hi, *y_include_);
+    }
+    keep_or_fit(y_, have_auto_y_, lo, hi);
+  }
+}
+
+struct Plot::Layout {
+  QRectF area; // the data rectangle, pixels
+  Ticks xt, yt;
+  double title_h = 0;
+  struct Entry {
+    const PlotSeries* s;
+    QRectF box; // sample + text
+  };
+  std::vector<Entry> legend;
+};
+
+namespace {
+
+QString with_exponent(const QString& label, int exponent) {
+  if (exponent == 0) return label;
+  return QStringLiteral("%1  [×10%2]")
+      .arg(label, QString::number(exponent)
+                      .replace('-', QChar(0x207B))
+                      .replace('0', QChar(0x2070))
+                      .replace('1', QChar(0x00B9))
+                      .replace('2', QChar(0x00B2))
+                      .replace('3', QChar(0x00B3))
+                      .replace('4', QChar(0x2074))
+                      .replace('5', QChar(0x2075))
+                      .replace('6', QChar(0x2076))
+                      .replace('7', QChar(0x2077))
+                      .replace('8', QChar(0x2078))
+                      .replace('9', QChar(0x2079)));
+}
+
+constexpr double kLegendSample = 24; // px of line in a legend entry
+
+} // namespace
+
+Plot::Layout Plot::layout_now() {
+  update_ranges();
+  Layout L;
+  const QFontMetricsF fm(font());
+  QFont bold = font();
+  bold.setBold(true);
+  const QFontMetricsF fb(bold);
+  const double pad = 6, W = width(), H = height();
+  L.title_h = title_.isEmpty() ? pad : fb.height() + pad;
+  // Legend: entries flow in rows; an entry wider than a row wraps its text.
+  double y = L.title_h, x = pad;
+  const double row_w = std::max(40.0, W - 2 * pad);
+  double row_h = 0;
+  for (const auto& s : series_) {
+    if (!s->visible_ || !s->in_legend_ || s->name_.isEmpty()) continue;
+    const double text_w = std::min(fm.horizontalAdvance(s->name_) + 1, row_w - kLegendSample - 6);
+    const QRectF text = fm.boundingRect(QRectF(0, 0, text_w, 1e4), Qt::TextWordWrap, s->name_);
+    const double w = kLegendSample + 6 + text.width() + 14, h = text.height() + 2;
+    if (x > pad && x + w > pad + row_w) {
+      y += row_h;
+      x = pad;
+      row_h = 0;
+    }
+    L.legend.push_back({s.get(), QRectF(x, y, w, h)});
+    x += w;
+    row_h = std::max(row_h, h);
+  }
+  const double top = y + row_h + (L.legend.empty() ? 0 : 4) + fm.height() * 0.5;
+  const double bottom = fm.height() * 2 + 10; // tick labels, x label
+  const double plot_h = std::max(20.0, H - top - bottom);
+  L.yt = nice_ticks(y_[0], y_[1], std::max(2, static_cast<int>(plot_h / (fm.height() * 2.2))));
+  double label_w = 0;
+  for (const auto& s : L.yt.labels)
+    label_w = std::max(label_w, fm.horizontalAdvance(s));
+  const double left = pad + fm.height() + 6 + label_w + 5;
+  const double right = pad + fm.horizontalAdvance(QStringLiteral("0.000")) * 0.5;
+  const double plot_w = std::max(20.0, W - left - right);
+  // x ticks: as many as fit with their labels a little apart.
+  int n = std::max(2, static_cast<int>(plot_w / 60));
+  for (;; --n) {
+    L.xt = nice_ticks(x_[0], x_[1], n);
+    double need = 0;
+    for (const auto& s : L.xt.labels)
+      need = std::max(need, fm.horizontalAdvance(s));
+    if (n <= 2 || (need + 14) * static_cast<double>(L.xt.values.size()) <= plot_w) break;
+  }
+  L.area = QRectF(left, top, plot_w, plot_h);
+  return L;
+}
+
+Ticks Plot::xTicks() {
+  return layout_now().xt;
+}
+Ticks Plot::yTicks() {
+  return layout_now().yt;
+}
+
+void Plot::paintEvent(QPaintEvent*) {
+  const Layout L = layout_now();
+  QPainter p(this);
+  p.fillRect(rect(), Qt::white);
+  const QFontMetricsF fm(font());
+  const QRectF& a = L.area;
+  auto px = [&](double x) { return a.left() + (x - x_[0]) / (x_[1] - x_[0]) * a.width(); };
+  auto py = [&](double y) {
+    const double s = (y - y_[0]) / (y_[1] - y_[0]);
+    return y_reversed_ ? a.top() + s * a.height() : a.bottom() - s * a.height();
+  };
+
+  // Title.
+  if (!title_.isEmpty()) {
+    QFont bold = font();
+    bold.setBold(true);
+    p.setFont(bold);
+    p.setPen(QColor(30, 30, 30));
+    p.drawText(QRectF(0, 3, width(), L.title_h), Qt::AlignHCenter | Qt::AlignTop, title_);
+    p.setFont(font());
+  }
+  // Grid and ticks.
+  p.setPen(QPen(QColor(228, 228, 232), 1));
+  for (double v : L.xt.values)
+    p.drawLine(QPointF(px(v), a.top()), QPointF(px(v), a.bottom()));
+  for (double v : L.yt.values)
+    p.drawLine(QPointF(a.left(), py(v)), QPointF(a.right(), py(v)));
+  if (y_[0] < 0 && y_[1] > 0) { // the zero line, a little stronger
+    p.setPen(QPen(QColor(180, 180, 186), 1));
+    p.drawLine(QPointF(a.left(), py(0)), QPointF(a.right(), py(0)));
+  }
+  p.setPen(QColor(60, 60, 60));
+  for (size_t k = 0; k < L.xt.values.size(); ++k) {
+    const double x = px(L.xt.values[k]);
+    p.drawLine(QPointF(x, a.bottom()), QPointF(x, a.bottom() + 4));
+    p.drawText(QRectF(x - 60, a.bottom() + 4, 120, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
+               L.xt.labels[k]);
+  }
+  for (size_t k = 0; k < L.yt.values.size(); ++k) {
+    const double y = py(L.yt.values[k]);
+    p.drawLine(QPointF(a.left() - 4, y), QPointF(a.left(), y));
+    p.drawText(QRectF(0, y - fm.height(), a.left() - 6, 2 * fm.height()), Qt::AlignRight | Qt::AlignVCenter,
+               L.yt.labels[k]);
+  }
+  // Axis labels (with the exponent of the tick labels).
+  p.drawText(QRectF(a.left(), a.bottom() + 4 + fm.height(), a.width(), fm.height() + 4),
+             Qt::AlignHCenter | Qt::AlignTop, with_exponent(x_label_, L.xt.exponent));
+  p.save();
+  p.translate(4, a.center().y());
+  p.rotate(-90);
+  p.drawText(QRectF(-a.height(), 0, 2 * a.height(), fm.height() + 2), Qt::AlignHCenter | Qt::AlignTop,
+             with_exponent(y_label_, L.yt.exponent));
+  p.restore();
+
+  // Series and markers, clipped to the data rectangle.
+  p.save();
+  p.setClipRect(a.adjusted(-1, -1, 1, 1));
+  p.setRenderHint(QPainter::Antialiasing, true);
+  for (const PlotMarker& m : markers_) {
+    if (m.x < x_[0] || m.x > x_[1]) continue;
+    QPen pen(m.colour, 1.2, m.style);
+    p.setPen(pen);
+    const double x = px(m.x);
+    p.drawLine(QPointF(x, a.top()), QPointF(x, a.bottom()));
+  }
+  QPolygonF poly;
+  for (const auto& s : series_) {
+    if (!s->visible_ || s->points_.isEmpty()) continue;
+    p.setPen(s->pen_);
+    poly.clear();
+    poly.reserve(s->points_.size());
+    auto flush = [&] {
+      if (poly.size() >= 2) p.drawPolyline(poly);
+      poly.clear();
+    };
+    for (const QPointF& q : s->points_) {
+      if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
+        flush();
+        continue;
+      }
+      // Far outside points are pulled in (the clip cuts them off anyway).
+      const double X = std::clamp(px(q.x()), -1e5, 1e5), Y = std::clamp(py(q.y()), -1e5, 1e5);
+      poly.append(QPointF(X, Y));
+    }
+    flush();
+  }
+  p.setRenderHint(QPainter::Antialiasing, false);
+  for (const PlotMarker& m : markers_) {
+    if (m.x < x_[0] || m.x > x_[1] || m.label.isEmpty()) continue;
+    const double x = px(m.x);
+    const double w = fm.horizontalAdvance(m.label) + 6;
+    const QRectF box(std::min(x + 2, a.right() - w), a.top() + 1, w, fm.height());
+    p.fillRect(box, QColor(255, 255, 255, 220));
+    p.setPen(m.colour);
+    p.drawText(box, Qt::AlignCenter, m.label);
+  }
+  p.restore();
+  // Frame.
+  p.setPen(QPen(QColor(120, 120, 125), 1));
+  p.drawRect(a);
+
+  // Legend.
+  p.setRenderHint(QPainter::Antialiasing, true);
+  for (const auto& e : L.legend) {
+    const double ym = e.box.top() + fm.height() * 0.5 + 1;
+    p.setPen(e.s->pen_);
+    p.drawLine(QPointF(e.box.left(), ym), QPointF(e.box.left() + kLegendSample, ym));
+    p.setPen(QColor(40, 40, 40));
+    p.drawText(QRectF(e.box.left() + kLegendSample + 6, e.box.top(), e.box.width() - kLegendSample - 6,
+                      e.box.height()),
+               Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignTop, e.s->name_);
+  }
+  ++paints_;
+}
+
+} // namespace indentlab::gui
