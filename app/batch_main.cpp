@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "indentlab/error.hpp"
+#include "indentlab/files.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
 #ifdef INDENTLAB_HAVE_RENDER
@@ -29,8 +30,28 @@
 namespace {
 
 std::atomic<bool> g_interrupted{false};
+volatile std::sig_atomic_t g_signal = 0;
 
-extern "C" void on_sigint(int) { g_interrupted.store(true); }
+/// SIGINT, SIGTERM, SIGHUP: finish the step, write what was computed, exit
+/// 128 + the signal. A second signal takes the default action at once.
+extern "C" void on_signal(int sig) {
+  if (g_interrupted.load()) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  g_signal = sig;
+  g_interrupted.store(true);
+}
+
+const char* signal_name(int sig) {
+  switch (sig) {
+  case SIGINT: return "SIGINT";
+  case SIGTERM: return "SIGTERM";
+  case SIGHUP: return "SIGHUP";
+  default: return "a signal";
+  }
+}
 
 constexpr const char* kUsage = R"(usage: indentlab-batch [SCENE.json | --preset NAME] [--set KEY=VALUE]...
                        [--output RUN.h5] [--summary PATH|-] [--quiet]
@@ -68,9 +89,14 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
   --quiet             no progress line and no warnings on stderr
   --help              this text
 
-Exit codes: 0 success; 1 failure during the run (the file written so far is
-kept, marked incomplete); 2 bad input (message on stderr); 130 interrupted
-(Ctrl-C: the current step is finished and what was computed is written).
+Exit codes: 0 success; 1 failure during the run or of the machine around it
+(disk full, directory gone, out of memory: one line on stderr, the file
+written so far is kept, marked incomplete); 2 bad input (message on stderr);
+130, 143, 129 interrupted by SIGINT (Ctrl-C), SIGTERM, SIGHUP (the current
+step is finished and what was computed is written; a second signal stops at
+once). Outputs go to PATH.partial and are renamed over a regular file or
+nothing: --output refuses a directory, a symbolic link, a device or a FIFO;
+--summary writes a device or FIFO (e.g. /dev/stdout) directly.
 )";
 
 struct Args {
@@ -142,22 +168,23 @@ indentlab::ui::FrameExportOptions check_frames(const Args& a) {
 }
 #endif
 
-/// Refuses, before the run, a file path that cannot be written: a missing
-/// parent directory, a parent that is not a directory, or a directory.
-void check_writable(const std::string& option, const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec))
-    throw indentlab::InputError(option, "cannot write '" + path + "': is a directory");
-  const fs::path dir = fs::path(path).parent_path();
-  if (dir.empty()) return;
-  if (!fs::exists(dir, ec))
-    throw indentlab::InputError(option, "cannot write '" + path + "': directory '" + dir.string() +
-                                            "' does not exist");
-  if (!fs::is_directory(dir, ec))
-    throw indentlab::InputError(option, "cannot write '" + path + "': '" + dir.string() + "' is not a directory");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw indentlab::InputError(option, "cannot write '" + path + "': directory '" + dir.string() +
+/// Refuses, before the run, an output path that cannot be written or that a
+/// renamed ".partial" would wrongly replace (files.hpp): a missing parent
+/// directory, a parent that is not a directory or not writable, a directory,
+/// a symbolic link, a device or a FIFO. `direct_ok`: a character device or
+/// FIFO (behind a link or not) is written directly (--summary /dev/stdout).
+void check_writable(const std::string& option, const std::string& path, bool direct_ok) {
+  const indentlab::PathKind k = indentlab::target_kind(path);
+  if (direct_ok && (k == indentlab::PathKind::CharDevice || k == indentlab::PathKind::Fifo)) return;
+  try {
+    indentlab::check_replaceable(path);
+  } catch (const indentlab::IoError& e) {
+    throw indentlab::InputError(option, e.what());
+  }
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  if (::access(dir.empty() ? "." : dir.c_str(), W_OK) != 0)
+    throw indentlab::InputError(option, "cannot write '" + path + "': directory '" +
+                                            (dir.empty() ? std::string(".") : dir) +
                                             "': " + std::strerror(errno));
 }
 
@@ -194,7 +221,8 @@ int main(int argc, char** argv) {
     if (!args.frames.empty())
       throw InputError("--frames", "this build has no renderer (VTK was not found when it was built)");
 #endif
-    if (!args.summary.empty() && args.summary != "-") check_writable("--summary", args.summary);
+    if (!args.summary.empty() && args.summary != "-") check_writable("--summary", args.summary, true);
+    if (!args.output.empty()) check_writable("--output", args.output, false);
     if (args.print_scene) {
       std::cout << scene_to_json_text(scene) << "\n";
       return 0;
@@ -221,17 +249,16 @@ int main(int argc, char** argv) {
   }
 #endif
 
-  std::signal(SIGINT, on_sigint);
-  std::signal(SIGTERM, on_sigint);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);
   const auto start = std::chrono::steady_clock::now();
   double last_progress = 0;
   bool progress_shown = false;
-  int steps_done = 0; // an I/O failure before the first step is bad input (exit 2)
   RunOptions options;
   options.output = args.output;
   options.cancel = &g_interrupted;
   options.after_step = [&](const Simulation& sim, const RunRecorder& recorder) {
-    steps_done = sim.step_index();
 #ifdef INDENTLAB_HAVE_RENDER
     if (exporter) exporter->after_step(sim, recorder);
 #else
@@ -256,10 +283,22 @@ int main(int argc, char** argv) {
     std::cerr << "indentlab-batch: " << e.what() << "\n";
     return 2;
   } catch (const IoError& e) {
+    // The path was checked above: this is a fault of the surroundings.
     if (progress_shown) std::fputc('\n', stderr);
     std::cerr << "indentlab-batch: " << e.what() << "\n";
-    return steps_done == 0 ? 2 : 1;
+    return 1;
   } catch (const Error& e) {
+    if (progress_shown) std::fputc('\n', stderr);
+    std::cerr << "indentlab-batch: run failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    if (progress_shown) std::fputc('\n', stderr);
+    std::cerr << "indentlab-batch: out of memory during the run"
+              << (args.output.empty() ? "" : "; what was written is in '" + args.output + "' or '" +
+                                                 args.output + ".partial' (complete = 0)")
+              << "\n";
+    return 1;
+  } catch (const std::exception& e) {
     if (progress_shown) std::fputc('\n', stderr);
     std::cerr << "indentlab-batch: run failed: " << e.what() << "\n";
     return 1;
@@ -271,9 +310,10 @@ int main(int argc, char** argv) {
     if (args.summary == "-") {
       std::cout << text;
     } else {
-      std::ofstream out(args.summary);
-      if (!(out << text)) {
-        std::cerr << "indentlab-batch: cannot write summary to '" << args.summary << "'\n";
+      try {
+        write_file_atomically(args.summary, text);
+      } catch (const std::exception& e) {
+        std::cerr << "indentlab-batch: --summary: " << e.what() << "\n";
         return 1;
       }
     }
@@ -289,8 +329,10 @@ int main(int argc, char** argv) {
   }
 #endif
   if (g_interrupted.load()) {
-    std::cerr << "indentlab-batch: interrupted at step " << summary.steps << "; partial results written\n";
-    return 130;
+    const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+    std::cerr << "indentlab-batch: interrupted by " << signal_name(sig) << " at step " << summary.steps
+              << "; partial results written\n";
+    return 128 + sig;
   }
   return 0;
 }

@@ -8,6 +8,7 @@ add_library(indentlab_solver STATIC
   src/analytic.cpp
   src/diagnostics.cpp
   src/fields.cpp
+  src/files.cpp
   src/output.cpp
   src/punch.cpp
   src/runner.cpp

@@ -2,20 +2,43 @@
 /// HDF5 run file and XDMF sidecar (see output.hpp for the layout).
 ///
 /// Uses the HDF5 C API only. Every call is checked; failures become IoError
-/// naming the file and what failed, with the innermost HDF5 error message
-/// appended. HDF5's automatic error printing is switched off for the
-/// duration of each public entry point and restored afterwards, so other
-/// users of HDF5 in the process (VTK readers) keep their own setting.
+/// naming the file and what failed, with the cause condensed from the
+/// innermost entry of HDF5's error stack into one line (its minor message
+/// and the errno text, e.g. "write failed: No space left on device").
+/// HDF5's automatic error printing is switched off for the duration of each
+/// public entry point and restored afterwards, so other users of HDF5 in the
+/// process (VTK readers) keep their own setting.
+///
+/// Faults of the machine (docs/reliability.md): HDF5 1.10 cannot close a file
+/// whose writes failed: H5Fclose frees the file but leaves its identifier
+/// registered, and the library's exit handler then closes it again (the
+/// disk-full segfault of issue 10). So a writer whose HDF5 call failed is
+/// "parked": its identifiers are dropped without being closed, its file
+/// descriptor is pointed at /dev/null (the space is released, nothing more
+/// reaches the file), and the library's exit handler is disabled
+/// (H5dont_atexit, before the library starts) so that nothing touches the
+/// dropped identifiers again. The file on disk keeps its last flushed state.
+///
+/// A full file system is caught before HDF5 writes: the writer keeps disk
+/// space allocated beyond the end of the file (fallocate with
+/// FALLOC_FL_KEEP_SIZE, freed by the truncation at close) for everything it
+/// has appended since the last flush plus a slack for metadata. When that
+/// reserve cannot be grown, append_* throws IoError before touching HDF5, and
+/// the file is then flushed and closed into the reserve: a consistent,
+/// readable partial file with complete = 0. Where fallocate is not supported
+/// the writer still never crashes, but the partial file may be unreadable.
 
 #include "indentlab/output.hpp"
 
 #include "indentlab/error.hpp"
+#include "indentlab/files.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <charconv>
+#include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -26,6 +49,10 @@
 #include <mutex>
 #include <sstream>
 #include <utility>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 // <hdf5.h> macros (H5P_DEFAULT, H5S_ALL, H5S_UNLIMITED, H5T_NATIVE_*) expand
 // to C casts; they are only used inside the pragma region below, wrapped in
@@ -38,22 +65,58 @@
 
 namespace indentlab {
 namespace {
-hid_t h5_default() { return H5P_DEFAULT; }
-hid_t h5e_default() { return H5E_DEFAULT; }
-hid_t h5_all() { return H5S_ALL; }
-hsize_t h5_unlimited() { return H5S_UNLIMITED; }
-hid_t native_double() { return H5T_NATIVE_DOUBLE; }
-hid_t native_float() { return H5T_NATIVE_FLOAT; }
-hid_t native_int() { return H5T_NATIVE_INT; }
-hid_t native_int64() { return H5T_NATIVE_INT64; }
-hid_t ieee_f64() { return H5T_IEEE_F64LE; }
-hid_t ieee_f32() { return H5T_IEEE_F32LE; }
-hid_t std_i32() { return H5T_STD_I32LE; }
-hid_t std_i64() { return H5T_STD_I64LE; }
-hid_t c_s1() { return H5T_C_S1; }
-hid_t group_create_class() { return H5P_GROUP_CREATE; }
-hid_t dataset_create_class() { return H5P_DATASET_CREATE; }
-hid_t file_access_class() { return H5P_FILE_ACCESS; }
+hid_t h5_default() {
+  return H5P_DEFAULT;
+}
+hid_t h5e_default() {
+  return H5E_DEFAULT;
+}
+hid_t h5_all() {
+  return H5S_ALL;
+}
+hsize_t h5_unlimited() {
+  return H5S_UNLIMITED;
+}
+hid_t native_double() {
+  return H5T_NATIVE_DOUBLE;
+}
+hid_t native_float() {
+  return H5T_NATIVE_FLOAT;
+}
+hid_t native_int() {
+  return H5T_NATIVE_INT;
+}
+hid_t native_int64() {
+  return H5T_NATIVE_INT64;
+}
+hid_t ieee_f64() {
+  return H5T_IEEE_F64LE;
+}
+hid_t ieee_f32() {
+  return H5T_IEEE_F32LE;
+}
+hid_t std_i32() {
+  return H5T_STD_I32LE;
+}
+hid_t std_i64() {
+  return H5T_STD_I64LE;
+}
+hid_t c_s1() {
+  return H5T_C_S1;
+}
+hid_t group_create_class() {
+  return H5P_GROUP_CREATE;
+}
+hid_t dataset_create_class() {
+  return H5P_DATASET_CREATE;
+}
+hid_t file_access_class() {
+  return H5P_FILE_ACCESS;
+}
+/// Runs before main, so before any HDF5 call starts the library (see the
+/// file comment): without the exit handler, identifiers dropped after a
+/// failed write are never closed again.
+const bool g_no_exit_handler = [] { return H5dont_atexit() >= 0; }();
 htri_t is_hdf5_file(const char* name) {
 #if H5_VERSION_GE(1, 12, 0)
   return H5Fis_accessible(name, H5P_DEFAULT);
@@ -99,18 +162,47 @@ private:
   void* data_ = nullptr;
 };
 
+/// The innermost entry of an HDF5 error stack: its minor message and its
+/// description (which, for the POSIX drivers, holds "errno = N").
+struct H5Cause {
+  std::string minor, desc;
+};
+
 herr_t innermost_error(unsigned n, const H5E_error2_t* err, void* client) {
-  if (n == 0 && err != nullptr && err->desc != nullptr)
-    *static_cast<std::string*>(client) = err->desc;
+  if (n != 0 || err == nullptr) return 0;
+  auto* c = static_cast<H5Cause*>(client);
+  char buf[256] = {};
+  if (H5Eget_msg(err->min_num, nullptr, buf, sizeof buf) > 0) c->minor = buf;
+  if (err->desc != nullptr) c->desc = err->desc;
   return 0;
 }
 
-/// The innermost message on the current HDF5 error stack (then cleared).
+/// The cause on the current HDF5 error stack in one line (then cleared):
+/// "<minor message>: <strerror(errno)>" when the description carries an
+/// errno, else the description's first line, else the minor message.
 std::string h5_detail() {
-  std::string msg;
-  H5Ewalk2(h5e_default(), H5E_WALK_UPWARD, innermost_error, &msg);
+  H5Cause c;
+  H5Ewalk2(h5e_default(), H5E_WALK_UPWARD, innermost_error, &c);
   H5Eclear2(h5e_default());
-  return msg;
+  std::string out;
+  const auto pos = c.desc.find("errno = ");
+  int err = 0;
+  if (pos != std::string::npos) {
+    const char* first = c.desc.data() + pos + 8;
+    std::from_chars(first, c.desc.data() + c.desc.size(), err);
+  }
+  if (err > 0) {
+    std::string minor = c.minor.empty() ? std::string("I/O failed") : c.minor;
+    if (!minor.empty()) minor[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(minor[0])));
+    out = minor + ": " + std::strerror(err);
+  } else if (!c.desc.empty()) {
+    out = c.desc.substr(0, c.desc.find('\n'));
+  } else {
+    out = c.minor;
+  }
+  for (char& ch : out)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  return out;
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
@@ -144,6 +236,8 @@ public:
 
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
+  /// Forgets the identifier without closing it (a parked writer, see above).
+  void drop() { id_ = -1; }
   /// Closes; returns the closer's status (0 if nothing was open).
   herr_t reset() {
     herr_t status = 0;
@@ -182,15 +276,15 @@ Hid scalar_space(const std::string& path) {
 }
 
 /// Writes (creating or overwriting) a scalar attribute.
-void write_attr(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type,
-                const void* value, const std::string& path) {
+void write_attr(hid_t obj, const std::string& name, hid_t file_type, hid_t mem_type, const void* value,
+                const std::string& path) {
   const std::string what = "attribute '" + name + "'";
   const htri_t exists = H5Aexists(obj, name.c_str());
   if (exists < 0) fail(path, "H5Aexists " + what);
   if (exists > 0) check(H5Adelete(obj, name.c_str()), path, "H5Adelete " + what);
   Hid space = scalar_space(path);
-  Hid attr = make(H5Acreate2(obj, name.c_str(), file_type, space.get(), h5_default(), h5_default()),
-                  H5Aclose, path, "H5Acreate2 " + what);
+  Hid attr = make(H5Acreate2(obj, name.c_str(), file_type, space.get(), h5_default(), h5_default()), H5Aclose,
+                  path, "H5Acreate2 " + what);
   check(H5Awrite(attr.get(), mem_type, value), path, "H5Awrite " + what);
   check(attr.reset(), path, "H5Aclose " + what);
 }
@@ -205,8 +299,17 @@ void write_attr_int64(hid_t obj, const std::string& name, long v, const std::str
   const std::int64_t v64 = v;
   write_attr(obj, name, std_i64(), native_int64(), &v64, path);
 }
-void write_attr_string(hid_t obj, const std::string& name, const std::string& v,
-                       const std::string& path) {
+/// Overwrites an existing scalar attribute of the same type in place: no
+/// space is allocated, so a full file system cannot fail it half-way.
+void update_attr(hid_t obj, const std::string& name, hid_t mem_type, const void* value,
+                 const std::string& path) {
+  const std::string what = "attribute '" + name + "'";
+  Hid attr = make(H5Aopen(obj, name.c_str(), h5_default()), H5Aclose, path, "H5Aopen " + what);
+  check(H5Awrite(attr.get(), mem_type, value), path, "H5Awrite " + what);
+  check(attr.reset(), path, "H5Aclose " + what);
+}
+
+void write_attr_string(hid_t obj, const std::string& name, const std::string& v, const std::string& path) {
   Hid type = string_type(v.size(), path);
   std::string buf = v;
   if (buf.empty()) buf.push_back('\0');
@@ -214,14 +317,13 @@ void write_attr_string(hid_t obj, const std::string& name, const std::string& v,
 }
 
 /// Scalar fixed-length string dataset.
-void write_string_dataset(hid_t loc, const std::string& name, const std::string& v,
-                          const std::string& path) {
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& v, const std::string& path) {
   const std::string what = "dataset '" + name + "'";
   Hid type = string_type(v.size(), path);
   Hid space = scalar_space(path);
-  Hid dset = make(H5Dcreate2(loc, name.c_str(), type.get(), space.get(), h5_default(), h5_default(),
-                             h5_default()),
-                  H5Dclose, path, "H5Dcreate2 " + what);
+  Hid dset =
+      make(H5Dcreate2(loc, name.c_str(), type.get(), space.get(), h5_default(), h5_default(), h5_default()),
+           H5Dclose, path, "H5Dcreate2 " + what);
   std::string buf = v;
   if (buf.empty()) buf.push_back('\0');
   check(H5Dwrite(dset.get(), type.get(), h5_all(), h5_all(), h5_default(), buf.data()), path,
@@ -229,14 +331,13 @@ void write_string_dataset(hid_t loc, const std::string& name, const std::string&
 }
 
 /// Fixed-size 1-D float64 dataset.
-void write_vector(hid_t loc, const std::string& name, const std::vector<double>& v,
-                  const std::string& path) {
+void write_vector(hid_t loc, const std::string& name, const std::vector<double>& v, const std::string& path) {
   const std::string what = "dataset '" + name + "'";
   const hsize_t dims[1] = {v.size()};
   Hid space = make(H5Screate_simple(1, dims, nullptr), H5Sclose, path, "H5Screate_simple " + what);
-  Hid dset = make(H5Dcreate2(loc, name.c_str(), ieee_f64(), space.get(), h5_default(), h5_default(),
-                             h5_default()),
-                  H5Dclose, path, "H5Dcreate2 " + what);
+  Hid dset =
+      make(H5Dcreate2(loc, name.c_str(), ieee_f64(), space.get(), h5_default(), h5_default(), h5_default()),
+           H5Dclose, path, "H5Dcreate2 " + what);
   if (!v.empty())
     check(H5Dwrite(dset.get(), native_double(), h5_all(), h5_all(), h5_default(), v.data()), path,
           "H5Dwrite " + what);
@@ -245,17 +346,16 @@ void write_vector(hid_t loc, const std::string& name, const std::vector<double>&
 Hid make_group(hid_t loc, const std::string& name, const std::string& path, bool track_order) {
   Hid gcpl = make(H5Pcreate(group_create_class()), H5Pclose, path, "H5Pcreate(group)");
   if (track_order)
-    check(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
-          path, "H5Pset_link_creation_order");
+    check(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED), path,
+          "H5Pset_link_creation_order");
   return make(H5Gcreate2(loc, name.c_str(), h5_default(), gcpl.get(), h5_default()), H5Gclose, path,
               "H5Gcreate2 group '" + name + "'");
 }
 
 /// Extendible dataset: first dimension unlimited (initially 0), the others
 /// given by `row` (may be empty for 1-D). Chunk: `chunk_rows` x row.
-Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type,
-                    const std::vector<hsize_t>& row, hsize_t chunk_rows, bool deflate,
-                    const std::string& path) {
+Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type, const std::vector<hsize_t>& row,
+                    hsize_t chunk_rows, bool deflate, const std::string& path) {
   const std::string what = "dataset '" + name + "'";
   std::vector<hsize_t> dims{0}, maxdims{h5_unlimited()}, chunk{std::max<hsize_t>(chunk_rows, 1)};
   for (hsize_t d : row) {
@@ -264,20 +364,19 @@ Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type,
     chunk.push_back(std::max<hsize_t>(d, 1));
   }
   const int rank = static_cast<int>(dims.size());
-  Hid space = make(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, path,
-                   "H5Screate_simple " + what);
+  Hid space =
+      make(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, path, "H5Screate_simple " + what);
   Hid dcpl = make(H5Pcreate(dataset_create_class()), H5Pclose, path, "H5Pcreate(dataset)");
   check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), path, "H5Pset_chunk " + what);
   if (deflate) check(H5Pset_deflate(dcpl.get(), 1), path, "H5Pset_deflate " + what);
-  return make(H5Dcreate2(loc, name.c_str(), file_type, space.get(), h5_default(), dcpl.get(),
-                         h5_default()),
+  return make(H5Dcreate2(loc, name.c_str(), file_type, space.get(), h5_default(), dcpl.get(), h5_default()),
               H5Dclose, path, "H5Dcreate2 " + what);
 }
 
 /// Appends one row (row_size values of mem_type) at index `rows` of an
 /// extendible dataset of rank `rank` (row dims = `row`).
-void append_row(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hid_t mem_type,
-                const void* data, const std::string& path, const std::string& name) {
+void append_row(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hid_t mem_type, const void* data,
+                const std::string& path, const std::string& name) {
   const std::string what = "dataset '" + name + "'";
   std::vector<hsize_t> ext{rows + 1}, start{rows}, count{1};
   for (hsize_t d : row) {
@@ -288,13 +387,11 @@ void append_row(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hid_t
   const int rank = static_cast<int>(ext.size());
   check(H5Dset_extent(dset, ext.data()), path, "H5Dset_extent " + what);
   Hid fspace = make(H5Dget_space(dset), H5Sclose, path, "H5Dget_space " + what);
-  check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                            nullptr),
-        path, "H5Sselect_hyperslab " + what);
-  Hid mspace = make(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, path,
-                    "H5Screate_simple " + what);
-  check(H5Dwrite(dset, mem_type, mspace.get(), fspace.get(), h5_default(), data), path,
-        "H5Dwrite " + what);
+  check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), path,
+        "H5Sselect_hyperslab " + what);
+  Hid mspace =
+      make(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, path, "H5Screate_simple " + what);
+  check(H5Dwrite(dset, mem_type, mspace.get(), fspace.get(), h5_default(), data), path, "H5Dwrite " + what);
 }
 
 bool deflate_available() {
@@ -340,15 +437,13 @@ bool uniform(const std::vector<double>& v) {
 
 std::string xdmf_path_for(const std::string& h5_path) {
   const std::string ext = ".h5";
-  if (h5_path.size() > ext.size() &&
-      h5_path.compare(h5_path.size() - ext.size(), ext.size(), ext) == 0)
+  if (h5_path.size() > ext.size() && h5_path.compare(h5_path.size() - ext.size(), ext.size(), ext) == 0)
     return h5_path.substr(0, h5_path.size() - ext.size()) + ".xdmf";
   return h5_path + ".xdmf";
 }
 
-void write_xdmf(const std::string& h5_path, const std::vector<double>& x,
-                const std::vector<double>& y, const std::vector<double>& times,
-                const std::vector<std::string>& fields) {
+void write_xdmf(const std::string& h5_path, const std::vector<double>& x, const std::vector<double>& y,
+                const std::vector<double>& times, const std::vector<std::string>& fields) {
   const std::string xdmf = xdmf_path_for(h5_path);
   const std::string base = xml_escape(std::filesystem::path(h5_path).filename().string());
   const std::size_t nx = x.size(), ny = y.size(), m = times.size();
@@ -383,24 +478,21 @@ void write_xdmf(const std::string& h5_path, const std::vector<double>& x,
       os << "        <Topology TopologyType=\"2DRectMesh\" Dimensions=\"" << dims2 << "\"/>\n"
          << "        <Geometry GeometryType=\"VXVY\">\n"
          << "          <DataItem Dimensions=\"" << nx
-         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base
-         << ":/grid/x</DataItem>\n"
+         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base << ":/grid/x</DataItem>\n"
          << "          <DataItem Dimensions=\"" << ny
-         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base
-         << ":/grid/y</DataItem>\n"
+         << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << base << ":/grid/y</DataItem>\n"
          << "        </Geometry>\n";
     }
     for (const std::string& f : fields) {
       const std::string name = xml_escape(f);
-      os << "        <Attribute Name=\"" << name
-         << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+      os << "        <Attribute Name=\"" << name << "\" AttributeType=\"Scalar\" Center=\"Node\">\n"
          << "          <DataItem ItemType=\"HyperSlab\" Dimensions=\"1 " << dims2
          << "\" Type=\"HyperSlab\">\n"
-         << "            <DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0  1 1 1  1 "
-         << dims2 << "</DataItem>\n"
+         << "            <DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0  1 1 1  1 " << dims2
+         << "</DataItem>\n"
          << "            <DataItem Dimensions=\"" << m << " " << dims2
-         << "\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" << base << ":/snapshots/"
-         << name << "</DataItem>\n"
+         << "\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" << base << ":/snapshots/" << name
+         << "</DataItem>\n"
          << "          </DataItem>\n"
          << "        </Attribute>\n";
     }
@@ -462,8 +554,7 @@ bool has_attr(hid_t obj, const std::string& name, const std::string& path) {
 }
 
 Hid open_attr(hid_t obj, const std::string& name, const std::string& path) {
-  return make(H5Aopen(obj, name.c_str(), h5_default()), H5Aclose, path,
-              "H5Aopen attribute '" + name + "'");
+  return make(H5Aopen(obj, name.c_str(), h5_default()), H5Aclose, path, "H5Aopen attribute '" + name + "'");
 }
 
 std::string read_attr_string(hid_t obj, const std::string& name, const std::string& path) {
@@ -498,8 +589,7 @@ bool link_exists(hid_t loc, const std::string& name, const std::string& path) {
 }
 
 Hid open_dataset(hid_t loc, const std::string& name, const std::string& path) {
-  return make(H5Dopen2(loc, name.c_str(), h5_default()), H5Dclose, path,
-              "H5Dopen2 dataset '" + name + "'");
+  return make(H5Dopen2(loc, name.c_str(), h5_default()), H5Dclose, path, "H5Dopen2 dataset '" + name + "'");
 }
 
 std::vector<hsize_t> dataset_dims(hid_t dset, const std::string& path, const std::string& name) {
@@ -521,7 +611,8 @@ std::vector<double> read_doubles(hid_t file, const std::string& name, std::size_
     throw IoError("'" + path + "': dataset '" + name + "' has rank " + std::to_string(dims.size()) +
                   ", expected " + std::to_string(rank));
   std::size_t n = 1;
-  for (hsize_t v : dims) n *= static_cast<std::size_t>(v);
+  for (hsize_t v : dims)
+    n *= static_cast<std::size_t>(v);
   std::vector<double> out(n);
   if (n > 0)
     check(H5Dread(d.get(), native_double(), h5_all(), h5_all(), h5_default(), out.data()), path,
@@ -543,10 +634,8 @@ herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* client) {
 Hid open_run(const std::string& path) {
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(st))
-    throw IoError("cannot open '" + path + "': no such file");
-  if (std::filesystem::is_directory(st))
-    throw IoError("cannot open '" + path + "': is a directory");
+  if (ec || !std::filesystem::exists(st)) throw IoError("cannot open '" + path + "': no such file");
+  if (std::filesystem::is_directory(st)) throw IoError("cannot open '" + path + "': is a directory");
   const htri_t is = is_hdf5_file(path.c_str());
   if (is == 0) {
     H5Eclear2(h5e_default());
@@ -568,8 +657,7 @@ Hid open_run(const std::string& path) {
     throw IoError("'" + path + "' is an HDF5 file but not an IndentLab run (no format attribute)");
   const std::string format = read_attr_string(file.get(), "format", path);
   if (format != "indentlab-run")
-    throw IoError("'" + path + "' is an HDF5 file but not an IndentLab run (format is '" + format +
-                  "')");
+    throw IoError("'" + path + "' is an HDF5 file but not an IndentLab run (format is '" + format + "')");
   return file;
 }
 
@@ -585,6 +673,15 @@ struct RunWriter::Impl {
   bool deflate = false;
   bool created = false; ///< the partial file exists on disk
   bool closed = false;  ///< finish() ran (successfully or not)
+  bool broken = false;  ///< an HDF5 call failed: parked, nothing touches the file again
+  std::string broken_message;
+  int fd = -1; ///< the sec2 driver's descriptor of the partial file (for park())
+  // Disk reserve (see the file comment); offsets in bytes.
+  bool reserve_supported = true;
+  std::uint64_t reserved_end = 0; ///< space is allocated up to here
+  std::uint64_t known_size = 0;   ///< file size at the last fstat
+  std::uint64_t since_fstat = 0;  ///< bytes appended since then
+  std::uint64_t since_flush = 0;  ///< bytes appended since the last flush
   long steps_done = 0;
   hsize_t n_steps = 0, n_snaps = 0;
 
@@ -597,36 +694,30 @@ struct RunWriter::Impl {
   std::vector<Hid> snap_fields;
   std::vector<double> snap_times;
 
-  void create(const std::string& scene_json,
-              const std::vector<std::pair<std::string, double>>& flat) {
+  void create(const std::string& scene_json, const std::vector<std::pair<std::string, double>>& flat) {
     const std::string& pp = partial;
     Hid fapl = make(H5Pcreate(file_access_class()), H5Pclose, pp, "H5Pcreate(file access)");
     // 1.8 object headers: attributes larger than 64 KiB (a big scene_json)
     // go to dense storage instead of failing; h5py and ParaView read it.
-    check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), pp,
-          "H5Pset_libver_bounds");
-    {
-      // The final rename would fail after the whole run: refuse now.
-      std::error_code ec;
-      if (std::filesystem::is_directory(path, ec))
-        throw IoError("cannot create '" + path + "': is a directory");
-    }
-    const hid_t fid = H5Fcreate(pp.c_str(), H5F_ACC_TRUNC, h5_default(), fapl.get());
+    check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), pp, "H5Pset_libver_bounds");
+    // The final rename would fail (or replace a device) after the whole run:
+    // refuse now. A regular partial file left by an earlier run is removed
+    // first, so that the new one is a new inode (HDF5 refuses to truncate a
+    // file it still holds open, e.g. one parked after an error).
+    check_replaceable(path);
+    ::unlink(pp.c_str());
+    const hid_t fid = H5Fcreate(pp.c_str(), H5F_ACC_EXCL, h5_default(), fapl.get());
     if (fid < 0) {
       const std::string detail = h5_detail();
-      std::error_code ec;
-      const auto dir = std::filesystem::path(pp).parent_path();
-      std::string reason;
-      if (!dir.empty() && std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
-        reason = "'" + dir.string() + "' is not a directory";
-      else if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
-        reason = "directory '" + dir.string() + "' does not exist";
-      else
-        reason = detail.empty() ? "H5Fcreate failed" : detail;
-      throw IoError("cannot create '" + pp + "': " + reason);
+      throw IoError("cannot create '" + pp + "': " + (detail.empty() ? "H5Fcreate failed" : detail));
     }
     file = Hid(fid, H5Fclose);
     created = true;
+    void* handle = nullptr;
+    if (H5Fget_vfd_handle(fid, h5_default(), &handle) >= 0 && handle != nullptr)
+      fd = *static_cast<int*>(handle);
+    H5Eclear2(h5e_default());
+    reserve(2 * scene_json.size() + 16 * flat.size() + 8 * (x.size() + y.size()));
     const hid_t root = file.get();
 
     const std::string format = "indentlab-run";
@@ -658,21 +749,126 @@ struct RunWriter::Impl {
     check(H5Fflush(root, H5F_SCOPE_GLOBAL), pp, "H5Fflush");
   }
 
+  /// Makes sure the disk holds `bytes` more beyond what the file needs
+  /// already (plus the slack); throws IoError (not parked) when it cannot.
+  void reserve(std::uint64_t bytes) {
+    // slack: the metadata a flush and the close may still write (a few KiB
+    // for these files, measured); headroom: grown in steps, not every call.
+    constexpr std::uint64_t slack = 256u << 10, headroom = 4u << 20;
+    since_fstat += bytes;
+    since_flush += bytes;
+    if (fd < 0 || !reserve_supported) return;
+    if (known_size + since_fstat + since_flush + slack <= reserved_end) return;
+    for (int attempt = 0;; ++attempt) {
+      struct stat st {};
+      if (::fstat(fd, &st) != 0) return;
+      known_size = static_cast<std::uint64_t>(st.st_size);
+      since_fstat = 0;
+      const std::uint64_t minimum = since_flush + slack;
+      for (const std::uint64_t need : {minimum + headroom + since_flush / 4, minimum}) {
+        if (::fallocate(fd, FALLOC_FL_KEEP_SIZE, static_cast<off_t>(known_size), static_cast<off_t>(need)) ==
+            0) {
+          reserved_end = known_size + need;
+          return;
+        }
+        const int err = errno;
+        if (err == EOPNOTSUPP || err == ENOSYS || err == EINVAL) {
+          reserve_supported = false;
+          return;
+        }
+        if (need != minimum) continue;
+        if (attempt == 0 && since_flush > bytes && file.valid()) {
+          // Part of what is pending may sit in HDF5's caches, the rest is in
+          // the file already: flush (into the reserve held so far) and ask
+          // again for this call's bytes only.
+          guarded([&] { check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), partial, "H5Fflush"); });
+          since_flush = bytes;
+          break;
+        }
+        throw IoError("cannot write '" + partial + "': " + std::strerror(err) +
+                      "; the file keeps what was written before, complete = 0");
+      }
+    }
+  }
+
   void require_open(const char* fn) const {
+    if (broken) throw IoError(broken_message);
     if (closed || !file.valid())
       throw IoError("'" + partial + "': RunWriter::" + fn + " called after finish()");
   }
 
-  /// Closes every handle; returns false if any close failed.
+  /// After a failed HDF5 call: drops every identifier without closing it and
+  /// points the file's descriptor at /dev/null (see the file comment).
+  void park(const std::string& why) {
+    if (!broken) broken_message = why;
+    broken = true;
+    closed = true;
+    for (auto& h : snap_fields)
+      h.drop();
+    snap_t.drop();
+    for (auto& h : surface)
+      h.drop();
+    for (auto& h : series)
+      h.drop();
+    file.drop();
+    if (fd >= 0) {
+      const int null = ::open("/dev/null", O_RDWR | O_CLOEXEC);
+      if (null >= 0) {
+        ::dup2(null, fd);
+        ::close(null);
+      }
+      fd = -1;
+    }
+    H5Eclear2(h5e_default());
+  }
+
+  /// Runs `body` (HDF5 writes); an IoError from it parks the writer.
+  template <class Body> void guarded(Body&& body) {
+    try {
+      body();
+    } catch (const IoError& e) {
+      park(e.what());
+      throw;
+    } catch (const std::bad_alloc&) {
+      park("'" + partial + "': out of memory while writing");
+      throw;
+    }
+  }
+
+  /// Closes every handle; returns false if any close failed. A failed
+  /// H5Fclose leaves nothing to touch (every identifier is forgotten).
   bool close_all() {
     bool ok = true;
-    for (auto& h : snap_fields) ok = h.reset() >= 0 && ok;
+    for (auto& h : snap_fields)
+      ok = h.reset() >= 0 && ok;
     snap_fields.clear();
     ok = snap_t.reset() >= 0 && ok;
-    for (auto& h : surface) ok = h.reset() >= 0 && ok;
-    for (auto& h : series) ok = h.reset() >= 0 && ok;
+    for (auto& h : surface)
+      ok = h.reset() >= 0 && ok;
+    for (auto& h : series)
+      ok = h.reset() >= 0 && ok;
     ok = file.reset() >= 0 && ok;
+    fd = -1;
     return ok;
+  }
+
+  /// After a failure behind a closed file (fsync, rename): reopens the
+  /// partial file and sets complete = 0 in place, best effort, so that no
+  /// file claims to be complete without its final name.
+  void mark_incomplete() noexcept {
+    try {
+      const hid_t f = H5Fopen(partial.c_str(), H5F_ACC_RDWR, h5_default());
+      if (f < 0) {
+        H5Eclear2(h5e_default());
+        return;
+      }
+      Hid h(f, H5Fclose);
+      const int zero = 0;
+      update_attr(h.get(), "complete", native_int(), &zero, partial);
+      h.reset();
+    } catch (...) {
+    }
+    H5Eclear2(h5e_default());
   }
 };
 
@@ -692,12 +888,11 @@ RunWriter::RunWriter(const std::string& path, const std::string& scene_json,
   try {
     impl_->create(scene_json, flat_attributes);
   } catch (...) {
-    impl_->close_all();
+    // Nothing of this run is worth keeping: park (never close a file whose
+    // writes may have failed) and remove the partial file.
+    impl_->park("");
     H5Eclear2(h5e_default());
-    if (impl_->created) {
-      std::error_code ec;
-      std::filesystem::remove(impl_->partial, ec);
-    }
+    if (impl_->created) ::unlink(impl_->partial.c_str());
     throw;
   }
 }
@@ -706,14 +901,17 @@ RunWriter::~RunWriter() {
   if (!impl_ || impl_->closed) return;
   try {
     H5Scope scope;
-    if (impl_->file.valid()) {
-      try {
-        write_attr_int64(impl_->file.get(), "steps_done", impl_->steps_done, impl_->partial);
-        H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL);
-      } catch (...) {
-      }
+    Impl& m = *impl_;
+    try {
+      const std::int64_t done = m.steps_done;
+      update_attr(m.file.get(), "steps_done", native_int64(), &done, m.partial);
+      check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.partial, "H5Fflush");
+    } catch (...) {
+      m.park("");
+      return;
     }
-    impl_->close_all();
+    m.closed = true;
+    m.close_all();
     H5Eclear2(h5e_default());
   } catch (...) {
   }
@@ -729,16 +927,18 @@ void RunWriter::append_step(double t, double X, double X_subgrid, double P, doub
   for (int i = 0; i < 3; ++i)
     if (surf[i]->size() != m.nx)
       throw IoError("'" + m.partial + "': append_step: " + surface_names[i] + " has " +
-                    std::to_string(surf[i]->size()) + " values, expected nx = " +
-                    std::to_string(m.nx));
-  // Surface first and t last: a reader truncates to the shortest series.
-  for (int i = 0; i < 3; ++i)
-    append_row(m.surface[i].get(), {m.nx}, m.n_steps, native_double(), surf[i]->data(), m.partial,
-               std::string("surface/") + surface_names[i]);
-  const double vals[5] = {t, X, X_subgrid, P, p};
-  for (int i = 4; i >= 0; --i)
-    append_row(m.series[i].get(), {}, m.n_steps, native_double(), &vals[i], m.partial,
-               std::string("series/") + series_names[i]);
+                    std::to_string(surf[i]->size()) + " values, expected nx = " + std::to_string(m.nx));
+  m.reserve(8 * (3 * m.nx + 5));
+  m.guarded([&] {
+    // Surface first and t last: a reader truncates to the shortest series.
+    for (int i = 0; i < 3; ++i)
+      append_row(m.surface[i].get(), {m.nx}, m.n_steps, native_double(), surf[i]->data(), m.partial,
+                 std::string("surface/") + surface_names[i]);
+    const double vals[5] = {t, X, X_subgrid, P, p};
+    for (int i = 4; i >= 0; --i)
+      append_row(m.series[i].get(), {}, m.n_steps, native_double(), &vals[i], m.partial,
+                 std::string("series/") + series_names[i]);
+  });
   ++m.n_steps;
 }
 
@@ -753,42 +953,42 @@ void RunWriter::append_snapshot(
       throw IoError("'" + m.partial + "': append_snapshot: invalid field name '" + name + "'");
     if (data == nullptr || data->size() != size)
       throw IoError("'" + m.partial + "': append_snapshot: field '" + name + "' has " +
-                    std::to_string(data ? data->size() : 0) + " values, expected ny*nx = " +
-                    std::to_string(size));
+                    std::to_string(data ? data->size() : 0) +
+                    " values, expected ny*nx = " + std::to_string(size));
   }
   for (std::size_t i = 0; i < fields.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (fields[i].first == fields[j].first)
-        throw IoError("'" + m.partial + "': append_snapshot: duplicate field '" + fields[i].first +
-                      "'");
-
-  if (m.n_snaps == 0 && m.field_names.empty()) {
-    if (fields.empty())
-      throw IoError("'" + m.partial + "': append_snapshot: no fields");
-    Hid sn = make(H5Gopen2(m.file.get(), "snapshots", h5_default()), H5Gclose, m.partial,
-                  "H5Gopen2 'snapshots'");
-    for (const auto& f : fields) {
-      m.snap_fields.push_back(
-          make_extendible(sn.get(), f.first, ieee_f32(), {m.ny, m.nx}, 1, m.deflate, m.partial));
-      m.field_names.push_back(f.first);
-    }
-  } else {
+        throw IoError("'" + m.partial + "': append_snapshot: duplicate field '" + fields[i].first + "'");
+  const bool first = m.n_snaps == 0 && m.field_names.empty();
+  if (first && fields.empty()) throw IoError("'" + m.partial + "': append_snapshot: no fields");
+  if (!first) {
     bool same = fields.size() == m.field_names.size();
     for (std::size_t i = 0; same && i < fields.size(); ++i)
-      same = std::find(m.field_names.begin(), m.field_names.end(), fields[i].first) !=
-             m.field_names.end();
+      same = std::find(m.field_names.begin(), m.field_names.end(), fields[i].first) != m.field_names.end();
     if (!same)
-      throw IoError("'" + m.partial +
-                    "': append_snapshot: field names differ from the first snapshot");
+      throw IoError("'" + m.partial + "': append_snapshot: field names differ from the first snapshot");
   }
-  for (std::size_t k = 0; k < m.field_names.size(); ++k) {
-    const auto it = std::find_if(fields.begin(), fields.end(),
-                                 [&](const auto& f) { return f.first == m.field_names[k]; });
-    append_row(m.snap_fields[k].get(), {m.ny, m.nx}, m.n_snaps, native_float(),
-               it->second->data(), m.partial, "snapshots/" + m.field_names[k]);
-  }
-  // t last: it is what marks the snapshot as complete for a reader.
-  append_row(m.snap_t.get(), {}, m.n_snaps, native_double(), &t, m.partial, "snapshots/t");
+  m.reserve(4 * m.nx * m.ny * m.field_names.size() + (first ? 4 * m.nx * m.ny * fields.size() : 0) + 8);
+  m.guarded([&] {
+    if (first) {
+      Hid sn = make(H5Gopen2(m.file.get(), "snapshots", h5_default()), H5Gclose, m.partial,
+                    "H5Gopen2 'snapshots'");
+      for (const auto& f : fields) {
+        m.snap_fields.push_back(
+            make_extendible(sn.get(), f.first, ieee_f32(), {m.ny, m.nx}, 1, m.deflate, m.partial));
+        m.field_names.push_back(f.first);
+      }
+    }
+    for (std::size_t k = 0; k < m.field_names.size(); ++k) {
+      const auto it = std::find_if(fields.begin(), fields.end(),
+                                   [&](const auto& f) { return f.first == m.field_names[k]; });
+      append_row(m.snap_fields[k].get(), {m.ny, m.nx}, m.n_snaps, native_float(), it->second->data(),
+                 m.partial, "snapshots/" + m.field_names[k]);
+    }
+    // t last: it is what marks the snapshot as complete for a reader.
+    append_row(m.snap_t.get(), {}, m.n_snaps, native_double(), &t, m.partial, "snapshots/t");
+  });
   ++m.n_snaps;
   m.snap_times.push_back(t);
 }
@@ -797,18 +997,26 @@ void RunWriter::flush(long steps_done) {
   H5Scope scope;
   Impl& m = *impl_;
   m.require_open("flush");
+  m.guarded([&] {
+    const std::int64_t v = steps_done;
+    update_attr(m.file.get(), "steps_done", native_int64(), &v, m.partial);
+    check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.partial, "H5Fflush");
+  });
   m.steps_done = steps_done;
-  write_attr_int64(m.file.get(), "steps_done", steps_done, m.partial);
-  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.partial, "H5Fflush");
+  m.since_flush = 0;
 }
 
 void RunWriter::finish(const std::string& summary_json, bool complete, long steps_done) {
   H5Scope scope;
   Impl& m = *impl_;
   m.require_open("finish");
-  // If anything below throws before the close, the writer stays open and the
-  // destructor flushes and closes the partial file.
-  {
+  // 1. Everything but the complete flag, flushed: a failure here leaves the
+  //    partial file with complete = 0 (the writer is parked).
+  // 2. complete written in place (no allocation), then the file closed.
+  // 3. fsync, rename over a regular file or nothing, fsync of the directory.
+  //    A failure here sets complete = 0 again in the partial file.
+  m.reserve(4 * summary_json.size() + 4096);
+  m.guarded([&] {
     const hid_t root = m.file.get();
     if (!summary_json.empty()) {
       Hid g = make_group(root, "summary", m.partial, true);
@@ -828,21 +1036,40 @@ void RunWriter::finish(const std::string& summary_json, bool complete, long step
         }
       }
     }
-    m.steps_done = steps_done;
-    write_attr_int(root, "complete", complete ? 1 : 0, m.partial);
-    write_attr_int64(root, "steps_done", steps_done, m.partial);
+    const std::int64_t done = steps_done;
+    update_attr(root, "steps_done", native_int64(), &done, m.partial);
     check(H5Fflush(root, H5F_SCOPE_GLOBAL), m.partial, "H5Fflush");
+    m.steps_done = steps_done;
+    const int flag = complete ? 1 : 0;
+    update_attr(root, "complete", native_int(), &flag, m.partial);
+    m.closed = true;
+    if (!m.close_all()) fail(m.partial, "closing the file");
+  });
+  auto fail_after_close = [&](const std::string& what) {
+    if (complete) m.mark_incomplete();
+    throw IoError(what + "; the run is kept in '" + m.partial + "' (complete = 0)");
+  };
+  try {
+    sync_file(m.partial);
+  } catch (const IoError& e) {
+    fail_after_close(e.what());
   }
-  m.closed = true;
-  if (!m.close_all()) fail(m.partial, "closing the file");
+  const PathKind k = path_kind(m.path);
+  if (k != PathKind::Missing && k != PathKind::Regular)
+    fail_after_close("cannot write '" + m.path + "': it became " + describe(k) +
+                     " during the run; left as it is");
   if (std::rename(m.partial.c_str(), m.path.c_str()) != 0)
-    throw IoError("cannot rename '" + m.partial + "' to '" + m.path + "': " +
-                  std::strerror(errno));
+    fail_after_close("cannot rename '" + m.partial + "' to '" + m.path + "': " + std::strerror(errno));
+  sync_parent_dir(m.path);
   if (m.n_snaps > 0) write_xdmf(m.path, m.x, m.y, m.snap_times, m.field_names);
 }
 
-const std::string& RunWriter::final_path() const { return impl_->path; }
-const std::string& RunWriter::partial_path() const { return impl_->partial; }
+const std::string& RunWriter::final_path() const {
+  return impl_->path;
+}
+const std::string& RunWriter::partial_path() const {
+  return impl_->partial;
+}
 
 // ===========================================================================
 // Reading
@@ -858,11 +1085,9 @@ RunFile read_run_file(const std::string& path) {
       throw IoError("'" + path + "': run file version " + std::to_string(version) +
                     " is newer than this build reads (1)");
   }
-  r.complete = has_attr(f, "complete", path) &&
-               read_attr_number<int>(f, "complete", native_int(), path) != 0;
+  r.complete = has_attr(f, "complete", path) && read_attr_number<int>(f, "complete", native_int(), path) != 0;
   if (has_attr(f, "steps_done", path))
-    r.steps_done = static_cast<long>(
-        read_attr_number<std::int64_t>(f, "steps_done", native_int64(), path));
+    r.steps_done = static_cast<long>(read_attr_number<std::int64_t>(f, "steps_done", native_int64(), path));
   if (link_exists(f, "scene_json", path)) {
     Hid d = open_dataset(f, "scene_json", path);
     r.scene_json = read_string(d.get(), false, path, "dataset 'scene_json'");
@@ -897,8 +1122,10 @@ RunFile read_run_file(const std::string& path) {
     n = std::min(n, static_cast<std::size_t>(dims[0]));
   }
   // A run interrupted inside append_step may leave series one row apart.
-  for (auto* s : series) s->resize(n);
-  for (auto* s : surface) s->resize(n * nx);
+  for (auto* s : series)
+    s->resize(n);
+  for (auto* s : surface)
+    s->resize(n * nx);
 
   if (link_exists(f, "snapshots/t", path)) {
     r.snapshot_t = read_doubles_1d(f, "snapshots/t", path);
@@ -920,8 +1147,7 @@ RunFile read_run_file(const std::string& path) {
       Hid d = open_dataset(g.get(), name, path);
       const auto dims = dataset_dims(d.get(), path, "snapshots/" + name);
       if (dims.size() != 3 || dims[1] != r.y.size() || dims[2] != nx)
-        throw IoError("'" + path + "': dataset 'snapshots/" + name +
-                      "' does not have shape [m x ny x nx]");
+        throw IoError("'" + path + "': dataset 'snapshots/" + name + "' does not have shape [m x ny x nx]");
       if (dims[0] < r.snapshot_t.size()) r.snapshot_t.resize(static_cast<std::size_t>(dims[0]));
       r.snapshot_fields.push_back(name);
     }
@@ -948,12 +1174,11 @@ std::vector<float> RunFile::read_snapshot(const std::string& path, const std::st
   const hsize_t count[3] = {1, dims[1], dims[2]};
   check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), path,
         "H5Sselect_hyperslab '" + name + "'");
-  Hid mspace = make(H5Screate_simple(3, count, nullptr), H5Sclose, path,
-                    "H5Screate_simple '" + name + "'");
+  Hid mspace = make(H5Screate_simple(3, count, nullptr), H5Sclose, path, "H5Screate_simple '" + name + "'");
   std::vector<float> out(static_cast<std::size_t>(dims[1] * dims[2]));
   if (!out.empty())
-    check(H5Dread(d.get(), native_float(), mspace.get(), fspace.get(), h5_default(), out.data()),
-          path, "H5Dread '" + name + "'");
+    check(H5Dread(d.get(), native_float(), mspace.get(), fspace.get(), h5_default(), out.data()), path,
+          "H5Dread '" + name + "'");
   return out;
 }
 

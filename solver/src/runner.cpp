@@ -4,6 +4,7 @@
 #include <chrono>
 #include <numbers>
 #include <cmath>
+#include <new>
 
 #include <nlohmann/json.hpp>
 
@@ -209,6 +210,17 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     // The step that diverged counts in sim.step_index() but was not recorded.
     partial.steps = static_cast<int>(recorder.t().size());
     recorder.finish(partial);
+    throw;
+  } catch (const std::bad_alloc&) {
+    // Out of memory mid-run: keep what was recorded, marked incomplete, if
+    // that can still be done; the original error is what the caller sees.
+    try {
+      RunSummary partial = recorder.summary(sim, elapsed());
+      partial.complete = false;
+      partial.steps = static_cast<int>(recorder.t().size());
+      recorder.finish(partial);
+    } catch (...) {
+    }
     throw;
   }
   RunSummary summary = recorder.summary(sim, elapsed());

@@ -116,7 +116,7 @@ TEST(Signals, SigintWritesWhatItHasAndExits130) {
   child.signal(SIGINT);
   ASSERT_TRUE(child.wait(60));
   EXPECT_EQ(child.code(), 130) << child.err();
-  EXPECT_NE(child.err().find("interrupted at step"), std::string::npos) << child.err();
+  EXPECT_NE(child.err().find("interrupted by SIGINT at step"), std::string::npos) << child.err();
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
   const RunFile f = read_run_file(out.string());
   EXPECT_FALSE(f.complete);

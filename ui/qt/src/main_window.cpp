@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include <QAction>
+#include <QBuffer>
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
@@ -34,6 +35,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/diagnostics.hpp"
 #include "indentlab/error.hpp"
+#include "indentlab/files.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/scene_panel.hpp"
@@ -605,8 +607,7 @@ void MainWindow::apply_view_options() {
 bool MainWindow::saveRun(const QString& path) {
   try {
     if (replay_) {
-      std::filesystem::copy_file(replay_->path, path.toStdString(),
-                                 std::filesystem::copy_options::overwrite_existing);
+      copy_file_atomically(replay_->path, path.toStdString());
     } else {
       controller_.saveRun(path.toStdString());
     }
@@ -712,8 +713,16 @@ void MainWindow::replay_fill_field(Frame& f, size_t row) {
 
 bool MainWindow::exportView(const QString& path) {
   const QImage image = view_->grabView();
-  if (image.isNull() || !image.save(path, "PNG")) {
-    show_banner(tr("Cannot write %1").arg(path));
+  QByteArray png;
+  QBuffer buffer(&png);
+  // Encoded in memory, then written through files.hpp: a full or read-only
+  // place gives the cause, and never leaves a truncated file.
+  try {
+    if (image.isNull() || !buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG"))
+      throw IoError("cannot write '" + path.toStdString() + "': the view could not be captured");
+    write_file_atomically(path.toStdString(), std::string_view(png.constData(), static_cast<size_t>(png.size())));
+  } catch (const std::exception& e) {
+    show_banner(tr("Export failed: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
   statusBar()->showMessage(tr("View exported to %1").arg(path), 5000);
@@ -721,10 +730,10 @@ bool MainWindow::exportView(const QString& path) {
 }
 
 bool MainWindow::exportPlotData(const QString& path) {
-  std::ofstream out(path.toStdString());
-  out << plots_->csv();
-  if (!out) {
-    show_banner(tr("Cannot write %1").arg(path));
+  try {
+    write_file_atomically(path.toStdString(), plots_->csv());
+  } catch (const std::exception& e) {
+    show_banner(tr("Export failed: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
   statusBar()->showMessage(tr("Plot data exported to %1").arg(path), 5000);

@@ -1,5 +1,7 @@
 #include "indentlab/gui/run_controller.hpp"
 
+#include "indentlab/files.hpp"
+
 #include <chrono>
 #include <filesystem>
 #include <utility>
@@ -180,9 +182,9 @@ void RunController::saveRun(const std::string& path) {
   if (active()) stop();
   const std::string source = recordingPath();
   if (source.empty()) throw IoError("save run: there is no recorded run to save");
-  std::error_code ec;
-  std::filesystem::copy_file(source, path, std::filesystem::copy_options::overwrite_existing, ec);
-  if (ec) throw IoError("save run: cannot write '" + path + "': " + ec.message());
+  // Through "<path>.partial" and a rename: a full or read-only place leaves
+  // the old file (if any) as it was, and the recording stays for a retry.
+  copy_file_atomically(source, path);
 }
 
 void RunController::post_state(std::uint64_t generation, RunState state, const QString& message) {

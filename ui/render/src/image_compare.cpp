@@ -12,6 +12,7 @@
 #include <fstream>
 #include <unordered_set>
 
+#include "indentlab/files.hpp"
 #include "indentlab/ui/offscreen.hpp"
 
 namespace indentlab::ui {
@@ -25,15 +26,18 @@ void write_png(const RgbaImage& image, const std::string& path) {
   const size_t row = static_cast<size_t>(image.width) * 4;
   for (int y = 0; y < image.height; ++y) // vtkImageData rows are bottom-up
     std::memcpy(dst + static_cast<size_t>(image.height - 1 - y) * row, image.rgba.data() + static_cast<size_t>(y) * row, row);
-  { // vtkPNGWriter reports errors only through the error macro: check the path first
-    std::ofstream probe(path, std::ios::binary);
-    if (!probe) throw RenderError("cannot write '" + path + "'");
-  }
+  // Encoded in memory and written through files.hpp (".partial", fsync,
+  // rename): vtkPNGWriter reports file errors only through its error macro
+  // (several lines on stderr) and would leave a truncated PNG on a full disk.
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
+  writer->WriteToMemoryOn();
   writer->SetInputData(data);
   writer->Write();
-  if (writer->GetErrorCode() != 0) throw RenderError("writing '" + path + "' failed");
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || bytes == nullptr || bytes->GetNumberOfTuples() == 0)
+    throw RenderError("encoding the PNG '" + path + "' failed");
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                               static_cast<std::size_t>(bytes->GetNumberOfTuples())));
 }
 
 RgbaImage read_png(const std::string& path) {

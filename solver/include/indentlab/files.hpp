@@ -1,0 +1,48 @@
+#pragma once
+/// @file files.hpp
+/// Output files that survive the machine around the run (docs/reliability.md):
+/// every output is written to "<path>.partial", synced, and renamed over the
+/// target, which is only ever a regular file or nothing. A character device
+/// or a FIFO given as a text output (--summary /dev/stdout) is written
+/// directly, never replaced; a symbolic link, a directory or anything else is
+/// refused. Failures throw IoError with one line naming the file and the
+/// cause (strerror text); the target is then left as it was and the
+/// ".partial" removed.
+
+#include <string>
+#include <string_view>
+
+namespace indentlab {
+
+/// What a path names, without following a final symbolic link (lstat).
+enum class PathKind { Missing, Regular, Directory, Symlink, CharDevice, BlockDevice, Fifo, Socket, Other };
+
+/// lstat(path) classified; Missing also when a parent component is missing.
+PathKind path_kind(const std::string& path);
+/// stat(path) (symbolic links followed) classified.
+PathKind target_kind(const std::string& path);
+/// "a directory", "a symbolic link", "a character device", ... (for messages).
+const char* describe(PathKind kind);
+
+/// Throws IoError unless `path` may be replaced by a renamed ".partial":
+/// it names nothing or a regular file, its parent is an existing directory,
+/// and "<path>.partial" is absent or a regular file.
+void check_replaceable(const std::string& path);
+
+/// fsync(2) of the file `path` (opened read-only). Throws IoError on failure.
+void sync_file(const std::string& path);
+/// fsync(2) of the directory holding `path`, so that a rename in it is
+/// durable. Best effort: file systems that cannot sync a directory are ignored.
+void sync_parent_dir(const std::string& path) noexcept;
+
+/// Writes `bytes` to `path`: through "<path>.partial", fsync and rename for a
+/// regular or missing target; directly for a character device or FIFO (also
+/// behind a symbolic link, e.g. /dev/stdout; a FIFO without a reader is an
+/// error, not a hang). Anything else is refused. Throws IoError.
+void write_file_atomically(const std::string& path, std::string_view bytes);
+
+/// Copies the regular file `from` to `to` as write_file_atomically does
+/// (without reading it whole). Throws IoError.
+void copy_file_atomically(const std::string& from, const std::string& to);
+
+} // namespace indentlab
