@@ -6,6 +6,8 @@ indentlab_embed_scenes(${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
 add_library(indentlab_solver STATIC
   src/accuracy.cpp
   src/analytic.cpp
+  src/analytic_axisym.cpp
+  src/geometry_axisym.cpp
   src/diagnostics.cpp
   src/fields.cpp
   src/files.cpp
