@@ -25,6 +25,7 @@
 #ifdef INDENTLAB_HAVE_RENDER
 #include "indentlab/ui/frame_export.hpp"
 #include "indentlab/ui/offscreen.hpp"
+#include "indentlab/ui/paper_figure.hpp"
 #endif
 
 namespace {
@@ -57,6 +58,7 @@ constexpr const char* kUsage = R"(usage: indentlab-batch [SCENE.json | --preset 
                        [--output RUN.h5] [--summary PATH|-] [--quiet]
                        [--frames DIR [--field NAME[,NAME...]] [--every N] [--size WxH]
                         [--backend osmesa|egl|auto] [--layout field|plots] [--video FILE.mp4]]
+       indentlab-batch --preset figN --paper-figure DIR [--set KEY=VALUE]... [--summary PATH|-]
 
 Runs one IndentLab scene headless: the dynamic indentation of an elastic
 half-space by a rigid punch (J. Aboudi 1977), dimensionless units (c1 = 1,
@@ -85,6 +87,14 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         the punch face, and X(t) beside the field
   --video FILE.mp4    assemble a film of the frames with ffmpeg (one per field
                         when there are several: FILE_<field>.mp4)
+  --paper-figure DIR  the paper's figure of --preset fig2 ... fig7 (fig5: the
+                        adhesive and smooth runs): runs at the figure's
+                        accuracy-first grid, then DIR/figN.png, .svg (laid out
+                        like the paper: sigma_yy and v against x/d at c1 t/d =
+                        0.5 and 1, analytic curves dashed, contact speed and
+                        reference in the caption), DIR/figN.csv (x, one column
+                        per curve and time) and the run files DIR/<preset>.h5;
+                        --set changes every run (e.g. --set grid.dx=0.005)
   --print-scene       print the resolved scene JSON and exit
   --quiet             no progress line and no warnings on stderr
   --help              this text
@@ -106,6 +116,7 @@ struct Args {
   // Frame export (--frames ...): the raw values, checked in check_frames().
   std::string frames, field, every, size, backend, layout, video;
   std::string first_frame_option; ///< the first frame option seen (for "needs --frames")
+  std::string paper_figure;       ///< --paper-figure DIR
 };
 
 Args parse(int argc, char** argv) {
@@ -124,6 +135,7 @@ Args parse(int argc, char** argv) {
     else if (arg == "--summary") a.summary = value(k, arg);
     else if (arg == "--quiet" || arg == "-q") a.quiet = true;
     else if (arg == "--print-scene") a.print_scene = true;
+    else if (arg == "--paper-figure") a.paper_figure = value(k, arg);
     else if (arg == "--frames" || arg == "--field" || arg == "--every" || arg == "--size" ||
              arg == "--backend" || arg == "--layout" || arg == "--video") {
       const std::string v = value(k, arg);
@@ -144,6 +156,14 @@ Args parse(int argc, char** argv) {
     throw indentlab::InputError("--preset", "give either a scene file or --preset, not both");
   if (a.frames.empty() && !a.first_frame_option.empty())
     throw indentlab::InputError(a.first_frame_option, "only with --frames DIR");
+  if (!a.paper_figure.empty() && !a.scene_file.empty())
+    throw indentlab::InputError("--paper-figure", "draws a paper figure given by --preset, not a scene file");
+  if (!a.paper_figure.empty() && (!a.frames.empty() || !a.output.empty() || a.print_scene))
+    throw indentlab::InputError("--paper-figure", std::string("cannot be combined with ") +
+                                                      (!a.frames.empty() ? "--frames"
+                                                       : !a.output.empty() ? "--output"
+                                                                           : "--print-scene") +
+                                                      " (the run files go to the figure's directory)");
   return a;
 }
 
@@ -194,6 +214,77 @@ std::string preset_list() {
   return s;
 }
 
+#ifdef INDENTLAB_HAVE_RENDER
+/// --paper-figure DIR: the figure's runs and files (paper_figure.hpp).
+int paper_figure_main(const Args& args) {
+  using namespace indentlab;
+  ui::PaperFigureOptions o;
+  o.dir = args.paper_figure;
+  o.sets = args.sets;
+  o.cancel = &g_interrupted;
+  const auto start = std::chrono::steady_clock::now();
+  double last = 0;
+  bool shown = false;
+  if (!args.quiet)
+    o.progress = [&](const std::string& preset, const Simulation& sim) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (el - last < 0.5) return;
+      last = el;
+      shown = true;
+      std::fprintf(stderr, "\r%s: step %d/%d  t = %.4f   ", preset.c_str(), sim.step_index(), sim.steps(),
+                   sim.time());
+    };
+  ui::PaperFigureResult r;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);
+  try {
+    r = ui::make_paper_figure(args.preset.empty() ? "fig2" : args.preset, o);
+  } catch (const InputError& e) {
+    if (shown) std::fputc('\n', stderr);
+    std::cerr << "indentlab-batch: " << e.what() << "\n";
+    return 2;
+  } catch (const Error& e) {
+    if (shown) std::fputc('\n', stderr);
+    std::cerr << "indentlab-batch: paper figure: " << e.what() << "\n";
+    return g_interrupted.load() ? 128 + (g_signal != 0 ? static_cast<int>(g_signal) : SIGINT) : 1;
+  }
+  if (shown) std::fputc('\n', stderr);
+  if (!args.quiet) {
+    for (const auto& w : r.warnings) std::cerr << "indentlab-batch: warning: " << w << "\n";
+    std::cerr << "paper figure: wrote " << r.png << ", " << r.svg << ", " << r.csv << "\n";
+  }
+  if (args.summary.empty()) return 0;
+  nlohmann::json j;
+  j["figure"] = r.name;
+  j["png"] = r.png;
+  j["svg"] = r.svg;
+  j["csv"] = r.csv;
+  j["caption"] = r.caption;
+  j["footnotes"] = r.footnotes;
+  j["runs"] = nlohmann::json::array();
+  for (const auto& run : r.runs) {
+    nlohmann::json s = summary_to_json(run.summary);
+    s["preset"] = run.preset;
+    s["label"] = run.label;
+    s["interpolated_in_time"] = run.interpolated;
+    s["stress_window_error"] = run.window_error >= 0 ? nlohmann::json(run.window_error) : nlohmann::json(nullptr);
+    j["runs"].push_back(s);
+  }
+  const std::string text = j.dump(2) + "\n";
+  if (args.summary == "-") {
+    std::cout << text;
+    return 0;
+  }
+  std::ofstream out(args.summary);
+  if (!(out << text)) {
+    std::cerr << "indentlab-batch: cannot write summary to '" << args.summary << "'\n";
+    return 1;
+  }
+  return 0;
+}
+#endif
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -210,6 +301,14 @@ int main(int argc, char** argv) {
     if (args.help) {
       std::printf(kUsage, preset_list().c_str());
       return 0;
+    }
+    if (!args.paper_figure.empty()) {
+#ifdef INDENTLAB_HAVE_RENDER
+      if (!args.summary.empty() && args.summary != "-") check_writable("--summary", args.summary, true);
+      return paper_figure_main(args);
+#else
+      throw InputError("--paper-figure", "this build has no renderer (VTK was not found when it was built)");
+#endif
     }
     scene = !args.scene_file.empty() ? scene_from_file(args.scene_file)
                                      : scene_from_preset(args.preset.empty() ? "fig2" : args.preset);

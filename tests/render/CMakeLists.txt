@@ -38,3 +38,16 @@ indentlab_set_warnings(test_chart)
 gtest_discover_tests(test_chart
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
+
+# indentlab-batch --paper-figure: the CSV against the run files (HDF5), the
+# curves against (18), (P) and the exact supersonic surface.
+add_executable(test_paper_figure test_paper_figure.cpp)
+target_link_libraries(test_paper_figure PRIVATE IndentLab::render IndentLab::solver GTest::gtest_main)
+target_compile_definitions(test_paper_figure PRIVATE
+  INDENTLAB_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out"
+  INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
+indentlab_set_warnings(test_paper_figure)
+add_dependencies(test_paper_figure indentlab-batch)
+gtest_discover_tests(test_paper_figure
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)

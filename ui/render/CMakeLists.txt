@@ -16,7 +16,8 @@ add_library(indentlab_render STATIC
   src/image_compare.cpp
   src/frame_export.cpp
   src/chart.cpp
-  src/chart_png.cpp)
+  src/chart_png.cpp
+  src/paper_figure.cpp)
 add_library(IndentLab::render ALIAS indentlab_render)
 target_include_directories(indentlab_render PUBLIC include PRIVATE src)
 target_link_libraries(indentlab_render PUBLIC IndentLab::solver PRIVATE ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
