@@ -22,6 +22,10 @@ endif()
 
 # Parameter sweeps (issue 9): local pool, --resume, Slurm job arrays.
 add_executable(indentlab-sweep sweep_main.cpp)
+if(INDENTLAB_HAVE_RENDER)
+  # The regime map (SVG, and PNG through the offscreen renderer).
+  indentlab_use_offscreen(indentlab-sweep)
+endif()
 target_link_libraries(indentlab-sweep PRIVATE IndentLab::solver)
 indentlab_set_warnings(indentlab-sweep)
 install(TARGETS indentlab-sweep RUNTIME DESTINATION bin)

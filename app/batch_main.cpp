@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "indentlab/accuracy.hpp"
 #include "indentlab/error.hpp"
 #include "indentlab/files.hpp"
 #include "indentlab/runner.hpp"
@@ -55,7 +57,7 @@ const char* signal_name(int sig) {
 }
 
 constexpr const char* kUsage = R"(usage: indentlab-batch [SCENE.json | --preset NAME] [--set KEY=VALUE]...
-                       [--output RUN.h5] [--summary PATH|-] [--quiet]
+                       [--output RUN.h5] [--summary PATH|-] [--accuracy A] [--quiet]
                        [--frames DIR [--field NAME[,NAME...]] [--every N] [--size WxH]
                         [--backend osmesa|egl|auto] [--layout field|plots] [--video FILE.mp4]]
        indentlab-batch --preset figN --paper-figure DIR [--set KEY=VALUE]... [--summary PATH|-]
@@ -69,6 +71,9 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
   --set KEY=VALUE     change one scene key, dotted (repeatable), e.g.
                         --set punch.tan_theta=0.2 --set grid.dx=0.01
                         --set scheme.surface=paper --set time.t_end=2
+  --accuracy A        relative target on the contact-edge speed (1e-4..0.1):
+                        grid.dx, grid.width, grid.depth and boundary.far are
+                        chosen by the rule of docs/sweeps.md (after --set)
   --output RUN.h5     write the run (HDF5, with an XDMF sidecar for ParaView
                         when snapshots are asked for: --set output.snapshot_interval=0.1)
   --summary PATH|-    write the summary JSON object to PATH, or stdout with -
@@ -110,7 +115,7 @@ nothing: --output refuses a directory, a symbolic link, a device or a FIFO;
 )";
 
 struct Args {
-  std::string scene_file, preset, output, summary;
+  std::string scene_file, preset, output, summary, accuracy;
   std::vector<std::string> sets;
   bool quiet = false, print_scene = false, help = false;
   // Frame export (--frames ...): the raw values, checked in check_frames().
@@ -133,6 +138,7 @@ Args parse(int argc, char** argv) {
     else if (arg == "--set") a.sets.push_back(value(k, arg));
     else if (arg == "--output" || arg == "-o") a.output = value(k, arg);
     else if (arg == "--summary") a.summary = value(k, arg);
+    else if (arg == "--accuracy") a.accuracy = value(k, arg);
     else if (arg == "--quiet" || arg == "-q") a.quiet = true;
     else if (arg == "--print-scene") a.print_scene = true;
     else if (arg == "--paper-figure") a.paper_figure = value(k, arg);
@@ -313,6 +319,18 @@ int main(int argc, char** argv) {
     scene = !args.scene_file.empty() ? scene_from_file(args.scene_file)
                                      : scene_from_preset(args.preset.empty() ? "fig2" : args.preset);
     for (const auto& s : args.sets) apply_set(scene, s);
+    if (!args.accuracy.empty()) {
+      char* end = nullptr;
+      const double acc = std::strtod(args.accuracy.c_str(), &end);
+      if (end == args.accuracy.c_str() || *end != '\0')
+        throw InputError("--accuracy", "--accuracy " + args.accuracy + ": expected a number in [1e-4, 0.1]");
+      try {
+        scene = with_accuracy(scene, acc);
+      } catch (const InputError& e) {
+        if (e.key() != "accuracy") throw;
+        throw InputError("--accuracy", std::string("--") + e.what());
+      }
+    }
     warnings = validate(scene);
 #ifdef INDENTLAB_HAVE_RENDER
     if (!args.frames.empty()) frame_options = check_frames(args);

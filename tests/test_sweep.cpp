@@ -22,6 +22,8 @@
 
 #include <hdf5.h>
 
+#include <nlohmann/json.hpp>
+
 #include "indentlab/accuracy.hpp"
 #include "indentlab/analytic.hpp"
 #include "indentlab/error.hpp"
@@ -386,4 +388,21 @@ TEST(SweepRun, KillNineThenResumeCompletesWithoutDuplicatesOrRecomputation) {
       EXPECT_EQ(starts[k], 1) << "case " << k << " was recomputed";
     }
   }
+}
+
+TEST(Accuracy, BatchAccuracyOptionUsesTheRule) {
+  const fs::path d = fresh_dir();
+  const std::string base =
+      std::string(INDENTLAB_BATCH_EXE) +
+      " --preset fig2 --set material.kappa=0.27 --set punch.tan_theta=0.15 --set motion.V=0.05"
+      " --set output.snapshot_interval=0 --quiet";
+  int status = std::system((base + " --accuracy 0.001 --summary " + (d / "s.json").string()).c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const auto j = nlohmann::json::parse(slurp(d / "s.json"));
+  EXPECT_NEAR(j["dx"].get<double>(), (0.05 / 0.15) / 100, 1e-12);
+  const double ref = *analytic::wedge_alpha(kKappa, kTan, 0.05);
+  EXPECT_NEAR(j["contact_speed"].get<double>(), ref, 1e-3 * ref);
+  status = std::system((base + " --accuracy 0.5 2> " + (d / "err").string()).c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);
+  EXPECT_EQ(slurp(d / "err").find("indentlab-batch: --accuracy"), 0u) << slurp(d / "err");
 }

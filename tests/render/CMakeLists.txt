@@ -51,3 +51,13 @@ add_dependencies(test_paper_figure indentlab-batch)
 gtest_discover_tests(test_paper_figure
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
+
+# The regime map of a sweep (issue 9): figure checked against analytic.hpp, files written.
+add_executable(test_regime_map test_regime_map.cpp)
+indentlab_use_offscreen(test_regime_map)
+target_link_libraries(test_regime_map PRIVATE IndentLab::solver GTest::gtest_main)
+target_compile_definitions(test_regime_map PRIVATE INDENTLAB_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
+indentlab_set_warnings(test_regime_map)
+gtest_discover_tests(test_regime_map
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)

@@ -17,7 +17,8 @@ add_library(indentlab_render STATIC
   src/frame_export.cpp
   src/chart.cpp
   src/chart_png.cpp
-  src/paper_figure.cpp)
+  src/paper_figure.cpp
+  src/regime_map.cpp)
 add_library(IndentLab::render ALIAS indentlab_render)
 target_include_directories(indentlab_render PUBLIC include PRIVATE src)
 target_link_libraries(indentlab_render PUBLIC IndentLab::solver PRIVATE ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
