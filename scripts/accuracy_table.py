@@ -30,7 +30,8 @@ exe = next((a for a in args if not a.startswith("--") and os.path.exists(a) and 
 accuracies = [float(a) for a in opt("--accuracies", "0.01,0.003,0.001").split(",")]
 jobs = opt("--jobs", "2")
 t_end = float(opt("--t-end", "1.0"))
-out = opt("--out", tempfile.mkdtemp(prefix="indentlab_accuracy_"))
+out = opt("--out", None) or tempfile.mkdtemp(prefix="indentlab_accuracy_")
+os.makedirs(out, exist_ok=True)
 
 # Unseen cases: the rule's constant came from kappa = 0.25, 0.3, 1/3 at
 # tan(theta) = 0.1; the tests use kappa = 0.27, tan(theta) = 0.15.
