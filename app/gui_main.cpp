@@ -20,7 +20,8 @@
 namespace {
 
 constexpr const char* kUsage = R"(usage: indentlab [SCENE.json | --preset NAME] [--set KEY=VALUE]... [--field NAME]
-                 [--paused] [--screenshot FILE.png [--steps N] [--size WxH]]
+                 [--paused] [--reference-set KEY=VALUE]... [--difference]
+                 [--screenshot FILE.png [--steps N] [--size WxH]]
 
 The IndentLab visualiser: a rigid punch indenting an elastic half-space
 (J. Aboudi 1977), simulated and shown live. Dimensionless units (c1 = 1,
@@ -32,6 +33,11 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         indentlab-batch: --set punch.tan_theta=0.2
   --field NAME        field shown: %s
   --paused            open the window without starting the run
+  --reference-set KEY=VALUE
+                      compare runs: first run the scene with this key changed
+                        (repeatable; --steps N steps of it, or all), pin it as
+                        the reference (dashed in the plots), then the scene
+  --difference        with a reference: show field(run) - field(reference)
   --screenshot FILE   run --steps N steps (default: the whole run), write a
                         PNG of the window to FILE and exit (no settings read)
   --size WxH          window size for --screenshot (default 1500x950)
@@ -44,9 +50,9 @@ Ctrl+Shift+E export CSV, Ctrl+Q quit.
 
 struct Args {
   std::string scene_file, preset, field, screenshot;
-  std::vector<std::string> sets;
+  std::vector<std::string> sets, reference_sets;
   int steps = -1, width = 1500, height = 950;
-  bool paused = false, help = false;
+  bool paused = false, help = false, difference = false;
 };
 
 Args parse(const std::vector<std::string>& argv) {
@@ -62,6 +68,8 @@ Args parse(const std::vector<std::string>& argv) {
     else if (arg == "--set") a.sets.push_back(value(k, arg));
     else if (arg == "--field") a.field = value(k, arg);
     else if (arg == "--paused") a.paused = true;
+    else if (arg == "--reference-set") a.reference_sets.push_back(value(k, arg));
+    else if (arg == "--difference") a.difference = true;
     else if (arg == "--screenshot") a.screenshot = value(k, arg);
     else if (arg == "--steps") {
       const std::string v = value(k, arg);
@@ -104,7 +112,7 @@ int main(int argc, char** argv) {
     // If that fails, run on with the default policy.
   }
   Args args;
-  Scene scene;
+  Scene scene, reference;
   FieldKind field = FieldKind::SigmaYY;
   try {
     args = parse(std::vector<std::string>(argv, argv + argc));
@@ -116,6 +124,11 @@ int main(int argc, char** argv) {
                                      : scene_from_preset(args.preset.empty() ? "fig2" : args.preset);
     for (const auto& s : args.sets) apply_set(scene, s);
     validate(scene);
+    reference = scene;
+    for (const auto& s : args.reference_sets) apply_set(reference, s);
+    validate(reference);
+    if (args.difference && args.reference_sets.empty())
+      throw InputError("--difference", "needs a reference (--reference-set KEY=VALUE)");
     if (!args.field.empty()) field = field_from_string(args.field);
   } catch (const Error& e) {
     std::cerr << "indentlab: " << e.what() << "\n";
@@ -138,6 +151,14 @@ int main(int argc, char** argv) {
   if (!args.field.empty()) window.setField(field);
   if (shot) window.resize(args.width, args.height);
   window.show();
+  if (!args.reference_sets.empty()) {
+    if (!window.pinReferenceRun(reference, scene, args.steps)) {
+      std::cerr << "indentlab: the reference run failed\n";
+      return 1;
+    }
+    if (args.difference) window.setDifference(true);
+    if (options.autostart) window.runOrPause();
+  }
   if (shot) {
     const int steps = args.steps >= 0 ? args.steps : scene.steps();
     if (!window.screenshot(QString::fromStdString(args.screenshot), steps)) {

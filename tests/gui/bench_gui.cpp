@@ -15,13 +15,18 @@
 //  - unpaced: the solver running flat out, the GUI drawing what it can;
 //    solver throughput against indentlab-batch of the same scene (both record
 //    the HDF5 file, both use the scene's threads);
-//  - parts: one redraw split into the field scene's update (CPU), the field
-//    view's render (VTK + blit + compose), the plots' update and their paint.
+//  - cpu: process CPU time per idle redraw (steadier than wall time when
+//    the machine is loaded; the load average is printed);
+//  - parts: CPU time of one redraw split into the field view's update (data
+//    to image), its repaint (draw + compose + flush), the plots' update and
+//    their repaint, each forced synchronously.
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <fstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -64,6 +69,21 @@ double median(std::vector<double> v) {
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// CPU time of this process (all its threads: GUI, llvmpipe's, solver), s.
+/// On a loaded machine the CPU time of a redraw is the steadier figure.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double load_average() {
+  std::ifstream in("/proc/loadavg");
+  double l = 0;
+  in >> l;
+  return l;
 }
 
 void pump(int ms) {
@@ -122,7 +142,7 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
 }
 
 struct IdleFigures {
-  double redraws_per_second = 0;
+  double redraws_per_second = 0, cpu_ms = 0; // cpu_ms: process CPU time per redraw
   double scene_ms = 0, render_ms = 0, plots_update_ms = 0, plots_paint_ms = 0;
 };
 
@@ -141,6 +161,7 @@ IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
   long count = 0;
   QElapsedTimer clock;
   clock.start();
+  const double cpu0 = cpu_seconds();
   while (static_cast<double>(clock.elapsed()) < seconds * 1000) {
     const long before = w.fieldView()->renders();
     slider->setValue(count % 2 ? n : n / 2);
@@ -149,6 +170,7 @@ IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
     ++count;
   }
   out.redraws_per_second = static_cast<double>(count) / (static_cast<double>(clock.elapsed()) / 1000.0);
+  out.cpu_ms = 1e3 * (cpu_seconds() - cpu0) / static_cast<double>(std::max(1L, count));
 
   // The parts of one redraw, each forced synchronously (repaint()).
   slider->setValue(n);
@@ -160,18 +182,18 @@ IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
   std::vector<double> scene_ms, render_ms, pu_ms, pp_ms;
   for (int k = 0; k < 40; ++k) {
     const Frame& f = k % 2 ? last : mid;
-    auto t0 = Clock::now();
+    double t0 = cpu_seconds();
     w.fieldView()->showFrame(f);
-    scene_ms.push_back(1e3 * seconds_since(t0));
-    t0 = Clock::now();
+    scene_ms.push_back(1e3 * (cpu_seconds() - t0));
+    t0 = cpu_seconds();
     w.fieldView()->repaint();
-    render_ms.push_back(1e3 * seconds_since(t0));
-    t0 = Clock::now();
+    render_ms.push_back(1e3 * (cpu_seconds() - t0));
+    t0 = cpu_seconds();
     w.plots()->showFrame(f);
-    pu_ms.push_back(1e3 * seconds_since(t0));
-    t0 = Clock::now();
+    pu_ms.push_back(1e3 * (cpu_seconds() - t0));
+    t0 = cpu_seconds();
     w.plots()->repaint();
-    pp_ms.push_back(1e3 * seconds_since(t0));
+    pp_ms.push_back(1e3 * (cpu_seconds() - t0));
   }
   out.scene_ms = median(scene_ms);
   out.render_ms = median(render_ms);
@@ -220,15 +242,17 @@ int main(int argc, char** argv) {
   // 401 x 401 nodes, 16x the cells).
   const Grid grids[] = {{"default dx=0.02", 0.02, 8.0}, {"4x finer dx=0.005", 0.005, 1.5}};
 
-  std::printf("bench_gui: medians of %d runs, interleaved\n", reps);
-  std::printf("%-12s %-19s %9s %9s %9s %11s | %8s %8s %8s %8s  (ms per redraw)\n", "window", "grid", "idle/s",
-              "paced/s", "unpaced/s", "solver %", "scene", "render", "plots-up", "plots-pt");
+  std::printf("bench_gui: medians of %d runs, interleaved; load average %.1f on %ld cores\n", reps,
+              load_average(), sysconf(_SC_NPROCESSORS_ONLN));
+  std::printf("%-12s %-19s %8s %8s %8s %9s %9s | %8s %8s %8s %8s  (CPU ms per redraw)\n", "window", "grid",
+              "idle/s", "cpu ms", "paced/s", "unpaced/s", "solver %", "view-up", "view-pt", "plots-up",
+              "plots-pt");
   for (const Grid& g : grids) {
     const Scene scene = bench_scene(g);
     Scene paced_scene = scene; // paced: about 4 s of run
     paced_scene.time.t_end = std::min(g.t_end, 120 * scene.dt());
     for (const Size& s : sizes) {
-      std::vector<double> idle, paced, unpaced, share, a, b, c, d;
+      std::vector<double> idle, cpu, paced, unpaced, share, a, b, c, d;
       for (int r = 0; r < reps; ++r) {
         nlohmann::json summary;
         const double head = batch_seconds(scene, summary);
@@ -238,6 +262,7 @@ int main(int argc, char** argv) {
         paced.push_back(run_in_window(paced_scene, s, true).redraws_per_second);
         const IdleFigures i = idle_in_window(paced_scene, s, 3.0);
         idle.push_back(i.redraws_per_second);
+        cpu.push_back(i.cpu_ms);
         a.push_back(i.scene_ms);
         b.push_back(i.render_ms);
         c.push_back(i.plots_update_ms);
@@ -245,11 +270,12 @@ int main(int argc, char** argv) {
       }
       char window[32];
       std::snprintf(window, sizeof window, "%dx%d", s.w, s.h);
-      std::printf("%-12s %-19s %9.1f %9.1f %9.1f %10.0f%% | %8.2f %8.2f %8.2f %8.2f\n", window, g.name,
-                  median(idle), median(paced), median(unpaced), median(share), median(a), median(b),
-                  median(c), median(d));
+      std::printf("%-12s %-19s %8.1f %8.2f %8.1f %9.1f %8.0f%% | %8.2f %8.2f %8.2f %8.2f\n", window, g.name,
+                  median(idle), median(cpu), median(paced), median(unpaced), median(share), median(a),
+                  median(b), median(c), median(d));
     }
   }
   std::printf("solver %%: indentlab-batch wall time / GUI (unpaced) wall time of the same scene\n");
+  std::printf("load average at the end: %.1f\n", load_average());
   return 0;
 }

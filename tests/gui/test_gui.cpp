@@ -25,6 +25,7 @@
 #include <QSlider>
 #include <QSurfaceFormat>
 
+#include "indentlab/frame.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plots.hpp"
@@ -143,9 +144,103 @@ TEST(Gui, FieldViewGrabIsNotBlank) {
   for (int y = 0; y < image.height(); y += 2)
     for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y) | 0xff000000u);
   EXPECT_GT(colours.size(), 100u) << "distinct colours in the field view";
-  // Opaque: the alpha of VTK's background is cleared to 1 in the blit.
+  // Opaque.
   EXPECT_EQ(qAlpha(image.pixel(image.width() / 2, image.height() / 2)), 255);
   EXPECT_GT(w->fieldView()->renders(), 0);
+}
+
+/// A Simulation stepped directly: its X(t) history and its state after n steps.
+struct Direct {
+  Simulation sim;
+  std::vector<double> t, X;
+  Direct(const Scene& scene, int n) : sim(scene) {
+    for (int k = 0; k < n; ++k) {
+      sim.step();
+      t.push_back(sim.time());
+      X.push_back(sim.edge_subgrid());
+    }
+  }
+};
+
+TEST(Gui, CompareRunsKeepsTheReferenceAndShowsTheDifference) {
+  // Run A (the default scene), pinned; run B: the same grid, another punch
+  // speed (two values of V). Both checked against Simulations stepped here.
+  const int steps = 30;
+  const Scene a = scene_from_preset("fig2");
+  Scene b = a;
+  b.motion.V = 0.6 * a.motion.V;
+  validate(b);
+  auto w = open_window(a);
+  ASSERT_TRUE(w->runSteps(steps));
+  w->pinReference();
+  ASSERT_TRUE(w->hasReference());
+  w->setScene(b);
+  ASSERT_TRUE(w->runSteps(steps));
+  ASSERT_EQ(w->shownFrame()->step, steps);
+  const Direct da(a, steps), db(b, steps);
+  const int nx = da.sim.nx();
+  gui::PlotPanel* plots = w->plots();
+
+  // The reference curves survived the new run: X(t) of run A, whole ...
+  const gui::PlotSeries* pin_edge = plots->pinnedEdgeSeries();
+  ASSERT_TRUE(pin_edge->isVisible());
+  ASSERT_EQ(pin_edge->count(), steps);
+  for (int k = 0; k < steps; ++k) {
+    EXPECT_NEAR(pin_edge->at(k).x(), da.t[static_cast<size_t>(k)], 1e-12);
+    EXPECT_NEAR(pin_edge->at(k).y(), std::max(0.0, da.X[static_cast<size_t>(k)]), 1e-12) << k;
+  }
+  // ... and its surface curves at the time shown, while run B's are drawn.
+  const auto& sa = da.sim.surface();
+  const auto& sb = db.sim.surface();
+  ASSERT_EQ(plots->pinnedStressSeries()->count(), 2 * nx - 1);
+  double smax = 0, dmax = 0;
+  for (int i = 0; i < nx; ++i) {
+    smax = std::max(smax, std::abs(sa.sigma_yy[i]));
+    dmax = std::max(dmax, std::abs(sa.sigma_yy[i] - sb.sigma_yy[i]));
+  }
+  ASSERT_GT(dmax, 1e-3 * smax) << "the two runs must differ for this test to mean anything";
+  for (int i = 0; i < nx; ++i) {
+    EXPECT_NEAR(series_y(plots->pinnedStressSeries(), nx, i), sa.sigma_yy[i], 1e-12 * smax) << i;
+    EXPECT_NEAR(series_y(plots->stressSeries(), nx, i), sb.sigma_yy[i], 1e-12 * smax) << i;
+    EXPECT_NEAR(series_y(plots->pinnedDisplacementSeries(), nx, i), sa.v[i], 1e-12);
+  }
+  EXPECT_EQ(plots->edgeSeries()->count(), steps);
+
+  // The difference view: field(run B, shown) - field(run A, reference), node
+  // by node, against the two direct Simulations' frames.
+  EXPECT_FALSE(w->differenceShown());
+  w->setDifference(true);
+  pump(50);
+  ASSERT_TRUE(w->differenceShown());
+  Frame fa, fb;
+  fill_frame(da.sim, FieldKind::SigmaYY, fa);
+  fill_frame(db.sim, FieldKind::SigmaYY, fb);
+  const Frame& shown = w->fieldView()->frame();
+  ASSERT_EQ(shown.values.size(), fa.values.size());
+  float vmax = 0, diff_max = 0;
+  for (size_t k = 0; k < fa.values.size(); ++k) {
+    vmax = std::max(vmax, std::abs(fa.values[k]));
+    diff_max = std::max(diff_max, std::abs(fb.values[k] - fa.values[k]));
+  }
+  ASSERT_GT(diff_max, 1e-3f * vmax);
+  for (size_t k = 0; k < fa.values.size(); ++k)
+    ASSERT_NEAR(shown.values[k], fb.values[k] - fa.values[k], 1e-6f * vmax) << "node " << k;
+  // Symmetric colour range for a difference.
+  EXPECT_DOUBLE_EQ(w->fieldView()->colourRange()[0], -w->fieldView()->colourRange()[1]);
+
+  // Another grid: no difference (and the view says why), the plain field.
+  Scene c = a;
+  c.grid.dx = 0.025;
+  validate(c);
+  w->setScene(c);
+  ASSERT_TRUE(w->runSteps(10));
+  EXPECT_FALSE(w->differenceShown());
+  EXPECT_EQ(w->fieldView()->frame().nx, w->shownFrame()->nx);
+  EXPECT_EQ(w->fieldView()->frame().values, w->shownFrame()->values);
+  ASSERT_EQ(plots->pinnedEdgeSeries()->count(), steps) << "the reference stays across runs";
+  w->clearReference();
+  EXPECT_FALSE(plots->pinnedEdgeSeries()->isVisible());
+  EXPECT_FALSE(plots->pinnedStressSeries()->isVisible());
 }
 
 TEST(Gui, ChangingAParameterMidRunRestartsWithoutCrashOrLeak) {

@@ -1,100 +1,425 @@
 #include "indentlab/gui/field_view.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QPolygonF>
 #include <QWheelEvent>
 
-#include <vtkCamera.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkRenderer.h>
+#include "indentlab/analytic.hpp"
+#include "indentlab/gui/plot.hpp"
+#include "indentlab/ui/field_style.hpp"
 
 namespace indentlab::gui {
 
-FieldView::FieldView(QWidget* parent) : VtkWidget(parent) {
-  scene_.attach(renderWindow());
+namespace {
+
+QColor rgb(double r, double g, double b, double a = 1.0) {
+  return QColor::fromRgbF(float(r), float(g), float(b), float(a));
+}
+
+// The colours of the VTK scene (ui/render/src/field_scene.cpp).
+const QColor kPunchBody = rgb(0.46, 0.50, 0.58, 0.85), kPunchFace = rgb(0.80, 0.83, 0.88),
+             kSurface = rgb(0.72, 0.74, 0.78), kContact = rgb(1.00, 0.82, 0.25),
+             kWaveP = rgb(0.55, 0.95, 0.85), kWaveS = rgb(0.98, 0.55, 0.85), kText = rgb(0.93, 0.94, 0.96),
+             kBarText = rgb(0.85, 0.86, 0.90);
+
+} // namespace
+
+FieldView::FieldView(QWidget* parent) : QWidget(parent) {
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(200, 150);
+  setMouseTracking(false);
   setToolTip(tr("Wheel: zoom  ·  drag: pan  ·  double click: reset the view"));
 }
 
 FieldView::~FieldView() = default;
 
 void FieldView::showFrame(const Frame& frame) {
-  // FieldScene::update resets the camera itself when the grid changes; pan
-  // and zoom stay as the user left them otherwise.
   frame_ = frame;
   has_frame_ = true;
-  scene_.update(frame_, options_);
-  const auto r = scene_.colour_range();
-  emit colourRangeChanged(r[0], r[1]);
-  requestRender();
+  rebuild();
+  emit colourRangeChanged(range_[0], range_[1]);
+  request();
 }
 
 void FieldView::refresh() {
-  if (!has_frame_) return;
-  scene_.update(frame_, options_);
-  const auto r = scene_.colour_range();
-  emit colourRangeChanged(r[0], r[1]);
-  requestRender();
+  if (!has_frame_) {
+    request();
+    return;
+  }
+  rebuild();
+  emit colourRangeChanged(range_[0], range_[1]);
+  request();
+}
+
+void FieldView::request() {
+  dirty_ = true;
+  update();
 }
 
 void FieldView::resetCamera() {
-  scene_.reset_camera();
-  requestRender();
+  user_view_ = false;
+  fit_view();
+  request();
+}
+
+void FieldView::setCaption(const QString& caption) {
+  if (caption == caption_) return;
+  caption_ = caption;
+  request();
+}
+
+void FieldView::setDifferenceMode(bool on) {
+  difference_mode_ = on;
+}
+
+void FieldView::setMarkers(std::vector<FieldMarker> markers) {
+  markers_ = std::move(markers);
+  request();
+}
+
+void FieldView::rebuild() {
+  const Frame& f = frame_;
+  const ui::ViewOptions& o = options_;
+  const int nx = std::max(f.nx, 1), ny = std::max(f.ny, 1);
+  const double h = f.h > 0 ? f.h : 1.0;
+  const bool have_values = f.values.size() == static_cast<size_t>(nx) * static_cast<size_t>(ny);
+  int jmax = ny - 1;
+  if (o.view_depth > 0) jmax = std::clamp(static_cast<int>(std::ceil(o.view_depth / h)), 1, ny - 1);
+  const int cols = o.mirror ? 2 * nx - 1 : nx;
+  const int rows = jmax + 1;
+  const bool geometry_changed = mirror_ != o.mirror || xmax_ != (nx - 1) * h || depth_shown_ != jmax * h;
+  mirror_ = o.mirror;
+  xmax_ = (nx - 1) * h;
+  depth_shown_ = jmax * h;
+  const double top = 0.16 * std::max(depth_shown_, xmax_ * 0.5);
+  rect_ = {mirror_ ? -xmax_ : 0.0, xmax_, -depth_shown_, top};
+
+  // Colour range and the image: one pixel a node, row r = depth j (row 0 at
+  // the surface), mirrored by parity; the 256-colour table of the exporter.
+  const bool is_signed = field_is_signed(f.field) || difference_mode_;
+  if (o.follow_range)
+    range_ = ui::follow_colour_range(f, rows, is_signed);
+  else
+    range_ = {o.range_min, o.range_max > o.range_min ? o.range_max : o.range_min + 1e-12};
+  const auto& table = ui::colour_table(is_signed);
+  if (image_.width() != cols || image_.height() != rows) image_ = QImage(cols, rows, QImage::Format_RGB32);
+  const float lo = static_cast<float>(range_[0]);
+  const float k = static_cast<float>(256.0 / (range_[1] - range_[0]));
+  const float sign = ui::field_is_odd(f.field) ? -1.0f : 1.0f;
+  for (int r = 0; r < rows; ++r) {
+    auto* dst = reinterpret_cast<QRgb*>(image_.scanLine(r));
+    const float* src =
+        have_values ? f.values.data() + static_cast<size_t>(r) * static_cast<size_t>(nx) : nullptr;
+    for (int c = 0; c < cols; ++c) {
+      const int i = mirror_ ? c - (nx - 1) : c;
+      const float v = !src ? 0.0f : i >= 0 ? src[i] : sign * src[-i];
+      if (!std::isfinite(v)) {
+        dst[c] = 0xff000000u | ui::kNanColour;
+        continue;
+      }
+      const float t = (v - lo) * k;
+      const int idx = t <= 0 ? 0 : t >= 255 ? 255 : static_cast<int>(t);
+      dst[c] = 0xff000000u | table[static_cast<size_t>(idx)];
+    }
+  }
+  if (geometry_changed) user_view_ = false;
+  if (!user_view_) fit_view();
+}
+
+void FieldView::fit_view() {
+  // As the VTK scene: the right 16 % for the colour bar, the top 10 % for the
+  // time label; the data rectangle as large as fits in the rest.
+  const double vw = std::max(1, width()), vh = std::max(1, height());
+  const double ax0 = 0.02 * vw, ax1 = (options_.show_colour_bar ? 0.84 : 0.98) * vw;
+  const double ay0 = (options_.show_time_label ? 0.10 : 0.03) * vh, ay1 = 0.97 * vh; // from the top
+  const double rw = rect_[1] - rect_[0], rh = rect_[3] - rect_[2];
+  scale_ = std::min((ax1 - ax0) / rw, (ay1 - ay0) / rh);
+  // The rectangle's centre at the centre of that area.
+  focus_x_ = 0.5 * (rect_[0] + rect_[1]) - (0.5 * (ax0 + ax1) - 0.5 * vw) / scale_;
+  focus_y_ = 0.5 * (rect_[2] + rect_[3]) + (0.5 * (ay0 + ay1) - 0.5 * vh) / scale_;
+}
+
+QPointF FieldView::widgetAt(double x, double depth) const {
+  return {0.5 * width() + (x - focus_x_) * scale_, 0.5 * height() - (-depth - focus_y_) * scale_};
+}
+
+std::optional<std::array<double, 2>> FieldView::worldAt(QPointF pos) const {
+  if (!has_frame_) return std::nullopt;
+  const double x = focus_x_ + (pos.x() - 0.5 * width()) / scale_;
+  const double depth = -(focus_y_ - (pos.y() - 0.5 * height()) / scale_);
+  if (x < rect_[0] || x > rect_[1] || depth < 0 || depth > depth_shown_) return std::nullopt;
+  return std::array<double, 2>{x, depth};
+}
+
+void FieldView::resizeEvent(QResizeEvent*) {
+  if (!user_view_) fit_view();
+  dirty_ = true;
+}
+
+void FieldView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  draw(p);
+  if (dirty_) {
+    dirty_ = false;
+    ++renders_;
+    emit rendered();
+  }
+}
+
+QImage FieldView::grabView() {
+  QImage out(size(), QImage::Format_RGB32);
+  QPainter p(&out);
+  draw(p);
+  return out;
+}
+
+void FieldView::draw(QPainter& p) {
+  const ui::ViewOptions& o = options_;
+  p.fillRect(rect(), rgb(o.background[0], o.background[1], o.background[2]));
+  if (!has_frame_) return;
+  const Frame& f = frame_;
+  const double vw = width(), vh = height();
+  const double h = f.h > 0 ? f.h : 1.0;
+  const int nx = f.nx;
+  auto W = [&](double x, double Y) {
+    return QPointF(0.5 * vw + (x - focus_x_) * scale_, 0.5 * vh - (Y - focus_y_) * scale_);
+  };
+  const QRectF area(W(rect_[0], 0), W(rect_[1], rect_[2]));
+
+  // The field: node pixels centred on the nodes, bilinear between them.
+  p.save();
+  p.setClipRect(area);
+  p.setRenderHint(QPainter::SmoothPixmapTransform, true);
+  p.drawImage(QRectF(W(rect_[0] - 0.5 * h, 0.5 * h), W(rect_[1] + 0.5 * h, rect_[2] - 0.5 * h)), image_);
+  p.restore();
+
+  const int base = std::max(11, static_cast<int>(vh / 38));
+  QFont font = p.font();
+  font.setPixelSize(base);
+  font.setBold(true);
+  p.setFont(font);
+  const QFontMetricsF fm(font);
+  const double rw = rect_[1] - rect_[0];
+  auto inside = [&](double x, double Y) {
+    return x >= rect_[0] && x <= rect_[1] && Y >= rect_[2] && Y <= rect_[3];
+  };
+  auto polyline = [&](const std::vector<std::array<double, 2>>& pts, const QPen& pen) {
+    p.setPen(pen);
+    QPolygonF poly;
+    for (const auto& q : pts)
+      poly.append(W(q[0], q[1]));
+    p.drawPolyline(poly);
+  };
+  auto label = [&](const std::array<double, 2>& at, const QString& text, const QColor& c) {
+    if (!inside(at[0], at[1]) || f.t <= 0) return;
+    p.setPen(c);
+    // As the VTK text actor: its lower left corner a little right and below.
+    p.drawText(W(at[0] + 0.012 * rw, at[1] - 0.01 * rw) - QPointF(0, fm.descent()), text);
+  };
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.save();
+  p.setClipRect(QRectF(W(rect_[0], rect_[3]), W(rect_[1], rect_[2])));
+
+  const int i0 = mirror_ ? -(nx - 1) : 0;
+  const bool have_v = static_cast<int>(f.v.size()) == nx;
+  const bool have_face = static_cast<int>(f.face.size()) == nx;
+  // Surface (displaced by v; y into the solid is world -Y).
+  if (nx > 0) {
+    std::vector<std::array<double, 2>> line;
+    line.reserve(static_cast<size_t>(nx - i0));
+    for (int i = i0; i < nx; ++i)
+      line.push_back({i * h, have_v ? -f.v[static_cast<size_t>(std::abs(i))] : 0.0});
+    polyline(line, QPen(kSurface, 1.5));
+  }
+  // P and S fronts.
+  const double X = f.edge_subgrid >= 0 ? f.edge_subgrid : f.edge;
+  std::array<double, 2> lp{0, 0}, ls{0, 0};
+  if (o.show_wavefronts) {
+    const auto P = ui::front_polyline(1.0, f.t, X, mirror_, &lp);
+    const auto S = ui::front_polyline(std::sqrt(f.kappa), f.t, X, mirror_, &ls);
+    if (!P.empty()) polyline(P, QPen(kWaveP, 1.5));
+    if (!S.empty()) polyline(S, QPen(kWaveS, 1.5));
+  }
+  // Punch body between its face and the top of the view, and its face.
+  const double top = rect_[3];
+  if (o.show_punch && have_face) {
+    QPolygonF body;
+    std::vector<std::array<double, 2>> face;
+    for (int i = i0; i < nx; ++i) {
+      const double y = std::min(-f.face[static_cast<size_t>(std::abs(i))], top);
+      body.append(W(i * h, y));
+      face.push_back({i * h, y});
+    }
+    body.append(W((nx - 1) * h, top));
+    body.append(W(i0 * h, top));
+    p.setPen(Qt::NoPen);
+    p.setBrush(kPunchBody);
+    p.drawPolygon(body);
+    p.setBrush(Qt::NoBrush);
+    polyline(face, QPen(kPunchFace, 2.0));
+  }
+  // Contact region on the face.
+  if (o.show_contact && X >= 0 && have_face) {
+    auto fy = [&](double x) { // the face between nodes, linear
+      const double s = std::fabs(x) / h;
+      const int a = std::min(nx - 1, static_cast<int>(s));
+      const int b = std::min(nx - 1, a + 1);
+      const double w = s - a;
+      return -((1 - w) * f.face[static_cast<size_t>(a)] + w * f.face[static_cast<size_t>(b)]);
+    };
+    std::vector<std::array<double, 2>> line;
+    if (X < 0.5 * h) { // a point contact: a short mark
+      line = {{-0.5 * h, fy(0)}, {0.5 * h, fy(0)}};
+    } else {
+      const int ie = std::min(nx - 1, static_cast<int>(std::floor(X / h)));
+      if (mirror_) line.push_back({-X, fy(X)});
+      for (int i = mirror_ ? -ie : 0; i <= ie; ++i)
+        line.push_back({i * h, fy(i * h)});
+      line.push_back({X, fy(X)});
+    }
+    QPen pen(kContact, 5.0);
+    pen.setCapStyle(Qt::FlatCap);
+    polyline(line, pen);
+  }
+  // Rayleigh point cR t: a small triangle pointing at the surface.
+  const double xr = analytic::rayleigh_speed(f.kappa) * f.t;
+  if (o.show_rayleigh && f.t > 0) {
+    const double m = 0.018 * rw;
+    for (double sx : {1.0, -1.0}) {
+      if (sx < 0 && !mirror_) continue;
+      const double x = sx * xr;
+      if (!inside(x, 0)) continue;
+      polyline({{x - 0.6 * m, 1.6 * m}, {x, 0.2 * m}, {x + 0.6 * m, 1.6 * m}, {x - 0.6 * m, 1.6 * m}},
+               QPen(Qt::white, 2.5));
+    }
+  }
+  // Markers (receivers).
+  for (const FieldMarker& mk : markers_) {
+    const QPointF c = W(mk.x, -mk.depth);
+    p.setPen(QPen(Qt::black, 1.5));
+    p.setBrush(mk.colour);
+    p.drawEllipse(c, 5, 5);
+    p.setBrush(Qt::NoBrush);
+    if (!mk.label.isEmpty()) {
+      p.setPen(mk.colour);
+      p.drawText(c + QPointF(8, -6), mk.label);
+    }
+  }
+  p.restore();
+  if (o.show_wavefronts) {
+    label(lp, QStringLiteral("P"), kWaveP);
+    label(ls, QStringLiteral("S"), kWaveS);
+  }
+  if (o.show_rayleigh) label({xr, 0.026 * rw}, QStringLiteral("R"), Qt::white);
+  p.setRenderHint(QPainter::Antialiasing, false);
+
+  // Colour bar: the range in a power of ten that keeps the labels short,
+  // ticks at 1-2-5 multiples.
+  if (o.show_colour_bar) {
+    double scale = 1;
+    std::string title = ui::colour_bar_title(f.field, range_, &scale);
+    if (difference_mode_) title = "\u0394 " + title; // a difference of two runs
+    const QRectF bar(0.875 * vw, 0.18 * vh, std::max(8.0, 0.032 * vw), 0.74 * vh);
+    const auto& table = ui::colour_table(field_is_signed(f.field) || difference_mode_);
+    for (int k = 0; k < 256; ++k) {
+      const double y1 = bar.bottom() - bar.height() * k / 256.0,
+                   y0 = bar.bottom() - bar.height() * (k + 1) / 256.0;
+      p.fillRect(QRectF(bar.left(), y0, bar.width(), y1 - y0 + 0.5),
+                 QColor::fromRgb(table[static_cast<size_t>(k)]));
+    }
+    font.setBold(false);
+    p.setFont(font);
+    p.setPen(kBarText);
+    const Ticks t = nice_ticks(range_[0] * scale, range_[1] * scale, 4);
+    for (size_t k = 0; k < t.values.size(); ++k) {
+      const double y =
+          bar.bottom() - (t.values[k] / scale - range_[0]) / (range_[1] - range_[0]) * bar.height();
+      p.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + 4, y));
+      QString s = t.labels[k];
+      if (t.exponent != 0) s = QString::number(t.values[k], 'g', 3);
+      p.drawText(QRectF(bar.right() + 6, y - fm.height(), vw, 2 * fm.height()),
+                 Qt::AlignLeft | Qt::AlignVCenter, s);
+    }
+    font.setBold(true);
+    p.setFont(font);
+    p.setPen(kText);
+    p.drawText(QRectF(0, 0.07 * vh, 0.985 * vw, 0.11 * vh), Qt::AlignRight | Qt::AlignBottom,
+               QString::fromStdString(title));
+  }
+  // Time label, caption.
+  if (o.show_time_label) {
+    char text[160];
+    if (X >= 0)
+      std::snprintf(text, sizeof text, "t = %.3f d/c1   X = %.4f d", f.t, X);
+    else
+      std::snprintf(text, sizeof text, "t = %.3f d/c1   X = -", f.t);
+    QFont big = font;
+    big.setPixelSize(std::max(13, static_cast<int>(vh / 28)));
+    p.setFont(big);
+    p.setPen(kText);
+    p.drawText(QRectF(0.02 * vw, 0.012 * vh, vw, 0.06 * vh), Qt::AlignLeft | Qt::AlignVCenter, text);
+    if (!caption_.isEmpty()) {
+      p.setPen(kContact);
+      p.drawText(QRectF(0, 0.012 * vh, 0.84 * vw, 0.06 * vh), Qt::AlignRight | Qt::AlignVCenter, caption_);
+    }
+  }
 }
 
 void FieldView::wheelEvent(QWheelEvent* event) {
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0) return;
-  scene_.renderer()->GetActiveCamera()->Zoom(std::pow(1.15, steps));
-  requestRender();
+  // Zoom about the cursor: the world point under it stays.
+  const double factor = std::pow(1.15, steps);
+  const QPointF c = event->position();
+  const double wx = focus_x_ + (c.x() - 0.5 * width()) / scale_;
+  const double wy = focus_y_ - (c.y() - 0.5 * height()) / scale_;
+  scale_ *= factor;
+  focus_x_ = wx - (c.x() - 0.5 * width()) / scale_;
+  focus_y_ = wy + (c.y() - 0.5 * height()) / scale_;
+  user_view_ = true;
+  request();
   event->accept();
 }
 
 void FieldView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
     dragging_ = true;
-    last_ = event->position().toPoint();
-    setCursor(Qt::ClosedHandCursor);
+    dragged_ = false;
+    last_ = press_ = event->position().toPoint();
   }
 }
 
 void FieldView::mouseMoveEvent(QMouseEvent* event) {
   if (!dragging_) return;
-  const QPoint p = event->position().toPoint();
-  const QPoint d = p - last_;
-  last_ = p;
-  vtkCamera* cam = scene_.renderer()->GetActiveCamera();
-  // World length of one pixel at the focal plane.
-  double world_height;
-  if (cam->GetParallelProjection()) world_height = 2 * cam->GetParallelScale();
-  else world_height = 2 * cam->GetDistance() * std::tan(cam->GetViewAngle() * M_PI / 360.0);
-  const double per_pixel = world_height / std::max(1, height());
-  // Move the camera against the drag, in the view plane.
-  double up[3], dir[3], right[3];
-  cam->GetViewUp(up);
-  cam->GetDirectionOfProjection(dir);
-  right[0] = dir[1] * up[2] - dir[2] * up[1];
-  right[1] = dir[2] * up[0] - dir[0] * up[2];
-  right[2] = dir[0] * up[1] - dir[1] * up[0];
-  double shift[3];
-  for (int k = 0; k < 3; ++k) shift[k] = (-d.x() * right[k] + d.y() * up[k]) * per_pixel;
-  double pos[3], focal[3];
-  cam->GetPosition(pos);
-  cam->GetFocalPoint(focal);
-  for (int k = 0; k < 3; ++k) {
-    pos[k] += shift[k];
-    focal[k] += shift[k];
-  }
-  cam->SetPosition(pos);
-  cam->SetFocalPoint(focal);
-  requestRender();
+  const QPoint pos = event->position().toPoint();
+  if (!dragged_ && (pos - press_).manhattanLength() < 4) return;
+  if (!dragged_) setCursor(Qt::ClosedHandCursor);
+  dragged_ = true;
+  const QPoint d = pos - last_;
+  last_ = pos;
+  focus_x_ -= d.x() / scale_;
+  focus_y_ += d.y() / scale_;
+  user_view_ = true;
+  request();
 }
 
-void FieldView::mouseReleaseEvent(QMouseEvent*) {
+void FieldView::mouseReleaseEvent(QMouseEvent* event) {
+  const bool click = dragging_ && !dragged_ && event->button() == Qt::LeftButton;
   dragging_ = false;
   unsetCursor();
+  if (click)
+    if (const auto w = worldAt(event->position())) emit clicked((*w)[0], (*w)[1]);
 }
 
-void FieldView::mouseDoubleClickEvent(QMouseEvent*) { resetCamera(); }
+void FieldView::mouseDoubleClickEvent(QMouseEvent*) {
+  resetCamera();
+}
 
 } // namespace indentlab::gui

@@ -196,7 +196,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   });
   fps_clock_.start();
   redraw_clock_.start();
-  connect(view_, &VtkWidget::rendered, this, [this] {
+  connect(view_, &FieldView::rendered, this, [this] {
     if (redraw_started_ns_ < 0) return;
     const double ms = static_cast<double>(redraw_clock_.nsecsElapsed() - redraw_started_ns_) / 1e6;
     redraw_cost_ms_ = 0.7 * redraw_cost_ms_ + 0.3 * ms;
@@ -254,6 +254,13 @@ void MainWindow::build_field_bar(QWidget* host) {
     l->addWidget(c);
     connect(c, &QCheckBox::toggled, this, &MainWindow::apply_view_options);
   }
+  difference_box_ = new QCheckBox(tr("difference to reference"), bar);
+  difference_box_->setObjectName("difference");
+  difference_box_->setToolTip(tr("Show this run's field minus the pinned reference run's, at the same time "
+                                 "(the grids must agree)"));
+  difference_box_->setEnabled(false);
+  l->addWidget(difference_box_);
+  connect(difference_box_, &QCheckBox::toggled, this, [this](bool on) { setDifference(on); });
   l->addStretch(1);
   connect(follow_, &QCheckBox::toggled, this, [this](bool on) {
     range_lo_->setEnabled(!on);
@@ -315,6 +322,12 @@ void MainWindow::build_actions() {
     const QString p = QFileDialog::getSaveFileName(this, tr("Export the plot data"), dialog_dir(), tr("CSV (*.csv)"));
     if (!p.isEmpty()) exportPlotData(p);
   });
+  tb->addSeparator();
+  act_pin_ = add(tr("Pin as reference"), QStyle::SP_DialogApplyButton, QKeySequence(Qt::CTRL | Qt::Key_P),
+                 [this] { pinReference(); });
+  act_unpin_ = add(tr("Clear the reference"), QStyle::SP_DialogDiscardButton,
+                   QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P), [this] { clearReference(); });
+  act_unpin_->setEnabled(false);
   // Keyboard-only actions.
   auto key = [this](const QKeySequence& k, auto slot) {
     auto* a = new QAction(this);
@@ -500,7 +513,7 @@ void MainWindow::show_index(int index) {
   const Frame& f = history_[index];
   redraw_started_ns_ = redraw_clock_.nsecsElapsed();
   last_redraw_ms_ = redraw_clock_.elapsed();
-  view_->showFrame(f);
+  show_field(f);
   plots_->showFrame(f);
   // X(t) up to the frame shown.
   const auto upto = static_cast<size_t>(
@@ -600,6 +613,112 @@ void MainWindow::apply_view_options() {
     }
   }
   view_->refresh();
+}
+
+// --- compare runs --------------------------------------------------------------
+
+void MainWindow::pinReference() {
+  if (history_.empty()) {
+    statusBar()->showMessage(tr("Nothing to pin yet: run first"), 5000);
+    return;
+  }
+  Reference r;
+  r.scene = scene_;
+  const auto& m = scene_.motion;
+  r.label = tr("reference %1 (%2, %3, dx %4)")
+                .arg(QString::fromStdString(scene_.name))
+                .arg(m.kind == MotionKind::Velocity ? QStringLiteral("V = %1").arg(m.V, 0, 'g', 4)
+                                                    : QString::fromLatin1(to_string(m.kind)))
+                .arg(QString::fromLatin1(to_string(scene_.contact)))
+                .arg(scene_.grid.dx, 0, 'g', 4);
+  // The frames kept for this run's slider, thinned to at most half the
+  // history's memory budget.
+  const double frame_bytes = 4.0 * static_cast<double>(history_.front().values.size()) + 32.0 * history_.front().nx + 256;
+  const size_t keep = std::max<size_t>(16, static_cast<size_t>(0.5 * kHistoryBytes / frame_bytes));
+  const size_t stride = std::max<size_t>(1, (history_.size() + keep - 1) / keep);
+  for (size_t k = 0; k < history_.size(); k += stride) r.frames.push_back(history_[k]);
+  if ((history_.size() - 1) % stride != 0) r.frames.push_back(history_.back());
+  r.t = edge_t_;
+  r.X = edge_X_;
+  plots_->setReference(r.label, r.t, r.X);
+  reference_ = std::move(r);
+  difference_box_->setEnabled(true);
+  act_unpin_->setEnabled(true);
+  statusBar()->showMessage(tr("Pinned: %1").arg(reference_->label), 5000);
+  if (shown_ >= 0) show_index(shown_);
+}
+
+bool MainWindow::pinReferenceRun(const Scene& reference, const Scene& scene, int steps) {
+  controller_.stop();
+  scene_ = reference;
+  panel_->setScene(scene_);
+  start_run(true);
+  if (!runSteps(steps < 0 ? reference.steps() : std::min(steps, reference.steps()), 600000)) return false;
+  pinReference();
+  controller_.stop();
+  scene_ = scene;
+  panel_->setScene(scene_);
+  start_run(true);
+  return true;
+}
+
+void MainWindow::clearReference() {
+  reference_.reset();
+  reference_shown_ = nullptr;
+  plots_->clearReference();
+  difference_box_->setChecked(false);
+  difference_box_->setEnabled(false);
+  act_unpin_->setEnabled(false);
+  if (shown_ >= 0) show_index(shown_);
+}
+
+void MainWindow::setDifference(bool on) {
+  difference_ = on;
+  if (difference_box_->isChecked() != on) difference_box_->setChecked(on);
+  if (shown_ >= 0) show_index(shown_);
+}
+
+const Frame* MainWindow::reference_frame_at(double t) const {
+  if (!reference_ || reference_->frames.empty()) return nullptr;
+  const auto& fr = reference_->frames;
+  // Frames are in time order: the nearest, if within half a step.
+  auto it = std::lower_bound(fr.begin(), fr.end(), t, [](const Frame& f, double v) { return f.t < v; });
+  const Frame* best = nullptr;
+  if (it != fr.end()) best = &*it;
+  if (it != fr.begin() && (!best || std::abs(std::prev(it)->t - t) < std::abs(best->t - t))) best = &*std::prev(it);
+  const double tol = 0.5 * reference_->scene.dt() + 1e-12;
+  return best && std::abs(best->t - t) <= tol ? best : nullptr;
+}
+
+void MainWindow::show_field(const Frame& f) {
+  reference_shown_ = reference_frame_at(f.t);
+  plots_->showReferenceFrame(reference_shown_);
+  difference_shown_ = false;
+  if (!difference_ || !reference_) {
+    view_->setCaption(QString());
+    view_->setDifferenceMode(false);
+    view_->showFrame(f);
+    return;
+  }
+  const Frame* r = reference_shown_;
+  QString why;
+  if (!r || std::abs(r->t - f.t) > 1e-9 * std::max(1.0, f.t)) why = tr("no reference frame at this time");
+  else if (r->nx != f.nx || r->ny != f.ny || std::abs(r->h - f.h) > 1e-12 * f.h) why = tr("the grids differ");
+  else if (r->field != f.field || r->values.size() != f.values.size()) why = tr("the reference holds another field");
+  if (!why.isEmpty()) {
+    view_->setCaption(tr("no difference: %1").arg(why));
+    view_->setDifferenceMode(false);
+    view_->showFrame(f);
+    return;
+  }
+  // field(this run) - field(reference), node by node; the surface data
+  // (punch, contact, fronts) of this run.
+  difference_frame_ = f;
+  for (size_t k = 0; k < f.values.size(); ++k) difference_frame_.values[k] = f.values[k] - r->values[k];
+  difference_shown_ = true;
+  view_->setCaption(tr("difference: this run − %1").arg(reference_->label));
+  view_->setDifferenceMode(true);
+  view_->showFrame(difference_frame_);
 }
 
 // --- files -------------------------------------------------------------------

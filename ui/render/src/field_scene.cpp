@@ -38,33 +38,11 @@
 
 #include "colour_maps.hpp"
 #include "indentlab/analytic.hpp"
+#include "indentlab/ui/field_style.hpp"
 
 namespace indentlab::ui {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-/// Parity of a field under x -> -x (u odd, v even; docs/method.md section 3.3).
-bool field_is_odd(FieldKind k) {
-  return k == FieldKind::U || k == FieldKind::SigmaXY || k == FieldKind::Curl;
-}
-
-const char* field_title(FieldKind k) {
-  switch (k) {
-  case FieldKind::U: return "u";
-  case FieldKind::V: return "v";
-  case FieldKind::Displacement: return "|u|";
-  case FieldKind::Speed: return "speed";
-  case FieldKind::Divergence: return "div u";
-  case FieldKind::Curl: return "curl u";
-  case FieldKind::SigmaXX: return "sigma_xx";
-  case FieldKind::SigmaYY: return "sigma_yy";
-  case FieldKind::SigmaXY: return "sigma_xy";
-  case FieldKind::MaxShear: return "max shear";
-  }
-  return "";
-}
 
 void style_text(vtkTextProperty* p, int size, double r, double g, double b, bool bold = false) {
   p->SetFontFamilyToArial();
@@ -288,23 +266,7 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   // --- colour range and map ------------------------------------------------
   const bool is_signed = field_is_signed(f.field);
   if (o.follow_range) {
-    std::vector<float> sample;
-    const size_t n = have_values ? static_cast<size_t>(nx) * static_cast<size_t>(rows) : 0;
-    const size_t stride = std::max<size_t>(1, n / 200000);
-    sample.reserve(n / stride + 1);
-    for (size_t k = 0; k < n; k += stride) {
-      const float v = f.values[k];
-      if (std::isfinite(v)) sample.push_back(is_signed ? std::fabs(v) : v);
-    }
-    double m = 0;
-    if (!sample.empty()) {
-      const size_t q = std::min(sample.size() - 1, static_cast<size_t>(0.995 * static_cast<double>(sample.size())));
-      std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(q), sample.end());
-      m = sample[q];
-      if (m <= 0) m = *std::max_element(sample.begin(), sample.end());
-    }
-    if (!(m > 0)) m = 1e-6;
-    range = is_signed ? std::array<double, 2>{-m, m} : std::array<double, 2>{0.0, m};
+    range = follow_colour_range(f, rows, is_signed);
   } else {
     range = {o.range_min, o.range_max > o.range_min ? o.range_max : o.range_min + 1e-12};
   }
@@ -313,23 +275,15 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   image_slice->GetProperty()->SetLookupTable(lut);
   // The bar shows the range in a power of ten that keeps its labels short:
   // "u [1e-3 d]" with labels -1.33 ... 1.33.
-  const double mag = std::max(std::fabs(range[0]), std::fabs(range[1]));
-  const int p10 = mag > 0 ? static_cast<int>(std::floor(std::log10(mag))) : 0;
-  const int shift = p10 < -1 || p10 > 2 ? p10 : 0;
-  const double scale = std::pow(10.0, -shift);
+  double scale = 1;
+  const std::string title = colour_bar_title(f.field, range, &scale);
   bar_lut->DeepCopy(lut);
   bar_lut->SetTableRange(range[0] * scale, range[1] * scale);
   bar->SetLookupTable(bar_lut);
   bar->SetLabelFormat("%-#6.3g");
   bar->SetVisibility(o.show_colour_bar);
   bar_title->SetVisibility(o.show_colour_bar);
-  std::string unit = field_unit(f.field);
-  if (shift != 0) {
-    const bool compound = unit.find('+') != std::string::npos;
-    unit = "1e" + std::to_string(shift) +
-           (unit == "1" ? std::string() : compound ? " (" + unit + ")" : " " + unit);
-  }
-  bar_title->SetInput((std::string(field_title(f.field)) + "\n[" + unit + "]").c_str());
+  bar_title->SetInput(title.c_str());
 
   // --- geometry, camera --------------------------------------------------
   rect = {mirror ? -xmax : 0.0, xmax, -depth, top};
@@ -403,26 +357,11 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   // alpha <= c; else the circle plus its tangents from (+-X, 0) (head waves).
   auto front = [&](Lines& lines, double c) {
     lines.clear();
-    const double R = c * f.t;
-    if (R <= 0) {
-      lines.done();
-      return std::array<double, 2>{0, 0};
-    }
-    const double Xe = std::max(0.0, X);
-    const double phi_t = Xe > R ? std::acos(R / Xe) : 0.0; // tangent point angle from the surface
-    std::vector<std::array<double, 2>> pts;
-    if (phi_t > 0) pts.push_back({Xe, 0.0});
-    const double phi_end = mirror ? kPi - phi_t : 0.5 * kPi;
-    const int n = 180;
-    for (int k = 0; k <= n; ++k) {
-      const double phi = phi_t + (phi_end - phi_t) * k / n;
-      pts.push_back({R * std::cos(phi), -R * std::sin(phi)});
-    }
-    if (phi_t > 0 && mirror) pts.push_back({-Xe, 0.0});
-    lines.add(pts, clip);
+    std::array<double, 2> label{0, 0};
+    const auto pts = front_polyline(c, f.t, X, mirror, &label);
+    if (!pts.empty()) lines.add(pts, clip);
     lines.done();
-    const double phi_label = std::max(phi_t, 0.30);
-    return std::array<double, 2>{R * std::cos(phi_label), -R * std::sin(phi_label)};
+    return label;
   };
   const double c2 = std::sqrt(f.kappa);
   auto place = [&](vtkTextActor* a, const std::array<double, 2>& p, bool visible, const char* text) {

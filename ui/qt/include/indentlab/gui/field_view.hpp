@@ -1,41 +1,90 @@
 #pragma once
 /// @file field_view.hpp
-/// The field view: a VtkWidget drawing an indentlab::ui::FieldScene (the
-/// shared VTK scene of ui/render), with mouse zoom (wheel) and pan (drag);
-/// a double click resets the camera.
+/// The field view (issue 11, item 1): the field drawn with QPainter as one
+/// image (one pixel per grid node, mirrored to x < 0 by parity, colour
+/// mapped once per frame through the shared 256-entry colour table of
+/// indentlab/ui/field_style.hpp and scaled with bilinear filtering, as the
+/// VTK scene of the headless exporter draws it), with the punch, the
+/// contact region, the P and S fronts, the Rayleigh point, a colour bar and
+/// the time label drawn over it. Mouse: wheel zoom (about the cursor), drag
+/// pan, double click reset, a click without a drag reports the point.
+///
+/// Why not OpenGL: under Mesa's llvmpipe (laptops without a usable GPU, CI)
+/// a QOpenGLWidget makes Qt compose the whole window through OpenGL on every
+/// repaint, which alone held a 1500 x 950 window to about 15 repaints a
+/// second (measured, bench_gui and docs/gui.md); a raster window repaints
+/// only what changed.
 
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <QColor>
 #include <QImage>
 #include <QPoint>
+#include <QString>
+#include <QWidget>
 
 #include "indentlab/frame.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/ui/field_scene.hpp"
 
 namespace indentlab::gui {
 
-class FieldView : public VtkWidget {
+/// A point marked on the field (e.g. a receiver): world x (d, may be < 0),
+/// depth y >= 0 (d).
+struct FieldMarker {
+  double x = 0, depth = 0;
+  QString label;
+  QColor colour = QColor(255, 255, 255);
+};
+
+class FieldView : public QWidget {
   Q_OBJECT
 public:
   explicit FieldView(QWidget* parent = nullptr);
   ~FieldView() override;
 
-  /// Rebuild the VTK data from a frame and redraw (GUI thread, no lock held).
+  /// Take a frame: colour map its field into the image, place the overlays,
+  /// and schedule one repaint (GUI thread, no lock held).
   void showFrame(const Frame& frame);
   ui::ViewOptions& options() { return options_; }
   /// Apply changed options to the frame shown.
   void refresh();
+  /// Show the whole half-space again (after zoom or pan).
   void resetCamera();
   /// Colour range of the last update.
-  std::array<double, 2> colourRange() const { return scene_.colour_range(); }
+  std::array<double, 2> colourRange() const { return range_; }
   bool hasFrame() const { return has_frame_; }
   const Frame& frame() const { return frame_; }
-  /// Render now and read the widget's pixels (PNG export, tests).
-  QImage grabView() { return grabFramebuffer(); }
+  /// Draw the view now into an image of the widget's size (PNG export, tests).
+  QImage grabView();
+  /// Repaints that drew a new state so far (redraw-rate measurement).
+  long renders() const { return renders_; }
+
+  /// A title shown over the colour bar's (e.g. "difference: this run - reference").
+  void setCaption(const QString& caption);
+  /// The frames are differences of two runs: signed colour map and range
+  /// whatever the field (takes effect with the next showFrame).
+  void setDifferenceMode(bool on);
+  /// Points marked on the field (receivers).
+  void setMarkers(std::vector<FieldMarker> markers);
+  const std::vector<FieldMarker>& markers() const { return markers_; }
+  /// The world point (x, depth), in d, under a widget position; nullopt
+  /// outside the half-space shown.
+  std::optional<std::array<double, 2>> worldAt(QPointF pos) const;
+  /// The widget position of a world point (x, depth).
+  QPointF widgetAt(double x, double depth) const;
 
 signals:
   void colourRangeChanged(double lo, double hi);
+  /// After a repaint that drew a new state.
+  void rendered();
+  /// A click (press and release without a drag) inside the half-space.
+  void clicked(double x, double depth);
 
 protected:
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
@@ -43,12 +92,29 @@ protected:
   void mouseDoubleClickEvent(QMouseEvent* event) override;
 
 private:
-  ui::FieldScene scene_;
+  void rebuild();  // frame + options -> image, range, geometry
+  void fit_view(); // the camera that shows the data rectangle
+  void draw(QPainter& p);
+  void request(); // a new state to show: repaint once
+
   ui::ViewOptions options_;
   Frame frame_;
   bool has_frame_ = false;
-  bool dragging_ = false;
-  QPoint last_;
+  QImage image_; // cols x rows, one pixel a node, row 0 at the surface
+  std::array<double, 2> range_{-1, 1};
+  std::array<double, 4> rect_{-1, 1, -1, 0.1}; // world data rectangle xmin, xmax, Ymin, Ymax
+  double depth_shown_ = 1, xmax_ = 1;
+  bool mirror_ = true;
+  // View: widget = centre + (world - focus) * scale (Y up on screen).
+  double scale_ = 100, focus_x_ = 0, focus_y_ = 0;
+  bool user_view_ = false; // zoomed or panned: keep it across frames
+  QString caption_;
+  bool difference_mode_ = false;
+  std::vector<FieldMarker> markers_;
+  long renders_ = 0;
+  bool dirty_ = false;
+  bool dragging_ = false, dragged_ = false;
+  QPoint last_, press_;
 };
 
 } // namespace indentlab::gui

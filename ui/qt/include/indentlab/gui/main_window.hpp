@@ -81,8 +81,26 @@ public:
   /// Redraws so far and the redraw rate over the last second.
   long redraws() const { return redraws_; }
   double redrawRate() const { return fps_; }
-  /// Smoothed wall time of one redraw (data, VTK render, charts), ms.
+  /// Smoothed wall time of one redraw (field image, plots), ms.
   double redrawCost() const { return redraw_cost_ms_; }
+
+  // Compare runs (issue 11, item 3; docs/gui.md).
+  /// Pin the current run as the reference: its curves stay in all plots
+  /// (dashed) while the next runs draw over them.
+  void pinReference();
+  void clearReference();
+  bool hasReference() const { return reference_.has_value(); }
+  /// Show field(this run) - field(reference) at the same time where the
+  /// grids, the field and the time agree (else the field, and the caption
+  /// says why).
+  void setDifference(bool on);
+  /// The difference is what the field view shows now.
+  bool differenceShown() const { return difference_shown_; }
+  /// Run `reference` for `steps` steps (all of it if < 0), pin it, then
+  /// start `scene` paused (the --reference-set path). False on failure.
+  bool pinReferenceRun(const Scene& reference, const Scene& scene, int steps);
+  /// The reference frame matched to the frame shown (nullptr: none).
+  const Frame* referenceFrameShown() const { return reference_shown_; }
 
 protected:
   void closeEvent(QCloseEvent* event) override;
@@ -142,6 +160,22 @@ private:
   };
   std::optional<Replay> replay_;
   void replay_fill_field(Frame& frame, size_t row);
+
+  // Compare runs: the pinned run's frames (as kept for its slider) and X(t).
+  struct Reference {
+    Scene scene;
+    QString label;
+    std::deque<Frame> frames;
+    std::vector<double> t, X;
+  };
+  std::optional<Reference> reference_;
+  bool difference_ = false, difference_shown_ = false;
+  const Frame* reference_shown_ = nullptr;
+  Frame difference_frame_;
+  QCheckBox* difference_box_ = nullptr;
+  QAction *act_pin_ = nullptr, *act_unpin_ = nullptr;
+  const Frame* reference_frame_at(double t) const;
+  void show_field(const Frame& frame);
 
   // Redraw budget: while the solver runs flat out, redraws take at most
   // about a tenth of the wall time (the GUI must not slow the solver).

@@ -1,0 +1,49 @@
+#pragma once
+/// @file field_style.hpp
+/// What the field view draws, independent of how (no VTK, no Qt): shared by
+/// the VTK FieldScene of the headless exporter and the GUI's QPainter field
+/// view (ui/qt FieldView), so that both show the same colours, ranges,
+/// fronts and labels.
+///
+/// World coordinates: x across (d), world Y = -depth (d): the solid lies
+/// below the surface Y = 0, the punch above it.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "indentlab/frame.hpp"
+
+namespace indentlab::ui {
+
+/// Parity of a field under x -> -x (u odd, v even; docs/method.md section 3.3).
+bool field_is_odd(FieldKind k);
+/// Short title of a field ("sigma_yy", "div u", ...).
+const char* field_title(FieldKind k);
+
+/// Colour table of 256 entries, 0xRRGGBB: diverging (blue - near-black -
+/// orange, for signed fields centred on zero) or sequential (black - purple
+/// - orange - pale yellow, for magnitudes). Both made for a dark background.
+const std::array<std::uint32_t, 256>& colour_table(bool diverging);
+/// The colour of a value outside any range (NaN).
+constexpr std::uint32_t kNanColour = 0x808080;
+
+/// The automatic colour range of a frame: the 99.5th percentile m of |value|
+/// (of value for unsigned values) over the rows 0..rows-1 shown, [-m, m] for
+/// signed values, [0, m] else (the rest saturates); at least 1e-6 wide.
+/// is_signed: field_is_signed(frame.field), or true for a difference.
+std::array<double, 2> follow_colour_range(const Frame& frame, int rows, bool is_signed);
+
+/// A wave front of speed c at time t from a contact region of half-width X
+/// (d): the circle c t about the origin while X <= c t, else the circle plus
+/// its tangents from (+-X, 0) (head waves). World points (x, Y), x >= 0 only
+/// unless mirrored. label: where its letter goes. Empty for t <= 0.
+std::vector<std::array<double, 2>> front_polyline(double c, double t, double X, bool mirror,
+                                                  std::array<double, 2>* label = nullptr);
+
+/// A colour bar title for the range: "u\n[1e-3 d]", the power of ten chosen
+/// so that the labels stay short; *scale is the factor the labels take.
+std::string colour_bar_title(FieldKind k, const std::array<double, 2>& range, double* scale);
+
+} // namespace indentlab::ui

@@ -1,0 +1,120 @@
+// What the field view draws, independent of how (see field_style.hpp).
+
+#include "indentlab/ui/field_style.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <vtkLookupTable.h>
+
+#include "colour_maps.hpp"
+
+namespace indentlab::ui {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+std::array<std::uint32_t, 256> table_of(vtkLookupTable* lut) {
+  std::array<std::uint32_t, 256> out{};
+  const int n = static_cast<int>(lut->GetNumberOfTableValues());
+  for (int k = 0; k < 256; ++k) {
+    double rgba[4];
+    lut->GetTableValue(std::min(n - 1, k * n / 256), rgba);
+    auto c = [&](int i) {
+      return static_cast<std::uint32_t>(std::clamp(std::lround(rgba[i] * 255.0), 0L, 255L));
+    };
+    out[static_cast<size_t>(k)] = (c(0) << 16) | (c(1) << 8) | c(2);
+  }
+  return out;
+}
+} // namespace
+
+bool field_is_odd(FieldKind k) {
+  return k == FieldKind::U || k == FieldKind::SigmaXY || k == FieldKind::Curl;
+}
+
+const char* field_title(FieldKind k) {
+  switch (k) {
+  case FieldKind::U: return "u";
+  case FieldKind::V: return "v";
+  case FieldKind::Displacement: return "|u|";
+  case FieldKind::Speed: return "speed";
+  case FieldKind::Divergence: return "div u";
+  case FieldKind::Curl: return "curl u";
+  case FieldKind::SigmaXX: return "sigma_xx";
+  case FieldKind::SigmaYY: return "sigma_yy";
+  case FieldKind::SigmaXY: return "sigma_xy";
+  case FieldKind::MaxShear: return "max shear";
+  }
+  return "";
+}
+
+const std::array<std::uint32_t, 256>& colour_table(bool diverging) {
+  static const std::array<std::uint32_t, 256> d = table_of(detail::diverging_lookup_table());
+  static const std::array<std::uint32_t, 256> s = table_of(detail::sequential_lookup_table());
+  return diverging ? d : s;
+}
+
+std::array<double, 2> follow_colour_range(const Frame& f, int rows, bool is_signed) {
+  const size_t nx = static_cast<size_t>(std::max(f.nx, 0));
+  const bool have_values = f.values.size() == nx * static_cast<size_t>(std::max(f.ny, 0));
+  std::vector<float> sample;
+  const size_t n = have_values ? nx * static_cast<size_t>(std::clamp(rows, 0, f.ny)) : 0;
+  const size_t stride = std::max<size_t>(1, n / 200000);
+  sample.reserve(n / stride + 1);
+  for (size_t k = 0; k < n; k += stride) {
+    const float v = f.values[k];
+    if (std::isfinite(v)) sample.push_back(is_signed ? std::fabs(v) : v);
+  }
+  double m = 0;
+  if (!sample.empty()) {
+    const size_t q =
+        std::min(sample.size() - 1, static_cast<size_t>(0.995 * static_cast<double>(sample.size())));
+    std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(q), sample.end());
+    m = sample[q];
+    if (m <= 0) m = *std::max_element(sample.begin(), sample.end());
+  }
+  if (!(m > 0)) m = 1e-6;
+  return is_signed ? std::array<double, 2>{-m, m} : std::array<double, 2>{0.0, m};
+}
+
+std::vector<std::array<double, 2>> front_polyline(double c, double t, double X, bool mirror,
+                                                  std::array<double, 2>* label) {
+  std::vector<std::array<double, 2>> pts;
+  const double R = c * t;
+  if (R <= 0) {
+    if (label) *label = {0, 0};
+    return pts;
+  }
+  const double Xe = std::max(0.0, X);
+  const double phi_t = Xe > R ? std::acos(R / Xe) : 0.0; // tangent point angle from the surface
+  if (phi_t > 0) pts.push_back({Xe, 0.0});
+  const double phi_end = mirror ? kPi - phi_t : 0.5 * kPi;
+  const int n = 180;
+  for (int k = 0; k <= n; ++k) {
+    const double phi = phi_t + (phi_end - phi_t) * k / n;
+    pts.push_back({R * std::cos(phi), -R * std::sin(phi)});
+  }
+  if (phi_t > 0 && mirror) pts.push_back({-Xe, 0.0});
+  const double phi_label = std::max(phi_t, 0.30);
+  if (label) *label = {R * std::cos(phi_label), -R * std::sin(phi_label)};
+  return pts;
+}
+
+std::string colour_bar_title(FieldKind k, const std::array<double, 2>& range, double* scale) {
+  const double mag = std::max(std::fabs(range[0]), std::fabs(range[1]));
+  const int p10 = mag > 0 ? static_cast<int>(std::floor(std::log10(mag))) : 0;
+  const int shift = p10 < -1 || p10 > 2 ? p10 : 0;
+  if (scale) *scale = std::pow(10.0, -shift);
+  std::string unit = field_unit(k);
+  if (shift != 0) {
+    const bool compound = unit.find('+') != std::string::npos;
+    unit = "1e" + std::to_string(shift) +
+           (unit == "1" ? std::string()
+            : compound  ? " (" + unit + ")"
+                        : " " + unit);
+  }
+  return std::string(field_title(k)) + "\n[" + unit + "]";
+}
+
+} // namespace indentlab::ui
