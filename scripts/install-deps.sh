@@ -9,6 +9,7 @@ packages=(
   libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri
   xvfb xauth python3 python3-h5py python3-numpy python3-matplotlib
   clang libclang-rt-14-dev
+  ffmpeg
 )
 missing=()
 for p in "${packages[@]}"; do

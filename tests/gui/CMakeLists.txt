@@ -16,6 +16,8 @@ set(_xvfb ${INDENTLAB_XVFB_RUN} -a -s "-screen 0 1600x1200x24")
 
 add_executable(test_gui test_gui.cpp)
 target_link_libraries(test_gui PRIVATE IndentLab::gui GTest::gtest)
+target_compile_definitions(test_gui PRIVATE INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
+add_dependencies(test_gui indentlab-batch)
 indentlab_set_warnings(test_gui)
 set_target_properties(test_gui PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
 # OMP_WAIT_POLICY=passive: as the indentlab executable runs the solver.

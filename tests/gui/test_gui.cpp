@@ -22,12 +22,16 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QMenu>
+#include <QMenuBar>
+#include <QProcess>
 #include <QSlider>
 #include <QSurfaceFormat>
 
 #include "indentlab/frame.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/paper_figure_action.hpp"
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/gui/vtk_widget.hpp"
@@ -447,6 +451,35 @@ TEST(Gui, SoakRandomActionsThenCloseWhileRunning) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
   pump(100);
   EXPECT_LE(thread_count(), threads0) << "worker threads are joined";
+}
+
+
+TEST(Gui, FileMenuPaperFigureRunsTheBatch) {
+  auto w = open_window(scene_from_preset("fig4"));
+  QAction* act = w->findChild<QAction*>("paper_figure");
+  ASSERT_NE(act, nullptr);
+  QMenu* file = nullptr;
+  for (QAction* m : w->menuBar()->actions())
+    if (m->menu() && m->text().remove('&') == "File") file = m->menu();
+  ASSERT_NE(file, nullptr);
+  EXPECT_TRUE(file->actions().contains(act));
+  // What the action starts once the figure and directory are chosen.
+  const std::string dir = QDir::tempPath().toStdString() + "/indentlab_test_gui_fig4";
+  std::filesystem::remove_all(dir);
+  bool done = false;
+  int code = -1;
+  QProcess* p = gui::start_paper_figure(w.get(), "fig4", QString::fromStdString(dir), false, INDENTLAB_BATCH_EXE);
+  QObject::connect(p, &QProcess::finished, [&](int c, QProcess::ExitStatus) {
+    done = true;
+    code = c;
+  });
+  QElapsedTimer clock;
+  clock.start();
+  while (!done && clock.elapsed() < 60000) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(code, 0);
+  for (const char* f : {"fig4.png", "fig4.svg", "fig4.csv", "fig4.h5"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
 }
 
 } // namespace

@@ -61,3 +61,15 @@ indentlab_set_warnings(test_regime_map)
 gtest_discover_tests(test_regime_map
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
+
+# Films: frames -> MP4 through ffmpeg, read back with ffprobe.
+add_executable(test_film test_film.cpp)
+target_link_libraries(test_film PRIVATE IndentLab::render IndentLab::solver GTest::gtest_main)
+target_compile_definitions(test_film PRIVATE
+  INDENTLAB_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out"
+  INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
+indentlab_set_warnings(test_film)
+add_dependencies(test_film indentlab-batch)
+gtest_discover_tests(test_film
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)

@@ -7,6 +7,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(indentlab_gui STATIC
   include/indentlab/gui/field_view.hpp
   include/indentlab/gui/main_window.hpp
+  include/indentlab/gui/paper_figure_action.hpp
   include/indentlab/gui/plot.hpp
   include/indentlab/gui/plots.hpp
   include/indentlab/gui/run_controller.hpp
@@ -15,6 +16,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/vtk_widget.hpp
   src/field_view.cpp
   src/main_window.cpp
+  src/paper_figure_action.cpp
   src/plot.cpp
   src/plots.cpp
   src/run_controller.cpp

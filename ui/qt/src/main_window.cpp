@@ -37,6 +37,7 @@
 #include "indentlab/error.hpp"
 #include "indentlab/files.hpp"
 #include "indentlab/gui/field_view.hpp"
+#include "indentlab/gui/paper_figure_action.hpp"
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/gui/speed_gauge.hpp"
@@ -167,6 +168,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   build_actions();
+  add_paper_figure_action(this, [this] { return panel_->scene().name; });
 
   // Status bar.
   status_state_ = new QLabel;
