@@ -35,6 +35,8 @@ if(INDENTLAB_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
 endif()
 
+include(cmake/Package.cmake)
+
 if(INDENTLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

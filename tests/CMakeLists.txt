@@ -43,3 +43,12 @@ add_subdirectory(reliability)
 indentlab_add_test(test_sweep quick test_sweep.cpp)
 target_compile_definitions(test_sweep PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
 add_dependencies(test_sweep indentlab-sweep indentlab-batch)
+
+# The Debian package (label package): cpack in this build tree, dpkg-deb
+# contents and Depends, the installed indentlab-batch run from a clean root.
+# Not in the sanitizer builds (their binaries are not what users install).
+if(NOT INDENTLAB_SANITIZE_ADDRESS AND NOT INDENTLAB_SANITIZE_THREAD)
+  add_test(NAME package.DebInstallsAndRuns
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(package.DebInstallsAndRuns PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,39 @@
+# Install rules beyond the executables (app/CMakeLists.txt installs those, the
+# desktop entry and the icon) and the Debian package (CPack, DEB generator).
+#
+#   cmake --install build --prefix /usr/local    # or:
+#   (cd build && cpack -G DEB)                   # build/indentlab_<version>_<arch>.deb
+#
+# The presets are embedded in the executables (cmake/EmbedScenes.cmake), so
+# an installed indentlab-batch --preset fig2 needs no file; they are also
+# installed as examples of scene files. Runtime dependencies on shared
+# libraries come from the build (dpkg-shlibdeps on the installed binaries);
+# what is loaded at run time without being linked (Mesa's DRI drivers for
+# EGL, Qt's platform plugins, the font) is listed by hand.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenes/ DESTINATION share/indentlab/scenes
+        FILES_MATCHING PATTERN "*.json")
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION share/doc/indentlab)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION share/doc/indentlab/docs
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME indentlab)
+set(CPACK_PACKAGE_VENDOR "IndentLab")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "dynamic indentation of an elastic half-space by a rigid punch, live")
+set(CPACK_PACKAGE_DESCRIPTION
+    "IndentLab solves and shows the dynamic indentation of an elastic half-space by a rigid punch \
+(J. Aboudi's 1977 finite-difference scheme and a second-order energy-stable closure): sub-Rayleigh, \
+transonic and supersonic contact, smooth or adhesive. indentlab is the Qt6/VTK visualiser, \
+indentlab-batch the headless runner (HDF5 output, offscreen frames, films, the paper's figures), \
+indentlab-sweep the parameter sweeps.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "IndentLab developers <indentlab@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, qt6-qpa-plugins, fonts-dejavu-core")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+set(CPACK_STRIP_FILES ON)
+include(CPack)
