@@ -10,6 +10,7 @@ packages=(
   xvfb xauth python3 python3-h5py python3-numpy python3-matplotlib
   clang libclang-rt-14-dev
   ffmpeg
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${packages[@]}"; do

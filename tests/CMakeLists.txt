@@ -52,3 +52,9 @@ if(NOT INDENTLAB_SANITIZE_ADDRESS AND NOT INDENTLAB_SANITIZE_THREAD)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(package.DebInstallsAndRuns PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+# indentlab-sweep --emit slurm against a real single-node Slurm the test starts
+# (root, Debian 12 slurmctld slurmd slurm-client munge); skips with the reason otherwise.
+indentlab_add_test(test_slurm slurm test_slurm.cpp)
+target_compile_definitions(test_slurm PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
+add_dependencies(test_slurm indentlab-sweep)

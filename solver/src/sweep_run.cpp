@@ -46,7 +46,7 @@ std::string read_text(const fs::path& p) {
 
 /// Write-new-file + fsync + rename.
 void write_file_atomic(const fs::path& path, const std::string& text) {
-  const std::string tmp = path.string() + ".new";
+  const std::string tmp = path.string() + ".new." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw IoError("cannot create '" + tmp + "': " + std::strerror(errno));
   const bool ok =
@@ -140,13 +140,12 @@ void prepare_dir(const SweepSpec& spec, const fs::path& dir, bool continuing) {
     throw InputError("--out", "directory '" + dir.string() + "' is not writable: " + std::strerror(errno));
   const fs::path sj = dir / "sweep.json";
   if (fs::exists(sj, ec)) {
-    if (read_text(sj) != spec_text(spec)) {
-      if (continuing)
-        throw InputError("--resume",
-                         "'" + dir.string() +
-                             "' holds a different sweep (its sweep.json differs from this SPEC); use "
-                             "another --out");
-    }
+    if (read_text(sj) == spec_text(spec)) return; // already this sweep's (array tasks start together)
+    if (continuing)
+      throw InputError("--resume",
+                       "'" + dir.string() +
+                           "' holds a different sweep (its sweep.json differs from this SPEC); use "
+                           "another --out");
   }
   write_file_atomic(sj, spec_text(spec));
 }

@@ -247,7 +247,7 @@ void write_sweep_csv(const std::string& path, const std::vector<std::string>& co
   text += "\n";
   for (const auto& r : rows)
     text += sweep_csv_line(r);
-  const std::string tmp = path + ".new";
+  const std::string tmp = path + ".new." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw IoError("cannot create '" + tmp + "': " + std::strerror(errno));
   try {
@@ -339,7 +339,7 @@ void write_sweep_h5(const std::string& path, const SweepSpec& spec, const std::v
   std::vector<SweepRow> rows = in_rows;
   std::sort(rows.begin(), rows.end(),
             [](const SweepRow& a, const SweepRow& b) { return a.case_index < b.case_index; });
-  const std::string tmp = path + ".new";
+  const std::string tmp = path + ".new." + std::to_string(::getpid());
   {
     H5Handle file(H5Fcreate(tmp.c_str(), h5f_acc_trunc(), h5p_default(), h5p_default()), H5Fclose);
     check(file.id >= 0, tmp, "file creation");
