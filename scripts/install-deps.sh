@@ -1,5 +1,10 @@
 #!/usr/bin/env bash
 # Installs IndentLab's build and test dependencies from Debian 12's packages.
+# libvtk9-dev (with python3-vtk9) conflicts with python3-paraview, which the
+# last step of CI (scripts/paraview_check.sh) installs, removing them; the
+# next run of this script finds libvtk9-dev missing and reinstalls it (apt
+# then removes python3-paraview), so a developer machine used for CI heals
+# itself.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
