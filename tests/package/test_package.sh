@@ -66,10 +66,13 @@ assert abs(ref - 0.1883912) < 1e-6, ref   # (19), docs/method.md section 4.1
 assert abs(s["contact_speed"] - ref) / ref < 0.01, s["contact_speed"]
 print("package: installed indentlab-batch --preset fig2: alpha/c1 = %.5f, (19) %.7f" % (s["contact_speed"], ref))
 PY
-# The installed binary draws offscreen (OSMesa/EGL) as the built one does.
-env -u LD_LIBRARY_PATH -u DISPLAY "$root/usr/bin/indentlab-batch" --preset fig4 --paper-figure fig --quiet \
-  || fail "the installed indentlab-batch --paper-figure failed"
-[ -s fig/fig4.png ] && [ -s fig/fig4.csv ] || fail "no figure from the installed binary"
+# The installed binary draws offscreen (OSMesa/EGL) as the built one does
+# (when the build has the renderer, i.e. found VTK).
+if [ -d "$build/ui/render" ]; then
+  env -u LD_LIBRARY_PATH -u DISPLAY "$root/usr/bin/indentlab-batch" --preset fig4 --paper-figure fig --quiet \
+    || fail "the installed indentlab-batch --paper-figure failed"
+  [ -s fig/fig4.png ] && [ -s fig/fig4.csv ] || fail "no figure from the installed binary"
+fi
 if [ $gui -eq 1 ]; then
   env -u LD_LIBRARY_PATH "$root/usr/bin/indentlab" --help > /dev/null || fail "the installed indentlab --help failed"
 fi
