@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -58,6 +59,7 @@ const char* signal_name(int sig) {
 
 constexpr const char* kUsage = R"(usage: indentlab-batch [SCENE.json | --preset NAME] [--set KEY=VALUE]...
                        [--output RUN.h5] [--summary PATH|-] [--accuracy A] [--quiet]
+                       [--receiver X,Y]...
                        [--frames DIR [--field NAME[,NAME...]] [--every N] [--size WxH]
                         [--backend osmesa|egl|auto] [--layout field|plots] [--video FILE.mp4]]
        indentlab-batch --preset figN --paper-figure DIR [--set KEY=VALUE]... [--summary PATH|-]
@@ -74,6 +76,11 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
   --accuracy A        relative target on the contact-edge speed (1e-4..0.1):
                         grid.dx, grid.width, grid.depth and boundary.far are
                         chosen by the rule of docs/sweeps.md (after --set)
+  --receiver X,Y      a receiver at (X, Y) (d, x >= 0, y into the solid),
+                        repeatable; u and v (and output.receiver_fields) are
+                        sampled there every step into /receivers/ of the run
+                        file, with the predicted P, S, Rayleigh arrivals (also
+                        in the summary); same as --set receivers=[[X,Y],...]
   --output RUN.h5     write the run (HDF5, with an XDMF sidecar for ParaView
                         when snapshots are asked for: --set output.snapshot_interval=0.1)
   --summary PATH|-    write the summary JSON object to PATH, or stdout with -
@@ -117,12 +124,33 @@ nothing: --output refuses a directory, a symbolic link, a device or a FIFO;
 struct Args {
   std::string scene_file, preset, output, summary, accuracy;
   std::vector<std::string> sets;
+  std::vector<std::pair<double, double>> receivers;
   bool quiet = false, print_scene = false, help = false;
   // Frame export (--frames ...): the raw values, checked in check_frames().
   std::string frames, field, every, size, backend, layout, video;
   std::string first_frame_option; ///< the first frame option seen (for "needs --frames")
   std::string paper_figure;       ///< --paper-figure DIR
 };
+
+/// "X,Y" as two finite numbers; InputError naming the option otherwise.
+std::pair<double, double> parse_point(const std::string& text, const std::string& opt) {
+  const auto comma = text.find(',');
+  auto number = [&](const std::string& part, double& out) {
+    std::size_t used = 0;
+    try {
+      out = std::stod(part, &used);
+    } catch (const std::exception&) {
+      return false;
+    }
+    while (used < part.size() && part[used] == ' ') ++used;
+    return used == part.size() && std::isfinite(out);
+  };
+  double x = 0, y = 0;
+  if (comma == std::string::npos || !number(text.substr(0, comma), x) ||
+      !number(text.substr(comma + 1), y))
+    throw indentlab::InputError(opt, "'" + text + "': expected X,Y (two numbers in d, e.g. 0.5,0.2)");
+  return {x, y};
+}
 
 Args parse(int argc, char** argv) {
   Args a;
@@ -136,6 +164,7 @@ Args parse(int argc, char** argv) {
     if (arg == "--help" || arg == "-h") a.help = true;
     else if (arg == "--preset") a.preset = value(k, arg);
     else if (arg == "--set") a.sets.push_back(value(k, arg));
+    else if (arg == "--receiver") a.receivers.push_back(parse_point(value(k, arg), arg));
     else if (arg == "--output" || arg == "-o") a.output = value(k, arg);
     else if (arg == "--summary") a.summary = value(k, arg);
     else if (arg == "--accuracy") a.accuracy = value(k, arg);
@@ -331,6 +360,7 @@ int main(int argc, char** argv) {
         throw InputError("--accuracy", std::string("--") + e.what());
       }
     }
+    scene.receivers.insert(scene.receivers.end(), args.receivers.begin(), args.receivers.end());
     warnings = validate(scene);
 #ifdef INDENTLAB_HAVE_RENDER
     if (!args.frames.empty()) frame_options = check_frames(args);

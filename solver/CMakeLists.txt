@@ -13,6 +13,9 @@ add_library(indentlab_solver STATIC
   src/files.cpp
   src/output.cpp
   src/punch.cpp
+  src/receivers.cpp
+  src/events.cpp
+  src/units.cpp
   src/runner.cpp
   src/scene.cpp
   src/simulation.cpp

@@ -151,14 +151,15 @@ TEST(SceneJson, RoundTrip) {
 TEST(SceneJson, EveryKeyIsSerialised) {
   const json j = indentlab::scene_to_json(Scene{});
   for (const char* k : {"material", "punch", "motion", "contact", "grid", "time", "scheme",
-                        "boundary", "output", "name"})
+                        "boundary", "output", "units", "receivers", "name", "lesson"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["punch"].size(), 6u);
   EXPECT_EQ(j["motion"].size(), 4u);
   EXPECT_EQ(j["grid"].size(), 4u);
   EXPECT_EQ(j["scheme"].size(), 4u);
   EXPECT_EQ(j["boundary"].size(), 2u);
-  EXPECT_EQ(j["output"].size(), 3u);
+  EXPECT_EQ(j["output"].size(), 4u);
+  EXPECT_EQ(j["units"].size(), 2u);
 }
 
 TEST(SceneJson, KeysOfOtherShapesAreAccepted) {

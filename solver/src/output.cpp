@@ -693,6 +693,10 @@ struct RunWriter::Impl {
   std::vector<std::string> field_names;
   std::vector<Hid> snap_fields;
   std::vector<double> snap_times;
+  hsize_t n_receivers = 0, n_receiver_samples = 0;
+  Hid receiver_t;
+  std::vector<std::string> receiver_names;
+  std::vector<Hid> receiver_fields;
 
   void create(const std::string& scene_json, const std::vector<std::pair<std::string, double>>& flat) {
     const std::string& pp = partial;
@@ -803,6 +807,9 @@ struct RunWriter::Impl {
     if (!broken) broken_message = why;
     broken = true;
     closed = true;
+    for (auto& h : receiver_fields)
+      h.drop();
+    receiver_t.drop();
     for (auto& h : snap_fields)
       h.drop();
     snap_t.drop();
@@ -839,6 +846,10 @@ struct RunWriter::Impl {
   /// H5Fclose leaves nothing to touch (every identifier is forgotten).
   bool close_all() {
     bool ok = true;
+    for (auto& h : receiver_fields)
+      ok = h.reset() >= 0 && ok;
+    receiver_fields.clear();
+    ok = receiver_t.reset() >= 0 && ok;
     for (auto& h : snap_fields)
       ok = h.reset() >= 0 && ok;
     snap_fields.clear();
@@ -991,6 +1002,77 @@ void RunWriter::append_snapshot(
   });
   ++m.n_snaps;
   m.snap_times.push_back(t);
+}
+
+void RunWriter::add_receivers(const std::vector<std::pair<double, double>>& positions,
+                              const std::vector<std::string>& fields,
+                              const std::vector<double>& arrival_p,
+                              const std::vector<double>& arrival_s,
+                              const std::vector<double>& arrival_r) {
+  H5Scope scope;
+  Impl& m = *impl_;
+  m.require_open("add_receivers");
+  const std::string& pp = m.partial;
+  if (m.receiver_t.valid()) throw IoError("'" + pp + "': add_receivers called twice");
+  const std::size_t r = positions.size();
+  if (r == 0 || fields.empty()) throw IoError("'" + pp + "': add_receivers: no receivers or no fields");
+  if (arrival_p.size() != r || arrival_s.size() != r || arrival_r.size() != r)
+    throw IoError("'" + pp + "': add_receivers: arrivals do not match the receivers");
+  for (const auto& f : fields)
+    if (f.empty() || f == "t" || f == "positions" || f.rfind("arrival_", 0) == 0 ||
+        f.find('/') != std::string::npos)
+      throw IoError("'" + pp + "': add_receivers: invalid field name '" + f + "'");
+  m.guarded([&] {
+    Hid g = make_group(m.file.get(), "receivers", pp, true);
+    {
+      std::vector<double> xy;
+      for (const auto& [x, y] : positions) {
+        xy.push_back(x);
+        xy.push_back(y);
+      }
+      const hsize_t dims[2] = {r, 2};
+      Hid space = make(H5Screate_simple(2, dims, nullptr), H5Sclose, pp, "H5Screate_simple positions");
+      Hid d = make(H5Dcreate2(g.get(), "positions", ieee_f64(), space.get(), h5_default(), h5_default(),
+                              h5_default()),
+                   H5Dclose, pp, "H5Dcreate2 'receivers/positions'");
+      check(H5Dwrite(d.get(), native_double(), h5_all(), h5_all(), h5_default(), xy.data()), pp,
+            "H5Dwrite 'receivers/positions'");
+    }
+    write_vector(g.get(), "arrival_P", arrival_p, pp);
+    write_vector(g.get(), "arrival_S", arrival_s, pp);
+    write_vector(g.get(), "arrival_R", arrival_r, pp);
+    m.n_receivers = r;
+    for (const auto& f : fields) {
+      m.receiver_fields.push_back(make_extendible(g.get(), f, ieee_f64(), {r}, 1024, false, pp));
+      m.receiver_names.push_back(f);
+    }
+    m.receiver_t = make_extendible(g.get(), "t", ieee_f64(), {}, 1024, false, pp);
+  });
+}
+
+void RunWriter::append_receivers(double t, const std::vector<std::vector<double>>& values) {
+  H5Scope scope;
+  Impl& m = *impl_;
+  m.require_open("append_receivers");
+  if (!m.receiver_t.valid()) throw IoError("'" + m.partial + "': append_receivers before add_receivers");
+  if (values.size() != m.receiver_fields.size())
+    throw IoError("'" + m.partial + "': append_receivers: " + std::to_string(values.size()) +
+                  " fields, expected " + std::to_string(m.receiver_fields.size()));
+  for (std::size_t f = 0; f < values.size(); ++f)
+    if (values[f].size() != m.n_receivers)
+      throw IoError("'" + m.partial + "': append_receivers: field '" + m.receiver_names[f] + "' has " +
+                    std::to_string(values[f].size()) + " values, expected " +
+                    std::to_string(m.n_receivers));
+  m.reserve(8 * (values.size() * m.n_receivers + 1));
+  m.guarded([&] {
+    for (std::size_t f = 0; f < values.size(); ++f)
+      append_row(m.receiver_fields[f].get(), {m.n_receivers}, m.n_receiver_samples, native_double(),
+                 values[f].data(), m.partial, "receivers/" + m.receiver_names[f]);
+    // t last: a reader truncates to the shortest dataset.
+    append_row(m.receiver_t.get(), {}, m.n_receiver_samples, native_double(), &t, m.partial,
+               "receivers/t");
+  });
+  ++m.n_receiver_samples;
 }
 
 void RunWriter::flush(long steps_done) {
@@ -1151,6 +1233,36 @@ RunFile read_run_file(const std::string& path) {
       if (dims[0] < r.snapshot_t.size()) r.snapshot_t.resize(static_cast<std::size_t>(dims[0]));
       r.snapshot_fields.push_back(name);
     }
+  }
+  if (link_exists(f, "receivers/positions", path)) {
+    std::vector<hsize_t> dims;
+    const auto xy = read_doubles(f, "receivers/positions", 2, dims, path);
+    if (dims[1] != 2)
+      throw IoError("'" + path + "': dataset 'receivers/positions' does not have shape [r x 2]");
+    const std::size_t nr = static_cast<std::size_t>(dims[0]);
+    for (std::size_t k = 0; k < nr; ++k) r.receiver_positions.emplace_back(xy[2 * k], xy[2 * k + 1]);
+    r.receiver_arrival_p = read_doubles_1d(f, "receivers/arrival_P", path);
+    r.receiver_arrival_s = read_doubles_1d(f, "receivers/arrival_S", path);
+    r.receiver_arrival_r = read_doubles_1d(f, "receivers/arrival_R", path);
+    r.receiver_t = read_doubles_1d(f, "receivers/t", path);
+    Hid g = make(H5Gopen2(f, "receivers", h5_default()), H5Gclose, path, "H5Gopen2 'receivers'");
+    std::vector<std::string> names;
+    hsize_t idx = 0;
+    herr_t st = H5Literate(g.get(), H5_INDEX_CRT_ORDER, H5_ITER_INC, &idx, collect_link, &names);
+    check(st, path, "H5Literate 'receivers'");
+    std::size_t m = r.receiver_t.size();
+    for (const std::string& name : names) {
+      if (name == "t" || name == "positions" || name.rfind("arrival_", 0) == 0) continue;
+      std::vector<hsize_t> fd;
+      auto values = read_doubles(f, "receivers/" + name, 2, fd, path);
+      if (fd[1] != nr)
+        throw IoError("'" + path + "': dataset 'receivers/" + name + "' does not have shape [m x r]");
+      m = std::min(m, static_cast<std::size_t>(fd[0]));
+      r.receiver_fields.push_back(name);
+      r.receiver_values.push_back(std::move(values));
+    }
+    r.receiver_t.resize(m);
+    for (auto& v : r.receiver_values) v.resize(m * nr);
   }
   return r;
 }

@@ -91,10 +91,27 @@ nlohmann::json summary_to_json(const RunSummary& s) {
   j["precision"] = s.precision;
   j["warnings"] = s.warnings;
   j["output"] = s.output.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.output);
+  nlohmann::json rec = nlohmann::json::array();
+  for (std::size_t k = 0; k < s.receivers.size(); ++k) {
+    nlohmann::json r;
+    r["x"] = s.receivers[k].first;
+    r["y"] = s.receivers[k].second;
+    if (k < s.arrivals.size()) {
+      r["arrival_P"] = s.arrivals[k].p;
+      r["arrival_S"] = s.arrivals[k].s;
+      r["arrival_R"] = s.arrivals[k].rayleigh;
+    }
+    rec.push_back(r);
+  }
+  j["receivers"] = rec;
+  nlohmann::json ev = nlohmann::json::array();
+  for (const Event& e : s.events) ev.push_back({{"kind", to_string(e.kind)}, {"t", e.t}, {"label", e.label}});
+  j["events"] = ev;
   return j;
 }
 
-RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path) : path_(output_path) {
+RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path)
+    : receivers_(sim.scene()), path_(output_path) {
   const Scene& s = sim.scene();
   if (s.output.snapshot_interval > 0) {
     snapshot_every_ = std::max(1, static_cast<int>(std::lround(s.output.snapshot_interval / sim.dt())));
@@ -112,6 +129,17 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path) 
   for (int i = 0; i < sim.nx(); ++i) x[i] = i * sim.h();
   for (int j = 0; j < sim.ny(); ++j) y[j] = j * sim.h();
   writer_ = std::make_unique<RunWriter>(output_path, scene_to_json_text(s), flat, x, y);
+  if (receivers_.count() > 0) {
+    std::vector<std::string> names;
+    for (FieldKind f : receivers_.fields()) names.emplace_back(to_string(f));
+    std::vector<double> ap, as, ar;
+    for (const Arrivals& a : receivers_.arrivals()) {
+      ap.push_back(a.p);
+      as.push_back(a.s);
+      ar.push_back(a.rayleigh);
+    }
+    writer_->add_receivers(receivers_.positions(), names, ap, as, ar);
+  }
   last_flush_ = wall_now();
 }
 
@@ -123,7 +151,13 @@ void RunRecorder::record(const Simulation& sim) {
   Xg_.push_back(sim.edge_grid());
   P_.push_back(sim.load());
   p_.push_back(sim.penetration());
+  receivers_.record(sim);
   if (!writer_) return;
+  if (receivers_.count() > 0) {
+    std::vector<std::vector<double>> values;
+    for (std::size_t f = 0; f < receivers_.fields().size(); ++f) values.push_back(receivers_.last(f));
+    writer_->append_receivers(sim.time(), values);
+  }
   const int n = sim.step_index();
   if (n % sim.scene().output.surface_every == 0 || sim.finished()) {
     const auto& surf = sim.surface();
@@ -182,6 +216,10 @@ RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) cons
   r.scheme = to_string(s.scheme.surface);
   r.precision = to_string(s.scheme.precision);
   r.output = writer_ ? path_ : "";
+  r.receivers = receivers_.positions();
+  r.arrivals = receivers_.arrivals();
+  for (const Event& e : run_events(s, t_, X_))
+    if (e.t <= sim.time()) r.events.push_back(e);
   return r;
 }
 

@@ -7,6 +7,7 @@
 
 #include "indentlab/error.hpp"
 #include "indentlab/punch.hpp"
+#include "indentlab/units.hpp"
 #include "presets.hpp"
 
 #include <nlohmann/json.hpp>
@@ -35,8 +36,9 @@ namespace {
 // ---------------------------------------------------------------------------
 // Schema: the allowed keys of every section, in schema order.
 
-const std::vector<std::string> kTopKeys = {"material", "punch",  "motion",   "contact", "grid",
-                                           "time",     "scheme", "boundary", "output",  "name"};
+const std::vector<std::string> kTopKeys = {"material", "punch",  "motion",   "contact",
+                                           "grid",     "time",   "scheme",   "boundary",
+                                           "output",   "units",  "receivers", "name",  "lesson"};
 
 const std::vector<std::string>& section_keys(const std::string& section) {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> table = {
@@ -47,7 +49,8 @@ const std::vector<std::string>& section_keys(const std::string& section) {
       {"time", {"t_end"}},
       {"scheme", {"surface", "precision", "threads", "active_region"}},
       {"boundary", {"far", "layer_cells"}},
-      {"output", {"snapshot_interval", "fields", "surface_every"}},
+      {"units", {"material", "d"}},
+      {"output", {"snapshot_interval", "fields", "surface_every", "receiver_fields"}},
   };
   static const std::vector<std::string> none;
   if (section.empty())
@@ -407,9 +410,19 @@ Scene parse_scene(const json& j) {
     o.read("snapshot_interval", s.output.snapshot_interval);
     o.read("fields", s.output.fields);
     o.read("surface_every", s.output.surface_every);
+    o.read("receiver_fields", s.output.receiver_fields);
   }
+  {
+    Section u(j, "units");
+    u.read("material", s.units.material);
+    u.read("d", s.units.d);
+  }
+  if (auto it = j.find("receivers"); it != j.end())
+    read_value(*it, "receivers", s.receivers);
   if (auto it = j.find("name"); it != j.end())
     read_value(*it, "name", s.name);
+  if (auto it = j.find("lesson"); it != j.end())
+    read_value(*it, "lesson", s.lesson);
   return s;
 }
 
@@ -591,6 +604,7 @@ double steps_double(const Scene& s) {
 
 constexpr double kMaxGridPoints = 2147483648.0 / 8.0; // 2^31 / 8
 constexpr double kMaxSteps = 1e8;
+constexpr std::size_t kMaxReceivers = 256;
 
 } // namespace
 
@@ -728,8 +742,13 @@ json scene_to_json(const Scene& s) {
   o["snapshot_interval"] = s.output.snapshot_interval;
   o["fields"] = s.output.fields;
   o["surface_every"] = s.output.surface_every;
+  o["receiver_fields"] = s.output.receiver_fields;
 
+  j["units"]["material"] = s.units.material;
+  j["units"]["d"] = s.units.d;
+  j["receivers"] = table(s.receivers);
   j["name"] = s.name;
+  j["lesson"] = s.lesson;
   return j;
 }
 
@@ -810,6 +829,8 @@ std::vector<std::string> validate(const Scene& s) {
   check_finite("grid.depth", s.grid.depth);
   check_finite("time.t_end", s.time.t_end);
   check_finite("output.snapshot_interval", s.output.snapshot_interval);
+  check_table_finite("receivers", s.receivers);
+  check_finite("units.d", s.units.d);
 
   // Material (section 2): 0 < kappa <= 1/2 (lam >= 0).
   check_range("material.kappa", s.material.kappa, 0.0, true, 0.5, false);
@@ -907,6 +928,49 @@ std::vector<std::string> validate(const Scene& s) {
       if (std::find(s.output.fields.begin(), s.output.fields.begin() + static_cast<long>(i), f) !=
           s.output.fields.begin() + static_cast<long>(i))
         throw InputError(k, k + " = " + show(json(f)) + ": field listed twice");
+    }
+  }
+
+  {
+    const auto& known = field_names();
+    for (std::size_t i = 0; i < s.output.receiver_fields.size(); ++i) {
+      const std::string& f = s.output.receiver_fields[i];
+      const std::string k = "output.receiver_fields[" + std::to_string(i) + "]";
+      if (std::find(known.begin(), known.end(), f) == known.end())
+        throw InputError(k, k + " = " + show(json(f)) + ": unknown field; allowed: " + join(known));
+      if (f == "u" || f == "v")
+        throw InputError(k, k + " = " + show(json(f)) +
+                                ": u and v are always recorded; list other fields here");
+      if (std::find(s.output.receiver_fields.begin(),
+                    s.output.receiver_fields.begin() + static_cast<long>(i),
+                    f) != s.output.receiver_fields.begin() + static_cast<long>(i))
+        throw InputError(k, k + " = " + show(json(f)) + ": field listed twice");
+    }
+  }
+  // Units (display only): a known material, a positive length scale.
+  if (!s.units.material.empty()) {
+    const MaterialData& m = material(s.units.material);
+    if (std::abs(m.kappa() - s.material.kappa) > 1e-3 * m.kappa())
+      warnings.push_back("units.material = " + m.name + " has (c2/c1)^2 = " + fmt(m.kappa()) +
+                         " but material.kappa = " + fmt(s.material.kappa) +
+                         "; SI values use its c1 and density; set material.kappa = " +
+                         fmt(m.kappa()) + " to simulate it");
+  }
+  check_range("units.d", s.units.d, 0.0, true, 1e3, false);
+  // Receivers: inside the computed half domain x >= 0 (the other half is its
+  // mirror image, section 3.3).
+  if (s.receivers.size() > kMaxReceivers)
+    throw InputError("receivers", "receivers has " + std::to_string(s.receivers.size()) +
+                                      " points: at most " + std::to_string(kMaxReceivers) +
+                                      " are allowed");
+  for (std::size_t i = 0; i < s.receivers.size(); ++i) {
+    const auto& [x, y] = s.receivers[i];
+    if (!(x >= 0.0 && x <= s.grid.width && y >= 0.0 && y <= s.grid.depth)) {
+      const std::string k = "receivers[" + std::to_string(i) + "]";
+      throw InputError(k, k + " = " + pair_text(s.receivers[i]) +
+                              ": outside the computed domain; allowed x in [0, grid.width = " +
+                              fmt(s.grid.width) + "], y in [0, grid.depth = " + fmt(s.grid.depth) +
+                              "]");
     }
   }
 

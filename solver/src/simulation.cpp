@@ -91,6 +91,7 @@ struct Simulation::Impl {
   virtual ~Impl() = default;
   virtual void advance() = 0;
   virtual void field(FieldKind kind, std::vector<float>& out) const = 0;
+  virtual double node_value(FieldKind kind, int i, int j) const = 0;
   virtual double energy() const = 0;
   virtual void set_state(const std::vector<double>&, const std::vector<double>&,
                          const std::vector<double>&, const std::vector<double>&) = 0;
@@ -261,52 +262,56 @@ public:
     return 0.5 * (kinetic + potential) * h * h;
   }
 
-  void field(FieldKind kind, std::vector<float>& out) const override {
-    out.assign(static_cast<size_t>(nx) * ny, 0.0f);
+  // One derived field at node (i, j), in double; 0 outside the active region
+  // (where no wave has arrived and the arrays are at rest).
+  double node_value(FieldKind kind, int i, int j) const override {
+    const int jmax = std::min(ny, ja + 1), imax = std::min(nx, ia + 1);
+    if (i < 0 || j < 0 || i >= imax || j >= jmax) return 0.0;
     const double r2 = 1.0 / (2.0 * h), r1 = 1.0 / h;
-    auto U = [&](int i, int j) { return static_cast<double>(u[at(i, j)]); };
-    auto Vv = [&](int i, int j) { return static_cast<double>(v[at(i, j)]); };
+    auto U = [&](int ii, int jj) { return static_cast<double>(u[at(ii, jj)]); };
+    auto Vv = [&](int ii, int jj) { return static_cast<double>(v[at(ii, jj)]); };
     // Centred differences; one-sided (first order) on row 0 and the last row/column.
     // x-derivative; at i = 0 from the symmetry of section 3.3 (u odd: u_x = u1/h; v even: v_x = 0).
-    auto dx_of = [&](auto& w, int i, int j, bool odd) {
+    auto dx_of = [&](auto& w, bool odd) {
       if (i == 0) return odd ? w(1, j) * r1 : 0.0;
       if (i == nx - 1) return (w(i, j) - w(i - 1, j)) * r1;
       return (w(i + 1, j) - w(i - 1, j)) * r2;
     };
-    auto dy_of = [&](auto& w, int i, int j) {
+    auto dy_of = [&](auto& w) {
       if (j == 0) return (w(i, 1) - w(i, 0)) * r1;
       if (j == ny - 1) return (w(i, j) - w(i, j - 1)) * r1;
       return (w(i, j + 1) - w(i, j - 1)) * r2;
     };
+    switch (kind) {
+    case FieldKind::U: return U(i, j);
+    case FieldKind::V: return Vv(i, j);
+    case FieldKind::Displacement: return std::hypot(U(i, j), Vv(i, j));
+    case FieldKind::Speed:
+      return std::hypot(U(i, j) - static_cast<double>(uo[at(i, j)]),
+                        Vv(i, j) - static_cast<double>(vo[at(i, j)])) /
+             dt;
+    case FieldKind::Divergence: return dx_of(U, true) + dy_of(Vv);
+    case FieldKind::Curl: return dx_of(Vv, false) - dy_of(U);
+    case FieldKind::SigmaXX: return dx_of(U, true) + lambda * dy_of(Vv);
+    case FieldKind::SigmaYY:
+      return j == 0 ? surface.sigma_yy[i] : dy_of(Vv) + lambda * dx_of(U, true);
+    case FieldKind::SigmaXY: return kappa * (dy_of(U) + dx_of(Vv, false));
+    case FieldKind::MaxShear: {
+      const double sxx = dx_of(U, true) + lambda * dy_of(Vv);
+      const double syy = dy_of(Vv) + lambda * dx_of(U, true);
+      const double sxy = kappa * (dy_of(U) + dx_of(Vv, false));
+      return std::hypot(0.5 * (sxx - syy), sxy);
+    }
+    }
+    return 0.0;
+  }
+
+  void field(FieldKind kind, std::vector<float>& out) const override {
+    out.assign(static_cast<size_t>(nx) * ny, 0.0f);
     const int jmax = std::min(ny, ja + 1), imax = std::min(nx, ia + 1);
     for (int j = 0; j < jmax; ++j)
-      for (int i = 0; i < imax; ++i) {
-        double val = 0;
-        switch (kind) {
-        case FieldKind::U: val = U(i, j); break;
-        case FieldKind::V: val = Vv(i, j); break;
-        case FieldKind::Displacement: val = std::hypot(U(i, j), Vv(i, j)); break;
-        case FieldKind::Speed:
-          val = std::hypot(U(i, j) - static_cast<double>(uo[at(i, j)]),
-                           Vv(i, j) - static_cast<double>(vo[at(i, j)])) / dt;
-          break;
-        case FieldKind::Divergence: val = dx_of(U, i, j, true) + dy_of(Vv, i, j); break;
-        case FieldKind::Curl: val = dx_of(Vv, i, j, false) - dy_of(U, i, j); break;
-        case FieldKind::SigmaXX: val = dx_of(U, i, j, true) + lambda * dy_of(Vv, i, j); break;
-        case FieldKind::SigmaYY:
-          val = j == 0 ? surface.sigma_yy[i] : dy_of(Vv, i, j) + lambda * dx_of(U, i, j, true);
-          break;
-        case FieldKind::SigmaXY: val = kappa * (dy_of(U, i, j) + dx_of(Vv, i, j, false)); break;
-        case FieldKind::MaxShear: {
-          const double sxx = dx_of(U, i, j, true) + lambda * dy_of(Vv, i, j);
-          const double syy = dy_of(Vv, i, j) + lambda * dx_of(U, i, j, true);
-          const double sxy = kappa * (dy_of(U, i, j) + dx_of(Vv, i, j, false));
-          val = std::hypot(0.5 * (sxx - syy), sxy);
-          break;
-        }
-        }
-        out[static_cast<size_t>(j) * nx + i] = static_cast<float>(val);
-      }
+      for (int i = 0; i < imax; ++i)
+        out[static_cast<size_t>(j) * nx + i] = static_cast<float>(node_value(kind, i, j));
   }
 
 private:
@@ -653,6 +658,13 @@ std::vector<double> Simulation::punch_face() const {
 }
 int Simulation::surface_solves_last_step() const { return impl_->solves; }
 void Simulation::compute_field(FieldKind kind, std::vector<float>& out) const { impl_->field(kind, out); }
+void Simulation::compute_field(FieldKind kind, std::vector<double>& out) const {
+  const int nx = impl_->nx, ny = impl_->ny;
+  out.assign(static_cast<size_t>(nx) * ny, 0.0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) out[static_cast<size_t>(j) * nx + i] = impl_->node_value(kind, i, j);
+}
+double Simulation::node_value(FieldKind kind, int i, int j) const { return impl_->node_value(kind, i, j); }
 double Simulation::energy() const { return impl_->energy(); }
 int Simulation::active_columns() const { return impl_->ia; }
 int Simulation::active_rows() const { return impl_->ja; }

@@ -18,6 +18,10 @@
 ///   /surface/u        [n x nx]
 ///   /snapshots/t      [m]
 ///   /snapshots/<field> [m x ny x nx]  field snapshots, y slowest... x fastest
+///   /receivers/positions [r x 2]  receiver (x, y) (d), when the scene has receivers
+///   /receivers/arrival_P, arrival_S, arrival_R [r]  predicted arrivals (d/c1)
+///   /receivers/t      [m]   time of each sample (every step)
+///   /receivers/<field> [m x r]  u, v and output.receiver_fields at the receivers
 ///   /summary               attributes of the final summary (when complete)
 /// All extendible datasets are chunked and grow as the run goes; the file is
 /// written to "<path>.partial" and renamed to <path> by finish(). flush()
@@ -51,6 +55,15 @@ public:
   /// Append one snapshot at time t: fields as (name, ny*nx values, x fastest).
   /// Every snapshot must carry the same field names.
   void append_snapshot(double t, const std::vector<std::pair<std::string, const std::vector<float>*>>& fields);
+  /// Create the /receivers group: positions (r pairs), predicted arrivals
+  /// (r each) and the names of the sampled fields. Call once, before
+  /// append_receivers().
+  void add_receivers(const std::vector<std::pair<double, double>>& positions,
+                     const std::vector<std::string>& fields, const std::vector<double>& arrival_p,
+                     const std::vector<double>& arrival_s, const std::vector<double>& arrival_r);
+  /// Append one sample time: values[f] holds r values of field f (in the
+  /// order given to add_receivers).
+  void append_receivers(double t, const std::vector<std::vector<double>>& values);
   /// Update steps_done and flush to disk (H5Fflush).
   void flush(long steps_done);
   /// Write summary attributes (name, number or string as JSON text), mark
@@ -78,6 +91,13 @@ struct RunFile {
   int nx = 0;
   std::vector<double> sigma_yy, v, u; ///< t.size() x nx, row-major
   std::vector<double> snapshot_t;
+  /// Receivers (empty without): positions, predicted arrivals, sample times,
+  /// and per field (receiver_fields) receiver_t.size() x r values, row-major.
+  std::vector<std::pair<double, double>> receiver_positions;
+  std::vector<double> receiver_arrival_p, receiver_arrival_s, receiver_arrival_r;
+  std::vector<double> receiver_t;
+  std::vector<std::string> receiver_fields;
+  std::vector<std::vector<double>> receiver_values;
   std::vector<std::string> snapshot_fields;
   /// Read one snapshot of one field (ny*nx values).
   std::vector<float> read_snapshot(const std::string& path, const std::string& field, int index) const;

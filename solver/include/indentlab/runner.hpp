@@ -13,6 +13,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "indentlab/events.hpp"
+#include "indentlab/receivers.hpp"
 #include "indentlab/simulation.hpp"
 
 namespace indentlab {
@@ -36,6 +38,9 @@ struct RunSummary {
   std::string scheme, precision;
   std::vector<std::string> warnings;
   std::string output; ///< path of the HDF5 file written, or ""
+  PointTable receivers;            ///< receiver positions (d)
+  std::vector<Arrivals> arrivals;  ///< predicted arrivals at each receiver (d/c1)
+  std::vector<Event> events;       ///< run events (events.hpp): edge speed crossings, layer reached
 };
 
 nlohmann::json summary_to_json(const RunSummary& s);
@@ -62,8 +67,11 @@ public:
   const std::vector<double>& edge() const { return X_; }
   const std::vector<double>& edge_grid() const { return Xg_; }
   const std::vector<double>& load() const { return P_; }
+  /// The receivers' traces (every step; empty without receivers).
+  const ReceiverTraces& receivers() const { return receivers_; }
 
 private:
+  ReceiverTraces receivers_;
   std::vector<double> t_, X_, Xg_, P_, p_;
   std::unique_ptr<RunWriter> writer_;
   std::vector<FieldKind> snapshot_fields_;

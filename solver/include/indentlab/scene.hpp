@@ -75,6 +75,16 @@ struct OutputSpec {
   double snapshot_interval = 0.0;     ///< time between field snapshots; 0: none
   std::vector<std::string> fields;    ///< field names written in snapshots
   int surface_every = 1;              ///< store surface histories every N steps
+  /// Fields sampled at the receivers every step besides u and v (always
+  /// recorded); names as in `fields`.
+  std::vector<std::string> receiver_fields;
+};
+
+/// Physical units for display (docs/units.md): a material preset and the
+/// length scale d. The solver itself stays dimensionless.
+struct UnitsSpec {
+  std::string material; ///< "" (dimensionless only) or a preset of units.hpp ("steel")
+  double d = 0.01;      ///< the length scale d, in metres
 };
 
 /// Complete scene. Construct with defaults (the Fig. 2 case), from_json,
@@ -89,7 +99,15 @@ struct Scene {
   SchemeSpec scheme;
   BoundarySpec boundary;
   OutputSpec output;
+  UnitsSpec units;
+  /// Receivers (x, y) in d, 0 <= x <= grid.width, 0 <= y <= grid.depth (the
+  /// computed half x >= 0): u, v and output.receiver_fields are sampled there
+  /// every step by bilinear interpolation of the nodal values (receivers.hpp).
+  PointTable receivers;
   std::string name; ///< preset or file stem, informational
+  /// Teaching text of a preset (what is shown, what to watch, the number to
+  /// compare with), informational; empty for user scenes.
+  std::string lesson;
 
   /// Number of grid points along x (x_i = i h, i = 0..nx-1) and y.
   int nx() const;

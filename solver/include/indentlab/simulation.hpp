@@ -88,6 +88,11 @@ public:
 
   /// Compute one derived field at the current time into out (ny*nx, x fastest).
   void compute_field(FieldKind kind, std::vector<float>& out) const;
+  /// The same in double precision (the values before the cast to float).
+  void compute_field(FieldKind kind, std::vector<double>& out) const;
+  /// One derived field at node (i, j) (x = i h, y = j h), in double: the
+  /// value compute_field() stores there; 0 outside the grid or the active region.
+  double node_value(FieldKind kind, int i, int j) const;
   /// Discrete energy at the half step (SBP closure: conserved exactly without
   /// forcing and with fixed far boundaries): 1/2 |(u^n - u^{n-1})/dt|_M^2 + 1/2 a(u^n, u^{n-1}).
   double energy() const;

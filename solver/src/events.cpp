@@ -1,0 +1,104 @@
+/// @file events.cpp
+/// Run events for the lessons (see events.hpp).
+
+#include "indentlab/events.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "indentlab/analytic.hpp"
+
+namespace indentlab {
+
+SmoothedSpeed smoothed_edge_speed(const std::vector<double>& t, const std::vector<double>& X, double w) {
+  const std::size_t n = std::min(t.size(), X.size());
+  SmoothedSpeed out;
+  if (n < 2) return out;
+  const double t_last = t[n - 1];
+  std::size_t lo = 0, hi = 0; // window [lo, hi)
+  for (std::size_t k = 0; k < n; ++k) {
+    if (t[k] + w > t_last * (1 + 1e-12)) break;
+    while (lo < n && t[lo] < t[k] - w)
+      ++lo;
+    while (hi < n && t[hi] <= t[k] + w)
+      ++hi;
+    // Centred least squares over [lo, hi): slope = sum (t - mt)(X - mX) / sum (t - mt)^2.
+    double m = 0, mt = 0, mx = 0;
+    for (std::size_t j = lo; j < hi; ++j) {
+      m += 1;
+      mt += t[j];
+      mx += X[j];
+    }
+    if (m < 2) continue;
+    mt /= m;
+    mx /= m;
+    double stt = 0, stx = 0;
+    for (std::size_t j = lo; j < hi; ++j) {
+      stt += (t[j] - mt) * (t[j] - mt);
+      stx += (t[j] - mt) * (X[j] - mx);
+    }
+    if (stt > 0) {
+      out.t.push_back(mt);
+      out.speed.push_back(stx / stt);
+    }
+  }
+  return out;
+}
+
+std::vector<Event> edge_speed_events(const std::vector<double>& t, const std::vector<double>& X, double kappa,
+                                     double w) {
+  const SmoothedSpeed sm = smoothed_edge_speed(t, X, w);
+  const std::vector<double>& s = sm.speed;
+  struct Level {
+    EventKind kind;
+    double c;
+    const char* label;
+  };
+  const Level levels[] = {{EventKind::EdgeCrossesRayleigh, analytic::rayleigh_speed(kappa), "edge > cR"},
+                          {EventKind::EdgeCrossesShear, std::sqrt(kappa), "edge > c2"},
+                          {EventKind::EdgeCrossesDilatational, 1.0, "edge > c1"}};
+  std::vector<Event> events;
+  for (const Level& L : levels) {
+    for (std::size_t k = 1; k < s.size(); ++k) {
+      if (s[k - 1] < L.c && s[k] >= L.c) {
+        const double f = (L.c - s[k - 1]) / (s[k] - s[k - 1]);
+        events.push_back({L.kind, sm.t[k - 1] + f * (sm.t[k] - sm.t[k - 1]), L.label});
+        break;
+      }
+    }
+  }
+  return events;
+}
+
+std::vector<Event> boundary_events(const Scene& s) {
+  std::vector<Event> events;
+  if (s.boundary.far != FarBoundary::Absorbing) return events;
+  const double layer = s.boundary.layer_cells * s.grid.dx;
+  const double reach = std::min(s.grid.width, s.grid.depth) - layer;
+  const double tp = reach, ts = reach / std::sqrt(s.material.kappa);
+  if (tp <= s.time.t_end) events.push_back({EventKind::PReachesLayer, tp, "P at layer"});
+  if (ts <= s.time.t_end) events.push_back({EventKind::SReachesLayer, ts, "S at layer"});
+  return events;
+}
+
+std::vector<Event> run_events(const Scene& scene, const std::vector<double>& t,
+                              const std::vector<double>& X) {
+  std::vector<Event> events = edge_speed_events(t, X, scene.material.kappa);
+  for (const Event& e : boundary_events(scene))
+    events.push_back(e);
+  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
+  return events;
+}
+
+const char* to_string(EventKind k) {
+  switch (k) {
+  case EventKind::EdgeCrossesRayleigh: return "edge_crosses_cR";
+  case EventKind::EdgeCrossesShear: return "edge_crosses_c2";
+  case EventKind::EdgeCrossesDilatational: return "edge_crosses_c1";
+  case EventKind::PReachesLayer: return "P_reaches_layer";
+  case EventKind::SReachesLayer: return "S_reaches_layer";
+  }
+  return "?";
+}
+
+} // namespace indentlab

@@ -1,0 +1,160 @@
+// Lessons and units (issue 11, items 4 and 5): the run events against exact
+// and converged crossing times, the presets' lesson texts, the SI
+// conversion's round trip and the material presets against their known
+// elastic moduli.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/error.hpp"
+#include "indentlab/events.hpp"
+#include "indentlab/runner.hpp"
+#include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
+#include "indentlab/units.hpp"
+
+using namespace indentlab;
+
+TEST(Events, CrossingsOfAUniformlyAcceleratedEdge) {
+  // X = t^2 / 2: speed t. A centred least-squares slope of a quadratic is
+  // its derivative at the centre, so the crossings are at t = cR, c2, c1.
+  const double kappa = 0.3, dt = 0.001;
+  std::vector<double> t, X;
+  for (int k = 1; k <= 1200; ++k) {
+    t.push_back(k * dt);
+    X.push_back(0.5 * t.back() * t.back());
+  }
+  const auto ev = edge_speed_events(t, X, kappa);
+  ASSERT_EQ(ev.size(), 3u);
+  EXPECT_EQ(ev[0].kind, EventKind::EdgeCrossesRayleigh);
+  EXPECT_NEAR(ev[0].t, analytic::rayleigh_speed(kappa), 1e-9);
+  EXPECT_NEAR(ev[1].t, std::sqrt(kappa), 1e-9);
+  EXPECT_NEAR(ev[2].t, 1.0, 1e-9);
+  // A prefix of the run (what a live view has) gives the same events once
+  // the smoothing window is complete.
+  const std::vector<double> tp(t.begin(), t.begin() + 700), Xp(X.begin(), X.begin() + 700);
+  const auto live = edge_speed_events(tp, Xp, kappa);
+  ASSERT_EQ(live.size(), 2u);
+  EXPECT_EQ(live[0].t, ev[0].t);
+  EXPECT_EQ(live[1].t, ev[1].t);
+}
+
+TEST(Events, Fig6EdgePassesRayleighNearTheConvergedTime) {
+  // Converged finite differences (docs/method.md section 4): the edge of
+  // Fig. 6 passes cR near t = 0.52 (two digits) and stays below c1 up to
+  // t = 1. Measured crossing: 0.551, 0.537, 0.533, 0.529 at d/50, d/100,
+  // d/200, d/400 (first order, towards about 0.525): at d/100 the grid
+  // error (~0.012) and the reference's last digit fit in 0.02.
+  Scene s = scene_from_preset("fig6");
+  s.grid.dx = 0.01;
+  s.scheme.threads = 1;
+  s.output.snapshot_interval = 0;
+  Simulation sim(s);
+  std::vector<double> t, X;
+  while (!sim.finished()) {
+    sim.step();
+    t.push_back(sim.time());
+    X.push_back(sim.edge_subgrid());
+  }
+  const auto ev = run_events(s, t, X);
+  ASSERT_FALSE(ev.empty());
+  EXPECT_EQ(ev[0].kind, EventKind::EdgeCrossesRayleigh);
+  EXPECT_NEAR(ev[0].t, 0.52, 0.02);
+  for (const auto& e : ev)
+    EXPECT_NE(e.kind, EventKind::EdgeCrossesDilatational);
+}
+
+TEST(Events, WavesReachTheDampingLayer) {
+  Scene s = scene_from_preset("fig2");
+  s.grid.dx = 0.02;
+  EXPECT_TRUE(boundary_events(s).empty()); // the presets keep it out of reach
+  s.time.t_end = 3.0;
+  const auto ev = boundary_events(s);
+  ASSERT_EQ(ev.size(), 2u);
+  const double reach = 2.0 - 30 * 0.02;
+  EXPECT_DOUBLE_EQ(ev[0].t, reach);
+  EXPECT_DOUBLE_EQ(ev[1].t, reach / std::sqrt(0.3));
+  s.boundary.far = FarBoundary::Fixed;
+  EXPECT_TRUE(boundary_events(s).empty());
+}
+
+TEST(Units, RoundTripOfEveryQuantity) {
+  const Quantity all[] = {Quantity::Dimensionless, Quantity::Length,       Quantity::Time,
+                          Quantity::Velocity,      Quantity::Acceleration, Quantity::Stress,
+                          Quantity::LoadPerLength};
+  for (const auto& m : materials())
+    for (double d : {1e-3, 0.01, 2.5})
+      for (Quantity q : all)
+        for (double v : {-0.3, 1e-7, 0.18839, 42.0}) {
+          const UnitScale u(m, d);
+          EXPECT_NEAR(u.from_si(q, u.to_si(q, v)), v, 1e-15 * std::abs(v)) << m.name;
+        }
+}
+
+TEST(Units, ScalesFromTheMaterial) {
+  const UnitScale steel(material("steel"), 0.01);
+  EXPECT_DOUBLE_EQ(steel.to_si(Quantity::Time, 1.0), 0.01 / 5900.0); // d / c1
+  EXPECT_DOUBLE_EQ(steel.to_si(Quantity::Velocity, 0.0273861), 0.0273861 * 5900.0);
+  EXPECT_DOUBLE_EQ(steel.to_si(Quantity::Stress, 1.0), 7800.0 * 5900.0 * 5900.0);
+  EXPECT_DOUBLE_EQ(steel.to_si(Quantity::Length, 0.5), 0.005);
+  EXPECT_EQ(format_si(steel.to_si(Quantity::Time, 1.0), Quantity::Time), "1.69 \xC2\xB5s");
+  EXPECT_EQ(format_si(2.7152e11, Quantity::Stress), "272 GPa");
+  EXPECT_EQ(format_si(999.7, Quantity::Length), "1 km");
+  EXPECT_EQ(format_si(0.0, Quantity::Length), "0 m");
+  EXPECT_EQ(field_quantity(FieldKind::SigmaYY), Quantity::Stress);
+  EXPECT_EQ(field_quantity(FieldKind::Speed), Quantity::Velocity);
+}
+
+TEST(Units, MaterialsHaveTheirKnownModuli) {
+  // Young's modulus and Poisson's ratio from c1, c2, rho, against handbook
+  // values of the same materials (an independent check of the table).
+  struct Known {
+    const char* name;
+    double E_lo, E_hi, nu_lo, nu_hi;
+  };
+  const Known known[] = {{"steel", 190e9, 220e9, 0.27, 0.31},
+                         {"aluminium", 65e9, 75e9, 0.32, 0.36},
+                         {"glass", 55e9, 70e9, 0.18, 0.26},
+                         {"pmma", 3e9, 6e9, 0.33, 0.40},
+                         {"rubber", 1e6, 1e7, 0.49, 0.5}};
+  for (const auto& k : known) {
+    const MaterialData& m = material(k.name);
+    const double mu = m.rho * m.c2 * m.c2, lam = m.rho * m.c1 * m.c1 - 2 * mu;
+    const double E = mu * (3 * lam + 2 * mu) / (lam + mu);
+    EXPECT_GT(E, k.E_lo) << k.name;
+    EXPECT_LT(E, k.E_hi) << k.name;
+    EXPECT_GT(m.poisson(), k.nu_lo) << k.name;
+    EXPECT_LT(m.poisson(), k.nu_hi) << k.name;
+    EXPECT_GT(m.kappa(), 0.0);
+    EXPECT_LE(m.kappa(), 0.5) << k.name; // a valid material.kappa
+    EXPECT_FALSE(m.source.empty());
+  }
+  EXPECT_THROW(material("unobtainium"), InputError);
+}
+
+TEST(Units, SceneKeyIsValidated) {
+  Scene s = scene_from_preset("fig2");
+  apply_set(s, "units.material=steel");
+  apply_set(s, "units.d=0.005");
+  auto w = validate(s);
+  bool warned = false;
+  for (const auto& m : w)
+    warned = warned || m.find("units.material") != std::string::npos;
+  EXPECT_TRUE(warned) << "kappa 0.3 differs from steel's";
+  apply_set(s, "material.kappa=" + std::to_string(material("steel").kappa()));
+  w = validate(s);
+  for (const auto& m : w)
+    EXPECT_EQ(m.find("units.material"), std::string::npos) << m;
+  apply_set(s, "units.material=cheese");
+  try {
+    validate(s);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "units.material");
+  }
+  apply_set(s, "units.material=steel");
+  apply_set(s, "units.d=0");
+  EXPECT_THROW(validate(s), InputError);
+}
