@@ -26,8 +26,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <dirent.h>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
+#include <sys/resource.h>
 #include <unistd.h>
 #include <vector>
 
@@ -79,6 +83,61 @@ double cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// CPU time of the children this process has waited for (indentlab-batch), s.
+double children_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  auto s = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
+/// CPU time of the X server of $DISPLAY (Xvfb: it copies every repainted
+/// pixel), s; 0 if not found.
+double xserver_cpu_seconds() {
+  static long pid = -1;
+  if (pid < 0) {
+    pid = 0;
+    const char* display = std::getenv("DISPLAY");
+    const std::string want = display ? display : "";
+    if (DIR* d = opendir("/proc")) {
+      while (dirent* e = readdir(d)) {
+        const long p = std::atol(e->d_name);
+        if (p <= 0) continue;
+        std::ifstream in("/proc/" + std::string(e->d_name) + "/cmdline");
+        std::string cmd((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        for (char& c : cmd)
+          if (c == '\0') c = ' ';
+        if (cmd.find("Xvfb") != std::string::npos && !want.empty() &&
+            cmd.find(want + " ") != std::string::npos) {
+          pid = p;
+          break;
+        }
+      }
+      closedir(d);
+    }
+  }
+  if (pid <= 0) return 0;
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  std::getline(in, line);
+  const size_t close = line.rfind(')');
+  if (close == std::string::npos) return 0;
+  std::istringstream rest(line.substr(close + 2));
+  std::string field;
+  double ticks = 0;
+  for (int k = 3; k <= 15 && rest >> field; ++k)
+    if (k == 14 || k == 15) ticks += std::atof(field.c_str()); // utime, stime
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 double load_average() {
   std::ifstream in("/proc/loadavg");
   double l = 0;
@@ -121,6 +180,8 @@ struct Window {
 
 struct RunFigures {
   double seconds = 0, redraws_per_second = 0;
+  double solver_cpu = 0; // CPU s of every thread but the GUI thread (the solver's worker)
+  double gui_cpu = 0;    // CPU s of the GUI thread
 };
 
 /// Run the scene to its end in the window; field renders per second.
@@ -130,12 +191,15 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   w.controller().setStepsPerFrame(1);
   const long renders0 = w.fieldView()->renders();
   const auto t0 = Clock::now();
+  const double p0 = cpu_seconds(), g0 = thread_cpu_seconds();
   w.runOrPause();
   w.controller().setPaced(paced);
   while (w.controller().state() == gui::RunState::Running)
     QApplication::processEvents(QEventLoop::AllEvents, 5);
   RunFigures r;
   r.seconds = seconds_since(t0);
+  r.gui_cpu = thread_cpu_seconds() - g0;
+  r.solver_cpu = cpu_seconds() - p0 - r.gui_cpu;
   r.redraws_per_second = static_cast<double>(w.fieldView()->renders() - renders0) / r.seconds;
   w.close();
   return r;
@@ -143,6 +207,7 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
 
 struct IdleFigures {
   double redraws_per_second = 0, cpu_ms = 0; // cpu_ms: process CPU time per redraw
+  double x_ms = 0;                           // X server CPU time per redraw
   double scene_ms = 0, render_ms = 0, plots_update_ms = 0, plots_paint_ms = 0;
 };
 
@@ -161,7 +226,7 @@ IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
   long count = 0;
   QElapsedTimer clock;
   clock.start();
-  const double cpu0 = cpu_seconds();
+  const double cpu0 = cpu_seconds(), x0 = xserver_cpu_seconds();
   while (static_cast<double>(clock.elapsed()) < seconds * 1000) {
     const long before = w.fieldView()->renders();
     slider->setValue(count % 2 ? n : n / 2);
@@ -171,6 +236,7 @@ IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
   }
   out.redraws_per_second = static_cast<double>(count) / (static_cast<double>(clock.elapsed()) / 1000.0);
   out.cpu_ms = 1e3 * (cpu_seconds() - cpu0) / static_cast<double>(std::max(1L, count));
+  out.x_ms = 1e3 * (xserver_cpu_seconds() - x0) / static_cast<double>(std::max(1L, count));
 
   // The parts of one redraw, each forced synchronously (repaint()).
   slider->setValue(n);
@@ -204,7 +270,8 @@ IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
 }
 
 /// indentlab-batch on the same scene, recording the HDF5 file: wall seconds.
-double batch_seconds(const Scene& scene, nlohmann::json& summary) {
+double batch_seconds(const Scene& scene, nlohmann::json& summary, double* cpu) {
+  const double c0 = children_cpu_seconds();
   const std::string tmp = QDir::tempPath().toStdString() + "/bench_gui_headless.h5";
   QProcess batch;
   batch.start(QStringLiteral(INDENTLAB_BATCH_EXE),
@@ -218,6 +285,7 @@ double batch_seconds(const Scene& scene, nlohmann::json& summary) {
   }
   summary = nlohmann::json::parse(batch.readAllStandardOutput().toStdString());
   std::remove(tmp.c_str());
+  *cpu = children_cpu_seconds() - c0;
   return summary["wall_seconds"].get<double>();
 }
 
@@ -240,29 +308,37 @@ int main(int argc, char** argv) {
   const Size sizes[] = {{1400, 900}, {1500, 950}};
   // The default grid (dx = d/50, 101 x 101 nodes) and 4x finer (dx = d/200,
   // 401 x 401 nodes, 16x the cells).
-  const Grid grids[] = {{"default dx=0.02", 0.02, 8.0}, {"4x finer dx=0.005", 0.005, 1.5}};
+  const Grid grids[] = {{"default dx=0.02", 0.02, 60.0}, {"4x finer dx=0.005", 0.005, 1.5}};
 
   std::printf("bench_gui: medians of %d runs, interleaved; load average %.1f on %ld cores\n", reps,
               load_average(), sysconf(_SC_NPROCESSORS_ONLN));
-  std::printf("%-12s %-19s %8s %8s %8s %9s %9s | %8s %8s %8s %8s  (CPU ms per redraw)\n", "window", "grid",
-              "idle/s", "cpu ms", "paced/s", "unpaced/s", "solver %", "view-up", "view-pt", "plots-up",
-              "plots-pt");
+  std::printf("%-10s %-18s %7s %7s %7s %7s %8s %7s %7s %7s | %6s %6s %6s %6s\n", "window", "grid", "idle/s",
+              "cpu ms", "X ms", "paced/s", "unpaced", "wall %", "cpu %", "gui %", "v-up", "v-pt", "p-up",
+              "p-pt");
   for (const Grid& g : grids) {
     const Scene scene = bench_scene(g);
     Scene paced_scene = scene; // paced: about 4 s of run
     paced_scene.time.t_end = std::min(g.t_end, 120 * scene.dt());
     for (const Size& s : sizes) {
-      std::vector<double> idle, cpu, paced, unpaced, share, a, b, c, d;
+      std::vector<double> idle, cpu, xms, paced, unpaced, wall_share, cpu_share, gui_load, a, b, c, d;
       for (int r = 0; r < reps; ++r) {
         nlohmann::json summary;
-        const double head = batch_seconds(scene, summary);
+        double head_cpu = 0;
+        const double head = batch_seconds(scene, summary, &head_cpu);
         const RunFigures u = run_in_window(scene, s, false);
+        std::printf(
+            "  (run %d: %s %dx%d: indentlab-batch %.2f s wall %.2f s CPU; GUI unpaced %.2f s wall, solver "
+            "%.2f s CPU, GUI thread %.2f s CPU)\n",
+            r + 1, g.name, s.w, s.h, head, head_cpu, u.seconds, u.solver_cpu, u.gui_cpu);
         unpaced.push_back(u.redraws_per_second);
-        share.push_back(100 * head / u.seconds);
+        wall_share.push_back(100 * head / u.seconds);
+        cpu_share.push_back(100 * head_cpu / u.solver_cpu);
+        gui_load.push_back(100 * u.gui_cpu / u.seconds);
         paced.push_back(run_in_window(paced_scene, s, true).redraws_per_second);
         const IdleFigures i = idle_in_window(paced_scene, s, 3.0);
         idle.push_back(i.redraws_per_second);
         cpu.push_back(i.cpu_ms);
+        xms.push_back(i.x_ms);
         a.push_back(i.scene_ms);
         b.push_back(i.render_ms);
         c.push_back(i.plots_update_ms);
@@ -270,12 +346,22 @@ int main(int argc, char** argv) {
       }
       char window[32];
       std::snprintf(window, sizeof window, "%dx%d", s.w, s.h);
-      std::printf("%-12s %-19s %8.1f %8.2f %8.1f %9.1f %8.0f%% | %8.2f %8.2f %8.2f %8.2f\n", window, g.name,
-                  median(idle), median(cpu), median(paced), median(unpaced), median(share), median(a),
-                  median(b), median(c), median(d));
+      std::printf(
+          "%-10s %-18s %7.1f %7.2f %7.2f %7.1f %8.1f %6.0f%% %6.0f%% %6.0f%% | %6.2f %6.2f %6.2f %6.2f\n",
+          window, g.name, median(idle), median(cpu), median(xms), median(paced), median(unpaced),
+          median(wall_share), median(cpu_share), median(gui_load), median(a), median(b), median(c),
+          median(d));
     }
   }
-  std::printf("solver %%: indentlab-batch wall time / GUI (unpaced) wall time of the same scene\n");
+  std::printf("idle/s: redraws a second, solver idle; cpu ms, X ms: CPU time per idle redraw of this process "
+              "and of the X\n"
+              "server; paced/s, unpaced: redraws a second while the solver runs; wall %%: indentlab-batch "
+              "wall time / GUI\n"
+              "wall time (unpaced, same scene); cpu %%: indentlab-batch CPU time / the GUI solver's CPU time "
+              "(the solver's\n"
+              "speed with the GUI where a core is free); gui %%: GUI thread CPU / wall while running "
+              "unpaced; v-up, v-pt,\n"
+              "p-up, p-pt: CPU ms of the field view's update and repaint, the plots' update and repaint.\n");
   std::printf("load average at the end: %.1f\n", load_average());
   return 0;
 }

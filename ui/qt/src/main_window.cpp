@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <QAction>
 #include <QBuffer>
@@ -467,7 +468,13 @@ void MainWindow::on_frame_ready() {
   // (software OpenGL) never slows the solver much.
   double wait = kCoalesceMs;
   if (controller_.state() == RunState::Running && shown_ >= 0) { // the first frame of a run at once
-    const double duty = controller_.paced() ? 2.0 : 10.0;
+    // Where the solver leaves a core free (one thread below 1e5 cells, or
+    // fewer threads than cores), redraws may take most of the GUI thread's
+    // time: they do not slow the solver. Else a share of the wall time.
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const double cells = static_cast<double>(scene_.nx()) * scene_.ny();
+    const int solver_threads = cells < 1e5 ? 1 : scene_.scheme.threads > 0 ? scene_.scheme.threads : cores;
+    const double duty = solver_threads < cores ? 1.25 : controller_.paced() ? 2.0 : 5.0;
     const double since = static_cast<double>(redraw_clock_.elapsed() - last_redraw_ms_);
     wait = std::max(wait, std::min(1000.0, duty * redraw_cost_ms_ - since));
   }

@@ -235,6 +235,8 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
     };
 
     publish(); // step 0: the half-space at rest
+    const auto min_unpaced_interval = std::chrono::microseconds(static_cast<long>(1e6 / max_unpaced_fps));
+    auto last_publish = Clock::now();
     auto next_frame = Clock::now();
     int since_frame = 0;
     while (!sim.finished()) {
@@ -272,8 +274,13 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
       t.push_back(sim.time());
       X.push_back(sim.edge_subgrid());
       Xg.push_back(sim.edge_grid());
-      if (++since_frame >= steps_per_frame_.load(std::memory_order_relaxed) || sim.finished() ||
-          end_of_budget) {
+      // Unpaced, a frame (fill_frame: the whole field) at most max_unpaced_fps
+      // times a second: the GUI cannot show more, and filling one every step
+      // of a small grid cost the solver a good part of its speed.
+      const bool forced = sim.finished() || end_of_budget;
+      const bool due = ++since_frame >= steps_per_frame_.load(std::memory_order_relaxed);
+      if (forced || (due && (paced_.load() || Clock::now() - last_publish >= min_unpaced_interval))) {
+        last_publish = Clock::now();
         publish();
         since_frame = 0;
         if (paced_.load() && !end_of_budget && !sim.finished()) {

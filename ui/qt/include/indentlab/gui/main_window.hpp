@@ -177,8 +177,9 @@ private:
   const Frame* reference_frame_at(double t) const;
   void show_field(const Frame& frame);
 
-  // Redraw budget: while the solver runs flat out, redraws take at most
-  // about a tenth of the wall time (the GUI must not slow the solver).
+  // Redraw budget: redraws may take most of the GUI thread's time where the
+  // solver leaves a core free, else a share of the wall time (a fifth while
+  // the solver runs flat out, a half paced): the GUI must not slow the solver.
   QElapsedTimer redraw_clock_;
   qint64 redraw_started_ns_ = -1, last_redraw_ms_ = 0;
   double redraw_cost_ms_ = 20;

@@ -75,6 +75,9 @@ public:
   void setPaced(bool paced);
   bool paced() const { return paced_.load(); }
   static constexpr double max_fps = 30.0;
+  /// Not paced: frames are still filled at most this often (the rest of the
+  /// steps only add their X(t) samples).
+  static constexpr double max_unpaced_fps = 60.0;
   /// Field the worker computes for the next frames. A paused or finished run
   /// publishes a frame of the new field at once.
   void setField(FieldKind field);
