@@ -38,6 +38,7 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         (repeatable; --steps N steps of it, or all), pin it as
                         the reference (dashed in the plots), then the scene
   --difference        with a reference: show field(run) - field(reference)
+  --painter-view      draw the field with QPainter instead of VTK (fallback)
   --screenshot FILE   run --steps N steps (default: the whole run), write a
                         PNG of the window to FILE and exit (no settings read)
   --size WxH          window size for --screenshot (default 1500x950)
@@ -52,7 +53,7 @@ struct Args {
   std::string scene_file, preset, field, screenshot;
   std::vector<std::string> sets, reference_sets;
   int steps = -1, width = 1500, height = 950;
-  bool paused = false, help = false, difference = false;
+  bool paused = false, help = false, difference = false, painter_view = false;
 };
 
 Args parse(const std::vector<std::string>& argv) {
@@ -70,6 +71,7 @@ Args parse(const std::vector<std::string>& argv) {
     else if (arg == "--paused") a.paused = true;
     else if (arg == "--reference-set") a.reference_sets.push_back(value(k, arg));
     else if (arg == "--difference") a.difference = true;
+    else if (arg == "--painter-view") a.painter_view = true;
     else if (arg == "--screenshot") a.screenshot = value(k, arg);
     else if (arg == "--steps") {
       const std::string v = value(k, arg);
@@ -147,6 +149,7 @@ int main(int argc, char** argv) {
   gui::MainWindowOptions options;
   options.use_settings = !shot;
   options.autostart = !shot && !args.paused;
+  options.painter_view = args.painter_view;
   gui::MainWindow window(scene, options);
   if (!args.field.empty()) window.setField(field);
   if (shot) window.resize(args.width, args.height);

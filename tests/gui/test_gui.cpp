@@ -151,6 +151,29 @@ TEST(Gui, FieldViewGrabIsNotBlank) {
   // Opaque.
   EXPECT_EQ(qAlpha(image.pixel(image.width() / 2, image.height() / 2)), 255);
   EXPECT_GT(w->fieldView()->renders(), 0);
+  EXPECT_FALSE(w->fieldView()->painterMode()) << "VTK draws the field where OpenGL 3.2 is available";
+}
+
+TEST(Gui, PainterFallbackDrawsTheSameField) {
+  // The QPainter fallback (--painter-view) shows the frame the VTK view
+  // shows: same colour range, a field that is not blank.
+  Scene scene = scene_from_preset("fig2");
+  Simulation sim(scene);
+  for (int k = 0; k < 40; ++k) sim.step();
+  Frame f;
+  fill_frame(sim, FieldKind::SigmaYY, f);
+  gui::FieldView vtk(nullptr, false), painter(nullptr, true);
+  ASSERT_TRUE(painter.painterMode());
+  for (gui::FieldView* v : {&vtk, &painter}) {
+    v->resize(800, 450);
+    v->showFrame(f);
+  }
+  EXPECT_EQ(vtk.colourRange(), painter.colourRange());
+  const QImage image = painter.grabView();
+  std::set<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) colours.insert(image.pixel(x, y) | 0xff000000u);
+  EXPECT_GT(colours.size(), 100u);
 }
 
 /// A Simulation stepped directly: its X(t) history and its state after n steps.

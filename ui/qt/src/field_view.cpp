@@ -5,13 +5,26 @@
 #include <cstdio>
 
 #include <QMouseEvent>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPolygonF>
 #include <QWheelEvent>
 
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkOpenGLFramebufferObject.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
 #include "indentlab/analytic.hpp"
 #include "indentlab/gui/plot.hpp"
+#include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/ui/field_style.hpp"
 
 namespace indentlab::gui {
@@ -30,7 +43,86 @@ const QColor kPunchBody = rgb(0.46, 0.50, 0.58, 0.85), kPunchFace = rgb(0.80, 0.
 
 } // namespace
 
-FieldView::FieldView(QWidget* parent) : QWidget(parent) {
+// The VTK path: a render window on a context of our own with an offscreen
+// surface; VTK draws into its own framebuffer, read back after each render.
+struct FieldView::Vtk {
+  QOpenGLContext ctx;
+  QOffscreenSurface surface;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
+  vtkNew<vtkCallbackCommand> on_event;
+  ui::FieldScene scene;
+  QImage image; // the last render, top row first
+  int w = 0, h = 0;
+  bool dirty = true;
+
+  // VTK asks to make its context current, or whether it is.
+  static void event(vtkObject*, unsigned long id, void* client, void* call_data) {
+    auto* v = static_cast<Vtk*>(client);
+    if (id == vtkCommand::WindowMakeCurrentEvent) {
+      if (QOpenGLContext::currentContext() != &v->ctx) v->ctx.makeCurrent(&v->surface);
+    } else if (id == vtkCommand::WindowIsCurrentEvent) {
+      *static_cast<bool*>(call_data) = QOpenGLContext::currentContext() == &v->ctx;
+    }
+  }
+};
+
+bool FieldView::init_vtk() {
+  auto v = std::make_unique<Vtk>();
+  v->ctx.setFormat(VtkWidget::defaultFormat());
+  if (!v->ctx.create()) return false;
+  const QSurfaceFormat fmt = v->ctx.format();
+  if (fmt.majorVersion() * 10 + fmt.minorVersion() < 32) return false;
+  v->surface.setFormat(fmt);
+  v->surface.create();
+  if (!v->surface.isValid() || !v->ctx.makeCurrent(&v->surface)) return false;
+  v->window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  v->on_event->SetCallback(&Vtk::event);
+  v->on_event->SetClientData(v.get());
+  v->window->AddObserver(vtkCommand::WindowMakeCurrentEvent, v->on_event);
+  v->window->AddObserver(vtkCommand::WindowIsCurrentEvent, v->on_event);
+  v->window->SetOwnContext(false);
+  v->window->SetReadyForRendering(false);
+  v->window->SetFrameBlitModeToNoBlit();
+  v->window->SetMultiSamples(0);
+  v->window->SetForceMaximumHardwareLineWidth(1);
+  v->window->OpenGLInitContext();
+  v->w = std::max(1, width());
+  v->h = std::max(1, height());
+  v->window->SetSize(v->w, v->h);
+  v->scene.attach(v->window);
+  v->ctx.doneCurrent();
+  vtk_ = std::move(v);
+  return true;
+}
+
+void FieldView::render_vtk() {
+  Vtk& v = *vtk_;
+  v.ctx.makeCurrent(&v.surface);
+  const int w = std::max(1, width()), h = std::max(1, height());
+  if (w != v.w || h != v.h) {
+    v.w = w;
+    v.h = h;
+    v.window->SetSize(w, h);
+    if (has_frame_) v.scene.update(frame_, options_); // fonts and camera follow the size
+  }
+  v.window->SetReadyForRendering(true);
+  v.window->Render();
+  v.window->SetReadyForRendering(false);
+  if (v.image.width() != w || v.image.height() != h) v.image = QImage(w, h, QImage::Format_RGBX8888);
+  QOpenGLExtraFunctions* f = v.ctx.extraFunctions();
+  vtkOpenGLFramebufferObject* fbo = v.window->GetRenderFramebuffer();
+  fbo->Bind(GL_READ_FRAMEBUFFER);
+  f->glReadBuffer(GL_COLOR_ATTACHMENT0);
+  f->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  f->glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, v.image.bits());
+  fbo->UnBind(GL_READ_FRAMEBUFFER);
+  v.ctx.doneCurrent();
+  v.image.mirror(false, true); // GL rows are bottom-up
+  v.dirty = false;
+}
+
+FieldView::FieldView(QWidget* parent, bool painter) : QWidget(parent) {
+  painter_ = painter || !init_vtk();
   setAttribute(Qt::WA_OpaquePaintEvent);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(200, 150);
@@ -38,7 +130,13 @@ FieldView::FieldView(QWidget* parent) : QWidget(parent) {
   setToolTip(tr("Wheel: zoom  ·  drag: pan  ·  double click: reset the view"));
 }
 
-FieldView::~FieldView() = default;
+FieldView::~FieldView() {
+  if (!vtk_) return;
+  vtk_->ctx.makeCurrent(&vtk_->surface);
+  vtk_->window->Finalize(); // VTK's GL resources, while its context is current
+  vtk_->ctx.doneCurrent();
+  vtk_->window->RemoveObserver(vtk_->on_event);
+}
 
 void FieldView::showFrame(const Frame& frame) {
   frame_ = frame;
@@ -60,23 +158,29 @@ void FieldView::refresh() {
 
 void FieldView::request() {
   dirty_ = true;
+  if (vtk_) vtk_->dirty = true;
   update();
 }
 
 void FieldView::resetCamera() {
   user_view_ = false;
-  fit_view();
+  if (vtk_)
+    vtk_->scene.reset_camera();
+  else
+    fit_view();
   request();
 }
 
 void FieldView::setCaption(const QString& caption) {
   if (caption == caption_) return;
   caption_ = caption;
+  options_.caption = caption.toStdString();
   request();
 }
 
 void FieldView::setDifferenceMode(bool on) {
   difference_mode_ = on;
+  options_.signed_values = on;
 }
 
 void FieldView::setMarkers(std::vector<FieldMarker> markers) {
@@ -101,6 +205,11 @@ void FieldView::rebuild() {
   const double top = 0.16 * std::max(depth_shown_, xmax_ * 0.5);
   rect_ = {mirror_ ? -xmax_ : 0.0, xmax_, -depth_shown_, top};
 
+  if (vtk_) { // the VTK scene maps the field itself
+    vtk_->scene.update(f, o);
+    range_ = vtk_->scene.colour_range();
+    return;
+  }
   // Colour range and the image: one pixel a node, row r = depth j (row 0 at
   // the surface), mirrored by parity; the 256-colour table of the exporter.
   const bool is_signed = field_is_signed(f.field) || difference_mode_;
@@ -147,11 +256,13 @@ void FieldView::fit_view() {
 }
 
 QPointF FieldView::widgetAt(double x, double depth) const {
+  if (vtk_) const_cast<FieldView*>(this)->sync_view();
   return {0.5 * width() + (x - focus_x_) * scale_, 0.5 * height() - (-depth - focus_y_) * scale_};
 }
 
 std::optional<std::array<double, 2>> FieldView::worldAt(QPointF pos) const {
   if (!has_frame_) return std::nullopt;
+  if (vtk_) const_cast<FieldView*>(this)->sync_view();
   const double x = focus_x_ + (pos.x() - 0.5 * width()) / scale_;
   const double depth = -(focus_y_ - (pos.y() - 0.5 * height()) / scale_);
   if (x < rect_[0] || x > rect_[1] || depth < 0 || depth > depth_shown_) return std::nullopt;
@@ -159,13 +270,54 @@ std::optional<std::array<double, 2>> FieldView::worldAt(QPointF pos) const {
 }
 
 void FieldView::resizeEvent(QResizeEvent*) {
-  if (!user_view_) fit_view();
+  if (!user_view_ && !vtk_) fit_view();
   dirty_ = true;
+  if (vtk_) vtk_->dirty = true;
+}
+
+void FieldView::draw_markers(QPainter& p) {
+  p.setRenderHint(QPainter::Antialiasing, true);
+  for (const FieldMarker& mk : markers_) {
+    const QPointF c = widgetAt(mk.x, mk.depth);
+    p.setPen(QPen(Qt::black, 1.5));
+    p.setBrush(mk.colour);
+    p.drawEllipse(c, 5, 5);
+    p.setBrush(Qt::NoBrush);
+    if (!mk.label.isEmpty()) {
+      p.setPen(mk.colour);
+      p.drawText(c + QPointF(8, -6), mk.label);
+    }
+  }
+}
+
+void FieldView::sync_view() {
+  if (!vtk_) return;
+  vtkCamera* cam = vtk_->scene.renderer()->GetActiveCamera();
+  double fp[3];
+  cam->GetFocalPoint(fp);
+  focus_x_ = fp[0];
+  focus_y_ = fp[1];
+  scale_ = 0.5 * std::max(1, height()) / std::max(1e-12, cam->GetParallelScale());
+}
+
+void FieldView::apply_view() {
+  if (!vtk_) return;
+  vtkCamera* cam = vtk_->scene.renderer()->GetActiveCamera();
+  cam->SetFocalPoint(focus_x_, focus_y_, 0);
+  cam->SetPosition(focus_x_, focus_y_, 10);
+  cam->SetParallelScale(0.5 * std::max(1, height()) / scale_);
 }
 
 void FieldView::paintEvent(QPaintEvent*) {
   QPainter p(this);
-  draw(p);
+  if (vtk_) {
+    if (vtk_->dirty) render_vtk();
+    p.drawImage(0, 0, vtk_->image);
+    sync_view();
+  } else {
+    draw(p);
+  }
+  draw_markers(p);
   if (dirty_) {
     dirty_ = false;
     ++renders_;
@@ -176,7 +328,14 @@ void FieldView::paintEvent(QPaintEvent*) {
 QImage FieldView::grabView() {
   QImage out(size(), QImage::Format_RGB32);
   QPainter p(&out);
-  draw(p);
+  if (vtk_) {
+    if (vtk_->dirty) render_vtk();
+    p.drawImage(0, 0, vtk_->image);
+    sync_view();
+  } else {
+    draw(p);
+  }
+  draw_markers(p);
   return out;
 }
 
@@ -300,18 +459,6 @@ void FieldView::draw(QPainter& p) {
                QPen(Qt::white, 2.5));
     }
   }
-  // Markers (receivers).
-  for (const FieldMarker& mk : markers_) {
-    const QPointF c = W(mk.x, -mk.depth);
-    p.setPen(QPen(Qt::black, 1.5));
-    p.setBrush(mk.colour);
-    p.drawEllipse(c, 5, 5);
-    p.setBrush(Qt::NoBrush);
-    if (!mk.label.isEmpty()) {
-      p.setPen(mk.colour);
-      p.drawText(c + QPointF(8, -6), mk.label);
-    }
-  }
   p.restore();
   if (o.show_wavefronts) {
     label(lp, QStringLiteral("P"), kWaveP);
@@ -376,6 +523,7 @@ void FieldView::wheelEvent(QWheelEvent* event) {
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0) return;
   // Zoom about the cursor: the world point under it stays.
+  sync_view();
   const double factor = std::pow(1.15, steps);
   const QPointF c = event->position();
   const double wx = focus_x_ + (c.x() - 0.5 * width()) / scale_;
@@ -384,6 +532,7 @@ void FieldView::wheelEvent(QWheelEvent* event) {
   focus_x_ = wx - (c.x() - 0.5 * width()) / scale_;
   focus_y_ = wy + (c.y() - 0.5 * height()) / scale_;
   user_view_ = true;
+  apply_view();
   request();
   event->accept();
 }
@@ -404,9 +553,11 @@ void FieldView::mouseMoveEvent(QMouseEvent* event) {
   dragged_ = true;
   const QPoint d = pos - last_;
   last_ = pos;
+  sync_view();
   focus_x_ -= d.x() / scale_;
   focus_y_ += d.y() / scale_;
   user_view_ = true;
+  apply_view();
   request();
 }
 

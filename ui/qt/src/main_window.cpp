@@ -121,7 +121,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   banner_->hide();
   fl->addWidget(banner_);
   build_field_bar(field_host);
-  view_ = new FieldView(field_host);
+  view_ = new FieldView(field_host, options_.painter_view);
   fl->addWidget(view_, 1);
   // Time slider, then the speed readout, under the view.
   auto* under = new QWidget(field_host);

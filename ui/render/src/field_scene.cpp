@@ -111,7 +111,7 @@ struct FieldScene::Impl {
   vtkSmartPointer<vtkLookupTable> sequential = detail::sequential_lookup_table();
   vtkNew<vtkScalarBarActor> bar;
   vtkNew<vtkLookupTable> bar_lut;
-  vtkNew<vtkTextActor> bar_title, time_label, front_p, front_s, rayleigh_label;
+  vtkNew<vtkTextActor> bar_title, time_label, front_p, front_s, rayleigh_label, caption;
 
   // Punch body: a triangle strip between its face and the top of the view.
   vtkNew<vtkPoints> punch_points;
@@ -173,6 +173,10 @@ struct FieldScene::Impl {
     time_label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     time_label->SetPosition(0.02, 0.935);
     renderer->AddActor2D(time_label);
+    caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    caption->SetPosition(0.84, 0.935);
+    caption->SetVisibility(false);
+    renderer->AddActor2D(caption);
 
     for (vtkTextActor* a : {front_p.Get(), front_s.Get(), rayleigh_label.Get()}) {
       a->GetPositionCoordinate()->SetCoordinateSystemToWorld();
@@ -206,6 +210,8 @@ struct FieldScene::Impl {
     style_text(front_p->GetTextProperty(), base, 0.55, 0.95, 0.85, true);
     style_text(front_s->GetTextProperty(), base, 0.98, 0.55, 0.85, true);
     style_text(rayleigh_label->GetTextProperty(), base, 1.0, 1.0, 1.0, true);
+    style_text(caption->GetTextProperty(), base, 1.0, 0.82, 0.25, true);
+    caption->GetTextProperty()->SetJustificationToRight();
   }
 
   void reset_camera() {
@@ -264,7 +270,7 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   image->Modified();
 
   // --- colour range and map ------------------------------------------------
-  const bool is_signed = field_is_signed(f.field);
+  const bool is_signed = field_is_signed(f.field) || o.signed_values;
   if (o.follow_range) {
     range = follow_colour_range(f, rows, is_signed);
   } else {
@@ -283,7 +289,9 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   bar->SetLabelFormat("%-#6.3g");
   bar->SetVisibility(o.show_colour_bar);
   bar_title->SetVisibility(o.show_colour_bar);
-  bar_title->SetInput(title.c_str());
+  bar_title->SetInput(((o.signed_values && !field_is_signed(f.field) ? "difference of " : "") + title).c_str());
+  caption->SetInput(o.caption.c_str());
+  caption->SetVisibility(!o.caption.empty());
 
   // --- geometry, camera --------------------------------------------------
   rect = {mirror ? -xmax : 0.0, xmax, -depth, top};

@@ -1,21 +1,27 @@
 #pragma once
 /// @file field_view.hpp
-/// The field view (issue 11, item 1): the field drawn with QPainter as one
-/// image (one pixel per grid node, mirrored to x < 0 by parity, colour
-/// mapped once per frame through the shared 256-entry colour table of
-/// indentlab/ui/field_style.hpp and scaled with bilinear filtering, as the
-/// VTK scene of the headless exporter draws it), with the punch, the
-/// contact region, the P and S fronts, the Rayleigh point, a colour bar and
-/// the time label drawn over it. Mouse: wheel zoom (about the cursor), drag
-/// pan, double click reset, a click without a drag reports the point.
+/// The field view (issue 11, item 1): the shared VTK scene of ui/render
+/// (indentlab::ui::FieldScene, as the headless exporter draws it: the field
+/// as one vtkImageData with a lookup table, punch, contact, P and S fronts,
+/// Rayleigh point, colour bar, time label, overlays updated in place)
+/// rendered by a vtkGenericOpenGLRenderWindow into its own framebuffer on a
+/// QOpenGLContext with a QOffscreenSurface, read back and painted as an
+/// image in a plain QWidget; VTK renders only when the frame, the options,
+/// the camera or the size changed. Mouse: wheel zoom, drag pan, double click
+/// reset, a click without a drag reports the point.
 ///
-/// Why not OpenGL: under Mesa's llvmpipe (laptops without a usable GPU, CI)
-/// a QOpenGLWidget makes Qt compose the whole window through OpenGL on every
+/// Why not a QOpenGLWidget: under Mesa's llvmpipe (laptops without a usable
+/// GPU, CI) one makes Qt compose the whole window through OpenGL on every
 /// repaint, which alone held a 1500 x 950 window to about 15 repaints a
-/// second (measured, bench_gui and docs/gui.md); a raster window repaints
-/// only what changed.
+/// second (measured: bench_gui, docs/gui.md); a raster window repaints only
+/// what changed.
+///
+/// Fallback (painter = true, `indentlab --painter-view`, or when no OpenGL
+/// 3.2 context can be made): the same picture drawn with QPainter (the field
+/// image colour mapped through the same table, scaled bilinearly).
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -41,8 +47,10 @@ struct FieldMarker {
 class FieldView : public QWidget {
   Q_OBJECT
 public:
-  explicit FieldView(QWidget* parent = nullptr);
+  explicit FieldView(QWidget* parent = nullptr, bool painter = false);
   ~FieldView() override;
+  /// Drawing with QPainter (the fallback) rather than VTK.
+  bool painterMode() const { return painter_; }
 
   /// Take a frame: colour map its field into the image, place the overlays,
   /// and schedule one repaint (GUI thread, no lock held).
@@ -92,8 +100,16 @@ protected:
   void mouseDoubleClickEvent(QMouseEvent* event) override;
 
 private:
-  void rebuild();  // frame + options -> image, range, geometry
-  void fit_view(); // the camera that shows the data rectangle
+  struct Vtk;
+  std::unique_ptr<Vtk> vtk_; // the VTK path (null in painter mode)
+  bool painter_ = false;
+  bool init_vtk();
+  void render_vtk();
+  void draw_markers(QPainter& p);
+  void sync_view();  // VTK: focus and scale from the camera
+  void apply_view(); // VTK: focus and scale to the camera
+  void rebuild();    // frame + options -> image, range, geometry
+  void fit_view();   // the camera that shows the data rectangle
   void draw(QPainter& p);
   void request(); // a new state to show: repaint once
 

@@ -37,6 +37,7 @@ class SpeedGauge;
 struct MainWindowOptions {
   bool use_settings = true; ///< read and write QSettings (off in tests)
   bool autostart = true;    ///< start running the scene at once
+  bool painter_view = false; ///< field view drawn with QPainter instead of VTK (fallback)
 };
 
 class MainWindow : public QMainWindow {

@@ -28,6 +28,8 @@ struct ViewOptions {
   bool show_colour_bar = true;
   bool show_time_label = true;
   double view_depth = 0;          ///< depth shown (d); 0: the whole grid
+  bool signed_values = false;     ///< values are signed whatever the field (a difference of two runs)
+  std::string caption;            ///< a line at the top right (e.g. what a difference is of); "" none
   std::array<double, 3> background{0.10, 0.11, 0.13};
 };
 
