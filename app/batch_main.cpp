@@ -327,6 +327,7 @@ int main(int argc, char** argv) {
   Args args;
   Scene scene;
   std::vector<std::string> warnings;
+  std::string accuracy_caveat;
 #ifdef INDENTLAB_HAVE_RENDER
   ui::FrameExportOptions frame_options;
   std::unique_ptr<ui::FrameExporter> exporter;
@@ -354,7 +355,9 @@ int main(int argc, char** argv) {
       if (end == args.accuracy.c_str() || *end != '\0')
         throw InputError("--accuracy", "--accuracy " + args.accuracy + ": expected a number in [1e-4, 0.1]");
       try {
-        scene = with_accuracy(scene, acc);
+        const ResolutionPlan plan = plan_resolution(scene, acc);
+        scene = apply_resolution(scene, plan);
+        if (!plan.caveat.empty()) accuracy_caveat = "--accuracy: " + plan.caveat;
       } catch (const InputError& e) {
         if (e.key() != "accuracy") throw;
         throw InputError("--accuracy", std::string("--") + e.what());
@@ -362,6 +365,7 @@ int main(int argc, char** argv) {
     }
     scene.receivers.insert(scene.receivers.end(), args.receivers.begin(), args.receivers.end());
     warnings = validate(scene);
+    if (!accuracy_caveat.empty()) warnings.push_back(accuracy_caveat);
 #ifdef INDENTLAB_HAVE_RENDER
     if (!args.frames.empty()) frame_options = check_frames(args);
 #else

@@ -221,6 +221,14 @@ TEST(Accuracy, RuleFollowsTheGeometricEdgeNotTheAnswer) {
   s.motion.V = 0.09;
   EXPECT_EQ(plan_resolution(s, 1e-3).regime, "transonic");
   EXPECT_NEAR(plan_resolution(s, 1e-2).dx, (0.09 / 0.13) / 25, 1e-12); // at least 25 cells
+  // Near the regime boundaries the rule says the target is not expected to hold.
+  EXPECT_NE(plan_resolution(s, 1e-3).caveat.find("no reference"), std::string::npos); // transonic
+  s.motion.V = 0.04;
+  EXPECT_EQ(plan_resolution(s, 1e-3).caveat, "");
+  s.motion.V = 0.95 * analytic::wedge_speed_limit(0.22, 0.13);
+  EXPECT_NE(plan_resolution(s, 1e-3).caveat.find("below V_R"), std::string::npos);
+  s.motion.V = 1.01 * 0.13;
+  EXPECT_NE(plan_resolution(s, 1e-3).caveat.find("above c1 tan(theta)"), std::string::npos);
   EXPECT_THROW(plan_resolution(s, 0.0), InputError);
   EXPECT_THROW(plan_resolution(s, 0.2), InputError);
 }
@@ -405,4 +413,18 @@ TEST(Accuracy, BatchAccuracyOptionUsesTheRule) {
   status = std::system((base + " --accuracy 0.5 2> " + (d / "err").string()).c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2);
   EXPECT_EQ(slurp(d / "err").find("indentlab-batch: --accuracy"), 0u) << slurp(d / "err");
+}
+
+TEST(SweepPresets, EveryPresetParsesAndEveryCaseIsValid) {
+  const fs::path dir = fs::path(INDENTLAB_SCENES_DIR).parent_path() / "sweeps";
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    ++count;
+    const SweepSpec spec = sweep_spec_from_file(e.path().string());
+    ASSERT_TRUE(spec.accuracy.has_value()) << e.path();
+    for (long k = 0; k < spec.case_count(); ++k)
+      EXPECT_EQ(sweep_case(spec, k).refusal, "") << e.path() << " " << k;
+  }
+  EXPECT_GE(count, 3);
 }

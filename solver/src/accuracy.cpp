@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "indentlab/analytic.hpp"
@@ -82,6 +83,28 @@ ResolutionPlan plan_resolution(const Scene& scene, double accuracy) {
                    "contact to resolve");
   p.cells = std::max(kMinCells, std::ceil(kCellsPerAccuracy / accuracy));
   p.dx = p.contact_size / p.cells;
+  if (scene.contact == ContactKind::Smooth && scene.punch.shape == PunchShape::Wedge &&
+      scene.motion.kind == MotionKind::Velocity) {
+    // Measured (docs/sweeps.md, kappa 0.3, tan(theta) 0.1, accuracy 1e-3): 1.8e-3 at
+    // 7 % below V_R, 6.4e-3 at 0.07 % below; 1.9e-3 at V = c1 tan(theta), 3.7e-4 3 % above.
+    const double vr = analytic::wedge_speed_limit(scene.material.kappa, scene.punch.tan_theta);
+    const double V = scene.motion.V, c1tan = scene.punch.tan_theta;
+    char buf[200];
+    if (p.regime == "sub-Rayleigh" && V > 0.9 * vr) {
+      std::snprintf(buf, sizeof buf,
+                    "V is %.1f %% below V_R = %.6g (alpha near cR): the accuracy target is not reached there",
+                    100.0 * (vr - V) / vr, vr);
+      p.caveat = buf;
+    } else if (p.regime == "supersonic" && V < 1.03 * c1tan) {
+      std::snprintf(buf, sizeof buf,
+                    "V is %.1f %% above c1 tan(theta) = %.6g: the accuracy target is not reached there",
+                    100.0 * (V - c1tan) / c1tan, c1tan);
+      p.caveat = buf;
+    }
+  }
+  if (p.caveat.empty() && p.regime != "sub-Rayleigh" && p.regime != "supersonic")
+    p.caveat = "no reference for a " + p.regime +
+               " case: the rule is applied but its error is measured only against (19), (P) and alpha0";
   const double g = (p.regime == "sub-Rayleigh" || p.regime == "supersonic") ? 1.0 : 1.1;
   p.x_max = g * p.x0_end;
   p.far = FarBoundary::Fixed;

@@ -184,6 +184,7 @@ std::optional<SweepRow> run_sweep_case(const SweepSpec& spec, const SweepCase& c
       r.message = "the run gave no finite contact-edge speed or load";
     } else {
       r.status = "ok";
+      r.message = c.note;
     }
   } catch (const InputError& e) {
     r.status = "refused";

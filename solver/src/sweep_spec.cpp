@@ -251,7 +251,11 @@ SweepCase sweep_case(const SweepSpec& spec, long index) {
   try {
     for (std::size_t k = 0; k < spec.axes.size(); ++k)
       apply_set(c.scene, spec.axes[k].key + "=" + c.values[k].dump());
-    if (spec.accuracy) c.scene = with_accuracy(c.scene, *spec.accuracy);
+    if (spec.accuracy) {
+      const ResolutionPlan plan = plan_resolution(c.scene, *spec.accuracy);
+      c.scene = apply_resolution(c.scene, plan);
+      c.note = plan.caveat;
+    }
     validate(c.scene);
   } catch (const Error& e) {
     c.refusal = e.what();

@@ -110,3 +110,21 @@ TEST(RegimeMap, WritesSvgAndPngFromTheTable) {
   EXPECT_GT(fs::file_size(d / "regime_map.svg"), 1000u);
   EXPECT_GT(fs::file_size(d / "regime_map.png"), 1000u);
 }
+
+TEST(RegimeMap, TextAxisGroupsThePointsOfTheNumericAxis) {
+  const SweepSpec spec =
+      sweep_spec_from_json_text(R"({"axes": {"contact": ["smooth", "adhesive"], "motion.V": [0.02, 0.03]}})");
+  std::vector<SweepRow> rows;
+  for (long k = 0; k < 4; ++k) {
+    SweepRow r = row(k, k < 2 ? "smooth" : "adhesive", 0.1 + 0.01 * static_cast<double>(k), "sub-Rayleigh");
+    r.values.push_back(k % 2 ? "0.03" : "0.02");
+    rows.push_back(r);
+  }
+  const c::Figure fig = ui::regime_map_figure(spec, rows);
+  const c::Panel& p = fig.panels[0];
+  ASSERT_EQ(p.scatter.size(), 2u);
+  EXPECT_EQ(p.scatter[0].label, "contact = smooth");
+  EXPECT_EQ(p.scatter[1].label, "contact = adhesive");
+  EXPECT_NEAR(p.scatter[1].x[1], 0.03 / 0.1, 1e-12); // alpha0 of fig2's tan(theta) = 0.1
+  EXPECT_NE(series(p, "relation (19)"), nullptr);
+}

@@ -32,6 +32,12 @@ struct ResolutionPlan {
   double dx = 0, width = 0, depth = 0; ///< chosen grid (d)
   FarBoundary far = FarBoundary::Fixed;
   std::string regime; ///< predicted: "sub-Rayleigh", "transonic", "supersonic" or "unknown"
+  /// Non-empty when the target is not expected to hold: a smooth wedge within
+  /// 10 % below V_R (alpha near cR) or within 3 % above c1 tan(theta), where the
+  /// measured error exceeds the target (docs/sweeps.md); or no reference is
+  /// known (transonic, adhesive, other punches: the rule is applied but its
+  /// error is measured only against (19), (P) and alpha0).
+  std::string caveat;
 };
 
 /// The rule. Throws InputError("accuracy", ...) when accuracy is outside

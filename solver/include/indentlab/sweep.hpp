@@ -69,6 +69,7 @@ struct SweepCase {
   std::vector<nlohmann::json> values;
   Scene scene;
   std::string refusal;
+  std::string note; ///< the accuracy rule's caveat, written as the message of an ok row
 };
 
 /// Case `index` of the product (first axis slowest).

@@ -110,8 +110,12 @@ std::string value_text(double v) {
   return nlohmann::json(v).dump();
 }
 
-void one_axis(const SweepSpec& spec, const std::vector<SweepRow>& rows, c::Panel& p) {
-  const SweepAxis& axis = spec.axes[0];
+/// alpha against axis `ax`; with `group` >= 0 (a second axis of text values,
+/// e.g. contact = smooth | adhesive) the points are coloured by that axis'
+/// value instead of by regime.
+void one_axis(const SweepSpec& spec, const std::vector<SweepRow>& rows, c::Panel& p, std::size_t ax,
+              int group) {
+  const SweepAxis& axis = spec.axes[ax];
   const Abscissa ab = abscissa_for(spec, axis.key);
   p.x.label = ab.label;
   p.y.label = "alpha / c1 (contact-edge speed)";
@@ -168,6 +172,26 @@ void one_axis(const SweepSpec& spec, const std::vector<SweepRow>& rows, c::Panel
     p.lines.push_back({c::RefLine::Horizontal, std::sqrt(kappa), "c2", c::kGrey, c::Dash::Dotted, 1.2});
   }
   p.lines.push_back({c::RefLine::Horizontal, 1.0, "c1", c::kGrey, c::Dash::DashDot, 1.2});
+  if (group >= 0) {
+    const c::Colour palette[] = {c::kBlue, c::kGreen, c::kPurple, c::kBrown, c::kOrange, c::kRed};
+    const SweepAxis& g = spec.axes[static_cast<std::size_t>(group)];
+    for (std::size_t k = 0; k < g.values.size(); ++k) {
+      const std::string name = g.values[k].is_string() ? g.values[k].get<std::string>() : g.values[k].dump();
+      c::Scatter sc;
+      sc.label = g.key + " = " + name;
+      sc.colour = palette[k % 6];
+      sc.radius = 4.5;
+      for (const auto& r : rows)
+        if (r.status == "ok" && r.contact_speed && r.values[static_cast<std::size_t>(group)] == name) {
+          const double x = x_of(spec, ab, ax, r.values);
+          if (!std::isfinite(x)) continue;
+          sc.x.push_back(x);
+          sc.y.push_back(*r.contact_speed);
+        }
+      if (!sc.x.empty()) p.scatter.push_back(sc);
+    }
+    return;
+  }
   for (const auto& st : kRegimes) {
     c::Scatter sc;
     sc.label = st.name;
@@ -175,7 +199,7 @@ void one_axis(const SweepSpec& spec, const std::vector<SweepRow>& rows, c::Panel
     sc.radius = 4.5;
     for (const auto& r : rows)
       if (r.status == "ok" && r.regime == st.name && r.contact_speed) {
-        const double x = x_of(spec, ab, 0, r.values);
+        const double x = x_of(spec, ab, ax, r.values);
         if (!std::isfinite(x)) continue;
         sc.x.push_back(x);
         sc.y.push_back(*r.contact_speed);
@@ -238,10 +262,15 @@ chart::Figure regime_map_figure(const SweepSpec& spec, const std::vector<SweepRo
   fig.width = 1100;
   fig.height = 720;
   c::Panel& p = fig.panels.emplace_back();
-  p.title = spec.axes.size() == 1 ? "contact-edge speed and regime" : "contact-edge regime";
+  p.title = "contact-edge speed and regime";
   std::vector<std::string> notes;
+  // A text axis (contact = smooth | adhesive) next to a numeric one groups
+  // the points of the numeric one.
+  const bool text0 = !spec.axes[0].numeric(), text1 = spec.axes.size() == 2 && !spec.axes[1].numeric();
   if (spec.axes.size() == 1)
-    one_axis(spec, rows, p);
+    one_axis(spec, rows, p, 0, -1);
+  else if (text0 != text1)
+    one_axis(spec, rows, p, text0 ? 1 : 0, text0 ? 0 : 1);
   else
     two_axes(spec, rows, p, notes);
   fig.caption = caption_of(spec);
