@@ -13,6 +13,7 @@
 
 #include "indentlab/error.hpp"
 #include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
@@ -20,7 +21,7 @@
 namespace {
 
 constexpr const char* kUsage = R"(usage: indentlab [SCENE.json | --preset NAME] [--set KEY=VALUE]... [--field NAME]
-                 [--paused] [--reference-set KEY=VALUE]... [--difference]
+                 [--paused] [--reference-set KEY=VALUE]... [--difference] [--presenter]
                  [--screenshot FILE.png [--steps N] [--size WxH]]
 
 The IndentLab visualiser: a rigid punch indenting an elastic half-space
@@ -33,6 +34,7 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         indentlab-batch: --set punch.tan_theta=0.2
   --field NAME        field shown: %s
   --paused            open the window without starting the run
+  --presenter         presenter mode (F11): larger fonts, panels hidden, full screen
   --reference-set KEY=VALUE
                       compare runs: first run the scene with this key changed
                         (repeatable; --steps N steps of it, or all), pin it as
@@ -46,14 +48,16 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
 
 Keys: Space run/pause, . step, Ctrl+R reset, Left/Right/Home/End scrub,
 F reset the view, Ctrl+S save run, Ctrl+O open run, Ctrl+E export PNG,
-Ctrl+Shift+E export CSV, Ctrl+Q quit.
+Ctrl+Shift+E export CSV, F11 presenter mode, Ctrl+Q quit. A click on the
+field places a receiver (its trace, with the predicted arrivals, in the
+Receivers panel).
 )";
 
 struct Args {
   std::string scene_file, preset, field, screenshot;
   std::vector<std::string> sets, reference_sets;
   int steps = -1, width = 1500, height = 950;
-  bool paused = false, help = false, difference = false, painter_view = false;
+  bool paused = false, help = false, difference = false, painter_view = false, presenter = false;
 };
 
 Args parse(const std::vector<std::string>& argv) {
@@ -69,6 +73,7 @@ Args parse(const std::vector<std::string>& argv) {
     else if (arg == "--set") a.sets.push_back(value(k, arg));
     else if (arg == "--field") a.field = value(k, arg);
     else if (arg == "--paused") a.paused = true;
+    else if (arg == "--presenter") a.presenter = true;
     else if (arg == "--reference-set") a.reference_sets.push_back(value(k, arg));
     else if (arg == "--difference") a.difference = true;
     else if (arg == "--painter-view") a.painter_view = true;
@@ -154,6 +159,7 @@ int main(int argc, char** argv) {
   if (!args.field.empty()) window.setField(field);
   if (shot) window.resize(args.width, args.height);
   window.show();
+  if (args.presenter) window.teachTools()->setPresenterMode(true);
   if (!args.reference_sets.empty()) {
     if (!window.pinReferenceRun(reference, scene, args.steps)) {
       std::cerr << "indentlab: the reference run failed\n";

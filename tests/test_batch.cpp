@@ -67,12 +67,13 @@ TEST(Batch, Fig2SummaryAgreesWithRelation19) {
                           "nx", "ny", "dx", "dt", "wall_seconds", "cell_updates_per_second"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["regime"], "sub-Rayleigh");
-  EXPECT_EQ(j["nx"], 101);
-  EXPECT_EQ(j["steps"], 100);
+  // The preset runs at its accuracy-first grid d/100 (the paper's is d/50).
+  EXPECT_EQ(j["nx"], 201);
+  EXPECT_EQ(j["steps"], 200);
   const double ref = j["contact_speed_reference"];
   EXPECT_NEAR(ref, 0.188391, 2e-6);
-  // At d/50 the SBP closure with the sub-grid edge is within 1 % (measured 0.7 %).
-  EXPECT_NEAR(j["contact_speed"].get<double>(), ref, 0.01 * ref);
+  // There the SBP closure with the sub-grid edge is within 0.1 % (measured 0.067 %).
+  EXPECT_NEAR(j["contact_speed"].get<double>(), ref, 1e-3 * ref);
 }
 
 TEST(Batch, SetChangesTheSceneAndSupersonicHasReference) {
@@ -113,7 +114,7 @@ TEST(Batch, BadInputExitsTwoWithTheKey) {
 TEST(Batch, OutputFileIsCompleteAndReadable) {
   const fs::path d = temp_dir();
   const fs::path h5 = d / "run.h5";
-  const Result r = run("--preset fig2 --quiet --output " + h5.string());
+  const Result r = run("--preset fig2 --set grid.dx=0.02 --quiet --output " + h5.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_FALSE(fs::exists(h5.string() + ".partial"));
   const auto f = indentlab::read_run_file(h5.string());

@@ -158,3 +158,12 @@ TEST(Units, SceneKeyIsValidated) {
   apply_set(s, "units.d=0");
   EXPECT_THROW(validate(s), InputError);
 }
+TEST(Lessons, EveryPresetCarriesALesson) {
+  for (const auto& name : preset_names()) {
+    const Scene s = scene_from_preset(name);
+    EXPECT_GT(s.lesson.size(), 80u) << name;
+    // The number to compare with is in the text.
+    EXPECT_NE(s.lesson.find("0."), std::string::npos) << name;
+  }
+}
+

@@ -222,12 +222,17 @@ TEST(ScenePresets, AllLoadAndValidate) {
     ASSERT_NO_THROW(s = indentlab::scene_from_preset(name));
     EXPECT_EQ(s.name, name);
     EXPECT_NO_THROW(indentlab::validate(s));
-    EXPECT_DOUBLE_EQ(s.grid.dx, 0.02);
     EXPECT_DOUBLE_EQ(s.grid.courant, 0.5);
     EXPECT_DOUBLE_EQ(s.time.t_end, 1.0);
     EXPECT_DOUBLE_EQ(s.grid.depth, 2.0);
-    EXPECT_EQ(s.steps(), 100);
+    EXPECT_EQ(s.steps(), static_cast<int>(std::lround(1.0 / (0.5 * s.grid.dx))));
   }
+  // Accuracy first (issue 11, item 7): the coarsest grid reaching 0.1 % on the
+  // preset's reference, never coarser than the paper's d/50 (docs/lessons.md).
+  const std::vector<std::pair<std::string, double>> dx = {
+      {"fig2", 0.01}, {"fig3", 0.02}, {"fig4", 0.02}, {"fig5", 0.008},
+      {"fig5_smooth", 0.008}, {"fig6", 0.01}, {"fig7", 0.01}};
+  for (const auto& [name, h] : dx) EXPECT_DOUBLE_EQ(indentlab::scene_from_preset(name).grid.dx, h) << name;
 }
 
 TEST(ScenePresets, ValuesOfSection4) {

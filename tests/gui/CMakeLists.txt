@@ -25,6 +25,14 @@ gtest_discover_tests(test_gui
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
+add_executable(test_teach test_teach.cpp)
+target_link_libraries(test_teach PRIVATE IndentLab::gui GTest::gtest)
+indentlab_set_warnings(test_teach)
+set_target_properties(test_teach PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_teach
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)
+
 # The headless screenshot path of the executable (--screenshot).
 add_test(NAME gui.ScreenshotOption
   COMMAND ${_xvfb} $<TARGET_FILE:indentlab> --preset fig3 --screenshot

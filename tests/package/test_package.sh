@@ -62,8 +62,8 @@ s = json.load(open(sys.argv[1]))
 ref = s["contact_speed_reference"]
 assert s["complete"] is True, s
 assert abs(ref - 0.1883912) < 1e-6, ref   # (19), docs/method.md section 4.1
-# the preset's d/50 grid: +0.71 % (docs/method.md section 4.6)
-assert abs(s["contact_speed"] - ref) / ref < 0.01, s["contact_speed"]
+# the preset's default grid d/100 (accuracy first): +0.067 % measured
+assert abs(s["contact_speed"] - ref) / ref < 0.001, s["contact_speed"]
 print("package: installed indentlab-batch --preset fig2: alpha/c1 = %.5f, (19) %.7f" % (s["contact_speed"], ref))
 PY
 # The installed binary draws offscreen (OSMesa/EGL) as the built one does

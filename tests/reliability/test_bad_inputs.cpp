@@ -105,13 +105,13 @@ std::vector<Case> bad_inputs() {
   set("dx_negative", {"grid.dx=-0.02"}, {"grid.dx", "allowed range"});
   set("width_zero", {"grid.width=0"}, {"grid.width", "allowed range"});
   set("depth_negative", {"grid.depth=-2"}, {"grid.depth", "allowed range"});
-  set("width_below_four_cells", {"grid.width=0.07"}, {"grid.width", "4 grid.dx"});
+  set("width_below_four_cells", {"grid.dx=0.02", "grid.width=0.07"}, {"grid.width", "4 grid.dx"});
   set("t_end_zero", {"time.t_end=0"}, {"time.t_end", "allowed range"});
   set("t_end_negative", {"time.t_end=-1"}, {"time.t_end", "allowed range"});
   set("courant_zero", {"grid.courant=0"}, {"grid.courant", "allowed range"});
   set("courant_negative", {"grid.courant=-0.5"}, {"grid.courant", "allowed range"});
   set("layer_zero", {"boundary.layer_cells=0"}, {"boundary.layer_cells", "allowed range"});
-  set("layer_too_thick", {"boundary.layer_cells=60"}, {"boundary.layer_cells", "thinner"});
+  set("layer_too_thick", {"grid.dx=0.02", "boundary.layer_cells=60"}, {"boundary.layer_cells", "thinner"});
   set("surface_every_zero", {"output.surface_every=0"}, {"output.surface_every", ">= 1"});
   set("snapshot_interval_negative", {"output.snapshot_interval=-0.1"}, {"output.snapshot_interval", ">= 0"});
   set("threads_negative", {"scheme.threads=-1"}, {"scheme.threads", "allowed range"});

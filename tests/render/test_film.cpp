@@ -41,7 +41,7 @@ TEST(Film, FramesBecomeAnMp4OfTheirCountAndSize) {
   const fs::path frames = root / "frames", film = root / "fig2.mp4";
   // 0.2 / (0.5 * 0.02) = 20 steps, a frame every 3 steps and the last: 7 frames.
   const std::string cmd = std::string(INDENTLAB_BATCH_EXE) +
-                          " --preset fig2 --set time.t_end=0.2 --quiet --frames " + frames.string() +
+                          " --preset fig2 --set grid.dx=0.02 --set time.t_end=0.2 --quiet --frames " + frames.string() +
                           " --every 3 --size 320x180 --video " + film.string();
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << cmd;

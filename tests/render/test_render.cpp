@@ -36,6 +36,7 @@ constexpr double kMaxMeanAbs = 1.5, kMaxDiffering = 0.01;
 /// The Fig. 2 scene after `steps` steps, as a frame of `field`.
 Frame fig2_frame(FieldKind field, int steps) {
   Scene scene = scene_from_preset("fig2");
+  scene.grid.dx = 0.02; // the baselines were drawn at the paper's grid
   scene.scheme.threads = 1;
   Simulation sim(scene);
   for (int k = 0; k < steps; ++k) sim.step();
@@ -185,7 +186,7 @@ TEST(RenderBatch, Fig2EveryTenWritesStepsTenToHundred) {
   const fs::path dir = out_dir() / "batch_fig2";
   fs::remove_all(dir);
   const std::string log = (out_dir() / "batch_fig2.log").string();
-  ASSERT_EQ(run(batch() + " --preset fig2 --frames " + dir.string() + " --field sigma_yy --every 10 2> " + log), 0);
+  ASSERT_EQ(run(batch() + " --preset fig2 --set grid.dx=0.02 --frames " + dir.string() + " --field sigma_yy --every 10 2> " + log), 0);
   std::set<std::string> names;
   for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
   std::set<std::string> expected;
@@ -210,7 +211,7 @@ TEST(RenderBatch, Fig2EveryTenWritesStepsTenToHundred) {
 TEST(RenderBatch, LastStepAndSeveralFieldsAndPlots) {
   const fs::path dir = out_dir() / "batch_fields";
   fs::remove_all(dir);
-  ASSERT_EQ(run(batch() + " --preset fig2 --set time.t_end=0.25 --frames " + dir.string() +
+  ASSERT_EQ(run(batch() + " --preset fig2 --set grid.dx=0.02 --set time.t_end=0.25 --frames " + dir.string() +
                 " --field u,speed --every 10 --size 320x180 --layout plots --backend egl --quiet"),
             0);
   std::set<std::string> names;
@@ -246,7 +247,7 @@ TEST(RenderBatch, VideoWithFfmpegOrAClearMessage) {
   const fs::path film = out_dir() / "fig2.mp4";
   fs::remove(film);
   const std::string log = (out_dir() / "batch_video.log").string();
-  const int rc = run(batch() + " --preset fig2 --set time.t_end=0.2 --frames " + dir.string() +
+  const int rc = run(batch() + " --preset fig2 --set grid.dx=0.02 --set time.t_end=0.2 --frames " + dir.string() +
                      " --every 2 --size 320x180 --video " + film.string() + " 2> " + log);
   if (ffmpeg_available()) {
     EXPECT_EQ(rc, 0);

@@ -14,6 +14,12 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/scene_panel.hpp
   include/indentlab/gui/speed_gauge.hpp
   include/indentlab/gui/vtk_widget.hpp
+  include/indentlab/gui/lesson_panel.hpp
+  include/indentlab/gui/teach_tools.hpp
+  include/indentlab/gui/trace_plot.hpp
+  src/lesson_panel.cpp
+  src/teach_tools.cpp
+  src/trace_plot.cpp
   src/field_view.cpp
   src/main_window.cpp
   src/paper_figure_action.cpp

@@ -1,6 +1,6 @@
 #pragma once
 /// @file events.hpp
-/// Events of a run for the time axis of the lessons (docs/gui.md): the
+/// Events of a run for the time axis of the lessons (docs/lessons.md): the
 /// contact edge's speed crossing cR, c2 and c1, and the P and S waves
 /// reaching the damping layer. No Qt; the GUI marks what this module reports.
 

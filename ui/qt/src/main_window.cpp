@@ -39,6 +39,7 @@
 #include "indentlab/files.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/paper_figure_action.hpp"
+#include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/gui/speed_gauge.hpp"
@@ -170,6 +171,9 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
 
   build_actions();
   add_paper_figure_action(this, [this] { return panel_->scene().name; });
+  teach_ = new TeachTools(this, findChild<QToolBar*>("run_toolbar"), &controller_, view_);
+  connect(teach_, &TeachTools::sceneRequested, this, &MainWindow::setScene);
+  connect(view_, &FieldView::clicked, teach_, &TeachTools::addReceiver);
 
   // Status bar.
   status_state_ = new QLabel;
@@ -222,6 +226,7 @@ MainWindow::~MainWindow() { controller_.stop(); }
 
 void MainWindow::build_field_bar(QWidget* host) {
   auto* bar = new QWidget(host);
+  bar->setObjectName("field_bar");
   auto* l = new QHBoxLayout(bar);
   l->setContentsMargins(4, 0, 4, 0);
   field_ = new QComboBox(bar);
@@ -367,6 +372,7 @@ void MainWindow::start_run(bool paused) {
   const double frame_bytes = 4.0 * scene_.nx() * scene_.ny() + 32.0 * scene_.nx() + 256;
   history_capacity_ = static_cast<size_t>(std::clamp(kHistoryBytes / frame_bytes, 16.0, 4000.0));
   plots_->setScene(scene_);
+  teach_->setScene(scene_);
   gauge_->setMaterial(scene_.material.kappa);
   gauge_->setSpeed(std::nullopt, reference_contact_speed(scene_));
   speed_label_->clear();
@@ -488,6 +494,7 @@ void MainWindow::take_frame() {
   steps_per_second_ = packet_.steps_per_second;
   cells_per_second_ = packet_.cell_updates_per_second;
   total_steps_ = packet_.total_steps;
+  teach_->onPacket(packet_, edge_t_, edge_X_);
   push_history(packet_.frame); // a copy: packet_.frame goes back to the worker
 }
 
@@ -524,6 +531,7 @@ void MainWindow::show_index(int index) {
   last_redraw_ms_ = redraw_clock_.elapsed();
   show_field(f);
   plots_->showFrame(f);
+  teach_->onFrame(f);
   // X(t) up to the frame shown.
   const auto upto = static_cast<size_t>(
       std::upper_bound(edge_t_.begin(), edge_t_.end(), f.t + 1e-12) - edge_t_.begin());

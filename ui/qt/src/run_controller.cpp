@@ -160,12 +160,18 @@ bool RunController::takeFrame(FramePacket& out) {
   out.t.clear();
   out.X.clear();
   out.X_grid.clear();
+  out.receiver_t.clear();
+  out.receiver_u.clear();
+  out.receiver_v.clear();
   std::lock_guard lock(slot_mutex_);
   if (!slot_full_) return false;
   std::swap(out.frame, slot_.frame);
   std::swap(out.t, slot_.t);
   std::swap(out.X, slot_.X);
   std::swap(out.X_grid, slot_.X_grid);
+  std::swap(out.receiver_t, slot_.receiver_t);
+  std::swap(out.receiver_u, slot_.receiver_u);
+  std::swap(out.receiver_v, slot_.receiver_v);
   out.steps_per_second = slot_.steps_per_second;
   out.cell_updates_per_second = slot_.cell_updates_per_second;
   out.total_steps = slot_.total_steps;
@@ -214,10 +220,21 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
     int done = 0;
     const auto start = Clock::now();
 
+    std::size_t receivers_sent = 0; // receiver samples handed over so far
     auto publish = [&] {
       fill_frame(sim, field(), frame);
       {
         std::lock_guard lock(slot_mutex_);
+        const ReceiverTraces& rec = recorder.receivers();
+        const std::size_t nr = rec.count();
+        if (nr > 0 && rec.t().size() > receivers_sent) {
+          const auto from = static_cast<long>(receivers_sent), to = static_cast<long>(rec.t().size());
+          slot_.receiver_t.insert(slot_.receiver_t.end(), rec.t().begin() + from, rec.t().begin() + to);
+          const auto a = from * static_cast<long>(nr), b = to * static_cast<long>(nr);
+          slot_.receiver_u.insert(slot_.receiver_u.end(), rec.values(0).begin() + a, rec.values(0).begin() + b);
+          slot_.receiver_v.insert(slot_.receiver_v.end(), rec.values(1).begin() + a, rec.values(1).begin() + b);
+          receivers_sent = rec.t().size();
+        }
         std::swap(slot_.frame, frame);
         slot_.t.insert(slot_.t.end(), t.begin(), t.end());
         slot_.X.insert(slot_.X.end(), X.begin(), X.end());

@@ -32,6 +32,7 @@ namespace indentlab::gui {
 class FieldView;
 class PlotPanel;
 class ScenePanel;
+class TeachTools;
 class SpeedGauge;
 
 struct MainWindowOptions {
@@ -72,6 +73,8 @@ public:
   FieldView* fieldView() const { return view_; }
   PlotPanel* plots() const { return plots_; }
   ScenePanel* scenePanel() const { return panel_; }
+  /// Lesson, receivers, units, presenter mode, paper grid (teach_tools.hpp).
+  TeachTools* teachTools() const { return teach_; }
   SpeedGauge* speedGauge() const { return gauge_; }
   QSlider* timeSlider() const { return slider_; }
   /// The frame shown (nullopt before the first).
@@ -130,6 +133,7 @@ private:
   FieldView* view_ = nullptr;
   PlotPanel* plots_ = nullptr;
   ScenePanel* panel_ = nullptr;
+  TeachTools* teach_ = nullptr;
   SpeedGauge* gauge_ = nullptr;
   QLabel *speed_label_ = nullptr, *banner_ = nullptr;
   QSlider* slider_ = nullptr;

@@ -36,6 +36,9 @@ struct FramePacket {
   double steps_per_second = 0;      ///< solver throughput (stepping time only)
   double cell_updates_per_second = 0;
   int total_steps = 0;              ///< steps of the whole run
+  /// Receiver samples since the previous packet (docs/receivers.md): times,
+  /// and per time one u and one v per receiver (k * receivers + r).
+  std::vector<double> receiver_t, receiver_u, receiver_v;
 };
 
 class RunController : public QObject {

@@ -1,0 +1,286 @@
+// GUI tests of the teaching tools (issue 11, items 2, 4, 5, 7), under Xvfb:
+//  - a receiver's trace in the window equals the field of an independent
+//    run sampled at that point (bilinear, written here) to 1e-12, with the
+//    predicted arrivals marked; a click on the field places a receiver;
+//  - the lesson panel shows the preset's text and the events at the times
+//    the solver library reports for the same run; pausing at events;
+//  - physical units: the SI readout is the round trip of the frame's values;
+//  - presenter mode hides the panels and enlarges the fonts, and comes back;
+//  - the paper-grid toggle switches between d/50 and the preset's grid.
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QListWidget>
+#include <QMouseEvent>
+#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QToolBar>
+
+#include "indentlab/events.hpp"
+#include "indentlab/gui/field_view.hpp"
+#include "indentlab/gui/lesson_panel.hpp"
+#include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/plots.hpp"
+#include "indentlab/gui/teach_tools.hpp"
+#include "indentlab/gui/trace_plot.hpp"
+#include "indentlab/gui/vtk_widget.hpp"
+#include "indentlab/receivers.hpp"
+#include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
+#include "indentlab/units.hpp"
+
+namespace {
+
+using namespace indentlab;
+using gui::MainWindow;
+using gui::RunState;
+
+std::unique_ptr<MainWindow> open_window(const Scene& scene) {
+  gui::MainWindowOptions o;
+  o.use_settings = false;
+  o.autostart = false;
+  auto w = std::make_unique<MainWindow>(scene, o);
+  w->resize(1400, 900);
+  w->show();
+  QElapsedTimer c;
+  c.start();
+  while (c.elapsed() < 200)
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+  return w;
+}
+
+void pump(int ms) {
+  QElapsedTimer c;
+  c.start();
+  while (c.elapsed() < ms)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+Scene small_fig2() {
+  Scene s = scene_from_preset("fig2");
+  s.grid.dx = 0.02; // the test depends on nothing finer
+  s.time.t_end = 0.4;
+  s.scheme.threads = 1;
+  s.output.snapshot_interval = 0;
+  return s;
+}
+
+/// Bilinear interpolation of a whole field (double, ny*nx, x fastest).
+double interpolate(const std::vector<double>& f, int nx, int ny, double h, double x, double y) {
+  const double qx = x / h, qy = y / h;
+  const int i = std::min(static_cast<int>(std::floor(qx)), nx - 2);
+  const int j = std::min(static_cast<int>(std::floor(qy)), ny - 2);
+  const double a = qx - i, b = qy - j;
+  auto at = [&](int ii, int jj) { return f[static_cast<size_t>(jj) * nx + ii]; };
+  return (1 - a) * (1 - b) * at(i, j) + a * (1 - b) * at(i + 1, j) + (1 - a) * b * at(i, j + 1) +
+         a * b * at(i + 1, j + 1);
+}
+
+} // namespace
+
+TEST(Teach, ReceiverTraceEqualsTheFieldSampledThere) {
+  Scene scene = small_fig2();
+  scene.receivers = {{0.3, 0.1}, {0.47, 0.0}};
+  auto w = open_window(scene);
+  ASSERT_TRUE(w->runSteps(scene.steps()));
+  pump(100);
+  gui::TracePlot* tp = w->teachTools()->tracePlot();
+  ASSERT_EQ(tp->count(), 2u);
+  ASSERT_EQ(tp->t().size(), static_cast<size_t>(scene.steps()));
+
+  Simulation sim(scene);
+  std::vector<double> u, v;
+  double largest = 0;
+  for (int k = 0; k < scene.steps(); ++k) {
+    sim.step();
+    ASSERT_NEAR(tp->t()[k], sim.time(), 1e-12);
+    sim.compute_field(FieldKind::U, u);
+    sim.compute_field(FieldKind::V, v);
+    for (size_t r = 0; r < 2; ++r) {
+      const auto [x, y] = scene.receivers[r];
+      const double ue = interpolate(u, sim.nx(), sim.ny(), sim.h(), x, y);
+      const double ve = interpolate(v, sim.nx(), sim.ny(), sim.h(), x, y);
+      largest = std::max(largest, std::abs(ve));
+      ASSERT_NEAR(tp->trace(r, 0)[k], ue, 1e-12) << "u, receiver " << r << " step " << k;
+      ASSERT_NEAR(tp->trace(r, 1)[k], ve, 1e-12) << "v, receiver " << r << " step " << k;
+    }
+  }
+  EXPECT_GT(largest, 1e-6); // not trivially zero (measured 1.3e-5)
+  // The plotted series is the trace shown (v by default).
+  ASSERT_EQ(tp->plot()->series().size(), 2u);
+  EXPECT_EQ(tp->plot()->series()[1]->count(), scene.steps());
+  EXPECT_EQ(tp->plot()->series()[1]->at(scene.steps() - 1).y(), tp->trace(1, 1).back());
+  // Predicted arrivals as markers: P from the axis at distance / c1 (subsonic edge).
+  bool p_marked = false;
+  for (const auto& m : tp->plot()->markers())
+    if (m.label == "P1") p_marked = std::abs(m.x - std::hypot(0.3, 0.1)) < 1e-12;
+  EXPECT_TRUE(p_marked);
+}
+
+TEST(Teach, ClickOnTheFieldPlacesAReceiver) {
+  Scene scene = small_fig2();
+  auto w = open_window(scene);
+  ASSERT_TRUE(w->runSteps(5));
+  EXPECT_EQ(w->teachTools()->tracePlot()->count(), 0u);
+  gui::FieldView* view = w->fieldView();
+  const QPointF at(view->width() * 0.55, view->height() * 0.6);
+  QMouseEvent press(QEvent::MouseButtonPress, at, view->mapToGlobal(at), Qt::LeftButton, Qt::LeftButton,
+                    Qt::NoModifier);
+  QApplication::sendEvent(view, &press);
+  QMouseEvent release(QEvent::MouseButtonRelease, at, view->mapToGlobal(at), Qt::LeftButton, Qt::NoButton,
+                      Qt::NoModifier);
+  QApplication::sendEvent(view, &release);
+  pump(300);
+  const Scene& now = w->controller().scene();
+  ASSERT_EQ(now.receivers.size(), 1u) << w->statusBar()->currentMessage().toStdString();
+  EXPECT_GE(now.receivers[0].first, 0.0);
+  EXPECT_LE(now.receivers[0].first, now.grid.width);
+  EXPECT_GT(now.receivers[0].second, 0.0) << "below the surface, where the click was";
+  EXPECT_LE(now.receivers[0].second, now.grid.depth);
+  EXPECT_EQ(w->teachTools()->tracePlot()->count(), 1u);
+}
+
+TEST(Teach, LessonAndEventsAtTheTimesTheSolverReports) {
+  Scene scene = scene_from_preset("fig6");
+  scene.grid.dx = 0.02; // cheap; the events are compared at the same grid
+  scene.scheme.threads = 1;
+  scene.output.snapshot_interval = 0;
+  auto w = open_window(scene);
+  const QString text = w->teachTools()->lessonPanel()->lessonLabel()->text();
+  EXPECT_EQ(text.toStdString(), scene.lesson);
+  EXPECT_NE(text.indexOf("0.52"), -1) << "the number to compare with";
+  ASSERT_TRUE(w->runSteps(scene.steps(), 60000));
+  pump(100);
+
+  Simulation sim(scene);
+  std::vector<double> t, X;
+  while (!sim.finished()) {
+    sim.step();
+    t.push_back(sim.time());
+    X.push_back(sim.edge_subgrid());
+  }
+  const auto want = run_events(scene, t, X);
+  const auto& got = w->teachTools()->lessonPanel()->events();
+  ASSERT_GE(want.size(), 2u) << "fig6 crosses cR and c2";
+  ASSERT_EQ(got.size(), want.size());
+  for (size_t k = 0; k < want.size(); ++k) {
+    EXPECT_EQ(got[k].kind, want[k].kind);
+    EXPECT_NEAR(got[k].t, want[k].t, 1e-12);
+  }
+  EXPECT_EQ(w->teachTools()->lessonPanel()->eventList()->count(), static_cast<int>(want.size()));
+  // Marked on the time axis of the trace plot.
+  int marked = 0;
+  for (const auto& m : w->teachTools()->tracePlot()->plot()->markers())
+    for (const auto& e : want)
+      if (m.label.toStdString() == e.label && std::abs(m.x - e.t) < 1e-12) ++marked;
+  EXPECT_EQ(marked, static_cast<int>(want.size()));
+
+  // Pausing at events: a new run (paced, as by default) stops on its own
+  // after the first event.
+  w->teachTools()->lessonPanel()->setPauseAtEvents(true);
+  w->reset();
+  w->controller().setPaced(true);
+  w->runOrPause();
+  QElapsedTimer c;
+  c.start();
+  while (w->controller().state() == RunState::Running && c.elapsed() < 60000)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  EXPECT_EQ(w->controller().state(), RunState::Paused);
+  ASSERT_FALSE(w->teachTools()->lessonPanel()->events().empty());
+  pump(200);
+  ASSERT_NE(w->shownFrame(), nullptr);
+  EXPECT_GE(w->shownFrame()->t, want[0].t);
+  EXPECT_LT(w->shownFrame()->t, scene.time.t_end);
+}
+
+TEST(Teach, SiReadoutIsTheRoundTripOfTheFrame) {
+  Scene scene = small_fig2();
+  scene.units.material = "steel";
+  scene.units.d = 0.01;
+  auto w = open_window(scene);
+  ASSERT_TRUE(w->runSteps(40));
+  pump(100);
+  const auto units = w->teachTools()->lessonPanel()->units();
+  ASSERT_TRUE(units.has_value());
+  EXPECT_DOUBLE_EQ(units->c1, material("steel").c1);
+  EXPECT_DOUBLE_EQ(units->d, 0.01);
+  const Frame* f = w->shownFrame();
+  ASSERT_NE(f, nullptr);
+  const double t_si = units->to_si(Quantity::Time, f->t);
+  EXPECT_NEAR(units->from_si(Quantity::Time, t_si), f->t, 1e-15);
+  EXPECT_NEAR(t_si, f->t * 0.01 / 5900.0, 1e-20);
+  const QString label = w->teachTools()->siLabel()->text();
+  EXPECT_NE(label.indexOf(QString::fromStdString(format_si(t_si, Quantity::Time))), -1)
+      << label.toStdString();
+  EXPECT_NE(label.indexOf(QString::fromStdString(
+                format_si(units->to_si(Quantity::Velocity, scene.motion.V), Quantity::Velocity))),
+            -1)
+      << label.toStdString();
+  EXPECT_NE(w->teachTools()->tracePlot()->plot()->xRange()[1], 0.0);
+}
+
+TEST(Teach, PresenterModeHidesThePanelsAndComesBack) {
+  auto w = open_window(small_fig2());
+  auto* dock = w->findChild<QDockWidget*>("parameters");
+  ASSERT_NE(dock, nullptr);
+  ASSERT_TRUE(dock->isVisible());
+  const qreal size0 = w->font().pointSizeF();
+  w->teachTools()->presenterAction()->trigger();
+  pump(300);
+  EXPECT_TRUE(w->teachTools()->presenterMode());
+  EXPECT_FALSE(dock->isVisible());
+  EXPECT_FALSE(w->findChild<QDockWidget*>("lesson")->isVisible());
+  for (auto* tb : w->findChildren<QToolBar*>())
+    EXPECT_FALSE(tb->isVisible());
+  EXPECT_FALSE(w->statusBar()->isVisible());
+  EXPECT_TRUE(w->fieldView()->isVisible());
+  EXPECT_TRUE(w->plots()->isVisible());
+  EXPECT_GT(w->font().pointSizeF(), 1.5 * size0);
+  EXPECT_TRUE(w->isFullScreen());
+  w->teachTools()->presenterAction()->trigger();
+  pump(300);
+  EXPECT_FALSE(w->teachTools()->presenterMode());
+  EXPECT_TRUE(dock->isVisible());
+  EXPECT_TRUE(w->statusBar()->isVisible());
+  EXPECT_DOUBLE_EQ(w->font().pointSizeF(), size0);
+  EXPECT_FALSE(w->isFullScreen());
+}
+
+TEST(Teach, PaperGridToggle) {
+  Scene scene = scene_from_preset("fig2");
+  scene.time.t_end = 0.2;
+  const double preset_dx = scene.grid.dx;
+  ASSERT_LT(preset_dx, gui::TeachTools::paper_dx) << "fig2 runs finer than the paper by default";
+  auto w = open_window(scene);
+  QAction* a = w->teachTools()->paperGridAction();
+  EXPECT_FALSE(a->isChecked());
+  a->trigger();
+  pump(100);
+  EXPECT_DOUBLE_EQ(w->controller().scene().grid.dx, 0.02);
+  EXPECT_TRUE(a->isChecked());
+  a->trigger();
+  pump(100);
+  EXPECT_DOUBLE_EQ(w->controller().scene().grid.dx, preset_dx);
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  for (int k = 1; k < argc; ++k)
+    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
+  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_teach_config";
+  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  QSurfaceFormat::setDefaultFormat(indentlab::gui::VtkWidget::defaultFormat());
+  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QApplication app(argc, argv);
+  return RUN_ALL_TESTS();
+}

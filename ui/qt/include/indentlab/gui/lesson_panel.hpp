@@ -1,0 +1,69 @@
+#pragma once
+/// @file lesson_panel.hpp
+/// The lesson side panel (docs/lessons.md): the preset's text (what is shown,
+/// what to watch, the number to compare with), the run's events as the
+/// solver library reports them (events.hpp), an option to pause at each,
+/// and the physical units (material preset and length scale d, units.hpp).
+
+#include <optional>
+#include <vector>
+
+#include <QWidget>
+
+#include "indentlab/events.hpp"
+#include "indentlab/scene.hpp"
+#include "indentlab/units.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+
+namespace indentlab::gui {
+
+class LessonPanel : public QWidget {
+  Q_OBJECT
+public:
+  explicit LessonPanel(QWidget* parent = nullptr);
+
+  /// A new run: the lesson text, units from scene.units, events cleared.
+  void setScene(const Scene& scene);
+  /// Recompute the events from the run's edge history so far (t, sub-grid X).
+  /// Emits eventReached for each event that is new since the last call.
+  void setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X);
+
+  const std::vector<Event>& events() const { return events_; }
+  bool pauseAtEvents() const;
+  void setPauseAtEvents(bool on);
+  /// The unit scale chosen (nullopt: dimensionless only).
+  std::optional<UnitScale> units() const;
+  /// Choose a material preset by name ("" for none) and the length scale d (m).
+  void setUnits(const std::string& material, double d);
+  QLabel* lessonLabel() const { return text_; }
+  QListWidget* eventList() const { return list_; }
+
+signals:
+  void eventReached(const indentlab::Event& event);
+  /// The units changed (material or d).
+  void unitsChanged();
+  /// The user asked to simulate the chosen material: set material.kappa.
+  void applyMaterialKappa(double kappa);
+
+private:
+  void update_units_text();
+
+  Scene scene_;
+  std::vector<Event> events_;
+  QLabel *text_ = nullptr, *units_text_ = nullptr;
+  QListWidget* list_ = nullptr;
+  QCheckBox* pause_ = nullptr;
+  QComboBox* material_ = nullptr;
+  QDoubleSpinBox* d_mm_ = nullptr;
+  QPushButton* apply_kappa_ = nullptr;
+};
+
+} // namespace indentlab::gui
+
+Q_DECLARE_METATYPE(indentlab::Event)

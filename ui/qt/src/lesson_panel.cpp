@@ -1,0 +1,158 @@
+#include "indentlab/gui/lesson_panel.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "indentlab/analytic.hpp"
+
+namespace indentlab::gui {
+
+LessonPanel::LessonPanel(QWidget* parent) : QWidget(parent) {
+  qRegisterMetaType<indentlab::Event>();
+  auto* l = new QVBoxLayout(this);
+  text_ = new QLabel(this);
+  text_->setObjectName("lesson_text");
+  text_->setWordWrap(true);
+  text_->setTextFormat(Qt::PlainText);
+  text_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  l->addWidget(text_);
+
+  auto* ev = new QGroupBox(tr("Events (time axis)"), this);
+  auto* el = new QVBoxLayout(ev);
+  list_ = new QListWidget(ev);
+  list_->setObjectName("lesson_events");
+  list_->setMaximumHeight(120);
+  el->addWidget(list_);
+  pause_ = new QCheckBox(tr("Pause the run at each event"), ev);
+  pause_->setObjectName("pause_at_events");
+  el->addWidget(pause_);
+  auto* note =
+      new QLabel(tr("Edge speed: least-squares slope of X(t) over ±%1 d/c1.").arg(kEdgeSpeedWindow), ev);
+  note->setWordWrap(true);
+  el->addWidget(note);
+  l->addWidget(ev);
+
+  auto* un = new QGroupBox(tr("Physical units"), this);
+  auto* fl = new QFormLayout(un);
+  material_ = new QComboBox(un);
+  material_->setObjectName("units_material");
+  material_->addItem(tr("dimensionless only"), QString());
+  for (const auto& m : materials())
+    material_->addItem(QString::fromStdString(m.label), QString::fromStdString(m.name));
+  fl->addRow(tr("Material"), material_);
+  d_mm_ = new QDoubleSpinBox(un);
+  d_mm_->setObjectName("units_d");
+  d_mm_->setDecimals(3);
+  d_mm_->setRange(0.001, 1e6);
+  d_mm_->setValue(10.0);
+  d_mm_->setSuffix(tr(" mm"));
+  fl->addRow(tr("Length scale d"), d_mm_);
+  units_text_ = new QLabel(un);
+  units_text_->setObjectName("units_text");
+  units_text_->setWordWrap(true);
+  fl->addRow(units_text_);
+  apply_kappa_ = new QPushButton(tr("Simulate this material (set κ)"), un);
+  fl->addRow(apply_kappa_);
+  l->addWidget(un);
+  l->addStretch(1);
+
+  connect(material_, &QComboBox::currentIndexChanged, this, [this] {
+    update_units_text();
+    emit unitsChanged();
+  });
+  connect(d_mm_, &QDoubleSpinBox::valueChanged, this, [this] {
+    update_units_text();
+    emit unitsChanged();
+  });
+  connect(apply_kappa_, &QPushButton::clicked, this, [this] {
+    const QString name = material_->currentData().toString();
+    if (!name.isEmpty()) emit applyMaterialKappa(material(name.toStdString()).kappa());
+  });
+  update_units_text();
+}
+
+void LessonPanel::setScene(const Scene& scene) {
+  scene_ = scene;
+  text_->setText(scene.lesson.empty() ? tr("No lesson for this scene. The presets (fig2 ... fig7) carry one.")
+                                      : QString::fromStdString(scene.lesson));
+  events_.clear();
+  list_->clear();
+  if (!scene.units.material.empty() || material_->currentIndex() == 0)
+    setUnits(scene.units.material, scene.units.d);
+  update_units_text();
+}
+
+void LessonPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X) {
+  std::vector<Event> now = run_events(scene_, t, X);
+  // Boundary events are analytic: show them once their time has come.
+  const double t_last = t.empty() ? 0.0 : t.back();
+  std::vector<Event> reached;
+  for (const Event& e : now)
+    if (e.t <= t_last) reached.push_back(e);
+  const std::size_t before = events_.size();
+  bool changed = reached.size() != before;
+  events_ = reached;
+  if (!changed) return;
+  list_->clear();
+  const auto units = this->units();
+  for (const Event& e : events_) {
+    QString s =
+        QStringLiteral("t = %1   %2").arg(QString::number(e.t, 'f', 4), QString::fromStdString(e.label));
+    if (units)
+      s += QStringLiteral("   (%1)").arg(
+          QString::fromStdString(format_si(units->to_si(Quantity::Time, e.t), Quantity::Time)));
+    list_->addItem(s);
+  }
+  for (std::size_t k = before; k < events_.size(); ++k)
+    emit eventReached(events_[k]);
+}
+
+bool LessonPanel::pauseAtEvents() const {
+  return pause_->isChecked();
+}
+void LessonPanel::setPauseAtEvents(bool on) {
+  pause_->setChecked(on);
+}
+
+std::optional<UnitScale> LessonPanel::units() const {
+  const QString name = material_->currentData().toString();
+  if (name.isEmpty()) return std::nullopt;
+  return UnitScale(material(name.toStdString()), d_mm_->value() * 1e-3);
+}
+
+void LessonPanel::setUnits(const std::string& name, double d) {
+  const int idx = material_->findData(QString::fromStdString(name));
+  material_->setCurrentIndex(idx < 0 ? 0 : idx);
+  d_mm_->setValue(d * 1e3);
+  update_units_text();
+}
+
+void LessonPanel::update_units_text() {
+  const auto u = units();
+  apply_kappa_->setEnabled(u.has_value());
+  if (!u) {
+    units_text_->setText(tr("Lengths in d, time in d/c1, speeds over c1, stresses in λ + 2μ."));
+    return;
+  }
+  const MaterialData& m = material(material_->currentData().toString().toStdString());
+  auto si = [&](Quantity q) { return QString::fromStdString(format_si(u->factor(q), q)); };
+  units_text_->setText(tr("c1 = %1 m/s, c2 = %2 m/s, ρ = %3 kg/m³ (κ = %4; the scene's κ = %5)\n"
+                          "1 d = %6 · 1 d/c1 = %7 · λ + 2μ = %8\nSource: %9")
+                           .arg(m.c1)
+                           .arg(m.c2)
+                           .arg(m.rho)
+                           .arg(QString::number(m.kappa(), 'g', 4))
+                           .arg(QString::number(scene_.material.kappa, 'g', 4))
+                           .arg(si(Quantity::Length), si(Quantity::Time), si(Quantity::Stress),
+                                QString::fromStdString(m.source)));
+}
+
+} // namespace indentlab::gui
