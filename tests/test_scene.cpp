@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -213,15 +214,21 @@ TEST(SceneJson, FileAndNameFromStem) {
 // Presets.
 
 TEST(ScenePresets, AllLoadAndValidate) {
-  const std::vector<std::string> expected = {"fig2",        "fig3", "fig4", "fig5",
-                                             "fig5_smooth", "fig6", "fig7"};
-  EXPECT_EQ(indentlab::preset_names(), expected);
+  const std::vector<std::string> paper = {"fig2",        "fig3", "fig4", "fig5",
+                                          "fig5_smooth", "fig6", "fig7"};
+  for (const auto& name : paper)
+    EXPECT_NE(std::find(indentlab::preset_names().begin(), indentlab::preset_names().end(), name),
+              indentlab::preset_names().end())
+        << name;
   for (const auto& name : indentlab::preset_names()) {
     SCOPED_TRACE(name);
     Scene s;
     ASSERT_NO_THROW(s = indentlab::scene_from_preset(name));
     EXPECT_EQ(s.name, name);
     EXPECT_NO_THROW(indentlab::validate(s));
+    // The paper's figures at the paper's resolution (docs/method.md section 4).
+    if (std::find(paper.begin(), paper.end(), name) == paper.end())
+      continue;
     EXPECT_DOUBLE_EQ(s.grid.courant, 0.5);
     EXPECT_DOUBLE_EQ(s.time.t_end, 1.0);
     EXPECT_DOUBLE_EQ(s.grid.depth, 2.0);
@@ -553,13 +560,6 @@ TEST(SceneValidate, Errors) {
        },
        "motion.points[2]",
        {"[0.6, 0.02]", "increase"}},
-      {"table p decreasing",
-       [](Scene& s) {
-         s.motion.kind = indentlab::MotionKind::Table;
-         s.motion.points = {{0, 0}, {0.5, 0.02}, {2, 0.01}};
-       },
-       "motion.points[2]",
-       {"[2, 0.01]", "decrease"}},
       {"table ends early",
        [](Scene& s) {
          s.motion.kind = indentlab::MotionKind::Table;
@@ -683,6 +683,19 @@ TEST(SceneValidate, ProfileAndTableAccepted) {
   s.motion.kind = indentlab::MotionKind::Table;
   s.motion.points = {{0, 0}, {0.5, 0.01}, {1.0, 0.01}};
   EXPECT_NO_THROW(indentlab::validate(s));
+  // A motion table may go down (receding contact): load and unload.
+  s.motion.points = {{0, 0}, {0.5, 0.02}, {1.0, 0.0}};
+  EXPECT_NO_THROW(indentlab::validate(s));
+}
+
+// The domain check takes the largest penetration of a load-unload table, not p(t_end).
+TEST(SceneValidate, UnloadingTableDomainUsesLargestPenetration) {
+  Scene s = valid_scene();
+  s.motion.kind = indentlab::MotionKind::Table;
+  s.motion.points = {{0, 0}, {0.5, 0.15}, {1.0, 0.0}}; // X0 = 1.5 at t = 0.5, 0 at t_end
+  s.grid.width = 2.0;                                   // 1.5 + layer 0.6 + 4 cells > 2
+  expect_input_error([&] { indentlab::validate(s); }, "grid.width", {"x = 1.4999", "max p(t)"},
+                     "unloading table outgrows the domain");
 }
 
 TEST(SceneValidate, Warnings) {

@@ -62,7 +62,10 @@ Punch::Punch(const Scene& s)
     : shape_(s.punch.shape), kind_(s.motion.kind), tan_theta_(s.punch.tan_theta),
       b_(s.punch.b), k_(s.punch.k), n_(s.punch.n), V_(s.motion.V), a_(s.motion.a) {
   if (shape_ == PunchShape::Profile) profile_table_ = MonotoneCubic(s.punch.points);
-  if (kind_ == MotionKind::Table) motion_table_ = MonotoneCubic(s.motion.points);
+  if (kind_ == MotionKind::Table) {
+    motion_table_ = MonotoneCubic(s.motion.points);
+    motion_points_ = s.motion.points;
+  }
 }
 
 double Punch::profile(double x) const {
@@ -85,8 +88,17 @@ double Punch::penetration(double t) const {
   return 0.0;
 }
 
-double Punch::geometric_edge(double t) const {
-  const double p = penetration(t);
+double Punch::geometric_edge(double t) const { return edge_at(penetration(t)); }
+
+double Punch::max_geometric_edge(double t_end) const {
+  double p = penetration(t_end);
+  if (kind_ == MotionKind::Table)
+    for (const auto& [t, pt] : motion_points_)
+      if (t <= t_end) p = std::max(p, pt);
+  return edge_at(p);
+}
+
+double Punch::edge_at(double p) const {
   if (p <= 0.0) return 0.0;
   switch (shape_) {
   case PunchShape::Wedge: return p / tan_theta_;

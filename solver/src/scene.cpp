@@ -559,10 +559,12 @@ std::string pair_text(const std::pair<double, double>& p) {
   return "[" + fmt(p.first) + ", " + fmt(p.second) + "]";
 }
 
-/// A monotone table starting at (0, 0): abscissa strictly increasing, value
-/// non-decreasing. xs/ys name the columns in messages ("x", "h").
+/// A table starting at (0, 0): abscissa strictly increasing, value
+/// non-decreasing when `monotone` (a profile; a motion table may go down as
+/// well as up: receding contact, docs/impact.md). xs/ys name the columns in
+/// messages ("x", "h"). The interpolant is C1 either way (punch.hpp).
 void check_table(const std::string& key, const PointTable& t, const char* xs, const char* ys,
-                 const char* what) {
+                 const char* what, bool monotone = true) {
   if (t.size() < 2)
     throw InputError(key, key + " has " + std::to_string(t.size()) + " points: " + what +
                               " needs at least 2 points [" + xs + ", " + ys + "]");
@@ -574,7 +576,7 @@ void check_table(const std::string& key, const PointTable& t, const char* xs, co
     if (!(t[i].first > t[i - 1].first))
       throw InputError(k, k + " = " + pair_text(t[i]) + ": " + xs + " must increase strictly (" +
                               xs + " = " + fmt(t[i - 1].first) + " before it)");
-    if (t[i].second < t[i - 1].second)
+    if (monotone && t[i].second < t[i - 1].second)
       throw InputError(k, k + " = " + pair_text(t[i]) + ": " + ys + " must not decrease (" + ys +
                               " = " + fmt(t[i - 1].second) + " before it)");
   }
@@ -864,7 +866,7 @@ std::vector<std::string> validate(const Scene& s) {
     check_range("motion.a", s.motion.a, 0.0, true, 100.0, false);
     break;
   case MotionKind::Table:
-    check_table("motion.points", s.motion.points, "t", "p", "a motion table");
+    check_table("motion.points", s.motion.points, "t", "p", "a motion table", false);
     if (s.motion.points.back().first < s.time.t_end)
       throw InputError("motion.points", "the table ends at t=" + fmt(s.motion.points.back().first) +
                                             " before time.t_end=" + fmt(s.time.t_end) +
@@ -1005,14 +1007,14 @@ std::vector<std::string> validate(const Scene& s) {
   // The contact region must stay inside the computed domain (clear of the
   // damping layer): the edge can grow up to the geometric X0(t_end).
   {
-    const double x0 = Punch(s).geometric_edge(s.time.t_end);
+    const double x0 = Punch(s).max_geometric_edge(s.time.t_end);
     const double layer =
         s.boundary.far == FarBoundary::Absorbing ? s.boundary.layer_cells * s.grid.dx : 0.0;
     const double room = s.grid.width - layer - 4.0 * s.grid.dx;
     if (!(x0 <= room))
       throw InputError("grid.width",
                        "grid.width = " + fmt(s.grid.width) + ": the punch's contact region reaches x = " +
-                           fmt(x0) + " (where h(x) = p(time.t_end)); the domain must extend beyond it " +
+                           fmt(x0) + " (where h(x) = max p(t), t <= time.t_end); the domain must extend beyond it " +
                            "by the damping layer and 4 cells, i.e. grid.width > " +
                            fmt(x0 + layer + 4.0 * s.grid.dx));
   }

@@ -531,7 +531,9 @@ private:
   }
 
   // Contact-edge iteration of section 3.4, started from the previous edge:
-  // (b) fails just outside -> move out; (a) fails at the edge -> move in.
+  // (b) fails just outside -> move out; (a) fails at the edge -> move in,
+  // down to no contact at all (i0 = -1) when the punch withdraws (receding
+  // contact, docs/impact.md).
   void contact_paper(double t_new) {
     const double p = punch.penetration(t_new);
     const bool adhesive = scene.contact == ContactKind::Adhesive;
@@ -562,7 +564,7 @@ private:
       tried[static_cast<size_t>(i0 + 1)] = 1;
       const int out = i0 + 1;
       const bool b_fails = out < ia - 1 && vo[at(out, 0)] < p - profile[out];
-      const bool a_fails = i0 > 0 && paper_stress(i0) > 0.0;
+      const bool a_fails = i0 >= 0 && paper_stress(i0) > 0.0;
       if (b_fails && !tried[static_cast<size_t>(out + 1)]) {
         moved_out_from = i0;
         ++i0;

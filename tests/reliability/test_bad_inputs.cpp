@@ -173,8 +173,8 @@ std::vector<Case> bad_inputs() {
   set("motion_empty", {"motion.kind=table", "motion.points=[]"}, {"motion.points", "0 points"});
   set("motion_t_not_increasing", {"motion.kind=table", "motion.points=[[0,0],[1,0.1],[0.5,0.2],[2,0.3]]"},
       {"motion.points[2]", "increase strictly"});
-  set("motion_p_decreasing", {"motion.kind=table", "motion.points=[[0,0],[0.5,0.1],[2,0.05]]"},
-      {"motion.points[2]", "must not decrease"});
+  set("motion_p_table_not_starting_at_zero", {"motion.kind=table", "motion.points=[[0,0.01],[0.5,0.1],[2,0.05]]"},
+      {"motion.points[0]", "must start at [0, 0]"});
   set("motion_ends_before_t_end", {"motion.kind=table", "motion.points=[[0,0],[0.5,0.1]]"},
       {"motion.points", "before time.t_end"});
 

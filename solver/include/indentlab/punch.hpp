@@ -36,12 +36,19 @@ public:
   double face(double x, double t) const { return penetration(t) - profile(x); }
   /// Geometric first guess of the contact edge, X0: h(X0) = p(t).
   double geometric_edge(double t) const;
+  /// X0 for a given penetration p (d): h(X0) = p; 0 for p <= 0.
+  double edge_at(double p) const;
+  /// Largest X0 over 0 <= t <= t_end (a table may go down as well as up;
+  /// the monotone cubic is monotone between its points, so the largest p is
+  /// at a point or at t_end).
+  double max_geometric_edge(double t_end) const;
 
 private:
   PunchShape shape_;
   MotionKind kind_;
   double tan_theta_, b_, k_, n_, V_, a_;
   MonotoneCubic profile_table_, motion_table_;
+  PointTable motion_points_;
 };
 
 } // namespace indentlab

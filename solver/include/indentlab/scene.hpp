@@ -45,7 +45,7 @@ struct MotionSpec {
   MotionKind kind = MotionKind::Velocity;
   double V = 0.0273861; ///< p = V t (V/c1)
   double a = 0.08;      ///< p = a t^2 / 2 (a d / c1^2)
-  PointTable points;    ///< table (t, p), p non-decreasing, first t = 0, p(0) = 0
+  PointTable points;    ///< table (t, p), t increasing, first t = 0, p(0) = 0; p may go down
 };
 
 struct GridSpec {
