@@ -11,6 +11,7 @@ add_library(indentlab_solver STATIC
   src/diagnostics.cpp
   src/fields.cpp
   src/files.cpp
+  src/impact.cpp
   src/output.cpp
   src/punch.cpp
   src/receivers.cpp

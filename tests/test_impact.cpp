@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "indentlab/error.hpp"
+#include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
 
 using namespace indentlab;
@@ -130,4 +131,161 @@ TEST(Unload, FreeStressFreeSurfaceBehindOutgoingWaves) {
     v_end.push_back(v2);
   }
   EXPECT_NEAR(v_end[1], v_end[0], 0.05 * v_end[0]);
+}
+
+namespace {
+
+// A cylinder (parabola h = b x^2) striking at V0 (docs/method.md section 6.2).
+Scene impact_scene(SurfaceScheme scheme, ContactKind contact, double dx, double t_end, double M = 0.5,
+                   double V0 = 0.1, double F = 0.0) {
+  Scene s;
+  s.punch.shape = PunchShape::Parabola;
+  s.punch.b = 0.25;
+  s.motion.kind = MotionKind::Impact;
+  s.motion.mass = M;
+  s.motion.V0 = V0;
+  s.motion.force = F;
+  s.scheme.surface = scheme;
+  s.contact = contact;
+  s.grid.dx = dx;
+  s.grid.width = s.grid.depth = 2.2;
+  s.time.t_end = t_end;
+  s.scheme.threads = 1;
+  s.boundary.layer_cells = static_cast<int>(std::lround(0.4 / dx)); // a layer 0.4 d thick
+  return s;
+}
+
+} // namespace
+
+// Momentum (docs/method.md section 6.2): with p^{n+1} = 2p^n - p^{n-1} +
+// dt^2 (F - P^n)/M, sum P^n dt = M (V0 - V_end) + F t_end to round-off, for
+// both closures and both contacts, with and without a force, through
+// contact and (without the force) separation. The loads summed
+// are the series the user sees: each P refers to stress_time(); those before
+// t_end are the ones the punch has received.
+TEST(Impact, MomentumBalanceExact) {
+  for (auto scheme : {SurfaceScheme::Sbp, SurfaceScheme::Paper})
+    for (auto contact : {ContactKind::Smooth, ContactKind::Adhesive})
+      for (double F : {0.0, 0.004}) {
+        SCOPED_TRACE(std::string(to_string(scheme)) + " " + to_string(contact) + " F " + std::to_string(F));
+        const double M = 0.05, V0 = 0.1;
+        Simulation sim(impact_scene(scheme, contact, 0.04, 1.5, M, V0, F));
+        double impulse = 0, P_max = 0;
+        bool separated = false;
+        while (!sim.finished()) {
+          sim.step();
+          P_max = std::max(P_max, sim.load());
+          if (sim.stress_time() < sim.scene().time.t_end - 0.5 * sim.dt()) impulse += sim.load() * sim.dt();
+          if (P_max > 0 && sim.load() == 0.0) separated = true;
+        }
+        const double t_end = sim.time();
+        const double expected = M * (V0 - sim.punch_velocity()) + F * t_end;
+        EXPECT_NEAR(impulse, expected, 1e-13 * M * V0);
+        EXPECT_NEAR(sim.punch_impulse(), expected, 1e-13 * M * V0);
+        EXPECT_TRUE(separated || F > 0.0);
+        EXPECT_GT(expected, 0.5 * M * V0); // the load did reverse the punch's motion
+      }
+}
+
+// Energy (docs/impact.md): the punch's kinetic energy plus the discrete
+// energy of the SBP closure plus what the damping layer absorbed plus what
+// the nodal constraint took at pickups equals M V0^2/2 plus the work of the
+// force, to round-off, at every step, through contact, separation, and waves
+// entering the damping layer. The contact loss is >= 0 for smooth contact
+// and falls under refinement (first order: measured 1.17 % of M V0^2/2 at
+// d/50, 0.59 % at d/100 for this case by t = 0.5).
+TEST(Impact, EnergyBalanceRoundOff) {
+  for (auto contact : {ContactKind::Smooth, ContactKind::Adhesive})
+    for (double F : {0.0, 0.004}) {
+      SCOPED_TRACE(std::string(to_string(contact)) + " F " + std::to_string(F));
+      Scene s = impact_scene(SurfaceScheme::Sbp, contact, 0.04, 3.0, 0.05, 0.1, F);
+      s.grid.width = s.grid.depth = 1.8; // waves enter the layer from t = 0.6
+      Simulation sim(s);
+      double worst = 0;
+      while (!sim.finished()) {
+        sim.step();
+        if (sim.step_index() % 5 != 0) continue;
+        const auto b = sim.energy_budget();
+        ASSERT_TRUE(b.available);
+        const double in = b.initial_kinetic + b.force_work;
+        worst =
+            std::max(worst, std::abs(b.elastic + b.absorbed + b.contact_loss + b.punch_kinetic - in) / in);
+        if (contact == ContactKind::Smooth) {
+          EXPECT_GE(b.contact_loss, 0.0);
+        }
+      }
+      const auto b = sim.energy_budget();
+      EXPECT_LT(worst, 1e-12);
+      EXPECT_GT(b.absorbed, 0.1 * b.initial_kinetic); // the layer did take energy
+    }
+  std::vector<double> loss;
+  for (double dx : {0.02, 0.01}) {
+    Scene s = impact_scene(SurfaceScheme::Sbp, ContactKind::Smooth, dx, 0.5);
+    s.boundary.far = FarBoundary::Fixed;
+    Simulation sim(s);
+    while (!sim.finished())
+      sim.step();
+    const auto b = sim.energy_budget();
+    loss.push_back(b.contact_loss / b.initial_kinetic);
+  }
+  EXPECT_LT(loss[1], 0.6 * loss[0]);
+  EXPECT_LT(loss[1], 0.01);
+}
+
+// Supersonic stage of the cylinder impact (docs/method.md section 6.2): while
+// dX0/dt >= c1 no wave can leave the contact region, the contact edge is the
+// geometric one X0 = sqrt(p/b), and the stage ends at t* = V0/(4 b c1^2)
+// (p ~ V0 t: a heavy punch, M = 10, slows down by 0.2 % by then). At two
+// grids: the grid edge is the last node inside X0, the sub-grid edge is X0
+// to 0.15 h (measured 0.086 h at both), and the surface outside is at rest to 5e-5 p up to 0.7 t*.
+// Measured: the stage ends at t* to 1e-5 at both grids.
+TEST(Impact, SupersonicStageOfTheCylinder) {
+  const double b = 0.25, V0 = 0.1, t_star = V0 / (4 * b);
+  for (double dx : {0.01, 0.005}) {
+    SCOPED_TRACE(dx);
+    Scene s = impact_scene(SurfaceScheme::Sbp, ContactKind::Smooth, dx, 0.15, 10.0, V0);
+    s.grid.width = s.grid.depth = 1.0;
+    s.boundary.far = FarBoundary::Fixed;
+    Simulation sim(s);
+    double t_end_stage = -1, sub_err = 0, v_out = 0;
+    while (!sim.finished()) {
+      sim.step();
+      const double p = sim.penetration(), X0 = std::sqrt(p / b);
+      const double dX0 = sim.punch_velocity() / (2 * std::sqrt(b * p));
+      if (dX0 >= 1.0) {
+        EXPECT_LE(sim.edge_grid(), X0 + 1e-12);
+        EXPECT_GT(sim.edge_grid(), X0 - dx);
+        if (sim.step_index() > 3) sub_err = std::max(sub_err, std::abs(sim.edge_subgrid() - X0));
+      } else if (t_end_stage < 0) {
+        t_end_stage = sim.time();
+      }
+      if (sim.time() <= 0.7 * t_star)
+        for (int i = sim.edge_index() + 2; i < sim.nx(); ++i)
+          v_out = std::max(v_out, std::abs(sim.surface().v[i]) / p);
+    }
+    std::printf(
+        "dx %g: stage ends at t = %.5f (t* = %.5f), max |X_sub - X0| = %.2e h, surface outside %.2e p\n", dx,
+        t_end_stage, t_star, sub_err / dx, v_out);
+    EXPECT_NEAR(t_end_stage, t_star, 0.01 * t_star + sim.dt());
+    EXPECT_LT(sub_err, 0.15 * dx);
+    EXPECT_LT(v_out, 5e-5);
+  }
+}
+
+// Rebound: the punch stops, comes back and leaves the surface with a speed
+// below V0 (restitution < 1: the rest has left as waves). Without a force the
+// summary's radiated fraction is 1 - e^2, and it agrees with the energy left
+// in the solid and the layer plus the contact loss.
+TEST(Impact, ReboundWithRestitutionBelowOne) {
+  Scene s = impact_scene(SurfaceScheme::Sbp, ContactKind::Smooth, 0.04, 1.5, 0.05, 0.1);
+  RunOptions opt;
+  const RunSummary r = run_scene(s, opt);
+  ASSERT_TRUE(r.contact_time.has_value());
+  ASSERT_TRUE(r.restitution.has_value());
+  EXPECT_GT(*r.restitution, 0.0);
+  EXPECT_LT(*r.restitution, 1.0);
+  EXPECT_NEAR(*r.energy_radiated_fraction, 1.0 - *r.restitution * *r.restitution, 1e-12);
+  EXPECT_LT(std::abs(*r.energy_balance_error), 1e-12);
+  EXPECT_GT(r.max_load, 0.0);
+  EXPECT_GT(r.max_penetration, 0.0);
 }

@@ -155,7 +155,7 @@ TEST(SceneJson, EveryKeyIsSerialised) {
                         "boundary", "output", "units", "receivers", "name", "lesson"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["punch"].size(), 6u);
-  EXPECT_EQ(j["motion"].size(), 4u);
+  EXPECT_EQ(j["motion"].size(), 7u);
   EXPECT_EQ(j["grid"].size(), 4u);
   EXPECT_EQ(j["scheme"].size(), 4u);
   EXPECT_EQ(j["boundary"].size(), 2u);
@@ -549,6 +549,27 @@ TEST(SceneValidate, Errors) {
        },
        "motion.a",
        {"200", "(0, 100]"}},
+      {"impact mass 0",
+       [](Scene& s) {
+         s.motion.kind = indentlab::MotionKind::Impact;
+         s.motion.mass = 0.0;
+       },
+       "motion.mass",
+       {"motion.mass = 0", "(0, 1e+06]"}},
+      {"impact V0 above c1",
+       [](Scene& s) {
+         s.motion.kind = indentlab::MotionKind::Impact;
+         s.motion.V0 = 1.5;
+       },
+       "motion.V0",
+       {"motion.V0 = 1.5", "(0, 1]"}},
+      {"impact force negative",
+       [](Scene& s) {
+         s.motion.kind = indentlab::MotionKind::Impact;
+         s.motion.force = -1.0;
+       },
+       "motion.force",
+       {"motion.force = -1", "[0, 10000]"}},
       {"table empty",
        [](Scene& s) { s.motion.kind = indentlab::MotionKind::Table; },
        "motion.points",

@@ -256,7 +256,12 @@ Hid make(hid_t id, Hid::Closer closer, const std::string& path, const std::strin
   return Hid(id, closer);
 }
 
-constexpr const char* series_names[5] = {"t", "X", "X_subgrid", "P", "p"};
+// p_dot: the punch's velocity over the last step; t_P: the time the load
+// refers to (the SBP closure's nodal reaction is the force of the step
+// ending at t, i.e. at t - dt: docs/impact.md).
+constexpr int kSeries = 7;
+constexpr const char* series_names[kSeries] = {"t", "X", "X_subgrid", "P", "p", "p_dot", "t_P"};
+constexpr int kSeriesRequired = 5; // files written before p_dot and t_P existed lack them
 constexpr const char* surface_names[3] = {"sigma_yy", "v", "u"};
 
 // ---------------------------------------------------------------------------
@@ -687,7 +692,7 @@ struct RunWriter::Impl {
 
   // Declared after `file` so that they are destroyed (closed) before it.
   Hid file;
-  Hid series[5];  ///< t, X, X_subgrid, P, p
+  Hid series[kSeries]; ///< t, X, X_subgrid, P, p, p_dot, t_P
   Hid surface[3]; ///< sigma_yy, v, u
   Hid snap_t;
   std::vector<std::string> field_names;
@@ -742,7 +747,7 @@ struct RunWriter::Impl {
       write_vector(grid.get(), "y", y, pp);
     }
     Hid sg = make_group(root, "series", pp, true);
-    for (int i = 0; i < 5; ++i)
+    for (int i = 0; i < kSeries; ++i)
       series[i] = make_extendible(sg.get(), series_names[i], ieee_f64(), {}, 1024, false, pp);
     Hid su = make_group(root, "surface", pp, true);
     const hsize_t rows = std::max<hsize_t>(1, 8192 / std::max<hsize_t>(nx, 1));
@@ -930,7 +935,7 @@ RunWriter::~RunWriter() {
 
 void RunWriter::append_step(double t, double X, double X_subgrid, double P, double p,
                             const std::vector<double>& sigma_yy, const std::vector<double>& v,
-                            const std::vector<double>& u) {
+                            const std::vector<double>& u, double p_dot, double t_P) {
   H5Scope scope;
   Impl& m = *impl_;
   m.require_open("append_step");
@@ -939,14 +944,14 @@ void RunWriter::append_step(double t, double X, double X_subgrid, double P, doub
     if (surf[i]->size() != m.nx)
       throw IoError("'" + m.partial + "': append_step: " + surface_names[i] + " has " +
                     std::to_string(surf[i]->size()) + " values, expected nx = " + std::to_string(m.nx));
-  m.reserve(8 * (3 * m.nx + 5));
+  m.reserve(8 * (3 * m.nx + kSeries));
   m.guarded([&] {
     // Surface first and t last: a reader truncates to the shortest series.
     for (int i = 0; i < 3; ++i)
       append_row(m.surface[i].get(), {m.nx}, m.n_steps, native_double(), surf[i]->data(), m.partial,
                  std::string("surface/") + surface_names[i]);
-    const double vals[5] = {t, X, X_subgrid, P, p};
-    for (int i = 4; i >= 0; --i)
+    const double vals[kSeries] = {t, X, X_subgrid, P, p, p_dot, std::isnan(t_P) ? t : t_P};
+    for (int i = kSeries - 1; i >= 0; --i)
       append_row(m.series[i].get(), {}, m.n_steps, native_double(), &vals[i], m.partial,
                  std::string("series/") + series_names[i]);
   });
@@ -1187,11 +1192,13 @@ RunFile read_run_file(const std::string& path) {
   r.nx = static_cast<int>(r.x.size());
   const std::size_t nx = r.x.size();
 
-  std::vector<double>* series[5] = {&r.t, &r.X, &r.X_subgrid, &r.P, &r.p};
+  std::vector<double>* series[kSeries] = {&r.t, &r.X, &r.X_subgrid, &r.P, &r.p, &r.p_dot, &r.t_P};
   std::vector<double>* surface[3] = {&r.sigma_yy, &r.v, &r.u};
   std::size_t n = std::numeric_limits<std::size_t>::max();
-  for (int i = 0; i < 5; ++i) {
-    *series[i] = read_doubles_1d(f, std::string("series/") + series_names[i], path);
+  for (int i = 0; i < kSeries; ++i) {
+    const std::string name = std::string("series/") + series_names[i];
+    if (i >= kSeriesRequired && !link_exists(f, name, path)) continue;
+    *series[i] = read_doubles_1d(f, name, path);
     n = std::min(n, series[i]->size());
   }
   for (int i = 0; i < 3; ++i) {
@@ -1204,8 +1211,9 @@ RunFile read_run_file(const std::string& path) {
     n = std::min(n, static_cast<std::size_t>(dims[0]));
   }
   // A run interrupted inside append_step may leave series one row apart.
-  for (auto* s : series)
-    s->resize(n);
+  for (int i = 0; i < kSeries; ++i)
+    if (i < kSeriesRequired || !series[i]->empty())
+      series[i]->resize(n);
   for (auto* s : surface)
     s->resize(n * nx);
 

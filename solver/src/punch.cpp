@@ -84,6 +84,7 @@ double Punch::penetration(double t) const {
   case MotionKind::Velocity: return V_ * t;
   case MotionKind::Acceleration: return 0.5 * a_ * t * t;
   case MotionKind::Table: return motion_table_(t);
+  case MotionKind::Impact: return 0.0; // a state of the run (Simulation::penetration)
   }
   return 0.0;
 }

@@ -107,6 +107,15 @@ nlohmann::json summary_to_json(const RunSummary& s) {
   nlohmann::json ev = nlohmann::json::array();
   for (const Event& e : s.events) ev.push_back({{"kind", to_string(e.kind)}, {"t", e.t}, {"label", e.label}});
   j["events"] = ev;
+  j["max_load"] = s.max_load;
+  j["max_penetration"] = s.max_penetration;
+  j["contact_time"] = optional_json(s.contact_time);
+  j["rebound_speed"] = optional_json(s.rebound_speed);
+  j["restitution"] = optional_json(s.restitution);
+  j["energy_radiated_fraction"] = optional_json(s.energy_radiated_fraction);
+  j["energy_balance_error"] = optional_json(s.energy_balance_error);
+  j["energy_contact_loss"] = optional_json(s.energy_contact_loss);
+  j["energy_absorbed"] = optional_json(s.energy_absorbed);
   return j;
 }
 
@@ -121,6 +130,7 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path)
     else
       for (const auto& name : s.output.fields) snapshot_fields_.push_back(field_from_string(name));
   }
+  load_lag_ = s.scheme.surface == SurfaceScheme::Sbp ? sim.dt() : 0.0;
   if (output_path.empty()) return;
   std::vector<std::pair<std::string, double>> flat;
   flatten(scene_to_json(s), "", flat);
@@ -152,6 +162,7 @@ void RunRecorder::record(const Simulation& sim) {
   P_.push_back(sim.load());
   p_.push_back(sim.penetration());
   receivers_.record(sim);
+  V_.push_back(sim.punch_velocity());
   if (!writer_) return;
   if (receivers_.count() > 0) {
     std::vector<std::vector<double>> values;
@@ -162,7 +173,7 @@ void RunRecorder::record(const Simulation& sim) {
   if (n % sim.scene().output.surface_every == 0 || sim.finished()) {
     const auto& surf = sim.surface();
     writer_->append_step(sim.time(), sim.edge_grid(), sim.edge_subgrid(), sim.load(), sim.penetration(),
-                         surf.sigma_yy, surf.v, surf.u);
+                         surf.sigma_yy, surf.v, surf.u, sim.punch_velocity(), sim.stress_time());
   }
   if (snapshot_every_ > 0 && n % snapshot_every_ == 0) {
     std::vector<std::vector<float>> data(snapshot_fields_.size());
@@ -177,6 +188,39 @@ void RunRecorder::record(const Simulation& sim) {
   if (now - last_flush_ > 2.0) {
     writer_->flush(n);
     last_flush_ = now;
+  }
+}
+
+// Receding contact and impact figures (docs/impact.md).
+void RunRecorder::impact_summary(const Simulation& sim, RunSummary& r) const {
+  const Scene& s = sim.scene();
+  for (size_t k = 0; k < P_.size(); ++k) {
+    r.max_load = std::max(r.max_load, P_[k]);
+    r.max_penetration = std::max(r.max_penetration, p_[k]);
+  }
+  // Contact ends at the first load of zero after a positive one.
+  std::optional<size_t> sep;
+  bool touched = false;
+  for (size_t k = 0; k < P_.size() && !sep; ++k) {
+    if (P_[k] > 0.0) touched = true;
+    else if (touched) sep = k;
+  }
+  if (sep) r.contact_time = t_[*sep] - load_lag_;
+  if (s.motion.kind != MotionKind::Impact) return;
+  const double M = s.motion.mass, V0 = s.motion.V0, F = s.motion.force;
+  if (sep) {
+    const double V = V_[*sep];
+    r.rebound_speed = -V;
+    r.restitution = -V / V0;
+    const double put_in = 0.5 * M * V0 * V0 + F * p_[*sep];
+    r.energy_radiated_fraction = 1.0 - 0.5 * M * V * V / put_in;
+  }
+  const Simulation::EnergyBudget b = sim.energy_budget();
+  if (b.available) {
+    const double put_in = b.initial_kinetic + b.force_work;
+    r.energy_balance_error = (b.elastic + b.absorbed + b.contact_loss + b.punch_kinetic - put_in) / put_in;
+    r.energy_contact_loss = b.contact_loss / put_in;
+    r.energy_absorbed = b.absorbed / put_in;
   }
 }
 
@@ -220,6 +264,7 @@ RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) cons
   r.arrivals = receivers_.arrivals();
   for (const Event& e : run_events(s, t_, X_))
     if (e.t <= sim.time()) r.events.push_back(e);
+  impact_summary(sim, r);
   return r;
 }
 

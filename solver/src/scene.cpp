@@ -44,7 +44,7 @@ const std::vector<std::string>& section_keys(const std::string& section) {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> table = {
       {"material", {"kappa"}},
       {"punch", {"shape", "tan_theta", "b", "points", "k", "n"}},
-      {"motion", {"kind", "V", "a", "points"}},
+      {"motion", {"kind", "V", "a", "points", "mass", "V0", "force"}},
       {"grid", {"dx", "courant", "width", "depth"}},
       {"time", {"t_end"}},
       {"scheme", {"surface", "precision", "threads", "active_region"}},
@@ -82,7 +82,8 @@ constexpr EnumName<PunchShape> kShapes[] = {{PunchShape::Wedge, "wedge"},
                                             {PunchShape::Power, "power"}};
 constexpr EnumName<MotionKind> kMotions[] = {{MotionKind::Velocity, "velocity"},
                                              {MotionKind::Acceleration, "acceleration"},
-                                             {MotionKind::Table, "table"}};
+                                             {MotionKind::Table, "table"},
+                                             {MotionKind::Impact, "impact"}};
 constexpr EnumName<ContactKind> kContacts[] = {{ContactKind::Smooth, "smooth"},
                                                {ContactKind::Adhesive, "adhesive"}};
 constexpr EnumName<SurfaceScheme> kSurfaces[] = {{SurfaceScheme::Sbp, "sbp"},
@@ -379,6 +380,9 @@ Scene parse_scene(const json& j) {
     m.read("V", s.motion.V);
     m.read("a", s.motion.a);
     m.read("points", s.motion.points);
+    m.read("mass", s.motion.mass);
+    m.read("V0", s.motion.V0);
+    m.read("force", s.motion.force);
   }
   if (auto it = j.find("contact"); it != j.end())
     read_enum(*it, "contact", kContacts, s.contact);
@@ -719,6 +723,9 @@ json scene_to_json(const Scene& s) {
   m["V"] = s.motion.V;
   m["a"] = s.motion.a;
   m["points"] = table(s.motion.points);
+  m["mass"] = s.motion.mass;
+  m["V0"] = s.motion.V0;
+  m["force"] = s.motion.force;
 
   j["contact"] = to_string(s.contact);
 
@@ -825,6 +832,9 @@ std::vector<std::string> validate(const Scene& s) {
   check_finite("motion.V", s.motion.V);
   check_finite("motion.a", s.motion.a);
   check_table_finite("motion.points", s.motion.points);
+  check_finite("motion.mass", s.motion.mass);
+  check_finite("motion.V0", s.motion.V0);
+  check_finite("motion.force", s.motion.force);
   check_finite("grid.dx", s.grid.dx);
   check_finite("grid.courant", s.grid.courant);
   check_finite("grid.width", s.grid.width);
@@ -871,6 +881,13 @@ std::vector<std::string> validate(const Scene& s) {
       throw InputError("motion.points", "the table ends at t=" + fmt(s.motion.points.back().first) +
                                             " before time.t_end=" + fmt(s.time.t_end) +
                                             "; extend the table or shorten time.t_end");
+    break;
+  case MotionKind::Impact:
+    // docs/impact.md: mass per unit length in rho d^2, V0 over c1 (strains of
+    // order V0: linear elasticity wants V0 well below 1), force in (lam+2mu) d.
+    check_range("motion.mass", s.motion.mass, 0.0, true, 1e6, false);
+    check_range("motion.V0", s.motion.V0, 0.0, true, 1.0, false);
+    check_range("motion.force", s.motion.force, 0.0, false, 1e4, false);
     break;
   }
 
@@ -1005,8 +1022,10 @@ std::vector<std::string> validate(const Scene& s) {
   }
 
   // The contact region must stay inside the computed domain (clear of the
-  // damping layer): the edge can grow up to the geometric X0(t_end).
-  {
+  // damping layer): the edge can grow up to the geometric X0(t_end). An
+  // impact's p(t) is not known in advance: the solver checks it as it goes
+  // (a RunError naming grid.width).
+  if (s.motion.kind != MotionKind::Impact) {
     const double x0 = Punch(s).max_geometric_edge(s.time.t_end);
     const double layer =
         s.boundary.far == FarBoundary::Absorbing ? s.boundary.layer_cells * s.grid.dx : 0.0;

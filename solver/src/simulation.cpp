@@ -21,6 +21,7 @@
 #include <omp.h>
 #endif
 
+#include "impact.hpp"
 #include "indentlab/error.hpp"
 #include "indentlab/punch.hpp"
 #include "indentlab/simulation.hpp"
@@ -86,8 +87,26 @@ struct Simulation::Impl {
   double updates = 0;
   int threads = 1;
   bool contact_enabled = true;
-
-  explicit Impl(const Scene& s) : scene(s), punch(s) {}
+  // Penetration at the current level, p^n (prescribed: p(t_n); impact: the
+  // punch's state), and at the level before.
+  double p_now = 0, p_before = 0;
+  // Impact (docs/impact.md): the punch's dynamics, and the energy budget of
+  // the SBP closure, half domain x >= 0 (the full domain is twice it):
+  // what the damping layer absorbed, what the contact took at node pickups,
+  // and the work of the punch's load on the solid, each summed over the steps.
+  bool impact = false;
+  detail::PunchDynamics dyn;
+  bool track_energy = false;
+  double absorbed = 0, contact_loss = 0, punch_work = 0;
+  explicit Impl(const Scene& s) : scene(s), punch(s) {
+    impact = s.motion.kind == MotionKind::Impact;
+    // The budget costs a pass over the damping layer a step: impacts only.
+    track_energy = impact && s.scheme.surface == SurfaceScheme::Sbp;
+    if (impact) {
+      dyn = detail::PunchDynamics(s.motion.mass, s.motion.V0, s.motion.force, s.dt());
+      p_before = dyn.p_prev(); // p^{-1} = -V0 dt
+    }
+  }
   virtual ~Impl() = default;
   virtual void advance() = 0;
   virtual void field(FieldKind kind, std::vector<float>& out) const = 0;
@@ -98,10 +117,10 @@ struct Simulation::Impl {
   virtual void apply(const std::vector<double>& u, const std::vector<double>& v,
                      std::vector<double>& Lu, std::vector<double>& Lv) = 0;
 
-  double face(int i, double t) const { return punch.penetration(t) - profile[i]; }
+  double face(int i) const { return p_now - profile[i]; }
 
   // Last node of the contiguous contact run from x = 0, and the sub-grid edge.
-  void update_edge(double t) {
+  void update_edge() {
     int e = -1;
     while (e + 1 < nx && in_contact[e + 1]) ++e;
     edge = e;
@@ -113,7 +132,7 @@ struct Simulation::Impl {
       edge_sub = e * h;
       return;
     }
-    auto gap = [&](int i) { return surface.v[i] - face(i, t); };
+    auto gap = [&](int i) { return surface.v[i] - face(i); };
     const double X = fit_edge((e + 1) * h, h, gap(e + 1), gap(e + 2), gap(e + 3));
     edge_sub = std::isfinite(X) ? std::clamp(X, e * h, (e + 1) * h) : e * h;
   }
@@ -125,14 +144,15 @@ struct Simulation::Impl {
     load = -h * sum;
   }
 
-  void grow_active_region(double t) {
+  // p_next: the penetration at t + dt, or an upper bound of it (impact).
+  void grow_active_region(double t, double p_next) {
     if (!scene.scheme.active_region) {
       ia = nx;
       ja = ny;
       return;
     }
     // Disturbances start where the punch touches (x <= X0(t)) and travel at c1 = 1.
-    front = std::max(front + dt, punch.geometric_edge(t + dt));
+    front = std::max(front + dt, punch.edge_at(p_next));
     ia = std::min(nx, static_cast<int>(std::ceil(front / h)) + kActiveMargin);
     ja = std::min(ny, static_cast<int>(std::ceil((t + dt) / h)) + kActiveMargin);
   }
@@ -163,6 +183,8 @@ public:
     for (int i = 0; i < nx; ++i) profile[i] = punch.profile(i * h);
     in_contact.assign(nx, 0);
     u_frozen.assign(nx, 0.0);
+    react_v.assign(nx, 0.0);
+    react_u.assign(nx, 0.0);
     setup_damping();
 #ifdef _OPENMP
     threads = s.scheme.threads > 0 ? s.scheme.threads : omp_get_max_threads();
@@ -170,24 +192,36 @@ public:
     threads = 1;
 #endif
     ia = ja = 0;
-    grow_active_region(-dt);
+    grow_active_region(-dt, 0.0);
     if (ia == 0) ia = std::min(nx, kActiveMargin);
     if (ja == 0) ja = std::min(ny, kActiveMargin);
   }
 
   void advance() override {
     const double t_new = (step + 1) * dt;
-    grow_active_region(step * dt);
-    fill_symmetry_ghosts();
     const bool sbp = scene.scheme.surface == SurfaceScheme::Sbp;
+    // Impact: free flight bounds p^{n+1} (the load only holds the punch back);
+    // the paper's closure takes the explicit centred step with P^n at t_n.
+    const double p_bound = impact ? dyn.predict() : punch.penetration(t_new);
+    if (impact) check_impact_domain(p_bound, t_new);
+    grow_active_region(step * dt, p_bound);
+    fill_symmetry_ghosts();
+    const bool track = track_energy && sbp;
+    if (track) save_old_levels();
     // SBP: the surface row is one more row of the same parallel sweep.
     advance_rows(sbp ? 0 : 1, ja);
+    double p_next = impact ? dyn.next(load) : p_bound; // the paper's closure: P^n = P(t_n)
     if (sbp) {
-      if (contact_enabled) contact_nodal(t_new);
+      if (contact_enabled) p_next = contact_nodal(p_bound);
       solves = 1;
     } else {
-      contact_paper(t_new);
+      contact_paper(p_next);
     }
+    if (track) account_energy(p_next);
+    // SBP: contact_nodal has set load to P^n, the reaction of this step.
+    if (impact) dyn.advance(p_next, load);
+    p_before = p_now;
+    p_now = p_next;
     std::swap(u, uo);
     std::swap(v, vo);
     ++step;
@@ -196,7 +230,7 @@ public:
       surface.v[i] = static_cast<double>(v[at(i, 0)]);
     }
     check_finite();
-    update_edge(t_new);
+    update_edge();
     update_load();
     updates += static_cast<double>(ia) * static_cast<double>(ja);
   }
@@ -318,6 +352,10 @@ private:
   int S = 0;
   std::vector<Real> u, v, uo, vo;
   std::vector<double> u_frozen;
+  // Impact and energy budget: candidate contact nodes, half-domain nodal
+  // reactions of this step, and the levels n-1 the sweep overwrites.
+  std::vector<double> cand_s, cand_c, react_v, react_u;
+  std::vector<double> old_surface_u, old_surface_v, old_layer;
   std::vector<double> damping_x, damping_y; // g dt / 2 per column / row
   std::vector<Real> keep_x, scale_x, keep_bottom, scale_bottom;
   int layer = 0, first_bottom_row = 0;
@@ -454,10 +492,29 @@ private:
   // Nodal contact (section 4): where the free update would put the surface
   // above the punch face, v0 = f and the reaction gives
   // sigma_yy = -(h/2)(f - v_free)/dt^2 <= 0; conditions (a) and (b) hold
-  // node by node. Adhesive contact also freezes u0 while the node is in contact.
-  void contact_nodal(double t_new) {
-    const double p = punch.penetration(t_new);
-    const double react = -0.5 * h / (dt * dt);
+  // node by node, whether the contact grows or recedes. Adhesive contact
+  // also freezes u0 while the node is in contact; a node whose reaction
+  // would be tensile is released (docs/impact.md).
+  // p_in: the prescribed p^{n+1}, or for an impact the free flight q_free:
+  // then the punch and the nodes are solved together (impact.hpp),
+  //   p^{n+1} = q_free - dt^2 P^n / M,  P^n = sum of the nodal reactions,
+  // and p^{n+1} is returned (the prescribed p otherwise).
+  double contact_nodal(double p_in) {
+    double p = p_in;
+    if (impact) {
+      cand_s.clear();
+      cand_c.clear();
+      for (int i = 0; i < ia; ++i) {
+        const double si = profile[i] + static_cast<double>(vo[at(i, 0)]);
+        if (si < p_in) {
+          cand_s.push_back(si);
+          cand_c.push_back(i == 0 ? 1.0 : 2.0);
+        }
+      }
+      p = detail::solve_coupled_contact(p_in, 0.5 * h * h / dyn.mass(), cand_s, cand_c);
+    }
+    const double inv_dt2 = 1.0 / (dt * dt);
+    const double react = -0.5 * h * inv_dt2;
     const bool adhesive = scene.contact == ContactKind::Adhesive;
     for (int i = 0; i < nx; ++i) {
       const size_t k0 = at(i, 0);
@@ -466,16 +523,100 @@ private:
       if (i < ia && v_free < f) {
         surface.sigma_yy[i] = react * (f - v_free);
         vo[k0] = static_cast<Real>(f);
+        double u_free = uo[k0];
         if (adhesive) {
           if (!in_contact[i]) u_frozen[i] = uo[k0];
           uo[k0] = static_cast<Real>(u_frozen[i]);
+        }
+        if (track_energy) {
+          // Half-domain nodal forces, mass m_i = h^2 w_i (w: 1/2 on row 0, 1/2 on column 0).
+          const double m = h * h * 0.5 * (i == 0 ? 0.5 : 1.0);
+          react_v[i] = m * (static_cast<double>(vo[k0]) - v_free) * inv_dt2;
+          react_u[i] = m * (static_cast<double>(uo[k0]) - u_free) * inv_dt2;
         }
         in_contact[i] = 1;
       } else {
         surface.sigma_yy[i] = 0.0;
         in_contact[i] = 0;
+        if (track_energy) react_v[i] = react_u[i] = 0.0;
       }
     }
+    if (!impact) return p;
+    update_load();
+    return dyn.next(load);
+  }
+
+  // The impacting punch's contact region must stay clear of the damping layer
+  // (validation cannot know p(t) in advance; free flight bounds it).
+  void check_impact_domain(double p_bound, double t_new) const {
+    const double layer_width = scene.boundary.far == FarBoundary::Absorbing ? scene.boundary.layer_cells * h : 0.0;
+    const double room = scene.grid.width - layer_width - 4.0 * h;
+    const double x0 = punch.edge_at(p_bound);
+    if (!(x0 <= room)) {
+      std::ostringstream os;
+      os << "grid.width = " << scene.grid.width << ": at t = " << t_new
+         << " the impacting punch's contact region can reach x = " << x0
+         << " (where h(x) = p), beyond the domain less the damping layer and 4 cells (x = " << room
+         << "); enlarge grid.width";
+      throw RunError(os.str());
+    }
+  }
+
+  // Energy budget of the SBP closure (docs/impact.md). The leapfrog energy
+  // E^{n+1/2} = 1/2 |(w^{n+1}-w^n)/dt|_M^2 + 1/2 a(w^{n+1}, w^n) changes by
+  // the work of the nodal forces R^n over (w^{n+1} - w^{n-1})/2, and the
+  // damping layer's force -M g (w^{n+1}-w^{n-1})/(2 dt) takes
+  // M gamma (w^{n+1}-w^{n-1})^2 / (2 dt^2), gamma = g dt/2. Needs w^{n-1} in
+  // the layer and on the surface row, which the sweep overwrites: saved here.
+  void save_old_levels() {
+    old_surface_u.resize(static_cast<size_t>(ia));
+    old_surface_v.resize(static_cast<size_t>(ia));
+    for (int i = 0; i < ia; ++i) {
+      old_surface_u[i] = uo[at(i, 0)];
+      old_surface_v[i] = vo[at(i, 0)];
+    }
+    old_layer.clear();
+    if (!damping_on) return;
+    for_layer_cells([&](int i, int j) {
+      old_layer.push_back(uo[at(i, j)]);
+      old_layer.push_back(vo[at(i, j)]);
+    });
+  }
+
+  // Cells of the active region inside the damping layer, in a fixed order.
+  template <typename Fn> void for_layer_cells(Fn&& fn) const {
+    const int i_layer = nx - layer;
+    for (int j = 0; j < ja; ++j)
+      for (int i = j >= first_bottom_row ? 0 : std::max(0, i_layer); i < ia; ++i) fn(i, j);
+  }
+
+  void account_energy(double p_next) {
+    const double inv_dt2 = 1.0 / (dt * dt);
+    if (damping_on) {
+      size_t k = 0;
+      double sum = 0;
+      for_layer_cells([&](int i, int j) {
+        const double g = damping_x[i] + (j >= first_bottom_row ? damping_y[j] : 0.0);
+        const double w = (j == 0 ? 0.5 : 1.0) * (i == 0 ? 0.5 : 1.0);
+        const double du = static_cast<double>(uo[at(i, j)]) - old_layer[k];
+        const double dv = static_cast<double>(vo[at(i, j)]) - old_layer[k + 1];
+        k += 2;
+        sum += w * g * (du * du + dv * dv);
+      });
+      absorbed += 0.5 * h * h * inv_dt2 * sum;
+    }
+    if (!contact_enabled) return;
+    // Work of the reactions on the solid, and of the punch's motion against them.
+    const double dp = p_next - p_before;
+    double on_solid = 0, by_punch = 0;
+    for (int i = 0; i < ia; ++i) {
+      if (!in_contact[i]) continue;
+      on_solid += 0.5 * (react_v[i] * (static_cast<double>(vo[at(i, 0)]) - old_surface_v[i]) +
+                         react_u[i] * (static_cast<double>(uo[at(i, 0)]) - old_surface_u[i]));
+      by_punch += 0.5 * react_v[i] * dp;
+    }
+    punch_work += by_punch;
+    contact_loss += by_punch - on_solid;
   }
 
   // The paper's closure (section 3.2) at the new level for a given edge i0,
@@ -534,8 +675,7 @@ private:
   // (b) fails just outside -> move out; (a) fails at the edge -> move in,
   // down to no contact at all (i0 = -1) when the punch withdraws (receding
   // contact, docs/impact.md).
-  void contact_paper(double t_new) {
-    const double p = punch.penetration(t_new);
+  void contact_paper(double p) {
     const bool adhesive = scene.contact == ContactKind::Adhesive;
     for (int i = 0; i < ia; ++i) {
       uo[at(i, 0)] = u[at(i, 0)];
@@ -647,7 +787,31 @@ double Simulation::edge_grid() const { return impl_->edge < 0 ? -1.0 : impl_->ed
 double Simulation::edge_subgrid() const { return impl_->edge_sub; }
 int Simulation::edge_index() const { return impl_->edge; }
 double Simulation::load() const { return impl_->load; }
-double Simulation::penetration() const { return impl_->punch.penetration(time()); }
+double Simulation::penetration() const { return impl_->p_now; }
+double Simulation::punch_velocity() const {
+  const auto& m = *impl_;
+  if (m.impact) return m.dyn.velocity();
+  return m.step > 0 ? (m.p_now - m.p_before) / m.dt : 0.0;
+}
+double Simulation::punch_impulse() const { return impl_->impact ? impl_->dyn.impulse() : 0.0; }
+Simulation::EnergyBudget Simulation::energy_budget() const {
+  const auto& m = *impl_;
+  EnergyBudget b;
+  b.available = m.track_energy;
+  if (!b.available) return b;
+  b.elastic = 2.0 * m.energy();
+  b.absorbed = 2.0 * m.absorbed;
+  b.contact_loss = 2.0 * m.contact_loss;
+  b.punch_work = 2.0 * m.punch_work;
+  if (m.impact) {
+    const double M = m.dyn.mass(), V = m.dyn.velocity(), V0 = m.scene.motion.V0;
+    b.initial_kinetic = 0.5 * M * V0 * V0;
+    b.punch_kinetic = 0.5 * M * V * V;
+    // F sum (p^{n+1} - p^{n-1})/2 telescopes to F (p^N + p^{N-1} - p^0 - p^{-1})/2.
+    b.force_work = m.dyn.force() * 0.5 * (m.dyn.p() + m.dyn.p_prev() + V0 * m.dt);
+  }
+  return b;
+}
 const SurfaceState& Simulation::surface() const { return impl_->surface; }
 double Simulation::stress_time() const {
   const bool lagged = impl_->scene.scheme.surface == SurfaceScheme::Sbp && impl_->step > 0;
@@ -655,7 +819,7 @@ double Simulation::stress_time() const {
 }
 std::vector<double> Simulation::punch_face() const {
   std::vector<double> f(impl_->nx);
-  for (int i = 0; i < impl_->nx; ++i) f[i] = impl_->face(i, time());
+  for (int i = 0; i < impl_->nx; ++i) f[i] = impl_->face(i);
   return f;
 }
 int Simulation::surface_solves_last_step() const { return impl_->solves; }

@@ -13,6 +13,8 @@
 ///   /series/X_subgrid[n]   contact edge, sub-grid estimate (d)
 ///   /series/P        [n]   load on the punch (lam+2mu) d
 ///   /series/p        [n]   punch penetration p(t) (d)
+///   /series/p_dot    [n]   punch velocity over the last step (c1)
+///   /series/t_P      [n]   time the load P refers to (t - dt for the SBP closure)
 ///   /surface/sigma_yy [n x nx]  surface histories (time x points), row-major
 ///   /surface/v        [n x nx]
 ///   /surface/u        [n x nx]
@@ -28,6 +30,7 @@
 /// is called periodically so that a killed run leaves a readable partial
 /// file whose root attribute complete = 0 and steps_done tell how far it got.
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,9 +52,11 @@ public:
   RunWriter& operator=(const RunWriter&) = delete;
 
   /// Append one stored step. sigma_yy, v, u: nx values each (surface, x >= 0).
+  /// p_dot: punch velocity; t_P: time the load refers to (NaN: t).
   void append_step(double t, double X, double X_subgrid, double P, double p,
                    const std::vector<double>& sigma_yy, const std::vector<double>& v,
-                   const std::vector<double>& u);
+                   const std::vector<double>& u, double p_dot = 0.0,
+                   double t_P = std::numeric_limits<double>::quiet_NaN());
   /// Append one snapshot at time t: fields as (name, ny*nx values, x fastest).
   /// Every snapshot must carry the same field names.
   void append_snapshot(double t, const std::vector<std::pair<std::string, const std::vector<float>*>>& fields);
@@ -88,6 +93,7 @@ struct RunFile {
   long steps_done = 0;
   std::vector<double> x, y;
   std::vector<double> t, X, X_subgrid, P, p;
+  std::vector<double> p_dot, t_P; ///< empty in files written before they existed
   int nx = 0;
   std::vector<double> sigma_yy, v, u; ///< t.size() x nx, row-major
   std::vector<double> snapshot_t;

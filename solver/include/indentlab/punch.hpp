@@ -30,7 +30,8 @@ public:
   explicit Punch(const Scene& scene);
   /// Profile h(|x|) >= 0, h(0) = 0, non-decreasing (d).
   double profile(double x) const;
-  /// Penetration p(t) (d), p(0) = 0.
+  /// Penetration p(t) (d), p(0) = 0, of a prescribed motion; 0 for an impact,
+  /// whose p(t) is part of the solution (Simulation::penetration()).
   double penetration(double t) const;
   /// Face f(x,t) = p(t) - h(|x|) (d).
   double face(double x, double t) const { return penetration(t) - profile(x); }

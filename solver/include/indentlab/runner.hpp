@@ -41,6 +41,15 @@ struct RunSummary {
   PointTable receivers;            ///< receiver positions (d)
   std::vector<Arrivals> arrivals;  ///< predicted arrivals at each receiver (d/c1)
   std::vector<Event> events;       ///< run events (events.hpp): edge speed crossings, layer reached
+  // Receding contact and impact (docs/impact.md).
+  double max_load = 0, max_penetration = 0;
+  std::optional<double> contact_time;  ///< first time the load is zero after contact; none if still in contact
+  std::optional<double> rebound_speed; ///< impact: -p' when contact ends (c1), positive away from the solid
+  std::optional<double> restitution;   ///< impact: rebound_speed / V0
+  std::optional<double> energy_radiated_fraction; ///< impact: 1 - K_sep / (M V0^2/2 + F p_sep)
+  std::optional<double> energy_balance_error;     ///< impact, SBP: relative error of the energy identity
+  std::optional<double> energy_contact_loss;      ///< impact, SBP: contact loss over the energy put in
+  std::optional<double> energy_absorbed;          ///< impact, SBP: damping layer's share of the energy put in
 };
 
 nlohmann::json summary_to_json(const RunSummary& s);
@@ -69,10 +78,15 @@ public:
   const std::vector<double>& load() const { return P_; }
   /// The receivers' traces (every step; empty without receivers).
   const ReceiverTraces& receivers() const { return receivers_; }
+  const std::vector<double>& penetration() const { return p_; }
+  const std::vector<double>& punch_velocity() const { return V_; }
+  double load_lag() const { return load_lag_; }
 
 private:
+  void impact_summary(const Simulation& sim, RunSummary& r) const;
   ReceiverTraces receivers_;
-  std::vector<double> t_, X_, Xg_, P_, p_;
+  std::vector<double> t_, X_, Xg_, P_, p_, V_;
+  double load_lag_ = 0; ///< time() - stress_time(): the load refers to t - lag
   std::unique_ptr<RunWriter> writer_;
   std::vector<FieldKind> snapshot_fields_;
   int snapshot_every_ = 0;

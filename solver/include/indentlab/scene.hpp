@@ -15,7 +15,9 @@
 namespace indentlab {
 
 enum class PunchShape { Wedge, Parabola, Profile, Power };
-enum class MotionKind { Velocity, Acceleration, Table };
+/// Prescribed p(t) (velocity, acceleration, table), or Impact: a rigid punch
+/// of mass M striking at V0, M p'' = F - P (docs/method.md section 6.2).
+enum class MotionKind { Velocity, Acceleration, Table, Impact };
 enum class ContactKind { Smooth, Adhesive };
 /// Surface closure: the paper's first-order one-sided closure with the
 /// iterated grid-point edge (section 3), or the second-order half-cell
@@ -46,6 +48,9 @@ struct MotionSpec {
   double V = 0.0273861; ///< p = V t (V/c1)
   double a = 0.08;      ///< p = a t^2 / 2 (a d / c1^2)
   PointTable points;    ///< table (t, p), t increasing, first t = 0, p(0) = 0; p may go down
+  double mass = 0.5;    ///< impact: punch mass per unit length, in rho d^2
+  double V0 = 0.1;      ///< impact: speed at first touch (t = 0), over c1
+  double force = 0.0;   ///< impact: constant force pushing the punch, per unit length, in (lam+2mu) d
 };
 
 struct GridSpec {

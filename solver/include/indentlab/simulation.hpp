@@ -75,7 +75,35 @@ public:
   int edge_index() const; ///< index of the last node in contact, -1 if none
   /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d.
   double load() const;
-  double penetration() const; ///< p(t) (d)
+  double penetration() const; ///< p(t) (d), prescribed or (impact) the punch's state
+  /// Punch velocity over the last step, (p^n - p^{n-1})/dt (c1); for an impact
+  /// V0 before the first step.
+  double punch_velocity() const;
+  /// Impact: sum of P^n dt the punch has received (the loads of stress_time()
+  /// before time()), in (lam+2mu) d^2/c1; 0 otherwise.
+  double punch_impulse() const;
+
+  /// Discrete energy budget of the SBP closure, full domain (both halves),
+  /// in (lam+2mu) d^2 (docs/impact.md). The identity, exact to round-off:
+  ///   elastic + absorbed + contact_loss = punch_work,
+  /// and for an impact (the punch's own leapfrog energy)
+  ///   elastic + absorbed + contact_loss + punch_kinetic = initial_kinetic + force_work.
+  /// contact_loss >= 0 (smooth contact) is what the rigid nodal constraint takes
+  /// when a node is picked up with a gap two levels before; it vanishes under
+  /// refinement (measured in docs/impact.md).
+  struct EnergyBudget {
+    bool available = false;   ///< false for the paper's closure (no discrete energy identity)
+    double elastic = 0;       ///< 2 energy(): leapfrog energy at the half step
+    double absorbed = 0;      ///< taken by the damping layer
+    double contact_loss = 0;  ///< taken by the nodal contact constraint at pickups
+    double punch_work = 0;    ///< sum P^n (p^{n+1} - p^{n-1}) / 2
+    double punch_kinetic = 0; ///< impact: M V^2 / 2 at the half step
+    double initial_kinetic = 0; ///< impact: M V0^2 / 2
+    double force_work = 0;    ///< impact: work of motion.force
+  };
+  /// The budget at the current step (computes energy(): one operator application).
+  /// Tracked for impacts with the SBP closure (available = false otherwise).
+  EnergyBudget energy_budget() const;
   const SurfaceState& surface() const;
   /// Time the contact stress of surface().sigma_yy refers to. The SBP closure
   /// obtains it as the nodal reaction of the leapfrog update from t - dt to t,
