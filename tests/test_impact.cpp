@@ -289,3 +289,22 @@ TEST(Impact, ReboundWithRestitutionBelowOne) {
   EXPECT_GT(r.max_load, 0.0);
   EXPECT_GT(r.max_penetration, 0.0);
 }
+
+// The impact presets: they run to separation inside a domain that no
+// reflection crosses (validation warns otherwise), with the energy balance
+// at round-off and restitution below 1.
+TEST(Impact, PresetsSeparateWithoutWarnings) {
+  for (const char* name : {"impact_cylinder", "impact_wedge"}) {
+    SCOPED_TRACE(name);
+    Scene s = scene_from_preset(name);
+    s.output.snapshot_interval = 0;
+    EXPECT_TRUE(validate(s).empty());
+    const RunSummary r = run_scene(s, RunOptions{});
+    ASSERT_TRUE(r.contact_time.has_value());
+    EXPECT_LT(*r.contact_time, s.time.t_end);
+    EXPECT_GT(*r.restitution, 0.0);
+    EXPECT_LT(*r.restitution, 1.0);
+    EXPECT_LT(std::abs(*r.energy_balance_error), 1e-12);
+    EXPECT_EQ(*r.energy_absorbed, 0.0); // fixed far boundaries, not reached
+  }
+}
