@@ -166,3 +166,77 @@ INSTANTIATE_TEST_SUITE_P(Matrix, Stress,
                          param_name);
 
 } // namespace
+
+// Impacts (issue 12) in the matrix: both closures, both contacts, parabola
+// and wedge, light and heavy punches, slow and fast. At every step: finite,
+// bounded by the largest penetration, (a) and (b) as above; the SBP
+// closure's energy identity holds (docs/impact.md: elastic + layer + pickup
+// loss + punch kinetic = M V0^2/2) and the solid never holds more than the
+// punch brought; the paper's closure (no discrete energy identity) stays
+// below a multiple of it, as in the prescribed cases above.
+TEST(StressImpact, FiniteBoundedContactAndEnergy) {
+  int runs = 0;
+  double worst_balance = 0, worst_ratio = 0;
+  for (auto scheme : {SurfaceScheme::Sbp, SurfaceScheme::Paper})
+    for (auto contact : {ContactKind::Smooth, ContactKind::Adhesive})
+      for (auto shape : {PunchShape::Parabola, PunchShape::Wedge})
+        for (double M : {0.005, 5.0})
+          for (double V0 : {0.01, 0.3}) {
+            Scene s = stress_scene(scheme, contact, shape, 0.3, 0.9, MotionKind::Velocity, false);
+            s.motion.kind = MotionKind::Impact;
+            s.motion.mass = M;
+            s.motion.V0 = V0;
+            s.time.t_end = V0 > 0.1 ? 0.25 : 0.5; // the fast heavy wedge reaches X0 = 0.75
+            const std::string what = describe(s) + " M=" + std::to_string(M) + " V0=" + std::to_string(V0);
+            SCOPED_TRACE(what);
+            ASSERT_NO_THROW(validate(s));
+            Simulation sim(s);
+            const bool sbp = scheme == SurfaceScheme::Sbp;
+            const double K0 = 0.5 * M * V0 * V0;
+            double p_max = 0;
+            while (!sim.finished()) {
+              sim.step();
+              const int n = sim.step_index();
+              const auto& surf = sim.surface();
+              const auto f = sim.punch_face();
+              p_max = std::max(p_max, sim.penetration());
+              ASSERT_TRUE(std::isfinite(sim.load()) && std::isfinite(sim.penetration())) << "step " << n;
+              const double tol = 1e-12 * std::max(1.0, p_max);
+              for (int i = 0; i < sim.nx(); ++i) {
+                ASSERT_TRUE(std::isfinite(surf.v[i]) && std::isfinite(surf.u[i]) && std::isfinite(surf.sigma_yy[i]));
+                ASSERT_LE(std::abs(surf.v[i]), 2.0 * p_max + 1e-12) << "step " << n;
+                ASSERT_LE(std::abs(surf.u[i]), 2.0 * p_max + 1e-12) << "step " << n;
+              }
+              // The paper's iteration checks (a) at the edge node only: under a light
+              // punch stopped hard (M = 0.005, V0 = 0.3) nodes inside go into tension,
+              // which the nodal closure never allows (docs/impact.md).
+              const int e = sim.edge_index();
+              for (int i = sbp ? 0 : std::max(0, e); i <= e; ++i)
+                ASSERT_LE(surf.sigma_yy[i], tol) << "(a) fails: step " << n << " i " << i;
+              for (int i = 0; i <= e; ++i) ASSERT_NEAR(surf.v[i], f[i], tol) << "step " << n << " i " << i;
+              const int i_end = sbp ? sim.nx() : std::min(sim.nx(), e + 2);
+              for (int i = e + 1; i < i_end; ++i)
+                ASSERT_GE(surf.v[i], f[i] - tol) << "(b) fails: step " << n << " i " << i;
+              if (n % 10 != 0 && !sim.finished()) continue;
+              if (sbp) {
+                const auto b = sim.energy_budget();
+                const double in = b.initial_kinetic + b.force_work;
+                const double balance = std::abs(b.elastic + b.absorbed + b.contact_loss + b.punch_kinetic - in) / in;
+                worst_balance = std::max(worst_balance, balance);
+                ASSERT_LT(balance, 1e-11) << "step " << n;
+                ASSERT_LE(b.elastic, in * (1 + 1e-12)) << "step " << n;
+                worst_ratio = std::max(worst_ratio, b.elastic / in);
+              } else {
+                const double E = 2.0 * sim.energy();
+                ASSERT_TRUE(std::isfinite(E));
+                ASSERT_LE(E, 3.0 * K0) << "step " << n;
+                worst_ratio = std::max(worst_ratio, E / K0);
+              }
+            }
+            ++runs;
+            if (HasFatalFailure()) return;
+          }
+  EXPECT_EQ(runs, 32);
+  std::printf("%d impact stress cases: worst energy balance %.2e, max E / (M V0^2/2) %.3f\n", runs, worst_balance,
+              worst_ratio);
+}
