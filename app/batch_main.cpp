@@ -324,6 +324,10 @@ int paper_figure_main(const Args& args) {
 
 int main(int argc, char** argv) {
   using namespace indentlab;
+  // First: a signal while the scene is read stops the run before its first step.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);
   Args args;
   Scene scene;
   std::vector<std::string> warnings;
@@ -400,9 +404,6 @@ int main(int argc, char** argv) {
   }
 #endif
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGHUP, on_signal);
   const auto start = std::chrono::steady_clock::now();
   double last_progress = 0;
   bool progress_shown = false;
@@ -444,9 +445,11 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::bad_alloc&) {
     if (progress_shown) std::fputc('\n', stderr);
-    std::cerr << "indentlab-batch: out of memory during the run"
-              << (args.output.empty() ? "" : "; what was written is in '" + args.output + "' or '" +
-                                                 args.output + ".partial' (complete = 0)")
+    std::string kept;
+    for (const std::string& p : {args.output, args.output + ".partial"})
+      if (!args.output.empty() && kept.empty() && path_kind(p) == PathKind::Regular)
+        kept = "; what was computed is in '" + p + "' (complete = 0)";
+    std::cerr << "indentlab-batch: out of memory during the run" << (kept.empty() ? "; no file written" : kept)
               << "\n";
     return 1;
   } catch (const std::exception& e) {
@@ -479,7 +482,8 @@ int main(int argc, char** argv) {
     if (!ok && !g_interrupted.load()) return 1;
   }
 #endif
-  if (g_interrupted.load()) {
+  // A signal after the last step changes nothing: the run is complete.
+  if (g_interrupted.load() && !summary.complete) {
     const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
     std::cerr << "indentlab-batch: interrupted by " << signal_name(sig) << " at step " << summary.steps
               << "; partial results written\n";

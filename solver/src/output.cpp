@@ -657,7 +657,17 @@ Hid open_run(const std::string& path) {
     H5Eclear2(h5e_default());
     throw IoError("'" + path + "' is not an HDF5 file");
   }
-  Hid file = make(H5Fopen(path.c_str(), H5F_ACC_RDONLY, h5_default()), H5Fclose, path, "H5Fopen");
+  const hid_t fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY, h5_default());
+  if (fid < 0) {
+    const std::string detail = h5_detail();
+    // HDF5 1.10.7+ locks a file it writes (flock): a run still being written.
+    if (detail.find("unable to lock file") != std::string::npos)
+      throw IoError("cannot open '" + path +
+                    "': it is being written by another process (HDF5 file lock); open it when that run "
+                    "has finished or stopped");
+    throw IoError("HDF5 error on '" + path + "': H5Fopen failed" + (detail.empty() ? "" : " (" + detail + ")"));
+  }
+  Hid file(fid, H5Fclose);
   if (!has_attr(file.get(), "format", path))
     throw IoError("'" + path + "' is an HDF5 file but not an IndentLab run (no format attribute)");
   const std::string format = read_attr_string(file.get(), "format", path);
@@ -689,6 +699,9 @@ struct RunWriter::Impl {
   std::uint64_t since_flush = 0;  ///< bytes appended since the last flush
   long steps_done = 0;
   hsize_t n_steps = 0, n_snaps = 0;
+  /// Memory held back for closing the file after an allocation failure
+  /// elsewhere (release_memory_reserve): 4 MiB of address space, untouched.
+  std::unique_ptr<char[]> memory_reserve{new char[4u << 20]};
 
   // Declared after `file` so that they are destroyed (closed) before it.
   Hid file;
@@ -718,6 +731,7 @@ struct RunWriter::Impl {
     const hid_t fid = H5Fcreate(pp.c_str(), H5F_ACC_EXCL, h5_default(), fapl.get());
     if (fid < 0) {
       const std::string detail = h5_detail();
+      ::unlink(pp.c_str()); // created by this call (EXCL after the unlink above), or nothing
       throw IoError("cannot create '" + pp + "': " + (detail.empty() ? "H5Fcreate failed" : detail));
     }
     file = Hid(fid, H5Fclose);
@@ -763,7 +777,7 @@ struct RunWriter::Impl {
   void reserve(std::uint64_t bytes) {
     // slack: the metadata a flush and the close may still write (a few KiB
     // for these files, measured); headroom: grown in steps, not every call.
-    constexpr std::uint64_t slack = 256u << 10, headroom = 4u << 20;
+    constexpr std::uint64_t slack = 64u << 10, headroom = 4u << 20;
     since_fstat += bytes;
     since_flush += bytes;
     if (fd < 0 || !reserve_supported) return;
@@ -944,7 +958,11 @@ void RunWriter::append_step(double t, double X, double X_subgrid, double P, doub
     if (surf[i]->size() != m.nx)
       throw IoError("'" + m.partial + "': append_step: " + surface_names[i] + " has " +
                     std::to_string(surf[i]->size()) + " values, expected nx = " + std::to_string(m.nx));
-  m.reserve(8 * (3 * m.nx + kSeries));
+  // HDF5 writes a whole chunk the first time a row lands in it; later rows
+  // of that chunk are rewritten in place (no new space).
+  const hsize_t surface_rows = std::max<hsize_t>(1, 8192 / std::max<hsize_t>(m.nx, 1));
+  m.reserve((m.n_steps % surface_rows == 0 ? 3 * 8 * surface_rows * m.nx : 0) +
+            (m.n_steps % 1024 == 0 ? kSeries * 8 * 1024 : 0) + 256);
   m.guarded([&] {
     // Surface first and t last: a reader truncates to the shortest series.
     for (int i = 0; i < 3; ++i)
@@ -985,7 +1003,9 @@ void RunWriter::append_snapshot(
     if (!same)
       throw IoError("'" + m.partial + "': append_snapshot: field names differ from the first snapshot");
   }
-  m.reserve(4 * m.nx * m.ny * m.field_names.size() + (first ? 4 * m.nx * m.ny * fields.size() : 0) + 8);
+  // One chunk per snapshot and field; snapshots/t in chunks of 256.
+  m.reserve(4 * m.nx * m.ny * (first ? fields.size() : m.field_names.size()) +
+            (m.n_snaps % 256 == 0 ? 8 * 256 : 0) + 256);
   m.guarded([&] {
     if (first) {
       Hid sn = make(H5Gopen2(m.file.get(), "snapshots", h5_default()), H5Gclose, m.partial,
@@ -1102,7 +1122,7 @@ void RunWriter::finish(const std::string& summary_json, bool complete, long step
   // 2. complete written in place (no allocation), then the file closed.
   // 3. fsync, rename over a regular file or nothing, fsync of the directory.
   //    A failure here sets complete = 0 again in the partial file.
-  m.reserve(4 * summary_json.size() + 4096);
+  m.reserve(16 * summary_json.size() + (64u << 10)); // the summary group: dense attribute storage
   m.guarded([&] {
     const hid_t root = m.file.get();
     if (!summary_json.empty()) {
@@ -1133,6 +1153,8 @@ void RunWriter::finish(const std::string& summary_json, bool complete, long step
     if (!m.close_all()) fail(m.partial, "closing the file");
   });
   auto fail_after_close = [&](const std::string& what) {
+    if (path_kind(m.partial) != PathKind::Regular)
+      throw IoError(what + "; '" + m.partial + "' is gone (was its directory removed?)");
     if (complete) m.mark_incomplete();
     throw IoError(what + "; the run is kept in '" + m.partial + "' (complete = 0)");
   };
@@ -1150,6 +1172,8 @@ void RunWriter::finish(const std::string& summary_json, bool complete, long step
   sync_parent_dir(m.path);
   if (m.n_snaps > 0) write_xdmf(m.path, m.x, m.y, m.snap_times, m.field_names);
 }
+
+void RunWriter::release_memory_reserve() noexcept { impl_->memory_reserve.reset(); }
 
 const std::string& RunWriter::final_path() const {
   return impl_->path;
@@ -1287,6 +1311,12 @@ std::vector<float> RunFile::read_snapshot(const std::string& path, const std::st
   const std::string name = "snapshots/" + field;
   Hid d = open_dataset(file.get(), name, path);
   const auto dims = dataset_dims(d.get(), path, name);
+  // The file may have been replaced since it was read (a replay): refuse
+  // another grid rather than hand back data of the wrong shape.
+  if (dims.size() == 3 && (dims[1] != y.size() || dims[2] != x.size()))
+    throw IoError("'" + path + "': dataset '" + name + "' has shape " + std::to_string(dims[1]) + " x " +
+                  std::to_string(dims[2]) + ", expected " + std::to_string(y.size()) + " x " +
+                  std::to_string(x.size()) + " (was the file replaced?)");
   if (dims.size() != 3 || dims[0] <= static_cast<hsize_t>(index))
     throw IoError("'" + path + "': dataset '" + name + "' has no snapshot " + std::to_string(index));
   Hid fspace = make(H5Dget_space(d.get()), H5Sclose, path, "H5Dget_space '" + name + "'");

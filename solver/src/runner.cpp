@@ -274,6 +274,10 @@ void RunRecorder::finish(const RunSummary& summary) {
   writer_.reset();
 }
 
+void RunRecorder::release_memory_reserve() noexcept {
+  if (writer_) writer_->release_memory_reserve();
+}
+
 RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   const auto warnings = validate(scene);
   const auto start = Clock::now();
@@ -297,6 +301,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   } catch (const std::bad_alloc&) {
     // Out of memory mid-run: keep what was recorded, marked incomplete, if
     // that can still be done; the original error is what the caller sees.
+    recorder.release_memory_reserve();
     try {
       RunSummary partial = recorder.summary(sim, elapsed());
       partial.complete = false;

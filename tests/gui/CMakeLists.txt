@@ -33,6 +33,15 @@ gtest_discover_tests(test_teach
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
+# The GUI under faults of the machine (issue 10): full and read-only places, .partial files.
+add_executable(test_gui_faults test_gui_faults.cpp)
+target_link_libraries(test_gui_faults PRIVATE IndentLab::gui GTest::gtest)
+indentlab_set_warnings(test_gui_faults)
+set_target_properties(test_gui_faults PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_gui_faults
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)
+
 # The headless screenshot path of the executable (--screenshot).
 add_test(NAME gui.ScreenshotOption
   COMMAND ${_xvfb} $<TARGET_FILE:indentlab> --preset fig3 --screenshot

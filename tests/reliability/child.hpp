@@ -4,6 +4,7 @@
 // space limit, wait with a deadline, signals.
 
 #include <fcntl.h>
+#include <grp.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -54,19 +55,34 @@ inline fs::path fresh_dir(const std::string& tag = "") {
   return d;
 }
 
+/// Extra settings of a child (the fault table, test_faults.cpp).
+struct ChildOptions {
+  std::vector<std::string> env; ///< "NAME=value" added to the environment
+  uid_t uid = 0;                ///< > 0: setgid/setuid to this user (and gid) before exec
+  gid_t gid = 0;
+  std::string exe;              ///< the program; empty: INDENTLAB_BATCH_EXE
+};
+
 class Child {
 public:
   /// Starts INDENTLAB_BATCH_EXE with args; stdout/stderr go to dir/out, dir/err.
   /// as_limit_bytes > 0 caps the address space (not under sanitizers, which
   /// reserve terabytes of shadow memory).
-  Child(const std::vector<std::string>& args, const fs::path& dir, double as_limit_bytes = 0)
+  Child(const std::vector<std::string>& args, const fs::path& dir, double as_limit_bytes = 0,
+        const ChildOptions& opt = {})
       : out_(dir / "out"), err_(dir / "err") {
-    std::vector<std::string> argv_s{INDENTLAB_BATCH_EXE};
+    std::vector<std::string> argv_s{opt.exe.empty() ? std::string(INDENTLAB_BATCH_EXE) : opt.exe};
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     // Everything allocated before fork(): the child only calls async-signal-safe functions.
     std::vector<char*> argv;
     for (auto& s : argv_s) argv.push_back(s.data());
     argv.push_back(nullptr);
+    std::vector<std::string> env_s;
+    for (char** e = environ; *e != nullptr; ++e) env_s.emplace_back(*e);
+    env_s.insert(env_s.end(), opt.env.begin(), opt.env.end());
+    std::vector<char*> envp;
+    for (auto& s : env_s) envp.push_back(s.data());
+    envp.push_back(nullptr);
     const std::string out_s = out_.string(), err_s = err_.string();
     pid_ = ::fork();
     if (pid_ == 0) {
@@ -80,7 +96,9 @@ public:
         r.rlim_cur = r.rlim_max = static_cast<rlim_t>(as_limit_bytes);
         ::setrlimit(RLIMIT_AS, &r);
       }
-      ::execv(argv[0], argv.data());
+      if (opt.uid > 0 && (::setgroups(0, nullptr) != 0 || ::setgid(opt.gid) != 0 || ::setuid(opt.uid) != 0))
+        ::_exit(126);
+      ::execve(argv[0], argv.data(), envp.data());
       ::_exit(127);
     }
     start_ = std::chrono::steady_clock::now();

@@ -77,6 +77,11 @@ public:
   /// ("<path without .h5>.xdmf") when snapshots exist.
   void finish(const std::string& summary_json, bool complete, long steps_done);
 
+  /// Frees the 4 MiB the writer holds back from the start, so that after an
+  /// allocation failure elsewhere (std::bad_alloc) there is memory left to
+  /// write the summary and close the file.
+  void release_memory_reserve() noexcept;
+
   const std::string& final_path() const;
   const std::string& partial_path() const;
 

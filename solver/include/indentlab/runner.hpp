@@ -71,6 +71,8 @@ public:
   RunSummary summary(const Simulation& sim, double wall_seconds) const;
   /// Write the summary, close and rename the file (complete or not).
   void finish(const RunSummary& summary);
+  /// After std::bad_alloc: frees the writer's memory reserve (RunWriter).
+  void release_memory_reserve() noexcept;
 
   const std::vector<double>& t() const { return t_; }
   const std::vector<double>& edge() const { return X_; }

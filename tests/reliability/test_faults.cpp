@@ -1,0 +1,603 @@
+// The fault table (issue 10): faults of the machine around a run, each one
+// run through the real indentlab-batch binary as a child process. Every row
+// checks what the user sees (exit code, exactly one line on stderr naming the
+// file and the cause, never a crash or a hang) and what stays on disk (a
+// partial file that reads back with complete = 0 and consistent rows, no
+// file claiming complete = 1 after a failed write, targets that are not
+// regular files left as they were). docs/reliability.md gives the table.
+//
+// Full disks: a small tmpfs mounted in this test process's own mount
+// namespace (unshare(CLONE_NEWNS): nothing is mounted for the rest of the
+// machine, and it goes away with the process) when that works (root with
+// CAP_SYS_ADMIN); else the faultfs LD_PRELOAD shim (faultfs.c), which gives a
+// directory a byte budget and fails writes past it with ENOSPC. Each test
+// prints the mechanism it used; INDENTLAB_FAULTS_MECHANISM=shim forces the
+// shim. Faults a tmpfs cannot produce (rename and fsync failing) always use
+// the shim.
+
+#include <gtest/gtest.h>
+
+#include <sched.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "child.hpp"
+#include "disk.hpp"
+#include "indentlab/error.hpp"
+#include "indentlab/files.hpp"
+#include "indentlab/output.hpp"
+#include "indentlab/scene.hpp"
+
+using namespace reliability;
+using namespace indentlab;
+
+namespace {
+
+int lines(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
+
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+/// The rows of a run file are consistent: one per stored step, t on the
+/// step grid, every number finite.
+void expect_consistent(const RunFile& f) {
+  // The first row is at t = dt (read from the file, not from its scene).
+  const double dt = f.t.empty() ? 0.0 : f.t[0];
+  const std::size_t n = f.t.size();
+  ASSERT_EQ(f.X.size(), n);
+  ASSERT_EQ(f.sigma_yy.size(), n * static_cast<std::size_t>(f.nx));
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_NEAR(f.t[k], static_cast<double>(k + 1) * dt, 1e-9 * (1 + f.t[k])) << "row " << k;
+    ASSERT_TRUE(std::isfinite(f.X[k]) && std::isfinite(f.P[k])) << "row " << k;
+  }
+  for (double v : f.sigma_yy)
+    ASSERT_TRUE(std::isfinite(v));
+}
+
+/// What a failed run must look like to the user: exit 1, one line, naming
+/// `path_part` and `cause`, no HDF5 diagnostics, nothing on stdout.
+void expect_one_line_failure(const Child& c, const std::string& path_part, const std::string& cause) {
+  const std::string err = c.err();
+  EXPECT_EQ(c.code(), 1) << err;
+  EXPECT_EQ(lines(err), 1) << err;
+  EXPECT_EQ(err.rfind("indentlab-batch: ", 0), 0u) << err;
+  EXPECT_TRUE(contains(err, path_part)) << "message lacks '" << path_part << "': " << err;
+  EXPECT_TRUE(contains(err, cause)) << "message lacks '" << cause << "': " << err;
+  EXPECT_FALSE(contains(err, "HDF5-DIAG")) << err;
+  std::printf("  user sees: %s", err.c_str());
+}
+
+/// The partial file reads back, claims complete = 0 and holds consistent rows.
+RunFile expect_readable_partial(const fs::path& partial) {
+  RunFile f;
+  EXPECT_TRUE(fs::exists(partial)) << partial;
+  if (!fs::exists(partial)) return f;
+  try {
+    f = read_run_file(partial.string());
+  } catch (const IoError& e) {
+    ADD_FAILURE() << "not readable: " << e.what();
+    return f;
+  }
+  EXPECT_FALSE(f.complete);
+  expect_consistent(f);
+  std::printf("  on disk: %s, complete = 0, %zu rows, %zu snapshots\n", partial.filename().c_str(),
+              f.t.size(), f.snapshot_t.size());
+  return f;
+}
+
+std::vector<std::string> fig2(const fs::path& out, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a{"--preset", "fig2", "--quiet", "--output", out.string()};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+/// A run of a few seconds on one thread (4000 steps of 200 x 200 cells), no
+/// snapshots; with a progress line on stderr.
+std::vector<std::string> long_run(const fs::path& out) {
+  return {"--preset", "fig2",           "--set", "grid.dx=0.01",     "--set", "time.t_end=20",
+          "--set",    "motion.V=0.004", "--set", "scheme.threads=1", "--set", "output.snapshot_interval=0",
+          "--output", out.string()};
+}
+
+/// Waits until the progress line shows `fraction` of the steps; false if the child ended first.
+bool wait_for_progress(Child& c, double fraction, double timeout = 120) {
+  const std::regex re(R"(step (\d+)/(\d+))");
+  while (c.elapsed() < timeout) {
+    if (!c.running()) return false;
+    const std::string err = c.err();
+    int done = -1, total = -1;
+    for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it) {
+      done = std::stoi((*it)[1]);
+      total = std::stoi((*it)[2]);
+    }
+    if (total > 0 && done >= fraction * total) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+/// The last line of stderr (progress lines end with '\r', not '\n').
+std::string last_line(const std::string& err) {
+  std::string s = err;
+  while (!s.empty() && s.back() == '\n')
+    s.pop_back();
+  const auto p = s.find_last_of("\n\r");
+  return p == std::string::npos ? s : s.substr(p + 1);
+}
+
+} // namespace
+
+// Two executables are built from this file: test_faults (quick rows) and
+// test_faults_midrun (rows that wait for a run to get going: slow label).
+// A row of the other group compiles to an unused function.
+#define FAULTS_UNUSED_ROW(group, name) [[maybe_unused]] static void group##_##name()
+#ifdef INDENTLAB_FAULTS_MIDRUN
+#define FAULTS_ROW(group, name) TEST(group, name)
+#define QUICK_ROW(group, name) FAULTS_UNUSED_ROW(group, name)
+#else
+#define FAULTS_ROW(group, name) FAULTS_UNUSED_ROW(group, name)
+#define QUICK_ROW(group, name) TEST(group, name)
+#endif
+
+// ---------------------------------------------------------------------------
+// File system full.
+
+QUICK_ROW(Faults, DiskFullAtStartExitsOneAndLeavesNothing) {
+  const fs::path dir = fresh_dir();
+  Disk disk(dir / "disk", 0);
+  std::printf("  mechanism: %s\n", disk.mechanism());
+  const fs::path out = disk.dir() / "run.h5";
+  Child c(fig2(out), dir, 0, disk.options());
+  ASSERT_TRUE(c.wait(120));
+  expect_one_line_failure(c, out.string(), "No space left on device");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+}
+
+// Regression, issue 10: "with the disk full, indentlab-batch --output prints a
+// multi-line HDF5 error and segfaults (exit 139)". The same run on a 1 MiB
+// file system (the case found: snapshots every 0.05 of four fields).
+QUICK_ROW(Faults, DiskFullDuringSnapshotsNoSegfaultIssue10) {
+  const fs::path dir = fresh_dir();
+  Disk disk(dir / "disk", 1u << 20);
+  std::printf("  mechanism: %s\n", disk.mechanism());
+  const fs::path out = disk.dir() / "run.h5";
+  Child c(fig2(out, {"--set", "output.snapshot_interval=0.05", "--set",
+                     "output.fields=[\"u\",\"v\",\"sigma_yy\",\"sigma_xx\"]"}),
+          dir, 0, disk.options());
+  ASSERT_TRUE(c.wait(120));
+  EXPECT_NE(c.code(), -SIGSEGV) << "the disk-full segfault of issue 10";
+  expect_one_line_failure(c, out.string() + ".partial", "No space left on device");
+  EXPECT_FALSE(fs::exists(out)) << "a failed run must not take the final name";
+  const RunFile f = expect_readable_partial(out.string() + ".partial");
+  EXPECT_GT(f.t.size(), 0u);
+  EXPECT_GT(f.snapshot_t.size(), 0u);
+  EXPECT_LT(f.snapshot_t.size(), 20u);
+  // The next run works: the same scene without snapshots fits.
+  fs::remove(out.string() + ".partial");
+  Child again(fig2(out, {"--set", "output.snapshot_interval=0"}), dir, 0, disk.options());
+  ASSERT_TRUE(again.wait(120));
+  EXPECT_EQ(again.code(), 0) << again.err();
+  EXPECT_TRUE(read_run_file(out.string()).complete);
+}
+
+// Every budget from nothing to enough, in steps: whatever the moment the
+// disk fills, the run exits 0 with a complete file or 1 with a readable
+// partial one, and no file under either name claims complete = 1 falsely.
+QUICK_ROW(Faults, DiskFullAtEveryPointOfARun) {
+  const fs::path dir = fresh_dir();
+  int failed = 0, succeeded = 0;
+  for (std::uint64_t kib : {16, 64, 160, 256, 400, 560, 720, 760, 800, 850, 900, 1000, 1200}) {
+    SCOPED_TRACE(std::to_string(kib) + " KiB");
+    Disk disk(dir / ("disk" + std::to_string(kib)), kib << 10);
+    const fs::path out = disk.dir() / "run.h5";
+    Child c(fig2(out, {"--set", "output.snapshot_interval=0.1"}), dir, 0, disk.options());
+    ASSERT_TRUE(c.wait(120));
+    if (c.code() == 0) {
+      ++succeeded;
+      EXPECT_TRUE(read_run_file(out.string()).complete);
+      EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+      continue;
+    }
+    ++failed;
+    expect_one_line_failure(c, out.string(), "No space left on device");
+    EXPECT_FALSE(fs::exists(out));
+    if (fs::exists(out.string() + ".partial")) expect_readable_partial(out.string() + ".partial");
+  }
+  std::printf("  mechanism: %s; %d budgets failed cleanly, %d fitted\n",
+              Disk(dir / "probe", 4096).mechanism(), failed, succeeded);
+  EXPECT_GT(failed, 3);
+  EXPECT_GT(succeeded, 0);
+}
+
+QUICK_ROW(Faults, RenameFailingKeepsThePartialMarkedIncompleteAndTheOldFile) {
+  const fs::path dir = fresh_dir();
+  const fs::path out = dir / "run.h5";
+  std::ofstream(out) << "old result";
+  Child c(fig2(out), dir, 0, shim(dir, {"FAULTFS_RENAME=" + std::to_string(ENOSPC)}));
+  ASSERT_TRUE(c.wait(120));
+  std::printf("  mechanism: faultfs shim (rename fails with ENOSPC)\n");
+  expect_one_line_failure(c, "rename", "No space left on device");
+  EXPECT_EQ(slurp(out), "old result") << "the old file is left as it was";
+  const RunFile f = expect_readable_partial(out.string() + ".partial");
+  EXPECT_EQ(f.t.size(), 100u) << "every step is in the partial file";
+}
+
+QUICK_ROW(Faults, FsyncFailingKeepsThePartialMarkedIncomplete) {
+  const fs::path dir = fresh_dir();
+  const fs::path out = dir / "run.h5";
+  Child c(fig2(out), dir, 0, shim(dir, {"FAULTFS_FSYNC=" + std::to_string(EIO)}));
+  ASSERT_TRUE(c.wait(120));
+  std::printf("  mechanism: faultfs shim (fsync fails with EIO)\n");
+  expect_one_line_failure(c, "fsync", "Input/output error");
+  EXPECT_FALSE(fs::exists(out));
+  expect_readable_partial(out.string() + ".partial");
+}
+
+QUICK_ROW(Faults, DiskFullDuringSummaryKeepsTheRunAndTheOldSummary) {
+  const fs::path dir = fresh_dir();
+  const fs::path out = dir / "run.h5";
+  Disk disk(dir / "disk", 64u << 10);
+  std::printf("  mechanism: %s\n", disk.mechanism());
+  const fs::path summary = disk.dir() / "summary.json";
+  {
+    std::ofstream f(summary);
+    f << "old";
+  }
+  disk.fill();
+  Child c(fig2(out, {"--summary", summary.string()}), dir, 0, disk.options());
+  ASSERT_TRUE(c.wait(120));
+  expect_one_line_failure(c, summary.string(), "No space left on device");
+  EXPECT_TRUE(contains(c.err(), "--summary"));
+  EXPECT_EQ(slurp(summary), "old");
+  EXPECT_FALSE(fs::exists(summary.string() + ".partial"));
+  EXPECT_TRUE(read_run_file(out.string()).complete) << "the run file was written before the summary";
+}
+
+#ifdef INDENTLAB_HAVE_RENDER
+FAULTS_ROW(FaultsMidRun, DiskFullDuringFrameExport) {
+  const fs::path dir = fresh_dir();
+  Disk disk(dir / "disk", 48u << 10);
+  std::printf("  mechanism: %s\n", disk.mechanism());
+  const fs::path out = dir / "run.h5", frames = disk.dir() / "frames";
+  Child c(fig2(out, {"--frames", frames.string(), "--every", "5", "--size", "320x240"}), dir, 0,
+          disk.options());
+  ASSERT_TRUE(c.wait(180));
+  expect_one_line_failure(c, frames.string(), "No space left on device");
+  int pngs = 0;
+  if (fs::exists(frames))
+    for (const auto& e : fs::directory_iterator(frames)) {
+      const std::string name = e.path().filename().string();
+      EXPECT_EQ(e.path().extension(), ".png") << "left behind: " << name;
+      // A whole PNG: the signature first and the IEND chunk last.
+      const std::string bytes = slurp(e.path());
+      ASSERT_GE(bytes.size(), 20u) << name;
+      EXPECT_EQ(bytes.substr(1, 3), "PNG") << name;
+      EXPECT_EQ(bytes.substr(bytes.size() - 8, 4), "IEND") << name << " is truncated";
+      ++pngs;
+    }
+  std::printf("  on disk: %d whole PNG frames, no partial one\n", pngs);
+  EXPECT_GT(pngs, 0);
+  expect_readable_partial(out.string() + ".partial");
+}
+#endif
+
+// ---------------------------------------------------------------------------
+// The output directory changing under the run.
+
+FAULTS_ROW(FaultsMidRun, OutputDirectoryRemovedMidRun) {
+  const fs::path dir = fresh_dir();
+  const fs::path sub = dir / "sub", out = sub / "run.h5";
+  fs::create_directories(sub);
+  Child c(long_run(out), dir);
+  ASSERT_TRUE(wait_for_progress(c, 0.2)) << c.err();
+  fs::remove_all(sub);
+  ASSERT_TRUE(c.wait(120));
+  const std::string line = last_line(c.err());
+  EXPECT_EQ(c.code(), 1) << c.err();
+  EXPECT_TRUE(contains(line, "No such file or directory") && contains(line, "is gone")) << line;
+  std::printf("  user sees: %s\n", line.c_str());
+  EXPECT_FALSE(fs::exists(sub)) << "nothing is recreated";
+}
+
+FAULTS_ROW(FaultsMidRun, OutputDirectoryMadeReadOnlyMidRun) {
+  // Root ignores permission bits: the child runs as nobody when we are root.
+  ChildOptions as;
+  if (::geteuid() == 0) {
+    as.uid = 65534;
+    as.gid = 65534;
+  }
+  const fs::path dir = fresh_dir();
+  const fs::path sub = dir / "sub", out = sub / "run.h5";
+  fs::create_directories(sub);
+  ::chmod(dir.c_str(), 0777);
+  ::chmod(sub.c_str(), 0777);
+  Child c(long_run(out), dir, 0, as);
+  if (!wait_for_progress(c, 0.2)) {
+    c.wait(10);
+    if (c.code() == 126) GTEST_SKIP() << "cannot switch to user nobody";
+    FAIL() << c.err();
+  }
+  ::chmod(sub.c_str(), 0555);
+  ASSERT_TRUE(c.wait(120));
+  const std::string line = last_line(c.err());
+  EXPECT_EQ(c.code(), 1) << c.err();
+  EXPECT_TRUE(contains(line, "rename") && contains(line, "Permission denied")) << line;
+  std::printf("  user sees: %s\n", line.c_str());
+  EXPECT_FALSE(fs::exists(out));
+  expect_readable_partial(out.string() + ".partial");
+  ::chmod(sub.c_str(), 0755);
+}
+
+QUICK_ROW(Faults, ReadOnlyMountAtStartIsBadInput) {
+  if (!own_mount_namespace())
+    GTEST_SKIP() << "needs a mount namespace (root); permission bits are covered above";
+  const fs::path dir = fresh_dir();
+  const fs::path ro = dir / "ro";
+  fs::create_directories(ro);
+  ASSERT_EQ(::mount(ro.c_str(), ro.c_str(), nullptr, MS_BIND, nullptr), 0);
+  ASSERT_EQ(::mount(nullptr, ro.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY, nullptr), 0);
+  Child c(fig2(ro / "run.h5"), dir);
+  ASSERT_TRUE(c.wait(60));
+  ::umount2(ro.c_str(), MNT_DETACH);
+  EXPECT_EQ(c.code(), 2) << c.err();
+  EXPECT_EQ(lines(c.err()), 1) << c.err();
+  EXPECT_TRUE(contains(c.err(), "Read-only file system")) << c.err();
+  std::printf("  user sees: %s", c.err().c_str());
+  EXPECT_TRUE(fs::is_empty(ro));
+}
+
+// ---------------------------------------------------------------------------
+// Output paths that are not regular files: refused before the run (exit 2),
+// left exactly as they were.
+
+QUICK_ROW(Faults, OutputThatIsNotARegularFileIsRefusedAndLeftAlone) {
+  const fs::path dir = fresh_dir();
+  fs::create_directories(dir / "adir");
+  std::ofstream(dir / "target.h5") << "target";
+  fs::create_symlink(dir / "target.h5", dir / "link.h5");
+  ASSERT_EQ(::mkfifo((dir / "fifo.h5").c_str(), 0644), 0);
+  const bool root = ::geteuid() == 0;
+  if (root) {
+    ASSERT_EQ(::mknod((dir / "null").c_str(), S_IFCHR | 0666, ::makedev(1, 3)), 0);
+  }
+  std::ofstream(dir / "victim") << "victim";
+  fs::create_symlink(dir / "victim", dir / "run.h5.partial");
+
+  struct Row {
+    std::string name, path, expect;
+  };
+  std::vector<Row> rows{{"directory", (dir / "adir").string(), "a directory"},
+                        {"symlink", (dir / "link.h5").string(), "symbolic link"},
+                        {"fifo", (dir / "fifo.h5").string(), "a FIFO"},
+                        {"partial_is_symlink", (dir / "run.h5").string(), "run.h5.partial"}};
+  if (root) rows.push_back({"device", (dir / "null").string(), "a character device"});
+  for (const Row& r : rows) {
+    SCOPED_TRACE(r.name);
+    Child c(fig2(r.path), dir);
+    ASSERT_TRUE(c.wait(60)) << "hung";
+    EXPECT_EQ(c.code(), 2) << c.err();
+    EXPECT_EQ(lines(c.err()), 1) << c.err();
+    EXPECT_TRUE(contains(c.err(), "--output") && contains(c.err(), r.expect)) << c.err();
+    std::printf("  %s: %s", r.name.c_str(), c.err().c_str());
+  }
+  EXPECT_TRUE(fs::is_directory(dir / "adir") && fs::is_empty(dir / "adir"));
+  EXPECT_TRUE(fs::is_symlink(dir / "link.h5"));
+  EXPECT_EQ(slurp(dir / "target.h5"), "target");
+  EXPECT_TRUE(fs::is_fifo(dir / "fifo.h5"));
+  EXPECT_TRUE(fs::is_symlink(dir / "run.h5.partial"));
+  EXPECT_EQ(slurp(dir / "victim"), "victim");
+  if (root) {
+    struct stat st {};
+    ASSERT_EQ(::lstat((dir / "null").c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device node was replaced";
+    EXPECT_EQ(st.st_rdev, ::makedev(1, 3));
+  } else {
+    std::printf("  device row skipped: mknod needs root\n");
+  }
+}
+
+QUICK_ROW(Faults, SummaryToADeviceOrFifoIsWrittenDirectly) {
+  const fs::path dir = fresh_dir();
+  const fs::path fifo = dir / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  {
+    // Without a reader: an error, not a hang.
+    Child c({"--preset", "fig2", "--quiet", "--summary", fifo.string()}, dir);
+    ASSERT_TRUE(c.wait(60)) << "hung on a FIFO without a reader";
+    expect_one_line_failure(c, fifo.string(), "No such device or address");
+  }
+  {
+    std::string got;
+    Child c({"--preset", "fig2", "--quiet", "--summary", fifo.string()}, dir);
+    std::thread reader([&] { got = slurp(fifo); });
+    ASSERT_TRUE(c.wait(60));
+    reader.join();
+    EXPECT_EQ(c.code(), 0) << c.err();
+    EXPECT_TRUE(contains(got, "\"contact_speed\"")) << got;
+    EXPECT_TRUE(fs::is_fifo(fifo));
+  }
+  if (::geteuid() == 0) {
+    const fs::path null = dir / "null";
+    ASSERT_EQ(::mknod(null.c_str(), S_IFCHR | 0666, ::makedev(1, 3)), 0);
+    Child c({"--preset", "fig2", "--quiet", "--summary", null.string()}, dir);
+    ASSERT_TRUE(c.wait(60));
+    EXPECT_EQ(c.code(), 0) << c.err();
+    struct stat st {};
+    ASSERT_EQ(::lstat(null.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode) && st.st_rdev == ::makedev(1, 3)) << "the device node was replaced";
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Memory.
+
+QUICK_ROW(Faults, OutOfMemoryAtStart) {
+  if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
+  const fs::path dir = fresh_dir();
+  const fs::path out = dir / "run.h5";
+  // About 1.2 GB of grid under a 600 MiB address space (the binary itself needs ~300 MiB).
+  Child c(fig2(out, {"--set", "grid.dx=0.001", "--set", "grid.width=5", "--set", "grid.depth=5", "--set",
+                     "time.t_end=0.01"}),
+          dir, 600.0 * 1024 * 1024);
+  ASSERT_TRUE(c.wait(120));
+  if (c.code() == 2) GTEST_SKIP() << "this machine refuses the grid before the run: " << c.err();
+  expect_one_line_failure(c, "out of memory", "no file written");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+}
+
+FAULTS_ROW(FaultsMidRun, OutOfMemoryMidRun) {
+  if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
+  const fs::path dir = fresh_dir();
+  const fs::path out = dir / "run.h5";
+  // 250,000 cells; one snapshot of all ten fields at 3/4 of the run (10 MB).
+  Child c(fig2(out, {"--set", "grid.dx=0.004", "--set", "time.t_end=4", "--set", "scheme.threads=1", "--set",
+                     "output.snapshot_interval=3", "--set",
+                     "output.fields=[\"u\",\"v\",\"displacement\",\"speed\",\"div\",\"curl\",\"sigma_xx\","
+                     "\"sigma_yy\",\"sigma_xy\",\"max_shear\"]"}),
+          dir);
+  // No progress line with --quiet: give it a second, then cap the address
+  // space at what it uses now; the snapshot needs new memory.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_TRUE(c.running()) << "finished before the limit was set: " << c.err();
+  long vm_kib = 0;
+  {
+    std::ifstream st("/proc/" + std::to_string(c.pid()) + "/status");
+    std::string key;
+    while (st >> key)
+      if (key == "VmSize:") {
+        st >> vm_kib;
+        break;
+      }
+  }
+  ASSERT_GT(vm_kib, 0);
+  rlimit r{};
+  r.rlim_cur = r.rlim_max = static_cast<rlim_t>(vm_kib) * 1024;
+  ASSERT_EQ(::prlimit(c.pid(), RLIMIT_AS, &r, nullptr), 0);
+  ASSERT_TRUE(c.wait(120));
+  EXPECT_NE(c.code(), -SIGSEGV);
+  EXPECT_NE(c.code(), -SIGABRT);
+  expect_one_line_failure(c, "", "memory");
+  // What was computed is kept: under the final name or as .partial, complete = 0.
+  const fs::path kept = fs::exists(out) ? out : fs::path(out.string() + ".partial");
+  expect_readable_partial(kept);
+}
+
+// ---------------------------------------------------------------------------
+// Signals (SIGINT and SIGKILL: test_signals.cpp).
+
+FAULTS_ROW(FaultsMidRun, SigtermAndSighupWriteWhatTheyHave) {
+  for (int sig : {SIGTERM, SIGHUP}) {
+    SCOPED_TRACE(sig);
+    const fs::path dir = fresh_dir("_" + std::to_string(sig));
+    const fs::path out = dir / "run.h5";
+    Child c(long_run(out), dir);
+    ASSERT_TRUE(wait_for_progress(c, 0.15)) << c.err();
+    c.signal(sig);
+    ASSERT_TRUE(c.wait(60));
+    EXPECT_EQ(c.code(), 128 + sig) << c.err();
+    const std::string line = last_line(c.err());
+    EXPECT_TRUE(contains(line, sig == SIGTERM ? "interrupted by SIGTERM" : "interrupted by SIGHUP")) << line;
+    std::printf("  user sees: %s (exit %d)\n", line.c_str(), c.code());
+    const RunFile f = read_run_file(out.string());
+    EXPECT_FALSE(f.complete);
+    EXPECT_EQ(static_cast<long>(f.t.size()), f.steps_done);
+    expect_consistent(f);
+    EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// A run file replaced under a reader (the GUI's replay reads snapshots from
+// the file as the slider moves): at the RunFile API level, which is all the
+// replay calls. A clear IoError, never a crash or data of the wrong shape.
+
+QUICK_ROW(Faults, RunFileReplacedUnderAReplay) {
+  const fs::path dir = fresh_dir();
+  const fs::path run = dir / "run.h5", other = dir / "other.h5";
+  auto make = [&](const fs::path& p, const std::string& dx) {
+    Child c(fig2(p, {"--set", "grid.dx=" + dx, "--set", "boundary.layer_cells=10", "--set",
+                     "output.snapshot_interval=0.25"}),
+            dir);
+    ASSERT_TRUE(c.wait(120));
+    ASSERT_EQ(c.code(), 0) << c.err();
+  };
+  make(run, "0.02");
+  const RunFile f = read_run_file(run.string());
+  ASSERT_FALSE(f.snapshot_fields.empty());
+  const std::string field = f.snapshot_fields.front();
+  EXPECT_EQ(f.read_snapshot(run.string(), field, 0).size(), f.x.size() * f.y.size());
+  auto message = [&] {
+    try {
+      (void)f.read_snapshot(run.string(), field, 1);
+    } catch (const IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  // Another run with another grid renamed over it.
+  make(other, "0.04");
+  fs::rename(other, run);
+  std::string m = message();
+  EXPECT_TRUE(contains(m, run.string()) && contains(m, "shape")) << m;
+  std::printf("  replaced by another run: %s\n", m.c_str());
+  // Truncated to half, overwritten with text, removed.
+  const std::string bytes = slurp(run);
+  std::ofstream(run, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  m = message();
+  EXPECT_TRUE(contains(m, run.string())) << m;
+  std::printf("  truncated: %s\n", m.c_str());
+  std::ofstream(run, std::ios::binary | std::ios::trunc) << "not a run any more\n";
+  m = message();
+  EXPECT_TRUE(contains(m, "not an HDF5 file")) << m;
+  fs::remove(run);
+  m = message();
+  EXPECT_TRUE(contains(m, "no such file")) << m;
+}
+
+// Opening the .partial of a run that is being written (another process):
+// read_run_file either reads it (complete = 0, consistent rows) or says that
+// it is being written (HDF5 1.10.7+ locks the file it writes); it never
+// crashes. Counted over the whole run.
+FAULTS_ROW(FaultsMidRun, PartialFileOpenedWhileBeingWritten) {
+  const fs::path dir = fresh_dir();
+  const fs::path out = dir / "run.h5";
+  Child c(long_run(out), dir);
+  ASSERT_TRUE(wait_for_progress(c, 0.05)) << c.err();
+  int read_ok = 0, refused = 0;
+  std::string example;
+  const std::string partial = out.string() + ".partial";
+  while (c.running() && fs::exists(partial) && read_ok + refused < 200) {
+    try {
+      // complete may read 1 only in the instant between the close and the
+      // rename at the very end; the rows are consistent either way.
+      const RunFile f = read_run_file(partial);
+      expect_consistent(f);
+      ++read_ok;
+    } catch (const IoError& e) {
+      ++refused;
+      if (example.empty()) example = e.what();
+      EXPECT_TRUE(contains(e.what(), "being written by another process") || !fs::exists(partial)) << e.what();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  c.signal(SIGKILL);
+  c.wait(30);
+  std::printf("  partial opened while written: %d read, %d refused with a message (%s)\n", read_ok, refused,
+              example.c_str());
+  EXPECT_GT(read_ok + refused, 0);
+}
