@@ -45,7 +45,9 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   dir="$root/build-asan"
   start=$(date +%s)
   # Set before the build: gtest discovery runs the test binaries at build time.
-  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1}
+  # verify_asan_link_order=0: the fault tests LD_PRELOAD their faultfs shim
+  # ahead of libasan.
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:check_initialization_order=1:verify_asan_link_order=0}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
   # Leaks inside system libraries only (lsan.supp: libdbus, seen with the GUI).
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$src/scripts/lsan.supp}
@@ -60,6 +62,8 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   dir="$root/build-tsan"
   start=$(date +%s)
   # Set before the build: gtest discovery runs the test binaries at build time.
+  # verify_asan_link_order=0: the fault tests LD_PRELOAD their faultfs shim
+  # ahead of libasan.
   # Qt and Mesa are not instrumented: ignore accesses made inside them (their
   # own locking is invisible to TSan); races touching IndentLab code remain.
   export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$src/scripts/tsan.supp}
