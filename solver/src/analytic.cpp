@@ -19,6 +19,7 @@
 #include "indentlab/analytic.hpp"
 
 #include "indentlab/error.hpp"
+#include "analytic_checks.hpp"
 
 #include <algorithm>
 #include <array>
@@ -36,16 +37,8 @@ constexpr double kPi = std::numbers::pi;
 
 // ---------------------------------------------------------------- input checks
 
-void check_kappa(double kappa) {
-  // Section 2: 0 < kappa <= 1/2 (lam >= 0). Written so that NaN fails.
-  INDENTLAB_VERIFY(kappa > 0.0 && kappa <= 0.5, "kappa",
-                   "kappa = (c2/c1)^2 must be in (0, 0.5], got " << kappa);
-}
-
-void check_positive(double value, const char* name) {
-  INDENTLAB_VERIFY(value > 0.0 && std::isfinite(value), name,
-                   name << " must be positive and finite, i.e. in (0, inf), got " << value);
-}
+using detail::check_kappa;
+using detail::check_positive;
 
 // ------------------------------------------------------------ Rayleigh function
 

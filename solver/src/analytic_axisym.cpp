@@ -10,6 +10,7 @@
 #include "indentlab/analytic_axisym.hpp"
 
 #include "indentlab/error.hpp"
+#include "analytic_checks.hpp"
 
 #include <algorithm>
 #include <array>
@@ -22,15 +23,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-void check_kappa(double kappa) {
-  INDENTLAB_VERIFY(kappa > 0.0 && kappa <= 0.5, "kappa",
-                   "kappa = (c2/c1)^2 must be in (0, 0.5], got " << kappa);
-}
-
-void check_positive(double value, const char* name) {
-  INDENTLAB_VERIFY(value > 0.0 && std::isfinite(value), name,
-                   name << " must be positive and finite, i.e. in (0, inf), got " << value);
-}
+using detail::check_kappa;
+using detail::check_positive;
 
 void check_nonnegative(double value, const char* name) {
   INDENTLAB_VERIFY(value >= 0.0 && std::isfinite(value), name, name << " must be in [0, inf), got " << value);
