@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs IndentLab's build and test dependencies from Debian 12's packages.
 # libvtk9-dev (with python3-vtk9) conflicts with python3-paraview, which the
-# last step of CI (scripts/paraview_check.sh) installs, removing them; the
-# next run of this script finds libvtk9-dev missing and reinstalls it (apt
-# then removes python3-paraview), so a developer machine used for CI heals
-# itself.
+# last step of CI (scripts/paraview_check.sh) installs, removing them. apt
+# does not resolve that conflict by itself ("pkgProblemResolver::Resolve
+# generated breaks"), so when python3-paraview is present this script asks
+# for its removal in the same transaction ("python3-paraview-"): a machine
+# that ran CI before heals itself.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -25,8 +26,13 @@ if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all packages present"
   exit 0
 fi
+removals=()
+if dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q "install ok installed"; then
+  removals+=(python3-paraview-)
+  echo "install-deps: removing python3-paraview (it conflicts with python3-vtk9)"
+fi
 SUDO=""
 [ "$(id -u)" -ne 0 ] && SUDO="sudo"
 echo "install-deps: installing ${missing[*]}"
 $SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" >/dev/null
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}" "${removals[@]}" >/dev/null

@@ -4,8 +4,9 @@
 #
 # Debian's python3-paraview conflicts with python3-vtk9 and so takes
 # libvtk9-dev with it: apt REMOVES both. Run this only after everything that
-# builds against VTK is done (CI: at the very end). scripts/install-deps.sh
-# reinstalls libvtk9-dev on its next run, so a developer machine heals itself.
+# builds against VTK is done (CI: at the very end). When it installed
+# python3-paraview itself, it runs scripts/install-deps.sh afterwards, which
+# removes python3-paraview again and reinstalls libvtk9-dev.
 #
 #   bash scripts/paraview_check.sh [BUILD_DIR]        (default build/)
 #   PARAVIEW_ROOT=DIR bash scripts/paraview_check.sh  use paraview and
@@ -35,5 +36,13 @@ else
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq python3-paraview >/dev/null
   fi
   pvpython=pvpython
+  installed_here=1
 fi
-env -u DISPLAY "$pvpython" --force-offscreen-rendering tests/paraview/check_xdmf.py "$work/run.h5"
+status=0
+env -u DISPLAY "$pvpython" --force-offscreen-rendering tests/paraview/check_xdmf.py "$work/run.h5" || status=$?
+# Leave the machine as it was found: put libvtk9-dev back (install-deps
+# removes python3-paraview in the same apt transaction).
+if [ -n "${installed_here:-}" ]; then
+  bash scripts/install-deps.sh
+fi
+exit "$status"
