@@ -151,10 +151,10 @@ TEST(SceneJson, RoundTrip) {
 
 TEST(SceneJson, EveryKeyIsSerialised) {
   const json j = indentlab::scene_to_json(Scene{});
-  for (const char* k : {"material", "punch", "motion", "contact", "grid", "time", "scheme",
+  for (const char* k : {"geometry", "material", "punch", "motion", "contact", "grid", "time", "scheme",
                         "boundary", "output", "units", "receivers", "name", "lesson"})
     EXPECT_TRUE(j.contains(k)) << k;
-  EXPECT_EQ(j["punch"].size(), 6u);
+  EXPECT_EQ(j["punch"].size(), 7u);
   EXPECT_EQ(j["motion"].size(), 7u);
   EXPECT_EQ(j["grid"].size(), 4u);
   EXPECT_EQ(j["scheme"].size(), 4u);

@@ -30,7 +30,7 @@ constexpr double kMinCells = 25.0;
 
 /// The regime the analytic references predict, without running anything.
 std::string predicted_regime(const Scene& s) {
-  if (s.contact != ContactKind::Smooth) return "unknown";
+  if (s.contact != ContactKind::Smooth || s.geometry != Geometry::Plane) return "unknown";
   const double kappa = s.material.kappa;
   if (s.punch.shape == PunchShape::Wedge && s.motion.kind == MotionKind::Velocity) {
     // docs/method.md section 6.1: sub-Rayleigh below V_R, supersonic from c1 tan(theta).

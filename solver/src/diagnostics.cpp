@@ -59,6 +59,13 @@ double fit_slope(const std::vector<double>& t, const std::vector<double>& y, dou
 std::optional<double> reference_contact_speed(const Scene& s) {
   if (s.contact != ContactKind::Smooth) return std::nullopt;
   const double kappa = s.material.kappa;
+  if (s.geometry == Geometry::Axisymmetric) {
+    // r-z: only the supersonic cone has a closed-form edge speed (a = V t / tan_theta).
+    const bool cone = s.punch.shape == PunchShape::Cone || s.punch.shape == PunchShape::Wedge;
+    if (cone && s.motion.kind == MotionKind::Velocity && s.motion.V >= s.punch.tan_theta)
+      return analytic::wedge_alpha0(s.punch.tan_theta, s.motion.V);
+    return std::nullopt;
+  }
   if (s.punch.shape == PunchShape::Wedge && s.motion.kind == MotionKind::Velocity) {
     if (auto a = analytic::wedge_alpha(kappa, s.punch.tan_theta, s.motion.V)) return a;
     const double a0 = analytic::wedge_alpha0(s.punch.tan_theta, s.motion.V);
@@ -73,6 +80,7 @@ std::optional<double> reference_contact_speed(const Scene& s) {
 
 std::string reference_contact_speed_source(const Scene& s) {
   if (!reference_contact_speed(s)) return "";
+  if (s.geometry == Geometry::Axisymmetric) return "alpha0";
   if (s.punch.shape == PunchShape::Parabola) return "relation (P)";
   if (analytic::wedge_alpha(s.material.kappa, s.punch.tan_theta, s.motion.V)) return "relation (19)";
   return "alpha0";

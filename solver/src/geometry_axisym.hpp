@@ -48,19 +48,79 @@ inline void interior_accel(const Real* __restrict pu, const Real* __restrict pv,
 ///          + kappa P(u1 - u0)/h,          m = (u0 + u1)/2
 /// with Q(b)_i = [cp b_{i+1} - cm b_{i-1} - ch b_i]/(2h) (r-weighted d/dr, adjoint of P) and
 /// P(a)_i = [cp a_{i+1} - cm a_{i-1} + ch a_i]/(2h) ((1/r) d(r a)/dr).
-template <typename Real>
-inline void surface_accel(const Real* pu, const Real* pv, std::size_t k0, std::ptrdiff_t s, Real cp, Real cm,
-                          Real ch, Real q, Real C2, Real kappa, Real lam, Real& lu, Real& lv) {
+template <typename Real, typename Acc = Real>
+inline void surface_accel(const Real* pu, const Real* pv, std::size_t k0, std::ptrdiff_t s, Acc cp, Acc cm,
+                          Acc ch, Acc q, Acc C2, Acc kappa, Acc lam, Acc& lu, Acc& lv) {
   const std::size_t k1 = k0 + static_cast<std::size_t>(s);
-  const Real sp = pv[k0 + 1] + pv[k1 + 1], sm = pv[k0 - 1] + pv[k1 - 1], sc = pv[k0] + pv[k1];
-  const Real dp = pv[k1 + 1] - pv[k0 + 1], dm = pv[k1 - 1] - pv[k0 - 1], dc = pv[k1] - pv[k0];
-  const Real mp = pu[k0 + 1] + pu[k1 + 1], mm = pu[k0 - 1] + pu[k1 - 1], mc = pu[k0] + pu[k1];
-  const Real ep = pu[k1 + 1] - pu[k0 + 1], em = pu[k1 - 1] - pu[k0 - 1], ec = pu[k1] - pu[k0];
-  const Real half = Real(0.5);
-  lu = C2 * (cp * (pu[k0 + 1] - pu[k0]) - cm * (pu[k0] - pu[k0 - 1]) - q * pu[k0] + 2 * kappa * ec +
+  auto U = [pu](std::size_t k) { return static_cast<Acc>(pu[k]); };
+  auto V = [pv](std::size_t k) { return static_cast<Acc>(pv[k]); };
+  const Acc sp = V(k0 + 1) + V(k1 + 1), sm = V(k0 - 1) + V(k1 - 1), sc = V(k0) + V(k1);
+  const Acc dp = V(k1 + 1) - V(k0 + 1), dm = V(k1 - 1) - V(k0 - 1), dc = V(k1) - V(k0);
+  const Acc mp = U(k0 + 1) + U(k1 + 1), mm = U(k0 - 1) + U(k1 - 1), mc = U(k0) + U(k1);
+  const Acc ep = U(k1 + 1) - U(k0 + 1), em = U(k1 - 1) - U(k0 - 1), ec = U(k1) - U(k0);
+  const Acc half = Acc(0.5);
+  lu = C2 * (cp * (U(k0 + 1) - U(k0)) - cm * (U(k0) - U(k0 - 1)) - q * U(k0) + 2 * kappa * ec +
              half * kappa * (cp * sp - cm * sm - ch * sc) + half * lam * (cp * dp - cm * dm - ch * dc));
-  lv = C2 * (kappa * (cp * (pv[k0 + 1] - pv[k0]) - cm * (pv[k0] - pv[k0 - 1])) + 2 * dc +
+  lv = C2 * (kappa * (cp * (V(k0 + 1) - V(k0)) - cm * (V(k0) - V(k0 - 1))) + 2 * dc +
              half * lam * (cp * mp - cm * mm + ch * mc) + half * kappa * (cp * ep - cm * em + ch * ec));
+}
+
+} // namespace indentlab::axisym
+
+namespace indentlab::axisym {
+
+/// Columns [i0, i1) of one interior row (row j >= 1); pu, pv, qu, qv point at
+/// column 0 of the row, S is the row stride, e[i] = h / (2 r_i) (e[0] unused).
+/// With cp = 1 + e, cm = 1 - e, ch = 2 e, q = 4 e^2 the stencil of
+/// interior_accel is the plane one plus e times a correction:
+///   dt^2 L_u = plane_u + C2 (e (u+ - u-) - 4 e^2 u) + cxy e (W+ - 2 W + W-)
+///   dt^2 L_v = plane_v + cu_y e (v+ - v-) + cxy e (Z+ + 2 Z + Z-)
+/// (W = v_{j+1} - v_{j-1}, Z = u_{j+1} - u_{j-1}, per column). The axis
+/// column i = 0 (cp = 4, cm = 0; u = 0) is done by interior_accel.
+/// keep == nullptr: w_new = 2 w - w_old + dt^2 L w; else the damping layer
+/// w_new = (2 w - keep w_old + dt^2 L w) scale, keep/scale per column.
+template <typename Real>
+inline void interior_row(const Real* __restrict pu, const Real* __restrict pv, Real* __restrict qu,
+                         Real* __restrict qv, const Real* __restrict keep, const Real* __restrict scale,
+                         const Real* __restrict e, int i0, int i1, std::ptrdiff_t S, Real C2, Real cu_y,
+                         Real cxy) {
+  if (i0 == 0 && i1 > 0) {
+    Real lu, lv;
+    interior_accel(pu, pv, 0, S, Real(4), Real(0), Real(0), Real(0), C2, cu_y, cxy, lu, lv);
+    (void)lu;
+    const Real kp = keep ? keep[0] : Real(1), sc = scale ? scale[0] : Real(1);
+    qu[0] = 0;
+    qv[0] = (2 * pv[0] - kp * qv[0] + lv) * sc;
+    i0 = 1;
+  }
+  auto accel = [=](std::ptrdiff_t k, Real& lu, Real& lv) {
+    const Real ek = e[k];
+    const Real Wp = pv[k + 1 + S] - pv[k + 1 - S], Wm = pv[k - 1 + S] - pv[k - 1 - S],
+               Wc = pv[k + S] - pv[k - S];
+    const Real Zp = pu[k + 1 + S] - pu[k + 1 - S], Zm = pu[k - 1 + S] - pu[k - 1 - S],
+               Zc = pu[k + S] - pu[k - S];
+    lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1] + ek * (pu[k + 1] - pu[k - 1]) - 4 * ek * ek * pu[k]) +
+         cu_y * (pu[k + S] - 2 * pu[k] + pu[k - S]) + cxy * (Wp - Wm + ek * (Wp - 2 * Wc + Wm));
+    lv = cu_y * (pv[k + 1] - 2 * pv[k] + pv[k - 1] + ek * (pv[k + 1] - pv[k - 1])) +
+         C2 * (pv[k + S] - 2 * pv[k] + pv[k - S]) + cxy * (Zp - Zm + ek * (Zp + 2 * Zc + Zm));
+  };
+  if (keep == nullptr) {
+#pragma omp simd
+    for (int i = i0; i < i1; ++i) {
+      Real lu, lv;
+      accel(i, lu, lv);
+      qu[i] = 2 * pu[i] - qu[i] + lu;
+      qv[i] = 2 * pv[i] - qv[i] + lv;
+    }
+  } else {
+#pragma omp simd
+    for (int i = i0; i < i1; ++i) {
+      Real lu, lv;
+      accel(i, lu, lv);
+      qu[i] = (2 * pu[i] - keep[i] * qu[i] + lu) * scale[i];
+      qv[i] = (2 * pv[i] - keep[i] * qv[i] + lv) * scale[i];
+    }
+  }
 }
 
 } // namespace indentlab::axisym

@@ -60,7 +60,7 @@ double MonotoneCubic::inverse(double y) const {
 
 Punch::Punch(const Scene& s)
     : shape_(s.punch.shape), kind_(s.motion.kind), tan_theta_(s.punch.tan_theta),
-      b_(s.punch.b), k_(s.punch.k), n_(s.punch.n), V_(s.motion.V), a_(s.motion.a) {
+      b_(s.punch.b), k_(s.punch.k), n_(s.punch.n), R_(s.punch.radius), V_(s.motion.V), a_(s.motion.a) {
   if (shape_ == PunchShape::Profile) profile_table_ = MonotoneCubic(s.punch.points);
   if (kind_ == MotionKind::Table) {
     motion_table_ = MonotoneCubic(s.motion.points);
@@ -71,8 +71,11 @@ Punch::Punch(const Scene& s)
 double Punch::profile(double x) const {
   x = std::abs(x);
   switch (shape_) {
-  case PunchShape::Wedge: return tan_theta_ * x;
+  case PunchShape::Wedge:
+  case PunchShape::Cone: return tan_theta_ * x;
   case PunchShape::Parabola: return b_ * x * x;
+  // Exact cap; beyond x = R the sphere's side is vertical: h grows without bound there.
+  case PunchShape::Sphere: return x < R_ ? R_ - std::sqrt((R_ - x) * (R_ + x)) : R_ + 1e6 * (x - R_ + 1.0);
   case PunchShape::Power: return k_ * std::pow(x, n_);
   case PunchShape::Profile: return std::max(0.0, profile_table_(x));
   }
@@ -102,8 +105,13 @@ double Punch::max_geometric_edge(double t_end) const {
 double Punch::edge_at(double p) const {
   if (p <= 0.0) return 0.0;
   switch (shape_) {
-  case PunchShape::Wedge: return p / tan_theta_;
+  case PunchShape::Wedge:
+  case PunchShape::Cone: return p / tan_theta_;
   case PunchShape::Parabola: return std::sqrt(p / b_);
+  case PunchShape::Sphere: {
+    const double q = std::min(p, R_);
+    return std::sqrt(q * (2.0 * R_ - q));
+  }
   case PunchShape::Power: return std::pow(p / k_, 1.0 / n_);
   case PunchShape::Profile: return profile_table_.inverse(p);
   }

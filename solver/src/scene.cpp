@@ -3,6 +3,7 @@
 /// range validation (docs/method.md sections 1-3; units of section 2).
 
 #include "indentlab/scene.hpp"
+#include "indentlab/axisymmetric.hpp"
 #include "indentlab/stability.hpp"
 
 #include "indentlab/error.hpp"
@@ -36,14 +37,14 @@ namespace {
 // ---------------------------------------------------------------------------
 // Schema: the allowed keys of every section, in schema order.
 
-const std::vector<std::string> kTopKeys = {"material", "punch",  "motion",   "contact",
-                                           "grid",     "time",   "scheme",   "boundary",
-                                           "output",   "units",  "receivers", "name",  "lesson"};
+const std::vector<std::string> kTopKeys = {"geometry", "material", "punch",    "motion", "contact",
+                                           "grid",     "time",     "scheme",   "boundary", "output",
+                                           "units",    "receivers", "name",    "lesson"};
 
 const std::vector<std::string>& section_keys(const std::string& section) {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> table = {
       {"material", {"kappa"}},
-      {"punch", {"shape", "tan_theta", "b", "points", "k", "n"}},
+      {"punch", {"shape", "tan_theta", "b", "points", "k", "n", "radius"}},
       {"motion", {"kind", "V", "a", "points", "mass", "V0", "force"}},
       {"grid", {"dx", "courant", "width", "depth"}},
       {"time", {"t_end"}},
@@ -79,7 +80,11 @@ template <class E> struct EnumName {
 constexpr EnumName<PunchShape> kShapes[] = {{PunchShape::Wedge, "wedge"},
                                             {PunchShape::Parabola, "parabola"},
                                             {PunchShape::Profile, "profile"},
-                                            {PunchShape::Power, "power"}};
+                                            {PunchShape::Power, "power"},
+                                            {PunchShape::Cone, "cone"},
+                                            {PunchShape::Sphere, "sphere"}};
+constexpr EnumName<Geometry> kGeometries[] = {{Geometry::Plane, "plane"},
+                                              {Geometry::Axisymmetric, "axisymmetric"}};
 constexpr EnumName<MotionKind> kMotions[] = {{MotionKind::Velocity, "velocity"},
                                              {MotionKind::Acceleration, "acceleration"},
                                              {MotionKind::Table, "table"},
@@ -361,6 +366,8 @@ Scene parse_scene(const json& j) {
                                   std::string(j.type_name()) + " " + show(j));
   check_keys(j, "");
   Scene s;
+  if (auto it = j.find("geometry"); it != j.end())
+    read_enum(*it, "geometry", kGeometries, s.geometry);
   {
     Section m(j, "material");
     m.read("kappa", s.material.kappa);
@@ -373,6 +380,7 @@ Scene parse_scene(const json& j) {
     p.read("points", s.punch.points);
     p.read("k", s.punch.k);
     p.read("n", s.punch.n);
+    p.read("radius", s.punch.radius);
   }
   {
     Section m(j, "motion");
@@ -623,6 +631,8 @@ int Scene::steps() const { return std::max(1, clamp_to_int(steps_double(*this)))
 double Scene::dt() const { return time.t_end / steps(); }
 double Scene::courant_limit() const {
   const double kappa = material.kappa;
+  if (geometry == Geometry::Axisymmetric && kappa > 0.0 && kappa <= 0.5)
+    return axisym_courant_limit(kappa);
   if (scheme.surface == SurfaceScheme::Sbp && kappa > 0.0 && kappa <= 0.5)
     return sbp_courant_limit(kappa);
   return interior_courant_limit(kappa);
@@ -642,6 +652,7 @@ const std::vector<std::string>& field_names() {
 }
 
 const char* to_string(PunchShape v) { return enum_name(kShapes, v); }
+const char* to_string(Geometry v) { return enum_name(kGeometries, v); }
 const char* to_string(MotionKind v) { return enum_name(kMotions, v); }
 const char* to_string(ContactKind v) { return enum_name(kContacts, v); }
 const char* to_string(SurfaceScheme v) { return enum_name(kSurfaces, v); }
@@ -708,6 +719,7 @@ json scene_to_json(const Scene& s) {
     return a;
   };
   json j = json::object();
+  j["geometry"] = to_string(s.geometry);
   j["material"]["kappa"] = s.material.kappa;
 
   json& p = j["punch"];
@@ -717,6 +729,7 @@ json scene_to_json(const Scene& s) {
   p["points"] = table(s.punch.points);
   p["k"] = s.punch.k;
   p["n"] = s.punch.n;
+  p["radius"] = s.punch.radius;
 
   json& m = j["motion"];
   m["kind"] = to_string(s.motion.kind);
@@ -829,6 +842,7 @@ std::vector<std::string> validate(const Scene& s) {
   check_table_finite("punch.points", s.punch.points);
   check_finite("punch.k", s.punch.k);
   check_finite("punch.n", s.punch.n);
+  check_finite("punch.radius", s.punch.radius);
   check_finite("motion.V", s.motion.V);
   check_finite("motion.a", s.motion.a);
   check_table_finite("motion.points", s.motion.points);
@@ -850,7 +864,11 @@ std::vector<std::string> validate(const Scene& s) {
   // Punch (section 1); only the active shape's parameters are checked.
   switch (s.punch.shape) {
   case PunchShape::Wedge:
+  case PunchShape::Cone:
     check_range("punch.tan_theta", s.punch.tan_theta, 0.0, true, 10.0, false);
+    break;
+  case PunchShape::Sphere:
+    check_range("punch.radius", s.punch.radius, 0.0, true, 1e4, false);
     break;
   case PunchShape::Parabola:
     check_range("punch.b", s.punch.b, 0.0, true, 1000.0, false);
@@ -889,6 +907,24 @@ std::vector<std::string> validate(const Scene& s) {
     check_range("motion.V0", s.motion.V0, 0.0, true, 1.0, false);
     check_range("motion.force", s.motion.force, 0.0, false, 1e4, false);
     break;
+  }
+
+  // Combinations the axisymmetric engine does not implement, refused here only.
+  if (s.geometry == Geometry::Axisymmetric && s.scheme.surface != SurfaceScheme::Sbp)
+    throw InputError("scheme.surface", "scheme.surface = " + std::string(to_string(s.scheme.surface)) +
+                                           ": geometry = axisymmetric supports only sbp (the paper's "
+                                           "closure is plane strain only)");
+  if (s.geometry == Geometry::Axisymmetric && s.motion.kind == MotionKind::Impact)
+    throw InputError("motion.kind", "motion.kind = impact: geometry = axisymmetric supports velocity, "
+                                    "acceleration and table motions");
+  if (s.punch.shape == PunchShape::Sphere) {
+    double p_max = Punch(s).penetration(s.time.t_end);
+    for (const auto& pt : s.motion.points)
+      if (s.motion.kind == MotionKind::Table && pt.first <= s.time.t_end) p_max = std::max(p_max, pt.second);
+    if (!(p_max < s.punch.radius))
+      throw InputError("punch.radius", "punch.radius = " + fmt(s.punch.radius) +
+                                           ": the sphere must be larger than the largest penetration p = " +
+                                           fmt(p_max) + " before time.t_end");
   }
 
   // Grid.

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #ifdef _OPENMP
@@ -22,6 +23,8 @@
 #endif
 
 #include "impact.hpp"
+#include "geometry_axisym.hpp"
+#include "indentlab/axisymmetric.hpp"
 #include "indentlab/error.hpp"
 #include "indentlab/punch.hpp"
 #include "indentlab/simulation.hpp"
@@ -81,6 +84,13 @@ struct Simulation::Impl {
   int edge = -1;
   double edge_sub = -1;
   double load = 0;
+  // Surface area each node's contact stress acts on (the load's quadrature
+  // weights): (i == 0 ? 1 : 2) h in the plane (both sides of x = 0), 2 pi rho_i h in r-z.
+  std::vector<double> surface_area;
+  // Mass weight of column i over h^(dim - 1): 1/2 on the symmetry line and 1
+  // (plane); rho_i / h = 1/8 on the axis and i (r-z). Row 0 has another 1/2.
+  std::vector<double> column_weight;
+  double cell_volume = 0; // h^2 (plane) or 2 pi h^3 (r-z): mass = cell_volume * weight
   int solves = 0;
   int ia = 0, ja = 0; // active columns / rows
   double front = 0;   // radius reached by waves (x direction)
@@ -137,11 +147,24 @@ struct Simulation::Impl {
     edge_sub = std::isfinite(X) ? std::clamp(X, e * h, (e + 1) * h) : e * h;
   }
 
-  // P = -2 Int_0^X sigma_yy dx with nodal weights (node 0 on the symmetry axis once).
+  // P = -2 Int_0^X sigma_yy dx (plane) or F = -2 pi Int_0^a sigma_zz r dr (r-z),
+  // with the geometry's nodal weights.
   void update_load() {
     double sum = 0;
-    for (int i = 0; i < nx; ++i) sum += (i == 0 ? 1.0 : 2.0) * surface.sigma_yy[i];
-    load = -h * sum;
+    for (int i = 0; i < nx; ++i) sum += surface_area[i] * surface.sigma_yy[i];
+    load = -sum;
+  }
+
+  // Both geometries' weights, set once by the engine's constructor.
+  void set_geometry_weights(bool axisymmetric) {
+    const AxisymColumns col(nx);
+    surface_area.resize(nx);
+    column_weight.resize(nx);
+    for (int i = 0; i < nx; ++i) {
+      column_weight[i] = axisymmetric ? col.rho[i] : (i == 0 ? 0.5 : 1.0);
+      surface_area[i] = axisymmetric ? 2.0 * std::numbers::pi * col.rho[i] * h * h : (i == 0 ? 1.0 : 2.0) * h;
+    }
+    cell_volume = axisymmetric ? 2.0 * std::numbers::pi * h * h * h : h * h;
   }
 
   // p_next: the penetration at t + dt, or an upper bound of it (impact).
@@ -160,7 +183,16 @@ struct Simulation::Impl {
 
 namespace {
 
-template <typename Real> class Engine final : public Simulation::Impl {
+/// Geometries (docs/method.md section 7): the plane operator, or the
+/// axisymmetric one with its per-column coefficients (geometry_axisym.hpp).
+struct PlaneGeometry {
+  static constexpr bool axisymmetric = false;
+};
+struct AxisymGeometry {
+  static constexpr bool axisymmetric = true;
+};
+
+template <typename Real, typename Geometry> class Engine final : public Simulation::Impl {
 public:
   explicit Engine(const Scene& s) : Simulation::Impl(s) {
     nx = s.nx();
@@ -186,6 +218,22 @@ public:
     react_v.assign(nx, 0.0);
     react_u.assign(nx, 0.0);
     setup_damping();
+    set_geometry_weights(Geometry::axisymmetric);
+    if constexpr (Geometry::axisymmetric) {
+      const AxisymColumns col(nx);
+      col_e.resize(nx);
+      col_cp.resize(nx);
+      col_cm.resize(nx);
+      col_ch.resize(nx);
+      col_q.resize(nx);
+      for (int i = 0; i < nx; ++i) {
+        col_e[i] = static_cast<Real>(0.5 * col.ch[i]);
+        col_cp[i] = col.cp[i];
+        col_cm[i] = col.cm[i];
+        col_ch[i] = col.ch[i];
+        col_q[i] = col.q[i];
+      }
+    }
 #ifdef _OPENMP
     threads = s.scheme.threads > 0 ? s.scheme.threads : omp_get_max_threads();
 #else
@@ -288,12 +336,12 @@ public:
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         const size_t k = static_cast<size_t>(j) * nx + i;
-        const double w = (j == 0 ? 0.5 : 1.0) * (i == 0 ? 0.5 : 1.0);
+        const double w = (j == 0 ? 0.5 : 1.0) * column_weight[i];
         const double du = (un[k] - up[k]) / dt, dv = (vn[k] - vp[k]) / dt;
         kinetic += w * (du * du + dv * dv);
         potential -= w * (un[k] * Lu[k] + vn[k] * Lv[k]);
       }
-    return 0.5 * (kinetic + potential) * h * h;
+    return 0.5 * (kinetic + potential) * cell_volume;
   }
 
   // One derived field at node (i, j), in double; 0 outside the active region
@@ -316,6 +364,11 @@ public:
       if (j == ny - 1) return (w(i, j) - w(i, j - 1)) * r1;
       return (w(i, j + 1) - w(i, j - 1)) * r2;
     };
+    // Hoop strain u/r of the r-z geometry (u_r on the axis); 0 in the plane.
+    auto hoop = [&]() {
+      if constexpr (Geometry::axisymmetric) return i == 0 ? U(1, j) * r1 : U(i, j) / (i * h);
+      return 0.0;
+    };
     switch (kind) {
     case FieldKind::U: return U(i, j);
     case FieldKind::V: return Vv(i, j);
@@ -324,15 +377,15 @@ public:
       return std::hypot(U(i, j) - static_cast<double>(uo[at(i, j)]),
                         Vv(i, j) - static_cast<double>(vo[at(i, j)])) /
              dt;
-    case FieldKind::Divergence: return dx_of(U, true) + dy_of(Vv);
+    case FieldKind::Divergence: return dx_of(U, true) + hoop() + dy_of(Vv);
     case FieldKind::Curl: return dx_of(Vv, false) - dy_of(U);
-    case FieldKind::SigmaXX: return dx_of(U, true) + lambda * dy_of(Vv);
+    case FieldKind::SigmaXX: return dx_of(U, true) + lambda * (hoop() + dy_of(Vv));
     case FieldKind::SigmaYY:
-      return j == 0 ? surface.sigma_yy[i] : dy_of(Vv) + lambda * dx_of(U, true);
+      return j == 0 ? surface.sigma_yy[i] : dy_of(Vv) + lambda * (dx_of(U, true) + hoop());
     case FieldKind::SigmaXY: return kappa * (dy_of(U) + dx_of(Vv, false));
     case FieldKind::MaxShear: {
-      const double sxx = dx_of(U, true) + lambda * dy_of(Vv);
-      const double syy = dy_of(Vv) + lambda * dx_of(U, true);
+      const double sxx = dx_of(U, true) + lambda * (hoop() + dy_of(Vv));
+      const double syy = dy_of(Vv) + lambda * (dx_of(U, true) + hoop());
       const double sxy = kappa * (dy_of(U) + dx_of(Vv, false));
       return std::hypot(0.5 * (sxx - syy), sxy);
     }
@@ -358,6 +411,10 @@ private:
   std::vector<double> old_surface_u, old_surface_v, old_layer;
   std::vector<double> damping_x, damping_y; // g dt / 2 per column / row
   std::vector<Real> keep_x, scale_x, keep_bottom, scale_bottom;
+  // Axisymmetric column coefficients (geometry_axisym.hpp): e = h/(2 r_i) for the
+  // row sweep; cp, cm, ch, q for the surface row.
+  std::vector<Real> col_e;
+  std::vector<double> col_cp, col_cm, col_ch, col_q;
   int layer = 0, first_bottom_row = 0;
   bool damping_on = false;
 
@@ -402,7 +459,10 @@ private:
       }
   }
 
+  // Plane: the mirror image of column 1 (section 3.3). Axisymmetric: nothing,
+  // the axis column's stencil does not reach the ghost (cm_0 = 0).
   void fill_symmetry_ghosts() {
+    if constexpr (Geometry::axisymmetric) return;
     for (int j = 0; j < ja; ++j) {
       u[at(-1, j)] = -u[at(1, j)];
       v[at(-1, j)] = v[at(1, j)];
@@ -433,6 +493,18 @@ private:
         continue;
       }
       const size_t row = static_cast<size_t>(j) * stride + 1;
+      if constexpr (Geometry::axisymmetric) {
+        const int split = j >= bottom ? 0 : i_undamped;
+        axisym::interior_row<Real>(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, col_e.data(), 0, split,
+                             stride, C2, cu_y, cxy);
+        if (split < i_end) {
+          const Real* keep = j >= bottom ? &keep_bottom[static_cast<size_t>(j - bottom) * nx] : keep_x.data();
+          const Real* scale = j >= bottom ? &scale_bottom[static_cast<size_t>(j - bottom) * nx] : scale_x.data();
+          axisym::interior_row<Real>(pu + row, pv + row, qu + row, qv + row, keep, scale, col_e.data(), split, i_end,
+                               stride, C2, cu_y, cxy);
+        }
+        continue;
+      }
       // dt^2 L w at k: the interior operator, both components (fused).
       auto accel = [=](size_t k, Real& lu, Real& lv) {
         lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) + cu_y * (pu[k + stride] - 2 * pu[k] + pu[k - stride]) +
@@ -471,6 +543,20 @@ private:
   void advance_surface_sbp() {
     const double C2 = (dt / h) * (dt / h);
     const double k = kappa, lam = lambda;
+    if constexpr (Geometry::axisymmetric) {
+      // The same half-cell row in r-z (geometry_axisym.hpp), u = 0 on the axis.
+      for (int i = 0; i < ia; ++i) {
+        const double keep = damping_on ? static_cast<double>(keep_x[i]) : 1.0;
+        const double scale = damping_on ? static_cast<double>(scale_x[i]) : 1.0;
+        const size_t k0 = at(i, 0);
+        double lu = 0, lv = 0;
+        axisym::surface_accel<Real, double>(u.data(), v.data(), k0, S, col_cp[i], col_cm[i], col_ch[i], col_q[i], C2,
+                                            k, lam, lu, lv);
+        uo[k0] = i == 0 ? Real(0) : static_cast<Real>((2 * u[k0] - keep * uo[k0] + lu) * scale);
+        vo[k0] = static_cast<Real>((2 * v[k0] - keep * vo[k0] + lv) * scale);
+      }
+      return;
+    }
     for (int i = 0; i < ia; ++i) {
       const size_t k0 = at(i, 0), k1 = at(i, 1);
       const double u0 = u[k0], u1 = u[k1], v0 = v[k0], v1 = v[k1];
@@ -765,9 +851,13 @@ private:
 Simulation::Simulation(const Scene& scene) {
   validate(scene);
   if (scene.scheme.precision == Precision::Float)
-    impl_ = std::make_unique<Engine<float>>(scene);
+    impl_ = scene.geometry == Geometry::Axisymmetric
+                ? std::unique_ptr<Impl>(std::make_unique<Engine<float, AxisymGeometry>>(scene))
+                : std::make_unique<Engine<float, PlaneGeometry>>(scene);
   else
-    impl_ = std::make_unique<Engine<double>>(scene);
+    impl_ = scene.geometry == Geometry::Axisymmetric
+                ? std::unique_ptr<Impl>(std::make_unique<Engine<double, AxisymGeometry>>(scene))
+                : std::make_unique<Engine<double, PlaneGeometry>>(scene);
 }
 Simulation::~Simulation() = default;
 
@@ -848,7 +938,7 @@ std::vector<double> Simulation::mass_weights() const {
   std::vector<double> w(static_cast<size_t>(impl_->nx) * impl_->ny);
   for (int j = 0; j < impl_->ny; ++j)
     for (int i = 0; i < impl_->nx; ++i)
-      w[static_cast<size_t>(j) * impl_->nx + i] = (j == 0 ? 0.5 : 1.0) * (i == 0 ? 0.5 : 1.0);
+      w[static_cast<size_t>(j) * impl_->nx + i] = (j == 0 ? 0.5 : 1.0) * impl_->column_weight[i];
   return w;
 }
 

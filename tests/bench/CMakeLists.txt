@@ -7,3 +7,7 @@ indentlab_set_warnings(bench_throughput)
 add_executable(bench_accuracy bench_accuracy.cpp)
 target_link_libraries(bench_accuracy PRIVATE IndentLab::solver)
 indentlab_set_warnings(bench_accuracy)
+
+add_executable(bench_axisym bench_axisym.cpp)
+target_link_libraries(bench_axisym PRIVATE IndentLab::solver)
+indentlab_set_warnings(bench_axisym)

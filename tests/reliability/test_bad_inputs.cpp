@@ -57,7 +57,7 @@ std::vector<Case> bad_inputs() {
   set("threads_fraction", {"scheme.threads=1.5"}, {"scheme.threads", "integer"});
   set("threads_too_large", {"scheme.threads=4294967296"}, {"scheme.threads"});
   set("active_region_number", {"scheme.active_region=1"}, {"scheme.active_region", "boolean"});
-  set("shape_unknown", {"punch.shape=cone"}, {"punch.shape", "wedge"});
+  set("shape_unknown", {"punch.shape=cube"}, {"punch.shape", "wedge"});
   set("contact_number", {"contact=3"}, {"contact"});
   set("fields_not_array", {"output.fields=u"}, {"output.fields", "array"});
   set("fields_unknown", {"output.fields=[\"pressure\"]"}, {"output.fields[0]", "sigma_yy"});

@@ -1,7 +1,7 @@
 #pragma once
 /// @file punch.hpp
 /// Punch face f(x,t) = p(t) - h(|x|) (docs/method.md section 1): the profile h
-/// (wedge, parabola, power law, table) and the penetration history p(t)
+/// (wedge or cone, parabola, power law, table, exact spherical cap) and the penetration history p(t)
 /// (constant velocity, constant acceleration, table). Tables are
 /// interpolated by monotone piecewise-cubic Hermite (Fritsch-Carlson), so h
 /// and p are C1 and keep the monotonicity of the data.
@@ -47,7 +47,7 @@ public:
 private:
   PunchShape shape_;
   MotionKind kind_;
-  double tan_theta_, b_, k_, n_, V_, a_;
+  double tan_theta_, b_, k_, n_, R_, V_, a_;
   MonotoneCubic profile_table_, motion_table_;
   PointTable motion_points_;
 };

@@ -14,7 +14,10 @@
 
 namespace indentlab {
 
-enum class PunchShape { Wedge, Parabola, Profile, Power };
+enum class PunchShape { Wedge, Parabola, Profile, Power, Cone, Sphere };
+/// Plane strain in (x, y), or axisymmetric in (r, z) about x = 0 (docs/axisymmetric.md):
+/// the same grid keys, x read as r and y as z.
+enum class Geometry { Plane, Axisymmetric };
 /// Prescribed p(t) (velocity, acceleration, table), or Impact: a rigid punch
 /// of mass M striking at V0, M p'' = F - P (docs/method.md section 6.2).
 enum class MotionKind { Velocity, Acceleration, Table, Impact };
@@ -41,6 +44,8 @@ struct PunchSpec {
   PointTable points;      ///< profile: (x, h) with h(0) = 0, h non-decreasing
   double k = 0.1;         ///< power law h = k x^n
   double n = 1.5;
+  double radius = 1.0;    ///< sphere: the exact cap h = R - sqrt(R^2 - x^2) (R in d)
+  // cone: h = |x| tan_theta (the wedge's profile; in r-z a cone)
 };
 
 struct MotionSpec {
@@ -95,6 +100,7 @@ struct UnitsSpec {
 /// Complete scene. Construct with defaults (the Fig. 2 case), from_json,
 /// then validate().
 struct Scene {
+  Geometry geometry = Geometry::Plane;
   MaterialSpec material;
   PunchSpec punch;
   MotionSpec motion;
@@ -121,7 +127,8 @@ struct Scene {
   int steps() const;
   double dt() const;
   /// Stability bound on c1 dt / h: (7), 1 / sqrt(1 + kappa), for the paper's
-  /// closure; the (lower or equal) bound of the SBP closure for "sbp".
+  /// closure; the (lower or equal) bound of the SBP closure for "sbp"; the
+  /// axisymmetric SBP bound (axisym_courant_limit) in the axisymmetric geometry.
   double courant_limit() const;
   /// Bytes the solver will allocate for this scene (fields, work arrays).
   double memory_bytes() const;
@@ -159,6 +166,7 @@ const std::vector<std::string>& field_names();
 
 /// Names used in JSON for the enums.
 const char* to_string(PunchShape);
+const char* to_string(Geometry);
 const char* to_string(MotionKind);
 const char* to_string(ContactKind);
 const char* to_string(SurfaceScheme);

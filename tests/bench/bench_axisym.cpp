@@ -1,0 +1,133 @@
+/// @file bench_axisym.cpp
+/// Axisymmetric figures (docs/axisymmetric.md), printed, not asserted:
+///   bench_axisym slow    slow-limit deviation of a and F from Sneddon (cone) and the
+///                        exact-cap Sneddon/Segedin solution (sphere) against the edge speed
+///   bench_axisym speed   cells per second of the axisymmetric and the plane engine on the
+///                        same grid, interleaved in one run
+/// Domains are larger than c1 t_end, so no reflection reaches the contact:
+/// the runs are the half-space's.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <string>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/analytic_axisym.hpp"
+#include "indentlab/simulation.hpp"
+
+using namespace indentlab;
+
+namespace {
+
+struct Dev {
+  double a, F, a_cells, edge_speed;
+};
+
+// Cone (tan_theta) at V, or sphere (R) at V; deviation at the end, where a spans `cells`.
+Dev run_slow(bool sphere, double kappa, double edge_speed, int cells) {
+  Scene s;
+  s.geometry = Geometry::Axisymmetric;
+  s.material.kappa = kappa;
+  s.contact = ContactKind::Smooth;
+  s.boundary.far = FarBoundary::Fixed;
+  s.scheme.threads = 1;
+  double t_end, a_end = 1.0, V;
+  if (sphere) {
+    // Exact cap, V/c1 = 1e-3; Hertz a' = R V / (2 a) = edge_speed at the end.
+    V = 1e-3;
+    s.punch.shape = PunchShape::Sphere;
+    s.punch.radius = 2.0 * a_end * edge_speed / V;
+    const double delta = a_end * a_end / s.punch.radius;
+    t_end = delta / V;
+  } else {
+    // Cone, V/c1 = 1e-3: edge speed 2 V / (pi tan_theta).
+    V = 1e-3;
+    s.punch.shape = PunchShape::Cone;
+    s.punch.tan_theta = 2.0 * V / (std::numbers::pi * edge_speed);
+    t_end = a_end / edge_speed;
+  }
+  s.motion.V = V;
+  s.grid.dx = a_end / cells;
+  s.grid.width = t_end + 2.0 * a_end + 6 * s.grid.dx;
+  s.grid.depth = t_end + 6 * s.grid.dx;
+  s.time.t_end = t_end;
+  s.grid.courant = 0.5;
+  Simulation sim(s);
+  while (!sim.finished())
+    sim.step();
+  const double p_load = V * sim.stress_time(), p = sim.penetration();
+  const double E = analytic::contact_modulus(kappa);
+  (void)E;
+  double a_ref, F_ref;
+  if (sphere) {
+    a_ref = analytic::sphere_cap(kappa, s.punch.radius, p).a;
+    F_ref = analytic::sphere_cap(kappa, s.punch.radius, p_load).F;
+  } else {
+    a_ref = analytic::sneddon_cone(kappa, s.punch.tan_theta, p).a;
+    F_ref = analytic::sneddon_cone(kappa, s.punch.tan_theta, p_load).F;
+  }
+  return {sim.edge_subgrid() / a_ref - 1.0, sim.load() / F_ref - 1.0, a_ref / s.grid.dx, edge_speed};
+}
+
+double cells_per_second(Geometry g, int n, int steps) {
+  Scene s;
+  s.geometry = g;
+  s.material.kappa = 0.3;
+  s.punch.shape = PunchShape::Cone;
+  s.punch.tan_theta = 0.2;
+  s.motion.V = 0.02;
+  s.grid.dx = 1.0 / n;
+  s.grid.width = 1.0;
+  s.grid.depth = 1.0;
+  s.grid.courant = 0.5;
+  s.time.t_end = steps * 0.5 * s.grid.dx;
+  s.boundary.far = FarBoundary::Absorbing;
+  s.boundary.layer_cells = 20;
+  s.scheme.active_region = false;
+  s.scheme.threads = 1;
+  Simulation sim(s);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!sim.finished())
+    sim.step();
+  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return sim.cell_updates() / sec;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const std::string what = argc > 1 ? argv[1] : "slow";
+  if (what == "slow") {
+    const double kappa = 0.3, cR = analytic::rayleigh_speed(kappa);
+    const int cells = argc > 2 ? std::atoi(argv[2]) : 24;
+    std::printf("kappa %.2f, V/c1 = 1e-3, a at the end = %d cells; deviation = sim / reference - 1\n", kappa,
+                cells);
+    std::printf("%-7s %10s %10s %10s %10s\n", "punch", "(da/dt)/cR", "a dev %", "F dev %", "a/h");
+    for (bool sphere : {false, true})
+      for (double ratio : {0.4, 0.2, 0.1, 0.05, 0.025}) {
+        if (argc > 3 && ratio < std::atof(argv[3])) continue;
+        const Dev d = run_slow(sphere, kappa, ratio * cR, cells);
+        std::printf("%-7s %10.3f %10.3f %10.3f %10.1f\n", sphere ? "sphere" : "cone", ratio, 100 * d.a,
+                    100 * d.F, d.a_cells);
+        std::fflush(stdout);
+      }
+    return 0;
+  }
+  if (what == "speed") {
+    const int n = argc > 2 ? std::atoi(argv[2]) : 400, steps = argc > 3 ? std::atoi(argv[3]) : 200;
+    double plane = 0, axi = 0;
+    for (int rep = 0; rep < 3; ++rep) { // interleaved: the machine's load hits both alike
+      plane += cells_per_second(Geometry::Plane, n, steps);
+      axi += cells_per_second(Geometry::Axisymmetric, n, steps);
+    }
+    std::printf("grid %d x %d, %d steps x 3, one thread, double: plane %.3e, axisymmetric %.3e cells/s "
+                "(ratio %.3f)\n",
+                n, n, steps, plane / 3, axi / 3, axi / plane);
+    return 0;
+  }
+  std::fprintf(stderr, "usage: bench_axisym [slow [cells] | speed [n] [steps]]\n");
+  return 2;
+}

@@ -1,0 +1,185 @@
+/// @file test_axisym_sim.cpp
+/// geometry = axisymmetric in the Simulation (docs/axisymmetric.md): the
+/// engine's fused row sweep and surface row against the standalone
+/// AxisymOperator (itself checked against its energy in test_axisym.cpp),
+/// energy conservation of the whole stepper, u = 0 on the axis, the scene
+/// keys and the refusals, the cone and sphere punches.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "indentlab/analytic_axisym.hpp"
+#include "indentlab/axisymmetric.hpp"
+#include "indentlab/error.hpp"
+#include "indentlab/punch.hpp"
+#include "indentlab/simulation.hpp"
+
+using namespace indentlab;
+
+namespace {
+
+Scene axisym_scene(double kappa = 0.3) {
+  Scene s;
+  s.geometry = Geometry::Axisymmetric;
+  s.material.kappa = kappa;
+  s.punch.shape = PunchShape::Cone;
+  s.punch.tan_theta = 0.2;
+  s.grid.dx = 0.05;
+  s.grid.width = 1.2;
+  s.grid.depth = 0.8;
+  s.grid.courant = 0.5;
+  s.boundary.far = FarBoundary::Fixed;
+  s.scheme.active_region = false;
+  s.scheme.threads = 1;
+  s.motion.V = 1e-6;
+  return s;
+}
+
+void random_state(const Simulation& sim, unsigned seed, std::vector<double>& u, std::vector<double>& v) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> N;
+  const int nx = sim.nx(), ny = sim.ny();
+  u.assign(static_cast<size_t>(nx) * ny, 0.0);
+  v.assign(u.size(), 0.0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      u[static_cast<size_t>(j) * nx + i] = i == 0 ? 0.0 : N(rng);
+      v[static_cast<size_t>(j) * nx + i] = N(rng);
+    }
+}
+
+} // namespace
+
+TEST(AxisymSim, EngineOperatorIsTheAxisymOperator) {
+  for (double kappa : {0.05, 0.3, 0.5}) {
+    Simulation sim(axisym_scene(kappa));
+    const AxisymOperator op(sim.nx(), sim.ny(), sim.h(), kappa);
+    std::vector<double> u, v, Lu, Lv, Ru, Rv;
+    random_state(sim, 5, u, v);
+    sim.apply_operator(u, v, Lu, Lv);
+    op.apply(u, v, Ru, Rv);
+    double diff = 0, scale = 0;
+    for (size_t k = 0; k < u.size(); ++k) {
+      diff = std::max({diff, std::abs(Lu[k] - Ru[k]), std::abs(Lv[k] - Rv[k])});
+      scale = std::max({scale, std::abs(Ru[k]), std::abs(Rv[k])});
+    }
+    // dt^2 L w formed in a different order (plane stencil plus e-correction): round-off only.
+    EXPECT_LT(diff, 1e-12 * scale) << "kappa " << kappa;
+    const auto w = sim.mass_weights(), wr = op.mass_weights();
+    for (size_t k = 0; k < w.size(); ++k)
+      ASSERT_DOUBLE_EQ(w[k], wr[k]);
+  }
+}
+
+TEST(AxisymSim, EnergyConservedWithoutForcing) {
+  for (double kappa : {0.05, 0.3, 0.5}) {
+    Scene s = axisym_scene(kappa);
+    s.grid.courant = 0.999 * s.courant_limit();
+    s.time.t_end = 2000 * s.grid.courant * s.grid.dx;
+    Simulation sim(s);
+    sim.disable_contact();
+    std::vector<double> u, v;
+    random_state(sim, 3, u, v);
+    sim.set_state(u, v, u, v);
+    const double E0 = sim.energy();
+    ASSERT_GT(E0, 0.0);
+    double Emax = E0;
+    while (!sim.finished()) {
+      for (int k = 0; k < 100 && !sim.finished(); ++k)
+        sim.step();
+      Emax = std::max(Emax, sim.energy());
+    }
+    EXPECT_LE((Emax - E0) / E0, 1e-12) << "kappa " << kappa;
+    EXPECT_NEAR(sim.energy(), E0, 1e-11 * E0);
+  }
+}
+
+TEST(AxisymSim, CourantLimitIsTheAxisymmetricBound) {
+  Scene s = axisym_scene(0.05);
+  EXPECT_DOUBLE_EQ(s.courant_limit(), axisym_courant_limit(0.05));
+  s.grid.courant = 1.001 * s.courant_limit();
+  try {
+    validate(s);
+    FAIL() << "courant above the axisymmetric bound accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "grid.courant");
+  }
+}
+
+TEST(AxisymSim, RefusesThePaperClosure) {
+  Scene s = axisym_scene();
+  s.scheme.surface = SurfaceScheme::Paper;
+  s.grid.courant = 0.5;
+  try {
+    validate(s);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "scheme.surface");
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+  EXPECT_THROW(Simulation{s}, InputError);
+}
+
+TEST(AxisymSim, SceneKeysRoundTrip) {
+  Scene s = scene_from_json_text(
+      R"({"geometry": "axisymmetric", "punch": {"shape": "sphere", "radius": 0.5}, "motion": {"V": 0.01},
+          "time": {"t_end": 0.5}})");
+  EXPECT_EQ(s.geometry, Geometry::Axisymmetric);
+  EXPECT_EQ(s.punch.shape, PunchShape::Sphere);
+  EXPECT_DOUBLE_EQ(s.punch.radius, 0.5);
+  const Scene t = scene_from_json_text(scene_to_json_text(s));
+  EXPECT_EQ(t.geometry, Geometry::Axisymmetric);
+  EXPECT_DOUBLE_EQ(t.punch.radius, 0.5);
+  apply_set(s, "geometry=plane");
+  EXPECT_EQ(s.geometry, Geometry::Plane);
+  EXPECT_THROW(apply_set(s, "geometry=spherical"), InputError);
+  // The sphere must be larger than the penetration.
+  s.punch.radius = 0.004;
+  try {
+    validate(s);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "punch.radius");
+  }
+}
+
+TEST(AxisymSim, SphereProfileIsTheCap) {
+  Scene s = axisym_scene();
+  s.punch.shape = PunchShape::Sphere;
+  s.punch.radius = 2.0;
+  const Punch p(s);
+  for (double r : {0.0, 0.1, 0.7, 1.9})
+    EXPECT_NEAR(p.profile(r), 2.0 - std::sqrt(4.0 - r * r), 1e-15);
+  s.motion.V = 0.1;
+  const Punch q(s);
+  EXPECT_NEAR(q.geometric_edge(1.0), analytic::sphere_geometric_radius(2.0, 0.1, true), 1e-15);
+}
+
+// u = 0 on the axis and conditions (a)/(b) of docs/method.md section 1 hold
+// node by node for a cone pressed into the r-z half-space.
+TEST(AxisymSim, ConeContactConditions) {
+  Scene s = axisym_scene();
+  s.motion.V = 0.05; // edge speed 2 V / (pi tan_theta) = 0.16: a = 0.16 at t = 1, 8 cells
+  s.grid.dx = 0.02;
+  s.time.t_end = 1.0;
+  s.grid.courant = 0.5;
+  Simulation sim(s);
+  while (!sim.finished()) {
+    sim.step();
+    const auto f = sim.punch_face();
+    const auto& surf = sim.surface();
+    for (int i = 0; i < sim.nx(); ++i) {
+      ASSERT_LE(surf.sigma_yy[i], 0.0) << "i " << i;
+      ASSERT_GE(surf.v[i], f[i] - 1e-14) << "i " << i;
+    }
+  }
+  std::vector<float> u;
+  sim.compute_field(FieldKind::U, u);
+  for (int j = 0; j < sim.ny(); ++j)
+    EXPECT_EQ(u[static_cast<size_t>(j) * sim.nx()], 0.0f);
+  EXPECT_GT(sim.edge_index(), 3);
+  EXPECT_GT(sim.load(), 0.0);
+}
