@@ -60,7 +60,8 @@ struct ChildOptions {
   std::vector<std::string> env; ///< "NAME=value" added to the environment
   uid_t uid = 0;                ///< > 0: setgid/setuid to this user (and gid) before exec
   gid_t gid = 0;
-  std::string exe;              ///< the program; empty: INDENTLAB_BATCH_EXE
+  std::string exe;        ///< the program; empty: INDENTLAB_BATCH_EXE
+  bool own_group = false; ///< the child leads a process group of its own (kill(-pid) reaches it)
 };
 
 class Child {
@@ -75,13 +76,16 @@ public:
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     // Everything allocated before fork(): the child only calls async-signal-safe functions.
     std::vector<char*> argv;
-    for (auto& s : argv_s) argv.push_back(s.data());
+    for (auto& s : argv_s)
+      argv.push_back(s.data());
     argv.push_back(nullptr);
     std::vector<std::string> env_s;
-    for (char** e = environ; *e != nullptr; ++e) env_s.emplace_back(*e);
+    for (char** e = environ; *e != nullptr; ++e)
+      env_s.emplace_back(*e);
     env_s.insert(env_s.end(), opt.env.begin(), opt.env.end());
     std::vector<char*> envp;
-    for (auto& s : env_s) envp.push_back(s.data());
+    for (auto& s : env_s)
+      envp.push_back(s.data());
     envp.push_back(nullptr);
     const std::string out_s = out_.string(), err_s = err_.string();
     pid_ = ::fork();
@@ -91,6 +95,7 @@ public:
       if (o < 0 || e < 0) ::_exit(127);
       ::dup2(o, 1);
       ::dup2(e, 2);
+      if (opt.own_group) ::setpgid(0, 0);
       if (as_limit_bytes > 0 && !kSanitized) {
         rlimit r{};
         r.rlim_cur = r.rlim_max = static_cast<rlim_t>(as_limit_bytes);
@@ -114,12 +119,19 @@ public:
   Child& operator=(const Child&) = delete;
 
   pid_t pid() const { return pid_; }
-  void signal(int sig) const { ::kill(pid_, sig); }
+  /// Sends `sig`, unless the child was reaped already (its pid may be reused).
+  void signal(int sig) const {
+    if (!reaped_) ::kill(pid_, sig);
+  }
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
   /// Waits up to `seconds`; on timeout kills the child and returns false.
+  /// True at once if running() has reaped it already: waitpid() would then
+  /// fail with ECHILD until the deadline (the "sweep did not finish in 300 s"
+  /// of the sweep soak was this, not the sweep).
   bool wait(double seconds) {
+    if (reaped_) return true;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (true) {
       const pid_t r = ::waitpid(pid_, &status_, WNOHANG);
@@ -143,7 +155,9 @@ public:
     return !reaped_;
   }
   /// Exit code, or -signal if killed by a signal.
-  int code() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : WIFSIGNALED(status_) ? -WTERMSIG(status_) : -1000; }
+  int code() const {
+    return WIFEXITED(status_) ? WEXITSTATUS(status_) : WIFSIGNALED(status_) ? -WTERMSIG(status_) : -1000;
+  }
   std::string out() const { return slurp(out_); }
   std::string err() const { return slurp(err_); }
 

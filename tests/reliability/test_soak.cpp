@@ -213,21 +213,52 @@ TEST(Soak, BatchRunsWithRandomScenesKillsAndANearlyFullDisk) {
 }
 
 #ifdef INDENTLAB_SWEEP_EXE
-// DISABLED: on an idle machine a sweep of this soak did not finish within
-// the 300 s wait (seen twice, with 200 and with 40 cases), where a sweep of
-// these cases takes seconds: a hang of indentlab-sweep after a SIGKILL and
-// --resume is suspected and not yet understood. Kept to be run by hand
-// (--gtest_also_run_disabled_tests) until it is.
-TEST(Soak, DISABLED_SweepKilledAndResumedKeepsFinishedRowsAndFlatMemory) {
+namespace {
+
+/// Data lines of a results.csv (0 when it does not exist yet).
+long table_rows(const fs::path& csv) {
+  std::ifstream in(csv);
+  if (!in) return 0;
+  long n = -1;
+  std::string line;
+  while (std::getline(in, line))
+    ++n;
+  return std::max(0L, n);
+}
+
+/// Median resident memory over the samples taken while the table held
+/// `from` to `to` rows (cases finished), or 0 when fewer than 3 such samples.
+double rss_between(const std::vector<std::pair<long, long>>& samples, long from, long to) {
+  std::vector<long> v;
+  for (const auto& [rows, rss] : samples)
+    if (rows >= from && rows < to) v.push_back(rss);
+  return v.size() >= 3 ? median(v) : 0.0;
+}
+
+} // namespace
+
+// Killed at random (SIGKILL, to the sweep or to its whole process group) and
+// continued with --resume until complete. The kill times are random, not
+// calibrated: whatever moment they hit (a case running, a row being
+// appended, the table being rewritten, results.h5 or the regime map being
+// written), the checks are the same. Memory is compared between cases only
+// (samples keyed by the rows finished, not by time): the regime map drawn
+// after the last row loads the renderer (+70 MiB, measured), which is not a
+// leak.
+TEST(Soak, SweepKilledAndResumedKeepsFinishedRowsAndFlatMemory) {
   const double seconds = 0.5 * soak_seconds();
   const fs::path dir = fresh_dir();
   std::mt19937 rng(161226);
+  // 40 cases in the suite; 200 (one process runs them all) in a long soak.
+  const int v_steps = seconds >= 150 ? 40 : 8;
+  const long total = 5L * v_steps;
   const fs::path spec = dir / "spec.json";
   std::ofstream(spec) << R"({"name": "soak", "base": {"preset": "fig2"},
     "set": {"grid.dx": 0.02, "boundary.layer_cells": 10, "time.t_end": 1, "output.snapshot_interval": 0},
-    "axes": {"motion.V": {"from": 0.01, "to": 0.03, "steps": 8}, "material.kappa": [0.25, 0.3, 0.35, 0.4, 0.45]}})";
-  const ChildOptions sweep = exe("INDENTLAB_SOAK_SWEEP", INDENTLAB_SWEEP_EXE);
-  int sweeps = 0, kills = 0, completed = 0;
+    "axes": {"motion.V": {"from": 0.01, "to": 0.03, "steps": )"
+                      << v_steps << R"(}, "material.kappa": [0.25, 0.3, 0.35, 0.4, 0.45]}})";
+  ChildOptions sweep = exe("INDENTLAB_SOAK_SWEEP", INDENTLAB_SWEEP_EXE);
+  int sweeps = 0, kills = 0, group_kills = 0, completed = 0, resumes = 0, memory_checked = 0;
   std::vector<double> growth;
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
@@ -235,54 +266,71 @@ TEST(Soak, DISABLED_SweepKilledAndResumedKeepsFinishedRowsAndFlatMemory) {
   };
   while (elapsed() < seconds) {
     ++sweeps;
+    SCOPED_TRACE("sweep " + std::to_string(sweeps));
     const fs::path out = dir / ("sweep" + std::to_string(sweeps));
+    const fs::path csv = out / "results.csv";
     std::vector<int> before;
-    std::vector<long> rss;
-    for (int attempt = 0; attempt < 50; ++attempt) {
+    bool done = false;
+    for (int attempt = 0; attempt < 20 && !done; ++attempt) {
       std::vector<std::string> args{spec.string(), "--out", out.string(), "--jobs", "1", "--quiet"};
-      if (attempt > 0) args.push_back("--resume");
-      Child c(args, dir, 0, sweep);
+      if (attempt > 0) {
+        args.push_back("--resume");
+        ++resumes;
+      }
+      // Half the kills go to the process group (the sweep in a group of its own).
       const bool kill = attempt < 3 && rng() % 2 == 0;
-      const double kill_at = 0.2 + 0.001 * static_cast<double>(rng() % 1500);
+      const bool group = rng() % 2 == 0;
+      const double kill_at = 0.001 * static_cast<double>(rng() % 1500);
+      sweep.own_group = group;
+      // Memory is sampled once this process has finished two cases of its own (past its start-up).
+      const long from_before = table_rows(csv);
+      Child c(args, dir, 0, sweep);
+      std::vector<std::pair<long, long>> rss; // (rows finished, VmRSS KiB)
       while (c.running()) {
         const long r = rss_kib(c.pid());
-        if (r > 0 && attempt == 0) rss.push_back(r);
+        const long rows = table_rows(csv);
+        if (r > 0 && rows >= from_before + 2 && rows < total) rss.emplace_back(rows, r);
         if (kill && c.elapsed() > kill_at) {
-          c.signal(SIGKILL);
+          if (group && ::kill(-c.pid(), SIGKILL) == 0)
+            ++group_kills;
+          else
+            c.signal(SIGKILL);
           ++kills;
           break;
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
-      ASSERT_TRUE(c.wait(300));
+      ASSERT_TRUE(c.wait(300)) << "indentlab-sweep did not end within 300 s";
       ASSERT_FALSE(crashed(c.code())) << c.err();
-      // No finished row is lost: every ok case before is still ok.
-      const std::vector<int> now =
-          fs::exists(out / "results.csv") ? ok_cases(out / "results.csv") : std::vector<int>{};
+      // No finished row is lost: every ok case before is still ok; no case twice.
+      const std::vector<int> now = fs::exists(csv) ? ok_cases(csv) : std::vector<int>{};
       for (int k : before)
         EXPECT_TRUE(std::binary_search(now.begin(), now.end(), k)) << "lost case " << k;
       before = now;
       if (c.code() == 0) {
-        EXPECT_EQ(now.size(), 40u);
+        EXPECT_EQ(static_cast<long>(now.size()), total);
+        EXPECT_EQ(table_rows(csv), total) << "a case has more than one row";
         ++completed;
-        break;
+        done = true;
+      } else {
+        ASSERT_EQ(c.code(), -SIGKILL) << c.err();
       }
-      ASSERT_EQ(c.code(), -SIGKILL) << c.err();
+      // Memory between cases of one process: the second quarter of the cases against the last.
+      const double early = rss_between(rss, total / 4, total / 2);
+      const double late = rss_between(rss, 3 * total / 4, total);
+      if (early > 0 && late > 0) {
+        ++memory_checked;
+        growth.push_back(late / early - 1);
+        std::printf("  sweep %d attempt %d: RSS %.0f KiB (cases %ld-%ld) -> %.0f KiB (cases %ld-%ld)\n",
+                    sweeps, attempt, early, total / 4, total / 2, late, 3 * total / 4, total);
+      }
     }
-    if (rss.size() >= 12) {
-      // After the first quarter (start-up), the last quarter against the second.
-      const std::size_t q = rss.size() / 4;
-      const double early =
-          median({rss.begin() + static_cast<long>(q), rss.begin() + static_cast<long>(2 * q)});
-      const double late = median({rss.end() - static_cast<long>(q), rss.end()});
-      growth.push_back(late / early - 1);
-      std::printf("  sweep %d: RSS %.0f KiB -> %.0f KiB over %zu samples\n", sweeps, early, late, rss.size());
-    }
+    EXPECT_TRUE(done) << "not complete after 20 attempts";
     fs::remove_all(out);
   }
-  std::printf(
-      "sweep soak (%.0f s): %d sweeps of 40 cases, %d completed after %d random SIGKILLs and --resume\n",
-      elapsed(), sweeps, completed, kills);
+  std::printf("sweep soak (%.0f s): %d sweeps of %ld cases, %d completed after %d random SIGKILLs (%d to the "
+              "process group) and %d --resume; memory compared in %d processes\n",
+              elapsed(), sweeps, total, completed, kills, group_kills, resumes, memory_checked);
   EXPECT_GT(completed, 0);
   for (double g : growth)
     EXPECT_LT(g, 0.10) << "resident memory grows over the cases of one sweep";
