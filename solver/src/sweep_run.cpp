@@ -126,7 +126,7 @@ std::map<long, SweepRow> merge_rows(const std::vector<std::vector<SweepRow>>& so
 }
 
 std::string spec_text(const SweepSpec& spec) {
-  return spec.document.dump(2) + "\n";
+  return sweep_spec_text(spec);
 }
 
 /// out_dir exists (created) and holds this sweep's sweep.json.
@@ -151,6 +151,10 @@ void prepare_dir(const SweepSpec& spec, const fs::path& dir, bool continuing) {
 }
 
 } // namespace
+
+std::string sweep_spec_text(const SweepSpec& spec) {
+  return spec.document.dump(2) + "\n";
+}
 
 std::optional<SweepRow> run_sweep_case(const SweepSpec& spec, const SweepCase& c,
                                        const std::atomic<bool>* cancel) {

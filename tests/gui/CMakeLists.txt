@@ -33,6 +33,17 @@ gtest_discover_tests(test_teach
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
+# The Regime tab (issue 9, item 7): its sweeps against indentlab-sweep.
+add_executable(test_regime test_regime.cpp)
+target_link_libraries(test_regime PRIVATE IndentLab::gui GTest::gtest)
+target_compile_definitions(test_regime PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
+add_dependencies(test_regime indentlab-sweep)
+indentlab_set_warnings(test_regime)
+set_target_properties(test_regime PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_regime
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)
+
 # The GUI under faults of the machine (issue 10): full and read-only places, .partial files.
 add_executable(test_gui_faults test_gui_faults.cpp)
 target_link_libraries(test_gui_faults PRIVATE IndentLab::gui GTest::gtest)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -127,4 +128,66 @@ TEST(RegimeMap, TextAxisGroupsThePointsOfTheNumericAxis) {
   EXPECT_EQ(p.scatter[1].label, "contact = adhesive");
   EXPECT_NEAR(p.scatter[1].x[1], 0.03 / 0.1, 1e-12); // alpha0 of fig2's tan(theta) = 0.1
   EXPECT_NE(series(p, "relation (19)"), nullptr);
+}
+
+// regime_map_points (what a viewer hit-tests) gives every drawn point of the
+// figure exactly once, with its case: x = alpha0 = V / tan(theta) of that
+// case's own V (computed here), y = its alpha (one axis) or its second value.
+TEST(RegimeMap, PointsAreWhereTheFigureDrawsThem) {
+  auto drawn = [](const c::Figure& fig) {
+    std::vector<std::pair<double, double>> xy;
+    for (const auto& sc : fig.panels[0].scatter)
+      for (std::size_t k = 0; k < sc.x.size(); ++k)
+        xy.emplace_back(sc.x[k], sc.y[k]);
+    std::sort(xy.begin(), xy.end());
+    return xy;
+  };
+  auto listed = [](const std::vector<ui::RegimeMapPoint>& pts) {
+    std::vector<std::pair<double, double>> xy;
+    for (const auto& q : pts)
+      xy.emplace_back(q.x, q.y);
+    std::sort(xy.begin(), xy.end());
+    return xy;
+  };
+  // One axis, a failed row not drawn.
+  const SweepSpec one = sweep_spec_from_json_text(R"({"set": {"punch.tan_theta": 0.12},
+      "axes": {"motion.V": [0.02, 0.08, 0.14]}})");
+  std::vector<SweepRow> rows = {row(0, "0.02", 0.11, "sub-Rayleigh"), row(1, "0.08", 0.7, "transonic"),
+                                row(2, "0.14", 1.1667, "supersonic")};
+  rows[1].status = "failed";
+  const auto p1 = ui::regime_map_points(one, rows);
+  ASSERT_EQ(p1.size(), 2u);
+  EXPECT_EQ(p1[0].case_index, 0);
+  EXPECT_EQ(p1[1].case_index, 2);
+  EXPECT_NEAR(p1[1].x, 0.14 / 0.12, 1e-12);
+  EXPECT_EQ(p1[1].y, 1.1667);
+  EXPECT_EQ(listed(p1), drawn(ui::regime_map_figure(one, rows)));
+  // Two numeric axes: the plane.
+  const SweepSpec two = sweep_spec_from_json_text(R"({"set": {"punch.tan_theta": 0.1},
+      "axes": {"motion.V": [0.03, 0.12], "material.kappa": [0.2, 0.4]}})");
+  rows.clear();
+  for (long k = 0; k < 4; ++k) {
+    SweepRow r = row(k, k < 2 ? "0.03" : "0.12", k < 2 ? 0.2 : 1.2, k < 2 ? "sub-Rayleigh" : "supersonic");
+    r.values.push_back(k % 2 ? "0.4" : "0.2");
+    rows.push_back(r);
+  }
+  const auto p2 = ui::regime_map_points(two, rows);
+  ASSERT_EQ(p2.size(), 4u);
+  EXPECT_EQ(p2[3].case_index, 3);
+  EXPECT_NEAR(p2[3].x, 1.2, 1e-12);
+  EXPECT_EQ(p2[3].y, 0.4);
+  EXPECT_EQ(listed(p2), drawn(ui::regime_map_figure(two, rows)));
+  // A text axis groups the numeric one.
+  const SweepSpec grouped =
+      sweep_spec_from_json_text(R"({"axes": {"contact": ["smooth", "adhesive"], "motion.V": [0.02, 0.03]}})");
+  rows.clear();
+  for (long k = 0; k < 4; ++k) {
+    SweepRow r = row(k, k < 2 ? "smooth" : "adhesive", 0.1 + 0.01 * static_cast<double>(k), "sub-Rayleigh");
+    r.values.push_back(k % 2 ? "0.03" : "0.02");
+    rows.push_back(r);
+  }
+  const auto p3 = ui::regime_map_points(grouped, rows);
+  ASSERT_EQ(p3.size(), 4u);
+  EXPECT_NEAR(p3[1].x, 0.03 / 0.1, 1e-12);
+  EXPECT_EQ(listed(p3), drawn(ui::regime_map_figure(grouped, rows)));
 }

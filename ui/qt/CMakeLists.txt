@@ -10,6 +10,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/paper_figure_action.hpp
   include/indentlab/gui/plot.hpp
   include/indentlab/gui/plots.hpp
+  include/indentlab/gui/regime_tab.hpp
   include/indentlab/gui/run_controller.hpp
   include/indentlab/gui/scene_panel.hpp
   include/indentlab/gui/speed_gauge.hpp
@@ -25,6 +26,7 @@ add_library(indentlab_gui STATIC
   src/paper_figure_action.cpp
   src/plot.cpp
   src/plots.cpp
+  src/regime_tab.cpp
   src/run_controller.cpp
   src/scene_panel.cpp
   src/speed_gauge.cpp

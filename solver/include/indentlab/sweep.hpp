@@ -60,6 +60,10 @@ struct SweepSpec {
 SweepSpec sweep_spec_from_json_text(const std::string& text, const std::string& source = "SPEC");
 /// Read a SPEC file; InputError("SPEC", ...) when unreadable.
 SweepSpec sweep_spec_from_file(const std::string& path);
+/// The text of DIR/sweep.json for this spec (its document, indented, with a
+/// final newline). --resume accepts a directory only when its sweep.json is
+/// exactly this text.
+std::string sweep_spec_text(const SweepSpec& spec);
 
 /// One case: its index (0-based, row order), its axis values, its scene
 /// (accuracy rule applied when the spec has one). `refusal` is set when the

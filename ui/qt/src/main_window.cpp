@@ -41,6 +41,7 @@
 #include "indentlab/gui/paper_figure_action.hpp"
 #include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/gui/plots.hpp"
+#include "indentlab/gui/regime_tab.hpp"
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/gui/speed_gauge.hpp"
 #include "indentlab/punch.hpp"
@@ -174,6 +175,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   teach_ = new TeachTools(this, findChild<QToolBar*>("run_toolbar"), &controller_, view_);
   connect(teach_, &TeachTools::sceneRequested, this, &MainWindow::setScene);
   connect(view_, &FieldView::clicked, teach_, &TeachTools::addReceiver);
+  regime_ = new RegimeTab(this);
 
   // Status bar.
   status_state_ = new QLabel;

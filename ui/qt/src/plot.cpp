@@ -117,6 +117,11 @@ void PlotSeries::setFitsRange(bool on) {
   plot_->changed();
 }
 
+void PlotSeries::setPointRadius(qreal radius) {
+  point_radius_ = std::max<qreal>(0, radius);
+  plot_->changed();
+}
+
 // --- plot ------------------------------------------------------------------------
 
 Plot::Plot(const QString& title, const QString& x_label, const QString& y_label, QWidget* parent)
@@ -354,6 +359,16 @@ Plot::Layout Plot::layout_now() {
   return L;
 }
 
+QRectF Plot::dataRect() {
+  return layout_now().area;
+}
+
+QPointF Plot::toWidget(const QPointF& q) {
+  const QRectF a = layout_now().area;
+  const double sx = (q.x() - x_[0]) / (x_[1] - x_[0]), sy = (q.y() - y_[0]) / (y_[1] - y_[0]);
+  return {a.left() + sx * a.width(), y_reversed_ ? a.top() + sy * a.height() : a.bottom() - sy * a.height()};
+}
+
 Ticks Plot::xTicks() {
   return layout_now().xt;
 }
@@ -447,6 +462,15 @@ void Plot::paintEvent(QPaintEvent*) {
     }
     flush();
   }
+  for (const auto& s : series_) { // dots over every line
+    if (!s->visible_ || s->point_radius_ <= 0) continue;
+    p.setPen(Qt::NoPen);
+    p.setBrush(s->pen_.color());
+    const qreal r = s->point_radius_;
+    for (const QPointF& q : s->points_)
+      if (std::isfinite(q.x()) && std::isfinite(q.y())) p.drawEllipse(QPointF(px(q.x()), py(q.y())), r, r);
+  }
+  p.setBrush(Qt::NoBrush);
   p.setRenderHint(QPainter::Antialiasing, false);
   for (const PlotMarker& m : markers_) {
     if (m.x < x_[0] || m.x > x_[1] || m.label.isEmpty()) continue;
@@ -468,6 +492,12 @@ void Plot::paintEvent(QPaintEvent*) {
     const double ym = e.box.top() + fm.height() * 0.5 + 1;
     p.setPen(e.s->pen_);
     p.drawLine(QPointF(e.box.left(), ym), QPointF(e.box.left() + kLegendSample, ym));
+    if (e.s->point_radius_ > 0) {
+      p.setPen(Qt::NoPen);
+      p.setBrush(e.s->pen_.color());
+      p.drawEllipse(QPointF(e.box.left() + kLegendSample * 0.5, ym), e.s->point_radius_, e.s->point_radius_);
+      p.setBrush(Qt::NoBrush);
+    }
     p.setPen(QColor(40, 40, 40));
     p.drawText(QRectF(e.box.left() + kLegendSample + 6, e.box.top(), e.box.width() - kLegendSample - 6,
                       e.box.height()),

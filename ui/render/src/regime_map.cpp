@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 
 #include "indentlab/analytic.hpp"
@@ -282,6 +283,36 @@ chart::Figure regime_map_figure(const SweepSpec& spec, const std::vector<SweepRo
   if (missing > 0) notes.push_back(std::to_string(missing) + " case(s) not run yet.");
   fig.footnotes = notes;
   return fig;
+}
+
+std::vector<RegimeMapPoint> regime_map_points(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+  if (spec.axes.empty() || spec.axes.size() > 2)
+    throw InputError("axes", "the regime map draws sweeps of one or two axes; this one has " +
+                                 std::to_string(spec.axes.size()));
+  // The same choice of panel as regime_map_figure: one numeric axis against
+  // alpha (a text axis only groups the points), or the plane of two axes.
+  const bool text0 = !spec.axes[0].numeric(), text1 = spec.axes.size() == 2 && !spec.axes[1].numeric();
+  const bool plane = spec.axes.size() == 2 && text0 == text1;
+  const std::size_t ax = plane ? 0 : (spec.axes.size() == 2 && text0 ? 1 : 0);
+  const bool grouped = spec.axes.size() == 2 && !plane;
+  const Abscissa ab = abscissa_for(spec, spec.axes[ax].key);
+  auto coloured = [](const std::string& regime) {
+    return std::any_of(std::begin(kRegimes), std::end(kRegimes),
+                       [&](const RegimeStyle& st) { return regime == st.name; });
+  };
+  std::vector<RegimeMapPoint> out;
+  for (const auto& r : rows) {
+    if (r.status != "ok" || r.values.size() != spec.axes.size()) continue;
+    if (!grouped && !coloured(r.regime)) continue;
+    const double x = x_of(spec, ab, ax, r.values);
+    double y = kNaN;
+    if (plane)
+      y = spec.axes[1].numeric() ? std::strtod(r.values[1].c_str(), nullptr) : kNaN;
+    else if (r.contact_speed)
+      y = *r.contact_speed;
+    if (std::isfinite(x) && std::isfinite(y)) out.push_back({r.case_index, x, y});
+  }
+  return out;
 }
 
 std::vector<std::string> write_regime_map(const SweepSpec& spec, const std::string& dir,

@@ -31,6 +31,7 @@ namespace indentlab::gui {
 
 class FieldView;
 class PlotPanel;
+class RegimeTab;
 class ScenePanel;
 class TeachTools;
 class SpeedGauge;
@@ -75,6 +76,8 @@ public:
   ScenePanel* scenePanel() const { return panel_; }
   /// Lesson, receivers, units, presenter mode, paper grid (teach_tools.hpp).
   TeachTools* teachTools() const { return teach_; }
+  /// The Regime tab: sweeps of the current scene (regime_tab.hpp).
+  RegimeTab* regimeTab() const { return regime_; }
   SpeedGauge* speedGauge() const { return gauge_; }
   QSlider* timeSlider() const { return slider_; }
   /// The frame shown (nullopt before the first).
@@ -134,6 +137,7 @@ private:
   PlotPanel* plots_ = nullptr;
   ScenePanel* panel_ = nullptr;
   TeachTools* teach_ = nullptr;
+  RegimeTab* regime_ = nullptr;
   SpeedGauge* gauge_ = nullptr;
   QLabel *speed_label_ = nullptr, *banner_ = nullptr;
   QSlider* slider_ = nullptr;

@@ -29,6 +29,7 @@
 #include <QList>
 #include <QPen>
 #include <QPointF>
+#include <QRectF>
 #include <QString>
 #include <QWidget>
 
@@ -78,6 +79,10 @@ public:
   /// Counted by the automatic ranges (default true).
   bool fitsRange() const { return fits_range_; }
   void setFitsRange(bool on);
+  /// Filled dots of this radius (pixels) at the points, in the pen's colour
+  /// (default 0: none). With the pen style Qt::NoPen: dots only (a scatter).
+  qreal pointRadius() const { return point_radius_; }
+  void setPointRadius(qreal radius);
 
 private:
   friend class Plot;
@@ -87,6 +92,7 @@ private:
   QList<QPointF> points_;
   QPen pen_;
   bool visible_ = true, in_legend_ = true, fits_range_ = true;
+  qreal point_radius_ = 0;
 };
 
 /// A vertical line at x with a short label at its top (events, arrivals).
@@ -135,6 +141,10 @@ public:
   std::array<double, 2> yRange();
   Ticks xTicks();
   Ticks yTicks();
+  /// The data rectangle in widget pixels, and where a data point is drawn
+  /// (widget pixels), as the next paint lays them out (hit-testing, tests).
+  QRectF dataRect();
+  QPointF toWidget(const QPointF& data);
   /// Paints so far (benchmarks, tests).
   long paints() const { return paints_; }
 

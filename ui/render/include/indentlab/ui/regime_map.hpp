@@ -30,6 +30,16 @@ namespace indentlab::ui {
 /// InputError("axes", ...) for a sweep of more than two axes.
 chart::Figure regime_map_figure(const SweepSpec& spec, const std::vector<SweepRow>& rows);
 
+/// Where a row is drawn: the position of its point in regime_map_figure's
+/// panel (data coordinates of that panel), for hit-testing by a viewer.
+struct RegimeMapPoint {
+  long case_index = 0;
+  double x = 0, y = 0;
+};
+/// One entry per row that regime_map_figure draws as a point (ok rows with a
+/// finite position), in row order. Throws as regime_map_figure.
+std::vector<RegimeMapPoint> regime_map_points(const SweepSpec& spec, const std::vector<SweepRow>& rows);
+
 /// Read dir/results.csv, write dir/regime_map.svg and dir/regime_map.png
 /// (backend "osmesa", "egl" or "auto"). Returns the paths written. Throws
 /// IoError / RenderError (the SVG is written before the PNG is tried).

@@ -1,0 +1,210 @@
+#pragma once
+/// @file regime_tab.hpp
+/// The Regime tab of the main window (issue 9, item 7; docs/sweeps.md, "The
+/// Regime tab"): sweep one or two keys of the current scene (range, steps,
+/// scale, optional accuracy target), run the sweep in the background on a
+/// pool of threads while the main view stays usable, and draw the cases as
+/// they finish: alpha/c1 against the axis with the reference curve and the
+/// cR, c2, c1 lines (one axis) or the regime-coloured plane of the two axes
+/// with the analytic boundaries (two axes). A click on a point opens that
+/// case in the main view. Save writes a sweep directory exactly as
+/// indentlab-sweep leaves it (sweep.json, results.csv, results.h5); Load
+/// reads one (or a SPEC file with its results.csv beside it).
+///
+/// The sweep is the solver library's (run_sweep of sweep.hpp, the engine of
+/// indentlab-sweep), run by a SweepController on its own thread into a
+/// working directory; the figure is ui/render's regime_map_figure, drawn with
+/// gui::Plot. Pattern as RunController: the engine's row callback (pool
+/// threads) appends to a mutex-guarded slot and signals at most once until
+/// the GUI has taken the rows; the tab takes them on a short coalescing
+/// timer and redraws once.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <QWidget>
+
+#include "indentlab/scene.hpp"
+#include "indentlab/sweep.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDockWidget;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSpinBox;
+class QTemporaryDir;
+
+namespace indentlab::gui {
+
+class MainWindow;
+class Plot;
+
+/// State of a sweep run. Cancelling: the flag is set, the cases in progress
+/// stop at their next step.
+enum class SweepState { Idle, Running, Cancelling, Finished, Cancelled, Failed };
+const char* to_string(SweepState state);
+
+/// Runs one sweep at a time (run_sweep) on a worker thread.
+class SweepController : public QObject {
+  Q_OBJECT
+public:
+  explicit SweepController(QObject* parent = nullptr);
+  /// Cancels the sweep and joins the worker.
+  ~SweepController() override;
+  SweepController(const SweepController&) = delete;
+  SweepController& operator=(const SweepController&) = delete;
+
+  /// Stop any sweep, then run `spec` into `out_dir` (which must not hold a
+  /// results.csv unless `resume`) with `jobs` cases at a time (0: cores).
+  void start(const SweepSpec& spec, const std::string& out_dir, int jobs, bool resume);
+  /// Set the cancel flag (checked by every case once per step): Cancelling,
+  /// then Cancelled once the worker has returned. Rows finished stay.
+  void cancel();
+  /// cancel() and join the worker.
+  void stop();
+
+  SweepState state() const { return state_; }
+  bool active() const { return state_ == SweepState::Running || state_ == SweepState::Cancelling; }
+  QString errorMessage() const { return error_; }
+
+  /// Move the rows finished since the last call into `out` (appended);
+  /// `progress` gets the engine's last progress line. False if none.
+  bool takeRows(std::vector<SweepRow>& out, QString* progress = nullptr);
+
+signals:
+  void rowsReady();
+  void stateChanged(indentlab::gui::SweepState state);
+
+private:
+  void worker_main(SweepSpec spec, SweepOptions options, std::uint64_t generation);
+  void post_state(std::uint64_t generation, SweepState state, const QString& message = {});
+
+  SweepState state_ = SweepState::Idle;
+  QString error_;
+  std::thread worker_;
+  std::uint64_t generation_ = 0;
+  std::atomic<bool> cancel_{false};
+
+  std::mutex slot_mutex_; // guards the rows slot and the progress line
+  std::vector<SweepRow> slot_;
+  std::string progress_;
+  std::atomic<bool> notify_pending_{false};
+};
+
+/// The Regime tab: a dock of the main window, tabified with the Lesson dock.
+class RegimeTab : public QWidget {
+  Q_OBJECT
+public:
+  /// Adds the "Regime" dock to `window`; cases open through window->setScene.
+  explicit RegimeTab(MainWindow* window);
+  ~RegimeTab() override;
+
+  /// The SPEC the controls describe, over the main window's current scene
+  /// (base: that scene; axes: the keys with their ranges; accuracy if
+  /// checked). Throws InputError naming the key (as indentlab-sweep does).
+  SweepSpec specFromControls() const;
+  /// Start a sweep of the controls' SPEC. False (and the reason in the
+  /// status line) on bad input.
+  bool run();
+  /// Start `spec` (tests, Load + Continue).
+  bool runSpec(const SweepSpec& spec);
+  /// Run the cases of the current sweep that have no ok row yet.
+  bool continueSweep();
+  void cancel();
+  /// Write dir/sweep.json, dir/results.csv and dir/results.h5 (the format of
+  /// indentlab-sweep's DIR). False, with the reason in the status line, on failure.
+  bool save(const QString& dir);
+  /// Read a sweep directory (or a SPEC file; its results.csv is looked for
+  /// beside it). False, with the reason in the status line, on failure.
+  bool load(const QString& path);
+  /// Open case `index` of the current sweep in the main view. False when
+  /// there is no such case or its scene is refused.
+  bool openCase(long index);
+  /// The case drawn nearest to `pos` (plot widget pixels), within `radius`
+  /// pixels; -1 when none.
+  long caseAt(const QPointF& pos, double radius = 10) const;
+
+  const std::optional<SweepSpec>& spec() const { return spec_; }
+  /// Rows of the current sweep, one per case, sorted by case.
+  const std::vector<SweepRow>& rows() const { return rows_; }
+  SweepController& controller() { return controller_; }
+  /// Where the current sweep writes its table (a temporary directory that
+  /// indentlab-sweep would accept with --resume); empty after a load.
+  QString workingDirectory() const;
+  /// Wait (events processed) until the sweep has left Running/Cancelling. Tests.
+  bool waitUntilDone(int timeout_ms);
+
+  Plot* plot() const { return plot_; }
+  QString statusText() const;
+  QDockWidget* dock() const { return dock_; }
+  QComboBox* keyBox(int axis) const { return axis_[axis].key; }
+  QLineEdit* fromEdit(int axis) const { return axis_[axis].from; }
+  QLineEdit* toEdit(int axis) const { return axis_[axis].to; }
+  QSpinBox* stepsBox(int axis) const { return axis_[axis].steps; }
+  QComboBox* scaleBox(int axis) const { return axis_[axis].scale; }
+  QCheckBox* secondAxisBox() const { return second_; }
+  QCheckBox* accuracyBox() const { return use_accuracy_; }
+  QDoubleSpinBox* accuracyValue() const { return accuracy_; }
+  QSpinBox* jobsBox() const { return jobs_; }
+  QPushButton* runButton() const { return run_button_; }
+  QPushButton* cancelButton() const { return cancel_button_; }
+
+signals:
+  /// A case was opened in the main view.
+  void caseOpened(long index);
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+  struct AxisControls {
+    QComboBox* key = nullptr;
+    QLineEdit *from = nullptr, *to = nullptr;
+    QSpinBox* steps = nullptr;
+    QComboBox* scale = nullptr;
+  };
+  void build();
+  void suggest_range(int axis);
+  void take_rows();
+  void on_state(SweepState state);
+  void redraw();
+  void update_buttons();
+  void set_status(const QString& text);
+  bool start(const SweepSpec& spec, bool resume);
+  void show_spec_in_controls(const SweepSpec& spec);
+
+  MainWindow* window_;
+  QDockWidget* dock_ = nullptr;
+  SweepController controller_;
+  QTimer coalesce_;
+  std::unique_ptr<QTemporaryDir> work_; // the running sweep's directory
+  std::optional<SweepSpec> spec_;
+  std::vector<SweepRow> rows_;
+  long opened_ = -1; // case shown in the main view
+  QString progress_;
+
+  AxisControls axis_[2];
+  QCheckBox *second_ = nullptr, *use_accuracy_ = nullptr;
+  QDoubleSpinBox* accuracy_ = nullptr;
+  QSpinBox* jobs_ = nullptr;
+  QPushButton *run_button_ = nullptr, *cancel_button_ = nullptr, *continue_button_ = nullptr,
+              *save_button_ = nullptr, *load_button_ = nullptr;
+  QLabel *status_ = nullptr, *notes_ = nullptr;
+  Plot* plot_ = nullptr;
+};
+
+} // namespace indentlab::gui
+
+Q_DECLARE_METATYPE(indentlab::gui::SweepState)

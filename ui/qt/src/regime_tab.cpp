@@ -1,0 +1,793 @@
+#include "indentlab/gui/regime_tab.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QMessageBox>
+#include <QMetaObject>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QVBoxLayout>
+
+#include <nlohmann/json.hpp>
+
+#include "indentlab/accuracy.hpp"
+#include "indentlab/error.hpp"
+#include "indentlab/files.hpp"
+#include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/plot.hpp"
+#include "indentlab/ui/regime_map.hpp"
+
+namespace indentlab::gui {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace chart = indentlab::ui::chart;
+
+constexpr int kCoalesceMs = 50;
+
+/// Keys offered in the axis boxes (any dotted key of the scene may be typed).
+const char* const kKeys[] = {"motion.V",  "punch.tan_theta", "material.kappa", "motion.a", "punch.b",
+                             "motion.V0", "motion.mass",     "time.t_end",     "grid.dx"};
+
+QString fmt(double v) {
+  return QString::number(v, 'g', 6);
+}
+
+QColor qcolour(const chart::Colour& c) {
+  return QColor::fromRgbF(float(c.r), float(c.g), float(c.b));
+}
+
+Qt::PenStyle qdash(chart::Dash d) {
+  switch (d) {
+  case chart::Dash::Solid: return Qt::SolidLine;
+  case chart::Dash::Dashed: return Qt::DashLine;
+  case chart::Dash::Dotted: return Qt::DotLine;
+  case chart::Dash::DashDot: return Qt::DashDotLine;
+  }
+  return Qt::SolidLine;
+}
+
+/// The value of a dotted key in a scene (nullopt when absent or not a number).
+std::optional<double> scene_number(const Scene& s, const std::string& key) {
+  nlohmann::json j = scene_to_json(s);
+  const nlohmann::json* at = &j;
+  std::size_t start = 0;
+  while (start <= key.size()) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!at->is_object() || !at->contains(part)) return std::nullopt;
+    at = &(*at)[part];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (!at->is_number()) return std::nullopt;
+  return at->get<double>();
+}
+
+/// One row per case (an ok row wins over a failed one, else the later), sorted.
+std::vector<SweepRow> one_per_case(const std::vector<SweepRow>& rows) {
+  std::map<long, SweepRow> best;
+  for (const auto& r : rows) {
+    auto it = best.find(r.case_index);
+    if (it == best.end() || r.status == "ok" || it->second.status != "ok") best[r.case_index] = r;
+  }
+  std::vector<SweepRow> out;
+  for (auto& [k, r] : best)
+    out.push_back(std::move(r));
+  return out;
+}
+
+} // namespace
+
+const char* to_string(SweepState state) {
+  switch (state) {
+  case SweepState::Idle: return "idle";
+  case SweepState::Running: return "running";
+  case SweepState::Cancelling: return "cancelling";
+  case SweepState::Finished: return "finished";
+  case SweepState::Cancelled: return "cancelled";
+  case SweepState::Failed: return "failed";
+  }
+  return "?";
+}
+
+// --- SweepController ---------------------------------------------------------
+
+SweepController::SweepController(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<indentlab::gui::SweepState>();
+}
+
+SweepController::~SweepController() {
+  cancel_.store(true);
+  if (worker_.joinable()) worker_.join();
+}
+
+void SweepController::start(const SweepSpec& spec, const std::string& out_dir, int jobs, bool resume) {
+  stop();
+  ++generation_;
+  cancel_.store(false);
+  error_.clear();
+  {
+    std::lock_guard lock(slot_mutex_);
+    slot_.clear();
+    progress_.clear();
+  }
+  notify_pending_.store(false);
+  SweepOptions o;
+  o.out_dir = out_dir;
+  o.jobs = jobs;
+  o.resume = resume;
+  o.cancel = &cancel_;
+  // Called by the engine's pool threads (under its table lock): never wait for the GUI.
+  o.on_row = [this](const SweepRow& row) {
+    {
+      std::lock_guard lock(slot_mutex_);
+      slot_.push_back(row);
+    }
+    if (!notify_pending_.exchange(true)) emit rowsReady();
+  };
+  o.progress = [this](const std::string& line) {
+    std::lock_guard lock(slot_mutex_);
+    progress_ = line;
+  };
+  state_ = SweepState::Running;
+  emit stateChanged(state_);
+  worker_ = std::thread(&SweepController::worker_main, this, spec, std::move(o), generation_);
+}
+
+void SweepController::cancel() {
+  if (state_ != SweepState::Running) return;
+  cancel_.store(true);
+  state_ = SweepState::Cancelling;
+  emit stateChanged(state_);
+}
+
+void SweepController::stop() {
+  cancel_.store(true);
+  if (worker_.joinable()) worker_.join();
+  if (active()) {
+    ++generation_; // the worker's own state post is now stale
+    state_ = SweepState::Cancelled;
+    emit stateChanged(state_);
+  }
+}
+
+bool SweepController::takeRows(std::vector<SweepRow>& out, QString* progress) {
+  notify_pending_.store(false);
+  std::lock_guard lock(slot_mutex_);
+  if (progress) *progress = QString::fromStdString(progress_);
+  if (slot_.empty()) return false;
+  for (auto& r : slot_)
+    out.push_back(std::move(r));
+  slot_.clear();
+  return true;
+}
+
+void SweepController::worker_main(SweepSpec spec, SweepOptions options, std::uint64_t generation) {
+  try {
+    const SweepOutcome r = run_sweep(spec, options);
+    post_state(generation, r.cancelled ? SweepState::Cancelled : SweepState::Finished);
+  } catch (const std::exception& e) {
+    post_state(generation, SweepState::Failed, QString::fromStdString(e.what()));
+  }
+}
+
+void SweepController::post_state(std::uint64_t generation, SweepState state, const QString& message) {
+  QMetaObject::invokeMethod(
+      this,
+      [this, generation, state, message] {
+        if (generation != generation_) return;  // a sweep that has been replaced or stopped
+        if (worker_.joinable()) worker_.join(); // it has returned from run_sweep
+        state_ = state;
+        error_ = message;
+        emit stateChanged(state_);
+      },
+      Qt::QueuedConnection);
+}
+
+// --- RegimeTab -----------------------------------------------------------------
+
+RegimeTab::RegimeTab(MainWindow* window) : QWidget(nullptr), window_(window) {
+  setObjectName("regime_tab");
+  build();
+  dock_ = new QDockWidget(tr("Regime"), window);
+  dock_->setObjectName("regime");
+  dock_->setWidget(this);
+  dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                     QDockWidget::DockWidgetClosable);
+  window->addDockWidget(Qt::RightDockWidgetArea, dock_);
+  if (auto* lesson = window->findChild<QDockWidget*>("lesson")) {
+    window->tabifyDockWidget(lesson, dock_);
+    lesson->raise();
+  }
+  coalesce_.setSingleShot(true);
+  coalesce_.setInterval(kCoalesceMs);
+  connect(&coalesce_, &QTimer::timeout, this, &RegimeTab::take_rows);
+  connect(&controller_, &SweepController::rowsReady, this, [this] {
+    if (!coalesce_.isActive()) coalesce_.start();
+  });
+  connect(&controller_, &SweepController::stateChanged, this, &RegimeTab::on_state);
+  suggest_range(0);
+  suggest_range(1);
+  update_buttons();
+  redraw();
+}
+
+RegimeTab::~RegimeTab() {
+  disconnect(&controller_, nullptr, this, nullptr);
+  controller_.stop(); // the cases stop at their next step
+}
+
+void RegimeTab::build() {
+  auto* top = new QVBoxLayout(this);
+  top->setContentsMargins(4, 4, 4, 4);
+  auto* grid = new QGridLayout;
+  grid->addWidget(new QLabel(tr("key")), 0, 1);
+  grid->addWidget(new QLabel(tr("from")), 0, 2);
+  grid->addWidget(new QLabel(tr("to")), 0, 3);
+  grid->addWidget(new QLabel(tr("steps")), 0, 4);
+  grid->addWidget(new QLabel(tr("scale")), 0, 5);
+  for (int a = 0; a < 2; ++a) {
+    AxisControls& c = axis_[a];
+    if (a == 0) {
+      grid->addWidget(new QLabel(tr("Axis 1")), 1, 0);
+    } else {
+      second_ = new QCheckBox(tr("Axis 2"));
+      second_->setObjectName("regime_second_axis");
+      second_->setToolTip(tr("Sweep a second key: the map of the two axes, coloured by regime"));
+      grid->addWidget(second_, 2, 0);
+    }
+    c.key = new QComboBox;
+    c.key->setEditable(true);
+    for (const char* k : kKeys)
+      c.key->addItem(QString::fromLatin1(k));
+    c.key->setCurrentText(a == 0 ? QStringLiteral("motion.V") : QStringLiteral("material.kappa"));
+    c.key->setObjectName(QStringLiteral("regime_key_%1").arg(a + 1));
+    c.key->setToolTip(tr("A dotted scene key (as indentlab-batch --set)"));
+    c.from = new QLineEdit;
+    c.to = new QLineEdit;
+    c.from->setObjectName(QStringLiteral("regime_from_%1").arg(a + 1));
+    c.to->setObjectName(QStringLiteral("regime_to_%1").arg(a + 1));
+    for (auto* e : {c.from, c.to})
+      e->setMaximumWidth(90);
+    c.steps = new QSpinBox;
+    c.steps->setRange(1, 400);
+    c.steps->setValue(a == 0 ? 8 : 3);
+    c.steps->setObjectName(QStringLiteral("regime_steps_%1").arg(a + 1));
+    c.scale = new QComboBox;
+    c.scale->addItems({QStringLiteral("linear"), QStringLiteral("log")});
+    c.scale->setObjectName(QStringLiteral("regime_scale_%1").arg(a + 1));
+    grid->addWidget(c.key, a + 1, 1);
+    grid->addWidget(c.from, a + 1, 2);
+    grid->addWidget(c.to, a + 1, 3);
+    grid->addWidget(c.steps, a + 1, 4);
+    grid->addWidget(c.scale, a + 1, 5);
+    connect(c.key, &QComboBox::activated, this, [this, a](int) { suggest_range(a); });
+    connect(c.key->lineEdit(), &QLineEdit::editingFinished, this, [this, a] { suggest_range(a); });
+  }
+  grid->setColumnStretch(1, 1);
+  top->addLayout(grid);
+
+  auto* opts = new QHBoxLayout;
+  use_accuracy_ = new QCheckBox(tr("accuracy"));
+  use_accuracy_->setObjectName("regime_use_accuracy");
+  use_accuracy_->setChecked(true);
+  use_accuracy_->setToolTip(tr("Each case gets the grid and domain that reach this relative error on alpha "
+                               "(the rule of docs/sweeps.md); off: the scene's own grid"));
+  accuracy_ = new QDoubleSpinBox;
+  accuracy_->setObjectName("regime_accuracy");
+  accuracy_->setDecimals(4);
+  accuracy_->setRange(kAccuracyMin, kAccuracyMax);
+  accuracy_->setSingleStep(0.001);
+  accuracy_->setValue(0.01);
+  jobs_ = new QSpinBox;
+  jobs_->setObjectName("regime_jobs");
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs_->setRange(1, 256);
+  jobs_->setValue(std::max(1, hw - 1)); // leave a core to the main view's run
+  jobs_->setToolTip(tr("Cases run at once (threads)"));
+  opts->addWidget(use_accuracy_);
+  opts->addWidget(accuracy_);
+  opts->addSpacing(8);
+  opts->addWidget(new QLabel(tr("jobs")));
+  opts->addWidget(jobs_);
+  opts->addStretch(1);
+  connect(use_accuracy_, &QCheckBox::toggled, accuracy_, &QWidget::setEnabled);
+  top->addLayout(opts);
+
+  auto* buttons = new QHBoxLayout;
+  run_button_ = new QPushButton(tr("Run sweep"));
+  run_button_->setObjectName("regime_run");
+  cancel_button_ = new QPushButton(tr("Cancel"));
+  cancel_button_->setObjectName("regime_cancel");
+  continue_button_ = new QPushButton(tr("Continue"));
+  continue_button_->setObjectName("regime_continue");
+  continue_button_->setToolTip(tr("Run the cases that have no ok row yet (as indentlab-sweep --resume)"));
+  save_button_ = new QPushButton(tr("Save…"));
+  save_button_->setObjectName("regime_save");
+  load_button_ = new QPushButton(tr("Load…"));
+  load_button_->setObjectName("regime_load");
+  for (auto* b : {run_button_, cancel_button_, continue_button_, save_button_, load_button_})
+    buttons->addWidget(b);
+  top->addLayout(buttons);
+  connect(run_button_, &QPushButton::clicked, this, [this] { run(); });
+  connect(cancel_button_, &QPushButton::clicked, this, &RegimeTab::cancel);
+  connect(continue_button_, &QPushButton::clicked, this, [this] { continueSweep(); });
+  connect(save_button_, &QPushButton::clicked, this, [this] {
+    const QString d = QFileDialog::getExistingDirectory(this, tr("Save the sweep into a directory"));
+    if (d.isEmpty()) return;
+    if (QFileInfo::exists(QDir(d).filePath("results.csv")) &&
+        QMessageBox::question(this, tr("Replace?"),
+                              tr("%1 holds a sweep already; replace its sweep.json and results?").arg(d)) !=
+            QMessageBox::Yes)
+      return;
+    save(d);
+  });
+  connect(load_button_, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Load a sweep (its sweep.json or SPEC file)"),
+                                                   QString(), tr("Sweep SPEC (*.json);;All files (*)"));
+    if (!p.isEmpty()) load(p);
+  });
+
+  status_ = new QLabel;
+  status_->setObjectName("regime_status");
+  status_->setWordWrap(true);
+  top->addWidget(status_);
+  plot_ = new Plot(tr("contact-edge speed and regime"), tr("axis"), tr("alpha / c1"));
+  plot_->setObjectName("regime_plot");
+  plot_->setMinimumSize(320, 220);
+  plot_->setToolTip(tr("Click a point to open that case in the main view"));
+  plot_->installEventFilter(this);
+  top->addWidget(plot_, 1);
+  notes_ = new QLabel;
+  notes_->setObjectName("regime_notes");
+  notes_->setWordWrap(true);
+  notes_->setStyleSheet("QLabel { color: #555; }");
+  notes_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+  top->addWidget(notes_);
+}
+
+void RegimeTab::suggest_range(int a) {
+  const Scene s = window_->controller().scene();
+  const std::string key = axis_[a].key->currentText().trimmed().toStdString();
+  double lo = 0, hi = 1;
+  const auto v = scene_number(s, key);
+  if (key == "motion.V" && s.punch.shape == PunchShape::Wedge) {
+    lo = 0.2 * s.punch.tan_theta; // sub-Rayleigh ... supersonic (V = c1 tan(theta) at 1)
+    hi = 1.5 * s.punch.tan_theta;
+  } else if (key == "material.kappa") {
+    lo = 0.2;
+    hi = 0.45;
+  } else if (v && *v != 0) {
+    lo = 0.5 * *v;
+    hi = 1.5 * *v;
+  } else if (!v) {
+    return; // not a number of the scene: leave the range as typed
+  }
+  axis_[a].from->setText(fmt(std::min(lo, hi)));
+  axis_[a].to->setText(fmt(std::max(lo, hi)));
+}
+
+SweepSpec RegimeTab::specFromControls() const {
+  Scene s = window_->controller().scene();
+  s.receivers.clear(); // the table needs none of these
+  s.output.snapshot_interval = 0;
+  s.lesson.clear();
+  nlohmann::ordered_json doc;
+  doc["name"] = (s.name.empty() ? std::string("scene") : s.name) + " regime";
+  doc["base"] = nlohmann::ordered_json::parse(scene_to_json(s).dump());
+  doc["axes"] = nlohmann::ordered_json::object();
+  const int n = second_->isChecked() ? 2 : 1;
+  for (int a = 0; a < n; ++a) {
+    const AxisControls& c = axis_[a];
+    const std::string key = c.key->currentText().trimmed().toStdString();
+    if (key.empty()) throw InputError("axes", "axis " + std::to_string(a + 1) + ": give a dotted scene key");
+    if (doc["axes"].contains(key)) throw InputError("axes." + key, "swept twice; give two different keys");
+    nlohmann::ordered_json ax;
+    for (auto [field, edit] : {std::pair{"from", c.from}, std::pair{"to", c.to}}) {
+      bool ok = false;
+      const double v = QLocale::c().toDouble(edit->text().trimmed(), &ok);
+      if (!ok || !std::isfinite(v))
+        throw InputError("axes." + key + "." + field,
+                         "'" + edit->text().toStdString() + "': expected a number");
+      ax[field] = v;
+    }
+    ax["steps"] = c.steps->value();
+    ax["scale"] = c.scale->currentText().toStdString();
+    doc["axes"][key] = ax;
+  }
+  if (use_accuracy_->isChecked()) doc["accuracy"] = accuracy_->value();
+  return sweep_spec_from_json_text(doc.dump(), "Regime tab");
+}
+
+bool RegimeTab::run() {
+  try {
+    return start(specFromControls(), false);
+  } catch (const std::exception& e) {
+    set_status(tr("Not started: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+}
+
+bool RegimeTab::runSpec(const SweepSpec& spec) {
+  return start(spec, false);
+}
+
+bool RegimeTab::continueSweep() {
+  if (!spec_ || controller_.active()) return false;
+  return start(*spec_, true);
+}
+
+bool RegimeTab::start(const SweepSpec& spec, bool resume) {
+  if (spec.axes.empty() || spec.axes.size() > 2) {
+    set_status(tr("Not started: the Regime tab runs sweeps of one or two axes"));
+    return false;
+  }
+  controller_.stop();
+  coalesce_.stop();
+  std::vector<SweepRow> keep;
+  if (resume)
+    for (const auto& r : rows_)
+      if (r.status == "ok") keep.push_back(r);
+  try {
+    auto dir = std::make_unique<QTemporaryDir>(QDir(QDir::tempPath()).filePath("indentlab-regime-XXXXXX"));
+    if (!dir->isValid())
+      throw IoError("cannot create a working directory: " + dir->errorString().toStdString());
+    if (resume) {
+      // The directory indentlab-sweep --resume expects: this SPEC and the kept rows.
+      write_file_atomically(QDir(dir->path()).filePath("sweep.json").toStdString(), sweep_spec_text(spec));
+      write_sweep_csv(QDir(dir->path()).filePath("results.csv").toStdString(), sweep_columns(spec), keep);
+    }
+    work_ = std::move(dir);
+  } catch (const std::exception& e) {
+    set_status(tr("Not started: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  spec_ = spec;
+  rows_ = keep;
+  opened_ = -1;
+  progress_.clear();
+  plot_->resetAutoRanges();
+  controller_.start(spec, work_->path().toStdString(), jobs_->value(), resume);
+  set_status(tr("Running %1 cases on %2 threads…").arg(spec.case_count()).arg(jobs_->value()));
+  redraw();
+  return true;
+}
+
+void RegimeTab::cancel() {
+  controller_.cancel();
+}
+
+void RegimeTab::take_rows() {
+  std::vector<SweepRow> fresh;
+  QString progress;
+  const bool any = controller_.takeRows(fresh, &progress);
+  if (!progress.isEmpty()) progress_ = progress;
+  if (!any) return;
+  rows_.insert(rows_.end(), fresh.begin(), fresh.end());
+  rows_ = one_per_case(rows_);
+  if (controller_.active() && !progress_.isEmpty()) set_status(progress_);
+  redraw();
+}
+
+void RegimeTab::on_state(SweepState state) {
+  if (state != SweepState::Running && state != SweepState::Cancelling) {
+    coalesce_.stop();
+    take_rows();
+  }
+  const long total = spec_ ? spec_->case_count() : 0;
+  long bad = 0;
+  for (const auto& r : rows_)
+    if (r.status != "ok") ++bad;
+  switch (state) {
+  case SweepState::Cancelling:
+    set_status(tr("Cancelling: the cases in progress stop at their next step…"));
+    break;
+  case SweepState::Cancelled:
+    set_status(tr("Cancelled: %1 of %2 cases finished and kept (Continue runs the rest)")
+                   .arg(rows_.size())
+                   .arg(total));
+    break;
+  case SweepState::Finished:
+    set_status(tr("Done: %1 cases, %2 failed or refused%3")
+                   .arg(rows_.size())
+                   .arg(bad)
+                   .arg(progress_.isEmpty() ? QString() : QStringLiteral(" (") + progress_ + ")"));
+    break;
+  case SweepState::Failed: set_status(tr("Sweep failed: %1").arg(controller_.errorMessage())); break;
+  default: break;
+  }
+  update_buttons();
+}
+
+void RegimeTab::update_buttons() {
+  const bool busy = controller_.active();
+  run_button_->setEnabled(!busy);
+  cancel_button_->setEnabled(controller_.state() == SweepState::Running);
+  long ok = 0;
+  for (const auto& r : rows_)
+    if (r.status == "ok") ++ok;
+  continue_button_->setEnabled(!busy && spec_ && ok < spec_->case_count());
+  save_button_->setEnabled(spec_.has_value());
+  load_button_->setEnabled(!busy);
+}
+
+void RegimeTab::set_status(const QString& text) {
+  status_->setText(text);
+}
+
+QString RegimeTab::statusText() const {
+  return status_->text();
+}
+
+QString RegimeTab::workingDirectory() const {
+  return work_ ? work_->path() : QString();
+}
+
+void RegimeTab::redraw() {
+  for (PlotSeries* s : plot_->series())
+    plot_->removeSeries(s);
+  plot_->setMarkers({});
+  notes_->clear();
+  if (!spec_) return;
+  chart::Figure fig;
+  std::vector<ui::RegimeMapPoint> points;
+  try {
+    fig = ui::regime_map_figure(*spec_, rows_);
+    points = ui::regime_map_points(*spec_, rows_);
+  } catch (const std::exception& e) {
+    notes_->setText(QString::fromStdString(e.what()));
+    return;
+  }
+  const chart::Panel& p = fig.panels.at(0);
+  plot_->setTitle(QString::fromStdString(p.title));
+  plot_->setXLabel(QString::fromStdString(p.x.label));
+  plot_->setYLabel(QString::fromStdString(p.y.label));
+  // The x extent of the data: where the horizontal speed lines are drawn.
+  double lo = INFINITY, hi = -INFINITY;
+  auto widen = [&](const std::vector<double>& xs) {
+    for (double x : xs)
+      if (std::isfinite(x)) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+  };
+  for (const auto& s : p.series)
+    widen(s.x);
+  for (const auto& s : p.scatter)
+    widen(s.x);
+  auto padded = [](double a, double b) {
+    const double m = b > a ? 0.06 * (b - a) : std::max(0.05 * std::abs(a), 1e-3);
+    return std::array<double, 2>{a - m, b + m};
+  };
+  const auto xr = padded(lo, hi);
+  // The case open in the main view: a black ring under its point.
+  for (const auto& q : points)
+    if (q.case_index == opened_) {
+      PlotSeries* ring = plot_->addSeries(tr("open in the main view"), Qt::black, Qt::NoPen, 1);
+      ring->setPointRadius(8);
+      ring->replace({QPointF(q.x, q.y)});
+    }
+  for (const auto& s : p.series) {
+    PlotSeries* ps =
+        plot_->addSeries(QString::fromStdString(s.label), qcolour(s.colour), qdash(s.dash), s.width);
+    QList<QPointF> pts;
+    for (std::size_t k = 0; k < s.x.size(); ++k)
+      pts.append(QPointF(s.x[k], s.y[k]));
+    ps->replace(std::move(pts));
+    ps->setInLegend(!s.label.empty());
+  }
+  std::vector<PlotMarker> markers;
+  for (const auto& l : p.lines) {
+    if (l.orientation == chart::RefLine::Vertical) {
+      markers.push_back({l.value, QString::fromStdString(l.label), qcolour(l.colour), qdash(l.dash)});
+      continue;
+    }
+    if (!(lo < hi)) continue;
+    PlotSeries* ps =
+        plot_->addSeries(QStringLiteral("%1 = %2").arg(QString::fromStdString(l.label), fmt(l.value)),
+                         qcolour(l.colour), qdash(l.dash), l.width);
+    ps->replace({QPointF(xr[0], l.value), QPointF(xr[1], l.value)});
+  }
+  plot_->setMarkers(std::move(markers));
+  // Fixed ranges a little wider than everything drawn: no point on the frame.
+  double ylo = p.y.include_zero ? 0.0 : INFINITY, yhi = p.y.include_zero ? 0.0 : -INFINITY;
+  for (PlotSeries* s : plot_->series())
+    for (const QPointF& q : s->points())
+      if (std::isfinite(q.x()) && std::isfinite(q.y())) {
+        ylo = std::min(ylo, q.y());
+        yhi = std::max(yhi, q.y());
+      }
+  if (lo <= hi) plot_->setXRange(xr[0], xr[1]);
+  if (ylo <= yhi) {
+    auto yr = padded(ylo, yhi);
+    if (p.y.include_zero && ylo >= 0) yr[0] = 0;
+    plot_->setYRange(yr[0], yr[1]);
+  }
+  for (const auto& s : p.scatter) {
+    PlotSeries* ps = plot_->addSeries(QString::fromStdString(s.label), qcolour(s.colour), Qt::NoPen, 1);
+    ps->setPointRadius(s.radius);
+    QList<QPointF> pts;
+    for (std::size_t k = 0; k < s.x.size(); ++k)
+      pts.append(QPointF(s.x[k], s.y[k]));
+    ps->replace(std::move(pts));
+  }
+  QStringList notes;
+  notes << QString::fromStdString(fig.caption);
+  for (const auto& f : fig.footnotes)
+    notes << QString::fromStdString(f);
+  notes_->setText(notes.join(QStringLiteral("\n")));
+}
+
+long RegimeTab::caseAt(const QPointF& pos, double radius) const {
+  if (!spec_) return -1;
+  std::vector<ui::RegimeMapPoint> points;
+  try {
+    points = ui::regime_map_points(*spec_, rows_);
+  } catch (const std::exception&) {
+    return -1;
+  }
+  long best = -1;
+  double best_d = radius;
+  for (const auto& q : points) {
+    const QPointF w = plot_->toWidget(QPointF(q.x, q.y));
+    const double d = std::hypot(w.x() - pos.x(), w.y() - pos.y());
+    if (d <= best_d) {
+      best_d = d;
+      best = q.case_index;
+    }
+  }
+  return best;
+}
+
+bool RegimeTab::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == plot_ && event->type() == QEvent::MouseButtonPress) {
+    auto* me = static_cast<QMouseEvent*>(event);
+    if (me->button() == Qt::LeftButton) {
+      const long k = caseAt(me->position());
+      if (k >= 0) {
+        openCase(k);
+        return true;
+      }
+    }
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+bool RegimeTab::openCase(long index) {
+  if (!spec_ || index < 0 || index >= spec_->case_count()) return false;
+  SweepCase c;
+  try {
+    c = sweep_case(*spec_, index);
+  } catch (const std::exception& e) {
+    set_status(tr("Case %1 cannot be opened: %2").arg(index).arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  if (!c.refusal.empty()) {
+    set_status(tr("Case %1 is refused: %2").arg(index).arg(QString::fromStdString(c.refusal)));
+    return false;
+  }
+  QStringList what;
+  for (std::size_t a = 0; a < spec_->axes.size() && a < c.values.size(); ++a)
+    what << QStringLiteral("%1 = %2").arg(QString::fromStdString(spec_->axes[a].key),
+                                          QString::fromStdString(c.values[a].is_string()
+                                                                     ? c.values[a].get<std::string>()
+                                                                     : c.values[a].dump()));
+  window_->setScene(c.scene);
+  opened_ = index;
+  set_status(tr("Case %1 open in the main view: %2 (dx = %3)")
+                 .arg(index)
+                 .arg(what.join(QStringLiteral(", ")))
+                 .arg(c.scene.grid.dx, 0, 'g', 4));
+  redraw();
+  emit caseOpened(index);
+  return true;
+}
+
+bool RegimeTab::save(const QString& dir) {
+  if (!spec_) {
+    set_status(tr("Nothing to save: run or load a sweep first"));
+    return false;
+  }
+  try {
+    std::error_code ec;
+    const fs::path d(dir.toStdString());
+    fs::create_directories(d, ec);
+    if (!fs::is_directory(d)) throw IoError("cannot create directory '" + d.string() + "'");
+    write_file_atomically((d / "sweep.json").string(), sweep_spec_text(*spec_));
+    write_sweep_csv((d / "results.csv").string(), sweep_columns(*spec_), rows_);
+    write_sweep_h5((d / "results.h5").string(), *spec_, rows_);
+  } catch (const std::exception& e) {
+    set_status(tr("Save failed: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  set_status(tr("Saved %1 rows of %2 cases to %3").arg(rows_.size()).arg(spec_->case_count()).arg(dir));
+  return true;
+}
+
+bool RegimeTab::load(const QString& path) {
+  SweepSpec spec;
+  std::vector<SweepRow> rows;
+  try {
+    const fs::path p(path.toStdString());
+    const bool is_dir = fs::is_directory(p);
+    const fs::path spec_path = is_dir ? p / "sweep.json" : p;
+    const fs::path table = (is_dir ? p : p.parent_path()) / "results.csv";
+    spec = sweep_spec_from_file(spec_path.string());
+    if (fs::exists(table)) rows = read_sweep_csv(table.string(), sweep_columns(spec));
+  } catch (const std::exception& e) {
+    set_status(tr("Cannot load the sweep: %1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  controller_.stop();
+  coalesce_.stop();
+  work_.reset();
+  spec_ = std::move(spec);
+  rows_ = one_per_case(rows);
+  opened_ = -1;
+  progress_.clear();
+  plot_->resetAutoRanges();
+  show_spec_in_controls(*spec_);
+  set_status(tr("Loaded %1 rows of %2 cases from %3").arg(rows_.size()).arg(spec_->case_count()).arg(path));
+  update_buttons();
+  redraw();
+  return true;
+}
+
+void RegimeTab::show_spec_in_controls(const SweepSpec& spec) {
+  second_->setChecked(spec.axes.size() >= 2);
+  for (std::size_t a = 0; a < spec.axes.size() && a < 2; ++a) {
+    const SweepAxis& ax = spec.axes[a];
+    AxisControls& c = axis_[a];
+    c.key->setCurrentText(QString::fromStdString(ax.key));
+    if (!ax.numeric()) continue;
+    c.from->setText(fmt(ax.values.front().get<double>()));
+    c.to->setText(fmt(ax.values.back().get<double>()));
+    c.steps->setValue(static_cast<int>(std::min<std::size_t>(ax.values.size(), 400)));
+    bool log = false;
+    if (spec.document.contains("axes") && spec.document["axes"].contains(ax.key)) {
+      const auto& d = spec.document["axes"][ax.key];
+      log = d.is_object() && d.value("scale", std::string("linear")) == "log";
+    }
+    c.scale->setCurrentIndex(log ? 1 : 0);
+  }
+  use_accuracy_->setChecked(spec.accuracy.has_value());
+  if (spec.accuracy) accuracy_->setValue(*spec.accuracy);
+}
+
+bool RegimeTab::waitUntilDone(int timeout_ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < timeout_ms) {
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+    if (!controller_.active()) {
+      QApplication::processEvents(QEventLoop::AllEvents, 10);
+      return true;
+    }
+  }
+  return false;
+}
+
+} // namespace indentlab::gui
