@@ -250,3 +250,24 @@ TEST(Chart, PngWriterWritesAReadablePng) {
   EXPECT_EQ(back.height, 300);
   EXPECT_GT(ui::distinct_colours(back), 20);
 }
+
+// Points on the ends of the ranges are drawn (they were dropped when rounding
+// put them a hair outside the plot area: a regime map lost its top row).
+TEST(Chart, ScatterOnTheRangeEndsIsDrawn) {
+  c::Figure f;
+  f.width = 640;
+  f.height = 400;
+  c::Panel& p = f.panels.emplace_back();
+  c::Scatter& s = p.scatter.emplace_back();
+  // Axis ends at the extreme values (automatic ends land on ticks: 0.2 and 0.45).
+  for (double y : {0.2, 0.25, 0.3, 0.35, 0.4, 0.45})
+    for (double x : {0.3, 0.7, 1.1, 1.4}) {
+      s.x.push_back(x);
+      s.y.push_back(y);
+    }
+  const std::string svg = c::to_svg(f);
+  std::size_t n = 0;
+  for (std::size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1))
+    ++n;
+  EXPECT_EQ(n, s.x.size());
+}

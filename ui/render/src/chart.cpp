@@ -350,7 +350,8 @@ Drawing layout(const Figure& f) {
       for (size_t k = 0; k < s.x.size(); ++k) {
         if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
         const double x = px(s.x[k]), yy = py(s.y[k]);
-        if (x < left || x > right || yy < ptop || yy > bottom) continue;
+        // Half a pixel of slack: a point on the range's end is kept despite rounding.
+        if (x < left - 0.5 || x > right + 0.5 || yy < ptop - 0.5 || yy > bottom + 0.5) continue;
         d.items.emplace_back(CircleItem{x, yy, s.radius, s.colours.empty() ? s.colour : s.colours[k]});
       }
       d.items.emplace_back(GroupEnd{});

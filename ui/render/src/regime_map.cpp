@@ -215,7 +215,7 @@ void two_axes(const SweepSpec& spec, const std::vector<SweepRow>& rows, c::Panel
   const SweepAxis& ya = spec.axes[1];
   p.x.label = ab.label;
   p.y.label = ya.key;
-  p.legend = c::LegendPosition::TopRight;
+  p.legend = c::LegendPosition::TopLeft; // clear of the label of V = c1 tan(theta)
   for (const auto& st : kRegimes) {
     c::Scatter sc;
     sc.label = st.name;
@@ -230,6 +230,24 @@ void two_axes(const SweepSpec& spec, const std::vector<SweepRow>& rows, c::Panel
         sc.y.push_back(y);
       }
     if (!sc.x.empty()) p.scatter.push_back(sc);
+  }
+  // The plane a little wider than the cases (5 % of each span; 20 % above, for
+  // the legend): no case on the frame or under the legend.
+  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+  for (const auto& sc : p.scatter)
+    for (std::size_t k = 0; k < sc.x.size(); ++k) {
+      xlo = std::min(xlo, sc.x[k]);
+      xhi = std::max(xhi, sc.x[k]);
+      ylo = std::min(ylo, sc.y[k]);
+      yhi = std::max(yhi, sc.y[k]);
+    }
+  if (xlo < xhi) {
+    p.x.min = xlo - 0.05 * (xhi - xlo);
+    p.x.max = xhi + 0.05 * (xhi - xlo);
+  }
+  if (ylo < yhi) {
+    p.y.min = ylo - 0.05 * (yhi - ylo);
+    p.y.max = yhi + 0.2 * (yhi - ylo);
   }
   // Analytic boundaries of the smooth wedge at constant speed (docs/method.md
   // section 6.1): alpha0 = V_R / tan(theta), which depends on kappa only, and alpha0 = 1.
