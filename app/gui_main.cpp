@@ -3,26 +3,30 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <unistd.h>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QSurfaceFormat>
 
 #include "indentlab/error.hpp"
 #include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/regime_tab.hpp"
 #include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
+#include "indentlab/sweep.hpp"
 
 namespace {
 
 constexpr const char* kUsage = R"(usage: indentlab [SCENE.json | --preset NAME] [--set KEY=VALUE]... [--field NAME]
                  [--paused] [--reference-set KEY=VALUE]... [--difference] [--presenter]
-                 [--screenshot FILE.png [--steps N] [--size WxH]]
+                 [--sweep DIR] [--screenshot FILE.png [--steps N] [--size WxH]]
 
 The IndentLab visualiser: a rigid punch indenting an elastic half-space
 (J. Aboudi 1977), simulated and shown live. Dimensionless units (c1 = 1,
@@ -41,6 +45,8 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         the reference (dashed in the plots), then the scene
   --difference        with a reference: show field(run) - field(reference)
   --painter-view      draw the field with QPainter instead of VTK (fallback)
+  --sweep DIR         open a saved sweep (indentlab-sweep's DIR, or its SPEC
+                        file with results.csv beside it) in the Regime tab
   --screenshot FILE   run --steps N steps (default: the whole run), write a
                         PNG of the window to FILE and exit (no settings read)
   --size WxH          window size for --screenshot (default 1500x950)
@@ -54,7 +60,7 @@ Receivers panel).
 )";
 
 struct Args {
-  std::string scene_file, preset, field, screenshot;
+  std::string scene_file, preset, field, screenshot, sweep;
   std::vector<std::string> sets, reference_sets;
   int steps = -1, width = 1500, height = 950;
   bool paused = false, help = false, difference = false, painter_view = false, presenter = false;
@@ -78,6 +84,7 @@ Args parse(const std::vector<std::string>& argv) {
     else if (arg == "--difference") a.difference = true;
     else if (arg == "--painter-view") a.painter_view = true;
     else if (arg == "--screenshot") a.screenshot = value(k, arg);
+    else if (arg == "--sweep") a.sweep = value(k, arg);
     else if (arg == "--steps") {
       const std::string v = value(k, arg);
       try {
@@ -137,6 +144,14 @@ int main(int argc, char** argv) {
     if (args.difference && args.reference_sets.empty())
       throw InputError("--difference", "needs a reference (--reference-set KEY=VALUE)");
     if (!args.field.empty()) field = field_from_string(args.field);
+    if (!args.sweep.empty()) {
+      const std::filesystem::path p(args.sweep);
+      try {
+        sweep_spec_from_file((std::filesystem::is_directory(p) ? p / "sweep.json" : p).string());
+      } catch (const Error& e) {
+        throw InputError("--sweep", e.what());
+      }
+    }
   } catch (const Error& e) {
     std::cerr << "indentlab: " << e.what() << "\n";
     return 2;
@@ -160,6 +175,13 @@ int main(int argc, char** argv) {
   if (shot) window.resize(args.width, args.height);
   window.show();
   if (args.presenter) window.teachTools()->setPresenterMode(true);
+  if (!args.sweep.empty()) {
+    if (!window.regimeTab()->load(QString::fromStdString(args.sweep))) {
+      std::cerr << "indentlab: --sweep: " << window.regimeTab()->statusText().toStdString() << "\n";
+      return 2;
+    }
+    window.regimeTab()->dock()->raise();
+  }
   if (!args.reference_sets.empty()) {
     if (!window.pinReferenceRun(reference, scene, args.steps)) {
       std::cerr << "indentlab: the reference run failed\n";

@@ -62,6 +62,10 @@ set_tests_properties(gui.ScreenshotOption PROPERTIES LABELS gui RESOURCE_LOCK xv
 add_test(NAME gui.BadInputExitsTwo
   COMMAND sh -c "$<TARGET_FILE:indentlab> --set grid.dx=5 2>&1 | grep -q grid.dx && { $<TARGET_FILE:indentlab> --set grid.dx=5 2>/dev/null; test $? -eq 2; }")
 set_tests_properties(gui.BadInputExitsTwo PROPERTIES LABELS gui)
+# --sweep of something that is no sweep: exit 2 naming --sweep, before any window.
+add_test(NAME gui.BadSweepExitsTwo
+  COMMAND sh -c "$<TARGET_FILE:indentlab> --sweep /nonexistent/sweep 2>&1 | grep -q -- '--sweep.*nonexistent/sweep' && { $<TARGET_FILE:indentlab> --sweep /nonexistent/sweep 2>/dev/null; test $? -eq 2; }")
+set_tests_properties(gui.BadSweepExitsTwo PROPERTIES LABELS gui)
 
 # Benchmark (not a test): solver throughput with the GUI attached against
 # run_scene headless, and the redraw rate at the default grid.

@@ -291,6 +291,48 @@ TEST(Regime, LoadShowsTheRowsOfASavedSweepAndAClickSetsTheScene) {
   EXPECT_EQ(tab->rows().size(), 4u);
 }
 
+// Continue after a load runs only the cases without a row (the engine's
+// started.log lists what it ran) and completes the table as the CLI has it.
+TEST(Regime, ContinueRunsOnlyTheMissingCases) {
+  const fs::path dir = fresh_dir("continue");
+  fs::create_directories(dir);
+  const fs::path spec_file = dir / "spec.json";
+  {
+    std::ofstream f(spec_file);
+    f << R"({"base": )" << scene_to_json_text(small_fig2())
+      << R"(, "axes": {"motion.V": {"from": 0.01, "to": 0.04, "steps": 4}}})";
+  }
+  const fs::path full = dir / "full";
+  ASSERT_EQ(run_cli(spec_file.string() + " --out " + full.string() + " --jobs 2"), 0);
+  const auto rows = table(full);
+  ASSERT_EQ(rows.size(), 4u);
+  // A sweep that stopped after cases 0 and 2.
+  const fs::path part = dir / "part";
+  fs::create_directories(part);
+  fs::copy_file(full / "sweep.json", part / "sweep.json");
+  const SweepSpec spec = sweep_spec_from_file((part / "sweep.json").string());
+  write_sweep_csv((part / "results.csv").string(), sweep_columns(spec), {rows[0], rows[2]});
+
+  auto w = open_window(small_fig2());
+  RegimeTab* tab = w->regimeTab();
+  ASSERT_TRUE(tab->load(QString::fromStdString(part.string())));
+  ASSERT_EQ(tab->rows().size(), 2u);
+  ASSERT_TRUE(tab->continueSweep());
+  ASSERT_TRUE(tab->waitUntilDone(60000));
+  EXPECT_EQ(tab->controller().state(), SweepState::Finished) << tab->statusText().toStdString();
+  // Compared as written (the table keeps 10 digits).
+  const fs::path saved = dir / "saved";
+  ASSERT_TRUE(tab->save(QString::fromStdString(saved.string())));
+  expect_same_rows(table(saved), rows);
+  std::ifstream log(fs::path(tab->workingDirectory().toStdString()) / "started.log");
+  std::vector<std::string> started;
+  for (std::string line; std::getline(log, line);)
+    started.push_back(line);
+  std::sort(started.begin(), started.end());
+  EXPECT_EQ(started, (std::vector<std::string>{"case 1", "case 3"}));
+  EXPECT_EQ(dots(tab->plot()).size(), 4u);
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)

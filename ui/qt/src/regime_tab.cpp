@@ -676,6 +676,14 @@ bool RegimeTab::eventFilter(QObject* watched, QEvent* event) {
   return QWidget::eventFilter(watched, event);
 }
 
+void RegimeTab::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (suggested_ || spec_) return;
+  suggested_ = true;
+  suggest_range(0);
+  suggest_range(1);
+}
+
 bool RegimeTab::openCase(long index) {
   if (!spec_ || index < 0 || index >= spec_->case_count()) return false;
   SweepCase c;

@@ -167,6 +167,8 @@ signals:
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
+  /// First shown: ranges suggested from the scene then in the main view.
+  void showEvent(QShowEvent* event) override;
 
 private:
   struct AxisControls {
@@ -193,6 +195,7 @@ private:
   std::optional<SweepSpec> spec_;
   std::vector<SweepRow> rows_;
   long opened_ = -1; // case shown in the main view
+  bool suggested_ = false;
   QString progress_;
 
   AxisControls axis_[2];
