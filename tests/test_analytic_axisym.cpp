@@ -169,6 +169,35 @@ TEST(AnalyticAxisym, SupersonicStageOfTheSphere) {
   }
 }
 
+// Radiation of a vertical point force (Miller and Pursey 1954): at nu = 1/4
+// (kappa = 1/3) the Rayleigh wave carries 67.4 % of the power (their table:
+// 67.4 % Rayleigh, 25.8 % S, 6.9 % P). The totals against an independent
+// evaluation of the same integrals (mpmath, tanh-sinh quadrature, 30 digits,
+// the Rayleigh root by Newton on D): I = 0.9307526 (kappa = 1/3), 0.8812482 (0.3).
+TEST(AnalyticAxisym, PointForceRadiationMillerPursey) {
+  const auto r = an::point_force_radiation(1.0 / 3.0);
+  EXPECT_NEAR(r.rayleigh_share, 0.674, 0.0006);
+  EXPECT_NEAR(r.I, 0.93075260, 1e-7);
+  EXPECT_NEAR(an::point_force_radiation(0.3).I, 0.88124815, 1e-7);
+  EXPECT_THROW(an::point_force_radiation(0.7), indentlab::InputError);
+}
+
+// Hunter's estimate: a fraction of m V0^2/2 growing like V0^(3/5) at a given
+// mass and radius (exactly: the first term of the expansion), and
+// C a_max / (c1 t_c) with C = 11.19742 at kappa = 0.3 (the closed form
+// (9/2) J I (4/3) 2.9432 E* / (0.8 pi mu c2) evaluated with mpmath).
+TEST(AnalyticAxisym, HertzImpactRadiatedFraction) {
+  const double kappa = 0.3, R = 10.0, m = 250.0;
+  const double f1 = an::hertz_impact_radiated_fraction(kappa, R, m, 0.01);
+  const double f2 = an::hertz_impact_radiated_fraction(kappa, R, m, 0.02);
+  EXPECT_NEAR(std::log(f2 / f1) / std::log(2.0), 0.6, 1e-12);
+  for (double V0 : {0.001, 0.01}) {
+    const auto hi = an::hertz_impact(kappa, R, m, V0);
+    const double eps = std::sqrt(R * hi.delta_max) / hi.t_c;
+    EXPECT_NEAR(an::hertz_impact_radiated_fraction(kappa, R, m, V0) / eps, 11.19742, 1e-4);
+  }
+}
+
 TEST(AnalyticAxisym, RefusesBadInput) {
   EXPECT_THROW(an::contact_modulus(0.0), indentlab::InputError);
   EXPECT_THROW(an::sneddon_cone(0.3, -0.1, 0.1), indentlab::InputError);

@@ -9,6 +9,8 @@
 
 #include "indentlab/analytic_axisym.hpp"
 
+#include "indentlab/analytic.hpp"
+
 #include "indentlab/error.hpp"
 #include "analytic_checks.hpp"
 
@@ -145,6 +147,44 @@ double hertz_impact_approach(double kappa, double R, double mass, double V0, dou
     (impact_integral(mid) < tau ? lo : up) = mid;
   }
   return 0.5 * (lo + up) * hi.delta_max;
+}
+
+PointForceRadiation point_force_radiation(double kappa) {
+  check_kappa(kappa);
+  const double sk = std::sqrt(kappa);
+  // Body waves, x = sqrt(kappa) sin(s) on [0, sqrt(kappa)] and x = cos(s) on
+  // [sqrt(kappa), 1]: the square-root ends become smooth integrands.
+  const double body_p = gauss(
+      [&](double s) {
+        const double x = sk * std::sin(s), a1 = sk * std::cos(s), a2 = std::sqrt(1.0 - x * x);
+        const double d = (2 * x * x - 1) * (2 * x * x - 1) + 4 * x * x * a1 * a2;
+        return x * a1 / d * sk * std::cos(s);
+      },
+      0.0, 0.5 * kPi, 64);
+  const double body_s = gauss(
+      [&](double s) {
+        const double x = std::cos(s), a2 = std::sin(s), n1s = x * x - kappa;
+        const double re = (2 * x * x - 1) * (2 * x * x - 1), im = 4 * x * x * std::sqrt(n1s) * a2;
+        return 4 * x * x * x * n1s * a2 / (re * re + im * im) * std::sin(s);
+      },
+      0.0, std::acos(sk), 64);
+  // Rayleigh pole: x_R = c2 / cR (c2 = sqrt(kappa) c1), D'(x_R) analytically.
+  const double xr = sk / rayleigh_speed(kappa);
+  const double n1 = std::sqrt(xr * xr - kappa), n2 = std::sqrt(xr * xr - 1.0);
+  const double dD = 8 * xr * (2 * xr * xr - 1) - 8 * xr * n1 * n2 - 4 * xr * xr * xr * (n2 / n1 + n1 / n2);
+  const double pole = kPi * xr * n1 / std::abs(dD);
+  const double I = body_p + body_s + pole;
+  return {I, pole / I};
+}
+
+double hertz_impact_radiated_fraction(double kappa, double R, double mass, double V0) {
+  const HertzImpact hi = hertz_impact(kappa, R, mass, V0);
+  const double K = 4.0 / 3.0 * contact_modulus(kappa) * std::sqrt(R);
+  const double J = 0.4 * std::tgamma(0.8) * std::tgamma(1.5) / std::tgamma(2.3);
+  const double mu = kappa, c2 = std::sqrt(kappa);
+  const double energy = point_force_radiation(kappa).I / (2 * kPi * mu * c2) * 4.5 * K * K * V0 *
+                        hi.delta_max * hi.delta_max * J;
+  return energy / (0.5 * mass * V0 * V0);
 }
 
 double sphere_geometric_radius(double R, double p, bool exact_cap) {

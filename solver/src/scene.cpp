@@ -901,7 +901,7 @@ std::vector<std::string> validate(const Scene& s) {
                                             "; extend the table or shorten time.t_end");
     break;
   case MotionKind::Impact:
-    // docs/impact.md: mass per unit length in rho d^2, V0 over c1 (strains of
+    // docs/impact.md: mass per unit length in rho d^2 (rho d^3 axisymmetric), V0 over c1 (strains of
     // order V0: linear elasticity wants V0 well below 1), force in (lam+2mu) d.
     check_range("motion.mass", s.motion.mass, 0.0, true, 1e6, false);
     check_range("motion.V0", s.motion.V0, 0.0, true, 1.0, false);
@@ -914,9 +914,6 @@ std::vector<std::string> validate(const Scene& s) {
     throw InputError("scheme.surface", "scheme.surface = " + std::string(to_string(s.scheme.surface)) +
                                            ": geometry = axisymmetric supports only sbp (the paper's "
                                            "closure is plane strain only)");
-  if (s.geometry == Geometry::Axisymmetric && s.motion.kind == MotionKind::Impact)
-    throw InputError("motion.kind", "motion.kind = impact: geometry = axisymmetric supports velocity, "
-                                    "acceleration and table motions");
   if (s.punch.shape == PunchShape::Sphere) {
     double p_max = Punch(s).penetration(s.time.t_end);
     for (const auto& pt : s.motion.points)

@@ -91,6 +91,9 @@ struct Simulation::Impl {
   // (plane); rho_i / h = 1/8 on the axis and i (r-z). Row 0 has another 1/2.
   std::vector<double> column_weight;
   double cell_volume = 0; // h^2 (plane) or 2 pi h^3 (r-z): mass = cell_volume * weight
+  // The weights above cover the half domain x >= 0 in the plane (the full
+  // domain is twice it) and the whole solid in r-z.
+  double mirror = 2;
   int solves = 0;
   int ia = 0, ja = 0; // active columns / rows
   double front = 0;   // radius reached by waves (x direction)
@@ -165,6 +168,7 @@ struct Simulation::Impl {
       surface_area[i] = axisymmetric ? 2.0 * std::numbers::pi * col.rho[i] * h * h : (i == 0 ? 1.0 : 2.0) * h;
     }
     cell_volume = axisymmetric ? 2.0 * std::numbers::pi * h * h * h : h * h;
+    mirror = axisymmetric ? 1.0 : 2.0;
   }
 
   // p_next: the penetration at t + dt, or an upper bound of it (impact).
@@ -594,7 +598,7 @@ private:
         const double si = profile[i] + static_cast<double>(vo[at(i, 0)]);
         if (si < p_in) {
           cand_s.push_back(si);
-          cand_c.push_back(i == 0 ? 1.0 : 2.0);
+          cand_c.push_back(surface_area[i] / h); // m_i / (h^2/2), m_i = area_i h/2
         }
       }
       p = detail::solve_coupled_contact(p_in, 0.5 * h * h / dyn.mass(), cand_s, cand_c);
@@ -615,8 +619,8 @@ private:
           uo[k0] = static_cast<Real>(u_frozen[i]);
         }
         if (track_energy) {
-          // Half-domain nodal forces, mass m_i = h^2 w_i (w: 1/2 on row 0, 1/2 on column 0).
-          const double m = h * h * 0.5 * (i == 0 ? 0.5 : 1.0);
+          // Nodal forces with the mass m_i of the energy's weights (row 0: 1/2).
+          const double m = cell_volume * 0.5 * column_weight[i];
           react_v[i] = m * (static_cast<double>(vo[k0]) - v_free) * inv_dt2;
           react_u[i] = m * (static_cast<double>(uo[k0]) - u_free) * inv_dt2;
         }
@@ -637,6 +641,13 @@ private:
   void check_impact_domain(double p_bound, double t_new) const {
     const double layer_width = scene.boundary.far == FarBoundary::Absorbing ? scene.boundary.layer_cells * h : 0.0;
     const double room = scene.grid.width - layer_width - 4.0 * h;
+    if (scene.punch.shape == PunchShape::Sphere && !(p_bound < scene.punch.radius)) {
+      std::ostringstream os;
+      os << "punch.radius = " << scene.punch.radius << ": at t = " << t_new
+         << " the impacting sphere can reach the penetration p = " << p_bound
+         << ", beyond its radius; enlarge punch.radius or lower motion.V0";
+      throw RunError(os.str());
+    }
     const double x0 = punch.edge_at(p_bound);
     if (!(x0 <= room)) {
       std::ostringstream os;
@@ -683,13 +694,13 @@ private:
       double sum = 0;
       for_layer_cells([&](int i, int j) {
         const double g = damping_x[i] + (j >= first_bottom_row ? damping_y[j] : 0.0);
-        const double w = (j == 0 ? 0.5 : 1.0) * (i == 0 ? 0.5 : 1.0);
+        const double w = (j == 0 ? 0.5 : 1.0) * column_weight[i];
         const double du = static_cast<double>(uo[at(i, j)]) - old_layer[k];
         const double dv = static_cast<double>(vo[at(i, j)]) - old_layer[k + 1];
         k += 2;
         sum += w * g * (du * du + dv * dv);
       });
-      absorbed += 0.5 * h * h * inv_dt2 * sum;
+      absorbed += 0.5 * cell_volume * inv_dt2 * sum;
     }
     if (!contact_enabled) return;
     // Work of the reactions on the solid, and of the punch's motion against them.
@@ -889,10 +900,10 @@ Simulation::EnergyBudget Simulation::energy_budget() const {
   EnergyBudget b;
   b.available = m.track_energy;
   if (!b.available) return b;
-  b.elastic = 2.0 * m.energy();
-  b.absorbed = 2.0 * m.absorbed;
-  b.contact_loss = 2.0 * m.contact_loss;
-  b.punch_work = 2.0 * m.punch_work;
+  b.elastic = m.mirror * m.energy();
+  b.absorbed = m.mirror * m.absorbed;
+  b.contact_loss = m.mirror * m.contact_loss;
+  b.punch_work = m.mirror * m.punch_work;
   if (m.impact) {
     const double M = m.dyn.mass(), V = m.dyn.velocity(), V0 = m.scene.motion.V0;
     b.initial_kinetic = 0.5 * M * V0 * V0;

@@ -4,6 +4,9 @@
 ///                        exact-cap Sneddon/Segedin solution (sphere) against the edge speed
 ///   bench_axisym speed   cells per second of the axisymmetric and the plane engine on the
 ///                        same grid, interleaved in one run
+///   bench_axisym impact  a paraboloid with mass striking the half-space against Hertz's
+///                        impact theory: maximum approach, maximum force, contact time,
+///                        restitution and radiated energy against a/(c1 t_c)
 /// Domains are larger than c1 t_end, so no reflection reaches the contact:
 /// the runs are the half-space's.
 
@@ -96,6 +99,59 @@ double cells_per_second(Geometry g, int n, int steps) {
   return sim.cell_updates() / sec;
 }
 
+struct ImpactResult {
+  double delta, F, tc, e, radiated, momentum, energy, contact_loss;
+};
+
+// Paraboloid h = r^2/(2R) of mass m striking at V0 such that Hertz's theory
+// gives a_max = 1 and t_c = 1/eps (eps = a_max / (c1 t_c), the quasi-static
+// parameter), a_max spanning `cells`. In linear elasticity R only scales the
+// amplitude (delta_max = 1/R, V0 = 2.9432 eps / R, m independent of R).
+// Domain: width and depth t_c/2 + a_max + margin, fixed: the first reflection
+// reaches the contact after t_c.
+ImpactResult run_impact(double kappa, double eps, int cells, ContactKind contact) {
+  const double R = 10.0, a_max = 1.0, tc = a_max / eps, delta = a_max * a_max / R;
+  const double V0 = analytic::hertz_time_constant() * delta / tc;
+  const double E = analytic::contact_modulus(kappa);
+  const double m = 16.0 * E * std::sqrt(R) * std::pow(delta, 2.5) / (15.0 * V0 * V0);
+  Scene s;
+  s.geometry = Geometry::Axisymmetric;
+  s.material.kappa = kappa;
+  s.contact = contact;
+  s.punch.shape = PunchShape::Parabola;
+  s.punch.b = 1.0 / (2.0 * R);
+  s.motion.kind = MotionKind::Impact;
+  s.motion.mass = m;
+  s.motion.V0 = V0;
+  s.motion.force = 0.0;
+  s.boundary.far = FarBoundary::Fixed;
+  s.scheme.threads = 1;
+  s.grid.dx = a_max / cells;
+  s.grid.width = s.grid.depth = 0.5 * tc + 1.5 * a_max + 6 * s.grid.dx;
+  s.time.t_end = 1.5 * tc;
+  s.grid.courant = 0.5;
+  Simulation sim(s);
+  double dmax = 0, Fmax = 0, t_sep = -1, impulse = 0, V_sep = 0;
+  bool touched = false;
+  while (!sim.finished() && t_sep < 0) {
+    sim.step();
+    dmax = std::max(dmax, sim.penetration());
+    Fmax = std::max(Fmax, sim.load());
+    impulse += sim.load() * sim.dt();
+    if (sim.load() > 0) touched = true;
+    else if (touched) {
+      t_sep = sim.stress_time();
+      V_sep = sim.punch_velocity();
+    }
+  }
+  const analytic::HertzImpact H = analytic::hertz_impact(kappa, R, m, V0);
+  const auto b = sim.energy_budget();
+  const double in = b.initial_kinetic;
+  return {dmax / H.delta_max - 1, Fmax / H.F_max - 1, t_sep / H.t_c - 1, -V_sep / V0,
+          1 - V_sep * V_sep / (V0 * V0), (impulse - m * (V0 - sim.punch_velocity())) / (m * V0),
+          (b.elastic + b.absorbed + b.contact_loss + b.punch_kinetic - in) / in, b.contact_loss / in};
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -128,6 +184,25 @@ int main(int argc, char** argv) {
                 n, n, steps, plane / 3, axi / 3, axi / plane);
     return 0;
   }
-  std::fprintf(stderr, "usage: bench_axisym [slow [cells] | speed [n] [steps]]\n");
+  if (what == "impact") {
+    const double kappa = 0.3;
+    const int cells = argc > 2 ? std::atoi(argv[2]) : 16;
+    const double eps_min = argc > 3 ? std::atof(argv[3]) : 0.01;
+    const ContactKind contact = argc > 4 && std::string(argv[4]) == "adhesive" ? ContactKind::Adhesive
+                                                                                : ContactKind::Smooth;
+    std::printf("kappa %.2f, paraboloid impact, Hertz a_max = %d cells, %s; deviation = sim / Hertz - 1\n",
+                kappa, cells, to_string(contact));
+    std::printf("%8s %10s %10s %10s %8s %10s %10s %10s %10s\n", "a/(c t)", "delta %", "F %", "t_c %", "e",
+                "radiated", "contact", "momentum", "energy");
+    for (double eps : {0.16, 0.08, 0.04, 0.02, 0.01, 0.005}) {
+      if (eps < eps_min) continue;
+      const ImpactResult r = run_impact(kappa, eps, cells, contact);
+      std::printf("%8.3f %10.3f %10.3f %10.3f %8.4f %10.4f %10.4f %10.1e %10.1e\n", eps, 100 * r.delta,
+                  100 * r.F, 100 * r.tc, r.e, r.radiated, r.contact_loss, r.momentum, r.energy);
+      std::fflush(stdout);
+    }
+    return 0;
+  }
+  std::fprintf(stderr, "usage: bench_axisym [slow [cells] | speed [n] [steps] | impact [cells] [eps_min] [smooth|adhesive]]\n");
   return 2;
 }

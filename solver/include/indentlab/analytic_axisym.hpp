@@ -53,6 +53,31 @@ double hertz_time_constant();
 /// delta'(0) = V0), symmetric about t_c / 2; 0 outside [0, t_c].
 double hertz_impact_approach(double kappa, double R, double mass, double V0, double t);
 
+/// Radiation resistance of the half-space to a vertical point force (Miller
+/// and Pursey 1954): a harmonic force F e^{i w t} at the surface does the mean
+/// work  w^2 F^2 I / (4 pi mu c2)  per unit time, so a transient force F(t)
+/// whose duration is long against the time waves take to cross its contact
+/// radiates  E = I / (2 pi mu c2) Int F'(t)^2 dt.  With k = x w/c2 the
+/// horizontal wavenumber and the Rayleigh denominator
+/// D(x) = (2x^2 - 1)^2 - 4 x^2 sqrt(x^2 - kappa) sqrt(x^2 - 1):
+///   I = Int_0^sqrt(kappa) x sqrt(kappa - x^2) / D dx              (P and S waves)
+///     + Int_sqrt(kappa)^1 4 x^3 (x^2 - kappa) sqrt(1 - x^2) / |D|^2 dx  (S waves)
+///     + pi x_R sqrt(x_R^2 - kappa) / |D'(x_R)|,  x_R = c2/cR    (Rayleigh wave).
+struct PointForceRadiation {
+  double I;              ///< total, dimensionless
+  double rayleigh_share; ///< the pole's part of I (0.674 at nu = 1/4, Miller and Pursey)
+};
+PointForceRadiation point_force_radiation(double kappa);
+
+/// Energy radiated by the Hertz impact (Hunter 1957): the quasi-static Hertz
+/// force history F = K delta(t)^(3/2), K = (4/3) E* R^(1/2), fed to the point-force
+/// radiation above,  Int F'^2 dt = (9/2) K^2 V0 delta_max^2 J,
+/// J = Int_0^1 x sqrt(1 - x^(5/2)) dx = (2/5) B(4/5, 3/2);  returned as a fraction of
+/// m V0^2 / 2. Equal to C(kappa) a_max / (c1 t_c) (C = 11.197 at kappa = 0.3):
+/// proportional to (V0/c1)^(3/5) at a given mass and radius. The first term of an
+/// expansion in a_max / (c1 t_c): valid when that is small.
+double hertz_impact_radiated_fraction(double kappa, double R, double mass, double V0);
+
 /// Geometric contact radius of a sphere at penetration p: sqrt(2 R p - p^2)
 /// for the exact cap (p <= R), sqrt(2 R p) for the paraboloid.
 double sphere_geometric_radius(double R, double p, bool exact_cap);

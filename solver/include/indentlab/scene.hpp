@@ -53,9 +53,9 @@ struct MotionSpec {
   double V = 0.0273861; ///< p = V t (V/c1)
   double a = 0.08;      ///< p = a t^2 / 2 (a d / c1^2)
   PointTable points;    ///< table (t, p), t increasing, first t = 0, p(0) = 0; p may go down
-  double mass = 0.5;    ///< impact: punch mass per unit length, in rho d^2
+  double mass = 0.5;    ///< impact: punch mass per unit length, in rho d^2 (axisymmetric: mass in rho d^3)
   double V0 = 0.1;      ///< impact: speed at first touch (t = 0), over c1
-  double force = 0.0;   ///< impact: constant force pushing the punch, per unit length, in (lam+2mu) d
+  double force = 0.0;   ///< impact: constant force pushing the punch, per unit length, in (lam+2mu) d (axisymmetric: d^2)
 };
 
 struct GridSpec {

@@ -73,18 +73,19 @@ public:
   /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (docs/method.md 4.5).
   double edge_subgrid() const;
   int edge_index() const; ///< index of the last node in contact, -1 if none
-  /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d.
+  /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d; axisymmetric:
+  /// F = -2 pi Int_0^a sigma_zz r dr, in (lam+2mu) d^2.
   double load() const;
   double penetration() const; ///< p(t) (d), prescribed or (impact) the punch's state
   /// Punch velocity over the last step, (p^n - p^{n-1})/dt (c1); for an impact
   /// V0 before the first step.
   double punch_velocity() const;
   /// Impact: sum of P^n dt the punch has received (the loads of stress_time()
-  /// before time()), in (lam+2mu) d^2/c1; 0 otherwise.
+  /// before time()), in (lam+2mu) d^2/c1 (d^3/c1 axisymmetric); 0 otherwise.
   double punch_impulse() const;
 
   /// Discrete energy budget of the SBP closure, full domain (both halves),
-  /// in (lam+2mu) d^2 (docs/impact.md). The identity, exact to round-off:
+  /// in (lam+2mu) d^2, or the whole solid in (lam+2mu) d^3 axisymmetric (docs/impact.md). The identity, exact to round-off:
   ///   elastic + absorbed + contact_loss = punch_work,
   /// and for an impact (the punch's own leapfrog energy)
   ///   elastic + absorbed + contact_loss + punch_kinetic = initial_kinetic + force_work.
