@@ -17,7 +17,7 @@
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/regime_tab.hpp"
 #include "indentlab/gui/teach_tools.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
+#include "indentlab/gui/field_view.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
 #include "indentlab/sweep.hpp"
@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
   }
 
   // VTK needs an OpenGL 3.2 core context; set before QApplication exists.
-  QSurfaceFormat::setDefaultFormat(gui::VtkWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   QApplication::setOrganizationName("IndentLab");

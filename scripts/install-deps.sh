@@ -11,7 +11,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libvtk9-dev qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-qpa-plugins fonts-dejavu-core
+  libvtk9-dev qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins fonts-dejavu-core
   libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri
   xvfb xauth python3 python3-h5py python3-numpy python3-matplotlib
   clang libclang-rt-14-dev

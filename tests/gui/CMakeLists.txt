@@ -44,6 +44,17 @@ gtest_discover_tests(test_regime
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
+# The GUI of an impact (issue 12, item 5): panel, separation status, p/P plots, gauge.
+add_executable(test_impact_gui test_impact_gui.cpp)
+target_link_libraries(test_impact_gui PRIVATE IndentLab::gui GTest::gtest)
+target_compile_definitions(test_impact_gui PRIVATE INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
+add_dependencies(test_impact_gui indentlab-batch)
+indentlab_set_warnings(test_impact_gui)
+set_target_properties(test_impact_gui PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_impact_gui
+  PROPERTIES LABELS "gui;render" RESOURCE_LOCK xvfb TIMEOUT 180 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)
+
 # The GUI under faults of the machine (issue 10): full and read-only places, .partial files.
 add_executable(test_gui_faults test_gui_faults.cpp)
 target_link_libraries(test_gui_faults PRIVATE IndentLab::gui GTest::gtest)

@@ -47,7 +47,6 @@
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plots.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/scene.hpp"
 
 using namespace indentlab;
@@ -299,7 +298,7 @@ int main(int argc, char** argv) {
     setenv("OMP_WAIT_POLICY", "passive", 1);
     execv("/proc/self/exe", argv);
   }
-  QSurfaceFormat::setDefaultFormat(gui::VtkWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);

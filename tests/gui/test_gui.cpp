@@ -34,7 +34,6 @@
 #include "indentlab/gui/paper_figure_action.hpp"
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/scene_panel.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
 
@@ -514,7 +513,7 @@ int main(int argc, char** argv) {
   // Settings of the tests stay out of the user's configuration.
   const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_gui_config";
   setenv("XDG_CONFIG_HOME", config.c_str(), 1);
-  QSurfaceFormat::setDefaultFormat(indentlab::gui::VtkWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();

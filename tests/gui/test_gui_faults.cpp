@@ -30,7 +30,7 @@
 
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/run_controller.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
+#include "indentlab/gui/field_view.hpp"
 #include "indentlab/output.hpp"
 #include "indentlab/scene.hpp"
 
@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
   const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_gui_config";
   setenv("XDG_CONFIG_HOME", config.c_str(), 1);
-  QSurfaceFormat::setDefaultFormat(indentlab::gui::VtkWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();

@@ -36,7 +36,7 @@
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/regime_tab.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
+#include "indentlab/gui/field_view.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/sweep.hpp"
 
@@ -339,7 +339,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
   const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_regime_config";
   setenv("XDG_CONFIG_HOME", config.c_str(), 1);
-  QSurfaceFormat::setDefaultFormat(indentlab::gui::VtkWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();

@@ -33,7 +33,6 @@
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/gui/trace_plot.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/receivers.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
@@ -279,7 +278,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
   const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_teach_config";
   setenv("XDG_CONFIG_HOME", config.c_str(), 1);
-  QSurfaceFormat::setDefaultFormat(indentlab::gui::VtkWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();

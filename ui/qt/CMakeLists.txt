@@ -1,7 +1,8 @@
 # ui/qt/: the Qt6 widgets on top of the VTK scene (docs/method.md section 5): the
-# run controller (worker thread), the field view (QOpenGLWidget hosting a
-# vtkGenericOpenGLRenderWindow; VTK's own Qt module is Qt5 on Debian and is
-# never used), the plots, the parameter panels and the main window.
+# run controller (worker thread), the field view (VTK rendered offscreen on a
+# QOpenGLContext of its own and painted as an image; VTK's own Qt module is
+# Qt5 on Debian and is never used), the plots, the parameter panels and the
+# main window.
 set(CMAKE_AUTOMOC ON)
 
 add_library(indentlab_gui STATIC
@@ -11,10 +12,10 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/plot.hpp
   include/indentlab/gui/plots.hpp
   include/indentlab/gui/regime_tab.hpp
+  include/indentlab/gui/punch_history.hpp
   include/indentlab/gui/run_controller.hpp
   include/indentlab/gui/scene_panel.hpp
   include/indentlab/gui/speed_gauge.hpp
-  include/indentlab/gui/vtk_widget.hpp
   include/indentlab/gui/lesson_panel.hpp
   include/indentlab/gui/teach_tools.hpp
   include/indentlab/gui/trace_plot.hpp
@@ -27,14 +28,14 @@ add_library(indentlab_gui STATIC
   src/plot.cpp
   src/plots.cpp
   src/regime_tab.cpp
+  src/punch_history.cpp
   src/run_controller.cpp
   src/scene_panel.cpp
-  src/speed_gauge.cpp
-  src/vtk_widget.cpp)
+  src/speed_gauge.cpp)
 add_library(IndentLab::gui ALIAS indentlab_gui)
 target_include_directories(indentlab_gui PUBLIC include)
 target_link_libraries(indentlab_gui
-  PUBLIC IndentLab::solver IndentLab::render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts
+  PUBLIC IndentLab::solver IndentLab::render Qt6::Widgets Qt6::OpenGL
          VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
 indentlab_set_warnings(indentlab_gui)
 vtk_module_autoinit(TARGETS indentlab_gui MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType

@@ -24,7 +24,6 @@
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/gui/plot.hpp"
-#include "indentlab/gui/vtk_widget.hpp"
 #include "indentlab/ui/field_style.hpp"
 
 namespace indentlab::gui {
@@ -66,9 +65,25 @@ struct FieldView::Vtk {
   }
 };
 
+QSurfaceFormat FieldView::surfaceFormat() {
+  QSurfaceFormat f;
+  f.setRenderableType(QSurfaceFormat::OpenGL);
+  f.setVersion(3, 2);
+  f.setProfile(QSurfaceFormat::CoreProfile);
+  f.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+  f.setRedBufferSize(8);
+  f.setGreenBufferSize(8);
+  f.setBlueBufferSize(8);
+  f.setAlphaBufferSize(8);
+  f.setDepthBufferSize(24);
+  f.setStencilBufferSize(0);
+  f.setSamples(0);
+  return f;
+}
+
 bool FieldView::init_vtk() {
   auto v = std::make_unique<Vtk>();
-  v->ctx.setFormat(VtkWidget::defaultFormat());
+  v->ctx.setFormat(surfaceFormat());
   if (!v->ctx.create()) return false;
   const QSurfaceFormat fmt = v->ctx.format();
   if (fmt.majorVersion() * 10 + fmt.minorVersion() < 32) return false;

@@ -36,6 +36,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/diagnostics.hpp"
 #include "indentlab/error.hpp"
+#include "indentlab/events.hpp"
 #include "indentlab/files.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/paper_figure_action.hpp"
@@ -182,7 +183,11 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   status_step_ = new QLabel;
   status_rate_ = new QLabel;
   status_fps_ = new QLabel;
-  for (auto* l : {status_state_, status_step_, status_rate_, status_fps_}) statusBar()->addPermanentWidget(l);
+  status_contact_ = new QLabel;
+  status_contact_->setObjectName("contact_status");
+  status_contact_->setStyleSheet("QLabel { color: #7a3fb0; font-weight: bold; }");
+  for (auto* l : {status_contact_, status_state_, status_step_, status_rate_, status_fps_})
+    statusBar()->addPermanentWidget(l);
 
   // Wiring. Worker signals arrive queued (they are emitted on the worker thread).
   coalesce_.setSingleShot(true);
@@ -493,6 +498,7 @@ void MainWindow::take_frame() {
   if (replay_ || !controller_.takeFrame(packet_)) return;
   edge_t_.insert(edge_t_.end(), packet_.t.begin(), packet_.t.end());
   edge_X_.insert(edge_X_.end(), packet_.X.begin(), packet_.X.end());
+  plots_->appendPunch(packet_.t, packet_.p, packet_.t_P, packet_.P);
   steps_per_second_ = packet_.steps_per_second;
   cells_per_second_ = packet_.cell_updates_per_second;
   total_steps_ = packet_.total_steps;
@@ -538,6 +544,7 @@ void MainWindow::show_index(int index) {
   const auto upto = static_cast<size_t>(
       std::upper_bound(edge_t_.begin(), edge_t_.end(), f.t + 1e-12) - edge_t_.begin());
   plots_->setEdgeHistory(edge_t_, edge_X_, upto);
+  plots_->showPunchUpTo(f.t);
   update_speed(upto);
   slider_label_->setText(tr("t = %1  (step %2)").arg(f.t, 0, 'f', 4).arg(f.step));
   ++redraws_;
@@ -556,8 +563,20 @@ void MainWindow::update_speed(size_t n) {
     const double t_now = edge_t_[n - 1];
     const std::vector<double> t(edge_t_.begin(), edge_t_.begin() + static_cast<long>(n));
     const std::vector<double> X(edge_X_.begin(), edge_X_.begin() + static_cast<long>(n));
-    const double window = std::max(0.2 * t_now, 8 * scene_.dt());
-    const double a = fit_slope(t, X, t_now - window);
+    double a = NAN;
+    if (scene_.motion.kind == MotionKind::Impact || scene_.motion.kind == MotionKind::Table) {
+      // The edge speed changes through the run (supersonic, transonic,
+      // sub-Rayleigh, receding): the lessons' local smoothing (events.hpp),
+      // the newest complete window.
+      const double from = t_now - 3 * kEdgeSpeedWindow;
+      const auto k0 = static_cast<long>(std::lower_bound(t.begin(), t.end(), from) - t.begin());
+      const SmoothedSpeed s = smoothed_edge_speed(std::vector<double>(t.begin() + k0, t.end()),
+                                                  std::vector<double>(X.begin() + k0, X.end()));
+      if (!s.speed.empty()) a = s.speed.back();
+    } else {
+      const double window = std::max(0.2 * t_now, 8 * scene_.dt());
+      a = fit_slope(t, X, t_now - window);
+    }
     if (std::isfinite(a) && X[n - 1] > 0) alpha = a;
   }
   const auto ref = reference_contact_speed(scene_);
@@ -568,7 +587,8 @@ void MainWindow::update_speed(size_t n) {
     const Regime r = classify_speed(*alpha, kappa);
     text = tr("α = dX/dt = <b>%1</b> c1 &nbsp; <span style='color:%2'><b>%3</b></span>")
                .arg(*alpha, 0, 'f', 4)
-               .arg(SpeedGauge::colour(r).name(), QString::fromUtf8(regime_detail(r)));
+               .arg(SpeedGauge::colour(r).name(),
+                    *alpha < 0 ? tr("receding") : QString::fromUtf8(regime_detail(r)));
   } else {
     text = tr("α = dX/dt: —");
   }
@@ -601,7 +621,10 @@ void MainWindow::update_status() {
                                       .arg(steps_per_second_, 0, 'f', 0)
                                       .arg(cells_per_second_ / 1e6, 0, 'f', 1));
   status_fps_->setText(tr("redraw %1/s").arg(fps_, 0, 'f', 0));
+  status_contact_->setText(plots_->contactStatus(f ? f->t : 0.0));
 }
+
+QString MainWindow::contactStatusText() const { return status_contact_->text(); }
 
 void MainWindow::show_banner(const QString& text) {
   banner_->setText(text);
@@ -815,6 +838,7 @@ bool MainWindow::openRun(const QString& path) {
     f.penetration = file.p[row];
     history_.push_back(std::move(f));
   }
+  if (file.t_P.size() == file.t.size()) plots_->appendPunch(file.t, file.p, file.t_P, file.P);
   for (size_t k = 0; k < history_.size(); ++k) replay_fill_field(history_[k], replay_->rows[k]);
   if (file.snapshot_t.empty())
     show_banner(tr("This run holds no field snapshots: only the surface data is replayed "

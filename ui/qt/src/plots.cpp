@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <QHBoxLayout>
+#include <QVBoxLayout>
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/diagnostics.hpp"
@@ -14,7 +15,8 @@ namespace indentlab::gui {
 
 namespace {
 
-const QColor kStress(200, 40, 40), kSurface(30, 90, 200), kEdge(20, 140, 60);
+const QColor kStress(200, 40, 40), kSurface(30, 90, 200), kEdge(20, 140, 60), kPunch(90, 60, 160),
+    kLoad(170, 90, 20);
 
 /// The colour of a pinned reference curve: the live curve's, paler.
 QColor pale(const QColor& c) {
@@ -76,6 +78,24 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     s->setVisible(false);
   for (auto* p : {stress_plot_, v_plot_, edge_plot_})
     layout->addWidget(p, 1);
+
+  // The punch column: p(t) over P(t) (impact and table motions).
+  punch_column_ = new QWidget(this);
+  auto* col = new QVBoxLayout(punch_column_);
+  col->setContentsMargins(0, 0, 0, 0);
+  col->setSpacing(2);
+  pen_plot_ = new Plot(tr("Punch penetration p(t)"), tr("t c1 / d"), tr("p / d"), punch_column_);
+  pen_plot_->setAutoY(true, 0.0);
+  pen_ = pen_plot_->addSeries(tr("p"), kPunch);
+  load_plot_ = new Plot(tr("Load on the punch P(t)"), tr("t c1 / d"), tr("P / ((λ+2μ) d)"), punch_column_);
+  load_plot_->setAutoY(true, 0.0);
+  load_ = load_plot_->addSeries(tr("P"), kLoad);
+  for (auto* p : {pen_plot_, load_plot_}) {
+    p->setMinimumSize(200, 100);
+    col->addWidget(p, 1);
+  }
+  layout->addWidget(punch_column_, 1);
+  punch_column_->hide();
 }
 
 void PlotPanel::setScene(const Scene& scene) {
@@ -90,13 +110,20 @@ void PlotPanel::setScene(const Scene& scene) {
   edge_ref_->setName(
       alpha_ref_ ? tr("α t, %1: α = %2").arg(QString::fromStdString(ref_source_)).arg(*alpha_ref_, 0, 'f', 4)
                  : tr("no reference"));
-  for (auto* s : {stress_, stress_ref_, v_, face_, edge_, edge_ref_, edge_geo_})
+  for (auto* s : {stress_, stress_ref_, v_, face_, edge_, edge_ref_, edge_geo_, pen_, load_})
     s->clear();
-  for (auto* p : {stress_plot_, v_plot_, edge_plot_})
+  for (auto* p : {stress_plot_, v_plot_, edge_plot_, pen_plot_, load_plot_})
     p->resetAutoRanges();
+  punch_.clear();
+  punch_drawn_ = static_cast<size_t>(-1);
+  punch_shown_ = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
+  punch_column_->setVisible(punch_shown_);
+  edge_geo_->setName(scene.motion.kind == MotionKind::Impact ? tr("X0(p(t)), geometric") : tr("X0(t), geometric"));
 
   const double t_end = scene.time.t_end;
   edge_plot_->setXRange(0, t_end);
+  pen_plot_->setXRange(0, t_end);
+  load_plot_->setXRange(0, t_end);
   // Reference and geometric lines over the whole run.
   const Punch punch(scene);
   QList<QPointF> geo, ref;
@@ -106,8 +133,58 @@ void PlotPanel::setScene(const Scene& scene) {
     geo.append(QPointF(t, punch.geometric_edge(t)));
     if (alpha_ref_) ref.append(QPointF(t, *alpha_ref_ * t));
   }
-  edge_geo_->replace(geo);
+  // An impact's p(t) is part of the solution: its X0 follows the run (showPunchUpTo).
+  if (scene.motion.kind != MotionKind::Impact) edge_geo_->replace(geo);
   edge_ref_->replace(ref);
+}
+
+void PlotPanel::appendPunch(const std::vector<double>& t, const std::vector<double>& p,
+                            const std::vector<double>& t_P, const std::vector<double>& P) {
+  punch_.append(t, p, t_P, P);
+}
+
+void PlotPanel::showPunchUpTo(double t_shown) {
+  const auto& t = punch_.t();
+  const size_t n = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), t_shown + 1e-12) - t.begin());
+  if (n == punch_drawn_) return;
+  punch_drawn_ = n;
+  const auto& p = punch_.penetration();
+  const auto& tP = punch_.loadTime();
+  const auto& P = punch_.load();
+  // At most ~2000 points drawn (every sample up to that); the history kept is complete.
+  const size_t stride = std::max<size_t>(1, n / 2000);
+  auto pick = [&](auto&& point) {
+    QList<QPointF> pts;
+    pts.reserve(static_cast<qsizetype>(n / stride + 2));
+    for (size_t k = 0; k < n; k += stride) pts.append(point(k));
+    if (n > 0 && (n - 1) % stride != 0) pts.append(point(n - 1));
+    return pts;
+  };
+  if (punch_shown_) {
+    pen_->replace(pick([&](size_t k) { return QPointF(t[k], p[k]); }));
+    load_->replace(pick([&](size_t k) { return QPointF(tP[k], P[k]); }));
+  }
+  if (scene_.motion.kind == MotionKind::Impact) {
+    const Punch punch(scene_);
+    edge_geo_->replace(pick([&](size_t k) { return QPointF(t[k], punch.edge_at(p[k])); }));
+  }
+}
+
+QString PlotPanel::contactStatus(double t) const {
+  if (!punch_shown_) return {};
+  const PunchHistory::Change* c = punch_.lastChangeAt(t);
+  if (!c) return {};
+  const bool impact = scene_.motion.kind == MotionKind::Impact;
+  if (!c->touching) {
+    QString s = tr("punch separated at t = %1").arg(c->t, 0, 'f', 4);
+    if (impact && c->speed)
+      s += tr(", rebound %1 c1 (restitution %2)")
+               .arg(-*c->speed, 0, 'f', 4)
+               .arg(-*c->speed / scene_.motion.V0, 0, 'f', 3);
+    return s;
+  }
+  const bool again = punch_.changes().front().t < c->t;
+  return again ? tr("punch landed again at t = %1").arg(c->t, 0, 'f', 4) : tr("punch in contact");
 }
 
 void PlotPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X, size_t count) {
@@ -200,6 +277,11 @@ std::string PlotPanel::csv() const {
   os << "# X(t): t, X\n";
   for (auto* s : {edge_, edge_ref_, edge_geo_, pin_edge_})
     write_series(os, s);
+  if (punch_shown_) {
+    os << "# p(t): t, p;  P(t): t_P, P\n";
+    for (auto* s : {pen_, load_})
+      write_series(os, s);
+  }
   return os.str();
 }
 

@@ -160,6 +160,9 @@ bool RunController::takeFrame(FramePacket& out) {
   out.t.clear();
   out.X.clear();
   out.X_grid.clear();
+  out.p.clear();
+  out.P.clear();
+  out.t_P.clear();
   out.receiver_t.clear();
   out.receiver_u.clear();
   out.receiver_v.clear();
@@ -169,6 +172,9 @@ bool RunController::takeFrame(FramePacket& out) {
   std::swap(out.t, slot_.t);
   std::swap(out.X, slot_.X);
   std::swap(out.X_grid, slot_.X_grid);
+  std::swap(out.p, slot_.p);
+  std::swap(out.P, slot_.P);
+  std::swap(out.t_P, slot_.t_P);
   std::swap(out.receiver_t, slot_.receiver_t);
   std::swap(out.receiver_u, slot_.receiver_u);
   std::swap(out.receiver_v, slot_.receiver_v);
@@ -215,7 +221,7 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
     Simulation sim(scene);
     RunRecorder recorder(sim, path);
     Frame frame;
-    std::vector<double> t, X, Xg;
+    std::vector<double> t, X, Xg, pen, load, t_load;
     double stepping = 0; // seconds spent stepping and recording
     int done = 0;
     const auto start = Clock::now();
@@ -239,14 +245,15 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
         slot_.t.insert(slot_.t.end(), t.begin(), t.end());
         slot_.X.insert(slot_.X.end(), X.begin(), X.end());
         slot_.X_grid.insert(slot_.X_grid.end(), Xg.begin(), Xg.end());
+        slot_.p.insert(slot_.p.end(), pen.begin(), pen.end());
+        slot_.P.insert(slot_.P.end(), load.begin(), load.end());
+        slot_.t_P.insert(slot_.t_P.end(), t_load.begin(), t_load.end());
         slot_.steps_per_second = stepping > 0 ? done / stepping : 0.0;
         slot_.cell_updates_per_second = stepping > 0 ? sim.cell_updates() / stepping : 0.0;
         slot_.total_steps = sim.steps();
         slot_full_ = true;
       }
-      t.clear();
-      X.clear();
-      Xg.clear();
+      for (auto* v : {&t, &X, &Xg, &pen, &load, &t_load}) v->clear();
       frames_published_.fetch_add(1);
       if (!notify_pending_.exchange(true)) emit frameReady();
     };
@@ -291,6 +298,9 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
       t.push_back(sim.time());
       X.push_back(sim.edge_subgrid());
       Xg.push_back(sim.edge_grid());
+      pen.push_back(sim.penetration());
+      load.push_back(sim.load());
+      t_load.push_back(sim.stress_time());
       // Unpaced, a frame (fill_frame: the whole field) at most max_unpaced_fps
       // times a second: the GUI cannot show more, and filling one every step
       // of a small grid cost the solver a good part of its speed.

@@ -5,6 +5,10 @@
 
 #include <QComboBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QPushButton>
+#include <QTableWidget>
 #include <QGroupBox>
 #include <QLabel>
 #include <QLocale>
@@ -131,7 +135,8 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   motion_->setObjectName("motion.kind");
   motion_->addItem(tr("constant speed, p = V t"), static_cast<int>(MotionKind::Velocity));
   motion_->addItem(tr("constant acceleration, p = a t²/2"), static_cast<int>(MotionKind::Acceleration));
-  motion_->addItem(tr("table (t, p)"), static_cast<int>(MotionKind::Table));
+  motion_->addItem(tr("table (t, p), may go down"), static_cast<int>(MotionKind::Table));
+  motion_->addItem(tr("impact: mass M at speed V0"), static_cast<int>(MotionKind::Impact));
   motion->addRow(tr("Motion"), motion_);
   motion_stack_ = new QStackedWidget(this);
   {
@@ -150,7 +155,53 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
                                         [](Scene& s, double v) { s.motion.a = v; }));
     motion_stack_->addWidget(w);
   }
-  motion_stack_->addWidget(new QLabel(tr("table from the scene file")));
+  {
+    // The table (t, p): p may go down as well as up (receding contact).
+    auto* w = new QWidget;
+    auto* v = new QVBoxLayout(w);
+    v->setContentsMargins(0, 0, 0, 0);
+    table_ = new QTableWidget(0, 2, w);
+    table_->setObjectName("motion.points");
+    table_->setHorizontalHeaderLabels({tr("t (d/c1)"), tr("p (d)")});
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table_->verticalHeader()->setVisible(false);
+    table_->setMinimumHeight(120);
+    table_->setToolTip(tr("Times increasing from t = 0 (p = 0) to at least the end time; p may go down. "
+                          "Apply checks the table."));
+    v->addWidget(table_);
+    auto* buttons = new QHBoxLayout;
+    auto* add_row = new QPushButton(tr("+ row"), w);
+    auto* remove_row = new QPushButton(tr("− row"), w);
+    auto* apply = new QPushButton(tr("Apply"), w);
+    apply->setObjectName("motion.points.apply");
+    for (auto* b : {add_row, remove_row, apply}) buttons->addWidget(b);
+    v->addLayout(buttons);
+    connect(add_row, &QPushButton::clicked, this, [this] {
+      const int r = table_->currentRow() >= 0 ? table_->currentRow() + 1 : table_->rowCount();
+      table_->insertRow(r);
+    });
+    connect(remove_row, &QPushButton::clicked, this, [this] {
+      const int r = table_->currentRow() >= 0 ? table_->currentRow() : table_->rowCount() - 1;
+      if (r >= 0) table_->removeRow(r);
+    });
+    connect(apply, &QPushButton::clicked, this, &ScenePanel::apply_table);
+    motion_stack_->addWidget(w);
+  }
+  {
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->setContentsMargins(0, 0, 0, 0);
+    add_field(f, tr("M / (ρ d²)"), field("motion.mass", [](const Scene& s) { return s.motion.mass; },
+                                         [](Scene& s, double v) { s.motion.mass = v; }),
+              tr("mass per unit length"));
+    add_field(f, tr("V0 / c1"), field("motion.V0", [](const Scene& s) { return s.motion.V0; },
+                                      [](Scene& s, double v) { s.motion.V0 = v; }),
+              tr("speed at first touch"));
+    add_field(f, tr("F / ((λ+2μ) d)"), field("motion.force", [](const Scene& s) { return s.motion.force; },
+                                             [](Scene& s, double v) { s.motion.force = v; }),
+              tr("constant push, 0: none"));
+    motion_stack_->addWidget(w);
+  }
   motion->addRow(motion_stack_);
   contact_ = new QComboBox(this);
   contact_->setObjectName("contact");
@@ -204,7 +255,12 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
     });
   };
   combo(shape_, [](Scene& s, int v) { s.punch.shape = static_cast<PunchShape>(v); });
-  combo(motion_, [](Scene& s, int v) { s.motion.kind = static_cast<MotionKind>(v); });
+  combo(motion_, [](Scene& s, int v) {
+    s.motion.kind = static_cast<MotionKind>(v);
+    // A table to start from: press to p = 0.02 d at half time, withdraw to 0.
+    if (s.motion.kind == MotionKind::Table && s.motion.points.empty())
+      s.motion.points = {{0.0, 0.0}, {0.5 * s.time.t_end, 0.02}, {s.time.t_end, 0.0}};
+  });
   combo(contact_, [](Scene& s, int v) { s.contact = static_cast<ContactKind>(v); });
   combo(scheme_, [](Scene& s, int v) { s.scheme.surface = static_cast<SurfaceScheme>(v); });
 
@@ -241,6 +297,7 @@ void ScenePanel::load_all() {
   const int shape_page[] = {0, 1, 3, 2}; // Wedge, Parabola, Profile, Power
   shape_stack_->setCurrentIndex(shape_page[static_cast<int>(scene_.punch.shape)]);
   motion_stack_->setCurrentIndex(static_cast<int>(scene_.motion.kind));
+  load_table();
   loading_ = false;
   refresh_labels();
 }
@@ -307,6 +364,58 @@ void ScenePanel::on_preset(int index) {
   Scene s = scene_from_preset(preset_->itemText(index).toStdString());
   setScene(s);
   emit sceneChanged(scene_);
+}
+
+void ScenePanel::load_table() {
+  const auto& pts = scene_.motion.points;
+  table_->setRowCount(static_cast<int>(pts.size()));
+  for (int r = 0; r < static_cast<int>(pts.size()); ++r) {
+    table_->setItem(r, 0, new QTableWidgetItem(num(pts[static_cast<size_t>(r)].first, QLocale::FloatingPointShortest)));
+    table_->setItem(r, 1, new QTableWidgetItem(num(pts[static_cast<size_t>(r)].second, QLocale::FloatingPointShortest)));
+  }
+}
+
+void ScenePanel::apply_table() {
+  PointTable pts;
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    double v[2] = {0, 0};
+    for (int c = 0; c < 2; ++c) {
+      const QTableWidgetItem* item = table_->item(r, c);
+      const QString text = item ? item->text().trimmed() : QString();
+      bool ok = false;
+      v[c] = QLocale::c().toDouble(text, &ok);
+      if (!ok || !std::isfinite(v[c])) {
+        error_label_->setText(tr("motion.points: row %1, %2: '%3' is not a number")
+                                  .arg(r + 1)
+                                  .arg(c == 0 ? "t" : "p", text));
+        return;
+      }
+    }
+    pts.emplace_back(v[0], v[1]);
+  }
+  Scene c = scene_;
+  c.motion.points = pts;
+  if (scene_to_json_text(c) == scene_to_json_text(scene_)) {
+    error_label_->clear();
+    return;
+  }
+  try {
+    validate(c);
+  } catch (const Error& e) { // refused: the table keeps what was typed
+    error_label_->setText(QString::fromStdString(e.what()));
+    return;
+  }
+  try_apply(c, table_);
+}
+
+bool ScenePanel::enterTable(const PointTable& points) {
+  table_->setRowCount(static_cast<int>(points.size()));
+  for (int r = 0; r < static_cast<int>(points.size()); ++r) {
+    table_->setItem(r, 0, new QTableWidgetItem(num(points[static_cast<size_t>(r)].first, QLocale::FloatingPointShortest)));
+    table_->setItem(r, 1, new QTableWidgetItem(num(points[static_cast<size_t>(r)].second, QLocale::FloatingPointShortest)));
+  }
+  apply_table();
+  return error_label_->text().isEmpty();
 }
 
 bool ScenePanel::enter(const QString& key, const QString& text) {

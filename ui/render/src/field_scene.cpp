@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -401,11 +402,18 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   place(rayleigh_label, {xr, 0.026 * (rect[1] - rect[0])}, o.show_rayleigh, "R");
 
   // --- time label ------------------------------------------------------------
-  char text[160];
+  char text[200];
   if (X >= 0)
     std::snprintf(text, sizeof text, "t = %.3f d/c1   X = %.4f d", f.t, X);
   else
     std::snprintf(text, sizeof text, "t = %.3f d/c1   X = -", f.t);
+  if (o.show_punch_state) {
+    const size_t n = std::strlen(text);
+    if (X >= 0)
+      std::snprintf(text + n, sizeof text - n, "   p = %.4f  P = %.4f", f.penetration, f.load);
+    else
+      std::snprintf(text + n, sizeof text - n, "   p = %.4f  punch free", f.penetration);
+  }
   time_label->SetInput(text);
   time_label->SetVisibility(o.show_time_label);
 }

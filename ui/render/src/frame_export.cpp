@@ -121,6 +121,9 @@ FrameExporter::FrameExporter(const FrameExportOptions& options, const Scene& sce
     : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   impl_->t_end = scene.time.t_end;
+  // Impacts and load-unload tables: p and P in the time label, and a p(t), P(t) chart.
+  const bool punch = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
+  impl_->options.view.show_punch_state = impl_->options.view.show_punch_state || punch;
   std::error_code ec;
   std::filesystem::create_directories(options.dir, ec);
   if (ec || !std::filesystem::is_directory(options.dir))
@@ -130,7 +133,7 @@ FrameExporter::FrameExporter(const FrameExportOptions& options, const Scene& sce
   if (options.layout == "plots") {
     impl_->scene.set_viewport(0.0, 0.0, 0.6, 1.0);
     impl_->scene.attach(win);
-    impl_->plots = std::make_unique<SurfacePlots>();
+    impl_->plots = std::make_unique<SurfacePlots>(punch);
     impl_->plots->attach(win, {0.6, 0.0, 1.0, 1.0});
   } else {
     impl_->scene.attach(win);
@@ -158,6 +161,9 @@ void FrameExporter::write_frames(const Simulation& sim, const RunRecorder* recor
       static const std::vector<double> none;
       impl_->plots->update(impl_->frame, recorder ? recorder->t() : none, recorder ? recorder->edge() : none,
                            impl_->t_end);
+      if (recorder)
+        impl_->plots->update_punch(recorder->t(), recorder->penetration(), recorder->load(), recorder->load_lag(),
+                                   impl_->t_end);
     }
     const std::string path = frame_path(impl_->options.dir, field, step);
     impl_->renderer->render_png(path);

@@ -102,7 +102,25 @@ struct SurfacePlots::Impl {
   Chart stress{"sigma_yy(x, 0, t)", "x / d", "lam+2mu", 1};
   Chart surface{"surface -v(x, 0, t), punch -f(x, t)", "x / d", "d", 2};
   Chart edge{"contact edge X(t)", "t / (d/c1)", "d", 1};
-  Impl() {
+  std::unique_ptr<Chart> punch; // p(t) left, P(t) right (impact, table)
+  double pmax = 0, Pmax = 0;
+  explicit Impl(bool with_punch) {
+    if (with_punch) {
+      punch = std::make_unique<Chart>("punch p(t) white, load P(t) yellow", "t / (d/c1)", "p / d",
+                                      3);
+      punch->add_plot(1, 0.90, 0.92, 0.95, 2.5);
+      vtkPlot* load = punch->add_plot(2, 1.0, 0.82, 0.25, 2.0);
+      // The load against its own time column (t_P), on the right axis.
+      load->SetInputData(punch->table, 3, 2);
+      punch->chart->SetPlotCorner(load, 1);
+      vtkAxis* right = punch->chart->GetAxis(vtkAxis::RIGHT);
+      right->SetTitle("P / (lam+2mu) d");
+      right->GetTitleProperties()->SetColor(1.0, 0.82, 0.25);
+      right->GetLabelProperties()->SetColor(1.0, 0.82, 0.25);
+      right->GetPen()->SetColorF(0.6, 0.62, 0.66);
+      right->SetBehavior(vtkAxis::FIXED);
+      right->SetGridVisible(false);
+    }
     stress.add_plot(1, 0.62, 0.86, 1.0, 2.5);
     surface.add_plot(1, 0.90, 0.92, 0.95, 2.5);
     surface.add_plot(2, 1.0, 0.82, 0.25, 2.0);
@@ -110,19 +128,21 @@ struct SurfacePlots::Impl {
   }
 };
 
-SurfacePlots::SurfacePlots() : impl_(std::make_unique<Impl>()) {}
+SurfacePlots::SurfacePlots(bool punch) : impl_(std::make_unique<Impl>(punch)) {}
 SurfacePlots::~SurfacePlots() = default;
 
 void SurfacePlots::attach(vtkRenderWindow* window, const std::array<double, 4>& vp) {
-  Chart* charts[] = {&impl_->stress, &impl_->surface, &impl_->edge};
-  const double hgt = (vp[3] - vp[1]) / 3;
-  for (int k = 0; k < 3; ++k) {
+  std::vector<Chart*> charts = {&impl_->stress, &impl_->surface, &impl_->edge};
+  if (impl_->punch) charts.push_back(impl_->punch.get());
+  const int n = static_cast<int>(charts.size());
+  const double hgt = (vp[3] - vp[1]) / n;
+  for (int k = 0; k < n; ++k) {
     charts[k]->renderer->SetViewport(vp[0], vp[3] - (k + 1) * hgt, vp[2], vp[3] - k * hgt);
     window->AddRenderer(charts[k]->renderer);
   }
   const int* size = window->GetSize();
   const int h = size && size[1] > 0 ? size[1] : 720;
-  for (Chart* c : charts) c->fonts(std::max(11, h / 48));
+  for (Chart* c : charts) c->fonts(std::max(11, h / (16 * n)));
 }
 
 void SurfacePlots::update(const Frame& f, const std::vector<double>& t, const std::vector<double>& X, double t_end) {
@@ -168,6 +188,29 @@ void SurfacePlots::update(const Frame& f, const std::vector<double>& t, const st
     xmax = std::max(xmax, X[k]);
   }
   e.finish(0, t_end > 0 ? t_end : 1, 0, xmax);
+}
+
+void SurfacePlots::update_punch(const std::vector<double>& t, const std::vector<double>& p,
+                                const std::vector<double>& P, double load_lag, double t_end) {
+  if (!impl_->punch) return;
+  Chart& c = *impl_->punch;
+  const size_t n = std::min({t.size(), p.size(), P.size()});
+  c.set_rows(static_cast<vtkIdType>(n));
+  for (size_t k = 0; k < n; ++k) {
+    const auto r = static_cast<vtkIdType>(k);
+    c.columns[0]->SetValue(r, t[k]);
+    c.columns[1]->SetValue(r, p[k]);
+    c.columns[2]->SetValue(r, P[k]);
+    c.columns[3]->SetValue(r, t[k] - load_lag);
+    impl_->pmax = std::max(impl_->pmax, p[k]);
+    impl_->Pmax = std::max(impl_->Pmax, P[k]);
+  }
+  // Left: p (grows only, from 0 or below: a rebounding punch goes negative).
+  double pmin = 0;
+  for (size_t k = 0; k < n; ++k) pmin = std::min(pmin, p[k]);
+  c.finish(0, t_end > 0 ? t_end : 1, pmin, impl_->pmax);
+  const double top = impl_->Pmax > 0 ? impl_->Pmax : 1e-12;
+  c.chart->GetAxis(vtkAxis::RIGHT)->SetRange(-0.06 * top, 1.06 * top);
 }
 
 } // namespace indentlab::ui

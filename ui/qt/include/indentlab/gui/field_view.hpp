@@ -29,6 +29,7 @@
 #include <QImage>
 #include <QPoint>
 #include <QString>
+#include <QSurfaceFormat>
 #include <QWidget>
 
 #include "indentlab/frame.hpp"
@@ -49,6 +50,10 @@ class FieldView : public QWidget {
 public:
   explicit FieldView(QWidget* parent = nullptr, bool painter = false);
   ~FieldView() override;
+  /// The OpenGL format VTK needs (3.2 core, RGBA8, depth 24, no multisampling):
+  /// the view's own context, and the application's default (set it before
+  /// the QApplication exists).
+  static QSurfaceFormat surfaceFormat();
   /// Drawing with QPainter (the fallback) rather than VTK.
   bool painterMode() const { return painter_; }
 

@@ -85,6 +85,9 @@ public:
   size_t historySize() const { return history_.size(); }
   bool replaying() const { return replay_.has_value(); }
   QString bannerText() const;
+  /// The status bar's contact status (impact, load-unload table): "punch
+  /// separated at t = ...", "punch landed again at t = ...", or "".
+  QString contactStatusText() const;
   /// Redraws so far and the redraw rate over the last second.
   long redraws() const { return redraws_; }
   double redrawRate() const { return fps_; }
@@ -149,6 +152,7 @@ private:
             *fronts_ = nullptr, *rayleigh_ = nullptr;
   QLineEdit *range_lo_ = nullptr, *range_hi_ = nullptr;
   QLabel *status_state_ = nullptr, *status_step_ = nullptr, *status_rate_ = nullptr, *status_fps_ = nullptr;
+  QLabel* status_contact_ = nullptr;
   QAction *act_run_ = nullptr, *act_step_ = nullptr, *act_reset_ = nullptr;
 
   QTimer coalesce_;

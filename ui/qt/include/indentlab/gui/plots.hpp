@@ -8,6 +8,11 @@
 /// geometric X0(t). Surface curves are drawn mirrored to x < 0 (sigma_yy, v
 /// even in x).
 ///
+/// Impact and load-unload tables (issue 12, item 5; docs/impact.md): a fourth
+/// column with the punch's penetration p(t) and load P(t) (shown for
+/// `motion.kind` impact and table), X0 of the actual p(t) in the X(t) plot,
+/// and the contact status (separation, landing) found in the load.
+///
 /// Compare runs (issue 11, item 3): a pinned reference run's curves stay in
 /// all three plots, dashed, while the current run draws over them.
 
@@ -19,6 +24,7 @@
 
 #include "indentlab/frame.hpp"
 #include "indentlab/gui/plot.hpp"
+#include "indentlab/gui/punch_history.hpp"
 #include "indentlab/scene.hpp"
 
 namespace indentlab::gui {
@@ -34,6 +40,19 @@ public:
   void setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X, size_t n);
   /// Surface curves of one frame.
   void showFrame(const Frame& frame);
+
+  /// Append per-step punch samples (a packet's t, p, t_P, P) to the run's history.
+  void appendPunch(const std::vector<double>& t, const std::vector<double>& p, const std::vector<double>& t_P,
+                   const std::vector<double>& P);
+  /// Draw p(t), P(t) and (impact) the geometric X0(p(t)) up to time t (the frame shown).
+  void showPunchUpTo(double t);
+  const PunchHistory& punchHistory() const { return punch_; }
+  /// The contact status at time t for the status bar: "in contact", "punch
+  /// separated at t = ... (rebound ...)", "landed again at t = ..."; "" before
+  /// the first touch and for motions that never withdraw.
+  QString contactStatus(double t) const;
+  /// The p(t) and P(t) column is shown (impact and table motions).
+  bool punchPlotsShown() const { return punch_shown_; }
 
   /// Pin a reference run: `label` names it in the legends; its whole X(t)
   /// (t, sub-grid X) is drawn dashed. Its surface curves follow
@@ -52,6 +71,9 @@ public:
   PlotSeries* edgeSeries() const { return edge_; }
   PlotSeries* edgeReferenceSeries() const { return edge_ref_; }
   PlotSeries* edgeGeometricSeries() const { return edge_geo_; }
+  /// p(t) (t, p) and P(t) (t_P, P): the run file's series up to the frame shown.
+  PlotSeries* penetrationSeries() const { return pen_; }
+  PlotSeries* loadSeries() const { return load_; }
   /// The pinned run's curves (empty and hidden without a reference).
   PlotSeries* pinnedStressSeries() const { return pin_stress_; }
   PlotSeries* pinnedDisplacementSeries() const { return pin_v_; }
@@ -59,8 +81,8 @@ public:
 
   /// All visible series as CSV text (one block per plot).
   std::string csv() const;
-  /// The three plots (stress, surface, X(t)).
-  std::vector<Plot*> plots() const { return {stress_plot_, v_plot_, edge_plot_}; }
+  /// The plots: stress, surface, X(t), then p(t) and P(t) (hidden unless punchPlotsShown()).
+  std::vector<Plot*> plots() const { return {stress_plot_, v_plot_, edge_plot_, pen_plot_, load_plot_}; }
 
 private:
   void fit_x_axes(const Frame& frame);
@@ -70,8 +92,12 @@ private:
   std::string ref_source_;
   bool wedge_rt_ = false; // Robinson-Thompson stress (18) applies
   bool has_reference_ = false;
-  Plot *stress_plot_, *v_plot_, *edge_plot_;
-  PlotSeries *stress_, *stress_ref_, *v_, *face_, *edge_, *edge_ref_, *edge_geo_;
+  Plot *stress_plot_, *v_plot_, *edge_plot_, *pen_plot_, *load_plot_;
+  QWidget* punch_column_;
+  PlotSeries *stress_, *stress_ref_, *v_, *face_, *edge_, *edge_ref_, *edge_geo_, *pen_, *load_;
+  PunchHistory punch_;
+  bool punch_shown_ = false;
+  size_t punch_drawn_ = static_cast<size_t>(-1); // samples drawn at the last showPunchUpTo
   PlotSeries *pin_stress_, *pin_v_, *pin_edge_;
 };
 

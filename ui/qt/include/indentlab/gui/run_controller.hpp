@@ -33,6 +33,9 @@ const char* to_string(RunState state);
 struct FramePacket {
   Frame frame;
   std::vector<double> t, X, X_grid; ///< per step: time, sub-grid edge, grid edge
+  /// Per step, as the run file's series (output.hpp): penetration p (d), load
+  /// P ((lam+2mu) d) and the time the load refers to, t_P (d/c1).
+  std::vector<double> p, P, t_P;
   double steps_per_second = 0;      ///< solver throughput (stepping time only)
   double cell_updates_per_second = 0;
   int total_steps = 0;              ///< steps of the whole run

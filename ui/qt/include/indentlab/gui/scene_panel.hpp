@@ -1,6 +1,8 @@
 #pragma once
 /// @file scene_panel.hpp
-/// Parameter panels (issue 3, item 4): preset, punch shape, motion, contact,
+/// Parameter panels (issue 3, item 4): preset, punch shape, motion (constant
+/// speed, acceleration, a (t, p) table edited in place, or an impact with
+/// mass M, speed V0 and force F: issue 12, item 5), contact,
 /// material, grid and time, scheme. Every edit is checked by
 /// indentlab::validate on a candidate scene: a value that does not validate
 /// is refused at its field (marked, with the InputError message naming the
@@ -19,6 +21,7 @@ class QComboBox;
 class QFormLayout;
 class QLabel;
 class QStackedWidget;
+class QTableWidget;
 
 namespace indentlab::gui {
 
@@ -56,6 +59,11 @@ public:
   /// The message of the last refused value ("" if the last edit was accepted).
   QString lastError() const;
   NumberField* field(const QString& key) const;
+  /// The motion table editor (two columns t, p; one row a point).
+  QTableWidget* motionTable() const { return table_; }
+  /// Put `points` into the table editor and apply it as the user's "Apply"
+  /// would (tests): false and the message shown if refused.
+  bool enterTable(const PointTable& points);
 
 signals:
   void sceneChanged(const indentlab::Scene& scene);
@@ -67,11 +75,14 @@ private:
   void on_preset(int index);
   void refresh_labels();
   void load_all();
+  void load_table();
+  void apply_table();
 
   Scene scene_;
   std::vector<NumberField*> fields_;
   QComboBox *preset_, *shape_, *motion_, *contact_, *scheme_;
   QStackedWidget *shape_stack_, *motion_stack_;
+  QTableWidget* table_ = nullptr;
   QLabel *tan_label_, *material_label_, *grid_label_, *error_label_;
   bool loading_ = false;
 };

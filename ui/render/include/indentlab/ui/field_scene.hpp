@@ -27,6 +27,7 @@ struct ViewOptions {
   bool show_rayleigh = false;     ///< Rayleigh point cR t on the surface
   bool show_colour_bar = true;
   bool show_time_label = true;
+  bool show_punch_state = false;  ///< the time label also gives p and P (impact, load-unload table)
   double view_depth = 0;          ///< depth shown (d); 0: the whole grid
   bool signed_values = false;     ///< values are signed whatever the field (a difference of two runs)
   std::string caption;            ///< a line at the top right (e.g. what a difference is of); "" none

@@ -17,7 +17,9 @@ namespace indentlab::ui {
 
 class SurfacePlots {
 public:
-  SurfacePlots();
+  /// punch: a fourth chart, the punch's penetration p(t) (left axis) and
+  /// load P(t) (right axis), for impacts and load-unload tables.
+  explicit SurfacePlots(bool punch = false);
   ~SurfacePlots();
   SurfacePlots(const SurfacePlots&) = delete;
   SurfacePlots& operator=(const SurfacePlots&) = delete;
@@ -28,6 +30,10 @@ public:
   /// Redraw from a frame and the contact-edge history (t[k], X[k]); t_end
   /// fixes the time axis. Axis ranges only grow during a run (no jumping).
   void update(const Frame& frame, const std::vector<double>& t, const std::vector<double>& X, double t_end);
+  /// The punch chart (if any): p[k] at t[k], P[k] at t[k] - load_lag (the
+  /// time the load refers to, RunRecorder::load_lag()).
+  void update_punch(const std::vector<double>& t, const std::vector<double>& p, const std::vector<double>& P,
+                    double load_lag, double t_end);
 
 private:
   struct Impl;
