@@ -2,7 +2,7 @@
 // cost of one redraw split into its parts, and the solver's throughput with
 // the GUI attached against indentlab-batch on the same scene (issue 11,
 // item 1). Not a test (it prints figures); run under a display:
-//   xvfb-run -a -s "-screen 0 1600x1200x24" build/tests/gui/bench_gui [reps]
+//   xvfb-run -a -s "-screen 0 1600x1200x24" build/tests/gui/bench_gui [reps] [--size WxH] [--grid default|fine]
 // The machine may be shared: every figure is the median of `reps` runs
 // (default 3), and the GUI runs are interleaved with the batch runs so that
 // the load of the machine hits both alike.
@@ -302,12 +302,25 @@ int main(int argc, char** argv) {
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
-
-  const Size sizes[] = {{1400, 900}, {1500, 950}};
+  // bench_gui [reps] [--size WxH] [--grid default|fine]: all sizes and grids
+  // unless narrowed (e.g. to interleave two builds run by run).
+  int reps = 3;
+  std::vector<Size> sizes = {{1400, 900}, {1500, 950}};
   // The default grid (dx = d/50, 101 x 101 nodes) and 4x finer (dx = d/200,
   // 401 x 401 nodes, 16x the cells).
-  const Grid grids[] = {{"default dx=0.02", 0.02, 60.0}, {"4x finer dx=0.005", 0.005, 1.5}};
+  std::vector<Grid> grids = {{"default dx=0.02", 0.02, 60.0}, {"4x finer dx=0.005", 0.005, 1.5}};
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--size" && k + 1 < argc) {
+      Size s{};
+      if (std::sscanf(argv[++k], "%dx%d", &s.w, &s.h) == 2 && s.w > 0 && s.h > 0) sizes = {s};
+    } else if (a == "--grid" && k + 1 < argc) {
+      const std::string g = argv[++k];
+      grids.erase(grids.begin() + (g == "fine" ? 0 : 1));
+    } else {
+      reps = std::max(1, std::atoi(argv[k]));
+    }
+  }
 
   std::printf("bench_gui: medians of %d runs, interleaved; load average %.1f on %ld cores\n", reps,
               load_average(), sysconf(_SC_NPROCESSORS_ONLN));

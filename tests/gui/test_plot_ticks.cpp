@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "indentlab/gui/plot.hpp"
+#include "indentlab/ui/chart.hpp"
 
 namespace {
 
@@ -128,6 +129,22 @@ TEST(PlotTicks, RandomRangesKeepTheRules) {
     EXPECT_GE(t.values.front(), lo - 1e-9 * t.step);
     EXPECT_LE(t.values.back(), hi + 1e-9 * t.step);
     EXPECT_EQ(t.labels.size(), t.values.size());
+  }
+}
+
+TEST(PlotTicks, TheFigureChartsTickTheSameValues) {
+  // One implementation (indentlab/ui/ticks.hpp): the GUI's plots and the
+  // figure charts of ui/render put their ticks at the same values.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> mag(-6, 6), u(-1, 1);
+  std::uniform_int_distribution<int> n(2, 10);
+  for (int k = 0; k < 500; ++k) {
+    const double scale = std::pow(10.0, mag(rng));
+    double lo = u(rng) * scale, hi = u(rng) * scale;
+    if (lo > hi) std::swap(lo, hi);
+    if (!(hi > lo)) continue;
+    const int m = 3 * n(rng); // the charts' "about m" is "at most 4/3 m"
+    EXPECT_EQ(nice_ticks(lo, hi, 4 * m / 3).values, indentlab::ui::chart::nice_ticks(lo, hi, m)) << lo << " " << hi;
   }
 }
 

@@ -16,6 +16,7 @@ add_library(indentlab_render STATIC
   src/offscreen_egl.cpp
   src/image_compare.cpp
   src/frame_export.cpp
+  src/ticks.cpp
   src/chart.cpp
   src/chart_png.cpp
   src/paper_figure.cpp

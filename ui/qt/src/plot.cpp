@@ -9,77 +9,26 @@
 #include <QPainterPath>
 #include <QPolygonF>
 
+#include "indentlab/ui/ticks.hpp"
+
 namespace indentlab::gui {
 
 // --- ticks ---------------------------------------------------------------------
-
-namespace {
-
-/// The smallest of 1, 2, 5, 10 x 10^k at least raw: returns (mantissa, k).
-std::pair<int, int> nice_step(double raw) {
-  int k = static_cast<int>(std::floor(std::log10(raw)));
-  const double m = raw / std::pow(10.0, k);
-  constexpr double tol = 1e-9; // 0.2 / 1 is "2" even after rounding
-  int mant = m <= 1 + tol ? 1 : m <= 2 + tol ? 2 : m <= 5 + tol ? 5 : 10;
-  if (mant == 10) {
-    mant = 1;
-    ++k;
-  }
-  return {mant, k};
-}
-
-} // namespace
+// One implementation with the figure charts: indentlab/ui/ticks.hpp.
 
 Ticks nice_ticks(double lo, double hi, int max_intervals) {
+  const ui::AxisTicks a = ui::axis_ticks(lo, hi, max_intervals);
   Ticks t;
-  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return t;
-  max_intervals = std::max(1, max_intervals);
-  auto [mant, k] = nice_step((hi - lo) / max_intervals);
-  // At least two ticks: a short range between two multiples of the step
-  // takes the next smaller steps (5 -> 2 -> 1 -> 0.5 ...).
-  for (int guard = 0; guard < 8; ++guard) {
-    const double step = mant * std::pow(10.0, k);
-    if (std::floor(hi / step + 1e-9) - std::ceil(lo / step - 1e-9) >= 1) break;
-    if (mant == 5)
-      mant = 2;
-    else if (mant == 2)
-      mant = 1;
-    else {
-      mant = 5;
-      --k;
-    }
-  }
-  t.step = mant * std::pow(10.0, k);
-  // Scaled labels for large and small magnitudes: x 10^e, e a multiple of 3.
-  const double M = std::max(std::fabs(lo), std::fabs(hi));
-  if (M >= 1e4 || M < 1e-2) t.exponent = 3 * static_cast<int>(std::floor(std::log10(M) / 3.0));
-  // Decimals of the scaled step mant x 10^(k - e).
-  t.decimals = std::max(0, t.exponent - k);
-  const auto first = static_cast<long long>(std::ceil(lo / t.step - 1e-9));
-  const auto last = static_cast<long long>(std::floor(hi / t.step + 1e-9));
-  const double scale = std::pow(10.0, -t.exponent);
-  for (long long n = first; n <= last; ++n) {
-    double v = static_cast<double>(n) * t.step; // n * step, not a running sum
-    if (n == 0) v = 0;
-    t.values.push_back(v);
-    QString s = QString::number(v * scale, 'f', t.decimals);
-    if (s.startsWith('-')) s.replace(0, 1, QChar(0x2212)); // typographic minus
-    t.labels.push_back(s);
-  }
+  t.step = a.step;
+  t.values = a.values;
+  t.exponent = a.exponent;
+  t.decimals = a.decimals;
+  for (double v : a.values) t.labels.push_back(QString::fromStdString(ui::tick_label(v, a.exponent, a.decimals)));
   return t;
 }
 
 std::array<double, 2> nice_range(double lo, double hi, int max_intervals) {
-  if (!std::isfinite(lo) || !std::isfinite(hi)) return {0, 1};
-  if (hi < lo) std::swap(lo, hi);
-  if (hi - lo <= 1e-12 * std::max(1.0, std::fabs(hi))) {
-    const double m = lo == 0 ? 1.0 : 0.1 * std::fabs(lo);
-    lo -= m;
-    hi += m;
-  }
-  const auto [mant, k] = nice_step((hi - lo) / std::max(1, max_intervals));
-  const double step = mant * std::pow(10.0, k);
-  return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step};
+  return ui::tick_range(lo, hi, max_intervals);
 }
 
 // --- series --------------------------------------------------------------------

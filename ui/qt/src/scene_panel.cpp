@@ -94,6 +94,8 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
   shape_->addItem(tr("parabola"), static_cast<int>(PunchShape::Parabola));
   shape_->addItem(tr("power law h = k xⁿ"), static_cast<int>(PunchShape::Power));
   shape_->addItem(tr("profile table"), static_cast<int>(PunchShape::Profile));
+  shape_->addItem(tr("cone (axisymmetric)"), static_cast<int>(PunchShape::Cone));
+  shape_->addItem(tr("sphere (axisymmetric)"), static_cast<int>(PunchShape::Sphere));
   punch->addRow(tr("Shape"), shape_);
   shape_stack_ = new QStackedWidget(this);
   {
@@ -127,6 +129,15 @@ ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
     shape_stack_->addWidget(w);
   }
   shape_stack_->addWidget(new QLabel(tr("table from the scene file")));
+  {
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->setContentsMargins(0, 0, 0, 0);
+    add_field(f, tr("R (d)"), field("punch.radius", [](const Scene& s) { return s.punch.radius; },
+                                    [](Scene& s, double v) { s.punch.radius = v; }),
+              tr("h = R − √(R² − r²)"));
+    shape_stack_->addWidget(w);
+  }
   punch->addRow(shape_stack_);
 
   // Motion and contact.
@@ -294,7 +305,7 @@ void ScenePanel::load_all() {
   select(motion_, static_cast<int>(scene_.motion.kind));
   select(contact_, static_cast<int>(scene_.contact));
   select(scheme_, static_cast<int>(scene_.scheme.surface));
-  const int shape_page[] = {0, 1, 3, 2}; // Wedge, Parabola, Profile, Power
+  const int shape_page[] = {0, 1, 3, 2, 0, 4}; // Wedge, Parabola, Profile, Power, Cone (θ), Sphere
   shape_stack_->setCurrentIndex(shape_page[static_cast<int>(scene_.punch.shape)]);
   motion_stack_->setCurrentIndex(static_cast<int>(scene_.motion.kind));
   load_table();

@@ -12,6 +12,7 @@
 
 #include "chart_layout.hpp"
 #include "indentlab/error.hpp"
+#include "indentlab/ui/ticks.hpp"
 
 namespace indentlab::ui::chart {
 
@@ -20,21 +21,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// Step of the 1-2-5 sequence for about `target` intervals over `span`.
-double nice_step(double span, int target) {
-  const double raw = span / std::max(1, target);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double norm = raw / mag;
-  return (norm < 1.5 ? 1.0 : norm < 3.5 ? 2.0 : norm < 7.5 ? 5.0 : 10.0) * mag;
-}
-
-/// Decimals that print every multiple of `step` exactly.
-int decimals_for(double step) {
-  int d = 0;
-  while (d < 12 && std::fabs(step * std::pow(10.0, d) - std::round(step * std::pow(10.0, d))) >
-                       1e-6 * step * std::pow(10.0, d))
-    ++d;
-  return d;
-}
+/// "About `target` intervals" as the shared rule's "at most": 4/3 of it
+/// (the 1-2-5 step then gives between 0.53 and 1.33 x target intervals).
+int at_most(int target) { return std::max(1, (4 * target + 2) / 3); }
 
 std::string format_tick(double v, int decimals) {
   char buf[64];
@@ -131,15 +120,7 @@ void check_figure(const Figure& f) {
 } // namespace
 
 std::vector<double> nice_ticks(double lo, double hi, int target) {
-  std::vector<double> ticks;
-  if (!std::isfinite(lo) || !std::isfinite(hi) || hi <= lo) return ticks;
-  const double step = nice_step(hi - lo, target);
-  const double k0 = std::ceil(lo / step - 1e-9), k1 = std::floor(hi / step + 1e-9);
-  for (double k = k0; k <= k1 && ticks.size() < 1000; k += 1) {
-    const double v = k * step;
-    ticks.push_back(std::fabs(v) < 1e-12 * step ? 0.0 : v);
-  }
-  return ticks;
+  return axis_ticks(lo, hi, at_most(target), false).values;
 }
 
 std::array<double, 2> axis_range(const Axis& axis, double lo, double hi) {
@@ -160,7 +141,7 @@ std::array<double, 2> axis_range(const Axis& axis, double lo, double hi) {
     if (!axis.max) hi += w;
     if (hi <= lo) hi = lo + w;
   }
-  const double step = nice_step(hi - lo, 6);
+  const double step = tick_step(hi - lo, at_most(6));
   if (!axis.min) lo = std::floor(lo / step + 1e-9) * step;
   if (!axis.max) hi = std::ceil(hi / step - 1e-9) * step;
   return {lo, hi};
@@ -262,9 +243,10 @@ Drawing layout(const Figure& f) {
     for (const auto& l : pn.lines)
       if (l.orientation == RefLine::Horizontal) ey.add(l.value);
     const auto yr = axis_range(pn.y, ey.empty() ? kNaN : ey.lo, ey.empty() ? kNaN : ey.hi);
-    const auto xt = nice_ticks(xr[0], xr[1], 6), yt = nice_ticks(yr[0], yr[1], 6);
-    const int xdec = xt.size() > 1 ? decimals_for(xt[1] - xt[0]) : 2;
-    const int ydec = yt.size() > 1 ? decimals_for(yt[1] - yt[0]) : 2;
+    const AxisTicks xa = axis_ticks(xr[0], xr[1], at_most(6), false);
+    const AxisTicks ya = axis_ticks(yr[0], yr[1], at_most(6), false);
+    const std::vector<double>&xt = xa.values, &yt = ya.values;
+    const int xdec = xa.decimals, ydec = ya.decimals;
 
     double ytick_w = 0;
     for (double v : yt)

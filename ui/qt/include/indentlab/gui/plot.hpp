@@ -44,7 +44,8 @@ struct Ticks {
   std::vector<QString> labels; ///< one per value, same precision for all
 };
 
-/// Ticks for [lo, hi] with at most `max_intervals` steps between them: the
+/// Ticks for [lo, hi] with at most `max_intervals` steps between them
+/// (indentlab::ui::axis_ticks, shared with the figure charts, with Qt labels): the
 /// step is the smallest of 1, 2, 5 x 10^k that is at least (hi - lo) /
 /// max_intervals. Labels carry exactly the decimals the step needs; values
 /// of magnitude >= 1e4 or < 1e-2 are shown scaled by 10^exponent (exponent a

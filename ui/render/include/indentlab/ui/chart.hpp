@@ -121,7 +121,9 @@ struct Figure {
   Colour background{1, 1, 1};
 };
 
-/// Ticks of a 1-2-5 sequence covering [lo, hi] with about `target` intervals:
+/// Ticks of a 1-2-5 sequence covering [lo, hi] with about `target` intervals
+/// (indentlab::ui::axis_ticks, shared with the GUI's plots, unscaled, with at
+/// most 4/3 target intervals):
 /// multiples of the step s = {1, 2, 5} x 10^k that lie in [lo, hi] (to within
 /// 1e-9 s). Empty when lo, hi are not finite or hi <= lo.
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
