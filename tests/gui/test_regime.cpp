@@ -3,11 +3,13 @@
 //    keeps stepping, and its rows equal those indentlab-sweep (a separate
 //    process: the CLI) computes from the SPEC file the tab saved; a click on
 //    a point opens that case in the main view with the CLI row's grid step;
-//  - Cancel stops the case in progress at a step (its row never appears),
+//  - Cancel stops the case in progress at a step (its row never appears;
+//    the main view steps meanwhile),
 //    keeps the finished rows, and the engine's table holds no duplicate;
 //  - Load of a sweep directory written by indentlab-sweep shows its rows as
 //    points at (V / tan(theta), kappa), computed here from the table, and a
-//    click on one sets the main scene to that case's values.
+//    click on one sets the main scene to that case's values;
+//  - Continue after a load runs only the missing cases.
 
 #include <algorithm>
 #include <cmath>
@@ -209,6 +211,9 @@ TEST(Regime, CancelKeepsTheFinishedRowsAndStopsTheCaseInProgress) {
   // The point is drawn while the sweep still runs.
   EXPECT_TRUE(tab->controller().active());
   EXPECT_EQ(dots(tab->plot()).size(), 1u);
+  // The main view steps its own run meanwhile.
+  ASSERT_TRUE(w->runSteps(5));
+  EXPECT_TRUE(tab->controller().active());
   tab->cancelButton()->click();
   EXPECT_EQ(tab->controller().state(), SweepState::Cancelling);
   ASSERT_TRUE(tab->waitUntilDone(60000));
