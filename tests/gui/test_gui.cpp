@@ -58,6 +58,10 @@ std::unique_ptr<MainWindow> open_window(const Scene& scene) {
   QElapsedTimer c;
   c.start();
   while (c.elapsed() < 200) QApplication::processEvents(QEventLoop::AllEvents, 20);
+  // The paused run publishes its step-0 frame; on a loaded machine it may take
+  // longer than the 200 ms above to be shown. Wait for it (a condition, not a
+  // time), so that the tests' histories start at step 0.
+  while (w->shownFrame() == nullptr && c.elapsed() < 30000) QApplication::processEvents(QEventLoop::AllEvents, 20);
   return w;
 }
 
