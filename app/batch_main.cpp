@@ -91,7 +91,7 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
   --frames DIR        write PNG frames DIR/<field>_<step>.png (no X server
                         needed; offscreen through OSMesa or EGL)
   --field NAME[,...]  fields to draw (default sigma_yy): u, v, displacement,
-                        speed, div, curl, sigma_xx, sigma_yy, sigma_xy, max_shear
+                        speed, div, curl, sigma_xx, sigma_yy, sigma_xy, max_shear, sigma_tt
   --every N           a frame every N steps, and at the last step (default 10)
   --size WxH          frame size in pixels (default 1280x720)
   --backend NAME      osmesa, egl, or auto (default: the first that works)

@@ -103,7 +103,7 @@ TEST(Scene, EnumNames) {
 TEST(Scene, FieldNames) {
   const std::vector<std::string> expected = {"u",        "v",        "speed",    "displacement",
                                              "div",      "curl",     "sigma_xx", "sigma_yy",
-                                             "sigma_xy", "max_shear"};
+                                             "sigma_xy", "max_shear", "sigma_tt"};
   EXPECT_EQ(indentlab::field_names(), expected);
 }
 

@@ -238,7 +238,8 @@ TEST(SelfSimilar, EdgeAndLoadScaleWithTime) {
 
 TEST(Fields, NamesRoundTripAndUnknownNameIsRefused) {
   for (auto k : {FieldKind::U, FieldKind::V, FieldKind::Displacement, FieldKind::Speed, FieldKind::Divergence,
-                 FieldKind::Curl, FieldKind::SigmaXX, FieldKind::SigmaYY, FieldKind::SigmaXY, FieldKind::MaxShear})
+                 FieldKind::Curl, FieldKind::SigmaXX, FieldKind::SigmaYY, FieldKind::SigmaXY, FieldKind::MaxShear,
+                 FieldKind::SigmaTT})
     EXPECT_EQ(field_from_string(to_string(k)), k);
   try {
     field_from_string("pressure");

@@ -13,7 +13,7 @@ struct FieldName {
   bool is_signed;
   const char* unit;
 };
-constexpr std::array<FieldName, 10> kFields{{
+constexpr std::array<FieldName, 11> kFields{{
     {FieldKind::U, "u", true, "d"},
     {FieldKind::V, "v", true, "d"},
     {FieldKind::Displacement, "displacement", false, "d"},
@@ -24,6 +24,7 @@ constexpr std::array<FieldName, 10> kFields{{
     {FieldKind::SigmaYY, "sigma_yy", true, "lam+2mu"},
     {FieldKind::SigmaXY, "sigma_xy", true, "lam+2mu"},
     {FieldKind::MaxShear, "max_shear", false, "lam+2mu"},
+    {FieldKind::SigmaTT, "sigma_tt", true, "lam+2mu"},
 }};
 const FieldName& entry(FieldKind k) {
   for (const auto& f : kFields)

@@ -647,7 +647,7 @@ double Scene::memory_bytes() const {
 const std::vector<std::string>& field_names() {
   static const std::vector<std::string> names = {"u",        "v",        "speed",    "displacement",
                                                  "div",      "curl",     "sigma_xx", "sigma_yy",
-                                                 "sigma_xy", "max_shear"};
+                                                 "sigma_xy", "max_shear", "sigma_tt"};
   return names;
 }
 

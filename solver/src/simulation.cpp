@@ -373,6 +373,14 @@ public:
       if constexpr (Geometry::axisymmetric) return i == 0 ? U(1, j) * r1 : U(i, j) / (i * h);
       return 0.0;
     };
+    // v_z for the in-plane normal stresses: on the surface row from the
+    // traction sigma_zz = v_z + lam (u_r + u/r) the closure imposes (0 outside
+    // the contact, the reaction under it), second order where the one-sided
+    // difference is first order; centred below.
+    auto dz_v = [&]() {
+      if (j == 0) return surface.sigma_yy[i] - lambda * (dx_of(U, true) + hoop());
+      return dy_of(Vv);
+    };
     switch (kind) {
     case FieldKind::U: return U(i, j);
     case FieldKind::V: return Vv(i, j);
@@ -383,7 +391,7 @@ public:
              dt;
     case FieldKind::Divergence: return dx_of(U, true) + hoop() + dy_of(Vv);
     case FieldKind::Curl: return dx_of(Vv, false) - dy_of(U);
-    case FieldKind::SigmaXX: return dx_of(U, true) + lambda * (hoop() + dy_of(Vv));
+    case FieldKind::SigmaXX: return dx_of(U, true) + lambda * (hoop() + dz_v());
     case FieldKind::SigmaYY:
       return j == 0 ? surface.sigma_yy[i] : dy_of(Vv) + lambda * (dx_of(U, true) + hoop());
     case FieldKind::SigmaXY: return kappa * (dy_of(U) + dx_of(Vv, false));
@@ -393,6 +401,7 @@ public:
       const double sxy = kappa * (dy_of(U) + dx_of(Vv, false));
       return std::hypot(0.5 * (sxx - syy), sxy);
     }
+    case FieldKind::SigmaTT: return hoop() + lambda * (dx_of(U, true) + dz_v());
     }
     return 0.0;
   }

@@ -76,7 +76,8 @@ Quantity field_quantity(FieldKind kind) {
   case FieldKind::SigmaXX:
   case FieldKind::SigmaYY:
   case FieldKind::SigmaXY:
-  case FieldKind::MaxShear: return Quantity::Stress;
+  case FieldKind::MaxShear:
+  case FieldKind::SigmaTT: return Quantity::Stress;
   }
   return Quantity::Dimensionless;
 }

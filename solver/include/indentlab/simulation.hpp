@@ -27,7 +27,11 @@ enum class FieldKind {
   SigmaXX,      ///< (lam+2mu) u_x + lam v_y, in lam + 2 mu
   SigmaYY,      ///< (lam+2mu) v_y + lam u_x
   SigmaXY,      ///< mu (u_y + v_x)
-  MaxShear      ///< sqrt(((sxx - syy)/2)^2 + sxy^2)
+  MaxShear,     ///< sqrt(((sxx - syy)/2)^2 + sxy^2)
+  /// The third normal stress: axisymmetric, the hoop stress
+  /// sigma_theta_theta = u/r + lam (u_r + v_z) (u_r/r -> u_r on the axis);
+  /// plane strain, the out-of-plane stress sigma_zz = lam (u_x + v_y).
+  SigmaTT
 };
 /// JSON/CLI name of a field ("u", "sigma_yy", ...), and back.
 const char* to_string(FieldKind);

@@ -45,6 +45,7 @@ const char* field_title(FieldKind k) {
   case FieldKind::SigmaYY: return "sigma_yy";
   case FieldKind::SigmaXY: return "sigma_xy";
   case FieldKind::MaxShear: return "max shear";
+  case FieldKind::SigmaTT: return "sigma_tt";
   }
   return "";
 }
