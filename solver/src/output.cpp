@@ -27,6 +27,21 @@
 /// the file is then flushed and closed into the reserve: a consistent,
 /// readable partial file with complete = 0. Where fallocate is not supported
 /// the writer still never crashes, but the partial file may be unreadable.
+///
+/// Memory is treated the same way (docs/reliability.md). HDF5 1.10 does not
+/// survive an allocation failure inside it (seen: a half-written flush that
+/// leaves the file unreadable, a heap corrupted a few calls later). So HDF5
+/// is never asked to work without memory: before each call into it, the
+/// writer maps (and unmaps at once) enough fresh address space for what the
+/// call may allocate, headroom() bytes; when that fails it throws
+/// std::bad_alloc before touching HDF5. The caller then frees the writer's
+/// memory reserve (a mapping held from the start, release_memory_reserve())
+/// and closes the file with it: a readable file with complete = 0. The
+/// metadata cache does not evict (it writes metadata only when the file is
+/// flushed), and snapshot chunks bypass the chunk cache (each snapshot is
+/// written whole by its own H5Dwrite), so between two flushes the file on
+/// disk is the last flushed one plus data no flushed metadata points to: a
+/// writer parked after a failure leaves a readable file.
 
 #include "indentlab/output.hpp"
 
@@ -51,6 +66,7 @@
 #include <utility>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -112,6 +128,9 @@ hid_t dataset_create_class() {
 }
 hid_t file_access_class() {
   return H5P_FILE_ACCESS;
+}
+hid_t dataset_access_class() {
+  return H5P_DATASET_ACCESS;
 }
 /// Runs before main, so before any HDF5 call starts the library (see the
 /// file comment): without the exit handler, identifiers dropped after a
@@ -359,8 +378,10 @@ Hid make_group(hid_t loc, const std::string& name, const std::string& path, bool
 
 /// Extendible dataset: first dimension unlimited (initially 0), the others
 /// given by `row` (may be empty for 1-D). Chunk: `chunk_rows` x row.
+/// cache_chunks = false: no chunk cache, each H5Dwrite writes (and
+/// compresses) its chunks before it returns.
 Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type, const std::vector<hsize_t>& row,
-                    hsize_t chunk_rows, bool deflate, const std::string& path) {
+                    hsize_t chunk_rows, bool deflate, const std::string& path, bool cache_chunks = true) {
   const std::string what = "dataset '" + name + "'";
   std::vector<hsize_t> dims{0}, maxdims{h5_unlimited()}, chunk{std::max<hsize_t>(chunk_rows, 1)};
   for (hsize_t d : row) {
@@ -374,7 +395,9 @@ Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type, const s
   Hid dcpl = make(H5Pcreate(dataset_create_class()), H5Pclose, path, "H5Pcreate(dataset)");
   check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), path, "H5Pset_chunk " + what);
   if (deflate) check(H5Pset_deflate(dcpl.get(), 1), path, "H5Pset_deflate " + what);
-  return make(H5Dcreate2(loc, name.c_str(), file_type, space.get(), h5_default(), dcpl.get(), h5_default()),
+  Hid dapl = make(H5Pcreate(dataset_access_class()), H5Pclose, path, "H5Pcreate(dataset access)");
+  if (!cache_chunks) check(H5Pset_chunk_cache(dapl.get(), 1, 0, 1.0), path, "H5Pset_chunk_cache " + what);
+  return make(H5Dcreate2(loc, name.c_str(), file_type, space.get(), h5_default(), dcpl.get(), dapl.get()),
               H5Dclose, path, "H5Dcreate2 " + what);
 }
 
@@ -665,7 +688,8 @@ Hid open_run(const std::string& path) {
       throw IoError("cannot open '" + path +
                     "': it is being written by another process (HDF5 file lock); open it when that run "
                     "has finished or stopped");
-    throw IoError("HDF5 error on '" + path + "': H5Fopen failed" + (detail.empty() ? "" : " (" + detail + ")"));
+    throw IoError("HDF5 error on '" + path + "': H5Fopen failed" +
+                  (detail.empty() ? "" : " (" + detail + ")"));
   }
   Hid file(fid, H5Fclose);
   if (!has_attr(file.get(), "format", path))
@@ -699,14 +723,40 @@ struct RunWriter::Impl {
   std::uint64_t since_flush = 0;  ///< bytes appended since the last flush
   long steps_done = 0;
   hsize_t n_steps = 0, n_snaps = 0;
-  /// Memory held back for closing the file after an allocation failure
-  /// elsewhere (release_memory_reserve): 4 MiB of address space, untouched.
-  std::unique_ptr<char[]> memory_reserve{new char[4u << 20]};
+  /// Address space held back for closing the file after an allocation
+  /// failure (release_memory_reserve): a mapping never touched, so it costs
+  /// no resident memory. Sized in create() from the largest chunk.
+  void* memory_reserve = nullptr;
+  std::size_t memory_reserve_bytes = 0;
+  bool memory_released = false;
+  std::size_t largest_chunk = 0;  ///< bytes of the largest chunk but a snapshot's
+  std::size_t snapshot_chunk = 0; ///< bytes of one snapshot chunk (one field, ny x nx floats)
+
+  ~Impl() { release_memory(); }
+  void release_memory() noexcept {
+    if (memory_reserve != nullptr) ::munmap(memory_reserve, memory_reserve_bytes);
+    memory_reserve = nullptr;
+    memory_released = true;
+  }
+  /// Free address space an HDF5 call may need: the call's own chunk buffers
+  /// (`chunks` of the largest size: the chunk itself and the deflate output)
+  /// plus 4 MiB for HDF5's small allocations and the C++ run time.
+  std::size_t headroom(std::size_t chunks, std::size_t chunk) const { return (4u << 20) + chunks * chunk; }
+  std::size_t headroom(std::size_t chunks) const { return headroom(chunks, largest_chunk); }
+  /// Throws std::bad_alloc, before HDF5 is called, when `bytes` of address
+  /// space cannot be had now (see the file comment). Nothing is checked once
+  /// the reserve has been released: the file is being closed with it.
+  void require_memory(std::size_t bytes) const {
+    if (memory_released) return;
+    void* probe = ::mmap(nullptr, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (probe == MAP_FAILED) throw std::bad_alloc();
+    ::munmap(probe, bytes);
+  }
 
   // Declared after `file` so that they are destroyed (closed) before it.
   Hid file;
   Hid series[kSeries]; ///< t, X, X_subgrid, P, p, p_dot, t_P
-  Hid surface[3]; ///< sigma_yy, v, u
+  Hid surface[3];      ///< sigma_yy, v, u
   Hid snap_t;
   std::vector<std::string> field_names;
   std::vector<Hid> snap_fields;
@@ -718,7 +768,29 @@ struct RunWriter::Impl {
 
   void create(const std::string& scene_json, const std::vector<std::pair<std::string, double>>& flat) {
     const std::string& pp = partial;
+    const hsize_t surface_rows = std::max<hsize_t>(1, 8192 / std::max<hsize_t>(nx, 1));
+    largest_chunk = static_cast<std::size_t>(std::max<hsize_t>(8 * 1024, 8 * surface_rows * nx));
+    snapshot_chunk = static_cast<std::size_t>(4 * nx * ny);
+    memory_reserve_bytes = headroom(2);
+    memory_reserve =
+        ::mmap(nullptr, memory_reserve_bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    if (memory_reserve == MAP_FAILED) {
+      memory_reserve = nullptr;
+      throw std::bad_alloc();
+    }
+    require_memory(headroom(2));
     Hid fapl = make(H5Pcreate(file_access_class()), H5Pclose, pp, "H5Pcreate(file access)");
+    // Metadata reaches the file only when it is flushed (see the file
+    // comment); the cache then holds the file's metadata, a few hundred
+    // bytes per chunk.
+    H5AC_cache_config_t mdc{};
+    mdc.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+    check(H5Pget_mdc_config(fapl.get(), &mdc), pp, "H5Pget_mdc_config");
+    mdc.evictions_enabled = false;
+    mdc.incr_mode = H5C_incr__off;
+    mdc.flash_incr_mode = H5C_flash_incr__off;
+    mdc.decr_mode = H5C_decr__off;
+    check(H5Pset_mdc_config(fapl.get(), &mdc), pp, "H5Pset_mdc_config");
     // 1.8 object headers: attributes larger than 64 KiB (a big scene_json)
     // go to dense storage instead of failing; h5py and ParaView read it.
     check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), pp, "H5Pset_libver_bounds");
@@ -932,6 +1004,7 @@ RunWriter::~RunWriter() {
   try {
     H5Scope scope;
     Impl& m = *impl_;
+    m.release_memory(); // closing: what the reserve held is for this
     try {
       const std::int64_t done = m.steps_done;
       update_attr(m.file.get(), "steps_done", native_int64(), &done, m.partial);
@@ -963,6 +1036,9 @@ void RunWriter::append_step(double t, double X, double X_subgrid, double P, doub
   const hsize_t surface_rows = std::max<hsize_t>(1, 8192 / std::max<hsize_t>(m.nx, 1));
   m.reserve((m.n_steps % surface_rows == 0 ? 3 * 8 * surface_rows * m.nx : 0) +
             (m.n_steps % 1024 == 0 ? kSeries * 8 * 1024 : 0) + 256);
+  // HDF5 allocates when a row starts a new chunk; the rows after it are
+  // copied into the cached chunk, so the check (an mmap) is made then.
+  if (m.n_steps % surface_rows == 0 || m.n_steps % 1024 == 0) m.require_memory(m.headroom(2));
   m.guarded([&] {
     // Surface first and t last: a reader truncates to the shortest series.
     for (int i = 0; i < 3; ++i)
@@ -1006,13 +1082,14 @@ void RunWriter::append_snapshot(
   // One chunk per snapshot and field; snapshots/t in chunks of 256.
   m.reserve(4 * m.nx * m.ny * (first ? fields.size() : m.field_names.size()) +
             (m.n_snaps % 256 == 0 ? 8 * 256 : 0) + 256);
+  m.require_memory(m.headroom(3, m.snapshot_chunk)); // the chunk, the deflate output, slack
   m.guarded([&] {
     if (first) {
       Hid sn = make(H5Gopen2(m.file.get(), "snapshots", h5_default()), H5Gclose, m.partial,
                     "H5Gopen2 'snapshots'");
       for (const auto& f : fields) {
         m.snap_fields.push_back(
-            make_extendible(sn.get(), f.first, ieee_f32(), {m.ny, m.nx}, 1, m.deflate, m.partial));
+            make_extendible(sn.get(), f.first, ieee_f32(), {m.ny, m.nx}, 1, m.deflate, m.partial, false));
         m.field_names.push_back(f.first);
       }
     }
@@ -1030,10 +1107,8 @@ void RunWriter::append_snapshot(
 }
 
 void RunWriter::add_receivers(const std::vector<std::pair<double, double>>& positions,
-                              const std::vector<std::string>& fields,
-                              const std::vector<double>& arrival_p,
-                              const std::vector<double>& arrival_s,
-                              const std::vector<double>& arrival_r) {
+                              const std::vector<std::string>& fields, const std::vector<double>& arrival_p,
+                              const std::vector<double>& arrival_s, const std::vector<double>& arrival_r) {
   H5Scope scope;
   Impl& m = *impl_;
   m.require_open("add_receivers");
@@ -1047,6 +1122,7 @@ void RunWriter::add_receivers(const std::vector<std::pair<double, double>>& posi
     if (f.empty() || f == "t" || f == "positions" || f.rfind("arrival_", 0) == 0 ||
         f.find('/') != std::string::npos)
       throw IoError("'" + pp + "': add_receivers: invalid field name '" + f + "'");
+  m.require_memory(m.headroom(2));
   m.guarded([&] {
     Hid g = make_group(m.file.get(), "receivers", pp, true);
     {
@@ -1057,9 +1133,9 @@ void RunWriter::add_receivers(const std::vector<std::pair<double, double>>& posi
       }
       const hsize_t dims[2] = {r, 2};
       Hid space = make(H5Screate_simple(2, dims, nullptr), H5Sclose, pp, "H5Screate_simple positions");
-      Hid d = make(H5Dcreate2(g.get(), "positions", ieee_f64(), space.get(), h5_default(), h5_default(),
-                              h5_default()),
-                   H5Dclose, pp, "H5Dcreate2 'receivers/positions'");
+      Hid d = make(
+          H5Dcreate2(g.get(), "positions", ieee_f64(), space.get(), h5_default(), h5_default(), h5_default()),
+          H5Dclose, pp, "H5Dcreate2 'receivers/positions'");
       check(H5Dwrite(d.get(), native_double(), h5_all(), h5_all(), h5_default(), xy.data()), pp,
             "H5Dwrite 'receivers/positions'");
     }
@@ -1086,16 +1162,15 @@ void RunWriter::append_receivers(double t, const std::vector<std::vector<double>
   for (std::size_t f = 0; f < values.size(); ++f)
     if (values[f].size() != m.n_receivers)
       throw IoError("'" + m.partial + "': append_receivers: field '" + m.receiver_names[f] + "' has " +
-                    std::to_string(values[f].size()) + " values, expected " +
-                    std::to_string(m.n_receivers));
+                    std::to_string(values[f].size()) + " values, expected " + std::to_string(m.n_receivers));
   m.reserve(8 * (values.size() * m.n_receivers + 1));
+  if (m.n_receiver_samples % 1024 == 0) m.require_memory(m.headroom(2)); // a new chunk (append_step)
   m.guarded([&] {
     for (std::size_t f = 0; f < values.size(); ++f)
       append_row(m.receiver_fields[f].get(), {m.n_receivers}, m.n_receiver_samples, native_double(),
                  values[f].data(), m.partial, "receivers/" + m.receiver_names[f]);
     // t last: a reader truncates to the shortest dataset.
-    append_row(m.receiver_t.get(), {}, m.n_receiver_samples, native_double(), &t, m.partial,
-               "receivers/t");
+    append_row(m.receiver_t.get(), {}, m.n_receiver_samples, native_double(), &t, m.partial, "receivers/t");
   });
   ++m.n_receiver_samples;
 }
@@ -1104,6 +1179,7 @@ void RunWriter::flush(long steps_done) {
   H5Scope scope;
   Impl& m = *impl_;
   m.require_open("flush");
+  m.require_memory(m.headroom(2));
   m.guarded([&] {
     const std::int64_t v = steps_done;
     update_attr(m.file.get(), "steps_done", native_int64(), &v, m.partial);
@@ -1123,6 +1199,7 @@ void RunWriter::finish(const std::string& summary_json, bool complete, long step
   // 3. fsync, rename over a regular file or nothing, fsync of the directory.
   //    A failure here sets complete = 0 again in the partial file.
   m.reserve(16 * summary_json.size() + (64u << 10)); // the summary group: dense attribute storage
+  m.require_memory(m.headroom(2) + 16 * summary_json.size());
   m.guarded([&] {
     const hid_t root = m.file.get();
     if (!summary_json.empty()) {
@@ -1173,7 +1250,9 @@ void RunWriter::finish(const std::string& summary_json, bool complete, long step
   if (m.n_snaps > 0) write_xdmf(m.path, m.x, m.y, m.snap_times, m.field_names);
 }
 
-void RunWriter::release_memory_reserve() noexcept { impl_->memory_reserve.reset(); }
+void RunWriter::release_memory_reserve() noexcept {
+  impl_->release_memory();
+}
 
 const std::string& RunWriter::final_path() const {
   return impl_->path;
@@ -1236,8 +1315,7 @@ RunFile read_run_file(const std::string& path) {
   }
   // A run interrupted inside append_step may leave series one row apart.
   for (int i = 0; i < kSeries; ++i)
-    if (i < kSeriesRequired || !series[i]->empty())
-      series[i]->resize(n);
+    if (i < kSeriesRequired || !series[i]->empty()) series[i]->resize(n);
   for (auto* s : surface)
     s->resize(n * nx);
 
@@ -1272,7 +1350,8 @@ RunFile read_run_file(const std::string& path) {
     if (dims[1] != 2)
       throw IoError("'" + path + "': dataset 'receivers/positions' does not have shape [r x 2]");
     const std::size_t nr = static_cast<std::size_t>(dims[0]);
-    for (std::size_t k = 0; k < nr; ++k) r.receiver_positions.emplace_back(xy[2 * k], xy[2 * k + 1]);
+    for (std::size_t k = 0; k < nr; ++k)
+      r.receiver_positions.emplace_back(xy[2 * k], xy[2 * k + 1]);
     r.receiver_arrival_p = read_doubles_1d(f, "receivers/arrival_P", path);
     r.receiver_arrival_s = read_doubles_1d(f, "receivers/arrival_S", path);
     r.receiver_arrival_r = read_doubles_1d(f, "receivers/arrival_R", path);
@@ -1294,7 +1373,8 @@ RunFile read_run_file(const std::string& path) {
       r.receiver_values.push_back(std::move(values));
     }
     r.receiver_t.resize(m);
-    for (auto& v : r.receiver_values) v.resize(m * nr);
+    for (auto& v : r.receiver_values)
+      v.resize(m * nr);
   }
   return r;
 }

@@ -185,7 +185,9 @@ void RunRecorder::record(const Simulation& sim) {
     writer_->append_snapshot(sim.time(), named);
   }
   const double now = wall_now();
-  if (now - last_flush_ > 2.0) {
+  // Flushed after each snapshot too: a fault later keeps every snapshot made.
+  const bool snapshot_made = snapshot_every_ > 0 && n % snapshot_every_ == 0;
+  if (snapshot_made || now - last_flush_ > 2.0) {
     writer_->flush(n);
     last_flush_ = now;
   }

@@ -464,28 +464,33 @@ QUICK_ROW(Faults, OutOfMemoryAtStart) {
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
 }
 
-// DISABLED: a known limitation, not a passing row. When the address-space
-// cap makes an allocation inside HDF5 fail (rather than in IndentLab's own
-// code, where the writer's memory reserve lets it close the file cleanly),
-// the partial file is left unreadable ("addr overflow" on series/t). Which of
-// the two happens depends on how far the run has got when the cap is set:
-// under heavy load the row passed, on an idle machine it fails every time.
-// docs/reliability.md lists it as open; run it by hand with
-// --gtest_also_run_disabled_tests.
-FAULTS_ROW(FaultsMidRun, DISABLED_OutOfMemoryMidRun) {
+// Memory runs out in the middle of a run that writes snapshots. The address
+// space is capped, on the running child, at what it uses now plus 1 MiB:
+// room for small allocations (the C++ run time, OpenMP), not for what the
+// writer requires before it calls HDF5 (4 MiB plus the chunks, output.hpp),
+// so the writer's check or IndentLab's own next allocation fails, whichever
+// comes first, never HDF5's. The cap is set at a point of the run read from
+// its progress line (not after a delay): every snapshot made by then must be
+// in the file, which must read back with complete = 0 and consistent rows.
+// Before the writer checked its memory, the same fault left the partial
+// file unreadable (an H5Fflush half done: "memory allocation failed for
+// pipeline"), aborted with a corrupted heap, or exited through libgomp's
+// own message, depending on the moment.
+FAULTS_ROW(FaultsMidRun, OutOfMemoryMidRun) {
   if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
   const fs::path dir = fresh_dir();
   const fs::path out = dir / "run.h5";
-  // 250,000 cells; one snapshot of all ten fields at 3/4 of the run (10 MB).
-  Child c(fig2(out, {"--set", "grid.dx=0.004", "--set", "time.t_end=4", "--set", "scheme.threads=1", "--set",
-                     "output.snapshot_interval=3", "--set",
-                     "output.fields=[\"u\",\"v\",\"displacement\",\"speed\",\"div\",\"curl\",\"sigma_xx\","
-                     "\"sigma_yy\",\"sigma_xy\",\"max_shear\"]"}),
+  // 250,000 cells, 4000 steps (several seconds on one thread; V lowered so
+  // that the contact stays inside the domain); a snapshot of
+  // ten fields (10 MB) every t = 1. Progress on stderr (no --quiet).
+  Child c({"--preset", "fig2", "--set", "grid.dx=0.004", "--set", "time.t_end=8", "--set", "motion.V=0.012",
+           "--set", "scheme.threads=1",
+           "--set", "output.snapshot_interval=1", "--set",
+           "output.fields=[\"u\",\"v\",\"displacement\",\"speed\",\"div\",\"curl\",\"sigma_xx\",\"sigma_yy\","
+           "\"sigma_xy\",\"max_shear\"]",
+           "--output", out.string()},
           dir);
-  // No progress line with --quiet: give it a second, then cap the address
-  // space at what it uses now; the snapshot needs new memory.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ASSERT_TRUE(c.running()) << "finished before the limit was set: " << c.err();
+  ASSERT_TRUE(wait_for_progress(c, 0.3)) << "no progress line at 30 %: " << c.err();
   long vm_kib = 0;
   {
     std::ifstream st("/proc/" + std::to_string(c.pid()) + "/status");
@@ -498,15 +503,43 @@ FAULTS_ROW(FaultsMidRun, DISABLED_OutOfMemoryMidRun) {
   }
   ASSERT_GT(vm_kib, 0);
   rlimit r{};
-  r.rlim_cur = r.rlim_max = static_cast<rlim_t>(vm_kib) * 1024;
+  r.rlim_cur = r.rlim_max = static_cast<rlim_t>(vm_kib + 1024) * 1024;
   ASSERT_EQ(::prlimit(c.pid(), RLIMIT_AS, &r, nullptr), 0);
+  // The time the run has reached: a progress line is printed after its step was recorded.
+  double t_capped = 0;
+  {
+    const std::string err = c.err();
+    const std::regex re(R"(t = ([0-9.]+))");
+    for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it)
+      t_capped = std::stod((*it)[1]);
+  }
+  ASSERT_GE(t_capped, 0.3 * 8 - 0.01);
   ASSERT_TRUE(c.wait(120));
-  EXPECT_NE(c.code(), -SIGSEGV);
-  EXPECT_NE(c.code(), -SIGABRT);
-  expect_one_line_failure(c, "", "memory");
+  const std::string err = c.err();
+  ASSERT_EQ(c.code(), 1) << "the run did not run out of memory (or crashed): " << err;
+  const std::string line = last_line(err);
+  EXPECT_EQ(line.rfind("indentlab-batch: ", 0), 0u) << err;
+  EXPECT_TRUE(contains(line, "out of memory")) << line;
+  EXPECT_FALSE(contains(err, "HDF5-DIAG")) << err;
+  EXPECT_FALSE(contains(err, "libgomp")) << err;
+  std::printf("  capped at %ld KiB + 1 MiB, t >= %.3f; user sees: %s\n", vm_kib, t_capped, line.c_str());
   // What was computed is kept: under the final name or as .partial, complete = 0.
   const fs::path kept = fs::exists(out) ? out : fs::path(out.string() + ".partial");
-  expect_readable_partial(kept);
+  EXPECT_TRUE(contains(line, kept.filename().string())) << "the message does not say where the run is: " << line;
+  const RunFile f = expect_readable_partial(kept);
+  ASSERT_FALSE(f.t.empty());
+  EXPECT_LT(f.t.back(), 8.0);
+  // Every snapshot made before the cap (t = 1, 2, ... <= t_capped) is in the file, and reads back finite.
+  const auto made = static_cast<std::size_t>(std::floor(t_capped + 1e-9));
+  EXPECT_GE(f.snapshot_t.size(), made) << "snapshots made before the fault were lost";
+  ASSERT_EQ(f.snapshot_fields.size(), 10u);
+  for (std::size_t k = 0; k < f.snapshot_t.size(); ++k) {
+    EXPECT_NEAR(f.snapshot_t[k], static_cast<double>(k + 1), 1e-9);
+    const std::vector<float> sxy = f.read_snapshot(kept.string(), "sigma_xy", static_cast<int>(k));
+    ASSERT_EQ(sxy.size(), f.x.size() * f.y.size());
+    for (float v : sxy)
+      ASSERT_TRUE(std::isfinite(v)) << "snapshot " << k;
+  }
 }
 
 // ---------------------------------------------------------------------------

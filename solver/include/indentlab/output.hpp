@@ -45,8 +45,8 @@ public:
   /// scene_json: the validated scene; flat_attributes: (key, number) pairs
   /// written as root attributes. x: nx node abscissae, y: ny depths.
   RunWriter(const std::string& path, const std::string& scene_json,
-            const std::vector<std::pair<std::string, double>>& flat_attributes,
-            const std::vector<double>& x, const std::vector<double>& y);
+            const std::vector<std::pair<std::string, double>>& flat_attributes, const std::vector<double>& x,
+            const std::vector<double>& y);
   ~RunWriter(); ///< if finish() was not called: flushes and closes, keeps ".partial"
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
@@ -59,7 +59,8 @@ public:
                    double t_P = std::numeric_limits<double>::quiet_NaN());
   /// Append one snapshot at time t: fields as (name, ny*nx values, x fastest).
   /// Every snapshot must carry the same field names.
-  void append_snapshot(double t, const std::vector<std::pair<std::string, const std::vector<float>*>>& fields);
+  void append_snapshot(double t,
+                       const std::vector<std::pair<std::string, const std::vector<float>*>>& fields);
   /// Create the /receivers group: positions (r pairs), predicted arrivals
   /// (r each) and the names of the sampled fields. Call once, before
   /// append_receivers().
@@ -69,7 +70,8 @@ public:
   /// Append one sample time: values[f] holds r values of field f (in the
   /// order given to add_receivers).
   void append_receivers(double t, const std::vector<std::vector<double>>& values);
-  /// Update steps_done and flush to disk (H5Fflush).
+  /// Update steps_done and flush to disk (H5Fflush). Between flushes the
+  /// file on disk stays as of the last one (metadata is written only here).
   void flush(long steps_done);
   /// Write summary attributes (name, number or string as JSON text), mark
   /// complete = 1 (or 0 with status when !complete), flush, close, rename
@@ -77,9 +79,17 @@ public:
   /// ("<path without .h5>.xdmf") when snapshots exist.
   void finish(const std::string& summary_json, bool complete, long steps_done);
 
-  /// Frees the 4 MiB the writer holds back from the start, so that after an
-  /// allocation failure elsewhere (std::bad_alloc) there is memory left to
-  /// write the summary and close the file.
+  /// Frees the address space the writer holds back from the start (4 MiB
+  /// plus two surface chunks), so that after an allocation failure
+  /// (std::bad_alloc) there is memory left to write the summary and close
+  /// the file.
+  ///
+  /// Memory: every method that calls HDF5 first checks that 4 MiB plus two
+  /// chunks (three snapshot chunks for append_snapshot) of address space
+  /// are free, and throws std::bad_alloc before touching the file when they
+  /// are not; HDF5 itself is never left to fail an allocation. After that
+  /// exception the file is intact: release the reserve and finish() (or
+  /// destroy the writer) to close it with complete = 0.
   void release_memory_reserve() noexcept;
 
   const std::string& final_path() const;
