@@ -18,3 +18,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
   indentlab_set_warnings(fuzz_scene)
 endif()
+
+# The dictionary keeps up with the schema (quick).
+indentlab_add_test(test_fuzz_dictionary quick test_dictionary.cpp)
+target_compile_definitions(test_fuzz_dictionary PRIVATE INDENTLAB_FUZZ_DICT="${CMAKE_CURRENT_SOURCE_DIR}/scene.dict")
