@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "axisym_impact_case.hpp"
+#include "indentlab/runner.hpp"
 
 using namespace indentlab;
 using namespace indentlab::testing;
@@ -80,4 +81,48 @@ TEST(AxisymImpactSlow, HertzQuasiStaticLimit) {
               "(fixed m, R) %.3f (Hunter 3/5)\n",
               ratio[0], ratio[1], C0, C, 0.6 * (1 + std::log(ratio[1] / ratio[0]) / std::log(0.5)));
   EXPECT_NEAR(C0 / C, 1.0, 0.02);
+}
+
+// The presets (resources/scenes): impact_sphere, a ball of the solid's density
+// (R = 1, m = 4 pi/3) at V0 = 0.01 c1, eps = a_max/(c1 t_c) = 0.0157 (7.99 cells
+// across Hertz's a_max): Hertz's figures with the radiation deficit of the
+// table in docs/axisymmetric.md; measured max approach -3.7 %, max force
+// -5.3 %, contact time +0.7 %, radiated 0.158 against Hunter's 0.176 (the
+// paraboloid at eps 0.02 gave 9.78 eps, here 10.0 eps). indent_cone: Sneddon's
+// a and F at p = 0.1 with the load +9.6 % above (edge speed 0.063 cR; the
+// docs' table, +7.6 % at 0.05 cR and +15.9 % at 0.1 cR).
+TEST(AxisymImpactSlow, PresetsAgainstHertzAndSneddon) {
+  {
+    const Scene s = scene_from_preset("impact_sphere");
+    EXPECT_TRUE(validate(s).empty());
+    RunOptions opt;
+    const RunSummary r = run_scene(s, opt);
+    const auto H = analytic::hertz_impact(s.material.kappa, s.punch.radius, s.motion.mass, s.motion.V0);
+    const double lambda_h = analytic::hertz_impact_radiated_fraction(s.material.kappa, s.punch.radius,
+                                                                     s.motion.mass, s.motion.V0);
+    ASSERT_TRUE(r.contact_time && r.restitution && r.energy_radiated_fraction && r.energy_balance_error);
+    std::printf(
+        "impact_sphere: delta %+.2f %%, F %+.2f %%, t_c %+.2f %%, e %.4f, radiated %.4f (Hunter %.4f)\n",
+        100 * (r.max_penetration / H.delta_max - 1), 100 * (r.max_load / H.F_max - 1),
+        100 * (*r.contact_time / H.t_c - 1), *r.restitution, *r.energy_radiated_fraction, lambda_h);
+    // Below Hertz by the radiation deficit (1 - lambda/2)^(2/5), (1 - lambda/2)^(3/5)
+    // (-3.6 %, -5.4 % with Hunter's lambda), to the grid's and the cap's share.
+    EXPECT_NEAR(r.max_penetration / H.delta_max, std::pow(1 - 0.5 * lambda_h, 0.4), 0.01);
+    EXPECT_NEAR(r.max_load / H.F_max, std::pow(1 - 0.5 * lambda_h, 0.6), 0.01);
+    EXPECT_NEAR(*r.contact_time / H.t_c, 1.0, 0.02);
+    EXPECT_NEAR(*r.energy_radiated_fraction / lambda_h, 1.0, 0.15);
+    EXPECT_LT(std::abs(*r.energy_balance_error), 1e-11);
+  }
+  {
+    const Scene s = scene_from_preset("indent_cone");
+    EXPECT_TRUE(validate(s).empty());
+    RunOptions opt;
+    const RunSummary r = run_scene(s, opt);
+    const auto ref = analytic::sneddon_cone(s.material.kappa, s.punch.tan_theta, s.motion.V * s.time.t_end);
+    std::printf("indent_cone: edge %+.2f %%, load %+.2f %% off Sneddon\n", 100 * (r.edge / ref.a - 1),
+                100 * (r.load / ref.F - 1));
+    EXPECT_NEAR(r.edge / ref.a, 1.0, 0.03);
+    EXPECT_GT(r.load / ref.F - 1, 0.076);
+    EXPECT_LT(r.load / ref.F - 1, 0.159);
+  }
 }
