@@ -1,6 +1,7 @@
 // The fuzzing dictionary (scene.dict) names every key of the scene schema:
 // each key as a JSON string ("\"kappa\""), each dotted --set key
-// ("material.kappa="), and every enum value the presets use ("\"impact\"").
+// ("material.kappa="), every enum value the presets use ("\"impact\"") and
+// every field name.
 // Keys and values come from the reader's own serialisation of the default
 // scene and of every preset, so a key added to the schema without a
 // dictionary entry fails here (the dictionary had fallen behind once:
@@ -14,7 +15,9 @@
 #include <set>
 #include <string>
 
+#include "indentlab/error.hpp"
 #include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
 
 namespace {
 
@@ -78,6 +81,25 @@ TEST(FuzzDictionary, NamesEveryKeyOfTheSchemaAndEveryEnumValueOfThePresets) {
   for (const std::string& name : indentlab::preset_names())
     collect(indentlab::scene_to_json(indentlab::scene_from_preset(name)), "", keys, values);
   EXPECT_GT(keys.size(), 80u);
+  // Every field name, from the allowed list the field parser gives.
+  try {
+    (void)indentlab::field_from_string("");
+    ADD_FAILURE() << "the empty field name was accepted";
+  } catch (const indentlab::InputError& e) {
+    std::string list = e.what();
+    list = list.substr(list.find("allowed: ") + 9);
+    std::size_t fields = 0;
+    for (std::size_t pos = 0; pos < list.size();) {
+      std::size_t end = list.find_first_of(", ", pos);
+      if (end == std::string::npos) end = list.size();
+      if (end > pos) {
+        values.insert(quoted(list.substr(pos, end - pos)));
+        ++fields;
+      }
+      pos = end + 1;
+    }
+    EXPECT_GE(fields, 10u) << e.what();
+  }
   for (const auto& k : keys)
     EXPECT_TRUE(dict.count(k)) << "scene.dict lacks " << k;
   for (const auto& v : values)
