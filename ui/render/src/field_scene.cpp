@@ -149,8 +149,11 @@ struct FieldScene::Impl {
     punch_data->SetStrips(punch_strip);
     punch_mapper->SetInputData(punch_data);
     punch_actor->SetMapper(punch_mapper);
-    punch_actor->GetProperty()->SetColor(0.46, 0.50, 0.58);
-    punch_actor->GetProperty()->SetOpacity(0.85);
+    // Opaque: the colour of (0.46, 0.50, 0.58) at opacity 0.85 over the
+    // background, blended in update(). A translucent prop makes VTK 9.1 run
+    // its order-independent translucency pass (extra full-viewport passes) on
+    // every render: under llvmpipe about half the cost of the whole view.
+    punch_actor->GetProperty()->SetOpacity(1.0);
     punch_actor->GetProperty()->SetLighting(false);
     renderer->AddActor(punch_actor);
     for (Lines* l : {&surface, &wave_p, &wave_s, &punch_face, &contact, &rayleigh}) renderer->AddActor(l->actor);
@@ -238,6 +241,12 @@ struct FieldScene::Impl {
 
 void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   renderer->SetBackground(o.background[0], o.background[1], o.background[2]);
+  {
+    constexpr double body[3] = {0.46, 0.50, 0.58}, alpha = 0.85;
+    punch_actor->GetProperty()->SetColor(alpha * body[0] + (1 - alpha) * o.background[0],
+                                         alpha * body[1] + (1 - alpha) * o.background[1],
+                                         alpha * body[2] + (1 - alpha) * o.background[2]);
+  }
   const int nx = std::max(f.nx, 1), ny = std::max(f.ny, 1);
   const double h = f.h > 0 ? f.h : 1.0;
   const bool have_values = f.values.size() == static_cast<size_t>(nx) * static_cast<size_t>(ny);
