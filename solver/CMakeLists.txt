@@ -35,8 +35,11 @@ target_link_libraries(indentlab_solver
 if(OpenMP_CXX_FOUND)
   target_link_libraries(indentlab_solver PUBLIC OpenMP::OpenMP_CXX)
 endif()
-# The interior kernel is vectorised for the build machine's baseline (x86-64-v2
-# keeps the binary portable); -O3 unrolls and vectorises the fused loops.
-target_compile_options(indentlab_solver PRIVATE $<$<CONFIG:Release>:-O3>)
+# The interior kernel is built for the portable baseline and, on x86-64 with
+# GCC, also for x86-64-v3 and x86-64-v4, picked at load time (simulation.cpp,
+# INDENTLAB_CLONES): packages stay portable and run at the CPU's vector width.
+# No FMA contraction, so every clone gives the same bits. -O3 unrolls and
+# vectorises the fused loops.
+target_compile_options(indentlab_solver PRIVATE $<$<CONFIG:Release>:-O3> -ffp-contract=off)
 set_target_properties(indentlab_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)
 indentlab_set_warnings(indentlab_solver)

@@ -85,6 +85,7 @@ nlohmann::json summary_to_json(const RunSummary& s) {
   j["dx"] = s.dx;
   j["dt"] = s.dt;
   j["wall_seconds"] = s.wall_seconds;
+  j["setup_seconds"] = s.setup_seconds;
   j["cell_updates_per_second"] = s.cell_updates_per_second;
   j["complete"] = s.complete;
   j["scheme"] = s.scheme;
@@ -281,11 +282,20 @@ void RunRecorder::release_memory_reserve() noexcept {
 }
 
 RunSummary run_scene(const Scene& scene, const RunOptions& options) {
-  const auto warnings = validate(scene);
   const auto start = Clock::now();
+  const auto warnings = validate(scene);
   Simulation sim(scene);
   RunRecorder recorder(sim, options.output);
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  // Validation, allocation and the file's creation are timed apart from the
+  // stepping: the stepping rate is that of the steps (with their recording).
+  const double setup = elapsed();
+  auto with_rate = [&](RunSummary r) {
+    r.setup_seconds = setup;
+    const double stepping = r.wall_seconds - setup;
+    r.cell_updates_per_second = stepping > 0 ? sim.cell_updates() / stepping : 0.0;
+    return r;
+  };
   try {
     while (!sim.finished()) {
       if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
@@ -294,7 +304,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       if (options.after_step) options.after_step(sim, recorder);
     }
   } catch (const RunError&) {
-    RunSummary partial = recorder.summary(sim, elapsed());
+    RunSummary partial = with_rate(recorder.summary(sim, elapsed()));
     partial.complete = false;
     // The step that diverged counts in sim.step_index() but was not recorded.
     partial.steps = static_cast<int>(recorder.t().size());
@@ -313,7 +323,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     }
     throw;
   }
-  RunSummary summary = recorder.summary(sim, elapsed());
+  RunSummary summary = with_rate(recorder.summary(sim, elapsed()));
   summary.warnings = warnings;
   recorder.finish(summary);
   return summary;

@@ -14,9 +14,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <new>
 #include <numbers>
 #include <sstream>
+#include <utility>
+
+#include <sys/mman.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -69,6 +76,115 @@ double fit_edge(double x1, double h, double g1, double g2, double g3) {
   return x1 - s1 * h / (s2 - s1);
 }
 
+
+// Row kernels (docs/method.md section 3.1), one function per row with
+// restrict pointers so that the compiler vectorises them fully. On x86-64
+// with GCC they are built for the baseline, x86-64-v3 (AVX2) and x86-64-v4
+// (AVX-512), and the loader picks the best one the CPU has (runtime dispatch:
+// a portable binary runs at the machine's vector width). The solver is
+// built without contraction to FMA (-ffp-contract=off), so the clones give
+// bit-identical results.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define INDENTLAB_CLONES __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
+#else
+#define INDENTLAB_CLONES
+#endif
+
+// Columns [i0, i1) of one interior row; pu, pv, qu, qv point at column 0 of
+// the row (index j*S + 1), S is the row stride. With keep == nullptr
+//   w_new = 2 w - w_old + dt^2 L w,
+// else (damping layer, keep and scale indexed by column)
+//   w_new = (2 w - keep w_old + dt^2 L w) * scale.
+// C2 = (dt/h)^2, cy = kappa C2, cxy = (1 - kappa) C2 / 4.
+template <typename Real>
+[[gnu::always_inline]] inline void row_body(const Real* __restrict pu, const Real* __restrict pv,
+                                            Real* __restrict qu, Real* __restrict qv,
+                                            const Real* __restrict keep, const Real* __restrict scale,
+                                            int i0, int i1, std::ptrdiff_t S, Real C2, Real cy, Real cxy) {
+  auto lu_at = [=](std::ptrdiff_t k) {
+    return C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) + cy * (pu[k + S] - 2 * pu[k] + pu[k - S]) +
+           cxy * (pv[k + 1 + S] - pv[k - 1 + S] - pv[k + 1 - S] + pv[k - 1 - S]);
+  };
+  auto lv_at = [=](std::ptrdiff_t k) {
+    return cy * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) + C2 * (pv[k + S] - 2 * pv[k] + pv[k - S]) +
+           cxy * (pu[k + 1 + S] - pu[k - 1 + S] - pu[k + 1 - S] + pu[k - 1 - S]);
+  };
+  if (keep == nullptr) {
+#pragma omp simd
+    for (int i = i0; i < i1; ++i) {
+      const Real lu = lu_at(i), lv = lv_at(i);
+      qu[i] = 2 * pu[i] - qu[i] + lu;
+      qv[i] = 2 * pv[i] - qv[i] + lv;
+    }
+  } else {
+#pragma omp simd
+    for (int i = i0; i < i1; ++i) {
+      const Real lu = lu_at(i), lv = lv_at(i);
+      qu[i] = (2 * pu[i] - keep[i] * qu[i] + lu) * scale[i];
+      qv[i] = (2 * pv[i] - keep[i] * qv[i] + lv) * scale[i];
+    }
+  }
+}
+
+INDENTLAB_CLONES void interior_row(const double* pu, const double* pv, double* qu, double* qv,
+                                   const double* keep, const double* scale, int i0, int i1,
+                                   std::ptrdiff_t S, double C2, double cy, double cxy) {
+  row_body<double>(pu, pv, qu, qv, keep, scale, i0, i1, S, C2, cy, cxy);
+}
+INDENTLAB_CLONES void interior_row(const float* pu, const float* pv, float* qu, float* qv,
+                                   const float* keep, const float* scale, int i0, int i1,
+                                   std::ptrdiff_t S, float C2, float cy, float cxy) {
+  row_body<float>(pu, pv, qu, qv, keep, scale, i0, i1, S, C2, cy, cxy);
+}
+
+// A field array of fixed size, zero at construction without touching its
+// memory: large arrays come straight from mmap (zero pages, faulted in when
+// first written, so rows and columns outside the active region cost neither
+// time nor memory) with transparent huge pages asked for (one fault per
+// 2 MiB instead of per 4 KiB); small ones from calloc. Copies are deep.
+template <typename Real> class ZeroArray {
+public:
+  ZeroArray() = default;
+  explicit ZeroArray(size_t n) : n_(n) {
+    if (n_ == 0) return;
+    const size_t bytes = n_ * sizeof(Real);
+    if (bytes >= kMapBytes) {
+      void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+      madvise(p, bytes, MADV_HUGEPAGE); // advice only: failure is harmless
+#endif
+      p_ = static_cast<Real*>(p);
+    } else {
+      p_ = static_cast<Real*>(std::calloc(n_, sizeof(Real)));
+      if (p_ == nullptr) throw std::bad_alloc();
+    }
+  }
+  ZeroArray(const ZeroArray& o) : ZeroArray(o.n_) {
+    if (n_ > 0) std::memcpy(p_, o.p_, n_ * sizeof(Real));
+  }
+  ZeroArray(ZeroArray&& o) noexcept : p_(std::exchange(o.p_, nullptr)), n_(std::exchange(o.n_, 0)) {}
+  ZeroArray& operator=(ZeroArray o) noexcept {
+    std::swap(p_, o.p_);
+    std::swap(n_, o.n_);
+    return *this;
+  }
+  ~ZeroArray() {
+    if (p_ == nullptr) return;
+    if (n_ * sizeof(Real) >= kMapBytes) munmap(p_, n_ * sizeof(Real));
+    else std::free(p_);
+  }
+  Real* data() { return p_; }
+  const Real* data() const { return p_; }
+  Real& operator[](size_t k) { return p_[k]; }
+  const Real& operator[](size_t k) const { return p_[k]; }
+  size_t size() const { return n_; }
+
+private:
+  static constexpr size_t kMapBytes = size_t(1) << 20;
+  Real* p_ = nullptr;
+  size_t n_ = 0;
+};
 } // namespace
 
 /// Precision-independent part of the state, shared by both engines.
@@ -208,10 +324,10 @@ public:
     lambda = 1.0 - 2.0 * kappa;
     S = nx + 2;
     const size_t n = static_cast<size_t>(S) * static_cast<size_t>(ny + 1);
-    u.assign(n, Real(0));
-    v.assign(n, Real(0));
-    uo.assign(n, Real(0));
-    vo.assign(n, Real(0));
+    u = ZeroArray<Real>(n);
+    v = ZeroArray<Real>(n);
+    uo = ZeroArray<Real>(n);
+    vo = ZeroArray<Real>(n);
     surface.sigma_yy.assign(nx, 0.0);
     surface.v.assign(nx, 0.0);
     surface.u.assign(nx, 0.0);
@@ -416,7 +532,7 @@ public:
 
 private:
   int S = 0;
-  std::vector<Real> u, v, uo, vo;
+  ZeroArray<Real> u, v, uo, vo;
   std::vector<double> u_frozen;
   // Impact and energy budget: candidate contact nodes, half-domain nodal
   // reactions of this step, and the levels n-1 the sweep overwrites.
@@ -491,11 +607,10 @@ private:
     const int i_end = ia;
     const int i_undamped = damping_on ? std::min(i_end, nx - layer) : i_end;
     const int bottom = damping_on ? first_bottom_row : ny;
-    const int stride = S;
-    const Real* __restrict pu = u.data();
-    const Real* __restrict pv = v.data();
-    Real* __restrict qu = uo.data();
-    Real* __restrict qv = vo.data();
+    const Real* pu = u.data();
+    const Real* pv = v.data();
+    Real* qu = uo.data();
+    Real* qv = vo.data();
     // Threads only pay off above a few hundred microseconds of work a step;
     // below, the fork/join (and spinning workers on a busy machine) cost more.
     const bool parallel = threads > 1 && static_cast<double>(i_end) * (j1 - j0) >= kParallelCells;
@@ -505,46 +620,26 @@ private:
         advance_surface_sbp();
         continue;
       }
-      const size_t row = static_cast<size_t>(j) * stride + 1;
+      const size_t row = at(0, j);
       if constexpr (Geometry::axisymmetric) {
         const int split = j >= bottom ? 0 : i_undamped;
         axisym::interior_row<Real>(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, col_e.data(), 0, split,
-                             stride, C2, cu_y, cxy);
+                             S, C2, cu_y, cxy);
         if (split < i_end) {
           const Real* keep = j >= bottom ? &keep_bottom[static_cast<size_t>(j - bottom) * nx] : keep_x.data();
           const Real* scale = j >= bottom ? &scale_bottom[static_cast<size_t>(j - bottom) * nx] : scale_x.data();
           axisym::interior_row<Real>(pu + row, pv + row, qu + row, qv + row, keep, scale, col_e.data(), split, i_end,
-                               stride, C2, cu_y, cxy);
+                               S, C2, cu_y, cxy);
         }
         continue;
       }
-      // dt^2 L w at k: the interior operator, both components (fused).
-      auto accel = [=](size_t k, Real& lu, Real& lv) {
-        lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) + cu_y * (pu[k + stride] - 2 * pu[k] + pu[k - stride]) +
-             cxy * (pv[k + 1 + stride] - pv[k - 1 + stride] - pv[k + 1 - stride] + pv[k - 1 - stride]);
-        lv = cu_y * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) + C2 * (pv[k + stride] - 2 * pv[k] + pv[k - stride]) +
-             cxy * (pu[k + 1 + stride] - pu[k - 1 + stride] - pu[k + 1 - stride] + pu[k - 1 - stride]);
-      };
-      // Undamped part: no branches, contiguous, vectorised.
+      // Undamped part (no branches, contiguous), then the damping layer.
       const int split = j >= bottom ? 0 : i_undamped;
-#pragma omp simd
-      for (int i = 0; i < split; ++i) {
-        const size_t k = row + i;
-        Real lu, lv;
-        accel(k, lu, lv);
-        qu[k] = 2 * pu[k] - qu[k] + lu;
-        qv[k] = 2 * pv[k] - qv[k] + lv;
-      }
-      // Damping layer: w_new = (2 w - keep w_old + dt^2 L w) * scale.
-      const Real* keep = j >= bottom ? &keep_bottom[static_cast<size_t>(j - bottom) * nx] : keep_x.data();
-      const Real* scale = j >= bottom ? &scale_bottom[static_cast<size_t>(j - bottom) * nx] : scale_x.data();
-#pragma omp simd
-      for (int i = split; i < i_end; ++i) {
-        const size_t k = row + i;
-        Real lu, lv;
-        accel(k, lu, lv);
-        qu[k] = (2 * pu[k] - keep[i] * qu[k] + lu) * scale[i];
-        qv[k] = (2 * pv[k] - keep[i] * qv[k] + lv) * scale[i];
+      interior_row(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, 0, split, S, C2, cu_y, cxy);
+      if (split < i_end) {
+        const Real* keep = j >= bottom ? &keep_bottom[static_cast<size_t>(j - bottom) * nx] : keep_x.data();
+        const Real* scale = j >= bottom ? &scale_bottom[static_cast<size_t>(j - bottom) * nx] : scale_x.data();
+        interior_row(pu + row, pv + row, qu + row, qv + row, keep, scale, split, i_end, S, C2, cu_y, cxy);
       }
     }
   }

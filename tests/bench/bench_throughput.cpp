@@ -1,67 +1,40 @@
-// Throughput benchmark (issue 5, item 6): cell updates per second of the
-// whole solver on a 1000 x 500 grid with 1 and 2 threads, beside a bare
-// interior-stencil loop on the same grid in the same run (the practical
-// limit), printed as a ratio. Not a test: it prints figures.
+// Throughput benchmark (issues 5 and 14): cell updates per second, on one
+// grid, of
+//   plain   the plain C loop of the interior stencil (plain_stencil.c, gcc -O3
+//           -march=native -fopenmp, a function per row with restrict): the
+//           practical limit of an unblocked sweep;
+//   kernel  the solver stepped in this process (Simulation::step, whole grid:
+//           surface row, contact, damping layer, diagnostics);
+//   runner  run_scene, what indentlab-batch runs (construction, recording and
+//           summary included), without and with an HDF5 file;
+// interleaved (plain, kernel, runner, ... repeated, best of --reps) so that
+// all see the same machine state, with the ratios kernel/plain and
+// runner/kernel, and a STREAM-like triad for the memory bandwidth. Not a
+// test: it prints figures (docs/performance.md).
 //
-//   bench_throughput [--nx 1000] [--ny 500] [--steps 400] [--precision double|float]
+//   bench_throughput [--nx 1000] [--ny 500] [--steps 1000] [--precision double|float]
+//                    [--reps 3] [--threads N]   (N: only that thread count; default 1 and 2)
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
+#include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
+#include "plain_stencil.h"
 
 using namespace indentlab;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// The interior scheme of docs/method.md section 3.1, fused u/v update, nothing else.
-template <typename Real>
-double bare_stencil(int nx, int ny, int steps, int threads, double kappa, double courant) {
-  const int S = nx + 2;
-  const size_t n = static_cast<size_t>(S) * static_cast<size_t>(ny + 1);
-  std::vector<Real> u(n, Real(0)), v(n, Real(0)), uo(n, Real(0)), vo(n, Real(0));
-  for (size_t k = 0; k < n; ++k) u[k] = v[k] = static_cast<Real>(1e-3 * static_cast<double>(k % 17));
-  const Real C2 = static_cast<Real>(courant * courant), cy = static_cast<Real>(kappa) * C2;
-  const Real cxy = static_cast<Real>(0.25 * (1 - kappa)) * C2;
-  const auto start = Clock::now();
-  for (int step = 0; step < steps; ++step) {
-    const Real* __restrict pu = u.data();
-    const Real* __restrict pv = v.data();
-    Real* __restrict qu = uo.data();
-    Real* __restrict qv = vo.data();
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (int j = 1; j < ny; ++j) {
-      const size_t row = static_cast<size_t>(j) * S + 1;
-#pragma omp simd
-      for (int i = 0; i < nx; ++i) {
-        const size_t k = row + i;
-        const Real lu = C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) + cy * (pu[k + S] - 2 * pu[k] + pu[k - S]) +
-                        cxy * (pv[k + 1 + S] - pv[k - 1 + S] - pv[k + 1 - S] + pv[k - 1 - S]);
-        const Real lv = cy * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) + C2 * (pv[k + S] - 2 * pv[k] + pv[k - S]) +
-                        cxy * (pu[k + 1 + S] - pu[k - 1 + S] - pu[k + 1 - S] + pu[k - 1 - S]);
-        qu[k] = 2 * pu[k] - qu[k] + lu;
-        qv[k] = 2 * pv[k] - qv[k] + lv;
-      }
-    }
-    std::swap(u, uo);
-    std::swap(v, vo);
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  volatile Real sink = u[n / 2];
-  (void)sink;
-  return static_cast<double>(nx) * (ny - 1) * steps / wall;
-}
-
-double whole_solver(int nx, int ny, int steps, int threads, Precision precision, FarBoundary far) {
+Scene bench_scene(int nx, int ny, int steps, int threads, Precision precision, FarBoundary far) {
   Scene s;
   s.grid.dx = 0.002;
   s.grid.width = (nx - 1) * s.grid.dx;
@@ -70,46 +43,101 @@ double whole_solver(int nx, int ny, int steps, int threads, Precision precision,
   s.time.t_end = steps * s.grid.courant * s.grid.dx;
   s.scheme.threads = threads;
   s.scheme.precision = precision;
-  s.scheme.active_region = false; // the whole grid, as the bare loop
+  s.scheme.active_region = false; // the whole grid, as the plain loop
   s.boundary.far = far;
   s.output.snapshot_interval = 0;
+  return s;
+}
+
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Wall-clock rate; *cpu_rate the same per second of process CPU time.
+double kernel_rate(const Scene& s, double* cpu_rate) {
   Simulation sim(s);
   sim.step(); // first touch
   const double before = sim.cell_updates();
+  const double cpu0 = cpu_now();
   const auto start = Clock::now();
-  while (!sim.finished()) sim.step();
+  while (!sim.finished())
+    sim.step();
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  *cpu_rate = (sim.cell_updates() - before) / (cpu_now() - cpu0);
   return (sim.cell_updates() - before) / wall;
+}
+
+// The runner's own figure (stepping rate, setup excluded); the CPU-time rate
+// is over the whole call, setup included.
+double runner_rate(const Scene& s, const std::string& output, double* cpu_rate) {
+  RunOptions o;
+  o.output = output;
+  const double cpu0 = cpu_now();
+  const RunSummary r = run_scene(s, o);
+  *cpu_rate = r.cell_updates_per_second * (r.wall_seconds - r.setup_seconds) / (cpu_now() - cpu0);
+  if (!output.empty()) std::filesystem::remove(output);
+  return r.cell_updates_per_second;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  int nx = 1000, ny = 500, steps = 400;
+  int nx = 1000, ny = 500, steps = 1000, reps = 3, only_threads = 0;
   Precision precision = Precision::Double;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string a = argv[k];
-    if (a == "--nx") nx = std::atoi(argv[k + 1]);
-    else if (a == "--ny") ny = std::atoi(argv[k + 1]);
-    else if (a == "--steps") steps = std::atoi(argv[k + 1]);
-    else if (a == "--precision") precision = std::strcmp(argv[k + 1], "float") == 0 ? Precision::Float : Precision::Double;
+    if (a == "--nx")
+      nx = std::atoi(argv[k + 1]);
+    else if (a == "--ny")
+      ny = std::atoi(argv[k + 1]);
+    else if (a == "--steps")
+      steps = std::atoi(argv[k + 1]);
+    else if (a == "--reps")
+      reps = std::max(1, std::atoi(argv[k + 1]));
+    else if (a == "--threads")
+      only_threads = std::atoi(argv[k + 1]);
+    else if (a == "--precision")
+      precision = std::strcmp(argv[k + 1], "float") == 0 ? Precision::Float : Precision::Double;
   }
-  std::printf("grid %d x %d, %d steps, %s\n", nx, ny, steps, precision == Precision::Float ? "float" : "double");
-  std::printf("%-8s %-10s %16s %16s %16s %8s %8s\n", "threads", "boundary", "solver [c/s]", "bare [c/s]",
-              "", "ratio", "");
-  for (int threads : {1, 2}) {
+  const bool is_float = precision == Precision::Float;
+  const std::string h5 = (std::filesystem::temp_directory_path() / "bench_throughput_run.h5").string();
+  std::printf("grid %d x %d, %d steps, %s, best of %d interleaved; cell updates per second\n", nx, ny, steps,
+              is_float ? "float" : "double", reps);
+  std::vector<int> thread_counts = {1, 2};
+  if (only_threads > 0) thread_counts = {only_threads};
+  for (int threads : thread_counts) {
+    const double bw = stream_triad(static_cast<size_t>(1) << 25, 5, threads);
+    std::printf("threads %d: triad bandwidth %.3g GB/s (3 x 256 MiB arrays)\n", threads, bw * 1e-9);
+    std::printf("  %-10s %-5s %11s %11s %11s %11s %10s %9s %9s\n", "boundary", "clock", "plain C", "kernel",
+                "runner", "runner+h5", "kern/plain", "run/kern", "h5/kern");
     for (FarBoundary far : {FarBoundary::Fixed, FarBoundary::Absorbing}) {
-      // Interleave bare and solver runs, best of three each, so both see the same machine state.
-      double best_bare = 0, best_solver = 0;
-      for (int rep = 0; rep < 3; ++rep) {
-        const double b = precision == Precision::Float ? bare_stencil<float>(nx, ny, steps, threads, 0.3, 0.5)
-                                                       : bare_stencil<double>(nx, ny, steps, threads, 0.3, 0.5);
-        const double s = whole_solver(nx, ny, steps, threads, precision, far);
-        best_bare = std::max(best_bare, b);
-        best_solver = std::max(best_solver, s);
+      const Scene s = bench_scene(nx, ny, steps, threads, precision, far);
+      // [0]: wall clock, [1]: process CPU time; best of the repetitions.
+      double plain[2] = {}, kernel[2] = {}, runner[2] = {}, runner_h5[2] = {};
+      auto best = [](double* b, double wall, double cpu) {
+        b[0] = std::max(b[0], wall);
+        b[1] = std::max(b[1], cpu);
+      };
+      for (int rep = 0; rep < reps; ++rep) {
+        double cpu = 0;
+        const double p = is_float ? plain_stencil_float(nx, ny, steps, threads, 0.3, 0.5, &cpu)
+                                  : plain_stencil_double(nx, ny, steps, threads, 0.3, 0.5, &cpu);
+        best(plain, p, cpu);
+        const double k = kernel_rate(s, &cpu);
+        best(kernel, k, cpu);
+        const double r = runner_rate(s, "", &cpu);
+        best(runner, r, cpu);
+        const double r5 = runner_rate(s, h5, &cpu);
+        best(runner_h5, r5, cpu);
       }
-      std::printf("%-8d %-10s %16.4g %16.4g %16s %8.3f\n", threads, far == FarBoundary::Fixed ? "fixed" : "absorbing",
-                  best_solver, best_bare, "", best_solver / best_bare);
+      for (int c = 0; c < 2; ++c)
+        std::printf("  %-10s %-5s %11.4g %11.4g %11.4g %11.4g %10.3f %9.3f %9.3f\n",
+                    far == FarBoundary::Fixed ? "fixed" : "absorbing", c == 0 ? "wall" : "cpu", plain[c],
+                    kernel[c], runner[c], runner_h5[c], kernel[c] / plain[c], runner[c] / kernel[c],
+                    runner_h5[c] / kernel[c]);
+      std::fflush(stdout);
     }
   }
   return 0;

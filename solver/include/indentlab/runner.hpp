@@ -33,7 +33,9 @@ struct RunSummary {
   double edge = 0, edge_subgrid = 0, load = 0, t_end = 0;
   int steps = 0, nx = 0, ny = 0;
   double dx = 0, dt = 0;
-  double wall_seconds = 0, cell_updates_per_second = 0;
+  double wall_seconds = 0;            ///< the whole run: setup and steps (s)
+  double setup_seconds = 0;           ///< validation, allocation, file creation (s)
+  double cell_updates_per_second = 0; ///< over the steps: cell updates / (wall - setup)
   bool complete = false;
   std::string scheme, precision;
   std::vector<std::string> warnings;
