@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <new>
 #include <numbers>
@@ -24,6 +25,7 @@
 #include <utility>
 
 #include <sys/mman.h>
+#include <unistd.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -101,29 +103,31 @@ template <typename Real>
                                             Real* __restrict qu, Real* __restrict qv,
                                             const Real* __restrict keep, const Real* __restrict scale,
                                             int i0, int i1, std::ptrdiff_t S, Real C2, Real cy, Real cxy) {
-  auto lu_at = [=](std::ptrdiff_t k) {
-    return C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1]) + cy * (pu[k + S] - 2 * pu[k] + pu[k - S]) +
-           cxy * (pv[k + 1 + S] - pv[k - 1 + S] - pv[k + 1 - S] + pv[k - 1 - S]);
-  };
-  auto lv_at = [=](std::ptrdiff_t k) {
-    return cy * (pv[k + 1] - 2 * pv[k] + pv[k - 1]) + C2 * (pv[k + S] - 2 * pv[k] + pv[k - S]) +
-           cxy * (pu[k + 1 + S] - pu[k - 1 + S] - pu[k + 1 - S] + pu[k - 1 - S]);
-  };
+  // dt^2 L w at i (both components, fused), written out in both loops so
+  // that nothing is left to the inliner's judgement.
+#define INDENTLAB_LU(i)                                                                                  \
+  (C2 * (pu[i + 1] - 2 * pu[i] + pu[i - 1]) + cy * (pu[i + S] - 2 * pu[i] + pu[i - S]) +                  \
+   cxy * (pv[i + 1 + S] - pv[i - 1 + S] - pv[i + 1 - S] + pv[i - 1 - S]))
+#define INDENTLAB_LV(i)                                                                                  \
+  (cy * (pv[i + 1] - 2 * pv[i] + pv[i - 1]) + C2 * (pv[i + S] - 2 * pv[i] + pv[i - S]) +                  \
+   cxy * (pu[i + 1 + S] - pu[i - 1 + S] - pu[i + 1 - S] + pu[i - 1 - S]))
   if (keep == nullptr) {
 #pragma omp simd
     for (int i = i0; i < i1; ++i) {
-      const Real lu = lu_at(i), lv = lv_at(i);
+      const Real lu = INDENTLAB_LU(i), lv = INDENTLAB_LV(i);
       qu[i] = 2 * pu[i] - qu[i] + lu;
       qv[i] = 2 * pv[i] - qv[i] + lv;
     }
   } else {
 #pragma omp simd
     for (int i = i0; i < i1; ++i) {
-      const Real lu = lu_at(i), lv = lv_at(i);
+      const Real lu = INDENTLAB_LU(i), lv = INDENTLAB_LV(i);
       qu[i] = (2 * pu[i] - keep[i] * qu[i] + lu) * scale[i];
       qv[i] = (2 * pv[i] - keep[i] * qv[i] + lv) * scale[i];
     }
   }
+#undef INDENTLAB_LU
+#undef INDENTLAB_LV
 }
 
 INDENTLAB_CLONES void interior_row(const double* pu, const double* pv, double* qu, double* qv,
@@ -216,6 +220,7 @@ struct Simulation::Impl {
   double updates = 0;
   int threads = 1;
   bool contact_enabled = true;
+  int time_block = 0; // steps per pass of temporal blocking: 0 automatic, 1 off
   // Penetration at the current level, p^n (prescribed: p(t_n); impact: the
   // punch's state), and at the level before.
   double p_now = 0, p_before = 0;
@@ -238,6 +243,14 @@ struct Simulation::Impl {
   }
   virtual ~Impl() = default;
   virtual void advance() = 0;
+  // n steps, on_step() after each (fields valid after the last only).
+  virtual void advance_many(int n, const std::function<void()>& on_step) {
+    for (int k = 0; k < n && step < steps; ++k) {
+      advance();
+      if (on_step) on_step();
+    }
+  }
+  virtual int block_length() const { return 1; }
   virtual void field(FieldKind kind, std::vector<float>& out) const = 0;
   virtual double node_value(FieldKind kind, int i, int j) const = 0;
   virtual double energy() const = 0;
@@ -403,6 +416,183 @@ public:
     updates += static_cast<double>(ia) * static_cast<double>(ja);
   }
 
+  // Temporal blocking (issue 14, item 2; SBP closure): T steps in one pass
+  // over the rows. Level k = 1..T (step0 + k) is computed at row r in wave
+  // w = r + 2 (k - 1), so that a wave touches 2T - 1 consecutive rows, which
+  // stay in cache. Level k reads rows r-1..r+1 of level k-1, finished at
+  // least one wave earlier, and overwrites level k-2 (same array), whose last
+  // reader ran one wave earlier too: the threads, each on its own columns,
+  // need one barrier per wave. The surface row is one more row of the
+  // sweep; its contact (local per node) and the ghost of row 0 follow one
+  // wave later, on one thread, while the others go on with rows >= 1 of
+  // other levels, which do not touch row 0 of that level. The surface state
+  // of every level is kept and handed to on_step() after the pass. Same
+  // operations on the same values as advance(): identical results.
+  void advance_many(int n, const std::function<void()>& on_step) override {
+    n = std::min(n, steps - step);
+    while (n > 0) {
+      const int T = std::min(n, block_length());
+      if (T <= 1) {
+        advance();
+        if (on_step) on_step();
+        --n;
+        continue;
+      }
+      advance_block(T, on_step);
+      n -= T;
+    }
+  }
+
+  // Steps per pass: the rows a wave touches, 2T + 1 of the four arrays over
+  // a thread's columns, should fit in half of the L2 cache.
+  int block_length() const override {
+    // Not blocked: the paper's closure (its surface solve and edge iteration
+    // are global along the surface within a step) and impact (the punch's
+    // motion depends on the load of every step; the energy budget reads the
+    // levels the sweep overwrites), and the axisymmetric geometry (the
+    // wavefront pass is written for the plane: its row kernel and the mirror
+    // ghost column; r-z has its own kernel and no ghost, not blocked yet).
+    if (Geometry::axisymmetric || scene.scheme.surface != SurfaceScheme::Sbp || impact || track_energy ||
+        time_block == 1)
+      return 1;
+    if (time_block > 1) return time_block;
+    long l2 = 0;
+#ifdef _SC_LEVEL2_CACHE_SIZE
+    l2 = sysconf(_SC_LEVEL2_CACHE_SIZE);
+#endif
+    if (l2 <= 0) l2 = 256 * 1024;
+    const double cols = std::max(1.0, static_cast<double>(nx) / std::max(1, threads));
+    const double row_bytes = 4.0 * sizeof(Real) * cols;
+    const int T = static_cast<int>((0.5 * static_cast<double>(l2) / row_bytes - 1.0) / 2.0);
+    return std::clamp(T, 1, 16);
+  }
+
+  void advance_block(int T, const std::function<void()>& on_step) {
+    const int step0 = step;
+    std::vector<int> ia_k(T + 1), ja_k(T + 1);
+    for (int k = 1; k <= T; ++k) {
+      grow_active_region((step0 + k - 1) * dt, punch.penetration((step0 + k) * dt));
+      ia_k[k] = ia;
+      ja_k[k] = ja;
+    }
+    ja = ja_k[1];
+    fill_symmetry_ghosts();
+    const size_t per = static_cast<size_t>(nx);
+    level_u.resize(per * T);
+    level_v.resize(per * T);
+    level_s.resize(per * T);
+    level_c.resize(per * T);
+    // Level k reads the arrays of level k-1 and writes over those of k-2:
+    // odd levels read (u, v) and write (uo, vo), even levels the reverse.
+    Real* const A[2] = {u.data(), v.data()};
+    Real* const B[2] = {uo.data(), vo.data()};
+    const Real C2 = static_cast<Real>((dt / h) * (dt / h));
+    const Real cu_y = static_cast<Real>(kappa) * C2;
+    const Real cxy = static_cast<Real>(0.25 * (1.0 - kappa)) * C2;
+    const int bottom = damping_on ? first_bottom_row : ny;
+    const int ia_max = ia_k[T], ja_max = ja_k[T];
+    const int waves = ja_max + 2 * (T - 1) + 2; // + 2: the contact of the last level
+    const bool parallel = threads > 1 && static_cast<double>(ia_max) * ja_max >= kParallelCells &&
+                          ia_max >= 32 * threads;
+
+    // Contact and surface state of level k (its row 0 done), on one thread.
+    auto finish_surface = [&](int k) {
+      const bool even = k % 2 == 0;
+      if (even) {
+        std::swap(u, uo);
+        std::swap(v, vo);
+      }
+      ia = ia_k[k];
+      if (contact_enabled) contact_nodal(punch.penetration((step0 + k) * dt));
+      const size_t off = per * static_cast<size_t>(k - 1);
+      for (int i = 0; i < nx; ++i) {
+        level_u[off + i] = static_cast<double>(uo[at(i, 0)]);
+        level_v[off + i] = static_cast<double>(vo[at(i, 0)]);
+      }
+      std::copy(surface.sigma_yy.begin(), surface.sigma_yy.end(), level_s.begin() + static_cast<long>(off));
+      std::copy(in_contact.begin(), in_contact.end(), level_c.begin() + static_cast<long>(off));
+      uo[at(-1, 0)] = -uo[at(1, 0)];
+      vo[at(-1, 0)] = vo[at(1, 0)];
+      if (even) {
+        std::swap(u, uo);
+        std::swap(v, vo);
+      }
+    };
+
+#pragma omp parallel num_threads(threads) if (parallel)
+    {
+#ifdef _OPENMP
+      const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+      const int tid = 0, nt = 1;
+#endif
+      const int c0 = static_cast<int>(static_cast<long>(ia_max) * tid / nt);
+      const int c1 = static_cast<int>(static_cast<long>(ia_max) * (tid + 1) / nt);
+      for (int w = 0; w < waves; ++w) {
+        if (tid == 0 && w >= 1 && (w - 1) % 2 == 0 && (w - 1) / 2 + 1 <= T) finish_surface((w - 1) / 2 + 1);
+        for (int k = 1; k <= T; ++k) {
+          const int r = w - 2 * (k - 1);
+          if (r < 0 || r >= ja_k[k]) continue;
+          const int i1 = std::min(c1, ia_k[k]);
+          Real* const* src = k % 2 == 1 ? A : B;
+          Real* const* dst = k % 2 == 1 ? B : A;
+          if (r == 0) {
+            if (c0 < i1) surface_row_sbp(src[0], src[1], dst[0], dst[1], c0, i1);
+            continue;
+          }
+          const size_t row = at(0, r);
+          const Real *pu = src[0] + row, *pv = src[1] + row;
+          Real *qu = dst[0] + row, *qv = dst[1] + row;
+          const int i_undamped = damping_on ? std::min(ia_k[k], nx - layer) : ia_k[k];
+          const int split = std::clamp(r >= bottom ? 0 : i_undamped, c0, std::max(c0, i1));
+          if (c0 < split) interior_row(pu, pv, qu, qv, nullptr, nullptr, c0, split, S, C2, cu_y, cxy);
+          if (split < i1) {
+            const Real* keep =
+                r >= bottom ? &keep_bottom[static_cast<size_t>(r - bottom) * nx] : keep_x.data();
+            const Real* scale =
+                r >= bottom ? &scale_bottom[static_cast<size_t>(r - bottom) * nx] : scale_x.data();
+            interior_row(pu, pv, qu, qv, keep, scale, split, i1, S, C2, cu_y, cxy);
+          }
+          if (tid == 0) {
+            qu[-1] = -qu[1];
+            qv[-1] = qv[1];
+          }
+        }
+#pragma omp barrier
+      }
+    }
+    if (T % 2 == 1) {
+      std::swap(u, uo);
+      std::swap(v, vo);
+    }
+    // Hand the levels over, as advance() would have after each step.
+    bool field_check = false;
+    for (int k = 1; k <= T; ++k) field_check = field_check || (step0 + k) % 100 == 0 || step0 + k == steps;
+    for (int k = 1; k <= T; ++k) {
+      step = step0 + k;
+      ia = ia_k[k];
+      ja = ja_k[k];
+      const size_t off = per * static_cast<size_t>(k - 1);
+      std::copy(level_u.begin() + static_cast<long>(off), level_u.begin() + static_cast<long>(off + per),
+                surface.u.begin());
+      std::copy(level_v.begin() + static_cast<long>(off), level_v.begin() + static_cast<long>(off + per),
+                surface.v.begin());
+      std::copy(level_s.begin() + static_cast<long>(off), level_s.begin() + static_cast<long>(off + per),
+                surface.sigma_yy.begin());
+      std::copy(level_c.begin() + static_cast<long>(off), level_c.begin() + static_cast<long>(off + per),
+                in_contact.begin());
+      // The field is that of the last level: checked after it.
+      check_finite(k == T && field_check);
+      p_before = p_now;
+      p_now = punch.penetration(step * dt);
+      update_edge();
+      update_load();
+      updates += static_cast<double>(ia) * static_cast<double>(ja);
+      solves = 1;
+      if (on_step) on_step();
+    }
+  }
+
   void set_state(const std::vector<double>& un, const std::vector<double>& vn,
                  const std::vector<double>& up, const std::vector<double>& vp) override {
     for (int j = 0; j < ny; ++j)
@@ -533,6 +723,8 @@ public:
 private:
   int S = 0;
   ZeroArray<Real> u, v, uo, vo;
+  std::vector<double> level_u, level_v, level_s; // surface u, v, sigma_yy of each level of a block
+  std::vector<char> level_c;                     // in_contact of each level of a block
   std::vector<double> u_frozen;
   // Impact and energy budget: candidate contact nodes, half-domain nodal
   // reactions of this step, and the levels n-1 the sweep overwrites.
@@ -648,38 +840,42 @@ private:
   // traction-free natural conditions; Dx centred, Dxx 3-point:
   //  u0_tt = Dxx u0 + (2/h)[k (u1-u0)/h + k (Dx v0 + Dx v1)/2] + lam Dx(v1-v0)/h
   //  v0_tt = k Dxx v0 + (2/h)[(v1-v0)/h + lam (Dx u0 + Dx u1)/2] + k Dx(u1-u0)/h
-  void advance_surface_sbp() {
+  void advance_surface_sbp() { surface_row_sbp(u.data(), v.data(), uo.data(), vo.data(), 0, ia); }
+
+  // Columns [i0, i1) of the surface row, from the level in pu, pv (rows 0
+  // and 1) over the older level in qu, qv (row 0), as advance_surface_sbp.
+  void surface_row_sbp(const Real* pu, const Real* pv, Real* qu, Real* qv, int i0, int i1) const {
     const double C2 = (dt / h) * (dt / h);
     const double k = kappa, lam = lambda;
     if constexpr (Geometry::axisymmetric) {
       // The same half-cell row in r-z (geometry_axisym.hpp), u = 0 on the axis.
-      for (int i = 0; i < ia; ++i) {
+      for (int i = i0; i < i1; ++i) {
         const double keep = damping_on ? static_cast<double>(keep_x[i]) : 1.0;
         const double scale = damping_on ? static_cast<double>(scale_x[i]) : 1.0;
         const size_t k0 = at(i, 0);
         double lu = 0, lv = 0;
-        axisym::surface_accel<Real, double>(u.data(), v.data(), k0, S, col_cp[i], col_cm[i], col_ch[i], col_q[i], C2,
+        axisym::surface_accel<Real, double>(pu, pv, k0, S, col_cp[i], col_cm[i], col_ch[i], col_q[i], C2,
                                             k, lam, lu, lv);
-        uo[k0] = i == 0 ? Real(0) : static_cast<Real>((2 * u[k0] - keep * uo[k0] + lu) * scale);
-        vo[k0] = static_cast<Real>((2 * v[k0] - keep * vo[k0] + lv) * scale);
+        qu[k0] = i == 0 ? Real(0) : static_cast<Real>((2 * pu[k0] - keep * qu[k0] + lu) * scale);
+        qv[k0] = static_cast<Real>((2 * pv[k0] - keep * qv[k0] + lv) * scale);
       }
       return;
     }
-    for (int i = 0; i < ia; ++i) {
+    for (int i = i0; i < i1; ++i) {
       const size_t k0 = at(i, 0), k1 = at(i, 1);
-      const double u0 = u[k0], u1 = u[k1], v0 = v[k0], v1 = v[k1];
-      const double du0 = static_cast<double>(u[k0 + 1]) - u[k0 - 1];
-      const double du1 = static_cast<double>(u[k1 + 1]) - u[k1 - 1];
-      const double dv0 = static_cast<double>(v[k0 + 1]) - v[k0 - 1];
-      const double dv1 = static_cast<double>(v[k1 + 1]) - v[k1 - 1];
-      const double lu = C2 * ((static_cast<double>(u[k0 + 1]) - 2 * u0 + u[k0 - 1]) + 2 * k * (u1 - u0) +
+      const double u0 = pu[k0], u1 = pu[k1], v0 = pv[k0], v1 = pv[k1];
+      const double du0 = static_cast<double>(pu[k0 + 1]) - pu[k0 - 1];
+      const double du1 = static_cast<double>(pu[k1 + 1]) - pu[k1 - 1];
+      const double dv0 = static_cast<double>(pv[k0 + 1]) - pv[k0 - 1];
+      const double dv1 = static_cast<double>(pv[k1 + 1]) - pv[k1 - 1];
+      const double lu = C2 * ((static_cast<double>(pu[k0 + 1]) - 2 * u0 + pu[k0 - 1]) + 2 * k * (u1 - u0) +
                               0.5 * k * (dv0 + dv1) + 0.5 * lam * (dv1 - dv0));
-      const double lv = C2 * (k * (static_cast<double>(v[k0 + 1]) - 2 * v0 + v[k0 - 1]) + 2 * (v1 - v0) +
+      const double lv = C2 * (k * (static_cast<double>(pv[k0 + 1]) - 2 * v0 + pv[k0 - 1]) + 2 * (v1 - v0) +
                               0.5 * lam * (du0 + du1) + 0.5 * k * (du1 - du0));
       const double keep = damping_on ? static_cast<double>(keep_x[i]) : 1.0;
       const double scale = damping_on ? static_cast<double>(scale_x[i]) : 1.0;
-      uo[k0] = static_cast<Real>((2 * u0 - keep * uo[k0] + lu) * scale);
-      vo[k0] = static_cast<Real>((2 * v0 - keep * vo[k0] + lv) * scale);
+      qu[k0] = static_cast<Real>((2 * u0 - keep * qu[k0] + lu) * scale);
+      qv[k0] = static_cast<Real>((2 * v0 - keep * qv[k0] + lv) * scale);
     }
   }
 
@@ -923,8 +1119,8 @@ private:
     }
   }
 
-  void check_finite() const {
-    const bool check_field = step % 100 == 0 || step == steps;
+  void check_finite() const { check_finite(step % 100 == 0 || step == steps); }
+  void check_finite(bool check_field) const {
     auto report = [&](int i, int j, double val) {
       std::ostringstream os;
       os << "solution diverged at step " << step << " (t = " << step * dt << "), cell (i = " << i
@@ -979,6 +1175,11 @@ Simulation::~Simulation() = default;
 void Simulation::step() {
   if (!finished()) impl_->advance();
 }
+void Simulation::advance(int n, const std::function<void()>& on_step) {
+  if (n > 0 && !finished()) impl_->advance_many(n, on_step);
+}
+void Simulation::set_time_block(int steps_per_pass) { impl_->time_block = std::max(0, steps_per_pass); }
+int Simulation::time_block() const { return impl_->block_length(); }
 bool Simulation::finished() const { return impl_->step >= impl_->steps; }
 const Scene& Simulation::scene() const { return impl_->scene; }
 int Simulation::nx() const { return impl_->nx; }

@@ -5,6 +5,8 @@
 //           practical limit of an unblocked sweep;
 //   kernel  the solver stepped in this process (Simulation::step, whole grid:
 //           surface row, contact, damping layer, diagnostics);
+//   blocked the same through Simulation::advance: temporal blocking, several
+//           steps per pass over the grid;
 //   runner  run_scene, what indentlab-batch runs (construction, recording and
 //           summary included), without and with an HDF5 file;
 // interleaved (plain, kernel, runner, ... repeated, best of --reps) so that
@@ -56,12 +58,15 @@ double cpu_now() {
 }
 
 // Wall-clock rate; *cpu_rate the same per second of process CPU time.
-double kernel_rate(const Scene& s, double* cpu_rate) {
+// blocked: Simulation::advance (temporal blocking), else step() by step.
+double kernel_rate(const Scene& s, bool blocked, double* cpu_rate, int* block = nullptr) {
   Simulation sim(s);
   sim.step(); // first touch
+  if (block) *block = sim.time_block();
   const double before = sim.cell_updates();
   const double cpu0 = cpu_now();
   const auto start = Clock::now();
+  if (blocked) sim.advance(sim.steps());
   while (!sim.finished())
     sim.step();
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
@@ -110,12 +115,13 @@ int main(int argc, char** argv) {
   for (int threads : thread_counts) {
     const double bw = stream_triad(static_cast<size_t>(1) << 25, 5, threads);
     std::printf("threads %d: triad bandwidth %.3g GB/s (3 x 256 MiB arrays)\n", threads, bw * 1e-9);
-    std::printf("  %-10s %-5s %11s %11s %11s %11s %10s %9s %9s\n", "boundary", "clock", "plain C", "kernel",
-                "runner", "runner+h5", "kern/plain", "run/kern", "h5/kern");
+    std::printf("  %-10s %-5s %11s %11s %11s %11s %11s %10s %9s %9s %9s\n", "boundary", "clock", "plain C",
+                "kernel", "blocked", "runner", "runner+h5", "kern/plain", "run/kern", "h5/kern", "blk/plain");
     for (FarBoundary far : {FarBoundary::Fixed, FarBoundary::Absorbing}) {
       const Scene s = bench_scene(nx, ny, steps, threads, precision, far);
       // [0]: wall clock, [1]: process CPU time; best of the repetitions.
-      double plain[2] = {}, kernel[2] = {}, runner[2] = {}, runner_h5[2] = {};
+      double plain[2] = {}, kernel[2] = {}, blocked[2] = {}, runner[2] = {}, runner_h5[2] = {};
+      int block = 1;
       auto best = [](double* b, double wall, double cpu) {
         b[0] = std::max(b[0], wall);
         b[1] = std::max(b[1], cpu);
@@ -125,18 +131,21 @@ int main(int argc, char** argv) {
         const double p = is_float ? plain_stencil_float(nx, ny, steps, threads, 0.3, 0.5, &cpu)
                                   : plain_stencil_double(nx, ny, steps, threads, 0.3, 0.5, &cpu);
         best(plain, p, cpu);
-        const double k = kernel_rate(s, &cpu);
+        const double k = kernel_rate(s, false, &cpu);
         best(kernel, k, cpu);
+        const double b = kernel_rate(s, true, &cpu, &block);
+        best(blocked, b, cpu);
         const double r = runner_rate(s, "", &cpu);
         best(runner, r, cpu);
         const double r5 = runner_rate(s, h5, &cpu);
         best(runner_h5, r5, cpu);
       }
       for (int c = 0; c < 2; ++c)
-        std::printf("  %-10s %-5s %11.4g %11.4g %11.4g %11.4g %10.3f %9.3f %9.3f\n",
+        std::printf("  %-10s %-5s %11.4g %11.4g %11.4g %11.4g %11.4g %10.3f %9.3f %9.3f %9.3f\n",
                     far == FarBoundary::Fixed ? "fixed" : "absorbing", c == 0 ? "wall" : "cpu", plain[c],
-                    kernel[c], runner[c], runner_h5[c], kernel[c] / plain[c], runner[c] / kernel[c],
-                    runner_h5[c] / kernel[c]);
+                    kernel[c], blocked[c], runner[c], runner_h5[c], kernel[c] / plain[c],
+                    runner[c] / kernel[c], runner_h5[c] / kernel[c], blocked[c] / plain[c]);
+      std::printf("  (blocked: %d steps per pass)\n", block);
       std::fflush(stdout);
     }
   }

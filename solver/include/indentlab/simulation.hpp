@@ -8,6 +8,7 @@
 /// y) in d. Surface arrays are indexed by i; field arrays are ny*nx, x
 /// fastest (index j*nx + i).
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,19 @@ public:
 
   /// Advance one time step (dt). Does nothing once steps() are done.
   void step();
+  /// Advance up to n steps (fewer at the end of the run), calling on_step()
+  /// (if given) after each with that step's time, surface(), edge and load in
+  /// place. The fields (compute_field, energy, set_state) are those of the
+  /// last step only when advance() returns. With the SBP closure the steps
+  /// are computed time_block() at a time in one pass over the grid (temporal
+  /// blocking, docs/performance.md), with the same results as step().
+  void advance(int n, const std::function<void()>& on_step = {});
+  /// Steps per pass of advance(): 0 chooses from the L2 cache size (default),
+  /// 1 turns blocking off, T > 1 fixes it.
+  void set_time_block(int steps_per_pass);
+  /// Steps advance() computes per pass (1: unblocked; always 1 for the
+  /// paper's closure, whose surface solve is global along the surface).
+  int time_block() const;
   bool finished() const;
 
   const Scene& scene() const;
