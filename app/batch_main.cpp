@@ -410,6 +410,12 @@ int main(int argc, char** argv) {
   RunOptions options;
   options.output = args.output;
   options.cancel = &g_interrupted;
+  // The progress line reads only the surface state: fields are needed at the
+  // frames alone, so the steps between go blocked in time.
+  options.fields_every = 0;
+#ifdef INDENTLAB_HAVE_RENDER
+  if (exporter) options.fields_every = frame_options.every;
+#endif
   options.after_step = [&](const Simulation& sim, const RunRecorder& recorder) {
 #ifdef INDENTLAB_HAVE_RENDER
     if (exporter) exporter->after_step(sim, recorder);

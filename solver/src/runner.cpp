@@ -297,11 +297,27 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     return r;
   };
   try {
-    while (!sim.finished()) {
-      if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
-      sim.step();
+    // Steps between the points where fields are read (snapshots, and
+    // after_step when it asks for fields) go in one pass of temporal
+    // blocking (Simulation::advance); fields_every = 1 steps one by one.
+    auto on_step = [&] {
       recorder.record(sim);
       if (options.after_step) options.after_step(sim, recorder);
+    };
+    // Receivers read the field at their nodes every step: no blocking then.
+    const bool fields_each_step = options.fields_every == 1 || recorder.receivers().count() > 0;
+    const int block = fields_each_step ? 1 : sim.time_block();
+    auto until_multiple = [&](int every) { return every > 0 ? every - sim.step_index() % every : block; };
+    while (!sim.finished()) {
+      if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
+      const int n = std::min({block, until_multiple(recorder.snapshot_every()),
+                              until_multiple(std::max(0, options.fields_every))});
+      if (n <= 1) {
+        sim.step();
+        on_step();
+      } else {
+        sim.advance(n, on_step);
+      }
     }
   } catch (const RunError&) {
     RunSummary partial = with_rate(recorder.summary(sim, elapsed()));

@@ -75,10 +75,9 @@ Row run_case(const std::string& name, SurfaceScheme scheme, int n, Precision pre
   const auto start = std::chrono::steady_clock::now();
   Simulation sim(s);
   RunRecorder rec(sim, "");
-  while (!sim.finished()) {
-    sim.step();
-    rec.record(sim);
-  }
+  // Temporal blocking on (SBP closure; the paper's steps one by one):
+  // results identical to step() (tests/test_blocking.cpp).
+  sim.advance(sim.steps(), [&] { rec.record(sim); });
   row.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const RunSummary sum = rec.summary(sim, row.wall);
   row.alpha = sum.contact_speed;

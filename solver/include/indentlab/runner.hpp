@@ -85,6 +85,8 @@ public:
   const std::vector<double>& penetration() const { return p_; }
   const std::vector<double>& punch_velocity() const { return V_; }
   double load_lag() const { return load_lag_; }
+  /// Steps between field snapshots (0: none).
+  int snapshot_every() const { return snapshot_every_; }
 
 private:
   void impact_summary(const Simulation& sim, RunSummary& r) const;
@@ -104,6 +106,13 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr; ///< checked once per step
   /// Called after every step (progress lines, frame export).
   std::function<void(const Simulation&, const RunRecorder&)> after_step;
+  /// Steps at which after_step reads fields (compute_field) or changes the
+  /// state: every fields_every-th step (and the last); 0: never. Between
+  /// them, and between snapshots, the run advances several steps per pass
+  /// over the grid (temporal blocking, docs/performance.md); after_step then
+  /// still sees every step's time, surface, edge and load. 1 (default):
+  /// one step at a time; so too with receivers (they read the field every step).
+  int fields_every = 1;
 };
 
 /// Run a validated scene to t_end (or until cancelled: complete = false).
