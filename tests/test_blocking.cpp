@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
+#include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
 
 using namespace indentlab;
@@ -25,6 +28,7 @@ struct Case {
   SurfaceScheme surface = SurfaceScheme::Sbp;
   int steps = 1000;
   double dx = 0.01; // 201 x 126 nodes; 0.005 (401 x 251) goes parallel with 2 threads
+  bool receding = false; // p(t) of the preset unload_wedge: 0.02 at t = 0.5, back to 0 at t = 1
 };
 
 Scene scene_of(const Case& c) {
@@ -40,6 +44,10 @@ Scene scene_of(const Case& c) {
   s.scheme.precision = c.precision;
   s.scheme.surface = c.surface;
   s.motion.V = 0.02;
+  if (c.receding) {
+    s.motion.kind = MotionKind::Table;
+    s.motion.points = {{0.0, 0.0}, {0.5, 0.02}, {1.0, 0.0}, {2.0, 0.0}};
+  }
   s.output.snapshot_interval = 0;
   return s;
 }
@@ -55,12 +63,13 @@ void expect_same_run(const Case& c) {
     EXPECT_EQ(blocked.time_block(), 1) << "the paper's closure is never blocked";
   }
   ASSERT_EQ(ref.steps(), c.steps);
-  int mismatches = 0;
+  int mismatches = 0, max_edge = -1;
   // A pass size that does not divide the run, so that passes end anywhere.
   while (!blocked.finished()) {
     blocked.advance(37, [&] {
       ref.step();
       ASSERT_EQ(ref.step_index(), blocked.step_index());
+      max_edge = std::max(max_edge, ref.edge_index());
       const auto& a = ref.surface();
       const auto& b = blocked.surface();
       for (int i = 0; i < ref.nx(); ++i)
@@ -73,7 +82,13 @@ void expect_same_run(const Case& c) {
   EXPECT_EQ(mismatches, 0);
   EXPECT_TRUE(ref.finished());
   EXPECT_EQ(ref.cell_updates(), blocked.cell_updates());
-  EXPECT_GT(ref.load(), 0.0) << "the punch is in contact";
+  if (c.receding) {
+    EXPECT_GT(max_edge, 5) << "the contact grew";
+    EXPECT_EQ(ref.edge_index(), -1) << "and receded to nothing";
+    EXPECT_EQ(ref.load(), 0.0);
+  } else {
+    EXPECT_GT(ref.load(), 0.0) << "the punch is in contact";
+  }
   EXPECT_EQ(ref.energy(), blocked.energy());
   std::vector<float> fa, fb;
   for (FieldKind f : {FieldKind::U, FieldKind::V}) {
@@ -127,6 +142,81 @@ TEST(TimeBlocking, TwoThreads1000Steps) {
 #endif
 
 #ifndef INDENTLAB_BLOCKING_THREADS_LONG
+// Receding contact (a motion table that goes down): nodes leave the contact
+// inside a pass, the edge recedes to nothing; both contacts.
+TEST(TimeBlocking, RecedingContact) {
+  for (ContactKind contact : {ContactKind::Smooth, ContactKind::Adhesive}) {
+    Case c{contact == ContactKind::Smooth ? "receding, smooth, T = 6" : "receding, adhesive, T = 6", contact,
+           FarBoundary::Absorbing, true, 1, Precision::Double, 6};
+    c.steps = 200; // t = 1: the surface separates completely near t = 0.75 (docs/impact.md)
+    c.receding = true;
+    expect_same_run(c);
+  }
+}
+
+// An impacting punch's motion depends on every step's load: never blocked,
+// and advance() gives what step() gives.
+TEST(TimeBlocking, ImpactIsNotBlocked) {
+  Case c{"impact", ContactKind::Smooth, FarBoundary::Absorbing, true, 1, Precision::Double, 8};
+  Scene s = scene_of(c);
+  s.time.t_end = 200 * s.grid.courant * s.grid.dx;
+  s.motion.kind = MotionKind::Impact;
+  s.motion.mass = 0.2;
+  s.motion.V0 = 0.05;
+  Simulation ref(s), blocked(s);
+  blocked.set_time_block(8);
+  EXPECT_EQ(blocked.time_block(), 1);
+  while (!ref.finished())
+    ref.step();
+  while (!blocked.finished())
+    blocked.advance(50);
+  EXPECT_GT(ref.load(), 0.0);
+  EXPECT_EQ(ref.penetration(), blocked.penetration());
+  EXPECT_EQ(ref.energy(), blocked.energy());
+  EXPECT_EQ(ref.surface().v, blocked.surface().v);
+}
+
+// The runner: blocked between field reads (fields_every = 0) against step by
+// step (fields_every = 1), with and without receivers (which read the field
+// every step, so the runner must not block them): every step's edge and load,
+// and the receivers' traces, identical.
+TEST(TimeBlocking, RunnerWithAndWithoutReceivers) {
+  for (bool receivers : {false, true}) {
+    Case c{receivers ? "runner, receivers" : "runner", ContactKind::Smooth, FarBoundary::Absorbing, true, 1,
+           Precision::Double, 0};
+    Scene s = scene_of(c);
+    s.time.t_end = 300 * s.grid.courant * s.grid.dx;
+    if (receivers) s.receivers = {{0.3, 0.0}, {0.2, 0.4}};
+    std::vector<double> series[2], traces[2];
+    for (int every : {1, 0}) {
+      RunOptions o;
+      o.fields_every = every;
+      auto& out = series[every];
+      auto& tr = traces[every];
+      o.after_step = [&](const Simulation& sim, const RunRecorder& rec) {
+        out.push_back(sim.edge_subgrid());
+        out.push_back(sim.load());
+        if (rec.receivers().count() > 0)
+          for (std::size_t f = 0; f < rec.receivers().fields().size(); ++f) {
+            const auto last = rec.receivers().last(f);
+            tr.insert(tr.end(), last.begin(), last.end());
+          }
+      };
+      run_scene(s, o);
+    }
+    SCOPED_TRACE(c.name);
+    EXPECT_EQ(series[0].size(), 600u);
+    EXPECT_EQ(series[0], series[1]);
+    EXPECT_EQ(traces[0], traces[1]);
+    if (receivers) {
+      EXPECT_FALSE(traces[1].empty());
+      double largest = 0;
+      for (double x : traces[1]) largest = std::max(largest, std::abs(x));
+      EXPECT_GT(largest, 0.0) << "the waves reached a receiver";
+    }
+  }
+}
+
 // advance() and step() can be mixed: a blocked pass, one step, a pass.
 TEST(TimeBlocking, MixedWithStep) {
   Case c{"mixed", ContactKind::Smooth, FarBoundary::Absorbing, true, 1, Precision::Double, 4};
