@@ -27,7 +27,7 @@ struct Case {
   int block; // 0: automatic
   SurfaceScheme surface = SurfaceScheme::Sbp;
   int steps = 1000;
-  double dx = 0.01; // 201 x 126 nodes; 0.005 (401 x 251) goes parallel with 2 threads
+  double dx = 0.01;      // 201 x 126 nodes; 0.005 (401 x 251) goes parallel with 2 threads
   bool receding = false; // p(t) of the preset unload_wedge: 0.02 at t = 0.5, back to 0 at t = 1
 };
 
@@ -146,8 +146,13 @@ TEST(TimeBlocking, TwoThreads1000Steps) {
 // inside a pass, the edge recedes to nothing; both contacts.
 TEST(TimeBlocking, RecedingContact) {
   for (ContactKind contact : {ContactKind::Smooth, ContactKind::Adhesive}) {
-    Case c{contact == ContactKind::Smooth ? "receding, smooth, T = 6" : "receding, adhesive, T = 6", contact,
-           FarBoundary::Absorbing, true, 1, Precision::Double, 6};
+    Case c{contact == ContactKind::Smooth ? "receding, smooth, T = 6" : "receding, adhesive, T = 6",
+           contact,
+           FarBoundary::Absorbing,
+           true,
+           1,
+           Precision::Double,
+           6};
     c.steps = 200; // t = 1: the surface separates completely near t = 0.75 (docs/impact.md)
     c.receding = true;
     expect_same_run(c);
@@ -182,8 +187,13 @@ TEST(TimeBlocking, ImpactIsNotBlocked) {
 // and the receivers' traces, identical.
 TEST(TimeBlocking, RunnerWithAndWithoutReceivers) {
   for (bool receivers : {false, true}) {
-    Case c{receivers ? "runner, receivers" : "runner", ContactKind::Smooth, FarBoundary::Absorbing, true, 1,
-           Precision::Double, 0};
+    Case c{receivers ? "runner, receivers" : "runner",
+           ContactKind::Smooth,
+           FarBoundary::Absorbing,
+           true,
+           1,
+           Precision::Double,
+           0};
     Scene s = scene_of(c);
     s.time.t_end = 300 * s.grid.courant * s.grid.dx;
     if (receivers) s.receivers = {{0.3, 0.0}, {0.2, 0.4}};
@@ -211,7 +221,8 @@ TEST(TimeBlocking, RunnerWithAndWithoutReceivers) {
     if (receivers) {
       EXPECT_FALSE(traces[1].empty());
       double largest = 0;
-      for (double x : traces[1]) largest = std::max(largest, std::abs(x));
+      for (double x : traces[1])
+        largest = std::max(largest, std::abs(x));
       EXPECT_GT(largest, 0.0) << "the waves reached a receiver";
     }
   }

@@ -280,10 +280,11 @@ struct Simulation::Impl {
   }
 
   // P = -2 Int_0^X sigma_yy dx (plane) or F = -2 pi Int_0^a sigma_zz r dr (r-z),
-  // with the geometry's nodal weights.
+  // with the geometry's nodal weights. Nodes i >= ia have never been reached:
+  // their stress is zero (ia only grows).
   void update_load() {
     double sum = 0;
-    for (int i = 0; i < nx; ++i) sum += surface_area[i] * surface.sigma_yy[i];
+    for (int i = 0; i < ia; ++i) sum += surface_area[i] * surface.sigma_yy[i];
     load = -sum;
   }
 
@@ -406,7 +407,8 @@ public:
     std::swap(u, uo);
     std::swap(v, vo);
     ++step;
-    for (int i = 0; i < nx; ++i) {
+    // Surface nodes i >= ia are at rest (zero): only the active ones change.
+    for (int i = 0; i < ia; ++i) {
       surface.u[i] = static_cast<double>(u[at(i, 0)]);
       surface.v[i] = static_cast<double>(v[at(i, 0)]);
     }
@@ -504,13 +506,14 @@ public:
       }
       ia = ia_k[k];
       if (contact_enabled) contact_nodal(punch.penetration((step0 + k) * dt));
+      // The active nodes only (the others are at rest: zero, out of contact).
       const size_t off = per * static_cast<size_t>(k - 1);
-      for (int i = 0; i < nx; ++i) {
+      for (int i = 0; i < ia; ++i) {
         level_u[off + i] = static_cast<double>(uo[at(i, 0)]);
         level_v[off + i] = static_cast<double>(vo[at(i, 0)]);
+        level_s[off + i] = surface.sigma_yy[i];
+        level_c[off + i] = in_contact[i];
       }
-      std::copy(surface.sigma_yy.begin(), surface.sigma_yy.end(), level_s.begin() + static_cast<long>(off));
-      std::copy(in_contact.begin(), in_contact.end(), level_c.begin() + static_cast<long>(off));
       uo[at(-1, 0)] = -uo[at(1, 0)];
       vo[at(-1, 0)] = vo[at(1, 0)];
       if (even) {
@@ -573,14 +576,12 @@ public:
       ia = ia_k[k];
       ja = ja_k[k];
       const size_t off = per * static_cast<size_t>(k - 1);
-      std::copy(level_u.begin() + static_cast<long>(off), level_u.begin() + static_cast<long>(off + per),
-                surface.u.begin());
-      std::copy(level_v.begin() + static_cast<long>(off), level_v.begin() + static_cast<long>(off + per),
-                surface.v.begin());
-      std::copy(level_s.begin() + static_cast<long>(off), level_s.begin() + static_cast<long>(off + per),
-                surface.sigma_yy.begin());
-      std::copy(level_c.begin() + static_cast<long>(off), level_c.begin() + static_cast<long>(off + per),
-                in_contact.begin());
+      for (int i = 0; i < ia; ++i) {
+        surface.u[i] = level_u[off + i];
+        surface.v[i] = level_v[off + i];
+        surface.sigma_yy[i] = level_s[off + i];
+        in_contact[i] = level_c[off + i];
+      }
       // The field is that of the last level: checked after it.
       check_finite(k == T && field_check);
       p_before = p_now;
@@ -906,11 +907,12 @@ private:
     const double inv_dt2 = 1.0 / (dt * dt);
     const double react = -0.5 * h * inv_dt2;
     const bool adhesive = scene.contact == ContactKind::Adhesive;
-    for (int i = 0; i < nx; ++i) {
+    // Nodes i >= ia are at rest, out of contact, with zero stress (ia only grows).
+    for (int i = 0; i < ia; ++i) {
       const size_t k0 = at(i, 0);
       const double f = p - profile[i];
       const double v_free = vo[k0];
-      if (i < ia && v_free < f) {
+      if (v_free < f) {
         surface.sigma_yy[i] = react * (f - v_free);
         vo[k0] = static_cast<Real>(f);
         double u_free = uo[k0];
@@ -1083,10 +1085,11 @@ private:
     if (!contact_enabled) {
       solve_surface_paper(-1, p, false);
       solves = 1;
-      for (int i = 0; i < nx; ++i) surface.sigma_yy[i] = 0.0;
+      for (int i = 0; i < ia; ++i) surface.sigma_yy[i] = 0.0;
       return;
     }
-    std::vector<char> tried(static_cast<size_t>(nx) + 1, 0);
+    // The edge stays below ia - 1 (b is tested for out < ia - 1 only).
+    std::vector<char> tried(static_cast<size_t>(ia) + 1, 0);
     solves = 0;
     int moved_out_from = -2;
     for (int iter = 0; iter < 4 * nx; ++iter) {
@@ -1111,9 +1114,9 @@ private:
         break;
       }
     }
-    for (int i = 0; i < nx; ++i) {
+    for (int i = 0; i < ia; ++i) {
       const bool c = i <= i0;
-      surface.sigma_yy[i] = c && i < ia ? paper_stress(i) : 0.0;
+      surface.sigma_yy[i] = c ? paper_stress(i) : 0.0;
       if (!c) in_contact[i] = 0;
       else in_contact[i] = 1;
     }
