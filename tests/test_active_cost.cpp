@@ -53,6 +53,11 @@ double growth_over_10_steps(bool active_region, double* arrays) {
 
 TEST(ActiveCost, MemoryTouchedFollowsTheActiveRegion) {
   if (resident_bytes() < 0) GTEST_SKIP() << "no /proc/self/statm";
+#if defined(__SANITIZE_ADDRESS__)
+  // ASan's shadow memory and fake stacks grow the resident set by tens of MB
+  // of their own (measured 22-30 MB here): not the solver's memory.
+  GTEST_SKIP() << "resident memory under AddressSanitizer includes the sanitizer's own";
+#endif
   double arrays = 0;
   const double active = growth_over_10_steps(true, &arrays);
   // The same steps over the whole grid touch every page: the measure sees it.
