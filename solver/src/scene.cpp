@@ -236,6 +236,9 @@ void check_keys(const json& obj, const std::string& section) {
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
       const std::string k = sanitize(section.empty() ? it.key() : section + "." + it.key());
+      // A top-level key with an empty name is named by its quotes, so that
+      // the error still names the key it is about.
+      if (k.empty()) throw InputError("\"\"", "unknown key (an empty name); allowed: " + join(allowed));
       throw InputError(k, "unknown key; allowed: " + join(allowed));
     }
   }
