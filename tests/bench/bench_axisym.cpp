@@ -21,6 +21,8 @@
 #include "indentlab/analytic_axisym.hpp"
 #include "indentlab/simulation.hpp"
 
+#include "../hertz_impact_scene.hpp"
+
 using namespace indentlab;
 
 namespace {
@@ -103,33 +105,13 @@ struct ImpactResult {
   double delta, F, tc, e, radiated, momentum, energy, contact_loss;
 };
 
-// Paraboloid h = r^2/(2R) of mass m striking at V0 such that Hertz's theory
-// gives a_max = 1 and t_c = 1/eps (eps = a_max / (c1 t_c), the quasi-static
-// parameter), a_max spanning `cells`. In linear elasticity R only scales the
-// amplitude (delta_max = 1/R, V0 = 2.9432 eps / R, m independent of R).
-// Domain: width and depth t_c/2 + a_max + margin, fixed: the first reflection
-// reaches the contact after t_c.
+// The Hertz impact scene of the tests (hertz_impact_scene.hpp: a_max = 1 over
+// `cells`, t_c = 1/eps), run a little longer (to 1.5 t_c) to see separation.
 ImpactResult run_impact(double kappa, double eps, int cells, ContactKind contact) {
-  const double R = 10.0, a_max = 1.0, tc = a_max / eps, delta = a_max * a_max / R;
-  const double V0 = analytic::hertz_time_constant() * delta / tc;
-  const double E = analytic::contact_modulus(kappa);
-  const double m = 16.0 * E * std::sqrt(R) * std::pow(delta, 2.5) / (15.0 * V0 * V0);
-  Scene s;
-  s.geometry = Geometry::Axisymmetric;
-  s.material.kappa = kappa;
-  s.contact = contact;
-  s.punch.shape = PunchShape::Parabola;
-  s.punch.b = 1.0 / (2.0 * R);
-  s.motion.kind = MotionKind::Impact;
-  s.motion.mass = m;
-  s.motion.V0 = V0;
-  s.motion.force = 0.0;
-  s.boundary.far = FarBoundary::Fixed;
-  s.scheme.threads = 1;
-  s.grid.dx = a_max / cells;
-  s.grid.width = s.grid.depth = 0.5 * tc + 1.5 * a_max + 6 * s.grid.dx;
-  s.time.t_end = 1.5 * tc;
-  s.grid.courant = 0.5;
+  const testing::HertzCase c = testing::hertz_case(eps, cells, contact, PunchShape::Parabola, kappa);
+  const double R = c.R, V0 = c.V0, m = c.m;
+  Scene s = c.scene;
+  s.time.t_end = 1.5 / eps;
   Simulation sim(s);
   double dmax = 0, Fmax = 0, t_sep = -1, impulse = 0, V_sep = 0;
   bool touched = false;
