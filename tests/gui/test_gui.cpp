@@ -31,6 +31,7 @@
 #include "indentlab/frame.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/main_window.hpp"
+#include "gui_harness.hpp"
 #include "indentlab/gui/paper_figure_action.hpp"
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/scene_panel.hpp"
@@ -39,37 +40,11 @@
 
 namespace {
 
+using indentlab::gui::testing::open_window;
+using indentlab::gui::testing::pump;
 using namespace indentlab;
 using gui::MainWindow;
-using gui::MainWindowOptions;
 using gui::RunState;
-
-MainWindowOptions test_options() {
-  MainWindowOptions o;
-  o.use_settings = false;
-  o.autostart = false;
-  return o;
-}
-
-std::unique_ptr<MainWindow> open_window(const Scene& scene) {
-  auto w = std::make_unique<MainWindow>(scene, test_options());
-  w->resize(1280, 860);
-  w->show();
-  QElapsedTimer c;
-  c.start();
-  while (c.elapsed() < 200) QApplication::processEvents(QEventLoop::AllEvents, 20);
-  // The paused run publishes its step-0 frame; on a loaded machine it may take
-  // longer than the 200 ms above to be shown. Wait for it (a condition, not a
-  // time), so that the tests' histories start at step 0.
-  while (w->shownFrame() == nullptr && c.elapsed() < 30000) QApplication::processEvents(QEventLoop::AllEvents, 20);
-  return w;
-}
-
-void pump(int ms) {
-  QElapsedTimer c;
-  c.start();
-  while (c.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 10);
-}
 
 /// Threads of this process (/proc/self/task).
 int thread_count() {

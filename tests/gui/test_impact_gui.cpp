@@ -39,24 +39,15 @@
 #include "indentlab/output.hpp"
 #include "indentlab/scene.hpp"
 
+#include "gui_harness.hpp"
+
 namespace {
+
+using indentlab::gui::testing::open_window;
+using indentlab::gui::testing::pump;
 
 using namespace indentlab;
 using gui::MainWindow;
-
-std::unique_ptr<MainWindow> open_window(const Scene& scene) {
-  gui::MainWindowOptions o;
-  o.use_settings = false;
-  o.autostart = false;
-  auto w = std::make_unique<MainWindow>(scene, o);
-  w->resize(1400, 900);
-  w->show();
-  QElapsedTimer c;
-  c.start();
-  while (c.elapsed() < 200)
-    QApplication::processEvents(QEventLoop::AllEvents, 20);
-  return w;
-}
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
@@ -86,7 +77,7 @@ BatchRun run_batch(const std::string& preset) {
 
 TEST(ImpactGui, PanelFieldsRoundTripToTheScene) {
   const Scene scene = scene_from_preset("impact_cylinder");
-  auto w = open_window(scene);
+  auto w = open_window(scene, 1400, 900);
   gui::ScenePanel* panel = w->scenePanel();
   // Loaded from the scene.
   ASSERT_NE(panel->field("motion.mass"), nullptr);
@@ -144,7 +135,7 @@ TEST(ImpactGui, SeparationStatusAndPunchPlotsAgreeWithTheBatchRun) {
   ASSERT_GT(contact_time, 0.5);
   ASSERT_LT(contact_time, scene.time.t_end);
 
-  auto w = open_window(scene);
+  auto w = open_window(scene, 1400, 900);
   w->controller().setPaced(false);
   gui::PlotPanel* plots = w->plots();
   EXPECT_TRUE(plots->punchPlotsShown());

@@ -35,35 +35,19 @@
 #include "indentlab/gui/trace_plot.hpp"
 #include "indentlab/receivers.hpp"
 #include "indentlab/scene.hpp"
+
+#include "gui_harness.hpp"
 #include "indentlab/simulation.hpp"
 #include "indentlab/units.hpp"
 
 namespace {
 
+using indentlab::gui::testing::open_window;
+using indentlab::gui::testing::pump;
+
 using namespace indentlab;
 using gui::MainWindow;
 using gui::RunState;
-
-std::unique_ptr<MainWindow> open_window(const Scene& scene) {
-  gui::MainWindowOptions o;
-  o.use_settings = false;
-  o.autostart = false;
-  auto w = std::make_unique<MainWindow>(scene, o);
-  w->resize(1400, 900);
-  w->show();
-  QElapsedTimer c;
-  c.start();
-  while (c.elapsed() < 200)
-    QApplication::processEvents(QEventLoop::AllEvents, 20);
-  return w;
-}
-
-void pump(int ms) {
-  QElapsedTimer c;
-  c.start();
-  while (c.elapsed() < ms)
-    QApplication::processEvents(QEventLoop::AllEvents, 10);
-}
 
 Scene small_fig2() {
   Scene s = scene_from_preset("fig2");
@@ -90,7 +74,7 @@ double interpolate(const std::vector<double>& f, int nx, int ny, double h, doubl
 TEST(Teach, ReceiverTraceEqualsTheFieldSampledThere) {
   Scene scene = small_fig2();
   scene.receivers = {{0.3, 0.1}, {0.47, 0.0}};
-  auto w = open_window(scene);
+  auto w = open_window(scene, 1400, 900);
   ASSERT_TRUE(w->runSteps(scene.steps()));
   pump(100);
   gui::TracePlot* tp = w->teachTools()->tracePlot();
@@ -128,7 +112,7 @@ TEST(Teach, ReceiverTraceEqualsTheFieldSampledThere) {
 
 TEST(Teach, ClickOnTheFieldPlacesAReceiver) {
   Scene scene = small_fig2();
-  auto w = open_window(scene);
+  auto w = open_window(scene, 1400, 900);
   ASSERT_TRUE(w->runSteps(5));
   EXPECT_EQ(w->teachTools()->tracePlot()->count(), 0u);
   gui::FieldView* view = w->fieldView();
@@ -154,7 +138,7 @@ TEST(Teach, LessonAndEventsAtTheTimesTheSolverReports) {
   scene.grid.dx = 0.02; // cheap; the events are compared at the same grid
   scene.scheme.threads = 1;
   scene.output.snapshot_interval = 0;
-  auto w = open_window(scene);
+  auto w = open_window(scene, 1400, 900);
   const QString text = w->teachTools()->lessonPanel()->lessonLabel()->text();
   EXPECT_EQ(text.toStdString(), scene.lesson);
   EXPECT_NE(text.indexOf("0.52"), -1) << "the number to compare with";
@@ -206,7 +190,7 @@ TEST(Teach, SiReadoutIsTheRoundTripOfTheFrame) {
   Scene scene = small_fig2();
   scene.units.material = "steel";
   scene.units.d = 0.01;
-  auto w = open_window(scene);
+  auto w = open_window(scene, 1400, 900);
   ASSERT_TRUE(w->runSteps(40));
   pump(100);
   const auto units = w->teachTools()->lessonPanel()->units();
@@ -229,7 +213,7 @@ TEST(Teach, SiReadoutIsTheRoundTripOfTheFrame) {
 }
 
 TEST(Teach, PresenterModeHidesThePanelsAndComesBack) {
-  auto w = open_window(small_fig2());
+  auto w = open_window(small_fig2(), 1400, 900);
   auto* dock = w->findChild<QDockWidget*>("parameters");
   ASSERT_NE(dock, nullptr);
   ASSERT_TRUE(dock->isVisible());
@@ -260,7 +244,7 @@ TEST(Teach, PaperGridToggle) {
   scene.time.t_end = 0.2;
   const double preset_dx = scene.grid.dx;
   ASSERT_LT(preset_dx, gui::TeachTools::paper_dx) << "fig2 runs finer than the paper by default";
-  auto w = open_window(scene);
+  auto w = open_window(scene, 1400, 900);
   QAction* a = w->teachTools()->paperGridAction();
   EXPECT_FALSE(a->isChecked());
   a->trigger();
