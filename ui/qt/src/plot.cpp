@@ -326,6 +326,32 @@ Ticks Plot::yTicks() {
   return layout_now().yt;
 }
 
+std::vector<std::optional<QRectF>> place_marker_labels(const std::vector<double>& line_x,
+                                                       const std::vector<double>& widths, const QRectF& area,
+                                                       double line_height) {
+  const size_t n = line_x.size();
+  std::vector<std::optional<QRectF>> boxes(n);
+  if (n == 0 || line_height <= 0 || area.height() < line_height) return boxes;
+  const int rows = std::max(1, static_cast<int>(0.5 * area.height() / line_height));
+  std::vector<size_t> order(n);
+  for (size_t k = 0; k < n; ++k)
+    order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) { return line_x[i] < line_x[j]; });
+  // The right end of the last box placed in each row (boxes go left to right).
+  std::vector<double> row_end(rows, -std::numeric_limits<double>::infinity());
+  for (size_t k : order) {
+    const double w = std::min(widths[k], area.width());
+    const double left = std::clamp(line_x[k] + 2, area.left(), area.right() - w);
+    for (int r = 0; r < rows; ++r) {
+      if (left < row_end[r]) continue;
+      boxes[k] = QRectF(left, area.top() + r * line_height, w, line_height);
+      row_end[r] = std::max(row_end[r], left + w + 1);
+      break;
+    }
+  }
+  return boxes;
+}
+
 void Plot::paintEvent(QPaintEvent*) {
   const Layout L = layout_now();
   QPainter p(this);
@@ -422,14 +448,20 @@ void Plot::paintEvent(QPaintEvent*) {
   }
   p.setBrush(Qt::NoBrush);
   p.setRenderHint(QPainter::Antialiasing, false);
+  std::vector<const PlotMarker*> labelled;
+  std::vector<double> line_x, widths;
   for (const PlotMarker& m : markers_) {
     if (m.x < x_[0] || m.x > x_[1] || m.label.isEmpty()) continue;
-    const double x = px(m.x);
-    const double w = fm.horizontalAdvance(m.label) + 6;
-    const QRectF box(std::min(x + 2, a.right() - w), a.top() + 1, w, fm.height());
-    p.fillRect(box, QColor(255, 255, 255, 220));
-    p.setPen(m.colour);
-    p.drawText(box, Qt::AlignCenter, m.label);
+    labelled.push_back(&m);
+    line_x.push_back(px(m.x));
+    widths.push_back(fm.horizontalAdvance(m.label) + 6);
+  }
+  const auto boxes = place_marker_labels(line_x, widths, a.adjusted(0, 1, 0, 0), fm.height());
+  for (size_t k = 0; k < labelled.size(); ++k) {
+    if (!boxes[k]) continue;
+    p.fillRect(*boxes[k], QColor(255, 255, 255, 220));
+    p.setPen(labelled[k]->colour);
+    p.drawText(*boxes[k], Qt::AlignCenter, labelled[k]->label);
   }
   p.restore();
   // Frame.

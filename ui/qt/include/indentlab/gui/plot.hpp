@@ -104,6 +104,19 @@ struct PlotMarker {
   Qt::PenStyle style = Qt::DashLine;
 };
 
+/// Where the marker labels go (pixels): each label is a box of its width and
+/// `line_height` to the right of its line (pulled left at the right edge),
+/// in the first row from the top of `area` where it overlaps no label placed
+/// before it (markers taken by increasing x). Rows are stacked down to half
+/// the height of `area`; a label that finds no free row there is not drawn
+/// (std::nullopt: its line still is). No two returned boxes intersect, and
+/// every box lies inside `area`.
+/// @param line_x   x of each marker's line, widget pixels (any order).
+/// @param widths   width of each label's box, pixels (same length).
+std::vector<std::optional<QRectF>> place_marker_labels(const std::vector<double>& line_x,
+                                                       const std::vector<double>& widths, const QRectF& area,
+                                                       double line_height);
+
 class Plot : public QWidget {
 public:
   Plot(const QString& title, const QString& x_label, const QString& y_label, QWidget* parent = nullptr);
