@@ -336,6 +336,42 @@ TEST(Teach, PaperGridToggle) {
   EXPECT_DOUBLE_EQ(w->controller().scene().grid.dx, preset_dx);
 }
 
+TEST(Teach, TheWindowFitsA1280By720Screen) {
+  // A laptop or a projector of 1280 x 720: the window takes that size (its
+  // minimum width was 1850 px: the field bar in one row, the Regime form),
+  // the field bar wraps above the view instead of under it, and the field
+  // view, the time slider and the edge readout do not overlap.
+  for (const char* preset : {"fig2", "impact_sphere"}) {
+    SCOPED_TRACE(preset);
+    Scene scene = scene_from_preset(preset);
+    scene.scheme.threads = 1;
+    auto w = open_window(scene, 1280, 720);
+    pump(300);
+    EXPECT_LE(w->minimumSizeHint().width(), 1280);
+    EXPECT_EQ(w->width(), 1280);
+    auto* bar = w->findChild<QWidget*>("field_bar");
+    auto* view = w->findChild<gui::FieldView*>();
+    auto* slider = w->findChild<QWidget*>("time_slider");
+    auto* readout = w->findChild<QWidget*>("speed_readout");
+    ASSERT_TRUE(bar && view && slider && readout);
+    auto rect_in_window = [&](QWidget* c) { return QRect(c->mapTo(w.get(), QPoint(0, 0)), c->size()); };
+    const QRect b = rect_in_window(bar), v = rect_in_window(view), s = rect_in_window(slider),
+                r = rect_in_window(readout);
+    EXPECT_FALSE(b.intersects(v)) << "field bar over the view";
+    EXPECT_FALSE(v.intersects(s)) << "time slider over the view";
+    EXPECT_FALSE(s.intersects(r)) << "edge readout over the time slider";
+    EXPECT_LT(b.top(), v.top());
+    EXPECT_LT(v.top(), s.top());
+    EXPECT_LT(s.top(), r.top());
+    EXPECT_GE(v.height(), 100);
+    // Every control of the bar lies inside it (wrapped rows, not clipped).
+    for (QWidget* c : bar->findChildren<QWidget*>())
+      if (c->isVisibleTo(bar)) {
+        EXPECT_TRUE(b.contains(rect_in_window(c))) << c->metaObject()->className();
+      }
+  }
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)

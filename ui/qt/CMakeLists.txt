@@ -19,6 +19,8 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/lesson_panel.hpp
   include/indentlab/gui/teach_tools.hpp
   include/indentlab/gui/trace_plot.hpp
+  src/flow_layout.cpp
+  src/flow_layout.hpp
   src/lesson_panel.cpp
   src/teach_tools.cpp
   src/trace_plot.cpp

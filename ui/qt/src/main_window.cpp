@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <utility>
 
 #include <QAction>
 #include <QApplication>
@@ -25,6 +26,7 @@
 #include <QPixmap>
 #include <QScrollArea>
 #include <QSettings>
+#include <QShowEvent>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
@@ -47,6 +49,8 @@
 #include "indentlab/gui/speed_gauge.hpp"
 #include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/punch.hpp"
+
+#include "flow_layout.hpp"
 
 namespace indentlab::gui {
 
@@ -143,6 +147,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   fl->addWidget(banner_);
   build_field_bar(field_host);
   view_ = new FieldView(field_host, options_.painter_view);
+  view_->setMinimumHeight(140);
   fl->addWidget(view_, 1);
   // Time slider, then the speed readout, under the view.
   auto* under = new QWidget(field_host);
@@ -162,13 +167,13 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   auto* rl = new QHBoxLayout(readout);
   rl->setContentsMargins(4, 0, 4, 2);
   gauge_ = new SpeedGauge(readout);
-  gauge_->setMinimumWidth(300);
+  gauge_->setMinimumWidth(220);
   speed_label_ = new QLabel(readout);
   speed_label_->setObjectName("speed_readout");
-  speed_label_->setTextFormat(Qt::RichText);
+  speed_label_->setTextFormat(Qt::RichText); // short lines, no word wrap: a fixed height
   rl->addWidget(new QLabel(tr("Contact edge"), readout));
-  rl->addWidget(gauge_, 3);
-  rl->addWidget(speed_label_, 2);
+  rl->addWidget(gauge_, 1);
+  rl->addWidget(speed_label_, 1);
   fl->addWidget(readout);
   plots_ = new PlotPanel(splitter);
   splitter->addWidget(field_host);
@@ -252,41 +257,48 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::build_field_bar(QWidget* host) {
+  // The controls in groups that wrap as a whole (FlowLayout): on a narrow
+  // window the bar takes a second row instead of widening the window.
   auto* bar = new QWidget(host);
   bar->setObjectName("field_bar");
-  auto* l = new QHBoxLayout(bar);
-  l->setContentsMargins(4, 0, 4, 0);
-  field_ = new QComboBox(bar);
+  auto* flow = new FlowLayout(bar, 10);
+  flow->setContentsMargins(4, 0, 4, 0);
+  auto group = [&] {
+    auto* g = new QWidget(bar);
+    auto* gl = new QHBoxLayout(g);
+    gl->setContentsMargins(0, 0, 0, 0);
+    flow->addWidget(g);
+    return std::pair{g, gl};
+  };
+  auto [field_group, fg] = group();
+  field_ = new QComboBox(field_group);
   field_->setObjectName("field");
   load_field_choices();
   field_->setCurrentIndex(field_->findData(static_cast<int>(FieldKind::SigmaYY)));
-  l->addWidget(new QLabel(tr("Field"), bar));
-  l->addWidget(field_);
-  follow_ = new QCheckBox(tr("range follows data"), bar);
+  fg->addWidget(new QLabel(tr("Field"), field_group));
+  fg->addWidget(field_);
+  auto [range_group, rg] = group();
+  follow_ = new QCheckBox(tr("range follows data"), range_group);
   follow_->setChecked(true);
-  range_lo_ = new QLineEdit(bar);
-  range_hi_ = new QLineEdit(bar);
+  range_lo_ = new QLineEdit(range_group);
+  range_hi_ = new QLineEdit(range_group);
   for (auto* e : {range_lo_, range_hi_}) {
     e->setMaximumWidth(80);
     e->setEnabled(false);
   }
-  l->addWidget(follow_);
-  l->addWidget(range_lo_);
-  l->addWidget(new QLabel(QStringLiteral("…"), bar));
-  l->addWidget(range_hi_);
-  mirror_ = new QCheckBox(tr("mirror"), bar);
-  punch_ = new QCheckBox(tr("punch"), bar);
-  contact_ = new QCheckBox(tr("contact"), bar);
-  fronts_ = new QCheckBox(tr("P/S fronts"), bar);
-  rayleigh_ = new QCheckBox(tr("Rayleigh point"), bar);
-  mirror_->setChecked(true);
-  punch_->setChecked(true);
-  contact_->setChecked(true);
-  fronts_->setChecked(true);
-  rayleigh_->setChecked(true);
-  l->addSpacing(12);
+  rg->addWidget(follow_);
+  rg->addWidget(range_lo_);
+  rg->addWidget(new QLabel(QStringLiteral("…"), range_group));
+  rg->addWidget(range_hi_);
+  auto [overlay_group, og] = group();
+  mirror_ = new QCheckBox(tr("mirror"), overlay_group);
+  punch_ = new QCheckBox(tr("punch"), overlay_group);
+  contact_ = new QCheckBox(tr("contact"), overlay_group);
+  fronts_ = new QCheckBox(tr("P/S fronts"), overlay_group);
+  rayleigh_ = new QCheckBox(tr("Rayleigh point"), overlay_group);
   for (auto* c : {mirror_, punch_, contact_, fronts_, rayleigh_}) {
-    l->addWidget(c);
+    c->setChecked(true);
+    og->addWidget(c);
     connect(c, &QCheckBox::toggled, this, &MainWindow::apply_view_options);
   }
   revolved_box_ = new QCheckBox(tr("3-D revolved"), bar);
@@ -295,16 +307,15 @@ void MainWindow::build_field_bar(QWidget* host) {
       tr("Axisymmetric scenes: the solid revolved about the axis with a quarter cut away "
          "(drag: orbit, wheel: zoom, double click: reset); off: the (r, z) section, mirrored"));
   revolved_box_->setEnabled(false);
-  l->addWidget(revolved_box_);
+  flow->addWidget(revolved_box_);
   connect(revolved_box_, &QCheckBox::toggled, this, [this](bool on) { setRevolvedView(on); });
   difference_box_ = new QCheckBox(tr("difference to reference"), bar);
   difference_box_->setObjectName("difference");
   difference_box_->setToolTip(tr("Show this run's field minus the pinned reference run's, at the same time "
                                  "(the grids must agree)"));
   difference_box_->setEnabled(false);
-  l->addWidget(difference_box_);
+  flow->addWidget(difference_box_);
   connect(difference_box_, &QCheckBox::toggled, this, [this](bool on) { setDifference(on); });
-  l->addStretch(1);
   connect(follow_, &QCheckBox::toggled, this, [this](bool on) {
     range_lo_->setEnabled(!on);
     range_hi_->setEnabled(!on);
@@ -682,7 +693,7 @@ void MainWindow::update_speed(size_t n) {
               .arg(analytic::rayleigh_speed(kappa), 0, 'f', 4)
               .arg(std::sqrt(kappa), 0, 'f', 4);
   if (ref)
-    text += tr(" &nbsp; (reference, %1: %2 c1)")
+    text += tr("<br>reference, %1: %2 c1")
                 .arg(QString::fromStdString(reference_contact_speed_source(scene_)))
                 .arg(*ref, 0, 'f', 4);
   speed_label_->setText(text);
@@ -1022,7 +1033,7 @@ void MainWindow::load_settings() {
   fronts_->setChecked(s.value("view/wavefronts", true).toBool());
   rayleigh_->setChecked(s.value("view/rayleigh", true).toBool());
   mirror_->setChecked(s.value("view/mirror", true).toBool());
-  restoreState(s.value("window/state").toByteArray());
+  state_restored_ = restoreState(s.value("window/state").toByteArray());
 }
 
 void MainWindow::save_settings() {
@@ -1035,6 +1046,28 @@ void MainWindow::save_settings() {
   s.setValue("view/mirror", mirror_->isChecked());
   s.setValue("window/geometry", saveGeometry());
   s.setValue("window/state", saveState());
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (docks_sized_) return;
+  docks_sized_ = true;
+  if (state_restored_) return;
+  QList<QDockWidget*> docks;
+  QList<int> widths;
+  const int w = width();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    if (d->isFloating() || !d->isVisible()) continue;
+    const Qt::DockWidgetArea area = dockWidgetArea(d);
+    if (area == Qt::LeftDockWidgetArea) {
+      docks << d;
+      widths << std::clamp(w / 5, 280, 340);
+    } else if (area == Qt::RightDockWidgetArea) {
+      docks << d;
+      widths << std::clamp(w / 4, 280, 440);
+    }
+  }
+  resizeDocks(docks, widths, Qt::Horizontal);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

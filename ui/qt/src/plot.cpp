@@ -370,7 +370,9 @@ void Plot::paintEvent(QPaintEvent*) {
     bold.setBold(true);
     p.setFont(bold);
     p.setPen(QColor(30, 30, 30));
-    p.drawText(QRectF(0, 3, width(), L.title_h), Qt::AlignHCenter | Qt::AlignTop, title_);
+    // A title wider than the plot is elided ("…"), not cut at both ends.
+    const QString shown = QFontMetricsF(bold).elidedText(title_, Qt::ElideRight, width() - 6);
+    p.drawText(QRectF(0, 3, width(), L.title_h), Qt::AlignHCenter | Qt::AlignTop, shown);
     p.setFont(font());
   }
   // Grid and ticks.

@@ -92,7 +92,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   load_plot_->setAutoY(true, 0.0);
   load_ = load_plot_->addSeries(tr("P"), kLoad);
   for (auto* p : {pen_plot_, load_plot_}) {
-    p->setMinimumSize(200, 100);
+    p->setMinimumSize(150, 100);
     col->addWidget(p, 1);
   }
   layout->addWidget(punch_column_, 1);

@@ -25,6 +25,7 @@
 #include <QMetaObject>
 #include <QMouseEvent>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QVBoxLayout>
@@ -214,7 +215,13 @@ RegimeTab::RegimeTab(MainWindow* window) : QWidget(nullptr), window_(window) {
   build();
   dock_ = new QDockWidget(tr("Regime"), window);
   dock_->setObjectName("regime");
-  dock_->setWidget(this);
+  // In a scroll area, as the Lesson panel: the dock may be narrower than
+  // the sweep form (a 1280 px screen), which then scrolls.
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(this);
+  scroll->setWidgetResizable(true);
+  scroll->setMinimumWidth(280);
+  dock_->setWidget(scroll);
   dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                      QDockWidget::DockWidgetClosable);
   window->addDockWidget(Qt::RightDockWidgetArea, dock_);
@@ -357,7 +364,7 @@ void RegimeTab::build() {
   top->addWidget(status_);
   plot_ = new Plot(tr("contact-edge speed and regime"), tr("axis"), tr("alpha / c1"));
   plot_->setObjectName("regime_plot");
-  plot_->setMinimumSize(320, 220);
+  plot_->setMinimumSize(240, 200);
   plot_->setToolTip(tr("Click a point to open that case in the main view"));
   plot_->installEventFilter(this);
   top->addWidget(plot_, 1);

@@ -20,7 +20,7 @@ TracePlot::TracePlot(QWidget* parent) : QWidget(parent) {
   auto* l = new QVBoxLayout(this);
   l->setContentsMargins(0, 0, 0, 0);
   auto* bar = new QHBoxLayout;
-  bar->addWidget(new QLabel(tr("Receivers (a click on the field places one):"), this));
+  bar->addWidget(new QLabel(tr("Receivers show"), this));
   component_box_ = new QComboBox(this);
   component_box_->addItem(tr("u (along x)"), 0);
   component_box_->addItem(tr("v (into the solid)"), 1);
@@ -130,7 +130,7 @@ void TracePlot::update_labels() {
   }
   plot_->setXLabel(x);
   plot_->setYLabel(y);
-  plot_->setTitle(count() == 0 ? tr("Receiver traces: none (click on the field, or receivers in the scene)")
+  plot_->setTitle(count() == 0 ? tr("Receiver traces: click on the field to place one")
                                : tr("Receiver traces; dashed P, dash-dot S, dotted R: predicted arrivals"));
 }
 

@@ -117,6 +117,9 @@ public:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  /// First show: the docks' widths follow the window's (a 1280 px screen
+  /// leaves the field and plots most of it), unless a saved state was restored.
+  void showEvent(QShowEvent* event) override;
 
 private:
   void build_actions();
@@ -164,8 +167,9 @@ private:
   FramePacket packet_;
   std::deque<Frame> history_;
   size_t history_capacity_ = 256;
-  int shown_ = -1;                      // index into history_
-  bool live_ = true;                    // follow the newest frame
+  int shown_ = -1;   // index into history_
+  bool live_ = true; // follow the newest frame
+  bool state_restored_ = false, docks_sized_ = false;
   std::vector<double> edge_t_, edge_X_; // X(t) of the whole run
   double steps_per_second_ = 0, cells_per_second_ = 0;
   int total_steps_ = 0;

@@ -166,7 +166,7 @@ public:
   void changed();
 
   QSize sizeHint() const override { return {360, 260}; }
-  QSize minimumSizeHint() const override { return {200, 160}; }
+  QSize minimumSizeHint() const override { return {150, 140}; }
 
 protected:
   void paintEvent(QPaintEvent* event) override;
