@@ -58,7 +58,10 @@
 /// created empty with the file; finish() only adds attributes to it (a kill
 /// inside that last flush can leave them half written in a file with
 /// complete = 0, whose data stay readable; read_run_file then drops the
-/// summary). A file in SWMR mode carries "open for SWMR write" in its
+/// summary). A kill that tears one metadata write between two of its pages
+/// leaves a block whose checksum fails: in a file with complete = 0,
+/// read_run_file then reads everything but the object that block describes
+/// and names that object in RunFile::lost. A file in SWMR mode carries "open for SWMR write" in its
 /// superblock until it is closed: read_run_file opens such a file as an
 /// SWMR reader when a plain open is refused (h5py: swmr=True), and a file
 /// killed before its first flush (marked "open for write") read-only with
@@ -249,10 +252,21 @@ std::string h5_detail() {
   return out;
 }
 
+/// A failed HDF5 call (not one of this module's own checks of a shape or a
+/// type): `call` is "<what> failed (<cause>)", without the path.
+class H5CallError : public IoError {
+public:
+  H5CallError(const std::string& path, std::string call)
+      : IoError("HDF5 error on '" + path + "': " + call), call_(std::move(call)) {}
+  const std::string& call() const { return call_; }
+
+private:
+  std::string call_;
+};
+
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   const std::string detail = h5_detail();
-  throw IoError("HDF5 error on '" + path + "': " + what + " failed" +
-                (detail.empty() ? std::string() : " (" + detail + ")"));
+  throw H5CallError(path, what + " failed" + (detail.empty() ? std::string() : " (" + detail + ")"));
 }
 
 void check(herr_t status, const std::string& path, const std::string& what) {
@@ -698,8 +712,10 @@ Hid open_run(const std::string& path) {
     H5Eclear2(h5e_default());
     // Few read attempts: an SWMR reader retries a metadata block whose
     // checksum fails (a write in progress), 100 times by default with a
-    // growing sleep, which took minutes on a block a kill left torn
-    // between two pages of one write.
+    // sleep that doubles from 1 ns each time (2^k ns before attempt k+1),
+    // so a block a kill left torn between two pages of one write is never
+    // given up on (h5py, at the default, was still retrying after 8 minutes);
+    // 10 attempts give up within about a microsecond.
     Hid swmr_fapl = make(H5Pcreate(file_access_class()), H5Pclose, path, "H5Pcreate(file access)");
     check(H5Pset_metadata_read_attempts(swmr_fapl.get(), 10), path, "H5Pset_metadata_read_attempts");
     fid = H5Fopen(path.c_str(), acc_swmr_read(), swmr_fapl.get());
@@ -1362,6 +1378,22 @@ RunFile read_run_file(const std::string& path) {
   } else if (has_attr(f, "scene_json", path)) {
     r.scene_json = read_attr_string(f, "scene_json", path);
   }
+  // In a file with complete = 0, an object whose HDF5 call fails (a kill
+  // that tore one metadata write between two pages leaves a block whose
+  // checksum fails: docs/reliability.md) is lost on its own: it is named in
+  // r.lost with what it costs and the rest is read. In a complete file, or
+  // for the root, the grid and series/t, the error refuses the file.
+  const auto salvage = [&](const std::string& name, const std::string& cost, const auto& read) {
+    try {
+      read();
+      return true;
+    } catch (const H5CallError& e) {
+      if (r.complete) throw;
+      H5Eclear2(h5e_default());
+      r.lost.push_back(name + ": " + e.call() + "; " + cost);
+      return false;
+    }
+  };
   if (link_exists(f, "summary", path)) {
     // A kill inside finish()'s flush can leave the summary's attributes
     // half written in a file that is not complete: its data stay readable,
@@ -1370,10 +1402,13 @@ RunFile read_run_file(const std::string& path) {
       Hid g = make(H5Gopen2(f, "summary", h5_default()), H5Gclose, path, "H5Gopen2 'summary'");
       if (has_attr(g.get(), "summary_json", path))
         r.summary_json = read_attr_string(g.get(), "summary_json", path);
-    } catch (const IoError&) {
+    } catch (const IoError& e) {
       if (r.complete) throw;
       H5Eclear2(h5e_default());
       r.summary_json.clear();
+      const auto* call = dynamic_cast<const H5CallError*>(&e);
+      r.lost.push_back(std::string("summary: ") + (call != nullptr ? call->call() : std::string(e.what())) +
+                       "; the run's summary is lost");
     }
   }
 
@@ -1384,29 +1419,47 @@ RunFile read_run_file(const std::string& path) {
 
   std::vector<double>* series[kSeries] = {&r.t, &r.X, &r.X_subgrid, &r.P, &r.p, &r.p_dot, &r.t_P};
   std::vector<double>* surface[3] = {&r.sigma_yy, &r.v, &r.u};
+  bool series_lost[kSeries] = {}, surface_lost[3] = {};
   std::size_t n = std::numeric_limits<std::size_t>::max();
   for (int i = 0; i < kSeries; ++i) {
     const std::string name = std::string("series/") + series_names[i];
     if (i >= kSeriesRequired && !link_exists(f, name, path)) continue;
-    *series[i] = read_doubles_1d(f, name, path);
+    const auto read = [&] { *series[i] = read_doubles_1d(f, name, path); };
+    if (i == 0)
+      read(); // the time axis: without it no row means anything
+    else if (!salvage(name, "its values are NaN", read)) {
+      series_lost[i] = true;
+      continue;
+    }
     n = std::min(n, series[i]->size());
   }
   for (int i = 0; i < 3; ++i) {
     const std::string name = std::string("surface/") + surface_names[i];
     std::vector<hsize_t> dims;
-    *surface[i] = read_doubles(f, name, 2, dims, path);
+    if (!salvage(name, "its values are NaN", [&] { *surface[i] = read_doubles(f, name, 2, dims, path); })) {
+      surface_lost[i] = true;
+      continue;
+    }
     if (dims[1] != nx)
       throw IoError("'" + path + "': dataset '" + name + "' has " + std::to_string(dims[1]) +
                     " columns, expected nx = " + std::to_string(nx));
     n = std::min(n, static_cast<std::size_t>(dims[0]));
   }
   // A run interrupted inside append_step may leave series one row apart.
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   for (int i = 0; i < kSeries; ++i)
-    if (i < kSeriesRequired || !series[i]->empty()) series[i]->resize(n);
-  for (auto* s : surface)
-    s->resize(n * nx);
+    if (series_lost[i])
+      series[i]->assign(n, nan);
+    else if (i < kSeriesRequired || !series[i]->empty())
+      series[i]->resize(n);
+  for (int i = 0; i < 3; ++i)
+    if (surface_lost[i])
+      surface[i]->assign(n * nx, nan);
+    else
+      surface[i]->resize(n * nx);
 
-  if (link_exists(f, "snapshots/t", path)) {
+  const bool snapshots_read = salvage("snapshots", "no snapshots are read", [&] {
+    if (!link_exists(f, "snapshots/t", path)) return;
     r.snapshot_t = read_doubles_1d(f, "snapshots/t", path);
     Hid g = make(H5Gopen2(f, "snapshots", h5_default()), H5Gclose, path, "H5Gopen2 'snapshots'");
     std::vector<std::string> names;
@@ -1423,15 +1476,24 @@ RunFile read_run_file(const std::string& path) {
     check(st, path, "H5Literate 'snapshots'");
     for (const std::string& name : names) {
       if (name == "t") continue;
-      Hid d = open_dataset(g.get(), name, path);
-      const auto dims = dataset_dims(d.get(), path, "snapshots/" + name);
+      std::vector<hsize_t> dims;
+      if (!salvage("snapshots/" + name, "the field is left out of the snapshots", [&] {
+            Hid d = open_dataset(g.get(), name, path);
+            dims = dataset_dims(d.get(), path, "snapshots/" + name);
+          }))
+        continue;
       if (dims.size() != 3 || dims[1] != r.y.size() || dims[2] != nx)
         throw IoError("'" + path + "': dataset 'snapshots/" + name + "' does not have shape [m x ny x nx]");
       if (dims[0] < r.snapshot_t.size()) r.snapshot_t.resize(static_cast<std::size_t>(dims[0]));
       r.snapshot_fields.push_back(name);
     }
+  });
+  if (!snapshots_read) {
+    r.snapshot_t.clear();
+    r.snapshot_fields.clear();
   }
-  if (link_exists(f, "receivers/positions", path)) {
+  const bool receivers_read = salvage("receivers", "no receivers are read", [&] {
+    if (!link_exists(f, "receivers/positions", path)) return;
     std::vector<hsize_t> dims;
     const auto xy = read_doubles(f, "receivers/positions", 2, dims, path);
     if (dims[1] != 2)
@@ -1452,7 +1514,10 @@ RunFile read_run_file(const std::string& path) {
     for (const std::string& name : names) {
       if (name == "t" || name == "positions" || name.rfind("arrival_", 0) == 0) continue;
       std::vector<hsize_t> fd;
-      auto values = read_doubles(f, "receivers/" + name, 2, fd, path);
+      std::vector<double> values;
+      if (!salvage("receivers/" + name, "the field is left out of the receivers",
+                   [&] { values = read_doubles(f, "receivers/" + name, 2, fd, path); }))
+        continue;
       if (fd[1] != nr)
         throw IoError("'" + path + "': dataset 'receivers/" + name + "' does not have shape [m x r]");
       m = std::min(m, static_cast<std::size_t>(fd[0]));
@@ -1462,6 +1527,15 @@ RunFile read_run_file(const std::string& path) {
     r.receiver_t.resize(m);
     for (auto& v : r.receiver_values)
       v.resize(m * nr);
+  });
+  if (!receivers_read) {
+    r.receiver_positions.clear();
+    r.receiver_arrival_p.clear();
+    r.receiver_arrival_s.clear();
+    r.receiver_arrival_r.clear();
+    r.receiver_t.clear();
+    r.receiver_fields.clear();
+    r.receiver_values.clear();
   }
   return r;
 }

@@ -5,10 +5,13 @@
 // large write() leaves it). Every partial file must then open with our
 // reader (read_run_file) and with h5py, hold consistent rows, and hold at
 // least the rows and snapshots of the last flush that completed before the
-// kill (the shim logs each completed H5Fflush with the file's extents).
+// kill (the shim logs each completed H5Fflush with the file's extents); an
+// object whose metadata block a torn write broke is named by our reader
+// (RunFile::lost, only inside a flush, never series/t) and skipped by h5py.
 //
 // test_kill_points (quick): 24 kill points drawn with a fixed seed over all
-// the writes of a small run, half of them torn. By hand, every write:
+// the writes of a small run, half of them torn, and the three torn writes
+// found by hand that tear a metadata block (kTornBlockPoints). By hand, every write:
 //   INDENTLAB_KILL_POINTS=all build/tests/reliability/test_kill_points
 // (INDENTLAB_KILL_POINTS=N: N random points; INDENTLAB_KILL_SEED: the seed;
 // INDENTLAB_KILL_BATCH: the binary, e.g. a copy; INDENTLAB_KILL_FIRST=W:
@@ -81,26 +84,45 @@ ChildOptions shim(const fs::path& log, long n, bool torn) {
   return o;
 }
 
+/// Kill points that tear a metadata block between two pages (torn mode),
+/// reproduced with every write by hand (writes 330 to 397 of the 397 of
+/// this run): surface/v's chunk index (write 332) and snapshots/sigma_yy's
+/// object header (writes 343, 376) fail their checksum. Our reader refused
+/// the whole file; it now reads the rest and names the object in
+/// RunFile::lost. h5py does not read that object either: it retries the
+/// block without end (HDF5's 100 attempts, the sleep doubling each time).
+constexpr long kTornBlockPoints[] = {332, 343, 376};
+
 /// h5py's check of each file: opens it read-only (as an SWMR reader when
 /// the file is still marked "open for write", as a killed writer leaves it),
-/// reads every dataset and attribute whole (but the summary's of a file with
-/// complete = 0, see output.cpp) and prints "rows snapshots mode"
-/// (series/t and snapshots/t extents; plain or swmr).
+/// reads every dataset and attribute whole, but the objects our reader
+/// reported lost (the lines of PATH.lost, see above; h5py would retry
+/// their block for ever) and, in a file with complete = 0, /summary (see
+/// output.cpp), and prints "rows snapshots mode" (series/t and
+/// snapshots/t extents; plain or swmr).
 constexpr const char* kH5pyCheck = R"PY(
-import sys, h5py
+import os, sys, h5py
 def check(path, swmr):
+    lost = set()
+    if os.path.exists(path + ".lost"):
+        lost = set(open(path + ".lost").read().split())
     with h5py.File(path, "r", swmr=swmr) as f:
         # /summary's attributes are added by the last flush of finish(): in a
         # file killed inside it (complete = 0) they may be half written.
         incomplete = int(f.attrs["complete"]) == 0
-        def read(name, obj):
-            if isinstance(obj, h5py.Dataset):
-                obj[()]
-            if incomplete and name == "summary":
-                return
-            for key in obj.attrs:
-                obj.attrs[key]
-        f.visititems(read)
+        def visit(group, prefix):
+            for key in group:
+                name = prefix + key
+                if name in lost or (incomplete and name == "summary"):
+                    continue
+                obj = group[key]
+                if isinstance(obj, h5py.Dataset):
+                    obj[()]
+                for a in obj.attrs:
+                    obj.attrs[a]
+                if isinstance(obj, h5py.Group):
+                    visit(obj, name + "/")
+        visit(f, "")
         for key in f.attrs:
             f.attrs[key]
         return f["series/t"].shape[0], f["snapshots/t"].shape[0] if "snapshots/t" in f else 0
@@ -150,6 +172,8 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
     std::uniform_int_distribution<long> pick(1, total);
     for (long k = 0; k < count; ++k)
       points.emplace_back(pick(rng), k % 2 == 1);
+    for (long n : kTornBlockPoints)
+      if (n <= total) points.emplace_back(n, true);
   }
   std::printf("  %ld writes to the partial file in a whole run, %zu flushes; %zu kill points\n", total,
               all.size(), points.size());
@@ -161,7 +185,7 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
     bool torn;
   };
   std::vector<Killed> killed;
-  long in_flush = 0, unreadable = 0, no_flush_yet = 0,
+  long in_flush = 0, unreadable = 0, no_flush_yet = 0, lost_objects = 0,
        complete_partials = 0; // no_flush_yet: before the first row was flushed
   for (const auto& [n, torn] : points) {
     const fs::path sub = dir / ("k" + std::to_string(n) + (torn ? "t" : ""));
@@ -231,12 +255,30 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
         }
       }
     if (!snapshots_ok) ++unreadable;
+    // What the reader lost: only in a file killed inside a flush, and never
+    // the rows or snapshots of the last completed flush of what it kept.
+    if (!f.lost.empty()) {
+      ++lost_objects;
+      std::printf("  killed at write %ld%s: %zu object(s) lost: %s\n", n, torn ? " (torn)" : "",
+                  f.lost.size(), f.lost.front().c_str());
+      EXPECT_FALSE(f.complete);
+      EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const Flushed& fl) {
+        return n > fl.before && n <= fl.writes;
+      })) << "an object lost outside a flush";
+      std::ofstream names(partial.string() + ".lost");
+      for (const std::string& l : f.lost)
+        names << l.substr(0, l.find(':')) << "\n";
+      const auto t_lost = std::find_if(f.lost.begin(), f.lost.end(),
+                                       [](const std::string& l) { return l.rfind("series/t:", 0) == 0; });
+      EXPECT_TRUE(t_lost == f.lost.end());
+    }
     killed.push_back({partial, last, n, torn});
   }
   std::printf("  %ld kills after complete = 1 was written (before the rename)\n", complete_partials);
   std::printf(
-      "  %ld kills inside a flush, %ld before the first row was flushed, %ld unreadable by our reader\n",
-      in_flush, no_flush_yet, unreadable);
+      "  %ld kills inside a flush, %ld before the first row was flushed, %ld unreadable by our reader, "
+      "%ld read with an object lost\n",
+      in_flush, no_flush_yet, unreadable, lost_objects);
 
   // h5py, once over all files.
   if (killed.empty()) return;

@@ -131,12 +131,23 @@ struct RunFile {
   std::vector<std::string> receiver_fields;
   std::vector<std::vector<double>> receiver_values;
   std::vector<std::string> snapshot_fields;
+  /// What could not be read from a file with complete = 0, one line each:
+  /// "surface/v: <the HDF5 error>; its values are NaN". A kill that tears
+  /// a metadata write between two pages (a block whose checksum then
+  /// fails: docs/reliability.md) loses the object that block describes;
+  /// the rest of the file is read. A lost snapshot field or receiver field
+  /// is left out of snapshot_fields / receiver_fields, a lost row series
+  /// (but t) or surface dataset is NaN, a lost summary is empty. Empty for a
+  /// complete file: any error there refuses the file.
+  std::vector<std::string> lost;
   /// Read one snapshot of one field (ny*nx values).
   std::vector<float> read_snapshot(const std::string& path, const std::string& field, int index) const;
 };
 
 /// Open a run file. Throws IoError with a clear message if the file is
-/// missing, not HDF5, or not an IndentLab run ("foreign file").
+/// missing, not HDF5, or not an IndentLab run ("foreign file"), or if its
+/// root, grid or series/t cannot be read; other objects of a file with
+/// complete = 0 that cannot be read are listed in RunFile::lost.
 RunFile read_run_file(const std::string& path);
 
 } // namespace indentlab

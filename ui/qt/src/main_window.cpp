@@ -961,6 +961,12 @@ bool MainWindow::openRun(const QString& path) {
   if (file.snapshot_t.empty())
     show_banner(tr("This run holds no field snapshots: only the surface data is replayed "
                    "(record snapshots with output.snapshot_interval > 0)."));
+  // A partial file in which a kill tore an object: the rest is replayed.
+  if (!file.lost.empty())
+    show_banner(
+        tr("Part of this partial run file is lost: %1")
+            .arg(QString::fromStdString(file.lost.front()) +
+                 (file.lost.size() > 1 ? tr(" (and %1 more)").arg(file.lost.size() - 1) : QString())));
   slider_->blockSignals(true);
   slider_->setRange(0, static_cast<int>(history_.size()) - 1);
   slider_->setValue(slider_->maximum());
