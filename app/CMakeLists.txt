@@ -1,11 +1,23 @@
 # app/: thin executables. They parse and start; no physics, no drawing.
 add_executable(indentlab-batch batch_main.cpp)
 if(INDENTLAB_HAVE_RENDER)
-  # Frame export (--frames, issue 4): the GL shims, libOSMesa ahead of libGL,
-  # -rdynamic, and INDENTLAB_HAVE_RENDER. Must come before other links.
-  indentlab_use_offscreen(indentlab-batch)
+  # Frames, films and paper figures (issue 4) through the renderer plugin,
+  # opened with dlopen only when a run asks for them (render_loader.hpp):
+  # a run without them maps no VTK, Mesa/LLVM or ICU. The plugin links no
+  # solver of its own: this executable holds the whole solver archive and
+  # exports it (-rdynamic), whatever part of it the plugin uses.
+  target_link_libraries(indentlab-batch PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,indentlab_solver>")
+  target_sources(indentlab-batch PRIVATE render_loader.cpp)
+  target_include_directories(indentlab-batch PRIVATE
+    $<TARGET_PROPERTY:indentlab_render,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(indentlab-batch PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(indentlab-batch PRIVATE INDENTLAB_HAVE_RENDER
+    INDENTLAB_RENDER_PLUGIN_PATH="${INDENTLAB_RENDER_PLUGIN_RELPATH}")
+  set_target_properties(indentlab-batch PROPERTIES ENABLE_EXPORTS ON)
+  add_dependencies(indentlab-batch indentlab_render_plugin)
+else()
+  target_link_libraries(indentlab-batch PRIVATE IndentLab::solver)
 endif()
-target_link_libraries(indentlab-batch PRIVATE IndentLab::solver)
 indentlab_set_warnings(indentlab-batch)
 install(TARGETS indentlab-batch RUNTIME DESTINATION bin)
 

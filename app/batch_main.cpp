@@ -26,9 +26,9 @@
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
 #ifdef INDENTLAB_HAVE_RENDER
-#include "indentlab/ui/frame_export.hpp"
 #include "indentlab/ui/offscreen.hpp"
-#include "indentlab/ui/paper_figure.hpp"
+#include "indentlab/ui/render_plugin.hpp"
+#include "render_loader.hpp"
 #endif
 
 namespace {
@@ -220,24 +220,9 @@ Args parse(int argc, char** argv) {
 }
 
 #ifdef INDENTLAB_HAVE_RENDER
-/// The frame-export options from the command line; InputError names the option.
-indentlab::ui::FrameExportOptions check_frames(const Args& a) {
-  namespace ui = indentlab::ui;
-  ui::FrameExportOptions o;
-  o.dir = a.frames;
-  if (!a.field.empty()) o.fields = ui::parse_field_list(a.field, "--field");
-  if (!a.every.empty()) o.every = ui::parse_positive_int(a.every, "--every");
-  if (!a.size.empty()) ui::parse_size(a.size, "--size", o.width, o.height);
-  if (!a.backend.empty()) o.backend = ui::parse_backend(a.backend, "--backend");
-  if (!a.layout.empty()) o.layout = ui::parse_layout(a.layout, "--layout");
-  if (!a.view.empty()) o.view_mode = ui::parse_view_mode(a.view, "--view");
-  if (!a.video.empty()) {
-    const auto dot = a.video.rfind('.');
-    if (dot == std::string::npos || a.video.substr(dot) != ".mp4")
-      throw indentlab::InputError("--video", "the film is an .mp4 file; got '" + a.video + "'");
-    o.video = a.video;
-  }
-  return o;
+/// The frame-export options as given; the renderer plugin parses them.
+indentlab::ui::FrameRequest frame_request(const Args& a) {
+  return {a.frames, a.field, a.every, a.size, a.backend, a.layout, a.view, a.video};
 }
 #endif
 
@@ -293,7 +278,7 @@ int paper_figure_main(const Args& args) {
   std::signal(SIGTERM, on_signal);
   std::signal(SIGHUP, on_signal);
   try {
-    r = ui::make_paper_figure(args.preset.empty() ? "fig2" : args.preset, o);
+    r = app::render_api().make_paper_figure(args.preset.empty() ? "fig2" : args.preset, o);
   } catch (const InputError& e) {
     if (shown) std::fputc('\n', stderr);
     std::cerr << "indentlab-batch: " << e.what() << "\n";
@@ -354,8 +339,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> warnings;
   std::string accuracy_caveat;
 #ifdef INDENTLAB_HAVE_RENDER
-  ui::FrameExportOptions frame_options;
-  std::unique_ptr<ui::FrameExporter> exporter;
+  std::unique_ptr<ui::FrameSink> exporter;
 #endif
   try {
     args = parse(argc, argv);
@@ -363,6 +347,18 @@ int main(int argc, char** argv) {
       std::printf(kUsage, preset_list().c_str());
       return 0;
     }
+#ifdef INDENTLAB_HAVE_RENDER
+    // The renderer is opened only for what draws (render_loader.hpp): a
+    // missing or broken one is a fault of the installation, exit 1.
+    if (!args.paper_figure.empty() || !args.frames.empty()) {
+      try {
+        (void)app::render_api();
+      } catch (const ui::RenderError& e) {
+        std::cerr << "indentlab-batch: " << e.what() << "\n";
+        return 1;
+      }
+    }
+#endif
     if (!args.paper_figure.empty()) {
 #ifdef INDENTLAB_HAVE_RENDER
       if (!args.summary.empty() && args.summary != "-") check_writable("--summary", args.summary, true);
@@ -393,7 +389,7 @@ int main(int argc, char** argv) {
     warnings = validate(scene);
     if (!accuracy_caveat.empty()) warnings.push_back(accuracy_caveat);
 #ifdef INDENTLAB_HAVE_RENDER
-    if (!args.frames.empty()) frame_options = check_frames(args);
+    if (!args.frames.empty()) app::render_api().check_frames(frame_request(args));
 #else
     if (!args.frames.empty())
       throw InputError("--frames", "this build has no renderer (VTK was not found when it was built)");
@@ -415,7 +411,7 @@ int main(int argc, char** argv) {
 #ifdef INDENTLAB_HAVE_RENDER
   if (!args.frames.empty()) {
     try {
-      exporter = std::make_unique<ui::FrameExporter>(frame_options, scene);
+      exporter = app::render_api().make_frames(frame_request(args), scene);
     } catch (const InputError& e) {
       std::cerr << "indentlab-batch: " << e.what() << "\n";
       return 2;
@@ -437,7 +433,7 @@ int main(int argc, char** argv) {
   // frames alone, so the steps between go blocked in time.
   options.fields_every = 0;
 #ifdef INDENTLAB_HAVE_RENDER
-  if (exporter) options.fields_every = frame_options.every;
+  if (exporter) options.fields_every = exporter->every();
 #endif
   options.after_step = [&](const Simulation& sim, const RunRecorder& recorder) {
 #ifdef INDENTLAB_HAVE_RENDER
@@ -504,7 +500,7 @@ int main(int argc, char** argv) {
 #ifdef INDENTLAB_HAVE_RENDER
   if (exporter) {
     if (!args.quiet)
-      std::cerr << "frames: wrote " << exporter->written().size() << " to " << frame_options.dir << "\n";
+      std::cerr << "frames: wrote " << exporter->written_count() << " to " << args.frames << "\n";
     std::string message;
     const bool ok = exporter->make_videos(message);
     if (!message.empty()) std::cerr << (ok ? "" : "indentlab-batch: ") << message << "\n";

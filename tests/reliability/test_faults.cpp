@@ -459,7 +459,7 @@ QUICK_ROW(Faults, OutOfMemoryAtStart) {
   if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
   const fs::path dir = fresh_dir();
   const fs::path out = dir / "run.h5";
-  // About 1.2 GB of grid under a 600 MiB address space (the binary itself needs ~300 MiB).
+  // About 1.2 GB of grid under a 600 MiB address space (the binary itself needs ~40 MiB).
   Child c(fig2(out, {"--set", "grid.dx=0.001", "--set", "grid.width=5", "--set", "grid.depth=5", "--set",
                      "time.t_end=0.01"}),
           dir, 600.0 * 1024 * 1024);
@@ -470,20 +470,16 @@ QUICK_ROW(Faults, OutOfMemoryAtStart) {
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
 }
 
-// An address-space cap below what the program's shared libraries need (the
-// offscreen renderer's VTK, Mesa/LLVM and ICU: about 210 of the 270 MiB the
-// batch runner maps at start, measured from /proc/PID/maps) fails in the
-// dynamic loader, before main: exit 127 and the loader's one line, nothing
-// written. 128 MiB is below LLVM's 126 MiB plus the rest in every build
-// with the renderer; the documented minimum for a run is 288 MiB.
+// An address-space cap below what the program's shared libraries need
+// (libstdc++, HDF5 and its libcurl/TLS, libgomp: about 27 MiB at start,
+// measured with ulimit -v) fails in the dynamic loader, before main: exit
+// 127 and the loader's one line, nothing written. The renderer is not among
+// them: it is a plugin opened only for frames, films and paper figures.
 QUICK_ROW(Faults, MemoryCapBelowTheLibrariesFailsInTheLoaderAndWritesNothing) {
   if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
-#ifndef INDENTLAB_HAVE_RENDER
-  GTEST_SKIP() << "a build without the renderer may fit in the cap";
-#endif
   const fs::path dir = fresh_dir();
   const fs::path out = dir / "run.h5";
-  Child c(fig2(out), dir, 128.0 * 1024 * 1024);
+  Child c(fig2(out), dir, 16.0 * 1024 * 1024);
   ASSERT_TRUE(c.wait(60));
   const std::string err = c.err();
   std::printf("  user sees (exit %d): %s", c.code(), err.c_str());
@@ -493,6 +489,72 @@ QUICK_ROW(Faults, MemoryCapBelowTheLibrariesFailsInTheLoaderAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
 }
+
+#ifdef INDENTLAB_HAVE_RENDER
+// A run without frames never opens the renderer plugin: under a 64 MiB
+// address space (the renderer's VTK, Mesa/LLVM and ICU alone are about
+// 210 MiB; the batch runner linked with them needed 288 MiB) and with the
+// plugin's path pointing nowhere, fig2 runs to a complete file.
+QUICK_ROW(Faults, RunWithoutFramesNeverLoadsTheRenderer) {
+  if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
+  const fs::path dir = fresh_dir();
+  const fs::path out = dir / "run.h5";
+  ChildOptions o;
+  o.env = {"INDENTLAB_RENDER_PLUGIN=" + (dir / "no-such-renderer.so").string()};
+  Child c(fig2(out), dir, 64.0 * 1024 * 1024, o);
+  ASSERT_TRUE(c.wait(120));
+  EXPECT_EQ(c.code(), 0) << c.err();
+  EXPECT_EQ(c.err(), "");
+  ASSERT_TRUE(fs::exists(out));
+  const RunFile f = read_run_file(out.string());
+  EXPECT_TRUE(f.complete);
+  EXPECT_EQ(f.t.size(), 100u);
+}
+
+// A missing or broken renderer, or one the address space cannot hold, when
+// frames or a paper figure are asked for: one line naming the library and
+// the cause, exit 1, nothing written (no frame directory, no run file).
+QUICK_ROW(Faults, MissingOrBrokenRendererIsOneLineAndExitOne) {
+  const fs::path dir = fresh_dir();
+  const fs::path missing = dir / "no-such-renderer.so", text = dir / "text.so";
+  std::ofstream(text) << "not a shared library\n";
+  struct Case {
+    std::string plugin, cause;
+    double cap;
+    std::vector<std::string> args;
+  };
+  const fs::path frames = dir / "frames", out = dir / "run.h5";
+  const std::vector<std::string> with_frames = {"--frames", frames.string()};
+  std::vector<Case> cases = {
+      {missing.string(), "No such file or directory", 0, with_frames},
+      {text.string(), "file too short", 0, with_frames},
+      // A shared library that is not the renderer: the LD_PRELOAD shim.
+      {INDENTLAB_FAULTFS_LIB, "no indentlab_render_api (not IndentLab's renderer)", 0, with_frames},
+      {missing.string(), "No such file or directory", 0, {"--paper-figure", (dir / "fig").string()}},
+  };
+  // The real renderer under 128 MiB of address space: it cannot be mapped.
+  if (!kSanitized) cases.push_back({"", "failed to map segment", 128.0 * 1024 * 1024, with_frames});
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.plugin + " " + k.args.front());
+    ChildOptions o;
+    if (!k.plugin.empty()) o.env = {"INDENTLAB_RENDER_PLUGIN=" + k.plugin};
+    std::vector<std::string> args =
+        k.args.front() == "--paper-figure"
+            ? std::vector<std::string>{"--preset", "fig4", "--quiet"}
+            : std::vector<std::string>{"--preset", "fig2",     "--set",     "grid.dx=0.02",
+                                       "--quiet",  "--output", out.string()};
+    args.insert(args.end(), k.args.begin(), k.args.end());
+    Child c(args, dir, k.cap, o);
+    ASSERT_TRUE(c.wait(120));
+    expect_one_line_failure(c, "cannot load the renderer '" + (k.plugin.empty() ? std::string() : k.plugin),
+                            k.cause);
+    EXPECT_FALSE(fs::exists(frames));
+    EXPECT_FALSE(fs::exists(dir / "fig"));
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  }
+}
+#endif
 
 // libgomp allocates a team for every OpenMP region it starts, even a region
 // of one thread, and exits ("libgomp: Out of memory allocating ...") when

@@ -72,3 +72,31 @@ function(indentlab_use_offscreen target)
   set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
   target_compile_definitions(${target} PRIVATE INDENTLAB_HAVE_RENDER)
 endfunction()
+
+# libindentlab-render.so: indentlab-batch's renderer, opened with dlopen only
+# for --frames, --video and --paper-figure (render_plugin.hpp), so that a run
+# without them maps none of VTK, Mesa/LLVM and ICU (docs/reliability.md,
+# "Memory caps"). The GL shims are in it (the batch runner no longer links
+# them) and libOSMesa is first in its DT_NEEDED list; indentlab-batch opens
+# it RTLD_GLOBAL so that libOSMesa answers the GL calls ahead of libGL. It
+# holds no solver: its solver symbols are the executable's (which links the
+# whole solver archive and exports it with -rdynamic), so there is one copy
+# of the solver, its statics and its exception types in the process. Built
+# into <build>/lib/indentlab and installed into <prefix>/lib/indentlab: the
+# same path relative to indentlab-batch (bin/ and app/) in both.
+set(INDENTLAB_RENDER_PLUGIN_RELPATH "../lib/indentlab/libindentlab-render.so" CACHE INTERNAL
+    "the renderer plugin's path relative to indentlab-batch's directory")
+add_library(indentlab_render_plugin MODULE src/render_plugin.cpp $<TARGET_OBJECTS:indentlab_gl_shims>)
+target_include_directories(indentlab_render_plugin PRIVATE
+  include $<TARGET_PROPERTY:indentlab_solver,INTERFACE_INCLUDE_DIRECTORIES>)
+# The render archive by its file, not the target: the target would bring the
+# solver archive along, and with it a second copy of the solver's objects.
+add_dependencies(indentlab_render_plugin indentlab_render)
+target_link_libraries(indentlab_render_plugin PRIVATE
+  -Wl,--push-state,--no-as-needed ${INDENTLAB_OSMESA_LIBRARY} ${INDENTLAB_EGL_LIBRARY} -Wl,--pop-state
+  $<TARGET_FILE:indentlab_render> ${VTK_LIBRARIES} nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+set_target_properties(indentlab_render_plugin PROPERTIES
+  OUTPUT_NAME indentlab-render PREFIX lib
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/indentlab)
+indentlab_set_warnings(indentlab_render_plugin)
+install(TARGETS indentlab_render_plugin LIBRARY DESTINATION lib/indentlab)
