@@ -31,14 +31,16 @@ std::string one_line(const char* text) {
 
 const ui::RenderApi& load() {
   const std::string path = plugin_path();
-  const std::string what = "cannot load the renderer '" + path + "' (needed for frames, films and paper figures)";
+  const std::string what =
+      "cannot load the renderer '" + path + "' (needed for frames, films and paper figures)";
   // RTLD_GLOBAL: the renderer checks, through the global lookup scope, that
   // libOSMesa answers the GL calls ahead of libGL (its DT_NEEDED order).
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
   if (handle == nullptr) throw ui::RenderError(what + ": " + one_line(::dlerror()));
   using Entry = const ui::RenderApi* (*)();
   auto entry = reinterpret_cast<Entry>(::dlsym(handle, "indentlab_render_api"));
-  if (entry == nullptr) throw ui::RenderError(what + ": it has no indentlab_render_api (not IndentLab's renderer)");
+  if (entry == nullptr)
+    throw ui::RenderError(what + ": it has no indentlab_render_api (not IndentLab's renderer)");
   const ui::RenderApi* api = entry();
   if (api == nullptr || api->version != ui::kRenderApiVersion)
     throw ui::RenderError(what + ": it is version " + std::to_string(api != nullptr ? api->version : 0) +

@@ -41,7 +41,6 @@ private:
   QList<QLayoutItem*> items_;
   int gap_;
   int rows_height_ = 0; ///< height of the rows at the last setGeometry, pixels
-
 };
 
 } // namespace indentlab::gui

@@ -32,10 +32,13 @@ FrameExportOptions frame_options(const FrameRequest& a) {
 
 class Sink final : public FrameSink {
 public:
-  Sink(const FrameExportOptions& options, const Scene& scene) : every_(options.every), exporter_(options, scene) {}
+  Sink(const FrameExportOptions& options, const Scene& scene)
+      : every_(options.every), exporter_(options, scene) {}
   std::string backend_description() const override { return exporter_.backend_description(); }
   int every() const override { return every_; }
-  void after_step(const Simulation& sim, const RunRecorder& recorder) override { exporter_.after_step(sim, recorder); }
+  void after_step(const Simulation& sim, const RunRecorder& recorder) override {
+    exporter_.after_step(sim, recorder);
+  }
   std::size_t written_count() const override { return exporter_.written().size(); }
   bool make_videos(std::string& message) const override { return exporter_.make_videos(message); }
 

@@ -53,7 +53,8 @@ struct RenderApi {
   /// The exporter: creates the directory (IoError) and the renderer (RenderError).
   std::unique_ptr<FrameSink> (*make_frames)(const FrameRequest& request, const Scene& scene) = nullptr;
   /// make_paper_figure (paper_figure.hpp).
-  PaperFigureResult (*make_paper_figure)(const std::string& name, const PaperFigureOptions& options) = nullptr;
+  PaperFigureResult (*make_paper_figure)(const std::string& name,
+                                         const PaperFigureOptions& options) = nullptr;
 };
 
 } // namespace indentlab::ui
