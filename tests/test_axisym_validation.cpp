@@ -1,9 +1,10 @@
 /// @file test_axisym_validation.cpp
 /// Validation of geometry = axisymmetric (label slow; docs/axisymmetric.md):
 /// - the slow limit: a cone and an exact spherical cap pressed at V/c1 = 1e-3,
-///   a and F against depth at three edge speeds; the deviation from Sneddon
-///   (cone) and Sneddon/Segedin (cap) shrinks with the edge speed, and its
-///   extrapolation to zero edge speed is within 1 % of the quasi-static theory;
+///   a and F against depth at three edge speeds and two grids; the deviation
+///   from Sneddon (cone) and Sneddon/Segedin (cap) shrinks with the edge speed,
+///   its extrapolation to zero edge speed is within 1 % (a) and 0.5 % (F) of
+///   the quasi-static theory at 16 cells and falls with h at the measured order;
 /// - the supersonic stage of the sphere: a = the geometric radius while its
 ///   speed exceeds c1, a below it once the speed has fallen under c1;
 /// - the discrete energy never grows over 1e5 steps at the bound, kappa 0.05 .. 0.5.
@@ -19,81 +20,58 @@
 #include "indentlab/analytic_axisym.hpp"
 #include "indentlab/simulation.hpp"
 
+#include "axisym_slow_scene.hpp"
+
 using namespace indentlab;
 
 namespace {
 
-struct Deviation {
-  double a, F;
-};
-
-// Press at V = 1e-3 until the contact radius (of the reference) is 1 = `cells` cells,
-// with the edge speed da/dt = ratio * cR at the end; deviation sim/ref - 1 at the end.
-Deviation slow_run(bool sphere, double kappa, double ratio, int cells) {
-  const double cR = analytic::rayleigh_speed(kappa), c = ratio * cR, V = 1e-3, a_end = 1.0;
-  Scene s;
-  s.geometry = Geometry::Axisymmetric;
-  s.material.kappa = kappa;
-  s.boundary.far = FarBoundary::Fixed;
-  s.scheme.threads = 1;
-  double t_end;
-  if (sphere) { // Hertz: a^2 = R delta, a' = R V / (2 a)
-    s.punch.shape = PunchShape::Sphere;
-    s.punch.radius = 2.0 * a_end * c / V;
-    t_end = a_end * a_end / s.punch.radius / V;
-  } else { // Sneddon: a = 2 V t / (pi tan_theta)
-    s.punch.shape = PunchShape::Cone;
-    s.punch.tan_theta = 2.0 * V / (std::numbers::pi * c);
-    t_end = a_end / c;
-  }
-  s.motion.V = V;
-  s.grid.dx = a_end / cells;
-  s.grid.width = t_end + 2.0 * a_end + 6 * s.grid.dx;
-  s.grid.depth = t_end + 6 * s.grid.dx;
-  s.time.t_end = t_end;
-  s.grid.courant = 0.5;
-  Simulation sim(s);
-  while (!sim.finished())
-    sim.step();
-  // The SBP load refers to stress_time() (one step back).
-  const double p = sim.penetration(), p_load = V * sim.stress_time();
-  const auto ref = sphere ? analytic::sphere_cap(kappa, s.punch.radius, p)
-                          : analytic::sneddon_cone(kappa, s.punch.tan_theta, p);
-  const auto ref_load = sphere ? analytic::sphere_cap(kappa, s.punch.radius, p_load)
-                               : analytic::sneddon_cone(kappa, s.punch.tan_theta, p_load);
-  return {sim.edge_subgrid() / ref.a - 1.0, sim.load() / ref_load.F - 1.0};
+// Zero-edge-speed value of a deviation measured at the edge speeds c[0..2] =
+// 0.1, 0.05, 0.025 cR: the quadratic through the three (Lagrange at 0). The
+// dynamic part is O((da/dt)/cR) (a retarded load), so D0 is the grid's share.
+double at_zero_speed(const double c[3], const double y[3]) {
+  const double l0 = (c[1] * c[2]) / ((c[0] - c[1]) * (c[0] - c[2]));
+  const double l1 = (c[0] * c[2]) / ((c[1] - c[0]) * (c[1] - c[2]));
+  const double l2 = (c[0] * c[1]) / ((c[2] - c[0]) * (c[2] - c[1]));
+  return l0 * y[0] + l1 * y[1] + l2 * y[2];
 }
 
+// a and F against depth, averaged while the edge crosses the last quarter of
+// the radius (testing::slow_press), at 8 and 16 cells and three edge speeds.
 void check_slow_limit(bool sphere) {
-  const double kappa = 0.3;
   const double c[3] = {0.1, 0.05, 0.025};
-  Deviation d[3];
-  for (int k = 0; k < 3; ++k) {
-    d[k] = slow_run(sphere, kappa, c[k], 16);
-    std::printf("%s (da/dt)/cR = %.3f: a %+.3f %%, F %+.3f %%\n", sphere ? "sphere" : "cone", c[k],
-                100 * d[k].a, 100 * d[k].F);
+  const int cells[2] = {8, 16};
+  double a0[2], F0[2];
+  for (int g = 0; g < 2; ++g) {
+    double a[3], F[3];
+    for (int k = 0; k < 3; ++k) {
+      const indentlab::testing::SlowDeviation d = indentlab::testing::slow_press(sphere, c[k], cells[g]);
+      a[k] = d.a_mean;
+      F[k] = d.F_mean;
+      std::printf("%s %2d cells, (da/dt)/cR = %.3f: a %+.3f %%, F %+.3f %%\n", sphere ? "sphere" : "cone",
+                  cells[g], c[k], 100 * a[k], 100 * F[k]);
+    }
+    // Both deviations grow with the edge speed ...
+    EXPECT_GT(a[0], a[1]);
+    EXPECT_GT(a[1], a[2]);
+    EXPECT_GT(F[0], F[1]);
+    EXPECT_GT(F[1], F[2]);
+    a0[g] = at_zero_speed(c, a);
+    F0[g] = at_zero_speed(c, F);
+    std::printf("%s %2d cells, extrapolated to zero edge speed: a %+.3f %%, F %+.3f %%\n",
+                sphere ? "sphere" : "cone", cells[g], 100 * a0[g], 100 * F0[g]);
   }
-  // Both deviations shrink as the edge slows ...
-  EXPECT_GT(d[0].a, d[1].a);
-  EXPECT_GT(d[1].a, d[2].a);
-  EXPECT_GT(d[0].F, d[1].F);
-  EXPECT_GT(d[1].F, d[2].F);
-  // ... and the quadratic through the three points, D0 + D1 c + D2 c^2, has D0 within 1 %.
-  auto d0 = [&](auto get) {
-    const double y0 = get(d[0]), y1 = get(d[1]), y2 = get(d[2]);
-    // Lagrange at c = 0 for nodes 0.1, 0.05, 0.025.
-    const double l0 = (c[1] * c[2]) / ((c[0] - c[1]) * (c[0] - c[2]));
-    const double l1 = (c[0] * c[2]) / ((c[1] - c[0]) * (c[1] - c[2]));
-    const double l2 = (c[0] * c[1]) / ((c[2] - c[0]) * (c[2] - c[1]));
-    return l0 * y0 + l1 * y1 + l2 * y2;
-  };
-  const double a0 = d0([](const Deviation&x) { return x.a; }), F0 = d0([](const Deviation&x) { return x.F; });
-  std::printf("%s extrapolated to zero edge speed: a %+.3f %%, F %+.3f %%\n", sphere ? "sphere" : "cone",
-              100 * a0, 100 * F0);
-  // Measured at 16 cells: F0 = +0.39 % (cone), +0.54 % (sphere); a0 = -1.04 %, -1.41 %:
-  // the sub-grid edge is about 0.2 cells short at a = 16 cells (docs/axisymmetric.md).
-  EXPECT_LT(std::abs(F0), 0.01);
-  EXPECT_LT(std::abs(a0), 0.02);
+  // ... and what remains at zero speed is the grid's. Measured (docs/axisymmetric.md):
+  // a0 = -1.14, -0.71, -0.44, -0.21 % (cone) and -1.57, -0.83, -0.44, -0.23 % (sphere)
+  // at 8, 16, 32, 64 cells: the sub-grid edge is 0.08-0.13 cells short, first order
+  // in h; F0 = +0.65, +0.18, +0.05, +0.03 % and +0.76, +0.22, +0.06, +0.03 %.
+  EXPECT_LT(std::abs(a0[1]), 0.01); // 1 % of Sneddon (cone), the exact cap (sphere) at 16 cells
+  EXPECT_LT(a0[1], 0.0);            // the edge estimate is short, not long
+  // First order: halving h halves a0 (measured 0.62, 0.53).
+  EXPECT_GT(a0[1] / a0[0], 0.35);
+  EXPECT_LT(a0[1] / a0[0], 0.8);
+  EXPECT_LT(std::abs(F0[1]), 0.005);
+  EXPECT_LT(std::abs(F0[1]), 0.4 * std::abs(F0[0])); // second order (measured 0.28, 0.29)
 }
 
 } // namespace

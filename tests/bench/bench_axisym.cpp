@@ -1,7 +1,10 @@
 /// @file bench_axisym.cpp
 /// Axisymmetric figures (docs/axisymmetric.md), printed, not asserted:
-///   bench_axisym slow    slow-limit deviation of a and F from Sneddon (cone) and the
+///   bench_axisym slow [cells,...] [ratios,...]
+///                        slow-limit deviation of a and F from Sneddon (cone) and the
 ///                        exact-cap Sneddon/Segedin solution (sphere) against the edge speed
+///                        (da/dt)/cR, averaged while the edge crosses the last quarter of
+///                        the radius, at one or several grids (tests/axisym_slow_scene.hpp)
 ///   bench_axisym speed   cells per second of the axisymmetric and the plane engine on the
 ///                        same grid, interleaved in one run
 ///   bench_axisym impact  a paraboloid with mass striking the half-space against Hertz's
@@ -14,70 +17,23 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/analytic_axisym.hpp"
 #include "indentlab/simulation.hpp"
 
+#include "../axisym_slow_scene.hpp"
 #include "../hertz_impact_scene.hpp"
 
 using namespace indentlab;
 
 namespace {
-
-struct Dev {
-  double a, F, a_cells, edge_speed;
-};
-
-// Cone (tan_theta) at V, or sphere (R) at V; deviation at the end, where a spans `cells`.
-Dev run_slow(bool sphere, double kappa, double edge_speed, int cells) {
-  Scene s;
-  s.geometry = Geometry::Axisymmetric;
-  s.material.kappa = kappa;
-  s.contact = ContactKind::Smooth;
-  s.boundary.far = FarBoundary::Fixed;
-  s.scheme.threads = 1;
-  double t_end, a_end = 1.0, V;
-  if (sphere) {
-    // Exact cap, V/c1 = 1e-3; Hertz a' = R V / (2 a) = edge_speed at the end.
-    V = 1e-3;
-    s.punch.shape = PunchShape::Sphere;
-    s.punch.radius = 2.0 * a_end * edge_speed / V;
-    const double delta = a_end * a_end / s.punch.radius;
-    t_end = delta / V;
-  } else {
-    // Cone, V/c1 = 1e-3: edge speed 2 V / (pi tan_theta).
-    V = 1e-3;
-    s.punch.shape = PunchShape::Cone;
-    s.punch.tan_theta = 2.0 * V / (std::numbers::pi * edge_speed);
-    t_end = a_end / edge_speed;
-  }
-  s.motion.V = V;
-  s.grid.dx = a_end / cells;
-  s.grid.width = t_end + 2.0 * a_end + 6 * s.grid.dx;
-  s.grid.depth = t_end + 6 * s.grid.dx;
-  s.time.t_end = t_end;
-  s.grid.courant = 0.5;
-  Simulation sim(s);
-  while (!sim.finished())
-    sim.step();
-  const double p_load = V * sim.stress_time(), p = sim.penetration();
-  const double E = analytic::contact_modulus(kappa);
-  (void)E;
-  double a_ref, F_ref;
-  if (sphere) {
-    a_ref = analytic::sphere_cap(kappa, s.punch.radius, p).a;
-    F_ref = analytic::sphere_cap(kappa, s.punch.radius, p_load).F;
-  } else {
-    a_ref = analytic::sneddon_cone(kappa, s.punch.tan_theta, p).a;
-    F_ref = analytic::sneddon_cone(kappa, s.punch.tan_theta, p_load).F;
-  }
-  return {sim.edge_subgrid() / a_ref - 1.0, sim.load() / F_ref - 1.0, a_ref / s.grid.dx, edge_speed};
-}
 
 struct Rate {
   double wall, cpu; // cell updates per second of wall-clock and of this thread's CPU time
@@ -159,19 +115,41 @@ ImpactResult run_impact(double kappa, double eps, int cells, ContactKind contact
 int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "slow";
   if (what == "slow") {
-    const double kappa = 0.3, cR = analytic::rayleigh_speed(kappa);
-    const int cells = argc > 2 ? std::atoi(argv[2]) : 24;
-    std::printf("kappa %.2f, V/c1 = 1e-3, a at the end = %d cells; deviation = sim / reference - 1\n", kappa,
-                cells);
-    std::printf("%-7s %10s %10s %10s %10s\n", "punch", "(da/dt)/cR", "a dev %", "F dev %", "a/h");
-    for (bool sphere : {false, true})
-      for (double ratio : {0.4, 0.2, 0.1, 0.05, 0.025}) {
-        if (argc > 3 && ratio < std::atof(argv[3])) continue;
-        const Dev d = run_slow(sphere, kappa, ratio * cR, cells);
-        std::printf("%-7s %10.3f %10.3f %10.3f %10.1f\n", sphere ? "sphere" : "cone", ratio, 100 * d.a,
-                    100 * d.F, d.a_cells);
-        std::fflush(stdout);
+    // bench_axisym slow [cells,...] [ratios,...]: deviation averaged over a in [0.75, 1].
+    // A comma-separated list of positive numbers ("8,16,32"); the fallback without one.
+    auto list = [](const char* text, std::vector<double> fallback) {
+      if (!text) return fallback;
+      std::vector<double> out;
+      const char* c = text;
+      while (true) {
+        char* end = nullptr;
+        const double x = std::strtod(c, &end);
+        if (end == c || !(x > 0)) {
+          std::fprintf(stderr, "bench_axisym slow: '%s' is not a list of positive numbers\n", text);
+          std::exit(2);
+        }
+        out.push_back(x);
+        if (*end != ',') break;
+        c = end + 1;
       }
+      return out;
+    };
+    const std::vector<double> cells = list(argc > 2 ? argv[2] : nullptr, {32});
+    const std::vector<double> ratios = list(argc > 3 ? argv[3] : nullptr, {0.4, 0.2, 0.1, 0.05, 0.025});
+    std::printf("kappa 0.30, V/c1 = 1e-3; deviation = sim / reference - 1, mean over a in [0.75, 1] a_end "
+                "(and at the end)\n");
+    std::printf("%-7s %10s %6s %10s %10s %10s %10s %8s\n", "punch", "(da/dt)/cR", "cells", "a mean %",
+                "F mean %", "a end %", "F end %", "cpu s");
+    for (bool sphere : {false, true})
+      for (double ratio : ratios)
+        for (double n : cells) {
+          const double c0 = thread_seconds();
+          const testing::SlowDeviation d = testing::slow_press(sphere, ratio, static_cast<int>(n));
+          std::printf("%-7s %10.4f %6d %10.3f %10.3f %10.3f %10.3f %8.1f\n", sphere ? "sphere" : "cone",
+                      ratio, static_cast<int>(n), 100 * d.a_mean, 100 * d.F_mean, 100 * d.a_end,
+                      100 * d.F_end, thread_seconds() - c0);
+          std::fflush(stdout);
+        }
     return 0;
   }
   if (what == "speed") {
@@ -220,7 +198,9 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  std::fprintf(stderr, "usage: bench_axisym [slow [cells] | speed [n] [steps] | impact [cells] [eps_min] "
-                       "[smooth|adhesive]]\n");
+  std::fprintf(
+      stderr,
+      "usage: bench_axisym [slow [cells,...] [ratios,...] | speed [n] [steps] | impact [cells] [eps_min] "
+      "[smooth|adhesive]]\n");
   return 2;
 }
