@@ -90,14 +90,17 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         null), regime, edge, load, t_end, steps, nx, ny, dx, dt,
                         wall_seconds, cell_updates_per_second, and more
   --frames DIR        write PNG frames DIR/<field>_<step>.png (no X server
-                        needed; offscreen through OSMesa or EGL)
+                        needed; offscreen through OSMesa or EGL); in r-z the
+                        field named in (r, z): u_r, u_z, sigma_rr, sigma_zz,
+                        sigma_rz for u, v, sigma_xx, sigma_yy, sigma_xy
   --field NAME[,...]  fields to draw (default sigma_yy): u, v, displacement,
                         speed, div, curl, sigma_xx, sigma_yy, sigma_xy, max_shear, sigma_tt
   --every N           a frame every N steps, and at the last step (default 10)
   --size WxH          frame size in pixels (default 1280x720)
   --backend NAME      osmesa, egl, or auto (default: the first that works)
   --layout NAME       field (default), or plots: sigma_yy(x,0,t), v(x,0,t) with
-                        the punch face, and X(t) beside the field
+                        the punch face, and X(t) beside the field (r-z:
+                        sigma_zz, u_z and a(t), with Hertz or Sneddon dashed)
   --view NAME         section (default): the (x, y) or (r, z) plane, mirrored;
                         revolved (geometry = axisymmetric only): the solid
                         revolved about the axis, a quarter cut away

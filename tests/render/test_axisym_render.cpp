@@ -21,8 +21,11 @@
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
 #include "indentlab/ui/field_scene.hpp"
+#include "indentlab/ui/field_style.hpp"
+#include "indentlab/ui/frame_export.hpp"
 #include "indentlab/ui/offscreen.hpp"
 #include "indentlab/ui/revolved_scene.hpp"
+#include "indentlab/ui/surface_plots.hpp"
 
 namespace fs = std::filesystem;
 using namespace indentlab;
@@ -300,3 +303,240 @@ TEST(AxisymRender, BatchExportsBothViews) {
   EXPECT_NE(msg.find("--view: revolved needs geometry = axisymmetric"), std::string::npos) << msg;
   EXPECT_NE(msg.find("--view: 'sideways' is not a view"), std::string::npos) << msg;
 }
+
+namespace {
+
+/// A frame of the surface only: nx nodes at spacing h, the punch at depth p.
+Frame surface_frame(Geometry g, double p, double h = 0.01, int nx = 101) {
+  Frame f;
+  f.geometry = g;
+  f.nx = nx;
+  f.ny = 1;
+  f.h = h;
+  f.t = 1;
+  f.penetration = p;
+  f.values.assign(static_cast<size_t>(nx), 0.0f);
+  for (auto* v : {&f.sigma_yy, &f.v, &f.u, &f.face})
+    v->assign(static_cast<size_t>(nx), 0.0);
+  return f;
+}
+
+} // namespace
+
+// The exporter's plots layout draws the GUI's quasi-static references
+// (ui::AxisymReference): here against Hertz's and Sneddon's formulas written
+// out (E* = 4 kappa (1 - kappa), docs/method.md section 6.3), for the curves
+// the charts hold; none for adhesive contact and plane strain.
+TEST(AxisymRender, ExportedPlotsOverlayHertzAndSneddon) {
+  const double kappa = 0.3, Estar = 4 * kappa * (1 - kappa), pi = kPi;
+  Scene s;
+  s.geometry = Geometry::Axisymmetric;
+  s.material.kappa = kappa;
+  s.punch.shape = PunchShape::Parabola; // Hertz with R = 1/(2b)
+  s.punch.b = 0.4;
+  s.motion.V = 0.01;
+  s.time.t_end = 2;
+  const double R = 1 / (2 * s.punch.b), p = 0.012, h = 0.01;
+  {
+    SurfacePlots plots;
+    plots.set_scene(s);
+    plots.update(surface_frame(Geometry::Axisymmetric, p, h), {}, {}, s.time.t_end);
+    const double a = std::sqrt(R * p), p0 = 2 * Estar * a / (pi * R);
+    const auto stress = plots.stress_reference();
+    ASSERT_GT(stress.size(), 100u);
+    int inside = 0;
+    double rmin = 1e9, rmax = -1e9;
+    for (const auto& q : stress) {
+      const double r = std::fabs(q[0]);
+      const double hertz = r < a ? -p0 * std::sqrt(1 - r * r / (a * a)) : 0.0;
+      ASSERT_NEAR(q[1], hertz, 1e-12 * p0) << "r = " << q[0];
+      inside += r < a;
+      rmin = std::min(rmin, q[0]);
+      rmax = std::max(rmax, q[0]);
+    }
+    EXPECT_GT(inside, 50);
+    EXPECT_NEAR(rmin, -2 * a, 1e-12); // both sides of the axis, out to 2 a
+    EXPECT_NEAR(rmax, 2 * a, 1e-12);
+    // a(t) = sqrt(R V t) of the prescribed p = V t, over the whole run.
+    const auto radius = plots.radius_reference();
+    ASSERT_GT(radius.size(), 100u);
+    EXPECT_NEAR(radius.back()[0], s.time.t_end, 1e-12);
+    for (const auto& q : radius)
+      ASSERT_NEAR(q[1], std::sqrt(R * s.motion.V * q[0]), 1e-12) << "t = " << q[0];
+    const auto titles = plots.titles();
+    EXPECT_EQ(titles[0], "sigma_zz(r, 0, t), Hertz dashed");
+    EXPECT_EQ(titles[2], "contact radius a(t), Hertz dashed");
+  }
+  {
+    // The cone h = r tan_theta: a = 2 p / (pi tan_theta), pressure
+    // (E* tan_theta / 2) arccosh(a / r), no point on the (singular) tip.
+    Scene c = s;
+    c.punch.shape = PunchShape::Cone;
+    c.punch.tan_theta = 0.25;
+    SurfacePlots plots;
+    plots.set_scene(c);
+    plots.update(surface_frame(Geometry::Axisymmetric, p, h), {}, {}, c.time.t_end);
+    const double a = 2 * p / (pi * c.punch.tan_theta);
+    int inside = 0;
+    for (const auto& q : plots.stress_reference()) {
+      const double r = std::fabs(q[0]);
+      ASSERT_GT(r, 0) << "a point on the tip";
+      const double sneddon = r < a ? -0.5 * Estar * c.punch.tan_theta * std::acosh(a / r) : 0.0;
+      ASSERT_NEAR(q[1], sneddon, 1e-12 * Estar) << "r = " << q[0];
+      inside += r < a;
+    }
+    EXPECT_GT(inside, 50);
+    for (const auto& q : plots.radius_reference())
+      ASSERT_NEAR(q[1], 2 * c.motion.V * q[0] / (pi * c.punch.tan_theta), 1e-12) << "t = " << q[0];
+    EXPECT_EQ(plots.titles()[0], "sigma_zz(r, 0, t), Sneddon dashed");
+  }
+  {
+    // An impact (exact cap: Hertz with its R): a(t) of the punch's own p(t).
+    Scene m = s;
+    m.punch.shape = PunchShape::Sphere;
+    m.punch.radius = 1.5;
+    m.motion.kind = MotionKind::Impact;
+    m.motion.mass = 1;
+    m.motion.V0 = 0.01;
+    SurfacePlots plots(true);
+    plots.set_scene(m);
+    EXPECT_TRUE(plots.radius_reference().empty()) << "p(t) is not known before the run";
+    const std::vector<double> t{0, 0.5, 1.0, 1.5}, pen{0, 0.004, 0.006, -0.001}, P{0, 0.1, 0.2, 0};
+    plots.update_punch(t, pen, P, 0, m.time.t_end);
+    plots.update(surface_frame(Geometry::Axisymmetric, 0.006, h), t, {0, 0.05, 0.08, 0}, m.time.t_end);
+    const auto radius = plots.radius_reference();
+    ASSERT_EQ(radius.size(), t.size());
+    for (size_t k = 0; k < t.size(); ++k) {
+      EXPECT_EQ(radius[k][0], t[k]);
+      EXPECT_NEAR(radius[k][1], pen[k] > 0 ? std::sqrt(m.punch.radius * pen[k]) : 0.0, 1e-12) << k;
+    }
+    EXPECT_EQ(plots.titles()[3], "punch p(t) white, force F(t) yellow");
+  }
+  {
+    // Adhesive contact and plane strain: no reference, the plane titles.
+    Scene adh = s;
+    adh.contact = ContactKind::Adhesive;
+    SurfacePlots plots;
+    plots.set_scene(adh);
+    plots.update(surface_frame(Geometry::Axisymmetric, p, h), {}, {}, s.time.t_end);
+    EXPECT_TRUE(plots.stress_reference().empty());
+    EXPECT_TRUE(plots.radius_reference().empty());
+    EXPECT_EQ(plots.titles()[0], "sigma_zz(r, 0, t)");
+    Scene plane = scene_from_preset("fig2");
+    SurfacePlots pp;
+    pp.set_scene(plane);
+    pp.update(surface_frame(Geometry::Plane, p, h), {}, {}, plane.time.t_end);
+    EXPECT_TRUE(pp.stress_reference().empty());
+    EXPECT_TRUE(pp.radius_reference().empty());
+    EXPECT_EQ(pp.titles()[0], "sigma_yy(x, 0, t)");
+  }
+}
+
+// ... and draws them: the references' pink appears in the charts of an r-z
+// frame with a theory, not without one.
+TEST(AxisymRender, ExportedOverlaysAreDrawn) {
+  Scene s = small_cone();
+  Simulation sim(s);
+  std::vector<double> t, X;
+  for (int k = 0; k < 60; ++k) {
+    sim.step();
+    t.push_back(sim.time());
+    X.push_back(std::max(0.0, sim.edge_subgrid()));
+  }
+  Frame f;
+  fill_frame(sim, FieldKind::SigmaYY, f);
+  ASSERT_GT(f.penetration, 0);
+  auto pink_pixels = [&](const Scene& scene) {
+    OffscreenRenderer r(400, 600, "osmesa");
+    SurfacePlots plots;
+    plots.attach(r.window(), {0, 0, 1, 1});
+    plots.set_scene(scene);
+    plots.update(f, t, X, scene.time.t_end);
+    const RgbaImage im = r.render();
+    long n = 0;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x) {
+        const int c0 = channel(im, x, y, 0), c1 = channel(im, x, y, 1), c2 = channel(im, x, y, 2);
+        n += c0 > 180 && c1 < 150 && c2 > 130 && c2 < 225 && c0 - c1 > 60;
+      }
+    return n;
+  };
+  Scene adhesive = s;
+  adhesive.contact = ContactKind::Adhesive;
+  const long with = pink_pixels(s), without = pink_pixels(adhesive);
+  std::printf("reference pink pixels: %ld with Sneddon, %ld without a reference\n", with, without);
+  EXPECT_GT(with, without + 200);
+}
+
+// One rule for the time label of both views and the GUI's (field_style):
+// P, the load per length, in plane strain; F, the total force, in r-z, where
+// the frame's load is F = -2 pi Int_0^a sigma_zz r dr: here written out with
+// the r-weights of docs/axisymmetric.md ("Mass": r_i h, the disc h^2/8 of
+// the axis node, which integrate r dr exactly up to every r_{i+1/2}) over
+// the frame's surface stress. The plane rule -2 Int sigma dx on the same
+// values is far off (the check tells the two apart).
+TEST(AxisymRender, TimeLabelNamesTheLoadOfTheGeometry) {
+  const Scene s = small_cone();
+  Simulation sim(s);
+  for (int k = 0; k < 80; ++k)
+    sim.step();
+  Frame f;
+  fill_frame(sim, FieldKind::SigmaYY, f);
+  ASSERT_GT(f.load, 0);
+  double rz = f.h * f.h / 8 * f.sigma_yy[0], xy_sum = f.h * f.sigma_yy[0];
+  for (int i = 1; i < f.nx; ++i) {
+    rz += (i * f.h) * f.h * f.sigma_yy[static_cast<size_t>(i)];
+    xy_sum += 2 * f.h * f.sigma_yy[static_cast<size_t>(i)];
+  }
+  const double F = -2 * kPi * rz, P = -xy_sum;
+  std::printf("F = %.9g (frame), %.9g (written out); the plane rule %.6g\n", f.load, F, P);
+  EXPECT_NEAR(f.load, F, 1e-12 * F);
+  EXPECT_GT(std::fabs(P - F), 0.5 * F);
+  char value[32];
+  std::snprintf(value, sizeof value, "%.4f", f.load);
+  const std::string label = time_label_text(f, true);
+  EXPECT_NE(label.find(std::string("F = ") + value), std::string::npos) << label;
+  EXPECT_EQ(label.find("P = "), std::string::npos) << label;
+  EXPECT_NE(label.find("a = "), std::string::npos) << label;
+  Frame plane = f;
+  plane.geometry = Geometry::Plane;
+  const std::string xy = time_label_text(plane, true);
+  EXPECT_NE(xy.find(std::string("P = ") + value), std::string::npos) << xy;
+  EXPECT_NE(xy.find("X = "), std::string::npos) << xy;
+  EXPECT_STREQ(load_symbol(Geometry::Axisymmetric), "F");
+  EXPECT_STREQ(load_symbol(Geometry::Plane), "P");
+}
+
+// Frame files are named in the geometry's own components in r-z (u_r, u_z,
+// sigma_zz, ...), the plane names unchanged (tests/render/test_render.cpp).
+TEST(AxisymRender, BatchNamesFramesByTheGeometrysFields) {
+  const fs::path dir = out_dir() / "axisym_names";
+  fs::remove_all(dir);
+  const std::string film = (out_dir() / "axisym_names.mp4").string();
+  const bool ffmpeg = ffmpeg_available();
+  ASSERT_EQ(
+      run(batch() +
+          " --set geometry=axisymmetric --set punch.shape=cone --set punch.tan_theta=0.2 --set motion.V=0.05"
+          " --set grid.dx=0.04 --set grid.width=1 --set grid.depth=0.8 --set time.t_end=0.1"
+          " --set boundary.layer_cells=6 --frames " +
+          dir.string() + " --field u,v,sigma_xx,sigma_yy,sigma_xy,sigma_tt,div --every 100 --size 160x90" +
+          (ffmpeg ? " --video " + film : std::string()) + " --quiet"),
+      0);
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir))
+    names.insert(e.path().filename().string());
+  std::set<std::string> stems;
+  for (const auto& n : names)
+    stems.insert(n.substr(0, n.rfind('_')));
+  EXPECT_EQ(stems,
+            (std::set<std::string>{"u_r", "u_z", "sigma_rr", "sigma_zz", "sigma_rz", "sigma_tt", "div"}));
+  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(frame_path("d", FieldKind::SigmaYY, 10, Geometry::Axisymmetric), "d/sigma_zz_00010.png");
+  EXPECT_EQ(frame_path("d", FieldKind::SigmaYY, 10), "d/sigma_yy_00010.png");
+  EXPECT_EQ(frame_path("d", FieldKind::SigmaTT, 10, Geometry::Axisymmetric), "d/sigma_tt_00010.png");
+  if (ffmpeg) { // one film per field, named likewise
+    EXPECT_TRUE(fs::exists(out_dir() / "axisym_names_u_r.mp4"));
+    EXPECT_TRUE(fs::exists(out_dir() / "axisym_names_sigma_zz.mp4"));
+  }
+}
+

@@ -8,7 +8,6 @@
 #include <QVBoxLayout>
 
 #include "indentlab/analytic.hpp"
-#include "indentlab/analytic_axisym.hpp"
 #include "indentlab/diagnostics.hpp"
 #include "indentlab/punch.hpp"
 
@@ -107,18 +106,7 @@ void PlotPanel::setScene(const Scene& scene) {
               scene.contact == ContactKind::Smooth &&
               analytic::wedge_alpha(scene.material.kappa, scene.punch.tan_theta, scene.motion.V).has_value();
   const bool axisym = scene.geometry == Geometry::Axisymmetric;
-  axisym_ref_ = AxisymReference::None;
-  if (axisym && scene.contact == ContactKind::Smooth) {
-    if (scene.punch.shape == PunchShape::Cone || scene.punch.shape == PunchShape::Wedge) {
-      axisym_ref_ = AxisymReference::Sneddon;
-    } else if (scene.punch.shape == PunchShape::Sphere) {
-      axisym_ref_ = AxisymReference::Hertz;
-      hertz_R_ = scene.punch.radius;
-    } else if (scene.punch.shape == PunchShape::Parabola) {
-      axisym_ref_ = AxisymReference::Hertz;
-      hertz_R_ = 1.0 / (2.0 * scene.punch.b);
-    }
-  }
+  axisym_ref_ = ui::AxisymReference(scene);
   if (axisym) wedge_rt_ = false;
   stress_plot_->setTitle(axisym ? tr("Contact stress σzz(r, 0, t)") : tr("Contact stress σyy(x, 0, t)"));
   stress_plot_->setXLabel(axisym ? tr("r / d (mirrored)") : tr("x / d"));
@@ -132,11 +120,14 @@ void PlotPanel::setScene(const Scene& scene) {
   edge_plot_->setTitle(axisym ? tr("Contact radius a(t)") : tr("Contact edge X(t)"));
   edge_plot_->setYLabel(axisym ? tr("a / d") : tr("X / d"));
   edge_->setName(axisym ? tr("a (sub-grid)") : tr("X (sub-grid)"));
+  load_plot_->setTitle(axisym ? tr("Force on the punch F(t)") : tr("Load on the punch P(t)"));
   load_plot_->setYLabel(axisym ? tr("F / ((λ+2μ) d²)") : tr("P / ((λ+2μ) d)"));
-  if (axisym_ref_ == AxisymReference::Hertz) {
-    stress_ref_->setName(tr("Hertz −p0 √(1 − r²/a²), R = %1").arg(hertz_R_, 0, 'g', 4));
+  load_->setName(axisym ? tr("F") : tr("P"));
+  using Theory = ui::AxisymReference::Theory;
+  if (axisym_ref_.theory() == Theory::Hertz) {
+    stress_ref_->setName(tr("Hertz −p0 √(1 − r²/a²), R = %1").arg(axisym_ref_.hertz_radius(), 0, 'g', 4));
     edge_ref_->setName(tr("Hertz a = √(R p)"));
-  } else if (axisym_ref_ == AxisymReference::Sneddon) {
+  } else if (axisym_ref_.theory() == Theory::Sneddon) {
     stress_ref_->setName(tr("Sneddon −(E* tanθ/2) arccosh(a/r)"));
     edge_ref_->setName(tr("Sneddon a = 2p / (π tanθ)"));
   } else {
@@ -146,8 +137,8 @@ void PlotPanel::setScene(const Scene& scene) {
             ? tr("α t, %1: α = %2").arg(QString::fromStdString(ref_source_)).arg(*alpha_ref_, 0, 'f', 4)
             : tr("no reference"));
   }
-  stress_ref_->setVisible(wedge_rt_ || axisym_ref_ != AxisymReference::None);
-  edge_ref_->setVisible(axisym_ref_ != AxisymReference::None || (!axisym && alpha_ref_.has_value()));
+  stress_ref_->setVisible(wedge_rt_ || static_cast<bool>(axisym_ref_));
+  edge_ref_->setVisible(static_cast<bool>(axisym_ref_) || (!axisym && alpha_ref_.has_value()));
   for (auto* s : {stress_, stress_ref_, v_, face_, edge_, edge_ref_, edge_geo_, pen_, load_})
     s->clear();
   for (auto* p : {stress_plot_, v_plot_, edge_plot_, pen_plot_, load_plot_})
@@ -156,8 +147,11 @@ void PlotPanel::setScene(const Scene& scene) {
   punch_drawn_ = static_cast<size_t>(-1);
   punch_shown_ = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
   punch_column_->setVisible(punch_shown_);
-  edge_geo_->setName(scene.motion.kind == MotionKind::Impact ? tr("X0(p(t)), geometric")
-                                                             : tr("X0(t), geometric"));
+  const bool impact = scene.motion.kind == MotionKind::Impact;
+  if (axisym)
+    edge_geo_->setName(impact ? tr("a0(p(t)), geometric") : tr("a0(t), geometric"));
+  else
+    edge_geo_->setName(impact ? tr("X0(p(t)), geometric") : tr("X0(t), geometric"));
 
   const double t_end = scene.time.t_end;
   edge_plot_->setXRange(0, t_end);
@@ -170,13 +164,11 @@ void PlotPanel::setScene(const Scene& scene) {
   for (int k = 0; k <= n; ++k) {
     const double t = t_end * k / n;
     geo.append(QPointF(t, punch.geometric_edge(t)));
-    if (axisym_ref_ != AxisymReference::None) {
-      if (scene.motion.kind != MotionKind::Impact)
-        ref.append(QPointF(t, *quasiStaticRadius(punch.penetration(t))));
-    } else if (alpha_ref_ && !axisym) {
-      ref.append(QPointF(t, *alpha_ref_ * t));
-    }
+    if (!axisym_ref_ && alpha_ref_ && !axisym) ref.append(QPointF(t, *alpha_ref_ * t));
   }
+  if (axisym_ref_)
+    for (const auto& q : axisym_ref_.prescribed_radius(scene, n))
+      ref.append(QPointF(q[0], q[1]));
   // An impact's p(t) is part of the solution: its X0 follows the run (showPunchUpTo).
   if (scene.motion.kind != MotionKind::Impact) edge_geo_->replace(geo);
   edge_ref_->replace(ref);
@@ -213,8 +205,8 @@ void PlotPanel::showPunchUpTo(double t_shown) {
     const Punch punch(scene_);
     edge_geo_->replace(pick([&](size_t k) { return QPointF(t[k], punch.edge_at(p[k])); }));
     // The quasi-static radius of the punch's own p(t).
-    if (axisym_ref_ != AxisymReference::None)
-      edge_ref_->replace(pick([&](size_t k) { return QPointF(t[k], *quasiStaticRadius(p[k])); }));
+    if (axisym_ref_)
+      edge_ref_->replace(pick([&](size_t k) { return QPointF(t[k], axisym_ref_.radius(p[k])); }));
   }
 }
 
@@ -236,11 +228,8 @@ QString PlotPanel::contactStatus(double t) const {
 }
 
 std::optional<double> PlotPanel::quasiStaticRadius(double p) const {
-  if (axisym_ref_ == AxisymReference::None) return std::nullopt;
-  if (!(p > 0)) return 0.0;
-  const double kappa = scene_.material.kappa;
-  if (axisym_ref_ == AxisymReference::Hertz) return analytic::hertz_sphere(kappa, hertz_R_, p).a;
-  return analytic::sneddon_cone(kappa, scene_.punch.tan_theta, p).a;
+  if (!axisym_ref_) return std::nullopt;
+  return axisym_ref_.radius(p);
 }
 
 void PlotPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X, size_t count) {
@@ -289,24 +278,9 @@ void PlotPanel::showFrame(const Frame& f) {
       sref.append(QPointF(x, analytic::wedge_stress(kappa, tan_t, *alpha, x, f.t)));
     }
   }
-  if (axisym_ref_ != AxisymReference::None && f.penetration > 0) {
-    // The quasi-static pressure at the frame's penetration, on 200 points
-    // each side of the axis out to the contact radius, zero beyond it.
-    const double kappa = scene_.material.kappa, a = *quasiStaticRadius(f.penetration);
-    const double reach = std::max(2.0 * a, 10.0 * f.h);
-    const int n = 200;
-    for (int k = -n; k <= n; ++k) {
-      const double r = reach * k / n, ra = std::fabs(r);
-      if (ra >= a) {
-        sref.append(QPointF(r, 0.0));
-        continue;
-      }
-      if (axisym_ref_ == AxisymReference::Hertz)
-        sref.append(QPointF(r, -analytic::hertz_pressure(kappa, hertz_R_, a, ra)));
-      else if (ra > 0) // logarithmic at the tip
-        sref.append(QPointF(r, -analytic::sneddon_cone_pressure(kappa, scene_.punch.tan_theta, a, ra)));
-    }
-  }
+  if (axisym_ref_) // the quasi-static pressure at the frame's penetration
+    for (const auto& q : axisym_ref_.surface_stress(f.penetration, f.h))
+      sref.append(QPointF(q[0], q[1]));
   stress_->replace(mirrored(f, f.sigma_yy));
   stress_ref_->replace(std::move(sref));
   v_->replace(mirrored(f, f.v));
@@ -317,9 +291,10 @@ void PlotPanel::showFrame(const Frame& f) {
 void PlotPanel::setReference(const QString& label, const std::vector<double>& t,
                              const std::vector<double>& X) {
   has_reference_ = true;
-  pin_stress_->setName(tr("σyy, %1").arg(label));
-  pin_v_->setName(tr("v, %1").arg(label));
-  pin_edge_->setName(tr("X, %1").arg(label));
+  const bool axisym = scene_.geometry == Geometry::Axisymmetric;
+  pin_stress_->setName((axisym ? tr("σzz, %1") : tr("σyy, %1")).arg(label));
+  pin_v_->setName((axisym ? tr("u_z, %1") : tr("v, %1")).arg(label));
+  pin_edge_->setName((axisym ? tr("a, %1") : tr("X, %1")).arg(label));
   QList<QPointF> pts;
   const size_t n = std::min(t.size(), X.size());
   const size_t stride = std::max<size_t>(1, n / 2000);
@@ -349,18 +324,19 @@ void PlotPanel::clearReference() {
 std::string PlotPanel::csv() const {
   std::ostringstream os;
   os.precision(12);
+  const bool axisym = scene_.geometry == Geometry::Axisymmetric;
   os << "# IndentLab plot data, scene " << scene_.name << "\n";
-  os << "# sigma_yy(x,0,t): x, sigma_yy\n";
+  os << (axisym ? "# sigma_zz(r,0,t): r, sigma_zz\n" : "# sigma_yy(x,0,t): x, sigma_yy\n");
   for (auto* s : {stress_, stress_ref_, pin_stress_})
     write_series(os, s);
-  os << "# v(x,0,t) and f(x,t): x, value\n";
+  os << (axisym ? "# u_z(r,0,t) and f(r,t): r, value\n" : "# v(x,0,t) and f(x,t): x, value\n");
   for (auto* s : {v_, face_, pin_v_})
     write_series(os, s);
-  os << "# X(t): t, X\n";
+  os << (axisym ? "# a(t): t, a\n" : "# X(t): t, X\n");
   for (auto* s : {edge_, edge_ref_, edge_geo_, pin_edge_})
     write_series(os, s);
   if (punch_shown_) {
-    os << "# p(t): t, p;  P(t): t_P, P\n";
+    os << (axisym ? "# p(t): t, p;  F(t): t_F, F\n" : "# p(t): t, p;  P(t): t_P, P\n");
     for (auto* s : {pen_, load_})
       write_series(os, s);
   }

@@ -40,18 +40,32 @@ float mirror_sign(const Frame& frame) {
   return field_is_odd(frame.field) ? -1.0f : 1.0f;
 }
 
-const char* field_title(FieldKind k, Geometry geometry) {
-  if (geometry == Geometry::Axisymmetric) {
-    switch (k) {
-    case FieldKind::U: return "u_r";
-    case FieldKind::V: return "u_z";
-    case FieldKind::SigmaXX: return "sigma_rr";
-    case FieldKind::SigmaYY: return "sigma_zz";
-    case FieldKind::SigmaXY: return "sigma_rz";
-    default: break;
-    }
+namespace {
+/// The five polar components' names in r-z, nullptr for the other fields.
+const char* polar_name(FieldKind k) {
+  switch (k) {
+  case FieldKind::U: return "u_r";
+  case FieldKind::V: return "u_z";
+  case FieldKind::SigmaXX: return "sigma_rr";
+  case FieldKind::SigmaYY: return "sigma_zz";
+  case FieldKind::SigmaXY: return "sigma_rz";
+  default: return nullptr;
   }
-  return field_title(k);
+}
+} // namespace
+
+const char* field_title(FieldKind k, Geometry geometry) {
+  const char* polar = geometry == Geometry::Axisymmetric ? polar_name(k) : nullptr;
+  return polar ? polar : field_title(k);
+}
+
+const char* field_name(FieldKind k, Geometry geometry) {
+  const char* polar = geometry == Geometry::Axisymmetric ? polar_name(k) : nullptr;
+  return polar ? polar : to_string(k);
+}
+
+const char* load_symbol(Geometry geometry) {
+  return geometry == Geometry::Axisymmetric ? "F" : "P";
 }
 
 const char* field_title(FieldKind k) {
@@ -144,7 +158,7 @@ double shown_edge(const Frame& f) {
   return f.edge_subgrid >= 0 ? f.edge_subgrid : f.edge;
 }
 
-std::string time_label_text(const Frame& f, bool show_punch_state, const char* load_symbol) {
+std::string time_label_text(const Frame& f, bool show_punch_state) {
   const double X = shown_edge(f);
   const char* edge_name = f.geometry == Geometry::Axisymmetric ? "a" : "X"; // contact radius in r-z
   char text[200];
@@ -155,7 +169,8 @@ std::string time_label_text(const Frame& f, bool show_punch_state, const char* l
   if (show_punch_state) {
     const size_t n = std::strlen(text);
     if (X >= 0)
-      std::snprintf(text + n, sizeof text - n, "   p = %.4f  %s = %.4f", f.penetration, load_symbol, f.load);
+      std::snprintf(text + n, sizeof text - n, "   p = %.4f  %s = %.4f", f.penetration,
+                    load_symbol(f.geometry), f.load);
     else
       std::snprintf(text + n, sizeof text - n, "   p = %.4f  punch free", f.penetration);
   }

@@ -12,6 +12,7 @@
 
 #include "indentlab/error.hpp"
 #include "indentlab/frame.hpp"
+#include "indentlab/ui/field_style.hpp"
 #include "indentlab/ui/offscreen.hpp"
 #include "indentlab/ui/revolved_scene.hpp"
 #include "indentlab/ui/surface_plots.hpp"
@@ -94,9 +95,9 @@ std::string parse_view_mode(const std::string& value, const std::string& option)
   return value;
 }
 
-std::string frame_path(const std::string& dir, FieldKind field, int step) {
+std::string frame_path(const std::string& dir, FieldKind field, int step, Geometry geometry) {
   char name[64];
-  std::snprintf(name, sizeof name, "%s_%05d.png", to_string(field), step);
+  std::snprintf(name, sizeof name, "%s_%05d.png", field_name(field, geometry), step);
   return (std::filesystem::path(dir) / name).string();
 }
 
@@ -115,6 +116,7 @@ bool ffmpeg_available() {
 
 struct FrameExporter::Impl {
   FrameExportOptions options;
+  Geometry geometry = Geometry::Plane; // names the files (field_name)
   double t_end = 1;
   std::unique_ptr<OffscreenRenderer> renderer;
   FieldScene scene;
@@ -129,6 +131,7 @@ struct FrameExporter::Impl {
 FrameExporter::FrameExporter(const FrameExportOptions& options, const Scene& scene)
     : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
+  impl_->geometry = scene.geometry;
   impl_->t_end = scene.time.t_end;
   // Impacts and load-unload tables: p and P in the time label, and a p(t), P(t) chart.
   const bool punch = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
@@ -157,6 +160,7 @@ FrameExporter::FrameExporter(const FrameExportOptions& options, const Scene& sce
       impl_->scene.attach(win);
     }
     impl_->plots = std::make_unique<SurfacePlots>(punch);
+    impl_->plots->set_scene(scene);
     impl_->plots->attach(win, {0.6, 0.0, 1.0, 1.0});
   } else if (revolved) {
     impl_->revolved->attach(win);
@@ -191,13 +195,14 @@ void FrameExporter::write_frames(const Simulation& sim, const RunRecorder* recor
       impl_->scene.update(impl_->frame, impl_->options.view);
     if (impl_->plots) {
       static const std::vector<double> none;
-      impl_->plots->update(impl_->frame, recorder ? recorder->t() : none, recorder ? recorder->edge() : none,
-                           impl_->t_end);
+      // The punch's p(t) first: an impact's a(t) reference follows it.
       if (recorder)
         impl_->plots->update_punch(recorder->t(), recorder->penetration(), recorder->load(),
                                    recorder->load_lag(), impl_->t_end);
+      impl_->plots->update(impl_->frame, recorder ? recorder->t() : none, recorder ? recorder->edge() : none,
+                           impl_->t_end);
     }
-    const std::string path = frame_path(impl_->options.dir, field, step);
+    const std::string path = frame_path(impl_->options.dir, field, step, impl_->geometry);
     impl_->renderer->render_png(path);
     impl_->written.push_back(path);
   }
@@ -226,11 +231,11 @@ bool FrameExporter::make_videos(std::string& message) const {
   }
   std::string done;
   for (FieldKind field : o.fields) {
+    const std::string name = field_name(field, impl_->geometry);
     std::filesystem::path out(o.video);
     if (o.fields.size() > 1)
-      out = out.parent_path() / (out.stem().string() + "_" + to_string(field) + out.extension().string());
-    const std::string pattern =
-        (std::filesystem::path(o.dir) / (std::string(to_string(field)) + "_*.png")).string();
+      out = out.parent_path() / (out.stem().string() + "_" + name + out.extension().string());
+    const std::string pattern = (std::filesystem::path(o.dir) / (name + "_*.png")).string();
     const std::string cmd =
         "ffmpeg -nostdin -y -loglevel error -framerate " + std::to_string(o.fps) + " -pattern_type glob -i " +
         shell_quote(pattern) +

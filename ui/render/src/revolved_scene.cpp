@@ -393,7 +393,7 @@ void RevolvedScene::Impl::update(const Frame& f, const ViewOptions& o, double sp
   }
   ring_actor->SetVisibility(ring_on);
 
-  legend.time_label->SetInput(time_label_text(f, o.show_punch_state, "F").c_str());
+  legend.time_label->SetInput(time_label_text(f, o.show_punch_state).c_str());
   legend.time_label->SetVisibility(o.show_time_label);
   legend.apply_font_sizes(detail::viewport_size(renderer)[1]);
   if (new_grid) reset_camera();

@@ -2,6 +2,8 @@
 
 #include "indentlab/ui/surface_plots.hpp"
 
+#include "indentlab/ui/axisym_reference.hpp"
+
 #include <vtkAxis.h>
 #include <vtkBrush.h>
 #include <vtkChartXY.h>
@@ -25,6 +27,38 @@
 namespace indentlab::ui {
 
 namespace {
+
+/// A reference curve on its own table (its own x samples), dashed.
+struct Overlay {
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> x, y;
+  vtkPlot* plot = nullptr;
+  Overlay() {
+    x->SetName("x");
+    y->SetName("ref");
+    table->AddColumn(x);
+    table->AddColumn(y);
+  }
+  void set(const std::vector<std::array<double, 2>>& pts) {
+    const auto n = static_cast<vtkIdType>(pts.size());
+    x->SetNumberOfTuples(n);
+    y->SetNumberOfTuples(n);
+    for (vtkIdType k = 0; k < n; ++k) {
+      x->SetValue(k, pts[static_cast<size_t>(k)][0]);
+      y->SetValue(k, pts[static_cast<size_t>(k)][1]);
+    }
+    x->Modified();
+    y->Modified();
+    table->Modified();
+    plot->SetVisible(n > 0);
+  }
+  std::vector<std::array<double, 2>> points() const {
+    std::vector<std::array<double, 2>> out;
+    for (vtkIdType k = 0; k < x->GetNumberOfTuples(); ++k)
+      out.push_back({x->GetValue(k), y->GetValue(k)});
+    return out;
+  }
+};
 
 struct Chart {
   vtkNew<vtkRenderer> renderer;
@@ -78,6 +112,17 @@ struct Chart {
     plots.push_back(p);
     return p;
   }
+  /// A dashed reference curve, pink (no other curve or text has that colour).
+  std::unique_ptr<Overlay> add_overlay() {
+    auto o = std::make_unique<Overlay>();
+    o->plot = chart->AddPlot(vtkChart::LINE);
+    o->plot->SetInputData(o->table, 0, 1);
+    o->plot->SetColor(0.95, 0.45, 0.75);
+    o->plot->SetWidth(2.0);
+    o->plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    o->plot->SetVisible(false);
+    return o;
+  }
   void set_rows(vtkIdType n) {
     for (auto& c : columns)
       c->SetNumberOfTuples(n);
@@ -106,6 +151,12 @@ struct SurfacePlots::Impl {
   Chart edge{"contact edge X(t)", "t / (d/c1)", "d", 1};
   std::unique_ptr<Chart> punch; // p(t) left, P(t) right (impact, table)
   double pmax = 0, Pmax = 0;
+  // The quasi-static references of r-z (AxisymReference): sigma_zz(r, 0) at
+  // the frame's penetration, a(t) of the punch's p(t).
+  AxisymReference reference;
+  bool impact = false; // a(t) follows the punch's p(t) (update_punch)
+  std::unique_ptr<Overlay> stress_ref, radius_ref;
+  double radius_ref_max = 0;
   explicit Impl(bool with_punch) {
     if (with_punch) {
       punch = std::make_unique<Chart>("punch p(t) white, load P(t) yellow", "t / (d/c1)", "p / d", 3);
@@ -122,10 +173,16 @@ struct SurfacePlots::Impl {
       right->SetBehavior(vtkAxis::FIXED);
       right->SetGridVisible(false);
     }
+    stress_ref = stress.add_overlay(); // under the numerical curve
     stress.add_plot(1, 0.62, 0.86, 1.0, 2.5);
     surface.add_plot(1, 0.90, 0.92, 0.95, 2.5);
     surface.add_plot(2, 1.0, 0.82, 0.25, 2.0);
+    radius_ref = edge.add_overlay();
     edge.add_plot(1, 0.55, 0.95, 0.85, 2.5);
+  }
+  /// "Hertz" or "Sneddon" for the titles.
+  const char* theory_name() const {
+    return reference.theory() == AxisymReference::Theory::Hertz ? "Hertz" : "Sneddon";
   }
 };
 
@@ -147,14 +204,46 @@ void SurfacePlots::attach(vtkRenderWindow* window, const std::array<double, 4>& 
     c->fonts(std::max(11, h / (16 * n)));
 }
 
+void SurfacePlots::set_scene(const Scene& scene) {
+  impl_->reference = AxisymReference(scene);
+  impl_->impact = scene.motion.kind == MotionKind::Impact;
+  const auto a = impl_->reference.prescribed_radius(scene);
+  impl_->radius_ref->set(a);
+  impl_->radius_ref_max = 0;
+  for (const auto& q : a)
+    impl_->radius_ref_max = std::max(impl_->radius_ref_max, q[1]);
+  impl_->stress_ref->set({});
+}
+
+std::vector<std::array<double, 2>> SurfacePlots::stress_reference() const {
+  return impl_->stress_ref->points();
+}
+std::vector<std::array<double, 2>> SurfacePlots::radius_reference() const {
+  return impl_->radius_ref->points();
+}
+std::vector<std::string> SurfacePlots::titles() const {
+  std::vector<std::string> out;
+  for (const Chart* c : {&impl_->stress, &impl_->surface, &impl_->edge})
+    out.push_back(c->chart->GetTitle().c_str());
+  if (impl_->punch) out.push_back(impl_->punch->chart->GetTitle().c_str());
+  return out;
+}
+
 void SurfacePlots::update(const Frame& f, const std::vector<double>& t, const std::vector<double>& X,
                           double t_end) {
   // Titles in the frame's coordinates: (x, y) plane strain, (r, z) axisymmetric.
   const bool axisym = f.geometry == Geometry::Axisymmetric;
-  impl_->stress.chart->SetTitle(axisym ? "sigma_zz(r, 0, t)" : "sigma_yy(x, 0, t)");
+  const bool ref = axisym && static_cast<bool>(impl_->reference);
+  const std::string theory = ref ? std::string(", ") + impl_->theory_name() + " dashed" : "";
+  impl_->stress.chart->SetTitle(axisym ? "sigma_zz(r, 0, t)" + theory : "sigma_yy(x, 0, t)");
   impl_->surface.chart->SetTitle(axisym ? "surface -u_z(r, 0, t), punch -f(r, t)"
                                         : "surface -v(x, 0, t), punch -f(x, t)");
-  impl_->edge.chart->SetTitle(axisym ? "contact radius a(t)" : "contact edge X(t)");
+  impl_->edge.chart->SetTitle(axisym ? "contact radius a(t)" + theory : "contact edge X(t)");
+  if (impl_->punch) {
+    impl_->punch->chart->SetTitle(axisym ? "punch p(t) white, force F(t) yellow"
+                                         : "punch p(t) white, load P(t) yellow");
+    impl_->punch->chart->GetAxis(vtkAxis::RIGHT)->SetTitle(axisym ? "F / (lam+2mu) d^2" : "P / (lam+2mu) d");
+  }
   for (Chart* c : {&impl_->stress, &impl_->surface})
     c->chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(axisym ? "r / d" : "x / d");
   const int nx = f.nx;
@@ -181,6 +270,14 @@ void SurfacePlots::update(const Frame& f, const std::vector<double>& t, const st
   };
   double lo, hi;
   mirrored(impl_->stress, {f.sigma_yy}, lo, hi);
+  if (ref) {
+    // The quasi-static pressure at the frame's penetration; in the range
+    // from one cell off the axis on (the cone's is logarithmic at the tip).
+    const auto pts = impl_->reference.surface_stress(f.penetration, h);
+    impl_->stress_ref->set(pts);
+    for (const auto& q : pts)
+      if (std::fabs(q[0]) >= h) lo = std::min(lo, q[1]);
+  }
   impl_->stress.finish(-W, W, lo, hi);
   // v is positive into the solid: plot -v and -f so that up is up on screen.
   std::vector<double> mv(f.v.size()), mf(f.face.size());
@@ -198,11 +295,19 @@ void SurfacePlots::update(const Frame& f, const std::vector<double>& t, const st
     e.columns[1]->SetValue(static_cast<vtkIdType>(k), std::max(0.0, X[k]));
     xmax = std::max(xmax, X[k]);
   }
+  if (ref) xmax = std::max(xmax, impl_->radius_ref_max);
   e.finish(0, t_end > 0 ? t_end : 1, 0, xmax);
 }
 
 void SurfacePlots::update_punch(const std::vector<double>& t, const std::vector<double>& p,
                                 const std::vector<double>& P, double load_lag, double t_end) {
+  if (impl_->impact && impl_->reference) {
+    // An impact's quasi-static radius is that of the punch's own p(t).
+    const auto a = impl_->reference.radius_history(t, p);
+    impl_->radius_ref->set(a);
+    for (const auto& q : a)
+      impl_->radius_ref_max = std::max(impl_->radius_ref_max, q[1]);
+  }
   if (!impl_->punch) return;
   Chart& c = *impl_->punch;
   const size_t n = std::min({t.size(), p.size(), P.size()});

@@ -35,6 +35,7 @@
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/punch_history.hpp"
 #include "indentlab/scene.hpp"
+#include "indentlab/ui/axisym_reference.hpp"
 
 namespace indentlab::gui {
 
@@ -104,10 +105,8 @@ private:
   Scene scene_;
   std::optional<double> alpha_ref_;
   std::string ref_source_;
-  bool wedge_rt_ = false; // Robinson-Thompson stress (18) applies
-  enum class AxisymReference { None, Hertz, Sneddon };
-  AxisymReference axisym_ref_ = AxisymReference::None;
-  double hertz_R_ = 0; // sphere radius of the Hertz reference (d)
+  bool wedge_rt_ = false;          // Robinson-Thompson stress (18) applies
+  ui::AxisymReference axisym_ref_; // Hertz or Sneddon (r-z, smooth), the exporter's too
   bool has_reference_ = false;
   Plot *stress_plot_, *v_plot_, *edge_plot_, *pen_plot_, *load_plot_;
   QWidget* punch_column_;

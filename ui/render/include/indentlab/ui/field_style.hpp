@@ -61,8 +61,18 @@ double shown_edge(const Frame& frame);
 
 /// The time label of a field view: "t = 0.500 d/c1   X = 0.1234 d" ("a" for
 /// the contact radius of an axisymmetric frame, "X = -" before contact);
-/// with show_punch_state followed by "   p = 0.0100  P = 0.2000" (the load
-/// named load_symbol) or, out of contact, "   p = 0.0100  punch free".
-std::string time_label_text(const Frame& frame, bool show_punch_state, const char* load_symbol = "P");
+/// with show_punch_state followed by "   p = 0.0100  P = 0.2000" or, out of
+/// contact, "   p = 0.0100  punch free". The load is named by load_symbol.
+/// One rule for the section, the revolved view and the GUI's painted label.
+std::string time_label_text(const Frame& frame, bool show_punch_state);
+/// The name of a frame's load: "P" in plane strain (per unit length of the
+/// punch, P = -2 Int_0^X sigma_yy dx, in (lam + 2 mu) d), "F" in r-z (the total
+/// force F = -2 pi Int_0^a sigma_zz r dr, in (lam + 2 mu) d^2).
+const char* load_symbol(Geometry geometry);
+/// The name of a field in the geometry's own components, for file names and
+/// scripts: to_string(k) in plane strain ("u", "v", "sigma_yy", ...); in r-z
+/// "u_r", "u_z", "sigma_rr", "sigma_zz", "sigma_rz" for the five polar
+/// components, to_string(k) for the others ("sigma_tt", "div", "speed", ...).
+const char* field_name(FieldKind k, Geometry geometry);
 
 } // namespace indentlab::ui

@@ -4,7 +4,9 @@
 /// PNG frames of chosen fields every N steps and at the last step, drawn by
 /// FieldScene (and SurfacePlots for the "plots" layout) through an
 /// OffscreenRenderer; optionally a film assembled by ffmpeg.
-/// Files: DIR/<field>_<step, 5 digits>.png, e.g. out/sigma_yy_00010.png.
+/// Files: DIR/<field>_<step, 5 digits>.png, e.g. out/sigma_yy_00010.png, the
+/// field named in the scene's geometry (field_name: out/sigma_zz_00010.png,
+/// u_r_00010.png in r-z; docs/axisymmetric.md).
 
 #include <memory>
 #include <string>
@@ -42,8 +44,9 @@ std::string parse_backend(const std::string& value, const std::string& option);
 std::string parse_layout(const std::string& value, const std::string& option);
 std::string parse_view_mode(const std::string& value, const std::string& option);
 
-/// Path of the frame of `field` at `step`.
-std::string frame_path(const std::string& dir, FieldKind field, int step);
+/// Path of the frame of `field` at `step`, the field named by field_name(field, geometry).
+std::string frame_path(const std::string& dir, FieldKind field, int step,
+                       Geometry geometry = Geometry::Plane);
 /// Is ffmpeg on PATH?
 bool ffmpeg_available();
 
@@ -63,8 +66,8 @@ public:
   void write_frames(const Simulation& sim, const RunRecorder* recorder);
   const std::vector<std::string>& written() const;
   /// Assemble the film(s) with ffmpeg: with one field, options.video; with
-  /// several, <stem>_<field>.mp4. Returns false with a message (ffmpeg
-  /// missing, or it failed); `message` always says what was done.
+  /// several, <stem>_<field>.mp4 (the field named as in the frames' files). Returns false with a message
+  /// (ffmpeg missing, or it failed); `message` always says what was done.
   bool make_videos(std::string& message) const;
 
 private:
