@@ -140,6 +140,7 @@ TEST(Events, ContactEventsFollowTheRecordedLoad) {
   const Event* fmax = find(ev, EventKind::MaximumForce);
   const Event* pmax = find(ev, EventKind::MaximumApproach);
   ASSERT_TRUE(start && apart && fmax && pmax);
+  EXPECT_EQ(fmax->label.rfind("max force P = ", 0), 0u) << fmax->label;
   EXPECT_EQ(start->t, r.punch.t_P[first]);
   EXPECT_EQ(apart->t, r.punch.t_P[sep]);
   const auto kmax =
@@ -202,6 +203,8 @@ TEST(Events, HertzImpactEventsAgainstHertz) {
     const Event* pmax = find(ev, EventKind::MaximumApproach);
     const Event* fmax = find(ev, EventKind::MaximumForce);
     ASSERT_TRUE(apart && pmax && fmax) << eps;
+    // The r-z load is the total force F (the plane one's label says P).
+    EXPECT_EQ(fmax->label.rfind("max force F = ", 0), 0u) << fmax->label;
     const double tc = c.hertz.t_c;
     std::printf(
         "eps %.3f: separation %.5f (t_c %.5f, %+.3f %%), max approach %.5f (t_c/2 %+.3f %%), max force "
@@ -223,7 +226,7 @@ TEST(Events, HertzImpactEventsAgainstHertz) {
 TEST(Units, RoundTripOfEveryQuantity) {
   const Quantity all[] = {Quantity::Dimensionless, Quantity::Length,       Quantity::Time,
                           Quantity::Velocity,      Quantity::Acceleration, Quantity::Stress,
-                          Quantity::LoadPerLength};
+                          Quantity::LoadPerLength, Quantity::Force};
   for (const auto& m : materials())
     for (double d : {1e-3, 0.01, 2.5})
       for (Quantity q : all)
@@ -239,6 +242,10 @@ TEST(Units, ScalesFromTheMaterial) {
   EXPECT_DOUBLE_EQ(steel.to_si(Quantity::Velocity, 0.0273861), 0.0273861 * 5900.0);
   EXPECT_DOUBLE_EQ(steel.to_si(Quantity::Stress, 1.0), 7800.0 * 5900.0 * 5900.0);
   EXPECT_DOUBLE_EQ(steel.to_si(Quantity::Length, 0.5), 0.005);
+  // Load per length (lam + 2 mu) d in N/m (plane), total force (lam + 2 mu) d^2 in N (r-z).
+  EXPECT_DOUBLE_EQ(steel.to_si(Quantity::LoadPerLength, 1.0), 7800.0 * 5900.0 * 5900.0 * 0.01);
+  EXPECT_DOUBLE_EQ(steel.to_si(Quantity::Force, 1.0), 7800.0 * 5900.0 * 5900.0 * 0.01 * 0.01);
+  EXPECT_EQ(format_si(2.7152e7, Quantity::Force), "27.2 MN");
   EXPECT_EQ(format_si(steel.to_si(Quantity::Time, 1.0), Quantity::Time), "1.69 \xC2\xB5s");
   EXPECT_EQ(format_si(2.7152e11, Quantity::Stress), "272 GPa");
   EXPECT_EQ(format_si(999.7, Quantity::Length), "1 km");

@@ -139,7 +139,9 @@ std::vector<Event> contact_events(const Scene& scene, const ContactHistory& h) {
   for (std::size_t k = start; k < sep; ++k)
     if (h.P[k] > h.P[kmax]) kmax = k;
   char label[64];
-  std::snprintf(label, sizeof label, "max force P = %.4g", h.P[kmax]);
+  // The load's name: P per unit length (plane), F the total force (r-z).
+  std::snprintf(label, sizeof label, "max force %s = %.4g",
+                scene.geometry == Geometry::Axisymmetric ? "F" : "P", h.P[kmax]);
   events.push_back({EventKind::MaximumForce, h.t_P[kmax], label});
   events.push_back({EventKind::Separation, h.t_P[sep], "separation"});
   for (std::size_t k = sep + 1; k < nP; ++k)

@@ -61,6 +61,7 @@ const char* si_unit(Quantity q) {
   case Quantity::Acceleration: return "m/s^2";
   case Quantity::Stress: return "Pa";
   case Quantity::LoadPerLength: return "N/m";
+  case Quantity::Force: return "N";
   }
   return "";
 }
@@ -91,6 +92,7 @@ double UnitScale::factor(Quantity q) const {
   case Quantity::Acceleration: return c1 * c1 / d;
   case Quantity::Stress: return rho * c1 * c1;
   case Quantity::LoadPerLength: return rho * c1 * c1 * d;
+  case Quantity::Force: return rho * c1 * c1 * d * d;
   }
   return 1.0;
 }

@@ -27,6 +27,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QLabel>
 #include <QSurfaceFormat>
 
 #include "indentlab/frame.hpp"
@@ -34,6 +35,8 @@
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/scene_panel.hpp"
+#include "indentlab/gui/speed_gauge.hpp"
+#include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
 
@@ -271,6 +274,62 @@ TEST(AxisymGui, OverlaysAreHertzAndSneddon) {
   plots.showFrame(surface_frame(p, p / s.motion.V));
   EXPECT_FALSE(plots.stressReferenceSeries()->isVisible());
   EXPECT_FALSE(plots.edgeReferenceSeries()->isVisible());
+}
+
+// The readouts name what r-z measures: the contact radius a and its da/dt
+// (the plane's contact edge X and alpha = dX/dt), the total force F (the
+// plane's load per length P), in the gauge, the plots, the lesson panel and
+// the SI readout (F in N, P in N/m).
+TEST(AxisymGui, ReadoutsNameTheContactRadiusAndTheForce) {
+  Scene cone = scene_from_preset("indent_cone");
+  cone.grid.dx = 0.05;
+  cone.units.material = "steel";
+  cone.units.d = 0.01;
+  auto w = open_window(cone);
+  ASSERT_TRUE(w->runSteps(40));
+  pump(100);
+  auto* caption = w->findChild<QLabel*>("speed_caption");
+  auto* readout = w->findChild<QLabel*>("speed_readout");
+  auto* note = w->findChild<QLabel*>("lesson_speed_note");
+  ASSERT_TRUE(caption && readout && note);
+  auto has = [](const QString& text, const char* what) { return text.indexOf(QString::fromUtf8(what)) >= 0; };
+  ASSERT_GT(w->shownFrame()->edge_subgrid, 0) << "no contact radius yet";
+  EXPECT_EQ(caption->text().toStdString(), "Contact radius");
+  EXPECT_TRUE(has(readout->text(), "da/dt = <b>")) << readout->text().toStdString();
+  EXPECT_FALSE(has(readout->text(), "dX/dt")) << readout->text().toStdString();
+  EXPECT_TRUE(has(w->speedGauge()->toolTip(), "contact radius, da/dt"));
+  EXPECT_TRUE(has(note->text(), "slope of a(t)")) << note->text().toStdString();
+  gui::PlotPanel* plots = w->plots();
+  EXPECT_EQ(plots->plots()[2]->title().toStdString(), "Contact radius a(t)");
+  EXPECT_EQ(plots->plots()[4]->title().toStdString(), "Force on the punch F(t)");
+  EXPECT_EQ(plots->loadSeries()->name().toStdString(), "F");
+  EXPECT_EQ(plots->edgeGeometricSeries()->name().toStdString(), "a0(t), geometric");
+  const std::string csv = plots->csv();
+  EXPECT_NE(csv.find("# sigma_zz(r,0,t): r, sigma_zz"), std::string::npos) << csv.substr(0, 200);
+  EXPECT_NE(csv.find("# a(t): t, a"), std::string::npos);
+  EXPECT_EQ(csv.find("X(t)"), std::string::npos);
+  const QString si = w->teachTools()->siLabel()->text();
+  EXPECT_TRUE(has(si, " · a = ") && has(si, " · F = ")) << si.toStdString();
+  // The force's value and unit: up to the next " · " (or the end).
+  const QString force =
+      si.mid(si.indexOf(QString::fromUtf8(" · F = ")) + 7).section(QString::fromUtf8(" · "), 0, 0);
+  EXPECT_TRUE(force.endsWith("N")) << "a force in N: " << si.toStdString();
+  EXPECT_FALSE(has(si, "N/m")) << si.toStdString();
+
+  // Plane strain: the contact edge, alpha = dX/dt, P per length.
+  Scene plane = small_fig2();
+  plane.units.material = "steel";
+  plane.units.d = 0.01;
+  w->setScene(plane);
+  ASSERT_TRUE(w->runSteps(20));
+  pump(100);
+  EXPECT_EQ(caption->text().toStdString(), "Contact edge");
+  EXPECT_TRUE(has(readout->text(), "α = dX/dt")) << readout->text().toStdString();
+  EXPECT_TRUE(has(note->text(), "slope of X(t)")) << note->text().toStdString();
+  EXPECT_EQ(plots->plots()[4]->title().toStdString(), "Load on the punch P(t)");
+  EXPECT_TRUE(has(w->teachTools()->siLabel()->text(), " · P = "))
+      << w->teachTools()->siLabel()->text().toStdString();
+  EXPECT_TRUE(has(w->teachTools()->siLabel()->text(), "N/m"));
 }
 
 int main(int argc, char** argv) {

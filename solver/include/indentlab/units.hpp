@@ -41,9 +41,10 @@ enum class Quantity {
   Velocity,      ///< c1 -> m/s
   Acceleration,  ///< c1^2/d -> m/s^2
   Stress,        ///< lam + 2 mu = rho c1^2 -> Pa
-  LoadPerLength  ///< (lam + 2 mu) d -> N/m (plane strain: per unit length of punch)
+  LoadPerLength, ///< (lam + 2 mu) d -> N/m (plane strain: per unit length of punch)
+  Force          ///< (lam + 2 mu) d^2 -> N (axisymmetric: the total force F)
 };
-/// SI unit symbol of a quantity ("m", "s", "m/s", "m/s^2", "Pa", "N/m", "").
+/// SI unit symbol of a quantity ("m", "s", "m/s", "m/s^2", "Pa", "N/m", "N", "").
 const char* si_unit(Quantity q);
 /// The quantity of a field (u, v, displacement: Length; speed: Velocity;
 /// div, curl: Dimensionless; stresses: Stress).

@@ -36,10 +36,11 @@ LessonPanel::LessonPanel(QWidget* parent) : QWidget(parent) {
   pause_ = new QCheckBox(tr("Pause the run at each event"), ev);
   pause_->setObjectName("pause_at_events");
   el->addWidget(pause_);
-  auto* note =
-      new QLabel(tr("Edge speed: least-squares slope of X(t) over ±%1 d/c1.").arg(kEdgeSpeedWindow), ev);
-  note->setWordWrap(true);
-  el->addWidget(note);
+  speed_note_ = new QLabel(ev);
+  speed_note_->setObjectName("lesson_speed_note");
+  speed_note_->setWordWrap(true);
+  el->addWidget(speed_note_);
+  set_speed_note(false);
   l->addWidget(ev);
 
   auto* un = new QGroupBox(tr("Physical units"), this);
@@ -81,8 +82,15 @@ LessonPanel::LessonPanel(QWidget* parent) : QWidget(parent) {
   update_units_text();
 }
 
+void LessonPanel::set_speed_note(bool axisymmetric) {
+  speed_note_->setText((axisymmetric ? tr("Contact-radius speed: least-squares slope of a(t) over ±%1 d/c1.")
+                                     : tr("Edge speed: least-squares slope of X(t) over ±%1 d/c1."))
+                           .arg(kEdgeSpeedWindow));
+}
+
 void LessonPanel::setScene(const Scene& scene) {
   scene_ = scene;
+  set_speed_note(scene.geometry == Geometry::Axisymmetric);
   text_->setText(scene.lesson.empty() ? tr("No lesson for this scene. The presets (fig2 ... fig7) carry one.")
                                       : QString::fromStdString(scene.lesson));
   events_.clear();

@@ -171,7 +171,9 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   speed_label_ = new QLabel(readout);
   speed_label_->setObjectName("speed_readout");
   speed_label_->setTextFormat(Qt::RichText); // short lines, no word wrap: a fixed height
-  rl->addWidget(new QLabel(tr("Contact edge"), readout));
+  speed_caption_ = new QLabel(gauge_->caption(), readout);
+  speed_caption_->setObjectName("speed_caption");
+  rl->addWidget(speed_caption_);
   rl->addWidget(gauge_, 1);
   rl->addWidget(speed_label_, 1);
   fl->addWidget(readout);
@@ -454,6 +456,8 @@ void MainWindow::start_run(bool paused) {
   plots_->setScene(scene_);
   teach_->setScene(scene_);
   gauge_->setMaterial(scene_.material.kappa);
+  gauge_->setAxisymmetric(scene_.geometry == Geometry::Axisymmetric);
+  speed_caption_->setText(gauge_->caption());
   gauge_->setSpeed(std::nullopt, reference_contact_speed(scene_));
   speed_label_->clear();
   setWindowTitle(tr("IndentLab — %1").arg(QString::fromStdString(scene_.name)));
@@ -654,7 +658,7 @@ void MainWindow::show_index(int index) {
 }
 
 void MainWindow::update_speed(size_t n) {
-  // alpha = dX/dt: least-squares slope over the last fifth of the time so far.
+  // alpha = dX/dt (da/dt in r-z): least-squares slope over the last fifth of the time so far.
   std::optional<double> alpha;
   if (n >= 8) {
     const double t_now = edge_t_[n - 1];
@@ -682,12 +686,13 @@ void MainWindow::update_speed(size_t n) {
   QString text;
   if (alpha) {
     const Regime r = classify_speed(*alpha, kappa);
-    text = tr("α = dX/dt = <b>%1</b> c1 &nbsp; <span style='color:%2'><b>%3</b></span>")
+    text = tr("%1 = <b>%2</b> c1 &nbsp; <span style='color:%3'><b>%4</b></span>")
+               .arg(gauge_->speedSymbol())
                .arg(*alpha, 0, 'f', 4)
                .arg(SpeedGauge::colour(r).name(),
                     *alpha < 0 ? tr("receding") : QString::fromUtf8(regime_detail(r)));
   } else {
-    text = tr("α = dX/dt: —");
+    text = tr("%1: —").arg(gauge_->speedSymbol());
   }
   text += tr("<br>cR = %1, c2 = %2, c1 = 1")
               .arg(analytic::rayleigh_speed(kappa), 0, 'f', 4)

@@ -13,6 +13,21 @@ namespace indentlab::gui {
 SpeedGauge::SpeedGauge(QWidget* parent) : QWidget(parent) {
   setMinimumHeight(52);
   setMaterial(0.3);
+  setAxisymmetric(false);
+}
+
+void SpeedGauge::setAxisymmetric(bool axisymmetric) {
+  axisym_ = axisymmetric;
+  setToolTip(axisym_ ? tr("Speed of the contact radius, da/dt, against cR, c2 and c1")
+                     : tr("Speed of the contact edge, α = dX/dt, against cR, c2 and c1"));
+}
+
+QString SpeedGauge::caption() const {
+  return axisym_ ? tr("Contact radius") : tr("Contact edge");
+}
+
+QString SpeedGauge::speedSymbol() const {
+  return axisym_ ? tr("da/dt") : tr("α = dX/dt");
 }
 
 QColor SpeedGauge::colour(Regime regime) {

@@ -129,9 +129,13 @@ void TeachTools::onFrame(const Frame& f) {
     return;
   }
   auto si = [&](Quantity q, double v) { return QString::fromStdString(format_si(u->to_si(q, v), q)); };
-  QString text = tr("SI: t = %1 · X = %2 · p = %3 · P = %4")
-                     .arg(si(Quantity::Time, f.t), si(Quantity::Length, std::max(0.0, f.edge_subgrid)),
-                          si(Quantity::Length, f.penetration), si(Quantity::LoadPerLength, f.load));
+  // r-z: the contact radius a and the total force F (N); plane: X and P per length (N/m).
+  const bool axisym = f.geometry == Geometry::Axisymmetric;
+  QString text =
+      (axisym ? tr("SI: t = %1 · a = %2 · p = %3 · F = %4") : tr("SI: t = %1 · X = %2 · p = %3 · P = %4"))
+          .arg(si(Quantity::Time, f.t), si(Quantity::Length, std::max(0.0, f.edge_subgrid)),
+               si(Quantity::Length, f.penetration),
+               si(axisym ? Quantity::Force : Quantity::LoadPerLength, f.load));
   if (scene_.motion.kind == MotionKind::Velocity)
     text += tr(" · V = %1").arg(si(Quantity::Velocity, scene_.motion.V));
   if (scene_.motion.kind == MotionKind::Acceleration)

@@ -44,6 +44,8 @@ public:
   /// Choose a material preset by name ("" for none) and the length scale d (m).
   void setUnits(const std::string& material, double d);
   QLabel* lessonLabel() const { return text_; }
+  /// How the events' edge speed is measured (X(t) or, in r-z, a(t)).
+  QLabel* speedNote() const { return speed_note_; }
   QListWidget* eventList() const { return list_; }
 
 signals:
@@ -55,10 +57,12 @@ signals:
 
 private:
   void update_units_text();
+  void set_speed_note(bool axisymmetric);
 
   Scene scene_;
   std::vector<Event> events_;
   QLabel *text_ = nullptr, *units_text_ = nullptr;
+  QLabel* speed_note_ = nullptr; // how the edge (plane) or radius (r-z) speed is measured
   QListWidget* list_ = nullptr;
   QCheckBox* pause_ = nullptr;
   QComboBox* material_ = nullptr;

@@ -150,6 +150,7 @@ private:
   RegimeTab* regime_ = nullptr;
   SpeedGauge* gauge_ = nullptr;
   QLabel *speed_label_ = nullptr, *banner_ = nullptr;
+  QLabel* speed_caption_ = nullptr; // the gauge's caption: contact edge or radius
   QSlider* slider_ = nullptr;
   QLabel* slider_label_ = nullptr;
   QSpinBox* steps_per_frame_ = nullptr;

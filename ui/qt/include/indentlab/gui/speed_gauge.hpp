@@ -1,6 +1,7 @@
 #pragma once
 /// @file speed_gauge.hpp
-/// Readout of the contact-edge speed alpha = dX/dt against cR, c2 and c1
+/// Readout of the contact-edge speed alpha = dX/dt (plane strain) or of the
+/// contact radius's da/dt (axisymmetric) against cR, c2 and c1
 /// (docs/method.md section 2): a scale with the three speeds marked and the
 /// current speed as a marker coloured by its regime.
 
@@ -17,6 +18,14 @@ class SpeedGauge : public QWidget {
 public:
   explicit SpeedGauge(QWidget* parent = nullptr);
   void setMaterial(double kappa);
+  /// What is measured: the contact edge X (plane strain) or the contact
+  /// radius a (axisymmetric); names the caption, the symbol and the tooltip.
+  void setAxisymmetric(bool axisymmetric);
+  bool axisymmetric() const { return axisym_; }
+  /// "Contact edge" or "Contact radius".
+  QString caption() const;
+  /// "α = dX/dt" or "da/dt".
+  QString speedSymbol() const;
   /// Current speed (nullopt: not known yet) and the reference where one applies.
   void setSpeed(std::optional<double> alpha, std::optional<double> reference);
   std::optional<double> speed() const { return alpha_; }
@@ -30,6 +39,7 @@ protected:
 
 private:
   double kappa_ = 0.3, cR_ = 0, c2_ = 0;
+  bool axisym_ = false;
   std::optional<double> alpha_, reference_;
   Regime regime_ = Regime::SubRayleigh;
 };
