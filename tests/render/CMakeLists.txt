@@ -80,6 +80,7 @@ add_executable(test_axisym_render test_axisym_render.cpp)
 indentlab_use_offscreen(test_axisym_render)
 target_link_libraries(test_axisym_render PRIVATE IndentLab::solver GTest::gtest_main)
 target_compile_definitions(test_axisym_render PRIVATE
+  INDENTLAB_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
   INDENTLAB_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out"
   INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
 indentlab_set_warnings(test_axisym_render)

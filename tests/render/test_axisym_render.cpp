@@ -540,3 +540,56 @@ TEST(AxisymRender, BatchNamesFramesByTheGeometrysFields) {
   }
 }
 
+// Image baseline of the revolved 3-D view (as test_render.cpp's of the plane
+// section: same thresholds, a missing or failing baseline writes out/<name>.png
+// for a person to look at, and the test fails): an exact spherical cap
+// (R = 0.2) pressed at V = 0.1 into the r-z half-space, sigma_zz at step 60
+// (t = 0.6, p = 0.06, a = 0.113), the default view options with the punch's
+// state. The picture (looked at when it was made): the solid revolved with
+// the quarter cut, the compression under the punch on the cut faces, the
+// ball drawn whole with its own quarter cut, the colour bar (sigma_zz,
+// symmetric range) and the time label with a, p and F.
+TEST(AxisymRender, RevolvedViewMatchesBaseline) {
+  Scene s = small_cone();
+  s.punch.shape = PunchShape::Sphere;
+  s.punch.radius = 0.2;
+  s.motion.V = 0.1;
+  const Frame f = run_frame(s, FieldKind::SigmaYY, 60);
+  ASSERT_GT(f.edge_subgrid, 0.1);
+  ViewOptions v;
+  v.show_punch_state = true; // p and F in the time label
+  OffscreenRenderer r(640, 360, "osmesa");
+  RevolvedScene rs;
+  rs.attach(r.window());
+  rs.update(f, v, s.punch.radius);
+  const RgbaImage image = r.render();
+  EXPECT_GT(distinct_colours(image), 300) << "blank frame?";
+  const std::string name = "axisym_sphere_sigma_zz_revolved";
+  const fs::path baseline = fs::path(INDENTLAB_BASELINE_DIR) / (name + ".png");
+  const fs::path actual = out_dir() / (name + ".png");
+  if (!fs::exists(baseline)) {
+    write_png(image, actual.string());
+    FAIL() << "no baseline " << baseline << "; the rendered image is " << actual
+           << ": look at it and copy it there if it is right";
+  }
+  // Thresholds of the plane baselines: mean absolute difference per channel
+  // (0..255) and the fraction of pixels with a channel off by more than 24.
+  const RgbaImage expected = read_png(baseline.string());
+  auto matches = [&](const RgbaImage& im) {
+    const ImageDifference d = compare_images(im, expected);
+    std::printf("against the baseline: mean abs %.3f, differing %.3f %%\n", d.mean_abs,
+                100 * d.differing_fraction);
+    return d.same_size && d.mean_abs <= 1.5 && d.differing_fraction <= 0.01;
+  };
+  const bool ok = matches(image);
+  if (!ok) write_png(image, actual.string());
+  EXPECT_TRUE(ok) << "image differs from " << baseline << "; rendered: " << actual;
+  // Controls: the thresholds see the punch and the colour bar missing.
+  v.show_punch = false;
+  rs.update(f, v, s.punch.radius);
+  EXPECT_FALSE(matches(r.render())) << "the baseline check does not see the punch";
+  v.show_punch = true;
+  v.show_colour_bar = false;
+  rs.update(f, v, s.punch.radius);
+  EXPECT_FALSE(matches(r.render())) << "the baseline check does not see the colour bar";
+}
