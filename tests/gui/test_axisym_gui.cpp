@@ -37,6 +37,7 @@
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/gui/speed_gauge.hpp"
 #include "indentlab/gui/teach_tools.hpp"
+#include "indentlab/gui/trace_plot.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
 
@@ -315,6 +316,9 @@ TEST(AxisymGui, ReadoutsNameTheContactRadiusAndTheForce) {
       si.mid(si.indexOf(QString::fromUtf8(" · F = ")) + 7).section(QString::fromUtf8(" · "), 0, 0);
   EXPECT_TRUE(force.endsWith("N")) << "a force in N: " << si.toStdString();
   EXPECT_FALSE(has(si, "N/m")) << si.toStdString();
+  QComboBox* component = w->teachTools()->tracePlot()->componentBox();
+  EXPECT_EQ(component->itemText(0).toStdString(), "u_r (outward)");
+  EXPECT_EQ(component->itemText(1).toStdString(), "u_z (into the solid)");
 
   // Plane strain: the contact edge, alpha = dX/dt, P per length.
   Scene plane = small_fig2();
@@ -330,6 +334,7 @@ TEST(AxisymGui, ReadoutsNameTheContactRadiusAndTheForce) {
   EXPECT_TRUE(has(w->teachTools()->siLabel()->text(), " · P = "))
       << w->teachTools()->siLabel()->text().toStdString();
   EXPECT_TRUE(has(w->teachTools()->siLabel()->text(), "N/m"));
+  EXPECT_EQ(component->itemText(1).toStdString(), "v (into the solid)");
 }
 
 int main(int argc, char** argv) {

@@ -35,6 +35,9 @@ TracePlot::TracePlot(QWidget* parent) : QWidget(parent) {
 }
 
 void TracePlot::setScene(const Scene& scene) {
+  axisym_ = scene.geometry == Geometry::Axisymmetric;
+  component_box_->setItemText(0, axisym_ ? tr("u_r (outward)") : tr("u (along x)"));
+  component_box_->setItemText(1, axisym_ ? tr("u_z (into the solid)") : tr("v (into the solid)"));
   positions_ = scene.receivers;
   arrivals_.clear();
   for (const auto& [x, y] : positions_)
@@ -121,7 +124,9 @@ void TracePlot::setUnits(const std::optional<UnitScale>& units) {
 }
 
 void TracePlot::update_labels() {
-  QString x = tr("t (d/c1)"), y = component_ == 0 ? tr("u (d)") : tr("v (d)");
+  QString x = tr("t (d/c1)");
+  QString y = axisym_ ? (component_ == 0 ? tr("u_r (d)") : tr("u_z (d)"))
+                      : (component_ == 0 ? tr("u (d)") : tr("v (d)"));
   if (units_) {
     x += tr("; 1 d/c1 = %1")
              .arg(QString::fromStdString(format_si(units_->factor(Quantity::Time), Quantity::Time)));

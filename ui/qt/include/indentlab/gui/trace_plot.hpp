@@ -25,6 +25,7 @@ public:
   explicit TracePlot(QWidget* parent = nullptr);
 
   /// A new run: the receivers and their predicted arrivals; traces cleared.
+  /// The components are named in the scene's geometry (u, v or u_r, u_z).
   void setScene(const Scene& scene);
   /// Append samples: t (n times) and, per sample, count() values of u and of v
   /// (row-major, sample k of receiver r at k * count() + r).
@@ -44,6 +45,7 @@ public:
   const std::vector<Arrivals>& arrivals() const { return arrivals_; }
   const std::vector<Event>& events() const { return events_; }
   Plot* plot() const { return plot_; }
+  QComboBox* componentBox() const { return component_box_; }
 
 private:
   void rebuild_series();
@@ -59,6 +61,7 @@ private:
   std::vector<double> t_, u_, v_;
   double t_end_ = 1;
   int component_ = 1;
+  bool axisym_ = false; // components named u_r, u_z and the position (r, z)
   std::optional<UnitScale> units_;
 };
 
