@@ -319,6 +319,9 @@ TEST(AxisymGui, ReadoutsNameTheContactRadiusAndTheForce) {
   QComboBox* component = w->teachTools()->tracePlot()->componentBox();
   EXPECT_EQ(component->itemText(0).toStdString(), "u_r (outward)");
   EXPECT_EQ(component->itemText(1).toStdString(), "u_z (into the solid)");
+  auto* contact = w->scenePanel()->findChild<QComboBox*>("contact");
+  ASSERT_NE(contact, nullptr);
+  EXPECT_EQ(contact->itemText(0).toStdString(), "smooth (σrz = 0)");
 
   // Plane strain: the contact edge, alpha = dX/dt, P per length.
   Scene plane = small_fig2();
@@ -335,6 +338,7 @@ TEST(AxisymGui, ReadoutsNameTheContactRadiusAndTheForce) {
       << w->teachTools()->siLabel()->text().toStdString();
   EXPECT_TRUE(has(w->teachTools()->siLabel()->text(), "N/m"));
   EXPECT_EQ(component->itemText(1).toStdString(), "v (into the solid)");
+  EXPECT_EQ(contact->itemText(0).toStdString(), "smooth (σyx = 0)");
 }
 
 int main(int argc, char** argv) {

@@ -401,6 +401,7 @@ void ScenePanel::load_shapes() {
   if (mass_label_) mass_label_->setText(axisym ? tr("M / (ρ d³)") : tr("M / (ρ d²)"));
   if (force_label_) force_label_->setText(axisym ? tr("F / ((λ+2μ) d²)") : tr("F / ((λ+2μ) d)"));
   if (width_label_) width_label_->setText(axisym ? tr("radius (d)") : tr("half-width (d)"));
+  if (contact_) contact_->setItemText(0, axisym ? tr("smooth (σrz = 0)") : tr("smooth (σyx = 0)"));
   if (NumberField* m = field("motion.mass"))
     m->setPlaceholderText(axisym ? tr("mass of the punch") : tr("mass per unit length"));
 }
