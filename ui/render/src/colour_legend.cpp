@@ -90,8 +90,19 @@ void ColourLegend::show_bar(const Frame& f, vtkLookupTable* lut, const std::arra
   // "u [1e-3 d]" with labels -1.33 ... 1.33.
   double scale = 1;
   const std::string title = colour_bar_title(f.field, range, &scale, f.geometry);
-  bar_lut->DeepCopy(lut);
-  bar_lut->SetTableRange(range[0] * scale, range[1] * scale);
+  const std::array<double, 2> scaled{range[0] * scale, range[1] * scale};
+  // The map's own range (set by map() every frame) is not what the bar
+  // shows; its colours change only with its identity. So the copy is
+  // redone when the map or the scaled range differs, or the map was changed
+  // otherwise since (its time stamp moved with anything but SetTableRange
+  // to the same values).
+  if (lut != bar_source || scaled != bar_range || lut->GetMTime() != bar_source_mtime) {
+    bar_lut->DeepCopy(lut);
+    bar_lut->SetTableRange(scaled[0], scaled[1]);
+    bar_source = lut;
+    bar_source_mtime = lut->GetMTime();
+    bar_range = scaled;
+  }
   bar->SetLookupTable(bar_lut);
   bar->SetLabelFormat("%-#6.3g");
   bar_title->SetInput((title_prefix + title).c_str());

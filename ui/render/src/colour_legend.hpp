@@ -46,9 +46,16 @@ struct ColourLegend {
   vtkLookupTable* map(const Frame& f, const ViewOptions& o, int rows, std::array<double, 2>* range);
   /// The bar of `lut` over `range`, labelled in the power of ten of
   /// colour_bar_title, titled `title_prefix` + that title; when !visible,
-  /// bar and title are hidden and left as they were.
+  /// bar and title are hidden and left as they were. The bar's table is
+  /// copied only when the map or the range changed: a copy marks the bar
+  /// modified, and VTK then rebuilds its layout and label text.
   void show_bar(const Frame& f, vtkLookupTable* lut, const std::array<double, 2>& range,
                 const std::string& title_prefix, bool visible);
+
+private:
+  vtkLookupTable* bar_source = nullptr;  // the map bar_lut was copied from
+  unsigned long bar_source_mtime = 0;    // and its modification time then
+  std::array<double, 2> bar_range{0, 0}; // bar_lut's (scaled) range
 };
 
 } // namespace indentlab::ui::detail
