@@ -25,6 +25,7 @@ if(INDENTLAB_HAVE_GUI)
   # The visualiser (issue 3): Qt6 widgets and the VTK field view.
   add_executable(indentlab gui_main.cpp)
   target_link_libraries(indentlab PRIVATE IndentLab::gui)
+  indentlab_use_egl_view(indentlab) # the field view may draw on surfaceless EGL
   indentlab_set_warnings(indentlab)
   install(TARGETS indentlab RUNTIME DESTINATION bin)
   install(FILES ${PROJECT_SOURCE_DIR}/resources/indentlab.desktop DESTINATION share/applications)

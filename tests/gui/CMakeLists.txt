@@ -90,11 +90,27 @@ add_test(NAME gui.BadSweepExitsTwo
   COMMAND sh -c "$<TARGET_FILE:indentlab> --sweep /nonexistent/sweep 2>&1 | grep -q -- '--sweep.*nonexistent/sweep' && { $<TARGET_FILE:indentlab> --sweep /nonexistent/sweep 2>/dev/null; test $? -eq 2; }")
 set_tests_properties(gui.BadSweepExitsTwo PROPERTIES LABELS gui)
 
+# The field view's EGL context against its GLX one (issue 11, item 1): the
+# same picture within the render tests' thresholds.
+add_executable(test_field_view_gl test_field_view_gl.cpp)
+target_link_libraries(test_field_view_gl PRIVATE IndentLab::gui GTest::gtest)
+indentlab_set_warnings(test_field_view_gl)
+set_target_properties(test_field_view_gl PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_field_view_gl
+  PROPERTIES LABELS "gui;render" RESOURCE_LOCK xvfb TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# The GUI tests draw their field views as the application does: on
+# surfaceless EGL where it works.
+foreach(t test_gui test_teach test_regime test_impact_gui test_axisym_gui test_gui_faults test_field_view_gl)
+  indentlab_use_egl_view(${t})
+endforeach()
+
 # Benchmark (not a test): solver throughput with the GUI attached against
 # run_scene headless, and the redraw rate at the default grid.
 if(INDENTLAB_BUILD_BENCHMARKS)
   add_executable(bench_gui bench_gui.cpp)
   target_link_libraries(bench_gui PRIVATE IndentLab::gui)
+  indentlab_use_egl_view(bench_gui)
   target_compile_definitions(bench_gui PRIVATE INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
   add_dependencies(bench_gui indentlab-batch)
   indentlab_set_warnings(bench_gui)

@@ -61,6 +61,29 @@ if(INDENTLAB_EGL_LIBRARY)
 endif()
 indentlab_set_warnings(indentlab_gl_shims)
 
+# The same shims for the GUI (issue 11): its field view renders on a
+# surfaceless EGL context where asked or where GLX fails (FieldView::init_egl). EGL only, no libOSMesa (the
+# GUI's GLX fallback draws through libGL's own symbols), and only the shims'
+# symbols exported, not the whole executable's.
+add_library(indentlab_gl_shims_egl OBJECT src/gl_shims.cpp)
+target_include_directories(indentlab_gl_shims_egl SYSTEM PRIVATE ${INDENTLAB_EGL_INCLUDE_DIR})
+if(INDENTLAB_EGL_LIBRARY)
+  target_compile_definitions(indentlab_gl_shims_egl PRIVATE INDENTLAB_HAVE_EGL)
+endif()
+indentlab_set_warnings(indentlab_gl_shims_egl)
+
+# indentlab_use_egl_view(<exe>): the GUI executable <exe> draws its field view
+# on surfaceless EGL where GLX fails or INDENTLAB_FIELD_GL=egl asks.
+function(indentlab_use_egl_view target)
+  if(NOT INDENTLAB_EGL_LIBRARY)
+    return()
+  endif()
+  target_sources(${target} PRIVATE $<TARGET_OBJECTS:indentlab_gl_shims_egl>)
+  target_link_libraries(${target} PRIVATE ${INDENTLAB_EGL_LIBRARY} ${CMAKE_DL_LIBS})
+  target_link_options(${target} PRIVATE "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"
+    "LINKER:--export-dynamic-symbol=glxewInit" "LINKER:--export-dynamic-symbol=indentlab_gl_shims_installed")
+endfunction()
+
 # indentlab_use_offscreen(<exe>): make <exe> able to render offscreen. Call it
 # BEFORE any other target_link_libraries of <exe> that pulls in VTK, so that
 # libOSMesa comes ahead of libGL in the executable's DT_NEEDED list (else the

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include <QMouseEvent>
@@ -26,6 +27,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/ui/field_style.hpp"
+#include "indentlab/ui/offscreen.hpp"
 
 namespace indentlab::gui {
 
@@ -43,9 +45,11 @@ const QColor kPunchBody = rgb(0.46, 0.50, 0.58, 0.85), kPunchFace = rgb(0.80, 0.
 
 } // namespace
 
-// The VTK path: a render window on a context of our own with an offscreen
-// surface; VTK draws into its own framebuffer, read back after each render.
+// The VTK path: a render window on a context of our own, a surfaceless EGL
+// one (egl) or Qt's with an offscreen surface (ctx, surface); VTK draws into
+// its own framebuffer, read back after each render.
 struct FieldView::Vtk {
+  std::unique_ptr<ui::OffscreenRenderer> egl; // first: destroyed last (it finalizes the window)
   QOpenGLContext ctx;
   QOffscreenSurface surface;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
@@ -81,6 +85,29 @@ QSurfaceFormat FieldView::surfaceFormat() {
   f.setStencilBufferSize(0);
   f.setSamples(0);
   return f;
+}
+
+// EGL_PLATFORM_SURFACELESS_MESA: no X drawable behind the context; where
+// Qt's GLX context cannot be made, or with INDENTLAB_FIELD_GL=egl. Under
+// llvmpipe a render costs the same CPU time as on GLX (bench_gui --contexts,
+// docs/gui.md). Needs the GL shims in the executable (indentlab_use_egl_view
+// in CMake); without them OffscreenRenderer refuses.
+bool FieldView::init_egl() {
+  auto v = std::make_unique<Vtk>();
+  try {
+    v->egl = std::make_unique<ui::OffscreenRenderer>(std::max(1, width()), std::max(1, height()), "egl");
+  } catch (const std::exception&) {
+    return false;
+  }
+  v->window = vtkGenericOpenGLRenderWindow::SafeDownCast(v->egl->window());
+  if (!v->window) return false;
+  v->window->SetForceMaximumHardwareLineWidth(1); // as on the GLX path
+  v->w = v->egl->width();
+  v->h = v->egl->height();
+  v->scene.attach(v->window);
+  v->egl->release_context();
+  vtk_ = std::move(v);
+  return true;
 }
 
 bool FieldView::init_vtk() {
@@ -119,12 +146,15 @@ bool FieldView::init_vtk() {
 
 void FieldView::render_vtk() {
   Vtk& v = *vtk_;
-  v.ctx.makeCurrent(&v.surface);
+  if (!v.egl) v.ctx.makeCurrent(&v.surface);
   const int w = std::max(1, width()), h = std::max(1, height());
   if (w != v.w || h != v.h) {
     v.w = w;
     v.h = h;
-    v.window->SetSize(w, h);
+    if (v.egl)
+      v.egl->resize(w, h);
+    else
+      v.window->SetSize(w, h);
     if (has_frame_) { // fonts and camera follow the size
       if (revolved_)
         v.revolved->update(frame_, options_, sphere_radius_);
@@ -132,24 +162,57 @@ void FieldView::render_vtk() {
         v.scene.update(frame_, options_);
     }
   }
+  if (v.egl) {
+    // 0xffRRGGBB words: QPainter copies them into the window's backing store
+    // as they are (RGBA bytes it converted first, in a thread pool).
+    if (v.image.width() != w || v.image.height() != h || v.image.format() != QImage::Format_RGB32)
+      v.image = QImage(w, h, QImage::Format_RGB32);
+    v.egl->render_into(v.image.bits(), ui::OffscreenRenderer::PixelOrder::BgraOpaque); // top row first
+    v.egl->release_context(); // as the GLX path's doneCurrent(): another view may use GLX
+    v.dirty = false;
+    return;
+  }
   v.window->SetReadyForRendering(true);
   v.window->Render();
   v.window->SetReadyForRendering(false);
-  if (v.image.width() != w || v.image.height() != h) v.image = QImage(w, h, QImage::Format_RGBX8888);
+  // 0xffRRGGBB words (BGRA bytes): QPainter copies them into the window's
+  // backing store as they are (RGBA bytes it converted first, in a thread pool).
+  if (v.image.width() != w || v.image.height() != h || v.image.format() != QImage::Format_RGB32)
+    v.image = QImage(w, h, QImage::Format_RGB32);
   QOpenGLExtraFunctions* f = v.ctx.extraFunctions();
   vtkOpenGLFramebufferObject* fbo = v.window->GetRenderFramebuffer();
   fbo->Bind(GL_READ_FRAMEBUFFER);
   f->glReadBuffer(GL_COLOR_ATTACHMENT0);
   f->glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  f->glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, v.image.bits());
+  f->glReadPixels(0, 0, w, h, GL_BGRA, GL_UNSIGNED_BYTE, v.image.bits());
   fbo->UnBind(GL_READ_FRAMEBUFFER);
   v.ctx.doneCurrent();
+  for (int y = 0; y < h; ++y) { // opaque: the background is cleared with alpha 0
+    auto* row = reinterpret_cast<QRgb*>(v.image.scanLine(y));
+    for (int x = 0; x < w; ++x)
+      row[x] |= 0xff000000u;
+  }
   v.image.mirror(false, true); // GL rows are bottom-up
   v.dirty = false;
 }
 
-FieldView::FieldView(QWidget* parent, bool painter) : QWidget(parent) {
-  painter_ = painter || !init_vtk();
+FieldView::FieldView(QWidget* parent, bool painter)
+    : FieldView(parent, painter ? Backend::Painter : Backend::Auto) {}
+
+FieldView::FieldView(QWidget* parent, Backend backend) : QWidget(parent) {
+  bool egl_first = backend == Backend::Egl;
+  if (backend == Backend::Auto) {
+    const char* env = std::getenv("INDENTLAB_FIELD_GL");
+    const std::string want = env ? env : "";
+    egl_first = want == "egl";
+    if (want == "painter") backend = Backend::Painter;
+  }
+  bool vtk = false;
+  if (backend != Backend::Painter) {
+    vtk = egl_first ? init_egl() : init_vtk();
+    if (!vtk) vtk = egl_first ? init_vtk() : init_egl();
+  }
+  painter_ = !vtk;
   options_.host_draws_labels = true; // draw_labels(), for the VTK scene too
   setAttribute(Qt::WA_OpaquePaintEvent);
   setFocusPolicy(Qt::StrongFocus);
@@ -158,8 +221,12 @@ FieldView::FieldView(QWidget* parent, bool painter) : QWidget(parent) {
   setToolTip(tr("Wheel: zoom  ·  drag: pan  ·  double click: reset the view"));
 }
 
+QString FieldView::backendName() const {
+  return !vtk_ ? QStringLiteral("painter") : vtk_->egl ? QStringLiteral("egl") : QStringLiteral("glx");
+}
+
 FieldView::~FieldView() {
-  if (!vtk_) return;
+  if (!vtk_ || vtk_->egl) return; // ~OffscreenRenderer finalizes its window
   vtk_->ctx.makeCurrent(&vtk_->surface);
   vtk_->window->Finalize(); // VTK's GL resources, while its context is current
   vtk_->ctx.doneCurrent();

@@ -8,7 +8,9 @@
 //     context is current, from eglGetProcAddress while an EGL context is
 //     current, and from the real libGLX otherwise;
 //   - glxewInit (the GLX half of glewInit) succeeds without an X display.
-// Never link this into the GUI: there the real GLX must answer.
+// The GUI links an EGL-only build of this file (indentlab_use_egl_view): its
+// field view renders on surfaceless EGL, and while no EGL context is current
+// (its GLX fallback, Qt) the real GLX answers.
 
 #include <dlfcn.h>
 

@@ -9,6 +9,7 @@
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
+#include <vtkOpenGLFramebufferObject.h>
 #include <vtkOutputWindow.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
@@ -47,6 +48,7 @@ struct OffscreenRenderer::Impl {
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkCallbackCommand> make_current;
   std::string description;
+  std::vector<unsigned char> scratch; // render_into's bottom-up rows
 
   static void on_make_current(vtkObject*, unsigned long, void* client, void*) {
     static_cast<Impl*>(client)->context->make_current();
@@ -132,6 +134,7 @@ vtkRenderWindow* OffscreenRenderer::window() {
 RgbaImage OffscreenRenderer::render() {
   impl_->context->make_current();
   auto& win = impl_->window;
+  win->SetSwapBuffers(true); // the pixels are read from the display framebuffer
   win->Render();
   vtkNew<vtkUnsignedCharArray> pixels;
   const int w = impl_->width, h = impl_->height;
@@ -155,6 +158,50 @@ RgbaImage OffscreenRenderer::render() {
 
 void OffscreenRenderer::render_png(const std::string& path) {
   write_png(render(), path);
+}
+
+void OffscreenRenderer::release_context() {
+  impl_->context->done_current();
+}
+
+void OffscreenRenderer::resize(int width, int height) {
+  INDENTLAB_VERIFY(width > 0 && height > 0 && width <= 16384 && height <= 16384, "size",
+                   "frame size " << width << "x" << height << " must be 1..16384 pixels each way");
+  if (width == impl_->width && height == impl_->height) return;
+  impl_->width = width;
+  impl_->height = height;
+  impl_->context->make_current();
+  impl_->window->SetSize(width, height);
+}
+
+void OffscreenRenderer::render_into(unsigned char* pixels, PixelOrder order) {
+  impl_->context->make_current();
+  auto& win = impl_->window;
+  // No Frame() copy: with buffer swapping on, every Render() ends by blitting
+  // the render framebuffer's colour and depth into the display framebuffer
+  // (under llvmpipe a full-viewport copy of each); read the render
+  // framebuffer itself.
+  win->SetSwapBuffers(false);
+  win->Render();
+  const int w = impl_->width, h = impl_->height;
+  const size_t row = static_cast<size_t>(w) * 4;
+  impl_->scratch.resize(row * static_cast<size_t>(h));
+  vtkOpenGLFramebufferObject* fbo = win->GetRenderFramebuffer();
+  if (!fbo) throw RenderError("VTK has no render framebuffer to read");
+  fbo->Bind(GL_READ_FRAMEBUFFER);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  const bool bgra = order == PixelOrder::BgraOpaque;
+  glReadPixels(0, 0, w, h, bgra ? GL_BGRA : GL_RGBA, GL_UNSIGNED_BYTE, impl_->scratch.data());
+  fbo->UnBind(GL_READ_FRAMEBUFFER);
+  const unsigned char* src = impl_->scratch.data();
+  for (int y = 0; y < h; ++y) { // GL rows are bottom-up
+    unsigned char* dst = pixels + static_cast<size_t>(y) * row;
+    std::memcpy(dst, src + static_cast<size_t>(h - 1 - y) * row, row);
+    if (bgra) // opaque: the background is cleared with alpha 0
+      for (size_t k = 3; k < row; k += 4)
+        dst[k] = 255;
+  }
 }
 
 } // namespace indentlab::ui

@@ -13,6 +13,8 @@ public:
   virtual ~GlContext() = default;
   virtual void make_current() = 0;
   virtual bool is_current() const = 0;
+  /// Not current on this thread any more (if it was).
+  virtual void done_current() {}
   virtual const char* name() const = 0;
 };
 

@@ -16,14 +16,19 @@ namespace indentlab::ui::detail {
 #ifdef INDENTLAB_HAVE_EGL
 namespace {
 
+// The surfaceless display is one per process, and eglTerminate ends every
+// context on it: terminated when its last context goes (the GUI may hold
+// several field views at once).
+int live_contexts = 0;
+
 class EglContext final : public GlContext {
 public:
-  EglContext(EGLDisplay display, EGLContext ctx) : display_(display), ctx_(ctx) {}
+  EglContext(EGLDisplay display, EGLContext ctx) : display_(display), ctx_(ctx) { ++live_contexts; }
   ~EglContext() override {
     if (eglGetCurrentContext() == ctx_)
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, ctx_);
-    eglTerminate(display_);
+    if (--live_contexts == 0) eglTerminate(display_);
   }
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
@@ -33,6 +38,10 @@ public:
     if (eglGetCurrentContext() != ctx_) bind();
   }
   bool is_current() const override { return eglGetCurrentContext() == ctx_; }
+  void done_current() override {
+    if (eglGetCurrentContext() == ctx_)
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
   const char* name() const override { return "egl"; }
 
 private:
@@ -92,7 +101,7 @@ std::unique_ptr<GlContext> make_egl_context(std::string& why) {
     if (eglChooseConfig(display, any_attribs, pconfig, 1, &count) != EGL_TRUE || count < 1) pconfig = nullptr;
   }
   if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
-    eglTerminate(display);
+    if (live_contexts == 0) eglTerminate(display);
     why = "eglBindAPI(EGL_OPENGL_API) failed";
     return nullptr;
   }
@@ -106,7 +115,7 @@ std::unique_ptr<GlContext> make_egl_context(std::string& why) {
   EGLContext ctx =
       eglCreateContext(display, pconfig ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, ctx_attribs);
   if (ctx == EGL_NO_CONTEXT) {
-    eglTerminate(display);
+    if (live_contexts == 0) eglTerminate(display);
     why = "eglCreateContext could not make an OpenGL 3.2 core context";
     return nullptr;
   }

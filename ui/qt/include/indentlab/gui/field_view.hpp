@@ -4,11 +4,13 @@
 /// (indentlab::ui::FieldScene, as the headless exporter draws it: the field
 /// as one vtkImageData with a lookup table, punch, contact, P and S fronts,
 /// Rayleigh point, colour bar, time label, overlays updated in place)
-/// rendered by a vtkGenericOpenGLRenderWindow into its own framebuffer on a
-/// QOpenGLContext with a QOffscreenSurface, read back and painted as an
-/// image in a plain QWidget; VTK renders only when the frame, the options,
-/// the camera or the size changed. Mouse: wheel zoom, drag pan, double click
-/// reset, a click without a drag reports the point.
+/// rendered by a vtkGenericOpenGLRenderWindow into its own framebuffer on an
+/// OpenGL context of the view's own, read back and painted as an image in a
+/// plain QWidget; VTK renders only when the frame, the options, the camera or
+/// the size changed. The context: a QOpenGLContext on a QOffscreenSurface
+/// (GLX under X11), else a surfaceless EGL one (ui::OffscreenRenderer, no X
+/// drawable; the same CPU time per render under llvmpipe, docs/gui.md). Mouse: wheel zoom, drag pan,
+/// double click reset, a click without a drag reports the point.
 ///
 /// Why not a QOpenGLWidget: under Mesa's llvmpipe (laptops without a usable
 /// GPU, CI) one makes Qt compose the whole window through OpenGL on every
@@ -56,7 +58,13 @@ struct FieldMarker {
 class FieldView : public QWidget {
   Q_OBJECT
 public:
+  /// How the field is drawn. Auto: GLX (Qt's context), else EGL, else the
+  /// painter; the environment variable INDENTLAB_FIELD_GL=egl puts EGL first,
+  /// =painter picks the painter.
+  enum class Backend { Auto, Egl, Glx, Painter };
   explicit FieldView(QWidget* parent = nullptr, bool painter = false);
+  /// `backend` if it works, else the other OpenGL one, else the painter.
+  FieldView(QWidget* parent, Backend backend);
   ~FieldView() override;
   /// The OpenGL format VTK needs (3.2 core, RGBA8, depth 24, no multisampling):
   /// the view's own context, and the application's default (set it before
@@ -64,6 +72,8 @@ public:
   static QSurfaceFormat surfaceFormat();
   /// Drawing with QPainter (the fallback) rather than VTK.
   bool painterMode() const { return painter_; }
+  /// The context the field is drawn on: "egl", "glx" or "painter".
+  QString backendName() const;
 
   /// Take a frame: colour map its field into the image, place the overlays,
   /// and schedule one repaint (GUI thread, no lock held).
@@ -130,6 +140,7 @@ private:
   bool axisymmetric_ = false, revolved_ = false;
   double sphere_radius_ = 0;
   bool init_vtk();
+  bool init_egl();
   void render_vtk();
   void draw_markers(QPainter& p);
   void sync_view();  // VTK: focus and scale from the camera

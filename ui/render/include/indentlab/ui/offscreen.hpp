@@ -80,6 +80,25 @@ public:
   /// render() then write_png().
   void render_png(const std::string& path);
 
+  /// A new frame size (1..16384 pixels each way).
+  void resize(int width, int height);
+  /// Byte order of render_into's pixels: R, G, B, A (alpha as rendered), or
+  /// B, G, R, 255: a 32-bit 0xffRRGGBB word on a little-endian machine
+  /// (QImage::Format_RGB32, which Qt paints without a conversion).
+  enum class PixelOrder { Rgba, BgraOpaque };
+  /// Render every attached renderer and copy the pixels into `pixels`
+  /// (width() * height() * 4 bytes, rows from top to bottom) straight from
+  /// VTK's render framebuffer: VTK's copy of each frame into its display
+  /// framebuffer is skipped (SetSwapBuffers(false); render() turns it back
+  /// on). For a host that paints the pixels itself (the GUI's field view,
+  /// issue 11). Throws RenderError.
+  void render_into(unsigned char* pixels, PixelOrder order = PixelOrder::Rgba);
+  /// Leave the renderer's context not current on this thread (the next call
+  /// makes it current again). A thread with an EGL context current cannot
+  /// make a GLX one current (libglvnd), so a host that may hold both kinds
+  /// releases each after use.
+  void release_context();
+
   struct Impl;
 
 private:
