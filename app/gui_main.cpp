@@ -146,6 +146,12 @@ int main(int argc, char** argv) {
     execv("/proc/self/exe", argv);
     // If that fails, run on with the default policy.
   }
+  // Mesa's llvmpipe (software OpenGL) rasterises in the thread that draws
+  // rather than in threads of its own (one per core): the field view's render
+  // then takes the GUI thread's time only, and the solver keeps the other
+  // cores (measured, docs/gui.md: the same CPU per redraw either way). Read
+  // when the GL display is opened; a value the user set is kept.
+  setenv("LP_NUM_THREADS", "0", 0);
   Args args;
   Scene scene, reference;
   FieldKind field = FieldKind::SigmaYY;
