@@ -308,11 +308,14 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
       load.push_back(sim.load());
       t_load.push_back(sim.stress_time());
       // Unpaced, a frame (fill_frame: the whole field) at most max_unpaced_fps
-      // times a second: the GUI cannot show more, and filling one every step
-      // of a small grid cost the solver a good part of its speed.
+      // times a second and only once the GUI has taken the last one: the GUI
+      // cannot show more, and filling one every step of a small grid cost the
+      // solver a good part of its speed (at a fine grid a frame the GUI drops
+      // unseen still costs the solver a pass over the whole field).
       const bool forced = sim.finished() || end_of_budget;
       const bool due = ++since_frame >= steps_per_frame_.load(std::memory_order_relaxed);
-      if (forced || (due && (paced_.load() || Clock::now() - last_publish >= min_unpaced_interval))) {
+      if (forced || (due && (paced_.load() || (Clock::now() - last_publish >= min_unpaced_interval &&
+                                               !slot_full_.load(std::memory_order_relaxed))))) {
         last_publish = Clock::now();
         publish();
         since_frame = 0;

@@ -81,8 +81,10 @@ public:
   void setPaced(bool paced);
   bool paced() const { return paced_.load(); }
   static constexpr double max_fps = 30.0;
-  /// Not paced: frames are still filled at most this often (the rest of the
-  /// steps only add their X(t) samples).
+  /// Not paced: frames are still filled at most this often, and only once the
+  /// GUI has taken the last one (the rest of the steps only add their X(t)
+  /// samples): a frame the GUI would drop unseen costs the solver a
+  /// fill_frame of the whole field.
   static constexpr double max_unpaced_fps = 60.0;
   /// Field the worker computes for the next frames. A paused or finished run
   /// publishes a frame of the new field at once.
@@ -137,7 +139,7 @@ private:
   // The latest-frame slot: guarded by slot_mutex_.
   std::mutex slot_mutex_;
   FramePacket slot_;
-  bool slot_full_ = false;
+  std::atomic<bool> slot_full_{false}; // read by the worker without the lock (unpaced)
   std::atomic<bool> notify_pending_{false};
 };
 
