@@ -3,7 +3,12 @@
 // the GUI attached against indentlab-batch on the same scene (issue 11,
 // item 1). Not a test (it prints figures); run under a display:
 //   xvfb-run -a -s "-screen 0 1600x1200x24" build/tests/gui/bench_gui [reps] [--size WxH]
-//       [--grid default|fine|DX] [--phase idle,paced,unpaced]
+//       [--grid default|fine|DX] [--phase idle,paced,unpaced] [--redraws N]
+// Grids: the default scene's own (fig2, d/100) and 4x finer (d/400).
+// --redraws N: the idle phase draws N redraws instead of for 3 s (for
+// callgrind: `--collect-atstart=no --toggle-collect=*idle_redraws*`).
+// The field view's context: INDENTLAB_FIELD_GL=egl|glx|painter (default egl,
+// else glx); printed in the first line.
 //   ... bench_gui [reps] --views   (axisymmetric: the section against the revolved 3-D view)
 // The machine may be shared: every figure is the median of `reps` runs
 // (default 3), and the GUI runs are interleaved with the batch runs so that
@@ -17,8 +22,9 @@
 //  - unpaced: the solver running flat out, the GUI drawing what it can;
 //    solver throughput against indentlab-batch of the same scene (both record
 //    the HDF5 file, both use the scene's threads);
-//  - cpu: process CPU time per idle redraw (steadier than wall time when
-//    the machine is loaded; the load average is printed);
+//  - cpu: CPU time per idle redraw of the whole process and of the GUI
+//    thread alone (the rest: llvmpipe's rasterising threads), steadier than
+//    wall time when the machine is loaded (the load average is printed);
 //  - parts: CPU time of one redraw split into the field view's update (data
 //    to image), its repaint (draw + compose + flush), the plots' update and
 //    their repaint, each forced synchronously.
@@ -53,6 +59,7 @@
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
 
 using namespace indentlab;
 using Clock = std::chrono::steady_clock;
@@ -204,6 +211,7 @@ struct Window {
 
 struct RunFigures {
   double seconds = 0, redraws_per_second = 0;
+  long redraws = 0;
   double solver_cpu = 0; // CPU s of every thread but the GUI thread (the solver's worker)
   double gui_cpu = 0;    // CPU s of the GUI thread
 };
@@ -224,16 +232,38 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   r.seconds = seconds_since(t0);
   r.gui_cpu = thread_cpu_seconds() - g0;
   r.solver_cpu = cpu_seconds() - p0 - r.gui_cpu;
-  r.redraws_per_second = static_cast<double>(w.fieldView()->renders() - renders0) / r.seconds;
+  r.redraws = w.fieldView()->renders() - renders0;
+  r.redraws_per_second = static_cast<double>(r.redraws) / r.seconds;
   w.close();
   return r;
 }
 
 struct IdleFigures {
   double redraws_per_second = 0, cpu_ms = 0; // cpu_ms: process CPU time per redraw
+  double gui_ms = 0;                         // GUI thread CPU time per redraw
   double x_ms = 0;                           // X server CPU time per redraw
   double scene_ms = 0, render_ms = 0, plots_update_ms = 0, plots_paint_ms = 0;
 };
+
+/// `count` redraws (or as many as fit in `seconds` if count is 0) of the
+/// finished run scrubbed between two of its frames; the number drawn.
+/// Not inlined: callgrind's --toggle-collect=*idle_redraws* counts this alone.
+__attribute__((noinline)) long idle_redraws(gui::MainWindow& w, long count, double seconds) {
+  QSlider* slider = w.timeSlider();
+  const int n = slider->maximum();
+  long done = 0;
+  QElapsedTimer clock;
+  clock.start();
+  while (count > 0 ? done < count : static_cast<double>(clock.elapsed()) < seconds * 1000) {
+    const long before = w.fieldView()->renders();
+    slider->setValue(done % 2 ? n : n / 2);
+    wait_until(w.fieldView(), &gui::FieldView::rendered, [&] { return w.fieldView()->renders() != before; });
+    ++done;
+  }
+  return done;
+}
+
+long g_idle_redraws = 0; // --redraws N
 
 /// Solver idle: a finished run scrubbed between two of its frames.
 IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
@@ -247,18 +277,13 @@ IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
   QSlider* slider = w.timeSlider();
   const int n = slider->maximum();
   if (n < 2) return out;
-  long count = 0;
   QElapsedTimer clock;
   clock.start();
-  const double cpu0 = cpu_seconds(), x0 = xserver_cpu_seconds();
-  while (static_cast<double>(clock.elapsed()) < seconds * 1000) {
-    const long before = w.fieldView()->renders();
-    slider->setValue(count % 2 ? n : n / 2);
-    wait_until(w.fieldView(), &gui::FieldView::rendered, [&] { return w.fieldView()->renders() != before; });
-    ++count;
-  }
+  const double cpu0 = cpu_seconds(), g0 = thread_cpu_seconds(), x0 = xserver_cpu_seconds();
+  const long count = idle_redraws(w, g_idle_redraws, seconds);
   out.redraws_per_second = static_cast<double>(count) / (static_cast<double>(clock.elapsed()) / 1000.0);
   out.cpu_ms = 1e3 * (cpu_seconds() - cpu0) / static_cast<double>(std::max(1L, count));
+  out.gui_ms = 1e3 * (thread_cpu_seconds() - g0) / static_cast<double>(std::max(1L, count));
   out.x_ms = 1e3 * (xserver_cpu_seconds() - x0) / static_cast<double>(std::max(1L, count));
 
   // The parts of one redraw, each forced synchronously (repaint()).
@@ -341,6 +366,46 @@ void views_in_window(Size size, int reps) {
   w.close();
 }
 
+/// --contexts: the field view's EGL context against its GLX one, the two
+/// views side by side in one process (a render of each in turn, so that the
+/// load of the machine hits both alike): CPU ms of the process and of this
+/// thread per render of a field view of w x h (the field view's size in a
+/// 1500 x 950 window: about 1001 x 411), two frames of the default scene.
+void contexts_ab(int w, int h, int reps) {
+  Scene s = scene_from_preset("fig2");
+  s.time.t_end = 0.6;
+  validate(s);
+  Simulation sim(s);
+  Frame a, b;
+  while (!sim.finished()) {
+    sim.step();
+    if (sim.step_index() == s.steps() / 2) fill_frame(sim, FieldKind::SigmaYY, a);
+  }
+  fill_frame(sim, FieldKind::SigmaYY, b);
+  gui::FieldView egl(nullptr, gui::FieldView::Backend::Egl), glx(nullptr, gui::FieldView::Backend::Glx);
+  std::printf("--contexts: %s against %s, %dx%d, %d renders each, interleaved\n",
+              egl.backendName().toStdString().c_str(), glx.backendName().toStdString().c_str(), w, h, reps);
+  std::vector<double> cpu[2], thread[2];
+  gui::FieldView* views[2] = {&egl, &glx};
+  for (gui::FieldView* v : views) {
+    v->resize(w, h);
+    v->showFrame(a);
+    (void)v->grabView(); // first render: shader compilation
+  }
+  for (int k = 0; k < reps; ++k)
+    for (int i = 0; i < 2; ++i) {
+      views[i]->showFrame(k % 2 ? a : b);
+      const double c0 = cpu_seconds(), t0 = thread_cpu_seconds();
+      (void)views[i]->grabView();
+      cpu[i].push_back(1e3 * (cpu_seconds() - c0));
+      thread[i].push_back(1e3 * (thread_cpu_seconds() - t0));
+    }
+  for (int i = 0; i < 2; ++i)
+    std::printf(
+        "  %-4s CPU ms per update + render + read-back + labels: process %.2f, this thread %.2f (medians)\n",
+        views[i]->backendName().toStdString().c_str(), median(cpu[i]), median(thread[i]));
+}
+
 /// indentlab-batch on the same scene, recording the HDF5 file: wall seconds.
 double batch_seconds(const Scene& scene, nlohmann::json& summary, double* cpu) {
   const double c0 = children_cpu_seconds();
@@ -371,6 +436,13 @@ int main(int argc, char** argv) {
     setenv("OMP_WAIT_POLICY", "passive", 1);
     execv("/proc/self/exe", argv);
   }
+  // As the indentlab executable does (app/gui_main.cpp):
+  // Mesa's llvmpipe (software OpenGL) rasterises in the thread that draws
+  // rather than in threads of its own (one per core): the field view's render
+  // then takes the GUI thread's time only, and the solver keeps the other
+  // cores (measured, docs/gui.md: the same CPU per redraw either way). Read
+  // when the GL display is opened; a value the user set is kept.
+  setenv("LP_NUM_THREADS", "0", 0);
   QSurfaceFormat::setDefaultFormat(gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
@@ -379,16 +451,20 @@ int main(int argc, char** argv) {
   // unless narrowed (e.g. to interleave two builds run by run).
   int reps = 3;
   std::vector<Size> sizes = {{1400, 900}, {1500, 950}};
-  // The paper's grid (dx = d/50, 101 x 101 nodes; the default scene's grid
-  // when issue 11 was filed) and 4x finer (dx = d/200, 401 x 401 nodes, 16x
-  // the cells); --grid DX for any other (the preset's own default is d/100).
-  std::vector<Grid> grids = {{"d/50", 0.02, 60.0}, {"d/200 (4x finer)", 0.005, 1.5}};
+  // The default scene's own grid (fig2: dx = d/100, 201 x 201 nodes and the
+  // absorbing layer; the solver runs one thread below 1e5 cells) and 4x
+  // finer (dx = d/400, 16x the cells, the solver on every core); --grid DX
+  // for any other (d/50: the paper's grid). Runs of about 6000 and 2000
+  // steps: a few seconds of batch time each on a quiet machine.
+  std::vector<Grid> grids = {{"d/100 (default)", 0.01, 30.0}, {"d/400 (4x finer)", 0.0025, 2.5}};
   bool run_idle = true, run_paced = true, run_unpaced = true;
-  bool views = false;
+  bool views = false, contexts = false;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--views") {
       views = true;
+    } else if (a == "--contexts") {
+      contexts = true;
     } else if (a == "--size" && k + 1 < argc) {
       Size s{};
       if (std::sscanf(argv[++k], "%dx%d", &s.w, &s.h) == 2 && s.w > 0 && s.h > 0) sizes = {s};
@@ -406,8 +482,8 @@ int main(int argc, char** argv) {
           return 2;
         }
         name = "d/" + std::to_string(static_cast<int>(std::lround(1 / dx)));
-        // t_end: about as many steps as the d/50 run's 6000 per cell count.
-        grids = {{name.c_str(), dx, std::min(60.0, 60.0 * std::pow(dx / 0.02, 3))}};
+        // t_end: about as many cell updates as the d/100 run's 6000 steps.
+        grids = {{name.c_str(), dx, std::min(60.0, 30.0 * std::pow(dx / 0.01, 3))}};
       }
     } else if (a == "--phase" && k + 1 < argc) {
       // A comma-separated list of idle, paced, unpaced (e.g. for a profile).
@@ -415,6 +491,8 @@ int main(int argc, char** argv) {
       run_idle = ph.find(",idle,") != std::string::npos;
       run_paced = ph.find(",paced,") != std::string::npos;
       run_unpaced = ph.find(",unpaced,") != std::string::npos;
+    } else if (a == "--redraws" && k + 1 < argc) {
+      g_idle_redraws = std::max(1, std::atoi(argv[++k]));
     } else {
       reps = std::max(1, std::atoi(argv[k]));
     }
@@ -422,21 +500,33 @@ int main(int argc, char** argv) {
 
   std::printf("bench_gui: medians of %d runs, interleaved; load average %.1f on %ld cores\n", reps,
               load_average(), sysconf(_SC_NPROCESSORS_ONLN));
+  if (contexts) {
+    contexts_ab(1001, 411, 20 * reps);
+    std::printf("load average at the end: %.1f\n", load_average());
+    return 0;
+  }
   if (views) {
     for (const Size& s : sizes)
       views_in_window(s, reps);
     std::printf("load average at the end: %.1f\n", load_average());
     return 0;
   }
-  std::printf("%-10s %-18s %7s %7s %7s %7s %8s %7s %7s %7s | %6s %6s %6s %6s\n", "window", "grid", "idle/s",
-              "cpu ms", "X ms", "paced/s", "unpaced", "wall %", "cpu %", "gui %", "v-up", "v-pt", "p-up",
-              "p-pt");
+  {
+    gui::FieldView probe; // which context the field view gets here
+    const char* lp = std::getenv("LP_NUM_THREADS");
+    std::printf("field view: %s; LP_NUM_THREADS %s\n", probe.backendName().toStdString().c_str(),
+                lp ? lp : "unset");
+  }
+  std::printf("%-10s %-17s %6s %6s %6s %5s %7s %7s %7s %7s %6s %5s | %5s %5s %5s %5s\n", "window", "grid",
+              "idle/s", "cpu ms", "gui ms", "X ms", "paced/s", "unpaced", "u-cpu", "solver", "cpu %", "gui %",
+              "v-up", "v-pt", "p-up", "p-pt");
   for (const Grid& g : grids) {
     const Scene scene = bench_scene(g);
     Scene paced_scene = scene; // paced: about 4 s of run
     paced_scene.time.t_end = std::min(g.t_end, 120 * scene.dt());
     for (const Size& s : sizes) {
-      std::vector<double> idle, cpu, xms, paced, unpaced, wall_share, cpu_share, gui_load, a, b, c, d;
+      std::vector<double> idle, cpu, gms, xms, paced, unpaced, ucpu, wall_share, cpu_share, gui_load, a, b, c,
+          d;
       for (int r = 0; r < reps; ++r) {
         if (run_unpaced) {
           nlohmann::json summary;
@@ -450,6 +540,8 @@ int main(int argc, char** argv) {
               r + 1, g.name, s.w, s.h, head, head_cpu, steps / head, u.seconds, steps / u.seconds,
               u.solver_cpu, u.gui_cpu, load_average());
           unpaced.push_back(u.redraws_per_second);
+          // CPU ms per redraw while running: the GUI thread's (the solver's is the rest).
+          ucpu.push_back(1e3 * u.gui_cpu / static_cast<double>(std::max(1L, u.redraws)));
           wall_share.push_back(100 * head / u.seconds);
           cpu_share.push_back(100 * head_cpu / u.solver_cpu);
           gui_load.push_back(100 * u.gui_cpu / u.seconds);
@@ -459,6 +551,7 @@ int main(int argc, char** argv) {
           const IdleFigures i = idle_in_window(paced_scene, s, 3.0);
           idle.push_back(i.redraws_per_second);
           cpu.push_back(i.cpu_ms);
+          gms.push_back(i.gui_ms);
           xms.push_back(i.x_ms);
           a.push_back(i.scene_ms);
           b.push_back(i.render_ms);
@@ -469,21 +562,26 @@ int main(int argc, char** argv) {
       char window[32];
       std::snprintf(window, sizeof window, "%dx%d", s.w, s.h);
       std::printf(
-          "%-10s %-18s %7.1f %7.2f %7.2f %7.1f %8.1f %6.0f%% %6.0f%% %6.0f%% | %6.2f %6.2f %6.2f %6.2f\n",
-          window, g.name, median(idle), median(cpu), median(xms), median(paced), median(unpaced),
-          median(wall_share), median(cpu_share), median(gui_load), median(a), median(b), median(c),
-          median(d));
+          "%-10s %-17s %6.1f %6.2f %6.2f %5.2f %7.1f %7.1f %7.2f %6.0f%% %5.0f%% %4.0f%% | %5.2f %5.2f "
+          "%5.2f %5.2f\n",
+          window, g.name, median(idle), median(cpu), median(gms), median(xms), median(paced), median(unpaced),
+          median(ucpu), median(wall_share), median(cpu_share), median(gui_load), median(a), median(b),
+          median(c), median(d));
     }
   }
-  std::printf("idle/s: redraws a second, solver idle; cpu ms, X ms: CPU time per idle redraw of this process "
-              "and of the X\n"
-              "server; paced/s, unpaced: redraws a second while the solver runs; wall %%: indentlab-batch "
-              "wall time / GUI\n"
-              "wall time (unpaced, same scene); cpu %%: indentlab-batch CPU time / the GUI solver's CPU time "
-              "(the solver's\n"
-              "speed with the GUI where a core is free); gui %%: GUI thread CPU / wall while running "
-              "unpaced; v-up, v-pt,\n"
-              "p-up, p-pt: CPU ms of the field view's update and repaint, the plots' update and repaint.\n");
+  std::printf(
+      "idle/s: redraws a second, solver idle; cpu ms, gui ms, X ms: CPU time per idle redraw of this "
+      "process\n"
+      "(every thread: GUI, llvmpipe's), of its GUI thread alone and of the X server; paced/s, unpaced:\n"
+      "redraws a second while the solver runs (paced: the GUI's default, at most 30 frames a second; "
+      "unpaced:\n"
+      "flat out); u-cpu: GUI thread CPU ms per redraw while running unpaced; solver: the GUI's solver steps "
+      "a\n"
+      "second / indentlab-batch's on the same scene (unpaced; the target is >= 90 %%); cpu %%: "
+      "indentlab-batch\n"
+      "CPU time / the GUI run's CPU time of every thread but the GUI thread (solver, llvmpipe); gui %%: GUI\n"
+      "thread CPU / wall while running unpaced; v-up, v-pt, p-up, p-pt: CPU ms of the field view's update\n"
+      "and repaint, the plots' update and repaint.\n");
   std::printf("load average at the end: %.1f\n", load_average());
   return 0;
 }
