@@ -48,8 +48,9 @@ indentlab_set_warnings(indentlab_render)
 vtk_module_autoinit(TARGETS indentlab_render MODULES ${VTK_LIBRARIES})
 
 # The GL symbol shims of the offscreen renderer (issue 4): compiled into the
-# executable that renders offscreen (never into the GUI), exported with
-# -rdynamic, and libOSMesa put ahead of libGL in the lookup order.
+# executable that renders offscreen (the GUI links the EGL-only build
+# below), exported with -rdynamic, and libOSMesa put ahead of libGL in the
+# lookup order.
 add_library(indentlab_gl_shims OBJECT src/gl_shims.cpp)
 target_include_directories(indentlab_gl_shims SYSTEM PRIVATE
   ${INDENTLAB_OSMESA_INCLUDE_DIR} ${INDENTLAB_EGL_INCLUDE_DIR})
@@ -62,9 +63,9 @@ endif()
 indentlab_set_warnings(indentlab_gl_shims)
 
 # The same shims for the GUI (issue 11): its field view renders on a
-# surfaceless EGL context where asked or where GLX fails (FieldView::init_egl). EGL only, no libOSMesa (the
-# GUI's GLX fallback draws through libGL's own symbols), and only the shims'
-# symbols exported, not the whole executable's.
+# surfaceless EGL context where asked or where GLX fails (FieldView::init_egl).
+# EGL only, no libOSMesa (the GUI's GLX path draws through libGL's own
+# symbols), and only the shims' symbols exported, not the whole executable's.
 add_library(indentlab_gl_shims_egl OBJECT src/gl_shims.cpp)
 target_include_directories(indentlab_gl_shims_egl SYSTEM PRIVATE ${INDENTLAB_EGL_INCLUDE_DIR})
 if(INDENTLAB_EGL_LIBRARY)
