@@ -34,6 +34,7 @@ struct Case {
   int steps = 1000;
   double dx = 0.01;      // 201 x 126 nodes; 0.005 (401 x 251) goes parallel with 2 threads
   bool receding = false; // p(t) of the preset unload_wedge: 0.02 at t = 0.5, back to 0 at t = 1
+  Geometry geometry = Geometry::Plane;
 };
 
 Scene scene_of(const Case& c) {
@@ -53,6 +54,7 @@ Scene scene_of(const Case& c) {
     s.motion.kind = MotionKind::Table;
     s.motion.points = {{0.0, 0.0}, {0.5, 0.02}, {1.0, 0.0}, {2.0, 0.0}};
   }
+  s.geometry = c.geometry;
   s.output.snapshot_interval = 0;
   return s;
 }
@@ -89,8 +91,13 @@ void expect_same_run(const Case& c) {
   EXPECT_EQ(ref.cell_updates(), blocked.cell_updates());
   if (c.receding) {
     EXPECT_GT(max_edge, 5) << "the contact grew";
-    EXPECT_EQ(ref.edge_index(), -1) << "and receded to nothing";
-    EXPECT_EQ(ref.load(), 0.0);
+    if (c.geometry == Geometry::Plane) {
+      EXPECT_EQ(ref.edge_index(), -1) << "and receded to nothing";
+      EXPECT_EQ(ref.load(), 0.0);
+    } else {
+      // r-z, smooth: the cone's tip node on the axis is still touching at t = 1.
+      EXPECT_LE(ref.edge_index(), 0) << "and receded to the axis node at most";
+    }
   } else {
     EXPECT_GT(ref.load(), 0.0) << "the punch is in contact";
   }
@@ -137,12 +144,58 @@ TEST(TimeBlocking, TwoThreadsShort) {
                    SurfaceScheme::Sbp, 40, 0.005});
 }
 
+// The axisymmetric geometry (its own row kernel with per-column
+// coefficients, the axis column, no mirror ghost; the default wedge profile
+// is a cone in r-z): the same comparison, bit for bit.
+namespace {
+Case axisym(Case c) {
+  c.geometry = Geometry::Axisymmetric;
+  return c;
+}
+} // namespace
+
+TEST(TimeBlocking, AxisymmetricSmoothDampedWholeGrid) {
+  expect_same_run(axisym({"r-z, smooth, damping layer, whole grid, 1 thread, double, automatic T",
+                          ContactKind::Smooth, FarBoundary::Absorbing, false, 1, Precision::Double, 0}));
+}
+
+TEST(TimeBlocking, AxisymmetricAdhesiveFixedActiveRegionOddBlock) {
+  expect_same_run(axisym({"r-z, adhesive, fixed, active region, 1 thread, double, T = 5",
+                          ContactKind::Adhesive, FarBoundary::Fixed, true, 1, Precision::Double, 5}));
+}
+
+TEST(TimeBlocking, AxisymmetricSmoothDampedFloat) {
+  expect_same_run(axisym({"r-z, smooth, damping layer, active region, 1 thread, float, T = 8",
+                          ContactKind::Smooth, FarBoundary::Absorbing, true, 1, Precision::Float, 8}));
+}
+
+TEST(TimeBlocking, AxisymmetricTwoThreadsShort) {
+  expect_same_run(
+      axisym({"r-z, smooth, damping layer, whole grid, 2 threads, double, 40 steps", ContactKind::Smooth,
+              FarBoundary::Absorbing, false, 2, Precision::Double, 0, SurfaceScheme::Sbp, 40, 0.005}));
+  expect_same_run(axisym({"r-z, adhesive, damping layer, whole grid, 2 threads, float, T = 7, 40 steps",
+                          ContactKind::Adhesive, FarBoundary::Absorbing, false, 2, Precision::Float, 7,
+                          SurfaceScheme::Sbp, 40, 0.005}));
+}
+
 #else
 TEST(TimeBlocking, TwoThreads1000Steps) {
   expect_same_run({"smooth, damping layer, whole grid, 2 threads, double", ContactKind::Smooth,
                    FarBoundary::Absorbing, false, 2, Precision::Double, 0, SurfaceScheme::Sbp, 1000, 0.005});
   expect_same_run({"adhesive, fixed, active region, 2 threads, double, T = 6", ContactKind::Adhesive,
                    FarBoundary::Fixed, true, 2, Precision::Double, 6, SurfaceScheme::Sbp, 1000, 0.005});
+  Case rz{"r-z, smooth, damping layer, whole grid, 2 threads, double",
+          ContactKind::Smooth,
+          FarBoundary::Absorbing,
+          false,
+          2,
+          Precision::Double,
+          0,
+          SurfaceScheme::Sbp,
+          1000,
+          0.005};
+  rz.geometry = Geometry::Axisymmetric;
+  expect_same_run(rz);
 }
 #endif
 
@@ -161,6 +214,9 @@ TEST(TimeBlocking, RecedingContact) {
     c.steps = 200; // t = 1: the surface separates completely near t = 0.75 (docs/impact.md)
     c.receding = true;
     expect_same_run(c);
+    c.name =
+        contact == ContactKind::Smooth ? "receding, r-z, smooth, T = 6" : "receding, r-z, adhesive, T = 6";
+    expect_same_run(axisym(c));
   }
 }
 

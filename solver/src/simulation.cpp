@@ -609,12 +609,9 @@ public:
     // Not blocked: the paper's closure (its surface solve and edge iteration
     // are global along the surface within a step) and impact (the punch's
     // motion depends on the load of every step; the energy budget reads the
-    // levels the sweep overwrites), and the axisymmetric geometry (the
-    // wavefront pass is written for the plane: its row kernel and the mirror
-    // ghost column; r-z has its own kernel and no ghost, not blocked yet).
-    if (Geometry::axisymmetric || scene.scheme.surface != SurfaceScheme::Sbp || impact || track_energy ||
-        time_block == 1)
-      return 1;
+    // levels the sweep overwrites). Both geometries: r-z sweeps its own row
+    // kernel and has no mirror ghost column.
+    if (scene.scheme.surface != SurfaceScheme::Sbp || impact || track_energy || time_block == 1) return 1;
     if (time_block > 1) return time_block;
     long l2 = 0;
 #ifdef _SC_LEVEL2_CACHE_SIZE
@@ -672,8 +669,10 @@ public:
         level_s[off + i] = surface.sigma_yy[i];
         level_c[off + i] = in_contact[i];
       }
-      uo[at(-1, 0)] = -uo[at(1, 0)];
-      vo[at(-1, 0)] = vo[at(1, 0)];
+      if constexpr (!Geometry::axisymmetric) {
+        uo[at(-1, 0)] = -uo[at(1, 0)];
+        vo[at(-1, 0)] = vo[at(1, 0)];
+      }
       if (even) {
         std::swap(u, uo);
         std::swap(v, vo);
@@ -705,17 +704,19 @@ public:
           Real *qu = dst[0] + row, *qv = dst[1] + row;
           const int i_undamped = damping_on ? std::min(ia_k[k], nx - layer) : ia_k[k];
           const int split = std::clamp(r >= bottom ? 0 : i_undamped, c0, std::max(c0, i1));
-          if (c0 < split) interior_row(pu, pv, qu, qv, nullptr, nullptr, c0, split, S, C2, cu_y, cxy);
+          if (c0 < split) geometry_row(pu, pv, qu, qv, nullptr, nullptr, c0, split, C2, cu_y, cxy);
           if (split < i1) {
             const Real* keep =
                 r >= bottom ? &keep_bottom[static_cast<size_t>(r - bottom) * nx] : keep_x.data();
             const Real* scale =
                 r >= bottom ? &scale_bottom[static_cast<size_t>(r - bottom) * nx] : scale_x.data();
-            interior_row(pu, pv, qu, qv, keep, scale, split, i1, S, C2, cu_y, cxy);
+            geometry_row(pu, pv, qu, qv, keep, scale, split, i1, C2, cu_y, cxy);
           }
-          if (tid == 0) {
-            qu[-1] = -qu[1];
-            qv[-1] = qv[1];
+          if constexpr (!Geometry::axisymmetric) {
+            if (tid == 0) {
+              qu[-1] = -qu[1];
+              qv[-1] = qv[1];
+            }
           }
         }
         if (nt > 1) {
@@ -977,6 +978,16 @@ private:
     }
   }
 
+  // Columns [i0, i1) of one interior row of the geometry's scheme (pu .. qv
+  // at column 0 of the row; keep == nullptr: undamped).
+  void geometry_row(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
+                    int i0, int i1, Real C2, Real cu_y, Real cxy) const {
+    if constexpr (Geometry::axisymmetric)
+      axisym::interior_row<Real>(pu, pv, qu, qv, keep, scale, col_e.data(), i0, i1, S, C2, cu_y, cxy);
+    else
+      interior_row(pu, pv, qu, qv, keep, scale, i0, i1, S, C2, cu_y, cxy);
+  }
+
   // Rows [j0, j1) of the interior scheme (section 3.1), columns [0, ia);
   // row 0, when asked for, is the SBP surface row.
   void advance_rows(int j0, int j1) {
@@ -999,41 +1010,28 @@ private:
         return;
       }
       const size_t row = at(0, j);
-      if constexpr (Geometry::axisymmetric) {
-        const int split = j >= bottom ? 0 : i_undamped;
-        axisym::interior_row<Real>(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, col_e.data(), 0,
-                                   split, S, C2, cu_y, cxy);
-        if (split < i_end) {
-          const Real* keep = j >= bottom ? &keep_bottom[static_cast<size_t>(j - bottom) * nx] : keep_x.data();
-          const Real* scale =
-              j >= bottom ? &scale_bottom[static_cast<size_t>(j - bottom) * nx] : scale_x.data();
-          axisym::interior_row<Real>(pu + row, pv + row, qu + row, qv + row, keep, scale, col_e.data(), split,
-                                     i_end, S, C2, cu_y, cxy);
-        }
-        return;
-      }
       // Undamped part (no branches, contiguous), then the damping layer.
       const int split = j >= bottom ? 0 : i_undamped;
-      interior_row(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, 0, split, S, C2, cu_y, cxy);
+      geometry_row(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, 0, split, C2, cu_y, cxy);
       if (split < i_end) {
         const Real* keep = j >= bottom ? &keep_bottom[static_cast<size_t>(j - bottom) * nx] : keep_x.data();
         const Real* scale =
             j >= bottom ? &scale_bottom[static_cast<size_t>(j - bottom) * nx] : scale_x.data();
-        interior_row(pu + row, pv + row, qu + row, qv + row, keep, scale, split, i_end, S, C2, cu_y, cxy);
+        geometry_row(pu + row, pv + row, qu + row, qv + row, keep, scale, split, i_end, C2, cu_y, cxy);
       }
     };
     // No OpenMP region when serial (see sweep_waves): the same rows in the same order.
-    // Denormals flushed in the plane's rows (as in advance_block); r-z as before.
+    // Denormals flushed in the rows of both geometries (as in advance_block).
     if (parallel) {
 #pragma omp parallel num_threads(threads)
       {
-        const FlushDenormals flush(!Geometry::axisymmetric);
+        const FlushDenormals flush(true);
 #pragma omp for schedule(static)
         for (int j = j0; j < j1; ++j)
           advance_row(j);
       }
     } else {
-      const FlushDenormals flush(!Geometry::axisymmetric);
+      const FlushDenormals flush(true);
       for (int j = j0; j < j1; ++j)
         advance_row(j);
     }
