@@ -20,6 +20,7 @@
 #include "indentlab/axisymmetric.hpp"
 
 #include "geometry_axisym.hpp"
+#include "row_lanes.hpp"
 
 #include "indentlab/error.hpp"
 #include "indentlab/stability.hpp"
@@ -33,29 +34,173 @@
 
 #include <Eigen/Eigenvalues>
 
-// The interior row sweep, built like the plane rows of simulation.cpp: for
-// the baseline, x86-64-v3 (AVX2) and x86-64-v4 (AVX-512), the loader picking
-// the best the CPU has; without FMA contraction (-ffp-contract=off) the
-// clones give bit-identical results.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define INDENTLAB_AXISYM_CLONES __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
-#else
-#define INDENTLAB_AXISYM_CLONES
-#endif
-
+// The interior row sweep, built like the plane rows of simulation.cpp: over
+// explicit vectors of W lanes (row_lanes.hpp) from six row pointers, each
+// neighbour loaded once per vector, the per-column coefficients
+// (RowCoefficients) loaded beside them; the last partial vector done first
+// as a full vector ending at the row's end. On x86-64 with GCC for the
+// baseline (16-byte vectors), x86-64-v3 (AVX2, 32) and x86-64-v4 (AVX-512,
+// 64), the loader picking the best the CPU has; without FMA contraction
+// (-ffp-contract=off) and with each lane doing the scalar expression's
+// operations in its order, all versions give the same bits.
 namespace indentlab {
 
-namespace axisym {
-INDENTLAB_AXISYM_CLONES void interior_row_sweep(const double* pu, const double* pv, double* qu, double* qv,
-                                                const double* keep, const double* scale, const double* e,
-                                                int i0, int i1, std::ptrdiff_t S, double C2, double cu_y,
-                                                double cxy) {
-  interior_row_body<double>(pu, pv, qu, qv, keep, scale, e, i0, i1, S, C2, cu_y, cxy);
+namespace {
+
+using axisym::RowCoefficients;
+using lanes::load;
+using lanes::store;
+
+// New values of both components at columns m..m+lanes-1 (V a vector type or
+// Real itself); us, uc, un: rows j-1, j, j+1 of u (same for v); qu, qv: the
+// level n-1 (overwritten by the caller); ap .. ac: the coefficient rows.
+template <bool Damped, typename V, typename Real>
+[[gnu::always_inline]] inline void
+update_lanes(const Real* __restrict us, const Real* __restrict uc, const Real* __restrict un,
+             const Real* __restrict vs, const Real* __restrict vc, const Real* __restrict vn,
+             const Real* __restrict qu, const Real* __restrict qv, const Real* __restrict keep,
+             const Real* __restrict scale, const Real* __restrict ap, const Real* __restrict am,
+             const Real* __restrict aq, const Real* __restrict ac, std::ptrdiff_t m, const V& C2, const V& cy,
+             const V& kap, const V& rx, V& nu, V& nv) {
+  V b, e, w, x, y, z, uN, uS, vN, vS, cp, cm, ch, cq;
+  load(cp, ap + m);
+  load(cm, am + m);
+  load(ch, ac + m);
+  // u: r-direction with the per-column weights, then z.
+  load(b, uc + m);
+  load(w, uc + m + 1);
+  load(x, uc + m - 1);
+  load(cq, aq + m);
+  V lu = cp * (w - b) - cm * (b - x) - cq * b;
+  const V b2 = b + b;
+  load(uN, un + m);
+  load(uS, us + m);
+  lu = lu + cy * (uN - b2 + uS);
+  // Mixed term of u from W = vN - vS at i+1, i-1, i.
+  load(vN, vn + m);
+  load(vS, vs + m);
+  load(w, vn + m + 1);
+  load(x, vs + m + 1);
+  load(y, vn + m - 1);
+  load(z, vs + m - 1);
+  lu = lu + rx * (cp * (w - x) - cm * (y - z) - ch * (vN - vS));
+  // Mixed term of v from Z = uN - uS.
+  load(w, un + m + 1);
+  load(x, us + m + 1);
+  load(y, un + m - 1);
+  load(z, us + m - 1);
+  V lv = rx * (cp * (w - x) - cm * (y - z) + ch * (uN - uS));
+  // v: r-direction, then z.
+  load(e, vc + m);
+  load(w, vc + m + 1);
+  load(x, vc + m - 1);
+  const V e2 = e + e;
+  lv = kap * (cp * (w - e) - cm * (e - x)) + C2 * (vN - e2 + vS) + lv;
+  load(w, qu + m);
+  load(x, qv + m);
+  if constexpr (Damped) {
+    load(y, keep + m);
+    load(z, scale + m);
+    nu = (b2 - y * w + lu) * z;
+    nv = (e2 - y * x + lv) * z;
+  } else {
+    nu = b2 - w + lu;
+    nv = e2 - x + lv;
+  }
 }
-INDENTLAB_AXISYM_CLONES void interior_row_sweep(const float* pu, const float* pv, float* qu, float* qv,
-                                                const float* keep, const float* scale, const float* e, int i0,
-                                                int i1, std::ptrdiff_t S, float C2, float cu_y, float cxy) {
-  interior_row_body<float>(pu, pv, qu, qv, keep, scale, e, i0, i1, S, C2, cu_y, cxy);
+
+template <int W, bool Damped, typename Real>
+[[gnu::always_inline]] inline void
+row_lanes(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
+          const RowCoefficients<Real>& c, int i0, int i1, std::ptrdiff_t S) {
+  using V = typename lanes::Lanes<Real, W>::type;
+  const Real *us = pu - S, *un = pu + S, *vs = pv - S, *vn = pv + S;
+  // Local copies: loaded once, not from the struct in every iteration.
+  const Real *ap = c.ap, *am = c.am, *aq = c.aq, *ac = c.ac;
+  const std::ptrdiff_t n = i1 - i0;
+  if (n < W) {
+    for (std::ptrdiff_t m = i0; m < i1; ++m) {
+      Real nu, nv;
+      update_lanes<Damped, Real>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, m, c.C2, c.cu_y,
+                                 c.kappa, c.rx, nu, nv);
+      qu[m] = nu;
+      qv[m] = nv;
+    }
+  } else {
+    const V C2 = c.C2 + V{}, cy = c.cu_y + V{}, kap = c.kappa + V{}, rx = c.rx + V{};
+    // The last W columns first, from level n-1: the loop's last vector may
+    // overlap them and overwrite it there (with the same new values).
+    const std::ptrdiff_t last = i1 - W;
+    V tu{}, tv{};
+    const bool tail = n % W != 0;
+    if (tail)
+      update_lanes<Damped, V>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, last, C2, cy, kap,
+                              rx, tu, tv);
+    for (std::ptrdiff_t m = i0; m <= last; m += W) {
+      V nu, nv;
+      update_lanes<Damped, V>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, m, C2, cy, kap, rx,
+                              nu, nv);
+      store(qu + m, nu);
+      store(qv + m, nv);
+    }
+    if (tail) {
+      store(qu + last, tu);
+      store(qv + last, tv);
+    }
+  }
+  if (i0 == 0 && i1 > 0) qu[0] = 0; // u = 0 on the axis
+}
+
+template <int W, typename Real>
+[[gnu::always_inline]] inline void
+row_kernel(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
+           const RowCoefficients<Real>& c, int i0, int i1, std::ptrdiff_t S) {
+  if (keep == nullptr)
+    row_lanes<W, false>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+  else
+    row_lanes<W, true>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+}
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define INDENTLAB_AXISYM_ROW_VERSION(TARGET, BYTES)                                                          \
+  __attribute__((target(TARGET))) void row_version(                                                          \
+      const double* pu, const double* pv, double* qu, double* qv, const double* keep, const double* scale,   \
+      const RowCoefficients<double>& c, int i0, int i1, std::ptrdiff_t S) {                                  \
+    row_kernel<(BYTES) / 8>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);                                      \
+  }                                                                                                          \
+  __attribute__((target(TARGET))) void row_version(                                                          \
+      const float* pu, const float* pv, float* qu, float* qv, const float* keep, const float* scale,         \
+      const RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {                                   \
+    row_kernel<(BYTES) / 4>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);                                      \
+  }
+INDENTLAB_AXISYM_ROW_VERSION("default", 16)
+INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v3", 32)
+INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v4", 64)
+#undef INDENTLAB_AXISYM_ROW_VERSION
+#else
+void row_version(const double* pu, const double* pv, double* qu, double* qv, const double* keep,
+                 const double* scale, const RowCoefficients<double>& c, int i0, int i1, std::ptrdiff_t S) {
+  row_kernel<2>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+}
+void row_version(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
+                 const float* scale, const RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {
+  row_kernel<4>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+}
+#endif
+
+} // namespace
+
+namespace axisym {
+// The dispatch (an ifunc on x86-64 with GCC) resolved in this file, where the versions are.
+void interior_row_sweep(const double* pu, const double* pv, double* qu, double* qv, const double* keep,
+                        const double* scale, const RowCoefficients<double>& c, int i0, int i1,
+                        std::ptrdiff_t S) {
+  row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+}
+void interior_row_sweep(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
+                        const float* scale, const RowCoefficients<float>& c, int i0, int i1,
+                        std::ptrdiff_t S) {
+  row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 } // namespace axisym
 

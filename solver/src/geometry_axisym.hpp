@@ -69,76 +69,36 @@ inline void surface_accel(const Real* pu, const Real* pv, std::size_t k0, std::p
 
 namespace indentlab::axisym {
 
+/// Per-column coefficients of the interior row (column i, interior rows
+/// j >= 1): the radial weights times C2, formed once at construction,
+///   ap = C2 cp, am = C2 cm, aq = C2 q, ac = C2 ch,
+/// and the constants C2, cu_y, kappa and rx = (1 - kappa)/4 (so rx ap =
+/// cxy cp), so that (interior_accel's stencil, its differences kept: a v
+/// constant along r or z gives exactly zero)
+///   dt^2 L_u = ap (u+ - u) - am (u - u-) - aq u + cu_y (uN - 2u + uS) + rx (ap W+ - am W- - ac W)
+///   dt^2 L_v = kappa (ap (v+ - v) - am (v - v-)) + C2 (vN - 2v + vS) + rx (ap Z+ - am Z- + ac Z)
+/// (W = vN - vS, Z = uN - uS, per column; + and - the columns i +- 1, N and
+/// S the rows j +- 1). Each array holds the row's columns 0..nr-1. Four
+/// coefficient streams, not one per product: with the six field rows, the
+/// old level and the damping layer's two they fit the integer registers.
+template <typename Real> struct RowCoefficients {
+  const Real *ap, *am, *aq, *ac;
+  Real C2, cu_y, kappa, rx;
+};
+
 /// Columns [i0, i1) of one interior row (row j >= 1); pu, pv, qu, qv point at
-/// column 0 of the row, S is the row stride, e[i] = h / (2 r_i) (e[0] unused).
-/// With cp = 1 + e, cm = 1 - e, ch = 2 e, q = 4 e^2 the stencil of
-/// interior_accel is the plane one plus e times a correction:
-///   dt^2 L_u = plane_u + C2 (e (u+ - u-) - 4 e^2 u) + cxy e (W+ - 2 W + W-)
-///   dt^2 L_v = plane_v + cu_y e (v+ - v-) + cxy e (Z+ + 2 Z + Z-)
-/// (W = v_{j+1} - v_{j-1}, Z = u_{j+1} - u_{j-1}, per column). The axis
-/// column i = 0 (cp = 4, cm = 0; u = 0) is done by interior_accel.
+/// column 0 of the row, S is the row stride. On the axis (column 0: cp = 4,
+/// cm = ch = q = 0) the same stencil gives v, and u = 0 is set.
 /// keep == nullptr: w_new = 2 w - w_old + dt^2 L w; else the damping layer
 /// w_new = (2 w - keep w_old + dt^2 L w) scale, keep/scale per column.
-/// Compiled out of line in geometry_axisym.cpp, for the baseline, AVX2 and
-/// AVX-512 with runtime dispatch, as the plane rows are (interior_row_sweep).
+/// Compiled out of line in geometry_axisym.cpp over explicit vectors, for
+/// the baseline (SSE2), AVX2 and AVX-512 with runtime dispatch, as the plane
+/// rows are (docs/performance.md); every version gives the same bits.
 void interior_row_sweep(const double* pu, const double* pv, double* qu, double* qv, const double* keep,
-                        const double* scale, const double* e, int i0, int i1, std::ptrdiff_t S, double C2,
-                        double cu_y, double cxy);
+                        const double* scale, const RowCoefficients<double>& c, int i0, int i1,
+                        std::ptrdiff_t S);
 void interior_row_sweep(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
-                        const float* scale, const float* e, int i0, int i1, std::ptrdiff_t S, float C2,
-                        float cu_y, float cxy);
-
-template <typename Real>
-inline void interior_row(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep,
-                         const Real* scale, const Real* e, int i0, int i1, std::ptrdiff_t S, Real C2,
-                         Real cu_y, Real cxy) {
-  interior_row_sweep(pu, pv, qu, qv, keep, scale, e, i0, i1, S, C2, cu_y, cxy);
-}
-
-/// The body of interior_row_sweep: one function with restrict pointers and
-/// the per-cell stencil written out in both loops (no lambda: nothing left to
-/// the inliner, and the captured copies of the pointers would lose restrict).
-template <typename Real>
-[[gnu::always_inline]] inline void
-interior_row_body(const Real* __restrict pu, const Real* __restrict pv, Real* __restrict qu,
-                  Real* __restrict qv, const Real* __restrict keep, const Real* __restrict scale,
-                  const Real* __restrict e, int i0, int i1, std::ptrdiff_t S, Real C2, Real cu_y, Real cxy) {
-  if (i0 == 0 && i1 > 0) {
-    Real lu, lv;
-    interior_accel(pu, pv, 0, S, Real(4), Real(0), Real(0), Real(0), C2, cu_y, cxy, lu, lv);
-    (void)lu;
-    const Real kp = keep ? keep[0] : Real(1), sc = scale ? scale[0] : Real(1);
-    qu[0] = 0;
-    qv[0] = (2 * pv[0] - kp * qv[0] + lv) * sc;
-    i0 = 1;
-  }
-#define INDENTLAB_AXISYM_ACCEL(k)                                                                            \
-  const Real ek = e[k];                                                                                      \
-  const Real Wp = pv[k + 1 + S] - pv[k + 1 - S], Wm = pv[k - 1 + S] - pv[k - 1 - S],                         \
-             Wc = pv[k + S] - pv[k - S];                                                                     \
-  const Real Zp = pu[k + 1 + S] - pu[k + 1 - S], Zm = pu[k - 1 + S] - pu[k - 1 - S],                         \
-             Zc = pu[k + S] - pu[k - S];                                                                     \
-  const Real lu =                                                                                            \
-      C2 * (pu[k + 1] - 2 * pu[k] + pu[k - 1] + ek * (pu[k + 1] - pu[k - 1]) - 4 * ek * ek * pu[k]) +        \
-      cu_y * (pu[k + S] - 2 * pu[k] + pu[k - S]) + cxy * (Wp - Wm + ek * (Wp - 2 * Wc + Wm));                \
-  const Real lv = cu_y * (pv[k + 1] - 2 * pv[k] + pv[k - 1] + ek * (pv[k + 1] - pv[k - 1])) +                \
-                  C2 * (pv[k + S] - 2 * pv[k] + pv[k - S]) + cxy * (Zp - Zm + ek * (Zp + 2 * Zc + Zm))
-  if (keep == nullptr) {
-#pragma omp simd
-    for (int i = i0; i < i1; ++i) {
-      INDENTLAB_AXISYM_ACCEL(i);
-      qu[i] = 2 * pu[i] - qu[i] + lu;
-      qv[i] = 2 * pv[i] - qv[i] + lv;
-    }
-  } else {
-#pragma omp simd
-    for (int i = i0; i < i1; ++i) {
-      INDENTLAB_AXISYM_ACCEL(i);
-      qu[i] = (2 * pu[i] - keep[i] * qu[i] + lu) * scale[i];
-      qv[i] = (2 * pv[i] - keep[i] * qv[i] + lv) * scale[i];
-    }
-  }
-#undef INDENTLAB_AXISYM_ACCEL
-}
+                        const float* scale, const RowCoefficients<float>& c, int i0, int i1,
+                        std::ptrdiff_t S);
 
 } // namespace indentlab::axisym

@@ -45,6 +45,7 @@
 #include "indentlab/error.hpp"
 #include "indentlab/punch.hpp"
 #include "indentlab/simulation.hpp"
+#include "row_lanes.hpp"
 
 namespace indentlab {
 
@@ -99,15 +100,10 @@ double fit_edge(double x1, double h, double g1, double g2, double g3) {
 // width. The solver is built without contraction to FMA (-ffp-contract=off),
 // and each lane does the operations of the scalar expression in its order,
 // so all versions give the same bits.
-template <typename Real, int W> struct Lanes {
-  typedef Real type __attribute__((vector_size(W * sizeof(Real))));
-};
-template <typename V, typename Real> [[gnu::always_inline]] inline void load(V& v, const Real* p) {
-  std::memcpy(&v, p, sizeof v);
-}
-template <typename V, typename Real> [[gnu::always_inline]] inline void store(Real* p, const V& v) {
-  std::memcpy(p, &v, sizeof v);
-}
+// (Lanes, load, store: row_lanes.hpp, shared with the r-z row.)
+using lanes::Lanes;
+using lanes::load;
+using lanes::store;
 
 // New values of both components at columns m..m+lanes-1 of one row (V a
 // vector type or Real itself); us, uc, un: rows j-1, j, j+1 of u (same for
@@ -513,17 +509,23 @@ public:
     set_geometry_weights(Geometry::axisymmetric);
     if constexpr (Geometry::axisymmetric) {
       const AxisymColumns col(nx);
-      col_e.resize(nx);
       col_cp.resize(nx);
       col_cm.resize(nx);
       col_ch.resize(nx);
       col_q.resize(nx);
+      // The interior row's coefficient rows (geometry_axisym.hpp,
+      // RowCoefficients), each on its own cache lines, in double and rounded once.
+      const double C2 = (dt / h) * (dt / h);
+      rx_ = static_cast<Real>(0.25 * (1.0 - kappa));
+      row_coef = ZeroArray<Real>(static_cast<size_t>(kRowCoefficients) * S);
       for (int i = 0; i < nx; ++i) {
-        col_e[i] = static_cast<Real>(0.5 * col.ch[i]);
         col_cp[i] = col.cp[i];
         col_cm[i] = col.cm[i];
         col_ch[i] = col.ch[i];
         col_q[i] = col.q[i];
+        const double c[kRowCoefficients] = {C2 * col.cp[i], C2 * col.cm[i], C2 * col.q[i], C2 * col.ch[i]};
+        for (int a = 0; a < kRowCoefficients; ++a)
+          row_coef[static_cast<size_t>(a) * S + i] = static_cast<Real>(c[a]);
       }
     }
 #ifdef _OPENMP
@@ -917,9 +919,12 @@ private:
   std::vector<double> old_surface_u, old_surface_v, old_layer;
   std::vector<double> damping_x, damping_y; // g dt / 2 per column / row
   std::vector<Real> keep_x, scale_x, keep_bottom, scale_bottom;
-  // Axisymmetric column coefficients (geometry_axisym.hpp): e = h/(2 r_i) for the
-  // row sweep; cp, cm, ch, q for the surface row.
-  std::vector<Real> col_e;
+  // Axisymmetric column coefficients (geometry_axisym.hpp): the interior row's
+  // C2 cp, C2 cm, C2 q, C2 ch (RowCoefficients: ap, am, aq, ac; row a at a S);
+  // cp, cm, ch, q for the surface row.
+  static constexpr int kRowCoefficients = 4;
+  ZeroArray<Real> row_coef;
+  Real rx_ = 0; // (1 - kappa)/4
   std::vector<double> col_cp, col_cm, col_ch, col_q;
   int layer = 0, first_bottom_row = 0;
   bool damping_on = false;
@@ -982,10 +987,15 @@ private:
   // at column 0 of the row; keep == nullptr: undamped).
   void geometry_row(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
                     int i0, int i1, Real C2, Real cu_y, Real cxy) const {
-    if constexpr (Geometry::axisymmetric)
-      axisym::interior_row<Real>(pu, pv, qu, qv, keep, scale, col_e.data(), i0, i1, S, C2, cu_y, cxy);
-    else
+    if constexpr (Geometry::axisymmetric) {
+      (void)cxy; // rx ap = cxy cp
+      const Real* c = row_coef.data();
+      const axisym::RowCoefficients<Real> rc{
+          c, c + S, c + 2 * S, c + 3 * S, C2, cu_y, static_cast<Real>(kappa), rx_};
+      axisym::interior_row_sweep(pu, pv, qu, qv, keep, scale, rc, i0, i1, S);
+    } else {
       interior_row(pu, pv, qu, qv, keep, scale, i0, i1, S, C2, cu_y, cxy);
+    }
   }
 
   // Rows [j0, j1) of the interior scheme (section 3.1), columns [0, ia);

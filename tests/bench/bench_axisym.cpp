@@ -45,7 +45,9 @@ double thread_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-Rate cells_per_second(Geometry g, int n, int steps) {
+// One thread, double, the whole grid; blocked: Simulation::advance (temporal
+// blocking, docs/performance.md), else step() one step at a time.
+Rate cells_per_second(Geometry g, int n, int steps, bool blocked = false) {
   Scene s;
   s.geometry = g;
   s.material.kappa = 0.3;
@@ -64,8 +66,11 @@ Rate cells_per_second(Geometry g, int n, int steps) {
   Simulation sim(s);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thread_seconds();
-  while (!sim.finished())
-    sim.step();
+  if (blocked)
+    sim.advance(sim.steps());
+  else
+    while (!sim.finished())
+      sim.step();
   const double cpu = thread_seconds() - c0;
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return {sim.cell_updates() / sec, sim.cell_updates() / cpu};
@@ -159,24 +164,29 @@ int main(int argc, char** argv) {
     // repetitions, by wall-clock and by this thread's CPU time (a loaded
     // machine preempts the thread: CPU time leaves that out, not the cache
     // traffic of the neighbours).
-    Rate plane_sum{0, 0}, axi_sum{0, 0}, plane_best{0, 0}, axi_best{0, 0};
-    for (int rep = 0; rep < reps; ++rep) {
-      const Rate p = cells_per_second(Geometry::Plane, n, steps);
-      const Rate a = cells_per_second(Geometry::Axisymmetric, n, steps);
-      plane_sum = {plane_sum.wall + p.wall, plane_sum.cpu + p.cpu};
-      axi_sum = {axi_sum.wall + a.wall, axi_sum.cpu + a.cpu};
-      plane_best = {std::max(plane_best.wall, p.wall), std::max(plane_best.cpu, p.cpu)};
-      axi_best = {std::max(axi_best.wall, a.wall), std::max(axi_best.cpu, a.cpu)};
+    // Kernel one step at a time (step()), then blocked (advance()).
+    for (bool blocked : {false, true}) {
+      Rate plane_sum{0, 0}, axi_sum{0, 0}, plane_best{0, 0}, axi_best{0, 0};
+      for (int rep = 0; rep < reps; ++rep) {
+        const Rate p = cells_per_second(Geometry::Plane, n, steps, blocked);
+        const Rate a = cells_per_second(Geometry::Axisymmetric, n, steps, blocked);
+        plane_sum = {plane_sum.wall + p.wall, plane_sum.cpu + p.cpu};
+        axi_sum = {axi_sum.wall + a.wall, axi_sum.cpu + a.cpu};
+        plane_best = {std::max(plane_best.wall, p.wall), std::max(plane_best.cpu, p.cpu)};
+        axi_best = {std::max(axi_best.wall, a.wall), std::max(axi_best.cpu, a.cpu)};
+      }
+      std::printf("grid %d x %d, %d steps x %d interleaved, one thread, double, %s, cells/s:\n", n, n, steps,
+                  reps, blocked ? "blocked (advance)" : "step by step (step)");
+      std::printf("  wall, mean: plane %.3e, axisymmetric %.3e (ratio %.3f)\n", plane_sum.wall / reps,
+                  axi_sum.wall / reps, axi_sum.wall / plane_sum.wall);
+      std::printf("  wall, best: plane %.3e, axisymmetric %.3e (ratio %.3f)\n", plane_best.wall,
+                  axi_best.wall, axi_best.wall / plane_best.wall);
+      std::printf("  cpu,  mean: plane %.3e, axisymmetric %.3e (ratio %.3f)\n", plane_sum.cpu / reps,
+                  axi_sum.cpu / reps, axi_sum.cpu / plane_sum.cpu);
+      std::printf("  cpu,  best: plane %.3e, axisymmetric %.3e (ratio %.3f)\n", plane_best.cpu, axi_best.cpu,
+                  axi_best.cpu / plane_best.cpu);
+      std::fflush(stdout);
     }
-    std::printf("grid %d x %d, %d steps x %d interleaved, one thread, double, cells/s:\n", n, n, steps, reps);
-    std::printf("  wall, mean: plane %.3e, axisymmetric %.3e (ratio %.3f)\n", plane_sum.wall / reps,
-                axi_sum.wall / reps, axi_sum.wall / plane_sum.wall);
-    std::printf("  wall, best: plane %.3e, axisymmetric %.3e (ratio %.3f)\n", plane_best.wall, axi_best.wall,
-                axi_best.wall / plane_best.wall);
-    std::printf("  cpu,  mean: plane %.3e, axisymmetric %.3e (ratio %.3f)\n", plane_sum.cpu / reps,
-                axi_sum.cpu / reps, axi_sum.cpu / plane_sum.cpu);
-    std::printf("  cpu,  best: plane %.3e, axisymmetric %.3e (ratio %.3f)\n", plane_best.cpu, axi_best.cpu,
-                axi_best.cpu / plane_best.cpu);
     return 0;
   }
   if (what == "impact") {
