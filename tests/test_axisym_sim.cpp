@@ -66,7 +66,7 @@ TEST(AxisymSim, EngineOperatorIsTheAxisymOperator) {
       diff = std::max({diff, std::abs(Lu[k] - Ru[k]), std::abs(Lv[k] - Rv[k])});
       scale = std::max({scale, std::abs(Ru[k]), std::abs(Rv[k])});
     }
-    // dt^2 L w formed in a different order (plane stencil plus e-correction): round-off only.
+    // dt^2 L w formed in a different order (per-column coefficient rows, RowCoefficients): round-off only.
     EXPECT_LT(diff, 1e-12 * scale) << "kappa " << kappa;
     const auto w = sim.mass_weights(), wr = op.mass_weights();
     for (size_t k = 0; k < w.size(); ++k)
