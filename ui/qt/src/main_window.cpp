@@ -575,7 +575,12 @@ void MainWindow::on_frame_ready() {
   // Coalesce for a short time; while the solver runs, keep the redraws to a
   // share of the time (a tenth unpaced, a half paced) so that a slow display
   // (software OpenGL) never slows the solver much.
-  double wait = kCoalesceMs;
+  // The waits count from the start of the last redraw, not from now: a frame
+  // that arrives when the last redraw began kCoalesceMs ago or more is taken
+  // at once (waiting a fixed kCoalesceMs after every frame held a 24 ms
+  // redraw to 1000 / (24 + 16) = 25 redraws a second).
+  const double since = static_cast<double>(redraw_clock_.elapsed() - last_redraw_ms_);
+  double wait = kCoalesceMs - since;
   if (controller_.state() == RunState::Running && shown_ >= 0) { // the first frame of a run at once
     // Where the solver leaves a core free (one thread below 1e5 cells, or
     // fewer threads than cores), redraws may take most of the GUI thread's
@@ -584,10 +589,9 @@ void MainWindow::on_frame_ready() {
     const double cells = static_cast<double>(scene_.nx()) * scene_.ny();
     const int solver_threads = cells < 1e5 ? 1 : scene_.scheme.threads > 0 ? scene_.scheme.threads : cores;
     const double duty = solver_threads < cores ? 1.25 : controller_.paced() ? 2.0 : 5.0;
-    const double since = static_cast<double>(redraw_clock_.elapsed() - last_redraw_ms_);
     wait = std::max(wait, std::min(1000.0, duty * redraw_cost_ms_ - since));
   }
-  coalesce_.start(static_cast<int>(wait));
+  coalesce_.start(static_cast<int>(std::clamp(wait, 0.0, 1000.0)));
 }
 
 void MainWindow::take_frame() {
