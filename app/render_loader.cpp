@@ -9,6 +9,7 @@
 
 #include <dlfcn.h>
 
+#include "indentlab/error.hpp"
 #include "indentlab/ui/offscreen.hpp"
 
 namespace indentlab::app {
@@ -22,11 +23,9 @@ std::string plugin_path() {
   return (dir / INDENTLAB_RENDER_PLUGIN_PATH).lexically_normal().string();
 }
 
-std::string one_line(const char* text) {
-  std::string s = text != nullptr ? text : "unknown error";
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
+std::string dlerror_text() {
+  const char* text = ::dlerror();
+  return text != nullptr ? text : "unknown error";
 }
 
 const ui::RenderApi& load() {
@@ -36,7 +35,7 @@ const ui::RenderApi& load() {
   // RTLD_GLOBAL: the renderer checks, through the global lookup scope, that
   // libOSMesa answers the GL calls ahead of libGL (its DT_NEEDED order).
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
-  if (handle == nullptr) throw ui::RenderError(what + ": " + one_line(::dlerror()));
+  if (handle == nullptr) throw ui::RenderError(what + ": " + one_line_text(dlerror_text()));
   using Entry = const ui::RenderApi* (*)();
   auto entry = reinterpret_cast<Entry>(::dlsym(handle, "indentlab_render_api"));
   if (entry == nullptr)
