@@ -1,6 +1,7 @@
 // indentlab-batch: the headless runner (issue 2, item 4). Parses the command
 // line, builds the scene, starts the run; no physics here.
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -14,8 +15,11 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include <malloc.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -249,6 +253,59 @@ void check_writable(const std::string& option, const std::string& path, bool dir
                                             "': " + std::strerror(errno));
 }
 
+#ifdef INDENTLAB_HAVE_RENDER
+/// The address-space limit (RLIMIT_AS, `ulimit -v`) in bytes; 0 when none is set.
+double address_space_limit() {
+  rlimit r{};
+  if (::getrlimit(RLIMIT_AS, &r) != 0 || r.rlim_cur == RLIM_INFINITY) return 0;
+  return static_cast<double>(r.rlim_cur);
+}
+
+/// Under an address-space limit, a run that draws takes one malloc arena:
+/// glibc reserves 64 MiB of address space for every further arena (one per
+/// thread that allocates, up to 8 per core), and the renderer's threads
+/// (VTK, llvmpipe) made five of them, 320 of the 738 MiB a frame run mapped
+/// (docs/reliability.md, "Memory caps"). Without a limit a reservation costs
+/// nothing and the default stays.
+void one_arena_under_a_cap() {
+  if (address_space_limit() > 0) ::mallopt(M_ARENA_MAX, 1);
+}
+
+/// Refuses, before the renderer is opened, a run with frames whose address
+/// space limit is below what drawing them needs: Mesa's shader compiler and
+/// VTK do not check every allocation, and a run short of a few MiB crashed
+/// (exit 139 or 134) instead of failing. The estimate is measured
+/// (docs/reliability.md, "Memory caps": fig2, one malloc arena, VmPeak):
+/// 342 MiB for the libraries, the GL context and the shaders, 16 MiB per
+/// llvmpipe thread (its stack and its helpers; LP_NUM_THREADS, else one per
+/// core, at most 32), 48 bytes per frame pixel, 16 MiB for --layout plots and
+/// 32 MiB for --view revolved, 1.25 times the grid's arrays; then 10 % more.
+void check_frame_budget(const indentlab::Scene& scene, const Args& a) {
+  const double limit = address_space_limit();
+  if (limit <= 0) return;
+  constexpr double MiB = 1024.0 * 1024.0;
+  int w = 1280, h = 720;
+  if (!a.size.empty() && std::sscanf(a.size.c_str(), "%dx%d", &w, &h) != 2) w = 1280, h = 720;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  long lp = cores > 1 ? static_cast<long>(cores) : 0;
+  if (const char* env = std::getenv("LP_NUM_THREADS"); env != nullptr && *env != '\0') lp = std::atol(env);
+  lp = std::clamp(lp, 0L, 32L);
+  const double renderer = 342 + (a.layout == "plots" ? 16 : 0) + (a.view == "revolved" ? 32 : 0);
+  const double threads = 16.0 * static_cast<double>(lp);
+  const double pixels = 48.0 * w * h / MiB;
+  const double grid = 1.25 * scene.memory_bytes() / MiB;
+  const double need = std::ceil(1.1 * (renderer + threads + pixels + grid));
+  if (limit >= need * MiB) return;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "needs at least %.0f MiB of address space here (the renderer %.0f MiB, %ld llvmpipe threads "
+                "%.0f MiB, %dx%d frames %.0f MiB, the grid %.0f MiB, and 10 %%); the limit (ulimit -v, "
+                "RLIMIT_AS) is %.0f MiB: raise it to at least %.0f MiB, or run without --frames",
+                need, renderer, lp, threads, w, h, pixels, grid, std::floor(limit / MiB), need);
+  throw indentlab::InputError("--frames", text);
+}
+#endif
+
 std::string preset_list() {
   std::string s;
   for (const auto& n : indentlab::preset_names())
@@ -353,7 +410,10 @@ int main(int argc, char** argv) {
 #ifdef INDENTLAB_HAVE_RENDER
     // The renderer is opened only for what draws (render_loader.hpp): a
     // missing or broken one is a fault of the installation, exit 1.
-    if (!args.paper_figure.empty() || !args.frames.empty()) {
+    // A paper figure opens it here; frames once the scene is known (their
+    // address space is checked first, check_frame_budget).
+    if (!args.paper_figure.empty()) {
+      one_arena_under_a_cap();
       try {
         (void)app::render_api();
       } catch (const ui::RenderError& e) {
@@ -392,7 +452,17 @@ int main(int argc, char** argv) {
     warnings = validate(scene);
     if (!accuracy_caveat.empty()) warnings.push_back(accuracy_caveat);
 #ifdef INDENTLAB_HAVE_RENDER
-    if (!args.frames.empty()) app::render_api().check_frames(frame_request(args));
+    if (!args.frames.empty()) {
+      check_frame_budget(scene, args);
+      one_arena_under_a_cap();
+      try {
+        (void)app::render_api();
+      } catch (const ui::RenderError& e) {
+        std::cerr << "indentlab-batch: " << e.what() << "\n";
+        return 1;
+      }
+      app::render_api().check_frames(frame_request(args));
+    }
 #else
     if (!args.frames.empty())
       throw InputError("--frames", "this build has no renderer (VTK was not found when it was built)");

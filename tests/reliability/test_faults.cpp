@@ -533,7 +533,11 @@ QUICK_ROW(Faults, MissingOrBrokenRendererIsOneLineAndExitOne) {
       {missing.string(), "No such file or directory", 0, {"--paper-figure", (dir / "fig").string()}},
   };
   // The real renderer under 128 MiB of address space: it cannot be mapped.
-  if (!kSanitized) cases.push_back({"", "failed to map segment", 128.0 * 1024 * 1024, with_frames});
+  // (With --frames the run is refused before the renderer is opened, exit 2:
+  // FramesUnderAMemoryCapRunOrAreRefusedUpFront; a paper figure opens it.)
+  if (!kSanitized)
+    cases.push_back(
+        {"", "failed to map segment", 128.0 * 1024 * 1024, {"--paper-figure", (dir / "fig").string()}});
   for (const Case& k : cases) {
     SCOPED_TRACE(k.plugin + " " + k.args.front());
     ChildOptions o;
@@ -553,6 +557,78 @@ QUICK_ROW(Faults, MissingOrBrokenRendererIsOneLineAndExitOne) {
     EXPECT_FALSE(fs::exists(out));
     EXPECT_FALSE(fs::exists(out.string() + ".partial"));
   }
+}
+
+// A run with frames under an address-space cap (ulimit -v) either runs to
+// its frames and a complete run file, or is refused before anything is
+// opened or written: exit 2, one line naming --frames, the limit and the
+// address space it needs. Before, fig2 at d/50 with frames crashed inside
+// Mesa's shader compiler at 400 MiB (exit 139, 3 runs in 3, a partial file
+// left) and at 500 MiB ran in 1 of 4 (the others: "out of memory", exit 1,
+// no frame): glibc's extra malloc arenas for the renderer's threads took
+// 320 of the 738 MiB it mapped. The needed figure is the runner's own
+// estimate, read from its message; the run must then work exactly at it.
+QUICK_ROW(Faults, FramesUnderAMemoryCapRunOrAreRefusedUpFront) {
+  if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
+  const fs::path dir = fresh_dir();
+  const fs::path frames = dir / "frames", out = dir / "run.h5";
+  constexpr double MiB = 1024.0 * 1024.0;
+  const std::vector<std::string> args = fig2(out, {"--frames", frames.string(), "--every", "40"});
+  auto clean = [&] {
+    fs::remove_all(frames);
+    fs::remove(out);
+    fs::remove(out.string() + ".partial");
+  };
+  // Refused: exit 2, one line, nothing on disk. Returns the MiB it says it needs.
+  auto refused = [&](double cap_mib) {
+    SCOPED_TRACE(cap_mib);
+    clean();
+    Child c(args, dir, cap_mib * MiB);
+    EXPECT_TRUE(c.wait(120));
+    const std::string err = c.err();
+    std::printf("  %.0f MiB: exit %d: %s", cap_mib, c.code(), err.c_str());
+    EXPECT_EQ(c.code(), 2) << err;
+    EXPECT_EQ(lines(err), 1) << err;
+    EXPECT_EQ(err.rfind("indentlab-batch: --frames: needs at least ", 0), 0u) << err;
+    char limit[64];
+    std::snprintf(limit, sizeof limit, "RLIMIT_AS) is %.0f MiB", cap_mib);
+    EXPECT_TRUE(contains(err, limit)) << err;
+    EXPECT_FALSE(fs::exists(frames));
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+    std::smatch m;
+    return std::regex_search(err, m, std::regex(R"(needs at least ([0-9]+) MiB)")) ? std::stod(m[1]) : 0.0;
+  };
+  // Runs: exit 0, no message, every frame, a complete readable file.
+  auto runs = [&](double cap_mib) {
+    SCOPED_TRACE(cap_mib);
+    clean();
+    Child c(args, dir, cap_mib * MiB);
+    ASSERT_TRUE(c.wait(120));
+    const std::string err = c.err();
+    std::printf("  %.0f MiB: exit %d%s%s", cap_mib, c.code(), err.empty() ? "\n" : ": ", err.c_str());
+    ASSERT_EQ(c.code(), 0) << err;
+    EXPECT_EQ(err, "");
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(frames))
+      n += e.path().extension() == ".png" && fs::file_size(e.path()) > 0 ? 1 : 0;
+    EXPECT_EQ(n, 3u) << "steps 40, 80 and the last, 100";
+    const RunFile f = read_run_file(out.string());
+    EXPECT_TRUE(f.complete);
+    EXPECT_EQ(f.t.size(), 100u);
+    expect_consistent(f);
+  };
+  const double need = refused(400);
+  ASSERT_GT(need, 400);
+  std::printf("  the runner's estimate: %.0f MiB\n", need);
+  EXPECT_EQ(refused(need - 1), need);
+  for (int k = 0; k < 2; ++k)
+    runs(need);
+  // The cap of the report (500 MiB): it runs if the estimate fits in it.
+  if (need <= 500)
+    runs(500);
+  else
+    EXPECT_EQ(refused(500), need);
 }
 #endif
 
