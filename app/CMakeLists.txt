@@ -1,20 +1,25 @@
 # app/: thin executables. They parse and start; no physics, no drawing.
+# indentlab_use_render_plugin(<exe>): <exe> draws through the renderer plugin,
+# opened with dlopen only when something is drawn (render_loader.hpp): until
+# then no VTK, Mesa/LLVM or ICU is mapped. The plugin links no solver of its
+# own: the executable holds the whole solver archive and exports it
+# (-rdynamic), whatever part of it the plugin uses.
+function(indentlab_use_render_plugin target)
+  target_link_libraries(${target} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,indentlab_solver>")
+  target_sources(${target} PRIVATE render_loader.cpp)
+  target_include_directories(${target} PRIVATE
+    $<TARGET_PROPERTY:indentlab_render,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(${target} PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(${target} PRIVATE INDENTLAB_HAVE_RENDER
+    INDENTLAB_RENDER_PLUGIN_PATH="${INDENTLAB_RENDER_PLUGIN_RELPATH}")
+  set_target_properties(${target} PROPERTIES ENABLE_EXPORTS ON)
+  add_dependencies(${target} indentlab_render_plugin)
+endfunction()
+
 add_executable(indentlab-batch batch_main.cpp)
 if(INDENTLAB_HAVE_RENDER)
-  # Frames, films and paper figures (issue 4) through the renderer plugin,
-  # opened with dlopen only when a run asks for them (render_loader.hpp):
-  # a run without them maps no VTK, Mesa/LLVM or ICU. The plugin links no
-  # solver of its own: this executable holds the whole solver archive and
-  # exports it (-rdynamic), whatever part of it the plugin uses.
-  target_link_libraries(indentlab-batch PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,indentlab_solver>")
-  target_sources(indentlab-batch PRIVATE render_loader.cpp)
-  target_include_directories(indentlab-batch PRIVATE
-    $<TARGET_PROPERTY:indentlab_render,INTERFACE_INCLUDE_DIRECTORIES>)
-  target_link_libraries(indentlab-batch PRIVATE ${CMAKE_DL_LIBS})
-  target_compile_definitions(indentlab-batch PRIVATE INDENTLAB_HAVE_RENDER
-    INDENTLAB_RENDER_PLUGIN_PATH="${INDENTLAB_RENDER_PLUGIN_RELPATH}")
-  set_target_properties(indentlab-batch PROPERTIES ENABLE_EXPORTS ON)
-  add_dependencies(indentlab-batch indentlab_render_plugin)
+  # Frames, films and paper figures (issue 4).
+  indentlab_use_render_plugin(indentlab-batch)
 else()
   target_link_libraries(indentlab-batch PRIVATE IndentLab::solver)
 endif()
@@ -36,9 +41,11 @@ endif()
 # Parameter sweeps (issue 9): local pool, --resume, Slurm job arrays.
 add_executable(indentlab-sweep sweep_main.cpp)
 if(INDENTLAB_HAVE_RENDER)
-  # The regime map (SVG, and PNG through the offscreen renderer).
-  indentlab_use_offscreen(indentlab-sweep)
+  # The regime map (SVG, and PNG through the offscreen renderer), drawn at
+  # the end of a complete sweep: the cases run without VTK in the process.
+  indentlab_use_render_plugin(indentlab-sweep)
+else()
+  target_link_libraries(indentlab-sweep PRIVATE IndentLab::solver)
 endif()
-target_link_libraries(indentlab-sweep PRIVATE IndentLab::solver)
 indentlab_set_warnings(indentlab-sweep)
 install(TARGETS indentlab-sweep RUNTIME DESTINATION bin)

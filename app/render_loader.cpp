@@ -3,6 +3,7 @@
 
 #include "render_loader.hpp"
 
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -28,10 +29,9 @@ std::string dlerror_text() {
   return text != nullptr ? text : "unknown error";
 }
 
-const ui::RenderApi& load() {
+const ui::RenderApi& load(const char* needed_for) {
   const std::string path = plugin_path();
-  const std::string what =
-      "cannot load the renderer '" + path + "' (needed for frames, films and paper figures)";
+  const std::string what = "cannot load the renderer '" + path + "' (needed for " + needed_for + ")";
   // RTLD_GLOBAL: the renderer checks, through the global lookup scope, that
   // libOSMesa answers the GL calls ahead of libGL (its DT_NEEDED order).
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
@@ -43,15 +43,16 @@ const ui::RenderApi& load() {
   const ui::RenderApi* api = entry();
   if (api == nullptr || api->version != ui::kRenderApiVersion)
     throw ui::RenderError(what + ": it is version " + std::to_string(api != nullptr ? api->version : 0) +
-                          ", this indentlab-batch needs version " + std::to_string(ui::kRenderApiVersion));
+                          ", this " + std::string(program_invocation_short_name) + " needs version " +
+                          std::to_string(ui::kRenderApiVersion));
   // Never closed: its code (vtables, exit handlers) stays in use to the end.
   return *api;
 }
 
 } // namespace
 
-const ui::RenderApi& render_api() {
-  static const ui::RenderApi& api = load();
+const ui::RenderApi& render_api(const char* needed_for) {
+  static const ui::RenderApi& api = load(needed_for);
   return api;
 }
 

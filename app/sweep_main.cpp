@@ -12,7 +12,7 @@
 #include "indentlab/error.hpp"
 #include "indentlab/sweep.hpp"
 #ifdef INDENTLAB_HAVE_RENDER
-#include "indentlab/ui/regime_map.hpp"
+#include "render_loader.hpp"
 #endif
 
 namespace {
@@ -118,7 +118,8 @@ Args parse(int argc, char** argv) {
 void draw_map(const indentlab::SweepSpec& spec, const std::string& dir, bool quiet) {
 #ifdef INDENTLAB_HAVE_RENDER
   try {
-    const auto files = indentlab::ui::write_regime_map(spec, dir);
+    // The renderer plugin is opened here, after the cases (render_loader.hpp).
+    const auto files = indentlab::app::render_api("the regime map").write_regime_map(spec, dir, "auto");
     if (!quiet)
       for (const auto& f : files)
         std::cerr << "sweep: wrote " << f << "\n";

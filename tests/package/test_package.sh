@@ -75,6 +75,19 @@ if [ -d "$build/ui/render" ]; then
     || fail "the installed indentlab-batch --paper-figure failed"
   [ -s fig/fig4.png ] && [ -s fig/fig4.csv ] || fail "no figure from the installed binary"
 fi
+# indentlab-sweep links no VTK either: it opens the same plugin for its regime
+# map only, after the cases (docs/reliability.md, "Memory caps"), and draws
+# it from the installed tree.
+if [ -d "$build/ui/render" ]; then
+  ! readelf -d "$root/usr/bin/indentlab-sweep" | grep -q 'NEEDED.*libvtk' || fail "indentlab-sweep links VTK"
+  cat > spec.json <<'JSON'
+{"name": "two", "base": {"preset": "fig2"}, "set": {"grid.dx": 0.02, "output.snapshot_interval": 0},
+ "axes": {"motion.V": [0.02, 0.03]}}
+JSON
+  env -u LD_LIBRARY_PATH -u DISPLAY "$root/usr/bin/indentlab-sweep" spec.json --out sweep --quiet \
+    || fail "the installed indentlab-sweep failed"
+  [ -s sweep/regime_map.png ] && [ -s sweep/regime_map.svg ] || fail "no regime map from the installed indentlab-sweep"
+fi
 if [ $gui -eq 1 ]; then
   env -u LD_LIBRARY_PATH "$root/usr/bin/indentlab" --help > /dev/null || fail "the installed indentlab --help failed"
 fi

@@ -632,6 +632,76 @@ QUICK_ROW(Faults, FramesUnderAMemoryCapRunOrAreRefusedUpFront) {
 }
 #endif
 
+#if defined(INDENTLAB_SWEEP_EXE) && defined(INDENTLAB_HAVE_RENDER)
+// indentlab-sweep opens the renderer plugin only for its regime map, after
+// the cases, as indentlab-batch does for frames: its cases run with no VTK,
+// Mesa/LLVM or ICU in the process. Under a 100 MiB address space (the
+// sweep linked with the renderer could not even be loaded there: exit 127,
+// the dynamic loader's line) every case runs and the map fails on one line; with
+// the plugin's path pointing nowhere the same; without a cap the map is
+// drawn; --emit slurm draws nothing and opens nothing.
+QUICK_ROW(Faults, SweepOpensTheRendererOnlyForItsRegimeMap) {
+  const fs::path dir = fresh_dir();
+  const fs::path spec = dir / "spec.json", missing = dir / "no-such-renderer.so";
+  std::ofstream(spec) << R"({"name": "two", "base": {"preset": "fig2"},
+    "set": {"grid.dx": 0.02, "output.snapshot_interval": 0}, "axes": {"motion.V": [0.02, 0.03]}})";
+  struct Case {
+    std::string name, plugin;
+    double cap;
+    std::vector<std::string> extra;
+  };
+  const std::vector<Case> cases = {
+      {"capped", "", kSanitized ? 0.0 : 100.0 * 1024 * 1024, {}},
+      {"missing", missing.string(), 0, {}},
+      {"drawn", "", 0, {}},
+      {"slurm", missing.string(), 0, {"--emit", "slurm"}},
+  };
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.name);
+    if (k.name == "capped" && kSanitized) continue;
+    const fs::path out = dir / k.name;
+    ChildOptions o;
+    o.exe = INDENTLAB_SWEEP_EXE;
+    if (!k.plugin.empty()) o.env = {"INDENTLAB_RENDER_PLUGIN=" + k.plugin};
+    std::vector<std::string> args{spec.string(), "--out", out.string(), "--quiet"};
+    args.insert(args.end(), k.extra.begin(), k.extra.end());
+    Child c(args, dir, k.cap, o);
+    ASSERT_TRUE(c.wait(120));
+    const std::string err = c.err();
+    std::printf("  %s: exit %d%s%s", k.name.c_str(), c.code(), err.empty() ? "\n" : ": ", err.c_str());
+    EXPECT_EQ(c.code(), 0) << err;
+    if (k.name == "slurm") {
+      EXPECT_EQ(err, "");
+      EXPECT_TRUE(fs::exists(out / "sweep.sbatch"));
+      EXPECT_FALSE(fs::exists(out / "results.csv"));
+      continue;
+    }
+    // Both cases ran, whatever became of the map.
+    std::ifstream csv(out / "results.csv");
+    std::string header, line;
+    std::getline(csv, header);
+    int rows = 0;
+    while (std::getline(csv, line))
+      rows += contains(line, ",ok,") ? 1 : 0;
+    EXPECT_EQ(rows, 2) << slurp(out / "results.csv");
+    if (k.name == "drawn") {
+      EXPECT_EQ(err, "");
+      const std::string png = slurp(out / "regime_map.png");
+      EXPECT_GT(png.size(), 1000u);
+      EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
+      EXPECT_TRUE(fs::exists(out / "regime_map.svg"));
+    } else {
+      EXPECT_EQ(lines(err), 1) << err;
+      EXPECT_EQ(err.rfind("indentlab-sweep: regime map: cannot load the renderer '", 0), 0u) << err;
+      EXPECT_TRUE(contains(err, "(needed for the regime map)")) << err;
+      EXPECT_TRUE(contains(err, k.name == "capped" ? "failed to map segment" : "No such file or directory"))
+          << err;
+      EXPECT_FALSE(fs::exists(out / "regime_map.png"));
+    }
+  }
+}
+#endif
+
 // libgomp allocates a team for every OpenMP region it starts, even a region
 // of one thread, and exits ("libgomp: Out of memory allocating ...") when
 // that fails: a run with scheme.threads = 1 starts no region at all (counted

@@ -1,12 +1,13 @@
 /// @file render_plugin.cpp
-/// libindentlab-render.so, the renderer plugin of indentlab-batch
-/// (render_plugin.hpp): the frame exporter and the paper figures behind a
-/// table of functions.
+/// libindentlab-render.so, the renderer plugin of indentlab-batch and
+/// indentlab-sweep (render_plugin.hpp): the frame exporter, the paper
+/// figures and the regime map behind a table of functions.
 
 #include "indentlab/ui/render_plugin.hpp"
 
 #include "indentlab/error.hpp"
 #include "indentlab/ui/frame_export.hpp"
+#include "indentlab/ui/regime_map.hpp"
 
 namespace indentlab::ui {
 namespace {
@@ -59,7 +60,12 @@ PaperFigureResult paper_figure(const std::string& name, const PaperFigureOptions
   return make_paper_figure(name, options);
 }
 
-const RenderApi g_api{kRenderApiVersion, &check_frames, &make_frames, &paper_figure};
+std::vector<std::string> regime_map(const SweepSpec& spec, const std::string& dir,
+                                    const std::string& backend) {
+  return write_regime_map(spec, dir, backend);
+}
+
+const RenderApi g_api{kRenderApiVersion, &check_frames, &make_frames, &paper_figure, &regime_map};
 
 } // namespace
 } // namespace indentlab::ui

@@ -1,12 +1,12 @@
 #pragma once
 /// @file render_plugin.hpp
-/// The offscreen renderer as a plugin of indentlab-batch (docs/reliability.md,
+/// The offscreen renderer as a plugin of indentlab-batch and indentlab-sweep (docs/reliability.md,
 /// "Memory caps"): VTK, Mesa/LLVM and ICU are about 210 of the 270 MiB the
 /// batch runner mapped at start when it was linked with them. The render code
 /// (frame export, paper figures) is built into a shared library,
 /// libindentlab-render.so, that indentlab-batch opens with dlopen only when a
 /// run asks for frames, a film or a paper figure; a run without them never
-/// maps it.
+/// maps it. indentlab-sweep opens it the same way, for the regime map only.
 ///
 /// The plugin links no copy of the solver: it uses the executable's (exported
 /// with -rdynamic), so there is one solver and one exception hierarchy. Its
@@ -16,9 +16,11 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
+#include "indentlab/sweep.hpp"
 #include "indentlab/ui/paper_figure.hpp"
 
 namespace indentlab::ui {
@@ -44,7 +46,7 @@ public:
 };
 
 /// Raise it with every change of this file.
-constexpr int kRenderApiVersion = 1;
+constexpr int kRenderApiVersion = 2;
 
 struct RenderApi {
   int version = kRenderApiVersion;
@@ -55,6 +57,9 @@ struct RenderApi {
   /// make_paper_figure (paper_figure.hpp).
   PaperFigureResult (*make_paper_figure)(const std::string& name,
                                          const PaperFigureOptions& options) = nullptr;
+  /// write_regime_map (regime_map.hpp): DIR/regime_map.svg and .png of a sweep.
+  std::vector<std::string> (*write_regime_map)(const SweepSpec& spec, const std::string& dir,
+                                               const std::string& backend) = nullptr;
 };
 
 } // namespace indentlab::ui
