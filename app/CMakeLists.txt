@@ -16,7 +16,9 @@ function(indentlab_use_render_plugin target)
   add_dependencies(${target} indentlab_render_plugin)
 endfunction()
 
-add_executable(indentlab-batch batch_main.cpp)
+# scene_args.cpp: the command line the batch runner and the visualiser share
+# (the scene, --preset, --set; scene_args.hpp), compiled into each.
+add_executable(indentlab-batch batch_main.cpp scene_args.cpp)
 if(INDENTLAB_HAVE_RENDER)
   # Frames, films and paper figures (issue 4).
   indentlab_use_render_plugin(indentlab-batch)
@@ -28,7 +30,7 @@ install(TARGETS indentlab-batch RUNTIME DESTINATION bin)
 
 if(INDENTLAB_HAVE_GUI)
   # The visualiser (issue 3): Qt6 widgets and the VTK field view.
-  add_executable(indentlab gui_main.cpp)
+  add_executable(indentlab gui_main.cpp scene_args.cpp)
   target_link_libraries(indentlab PRIVATE IndentLab::gui)
   indentlab_use_egl_view(indentlab) # the field view may draw on surfaceless EGL
   indentlab_set_warnings(indentlab)

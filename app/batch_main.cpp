@@ -29,6 +29,7 @@
 #include "indentlab/files.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
+#include "scene_args.hpp"
 #ifdef INDENTLAB_HAVE_RENDER
 #include "indentlab/ui/offscreen.hpp"
 #include "indentlab/ui/render_plugin.hpp"
@@ -73,9 +74,7 @@ Runs one IndentLab scene headless: the dynamic indentation of an elastic
 half-space by a rigid punch (J. Aboudi 1977), dimensionless units (c1 = 1,
 lengths in d, time in d/c1, stresses in lam + 2 mu).
 
-  SCENE.json          scene file (JSON); without it and without --preset: fig2
-  --preset NAME       a built-in scene: %s
-  --set KEY=VALUE     change one scene key, dotted (repeatable), e.g.
+%s  --set KEY=VALUE     change one scene key, dotted (repeatable), e.g.
                         --set punch.tan_theta=0.2 --set grid.dx=0.01
                         --set scheme.surface=paper --set time.t_end=2
   --accuracy A        relative target on the contact-edge speed (1e-4..0.1):
@@ -133,8 +132,8 @@ nothing: --output refuses a directory, a symbolic link, a device or a FIFO;
 )";
 
 struct Args {
-  std::string scene_file, preset, output, summary, accuracy;
-  std::vector<std::string> sets;
+  indentlab::app::SceneArgs scene; ///< SCENE.json | --preset NAME, --set KEY=VALUE (scene_args.hpp)
+  std::string output, summary, accuracy;
   std::vector<std::pair<double, double>> receivers;
   bool quiet = false, print_scene = false, help = false;
   // Frame export (--frames ...): the raw values, checked in check_frames().
@@ -164,20 +163,16 @@ std::pair<double, double> parse_point(const std::string& text, const std::string
 }
 
 Args parse(int argc, char** argv) {
+  using indentlab::app::take_scene_arg;
   Args a;
-  auto value = [&](int& k, const std::string& opt) -> std::string {
-    if (k + 1 >= argc) throw indentlab::InputError(opt, "needs a value");
-    if (argv[k + 1][0] == '\0') throw indentlab::InputError(opt, "needs a non-empty value");
-    return argv[++k];
-  };
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
+  const indentlab::app::ArgReader args(argc, argv, false);
+  auto value = [&](int& k, const std::string& opt) { return args.value(k, opt); };
+  for (int k = 1; k < args.size(); ++k) {
+    const std::string arg = args[k];
     if (arg == "--help" || arg == "-h")
       a.help = true;
-    else if (arg == "--preset")
-      a.preset = value(k, arg);
-    else if (arg == "--set")
-      a.sets.push_back(value(k, arg));
+    else if (take_scene_arg(args, k, a.scene))
+      continue;
     else if (arg == "--receiver")
       a.receivers.push_back(parse_point(value(k, arg), arg));
     else if (arg == "--output" || arg == "-o")
@@ -204,18 +199,13 @@ Args parse(int argc, char** argv) {
        : arg == "--layout"  ? a.layout
        : arg == "--view"    ? a.view
                             : a.video) = v;
-    } else if (!arg.empty() && arg[0] == '-')
-      throw indentlab::InputError(arg, "unknown option; see --help");
-    else if (a.scene_file.empty())
-      a.scene_file = arg;
-    else
-      throw indentlab::InputError(arg, "more than one scene file given");
+    } else
+      indentlab::app::unknown_option(arg);
   }
-  if (!a.scene_file.empty() && !a.preset.empty())
-    throw indentlab::InputError("--preset", "give either a scene file or --preset, not both");
+  indentlab::app::check_scene_args(a.scene);
   if (a.frames.empty() && !a.first_frame_option.empty())
     throw indentlab::InputError(a.first_frame_option, "only with --frames DIR");
-  if (!a.paper_figure.empty() && !a.scene_file.empty())
+  if (!a.paper_figure.empty() && !a.scene.scene_file.empty())
     throw indentlab::InputError("--paper-figure", "draws a paper figure given by --preset, not a scene file");
   if (!a.paper_figure.empty() && (!a.frames.empty() || !a.output.empty() || a.print_scene))
     throw indentlab::InputError("--paper-figure", std::string("cannot be combined with ") +
@@ -306,20 +296,13 @@ void check_frame_budget(const indentlab::Scene& scene, const Args& a) {
 }
 #endif
 
-std::string preset_list() {
-  std::string s;
-  for (const auto& n : indentlab::preset_names())
-    s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
-
 #ifdef INDENTLAB_HAVE_RENDER
 /// --paper-figure DIR: the figure's runs and files (paper_figure.hpp).
 int paper_figure_main(const Args& args) {
   using namespace indentlab;
   ui::PaperFigureOptions o;
   o.dir = args.paper_figure;
-  o.sets = args.sets;
+  o.sets = args.scene.sets;
   o.cancel = &g_interrupted;
   const auto start = std::chrono::steady_clock::now();
   double last = 0;
@@ -338,7 +321,7 @@ int paper_figure_main(const Args& args) {
   std::signal(SIGTERM, on_signal);
   std::signal(SIGHUP, on_signal);
   try {
-    r = app::render_api().make_paper_figure(args.preset.empty() ? "fig2" : args.preset, o);
+    r = app::render_api().make_paper_figure(args.scene.preset.empty() ? "fig2" : args.scene.preset, o);
   } catch (const InputError& e) {
     if (shown) std::fputc('\n', stderr);
     std::cerr << "indentlab-batch: " << e.what() << "\n";
@@ -404,7 +387,7 @@ int main(int argc, char** argv) {
   try {
     args = parse(argc, argv);
     if (args.help) {
-      std::printf(kUsage, preset_list().c_str());
+      std::printf(kUsage, app::scene_options_help().c_str());
       return 0;
     }
 #ifdef INDENTLAB_HAVE_RENDER
@@ -430,10 +413,7 @@ int main(int argc, char** argv) {
       throw InputError("--paper-figure", "this build has no renderer (VTK was not found when it was built)");
 #endif
     }
-    scene = !args.scene_file.empty() ? scene_from_file(args.scene_file)
-                                     : scene_from_preset(args.preset.empty() ? "fig2" : args.preset);
-    for (const auto& s : args.sets)
-      apply_set(scene, s);
+    scene = app::load_scene(args.scene);
     if (!args.accuracy.empty()) {
       char* end = nullptr;
       const double acc = std::strtod(args.accuracy.c_str(), &end);

@@ -21,6 +21,7 @@
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
 #include "indentlab/sweep.hpp"
+#include "scene_args.hpp"
 
 namespace {
 
@@ -33,9 +34,7 @@ The IndentLab visualiser: a rigid punch indenting an elastic half-space
 (J. Aboudi 1977), simulated and shown live. Dimensionless units (c1 = 1,
 lengths in d, time in d/c1, stresses in lam + 2 mu).
 
-  SCENE.json          scene file (JSON); without it and without --preset: fig2
-  --preset NAME       a built-in scene: %s
-  --set KEY=VALUE     change one scene key, dotted (repeatable), as for
+%s  --set KEY=VALUE     change one scene key, dotted (repeatable), as for
                         indentlab-batch: --set punch.tan_theta=0.2
   --field NAME        field shown: %s
   --paused            open the window without starting the run
@@ -63,27 +62,25 @@ Receivers panel).
 )";
 
 struct Args {
-  std::string scene_file, preset, field, screenshot, sweep;
-  std::vector<std::string> sets, reference_sets;
+  indentlab::app::SceneArgs scene; ///< SCENE.json | --preset NAME, --set KEY=VALUE (scene_args.hpp)
+  std::string field, screenshot, sweep;
+  std::vector<std::string> reference_sets;
   int steps = -1, width = 1500, height = 950;
   bool paused = false, help = false, difference = false, painter_view = false, presenter = false,
        revolved = false;
 };
 
-Args parse(const std::vector<std::string>& argv) {
+Args parse(int argc, char** argv) {
+  using indentlab::app::take_scene_arg;
   Args a;
-  auto value = [&](int& k, const std::string& opt) -> std::string {
-    if (k + 1 >= static_cast<int>(argv.size())) throw indentlab::InputError(opt, "needs a value");
-    return argv[++k];
-  };
-  for (int k = 1; k < static_cast<int>(argv.size()); ++k) {
-    const std::string arg = argv[k];
+  const indentlab::app::ArgReader args(argc, argv, true);
+  auto value = [&](int& k, const std::string& opt) { return args.value(k, opt); };
+  for (int k = 1; k < args.size(); ++k) {
+    const std::string arg = args[k];
     if (arg == "--help" || arg == "-h")
       a.help = true;
-    else if (arg == "--preset")
-      a.preset = value(k, arg);
-    else if (arg == "--set")
-      a.sets.push_back(value(k, arg));
+    else if (take_scene_arg(args, k, a.scene))
+      continue;
     else if (arg == "--field")
       a.field = value(k, arg);
     else if (arg == "--paused")
@@ -113,23 +110,11 @@ Args parse(const std::vector<std::string>& argv) {
       const std::string v = value(k, arg);
       if (std::sscanf(v.c_str(), "%dx%d", &a.width, &a.height) != 2 || a.width < 200 || a.height < 200)
         throw indentlab::InputError(arg, "'" + v + "': give WxH, at least 200x200");
-    } else if (!arg.empty() && arg[0] == '-')
-      throw indentlab::InputError(arg, "unknown option; see --help");
-    else if (a.scene_file.empty())
-      a.scene_file = arg;
-    else
-      throw indentlab::InputError(arg, "more than one scene file given");
+    } else
+      indentlab::app::unknown_option(arg);
   }
-  if (!a.scene_file.empty() && !a.preset.empty())
-    throw indentlab::InputError("--preset", "give either a scene file or --preset, not both");
+  indentlab::app::check_scene_args(a.scene);
   return a;
-}
-
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names)
-    s += (s.empty() ? "" : ", ") + n;
-  return s;
 }
 
 } // namespace
@@ -156,15 +141,12 @@ int main(int argc, char** argv) {
   Scene scene, reference;
   FieldKind field = FieldKind::SigmaYY;
   try {
-    args = parse(std::vector<std::string>(argv, argv + argc));
+    args = parse(argc, argv);
     if (args.help) {
-      std::printf(kUsage, join(preset_names()).c_str(), join(field_names()).c_str());
+      std::printf(kUsage, app::scene_options_help().c_str(), app::join_names(field_names()).c_str());
       return 0;
     }
-    scene = !args.scene_file.empty() ? scene_from_file(args.scene_file)
-                                     : scene_from_preset(args.preset.empty() ? "fig2" : args.preset);
-    for (const auto& s : args.sets)
-      apply_set(scene, s);
+    scene = app::load_scene(args.scene);
     validate(scene);
     reference = scene;
     for (const auto& s : args.reference_sets)
