@@ -96,17 +96,7 @@ update_lanes(const Real* __restrict us, const Real* __restrict uc, const Real* _
   load(x, vc + m - 1);
   const V e2 = e + e;
   lv = kap * (cp * (w - e) - cm * (e - x)) + C2 * (vN - e2 + vS) + lv;
-  load(w, qu + m);
-  load(x, qv + m);
-  if constexpr (Damped) {
-    load(y, keep + m);
-    load(z, scale + m);
-    nu = (b2 - y * w + lu) * z;
-    nv = (e2 - y * x + lv) * z;
-  } else {
-    nu = b2 - w + lu;
-    nv = e2 - x + lv;
-  }
+  lanes::leapfrog<Damped>(qu, qv, keep, scale, m, b2, e2, lu, lv, nu, nv);
 }
 
 template <int W, bool Damped, typename Real>

@@ -4,6 +4,7 @@
 /// geometry_axisym.cpp): W lanes of Real as a GCC/Clang vector extension,
 /// unaligned loads and stores through memcpy. Internal header.
 
+#include <cstddef>
 #include <cstring>
 
 namespace indentlab::lanes {
@@ -16,6 +17,32 @@ template <typename V, typename Real> [[gnu::always_inline]] inline void load(V& 
 }
 template <typename V, typename Real> [[gnu::always_inline]] inline void store(Real* p, const V& v) {
   std::memcpy(p, &v, sizeof v);
+}
+
+/// The leapfrog update of both components at columns m..m+lanes-1 (V a
+/// vector type or Real itself), the same in both geometries' rows: from
+/// 2 w (w2, e2), dt^2 L w (lu, lv) and the level n-1 (qu, qv), undamped
+///   w_new = 2 w - w_old + dt^2 L w,
+/// damped (keep and scale per column)
+///   w_new = (2 w - keep w_old + dt^2 L w) * scale.
+template <bool Damped, typename V, typename Real>
+[[gnu::always_inline]] inline void leapfrog(const Real* __restrict qu, const Real* __restrict qv,
+                                            const Real* __restrict keep, const Real* __restrict scale,
+                                            std::ptrdiff_t m, const V& w2, const V& e2, const V& lu,
+                                            const V& lv, V& nu, V& nv) {
+  V w, x;
+  load(w, qu + m);
+  load(x, qv + m);
+  if constexpr (Damped) {
+    V y, z;
+    load(y, keep + m);
+    load(z, scale + m);
+    nu = (w2 - y * w + lu) * z;
+    nv = (e2 - y * x + lv) * z;
+  } else {
+    nu = w2 - w + lu;
+    nv = e2 - x + lv;
+  }
 }
 
 } // namespace indentlab::lanes

@@ -147,17 +147,7 @@ update_lanes(const Real* __restrict us, const Real* __restrict uc, const Real* _
   load(y, us + m + 1);
   load(z, us + m - 1);
   lv = lv + cxy * (w - x - y + z);
-  load(w, qu + m);
-  load(x, qv + m);
-  if constexpr (Damped) {
-    load(y, keep + m);
-    load(z, scale + m);
-    nu = (b2 - y * w + lu) * z;
-    nv = (e2 - y * x + lv) * z;
-  } else {
-    nu = b2 - w + lu;
-    nv = e2 - x + lv;
-  }
+  lanes::leapfrog<Damped>(qu, qv, keep, scale, m, b2, e2, lu, lv, nu, nv);
 }
 
 // Columns [i0, i1) of one interior row with W lanes; pu, pv, qu, qv point at
