@@ -88,3 +88,10 @@ add_dependencies(test_axisym_render indentlab-batch)
 gtest_discover_tests(test_axisym_render
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
+
+# ui::resample_field, the painter's field picture at the view's pixels (issue
+# 11): against the analytic field at the pixel centres. No display needed.
+add_executable(test_resample test_resample.cpp)
+target_link_libraries(test_resample PRIVATE IndentLab::render GTest::gtest_main)
+indentlab_set_warnings(test_resample)
+gtest_discover_tests(test_resample PROPERTIES LABELS "quick;render" DISCOVERY_TIMEOUT 60)

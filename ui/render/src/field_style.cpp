@@ -114,6 +114,78 @@ std::array<double, 2> follow_colour_range(const Frame& f, int rows, bool is_sign
   return is_signed ? std::array<double, 2>{-m, m} : std::array<double, 2>{0.0, m};
 }
 
+void resample_field(const Frame& f, bool mirror, int rows, const std::array<double, 2>& range, bool is_signed,
+                    const PixelGrid& g, std::uint32_t* out, std::ptrdiff_t stride) {
+  if (g.width <= 0 || g.height <= 0) return;
+  const int nx = std::max(f.nx, 1), ny = std::max(f.ny, 1);
+  rows = std::clamp(rows, 1, ny);
+  const double h = f.h > 0 ? f.h : 1.0;
+  const bool have_values = f.values.size() == static_cast<size_t>(nx) * static_cast<size_t>(ny);
+  const auto& table = colour_table(is_signed);
+  const float lo = static_cast<float>(range[0]);
+  const float k = static_cast<float>(256.0 / (range[1] - range[0]));
+  const float sign = mirror_sign(f);
+  // Node columns c = 0 .. cols-1 at x = (c - c_axis) h (the mirrored side
+  // first). Per pixel column, once: its left node and the right one's weight.
+  const int cols = mirror ? 2 * nx - 1 : nx;
+  const int c_axis = mirror ? nx - 1 : 0;
+  std::vector<int> c0s(static_cast<size_t>(g.width));
+  std::vector<float> ws(static_cast<size_t>(g.width));
+  for (int q = 0; q < g.width; ++q) {
+    const double c = (g.x0 + q * g.step) / h + c_axis;
+    int c0 = static_cast<int>(std::floor(c));
+    double w = c - c0;
+    if (c0 < 0) {
+      c0 = 0;
+      w = 0;
+    } else if (c0 >= cols - 1) {
+      c0 = cols - 1;
+      w = 0;
+    }
+    c0s[static_cast<size_t>(q)] = c0;
+    ws[static_cast<size_t>(q)] = static_cast<float>(w);
+  }
+  // One row of the image: the two node rows interpolated in depth (the
+  // mirrored half by parity), then across at each pixel, then mapped.
+  std::vector<float> line(static_cast<size_t>(cols) + 1, 0.0f), value(static_cast<size_t>(g.width));
+  float* half = line.data() + c_axis; // half[i], i = 0 .. nx-1: x = i h
+  for (int m = 0; m < g.height; ++m) {
+    const double r = -(g.Y0 - m * g.step) / h; // node row (depth j), fractional
+    int r0 = static_cast<int>(std::floor(r));
+    double wr = r - r0;
+    if (r0 < 0) {
+      r0 = 0;
+      wr = 0;
+    } else if (r0 >= rows - 1) {
+      r0 = rows - 1;
+      wr = 0;
+    }
+    const int r1 = std::min(rows - 1, r0 + 1);
+    if (have_values) {
+      const float* a = f.values.data() + static_cast<size_t>(r0) * static_cast<size_t>(nx);
+      const float* b = f.values.data() + static_cast<size_t>(r1) * static_cast<size_t>(nx);
+      const float vr = static_cast<float>(wr);
+      for (int i = 0; i < nx; ++i)
+        half[i] = a[i] + vr * (b[i] - a[i]);
+      for (int i = 1; i <= c_axis; ++i)
+        half[-i] = sign * half[i];
+    }
+    line[static_cast<size_t>(cols)] = line[static_cast<size_t>(cols) - 1]; // c0 = cols - 1 reads c0 + 1
+    for (int q = 0; q < g.width; ++q) {
+      const float* l = line.data() + c0s[static_cast<size_t>(q)];
+      value[static_cast<size_t>(q)] = l[0] + ws[static_cast<size_t>(q)] * (l[1] - l[0]);
+    }
+    std::uint32_t* dst = out + static_cast<std::ptrdiff_t>(m) * stride;
+    for (int q = 0; q < g.width; ++q) {
+      const float v = value[static_cast<size_t>(q)];
+      float t = (v - lo) * k;
+      t = t > 0 ? (t < 255 ? t : 255) : 0; // NaN: 0, coloured kNanColour below
+      const std::uint32_t c = table[static_cast<size_t>(static_cast<int>(t))];
+      dst[q] = 0xff000000u | (std::isfinite(v) ? c : kNanColour);
+    }
+  }
+}
+
 std::vector<std::array<double, 2>> front_polyline(double c, double t, double X, bool mirror,
                                                   std::array<double, 2>* label) {
   std::vector<std::array<double, 2>> pts;

@@ -9,6 +9,7 @@
 /// below the surface Y = 0, the punch above it.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -42,6 +43,26 @@ constexpr std::uint32_t kNanColour = 0x808080;
 /// signed values, [0, m] else (the rest saturates); at least 1e-6 wide.
 /// is_signed: field_is_signed(frame.field), or true for a difference.
 std::array<double, 2> follow_colour_range(const Frame& frame, int rows, bool is_signed);
+
+/// The pixels of a view of the field: column k's centre at world x =
+/// x0 + k * step, row m's centre at world Y = Y0 - m * step (rows downwards).
+struct PixelGrid {
+  double x0 = 0, Y0 = 0, step = 1; ///< world (d); step > 0, d per pixel
+  int width = 0, height = 0;       ///< pixels
+};
+
+/// The field of a frame colour mapped at the centres of a grid of pixels
+/// (0xffRRGGBB words, row m at out + m * stride): the value interpolated
+/// bilinearly between the four nearest nodes (nodes at x = i h, Y = -j h,
+/// mirrored to x < 0 by mirror_sign when `mirror`; beyond the outer nodes the
+/// edge value), then mapped through colour_table(is_signed) over `range` as
+/// the field view does (256 bins, the ends saturate, kNanColour where the
+/// value is not finite). Only the rows 0..rows-1 (the depth shown) are read.
+/// The work is one per pixel, whatever the grid: the GUI's painter draws a
+/// 1601 x 801-node field of the 4x finer grid into the ~0.4 Mpixel it covers
+/// without colour mapping every node first (docs/gui.md).
+void resample_field(const Frame& frame, bool mirror, int rows, const std::array<double, 2>& range,
+                    bool is_signed, const PixelGrid& grid, std::uint32_t* out, std::ptrdiff_t stride);
 
 /// A wave front of speed c at time t from a contact region of half-width X
 /// (d): the circle c t about the origin while X <= c t, else the circle plus
