@@ -96,7 +96,10 @@ std::array<double, 2> follow_colour_range(const Frame& f, int rows, bool is_sign
   const bool have_values = f.values.size() == nx * static_cast<size_t>(std::max(f.ny, 0));
   std::vector<float> sample;
   const size_t n = have_values ? nx * static_cast<size_t>(std::clamp(rows, 0, f.ny)) : 0;
-  const size_t stride = std::max<size_t>(1, n / 200000);
+  // At most about 65536 samples, evenly strided (every node up to 256^2): the
+  // 99.5th percentile of 65536 samples is within about 3e-4 of its rank
+  // (sqrt(p (1 - p) / n)); selecting among more cost 1.1 ms a redraw at d/400.
+  const size_t stride = std::max<size_t>(1, n / 65536);
   sample.reserve(n / stride + 1);
   for (size_t k = 0; k < n; k += stride) {
     const float v = f.values[k];

@@ -40,7 +40,8 @@ constexpr std::uint32_t kNanColour = 0x808080;
 
 /// The automatic colour range of a frame: the 99.5th percentile m of |value|
 /// (of value for unsigned values) over the rows 0..rows-1 shown, [-m, m] for
-/// signed values, [0, m] else (the rest saturates); at least 1e-6 wide.
+/// signed values, [0, m] else (the rest saturates); at least 1e-6 wide. Over
+/// a sample of every node, or of every k-th for more than 2^17 of them.
 /// is_signed: field_is_signed(frame.field), or true for a difference.
 std::array<double, 2> follow_colour_range(const Frame& frame, int rows, bool is_signed);
 
