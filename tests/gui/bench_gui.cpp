@@ -7,8 +7,12 @@
 // Grids: the default scene's own (fig2, d/100) and 4x finer (d/400).
 // --redraws N: the idle phase draws N redraws instead of for 3 s (for
 // callgrind: `--collect-atstart=no --toggle-collect=*idle_redraws*`).
-// The field view's context: INDENTLAB_FIELD_GL=egl|glx|painter (default egl,
-// else glx); printed in the first line.
+// The field view's context: INDENTLAB_FIELD_GL=egl|glx|painter (default glx,
+// else egl; egl or glx also make VTK draw the section on a software
+// renderer, where it is painted by default); printed in the first line with
+// the GL renderer and what draws the section. For a before/after of the
+// section's drawing, interleave runs with INDENTLAB_FIELD_GL=glx (VTK) and
+// without (QPainter under llvmpipe).
 //   ... bench_gui [reps] --views   (axisymmetric: the section against the revolved 3-D view)
 // The machine may be shared: every figure is the median of `reps` runs
 // (default 3), and the GUI runs are interleaved with the batch runs so that
@@ -514,8 +518,12 @@ int main(int argc, char** argv) {
   {
     gui::FieldView probe; // which context the field view gets here
     const char* lp = std::getenv("LP_NUM_THREADS");
-    std::printf("field view: %s; LP_NUM_THREADS %s\n", probe.backendName().toStdString().c_str(),
-                lp ? lp : "unset");
+    const char* env = std::getenv("INDENTLAB_FIELD_GL");
+    std::printf(
+        "field view: %s (GL renderer %s), section drawn by %s; INDENTLAB_FIELD_GL %s; LP_NUM_THREADS %s\n",
+        probe.backendName().toStdString().c_str(),
+        probe.glRenderer().isEmpty() ? "none" : probe.glRenderer().toStdString().c_str(),
+        probe.sectionPainted() ? "QPainter" : "VTK", env ? env : "unset", lp ? lp : "unset");
   }
   std::printf("%-10s %-17s %6s %6s %6s %5s %7s %7s %7s %7s %6s %5s | %5s %5s %5s %5s\n", "window", "grid",
               "idle/s", "cpu ms", "gui ms", "X ms", "paced/s", "unpaced", "u-cpu", "solver", "cpu %", "gui %",

@@ -8,8 +8,17 @@
 //  - two EGL views at once: closing one leaves the other drawing (the
 //    surfaceless display is shared; it must outlive every view on it);
 //  - a resized EGL view draws at its new size the picture of a GLX view of
-//    that size.
+//    that size;
+//  - the painted section (QPainter, the field resampled at the view's
+//    pixels: what a view on a software renderer draws) against VTK's picture
+//    of the same frame at full resolution (the field as a texture of one
+//    texel a node), for a grid coarser and one finer than the pixels;
+//  - the section is painted where the context renders in software and no
+//    backend was asked for, drawn by VTK where one was.
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 
@@ -117,6 +126,96 @@ TEST(FieldViewGl, ResizedEglViewMatchesGlxAtTheNewSize) {
   auto glx = open_view(FieldView::Backend::Glx, 820, 380);
   ASSERT_EQ(egl->grabView().size(), QSize(820, 380));
   expect_same_picture(egl->grabView(), glx->grabView());
+}
+
+/// A frame of a smooth field over the whole half-space (sigma_yy, even in
+/// x): nx x ny nodes at spacing h, the surface flat, no punch in the view.
+Frame smooth_frame(int nx, int ny, double h) {
+  Frame f;
+  f.nx = nx;
+  f.ny = ny;
+  f.h = h;
+  f.t = 0.5;
+  f.field = FieldKind::SigmaYY;
+  f.values.resize(static_cast<size_t>(nx) * static_cast<size_t>(ny));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      f.values[static_cast<size_t>(j) * static_cast<size_t>(nx) + static_cast<size_t>(i)] =
+          static_cast<float>(std::cos(8.0 * i * h) * std::cos(6.0 * j * h));
+  f.v.assign(static_cast<size_t>(nx), 0.0);
+  f.u = f.sigma_yy = f.v;
+  f.face.assign(static_cast<size_t>(nx), -1.0); // above the view: the punch is not drawn
+  return f;
+}
+
+/// The painted section against VTK's, the same frame and size, overlays off
+/// but the surface line; the measured difference.
+ui::ImageDifference painted_against_vtk(const Frame& f, int w, int h) {
+  FieldView vtk(nullptr, FieldView::Backend::Glx), painted(nullptr, FieldView::Backend::Painter);
+  EXPECT_FALSE(vtk.sectionPainted());
+  EXPECT_TRUE(painted.sectionPainted());
+  for (FieldView* v : {&vtk, &painted}) {
+    v->options().show_punch = false;
+    v->options().show_contact = false;
+    v->resize(w, h);
+    v->showFrame(f);
+  }
+  EXPECT_EQ(vtk.colourRange(), painted.colourRange());
+  const ui::RgbaImage a = to_rgba(vtk.grabView()), b = to_rgba(painted.grabView());
+  EXPECT_GT(ui::distinct_colours(a), 200) << "blank frame?";
+  EXPECT_GT(ui::distinct_colours(b), 200) << "blank frame?";
+  const ui::ImageDifference d = ui::compare_images(a, b);
+  std::printf("%d x %d nodes in %d x %d: mean difference %.3f levels, %.4f of the pixels off by > 24\n", f.nx,
+              f.ny, w, h, d.mean_abs, d.differing_fraction);
+  return d;
+}
+
+// Measured (Mesa llvmpipe 15, Xvfb, 900 x 420): d/50 mean 0.57 levels, 0.0020
+// of the pixels off by more than 24; d/400 0.29 and 0.0020. What differs:
+// VTK interpolates the colours of the nodes, the painter the values (then
+// maps them), and the surface line's antialiasing. The limits are the render
+// tests' (1.5 levels, 1 %): the painted picture moved right by one pixel
+// measured 2.80 and 1.95 levels (0.011, 0.0097 of the pixels off).
+TEST(FieldViewGl, PaintedSectionMatchesVtkOnACoarseGrid) {
+  const ui::ImageDifference d = painted_against_vtk(smooth_frame(101, 101, 0.02), 900, 420);
+  EXPECT_TRUE(d.same_size);
+  EXPECT_LE(d.mean_abs, kMaxMeanAbs);
+  EXPECT_LE(d.differing_fraction, kMaxDiffering);
+}
+
+TEST(FieldViewGl, PaintedSectionMatchesVtkOnAGridFinerThanThePixels) {
+  // d/400 over 2 d x 1 d: 1601 x 401 node columns and rows (mirrored) in a
+  // field area of about 720 x 180 px.
+  const ui::ImageDifference d = painted_against_vtk(smooth_frame(801, 401, 0.0025), 900, 420);
+  EXPECT_TRUE(d.same_size);
+  EXPECT_LE(d.mean_abs, kMaxMeanAbs);
+  EXPECT_LE(d.differing_fraction, kMaxDiffering);
+}
+
+TEST(FieldViewGl, SoftwareRenderersAreRecognised) {
+  for (const char* s : {"llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", "Software Rasterizer",
+                        "Mesa X11 swrast", "Google SwiftShader"})
+    EXPECT_TRUE(FieldView::isSoftwareRenderer(QString::fromLatin1(s))) << s;
+  for (const char* s : {"Mesa Intel(R) UHD Graphics 620 (KBL GT2)", "NVIDIA GeForce RTX 3060/PCIe/SSE2",
+                        "AMD Radeon RX 6600 (navi23, LLVM 15.0.6, DRM 3.49)", "Apple M1", ""})
+    EXPECT_FALSE(FieldView::isSoftwareRenderer(QString::fromLatin1(s))) << s;
+}
+
+TEST(FieldViewGl, TheSectionIsPaintedOnASoftwareRendererUnlessABackendIsAsked) {
+  unsetenv("INDENTLAB_FIELD_GL");
+  FieldView automatic(nullptr, FieldView::Backend::Auto);
+  if (automatic.painterMode()) GTEST_SKIP() << "no OpenGL context";
+  const bool software = FieldView::isSoftwareRenderer(automatic.glRenderer());
+  std::printf("GL renderer: %s\n", automatic.glRenderer().toStdString().c_str());
+  EXPECT_FALSE(automatic.glRenderer().isEmpty());
+  EXPECT_EQ(automatic.sectionPainted(), software);
+  FieldView glx(nullptr, FieldView::Backend::Glx);
+  EXPECT_FALSE(glx.sectionPainted()) << "a backend asked for draws the section with VTK";
+  setenv("INDENTLAB_FIELD_GL", "glx", 1);
+  FieldView by_env(nullptr, FieldView::Backend::Auto);
+  unsetenv("INDENTLAB_FIELD_GL");
+  EXPECT_FALSE(by_env.sectionPainted()) << "INDENTLAB_FIELD_GL=glx";
+  EXPECT_EQ(by_env.backendName(), "glx");
 }
 
 } // namespace

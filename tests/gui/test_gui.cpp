@@ -146,7 +146,8 @@ TEST(Gui, PainterFallbackDrawsTheSameField) {
     sim.step();
   Frame f;
   fill_frame(sim, FieldKind::SigmaYY, f);
-  gui::FieldView vtk(nullptr, false), painter(nullptr, true);
+  // VTK asked for: on a software renderer the default view paints its section too.
+  gui::FieldView vtk(nullptr, gui::FieldView::Backend::Glx), painter(nullptr, true);
   ASSERT_TRUE(painter.painterMode());
   for (gui::FieldView* v : {&vtk, &painter}) {
     v->resize(800, 450);

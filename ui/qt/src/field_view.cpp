@@ -30,7 +30,6 @@
 #include "indentlab/ui/offscreen.hpp"
 
 namespace indentlab::gui {
-
 namespace {
 
 QColor rgb(double r, double g, double b, double a = 1.0) {
@@ -105,6 +104,16 @@ bool FieldView::init_egl() {
   v->w = v->egl->width();
   v->h = v->egl->height();
   v->scene.attach(v->window);
+  {
+    // "OpenGL renderer string:  llvmpipe (...)" among VTK's report lines.
+    const std::string report = v->window->ReportCapabilities();
+    const std::string key = "OpenGL renderer string:";
+    const size_t at = report.find(key);
+    if (at != std::string::npos) {
+      const size_t end = report.find('\n', at);
+      gl_renderer_ = QString::fromStdString(report.substr(at + key.size(), end - at - key.size())).trimmed();
+    }
+  }
   v->egl->release_context();
   vtk_ = std::move(v);
   return true;
@@ -135,6 +144,8 @@ bool FieldView::init_vtk() {
   v->window->SetSwapBuffers(false);
   v->window->SetForceMaximumHardwareLineWidth(1);
   v->window->OpenGLInitContext();
+  if (const auto* r = v->ctx.functions()->glGetString(GL_RENDERER))
+    gl_renderer_ = QString::fromLatin1(reinterpret_cast<const char*>(r));
   v->w = std::max(1, width());
   v->h = std::max(1, height());
   v->window->SetSize(v->w, v->h);
@@ -158,7 +169,7 @@ void FieldView::render_vtk() {
     if (has_frame_) { // fonts and camera follow the size
       if (revolved_)
         v.revolved->update(frame_, options_, sphere_radius_);
-      else
+      else if (!paint_section_)
         v.scene.update(frame_, options_);
     }
   }
@@ -201,10 +212,12 @@ FieldView::FieldView(QWidget* parent, bool painter)
 
 FieldView::FieldView(QWidget* parent, Backend backend) : QWidget(parent) {
   bool egl_first = backend == Backend::Egl;
+  bool asked = backend == Backend::Egl || backend == Backend::Glx; // VTK draws the section
   if (backend == Backend::Auto) {
     const char* env = std::getenv("INDENTLAB_FIELD_GL");
     const std::string want = env ? env : "";
     egl_first = want == "egl";
+    asked = want == "egl" || want == "glx";
     if (want == "painter") backend = Backend::Painter;
   }
   bool vtk = false;
@@ -213,12 +226,25 @@ FieldView::FieldView(QWidget* parent, Backend backend) : QWidget(parent) {
     if (!vtk) vtk = egl_first ? init_vtk() : init_egl();
   }
   painter_ = !vtk;
+  if (!vtk) gl_renderer_.clear();
+  // A software rasteriser: the section with QPainter (about 2 ms of CPU at
+  // 1500 x 950 against VTK's 15-25 ms under llvmpipe, docs/gui.md), VTK
+  // kept for the revolved 3-D view; a GPU, or INDENTLAB_FIELD_GL=egl|glx:
+  // VTK draws the section.
+  paint_section_ = vtk && !asked && isSoftwareRenderer(gl_renderer_);
   options_.host_draws_labels = true; // draw_labels(), for the VTK scene too
   setAttribute(Qt::WA_OpaquePaintEvent);
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(200, 150);
   setMouseTracking(false);
   setToolTip(tr("Wheel: zoom  ·  drag: pan  ·  double click: reset the view"));
+}
+
+bool FieldView::isSoftwareRenderer(const QString& gl_renderer) {
+  const QString r = gl_renderer.toLower();
+  for (const char* name : {"llvmpipe", "softpipe", "swrast", "software rasterizer", "swiftshader"})
+    if (r.contains(QLatin1String(name))) return true;
+  return false;
 }
 
 QString FieldView::backendName() const {
@@ -261,7 +287,7 @@ void FieldView::resetCamera() {
   user_view_ = false;
   if (vtk_ && revolved_)
     vtk_->revolved->reset_camera();
-  else if (vtk_)
+  else if (vtk_section())
     vtk_->scene.reset_camera();
   else
     fit_view();
@@ -317,11 +343,10 @@ void FieldView::rebuild() {
   const ui::ViewOptions& o = options_;
   const int nx = std::max(f.nx, 1), ny = std::max(f.ny, 1);
   const double h = f.h > 0 ? f.h : 1.0;
-  const bool have_values = f.values.size() == static_cast<size_t>(nx) * static_cast<size_t>(ny);
   int jmax = ny - 1;
   if (o.view_depth > 0) jmax = std::clamp(static_cast<int>(std::ceil(o.view_depth / h)), 1, ny - 1);
-  const int cols = o.mirror ? 2 * nx - 1 : nx;
   const int rows = jmax + 1;
+  rows_shown_ = rows;
   const bool geometry_changed = mirror_ != o.mirror || xmax_ != (nx - 1) * h || depth_shown_ != jmax * h;
   mirror_ = o.mirror;
   xmax_ = (nx - 1) * h;
@@ -334,39 +359,19 @@ void FieldView::rebuild() {
     range_ = vtk_->revolved->colour_range();
     return;
   }
-  if (vtk_) { // the VTK scene maps the field itself
+  if (vtk_section()) { // the VTK scene maps the field itself
     vtk_->scene.update(f, o);
     range_ = vtk_->scene.colour_range();
     return;
   }
-  // Colour range and the image: one pixel a node, row r = depth j (row 0 at
-  // the surface), mirrored by parity; the 256-colour table of the exporter.
+  // Colour range; the image is resampled at paint time, for the pixels the
+  // view shows (draw()).
   const bool is_signed = field_is_signed(f.field) || difference_mode_;
   if (o.follow_range)
     range_ = ui::follow_colour_range(f, rows, is_signed);
   else
     range_ = {o.range_min, o.range_max > o.range_min ? o.range_max : o.range_min + 1e-12};
-  const auto& table = ui::colour_table(is_signed);
-  if (image_.width() != cols || image_.height() != rows) image_ = QImage(cols, rows, QImage::Format_RGB32);
-  const float lo = static_cast<float>(range_[0]);
-  const float k = static_cast<float>(256.0 / (range_[1] - range_[0]));
-  const float sign = ui::mirror_sign(f);
-  for (int r = 0; r < rows; ++r) {
-    auto* dst = reinterpret_cast<QRgb*>(image_.scanLine(r));
-    const float* src =
-        have_values ? f.values.data() + static_cast<size_t>(r) * static_cast<size_t>(nx) : nullptr;
-    for (int c = 0; c < cols; ++c) {
-      const int i = mirror_ ? c - (nx - 1) : c;
-      const float v = !src ? 0.0f : i >= 0 ? src[i] : sign * src[-i];
-      if (!std::isfinite(v)) {
-        dst[c] = 0xff000000u | ui::kNanColour;
-        continue;
-      }
-      const float t = (v - lo) * k;
-      const int idx = t <= 0 ? 0 : t >= 255 ? 255 : static_cast<int>(t);
-      dst[c] = 0xff000000u | table[static_cast<size_t>(idx)];
-    }
-  }
+  ++frame_serial_;
   if (geometry_changed) user_view_ = false;
   if (!user_view_) fit_view();
 }
@@ -385,13 +390,13 @@ void FieldView::fit_view() {
 }
 
 QPointF FieldView::widgetAt(double x, double depth) const {
-  if (vtk_) const_cast<FieldView*>(this)->sync_view();
+  if (vtk_section()) const_cast<FieldView*>(this)->sync_view();
   return {0.5 * width() + (x - focus_x_) * scale_, 0.5 * height() - (-depth - focus_y_) * scale_};
 }
 
 std::optional<std::array<double, 2>> FieldView::worldAt(QPointF pos) const {
   if (!has_frame_ || revolved_) return std::nullopt;
-  if (vtk_) const_cast<FieldView*>(this)->sync_view();
+  if (vtk_section()) const_cast<FieldView*>(this)->sync_view();
   const double x = focus_x_ + (pos.x() - 0.5 * width()) / scale_;
   const double depth = -(focus_y_ - (pos.y() - 0.5 * height()) / scale_);
   if (x < rect_[0] || x > rect_[1] || depth < 0 || depth > depth_shown_) return std::nullopt;
@@ -399,7 +404,7 @@ std::optional<std::array<double, 2>> FieldView::worldAt(QPointF pos) const {
 }
 
 void FieldView::resizeEvent(QResizeEvent*) {
-  if (!user_view_ && !vtk_) fit_view();
+  if (!user_view_ && !vtk_section()) fit_view();
   dirty_ = true;
   if (vtk_) vtk_->dirty = true;
 }
@@ -421,7 +426,7 @@ void FieldView::draw_markers(QPainter& p) {
 }
 
 void FieldView::sync_view() {
-  if (!vtk_ || revolved_) return;
+  if (!vtk_section() || revolved_) return;
   vtkCamera* cam = vtk_->scene.renderer()->GetActiveCamera();
   double fp[3];
   cam->GetFocalPoint(fp);
@@ -431,7 +436,7 @@ void FieldView::sync_view() {
 }
 
 void FieldView::apply_view() {
-  if (!vtk_ || revolved_) return;
+  if (!vtk_section() || revolved_) return;
   vtkCamera* cam = vtk_->scene.renderer()->GetActiveCamera();
   cam->SetFocalPoint(focus_x_, focus_y_, 0);
   cam->SetPosition(focus_x_, focus_y_, 10);
@@ -440,7 +445,7 @@ void FieldView::apply_view() {
 
 void FieldView::paintEvent(QPaintEvent*) {
   QPainter p(this);
-  if (vtk_) {
+  if (revolved_ || vtk_section()) {
     if (vtk_->dirty) render_vtk();
     p.drawImage(0, 0, vtk_->image);
     sync_view();
@@ -459,7 +464,7 @@ void FieldView::paintEvent(QPaintEvent*) {
 QImage FieldView::grabView() {
   QImage out(size(), QImage::Format_RGB32);
   QPainter p(&out);
-  if (vtk_) {
+  if (revolved_ || vtk_section()) {
     if (vtk_->dirty) render_vtk();
     p.drawImage(0, 0, vtk_->image);
     sync_view();
@@ -484,12 +489,35 @@ void FieldView::draw(QPainter& p) {
   };
   const QRectF area(W(rect_[0], 0), W(rect_[1], rect_[2]));
 
-  // The field: node pixels centred on the nodes, bilinear between them.
-  p.save();
-  p.setClipRect(area);
-  p.setRenderHint(QPainter::SmoothPixmapTransform, true);
-  p.drawImage(QRectF(W(rect_[0] - 0.5 * h, 0.5 * h), W(rect_[1] + 0.5 * h, rect_[2] - 0.5 * h)), image_);
-  p.restore();
+  // The field at the pixels whose centres lie in the data rectangle (and in
+  // the widget), each the bilinear interpolant of the nodes at its centre:
+  // one colour lookup a pixel shown, whatever the grid.
+  {
+    const int q0 = std::max(0, static_cast<int>(std::ceil(area.left() - 0.5)));
+    const int q1 = std::min(width() - 1, static_cast<int>(std::floor(area.right() - 0.5)));
+    const int m0 = std::max(0, static_cast<int>(std::ceil(area.top() - 0.5)));
+    const int m1 = std::min(height() - 1, static_cast<int>(std::floor(area.bottom() - 0.5)));
+    if (q1 >= q0 && m1 >= m0) {
+      const std::array<double, 6> key{
+          static_cast<double>(frame_serial_), scale_, focus_x_, focus_y_, vw + 1e5 * q0 + 1e10 * q1,
+          vh + 1e5 * m0 + 1e10 * m1};
+      if (key != image_key_ || image_.isNull()) {
+        image_key_ = key;
+        if (image_.width() != q1 - q0 + 1 || image_.height() != m1 - m0 + 1)
+          image_ = QImage(q1 - q0 + 1, m1 - m0 + 1, QImage::Format_RGB32);
+        ui::PixelGrid g;
+        g.step = 1.0 / scale_;
+        g.x0 = focus_x_ + (q0 + 0.5 - 0.5 * vw) / scale_;
+        g.Y0 = focus_y_ - (m0 + 0.5 - 0.5 * vh) / scale_;
+        g.width = image_.width();
+        g.height = image_.height();
+        ui::resample_field(f, mirror_, rows_shown_, range_, field_is_signed(f.field) || difference_mode_, g,
+                           reinterpret_cast<std::uint32_t*>(image_.bits()), image_.bytesPerLine() / 4);
+      }
+      image_at_ = QPoint(q0, m0);
+      p.drawImage(image_at_, image_);
+    }
+  }
 
   const int base = std::max(11, static_cast<int>(vh / 38));
   QFont font = p.font();
@@ -501,11 +529,28 @@ void FieldView::draw(QPainter& p) {
   auto inside = [&](double x, double Y) {
     return x >= rect_[0] && x <= rect_[1] && Y >= rect_[2] && Y <= rect_[3];
   };
+  // A vertex less than 1 px (in x and in y) from the last one kept is left
+  // out, the last one always kept: the surface and the punch face of the 4x
+  // finer grid have 1601 points across ~950 px, and Qt's stroker of the
+  // antialiased lines cost about 1 ms a redraw (callgrind: 9.5 M
+  // instructions of the field view's 18 M).
+  auto thin = [](QPolygonF& poly, QPointF q) {
+    if (poly.size() < 2) {
+      poly.append(q);
+      return;
+    }
+    const QPointF d = q - poly[poly.size() - 2];
+    if (std::fabs(d.x()) < 1.0 && std::fabs(d.y()) < 1.0)
+      poly.back() = q; // the last point stays the newest
+    else
+      poly.append(q);
+  };
   auto polyline = [&](const std::vector<std::array<double, 2>>& pts, const QPen& pen) {
     p.setPen(pen);
     QPolygonF poly;
+    poly.reserve(static_cast<qsizetype>(pts.size()));
     for (const auto& q : pts)
-      poly.append(W(q[0], q[1]));
+      thin(poly, W(q[0], q[1]));
     p.drawPolyline(poly);
   };
   auto label = [&](const std::array<double, 2>& at, const QString& text, const QColor& c) {
@@ -545,7 +590,7 @@ void FieldView::draw(QPainter& p) {
     std::vector<std::array<double, 2>> face;
     for (int i = i0; i < nx; ++i) {
       const double y = std::min(-f.face[static_cast<size_t>(std::abs(i))], top);
-      body.append(W(i * h, y));
+      thin(body, W(i * h, y));
       face.push_back({i * h, y});
     }
     body.append(W((nx - 1) * h, top));
@@ -598,7 +643,6 @@ void FieldView::draw(QPainter& p) {
   }
   if (o.show_rayleigh) label({xr, 0.026 * rw}, QStringLiteral("R"), Qt::white);
   p.setRenderHint(QPainter::Antialiasing, false);
-
   draw_labels(p);
 }
 

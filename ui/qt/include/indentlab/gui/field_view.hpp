@@ -25,9 +25,13 @@
 /// zooms, a double click resets; no receivers are placed in 3-D. The
 /// painter fallback has no 3-D view.
 ///
-/// Fallback (painter = true, `indentlab --painter-view`, or when no OpenGL
-/// 3.2 context can be made): the same picture drawn with QPainter (the field
-/// image colour mapped through the same table, scaled bilinearly).
+/// Painter (painter = true, `indentlab --painter-view`, or when no OpenGL
+/// 3.2 context can be made; and the section by default where the context
+/// renders in software, sectionPainted()): the same picture drawn with
+/// QPainter, the field resampled at the pixels it covers
+/// (ui::resample_field: the bilinear interpolant of the nodes at each
+/// pixel centre, colour mapped through the same table), so that its cost
+/// follows the view's size, not the grid's.
 
 #include <array>
 #include <memory>
@@ -74,6 +78,18 @@ public:
   bool painterMode() const { return painter_; }
   /// The context the field is drawn on: "egl", "glx" or "painter".
   QString backendName() const;
+  /// The OpenGL renderer of the view's context (GL_RENDERER, e.g. "llvmpipe
+  /// (LLVM 15.0.6, 256 bits)"); empty in painter mode.
+  QString glRenderer() const { return gl_renderer_; }
+  /// The (x, depth) section is drawn with QPainter although VTK has a
+  /// context: chosen when that context renders in software (Mesa's llvmpipe,
+  /// softpipe, swrast) and no backend was asked for (Backend::Auto without
+  /// INDENTLAB_FIELD_GL=egl|glx). Under llvmpipe VTK's render of the section
+  /// costs 15-25 ms of CPU a redraw, the painter's about a tenth of that
+  /// (docs/gui.md); the revolved 3-D view stays VTK's.
+  bool sectionPainted() const { return painter_ || paint_section_; }
+  /// Whether an OpenGL renderer string names a software rasteriser.
+  static bool isSoftwareRenderer(const QString& gl_renderer);
 
   /// Take a frame: colour map its field into the image, place the overlays,
   /// and schedule one repaint (GUI thread, no lock held).
@@ -137,6 +153,9 @@ private:
   struct Vtk;
   std::unique_ptr<Vtk> vtk_; // the VTK path (null in painter mode)
   bool painter_ = false;
+  bool paint_section_ = false; // VTK context, the section painted (software GL)
+  QString gl_renderer_;
+  bool vtk_section() const { return vtk_ && !paint_section_; }
   bool axisymmetric_ = false, revolved_ = false;
   double sphere_radius_ = 0;
   bool init_vtk();
@@ -154,10 +173,16 @@ private:
   ui::ViewOptions options_;
   Frame frame_;
   bool has_frame_ = false;
-  QImage image_; // cols x rows, one pixel a node, row 0 at the surface
+  // Painter: the field resampled at the pixels it covers (ui::resample_field),
+  // placed at image_at_; redone when the frame or the view changed.
+  QImage image_;
+  QPoint image_at_;
+  long frame_serial_ = 0;
+  std::array<double, 6> image_key_{};
   std::array<double, 2> range_{-1, 1};
   std::array<double, 4> rect_{-1, 1, -1, 0.1}; // world data rectangle xmin, xmax, Ymin, Ymax
   double depth_shown_ = 1, xmax_ = 1;
+  int rows_shown_ = 1; // node rows shown (depth 0 .. depth_shown_)
   bool mirror_ = true;
   // View: widget = centre + (world - focus) * scale (Y up on screen).
   double scale_ = 100, focus_x_ = 0, focus_y_ = 0;
