@@ -14,7 +14,8 @@
 //    of the same frame at full resolution (the field as a texture of one
 //    texel a node), for a grid coarser and one finer than the pixels;
 //  - the section is painted where the context renders in software and no
-//    backend was asked for, drawn by VTK where one was.
+//    backend was asked for, drawn by VTK where one was;
+//  - the colour bar's title inside the view down to the smallest view.
 
 #include <cmath>
 #include <cstdio>
@@ -216,6 +217,27 @@ TEST(FieldViewGl, TheSectionIsPaintedOnASoftwareRendererUnlessABackendIsAsked) {
   unsetenv("INDENTLAB_FIELD_GL");
   EXPECT_FALSE(by_env.sectionPainted()) << "INDENTLAB_FIELD_GL=glx";
   EXPECT_EQ(by_env.backendName(), "glx");
+}
+
+TEST(FieldViewGl, ColourBarTitleStaysInsideTheView) {
+  // The title has two lines (name, [unit]); from the smallest view (the
+  // widget's minimum, 200 x 150) up.
+  for (FieldView::Backend b : {FieldView::Backend::Painter, FieldView::Backend::Glx})
+    for (int h : {150, 170, 200, 260, 350, 500})
+      for (int w : {200, 500, 1100}) {
+        FieldView v(nullptr, b);
+        v.resize(w, h);
+        v.showFrame(sample_frame());
+        (void)v.grabView();
+        const QRectF box = v.colourBarTitleTextBox(), shown = v.colourBarTitleBox();
+        const std::string at =
+            std::to_string(w) + " x " + std::to_string(h) + " " + v.backendName().toStdString();
+        ASSERT_FALSE(box.isEmpty()) << at;
+        EXPECT_EQ(shown, box) << at << ": the title is clipped";
+        EXPECT_GE(box.top(), 0) << at;
+        EXPECT_LE(box.bottom(), h) << at;
+        EXPECT_LE(box.right(), w) << at;
+      }
 }
 
 } // namespace

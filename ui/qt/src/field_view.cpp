@@ -652,6 +652,7 @@ void FieldView::draw(QPainter& p) {
 // range follows the data).
 void FieldView::draw_labels(QPainter& p) {
   const ui::ViewOptions& o = options_;
+  title_box_ = title_full_ = QRectF();
   if (!has_frame_) return;
   const Frame& f = frame_;
   const double vw = width(), vh = height();
@@ -668,7 +669,15 @@ void FieldView::draw_labels(QPainter& p) {
     double scale = 1;
     std::string title = ui::colour_bar_title(f.field, range_, &scale, f.geometry);
     if (difference_mode_) title = "\u0394 " + title; // a difference of two runs
-    const QRectF bar(0.875 * vw, 0.18 * vh, std::max(8.0, 0.032 * vw), 0.74 * vh);
+    // The title (two lines: name, [unit]) ends at the bar's top, 0.18 of the
+    // height down; in a view too low for that (below about 160 px) its top
+    // is 2 px below the view's, and the bar starts under it.
+    const QString title_text = QString::fromStdString(title);
+    const double title_h =
+        fm.boundingRect(QRectF(0, 0, vw, vh), Qt::AlignRight | Qt::AlignTop, title_text).height();
+    const double title_bottom = std::max(0.18 * vh, 2.0 + title_h);
+    const double bar_top = title_bottom, bar_bottom = std::max(bar_top + 8.0, 0.92 * vh);
+    const QRectF bar(0.875 * vw, bar_top, std::max(8.0, 0.032 * vw), bar_bottom - bar_top);
     const auto& table = ui::colour_table(field_is_signed(f.field) || difference_mode_);
     for (int k = 0; k < 256; ++k) {
       const double y1 = bar.bottom() - bar.height() * k / 256.0,
@@ -692,8 +701,11 @@ void FieldView::draw_labels(QPainter& p) {
     font.setBold(true);
     p.setFont(font);
     p.setPen(kText);
-    p.drawText(QRectF(0, 0.07 * vh, 0.985 * vw, 0.11 * vh), Qt::AlignRight | Qt::AlignBottom,
-               QString::fromStdString(title));
+    // drawText clips to its rectangle: the old one, 0.11 of the height, cut
+    // the first line off in views below about 240 px.
+    const QRectF title_rect(0, title_bottom - title_h, 0.985 * vw, title_h);
+    p.drawText(title_rect, Qt::AlignRight | Qt::AlignBottom, title_text, &title_full_);
+    title_box_ = title_full_ & title_rect;
   }
   // Time label, caption.
   if (o.show_time_label) {

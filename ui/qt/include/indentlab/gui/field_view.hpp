@@ -105,6 +105,11 @@ public:
   const Frame& frame() const { return frame_; }
   /// Draw the view now into an image of the widget's size (PNG export, tests).
   QImage grabView();
+  /// Where the last paint put the colour bar's title, widget pixels: the
+  /// part of its text drawn (inside the rectangle the text is clipped to)
+  /// and the text's whole bounding box; empty when none was drawn.
+  QRectF colourBarTitleBox() const { return title_box_; }
+  QRectF colourBarTitleTextBox() const { return title_full_; }
   /// Repaints that drew a new state so far (redraw-rate measurement).
   long renders() const { return renders_; }
 
@@ -188,6 +193,7 @@ private:
   double scale_ = 100, focus_x_ = 0, focus_y_ = 0;
   bool user_view_ = false; // zoomed or panned: keep it across frames
   QString caption_;
+  QRectF title_box_, title_full_;
   bool difference_mode_ = false;
   std::vector<FieldMarker> markers_;
   long renders_ = 0;
