@@ -689,12 +689,9 @@ void MainWindow::update_speed(size_t n) {
   const double kappa = scene_.material.kappa;
   QString text;
   if (alpha) {
-    const Regime r = classify_speed(*alpha, kappa);
+    const SpeedReadout r = speed_readout(*alpha, kappa, 4);
     text = tr("%1 = <b>%2</b> c1 &nbsp; <span style='color:%3'><b>%4</b></span>")
-               .arg(gauge_->speedSymbol())
-               .arg(*alpha, 0, 'f', 4)
-               .arg(SpeedGauge::colour(r).name(),
-                    *alpha < 0 ? tr("receding") : QString::fromUtf8(regime_detail(r)));
+               .arg(gauge_->speedSymbol(), r.number, r.colour.name(), r.word);
   } else {
     text = tr("%1: —").arg(gauge_->speedSymbol());
   }

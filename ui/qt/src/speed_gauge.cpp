@@ -40,6 +40,23 @@ QColor SpeedGauge::colour(Regime regime) {
   return Qt::black;
 }
 
+SpeedReadout speed_readout(double alpha, double kappa, int decimals) {
+  SpeedReadout out;
+  const double scale = std::pow(10.0, decimals);
+  const double shown = std::round(alpha * scale) / scale;
+  if (shown == 0) { // also -0.00004: no "-0.0000 receding"
+    out.number = QString::number(0.0, 'f', decimals);
+    out.word = SpeedGauge::tr("standing");
+    out.colour = QColor(90, 90, 90);
+    return out;
+  }
+  out.number = QString::number(shown, 'f', decimals);
+  const Regime r = classify_speed(alpha, kappa);
+  out.word = alpha < 0 ? SpeedGauge::tr("receding") : QString::fromUtf8(regime_detail(r));
+  out.colour = SpeedGauge::colour(r);
+  return out;
+}
+
 void SpeedGauge::setMaterial(double kappa) {
   kappa_ = kappa;
   cR_ = analytic::rayleigh_speed(kappa);

@@ -7,11 +7,24 @@
 
 #include <optional>
 
+#include <QColor>
+#include <QString>
 #include <QWidget>
 
 #include "indentlab/diagnostics.hpp"
 
 namespace indentlab::gui {
+
+/// The edge speed as the text readout shows it, with `decimals` digits after
+/// the point: a speed that rounds to zero there prints as 0.0000 (never
+/// "-0.0000") and reads "standing"; a negative one "receding"; any other the
+/// regime's detail (regime_detail), in its colour (SpeedGauge::colour).
+struct SpeedReadout {
+  QString number; ///< e.g. "0.4021", "0.0000", "-0.0312"
+  QString word;   ///< "standing", "receding", "sub-Rayleigh", ...
+  QColor colour;
+};
+SpeedReadout speed_readout(double alpha, double kappa, int decimals = 4);
 
 class SpeedGauge : public QWidget {
   Q_OBJECT
