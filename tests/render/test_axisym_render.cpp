@@ -547,7 +547,8 @@ TEST(AxisymRender, BatchNamesFramesByTheGeometrysFields) {
 // (t = 0.6, p = 0.06, a = 0.113), the default view options with the punch's
 // state. The picture (looked at when it was made): the solid revolved with
 // the quarter cut, the compression under the punch on the cut faces, the
-// ball drawn whole with its own quarter cut, the colour bar (sigma_zz,
+// ball drawn whole with its own quarter cut, the contact circle r = a drawn
+// over the ball (which hides it from this camera), the colour bar (sigma_zz,
 // symmetric range) and the time label with a, p and F.
 TEST(AxisymRender, RevolvedViewMatchesBaseline) {
   Scene s = small_cone();
@@ -575,11 +576,28 @@ TEST(AxisymRender, RevolvedViewMatchesBaseline) {
   // Thresholds of the plane baselines: mean absolute difference per channel
   // (0..255) and the fraction of pixels with a channel off by more than 24.
   const RgbaImage expected = read_png(baseline.string());
+  // The contact circle (r = a on the ball, yellow 255, 209, 64) is a thin
+  // line, a few hundred pixels: too few for the thresholds above, so it is
+  // counted apart (left of the colour bar). Under the ball, as the default
+  // camera saw it before it was drawn on top, it showed 0 pixels.
+  auto ring_pixels = [](const RgbaImage& im) {
+    long n = 0;
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width * 4 / 5; ++x) {
+        const unsigned char* c = &im.rgba[4 * (static_cast<size_t>(y) * im.width + x)];
+        n += c[0] >= 225 && std::abs(c[1] - 209) <= 30 && c[2] <= 110;
+      }
+    return n;
+  };
+  const long ring_expected = ring_pixels(expected);
+  EXPECT_GE(ring_expected, 150) << "the baseline shows no contact circle";
   auto matches = [&](const RgbaImage& im) {
     const ImageDifference d = compare_images(im, expected);
-    std::printf("against the baseline: mean abs %.3f, differing %.3f %%\n", d.mean_abs,
-                100 * d.differing_fraction);
-    return d.same_size && d.mean_abs <= 1.5 && d.differing_fraction <= 0.01;
+    const long ring = ring_pixels(im);
+    std::printf(
+        "against the baseline: mean abs %.3f, differing %.3f %%, contact circle %ld px (baseline %ld)\n",
+        d.mean_abs, 100 * d.differing_fraction, ring, ring_expected);
+    return d.same_size && d.mean_abs <= 1.5 && d.differing_fraction <= 0.01 && 2 * ring >= ring_expected;
   };
   const bool ok = matches(image);
   if (!ok) write_png(image, actual.string());
@@ -592,4 +610,8 @@ TEST(AxisymRender, RevolvedViewMatchesBaseline) {
   v.show_colour_bar = false;
   rs.update(f, v, s.punch.radius);
   EXPECT_FALSE(matches(r.render())) << "the baseline check does not see the colour bar";
+  v.show_colour_bar = true;
+  v.show_contact = false;
+  rs.update(f, v, s.punch.radius);
+  EXPECT_FALSE(matches(r.render())) << "the baseline check does not see the contact circle";
 }

@@ -76,7 +76,10 @@ struct RevolvedScene::Impl {
   vtkNew<vtkPolyData> punch;
   vtkNew<vtkPolyDataMapper> punch_mapper;
   vtkNew<vtkActor> punch_actor;
-  // The contact circle r = a on the punch face.
+  // The contact circle r = a on the punch face, drawn by a renderer of its
+  // own in the layer above (same camera): the punch (a ball's equator, a
+  // cone's widening face) hides it from the default camera otherwise.
+  vtkNew<vtkRenderer> overlay;
   vtkNew<vtkPoints> ring_points;
   vtkNew<vtkCellArray> ring_lines;
   vtkNew<vtkPolyData> ring;
@@ -138,7 +141,10 @@ struct RevolvedScene::Impl {
     ring_actor->GetProperty()->SetColor(1.00, 0.82, 0.25);
     ring_actor->GetProperty()->SetLineWidth(4.0f);
     ring_actor->GetProperty()->SetLighting(false);
-    renderer->AddActor(ring_actor);
+    overlay->SetLayer(1);
+    overlay->InteractiveOff();
+    overlay->SetActiveCamera(renderer->GetActiveCamera());
+    overlay->AddActor(ring_actor);
     {
       ring_points->SetNumberOfPoints(kSegments + 1);
       std::vector<vtkIdType> ids(kSegments + 1);
@@ -425,10 +431,15 @@ RevolvedScene::RevolvedScene() : impl_(std::make_unique<Impl>()) {}
 RevolvedScene::~RevolvedScene() = default;
 
 void RevolvedScene::attach(vtkRenderWindow* window) {
-  if (window) window->AddRenderer(impl_->renderer);
+  if (!window) return;
+  window->SetNumberOfLayers(std::max(2, window->GetNumberOfLayers()));
+  window->AddRenderer(impl_->renderer);
+  window->AddRenderer(impl_->overlay);
 }
 void RevolvedScene::detach(vtkRenderWindow* window) {
-  if (window) window->RemoveRenderer(impl_->renderer);
+  if (!window) return;
+  window->RemoveRenderer(impl_->overlay);
+  window->RemoveRenderer(impl_->renderer);
 }
 vtkRenderer* RevolvedScene::renderer() {
   return impl_->renderer;
@@ -455,6 +466,7 @@ void RevolvedScene::zoom(double factor) {
 }
 void RevolvedScene::set_viewport(double xmin, double ymin, double xmax, double ymax) {
   impl_->renderer->SetViewport(xmin, ymin, xmax, ymax);
+  impl_->overlay->SetViewport(xmin, ymin, xmax, ymax);
 }
 
 std::vector<std::array<double, 3>> RevolvedScene::solid_points() const {
