@@ -67,6 +67,15 @@ gtest_discover_tests(test_axisym_gui
   PROPERTIES LABELS "gui;render" RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
+# The plots' background cache (issue 11, item 1): the cached picture is the
+# picture drawn directly, rebuilt when a range, style or size changes.
+add_executable(test_plot_cache test_plot_cache.cpp)
+target_link_libraries(test_plot_cache PRIVATE IndentLab::gui GTest::gtest)
+indentlab_set_warnings(test_plot_cache)
+set_target_properties(test_plot_cache PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_plot_cache
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 60 DISCOVERY_TIMEOUT 60)
+
 # The GUI under faults of the machine (issue 10): full and read-only places, .partial files.
 add_executable(test_gui_faults test_gui_faults.cpp)
 target_link_libraries(test_gui_faults PRIVATE IndentLab::gui GTest::gtest)

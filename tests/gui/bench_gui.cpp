@@ -14,6 +14,7 @@
 // section's drawing, interleave runs with INDENTLAB_FIELD_GL=glx (VTK) and
 // without (QPainter under llvmpipe).
 //   ... bench_gui [reps] --views   (axisymmetric: the section against the revolved 3-D view)
+//   ... bench_gui [reps] --plots   (the plots' CPU per frame, background cache on and off)
 // The machine may be shared: every figure is the median of `reps` runs
 // (default 3), and the GUI runs are interleaved with the batch runs so that
 // the load of the machine hits both alike.
@@ -52,6 +53,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QImage>
 #include <QProcess>
 #include <QSlider>
 #include <QSurfaceFormat>
@@ -410,6 +412,96 @@ void contexts_ab(int w, int h, int reps) {
         views[i]->backendName().toStdString().c_str(), median(cpu[i]), median(thread[i]));
 }
 
+/// --plots: the live plots' CPU cost per frame, the background cache on and
+/// off (Plot::setBackgroundCache), interleaved frame by frame: a finished
+/// paced run's frames (about 120 over the whole run) shown in order (as a running solver sends them; the
+/// automatic ranges then move only now and then), each frame's plot update
+/// (PlotPanel::showFrame) and repaint forced synchronously with the cache on
+/// and with it off, in alternating order. GUI-thread CPU ms (QPainter draws
+/// in this thread), medians over the frames.
+void plots_in_window(const Scene& scene, Size size, const char* grid) {
+  Window win(scene, size);
+  gui::MainWindow& w = win.w;
+  w.controller().setStepsPerFrame(std::max(1, static_cast<int>(scene.steps() / 120)));
+  w.runOrPause();
+  wait_until(&w.controller(), &gui::RunController::stateChanged,
+             [&] { return w.controller().state() != gui::RunState::Running; });
+  pump(100);
+  QSlider* slider = w.timeSlider();
+  const int n = slider->maximum();
+  const auto plots = w.plots()->plots();
+  std::vector<long> rebuilt(plots.size(), 0);
+  auto set_cache = [&](bool on) {
+    for (gui::Plot* p : plots)
+      p->setBackgroundCache(on);
+  };
+  std::vector<double> up[2], paint[2], render[2];
+  std::vector<std::vector<double>> per_plot[2] = {std::vector<std::vector<double>>(plots.size()),
+                                                  std::vector<std::vector<double>>(plots.size())};
+  long builds0 = 0, builds1 = 0;
+  QImage img(plots[0]->size(), QImage::Format_ARGB32_Premultiplied);
+  for (gui::Plot* p : plots)
+    builds0 += p->backgroundBuilds();
+  for (int k = 1; k <= n; ++k) {
+    slider->setValue(k);
+    pump(5);
+    const Frame f = *w.shownFrame();
+    for (int pass = 0; pass < 2; ++pass) {
+      const int on = (k + pass) % 2; // alternate which goes first
+      set_cache(on == 1);
+      double t0 = thread_cpu_seconds();
+      w.plots()->showFrame(f);
+      up[on].push_back(1e3 * (thread_cpu_seconds() - t0));
+      std::vector<long> b(plots.size());
+      for (size_t i = 0; i < plots.size(); ++i)
+        b[i] = plots[i]->backgroundBuilds();
+      t0 = thread_cpu_seconds();
+      w.plots()->repaint();
+      paint[on].push_back(1e3 * (thread_cpu_seconds() - t0));
+      for (size_t i = 0; i < plots.size(); ++i)
+        rebuilt[i] += plots[i]->backgroundBuilds() - b[i];
+      // The plots' paint alone (no flush to the window): rendered into an image.
+      double sum = 0;
+      for (size_t i = 0; i < plots.size(); ++i)
+        if (plots[i]->isVisible()) {
+          gui::Plot* p = plots[i];
+          if (img.size() != p->size()) img = QImage(p->size(), QImage::Format_ARGB32_Premultiplied);
+          t0 = thread_cpu_seconds();
+          p->render(&img);
+          const double ms = 1e3 * (thread_cpu_seconds() - t0);
+          sum += ms;
+          per_plot[on][i].push_back(ms);
+        }
+      render[on].push_back(sum);
+    }
+  }
+  set_cache(true);
+  for (gui::Plot* p : plots)
+    builds1 += p->backgroundBuilds();
+  int shown = 0;
+  for (gui::Plot* p : plots)
+    shown += p->isVisible();
+  std::printf("%dx%d window, %s, %d frames in order, %d plots of %dx%d: GUI-thread CPU ms per frame "
+              "(medians)\n",
+              size.w, size.h, grid, n, shown, plots[0]->width(), plots[0]->height());
+  std::printf("  cache off: update %.3f, repaint %.3f, paint into an image %.3f\n"
+              "  cache on:  update %.3f, repaint %.3f, paint into an image %.3f\n"
+              "  (background rebuilt %ld times in %d frames, all plots, window's own repaints included)\n",
+              median(up[0]), median(paint[0]), median(render[0]), median(up[1]), median(paint[1]),
+              median(render[1]), builds1 - builds0, n);
+  for (int on = 0; on < 2; ++on) {
+    std::printf("  paint into an image per plot, cache %s:", on ? "on " : "off");
+    for (const auto& v : per_plot[on])
+      if (!v.empty()) std::printf(" %.3f", median(v));
+    std::printf("\n");
+  }
+  std::printf("  rebuilt in the measured repaints, per plot (stress, surface, X(t), p, P):");
+  for (long r : rebuilt)
+    std::printf(" %ld", r);
+  std::printf("\n");
+  w.close();
+}
+
 /// indentlab-batch on the same scene, recording the HDF5 file: wall seconds.
 double batch_seconds(const Scene& scene, nlohmann::json& summary, double* cpu) {
   const double c0 = children_cpu_seconds();
@@ -462,11 +554,13 @@ int main(int argc, char** argv) {
   // steps: a few seconds of batch time each on a quiet machine.
   std::vector<Grid> grids = {{"d/100 (default)", 0.01, 30.0}, {"d/400 (4x finer)", 0.0025, 2.5}};
   bool run_idle = true, run_paced = true, run_unpaced = true;
-  bool views = false, contexts = false;
+  bool views = false, contexts = false, plots = false;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--views") {
       views = true;
+    } else if (a == "--plots") {
+      plots = true;
     } else if (a == "--contexts") {
       contexts = true;
     } else if (a == "--size" && k + 1 < argc) {
@@ -506,6 +600,16 @@ int main(int argc, char** argv) {
               load_average(), sysconf(_SC_NPROCESSORS_ONLN));
   if (contexts) {
     contexts_ab(1001, 411, 20 * reps);
+    std::printf("load average at the end: %.1f\n", load_average());
+    return 0;
+  }
+  if (plots) {
+    for (const Grid& g : grids) {
+      const Scene scene = bench_scene(g);
+      for (const Size& s : sizes) // the whole run, about 120 frames
+        for (int r = 0; r < reps; ++r)
+          plots_in_window(scene, s, g.name);
+    }
     std::printf("load average at the end: %.1f\n", load_average());
     return 0;
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <QEvent>
 #include <QFontMetrics>
 #include <QPainter>
 #include <QPainterPath>
@@ -35,32 +36,46 @@ std::array<double, 2> nice_range(double lo, double hi, int max_intervals) {
 // --- series --------------------------------------------------------------------
 
 void PlotSeries::setName(const QString& name) {
+  if (name == name_) return;
   name_ = name;
-  plot_->changed();
+  plot_->restyled();
 }
 void PlotSeries::replace(QList<QPointF> points) {
   points_ = std::move(points);
+  if (static_) ++plot_->still_;
   plot_->changed();
 }
 void PlotSeries::append(const QPointF& p) {
   points_.append(p);
+  if (static_) ++plot_->still_;
   plot_->changed();
 }
 void PlotSeries::clear() {
   points_.clear();
+  if (static_) ++plot_->still_;
   plot_->changed();
 }
+void PlotSeries::setStatic(bool on) {
+  if (on == static_) return;
+  static_ = on;
+  plot_->restyled();
+}
+// A style setter that changes nothing does not re-lay out the plot (the
+// panel sets the pinned curves' visibility every frame).
 void PlotSeries::setVisible(bool visible) {
+  if (visible == visible_) return;
   visible_ = visible;
-  plot_->changed();
+  plot_->restyled();
 }
 void PlotSeries::setPen(const QPen& pen) {
+  if (pen == pen_) return;
   pen_ = pen;
-  plot_->changed();
+  plot_->restyled();
 }
 void PlotSeries::setInLegend(bool on) {
+  if (on == in_legend_) return;
   in_legend_ = on;
-  plot_->changed();
+  plot_->restyled();
 }
 void PlotSeries::setFitsRange(bool on) {
   fits_range_ = on;
@@ -68,8 +83,9 @@ void PlotSeries::setFitsRange(bool on) {
 }
 
 void PlotSeries::setPointRadius(qreal radius) {
+  if (std::max<qreal>(0, radius) == point_radius_) return;
   point_radius_ = std::max<qreal>(0, radius);
-  plot_->changed();
+  plot_->restyled();
 }
 
 // --- plot ------------------------------------------------------------------------
@@ -79,8 +95,6 @@ Plot::Plot(const QString& title, const QString& x_label, const QString& y_label,
   setAttribute(Qt::WA_OpaquePaintEvent);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
 }
-
-Plot::~Plot() = default;
 
 PlotSeries* Plot::addSeries(const QString& name, const QColor& colour, Qt::PenStyle style, qreal width) {
   series_.push_back(std::unique_ptr<PlotSeries>(new PlotSeries(this)));
@@ -92,7 +106,7 @@ PlotSeries* Plot::addSeries(const QString& name, const QColor& colour, Qt::PenSt
   pen.setCapStyle(Qt::FlatCap);
   pen.setJoinStyle(Qt::RoundJoin);
   s->pen_ = pen;
-  changed();
+  restyled();
   return s;
 }
 
@@ -100,7 +114,7 @@ void Plot::removeSeries(PlotSeries* series) {
   auto it = std::find_if(series_.begin(), series_.end(), [&](const auto& p) { return p.get() == series; });
   if (it == series_.end()) return;
   series_.erase(it);
-  changed();
+  restyled();
 }
 
 std::vector<PlotSeries*> Plot::series() const {
@@ -112,6 +126,7 @@ std::vector<PlotSeries*> Plot::series() const {
 
 void Plot::setMarkers(std::vector<PlotMarker> markers) {
   markers_ = std::move(markers);
+  ++still_; // the marker lines are in the background
   changed();
 }
 
@@ -148,25 +163,46 @@ void Plot::resetAutoRanges() {
 }
 
 void Plot::setYReversed(bool on) {
+  if (on == y_reversed_) return;
   y_reversed_ = on;
-  changed();
+  restyled();
 }
 
 void Plot::setTitle(const QString& title) {
+  if (title == title_) return;
   title_ = title;
-  changed();
+  restyled();
 }
 void Plot::setXLabel(const QString& label) {
+  if (label == x_label_) return;
   x_label_ = label;
-  changed();
+  restyled();
 }
 void Plot::setYLabel(const QString& label) {
+  if (label == y_label_) return;
   y_label_ = label;
-  changed();
+  restyled();
 }
 
 void Plot::changed() {
   ranges_dirty_ = true;
+  update();
+}
+
+void Plot::restyled() {
+  ++style_;
+  changed();
+}
+
+void Plot::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange ||
+      event->type() == QEvent::PaletteChange)
+    restyled();
+  QWidget::changeEvent(event);
+}
+
+void Plot::setBackgroundCache(bool on) {
+  cache_on_ = on; // a kept pixmap stays valid while its key holds
   update();
 }
 
@@ -259,9 +295,17 @@ constexpr double kLegendSample = 24; // px of line in a legend entry
 
 } // namespace
 
-Plot::Layout Plot::layout_now() {
+Plot::~Plot() = default;
+
+const Plot::Layout& Plot::layout_now() {
   update_ranges();
-  Layout L;
+  const CacheKey key{width(), height(), devicePixelRatioF(), font().key(), x_, y_, y_reversed_,
+                     style_,  still_};
+  if (layout_ && key == layout_key_ && cache_on_) return *layout_;
+  layout_key_ = key;
+  ++layout_builds_;
+  layout_ = std::make_unique<Layout>();
+  Layout& L = *layout_;
   const QFontMetricsF fm(font());
   QFont bold = font();
   bold.setBold(true);
@@ -306,6 +350,14 @@ Plot::Layout Plot::layout_now() {
     if (n <= 2 || (need + 14) * static_cast<double>(L.xt.values.size()) <= plot_w) break;
   }
   L.area = QRectF(left, top, plot_w, plot_h);
+  // The static series before the first live one (drawn) go into the background.
+  background_series_ = 0;
+  while (background_series_ < series_.size()) {
+    const PlotSeries& s = *series_[background_series_];
+    const bool draws = s.visible_ && !s.points_.isEmpty();
+    if (draws && (!s.static_ || s.point_radius_ > 0)) break;
+    ++background_series_;
+  }
   return L;
 }
 
@@ -352,17 +404,49 @@ std::vector<std::optional<QRectF>> place_marker_labels(const std::vector<double>
   return boxes;
 }
 
+/// Widget pixels of data coordinates in the data rectangle `a`.
+struct Plot::Mapper {
+  QRectF a;
+  std::array<double, 2> x, y;
+  bool reversed;
+  double px(double v) const { return a.left() + (v - x[0]) / (x[1] - x[0]) * a.width(); }
+  double py(double v) const {
+    const double s = (v - y[0]) / (y[1] - y[0]);
+    return reversed ? a.top() + s * a.height() : a.bottom() - s * a.height();
+  }
+};
+
 void Plot::paintEvent(QPaintEvent*) {
-  const Layout L = layout_now();
+  const Layout& L = layout_now();
   QPainter p(this);
-  p.fillRect(rect(), Qt::white);
+  if (cache_on_) {
+    if (background_key_ != layout_key_ || background_.isNull()) {
+      const qreal dpr = devicePixelRatioF();
+      background_ = QPixmap(QSize(std::max(1, static_cast<int>(std::ceil(width() * dpr))),
+                                  std::max(1, static_cast<int>(std::ceil(height() * dpr)))));
+      background_.setDevicePixelRatio(dpr);
+      QPainter bp(&background_);
+      bp.setFont(font());
+      paint_background(bp, L);
+      background_key_ = layout_key_;
+      ++background_builds_;
+    }
+    p.drawPixmap(0, 0, background_);
+  } else {
+    paint_background(p, L);
+  }
+  paint_curves(p, L);
+  ++paints_;
+}
+
+// What changes only with the layout: title, grid, ticks, tick and axis labels, legend.
+void Plot::paint_background(QPainter& p, const Layout& L) {
+  p.fillRect(QRectF(0, 0, width(), height()), Qt::white);
   const QFontMetricsF fm(font());
   const QRectF& a = L.area;
-  auto px = [&](double x) { return a.left() + (x - x_[0]) / (x_[1] - x_[0]) * a.width(); };
-  auto py = [&](double y) {
-    const double s = (y - y_[0]) / (y_[1] - y_[0]);
-    return y_reversed_ ? a.top() + s * a.height() : a.bottom() - s * a.height();
-  };
+  const Mapper m{a, x_, y_, y_reversed_};
+  auto px = [&](double x) { return m.px(x); };
+  auto py = [&](double y) { return m.py(y); };
 
   // Title.
   if (!title_.isEmpty()) {
@@ -408,38 +492,78 @@ void Plot::paintEvent(QPaintEvent*) {
              with_exponent(y_label_, L.yt.exponent));
   p.restore();
 
-  // Series and markers, clipped to the data rectangle.
+  // Legend (above the data rectangle: nothing drawn later covers it).
+  p.setRenderHint(QPainter::Antialiasing, true);
+  for (const auto& e : L.legend) {
+    const double ym = e.box.top() + fm.height() * 0.5 + 1;
+    p.setPen(e.s->pen_);
+    p.drawLine(QPointF(e.box.left(), ym), QPointF(e.box.left() + kLegendSample, ym));
+    if (e.s->point_radius_ > 0) {
+      p.setPen(Qt::NoPen);
+      p.setBrush(e.s->pen_.color());
+      p.drawEllipse(QPointF(e.box.left() + kLegendSample * 0.5, ym), e.s->point_radius_, e.s->point_radius_);
+      p.setBrush(Qt::NoBrush);
+    }
+    p.setPen(QColor(40, 40, 40));
+    p.drawText(QRectF(e.box.left() + kLegendSample + 6, e.box.top(), e.box.width() - kLegendSample - 6,
+                      e.box.height()),
+               Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignTop, e.s->name_);
+  }
+  p.setRenderHint(QPainter::Antialiasing, false);
+
+  // Marker lines and the static series, clipped to the data rectangle (below every live curve).
   p.save();
   p.setClipRect(a.adjusted(-1, -1, 1, 1));
   p.setRenderHint(QPainter::Antialiasing, true);
-  for (const PlotMarker& m : markers_) {
-    if (m.x < x_[0] || m.x > x_[1]) continue;
-    QPen pen(m.colour, 1.2, m.style);
+  for (const PlotMarker& mk : markers_) {
+    if (mk.x < x_[0] || mk.x > x_[1]) continue;
+    QPen pen(mk.colour, 1.2, mk.style);
     p.setPen(pen);
-    const double x = px(m.x);
+    const double x = px(mk.x);
     p.drawLine(QPointF(x, a.top()), QPointF(x, a.bottom()));
   }
+  draw_lines(p, m, 0, background_series_);
+  p.restore();
+}
+
+void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to) {
   QPolygonF poly;
-  for (const auto& s : series_) {
-    if (!s->visible_ || s->points_.isEmpty()) continue;
-    p.setPen(s->pen_);
+  for (size_t k = from; k < to; ++k) {
+    const PlotSeries& s = *series_[k];
+    if (!s.visible_ || s.points_.isEmpty()) continue;
+    p.setPen(s.pen_);
     poly.clear();
-    poly.reserve(s->points_.size());
+    poly.reserve(s.points_.size());
     auto flush = [&] {
       if (poly.size() >= 2) p.drawPolyline(poly);
       poly.clear();
     };
-    for (const QPointF& q : s->points_) {
+    for (const QPointF& q : s.points_) {
       if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
         flush();
         continue;
       }
       // Far outside points are pulled in (the clip cuts them off anyway).
-      const double X = std::clamp(px(q.x()), -1e5, 1e5), Y = std::clamp(py(q.y()), -1e5, 1e5);
+      const double X = std::clamp(m.px(q.x()), -1e5, 1e5), Y = std::clamp(m.py(q.y()), -1e5, 1e5);
       poly.append(QPointF(X, Y));
     }
     flush();
   }
+}
+
+// What changes every frame: the live curves, dots, marker labels and the frame over them.
+void Plot::paint_curves(QPainter& p, const Layout& L) {
+  const QFontMetricsF fm(font());
+  const QRectF& a = L.area;
+  const Mapper mp{a, x_, y_, y_reversed_};
+  auto px = [&](double x) { return mp.px(x); };
+  auto py = [&](double y) { return mp.py(y); };
+
+  // The live series (after the background's), clipped to the data rectangle.
+  p.save();
+  p.setClipRect(a.adjusted(-1, -1, 1, 1));
+  p.setRenderHint(QPainter::Antialiasing, true);
+  draw_lines(p, mp, background_series_, series_.size());
   for (const auto& s : series_) { // dots over every line
     if (!s->visible_ || s->point_radius_ <= 0) continue;
     p.setPen(Qt::NoPen);
@@ -469,25 +593,6 @@ void Plot::paintEvent(QPaintEvent*) {
   // Frame.
   p.setPen(QPen(QColor(120, 120, 125), 1));
   p.drawRect(a);
-
-  // Legend.
-  p.setRenderHint(QPainter::Antialiasing, true);
-  for (const auto& e : L.legend) {
-    const double ym = e.box.top() + fm.height() * 0.5 + 1;
-    p.setPen(e.s->pen_);
-    p.drawLine(QPointF(e.box.left(), ym), QPointF(e.box.left() + kLegendSample, ym));
-    if (e.s->point_radius_ > 0) {
-      p.setPen(Qt::NoPen);
-      p.setBrush(e.s->pen_.color());
-      p.drawEllipse(QPointF(e.box.left() + kLegendSample * 0.5, ym), e.s->point_radius_, e.s->point_radius_);
-      p.setBrush(Qt::NoBrush);
-    }
-    p.setPen(QColor(40, 40, 40));
-    p.drawText(QRectF(e.box.left() + kLegendSample + 6, e.box.top(), e.box.width() - kLegendSample - 6,
-                      e.box.height()),
-               Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignTop, e.s->name_);
-  }
-  ++paints_;
 }
 
 } // namespace indentlab::gui

@@ -72,6 +72,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   pin_edge_ = edge_plot_->addSeries(QString(), pale(kEdge), Qt::DashLine, 1.6);
   edge_ref_ = edge_plot_->addSeries(tr("α t (reference)"), QColor(40, 40, 40), Qt::DashLine, 1.5);
   edge_geo_ = edge_plot_->addSeries(tr("X0(t), geometric"), QColor(150, 150, 150), Qt::DotLine, 1.5);
+  pin_edge_->setStatic(true); // a pinned run's whole X(t), set once
   edge_ = edge_plot_->addSeries(tr("X (sub-grid)"), kEdge);
 
   for (auto* s : {pin_stress_, pin_v_, pin_edge_})
@@ -148,6 +149,10 @@ void PlotPanel::setScene(const Scene& scene) {
   punch_shown_ = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
   punch_column_->setVisible(punch_shown_);
   const bool impact = scene.motion.kind == MotionKind::Impact;
+  // Drawn once per run into the X(t) plot's kept background (Plot): the
+  // reference and X0 over the whole run; an impact's follow p(t), frame by frame.
+  edge_ref_->setStatic(!impact);
+  edge_geo_->setStatic(!impact);
   if (axisym)
     edge_geo_->setName(impact ? tr("a0(p(t)), geometric") : tr("a0(t), geometric"));
   else

@@ -19,6 +19,15 @@
 /// the data fills them, so that the axes do not jump every frame) or fixed
 /// with setXRange/setYRange. All coordinates are data units; nothing is
 /// owned by the caller (series belong to their plot).
+///
+/// Redraw cost (issue 11, item 1): what does not change between frames (the
+/// layout, and the picture of the title, grid, ticks, tick labels, axis
+/// labels and legend) is kept, a background pixmap rebuilt only when the
+/// size, the ranges, the font, the markers or a style (title, labels, a
+/// series' name, pen, visibility or legend entry) change; it holds the marker
+/// lines and the static series (PlotSeries::setStatic) too. A repaint draws
+/// that pixmap and then only the live curves, the marker labels and the frame. setBackgroundCache(false)
+/// draws everything directly, the same picture (the tests compare them).
 
 #include <array>
 #include <memory>
@@ -28,6 +37,7 @@
 #include <QColor>
 #include <QList>
 #include <QPen>
+#include <QPixmap>
 #include <QPointF>
 #include <QRectF>
 #include <QString>
@@ -84,6 +94,13 @@ public:
   /// (default 0: none). With the pen style Qt::NoPen: dots only (a scatter).
   qreal pointRadius() const { return point_radius_; }
   void setPointRadius(qreal radius);
+  /// Points that change rarely (a reference over the whole run): drawn into
+  /// the plot's kept background with the grid, redrawn only when they (or
+  /// the background) change. Only the series before the first live one (in
+  /// drawing order, without dots) go there, so that the stacking of the
+  /// curves is the same either way. Default false.
+  bool isStatic() const { return static_; }
+  void setStatic(bool on);
 
 private:
   friend class Plot;
@@ -92,7 +109,7 @@ private:
   QString name_;
   QList<QPointF> points_;
   QPen pen_;
-  bool visible_ = true, in_legend_ = true, fits_range_ = true;
+  bool visible_ = true, in_legend_ = true, fits_range_ = true, static_ = false;
   qreal point_radius_ = 0;
 };
 
@@ -161,6 +178,15 @@ public:
   QPointF toWidget(const QPointF& data);
   /// Paints so far (benchmarks, tests).
   long paints() const { return paints_; }
+  /// Keep the layout and the background pixmap between repaints (default
+  /// on); off: every repaint lays out and draws the axes, ticks and text
+  /// again, as before the cache (tests, benchmarks).
+  void setBackgroundCache(bool on);
+  bool backgroundCache() const { return cache_on_; }
+  /// Times the layout was computed and the background pixmap drawn (tests:
+  /// a range change rebuilds them, new points inside the ranges do not).
+  long layoutBuilds() const { return layout_builds_; }
+  long backgroundBuilds() const { return background_builds_; }
 
   /// Something changed: repaint once, later (series call this themselves).
   void changed();
@@ -170,11 +196,30 @@ public:
 
 protected:
   void paintEvent(QPaintEvent* event) override;
+  void changeEvent(QEvent* event) override;
 
 private:
+  friend class PlotSeries;
   struct Layout;
-  Layout layout_now();
+  /// Everything the layout and the background depend on.
+  struct CacheKey {
+    int w = -1, h = -1;
+    qreal dpr = 0;
+    QString font;
+    std::array<double, 2> x{}, y{};
+    bool y_reversed = false;
+    unsigned long style = 0, still = 0;
+    bool operator==(const CacheKey&) const = default;
+  };
+  const Layout& layout_now();
   void update_ranges();
+  /// A style changed (title, labels, a series' name, pen, visibility, legend): re-lay out.
+  void restyled();
+  void paint_background(QPainter& p, const Layout& L);
+  void paint_curves(QPainter& p, const Layout& L);
+  struct Mapper;
+  /// The lines of series_[from, to) (visible, two points or more).
+  void draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to);
 
   QString title_, x_label_, y_label_;
   std::vector<std::unique_ptr<PlotSeries>> series_;
@@ -185,6 +230,14 @@ private:
   bool have_auto_x_ = false, have_auto_y_ = false;
   bool ranges_dirty_ = true;
   long paints_ = 0;
+  bool cache_on_ = true;
+  unsigned long style_ = 0;      // bumped by restyled()
+  unsigned long still_ = 0;      // bumped when the points of a static series or the markers change
+  size_t background_series_ = 0; // series_[0, this) are drawn into the background
+  std::unique_ptr<Layout> layout_;
+  CacheKey layout_key_, background_key_;
+  QPixmap background_;
+  long layout_builds_ = 0, background_builds_ = 0;
 };
 
 } // namespace indentlab::gui
