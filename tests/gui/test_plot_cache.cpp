@@ -183,6 +183,34 @@ TEST(PlotCache, StaticSeriesAndMarkersGoIntoTheBackground) {
   EXPECT_EQ(cached.plot.backgroundBuilds(), builds + 2);
 }
 
+// A live series still empty at the first repaint (X(t) before the first
+// step: the references are static, the run's curve comes later, with no new
+// layout): its points are drawn when they come.
+TEST(PlotCache, ALiveSeriesEmptyAtFirstIsDrawnWhenItsPointsCome) {
+  Fixture cached(true), direct(false);
+  for (Fixture* f : {&cached, &direct}) {
+    f->plot.setYRange(-1.2, 0.6); // fixed: the new points bring no new layout
+    f->ref->setStatic(true);
+    f->num->clear();
+    f->dots->clear();
+  }
+  EXPECT_EQ(differing(cached.shot(), direct.shot()), 0);
+  QList<QPointF> pts; // the live curve alone (the static reference unchanged)
+  for (int k = 0; k <= 200; ++k) {
+    const double x = -1 + 2.0 * k / 200;
+    pts.append(QPointF(x, -std::exp(-8 * x * x) * std::cos(3 * x)));
+  }
+  cached.num->replace(pts);
+  direct.num->replace(pts);
+  const QImage a = cached.shot(), b = direct.shot();
+  EXPECT_EQ(differing(a, b), 0) << "the live curve is missing";
+  long red = 0; // the live curve's colour, 200, 40, 40
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      red += a.pixel(x, y) == qRgb(200, 40, 40);
+  EXPECT_GT(red, 100);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {

@@ -350,12 +350,13 @@ const Plot::Layout& Plot::layout_now() {
     if (n <= 2 || (need + 14) * static_cast<double>(L.xt.values.size()) <= plot_w) break;
   }
   L.area = QRectF(left, top, plot_w, plot_h);
-  // The static series before the first live one (drawn) go into the background.
+  // The static series before the first visible live one go into the
+  // background (a live series empty now counts: its points come without a
+  // new layout).
   background_series_ = 0;
   while (background_series_ < series_.size()) {
     const PlotSeries& s = *series_[background_series_];
-    const bool draws = s.visible_ && !s.points_.isEmpty();
-    if (draws && (!s.static_ || s.point_radius_ > 0)) break;
+    if (s.visible_ && (!s.static_ || s.point_radius_ > 0)) break;
     ++background_series_;
   }
   return L;
