@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -40,6 +41,7 @@
 #include "indentlab/gui/trace_plot.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
+#include "indentlab/ui/offscreen.hpp"
 
 #include "gui_harness.hpp"
 
@@ -167,6 +169,67 @@ TEST(AxisymGui, RevolvedViewForAxisymmetricOnlyRendersAndReusesItsTopology) {
   w->setScene(small_fig2());
   EXPECT_FALSE(view->revolved());
   EXPECT_FALSE(w->setRevolvedView(true));
+}
+
+// The painter fallback's revolved view (INDENTLAB_FIELD_GL=painter: the
+// field view has no OpenGL context of its own) is rendered through OSMesa:
+// checked against the exporter's revolved frame of the same state
+// (indentlab-batch --view revolved, another process, the same step), within
+// the difference measured between the two (the section of the painter,
+// another picture, is far outside it).
+TEST(AxisymGui, PainterModeShowsTheRevolvedViewAsTheExporterDraws) {
+  Scene cone = scene_from_preset("indent_cone");
+  cone.grid.dx = 0.05;
+  const int steps = 20;
+  cone.time.t_end = (steps + 0.5) * cone.dt(); // steps 0..21: a frame at 20
+  validate(cone);
+  setenv("INDENTLAB_FIELD_GL", "painter", 1);
+  auto w = open_window(cone);
+  unsetenv("INDENTLAB_FIELD_GL");
+  gui::FieldView* view = w->fieldView();
+  ASSERT_TRUE(view->painterMode());
+  w->setField(FieldKind::SigmaYY);
+  ASSERT_TRUE(w->setRevolvedView(true)) << "painter mode: no 3-D view through OSMesa";
+  ASSERT_TRUE(w->runSteps(steps));
+  pump(100);
+  ASSERT_EQ(w->shownFrame()->step, steps);
+  const QImage shown = view->grabView().convertToFormat(QImage::Format_RGBA8888);
+  ui::RgbaImage painter{shown.width(), shown.height(), {}};
+  for (int y = 0; y < shown.height(); ++y) {
+    const uchar* row = shown.constScanLine(y);
+    painter.rgba.insert(painter.rgba.end(), row, row + 4 * shown.width());
+  }
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("indentlab_painter_revolved_" + std::to_string(::getpid()));
+  char t_end[64];
+  std::snprintf(t_end, sizeof t_end, "%.17g", cone.time.t_end);
+  const std::string cmd = std::string(INDENTLAB_BATCH_EXE) +
+                          " --preset indent_cone --set grid.dx=0.05 --set time.t_end=" + t_end +
+                          " --frames " + dir.string() + " --field sigma_yy --every " + std::to_string(steps) +
+                          " --size " + std::to_string(shown.width()) + "x" + std::to_string(shown.height()) +
+                          " --view revolved --quiet";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const ui::RgbaImage exported = ui::read_png((dir / "sigma_zz_00020.png").string());
+  std::filesystem::remove_all(dir);
+  const ui::ImageDifference d = ui::compare_images(painter, exported);
+  std::printf("painter revolved against the exporter's: %dx%d, mean abs %.3f, differing %.3f %%\n",
+              painter.width, painter.height, d.mean_abs, 100 * d.differing_fraction);
+  ASSERT_TRUE(d.same_size);
+  EXPECT_LE(d.mean_abs, 1.5);
+  EXPECT_LE(d.differing_fraction, 0.01);
+  // Control: the painter's section is another picture.
+  ASSERT_TRUE(w->setRevolvedView(false));
+  pump(50);
+  const QImage section = view->grabView().convertToFormat(QImage::Format_RGBA8888);
+  ui::RgbaImage sec{section.width(), section.height(), {}};
+  for (int y = 0; y < section.height(); ++y) {
+    const uchar* row = section.constScanLine(y);
+    sec.rgba.insert(sec.rgba.end(), row, row + 4 * section.width());
+  }
+  const ui::ImageDifference c = ui::compare_images(sec, exported);
+  std::printf("painter section against the exporter's revolved: mean abs %.3f, differing %.3f %%\n",
+              c.mean_abs, 100 * c.differing_fraction);
+  EXPECT_TRUE(c.mean_abs > 1.5 || c.differing_fraction > 0.01) << "the check does not tell the views apart";
 }
 
 TEST(AxisymGui, SavedRunReplaysAsAxisymmetric) {

@@ -27,6 +27,8 @@ add_library(indentlab_gui STATIC
   src/field_view.cpp
   src/main_window.cpp
   src/paper_figure_action.cpp
+  src/painter_revolved.cpp
+  src/painter_revolved.hpp
   src/plot.cpp
   src/plots.cpp
   src/regime_tab.cpp

@@ -63,11 +63,17 @@ endif()
 indentlab_set_warnings(indentlab_gl_shims)
 
 # The same shims for the GUI (issue 11): its field view renders on a
-# surfaceless EGL context where asked or where GLX fails (FieldView::init_egl).
-# EGL only, no libOSMesa (the GUI's GLX path draws through libGL's own
-# symbols), and only the shims' symbols exported, not the whole executable's.
+# surfaceless EGL context where asked or where GLX fails (FieldView::init_egl),
+# and the painter fallback draws its revolved 3-D view through OSMesa
+# (issue 13, item 5). The shims answer from OSMesa or EGL only while such a
+# context is current; otherwise (the GUI's GLX path, Qt) the real GLX
+# answers. Only the shims' symbols are exported, not the whole executable's.
 add_library(indentlab_gl_shims_egl OBJECT src/gl_shims.cpp)
-target_include_directories(indentlab_gl_shims_egl SYSTEM PRIVATE ${INDENTLAB_EGL_INCLUDE_DIR})
+target_include_directories(indentlab_gl_shims_egl SYSTEM PRIVATE
+  ${INDENTLAB_OSMESA_INCLUDE_DIR} ${INDENTLAB_EGL_INCLUDE_DIR})
+if(INDENTLAB_OSMESA_LIBRARY)
+  target_compile_definitions(indentlab_gl_shims_egl PRIVATE INDENTLAB_HAVE_OSMESA)
+endif()
 if(INDENTLAB_EGL_LIBRARY)
   target_compile_definitions(indentlab_gl_shims_egl PRIVATE INDENTLAB_HAVE_EGL)
 endif()
@@ -80,9 +86,10 @@ function(indentlab_use_egl_view target)
     return()
   endif()
   target_sources(${target} PRIVATE $<TARGET_OBJECTS:indentlab_gl_shims_egl>)
-  target_link_libraries(${target} PRIVATE ${INDENTLAB_EGL_LIBRARY} ${CMAKE_DL_LIBS})
+  target_link_libraries(${target} PRIVATE ${INDENTLAB_OSMESA_LIBRARY} ${INDENTLAB_EGL_LIBRARY} ${CMAKE_DL_LIBS})
   target_link_options(${target} PRIVATE "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"
-    "LINKER:--export-dynamic-symbol=glxewInit" "LINKER:--export-dynamic-symbol=indentlab_gl_shims_installed")
+    "LINKER:--export-dynamic-symbol=glxewInit" "LINKER:--export-dynamic-symbol=indentlab_gl_shims_installed"
+    "LINKER:--export-dynamic-symbol=indentlab_gl_shims_osmesa")
 endfunction()
 
 # indentlab_use_offscreen(<exe>): make <exe> able to render offscreen. Call it

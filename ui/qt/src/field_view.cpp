@@ -1,5 +1,7 @@
 #include "indentlab/gui/field_view.hpp"
 
+#include "painter_revolved.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +45,14 @@ const QColor kPunchBody = rgb(0.46, 0.50, 0.58, 0.85), kPunchFace = rgb(0.80, 0.
              kBarText = rgb(0.85, 0.86, 0.90);
 
 } // namespace
+
+// The painter fallback's revolved view (painter_revolved.cpp): the scene
+// rendered through OSMesa into an image, again when the state or size changed.
+struct FieldView::PainterRevolved {
+  std::unique_ptr<detail::PainterRevolved> r;
+  QImage image;
+  bool dirty = true;
+};
 
 // The VTK path: a render window on a context of our own, a surfaceless EGL
 // one (egl) or Qt's with an offscreen surface (ctx, surface); VTK draws into
@@ -285,9 +295,10 @@ void FieldView::request() {
 
 void FieldView::resetCamera() {
   user_view_ = false;
-  if (vtk_ && revolved_)
-    vtk_->revolved->reset_camera();
-  else if (vtk_section())
+  if (revolved_ && (vtk_ || painter_revolved_)) {
+    revolvedScene()->reset_camera();
+    if (painter_revolved_) painter_revolved_->dirty = true;
+  } else if (vtk_section())
     vtk_->scene.reset_camera();
   else
     fit_view();
@@ -314,7 +325,19 @@ void FieldView::setAxisymmetric(bool on, double sphere_radius) {
 
 bool FieldView::setRevolved(bool on) {
   if (on == revolved_) return true;
-  if (on && (!vtk_ || !axisymmetric_)) return false;
+  if (on && !axisymmetric_) return false;
+  if (!vtk_) { // painter mode: the 3-D view through OSMesa, where it works
+    if (on && !painter_revolved_) {
+      std::string why;
+      auto r = detail::PainterRevolved::make(why);
+      if (!r) return false;
+      painter_revolved_ = std::make_unique<PainterRevolved>();
+      painter_revolved_->r = std::move(r);
+    }
+    revolved_ = on;
+    refresh();
+    return true;
+  }
   Vtk& v = *vtk_;
   if (on) {
     if (!v.revolved) v.revolved = std::make_unique<ui::RevolvedScene>();
@@ -330,6 +353,7 @@ bool FieldView::setRevolved(bool on) {
 }
 
 ui::RevolvedScene* FieldView::revolvedScene() const {
+  if (painter_revolved_) return &painter_revolved_->r->scene();
   return vtk_ ? vtk_->revolved.get() : nullptr;
 }
 
@@ -354,9 +378,10 @@ void FieldView::rebuild() {
   const double top = 0.16 * std::max(depth_shown_, xmax_ * 0.5);
   rect_ = {mirror_ ? -xmax_ : 0.0, xmax_, -depth_shown_, top};
 
-  if (vtk_ && revolved_) { // only the view shown is updated
-    vtk_->revolved->update(f, o, sphere_radius_);
-    range_ = vtk_->revolved->colour_range();
+  if (revolved_ && (vtk_ || painter_revolved_)) { // only the view shown is updated
+    revolvedScene()->update(f, o, sphere_radius_);
+    range_ = revolvedScene()->colour_range();
+    if (painter_revolved_) painter_revolved_->dirty = true;
     return;
   }
   if (vtk_section()) { // the VTK scene maps the field itself
@@ -445,7 +470,7 @@ void FieldView::apply_view() {
 
 void FieldView::paintEvent(QPaintEvent*) {
   QPainter p(this);
-  if (revolved_ || vtk_section()) {
+  if ((revolved_ && vtk_) || vtk_section()) { // painter mode's 3-D view: draw()
     if (vtk_->dirty) render_vtk();
     p.drawImage(0, 0, vtk_->image);
     sync_view();
@@ -464,7 +489,7 @@ void FieldView::paintEvent(QPaintEvent*) {
 QImage FieldView::grabView() {
   QImage out(size(), QImage::Format_RGB32);
   QPainter p(&out);
-  if (revolved_ || vtk_section()) {
+  if ((revolved_ && vtk_) || vtk_section()) { // painter mode's 3-D view: draw()
     if (vtk_->dirty) render_vtk();
     p.drawImage(0, 0, vtk_->image);
     sync_view();
@@ -477,6 +502,20 @@ QImage FieldView::grabView() {
 }
 
 void FieldView::draw(QPainter& p) {
+  if (revolved_ && painter_revolved_) {
+    PainterRevolved& pr = *painter_revolved_;
+    if (pr.image.size() != size()) { // fonts and camera follow the size
+      pr.r->resize(size());
+      if (has_frame_) revolvedScene()->update(frame_, options_, sphere_radius_);
+      pr.dirty = true;
+    }
+    if (pr.dirty) {
+      pr.image = pr.r->render();
+      pr.dirty = false;
+    }
+    p.drawImage(0, 0, pr.image);
+    return;
+  }
   const ui::ViewOptions& o = options_;
   p.fillRect(rect(), rgb(o.background[0], o.background[1], o.background[2]));
   if (!has_frame_) return;
@@ -728,7 +767,8 @@ void FieldView::wheelEvent(QWheelEvent* event) {
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0) return;
   if (revolved_) {
-    vtk_->revolved->zoom(std::pow(1.15, steps));
+    revolvedScene()->zoom(std::pow(1.15, steps));
+    if (painter_revolved_) painter_revolved_->dirty = true;
     request();
     event->accept();
     return;
@@ -765,7 +805,8 @@ void FieldView::mouseMoveEvent(QMouseEvent* event) {
   const QPoint d = pos - last_;
   last_ = pos;
   if (revolved_) { // orbit: a drag across the view turns by about 180 degrees
-    vtk_->revolved->rotate(-180.0 * d.x() / std::max(1, width()), 180.0 * d.y() / std::max(1, height()));
+    revolvedScene()->rotate(-180.0 * d.x() / std::max(1, width()), 180.0 * d.y() / std::max(1, height()));
+    if (painter_revolved_) painter_revolved_->dirty = true;
     request();
     return;
   }

@@ -450,7 +450,8 @@ void MainWindow::start_run(bool paused) {
   {
     const bool axisym = scene_.geometry == Geometry::Axisymmetric;
     view_->setAxisymmetric(axisym, scene_.punch.shape == PunchShape::Sphere ? scene_.punch.radius : 0.0);
-    revolved_box_->setEnabled(axisym && !view_->painterMode());
+    revolved_box_->setEnabled(
+        axisym); // painter mode: through OSMesa where it works (setRevolvedView says if not)
     if (!axisym) revolved_box_->setChecked(false);
   }
   plots_->setScene(scene_);
@@ -509,7 +510,7 @@ bool MainWindow::setRevolvedView(bool on) {
   }
   if (!ok)
     statusBar()->showMessage(view_->painterMode()
-                                 ? tr("The 3-D view needs OpenGL (the painter view has none)")
+                                 ? tr("The 3-D view needs OpenGL or OSMesa (neither works here)")
                                  : tr("The 3-D view is for axisymmetric scenes"),
                              5000);
   return ok;

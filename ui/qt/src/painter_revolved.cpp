@@ -29,7 +29,8 @@ QImage PainterRevolved::render() {
   const ui::RgbaImage im = renderer_->render();
   QImage out(im.width, im.height, QImage::Format_RGBA8888);
   for (int y = 0; y < im.height; ++y)
-    std::memcpy(out.scanLine(y), &im.rgba[static_cast<size_t>(y) * im.width * 4], static_cast<size_t>(im.width) * 4);
+    std::memcpy(out.scanLine(y), &im.rgba[static_cast<size_t>(y) * im.width * 4],
+                static_cast<size_t>(im.width) * 4);
   return out.convertToFormat(QImage::Format_RGB32);
 }
 

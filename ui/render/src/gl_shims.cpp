@@ -8,9 +8,10 @@
 //     context is current, from eglGetProcAddress while an EGL context is
 //     current, and from the real libGLX otherwise;
 //   - glxewInit (the GLX half of glewInit) succeeds without an X display.
-// The GUI links an EGL-only build of this file (indentlab_use_egl_view): its
-// field view renders on surfaceless EGL, and while no EGL context is current
-// (its GLX fallback, Qt) the real GLX answers.
+// The GUI links a build of this file exporting only these symbols
+// (indentlab_use_egl_view): its field view renders on surfaceless EGL, its
+// painter fallback's 3-D view on OSMesa, and while neither context is
+// current (its GLX path, Qt) the real GLX answers.
 
 #include <dlfcn.h>
 
@@ -47,5 +48,13 @@ __attribute__((visibility("default"))) unsigned int glxewInit() {
 __attribute__((visibility("default"))) int indentlab_gl_shims_installed() {
   return 1;
 }
+
+#ifdef INDENTLAB_HAVE_OSMESA
+/// ... and that they answer for an OSMesa context (without it GLEW finds no
+/// GL version under OSMesa and VTK crashes).
+__attribute__((visibility("default"))) int indentlab_gl_shims_osmesa() {
+  return 1;
+}
+#endif
 
 } // extern "C"

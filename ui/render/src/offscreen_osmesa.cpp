@@ -57,6 +57,17 @@ std::unique_ptr<GlContext> make_osmesa_context(int width, int height, std::strin
           "indentlab_use_offscreen() in CMake); OSMesa frames would be blank";
     return nullptr;
   }
+  // GLEW loads VTK's GL entry points through glXGetProcAddressARB: the
+  // shims (gl_shims.cpp) must answer it from OSMesa, else GLEW finds no GL
+  // version and VTK crashes.
+  void* scope = dlopen(nullptr, RTLD_NOW);
+  const bool shims = scope && dlsym(scope, "indentlab_gl_shims_osmesa") != nullptr;
+  if (scope) dlclose(scope);
+  if (!shims) {
+    why = "this executable's GL shims do not answer for an OSMesa context (link it with "
+          "indentlab_use_offscreen() or indentlab_use_egl_view() in CMake)";
+    return nullptr;
+  }
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,

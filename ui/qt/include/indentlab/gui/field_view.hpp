@@ -23,7 +23,8 @@
 /// place of the (r, z) section; its VTK pipeline is built the first time it
 /// is shown, and only the view shown is updated. Drag orbits, the wheel
 /// zooms, a double click resets; no receivers are placed in 3-D. The
-/// painter fallback has no 3-D view.
+/// painter fallback shows it too where OSMesa works: rendered offscreen
+/// through OSMesa into an image (the exporter's path).
 ///
 /// Painter (painter = true, `indentlab --painter-view`, or when no OpenGL
 /// 3.2 context can be made; and the section by default where the context
@@ -118,7 +119,7 @@ public:
   /// radius (drawn whole in 3-D).
   void setAxisymmetric(bool on, double sphere_radius = 0);
   /// Show the revolved 3-D view (true) or the section (false). False if
-  /// refused: not axisymmetric, or the painter fallback.
+  /// refused: not axisymmetric, or the painter fallback without OSMesa.
   bool setRevolved(bool on);
   bool revolved() const { return revolved_; }
   /// The 3-D scene (nullptr until first shown).
@@ -157,6 +158,8 @@ protected:
 private:
   struct Vtk;
   std::unique_ptr<Vtk> vtk_; // the VTK path (null in painter mode)
+  struct PainterRevolved;
+  std::unique_ptr<PainterRevolved> painter_revolved_; // painter mode's 3-D view (OSMesa)
   bool painter_ = false;
   bool paint_section_ = false; // VTK context, the section painted (software GL)
   QString gl_renderer_;
