@@ -76,6 +76,13 @@ Rate cells_per_second(Geometry g, int n, int steps, bool blocked = false) {
   return {sim.cell_updates() / sec, sim.cell_updates() / cpu};
 }
 
+// CPU time of the whole process (all threads).
+double process_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct ImpactResult {
   double delta, F, tc, e, radiated, momentum, energy, contact_loss;
 };
@@ -155,6 +162,56 @@ int main(int argc, char** argv) {
                       100 * d.F_end, thread_seconds() - c0);
           std::fflush(stdout);
         }
+    return 0;
+  }
+  if (what == "box") {
+    // bench_axisym box cone|sphere ratio cells [key=value ...]: one slow press
+    // (tests/axisym_slow_scene.hpp, SlowSetup): V, approach, domain (width = depth in
+    // a_end; 0: the half-space), wide (1: the former c1 t_end wide domain), far
+    // (fixed|absorbing), layer, threads.
+    if (argc < 5) {
+      std::fprintf(stderr, "bench_axisym box cone|sphere ratio cells [V= approach= domain= wide= far= layer= "
+                           "threads=]\n");
+      return 2;
+    }
+    const bool sphere = std::string(argv[2]) == "sphere";
+    const double ratio = std::atof(argv[3]);
+    const int cells = std::atoi(argv[4]);
+    testing::SlowSetup setup;
+    for (int k = 5; k < argc; ++k) {
+      const std::string arg = argv[k];
+      const size_t eq = arg.find('=');
+      const std::string key = arg.substr(0, eq), value = eq == std::string::npos ? "" : arg.substr(eq + 1);
+      if (key == "V")
+        setup.V = std::atof(value.c_str());
+      else if (key == "approach")
+        setup.approach = std::atof(value.c_str());
+      else if (key == "domain")
+        setup.domain = std::atof(value.c_str());
+      else if (key == "wide")
+        setup.wide = value == "1";
+      else if (key == "far")
+        setup.far = value == "absorbing" ? FarBoundary::Absorbing : FarBoundary::Fixed;
+      else if (key == "layer")
+        setup.layer_cells = std::atoi(value.c_str());
+      else if (key == "threads")
+        setup.threads = std::atoi(value.c_str());
+      else {
+        std::fprintf(stderr, "bench_axisym box: unknown key '%s'\n", key.c_str());
+        return 2;
+      }
+    }
+    const double c0 = process_seconds();
+    const auto w0 = std::chrono::steady_clock::now();
+    const testing::SlowDeviation d = testing::slow_press(sphere, ratio, cells, 0.3, setup);
+    const double cpu = process_seconds() - c0;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    std::printf("%-6s ratio %.5f cells %3d V %.1e approach %.2f domain %5.1f%s %s layer %d: a mean %+.3f %% "
+                "F mean %+.3f %% (end %+.3f, %+.3f; Hertz %+.3f, %+.3f) cpu %.1f s wall %.1f s\n",
+                sphere ? "sphere" : "cone", ratio, cells, setup.V, setup.approach, setup.domain,
+                setup.wide ? " wide" : "", setup.far == FarBoundary::Fixed ? "fixed" : "absorbing",
+                setup.layer_cells, 100 * d.a_mean, 100 * d.F_mean, 100 * d.a_end, 100 * d.F_end,
+                100 * d.a_hertz, 100 * d.F_hertz, cpu, wall);
     return 0;
   }
   if (what == "speed") {
