@@ -5,16 +5,22 @@
 ///   from Sneddon (cone) and Sneddon/Segedin (cap) shrinks with the edge speed,
 ///   its extrapolation to zero edge speed is within 1 % (a) and 0.5 % (F) of
 ///   the quasi-static theory at 16 cells and falls with h at the measured order;
+/// - the same directly, at speeds slow enough: a cone (V/c1 = 1e-3, edge at
+///   0.0025 cR) and the cap (V/c1 = 1e-4, 0.002 cR) within 1 % of Sneddon and
+///   of the cap's theory and Hertz's, a and F, at 16 cells, the deviation
+///   growing with the speed;
 /// - the supersonic stage of the sphere: a = the geometric radius while its
 ///   speed exceeds c1, a below it once the speed has fallen under c1;
 /// - the discrete energy never grows over 1e5 steps at the bound, kappa 0.05 .. 0.5.
-/// Domains are larger than c1 t_end: no reflection reaches the contact.
+/// Domains are larger than c1 t_end / 2: no reflection is back at the contact
+/// before t_end.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <tuple>
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/analytic_axisym.hpp"
@@ -81,6 +87,63 @@ TEST(AxisymValidation, SlowConeApproachesSneddon) {
 }
 TEST(AxisymValidation, SlowSphereApproachesTheExactCap) {
   check_slow_limit(true);
+}
+
+namespace {
+
+// Directly, no extrapolation: a cone pressed at V/c1 = 1e-3 with tan_theta =
+// 0.503 (edge at 0.0025 cR) and the exact cap pressed at V/c1 = 1e-4 with R = 20.2
+// (edge at 0.002 cR where a = 1), each approached at an edge speed of 0.1 cR to
+// a = 0.7 and pressed at V through the window (testing::SlowSetup::approach: the
+// window's figures are those of the press from t = 0 to 0.001 %, measured), at 8
+// and 16 cells, and at twice the speed at 16 cells. Half-space domain (no
+// reflection back at the contact before t_end).
+void check_directly(bool sphere, double ratio, double V, double slope_lo, double slope_hi) {
+  indentlab::testing::SlowSetup setup;
+  setup.V = V;
+  setup.approach = 0.7;
+  using indentlab::testing::slow_press;
+  const indentlab::testing::SlowDeviation coarse = slow_press(sphere, ratio, 8, 0.3, setup);
+  const indentlab::testing::SlowDeviation fine = slow_press(sphere, ratio, 16, 0.3, setup);
+  const indentlab::testing::SlowDeviation faster = slow_press(sphere, 2 * ratio, 16, 0.3, setup);
+  for (const auto& [d, cells, c] :
+       {std::tuple{coarse, 8, ratio}, {fine, 16, ratio}, {faster, 16, 2 * ratio}}) {
+    std::printf("%s at V/c1 = %.0e, (da/dt)/cR = %.4f, %2d cells: a %+.3f %%, F %+.3f %%",
+                sphere ? "cap" : "cone", V, c, cells, 100 * d.a_mean, 100 * d.F_mean);
+    if (sphere) std::printf(" (Hertz's: %+.3f %%, %+.3f %%)", 100 * d.a_hertz, 100 * d.F_hertz);
+    std::printf("\n");
+  }
+  // Within 1 % of the quasi-static theory at 16 cells (measured: cone a -0.55 %,
+  // F +0.52 %; cap a -0.66 %, F +0.70 %).
+  EXPECT_LT(std::abs(fine.a_mean), 0.01);
+  EXPECT_LT(std::abs(fine.F_mean), 0.01);
+  if (sphere) { // and of Hertz's paraboloid of the same R (a/R = 0.05; measured -0.69 %, +0.68 %)
+    EXPECT_LT(std::abs(fine.a_hertz), 0.01);
+    EXPECT_LT(std::abs(fine.F_hertz), 0.01);
+  }
+  // The grid's part: the edge is short and less so on the finer grid, F falls
+  // towards the theory (measured at 8 cells: cone -0.98 %, +1.00 %; cap -1.39 %,
+  // +1.24 %).
+  EXPECT_LT(coarse.a_mean, fine.a_mean);
+  EXPECT_LT(fine.a_mean, 0.0);
+  EXPECT_LT(fine.F_mean, coarse.F_mean);
+  // The dynamic part grows with the speed, by the slope the 32-cell table
+  // measures at 0.025-0.05 cR (docs/axisymmetric.md: F 1.56 (cone), 2.7 (cap)
+  // times (da/dt)/cR), within 15 %: measured 1.47 and 2.51 at 16 cells (a:
+  // 0.72 and 0.83, the table 0.76 and 0.84).
+  EXPECT_GT(faster.a_mean, fine.a_mean);
+  const double slope = (faster.F_mean - fine.F_mean) / ratio;
+  EXPECT_GT(slope, slope_lo);
+  EXPECT_LT(slope, slope_hi);
+}
+
+} // namespace
+
+TEST(AxisymValidation, SlowConeDirectlyAtSneddon) {
+  check_directly(false, 0.0025, 1e-3, 0.85 * 1.56, 1.15 * 1.56);
+}
+TEST(AxisymValidation, SlowCapDirectlyAtHertz) {
+  check_directly(true, 0.002, 1e-4, 0.85 * 2.7, 1.15 * 2.7);
 }
 
 TEST(AxisymValidation, SupersonicStageOfTheSphere) {
