@@ -10,7 +10,11 @@
 ///   bench_axisym impact  a paraboloid with mass striking the half-space against Hertz's
 ///                        impact theory: maximum approach, maximum force, contact time,
 ///                        restitution and radiated energy against a/(c1 t_c)
-/// Domains are larger than c1 t_end, so no reflection reaches the contact:
+///   bench_axisym box cone|sphere ratio cells [key=value ...]
+///                        one slow press with the keys of testing::SlowSetup (speed, fast
+///                        approach, domain, damping layer): the direct slow-limit figures
+/// Domains are large enough that no reflection is back at the contact before
+/// the figures are taken (the slow presses: c1 t_end / 2 + 2 a_end, unless `box` sets one):
 /// the runs are the half-space's.
 
 #include <algorithm>
