@@ -57,7 +57,7 @@ inline fs::path fresh_dir(const std::string& tag = "") {
 
 /// Extra settings of a child (the fault table, test_faults.cpp).
 struct ChildOptions {
-  std::vector<std::string> env; ///< "NAME=value" added to the environment
+  std::vector<std::string> env; ///< "NAME=value" added to the environment (replacing NAME)
   uid_t uid = 0;                ///< > 0: setgid/setuid to this user (and gid) before exec
   gid_t gid = 0;
   std::string exe;        ///< the program; empty: INDENTLAB_BATCH_EXE
@@ -80,8 +80,15 @@ public:
       argv.push_back(s.data());
     argv.push_back(nullptr);
     std::vector<std::string> env_s;
-    for (char** e = environ; *e != nullptr; ++e)
-      env_s.emplace_back(*e);
+    for (char** e = environ; *e != nullptr; ++e) {
+      // A variable of opt.env replaces the inherited one (getenv and the
+      // shell would otherwise each take a different copy of PATH).
+      const std::string entry = *e, name = entry.substr(0, entry.find('=') + 1);
+      bool replaced = false;
+      for (const std::string& s : opt.env)
+        replaced = replaced || s.rfind(name, 0) == 0;
+      if (!replaced) env_s.push_back(entry);
+    }
     env_s.insert(env_s.end(), opt.env.begin(), opt.env.end());
     std::vector<char*> envp;
     for (auto& s : env_s)
