@@ -630,6 +630,104 @@ QUICK_ROW(Faults, FramesUnderAMemoryCapRunOrAreRefusedUpFront) {
   else
     EXPECT_EQ(refused(500), need);
 }
+
+// A film that fails (ffmpeg exits non-zero after writing part of its
+// output, is killed, or is missing from PATH) leaves no FILE.mp4 and no
+// temporary: ffmpeg writes FILE.mp4.partial, renamed to FILE.mp4 only once
+// it exited 0. The user sees exit 1 and one line naming the film and the
+// reason (ffmpeg's own last line); the frames and the complete run file
+// stay. Before, the failing ffmpeg's bytes were left as FILE.mp4 and its
+// own stderr came on lines of their own. The fakes are shell scripts named
+// ffmpeg first on PATH; the last case is the real ffmpeg, whose film must
+// appear under its name.
+QUICK_ROW(Faults, AFailedFilmLeavesNoFilmAndOneLine) {
+  const fs::path dir = fresh_dir();
+  const fs::path frames = dir / "frames", out = dir / "run.h5", film = dir / "film.mp4";
+  const fs::path failing = dir / "failing", killed = dir / "killed", empty = dir / "empty";
+  for (const fs::path& d : {failing, killed, empty})
+    fs::create_directories(d);
+  // The output is ffmpeg's last argument; write some bytes to it, then fail.
+  const std::string write_last = "#!/bin/sh\nfor a; do last=$a; done\nprintf 'not a film' > \"$last\"\n";
+  std::ofstream(failing / "ffmpeg") << write_last
+                                    << "echo 'Error initializing output stream' >&2\n"
+                                       "echo 'fake ffmpeg: cannot allocate memory' >&2\nexit 1\n";
+  std::ofstream(killed / "ffmpeg") << write_last << "kill -KILL $$\n";
+  for (const fs::path& d : {failing, killed})
+    fs::permissions(d / "ffmpeg", fs::perms::owner_all);
+  const std::string sys_path = "/usr/local/bin:/usr/bin:/bin";
+  const std::vector<std::string> args = fig2(
+      out, {"--frames", frames.string(), "--every", "50", "--size", "320x180", "--video", film.string()});
+  auto leftovers = [&] {
+    std::string names;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename().string().rfind("film", 0) == 0) names += e.path().filename().string() + " ";
+    return names;
+  };
+  struct Case {
+    std::string name, path, cause;
+  };
+  const std::vector<Case> cases = {
+      {"fails", failing.string() + ":" + sys_path, "exit 1: fake ffmpeg: cannot allocate memory"},
+      {"killed", killed.string() + ":" + sys_path, "SIGKILL"},
+      {"missing", empty.string(), "not on PATH"},
+  };
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.name);
+    fs::remove_all(frames);
+    fs::remove(out);
+    ChildOptions o;
+    o.env = {"PATH=" + k.path};
+    Child c(args, dir, 0, o);
+    ASSERT_TRUE(c.wait(120));
+    expect_one_line_failure(c, "cannot make '" + film.string() + "'", k.cause);
+    EXPECT_EQ(leftovers(), "") << "no film, no temporary";
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(frames))
+      n += e.path().extension() == ".png" ? 1 : 0;
+    EXPECT_EQ(n, 2u) << "the frames of steps 50 and 100 stay";
+    const RunFile f = read_run_file(out.string());
+    EXPECT_TRUE(f.complete);
+    EXPECT_EQ(f.t.size(), 100u);
+    expect_consistent(f);
+  }
+  if (std::system("command -v ffmpeg > /dev/null") != 0) GTEST_SKIP() << "ffmpeg not installed";
+  // The real ffmpeg under the address-space cap the runner asks for frames
+  // (its estimate does not cover ffmpeg: measured 2026-12-19, x264 then
+  // fails to open its encoder). Either the film is made or the run fails on
+  // one line; never a film left that ffmpeg did not finish.
+  if (!kSanitized) {
+    constexpr double MiB = 1024.0 * 1024.0;
+    Child probe(args, dir, 100 * MiB);
+    ASSERT_TRUE(probe.wait(120));
+    std::smatch m;
+    const std::string said = probe.err();
+    ASSERT_TRUE(std::regex_search(said, m, std::regex(R"(needs at least ([0-9]+) MiB)"))) << said;
+    fs::remove_all(frames);
+    fs::remove(out);
+    Child c(args, dir, std::stod(m[1]) * MiB);
+    ASSERT_TRUE(c.wait(120));
+    if (c.code() == 0) {
+      EXPECT_EQ(leftovers(), "film.mp4 ");
+      fs::remove(film);
+    } else {
+      expect_one_line_failure(c, "cannot make '" + film.string() + "'", "ffmpeg failed (exit ");
+      EXPECT_EQ(leftovers(), "") << "no film, no temporary";
+    }
+    EXPECT_TRUE(read_run_file(out.string()).complete);
+  }
+  // The real ffmpeg: the film appears under its name, nothing else.
+  fs::remove_all(frames);
+  fs::remove(out);
+  Child c(args, dir);
+  ASSERT_TRUE(c.wait(120));
+  EXPECT_EQ(c.code(), 0) << c.err();
+  EXPECT_EQ(c.err(), "video: wrote " + film.string() + "\n");
+  EXPECT_EQ(leftovers(), "film.mp4 ");
+  ASSERT_TRUE(fs::exists(film));
+  EXPECT_GT(fs::file_size(film), 1000u);
+  EXPECT_EQ(slurp(film).substr(4, 4), "ftyp") << "an MP4 file";
+  EXPECT_TRUE(read_run_file(out.string()).complete);
+}
 #endif
 
 #if defined(INDENTLAB_SWEEP_EXE) && defined(INDENTLAB_HAVE_RENDER)

@@ -2,15 +2,21 @@
 
 #include "indentlab/ui/frame_export.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
 #include "indentlab/error.hpp"
+#include "indentlab/files.hpp"
 #include "indentlab/frame.hpp"
 #include "indentlab/ui/field_style.hpp"
 #include "indentlab/ui/offscreen.hpp"
@@ -210,44 +216,140 @@ void FrameExporter::write_frames(const Simulation& sim, const RunRecorder* recor
 
 namespace {
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
+/// Runs `argv` (found on PATH, no shell), its stdout and stderr read into
+/// `output`. Returns "" when it exited 0, else why not: "exit N", "killed by
+/// SIGKILL", "cannot start it: <errno text>".
+std::string run_program(const std::vector<std::string>& argv, std::string& output) {
+  std::vector<char*> args;
+  for (const std::string& a : argv)
+    args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return std::string("cannot start it: pipe: ") + std::strerror(errno);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
+  pid_t pid = -1;
+  const int err = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  if (err != 0) {
+    ::close(fds[0]);
+    return std::string("cannot start it: ") + std::strerror(err);
+  }
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buf, sizeof buf);
+    if (n > 0) {
+      if (output.size() < (1u << 20)) output.append(buf, static_cast<size_t>(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return std::string("waitpid: ") + std::strerror(errno);
+  if (WIFEXITED(status)) return WEXITSTATUS(status) == 0 ? "" : "exit " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) {
+    const char* abbrev = sigabbrev_np(WTERMSIG(status));
+    return "killed by " +
+           (abbrev ? "SIG" + std::string(abbrev) : "signal " + std::to_string(WTERMSIG(status)));
+  }
+  return "status " + std::to_string(status);
+}
+
+/// The last non-empty line of a program's output, fit for a one-line message.
+std::string last_line_of(const std::string& output) {
+  std::string s = output;
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' '))
+    s.pop_back();
+  const auto p = s.find_last_of("\n\r");
+  if (p != std::string::npos) s = s.substr(p + 1);
+  if (s.size() > 300) s = s.substr(0, 300) + "...";
+  return one_line_text(s);
 }
 
 } // namespace
 
+// Each film is written by ffmpeg to FILE.mp4.partial in the film's own
+// directory and renamed to FILE.mp4 only when ffmpeg exited 0 (synced
+// first): a failed, killed or capped ffmpeg leaves no file that looks like a
+// film; the temporary is removed. docs/reliability.md, "Memory caps".
 bool FrameExporter::make_videos(std::string& message) const {
   const auto& o = impl_->options;
   if (o.video.empty()) {
     message = "";
     return true;
   }
-  if (!ffmpeg_available()) {
-    message = "--video: ffmpeg is not installed (not on PATH); no film written, the frames are in " + o.dir;
-    return false;
-  }
   std::string done;
+  auto failed = [&](const std::string& film, const std::string& why) {
+    message = "--video: cannot make '" + film + "': " + why + "; " +
+              (done.empty() ? std::string("no film written") : "only " + done + " written") +
+              ", the frames are in " + o.dir;
+    return false;
+  };
   for (FieldKind field : o.fields) {
     const std::string name = field_name(field, impl_->geometry);
     std::filesystem::path out(o.video);
     if (o.fields.size() > 1)
       out = out.parent_path() / (out.stem().string() + "_" + name + out.extension().string());
-    const std::string pattern = (std::filesystem::path(o.dir) / (name + "_*.png")).string();
-    const std::string cmd =
-        "ffmpeg -nostdin -y -loglevel error -framerate " + std::to_string(o.fps) + " -pattern_type glob -i " +
-        shell_quote(pattern) +
-        " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -movflags +faststart " +
-        shell_quote(out.string());
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0) {
-      message = "--video: ffmpeg failed (exit " + std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) +
-                ") making " + out.string();
-      return false;
+    const std::string film = out.string(), partial = film + ".partial";
+    if (!ffmpeg_available()) return failed(film, "ffmpeg is not installed (not on PATH)");
+    try {
+      check_replaceable(film);
+    } catch (const IoError& e) {
+      return failed(film, e.what());
     }
-    done += (done.empty() ? "" : ", ") + out.string();
+    const std::string pattern = (std::filesystem::path(o.dir) / (name + "_*.png")).string();
+    // The container is named (-f mp4): the temporary's name does not end in .mp4.
+    const std::vector<std::string> argv = {"ffmpeg",
+                                           "-nostdin",
+                                           "-y",
+                                           "-loglevel",
+                                           "error",
+                                           "-framerate",
+                                           std::to_string(o.fps),
+                                           "-pattern_type",
+                                           "glob",
+                                           "-i",
+                                           pattern,
+                                           "-vf",
+                                           "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                           "-c:v",
+                                           "libx264",
+                                           "-pix_fmt",
+                                           "yuv420p",
+                                           "-movflags",
+                                           "+faststart",
+                                           "-f",
+                                           "mp4",
+                                           partial};
+    std::string output;
+    const std::string why = run_program(argv, output);
+    if (!why.empty()) {
+      std::error_code ec;
+      std::filesystem::remove(partial, ec);
+      const std::string said = last_line_of(output);
+      return failed(film, "ffmpeg failed (" + why + (said.empty() ? "" : ": " + said) + ")");
+    }
+    try {
+      sync_file(partial);
+    } catch (const IoError& e) {
+      std::error_code ec;
+      std::filesystem::remove(partial, ec);
+      return failed(film, e.what());
+    }
+    if (std::rename(partial.c_str(), film.c_str()) != 0) {
+      const std::string cause = std::strerror(errno);
+      std::error_code ec;
+      std::filesystem::remove(partial, ec);
+      return failed(film, "cannot rename '" + partial + "' to it: " + cause);
+    }
+    sync_parent_dir(film);
+    done += (done.empty() ? "" : ", ") + film;
   }
   message = "video: wrote " + done;
   return true;
