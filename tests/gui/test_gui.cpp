@@ -117,6 +117,39 @@ TEST(Gui, PlotsHoldTheSameSurfaceDataAsABatchRun) {
   EXPECT_TRUE(plots->edgeReferenceSeries()->isVisible());
 }
 
+// The history reuses the buffers of the frames it drops (push_history): every
+// entry after the history has wrapped holds its own step's field and surface,
+// as a batch run (Simulation stepped directly) computes them.
+TEST(Gui, WrappedHistoryHoldsEachStepsOwnData) {
+  const Scene scene = scene_from_preset("fig2");
+  auto w = open_window(scene);
+  w->setHistoryCapacity(6);
+  for (int k = 0; k < 10; ++k) // a frame each: 11 with step 0
+    ASSERT_TRUE(w->runSteps(7));
+  ASSERT_EQ(w->historySize(), 6u) << "the history wrapped";
+  std::vector<Frame> kept;
+  for (int k = 0; k < 6; ++k) {
+    w->timeSlider()->setValue(k);
+    ASSERT_NE(w->shownFrame(), nullptr);
+    kept.push_back(*w->shownFrame());
+  }
+  for (int k = 1; k < 6; ++k)
+    ASSERT_GT(kept[k].step, kept[k - 1].step);
+  ASSERT_GT(kept.front().step, 0) << "frames were dropped";
+  Simulation batch(scene);
+  std::vector<float> values;
+  for (const Frame& f : kept) {
+    while (batch.step_index() < f.step)
+      batch.step();
+    batch.compute_field(f.field, values);
+    ASSERT_EQ(f.values.size(), values.size()) << "step " << f.step;
+    EXPECT_TRUE(f.values == values) << "step " << f.step;
+    EXPECT_TRUE(f.v == batch.surface().v) << "step " << f.step;
+    EXPECT_TRUE(f.sigma_yy == batch.surface().sigma_yy) << "step " << f.step;
+    EXPECT_EQ(f.t, batch.time());
+  }
+}
+
 TEST(Gui, FieldViewGrabIsNotBlank) {
   Scene scene = scene_from_preset("fig2");
   auto w = open_window(scene);

@@ -443,6 +443,7 @@ void MainWindow::start_run(bool paused) {
   // Frames kept: a memory budget, at least 16.
   const double frame_bytes = 4.0 * scene_.nx() * scene_.ny() + 32.0 * scene_.nx() + 256;
   history_capacity_ = static_cast<size_t>(std::clamp(kHistoryBytes / frame_bytes, 16.0, 4000.0));
+  if (history_capacity_override_ > 0) history_capacity_ = history_capacity_override_;
   if (field_geometry_ != scene_.geometry) { // the field list of this geometry (sigma_tt axisymmetric only)
     load_field_choices();
     controller_.setField(static_cast<FieldKind>(field_->currentData().toInt()));
@@ -605,20 +606,28 @@ void MainWindow::take_frame() {
   total_steps_ = packet_.total_steps;
   teach_->onPacket(packet_, edge_t_, edge_X_);
   plots_->setEvents(teach_->lessonPanel()->events());
-  push_history(packet_.frame); // a copy: packet_.frame goes back to the worker
+  // No copy: the frame moves into the history and packet_.frame takes the
+  // buffers of the entry it retires (or none while the history grows), which
+  // go back to the worker to be refilled (fill_frame assigns, keeping them).
+  push_history(packet_.frame);
 }
 
-void MainWindow::push_history(Frame frame) {
+void MainWindow::push_history(Frame& frame) {
+  Frame retired;
   if (!history_.empty() && history_.back().step == frame.step && history_.back().field == frame.field &&
-      !replay_)
-    history_.back() = std::move(frame); // the same step again (e.g. pause): replace
-  else
+      !replay_) {
+    std::swap(history_.back(), frame); // the same step again (e.g. pause): replace
+    retired = std::move(frame);
+  } else {
     history_.push_back(std::move(frame));
+  }
   bool dropped = false;
   while (history_.size() > history_capacity_) {
+    retired = std::move(history_.front());
     history_.pop_front();
     dropped = true;
   }
+  frame = std::move(retired);
   const int last = static_cast<int>(history_.size()) - 1;
   slider_->blockSignals(true);
   slider_->setRange(0, last);

@@ -86,6 +86,13 @@ public:
   /// The frame shown (nullopt before the first).
   const Frame* shownFrame() const;
   size_t historySize() const { return history_.size(); }
+  /// Frames the time slider keeps, from the next frame on (tests: a history
+  /// that wraps on a small grid); 0, the default: the memory budget (from the
+  /// next start on).
+  void setHistoryCapacity(size_t frames) {
+    history_capacity_override_ = frames;
+    if (frames > 0) history_capacity_ = frames;
+  }
   bool replaying() const { return replay_.has_value(); }
   QString bannerText() const;
   /// The status bar's contact status (impact, load-unload table): "punch
@@ -129,7 +136,9 @@ private:
   void take_frame();
   void on_state(RunState state);
   void show_index(int index);
-  void push_history(Frame frame);
+  /// Moves `frame` into the history; `frame` is left with the buffers of the
+  /// entry that left the history (replaced or dropped), else empty.
+  void push_history(Frame& frame);
   void update_status();
   void update_speed(size_t samples);
   void show_banner(const QString& text);
@@ -168,6 +177,7 @@ private:
   FramePacket packet_;
   std::deque<Frame> history_;
   size_t history_capacity_ = 256;
+  size_t history_capacity_override_ = 0;
   int shown_ = -1;   // index into history_
   bool live_ = true; // follow the newest frame
   bool state_restored_ = false, docks_sized_ = false;
