@@ -22,6 +22,8 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QImage>
+#include <QLabel>
+#include <QLayout>
 #include <QMenu>
 #include <QMenuBar>
 #include <QProcess>
@@ -148,6 +150,49 @@ TEST(Gui, WrappedHistoryHoldsEachStepsOwnData) {
     EXPECT_TRUE(f.sigma_yy == batch.surface().sigma_yy) << "step " << f.step;
     EXPECT_EQ(f.t, batch.time());
   }
+}
+
+/// Counts the QEvent::LayoutRequest events a widget receives.
+class LayoutRequestCounter : public QObject {
+public:
+  int count = 0;
+  bool eventFilter(QObject* o, QEvent* e) override {
+    if (e->type() == QEvent::LayoutRequest) ++count;
+    return QObject::eventFilter(o, e);
+  }
+};
+
+// The time readout under the field changes its text every frame; it has a
+// fixed size so that the change does not invalidate the layout it sits in
+// (with the old minimum width only, each setText posted a LayoutRequest to
+// its parent, which then relaid out the field pane and the splitter).
+TEST(Gui, TimeReadoutChangeDoesNotRequestALayout) {
+  auto w = open_window(scene_from_preset("fig2"));
+  auto* label = w->findChild<QLabel*>("time_readout");
+  ASSERT_NE(label, nullptr);
+  QWidget* parent = label->parentWidget();
+  ASSERT_NE(parent, nullptr);
+  ASSERT_NE(parent->layout(), nullptr);
+  LayoutRequestCounter counter;
+  parent->installEventFilter(&counter);
+  QApplication::processEvents();
+  counter.count = 0;
+  const QString before = label->text();
+  for (int k = 0; k < 5; ++k) {
+    label->setText(QString("t = %1  (step %2)").arg(1000.0 * k + 0.1234, 0, 'f', 4).arg(100000 * k + 7));
+    QApplication::processEvents();
+  }
+  EXPECT_EQ(counter.count, 0);
+  // The readout's text still fits: the widest text of a run is not cut.
+  const QString widest = QString("t = %1  (step %2)").arg(8888.8888, 0, 'f', 4).arg(8888888);
+  EXPECT_LE(label->fontMetrics().horizontalAdvance(widest), label->contentsRect().width());
+  // The counter sees a layout request where one is due (a test that can fail).
+  auto* grow = new QLabel("x", parent);
+  parent->layout()->addWidget(grow);
+  QApplication::processEvents();
+  EXPECT_GT(counter.count, 0);
+  parent->removeEventFilter(&counter);
+  label->setText(before);
 }
 
 TEST(Gui, FieldViewGrabIsNotBlank) {

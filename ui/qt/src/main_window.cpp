@@ -18,6 +18,7 @@
 #include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -158,7 +159,17 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   slider_->setRange(0, 0);
   slider_->setToolTip(tr("Scrub back through the frames of this run (Left/Right, Home/End)"));
   slider_label_ = new QLabel(tr("t = 0"), under);
-  slider_label_->setMinimumWidth(150);
+  slider_label_->setObjectName("time_readout");
+  // A fixed size (the widest text of a run up to 10^7 steps): its text
+  // changes every frame, and a label whose minimum and maximum sizes differ
+  // invalidates its parent's layout on each change (QWidget::updateGeometry),
+  // which relays out the field pane and the splitter (QLabel::sizeHint,
+  // QBoxLayout::heightForWidth: ~6 % of an idle redraw at d/400).
+  {
+    const QFontMetrics fm(slider_label_->font());
+    const int wide = fm.horizontalAdvance(tr("t = %1  (step %2)").arg(8888.8888, 0, 'f', 4).arg(8888888));
+    slider_label_->setFixedSize(std::max(150, wide + 8), slider_label_->sizeHint().height());
+  }
   ul->addWidget(new QLabel(tr("Time"), under));
   ul->addWidget(slider_, 1);
   ul->addWidget(slider_label_);
