@@ -164,7 +164,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   // changes every frame, and a label whose minimum and maximum sizes differ
   // invalidates its parent's layout on each change (QWidget::updateGeometry),
   // which relays out the field pane and the splitter (QLabel::sizeHint,
-  // QBoxLayout::heightForWidth: ~6 % of an idle redraw at d/400).
+  // QBoxLayout::heightForWidth in a profile of idle redraws).
   {
     const QFontMetrics fm(slider_label_->font());
     const int wide = fm.horizontalAdvance(tr("t = %1  (step %2)").arg(8888.8888, 0, 'f', 4).arg(8888888));
