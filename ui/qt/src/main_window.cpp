@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -601,10 +602,33 @@ void MainWindow::on_frame_ready() {
     const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const double cells = static_cast<double>(scene_.nx()) * scene_.ny();
     const int solver_threads = cells < 1e5 ? 1 : scene_.scheme.threads > 0 ? scene_.scheme.threads : cores;
-    const double duty = solver_threads < cores ? 1.25 : controller_.paced() ? 2.0 : 5.0;
+    // Measured, where a sample exists: the solver's threads are often fewer
+    // busy cores than threads (a small active region, the output's
+    // compression on one core), and then a core is free after all.
+    const double busy = others_busy_cores();
+    const bool core_free = busy >= 0 ? busy < cores - 0.75 : solver_threads < cores;
+    const double duty = core_free ? 1.25 : controller_.paced() ? 2.0 : 5.0;
     wait = std::max(wait, std::min(1000.0, duty * redraw_cost_ms_ - since));
   }
   coalesce_.start(static_cast<int>(std::clamp(wait, 0.0, 1000.0)));
+}
+
+double MainWindow::others_busy_cores() {
+  // Cores busy outside the GUI thread: (process CPU - this thread's CPU) /
+  // wall, over windows of at least 250 ms; -1 before the first window.
+  timespec proc{}, self{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &proc);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &self); // called on the GUI thread
+  const double others_s = static_cast<double>(proc.tv_sec - self.tv_sec) +
+                          1e-9 * static_cast<double>(proc.tv_nsec - self.tv_nsec);
+  const qint64 now = redraw_clock_.elapsed();
+  if (cpu_sample_ms_ < 0 || now - cpu_sample_ms_ >= 250) {
+    if (cpu_sample_ms_ >= 0)
+      others_cores_ = (others_s - cpu_sample_others_s_) / (1e-3 * static_cast<double>(now - cpu_sample_ms_));
+    cpu_sample_ms_ = now;
+    cpu_sample_others_s_ = others_s;
+  }
+  return others_cores_;
 }
 
 void MainWindow::take_frame() {

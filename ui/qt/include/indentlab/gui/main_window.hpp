@@ -134,6 +134,9 @@ private:
   void load_field_choices(); // the field list of scene_'s geometry
   void on_frame_ready();
   void take_frame();
+  /// Cores busy outside the GUI thread (solver, output) over the last 250 ms or more; -1 before the first
+  /// window.
+  double others_busy_cores();
   void on_state(RunState state);
   void show_index(int index);
   /// Moves `frame` into the history; `frame` is left with the buffers of the
@@ -217,6 +220,9 @@ private:
   QElapsedTimer redraw_clock_;
   qint64 redraw_started_ns_ = -1, last_redraw_ms_ = 0;
   double redraw_cost_ms_ = 20;
+  qint64 cpu_sample_ms_ = -1;      ///< wall time of the last CPU sample (redraw_clock_), ms
+  double cpu_sample_others_s_ = 0; ///< process CPU outside the GUI thread then, s
+  double others_cores_ = -1;       ///< cores busy outside the GUI thread, last window; -1: none yet
   long redraws_ = 0;
   double fps_ = 0;
   long fps_count_ = 0;
