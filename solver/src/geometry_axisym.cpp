@@ -37,9 +37,8 @@
 // The interior row sweep, built like the plane rows of simulation.cpp: over
 // explicit vectors of W lanes (row_lanes.hpp) from six row pointers, each
 // neighbour loaded once per vector, the per-column coefficients
-// (RowCoefficients) and the carried rows (RowCarry, the flux form of
-// geometry_axisym.hpp) loaded beside them; the last partial vector done
-// first as a full vector ending at the row's end. On x86-64 with GCC for the
+// (RowCoefficients) loaded beside them; the last partial vector done first
+// as a full vector ending at the row's end. On x86-64 with GCC for the
 // baseline (16-byte vectors), x86-64-v3 (AVX2, 32) and x86-64-v4 (AVX-512,
 // 64), the loader picking the best the CPU has; without FMA contraction
 // (-ffp-contract=off) and with each lane doing the scalar expression's

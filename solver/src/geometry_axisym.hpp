@@ -88,7 +88,7 @@ namespace indentlab::axisym {
 /// (N, S the rows j +- 1). A row's carry is formed once, when the row
 /// below it is swept, and read again as the centre row and as the row
 /// above (RowCarry): 26 additions per vector of updates instead of 31 (the
-/// plane row: 24). Differences are kept: a w constant along r or along z
+/// plane row: 23). Differences are kept: a w constant along r or along z
 /// gives exactly zero in every term but the physical u/r ones. On the axis
 /// (column 0: cp = 4, cm = ch = q = 0) the same stencil gives v (u = 0 there
 /// exactly, so Pu_0 = 4 C2 u_1), and u = 0 is set.
