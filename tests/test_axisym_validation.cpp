@@ -235,8 +235,7 @@ double energy_drift(double kappa, double factor) {
 TEST(AxisymValidation, EnergyNeverGrowsOverLongRuns) {
   for (double kappa : {0.05, 0.2, 0.35, 0.5}) {
     EXPECT_LT(energy_drift(kappa, 0.9999), 1e-12) << "kappa " << kappa;
-    // Measured 7.1e-10 at kappa 0.05, 2.8e-14 and below for the others (1.5e-14 and below at 0.9999;
-    // the flux-form row, docs/performance.md; 5.8e-10, 3.6e-14, 1.6e-14 with the former row).
+    // Measured 5.8e-10 at kappa 0.05, 3.6e-14 and below for the others (1.6e-14 and below at 0.9999).
     EXPECT_LT(energy_drift(kappa, 1.0), 1e-8) << "kappa " << kappa;
   }
 }

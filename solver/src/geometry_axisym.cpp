@@ -47,128 +47,95 @@ namespace indentlab {
 
 namespace {
 
-using axisym::RowCarry;
 using axisym::RowCoefficients;
 using lanes::load;
 using lanes::store;
 
-// The carry of one row at columns m..m+lanes-1 (V a vector type or Real
-// itself; geometry_axisym.hpp, RowCoefficients): from the row's own values
-// (u, v at column 0 of the row) at i-1, i, i+1.
-template <typename V, typename Real>
-[[gnu::always_inline]] inline void carry_lanes(const Real* __restrict u, const Real* __restrict v,
-                                               const Real* __restrict ap, const Real* __restrict am,
-                                               const Real* __restrict aq, const Real* __restrict ac2,
-                                               std::ptrdiff_t m, V& ru, V& pu, V& rv, V& qv) {
-  V cp, cm, b, w, x, c;
-  load(cp, ap + m);
-  load(cm, am + m);
-  load(b, u + m);
-  load(w, u + m + 1);
-  load(x, u + m - 1);
-  V fp = cp * (w - b), fm = cm * (b - x);
-  load(c, aq + m);
-  ru = fp - fm - c * b;
-  load(c, ac2 + m);
-  pu = fp + fm + c * b;
-  load(b, v + m);
-  load(w, v + m + 1);
-  load(x, v + m - 1);
-  fp = cp * (w - b);
-  fm = cm * (b - x);
-  rv = fp - fm;
-  qv = fp + fm;
-}
-
-// The carried rows' pointers of one call (RowCarry) and the coefficient rows,
-// as locals: loaded once, not from the structs in every iteration.
-template <typename Real> struct RowStreams {
-  const Real *us, *uc, *un, *vs, *vc, *vn;
-  const Real *ap, *am, *aq, *ac2;
-  Real *cq, *cpu, *cru, *crv;
-};
-
-// New values of both components at columns m..m+lanes-1 of row j, and the
-// carry of row j + 1 (nru .. nqv, stored by the caller over that of rows
-// j and j - 1, which are read here); us, uc, un: rows j-1, j, j+1 of u (same
-// for v); qu, qv: the level n-1 (overwritten by the caller).
+// New values of both components at columns m..m+lanes-1 (V a vector type or
+// Real itself); us, uc, un: rows j-1, j, j+1 of u (same for v); qu, qv: the
+// level n-1 (overwritten by the caller); ap .. ac: the coefficient rows.
 template <bool Damped, typename V, typename Real>
 [[gnu::always_inline]] inline void
-update_lanes(const RowStreams<Real>& s, const Real* __restrict qu, const Real* __restrict qv,
-             const Real* __restrict keep, const Real* __restrict scale, std::ptrdiff_t m, const V& C2,
-             const V& cy, const V& kap, const V& rx, V& nu, V& nv, V& nru, V& npu, V& nrv, V& nqv) {
-  carry_lanes(s.un, s.vn, s.ap, s.am, s.aq, s.ac2, m, nru, npu, nrv, nqv);
-  V b, e, wN, wS, R, X;
-  load(b, s.uc + m);
-  load(wN, s.un + m);
-  load(wS, s.us + m);
-  load(R, s.cru + m); // Ru of row j
-  load(X, s.cq + m);  // Qv of row j - 1
+update_lanes(const Real* __restrict us, const Real* __restrict uc, const Real* __restrict un,
+             const Real* __restrict vs, const Real* __restrict vc, const Real* __restrict vn,
+             const Real* __restrict qu, const Real* __restrict qv, const Real* __restrict keep,
+             const Real* __restrict scale, const Real* __restrict ap, const Real* __restrict am,
+             const Real* __restrict aq, const Real* __restrict ac, std::ptrdiff_t m, const V& C2, const V& cy,
+             const V& kap, const V& rx, V& nu, V& nv) {
+  V b, e, w, x, y, z, uN, uS, vN, vS, cp, cm, ch, cq;
+  load(cp, ap + m);
+  load(cm, am + m);
+  load(ch, ac + m);
+  // u: r-direction with the per-column weights, then z.
+  load(b, uc + m);
+  load(w, uc + m + 1);
+  load(x, uc + m - 1);
+  load(cq, aq + m);
+  V lu = cp * (w - b) - cm * (b - x) - cq * b;
   const V b2 = b + b;
-  const V lu = R + cy * (wN - b2 + wS) + rx * (nqv - X);
-  load(e, s.vc + m);
-  load(wN, s.vn + m);
-  load(wS, s.vs + m);
-  load(R, s.crv + m); // Rv of row j
-  load(X, s.cpu + m); // Pu of row j - 1
+  load(uN, un + m);
+  load(uS, us + m);
+  lu = lu + cy * (uN - b2 + uS);
+  // Mixed term of u from W = vN - vS at i+1, i-1, i.
+  load(vN, vn + m);
+  load(vS, vs + m);
+  load(w, vn + m + 1);
+  load(x, vs + m + 1);
+  load(y, vn + m - 1);
+  load(z, vs + m - 1);
+  lu = lu + rx * (cp * (w - x) - cm * (y - z) - ch * (vN - vS));
+  // Mixed term of v from Z = uN - uS.
+  load(w, un + m + 1);
+  load(x, us + m + 1);
+  load(y, un + m - 1);
+  load(z, us + m - 1);
+  V lv = rx * (cp * (w - x) - cm * (y - z) + ch * (uN - uS));
+  // v: r-direction, then z.
+  load(e, vc + m);
+  load(w, vc + m + 1);
+  load(x, vc + m - 1);
   const V e2 = e + e;
-  const V lv = kap * R + C2 * (wN - e2 + wS) + rx * (npu - X);
+  lv = kap * (cp * (w - e) - cm * (e - x)) + C2 * (vN - e2 + vS) + lv;
   lanes::leapfrog<Damped>(qu, qv, keep, scale, m, b2, e2, lu, lv, nu, nv);
-}
-
-template <typename Real>
-RowStreams<Real> streams(const Real* pu, const Real* pv, const RowCoefficients<Real>& c,
-                         const RowCarry<Real>& carry, std::ptrdiff_t S) {
-  return {pu - S, pu,   pu + S, pv - S,   pv,       pv + S,   c.ap,
-          c.am,   c.aq, c.ac2,  carry.qv, carry.pu, carry.ru, carry.rv};
 }
 
 template <int W, bool Damped, typename Real>
 [[gnu::always_inline]] inline void
 row_lanes(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
-          const RowCoefficients<Real>& c, const RowCarry<Real>& carry, int i0, int i1, std::ptrdiff_t S) {
+          const RowCoefficients<Real>& c, int i0, int i1, std::ptrdiff_t S) {
   using V = typename lanes::Lanes<Real, W>::type;
-  const RowStreams<Real> s = streams(pu, pv, c, carry, S);
+  const Real *us = pu - S, *un = pu + S, *vs = pv - S, *vn = pv + S;
+  // Local copies: loaded once, not from the struct in every iteration.
+  const Real *ap = c.ap, *am = c.am, *aq = c.aq, *ac = c.ac;
   const std::ptrdiff_t n = i1 - i0;
   if (n < W) {
     for (std::ptrdiff_t m = i0; m < i1; ++m) {
-      Real nu, nv, a, b, d, e;
-      update_lanes<Damped, Real>(s, qu, qv, keep, scale, m, c.C2, c.cu_y, c.kappa, c.rx, nu, nv, a, b, d, e);
+      Real nu, nv;
+      update_lanes<Damped, Real>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, m, c.C2, c.cu_y,
+                                 c.kappa, c.rx, nu, nv);
       qu[m] = nu;
       qv[m] = nv;
-      s.cru[m] = a;
-      s.cpu[m] = b;
-      s.crv[m] = d;
-      s.cq[m] = e;
     }
   } else {
     const V C2 = c.C2 + V{}, cy = c.cu_y + V{}, kap = c.kappa + V{}, rx = c.rx + V{};
-    // The last W columns first, from level n-1 and the carry of rows j-1, j:
-    // the loop's last vector may overlap them and overwrite both there (with
-    // the same new values), so they are stored after the loop.
+    // The last W columns first, from level n-1: the loop's last vector may
+    // overlap them and overwrite it there (with the same new values).
     const std::ptrdiff_t last = i1 - W;
-    V t[6] = {};
+    V tu{}, tv{};
     const bool tail = n % W != 0;
     if (tail)
-      update_lanes<Damped, V>(s, qu, qv, keep, scale, last, C2, cy, kap, rx, t[0], t[1], t[2], t[3], t[4],
-                              t[5]);
+      update_lanes<Damped, V>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, last, C2, cy, kap,
+                              rx, tu, tv);
     for (std::ptrdiff_t m = i0; m <= last; m += W) {
-      V nu, nv, a, b, d, e;
-      update_lanes<Damped, V>(s, qu, qv, keep, scale, m, C2, cy, kap, rx, nu, nv, a, b, d, e);
+      V nu, nv;
+      update_lanes<Damped, V>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, m, C2, cy, kap, rx,
+                              nu, nv);
       store(qu + m, nu);
       store(qv + m, nv);
-      store(s.cru + m, a);
-      store(s.cpu + m, b);
-      store(s.crv + m, d);
-      store(s.cq + m, e);
     }
     if (tail) {
-      store(qu + last, t[0]);
-      store(qv + last, t[1]);
-      store(s.cru + last, t[2]);
-      store(s.cpu + last, t[3]);
-      store(s.crv + last, t[4]);
-      store(s.cq + last, t[5]);
+      store(qu + last, tu);
+      store(qv + last, tv);
     }
   }
   if (i0 == 0 && i1 > 0) qu[0] = 0; // u = 0 on the axis
@@ -177,67 +144,37 @@ row_lanes(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, 
 template <int W, typename Real>
 [[gnu::always_inline]] inline void
 row_kernel(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
-           const RowCoefficients<Real>& c, const RowCarry<Real>& carry, int i0, int i1, std::ptrdiff_t S) {
+           const RowCoefficients<Real>& c, int i0, int i1, std::ptrdiff_t S) {
   if (keep == nullptr)
-    row_lanes<W, false>(pu, pv, qu, qv, keep, scale, c, carry, i0, i1, S);
+    row_lanes<W, false>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
   else
-    row_lanes<W, true>(pu, pv, qu, qv, keep, scale, c, carry, i0, i1, S);
-}
-
-// The carry of one row alone (the start of a sequence): the same lanes.
-template <int W, typename Real>
-[[gnu::always_inline]] inline void fill_kernel(const Real* pu, const Real* pv, const RowCoefficients<Real>& c,
-                                               const RowCarry<Real>& carry, int i0, int i1) {
-  using V = typename lanes::Lanes<Real, W>::type;
-  const std::ptrdiff_t n = i1 - i0;
-  if (n < W) {
-    for (std::ptrdiff_t m = i0; m < i1; ++m)
-      carry_lanes<Real>(pu, pv, c.ap, c.am, c.aq, c.ac2, m, carry.ru[m], carry.pu[m], carry.rv[m],
-                        carry.qv[m]);
-    return;
-  }
-  const std::ptrdiff_t last = i1 - W;
-  for (std::ptrdiff_t m0 = i0; m0 < i1; m0 += W) {
-    const std::ptrdiff_t m = std::min(m0, last);
-    V a, b, d, e;
-    carry_lanes<V>(pu, pv, c.ap, c.am, c.aq, c.ac2, m, a, b, d, e);
-    store(carry.ru + m, a);
-    store(carry.pu + m, b);
-    store(carry.rv + m, d);
-    store(carry.qv + m, e);
-  }
+    row_lanes<W, true>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define INDENTLAB_AXISYM_ROW_VERSION(TARGET, BYTES, Real)                                                    \
+#define INDENTLAB_AXISYM_ROW_VERSION(TARGET, BYTES)                                                          \
   __attribute__((target(TARGET))) void row_version(                                                          \
-      const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,               \
-      const RowCoefficients<Real>& c, const RowCarry<Real>& carry, int i0, int i1, std::ptrdiff_t S) {       \
-    row_kernel<(BYTES) / static_cast<int>(sizeof(Real))>(pu, pv, qu, qv, keep, scale, c, carry, i0, i1, S);  \
+      const double* pu, const double* pv, double* qu, double* qv, const double* keep, const double* scale,   \
+      const RowCoefficients<double>& c, int i0, int i1, std::ptrdiff_t S) {                                  \
+    row_kernel<(BYTES) / 8>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);                                      \
   }                                                                                                          \
-  __attribute__((target(TARGET))) void fill_version(const Real* pu, const Real* pv,                          \
-                                                    const RowCoefficients<Real>& c,                          \
-                                                    const RowCarry<Real>& carry, int i0, int i1) {           \
-    fill_kernel<(BYTES) / static_cast<int>(sizeof(Real))>(pu, pv, c, carry, i0, i1);                         \
+  __attribute__((target(TARGET))) void row_version(                                                          \
+      const float* pu, const float* pv, float* qu, float* qv, const float* keep, const float* scale,         \
+      const RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {                                   \
+    row_kernel<(BYTES) / 4>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);                                      \
   }
-INDENTLAB_AXISYM_ROW_VERSION("default", 16, double)
-INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v3", 32, double)
-INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v4", 64, double)
-INDENTLAB_AXISYM_ROW_VERSION("default", 16, float)
-INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v3", 32, float)
-INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v4", 64, float)
+INDENTLAB_AXISYM_ROW_VERSION("default", 16)
+INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v3", 32)
+INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v4", 64)
 #undef INDENTLAB_AXISYM_ROW_VERSION
 #else
-template <typename Real>
-void row_version(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
-                 const RowCoefficients<Real>& c, const RowCarry<Real>& carry, int i0, int i1,
-                 std::ptrdiff_t S) {
-  row_kernel<16 / static_cast<int>(sizeof(Real))>(pu, pv, qu, qv, keep, scale, c, carry, i0, i1, S);
+void row_version(const double* pu, const double* pv, double* qu, double* qv, const double* keep,
+                 const double* scale, const RowCoefficients<double>& c, int i0, int i1, std::ptrdiff_t S) {
+  row_kernel<2>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
-template <typename Real>
-void fill_version(const Real* pu, const Real* pv, const RowCoefficients<Real>& c, const RowCarry<Real>& carry,
-                  int i0, int i1) {
-  fill_kernel<16 / static_cast<int>(sizeof(Real))>(pu, pv, c, carry, i0, i1);
+void row_version(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
+                 const float* scale, const RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {
+  row_kernel<4>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 #endif
 
@@ -246,22 +183,14 @@ void fill_version(const Real* pu, const Real* pv, const RowCoefficients<Real>& c
 namespace axisym {
 // The dispatch (an ifunc on x86-64 with GCC) resolved in this file, where the versions are.
 void interior_row_sweep(const double* pu, const double* pv, double* qu, double* qv, const double* keep,
-                        const double* scale, const RowCoefficients<double>& c, const RowCarry<double>& carry,
-                        int i0, int i1, std::ptrdiff_t S) {
-  row_version(pu, pv, qu, qv, keep, scale, c, carry, i0, i1, S);
+                        const double* scale, const RowCoefficients<double>& c, int i0, int i1,
+                        std::ptrdiff_t S) {
+  row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 void interior_row_sweep(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
-                        const float* scale, const RowCoefficients<float>& c, const RowCarry<float>& carry,
-                        int i0, int i1, std::ptrdiff_t S) {
-  row_version(pu, pv, qu, qv, keep, scale, c, carry, i0, i1, S);
-}
-void fill_row_carry(const double* pu, const double* pv, const RowCoefficients<double>& c,
-                    const RowCarry<double>& carry, int i0, int i1) {
-  fill_version(pu, pv, c, carry, i0, i1);
-}
-void fill_row_carry(const float* pu, const float* pv, const RowCoefficients<float>& c,
-                    const RowCarry<float>& carry, int i0, int i1) {
-  fill_version(pu, pv, c, carry, i0, i1);
+                        const float* scale, const RowCoefficients<float>& c, int i0, int i1,
+                        std::ptrdiff_t S) {
+  row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 } // namespace axisym
 

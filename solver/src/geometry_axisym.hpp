@@ -71,60 +71,34 @@ namespace indentlab::axisym {
 
 /// Per-column coefficients of the interior row (column i, interior rows
 /// j >= 1): the radial weights times C2, formed once at construction,
-///   ap = C2 cp, am = C2 cm, aq = C2 q, ac2 = 2 (ap - am)   (ap - am = C2 ch, exactly for i >= 2),
-/// and the constants C2, cu_y, kappa and rx = (1 - kappa)/4. Each array holds
-/// the row's columns 0..nr-1.
-///
-/// The row is written in a flux form (interior_accel's stencil regrouped):
-/// every row j carries, from its own values at i-1, i, i+1 only, with the
-/// face differences D+ w = w_{i+1} - w_i, D- w = w_i - w_{i-1},
-///   Ru = ap D+u - am D-u - aq u      (the r-part of dt^2 L_u)
-///   Pu = ap D+u + am D-u + ac2 u     (= C2 [cp (u+ + u) - cm (u + u-)] = 2 C2 h P(u))
-///   Rv = ap D+v - am D-v             (the r-part of dt^2 L_v over kappa)
-///   Qv = ap D+v + am D-v             (= 2 C2 h Q(v))
-/// (each product ap D+, am D- formed once for both), and then
-///   dt^2 L_u = Ru_j + cu_y (uN - 2u + uS) + rx (Qv_{j+1} - Qv_{j-1})
-///   dt^2 L_v = kappa Rv_j + C2 (vN - 2v + vS) + rx (Pu_{j+1} - Pu_{j-1})
-/// (N, S the rows j +- 1). A row's carry is formed once, when the row
-/// below it is swept, and read again as the centre row and as the row
-/// above (RowCarry): 26 additions per vector of updates instead of 31 (the
-/// plane row: 23). Differences are kept: a w constant along r or along z
-/// gives exactly zero in every term but the physical u/r ones. On the axis
-/// (column 0: cp = 4, cm = ch = q = 0) the same stencil gives v (u = 0 there
-/// exactly, so Pu_0 = 4 C2 u_1), and u = 0 is set.
+///   ap = C2 cp, am = C2 cm, aq = C2 q, ac = C2 ch,
+/// and the constants C2, cu_y, kappa and rx = (1 - kappa)/4 (so rx ap =
+/// cxy cp), so that (interior_accel's stencil, its differences kept: a v
+/// constant along r or z gives exactly zero)
+///   dt^2 L_u = ap (u+ - u) - am (u - u-) - aq u + cu_y (uN - 2u + uS) + rx (ap W+ - am W- - ac W)
+///   dt^2 L_v = kappa (ap (v+ - v) - am (v - v-)) + C2 (vN - 2v + vS) + rx (ap Z+ - am Z- + ac Z)
+/// (W = vN - vS, Z = uN - uS, per column; + and - the columns i +- 1, N and
+/// S the rows j +- 1). Each array holds the row's columns 0..nr-1. Four
+/// coefficient streams, not one per product: with the six field rows, the
+/// old level and the damping layer's two they fit the integer registers.
 template <typename Real> struct RowCoefficients {
-  const Real *ap, *am, *aq, *ac2;
+  const Real *ap, *am, *aq, *ac;
   Real C2, cu_y, kappa, rx;
 };
 
-/// The carried rows of one sweep (the rows of one thread at one time level),
-/// each indexed by column like the field rows: at the call for row j, qv and
-/// pu hold Qv and Pu of row j - 1 and receive those of row j + 1 (so a
-/// sequence keeps two pairs, by the parity of j), ru and rv hold Ru and Rv of
-/// row j and receive those of row j + 1.
-template <typename Real> struct RowCarry { Real *qv, *pu, *ru, *rv; };
-
-/// Columns [i0, i1) of one interior row (row j >= 1) over the carry of rows
-/// j - 1 and j (filled by the previous call of the sequence or by
-/// fill_row_carry), leaving that of rows j and j + 1; pu, pv, qu, qv point at
-/// column 0 of the row, S is the row stride.
+/// Columns [i0, i1) of one interior row (row j >= 1); pu, pv, qu, qv point at
+/// column 0 of the row, S is the row stride. On the axis (column 0: cp = 4,
+/// cm = ch = q = 0) the same stencil gives v, and u = 0 is set.
 /// keep == nullptr: w_new = 2 w - w_old + dt^2 L w; else the damping layer
 /// w_new = (2 w - keep w_old + dt^2 L w) scale, keep/scale per column.
 /// Compiled out of line in geometry_axisym.cpp over explicit vectors, for
 /// the baseline (SSE2), AVX2 and AVX-512 with runtime dispatch, as the plane
 /// rows are (docs/performance.md); every version gives the same bits.
 void interior_row_sweep(const double* pu, const double* pv, double* qu, double* qv, const double* keep,
-                        const double* scale, const RowCoefficients<double>& c, const RowCarry<double>& carry,
-                        int i0, int i1, std::ptrdiff_t S);
+                        const double* scale, const RowCoefficients<double>& c, int i0, int i1,
+                        std::ptrdiff_t S);
 void interior_row_sweep(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
-                        const float* scale, const RowCoefficients<float>& c, const RowCarry<float>& carry,
-                        int i0, int i1, std::ptrdiff_t S);
-
-/// The carry (Ru, Pu, Rv, Qv) of the row pu, pv (column 0) at columns
-/// [i0, i1), by the same operations as interior_row_sweep's: starts a sequence.
-void fill_row_carry(const double* pu, const double* pv, const RowCoefficients<double>& c,
-                    const RowCarry<double>& carry, int i0, int i1);
-void fill_row_carry(const float* pu, const float* pv, const RowCoefficients<float>& c,
-                    const RowCarry<float>& carry, int i0, int i1);
+                        const float* scale, const RowCoefficients<float>& c, int i0, int i1,
+                        std::ptrdiff_t S);
 
 } // namespace indentlab::axisym

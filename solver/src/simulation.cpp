@@ -513,12 +513,9 @@ public:
         col_cm[i] = col.cm[i];
         col_ch[i] = col.ch[i];
         col_q[i] = col.q[i];
-        // ap, am, aq rounded once from double; ac2 = 2 (ap - am) from the
-        // rounded ap and am, so that the u and v rows pair the same ap - am.
-        const Real ap = static_cast<Real>(C2 * col.cp[i]), am = static_cast<Real>(C2 * col.cm[i]);
-        const Real c[kRowCoefficients] = {ap, am, static_cast<Real>(C2 * col.q[i]), Real(2) * (ap - am)};
+        const double c[kRowCoefficients] = {C2 * col.cp[i], C2 * col.cm[i], C2 * col.q[i], C2 * col.ch[i]};
         for (int a = 0; a < kRowCoefficients; ++a)
-          row_coef[static_cast<size_t>(a) * S + i] = c[a];
+          row_coef[static_cast<size_t>(a) * S + i] = static_cast<Real>(c[a]);
       }
     }
 #ifdef _OPENMP
@@ -678,12 +675,9 @@ public:
     // call it directly, outside any OpenMP region: libgomp allocates a team
     // for every region, even a region of one thread (if (false)), and that
     // allocation is fatal when memory runs out (docs/reliability.md).
-    // r-z: one carry sequence per thread and level (a level's rows are consecutive waves).
-    reserve_carry((parallel ? threads : 1) * T);
     auto sweep_waves = [&](int tid, int nt) {
       const int c0 = static_cast<int>(static_cast<long>(ia_max) * tid / nt);
       const int c1 = static_cast<int>(static_cast<long>(ia_max) * (tid + 1) / nt);
-      std::vector<int> next(static_cast<size_t>(T) + 1, -1);
       for (int w = 0; w < waves; ++w) {
         if (tid == 0 && w >= 1 && (w - 1) % 2 == 0 && (w - 1) / 2 + 1 <= T) finish_surface((w - 1) / 2 + 1);
         const FlushDenormals flush(true); // the rows of this wave (not the contact above)
@@ -700,17 +694,15 @@ public:
           const size_t row = at(0, r);
           const Real *pu = src[0] + row, *pv = src[1] + row;
           Real *qu = dst[0] + row, *qv = dst[1] + row;
-          const axisym::RowCarry<Real> carry =
-              begin_row(tid * T + k - 1, next[static_cast<size_t>(k)], r, src[0], src[1], c0, i1, C2, cu_y);
           const int i_undamped = damping_on ? std::min(ia_k[k], nx - layer) : ia_k[k];
           const int split = std::clamp(r >= bottom ? 0 : i_undamped, c0, std::max(c0, i1));
-          if (c0 < split) geometry_row(pu, pv, qu, qv, nullptr, nullptr, c0, split, C2, cu_y, cxy, carry);
+          if (c0 < split) geometry_row(pu, pv, qu, qv, nullptr, nullptr, c0, split, C2, cu_y, cxy);
           if (split < i1) {
             const Real* keep =
                 r >= bottom ? &keep_bottom[static_cast<size_t>(r - bottom) * nx] : keep_x.data();
             const Real* scale =
                 r >= bottom ? &scale_bottom[static_cast<size_t>(r - bottom) * nx] : scale_x.data();
-            geometry_row(pu, pv, qu, qv, keep, scale, split, i1, C2, cu_y, cxy, carry);
+            geometry_row(pu, pv, qu, qv, keep, scale, split, i1, C2, cu_y, cxy);
           }
           if constexpr (!Geometry::axisymmetric) {
             if (tid == 0) {
@@ -918,15 +910,10 @@ private:
   std::vector<double> damping_x, damping_y; // g dt / 2 per column / row
   std::vector<Real> keep_x, scale_x, keep_bottom, scale_bottom;
   // Axisymmetric column coefficients (geometry_axisym.hpp): the interior row's
-  // C2 cp, C2 cm, C2 q, 2 (C2 cp - C2 cm) (RowCoefficients: ap, am, aq, ac2;
-  // row a at a S); cp, cm, ch, q for the surface row.
+  // C2 cp, C2 cm, C2 q, C2 ch (RowCoefficients: ap, am, aq, ac; row a at a S);
+  // cp, cm, ch, q for the surface row.
   static constexpr int kRowCoefficients = 4;
   ZeroArray<Real> row_coef;
-  // The interior row's carried rows (geometry_axisym.hpp, RowCarry), per
-  // sweep sequence (a thread's rows in a step, a thread's level in a blocked
-  // pass): Qv, Pu of the even rows, of the odd rows, Ru, Rv, each S values.
-  static constexpr int kCarryRows = 6;
-  ZeroArray<Real> carry_buf;
   Real rx_ = 0; // (1 - kappa)/4
   std::vector<double> col_cp, col_cm, col_ch, col_q;
   int layer = 0, first_bottom_row = 0;
@@ -986,56 +973,17 @@ private:
     }
   }
 
-  // r-z: room for the carry of `sequences` sweep sequences.
-  void reserve_carry(int sequences) {
-    if constexpr (Geometry::axisymmetric) {
-      const size_t need = static_cast<size_t>(sequences) * kCarryRows * static_cast<size_t>(S);
-      if (carry_buf.size() < need) carry_buf = ZeroArray<Real>(need);
-    } else {
-      (void)sequences;
-    }
-  }
-
-  axisym::RowCoefficients<Real> row_coefficients(Real C2, Real cu_y) const {
-    const Real* c = row_coef.data();
-    return {c, c + S, c + 2 * S, c + 3 * S, C2, cu_y, static_cast<Real>(kappa), rx_};
-  }
-
-  // r-z: the carry for interior row j of sequence seq, columns [c0, c1) of the
-  // level in fu, fv (array bases): when the sequence did not sweep row j - 1
-  // just before (next != j), the carry of rows j - 1 and j is formed first
-  // (fill_row_carry, the same operations as the sweep's). Plane: nothing.
-  axisym::RowCarry<Real> begin_row(int seq, int& next, int j, const Real* fu, const Real* fv, int c0, int c1,
-                                   Real C2, Real cu_y) {
-    if constexpr (Geometry::axisymmetric) {
-      Real* b = carry_buf.data() + static_cast<size_t>(seq) * kCarryRows * static_cast<size_t>(S);
-      auto slot = [&](int row) {
-        Real* q = b + static_cast<size_t>(row & 1) * 2 * S;
-        return axisym::RowCarry<Real>{q, q + S, b + 4 * static_cast<size_t>(S),
-                                      b + 5 * static_cast<size_t>(S)};
-      };
-      if (next != j && c0 < c1) {
-        const axisym::RowCoefficients<Real> rc = row_coefficients(C2, cu_y);
-        for (int r = j - 1; r <= j; ++r)
-          axisym::fill_row_carry(fu + at(0, r), fv + at(0, r), rc, slot(r), c0, c1);
-      }
-      next = j + 1;
-      return slot(j + 1);
-    } else {
-      (void)seq, (void)next, (void)j, (void)fu, (void)fv, (void)c0, (void)c1, (void)C2, (void)cu_y;
-      return {};
-    }
-  }
-
   // Columns [i0, i1) of one interior row of the geometry's scheme (pu .. qv
-  // at column 0 of the row; keep == nullptr: undamped; carry: begin_row's).
+  // at column 0 of the row; keep == nullptr: undamped).
   void geometry_row(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
-                    int i0, int i1, Real C2, Real cu_y, Real cxy, const axisym::RowCarry<Real>& carry) const {
+                    int i0, int i1, Real C2, Real cu_y, Real cxy) const {
     if constexpr (Geometry::axisymmetric) {
-      (void)cxy; // rx (Qv_N - Qv_S) and rx (Pu_N - Pu_S) carry it
-      axisym::interior_row_sweep(pu, pv, qu, qv, keep, scale, row_coefficients(C2, cu_y), carry, i0, i1, S);
+      (void)cxy; // rx ap = cxy cp
+      const Real* c = row_coef.data();
+      const axisym::RowCoefficients<Real> rc{
+          c, c + S, c + 2 * S, c + 3 * S, C2, cu_y, static_cast<Real>(kappa), rx_};
+      axisym::interior_row_sweep(pu, pv, qu, qv, keep, scale, rc, i0, i1, S);
     } else {
-      (void)carry;
       interior_row(pu, pv, qu, qv, keep, scale, i0, i1, S, C2, cu_y, cxy);
     }
   }
@@ -1056,23 +1004,20 @@ private:
     // Threads only pay off above a few hundred microseconds of work a step;
     // below, the fork/join (and spinning workers on a busy machine) cost more.
     const bool parallel = threads > 1 && static_cast<double>(i_end) * (j1 - j0) >= kParallelCells;
-    // r-z: one carry sequence per thread (its rows are consecutive).
-    reserve_carry(parallel ? threads : 1);
-    auto advance_row = [&](int j, int seq, int& next) {
+    auto advance_row = [&](int j) {
       if (j == 0) {
         advance_surface_sbp();
         return;
       }
       const size_t row = at(0, j);
-      const axisym::RowCarry<Real> carry = begin_row(seq, next, j, pu, pv, 0, i_end, C2, cu_y);
       // Undamped part (no branches, contiguous), then the damping layer.
       const int split = j >= bottom ? 0 : i_undamped;
-      geometry_row(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, 0, split, C2, cu_y, cxy, carry);
+      geometry_row(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, 0, split, C2, cu_y, cxy);
       if (split < i_end) {
         const Real* keep = j >= bottom ? &keep_bottom[static_cast<size_t>(j - bottom) * nx] : keep_x.data();
         const Real* scale =
             j >= bottom ? &scale_bottom[static_cast<size_t>(j - bottom) * nx] : scale_x.data();
-        geometry_row(pu + row, pv + row, qu + row, qv + row, keep, scale, split, i_end, C2, cu_y, cxy, carry);
+        geometry_row(pu + row, pv + row, qu + row, qv + row, keep, scale, split, i_end, C2, cu_y, cxy);
       }
     };
     // No OpenMP region when serial (see sweep_waves): the same rows in the same order.
@@ -1081,21 +1026,14 @@ private:
 #pragma omp parallel num_threads(threads)
       {
         const FlushDenormals flush(true);
-#ifdef _OPENMP
-        const int seq = omp_get_thread_num();
-#else
-        const int seq = 0;
-#endif
-        int next = -1;
 #pragma omp for schedule(static)
         for (int j = j0; j < j1; ++j)
-          advance_row(j, seq, next);
+          advance_row(j);
       }
     } else {
       const FlushDenormals flush(true);
-      int next = -1;
       for (int j = j0; j < j1; ++j)
-        advance_row(j, 0, next);
+        advance_row(j);
     }
   }
 
