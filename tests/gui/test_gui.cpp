@@ -6,6 +6,7 @@
 //  - closing the window while running exits within a second;
 //  - save, open and replay; exports; refused values.
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -166,6 +168,43 @@ public:
 // fixed size so that the change does not invalidate the layout it sits in
 // (with the old minimum width only, each setText posted a LayoutRequest to
 // its parent, which then relaid out the field pane and the splitter).
+TEST(Gui, TheRedrawBudgetSeesTheCoresBusyOutsideTheGuiThread) {
+  // The budget's measure against a real thread of known load: a spinning
+  // thread is one busy core, an idle window (no run) none. Bounds leave room
+  // for a loaded machine (the spinner gets at least a share of a core).
+  auto w = open_window(scene_from_preset("fig2"));
+  const auto wait_window = [](auto&& during) {
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < 300)
+      during();
+  };
+  (void)w->busyCoresOutsideGui(); // opens a window
+  std::atomic<bool> stop{false};
+  std::thread spinner([&stop] {
+    volatile double x = 1;
+    while (!stop.load(std::memory_order_relaxed))
+      x = x * 1.0000001 + 1e-9;
+  });
+  wait_window([] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); });
+  const double busy = w->busyCoresOutsideGui();
+  stop = true;
+  spinner.join();
+  (void)w->busyCoresOutsideGui();
+  wait_window([] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); });
+  const double idle = w->busyCoresOutsideGui();
+  std::printf("busy cores outside the GUI thread: spinner %.3f, idle %.3f\n", busy, idle);
+  EXPECT_GT(busy, 0.3);
+  EXPECT_LT(busy, 1.5);
+  EXPECT_GE(idle, 0.0);
+  EXPECT_LT(idle, 0.3);
+  // The GUI thread's own work is not counted: spin on this thread instead.
+  (void)w->busyCoresOutsideGui();
+  volatile double y = 1;
+  wait_window([&y] { y = y * 1.0000001 + 1e-9; });
+  EXPECT_LT(w->busyCoresOutsideGui(), 0.3);
+}
+
 TEST(Gui, TimeReadoutChangeDoesNotRequestALayout) {
   auto w = open_window(scene_from_preset("fig2"));
   auto* label = w->findChild<QLabel*>("time_readout");

@@ -103,6 +103,10 @@ public:
   double redrawRate() const { return fps_; }
   /// Smoothed wall time of one redraw (field image, plots), ms.
   double redrawCost() const { return redraw_cost_ms_; }
+  /// Cores busy outside the GUI thread over the last window of at least
+  /// 250 ms (the redraw budget's measure); -1 before the first window. Call
+  /// on the GUI thread.
+  double busyCoresOutsideGui() { return others_busy_cores(); }
 
   // Compare runs (issue 11, item 3; docs/gui.md).
   /// Pin the current run as the reference: its curves stay in all plots
