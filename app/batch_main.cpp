@@ -395,14 +395,20 @@ int main(int argc, char** argv) {
     // missing or broken one is a fault of the installation, exit 1.
     // A paper figure opens it here; frames once the scene is known (their
     // address space is checked first, check_frame_budget).
-    if (!args.paper_figure.empty()) {
+    // Opens the renderer plugin (one malloc arena under a cap); false, with
+    // its one line printed, where it is missing or broken.
+    const auto open_renderer = [] {
       one_arena_under_a_cap();
       try {
         (void)app::render_api();
+        return true;
       } catch (const ui::RenderError& e) {
         std::cerr << "indentlab-batch: " << e.what() << "\n";
-        return 1;
+        return false;
       }
+    };
+    if (!args.paper_figure.empty()) {
+      if (!open_renderer()) return 1;
     }
 #endif
     if (!args.paper_figure.empty()) {
@@ -434,13 +440,7 @@ int main(int argc, char** argv) {
 #ifdef INDENTLAB_HAVE_RENDER
     if (!args.frames.empty()) {
       check_frame_budget(scene, args);
-      one_arena_under_a_cap();
-      try {
-        (void)app::render_api();
-      } catch (const ui::RenderError& e) {
-        std::cerr << "indentlab-batch: " << e.what() << "\n";
-        return 1;
-      }
+      if (!open_renderer()) return 1;
       app::render_api().check_frames(frame_request(args));
     }
 #else
