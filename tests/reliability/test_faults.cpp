@@ -108,14 +108,16 @@ std::vector<std::string> fig2(const fs::path& out, std::vector<std::string> extr
   return a;
 }
 
-/// A run of several seconds on one thread even on an idle machine (20000
-/// steps of 200 x 200 cells), no snapshots; with a progress line on stderr
-/// (the first one after a second: a shorter run would end before it).
+/// A run of several seconds on one thread even on an idle machine three times
+/// faster than this one (60000 steps of 200 x 200 cells: 5.5 s of CPU here),
+/// no snapshots; with a progress line on stderr (the first one after a
+/// second: a shorter run would end before it, and the faults below must
+/// reach a run that is still going). The punch ends at the depth 0.08.
 std::vector<std::string> long_run(const fs::path& out) {
   return {"--preset", "fig2",
           "--set",    "grid.dx=0.01",
-          "--set",    "time.t_end=100",
-          "--set",    "motion.V=0.0008",
+          "--set",    "time.t_end=300",
+          "--set",    "motion.V=0.0002666666666666667",
           "--set",    "scheme.threads=1",
           "--set",    "output.snapshot_interval=0",
           "--output", out.string()};

@@ -1,5 +1,5 @@
 // Crash and interrupt safety with a real indentlab-batch child process
-// (issue 6, item 5): SIGKILL half-way leaves no file or a readable partial
+// (issue 6, item 5): SIGKILL mid-run leaves no file or a readable partial
 // one whose steps are consistent; SIGINT finishes the current step, writes
 // what it has (complete = 0) and exits 130. About 20 s: label slow.
 
@@ -44,47 +44,78 @@ double scene_dt(const RunFile& f) {
 
 namespace {
 
-/// A batch run of 16000 steps (about 10 s on one thread), surface history every step.
-std::vector<std::string> long_run_args(const fs::path& out) {
-  return {"--preset", "fig2",           "--set", "grid.dx=0.005",    "--set", "time.t_end=40",
-          "--set",    "motion.V=0.004", "--set", "scheme.threads=1", "--set", "output.snapshot_interval=0",
-          "--output", out.string()};
+/// A batch run of 400 t_end steps (16000 steps at t_end = 40: about 10 s on
+/// one thread here), surface history every step. The punch reaches the same
+/// depth (0.16) at any t_end, so the scene fits the same domain.
+std::vector<std::string> long_run_args(const fs::path& out, int t_end = 40) {
+  char speed[64];
+  std::snprintf(speed, sizeof speed, "motion.V=%.17g", 0.16 / t_end);
+  return {
+      "--preset", "fig2",      "--set", "grid.dx=0.005",    "--set", "time.t_end=" + std::to_string(t_end),
+      "--set",    speed,       "--set", "scheme.threads=1", "--set", "output.snapshot_interval=0",
+      "--output", out.string()};
+}
+
+/// The (done, total) of every progress line the child has printed so far.
+std::vector<std::pair<int, int>> progress_lines(const Child& c) {
+  static const std::regex re(R"(step (\d+)/(\d+))");
+  const std::string err = c.err();
+  std::vector<std::pair<int, int>> lines;
+  for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it)
+    lines.emplace_back(std::stoi((*it)[1]), std::stoi((*it)[2]));
+  return lines;
 }
 
 /// Waits until the child's progress line shows at least `fraction` of the
 /// steps done; returns (done, total), or (-1, -1) if the child ended first.
 std::pair<int, int> wait_for_progress(Child& c, double fraction, double timeout) {
-  const std::regex re(R"(step (\d+)/(\d+))");
   while (c.elapsed() < timeout) {
     if (!c.running()) return {-1, -1};
-    const std::string err = c.err();
-    int done = -1, total = -1;
-    for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it) {
-      done = std::stoi((*it)[1]);
-      total = std::stoi((*it)[2]);
-    }
-    if (total > 0 && done >= fraction * total) return {done, total};
+    const auto lines = progress_lines(c);
+    if (!lines.empty() && lines.back().second > 0 && lines.back().first >= fraction * lines.back().second)
+      return lines.back();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return {-1, -1};
+}
+
+/// Waits for a progress line newer than the newest one printed so far and
+/// returns the steps of (the line before it, the new line), or (-1, -1) if
+/// the child ended or `timeout` passed. The lines come every 0.5 s, so the
+/// difference is the steps of one such interval at the child's own rate.
+std::pair<int, int> wait_for_next_line(Child& c, double timeout) {
+  const std::size_t seen = progress_lines(c).size();
+  while (c.elapsed() < timeout && c.running()) {
+    const auto lines = progress_lines(c);
+    if (lines.size() > seen && lines.size() >= 2) return {lines[lines.size() - 2].first, lines.back().first};
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return {-1, -1};
 }
 
 } // namespace
 
-TEST(Signals, SigkillHalfWayLeavesNoFileOrAReadablePartial) {
+TEST(Signals, SigkillMidRunLeavesNoFileOrAReadablePartial) {
   int partial_files = 0, no_file = 0;
-  // The writer flushes every 2 s of wall time (RunRecorder::record): killed
-  // before the first flush, the partial file holds no steps, so the kills
-  // come after at least 3 s.
-  for (double fraction : {0.4, 0.55, 0.7}) {
-    SCOPED_TRACE("killed at " + std::to_string(fraction));
-    const fs::path dir = fresh_dir("_" + std::to_string(static_cast<int>(fraction * 10)));
+  // The writer flushes every 2 s of the child's wall time (RunRecorder::record)
+  // and the child prints its first progress line 1 s into the run, then one
+  // every 0.5 s. The kills come 2.5, 3.5 and 4.5 s after the first line (at
+  // least one flush made), each right after a fresh progress line: the steps
+  // done at the kill are then known to within about one line interval at
+  // whatever rate this machine runs. The run lasts 32000 steps (about 20 s
+  // here) so it is still running at the kill on a machine three times faster.
+  for (double after_first_line : {2.5, 3.5, 4.5}) {
+    SCOPED_TRACE("killed " + std::to_string(after_first_line) + " s after the first progress line");
+    const fs::path dir = fresh_dir("_" + std::to_string(static_cast<int>(after_first_line * 10)));
     const fs::path out = dir / "run.h5";
-    Child child(long_run_args(out), dir);
-    const auto [done, total] = wait_for_progress(child, fraction, 120);
-    ASSERT_GT(done, 0) << "the run ended or stalled before " << fraction << " of it: " << child.err();
-    while (child.elapsed() < 3.0)
+    Child child(long_run_args(out, 80), dir);
+    const int total = wait_for_progress(child, 0.0, 120).second;
+    ASSERT_GT(total, 0) << "no progress line: " << child.err();
+    const double first_line_at = child.elapsed();
+    while (child.elapsed() < first_line_at + after_first_line && child.running())
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const auto [before, at_kill] = wait_for_next_line(child, first_line_at + after_first_line + 60);
+    ASSERT_GT(at_kill, 0) << "the run ended or stalled before the kill: " << child.err();
     child.signal(SIGKILL);
     ASSERT_TRUE(child.wait(30));
     EXPECT_EQ(child.code(), -SIGKILL);
@@ -95,16 +126,21 @@ TEST(Signals, SigkillHalfWayLeavesNoFileOrAReadablePartial) {
       continue;
     }
     RunFile f;
-    ASSERT_NO_THROW(f = read_run_file(partial)) << "killed at step " << done << " of " << total;
+    ASSERT_NO_THROW(f = read_run_file(partial)) << "killed at step " << at_kill << " of " << total;
     ++partial_files;
     EXPECT_FALSE(f.complete);
     EXPECT_GT(f.steps_done, 0);
     EXPECT_LT(f.steps_done, total);
     EXPECT_GE(static_cast<long>(f.t.size()), f.steps_done) << "rows lost before the last flush";
-    EXPECT_LE(static_cast<long>(f.t.size()), static_cast<long>(done) + 1000);
+    // No more rows than steps done by the kill: the last line's step plus two
+    // line intervals (1 s) of steps for the time between that line and the kill.
+    const long steps_per_line = at_kill - before;
+    EXPECT_LE(static_cast<long>(f.t.size()), at_kill + 2 * steps_per_line + 100)
+        << "last line at step " << at_kill << ", " << steps_per_line << " steps per line";
     expect_consistent(f, scene_dt(f));
-    std::printf("SIGKILL at step %d of %d: partial file readable, steps_done %ld, %zu rows\n", done, total,
-                f.steps_done, f.t.size());
+    std::printf(
+        "SIGKILL at step %d of %d (%ld steps per 0.5 s): partial file readable, steps_done %ld, %zu rows\n",
+        at_kill, total, steps_per_line, f.steps_done, f.t.size());
     fs::remove_all(dir);
   }
   std::printf("SIGKILL: %d readable partial files, %d without a file\n", partial_files, no_file);
