@@ -129,9 +129,11 @@ void RunController::stop() {
   {
     std::lock_guard lock(control_mutex_);
     cancel_.store(true);
+    steps_at_cancel_ = committed_;
   }
   control_cv_.notify_all();
   worker_.join();
+  steps_at_join_ = committed_;
   // A worker that ended on its own has posted Finished/Failed; keep that.
   if (state_ == RunState::Running || state_ == RunState::Paused) {
     state_ = RunState::Idle;

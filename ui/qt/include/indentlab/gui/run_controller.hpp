@@ -95,6 +95,12 @@ public:
   bool takeFrame(FramePacket& out);
   /// Frames published and frames taken so far in this run (tests, benchmark).
   long framesPublished() const { return frames_published_.load(); }
+  /// Steps the last stop() found begun when it set the cancel flag, and the
+  /// steps begun when its worker ended (-1 before any stop() of a running
+  /// worker). The worker checks the flag under the same lock before it
+  /// begins each step, so the two are equal: stop() waits for one step at most.
+  int stepsBegunAtCancel() const { return steps_at_cancel_; }
+  int stepsBegunAtJoin() const { return steps_at_join_; }
 
   /// The HDF5 file of the current run (a temporary file, removed with the
   /// run): its path once the recorder has finished it, "" while it is still
@@ -133,8 +139,9 @@ private:
   std::condition_variable control_cv_;
   bool paused_ = false;
   int step_budget_ = 0;
-  bool republish_ = false; // publish a frame now (new field while waiting)
-  int committed_ = 0;      // steps the worker has done or begun
+  bool republish_ = false;                        // publish a frame now (new field while waiting)
+  int committed_ = 0;                             // steps the worker has done or begun
+  int steps_at_cancel_ = -1, steps_at_join_ = -1; // committed_ at the last stop()'s cancel and join
 
   // The latest-frame slot: guarded by slot_mutex_.
   std::mutex slot_mutex_;
