@@ -99,33 +99,35 @@ static void count(int fd, const void* buf, size_t len, off_t off, int positioned
   raise(SIGKILL);
 }
 
-int open(const char* path, int flags, ...) {
-  static int (*real)(const char*, int, ...);
-  if (!real) real = (int (*)(const char*, int, ...))dlsym(RTLD_NEXT, "open");
-  mode_t mode = 0;
-  if (flags & (O_CREAT | O_TMPFILE)) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = (mode_t)va_arg(ap, int);
-    va_end(ap);
-  }
-  const int fd = real(path, flags, mode);
+/* open() and open64() (the name glibc's headers redirect open() to under
+ * _FILE_OFFSET_BITS=64): the real one named `symbol`, then the descriptor
+ * tracked. The mode is read only where the real open reads it (O_CREAT,
+ * O_TMPFILE; glibc's __OPEN_NEEDS_MODE). */
+typedef int (*open_fn)(const char*, int, ...);
+static int open_tracked(const char* symbol, open_fn* real, const char* path, int flags, va_list ap) {
+  if (!*real) *real = (open_fn)dlsym(RTLD_NEXT, symbol);
+  const mode_t mode =
+      (flags & O_CREAT) != 0 || (flags & O_TMPFILE) == O_TMPFILE ? (mode_t)va_arg(ap, int) : 0;
+  const int fd = (*real)(path, flags, mode);
   track(fd, path);
   return fd;
 }
 
+int open(const char* path, int flags, ...) {
+  static open_fn real;
+  va_list ap;
+  va_start(ap, flags);
+  const int fd = open_tracked("open", &real, path, flags, ap);
+  va_end(ap);
+  return fd;
+}
+
 int open64(const char* path, int flags, ...) {
-  static int (*real)(const char*, int, ...);
-  if (!real) real = (int (*)(const char*, int, ...))dlsym(RTLD_NEXT, "open64");
-  mode_t mode = 0;
-  if (flags & (O_CREAT | O_TMPFILE)) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = (mode_t)va_arg(ap, int);
-    va_end(ap);
-  }
-  const int fd = real(path, flags, mode);
-  track(fd, path);
+  static open_fn real;
+  va_list ap;
+  va_start(ap, flags);
+  const int fd = open_tracked("open64", &real, path, flags, ap);
+  va_end(ap);
   return fd;
 }
 

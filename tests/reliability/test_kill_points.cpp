@@ -19,6 +19,10 @@
 
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -312,4 +316,51 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
   EXPECT_EQ(seen, killed.size()) << slurp(dir / "h5py.txt");
   std::printf("  h5py: %zu files opened (%ld of them as an SWMR reader), %ld unreadable\n", seen, h5py_swmr,
               h5py_bad);
+}
+
+// The shim itself, loaded with dlopen into a forked child and called
+// directly: a file opened through its open() and through its open64() (the
+// name glibc's headers redirect open() to under _FILE_OFFSET_BITS=64) is
+// counted when its name ends in KILLWRITE_SUFFIX, the child being killed at
+// its KILLWRITE_N-th write with the writes before it on disk; a file with
+// another name is not counted; the mode of O_CREAT reaches the file.
+TEST(KillPoints, TheShimCountsWritesThroughOpenAndOpen64) {
+  const fs::path dir = fresh_dir();
+  using open_fn = int (*)(const char*, int, ...);
+  using write_fn = ssize_t (*)(int, const void*, size_t);
+  // Returns the child's end: exit code, or -signal.
+  auto run = [&](const char* symbol, const fs::path& file) {
+    const std::string path = file.string();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::setenv("KILLWRITE_N", "3", 1);
+      ::setenv("KILLWRITE_SUFFIX", ".partial", 1);
+      ::unsetenv("KILLWRITE_LOG");
+      void* h = ::dlopen(INDENTLAB_KILLWRITE_LIB, RTLD_NOW | RTLD_LOCAL);
+      if (h == nullptr) ::_exit(100);
+      const auto op = reinterpret_cast<open_fn>(::dlsym(h, symbol));
+      const auto wr = reinterpret_cast<write_fn>(::dlsym(h, "write"));
+      if (op == nullptr || wr == nullptr) ::_exit(101);
+      ::umask(0);
+      const int fd = op(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0640);
+      if (fd < 0) ::_exit(102);
+      for (int k = 0; k < 5; ++k)
+        if (wr(fd, "ab", 2) != 2) ::_exit(103);
+      ::_exit(0);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : -1000;
+  };
+  for (const char* symbol : {"open", "open64"}) {
+    SCOPED_TRACE(symbol);
+    const fs::path counted = dir / (std::string(symbol) + ".partial"),
+                   other = dir / (std::string(symbol) + ".h5");
+    EXPECT_EQ(run(symbol, counted), -SIGKILL) << "killed at the third write";
+    EXPECT_EQ(slurp(counted), "abab") << "the two writes before it";
+    EXPECT_EQ(fs::status(counted).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    EXPECT_EQ(run(symbol, other), 0) << "another name is not counted";
+    EXPECT_EQ(slurp(other), "ababababab");
+  }
 }
