@@ -165,7 +165,7 @@ std::pair<double, double> parse_point(const std::string& text, const std::string
 Args parse(int argc, char** argv) {
   using indentlab::app::take_scene_arg;
   Args a;
-  const indentlab::app::ArgReader args(argc, argv, false);
+  const indentlab::app::ArgReader args(argc, argv);
   auto value = [&](int& k, const std::string& opt) { return args.value(k, opt); };
   for (int k = 1; k < args.size(); ++k) {
     const std::string arg = args[k];

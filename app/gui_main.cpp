@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <tuple>
 #include <unistd.h>
+#include <utility>
 #include <vector>
 
 #include <QApplication>
@@ -70,11 +72,36 @@ struct Args {
        revolved = false;
 };
 
+/// "N" as a whole number of steps, 0 or more (no sign, no trailing text).
+int parse_steps(const std::string& v) {
+  const auto bad = [&] {
+    return indentlab::InputError("--steps", "'" + v + "': give a whole number of steps, 0 or more");
+  };
+  if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos) throw bad();
+  try {
+    return std::stoi(v);
+  } catch (const std::exception&) {
+    throw bad();
+  }
+}
+
+/// "WxH", 200 to 8192 pixels each (no trailing text).
+std::pair<int, int> parse_size(const std::string& v) {
+  int w = 0, h = 0, used = 0;
+  if (std::sscanf(v.c_str(), "%dx%d%n", &w, &h, &used) != 2 || used != static_cast<int>(v.size()) ||
+      w < 200 || h < 200 || w > 8192 || h > 8192)
+    throw indentlab::InputError("--size", "'" + v + "': give WxH, 200 to 8192 pixels each (e.g. 1500x950)");
+  return {w, h};
+}
+
 Args parse(int argc, char** argv) {
   using indentlab::app::take_scene_arg;
   Args a;
-  const indentlab::app::ArgReader args(argc, argv, true);
-  auto value = [&](int& k, const std::string& opt) { return args.value(k, opt); };
+  const indentlab::app::ArgReader args(argc, argv);
+  auto value = [&](int& k, const std::string& opt, const std::string& takes) {
+    return args.value(k, opt, takes);
+  };
+  bool size_given = false, steps_given = false;
   for (int k = 1; k < args.size(); ++k) {
     const std::string arg = args[k];
     if (arg == "--help" || arg == "-h")
@@ -82,13 +109,13 @@ Args parse(int argc, char** argv) {
     else if (take_scene_arg(args, k, a.scene))
       continue;
     else if (arg == "--field")
-      a.field = value(k, arg);
+      a.field = value(k, arg, "one of " + indentlab::app::join_names(indentlab::field_names()));
     else if (arg == "--paused")
       a.paused = true;
     else if (arg == "--presenter")
       a.presenter = true;
     else if (arg == "--reference-set")
-      a.reference_sets.push_back(value(k, arg));
+      a.reference_sets.push_back(value(k, arg, "KEY=VALUE"));
     else if (arg == "--difference")
       a.difference = true;
     else if (arg == "--painter-view")
@@ -96,24 +123,26 @@ Args parse(int argc, char** argv) {
     else if (arg == "--revolved")
       a.revolved = true;
     else if (arg == "--screenshot")
-      a.screenshot = value(k, arg);
+      a.screenshot = value(k, arg, "a PNG file to write");
     else if (arg == "--sweep")
-      a.sweep = value(k, arg);
+      a.sweep = value(k, arg, "a sweep directory or its SPEC file");
     else if (arg == "--steps") {
-      const std::string v = value(k, arg);
-      try {
-        a.steps = std::stoi(v);
-      } catch (const std::exception&) {
-        throw indentlab::InputError(arg, "'" + v + "' is not a whole number");
-      }
+      a.steps = parse_steps(value(k, arg, "a whole number of steps, 0 or more"));
+      steps_given = true;
     } else if (arg == "--size") {
-      const std::string v = value(k, arg);
-      if (std::sscanf(v.c_str(), "%dx%d", &a.width, &a.height) != 2 || a.width < 200 || a.height < 200)
-        throw indentlab::InputError(arg, "'" + v + "': give WxH, at least 200x200");
+      std::tie(a.width, a.height) = parse_size(value(k, arg, "WxH, e.g. 1500x950"));
+      size_given = true;
     } else
       indentlab::app::unknown_option(arg);
   }
   indentlab::app::check_scene_args(a.scene);
+  if (a.help) return a;
+  // Options that mean nothing without the one they belong to are refused,
+  // not ignored (as the batch runner's frame options without --frames).
+  if (steps_given && a.screenshot.empty() && a.reference_sets.empty())
+    throw indentlab::InputError("--steps", "only with --screenshot FILE or --reference-set KEY=VALUE");
+  if (size_given && a.screenshot.empty())
+    throw indentlab::InputError("--size", "only with --screenshot FILE");
   return a;
 }
 
@@ -154,7 +183,22 @@ int main(int argc, char** argv) {
     validate(reference);
     if (args.difference && args.reference_sets.empty())
       throw InputError("--difference", "needs a reference (--reference-set KEY=VALUE)");
-    if (!args.field.empty()) field = field_from_string(args.field);
+    if (!args.field.empty()) {
+      try {
+        field = field_from_string(args.field);
+      } catch (const InputError&) {
+        throw InputError("--field",
+                         "'" + args.field + "' is not a field; allowed: " + app::join_names(field_names()));
+      }
+    }
+    // --steps runs the scene for the screenshot, else the reference.
+    if (args.steps >= 0) {
+      const bool of_scene = !args.screenshot.empty();
+      const int most = of_scene ? scene.steps() : reference.steps();
+      if (args.steps > most)
+        throw InputError("--steps", std::to_string(args.steps) + ": allowed 0.." + std::to_string(most) +
+                                        (of_scene ? " (the scene's steps)" : " (the reference's steps)"));
+    }
     if (args.revolved && scene.geometry != Geometry::Axisymmetric)
       throw InputError("--revolved", "needs geometry = axisymmetric (the scene is plane strain)");
     if (!args.sweep.empty()) {

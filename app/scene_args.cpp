@@ -7,19 +7,19 @@
 
 namespace indentlab::app {
 
-ArgReader::ArgReader(int argc, const char* const* argv, bool empty_values_ok)
-    : args_(argv, argv + argc), empty_ok_(empty_values_ok) {}
+ArgReader::ArgReader(int argc, const char* const* argv) : args_(argv, argv + argc) {}
 
-std::string ArgReader::value(int& k, const std::string& opt) const {
-  if (k + 1 >= size()) throw InputError(opt, "needs a value");
-  if (!empty_ok_ && (*this)[k + 1].empty()) throw InputError(opt, "needs a non-empty value");
+std::string ArgReader::value(int& k, const std::string& opt, const std::string& takes) const {
+  const std::string what = takes.empty() ? "" : " (" + takes + ")";
+  if (k + 1 >= size()) throw InputError(opt, "needs a value" + what);
+  if ((*this)[k + 1].empty()) throw InputError(opt, "needs a non-empty value" + what);
   return (*this)[++k];
 }
 
 bool take_scene_arg(const ArgReader& argv, int& k, SceneArgs& a) {
   const std::string& arg = argv[k];
   if (arg == "--preset")
-    a.preset = argv.value(k, arg);
+    a.preset = argv.value(k, arg, "one of " + join_names(preset_names()));
   else if (arg == "--set")
     a.sets.push_back(argv.value(k, arg));
   else if (!arg.empty() && arg[0] == '-')

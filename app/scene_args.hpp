@@ -21,18 +21,18 @@ struct SceneArgs {
 /// argv, read one option at a time.
 class ArgReader {
 public:
-  /// `empty_values_ok` false: an empty value is refused ("needs a non-empty
-  /// value", the batch runner); true: it is passed on (the visualiser).
-  ArgReader(int argc, const char* const* argv, bool empty_values_ok);
+  ArgReader(int argc, const char* const* argv);
   int size() const { return static_cast<int>(args_.size()); }
   const std::string& operator[](int k) const { return args_[static_cast<std::size_t>(k)]; }
   /// The value after option argv[k] (`opt`), and k moved onto it. Throws
-  /// InputError(opt, "needs a value") when there is none.
-  std::string value(int& k, const std::string& opt) const;
+  /// InputError(opt, "needs a value") when there is none and
+  /// InputError(opt, "needs a non-empty value") when it is empty (both
+  /// programs: the visualiser passed "" on, and `--preset ""` opened fig2);
+  /// `takes`, when given, is added in brackets: "needs a value (one of fig2, ...)".
+  std::string value(int& k, const std::string& opt, const std::string& takes = "") const;
 
 private:
   std::vector<std::string> args_;
-  bool empty_ok_;
 };
 
 /// Takes argv[k] when it is --preset NAME, --set KEY=VALUE or, not starting

@@ -43,21 +43,18 @@ struct Argv {
   }
   std::vector<std::string> args;
   std::vector<const char*> ptrs;
-  app::ArgReader reader(bool empty_ok) const {
-    return {static_cast<int>(ptrs.size()), ptrs.data(), empty_ok};
-  }
+  app::ArgReader reader() const { return {static_cast<int>(ptrs.size()), ptrs.data()}; }
 };
 
 /// Runs the parse loop of a main over `args`: scene options through the
 /// module, "--field V" as a program's own option, anything else unknown.
-app::SceneArgs parse(const std::vector<std::string>& args, bool empty_ok = false,
-                     std::vector<std::string>* own = nullptr) {
+app::SceneArgs parse(const std::vector<std::string>& args, std::vector<std::string>* own = nullptr) {
   const Argv a([&] {
     std::vector<std::string> v{"prog"};
     v.insert(v.end(), args.begin(), args.end());
     return v;
   }());
-  const app::ArgReader r = a.reader(empty_ok);
+  const app::ArgReader r = a.reader();
   app::SceneArgs s;
   for (int k = 1; k < r.size(); ++k) {
     if (app::take_scene_arg(r, k, s)) continue;
@@ -75,8 +72,8 @@ app::SceneArgs parse(const std::vector<std::string>& args, bool empty_ok = false
 
 TEST(CommandLine, SceneOptionsAreTakenInOrderAndOthersLeft) {
   std::vector<std::string> own;
-  const app::SceneArgs s = parse(
-      {"--set", "grid.dx=0.05", "--field", "u", "--preset", "fig3", "--set", "grid.dx=0.04"}, false, &own);
+  const app::SceneArgs s =
+      parse({"--set", "grid.dx=0.05", "--field", "u", "--preset", "fig3", "--set", "grid.dx=0.04"}, &own);
   EXPECT_EQ(s.preset, "fig3");
   EXPECT_EQ(s.scene_file, "");
   EXPECT_EQ(s.sets, (std::vector<std::string>{"grid.dx=0.05", "grid.dx=0.04"}));
@@ -99,15 +96,26 @@ TEST(CommandLine, SceneOptionsAreTakenInOrderAndOthersLeft) {
 }
 
 TEST(CommandLine, ValuesMissingOrEmpty) {
-  for (const char* opt : {"--preset", "--set", "--field"}) {
+  for (const char* opt : {"--set", "--field"}) {
     SCOPED_TRACE(opt);
     EXPECT_EQ(error_of([&] { parse({opt}); }), std::string(opt) + ": needs a value");
-    EXPECT_EQ(error_of([&] { parse({opt}, true); }), std::string(opt) + ": needs a value");
-    // The batch runner refuses an empty value; the visualiser passes it on.
+    // Both programs refuse an empty value (the visualiser used to pass it on:
+    // `indentlab --preset ""` opened fig2).
     EXPECT_EQ(error_of([&] { parse({opt, ""}); }), std::string(opt) + ": needs a non-empty value");
-    EXPECT_EQ(error_of([&] { parse({opt, ""}, true); }), "");
   }
-  EXPECT_EQ(parse({"--set", ""}, true).sets, std::vector<std::string>{""});
+  // --preset names what it takes, from the solver's own list.
+  const std::string names = app::join_names(preset_names());
+  std::string key;
+  EXPECT_EQ(error_of([] { parse({"--preset"}); }, &key), "--preset: needs a value (one of " + names + ")");
+  EXPECT_EQ(key, "--preset");
+  EXPECT_EQ(error_of(
+                [] {
+                  parse({"--preset", ""});
+                },
+                &key),
+            "--preset: needs a non-empty value (one of " + names + ")");
+  EXPECT_EQ(key, "--preset");
+  EXPECT_NE(names.find("fig2, fig3"), std::string::npos) << names;
 }
 
 TEST(CommandLine, LoadSceneFileOrPresetOrFig2ThenEverySet) {
@@ -176,6 +184,8 @@ TEST(CommandLine, BatchAndVisualiserRefuseTheSameWayWithTheSameMessage) {
   std::ofstream(dir / "bad.json") << "{bad";
   const std::vector<std::string> cases = {"--bogus",
                                           "--preset",
+                                          "--preset ''",
+                                          "--set ''",
                                           "--preset nosuch",
                                           "--set grid.dx=5",
                                           "--set grid.dx",
@@ -195,11 +205,55 @@ TEST(CommandLine, BatchAndVisualiserRefuseTheSameWayWithTheSameMessage) {
     EXPECT_EQ(b.out, "");
     EXPECT_EQ(g.out, "");
   }
-  // The one difference, kept: an empty value.
-  EXPECT_EQ(run(INDENTLAB_BATCH_EXE, "--set ''", dir).err,
-            "indentlab-batch: --set: needs a non-empty value\n");
-  EXPECT_EQ(run(INDENTLAB_GUI_EXE, "--set ''", dir).err,
-            "indentlab: --set: '': expected key=value (e.g. punch.tan_theta=0.2)\n");
+  // The visualiser's own options: each bad value refused with exit 2 and
+  // one line naming the option and what it takes, before any window opens
+  // (no display is needed). Before, an empty value was passed on (--preset
+  // '' opened fig2, --field '' the default field, --screenshot '' and
+  // --sweep '' were ignored), --steps took -1 and 5x, --size took
+  // 300x300junk and 100000x100000, and --steps or --size without the option
+  // they belong to were ignored.
+  struct Bad {
+    std::string args, message;
+  };
+  const std::string fields = app::join_names(field_names());
+  // The step counts from the solver's own scene, not from the program.
+  Scene scene = scene_from_preset("fig2");
+  apply_set(scene, "grid.dx=0.02");
+  Scene ref = scene;
+  apply_set(ref, "grid.dx=0.016");
+  const std::string steps = std::to_string(scene.steps()), ref_steps = std::to_string(ref.steps());
+  ASSERT_NE(steps, ref_steps);
+  const std::vector<Bad> gui_cases = {
+      {"--field ''", "--field: needs a non-empty value (one of " + fields + ")"},
+      {"--field nosuch", "--field: 'nosuch' is not a field; allowed: " + fields},
+      {"--screenshot ''", "--screenshot: needs a non-empty value (a PNG file to write)"},
+      {"--sweep ''", "--sweep: needs a non-empty value (a sweep directory or its SPEC file)"},
+      {"--reference-set ''", "--reference-set: needs a non-empty value (KEY=VALUE)"},
+      {"--screenshot s.png --steps", "--steps: needs a value (a whole number of steps, 0 or more)"},
+      {"--screenshot s.png --steps -1", "--steps: '-1': give a whole number of steps, 0 or more"},
+      {"--screenshot s.png --steps 5x", "--steps: '5x': give a whole number of steps, 0 or more"},
+      {"--screenshot s.png --steps 99999999999",
+       "--steps: '99999999999': give a whole number of steps, 0 or more"},
+      {"--screenshot s.png --steps 1000000",
+       "--steps: 1000000: allowed 0.." + steps + " (the scene's steps)"},
+      {"--reference-set grid.dx=0.016 --steps 1000000",
+       "--steps: 1000000: allowed 0.." + ref_steps + " (the reference's steps)"},
+      {"--steps 10", "--steps: only with --screenshot FILE or --reference-set KEY=VALUE"},
+      {"--screenshot s.png --size 0x0", "--size: '0x0': give WxH, 200 to 8192 pixels each (e.g. 1500x950)"},
+      {"--screenshot s.png --size 300x300junk",
+       "--size: '300x300junk': give WxH, 200 to 8192 pixels each (e.g. 1500x950)"},
+      {"--screenshot s.png --size 100000x100000",
+       "--size: '100000x100000': give WxH, 200 to 8192 pixels each (e.g. 1500x950)"},
+      {"--size 640x480", "--size: only with --screenshot FILE"},
+  };
+  for (const Bad& c : gui_cases) {
+    SCOPED_TRACE(c.args);
+    const Result g = run(INDENTLAB_GUI_EXE, "--set grid.dx=0.02 " + c.args, dir);
+    EXPECT_EQ(g.code, 2) << g.err;
+    EXPECT_EQ(g.err, "indentlab: " + c.message + "\n");
+    EXPECT_EQ(g.out, "");
+  }
+  EXPECT_FALSE(fs::exists(dir / "s.png"));
   // Both help texts hold the shared lines as the module writes them.
   for (const char* exe : {INDENTLAB_BATCH_EXE, INDENTLAB_GUI_EXE}) {
     const Result h = run(exe, "--help", dir);
