@@ -46,7 +46,12 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         (repeatable; --steps N steps of it, or all), pin it as
                         the reference (dashed in the plots), then the scene
   --difference        with a reference: show field(run) - field(reference)
-  --painter-view      draw the field with QPainter instead of VTK (fallback)
+  --painter-view      no OpenGL at all: the field drawn with QPainter, the
+                        revolved view rendered offscreen (OSMesa). Without it
+                        the section is painted with QPainter anyway on a
+                        software renderer (llvmpipe, softpipe, swrast,
+                        SwiftShader) and drawn by VTK on a GPU or with
+                        INDENTLAB_FIELD_GL=glx|egl (docs/gui.md, Field view)
   --revolved          axisymmetric scenes: open the revolved 3-D view (a quarter
                         cut away) instead of the (r, z) section
   --sweep DIR         open a saved sweep (indentlab-sweep's DIR, or its SPEC

@@ -263,6 +263,16 @@ TEST(CommandLine, BatchAndVisualiserRefuseTheSameWayWithTheSameMessage) {
     shared += "  --set KEY=VALUE ";
     EXPECT_NE(h.out.find(shared), std::string::npos) << h.out;
   }
+  // --painter-view as it is (docs/gui.md, Field view): under a software
+  // renderer the section is painted by default, so the option is not "the
+  // fallback" but "no OpenGL at all". Its help lines up to the next option.
+  const std::string help = run(INDENTLAB_GUI_EXE, "--help", dir).out;
+  const auto from = help.find("  --painter-view"), to = help.find("\n  --", from + 1);
+  ASSERT_NE(from, std::string::npos) << help;
+  const std::string painter = help.substr(from, to - from);
+  EXPECT_EQ(painter.find("fallback"), std::string::npos) << painter;
+  for (const char* said : {"no OpenGL", "anyway on a", "software renderer", "llvmpipe", "INDENTLAB_FIELD_GL"})
+    EXPECT_NE(painter.find(said), std::string::npos) << said << " in:\n" << painter;
   fs::remove_all(dir);
 }
 #endif

@@ -39,7 +39,8 @@ class SpeedGauge;
 struct MainWindowOptions {
   bool use_settings = true;  ///< read and write QSettings (off in tests)
   bool autostart = true;     ///< start running the scene at once
-  bool painter_view = false; ///< field view drawn with QPainter instead of VTK (fallback)
+  bool painter_view = false; ///< no OpenGL: the field view drawn with QPainter only (--painter-view; the
+                             ///< section is painted anyway under a software renderer)
 };
 
 class MainWindow : public QMainWindow {
