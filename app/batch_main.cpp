@@ -40,10 +40,20 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 volatile std::sig_atomic_t g_signal = 0;
+/// While ffmpeg makes the films (after the run): a signal stops it at once
+/// (FrameSink::make_videos kills it and removes its temporary).
+std::atomic<bool> g_film_stage{false}, g_film_stop{false};
 
 /// SIGINT, SIGTERM, SIGHUP: finish the step, write what was computed, exit
 /// 128 + the signal. A second signal takes the default action at once.
+/// While the films are made: stop ffmpeg, remove its temporary, exit 128 +
+/// the signal (the stop is prompt, so every signal does that).
 extern "C" void on_signal(int sig) {
+  if (g_film_stage.load()) {
+    g_signal = sig;
+    g_film_stop.store(true);
+    return;
+  }
   if (g_interrupted.load()) {
     std::signal(sig, SIG_DFL);
     std::raise(sig);
@@ -126,7 +136,7 @@ Exit codes: 0 success; 1 failure during the run or of the machine around it
 written so far is kept, marked incomplete); 2 bad input (message on stderr);
 130, 143, 129 interrupted by SIGINT (Ctrl-C), SIGTERM, SIGHUP (the current
 step is finished and what was computed is written; a second signal stops at
-once). Outputs go to PATH.partial and are renamed over a regular file or
+once; while --video's ffmpeg runs, it is stopped and no film is left). Outputs go to PATH.partial and are renamed over a regular file or
 nothing: --output refuses a directory, a symbolic link, a device or a FIFO;
 --summary writes a device or FIFO (e.g. /dev/stdout) directly.
 )";
@@ -555,7 +565,18 @@ int main(int argc, char** argv) {
     if (!args.quiet)
       std::cerr << "frames: wrote " << exporter->written_count() << " to " << args.frames << "\n";
     std::string message;
-    const bool ok = exporter->make_videos(message);
+    g_film_stage.store(true);
+    const bool ok = exporter->make_videos(message, &g_film_stop);
+    g_film_stage.store(false);
+    if (!ok && g_film_stop.load()) {
+      // "--video: interrupted while making ..." with the signal named.
+      const int sig = g_signal != 0 ? static_cast<int>(g_signal) : SIGINT;
+      const std::string said = "interrupted";
+      if (const auto at = message.find(said); at != std::string::npos)
+        message.insert(at + said.size(), std::string(" by ") + signal_name(sig));
+      std::cerr << "indentlab-batch: " << message << "\n";
+      return 128 + sig;
+    }
     if (!message.empty()) std::cerr << (ok ? "" : "indentlab-batch: ") << message << "\n";
     if (!ok && !g_interrupted.load()) return 1;
   }

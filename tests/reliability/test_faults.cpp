@@ -19,6 +19,7 @@
 
 #include <sched.h>
 #include <sys/mount.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 
@@ -729,6 +730,153 @@ QUICK_ROW(Faults, AFailedFilmLeavesNoFilmAndOneLine) {
   EXPECT_GT(fs::file_size(film), 1000u);
   EXPECT_EQ(slurp(film).substr(4, 4), "ftyp") << "an MP4 file";
   EXPECT_TRUE(read_run_file(out.string()).complete);
+}
+
+namespace {
+
+/// A fake ffmpeg first on PATH that starts its film (bytes in its last
+/// argument, the temporary), writes its pid to `marker` and then hangs
+/// (exec sleep: the pid stays the one written). The run's frames and film.
+struct HangingFilm {
+  fs::path dir, frames, out, film, marker, bin;
+  std::vector<std::string> args;
+  ChildOptions options;
+  explicit HangingFilm(const fs::path& d)
+      : dir(d), frames(d / "frames"), out(d / "run.h5"), film(d / "film.mp4"), marker(d / "ffmpeg.pid"),
+        bin(d / "hang") {
+    fs::create_directories(bin);
+    std::ofstream(bin / "ffmpeg")
+        << "#!/bin/sh\nfor a; do last=$a; done\nprintf 'part of a film' > \"$last\"\n"
+        << "echo $$ > '" << marker.string() << ".tmp'\nmv '" << marker.string() << ".tmp' '"
+        << marker.string() << "'\nexec sleep 600\n";
+    fs::permissions(bin / "ffmpeg", fs::perms::owner_all);
+    args = fig2(
+        out, {"--frames", frames.string(), "--every", "50", "--size", "320x180", "--video", film.string()});
+    options.env = {"PATH=" + bin.string() + ":/usr/local/bin:/usr/bin:/bin"};
+  }
+  /// The fake's pid once it runs (the run and its frames are done by then); -1 if the child ended first.
+  pid_t wait_for_ffmpeg(Child& c) const {
+    while (c.elapsed() < 300) {
+      if (fs::exists(marker)) return static_cast<pid_t>(std::atol(slurp(marker).c_str()));
+      if (!c.running()) return -1;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return -1;
+  }
+  std::string leftovers() const {
+    std::string names;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename().string().rfind("film", 0) == 0) names += e.path().filename().string() + " ";
+    return names;
+  }
+  std::size_t frame_count() const {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(frames))
+      n += e.path().extension() == ".png" ? 1 : 0;
+    return n;
+  }
+};
+
+/// True while `pid` is the fake's `sleep 600` (not reaped, or its pid not reused).
+bool still_the_fake(pid_t pid) {
+  const std::string cmd = slurp("/proc/" + std::to_string(pid) + "/cmdline");
+  return cmd == std::string("sleep\0"
+                            "600\0",
+                            10);
+}
+
+} // namespace
+
+// SIGTERM or SIGINT to indentlab-batch while ffmpeg makes the film (the
+// run and its frames done): ffmpeg is stopped, its temporary removed, and
+// the runner exits 128 + the signal at once with one line; the frames and
+// the complete run file stay. Ctrl-C at a terminal reaches the whole
+// process group, ffmpeg too: the same. Before, the signal was only noted
+// and the runner waited for ffmpeg (here: for ever); a second signal killed
+// the runner and left ffmpeg running, writing FILE.mp4.partial. No bound
+// here depends on the machine's speed: the fake signals when it runs.
+QUICK_ROW(Faults, ASignalDuringTheFilmStopsFfmpegAndLeavesNoTemporary) {
+  struct Case {
+    const char* name;
+    int sig;
+    bool group;
+  };
+  for (const Case& k : {Case{"SIGTERM", SIGTERM, false}, Case{"SIGINT", SIGINT, false},
+                        Case{"SIGINT to the group (Ctrl-C)", SIGINT, true}}) {
+    SCOPED_TRACE(k.name);
+    const HangingFilm h(fresh_dir(k.group ? "_group" : std::string("_") + k.name));
+    ChildOptions o = h.options;
+    o.own_group = k.group;
+    Child c(h.args, h.dir, 0, o);
+    const pid_t ffmpeg = h.wait_for_ffmpeg(c);
+    ASSERT_GT(ffmpeg, 0) << c.err();
+    EXPECT_TRUE(fs::exists(h.film.string() + ".partial")) << "the fake began the temporary";
+    if (k.group)
+      ::kill(-c.pid(), k.sig);
+    else
+      c.signal(k.sig);
+    const bool ended = c.wait(60);
+    const bool left_running = still_the_fake(ffmpeg);
+    if (left_running) ::kill(ffmpeg, SIGKILL);
+    ASSERT_TRUE(ended) << "the runner waited for ffmpeg: " << c.err();
+    EXPECT_FALSE(left_running) << "ffmpeg left running";
+    const std::string err = c.err();
+    EXPECT_EQ(c.code(), 128 + k.sig) << err;
+    EXPECT_EQ(err, "indentlab-batch: --video: interrupted by " +
+                       std::string(k.sig == SIGINT ? "SIGINT" : "SIGTERM") + " while making '" +
+                       h.film.string() + "'; no film written, the frames are in " + h.frames.string() + "\n");
+    EXPECT_EQ(h.leftovers(), "") << "no film, no temporary";
+    EXPECT_EQ(h.frame_count(), 2u) << "the frames of steps 50 and 100 stay";
+    EXPECT_TRUE(read_run_file(h.out.string()).complete);
+    std::printf("  %s: exit %d: %s", k.name, c.code(), err.c_str());
+  }
+}
+
+// SIGKILL to indentlab-batch while ffmpeg makes the film cannot be caught:
+// ffmpeg goes with it (it is started with PR_SET_PDEATHSIG = SIGKILL), so
+// nothing goes on writing; the temporary FILE.mp4.partial it had begun
+// stays (as a killed run's RUN.h5.partial does), never a FILE.mp4. The next
+// run to the same FILE writes the film over it and leaves no temporary.
+// Before, ffmpeg ran on as an orphan and finished the temporary. The test
+// process is the orphan's subreaper, so it can see how the fake ended.
+QUICK_ROW(Faults, ARunnerKilledDuringTheFilmTakesFfmpegWithItAndTheNextRunReplacesTheTemporary) {
+  const HangingFilm h(fresh_dir());
+  ASSERT_EQ(::prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  pid_t ffmpeg = -1;
+  {
+    Child c(h.args, h.dir, 0, h.options);
+    ffmpeg = h.wait_for_ffmpeg(c);
+    ASSERT_GT(ffmpeg, 0) << c.err();
+    c.signal(SIGKILL);
+    ASSERT_TRUE(c.wait(60));
+    EXPECT_EQ(c.code(), -SIGKILL);
+  }
+  // The orphan is reparented to this process: reap it.
+  int status = 0;
+  bool reaped = false;
+  for (int k = 0; k < 6000 && !reaped; ++k) {
+    reaped = ::waitpid(ffmpeg, &status, WNOHANG) == ffmpeg;
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!reaped) {
+    ::kill(ffmpeg, SIGKILL);
+    ::waitpid(ffmpeg, &status, 0);
+  }
+  ::prctl(PR_SET_CHILD_SUBREAPER, 0);
+  EXPECT_TRUE(reaped) << "ffmpeg still ran 60 s after the runner was killed";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "status " << status;
+  EXPECT_EQ(h.leftovers(), "film.mp4.partial ") << "the temporary, never a film";
+  EXPECT_EQ(slurp(h.film.string() + ".partial"), "part of a film");
+  if (std::system("command -v ffmpeg > /dev/null") != 0) GTEST_SKIP() << "ffmpeg not installed";
+  // The next run, with the real ffmpeg, over the stale temporary.
+  fs::remove_all(h.frames);
+  fs::remove(h.out);
+  Child c(h.args, h.dir);
+  ASSERT_TRUE(c.wait(120));
+  EXPECT_EQ(c.code(), 0) << c.err();
+  EXPECT_EQ(c.err(), "video: wrote " + h.film.string() + "\n");
+  EXPECT_EQ(h.leftovers(), "film.mp4 ");
+  EXPECT_EQ(slurp(h.film).substr(4, 4), "ftyp") << "an MP4 file";
 }
 #endif
 

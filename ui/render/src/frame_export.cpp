@@ -3,10 +3,12 @@
 #include "indentlab/ui/frame_export.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -107,17 +109,26 @@ std::string frame_path(const std::string& dir, FieldKind field, int step, Geomet
   return (std::filesystem::path(dir) / name).string();
 }
 
-bool ffmpeg_available() {
+namespace {
+
+/// The first executable `name` on PATH; "" if there is none.
+std::string find_on_path(const std::string& name) {
   const char* path = std::getenv("PATH");
-  if (!path) return false;
+  if (!path) return "";
   std::stringstream ss(path);
   std::string d;
   while (std::getline(ss, d, ':')) {
     if (d.empty()) continue;
-    const auto p = std::filesystem::path(d) / "ffmpeg";
-    if (::access(p.c_str(), X_OK) == 0) return true;
+    const auto p = std::filesystem::path(d) / name;
+    if (::access(p.c_str(), X_OK) == 0) return p.string();
   }
-  return false;
+  return "";
+}
+
+} // namespace
+
+bool ffmpeg_available() {
+  return !find_on_path("ffmpeg").empty();
 }
 
 struct FrameExporter::Impl {
@@ -218,40 +229,75 @@ namespace {
 
 /// Runs `argv` (found on PATH, no shell), its stdout and stderr read into
 /// `output`. Returns "" when it exited 0, else why not: "exit N", "killed by
-/// SIGKILL", "cannot start it: <errno text>".
-std::string run_program(const std::vector<std::string>& argv, std::string& output) {
+/// SIGKILL", "cannot start it: <errno text>". The program dies with this
+/// process (PR_SET_PDEATHSIG: a killed indentlab-batch leaves no ffmpeg
+/// running on to finish its temporary), and when `*stop` becomes true it is
+/// killed and waited for at once, `stopped` set (a signal to the runner:
+/// it does not wait for the film).
+std::string run_program(const std::vector<std::string>& argv, std::string& output,
+                        const std::atomic<bool>* stop, bool& stopped) {
+  stopped = false;
+  const std::string exe = find_on_path(argv.at(0));
+  if (exe.empty()) return "cannot start it: not on PATH";
+  // Everything the child needs is made before fork(): after it, in a process
+  // with threads, the child calls async-signal-safe functions only.
   std::vector<char*> args;
   for (const std::string& a : argv)
     args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return std::string("cannot start it: pipe: ") + std::strerror(errno);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
-  pid_t pid = -1;
-  const int err = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (err != 0) {
-    ::close(fds[0]);
-    return std::string("cannot start it: ") + std::strerror(err);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
+    const int in = ::open("/dev/null", O_RDONLY);
+    if (in < 0 || ::dup2(in, 0) < 0 || ::dup2(fds[1], 1) < 0 || ::dup2(fds[1], 2) < 0) ::_exit(127);
+    ::execve(exe.c_str(), args.data(), environ);
+    ::_exit(127);
   }
+  const int fork_error = errno;
+  ::close(fds[1]);
+  if (pid < 0) {
+    ::close(fds[0]);
+    return std::string("cannot start it: fork: ") + std::strerror(fork_error);
+  }
+  auto stop_now = [&] { return stop != nullptr && stop->load(); };
   char buf[4096];
+  bool open = true;
+  int status = 0;
   for (;;) {
-    const ssize_t n = ::read(fds[0], buf, sizeof buf);
-    if (n > 0) {
-      if (output.size() < (1u << 20)) output.append(buf, static_cast<size_t>(n));
-    } else if (n == 0 || errno != EINTR) {
-      break;
+    if (stop_now()) {
+      ::kill(pid, SIGKILL);
+      stopped = true;
     }
+    if (open && !stopped) {
+      pollfd p{fds[0], POLLIN, 0};
+      const int r = ::poll(&p, 1, 20);
+      if (r > 0) {
+        const ssize_t n = ::read(fds[0], buf, sizeof buf);
+        if (n > 0) {
+          if (output.size() < (1u << 20)) output.append(buf, static_cast<size_t>(n));
+        } else if (n == 0 || errno != EINTR) {
+          open = false;
+        }
+      } else if (r < 0 && errno != EINTR) {
+        open = false;
+      }
+      continue;
+    }
+    // The output closed (or stopped): wait for the exit, still watching `stop`.
+    const pid_t w = ::waitpid(pid, &status, stopped ? 0 : WNOHANG);
+    if (w == pid) break;
+    if (w < 0 && errno != EINTR) {
+      ::close(fds[0]);
+      return std::string("waitpid: ") + std::strerror(errno);
+    }
+    if (w == 0) ::usleep(10000);
   }
   ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return std::string("waitpid: ") + std::strerror(errno);
+  // A Ctrl-C reaches ffmpeg too: it then exits on its own as the stop comes.
+  if (stop_now()) stopped = true;
   if (WIFEXITED(status)) return WEXITSTATUS(status) == 0 ? "" : "exit " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) {
     const char* abbrev = sigabbrev_np(WTERMSIG(status));
@@ -277,8 +323,11 @@ std::string last_line_of(const std::string& output) {
 // Each film is written by ffmpeg to FILE.mp4.partial in the film's own
 // directory and renamed to FILE.mp4 only when ffmpeg exited 0 (synced
 // first): a failed, killed or capped ffmpeg leaves no file that looks like a
-// film; the temporary is removed. docs/reliability.md, "Memory caps".
-bool FrameExporter::make_videos(std::string& message) const {
+// film; the temporary is removed, and so it is when `*stop` turns true (a
+// signal to the runner: ffmpeg is killed). A stale temporary of an earlier
+// run killed with SIGKILL is overwritten (ffmpeg -y). docs/reliability.md,
+// "Memory caps" and the fault table.
+bool FrameExporter::make_videos(std::string& message, const std::atomic<bool>* stop) const {
   const auto& o = impl_->options;
   if (o.video.empty()) {
     message = "";
@@ -328,7 +377,16 @@ bool FrameExporter::make_videos(std::string& message) const {
                                            "mp4",
                                            partial};
     std::string output;
-    const std::string why = run_program(argv, output);
+    bool stopped = false;
+    const std::string why = run_program(argv, output, stop, stopped);
+    if (stopped) {
+      std::error_code ec;
+      std::filesystem::remove(partial, ec);
+      message = "--video: interrupted while making '" + film + "'; " +
+                (done.empty() ? std::string("no film written") : "only " + done + " written") +
+                ", the frames are in " + o.dir;
+      return false;
+    }
     if (!why.empty()) {
       std::error_code ec;
       std::filesystem::remove(partial, ec);

@@ -41,7 +41,9 @@ public:
     exporter_.after_step(sim, recorder);
   }
   std::size_t written_count() const override { return exporter_.written().size(); }
-  bool make_videos(std::string& message) const override { return exporter_.make_videos(message); }
+  bool make_videos(std::string& message, const std::atomic<bool>* stop) const override {
+    return exporter_.make_videos(message, stop);
+  }
 
 private:
   int every_;

@@ -8,6 +8,7 @@
 /// field named in the scene's geometry (field_name: out/sigma_zz_00010.png,
 /// u_r_00010.png in r-z; docs/axisymmetric.md).
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,7 +69,11 @@ public:
   /// Assemble the film(s) with ffmpeg: with one field, options.video; with
   /// several, <stem>_<field>.mp4 (the field named as in the frames' files). Returns false with a message
   /// (ffmpeg missing, or it failed); `message` always says what was done.
-  bool make_videos(std::string& message) const;
+  /// When `*stop` turns true (a signal to the runner) ffmpeg is killed, its
+  /// temporary removed, and false returned with "--video: interrupted while
+  /// making 'FILE'; ...". ffmpeg is killed when the thread that called
+  /// this ends (PR_SET_PDEATHSIG; the runner's main thread: with the process).
+  bool make_videos(std::string& message, const std::atomic<bool>* stop = nullptr) const;
 
 private:
   struct Impl;

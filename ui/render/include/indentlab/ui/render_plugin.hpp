@@ -13,6 +13,7 @@
 /// only symbol looked up by name is indentlab_render_api(), which returns a
 /// table of functions whose version must equal kRenderApiVersion.
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -42,11 +43,11 @@ public:
   virtual void after_step(const Simulation& sim, const RunRecorder& recorder) = 0;
   virtual std::size_t written_count() const = 0;
   /// FrameExporter::make_videos.
-  virtual bool make_videos(std::string& message) const = 0;
+  virtual bool make_videos(std::string& message, const std::atomic<bool>* stop) const = 0;
 };
 
 /// Raise it with every change of this file.
-constexpr int kRenderApiVersion = 2;
+constexpr int kRenderApiVersion = 3;
 
 struct RenderApi {
   int version = kRenderApiVersion;
