@@ -634,6 +634,58 @@ QUICK_ROW(Faults, FramesUnderAMemoryCapRunOrAreRefusedUpFront) {
     EXPECT_EQ(refused(500), need);
 }
 
+// --paper-figure under an address-space cap: refused before any run,
+// directory or file (exit 2, one line naming --paper-figure, the limit and
+// the estimate with its parts), or it runs to its figure; at the estimate
+// itself it runs (twice). Before, the paper figure had no check: it took
+// the one arena and ran into the cap wherever it fell. The estimate
+// (batch_main.cpp, docs/reliability.md "Memory caps") is the larger of the
+// runs' phase and the drawing's, measured: fig2 at d/100 peaked at 391 MiB
+// under its 449 MiB estimate on this 2-core machine.
+QUICK_ROW(Faults, PaperFigureUnderAMemoryCapRunsOrIsRefusedUpFront) {
+  if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
+  const fs::path dir = fresh_dir();
+  const fs::path fig = dir / "fig";
+  constexpr double MiB = 1024.0 * 1024.0;
+  const std::vector<std::string> args = {"--preset", "fig2", "--quiet", "--paper-figure", fig.string()};
+  auto refused = [&](double cap_mib) {
+    SCOPED_TRACE(cap_mib);
+    fs::remove_all(fig);
+    Child c(args, dir, cap_mib * MiB);
+    EXPECT_TRUE(c.wait(120));
+    const std::string err = c.err();
+    std::printf("  %.0f MiB: exit %d: %s", cap_mib, c.code(), err.c_str());
+    EXPECT_EQ(c.code(), 2) << err;
+    EXPECT_EQ(lines(err), 1) << err;
+    EXPECT_EQ(err.rfind("indentlab-batch: --paper-figure: needs at least ", 0), 0u) << err;
+    char limit[64];
+    std::snprintf(limit, sizeof limit, "RLIMIT_AS) is %.0f MiB", cap_mib);
+    EXPECT_TRUE(contains(err, limit)) << err;
+    EXPECT_FALSE(fs::exists(fig)) << "nothing made before the check";
+    std::smatch m;
+    return std::regex_search(err, m, std::regex(R"(needs at least ([0-9]+) MiB)")) ? std::stod(m[1]) : 0.0;
+  };
+  auto runs = [&](double cap_mib) {
+    SCOPED_TRACE(cap_mib);
+    fs::remove_all(fig);
+    Child c(args, dir, cap_mib * MiB);
+    ASSERT_TRUE(c.wait(300));
+    const std::string err = c.err();
+    std::printf("  %.0f MiB: exit %d%s%s", cap_mib, c.code(), err.empty() ? "\n" : ": ", err.c_str());
+    ASSERT_EQ(c.code(), 0) << err;
+    EXPECT_EQ(err, "");
+    for (const char* name : {"fig2.png", "fig2.svg", "fig2.csv"})
+      EXPECT_GT(fs::file_size(fig / name), 100u) << name;
+    EXPECT_TRUE(read_run_file((fig / "fig2.h5").string()).complete);
+  };
+  const double need = refused(400);
+  ASSERT_GT(need, 400);
+  std::printf("  the runner's estimate: %.0f MiB\n", need);
+  EXPECT_EQ(refused(need - 1), need);
+  for (int k = 0; k < 2; ++k)
+    runs(need);
+}
+
 // A film that fails (ffmpeg exits non-zero after writing part of its
 // output, is killed, or is missing from PATH) leaves no FILE.mp4 and no
 // temporary: ffmpeg writes FILE.mp4.partial, renamed to FILE.mp4 only once
@@ -694,10 +746,11 @@ QUICK_ROW(Faults, AFailedFilmLeavesNoFilmAndOneLine) {
     expect_consistent(f);
   }
   if (std::system("command -v ffmpeg > /dev/null") != 0) GTEST_SKIP() << "ffmpeg not installed";
-  // The real ffmpeg under the address-space cap the runner asks for frames
-  // (its estimate does not cover ffmpeg: measured 2026-12-19, x264 then
-  // fails to open its encoder). Either the film is made or the run fails on
-  // one line; never a film left that ffmpeg did not finish.
+  // The real ffmpeg under the address-space cap the runner asks for: its
+  // estimate covers ffmpeg, a process of its own under the same cap, started
+  // with one malloc arena and fixed threads under a cap. The film is made.
+  // Before (the estimate without ffmpeg, ffmpeg with its defaults: 551 MiB
+  // at 320x180), x264 failed to open its encoder at this cap (415 MiB here).
   if (!kSanitized) {
     constexpr double MiB = 1024.0 * 1024.0;
     Child probe(args, dir, 100 * MiB);
@@ -705,17 +758,16 @@ QUICK_ROW(Faults, AFailedFilmLeavesNoFilmAndOneLine) {
     std::smatch m;
     const std::string said = probe.err();
     ASSERT_TRUE(std::regex_search(said, m, std::regex(R"(needs at least ([0-9]+) MiB)"))) << said;
+    EXPECT_TRUE(contains(said, "ffmpeg for --video, a process of its own: ")) << said;
     fs::remove_all(frames);
     fs::remove(out);
     Child c(args, dir, std::stod(m[1]) * MiB);
     ASSERT_TRUE(c.wait(120));
-    if (c.code() == 0) {
-      EXPECT_EQ(leftovers(), "film.mp4 ");
-      fs::remove(film);
-    } else {
-      expect_one_line_failure(c, "cannot make '" + film.string() + "'", "ffmpeg failed (exit ");
-      EXPECT_EQ(leftovers(), "") << "no film, no temporary";
-    }
+    EXPECT_EQ(c.code(), 0) << c.err();
+    EXPECT_EQ(c.err(), "video: wrote " + film.string() + "\n");
+    EXPECT_EQ(leftovers(), "film.mp4 ");
+    EXPECT_EQ(slurp(film).substr(4, 4), "ftyp") << "an MP4 file";
+    fs::remove(film);
     EXPECT_TRUE(read_run_file(out.string()).complete);
   }
   // The real ffmpeg: the film appears under its name, nothing else.

@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -234,8 +235,8 @@ namespace {
 /// running on to finish its temporary), and when `*stop` becomes true it is
 /// killed and waited for at once, `stopped` set (a signal to the runner:
 /// it does not wait for the film).
-std::string run_program(const std::vector<std::string>& argv, std::string& output,
-                        const std::atomic<bool>* stop, bool& stopped) {
+std::string run_program(const std::vector<std::string>& argv, const std::vector<std::string>& extra_env,
+                        std::string& output, const std::atomic<bool>* stop, bool& stopped) {
   stopped = false;
   const std::string exe = find_on_path(argv.at(0));
   if (exe.empty()) return "cannot start it: not on PATH";
@@ -245,6 +246,20 @@ std::string run_program(const std::vector<std::string>& argv, std::string& outpu
   for (const std::string& a : argv)
     args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // The environment, a variable of extra_env replacing the inherited one.
+  std::vector<std::string> env_s;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e, name = entry.substr(0, entry.find('=') + 1);
+    bool replaced = false;
+    for (const std::string& x : extra_env)
+      replaced = replaced || x.rfind(name, 0) == 0;
+    if (!replaced) env_s.push_back(entry);
+  }
+  env_s.insert(env_s.end(), extra_env.begin(), extra_env.end());
+  std::vector<char*> envp;
+  for (std::string& e : env_s)
+    envp.push_back(e.data());
+  envp.push_back(nullptr);
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return std::string("cannot start it: pipe: ") + std::strerror(errno);
   const pid_t parent = ::getpid();
@@ -253,7 +268,7 @@ std::string run_program(const std::vector<std::string>& argv, std::string& outpu
     if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
     const int in = ::open("/dev/null", O_RDONLY);
     if (in < 0 || ::dup2(in, 0) < 0 || ::dup2(fds[1], 1) < 0 || ::dup2(fds[1], 2) < 0) ::_exit(127);
-    ::execve(exe.c_str(), args.data(), environ);
+    ::execve(exe.c_str(), args.data(), envp.data());
     ::_exit(127);
   }
   const int fork_error = errno;
@@ -353,32 +368,25 @@ bool FrameExporter::make_videos(std::string& message, const std::atomic<bool>* s
       return failed(film, e.what());
     }
     const std::string pattern = (std::filesystem::path(o.dir) / (name + "_*.png")).string();
+    // Under an address-space limit ffmpeg, a process of its own under the
+    // same limit, takes one malloc arena and a fixed number of threads, as
+    // indentlab-batch's estimate of it assumes (ffmpeg_need in batch_main:
+    // with its defaults, one arena and thread per core, x264 failed to open
+    // its encoder at 459 MiB; docs/reliability.md, "Memory caps").
+    rlimit cap{};
+    const bool capped = ::getrlimit(RLIMIT_AS, &cap) == 0 && cap.rlim_cur != RLIM_INFINITY;
+    std::vector<std::string> argv = {"ffmpeg", "-nostdin", "-y", "-loglevel", "error"};
+    if (capped) argv.insert(argv.end(), {"-threads", "2", "-filter_threads", "1"});
+    argv.insert(argv.end(), {"-framerate", std::to_string(o.fps), "-pattern_type", "glob", "-i", pattern,
+                             "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264"});
+    if (capped) argv.insert(argv.end(), {"-threads", "2"});
     // The container is named (-f mp4): the temporary's name does not end in .mp4.
-    const std::vector<std::string> argv = {"ffmpeg",
-                                           "-nostdin",
-                                           "-y",
-                                           "-loglevel",
-                                           "error",
-                                           "-framerate",
-                                           std::to_string(o.fps),
-                                           "-pattern_type",
-                                           "glob",
-                                           "-i",
-                                           pattern,
-                                           "-vf",
-                                           "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                                           "-c:v",
-                                           "libx264",
-                                           "-pix_fmt",
-                                           "yuv420p",
-                                           "-movflags",
-                                           "+faststart",
-                                           "-f",
-                                           "mp4",
-                                           partial};
+    argv.insert(argv.end(), {"-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", partial});
+    const std::vector<std::string> env =
+        capped ? std::vector<std::string>{"MALLOC_ARENA_MAX=1"} : std::vector<std::string>{};
     std::string output;
     bool stopped = false;
-    const std::string why = run_program(argv, output, stop, stopped);
+    const std::string why = run_program(argv, env, output, stop, stopped);
     if (stopped) {
       std::error_code ec;
       std::filesystem::remove(partial, ec);

@@ -223,20 +223,27 @@ struct RunOutput {
   std::vector<double> x;
 };
 
-RunOutput run_one(const RunDef& def, double dx, const PaperFigureOptions& o,
-                  std::vector<std::string>& warnings) {
-  RunOutput r;
-  Scene& s = r.scene;
-  s = scene_from_preset(def.preset);
+/// The scene of one run: the preset at the figure's grid, surface histories
+/// every step, no snapshots, the sets, and t_end one step after t = 1 (not validated).
+Scene run_scene_of(const RunDef& def, double dx, const std::vector<std::string>& sets) {
+  Scene s = scene_from_preset(def.preset);
   s.grid.dx = dx;
   s.output.snapshot_interval = 0;
   s.output.surface_every = 1;
-  for (const auto& set : o.sets)
+  for (const auto& set : sets)
     apply_set(s, set);
   // End one step after t = 1: the default closure's stress at t = 1 is the
   // reaction of the step that ends at 1 + dt (docs/method.md section 4.4).
   const double lag = s.scheme.surface == SurfaceScheme::Sbp ? s.grid.courant * s.grid.dx : 0.0;
   s.time.t_end = kTimes[std::size(kTimes) - 1] + lag;
+  return s;
+}
+
+RunOutput run_one(const RunDef& def, double dx, const PaperFigureOptions& o,
+                  std::vector<std::string>& warnings) {
+  RunOutput r;
+  Scene& s = r.scene;
+  s = run_scene_of(def, dx, o.sets);
   for (const auto& w : validate(s))
     warnings.push_back(std::string(def.preset) + ": " + w);
 
@@ -313,6 +320,14 @@ double paper_figure_grid(const std::string& name) {
   return find_def(name).dx;
 }
 
+std::vector<Scene> paper_figure_scenes(const std::string& name, const std::vector<std::string>& sets) {
+  const FigureDef& def = find_def(name);
+  std::vector<Scene> scenes;
+  for (const auto& rd : def.runs)
+    scenes.push_back(run_scene_of(rd, def.dx, sets));
+  return scenes;
+}
+
 PaperFigureResult make_paper_figure(const std::string& name, const PaperFigureOptions& o) {
   const FigureDef& def = find_def(name);
   INDENTLAB_VERIFY(!o.dir.empty(), "--paper-figure", "needs an output directory");
@@ -372,8 +387,8 @@ PaperFigureResult make_paper_figure(const std::string& name, const PaperFigureOp
 
   // The figure.
   c::Figure fig;
-  fig.width = 1200;
-  fig.height = 620;
+  fig.width = kPaperFigureWidth;
+  fig.height = kPaperFigureHeight;
   fig.font_size = 14;
   fig.title = def.title;
   fig.panels.resize(2);

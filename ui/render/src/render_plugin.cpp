@@ -67,7 +67,12 @@ std::vector<std::string> regime_map(const SweepSpec& spec, const std::string& di
   return write_regime_map(spec, dir, backend);
 }
 
-const RenderApi g_api{kRenderApiVersion, &check_frames, &make_frames, &paper_figure, &regime_map};
+std::vector<Scene> figure_scenes(const std::string& name, const std::vector<std::string>& sets) {
+  return paper_figure_scenes(name, sets);
+}
+
+const RenderApi g_api{kRenderApiVersion, &check_frames,  &make_frames,
+                      &paper_figure,     &figure_scenes, &regime_map};
 
 } // namespace
 } // namespace indentlab::ui

@@ -36,6 +36,9 @@
 
 namespace indentlab::ui {
 
+/// The size of the figure's PNG in pixels.
+constexpr int kPaperFigureWidth = 1200, kPaperFigureHeight = 620;
+
 /// The figures that can be made: "fig2" ... "fig7".
 const std::vector<std::string>& paper_figure_names();
 
@@ -74,6 +77,12 @@ struct PaperFigureResult {
   std::vector<std::string> footnotes;
   std::vector<std::string> warnings; ///< scene validation warnings of the runs
 };
+
+/// The scenes of a figure's runs as make_paper_figure runs them (the
+/// figure's grid, then `sets`; not validated), one after the other: what
+/// indentlab-batch estimates the address space of a figure from. Throws
+/// InputError as make_paper_figure does for a name or a set.
+std::vector<Scene> paper_figure_scenes(const std::string& name, const std::vector<std::string>& sets);
 
 /// Make one figure. Throws InputError (unknown name, bad set, invalid scene),
 /// IoError (DIR or a file cannot be written), RunError (divergence, cancel),

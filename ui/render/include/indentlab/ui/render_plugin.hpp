@@ -58,6 +58,9 @@ struct RenderApi {
   /// make_paper_figure (paper_figure.hpp).
   PaperFigureResult (*make_paper_figure)(const std::string& name,
                                          const PaperFigureOptions& options) = nullptr;
+  /// paper_figure_scenes (paper_figure.hpp): the runs' scenes, before any is run.
+  std::vector<Scene> (*paper_figure_scenes)(const std::string& name,
+                                            const std::vector<std::string>& sets) = nullptr;
   /// write_regime_map (regime_map.hpp): DIR/regime_map.svg and .png of a sweep.
   std::vector<std::string> (*write_regime_map)(const SweepSpec& spec, const std::string& dir,
                                                const std::string& backend) = nullptr;
