@@ -311,7 +311,16 @@ std::string run_program(const std::vector<std::string>& argv, const std::vector<
     if (w == 0) ::usleep(10000);
   }
   ::close(fds[0]);
-  // A Ctrl-C reaches ffmpeg too: it then exits on its own as the stop comes.
+  // A Ctrl-C reaches ffmpeg too: it then ends on its own (killed by the
+  // signal, or exit 255 where it catches it) as the stop comes, and the
+  // runner's handler may run on another of its threads a moment after this
+  // one saw ffmpeg end: wait for it (up to 1 s, only on such an end).
+  const bool by_a_signal =
+      (WIFSIGNALED(status) &&
+       (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGHUP)) ||
+      (WIFEXITED(status) && WEXITSTATUS(status) == 255);
+  for (int k = 0; by_a_signal && stop != nullptr && k < 1000 && !stop_now(); ++k)
+    ::usleep(1000);
   if (stop_now()) stopped = true;
   if (WIFEXITED(status)) return WEXITSTATUS(status) == 0 ? "" : "exit " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) {
