@@ -31,6 +31,8 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <type_traits>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -99,6 +101,111 @@ update_lanes(const Real* __restrict us, const Real* __restrict uc, const Real* _
   lanes::leapfrog<Damped>(qu, qv, keep, scale, m, b2, e2, lu, lv, nu, nv);
 }
 
+// Lanes k of the pair (prev, cur) shifted by Shift towards higher columns:
+// result[k] = prev[W - Shift + k] for k < Shift, cur[k - Shift] otherwise
+// (valignq / vpermt2 and the like: one shuffle, no arithmetic).
+template <int Shift, typename V, std::size_t... I>
+[[gnu::always_inline]] inline void shift_in(V& out, const V& prev, const V& cur, std::index_sequence<I...>) {
+  constexpr int W = static_cast<int>(sizeof...(I));
+#if defined(__clang__)
+  out = __builtin_shufflevector(prev, cur, (W - Shift + static_cast<int>(I))...);
+#else
+  using E = std::conditional_t<sizeof(prev[0]) == 8, long long, int>;
+  typedef E M __attribute__((vector_size(sizeof(V))));
+  out = __builtin_shuffle(prev, cur, M{(W - Shift + static_cast<int>(I))...});
+#endif
+}
+// (Out parameters, not return values: vectors passed by value change the ABI between the versions.)
+template <int Shift, int W, typename V>
+[[gnu::always_inline]] inline void shift_in(V& out, const V& prev, const V& cur) {
+  shift_in<Shift>(out, prev, cur, std::make_index_sequence<W>{});
+}
+
+// The differences a vector at columns m..m+W-1 hands to the next one, all
+// taken at the columns i+1: du = u_{i+1} - u_i, dv = v_{i+1} - v_i,
+// wz = vN_{i+1} - vS_{i+1} (W of the mixed term of u), zu = uN_{i+1} - uS_{i+1}.
+// The next vector's (u - u-) at its column i is this du at i - 1, its W and
+// W- are wz at i - 1 and i - 2: lane shifts of two consecutive vectors
+// instead of a subtraction and two loads each. The same subtractions of
+// the same values as update_lanes: the same bits.
+template <typename V> struct Carry { V du, dv, wz, zu; };
+
+// The carry a vector at column m needs, from the columns m-W..m-1: at m = 0
+// inside the row's left padding (64 bytes, simulation.cpp `at`, as wide as
+// the carried vectors), whose values only reach lanes that are shifted out.
+template <int W, typename V, typename Real>
+[[gnu::always_inline]] inline void carry_at(Carry<V>& c, const Real* us, const Real* uc, const Real* un,
+                                            const Real* vs, const Real* vc, const Real* vn,
+                                            std::ptrdiff_t m) {
+  V a, b;
+  load(a, uc + m - W + 1);
+  load(b, uc + m - W);
+  c.du = a - b;
+  load(a, vc + m - W + 1);
+  load(b, vc + m - W);
+  c.dv = a - b;
+  load(a, vn + m - W + 1);
+  load(b, vs + m - W + 1);
+  c.wz = a - b;
+  load(a, un + m - W + 1);
+  load(b, us + m - W + 1);
+  c.zu = a - b;
+}
+
+// update_lanes over a vector of W lanes with the differences carried from
+// the vector to the left (c, updated for the vector to the right): 25
+// additions instead of 31, 18 loads instead of 24, 6 lane shifts.
+template <int W, bool Damped, typename V, typename Real>
+[[gnu::always_inline]] inline void
+update_carried(const Real* __restrict us, const Real* __restrict uc, const Real* __restrict un,
+               const Real* __restrict vs, const Real* __restrict vc, const Real* __restrict vn,
+               const Real* __restrict qu, const Real* __restrict qv, const Real* __restrict keep,
+               const Real* __restrict scale, const Real* __restrict ap, const Real* __restrict am,
+               const Real* __restrict aq, const Real* __restrict ac, std::ptrdiff_t m, const V& C2,
+               const V& cy, const V& kap, const V& rx, Carry<V>& c, V& nu, V& nv) {
+  V b, e, w, x, uN, uS, vN, vS, cp, cm, ch, cq;
+  load(cp, ap + m);
+  load(cm, am + m);
+  load(ch, ac + m);
+  // u: r-direction with the per-column weights, then z.
+  load(b, uc + m);
+  load(w, uc + m + 1);
+  load(cq, aq + m);
+  const V du = w - b;
+  V s1, s2;
+  shift_in<1, W>(s1, c.du, du);
+  V lu = cp * du - cm * s1 - cq * b;
+  const V b2 = b + b;
+  load(uN, un + m);
+  load(uS, us + m);
+  lu = lu + cy * (uN - b2 + uS);
+  // Mixed term of u from W = vN - vS at i+1 (formed), i and i-1 (carried).
+  load(vN, vn + m);
+  load(vS, vs + m);
+  load(w, vn + m + 1);
+  load(x, vs + m + 1);
+  const V wz = w - x;
+  shift_in<1, W>(s1, c.wz, wz);
+  shift_in<2, W>(s2, c.wz, wz);
+  lu = lu + rx * (cp * wz - cm * s2 - ch * s1);
+  // Mixed term of v from Z = uN - uS.
+  load(w, un + m + 1);
+  load(x, us + m + 1);
+  const V zu = w - x;
+  shift_in<1, W>(s1, c.zu, zu);
+  shift_in<2, W>(s2, c.zu, zu);
+  V lv = rx * (cp * zu - cm * s2 + ch * s1);
+  // v: r-direction, then z.
+  load(e, vc + m);
+  load(w, vc + m + 1);
+  const V dv = w - e;
+  const V e2 = e + e;
+  shift_in<1, W>(s1, c.dv, dv);
+  lv = kap * (cp * dv - cm * s1) + C2 * (vN - e2 + vS) + lv;
+  lanes::leapfrog<Damped>(qu, qv, keep, scale, m, b2, e2, lu, lv, nu, nv);
+  c = {du, dv, wz, zu};
+}
+
 template <int W, bool Damped, typename Real>
 [[gnu::always_inline]] inline void
 row_lanes(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
@@ -126,10 +233,22 @@ row_lanes(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, 
     if (tail)
       update_lanes<Damped, V>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, last, C2, cy, kap,
                               rx, tu, tv);
+    // AVX-512 (64-byte vectors): the differences carried along the row
+    // (update_carried), a lane shift being one instruction there. The
+    // narrower versions form them anew in every vector: a shift across the
+    // two 128-bit halves of an AVX2 vector takes two instructions, and the
+    // AVX2 loop ran 4 % more instructions carried (callgrind, 200 x 200).
+    constexpr bool carried = W * sizeof(Real) == 64;
+    [[maybe_unused]] Carry<V> carry;
+    if constexpr (carried) carry_at<W>(carry, us, pu, un, vs, pv, vn, i0);
     for (std::ptrdiff_t m = i0; m <= last; m += W) {
       V nu, nv;
-      update_lanes<Damped, V>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, m, C2, cy, kap, rx,
-                              nu, nv);
+      if constexpr (carried)
+        update_carried<W, Damped, V>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, m, C2, cy,
+                                     kap, rx, carry, nu, nv);
+      else
+        update_lanes<Damped, V>(us, pu, un, vs, pv, vn, qu, qv, keep, scale, ap, am, aq, ac, m, C2, cy, kap,
+                                rx, nu, nv);
       store(qu + m, nu);
       store(qv + m, nv);
     }
