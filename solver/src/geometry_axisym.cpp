@@ -40,7 +40,8 @@
 // explicit vectors of W lanes (row_lanes.hpp) from six row pointers, each
 // neighbour loaded once per vector, the per-column coefficients
 // (RowCoefficients) loaded beside them; the last partial vector done first
-// as a full vector ending at the row's end. On x86-64 with GCC for the
+// as a full vector ending at the row's end. The AVX-512 version carries the
+// r-differences from one vector to the next (update_carried). On x86-64 with GCC for the
 // baseline (16-byte vectors), x86-64-v3 (AVX2, 32) and x86-64-v4 (AVX-512,
 // 64), the loader picking the best the CPU has; without FMA contraction
 // (-ffp-contract=off) and with each lane doing the scalar expression's
