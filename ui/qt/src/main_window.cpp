@@ -707,27 +707,18 @@ void MainWindow::show_index(int index) {
 }
 
 void MainWindow::update_speed(size_t n) {
-  // alpha = dX/dt (da/dt in r-z): least-squares slope over the last fifth of the time so far.
+  // alpha = dX/dt (da/dt in r-z) at the newest sample shown: live_edge_speed
+  // (speed_gauge.hpp), over at least the lessons' smoothing window
+  // (2 kEdgeSpeedWindow) for an impact or a table, whose edge speed changes
+  // through the run (supersonic, transonic, sub-Rayleigh, receding), and over
+  // the last fifth of the time so far for a prescribed motion; either way
+  // over at least one grid cell of the edge's motion.
   std::optional<double> alpha;
-  if (n >= 8) {
+  if (n >= 3 && n <= edge_t_.size()) {
     const double t_now = edge_t_[n - 1];
-    const std::vector<double> t(edge_t_.begin(), edge_t_.begin() + static_cast<long>(n));
-    const std::vector<double> X(edge_X_.begin(), edge_X_.begin() + static_cast<long>(n));
-    double a = NAN;
-    if (scene_.motion.kind == MotionKind::Impact || scene_.motion.kind == MotionKind::Table) {
-      // The edge speed changes through the run (supersonic, transonic,
-      // sub-Rayleigh, receding): the lessons' local smoothing (events.hpp),
-      // the newest complete window.
-      const double from = t_now - 3 * kEdgeSpeedWindow;
-      const auto k0 = static_cast<long>(std::lower_bound(t.begin(), t.end(), from) - t.begin());
-      const SmoothedSpeed s = smoothed_edge_speed(std::vector<double>(t.begin() + k0, t.end()),
-                                                  std::vector<double>(X.begin() + k0, X.end()));
-      if (!s.speed.empty()) a = s.speed.back();
-    } else {
-      const double window = std::max(0.2 * t_now, 8 * scene_.dt());
-      a = fit_slope(t, X, t_now - window);
-    }
-    if (std::isfinite(a) && X[n - 1] > 0) alpha = a;
+    const bool changing = scene_.motion.kind == MotionKind::Impact || scene_.motion.kind == MotionKind::Table;
+    const double window = changing ? 2 * kEdgeSpeedWindow : std::max(0.2 * t_now, 8 * scene_.dt());
+    alpha = live_edge_speed(edge_t_, edge_X_, n, scene_.grid.dx, window);
   }
   const auto ref = reference_contact_speed(scene_);
   gauge_->setSpeed(alpha, ref);

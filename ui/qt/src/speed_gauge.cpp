@@ -57,6 +57,42 @@ SpeedReadout speed_readout(double alpha, double kappa, int decimals) {
   return out;
 }
 
+std::optional<double> live_edge_speed(const std::vector<double>& t, const std::vector<double>& X,
+                                      std::size_t n, double h, double min_window) {
+  n = std::min({n, t.size(), X.size()});
+  if (n < 3 || !(X[n - 1] >= 0)) return std::nullopt;
+  const std::size_t k = n - 1;
+  std::size_t k0 = k;
+  double hi = X[k], lo = X[k];
+  while (k0 > 0 && X[k0 - 1] >= 0) {
+    const bool long_enough = t[k] - t[k0] >= min_window;
+    if (long_enough && std::abs(X[k] - X[k0]) >= h) break;
+    const double x = X[k0 - 1];
+    const double nhi = std::max(hi, x), nlo = std::min(lo, x);
+    // A turn: X went further than the ends of the window differ.
+    if (long_enough && (nhi - nlo) - std::abs(X[k] - x) > 0.02 * h) break;
+    hi = nhi;
+    lo = nlo;
+    --k0;
+  }
+  if (k - k0 < 2) return std::nullopt;
+  double m = 0, mt = 0, mx = 0;
+  for (std::size_t j = k0; j <= k; ++j) {
+    m += 1;
+    mt += t[j];
+    mx += X[j];
+  }
+  mt /= m;
+  mx /= m;
+  double stt = 0, stx = 0;
+  for (std::size_t j = k0; j <= k; ++j) {
+    stt += (t[j] - mt) * (t[j] - mt);
+    stx += (t[j] - mt) * (X[j] - mx);
+  }
+  if (!(stt > 0)) return std::nullopt;
+  return stx / stt;
+}
+
 void SpeedGauge::setMaterial(double kappa) {
   kappa_ = kappa;
   cR_ = analytic::rayleigh_speed(kappa);

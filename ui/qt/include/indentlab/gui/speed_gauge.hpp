@@ -5,7 +5,9 @@
 /// (docs/method.md section 2): a scale with the three speeds marked and the
 /// current speed as a marker coloured by its regime.
 
+#include <cstddef>
 #include <optional>
+#include <vector>
 
 #include <QColor>
 #include <QString>
@@ -25,6 +27,23 @@ struct SpeedReadout {
   QColor colour;
 };
 SpeedReadout speed_readout(double alpha, double kappa, int decimals = 4);
+
+/// The edge speed (dX/dt, or da/dt in r-z) the readout shows at the newest
+/// sample n - 1 of the edge history (t, X): the least-squares slope of X over
+/// the newest samples [k0, n - 1], where k0 is the latest sample such that the
+/// window lasts at least `min_window` (d/c1) AND X moved by at least one grid
+/// cell `h` across it. Why a cell: the sub-grid edge is clamped to its grid
+/// cell and stands still for a good part of each cell's passage (in
+/// impact_sphere at d/37, 0.45 of the 1.4 d/c1 the edge took to cross the
+/// 8th cell), so a window of fixed length reads 0 on those plateaus. The
+/// window does not reach back past the start of the current contact (X < 0
+/// before it) nor past a turn of X (a sample beyond which X would have gone
+/// further one way than the window's ends differ by more than h/50: the
+/// impact's maximum approach), so that the rebound reads "receding" at once.
+/// Nothing (no speed) when X[n - 1] < 0 (no contact) or fewer than three
+/// samples are in the window.
+std::optional<double> live_edge_speed(const std::vector<double>& t, const std::vector<double>& X,
+                                      std::size_t n, double h, double min_window);
 
 class SpeedGauge : public QWidget {
   Q_OBJECT
