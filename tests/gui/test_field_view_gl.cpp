@@ -15,7 +15,12 @@
 //    texel a node), for a grid coarser and one finer than the pixels;
 //  - the section is painted where the context renders in software and no
 //    backend was asked for, drawn by VTK where one was;
-//  - the colour bar's title inside the view down to the smallest view.
+//  - the colour bar's title inside the view down to the smallest view;
+//  - the colour bar drawn from its cached image is, pixel for pixel, the bar
+//    drawn as 256 rectangles every paint (the way before the cache), at
+//    sizes that put its corner at fractions of a pixel; the image is made
+//    once for repaints of one map and size, again when the map or the size
+//    changes (a cache never rebuilt draws the old map's bar and fails).
 
 #include <cmath>
 #include <cstdio>
@@ -27,6 +32,7 @@
 
 #include <QApplication>
 #include <QImage>
+#include <QResizeEvent>
 #include <QSurfaceFormat>
 
 #include "indentlab/frame.hpp"
@@ -238,6 +244,86 @@ TEST(FieldViewGl, ColourBarTitleStaysInsideTheView) {
         EXPECT_LE(box.bottom(), h) << at;
         EXPECT_LE(box.right(), w) << at;
       }
+}
+
+/// A frame of the speed |d(u, v)/dt| (one sign: the sequential map) of the
+/// sample frame's run.
+const Frame& speed_frame() {
+  static const Frame frame = [] {
+    Scene s = scene_from_preset("fig2");
+    s.grid.dx = 0.02;
+    s.grid.width = s.grid.depth = 1.0;
+    s.boundary.layer_cells = 10;
+    s.time.t_end = 0.4;
+    validate(s);
+    Simulation sim(s);
+    while (!sim.finished())
+      sim.step();
+    Frame f;
+    fill_frame(sim, FieldKind::Speed, f);
+    return f;
+  }();
+  return frame;
+}
+
+QImage rgb(const QImage& im) {
+  return im.convertToFormat(QImage::Format_RGB32);
+}
+
+/// Where two pictures of one size differ (for the failure message).
+std::string where_different(const QImage& a, const QImage& b) {
+  QRect box;
+  long n = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      if (a.pixel(x, y) != b.pixel(x, y)) {
+        ++n;
+        box |= QRect(x, y, 1, 1);
+      }
+  return std::to_string(n) + " pixels in " + std::to_string(box.x()) + "," + std::to_string(box.y()) + " " +
+         std::to_string(box.width()) + " x " + std::to_string(box.height());
+}
+
+TEST(FieldViewGl, CachedColourBarIsTheBarDrawnBinByBin) {
+  for (FieldView::Backend b : {FieldView::Backend::Painter, FieldView::Backend::Glx})
+    for (const QSize size : {QSize(1133, 411), QSize(997, 433), QSize(641, 287), QSize(203, 151)}) {
+      const std::string at = std::to_string(size.width()) + " x " + std::to_string(size.height());
+      FieldView cached(nullptr, b), direct(nullptr, b);
+      direct.setColourBarCache(false);
+      for (FieldView* v : {&cached, &direct}) {
+        v->resize(size);
+        v->showFrame(sample_frame());
+      }
+      const long builds0 = cached.colourBarBuilds();
+      const QImage a = rgb(cached.grabView()), d = rgb(direct.grabView());
+      EXPECT_EQ(direct.colourBarBuilds(), 0);
+      EXPECT_EQ(cached.colourBarBuilds(), builds0 + 1) << at;
+      ASSERT_EQ(a.size(), d.size());
+      EXPECT_TRUE(a == d) << at << " " << cached.backendName().toStdString()
+                          << ": the cached bar differs: " << where_different(a, d);
+      // Repaints of the same map and size: no new image.
+      (void)cached.grabView();
+      (void)cached.grabView();
+      EXPECT_EQ(cached.colourBarBuilds(), builds0 + 1) << at;
+      // Another map (signed sigma_yy: diverging; the speed: sequential).
+      for (FieldView* v : {&cached, &direct})
+        v->showFrame(speed_frame());
+      const QImage a2 = rgb(cached.grabView()), d2 = rgb(direct.grabView());
+      EXPECT_EQ(cached.colourBarBuilds(), builds0 + 2) << at;
+      EXPECT_TRUE(a2 == d2) << at << ": the bar after the map changed: " << where_different(a2, d2);
+      EXPECT_FALSE(d2 == d) << at << ": the two maps look alike (the check could not fail)";
+      // Another size.
+      // (A hidden widget gets its resize event when shown: sent here.)
+      for (FieldView* v : {&cached, &direct}) {
+        const QSize old = v->size(), now(size.width() - 37, size.height() + 23);
+        v->resize(now);
+        QResizeEvent e(now, old);
+        QApplication::sendEvent(v, &e);
+      }
+      const QImage a3 = rgb(cached.grabView()), d3 = rgb(direct.grabView());
+      EXPECT_EQ(cached.colourBarBuilds(), builds0 + 3) << at;
+      EXPECT_TRUE(a3 == d3) << at << ": the bar after a resize: " << where_different(a3, d3);
+    }
 }
 
 } // namespace

@@ -718,11 +718,38 @@ void FieldView::draw_labels(QPainter& p) {
     const double bar_top = title_bottom, bar_bottom = std::max(bar_top + 8.0, 0.92 * vh);
     const QRectF bar(0.875 * vw, bar_top, std::max(8.0, 0.032 * vw), bar_bottom - bar_top);
     const auto& table = ui::colour_table(field_is_signed(f.field) || difference_mode_);
-    for (int k = 0; k < 256; ++k) {
-      const double y1 = bar.bottom() - bar.height() * k / 256.0,
-                   y0 = bar.bottom() - bar.height() * (k + 1) / 256.0;
-      p.fillRect(QRectF(bar.left(), y0, bar.width(), y1 - y0 + 0.5),
-                 QColor::fromRgb(table[static_cast<size_t>(k)]));
+    // The 256 bins, non-antialiased rectangles (as the bar was drawn before
+    // its cache): drawn into an image whose origin is the bar's corner
+    // rounded down to a whole device pixel, the same pixels as drawn here.
+    auto bins = [&](QPainter& q, QPointF origin) {
+      for (int k = 0; k < 256; ++k) {
+        const double y1 = bar.bottom() - bar.height() * k / 256.0,
+                     y0 = bar.bottom() - bar.height() * (k + 1) / 256.0;
+        q.fillRect(QRectF(bar.left() - origin.x(), y0 - origin.y(), bar.width(), y1 - y0 + 0.5),
+                   QColor::fromRgb(table[static_cast<size_t>(k)]));
+      }
+    };
+    if (!bar_cache_ || !p.transform().isIdentity()) {
+      bins(p, QPointF(0, 0));
+    } else {
+      const double dpr = p.device() ? p.device()->devicePixelRatioF() : 1.0;
+      const std::array<double, 5> key{bar.left(), bar.top(), bar.width(), bar.height(), dpr};
+      if (bar_image_.isNull() || bar_table_ != &table || key != bar_key_) {
+        bar_at_ = QPointF(std::floor(bar.left() * dpr) / dpr, std::floor(bar.top() * dpr) / dpr);
+        const QSize px(static_cast<int>(std::ceil((bar.right() - bar_at_.x()) * dpr)) + 1,
+                       static_cast<int>(std::ceil((bar.bottom() - bar_at_.y()) * dpr)) + 2);
+        bar_image_ = QImage(px, QImage::Format_ARGB32_Premultiplied);
+        bar_image_.setDevicePixelRatio(dpr);
+        bar_image_.fill(Qt::transparent);
+        QPainter q(&bar_image_);
+        q.setRenderHint(QPainter::Antialiasing, false);
+        bins(q, bar_at_);
+        q.end();
+        bar_table_ = &table;
+        bar_key_ = key;
+        ++bar_builds_;
+      }
+      p.drawImage(bar_at_, bar_image_);
     }
     font.setBold(false);
     p.setFont(font);
@@ -761,6 +788,13 @@ void FieldView::draw_labels(QPainter& p) {
     }
   }
   p.restore();
+}
+
+void FieldView::setColourBarCache(bool on) {
+  if (bar_cache_ == on) return;
+  bar_cache_ = on;
+  bar_image_ = QImage();
+  update();
 }
 
 void FieldView::wheelEvent(QWheelEvent* event) {

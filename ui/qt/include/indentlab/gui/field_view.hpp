@@ -113,6 +113,13 @@ public:
   QRectF colourBarTitleTextBox() const { return title_full_; }
   /// Repaints that drew a new state so far (redraw-rate measurement).
   long renders() const { return renders_; }
+  /// The colour bar is drawn from one cached image, made again when the
+  /// colour map, the bar's rectangle or the device pixel ratio change
+  /// (default); false draws its 256 bins as rectangles every paint, as
+  /// before the cache (tests compare the two pictures).
+  void setColourBarCache(bool on);
+  /// Times the colour bar's image was made so far.
+  long colourBarBuilds() const { return bar_builds_; }
 
   /// The scene is axisymmetric (the 3-D view may be shown); false also
   /// leaves the 3-D view. `sphere_radius` > 0: the punch is a ball of that
@@ -197,6 +204,14 @@ private:
   bool user_view_ = false; // zoomed or panned: keep it across frames
   QString caption_;
   QRectF title_box_, title_full_;
+  // The colour bar's bins, drawn once into bar_image_ (at bar_at_, device
+  // pixels / ratio) for the table and rectangle in bar_key_.
+  bool bar_cache_ = true;
+  QImage bar_image_;
+  QPointF bar_at_;
+  const void* bar_table_ = nullptr;
+  std::array<double, 5> bar_key_{};
+  long bar_builds_ = 0;
   bool difference_mode_ = false;
   std::vector<FieldMarker> markers_;
   long renders_ = 0;
