@@ -19,18 +19,23 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QFontMetricsF>
 #include <QLabel>
 #include <QListWidget>
 #include <QMouseEvent>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QToolBar>
 
+#include "indentlab/analytic.hpp"
 #include "indentlab/events.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/lesson_panel.hpp"
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plots.hpp"
+#include "indentlab/gui/speed_gauge.hpp"
 #include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/gui/trace_plot.hpp"
 #include "indentlab/receivers.hpp"
@@ -370,6 +375,63 @@ TEST(Teach, TheWindowFitsA1280By720Screen) {
         EXPECT_TRUE(b.contains(rect_in_window(c))) << c->metaObject()->className();
       }
   }
+}
+
+TEST(Teach, TheGaugesSpeedLabelsDoNotRunIntoEachOther) {
+  // cR and c2 are 0.51 and 0.55 c1 at kappa = 0.3: centred under their
+  // marks on a 300 px gauge the labels overlapped ("cRc2").
+  for (double kappa : {0.1, 0.2, 0.3, 0.4, 0.45, 0.49})
+    for (int width : {220, 300, 450, 700}) {
+      gui::SpeedGauge g;
+      g.resize(width, 52);
+      g.setMaterial(kappa);
+      const std::vector<QRectF> r = g.markLabelRects();
+      ASSERT_EQ(r.size(), 3u);
+      const std::string at = "kappa " + std::to_string(kappa) + ", " + std::to_string(width) + " px";
+      for (size_t a = 0; a < r.size(); ++a) {
+        EXPECT_GE(r[a].left(), 0) << at;
+        EXPECT_LE(r[a].right(), width) << at;
+        EXPECT_LE(r[a].bottom(), 52) << at;
+        for (size_t b = a + 1; b < r.size(); ++b)
+          EXPECT_FALSE(r[a].intersects(r[b])) << at << ": labels " << a << " and " << b << " overlap";
+      }
+      // In order, each beside or under its own mark.
+      EXPECT_LT(r[0].center().x(), r[1].center().x()) << at;
+      EXPECT_LT(r[1].center().x(), r[2].center().x()) << at;
+    }
+  // The old placement (centred, 40 px boxes) overlaps at kappa = 0.3 on
+  // 300 px: the check above can fail.
+  gui::SpeedGauge g;
+  g.resize(300, 52);
+  g.setMaterial(0.3);
+  const double cR = indentlab::analytic::rayleigh_speed(0.3), c2 = std::sqrt(0.3);
+  const double span = 300 - 16.0;
+  EXPECT_LT((c2 - cR) / 1.3 * span, QFontMetricsF(g.font()).horizontalAdvance("cR"));
+}
+
+TEST(Teach, TheParametersShowTheirFieldsWholeOnAProjector) {
+  // At 1500 x 950 the Parameters dock took a fifth of the width (300 px) and
+  // its panel needed more: a horizontal scroll bar, and every value field
+  // cut at the right (tan theta 5.71059 read "5.7105", dx 0.01 read "0.0").
+  // Plane and r-z (whose labels are longer), projector and laptop sizes.
+  for (const char* preset : {"fig2", "impact_sphere"})
+    for (const QSize size : {QSize(1280, 720), QSize(1500, 950), QSize(1920, 1080)}) {
+      SCOPED_TRACE(std::string(preset) + " " + std::to_string(size.width()) + " x " +
+                   std::to_string(size.height()));
+      Scene scene = scene_from_preset(preset);
+      scene.scheme.threads = 1;
+      auto w = open_window(scene, size.width(), size.height());
+      pump(300);
+      auto* dock = w->findChild<QDockWidget*>("parameters");
+      ASSERT_TRUE(dock);
+      auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+      ASSERT_TRUE(scroll && scroll->widget());
+      EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible())
+          << "panel " << scroll->widget()->width() << " px, needs "
+          << scroll->widget()->minimumSizeHint().width();
+      EXPECT_GE(scroll->widget()->width(), scroll->widget()->minimumSizeHint().width());
+      EXPECT_EQ(w->width(), size.width());
+    }
 }
 
 int main(int argc, char** argv) {

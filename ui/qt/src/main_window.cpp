@@ -27,6 +27,7 @@
 #include <QPainter>
 #include <QPixmap>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QShowEvent>
 #include <QSlider>
@@ -201,7 +202,11 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   auto* scroll = new QScrollArea;
   scroll->setWidget(panel_);
   scroll->setWidgetResizable(true);
-  scroll->setMinimumWidth(300);
+  // Wide enough for the panel beside its vertical scroll bar: narrower (300 px,
+  // a fifth of a 1500 px window) it scrolled sideways and cut every value.
+  scroll->setMinimumWidth(std::max(300, panel_->minimumSizeHint().width() +
+                                            scroll->verticalScrollBar()->sizeHint().width() +
+                                            2 * scroll->frameWidth()));
   auto* dock = new QDockWidget(tr("Parameters"), this);
   dock->setObjectName("parameters");
   dock->setWidget(scroll);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -107,10 +108,43 @@ void SpeedGauge::setSpeed(std::optional<double> alpha, std::optional<double> ref
   update();
 }
 
+QFont SpeedGauge::markFont() const {
+  QFont f = font();
+  f.setPointSizeF(f.pointSizeF() * 0.85);
+  return f;
+}
+
+double SpeedGauge::scaleEnd() const {
+  return std::max({1.3, alpha_.value_or(0) * 1.1, reference_.value_or(0) * 1.1});
+}
+
+std::vector<QRectF> SpeedGauge::markLabelRects() const {
+  const double vmax = scaleEnd();
+  const double left = 8, right = width() - 8.0, y = height() * 0.45;
+  auto X = [&](double s) { return left + (right - left) * std::clamp(s / vmax, 0.0, 1.0); };
+  const QFontMetricsF fm(markFont());
+  const double speeds[] = {cR_, c2_, 1.0};
+  const char* names[] = {"cR", "c2", "c1"};
+  std::vector<QRectF> out;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const double w = fm.horizontalAdvance(QString::fromLatin1(names[k])) + 2;
+    out.emplace_back(X(speeds[k]) - 0.5 * w, y + 9, w, fm.height());
+  }
+  // cR and c2 lie close (0.51 and 0.55 c1 at kappa = 0.3: the labels ran
+  // into each other, "cRc2"): then each label goes to the outer side of
+  // its line, cR's ending at it, c2's starting there.
+  for (std::size_t k = 0; k + 1 < out.size(); ++k)
+    if (out[k].right() > out[k + 1].left()) {
+      out[k].moveRight(X(speeds[k]) - 1);
+      out[k + 1].moveLeft(X(speeds[k + 1]) + 1);
+    }
+  return out;
+}
+
 void SpeedGauge::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing);
-  const double vmax = std::max({1.3, alpha_.value_or(0) * 1.1, reference_.value_or(0) * 1.1});
+  const double vmax = scaleEnd();
   const double left = 8, right = width() - 8.0, y = height() * 0.45;
   auto X = [&](double s) { return left + (right - left) * std::clamp(s / vmax, 0.0, 1.0); };
   // Coloured bands of the regimes.
@@ -128,16 +162,13 @@ void SpeedGauge::paintEvent(QPaintEvent*) {
     p.fillRect(QRectF(X(b.a), y - 6, X(b.b) - X(b.a), 12), c);
   }
   p.setPen(QPen(palette().color(QPalette::WindowText), 1));
-  QFont f = font();
-  f.setPointSizeF(f.pointSizeF() * 0.85);
-  p.setFont(f);
-  const struct {
-    double s;
-    const char* name;
-  } marks[] = {{cR_, "cR"}, {c2_, "c2"}, {1.0, "c1"}};
-  for (const auto& m : marks) {
-    p.drawLine(QPointF(X(m.s), y - 9), QPointF(X(m.s), y + 9));
-    p.drawText(QRectF(X(m.s) - 20, y + 9, 40, 16), Qt::AlignHCenter | Qt::AlignTop, m.name);
+  p.setFont(markFont());
+  const std::vector<QRectF> boxes = markLabelRects();
+  const char* names[] = {"cR", "c2", "c1"};
+  const double speeds[] = {cR_, c2_, 1.0};
+  for (std::size_t k = 0; k < 3; ++k) {
+    p.drawLine(QPointF(X(speeds[k]), y - 9), QPointF(X(speeds[k]), y + 9));
+    p.drawText(boxes[k], Qt::AlignHCenter | Qt::AlignTop, QString::fromLatin1(names[k]));
   }
   if (reference_) { // reference speed: open triangle
     QPainterPath tri;

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <QColor>
+#include <QFont>
+#include <QRectF>
 #include <QString>
 #include <QWidget>
 
@@ -66,10 +68,17 @@ public:
   static QColor colour(Regime regime);
   QSize sizeHint() const override { return {320, 56}; }
 
+  /// Where the labels cR, c2, c1 under their marks are drawn (widget
+  /// pixels), in that order: centred under the mark unless two would
+  /// overlap, then each on the outer side of its own mark.
+  std::vector<QRectF> markLabelRects() const;
+
 protected:
   void paintEvent(QPaintEvent* event) override;
 
 private:
+  QFont markFont() const;
+  double scaleEnd() const; // speed at the right end of the scale
   double kappa_ = 0.3, cR_ = 0, c2_ = 0;
   bool axisym_ = false;
   std::optional<double> alpha_, reference_;
