@@ -588,7 +588,13 @@ void Plot::paint_curves(QPainter& p, const Layout& L) {
     if (!boxes[k]) continue;
     p.fillRect(*boxes[k], QColor(255, 255, 255, 220));
     p.setPen(labelled[k]->colour);
-    p.drawText(*boxes[k], Qt::AlignCenter, labelled[k]->label);
+    // A label wider than the plot (an impact's "max approach p = 0.03544" on
+    // a 150 px plot) is cut at its end with an ellipsis, not clipped at both
+    // ends by its centred box.
+    const QString text = widths[k] > boxes[k]->width()
+                             ? fm.elidedText(labelled[k]->label, Qt::ElideRight, boxes[k]->width() - 6)
+                             : labelled[k]->label;
+    p.drawText(*boxes[k], Qt::AlignCenter, text);
   }
   p.restore();
   // Frame.
