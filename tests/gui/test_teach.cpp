@@ -25,6 +25,7 @@
 #include <QMouseEvent>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QSlider>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QToolBar>
@@ -407,6 +408,41 @@ TEST(Teach, TheGaugesSpeedLabelsDoNotRunIntoEachOther) {
   const double cR = indentlab::analytic::rayleigh_speed(0.3), c2 = std::sqrt(0.3);
   const double span = 300 - 16.0;
   EXPECT_LT((c2 - cR) / 1.3 * span, QFontMetricsF(g.font()).horizontalAdvance("cR"));
+}
+
+TEST(Teach, StatusReadoutsKeepTheirPlaceAsTheDigitsGrow) {
+  // "step 9/120" -> "step 120/120", "redraw 0/s" -> "redraw 24/s": the labels
+  // of the status bar moved every time a number gained a digit.
+  Scene scene = scene_from_preset("fig2");
+  scene.time.t_end = 0.6; // 120 steps
+  scene.scheme.threads = 1;
+  auto w = open_window(scene, 1280, 720);
+  w->controller().resume();
+  QElapsedTimer c;
+  c.start();
+  while (w->controller().state() != gui::RunState::Finished && c.elapsed() < 60000)
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+  ASSERT_EQ(w->controller().state(), gui::RunState::Finished);
+  pump(200);
+  auto* slider = w->findChild<QSlider*>("time_slider");
+  ASSERT_TRUE(slider);
+  auto geometry = [&] {
+    std::vector<QRect> out;
+    for (QLabel* l : w->statusBar()->findChildren<QLabel*>())
+      if (l->isVisible()) out.push_back(QRect(l->mapTo(w.get(), QPoint(0, 0)), l->size()));
+    return out;
+  };
+  slider->setValue(slider->minimum());
+  pump(200);
+  const auto first = geometry();
+  slider->setValue(slider->maximum());
+  pump(200);
+  const auto last = geometry();
+  ASSERT_EQ(first.size(), last.size());
+  ASSERT_GE(first.size(), 4u);
+  for (size_t k = 0; k < first.size(); ++k)
+    EXPECT_EQ(first[k], last[k]) << "status label " << k << " moved or changed size";
+  EXPECT_EQ(w->width(), 1280);
 }
 
 TEST(Teach, TheParametersShowTheirFieldsWholeOnAProjector) {

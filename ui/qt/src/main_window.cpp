@@ -771,6 +771,20 @@ void MainWindow::update_status() {
                                       .arg(cells_per_second_ / 1e6, 0, 'f', 1));
   status_fps_->setText(tr("redraw %1/s").arg(fps_, 0, 'f', 0));
   status_contact_->setText(plots_->contactStatus(f ? f->t : 0.0));
+  // The readouts that change every frame take the width of their widest text
+  // in this run (digits as 8s), fixed: "step 99" -> "step 100" no longer
+  // moves the labels beside them nor re-lays out the bar.
+  auto fix = [](QLabel* l, QString widest) {
+    for (QChar& c : widest)
+      if (c.isDigit()) c = QLatin1Char('8');
+    const int w = QFontMetrics(l->font()).horizontalAdvance(widest) + 2 * l->margin() + 4;
+    if (l->minimumWidth() != w || l->maximumWidth() != w) l->setFixedWidth(w);
+  };
+  const double t_end = replay_ ? (edge_t_.empty() ? 0.0 : edge_t_.back()) : scene_.time.t_end;
+  fix(status_step_, tr("step %1/%2   t = %3").arg(total).arg(total).arg(std::max(1.0, t_end), 0, 'f', 4));
+  fix(status_rate_,
+      replay_ ? QString() : tr("solver %1 steps/s, %2 Mcell/s").arg(999999).arg(9999.9, 0, 'f', 1));
+  fix(status_fps_, tr("redraw %1/s").arg(999));
 }
 
 QString MainWindow::contactStatusText() const {
