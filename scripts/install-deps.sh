@@ -9,7 +9,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libhdf5-dev hdf5-tools nlohmann-json3-dev
+  libeigen3-dev libhdf5-dev zlib1g-dev hdf5-tools nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvtk9-dev qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins fonts-dejavu-core
   libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri

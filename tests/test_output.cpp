@@ -22,8 +22,11 @@ hid_t test_h5e_default() {
 #pragma GCC diagnostic pop
 
 #include <atomic>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -420,6 +423,148 @@ TEST_F(OutputTest, ReadableByH5py) {
   const std::string script_path = file("check.py");
   std::ofstream(script_path) << script;
   const std::string cmd = py + " '" + script_path + "' '" + path + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+// Snapshots compressed away from the writer (compress_snapshot, written by
+// H5Dwrite_chunk) against HDF5's own filter pipeline (the same values given
+// to append_snapshot as they are): the stored chunks are the same bytes,
+// both carry the filters shuffle then deflate, and HDF5's reading (which
+// undoes the filters itself) gives back the in-memory floats bit for bit.
+namespace {
+
+/// A field like a snapshot's: zero beyond an active region, smooth values
+/// with a full mantissa inside, a denormal, a negative zero; nx * ny odd.
+constexpr int kBigNx = 61, kBigNy = 37;
+std::vector<float> field_like(int seed) {
+  std::vector<float> f(kBigNx * kBigNy, 0.0f);
+  for (int j = 0; j < kBigNy; ++j)
+    for (int i = 0; i < kBigNx; ++i)
+      if (i * i + j * j < 30 * 30)
+        f[j * kBigNx + i] = static_cast<float>(std::sin(0.37 * i + 0.11 * j * seed) / (1.0 + i + j) * 1e-3);
+  f[5] = 1e-42f; // denormal
+  f[6] = -0.0f;
+  return f;
+}
+
+std::vector<double> big_axis(int n) {
+  std::vector<double> v(n);
+  for (int i = 0; i < n; ++i)
+    v[i] = 0.01 * i;
+  return v;
+}
+
+/// The raw (stored) bytes of chunk k of snapshots/<field> and its filter mask.
+std::vector<unsigned char> stored_chunk(const std::string& path, const std::string& field, int k,
+                                        std::uint32_t& mask) {
+  std::vector<unsigned char> out;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, test_h5_default());
+  if (f < 0) return out;
+  const hid_t d = H5Dopen2(f, ("snapshots/" + field).c_str(), test_h5_default());
+  const hsize_t offset[3] = {static_cast<hsize_t>(k), 0, 0};
+  hsize_t size = 0;
+  if (d >= 0 && H5Dget_chunk_storage_size(d, offset, &size) >= 0) {
+    out.resize(size);
+    if (H5Dread_chunk(d, test_h5_default(), offset, &mask, out.data()) < 0) out.clear();
+  }
+  if (d >= 0) H5Dclose(d);
+  H5Fclose(f);
+  return out;
+}
+
+/// The filters of snapshots/<field>, in pipeline order.
+std::vector<H5Z_filter_t> filters_of(const std::string& path, const std::string& field) {
+  std::vector<H5Z_filter_t> out;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, test_h5_default());
+  const hid_t d = H5Dopen2(f, ("snapshots/" + field).c_str(), test_h5_default());
+  const hid_t dcpl = H5Dget_create_plist(d);
+  const int n = H5Pget_nfilters(dcpl);
+  for (int i = 0; i < n; ++i) {
+    unsigned flags = 0, cd[8] = {};
+    std::size_t ncd = 8;
+    char name[64] = {};
+    unsigned config = 0;
+    out.push_back(
+        H5Pget_filter2(dcpl, static_cast<unsigned>(i), &flags, &ncd, cd, sizeof name, name, &config));
+  }
+  H5Pclose(dcpl);
+  H5Dclose(d);
+  H5Fclose(f);
+  return out;
+}
+
+} // namespace
+
+TEST_F(OutputTest, PrecompressedSnapshotsAreTheChunksHdf5sFiltersWrite) {
+  const std::vector<std::string> names = {"u", "sigma_yy"};
+  const std::string piped = file("piped.h5"), direct = file("direct.h5");
+  for (const std::string& path : {piped, direct}) {
+    RunWriter w(path, kScene, flat(), big_axis(kBigNx), big_axis(kBigNy));
+    for (int k = 0; k < 3; ++k) {
+      std::vector<std::vector<float>> values = {field_like(k), field_like(k + 5)};
+      if (path == piped) {
+        w.append_snapshot(0.1 * k, {{names[0], &values[0]}, {names[1], &values[1]}});
+      } else {
+        w.append_snapshot(indentlab::compress_snapshot(0.1 * k, names, values));
+      }
+      w.flush(k);
+    }
+    w.finish("{}", true, 3);
+  }
+  for (const std::string& name : names) {
+    EXPECT_EQ(filters_of(direct, name), (std::vector<H5Z_filter_t>{H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE}));
+    EXPECT_EQ(filters_of(piped, name), filters_of(direct, name));
+  }
+  const RunFile r = read_run_file(direct);
+  ASSERT_EQ(r.snapshot_t.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(r.snapshot_t[k], 0.1 * k);
+    for (std::size_t f = 0; f < names.size(); ++f) {
+      std::uint32_t mask_piped = 99, mask_direct = 99;
+      const auto a = stored_chunk(piped, names[f], k, mask_piped);
+      const auto b = stored_chunk(direct, names[f], k, mask_direct);
+      ASSERT_FALSE(a.empty());
+      EXPECT_LT(a.size(), 4u * kBigNx * kBigNy) << "the chunk is compressed";
+      EXPECT_EQ(mask_piped, 0u);
+      EXPECT_EQ(mask_direct, 0u) << "both filters applied";
+      EXPECT_TRUE(a == b) << names[f] << " snapshot " << k << ": " << a.size() << " against " << b.size()
+                          << " bytes";
+      // HDF5 undoes the filters: the floats given, bit for bit (-0, denormal).
+      const std::vector<float> back = r.read_snapshot(direct, names[f], k);
+      const std::vector<float> given = field_like(f == 0 ? k : k + 5);
+      ASSERT_EQ(back.size(), given.size());
+      EXPECT_EQ(std::memcmp(back.data(), given.data(), 4 * given.size()), 0) << names[f] << " " << k;
+    }
+  }
+}
+
+TEST_F(OutputTest, PrecompressedSnapshotsReadBackBitIdenticalThroughH5py) {
+  const std::string path = file("direct.h5");
+  {
+    RunWriter w(path, kScene, flat(), big_axis(kBigNx), big_axis(kBigNy));
+    w.append_snapshot(indentlab::compress_snapshot(0.25, {"v"}, {field_like(3)}));
+    w.finish("{}", true, 1);
+  }
+  const std::string py = python_with_h5py();
+  if (py.empty()) GTEST_SKIP() << "python3 with h5py not available";
+  const std::string raw = file("v.f32");
+  {
+    const std::vector<float> v = field_like(3);
+    std::ofstream out(raw, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(4 * v.size()));
+  }
+  const std::string script = "import h5py, numpy, sys\n"
+                             "f = h5py.File(sys.argv[1], 'r')\n"
+                             "d = f['snapshots/v']\n"
+                             "assert d.shape == (1, 37, 61) and d.dtype == 'float32', d.shape\n"
+                             "assert d.compression == 'gzip' and d.compression_opts == 1 and d.shuffle\n"
+                             "want = numpy.fromfile(sys.argv[2], dtype='<u4').reshape(37, 61)\n"
+                             "got = d[0].view('<u4')\n"
+                             "assert (got == want).all(), int((got != want).sum())\n"
+                             "assert f['snapshots/t'][0] == 0.25\n";
+  const std::string script_path = file("check.py");
+  std::ofstream(script_path) << script;
+  const std::string cmd = py + " '" + script_path + "' '" + path + "' '" + raw + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 

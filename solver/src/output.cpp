@@ -94,6 +94,7 @@
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 // <hdf5.h> macros (H5P_DEFAULT, H5S_ALL, H5S_UNLIMITED, H5T_NATIVE_*) expand
 // to C casts; they are only used inside the pragma region below, wrapped in
@@ -433,7 +434,13 @@ Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type, const s
       make(H5Screate_simple(rank, dims.data(), maxdims.data()), H5Sclose, path, "H5Screate_simple " + what);
   Hid dcpl = make(H5Pcreate(dataset_create_class()), H5Pclose, path, "H5Pcreate(dataset)");
   check(H5Pset_chunk(dcpl.get(), rank, chunk.data()), path, "H5Pset_chunk " + what);
-  if (deflate) check(H5Pset_deflate(dcpl.get(), 1), path, "H5Pset_deflate " + what);
+  if (deflate) {
+    // Shuffle (bytes of equal significance together) before deflate at
+    // level 1: for the float snapshots 20 % smaller and 30 % less CPU than
+    // deflate alone (docs/performance.md, "The cost of the output").
+    check(H5Pset_shuffle(dcpl.get()), path, "H5Pset_shuffle " + what);
+    check(H5Pset_deflate(dcpl.get(), 1), path, "H5Pset_deflate " + what);
+  }
   Hid dapl = make(H5Pcreate(dataset_access_class()), H5Pclose, path, "H5Pcreate(dataset access)");
   if (!cache_chunks) check(H5Pset_chunk_cache(dapl.get(), 1, 0, 1.0), path, "H5Pset_chunk_cache " + what);
   return make(H5Dcreate2(loc, name.c_str(), file_type, space.get(), h5_default(), dcpl.get(), dapl.get()),
@@ -461,8 +468,23 @@ void append_row(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hid_t
   check(H5Dwrite(dset, mem_type, mspace.get(), fspace.get(), h5_default(), data), path, "H5Dwrite " + what);
 }
 
+/// Appends one row, already filtered (all of the dataset's filters applied),
+/// as the chunk at index `rows` (the chunk holds exactly one row).
+void append_chunk(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows,
+                  const std::vector<unsigned char>& bytes, const std::string& path, const std::string& name) {
+  const std::string what = "dataset '" + name + "'";
+  std::vector<hsize_t> ext{rows + 1}, offset{rows};
+  for (hsize_t d : row) {
+    ext.push_back(d);
+    offset.push_back(0);
+  }
+  check(H5Dset_extent(dset, ext.data()), path, "H5Dset_extent " + what);
+  check(H5Dwrite_chunk(dset, h5_default(), 0, offset.data(), bytes.size(), bytes.data()), path,
+        "H5Dwrite_chunk " + what);
+}
+
 bool deflate_available() {
-  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0) return false;
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) <= 0 || H5Zfilter_avail(H5Z_FILTER_SHUFFLE) <= 0) return false;
   unsigned config = 0;
   if (H5Zget_filter_info(H5Z_FILTER_DEFLATE, &config) < 0) return false;
   return (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
@@ -753,6 +775,40 @@ Hid open_run(const std::string& path) {
 } // namespace
 
 // ===========================================================================
+// Snapshots compressed away from the writer
+
+CompressedSnapshot compress_snapshot(double t, std::vector<std::string> names,
+                                     std::vector<std::vector<float>> values) {
+  CompressedSnapshot out;
+  out.t = t;
+  out.names = std::move(names);
+  out.values = std::move(values);
+  out.chunks.reserve(out.values.size());
+  std::vector<unsigned char> shuffled;
+  for (const auto& v : out.values) {
+    // HDF5's shuffle filter (H5Zshuffle.c) for 4-byte elements: byte j of
+    // element i goes to j * n + i.
+    const std::size_t n = v.size();
+    shuffled.resize(4 * n);
+    const auto* src = reinterpret_cast<const unsigned char*>(v.data());
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < 4; ++j)
+        shuffled[j * n + i] = src[4 * i + j];
+    // HDF5's deflate filter (H5Zdeflate.c): compress2 at the dataset's level.
+    uLongf size = compressBound(static_cast<uLong>(shuffled.size()));
+    std::vector<unsigned char> chunk(size);
+    const int status =
+        compress2(chunk.data(), &size, shuffled.data(), static_cast<uLong>(shuffled.size()), 1);
+    if (status == Z_MEM_ERROR) throw std::bad_alloc();
+    if (status != Z_OK) throw IoError("compressing a snapshot: zlib error " + std::to_string(status));
+    chunk.resize(size);
+    chunk.shrink_to_fit();
+    out.chunks.push_back(std::move(chunk));
+  }
+  return out;
+}
+
+// ===========================================================================
 // RunWriter
 
 struct RunWriter::Impl {
@@ -838,7 +894,7 @@ struct RunWriter::Impl {
   }
 
   /// Creates the snapshot datasets (one per field, m x ny x nx floats,
-  /// deflated, one chunk per snapshot, no chunk cache).
+  /// shuffled and deflated at level 1, one chunk per snapshot, no chunk cache).
   void create_snapshot_fields(const std::vector<std::string>& names) {
     Hid sn = make(H5Gopen2(file.get(), "snapshots", h5_default()), H5Gclose, partial, "H5Gopen2 'snapshots'");
     for (const auto& name : names) {
@@ -912,6 +968,62 @@ struct RunWriter::Impl {
     // Empty until finish(): created now, before SWMR mode (see the file comment).
     make_group(root, "summary", pp, true);
     check(H5Fflush(root, H5F_SCOPE_GLOBAL), pp, "H5Fflush");
+  }
+
+  /// One snapshot: the fields' names and values (ny*nx each); chunks, when
+  /// given, the values already shuffled and deflated (compress_snapshot),
+  /// written as they are.
+  void append_snapshot(double t, const std::vector<std::string>& names,
+                       const std::vector<const std::vector<float>*>& values,
+                       const std::vector<std::vector<unsigned char>>* chunks) {
+    require_open("append_snapshot");
+    const std::size_t size = static_cast<std::size_t>(nx * ny);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const std::string& name = names[i];
+      const std::vector<float>* data = values[i];
+      if (name.empty() || name == "t" || name.find('/') != std::string::npos || name == ".")
+        throw IoError("'" + partial + "': append_snapshot: invalid field name '" + name + "'");
+      if (data == nullptr || data->size() != size)
+        throw IoError("'" + partial + "': append_snapshot: field '" + name + "' has " +
+                      std::to_string(data ? data->size() : 0) +
+                      " values, expected ny*nx = " + std::to_string(size));
+    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (names[i] == names[j])
+          throw IoError("'" + partial + "': append_snapshot: duplicate field '" + names[i] + "'");
+    const bool first = n_snaps == 0 && field_names.empty();
+    if (first && names.empty()) throw IoError("'" + partial + "': append_snapshot: no fields");
+    if (!first) {
+      bool same = names.size() == field_names.size();
+      for (std::size_t i = 0; same && i < names.size(); ++i)
+        same = std::find(field_names.begin(), field_names.end(), names[i]) != field_names.end();
+      if (!same)
+        throw IoError("'" + partial + "': append_snapshot: field names differ from the first snapshot");
+    }
+    // One chunk per snapshot and field; snapshots/t in chunks of 256.
+    reserve(4 * nx * ny * (first ? names.size() : field_names.size()) + (n_snaps % 256 == 0 ? 8 * 256 : 0) +
+            256);
+    // The chunk, the shuffle filter's output, the deflate output, slack
+    // (a chunk compressed beforehand needs none of them, but its copy).
+    require_memory(headroom(chunks != nullptr ? 2 : 4, snapshot_chunk));
+    guarded([&] {
+      if (first) create_snapshot_fields(names);
+      for (std::size_t k = 0; k < field_names.size(); ++k) {
+        const auto i =
+            static_cast<std::size_t>(std::find(names.begin(), names.end(), field_names[k]) - names.begin());
+        const std::string name = "snapshots/" + field_names[k];
+        if (chunks != nullptr)
+          append_chunk(snap_fields[k].get(), {ny, nx}, n_snaps, (*chunks)[i], partial, name);
+        else
+          append_row(snap_fields[k].get(), {ny, nx}, n_snaps, native_float(), values[i]->data(), partial,
+                     name);
+      }
+      // t last: it is what marks the snapshot as complete for a reader.
+      append_row(snap_t.get(), {}, n_snaps, native_double(), &t, partial, "snapshots/t");
+    });
+    ++n_snaps;
+    snap_times.push_back(t);
   }
 
   /// Makes sure the disk holds `bytes` more beyond what the file needs
@@ -1125,52 +1237,26 @@ void RunWriter::append_step(double t, double X, double X_subgrid, double P, doub
 void RunWriter::append_snapshot(
     double t, const std::vector<std::pair<std::string, const std::vector<float>*>>& fields) {
   H5Scope scope;
-  Impl& m = *impl_;
-  m.require_open("append_snapshot");
-  const std::size_t size = static_cast<std::size_t>(m.nx * m.ny);
+  std::vector<std::string> names;
+  std::vector<const std::vector<float>*> values;
   for (const auto& [name, data] : fields) {
-    if (name.empty() || name == "t" || name.find('/') != std::string::npos || name == ".")
-      throw IoError("'" + m.partial + "': append_snapshot: invalid field name '" + name + "'");
-    if (data == nullptr || data->size() != size)
-      throw IoError("'" + m.partial + "': append_snapshot: field '" + name + "' has " +
-                    std::to_string(data ? data->size() : 0) +
-                    " values, expected ny*nx = " + std::to_string(size));
+    names.push_back(name);
+    values.push_back(data);
   }
-  for (std::size_t i = 0; i < fields.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (fields[i].first == fields[j].first)
-        throw IoError("'" + m.partial + "': append_snapshot: duplicate field '" + fields[i].first + "'");
-  const bool first = m.n_snaps == 0 && m.field_names.empty();
-  if (first && fields.empty()) throw IoError("'" + m.partial + "': append_snapshot: no fields");
-  if (!first) {
-    bool same = fields.size() == m.field_names.size();
-    for (std::size_t i = 0; same && i < fields.size(); ++i)
-      same = std::find(m.field_names.begin(), m.field_names.end(), fields[i].first) != m.field_names.end();
-    if (!same)
-      throw IoError("'" + m.partial + "': append_snapshot: field names differ from the first snapshot");
-  }
-  // One chunk per snapshot and field; snapshots/t in chunks of 256.
-  m.reserve(4 * m.nx * m.ny * (first ? fields.size() : m.field_names.size()) +
-            (m.n_snaps % 256 == 0 ? 8 * 256 : 0) + 256);
-  m.require_memory(m.headroom(3, m.snapshot_chunk)); // the chunk, the deflate output, slack
-  m.guarded([&] {
-    if (first) {
-      std::vector<std::string> names;
-      for (const auto& f : fields)
-        names.push_back(f.first);
-      m.create_snapshot_fields(names);
-    }
-    for (std::size_t k = 0; k < m.field_names.size(); ++k) {
-      const auto it = std::find_if(fields.begin(), fields.end(),
-                                   [&](const auto& f) { return f.first == m.field_names[k]; });
-      append_row(m.snap_fields[k].get(), {m.ny, m.nx}, m.n_snaps, native_float(), it->second->data(),
-                 m.partial, "snapshots/" + m.field_names[k]);
-    }
-    // t last: it is what marks the snapshot as complete for a reader.
-    append_row(m.snap_t.get(), {}, m.n_snaps, native_double(), &t, m.partial, "snapshots/t");
-  });
-  ++m.n_snaps;
-  m.snap_times.push_back(t);
+  impl_->append_snapshot(t, names, values, nullptr);
+}
+
+void RunWriter::append_snapshot(const CompressedSnapshot& snapshot) {
+  H5Scope scope;
+  if (snapshot.values.size() != snapshot.names.size() || snapshot.chunks.size() != snapshot.names.size())
+    throw IoError("'" + impl_->partial + "': append_snapshot: a compressed snapshot with " +
+                  std::to_string(snapshot.names.size()) + " names, " +
+                  std::to_string(snapshot.values.size()) + " fields and " +
+                  std::to_string(snapshot.chunks.size()) + " chunks");
+  std::vector<const std::vector<float>*> values;
+  for (const auto& v : snapshot.values)
+    values.push_back(&v);
+  impl_->append_snapshot(snapshot.t, snapshot.names, values, impl_->deflate ? &snapshot.chunks : nullptr);
 }
 
 void RunWriter::declare_snapshot_fields(const std::vector<std::string>& names) {

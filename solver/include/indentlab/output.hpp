@@ -37,6 +37,22 @@
 
 namespace indentlab {
 
+/// One snapshot made ready for the file away from the writer's thread
+/// (compress_snapshot): each field's ny*nx floats, and the same bytes as
+/// the snapshot datasets' filters store them (HDF5's shuffle, then zlib's
+/// compress2 at level 1, what HDF5's deflate filter calls).
+struct CompressedSnapshot {
+  double t = 0;
+  std::vector<std::string> names;
+  std::vector<std::vector<float>> values;         ///< the fields as given
+  std::vector<std::vector<unsigned char>> chunks; ///< values[k] shuffled and deflated
+};
+
+/// Shuffles and deflates each field (no HDF5 call: safe on any thread).
+/// Throws std::bad_alloc when zlib or the buffers cannot get memory.
+CompressedSnapshot compress_snapshot(double t, std::vector<std::string> names,
+                                     std::vector<std::vector<float>> values);
+
 /// Writes one run. Not thread-safe; owned by the thread that runs the solver.
 class RunWriter {
 public:
@@ -61,6 +77,11 @@ public:
   /// Every snapshot must carry the same field names.
   void append_snapshot(double t,
                        const std::vector<std::pair<std::string, const std::vector<float>*>>& fields);
+  /// The same from a snapshot compressed beforehand (compress_snapshot):
+  /// its chunks are written as they are (H5Dwrite_chunk), so this thread
+  /// does no compression; the file is the same as append_snapshot's. In a
+  /// file whose HDF5 has no deflate encoder, the values are written instead.
+  void append_snapshot(const CompressedSnapshot& snapshot);
   /// Create the snapshot datasets now (the names the snapshots will carry),
   /// before the first flush (see flush()). Optional: append_snapshot()
   /// creates them at the first snapshot otherwise.
@@ -96,11 +117,10 @@ public:
   /// the file.
   ///
   /// Memory: every method that calls HDF5 first checks that 4 MiB plus two
-  /// chunks (three snapshot chunks for append_snapshot) of address space
-  /// are free, and throws std::bad_alloc before touching the file when they
-  /// are not; HDF5 itself is never left to fail an allocation. After that
-  /// exception the file is intact: release the reserve and finish() (or
-  /// destroy the writer) to close it with complete = 0.
+  /// chunks (four snapshot chunks for append_snapshot: the chunk, the shuffle and deflate outputs, slack) of
+  /// address space are free, and throws std::bad_alloc before touching the file when they are not; HDF5
+  /// itself is never left to fail an allocation. After that exception the file is intact: release the reserve
+  /// and finish() (or destroy the writer) to close it with complete = 0.
   void release_memory_reserve() noexcept;
 
   const std::string& final_path() const;

@@ -1,0 +1,127 @@
+/// @file test_snapshot_writer.cpp
+/// RunRecorder with the snapshots compressed on their own thread against
+/// the snapshots compressed where they are made, and both against the
+/// fields an independent Simulation of the same scene holds in memory.
+
+#include "indentlab/error.hpp"
+#include "indentlab/output.hpp"
+#include "indentlab/runner.hpp"
+#include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace indentlab;
+
+namespace {
+
+/// fig2 at d/25 with four fields every 5 steps (t_end 0.6: 30 steps, 6 snapshots).
+Scene small_scene() {
+  Scene s = scene_from_preset("fig2");
+  for (const char* set : {"grid.dx=0.04", "boundary.layer_cells=10", "time.t_end=0.6",
+                          "output.snapshot_interval=0.1", R"(output.fields=["u","v","sigma_yy","div"])",
+                          "scheme.threads=1"})
+    apply_set(s, set);
+  return s;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("indentlab_snapwriter_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), 4 * a.size()) == 0;
+}
+
+} // namespace
+
+TEST(SnapshotWriter, CompressedApartEqualsInlineAndTheSolversFields) {
+  const fs::path dir = fresh_dir("equal");
+  const Scene scene = small_scene();
+  const std::string apart = (dir / "apart.h5").string(), inline_ = (dir / "inline.h5").string();
+  // The reference: the fields an independent Simulation holds at each snapshot step.
+  std::map<int, std::map<std::string, std::vector<float>>> expected;
+  std::vector<double> expected_t;
+  {
+    Simulation a(scene), b(scene), ref(scene);
+    RunRecorder ra(a, apart, true), rb(b, inline_, false);
+    ASSERT_EQ(ra.snapshot_every(), 5);
+    while (!ref.finished()) {
+      a.step();
+      ra.record(a);
+      b.step();
+      rb.record(b);
+      ref.step();
+      if (ref.step_index() % 5 == 0) {
+        expected_t.push_back(ref.time());
+        for (const char* f : {"u", "v", "sigma_yy", "div"})
+          ref.compute_field(field_from_string(f), expected[ref.step_index()][f]);
+      }
+    }
+    ra.finish(ra.summary(a, 1.0));
+    rb.finish(rb.summary(b, 1.0));
+  }
+  const RunFile fa = read_run_file(apart), fb = read_run_file(inline_);
+  EXPECT_TRUE(fa.complete);
+  EXPECT_EQ(fa.steps_done, fb.steps_done);
+  EXPECT_EQ(fa.t, fb.t);
+  EXPECT_EQ(fa.P, fb.P);
+  EXPECT_EQ(fa.sigma_yy, fb.sigma_yy);
+  ASSERT_EQ(fa.snapshot_t, expected_t);
+  ASSERT_EQ(fb.snapshot_t, expected_t);
+  ASSERT_EQ(fa.snapshot_fields, fb.snapshot_fields);
+  ASSERT_EQ(fa.snapshot_fields.size(), 4u);
+  int k = 0;
+  for (const auto& [step, fields] : expected) {
+    for (const auto& [name, values] : fields) {
+      const auto va = fa.read_snapshot(apart, name, k), vb = fb.read_snapshot(inline_, name, k);
+      EXPECT_TRUE(same_bits(va, values)) << name << " at step " << step << " (compressed apart)";
+      EXPECT_TRUE(same_bits(vb, values)) << name << " at step " << step << " (inline)";
+    }
+    ++k;
+  }
+}
+
+// A recorder given up without finish() (an error on the way out) right
+// after a snapshot: the snapshot still being compressed is in the partial
+// file, which reads back with complete = 0. At d/100 (four fields of
+// 201 x 231) the compression takes a good part of a millisecond, so the
+// recorder is mostly given up before it is done (the destructor's path);
+// either way the snapshot must be there.
+TEST(SnapshotWriter, AbandonedRightAfterASnapshotKeepsIt) {
+  const fs::path dir = fresh_dir("abandoned");
+  Scene scene = small_scene();
+  apply_set(scene, "grid.dx=0.01");
+  apply_set(scene, "output.snapshot_interval=0.025"); // every 5 steps again
+  const std::string path = (dir / "run.h5").string();
+  std::vector<float> last;
+  double last_t = 0;
+  {
+    Simulation sim(scene);
+    RunRecorder rec(sim, path, true);
+    while (sim.step_index() < 10) {
+      sim.step();
+      rec.record(sim);
+    }
+    last_t = sim.time();
+    sim.compute_field(FieldKind::SigmaYY, last);
+  }
+  ASSERT_FALSE(fs::exists(path));
+  const RunFile f = read_run_file(path + ".partial");
+  EXPECT_FALSE(f.complete);
+  EXPECT_EQ(f.t.size(), 10u);
+  ASSERT_EQ(f.snapshot_t.size(), 2u); // steps 5 and 10
+  EXPECT_EQ(f.snapshot_t.back(), last_t);
+  EXPECT_TRUE(same_bits(f.read_snapshot(path + ".partial", "sigma_yy", 1), last));
+}
