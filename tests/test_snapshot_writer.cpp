@@ -26,15 +26,16 @@ namespace {
 /// fig2 at d/25 with four fields every 5 steps (t_end 0.6: 30 steps, 6 snapshots).
 Scene small_scene() {
   Scene s = scene_from_preset("fig2");
-  for (const char* set : {"grid.dx=0.04", "boundary.layer_cells=10", "time.t_end=0.6",
-                          "output.snapshot_interval=0.1", R"(output.fields=["u","v","sigma_yy","div"])",
-                          "scheme.threads=1"})
+  for (const char* set :
+       {"grid.dx=0.04", "boundary.layer_cells=10", "time.t_end=0.6", "output.snapshot_interval=0.1",
+        R"(output.fields=["u","v","sigma_yy","div"])", "scheme.threads=1"})
     apply_set(s, set);
   return s;
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(::testing::TempDir()) / ("indentlab_snapwriter_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path d =
+      fs::path(::testing::TempDir()) / ("indentlab_snapwriter_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -94,16 +95,12 @@ TEST(SnapshotWriter, CompressedApartEqualsInlineAndTheSolversFields) {
 }
 
 // A recorder given up without finish() (an error on the way out) right
-// after a snapshot: the snapshot still being compressed is in the partial
-// file, which reads back with complete = 0. At d/100 (four fields of
-// 201 x 231) the compression takes a good part of a millisecond, so the
-// recorder is mostly given up before it is done (the destructor's path);
-// either way the snapshot must be there.
+// after a snapshot: that snapshot, handed to the compressor and written
+// only at the next one, is in the partial file (written by the recorder's
+// destructor), which reads back with complete = 0.
 TEST(SnapshotWriter, AbandonedRightAfterASnapshotKeepsIt) {
   const fs::path dir = fresh_dir("abandoned");
-  Scene scene = small_scene();
-  apply_set(scene, "grid.dx=0.01");
-  apply_set(scene, "output.snapshot_interval=0.025"); // every 5 steps again
+  const Scene scene = small_scene();
   const std::string path = (dir / "run.h5").string();
   std::vector<float> last;
   double last_t = 0;

@@ -3,8 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <new>
 #include <numbers>
+#include <optional>
+#include <system_error>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -127,7 +133,87 @@ nlohmann::json summary_to_json(const RunSummary& s) {
   return j;
 }
 
-RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path)
+/// Compresses one snapshot at a time on a thread of its own (RunRecorder),
+/// so that the solver's thread steps on while zlib runs; the writing stays
+/// on the solver's thread (RunWriter is not thread-safe, and its checks of
+/// disk and memory come before every HDF5 call: docs/reliability.md).
+class SnapshotCompressor {
+public:
+  SnapshotCompressor() : thread_([this] { run(); }) {}
+  ~SnapshotCompressor() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  SnapshotCompressor(const SnapshotCompressor&) = delete;
+  SnapshotCompressor& operator=(const SnapshotCompressor&) = delete;
+
+  /// Hands one snapshot over; the one before must have been taken.
+  void submit(double t, std::vector<std::string> names, std::vector<std::vector<float>> values) {
+    {
+      std::lock_guard lock(mutex_);
+      job_t_ = t;
+      job_names_ = std::move(names);
+      job_values_ = std::move(values);
+      pending_ = true;
+      started_ = false;
+      done_ = false;
+    }
+    cv_.notify_all();
+  }
+  /// The compressed snapshot, once done (waits for it); nothing if none is
+  /// pending. Rethrows what the compression threw (std::bad_alloc), once.
+  std::optional<CompressedSnapshot> take() {
+    std::unique_lock lock(mutex_);
+    if (!pending_) return std::nullopt;
+    cv_.wait(lock, [&] { return done_; });
+    pending_ = false;
+    done_ = false;
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    return std::exchange(result_, std::nullopt);
+  }
+
+private:
+  void run() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      cv_.wait(lock, [&] { return stop_ || (pending_ && !started_); });
+      if (stop_) return;
+      started_ = true;
+      const double t = job_t_;
+      std::vector<std::string> names = std::move(job_names_);
+      std::vector<std::vector<float>> values = std::move(job_values_);
+      lock.unlock();
+      std::optional<CompressedSnapshot> result;
+      std::exception_ptr error;
+      try {
+        result = compress_snapshot(t, std::move(names), std::move(values));
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      result_ = std::move(result);
+      error_ = error;
+      done_ = true;
+      cv_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool stop_ = false, pending_ = false, started_ = false, done_ = false;
+  double job_t_ = 0;
+  std::vector<std::string> job_names_;
+  std::vector<std::vector<float>> job_values_;
+  std::optional<CompressedSnapshot> result_;
+  std::exception_ptr error_;
+  std::thread thread_; ///< last: starts once the members above exist
+};
+
+RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, bool compress_apart)
     : receivers_(sim.scene()), path_(output_path) {
   const Scene& s = sim.scene();
   // Snapshots are written, so only made with an output file.
@@ -168,6 +254,14 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path)
     for (FieldKind f : snapshot_fields_)
       names.emplace_back(to_string(f));
     writer_->declare_snapshot_fields(names);
+    snapshot_names_ = names;
+    if (compress_apart) {
+      try {
+        compressor_ = std::make_unique<SnapshotCompressor>();
+      } catch (const std::system_error&) {
+        // No thread to be had (a process or thread limit): compressed here.
+      }
+    }
   }
   // The structure is complete: the first flush puts the file in SWMR mode,
   // safe against a kill at any moment (output.hpp).
@@ -175,7 +269,24 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path)
   last_flush_ = wall_now();
 }
 
-RunRecorder::~RunRecorder() = default;
+RunRecorder::~RunRecorder() {
+  // Not finished (an error on the way out): the snapshot compressing is
+  // written if the file still takes it, as it would have been without the
+  // compressor; the writer's destructor then flushes and closes.
+  if (!compressor_ || !writer_) return;
+  try {
+    write_compressed_snapshot();
+  } catch (...) {
+  }
+}
+
+bool RunRecorder::write_compressed_snapshot() {
+  if (!compressor_ || !writer_) return false;
+  std::optional<CompressedSnapshot> done = compressor_->take();
+  if (!done) return false;
+  writer_->append_snapshot(*done);
+  return true;
+}
 
 void RunRecorder::record(const Simulation& sim) {
   t_.push_back(sim.time());
@@ -198,19 +309,29 @@ void RunRecorder::record(const Simulation& sim) {
     writer_->append_step(sim.time(), sim.edge_grid(), sim.edge_subgrid(), sim.load(), sim.penetration(),
                          surf.sigma_yy, surf.v, surf.u, sim.punch_velocity(), sim.stress_time());
   }
+  bool snapshot_written = false;
   if (snapshot_every_ > 0 && n % snapshot_every_ == 0) {
     std::vector<std::vector<float>> data(snapshot_fields_.size());
-    std::vector<std::pair<std::string, const std::vector<float>*>> named;
-    for (size_t k = 0; k < snapshot_fields_.size(); ++k) {
+    for (size_t k = 0; k < snapshot_fields_.size(); ++k)
       sim.compute_field(snapshot_fields_[k], data[k]);
-      named.emplace_back(to_string(snapshot_fields_[k]), &data[k]);
+    if (compressor_) {
+      // The one before goes first, once compressed (waiting for it only if
+      // its compression took longer than the steps since): a snapshot
+      // reaches the file at the next snapshot's step or at the end, so the
+      // file is written and flushed at the same steps whatever the timing.
+      snapshot_written = write_compressed_snapshot();
+      compressor_->submit(sim.time(), snapshot_names_, std::move(data));
+    } else {
+      std::vector<std::pair<std::string, const std::vector<float>*>> named;
+      for (size_t k = 0; k < snapshot_fields_.size(); ++k)
+        named.emplace_back(snapshot_names_[k], &data[k]);
+      writer_->append_snapshot(sim.time(), named);
+      snapshot_written = true;
     }
-    writer_->append_snapshot(sim.time(), named);
   }
   const double now = wall_now();
-  // Flushed after each snapshot too: a fault later keeps every snapshot made.
-  const bool snapshot_made = snapshot_every_ > 0 && n % snapshot_every_ == 0;
-  if (snapshot_made || now - last_flush_ > 2.0) {
+  // Flushed after each snapshot written too: a fault later keeps it.
+  if (snapshot_written || now - last_flush_ > 2.0) {
     writer_->flush(n);
     last_flush_ = now;
   }
@@ -301,6 +422,19 @@ RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) cons
 
 void RunRecorder::finish(const RunSummary& summary) {
   if (!writer_) return;
+  try {
+    // Flushed after it, as every snapshot is.
+    if (write_compressed_snapshot()) writer_->flush(summary.steps);
+  } catch (const std::bad_alloc&) {
+    // The last snapshot could not be compressed: the file is closed
+    // without it, complete = 0, and the caller sees the error.
+    writer_->release_memory_reserve();
+    RunSummary partial = summary;
+    partial.complete = false;
+    writer_->finish(summary_to_json(partial).dump(), false, partial.steps);
+    writer_.reset();
+    throw;
+  }
   writer_->finish(summary_to_json(summary).dump(), summary.complete, summary.steps);
   writer_.reset();
 }

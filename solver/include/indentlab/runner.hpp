@@ -20,6 +20,7 @@
 namespace indentlab {
 
 class RunWriter;
+class SnapshotCompressor;
 
 /// Final figures of a run (the batch runner's --summary).
 struct RunSummary {
@@ -60,7 +61,12 @@ nlohmann::json summary_to_json(const RunSummary& s);
 class RunRecorder {
 public:
   /// output_path empty: no file. Throws IoError if the file cannot be created.
-  RunRecorder(const Simulation& sim, const std::string& output_path);
+  /// compress_apart: snapshots are compressed on a thread of their own
+  /// while the caller steps on, and written (then flushed) by the record()
+  /// of the next snapshot, or by finish() (or the destructor); false:
+  /// compressed and written by the record() that makes them. The file's
+  /// data are the same (tests/test_snapshot_writer.cpp).
+  RunRecorder(const Simulation& sim, const std::string& output_path, bool compress_apart = true);
   ~RunRecorder();
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
@@ -93,8 +99,13 @@ private:
   ReceiverTraces receivers_;
   std::vector<double> t_, X_, Xg_, P_, p_, V_;
   double load_lag_ = 0; ///< time() - stress_time(): the load refers to t - lag
+  /// Writes the snapshot being compressed, if any, once it is done; true if
+  /// one was written.
+  bool write_compressed_snapshot();
   std::unique_ptr<RunWriter> writer_;
+  std::unique_ptr<SnapshotCompressor> compressor_; ///< after writer_: stopped before it closes
   std::vector<FieldKind> snapshot_fields_;
+  std::vector<std::string> snapshot_names_;
   int snapshot_every_ = 0;
   double last_flush_ = 0;
   std::string path_;
