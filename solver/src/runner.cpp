@@ -311,15 +311,16 @@ void RunRecorder::record(const Simulation& sim) {
   }
   bool snapshot_written = false;
   if (snapshot_every_ > 0 && n % snapshot_every_ == 0) {
+    // The one before goes first, once compressed (waiting for it only if
+    // its compression took longer than the steps since): a snapshot reaches
+    // the file at the next snapshot's step or at the end, so the file is
+    // written and flushed at the same steps whatever the timing; and its
+    // memory is freed before the new fields are made (one snapshot held).
+    if (compressor_) snapshot_written = write_compressed_snapshot();
     std::vector<std::vector<float>> data(snapshot_fields_.size());
     for (size_t k = 0; k < snapshot_fields_.size(); ++k)
       sim.compute_field(snapshot_fields_[k], data[k]);
     if (compressor_) {
-      // The one before goes first, once compressed (waiting for it only if
-      // its compression took longer than the steps since): a snapshot
-      // reaches the file at the next snapshot's step or at the end, so the
-      // file is written and flushed at the same steps whatever the timing.
-      snapshot_written = write_compressed_snapshot();
       compressor_->submit(sim.time(), snapshot_names_, std::move(data));
     } else {
       std::vector<std::pair<std::string, const std::vector<float>*>> named;
