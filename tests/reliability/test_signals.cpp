@@ -44,10 +44,15 @@ double scene_dt(const RunFile& f) {
 
 namespace {
 
-/// A batch run of 400 t_end steps (16000 steps at t_end = 40: about 10 s on
-/// one thread here), surface history every step. The punch reaches the same
-/// depth (0.16) at any t_end, so the scene fits the same domain.
-std::vector<std::string> long_run_args(const fs::path& out, int t_end = 40) {
+/// A batch run of 400 t_end steps, surface history every step: at t_end =
+/// 400 (160000 steps) about 40 s of CPU on one thread here (t_end = 80 took
+/// 7.9 s of CPU, 16.8 s wall at load 7, /usr/bin/time). The tests below kill
+/// or interrupt it at most 6 s of wall time after it started, so it is still
+/// running then on a machine six times faster than this one, and a longer run
+/// costs nothing: the steps done by the signal depend on the wall time, not
+/// on t_end. The punch reaches the same depth (0.16) at any t_end, so the
+/// scene fits the same domain.
+std::vector<std::string> long_run_args(const fs::path& out, int t_end = 400) {
   char speed[64];
   std::snprintf(speed, sizeof speed, "motion.V=%.17g", 0.16 / t_end);
   return {
@@ -102,13 +107,16 @@ TEST(Signals, SigkillMidRunLeavesNoFileOrAReadablePartial) {
   // every 0.5 s. The kills come 2.5, 3.5 and 4.5 s after the first line (at
   // least one flush made), each right after a fresh progress line: the steps
   // done at the kill are then known to within about one line interval at
-  // whatever rate this machine runs. The run lasts 32000 steps (about 20 s
-  // here) so it is still running at the kill on a machine three times faster.
+  // whatever rate this machine runs. The last kill comes about 6 s of wall
+  // time into the run; the run (long_run_args: 40 s of CPU here) is still
+  // going then on a machine six times faster. The 32000 steps it had (7.9 s
+  // of CPU here) would have ended before the last kill on a machine 1.5
+  // times faster than this one's CPU figure.
   for (double after_first_line : {2.5, 3.5, 4.5}) {
     SCOPED_TRACE("killed " + std::to_string(after_first_line) + " s after the first progress line");
     const fs::path dir = fresh_dir("_" + std::to_string(static_cast<int>(after_first_line * 10)));
     const fs::path out = dir / "run.h5";
-    Child child(long_run_args(out, 80), dir);
+    Child child(long_run_args(out), dir);
     const int total = wait_for_progress(child, 0.0, 120).second;
     ASSERT_GT(total, 0) << "no progress line: " << child.err();
     const double first_line_at = child.elapsed();
@@ -152,7 +160,12 @@ TEST(Signals, SigintWritesWhatItHasAndExits130) {
   auto args = long_run_args(out);
   args.insert(args.end(), {"--summary", (dir / "summary.json").string()});
   Child child(args, dir);
-  const auto [done, total] = wait_for_progress(child, 0.3, 120);
+  // At the first progress line (1 s into the run), whatever the machine: the
+  // run has 40 s of CPU here. It waited for 30 % of a 16000-step run (3.9 s of
+  // CPU here): a machine three times faster reached that only at its first
+  // line, 0.3 s before the run's end, and one four times faster never showed
+  // a line; a machine three times slower took 4 s to get there.
+  const auto [done, total] = wait_for_progress(child, 0.0, 120);
   ASSERT_GT(done, 0) << child.err();
   child.signal(SIGINT);
   ASSERT_TRUE(child.wait(60));
