@@ -375,8 +375,13 @@ TEST(Gui, CompareRunsKeepsTheReferenceAndShowsTheDifference) {
 
 TEST(Gui, ChangingAParameterMidRunRestartsWithoutCrashOrLeak) {
   Scene scene = scene_from_preset("fig2");
-  scene.time.t_end = 50;  // long enough to be running whenever we change it
-  scene.motion.V = 0.001; // slow, so that the contact region stays inside the domain
+  // Long enough to be running whenever we change it, on any machine: each
+  // restart runs from step 0 and the longest wait between two is a 300 ms
+  // pump, against 8.8 s of CPU for the whole run here (t_end = 50 was 0.9 s
+  // of CPU: a machine three times faster, quiet, with two threads, could
+  // end it inside a pump). The window is closed while it runs: no cost.
+  scene.time.t_end = 500;
+  scene.motion.V = 0.0001; // slow, so that the contact region stays inside the domain (X0 = 0.05)
   auto w = open_window(scene);
   w->controller().setPaced(false);
   w->runOrPause();
@@ -394,9 +399,11 @@ TEST(Gui, ChangingAParameterMidRunRestartsWithoutCrashOrLeak) {
     EXPECT_EQ(w->controller().state(), RunState::Running);
     EXPECT_NEAR(w->controller().scene().punch.tan_theta, std::tan(theta * M_PI / 180), 1e-12);
     // The restarted run shows its first frames (within the redraw budget).
+    // A wait for the frame, not a time: the 30 s only ends a hang (3 s was
+    // short for a machine three times slower under ASan at load 10).
     QElapsedTimer c;
     c.start();
-    while ((!w->shownFrame() || w->shownFrame()->step == 0) && c.elapsed() < 3000)
+    while ((!w->shownFrame() || w->shownFrame()->step == 0) && c.elapsed() < 30000)
       QApplication::processEvents(QEventLoop::AllEvents, 10);
     ASSERT_NE(w->shownFrame(), nullptr);
     EXPECT_GT(w->shownFrame()->step, 0) << "the restarted run produces frames";
