@@ -439,12 +439,20 @@ TEST(Gui, InvalidValuesAreRefusedAtTheField) {
 TEST(Gui, ClosingTheWindowWhileRunningBeginsNoStepAfterTheCancel) {
   Scene scene = scene_from_preset("fig2");
   scene.grid.dx = 0.01;
-  scene.time.t_end = 100;
-  scene.motion.V = 0.001; // slow, so that the contact region stays inside the domain
+  // Still running at the close on any machine: 19 s of CPU here (t_end = 100
+  // was 1.9 s, which a machine three times faster with two threads could end
+  // inside the old 500 ms pump). The close comes once the run has shown a
+  // frame past step 0 (a wait for the frame, not a time).
+  scene.time.t_end = 1000;
+  scene.motion.V = 0.0001; // slow, so that the contact region stays inside the domain (X0 = 0.1)
   auto w = open_window(scene);
   w->controller().setPaced(false);
   w->runOrPause();
-  pump(500);
+  QElapsedTimer c;
+  c.start();
+  while ((!w->shownFrame() || w->shownFrame()->step == 0) && c.elapsed() < 30000)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  ASSERT_TRUE(w->shownFrame() && w->shownFrame()->step > 0) << "no frame of the run in 30 s";
   ASSERT_EQ(w->controller().state(), RunState::Running);
   const int threads_running = thread_count();
   const auto start = std::chrono::steady_clock::now();
