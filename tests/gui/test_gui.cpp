@@ -597,8 +597,21 @@ TEST(Gui, SoakRandomActionsThenCloseWhileRunning) {
   }
   EXPECT_GT(accepted, 20);
   EXPECT_GT(refused, 20);
+  // The close must come while a run goes, on any machine. A soak run (1600
+  // steps at dx = 0.025: 0.07 s of CPU in indentlab-batch here) can end
+  // inside a fixed pump, so the last run is made 100 times longer (t_end =
+  // 2000, X0 = 0.08 at the V entered) and the close comes once it has shown
+  // a frame past step 0 (a wait for the frame, not a time).
+  ASSERT_TRUE(w->scenePanel()->enter("motion.V", "0.00004")) << w->scenePanel()->lastError().toStdString();
+  ASSERT_TRUE(w->scenePanel()->enter("time.t_end", "2000")) << w->scenePanel()->lastError().toStdString();
   if (w->controller().state() != RunState::Running) w->runOrPause();
-  pump(200);
+  {
+    QElapsedTimer c;
+    c.start();
+    while ((!w->shownFrame() || w->shownFrame()->step == 0) && c.elapsed() < 30000)
+      QApplication::processEvents(QEventLoop::AllEvents, 10);
+  }
+  ASSERT_TRUE(w->shownFrame() && w->shownFrame()->step > 0) << "no frame of the last run in 30 s";
   ASSERT_EQ(w->controller().state(), RunState::Running);
   EXPECT_TRUE(w->close());
   EXPECT_GT(w->controller().stepsBegunAtCancel(), 0) << "the run was stopped while it ran";
