@@ -187,7 +187,12 @@ TEST(Teach, LessonAndEventsAtTheTimesTheSolverReports) {
     QApplication::processEvents(QEventLoop::AllEvents, 10);
   EXPECT_EQ(w->controller().state(), RunState::Paused);
   ASSERT_FALSE(w->teachTools()->lessonPanel()->events().empty());
-  pump(200);
+  // The paused frame is shown at the next redraw: waited for (up to 30 s,
+  // which only ends a hang), not a 200 ms pump that a machine three times
+  // slower under ASan at load 10 may not fit a redraw into.
+  c.restart();
+  while ((!w->shownFrame() || w->shownFrame()->t < want[0].t) && c.elapsed() < 30000)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
   ASSERT_NE(w->shownFrame(), nullptr);
   EXPECT_GE(w->shownFrame()->t, want[0].t);
   EXPECT_LT(w->shownFrame()->t, scene.time.t_end);
