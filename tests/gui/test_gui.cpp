@@ -18,6 +18,9 @@
 #include <string>
 #include <thread>
 
+#include <pthread.h>
+#include <time.h>
+
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -170,8 +173,10 @@ public:
 // its parent, which then relaid out the field pane and the splitter).
 TEST(Gui, TheRedrawBudgetSeesTheCoresBusyOutsideTheGuiThread) {
   // The budget's measure against a real thread of known load: a spinning
-  // thread is one busy core, an idle window (no run) none. Bounds leave room
-  // for a loaded machine (the spinner gets at least a share of a core).
+  // thread, whose own CPU clock says what share of a core it got over the
+  // window (all of one on a free core, less under load: at load 10 on 2
+  // cores about 0.2, under the fixed 0.3 this test had), and an idle window
+  // (no run), none.
   auto w = open_window(scene_from_preset("fig2"));
   const auto wait_window = [](auto&& during) {
     QElapsedTimer clock;
@@ -179,6 +184,8 @@ TEST(Gui, TheRedrawBudgetSeesTheCoresBusyOutsideTheGuiThread) {
     while (clock.elapsed() < 300)
       during();
   };
+  QElapsedTimer window;
+  window.start();
   (void)w->busyCoresOutsideGui(); // opens a window
   std::atomic<bool> stop{false};
   std::thread spinner([&stop] {
@@ -186,15 +193,25 @@ TEST(Gui, TheRedrawBudgetSeesTheCoresBusyOutsideTheGuiThread) {
     while (!stop.load(std::memory_order_relaxed))
       x = x * 1.0000001 + 1e-9;
   });
+  clockid_t spinner_clock{};
+  ASSERT_EQ(pthread_getcpuclockid(spinner.native_handle(), &spinner_clock), 0);
   wait_window([] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); });
+  // The spinner's CPU read before the window closes and the wall read after
+  // it: share is at most what the window saw of the spinner alone.
+  timespec spun{};
+  clock_gettime(spinner_clock, &spun);
   const double busy = w->busyCoresOutsideGui();
+  const double share = (static_cast<double>(spun.tv_sec) + 1e-9 * static_cast<double>(spun.tv_nsec)) /
+                       (1e-3 * static_cast<double>(window.elapsed()));
   stop = true;
   spinner.join();
   (void)w->busyCoresOutsideGui();
   wait_window([] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); });
   const double idle = w->busyCoresOutsideGui();
-  std::printf("busy cores outside the GUI thread: spinner %.3f, idle %.3f\n", busy, idle);
-  EXPECT_GT(busy, 0.3);
+  std::printf("busy cores outside the GUI thread: spinner %.3f (its own clock: %.3f), idle %.3f\n", busy,
+              share, idle);
+  EXPECT_GT(share, 0.0) << "the spinner never ran";
+  EXPECT_GE(busy, 0.95 * share) << "the measure misses the spinner's CPU";
   EXPECT_LT(busy, 1.5);
   EXPECT_GE(idle, 0.0);
   EXPECT_LT(idle, 0.3);
