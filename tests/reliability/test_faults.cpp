@@ -1062,16 +1062,21 @@ FAULTS_ROW(FaultsMidRun, OutOfMemoryMidRun) {
   if (kSanitized) GTEST_SKIP() << "address-space limits do not apply under sanitizers";
   const fs::path dir = fresh_dir();
   const fs::path out = dir / "run.h5";
-  // 250,000 cells, 4000 steps (several seconds on one thread; V lowered so
-  // that the contact stays inside the domain); a snapshot of
-  // ten fields (10 MB) every t = 1. Progress on stderr (no --quiet).
-  Child c({"--preset", "fig2", "--set", "grid.dx=0.004", "--set", "time.t_end=8", "--set", "motion.V=0.012",
+  // 250,000 cells, 8000 steps (V lowered so that the contact stays inside
+  // the domain); a snapshot of ten fields (10 MB) every t = 1. Progress on
+  // stderr (no --quiet). The cap comes at t = 2.4 (15 %) or at the first
+  // progress line (1 s into the run), whichever is later, and the run ends at
+  // the next snapshot, so its length costs nothing: at t_end = 8 it took 4.2 s
+  // of CPU here (/usr/bin/time, 8.5 s wall at load 7), which a machine three
+  // times faster ends 0.4 s after its first line and one four times faster
+  // before any line; at t_end = 16 it has 1.7 s and 10 snapshots left there.
+  Child c({"--preset", "fig2", "--set", "grid.dx=0.004", "--set", "time.t_end=16", "--set", "motion.V=0.006",
            "--set", "scheme.threads=1", "--set", "output.snapshot_interval=1", "--set",
            "output.fields=[\"u\",\"v\",\"displacement\",\"speed\",\"div\",\"curl\",\"sigma_xx\",\"sigma_yy\","
            "\"sigma_xy\",\"max_shear\"]",
            "--output", out.string()},
           dir);
-  ASSERT_TRUE(wait_for_progress(c, 0.3)) << "no progress line at 30 %: " << c.err();
+  ASSERT_TRUE(wait_for_progress(c, 0.15)) << "no progress line at 15 %: " << c.err();
   long vm_kib = 0;
   {
     std::ifstream st("/proc/" + std::to_string(c.pid()) + "/status");
@@ -1094,7 +1099,7 @@ FAULTS_ROW(FaultsMidRun, OutOfMemoryMidRun) {
     for (auto it = std::sregex_iterator(err.begin(), err.end(), re); it != std::sregex_iterator(); ++it)
       t_capped = std::stod((*it)[1]);
   }
-  ASSERT_GE(t_capped, 0.3 * 8 - 0.01);
+  ASSERT_GE(t_capped, 0.15 * 16 - 0.01);
   ASSERT_TRUE(c.wait(120));
   const std::string err = c.err();
   ASSERT_EQ(c.code(), 1) << "the run did not run out of memory (or crashed): " << err;
@@ -1110,7 +1115,7 @@ FAULTS_ROW(FaultsMidRun, OutOfMemoryMidRun) {
       << "the message does not say where the run is: " << line;
   const RunFile f = expect_readable_partial(kept);
   ASSERT_FALSE(f.t.empty());
-  EXPECT_LT(f.t.back(), 8.0);
+  EXPECT_LT(f.t.back(), 16.0);
   // Every snapshot made before the cap (t = 1, 2, ... <= t_capped) is in the file, and reads back finite.
   const auto made = static_cast<std::size_t>(std::floor(t_capped + 1e-9));
   EXPECT_GE(f.snapshot_t.size(), made) << "snapshots made before the fault were lost";
