@@ -271,7 +271,7 @@ row_kernel(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep,
     row_lanes<W, true>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#ifdef INDENTLAB_FUNCTION_MULTIVERSIONING
 #define INDENTLAB_AXISYM_ROW_VERSION(TARGET, BYTES)                                                          \
   __attribute__((target(TARGET))) void row_version(                                                          \
       const double* pu, const double* pv, double* qu, double* qv, const double* keep, const double* scale,   \

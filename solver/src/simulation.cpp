@@ -201,7 +201,7 @@ template <int W, typename Real>
     row_lanes<W, true>(pu, pv, qu, qv, keep, scale, i0, i1, S, C2, cy, cxy);
 }
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#ifdef INDENTLAB_FUNCTION_MULTIVERSIONING
 #define INDENTLAB_ROW_VERSION(TARGET, BYTES)                                                                 \
   __attribute__((target(TARGET))) void interior_row(                                                         \
       const double* pu, const double* pv, double* qu, double* qv, const double* keep, const double* scale,   \
