@@ -41,7 +41,8 @@
 // neighbour loaded once per vector, the per-column coefficients
 // (RowCoefficients) loaded beside them; the last partial vector done first
 // as a full vector ending at the row's end. The AVX-512 version carries the
-// r-differences from one vector to the next (update_carried). On x86-64 with GCC for the
+// r-differences from one vector to the next (update_carried) and sweeps
+// the undamped part of two rows at once (row_pair). On x86-64 with GCC for the
 // baseline (16-byte vectors), x86-64-v3 (AVX2, 32) and x86-64-v4 (AVX-512,
 // 64), the loader picking the best the CPU has; without FMA contraction
 // (-ffp-contract=off) and with each lane doing the scalar expression's
@@ -261,6 +262,65 @@ row_lanes(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, 
   if (i0 == 0 && i1 > 0) qu[0] = 0; // u = 0 on the axis
 }
 
+// Two rows, j (at pu) and j + 1 (at pu + S), undamped, in one sweep along r
+// (AVX-512, carried): each vector's coefficients loaded once for both rows
+// and the shared field rows (j and j + 1) read once; each row's values
+// formed by the same operations as row_lanes: the same bits.
+template <int W, typename Real>
+[[gnu::always_inline]] inline void row_pair(const Real* pu, const Real* pv, Real* qu, Real* qv,
+                                            const RowCoefficients<Real>& c, int i0, int i1,
+                                            std::ptrdiff_t S) {
+  using V = typename lanes::Lanes<Real, W>::type;
+  const std::ptrdiff_t n = i1 - i0;
+  const Real* none = nullptr;
+  if constexpr (W * sizeof(Real) != 64) {
+    row_lanes<W, false>(pu, pv, qu, qv, none, none, c, i0, i1, S);
+    row_lanes<W, false>(pu + S, pv + S, qu + S, qv + S, none, none, c, i0, i1, S);
+    return;
+  } else {
+    if (n < W) {
+      row_lanes<W, false>(pu, pv, qu, qv, none, none, c, i0, i1, S);
+      row_lanes<W, false>(pu + S, pv + S, qu + S, qv + S, none, none, c, i0, i1, S);
+      return;
+    }
+    const Real *us = pu - S, *un = pu + S, *vs = pv - S, *vn = pv + S;
+    const Real *un2 = un + S, *vn2 = vn + S;
+    Real *qu1 = qu + S, *qv1 = qv + S;
+    const Real *ap = c.ap, *am = c.am, *aq = c.aq, *ac = c.ac;
+    const V C2 = c.C2 + V{}, cy = c.cu_y + V{}, kap = c.kappa + V{}, rx = c.rx + V{};
+    const std::ptrdiff_t last = i1 - W;
+    V tu{}, tv{}, tu1{}, tv1{};
+    const bool tail = n % W != 0;
+    if (tail) {
+      update_lanes<false, V>(us, pu, un, vs, pv, vn, qu, qv, none, none, ap, am, aq, ac, last, C2, cy, kap,
+                             rx, tu, tv);
+      update_lanes<false, V>(pu, un, un2, pv, vn, vn2, qu1, qv1, none, none, ap, am, aq, ac, last, C2, cy,
+                             kap, rx, tu1, tv1);
+    }
+    Carry<V> c0, c1;
+    carry_at<W>(c0, us, pu, un, vs, pv, vn, i0);
+    carry_at<W>(c1, pu, un, un2, pv, vn, vn2, i0);
+    for (std::ptrdiff_t m = i0; m <= last; m += W) {
+      V nu, nv, nu1, nv1;
+      update_carried<W, false, V>(us, pu, un, vs, pv, vn, qu, qv, none, none, ap, am, aq, ac, m, C2, cy, kap,
+                                  rx, c0, nu, nv);
+      update_carried<W, false, V>(pu, un, un2, pv, vn, vn2, qu1, qv1, none, none, ap, am, aq, ac, m, C2, cy,
+                                  kap, rx, c1, nu1, nv1);
+      store(qu + m, nu);
+      store(qv + m, nv);
+      store(qu1 + m, nu1);
+      store(qv1 + m, nv1);
+    }
+    if (tail) {
+      store(qu + last, tu);
+      store(qv + last, tv);
+      store(qu1 + last, tu1);
+      store(qv1 + last, tv1);
+    }
+    if (i0 == 0) qu[0] = qu1[0] = 0; // u = 0 on the axis
+  }
+}
+
 template <int W, typename Real>
 [[gnu::always_inline]] inline void
 row_kernel(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep, const Real* scale,
@@ -282,6 +342,16 @@ row_kernel(const Real* pu, const Real* pv, Real* qu, Real* qv, const Real* keep,
       const float* pu, const float* pv, float* qu, float* qv, const float* keep, const float* scale,         \
       const RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {                                   \
     row_kernel<(BYTES) / 4>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);                                      \
+  }                                                                                                          \
+  __attribute__((target(TARGET))) void pair_version(const double* pu, const double* pv, double* qu,          \
+                                                    double* qv, const RowCoefficients<double>& c, int i0,    \
+                                                    int i1, std::ptrdiff_t S) {                              \
+    row_pair<(BYTES) / 8>(pu, pv, qu, qv, c, i0, i1, S);                                                     \
+  }                                                                                                          \
+  __attribute__((target(TARGET))) void pair_version(const float* pu, const float* pv, float* qu, float* qv,  \
+                                                    const RowCoefficients<float>& c, int i0, int i1,         \
+                                                    std::ptrdiff_t S) {                                      \
+    row_pair<(BYTES) / 4>(pu, pv, qu, qv, c, i0, i1, S);                                                     \
   }
 INDENTLAB_AXISYM_ROW_VERSION("default", 16)
 INDENTLAB_AXISYM_ROW_VERSION("arch=x86-64-v3", 32)
@@ -295,6 +365,14 @@ void row_version(const double* pu, const double* pv, double* qu, double* qv, con
 void row_version(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
                  const float* scale, const RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {
   row_kernel<4>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+}
+void pair_version(const double* pu, const double* pv, double* qu, double* qv,
+                  const RowCoefficients<double>& c, int i0, int i1, std::ptrdiff_t S) {
+  row_pair<2>(pu, pv, qu, qv, c, i0, i1, S);
+}
+void pair_version(const float* pu, const float* pv, float* qu, float* qv, const RowCoefficients<float>& c,
+                  int i0, int i1, std::ptrdiff_t S) {
+  row_pair<4>(pu, pv, qu, qv, c, i0, i1, S);
 }
 #endif
 
@@ -311,6 +389,14 @@ void interior_row_sweep(const float* pu, const float* pv, float* qu, float* qv, 
                         const float* scale, const RowCoefficients<float>& c, int i0, int i1,
                         std::ptrdiff_t S) {
   row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+}
+void interior_row_pair_sweep(const double* pu, const double* pv, double* qu, double* qv,
+                             const RowCoefficients<double>& c, int i0, int i1, std::ptrdiff_t S) {
+  pair_version(pu, pv, qu, qv, c, i0, i1, S);
+}
+void interior_row_pair_sweep(const float* pu, const float* pv, float* qu, float* qv,
+                             const RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {
+  pair_version(pu, pv, qu, qv, c, i0, i1, S);
 }
 } // namespace axisym
 

@@ -100,5 +100,11 @@ void interior_row_sweep(const double* pu, const double* pv, double* qu, double* 
 void interior_row_sweep(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
                         const float* scale, const RowCoefficients<float>& c, int i0, int i1,
                         std::ptrdiff_t S);
+/// Rows j and j + 1 (pu .. qv at column 0 of row j), undamped, columns
+/// [i0, i1): the same values as two interior_row_sweep calls.
+void interior_row_pair_sweep(const double* pu, const double* pv, double* qu, double* qv,
+                             const RowCoefficients<double>& c, int i0, int i1, std::ptrdiff_t S);
+void interior_row_pair_sweep(const float* pu, const float* pv, float* qu, float* qv,
+                             const RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S);
 
 } // namespace indentlab::axisym

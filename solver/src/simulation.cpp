@@ -988,6 +988,16 @@ private:
     }
   }
 
+  // Axisymmetric: columns [i0, i1) of the interior rows j and j + 1 (pu .. qv
+  // at column 0 of row j), undamped, in one sweep along r.
+  void geometry_row_pair(const Real* pu, const Real* pv, Real* qu, Real* qv, int i0, int i1, Real C2,
+                         Real cu_y) const {
+    const Real* c = row_coef.data();
+    const axisym::RowCoefficients<Real> rc{
+        c, c + S, c + 2 * S, c + 3 * S, C2, cu_y, static_cast<Real>(kappa), rx_};
+    axisym::interior_row_pair_sweep(pu, pv, qu, qv, rc, i0, i1, S);
+  }
+
   // Rows [j0, j1) of the interior scheme (section 3.1), columns [0, ia);
   // row 0, when asked for, is the SBP surface row.
   void advance_rows(int j0, int j1) {
@@ -1020,6 +1030,28 @@ private:
         geometry_row(pu + row, pv + row, qu + row, qv + row, keep, scale, split, i_end, C2, cu_y, cxy);
       }
     };
+    // Axisymmetric: rows in pairs, the undamped part of two interior rows
+    // in one sweep (geometry_row_pair: the four coefficient rows and the
+    // shared field rows read once for both); each row's values unchanged.
+    constexpr int R = Geometry::axisymmetric ? 2 : 1;
+    auto advance_group = [&](int j) {
+      if constexpr (R == 2) {
+        if (j >= 1 && j + 1 < j1 && j + 1 < bottom) {
+          const size_t row = at(0, j);
+          geometry_row_pair(pu + row, pv + row, qu + row, qv + row, 0, i_undamped, C2, cu_y);
+          if (i_undamped < i_end)
+            for (int k = 0; k < 2; ++k)
+              geometry_row(pu + row + k * S, pv + row + k * S, qu + row + k * S, qv + row + k * S,
+                           keep_x.data(), scale_x.data(), i_undamped, i_end, C2, cu_y, cxy);
+          return;
+        }
+        advance_row(j);
+        if (j + 1 < j1) advance_row(j + 1);
+      } else {
+        advance_row(j);
+      }
+    };
+    const int groups = (j1 - j0 + R - 1) / R;
     // No OpenMP region when serial (see sweep_waves): the same rows in the same order.
     // Denormals flushed in the rows of both geometries (as in advance_block).
     if (parallel) {
@@ -1027,13 +1059,13 @@ private:
       {
         const FlushDenormals flush(true);
 #pragma omp for schedule(static)
-        for (int j = j0; j < j1; ++j)
-          advance_row(j);
+        for (int g = 0; g < groups; ++g)
+          advance_group(j0 + R * g);
       }
     } else {
       const FlushDenormals flush(true);
-      for (int j = j0; j < j1; ++j)
-        advance_row(j);
+      for (int g = 0; g < groups; ++g)
+        advance_group(j0 + R * g);
     }
   }
 
