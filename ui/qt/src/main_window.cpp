@@ -592,7 +592,7 @@ bool MainWindow::waitUntilStopped(int timeout_ms) {
 void MainWindow::on_frame_ready() {
   if (coalesce_.isActive()) return;
   // Coalesce for a short time; while the solver runs, keep the redraws to a
-  // share of the time (a tenth unpaced, a half paced) so that a slow display
+  // share of the time (two fifths unpaced, a half paced) so that a slow display
   // (software OpenGL) never slows the solver much.
   // The waits count from the start of the last redraw, not from now: a frame
   // that arrives when the last redraw began kCoalesceMs ago or more is taken
@@ -603,7 +603,10 @@ void MainWindow::on_frame_ready() {
   if (controller_.state() == RunState::Running && shown_ >= 0) { // the first frame of a run at once
     // Where the solver leaves a core free (one thread below 1e5 cells, or
     // fewer threads than cores), redraws may take most of the GUI thread's
-    // time: they do not slow the solver. Else a share of the wall time.
+    // time, up to 36 a second (more are not seen, and they still cost the
+    // solver its share of the caches and of the X server). Else a share of
+    // the wall time: two fifths unpaced (docs/gui.md, "The budget after the
+    // compressor thread").
     const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const double cells = static_cast<double>(scene_.nx()) * scene_.ny();
     const int solver_threads = cells < 1e5 ? 1 : scene_.scheme.threads > 0 ? scene_.scheme.threads : cores;
@@ -612,8 +615,9 @@ void MainWindow::on_frame_ready() {
     // compression on one core), and then a core is free after all.
     const double busy = others_busy_cores();
     const bool core_free = busy >= 0 ? busy < cores - 0.75 : solver_threads < cores;
-    const double duty = core_free ? 1.25 : controller_.paced() ? 2.0 : 5.0;
+    const double duty = core_free ? 1.25 : controller_.paced() ? 2.0 : 2.5;
     wait = std::max(wait, std::min(1000.0, duty * redraw_cost_ms_ - since));
+    if (core_free) wait = std::max(wait, 1000.0 / 36.0 - since);
   }
   coalesce_.start(static_cast<int>(std::clamp(wait, 0.0, 1000.0)));
 }
