@@ -603,7 +603,7 @@ void MainWindow::on_frame_ready() {
   if (controller_.state() == RunState::Running && shown_ >= 0) { // the first frame of a run at once
     // Where the solver leaves a core free (one thread below 1e5 cells, or
     // fewer threads than cores), redraws may take most of the GUI thread's
-    // time, up to 36 a second (more are not seen, and they still cost the
+    // time, up to 34 a second (more are not seen, and they still cost the
     // solver its share of the caches and of the X server). Else a share of
     // the wall time: two fifths unpaced (docs/gui.md, "The budget after the
     // compressor thread").
@@ -617,7 +617,7 @@ void MainWindow::on_frame_ready() {
     const bool core_free = busy >= 0 ? busy < cores - 0.75 : solver_threads < cores;
     const double duty = core_free ? 1.25 : controller_.paced() ? 2.0 : 2.5;
     wait = std::max(wait, std::min(1000.0, duty * redraw_cost_ms_ - since));
-    if (core_free) wait = std::max(wait, 1000.0 / 36.0 - since);
+    if (core_free) wait = std::max(wait, 1000.0 / 34.0 - since);
   }
   coalesce_.start(static_cast<int>(std::clamp(wait, 0.0, 1000.0)));
 }
