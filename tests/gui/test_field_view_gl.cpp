@@ -48,20 +48,28 @@ using gui::FieldView;
 
 constexpr double kMaxMeanAbs = 1.5, kMaxDiffering = 0.01; // as tests/render/test_render.cpp
 
-/// A frame of sigma_yy part way through the default scene (coarse grid).
-const Frame& sample_frame() {
-  static const Frame frame = [] {
+/// The default scene on a coarse grid, run to t = 0.4 once for every frame below.
+const Simulation& sample_run() {
+  static const std::unique_ptr<Simulation> sim = [] {
     Scene s = scene_from_preset("fig2");
     s.grid.dx = 0.02;
     s.grid.width = s.grid.depth = 1.0;
     s.boundary.layer_cells = 10;
     s.time.t_end = 0.4;
     validate(s);
-    Simulation sim(s);
-    while (!sim.finished())
-      sim.step();
+    auto run = std::make_unique<Simulation>(s);
+    while (!run->finished())
+      run->step();
+    return run;
+  }();
+  return *sim;
+}
+
+/// A frame of sigma_yy part way through the default scene (coarse grid).
+const Frame& sample_frame() {
+  static const Frame frame = [] {
     Frame f;
-    fill_frame(sim, FieldKind::SigmaYY, f);
+    fill_frame(sample_run(), FieldKind::SigmaYY, f);
     return f;
   }();
   return frame;
@@ -250,17 +258,8 @@ TEST(FieldViewGl, ColourBarTitleStaysInsideTheView) {
 /// sample frame's run.
 const Frame& speed_frame() {
   static const Frame frame = [] {
-    Scene s = scene_from_preset("fig2");
-    s.grid.dx = 0.02;
-    s.grid.width = s.grid.depth = 1.0;
-    s.boundary.layer_cells = 10;
-    s.time.t_end = 0.4;
-    validate(s);
-    Simulation sim(s);
-    while (!sim.finished())
-      sim.step();
     Frame f;
-    fill_frame(sim, FieldKind::Speed, f);
+    fill_frame(sample_run(), FieldKind::Speed, f);
     return f;
   }();
   return frame;
