@@ -11,7 +11,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(INDENTLAB_WERROR "Treat warnings as errors" OFF)
-option(INDENTLAB_BUILD_TESTS "Build the tests" ON)
+# The tests need GoogleTest (scripts/install-deps.sh --tests); without it they
+# are off by default, so the programs build from the users' packages alone.
+find_package(GTest QUIET)
+option(INDENTLAB_BUILD_TESTS "Build the tests" ${GTest_FOUND})
 option(INDENTLAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(INDENTLAB_BUILD_GUI "Build the Qt6/VTK GUI and renderer" ON)
 option(INDENTLAB_SANITIZE_ADDRESS "Build with ASan+UBSan" OFF)

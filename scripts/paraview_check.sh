@@ -5,8 +5,8 @@
 # Debian's python3-paraview conflicts with python3-vtk9 and so takes
 # libvtk9-dev with it: apt REMOVES both. Run this only after everything that
 # builds against VTK is done (CI: at the very end). When it installed
-# python3-paraview itself, it runs scripts/install-deps.sh afterwards, which
-# removes python3-paraview again and reinstalls libvtk9-dev.
+# python3-paraview itself, it runs scripts/install-deps.sh --replace-paraview
+# afterwards, which removes python3-paraview again and reinstalls libvtk9-dev.
 #
 #   bash scripts/paraview_check.sh [BUILD_DIR]        (default build/)
 #   PARAVIEW_ROOT=DIR bash scripts/paraview_check.sh  use paraview and
@@ -43,6 +43,6 @@ env -u DISPLAY "$pvpython" --force-offscreen-rendering tests/paraview/check_xdmf
 # Leave the machine as it was found: put libvtk9-dev back (install-deps
 # removes python3-paraview in the same apt transaction).
 if [ -n "${installed_here:-}" ]; then
-  bash scripts/install-deps.sh
+  bash scripts/install-deps.sh --tests --replace-paraview
 fi
 exit "$status"

@@ -92,6 +92,12 @@ add_test(NAME docs.LinksCitationsAndGallery
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.LinksCitationsAndGallery PROPERTIES LABELS quick)
 
+# scripts/install-deps.sh against stand-ins for dpkg-query and apt-get (label
+# quick): the users' and the tests' groups, and no removal unless asked for.
+add_test(NAME package.InstallDepsGroupsAndRemovals
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_install_deps.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.InstallDepsGroupsAndRemovals PROPERTIES LABELS quick)
+
 # The Debian package (label package): cpack in this build tree, dpkg-deb
 # contents and Depends, the installed indentlab-batch run from a clean root.
 # Not in the sanitizer builds (their binaries are not what users install).
