@@ -100,6 +100,39 @@ TEST(Replay, FramesEqualTheLiveRunsFrames) {
   }
 }
 
+// An impact's penetration is the solver's own (the punch's equation of
+// motion), not a prescribed p(t): the replayed punch face must come from the
+// stored p, as the live frame's face comes from the engine's p.
+TEST(Replay, ImpactFacesFollowTheStoredPenetration) {
+  Scene scene = scene_from_preset("impact_cylinder");
+  for (const char* set : {"grid.dx=0.05", "time.t_end=0.5", "scheme.threads=1"})
+    apply_set(scene, set);
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("indentlab_replay_impact_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  RunOptions options;
+  options.output = (dir / "run.h5").string();
+  run_scene(scene, options);
+  const RunFile file = read_run_file(options.output);
+  Simulation sim(scene);
+  std::size_t compared = 0, with_contact = 0;
+  for (std::size_t row = 0; row < file.t.size() && !sim.finished(); ++row) {
+    sim.step();
+    Frame live;
+    fill_frame(sim, FieldKind::SigmaYY, live);
+    const Frame replayed = replay_frame(file, scene, row, FieldKind::SigmaYY);
+    ASSERT_EQ(replayed.t, live.t);
+    EXPECT_EQ(replayed.penetration, live.penetration);
+    EXPECT_EQ(replayed.face, live.face) << "row " << row;
+    ++compared;
+    if (live.penetration > 0) ++with_contact;
+  }
+  EXPECT_EQ(compared, file.t.size());
+  EXPECT_GT(with_contact, compared / 2) << "the punch must be in contact for most of the run";
+  fs::remove_all(dir);
+}
+
 TEST(Replay, FieldComesFromTheLastSnapshotAtOrBeforeTheStep) {
   const Recorded& r = recorded();
   const Scene scene = scene_from_json_text(r.file.scene_json, r.path);

@@ -50,13 +50,15 @@ Frame replay_frame(const RunFile& file, const Scene& scene, std::size_t row, Fie
   f.sigma_yy.assign(file.sigma_yy.begin() + off, file.sigma_yy.begin() + off + nx);
   f.v.assign(file.v.begin() + off, file.v.begin() + off + nx);
   f.u.assign(file.u.begin() + off, file.u.begin() + off + nx);
-  f.face.resize(nx);
-  for (int i = 0; i < nx; ++i)
-    f.face[i] = punch.face(file.x[i], f.t);
   f.edge = file.X[row];
   f.edge_subgrid = file.X_subgrid[row];
   f.load = file.P[row];
   f.penetration = file.p[row];
+  // The face f(x, t) = p(t) - h(x) at the stored p: for an impact p(t) is the
+  // punch's equation of motion's, not a prescribed one.
+  f.face.resize(nx);
+  for (int i = 0; i < nx; ++i)
+    f.face[i] = f.penetration - punch.profile(file.x[i]);
   return f;
 }
 
