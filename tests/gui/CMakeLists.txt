@@ -87,6 +87,16 @@ gtest_discover_tests(test_gui_faults
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
+# What the window shows (issue 22): one field state, the plots' ranges, zoom
+# and pan, the colour range's clipping, the status readouts, receivers.
+add_executable(test_view test_view_main.cpp test_field_state.cpp)
+target_link_libraries(test_view PRIVATE IndentLab::gui GTest::gtest)
+indentlab_set_warnings(test_view)
+set_target_properties(test_view PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_view
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)
+
 # The headless screenshot path of the executable (--screenshot).
 add_test(NAME gui.ScreenshotOption
   COMMAND ${_xvfb} $<TARGET_FILE:indentlab> --preset fig3 --screenshot
@@ -113,7 +123,7 @@ gtest_discover_tests(test_field_view_gl
 
 # The GUI tests draw their field views as the application does: on
 # surfaceless EGL where it works.
-foreach(t test_gui test_teach test_regime test_impact_gui test_axisym_gui test_gui_faults test_field_view_gl)
+foreach(t test_gui test_view test_teach test_regime test_impact_gui test_axisym_gui test_gui_faults test_field_view_gl)
   indentlab_use_egl_view(${t})
 endforeach()
 

@@ -40,6 +40,7 @@ add_library(indentlab_gui STATIC
   src/field_bar.cpp
   src/frame_history.cpp
   src/main_window.cpp
+  src/main_window_field.cpp
   src/main_window_files.cpp
   src/readouts.cpp
   src/redraw_budget.cpp

@@ -280,6 +280,7 @@ void FieldView::draw_field_image(QPainter& p, const QRectF& area) {
 void FieldView::draw_labels(QPainter& p) {
   const ui::ViewOptions& o = options_;
   title_box_ = title_full_ = QRectF();
+  title_text_.clear();
   if (!has_frame_) return;
   p.save();
   p.setRenderHint(QPainter::Antialiasing, false);
@@ -332,6 +333,7 @@ void FieldView::draw_colour_bar(QPainter& p, QFont& font) {
   const QRectF title_rect(0, title_bottom - title_h, 0.985 * vw, title_h);
   p.drawText(title_rect, Qt::AlignRight | Qt::AlignBottom, title_text, &title_full_);
   title_box_ = title_full_ & title_rect;
+  title_text_ = title_text;
 }
 
 // The bar's 256 bins, non-antialiased rectangles (as the bar was drawn before

@@ -67,7 +67,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   panel_->setScene(scene_);
   plots_->setScene(scene_);
   speedGauge()->setMaterial(scene_.material.kappa);
-  controller_.setField(field_bar_->field());
+  field_ = field_bar_->field(); // the list's default, or the field the settings kept
   start_run(!options_.autostart);
   resize(1400, 900);
   if (options_.use_settings) restoreGeometry(WindowSettings::load().geometry);
@@ -236,19 +236,8 @@ void MainWindow::start_run(bool paused) {
   setWindowTitle(tr("IndentLab — %1").arg(QString::fromStdString(scene_.name)));
   controller_.setStepsPerFrame(toolbar_->stepsPerFrame()->value());
   controller_.setPaced(toolbar_->paced()->isChecked());
+  controller_.setField(field_);
   controller_.start(scene_, paused);
-}
-
-void MainWindow::show_scene_geometry() {
-  if (field_bar_->fieldsGeometry() != scene_.geometry) { // sigma_tt listed in r-z only
-    field_bar_->loadFields(scene_.geometry);
-    controller_.setField(field_bar_->field());
-  }
-  const bool axisym = scene_.geometry == Geometry::Axisymmetric;
-  view_->setAxisymmetric(axisym, scene_.punch.shape == PunchShape::Sphere ? scene_.punch.radius : 0.0);
-  // Painter mode: through OSMesa where it works (setRevolvedView says if not).
-  field_bar_->revolvedBox()->setEnabled(axisym);
-  if (!axisym) field_bar_->revolvedBox()->setChecked(false);
 }
 
 void MainWindow::runOrPause() {
@@ -299,15 +288,6 @@ bool MainWindow::setRevolvedView(bool on) {
                                  : tr("The 3-D view is for axisymmetric scenes"),
                              5000);
   return ok;
-}
-
-void MainWindow::setField(FieldKind field) {
-  field_bar_->selectField(field);
-  controller_.setField(field);
-  if (replay_) { // recompute the replay frames' field from the snapshots
-    replay_fill_fields();
-    show_index(shown_);
-  }
 }
 
 bool MainWindow::runSteps(int steps, int timeout_ms) {
@@ -514,25 +494,6 @@ void MainWindow::setDifference(bool on) {
   difference_ = on;
   if (field_bar_->differenceBox()->isChecked() != on) field_bar_->differenceBox()->setChecked(on);
   if (shown_ >= 0) show_index(shown_);
-}
-
-void MainWindow::show_field(const Frame& f) {
-  reference_shown_ = reference_.frame_at(f.t);
-  plots_->showReferenceFrame(reference_shown_);
-  difference_shown_ = false;
-  const QString why = difference_ && reference_.pinned()
-                          ? ReferencePin::difference(f, reference_shown_, difference_frame_)
-                          : QString();
-  if (!difference_ || !reference_.pinned() || !why.isEmpty()) {
-    view_->setCaption(why.isEmpty() ? QString() : tr("no difference: %1").arg(why));
-    view_->setDifferenceMode(false);
-    view_->showFrame(f);
-    return;
-  }
-  difference_shown_ = true;
-  view_->setCaption(tr("difference: this run − %1").arg(reference_.label()));
-  view_->setDifferenceMode(true);
-  view_->showFrame(difference_frame_);
 }
 
 void MainWindow::showEvent(QShowEvent* event) {

@@ -8,6 +8,7 @@
 
 #include <QCheckBox>
 #include <QFileInfo>
+#include <QImage>
 #include <QLabel>
 #include <QSlider>
 #include <QSpinBox>
@@ -20,6 +21,7 @@
 #include "indentlab/gui/plots.hpp"
 #include "indentlab/gui/run_toolbar.hpp"
 #include "indentlab/gui/scene_panel.hpp"
+#include "indentlab/ui/field_style.hpp"
 #include "view_export.hpp"
 #include "window_settings.hpp"
 
@@ -62,11 +64,11 @@ bool MainWindow::openRun(const QString& path) {
   controller_.stop();
   replay_ = std::move(replay);
   const RunFile& file = replay_->file();
-  // The field: the one chosen if the file has it, else the first stored.
-  const FieldKind field = replay_->field(field_bar_->field());
-  if (field != field_bar_->field()) field_bar_->selectField(field);
+  // The field: the one shown if the file has it, else the first stored;
+  // the next run (a preset, reset) computes it too.
+  adopt_field(replay_->field(field_));
   // Frames: up to the history capacity, evenly spaced over the stored steps.
-  replay_->make_frames(history_.capacity(), field, history_);
+  replay_->make_frames(history_.capacity(), field_, history_);
   if (file.t_P.size() == file.t.size()) plots_->appendPunch(file.t, file.p, file.t_P, file.P);
   replay_fill_fields();
   if (file.snapshot_t.empty())
@@ -89,17 +91,15 @@ bool MainWindow::openRun(const QString& path) {
   return true;
 }
 
-void MainWindow::replay_fill_fields() {
-  const FieldKind field = field_bar_->field();
-  for (size_t k = 0; k < history_.size(); ++k) {
-    const std::string error = replay_->fill_field(history_[k], k, field);
-    if (!error.empty()) show_banner(QString::fromStdString(error));
-  }
-}
-
 bool MainWindow::exportView(const QString& path) {
   try {
-    write_png(view_->grabView(), path.toStdString());
+    QImage image = view_->grabView();
+    // What the picture shows, in the PNG's text: the colour bar's field.
+    if (view_->hasFrame())
+      image.setText(QStringLiteral("Field"),
+                    (difference_shown_ ? tr("difference of ") : QString()) +
+                        QString::fromUtf8(ui::field_title(view_->frame().field, view_->frame().geometry)));
+    write_png(image, path.toStdString());
   } catch (const std::exception& e) {
     show_banner(tr("Export failed: %1").arg(QString::fromStdString(e.what())));
     return false;
@@ -134,7 +134,7 @@ void MainWindow::save_settings() {
   WindowSettings s;
   s.steps_per_frame = toolbar_->stepsPerFrame()->value();
   s.paced = toolbar_->paced()->isChecked();
-  s.field = static_cast<int>(field_bar_->field());
+  s.field = static_cast<int>(field_);
   s.wavefronts = field_bar_->wavefronts()->isChecked();
   s.rayleigh = field_bar_->rayleigh()->isChecked();
   s.mirror = field_bar_->mirror()->isChecked();

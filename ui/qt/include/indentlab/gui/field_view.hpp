@@ -110,6 +110,8 @@ public:
   /// part of its text drawn (inside the rectangle the text is clipped to)
   /// and the text's whole bounding box; empty when none was drawn.
   QRectF colourBarTitleBox() const { return title_box_; }
+  /// The colour bar's title of the last paint ("div u\n[1]"; "" when none was drawn).
+  QString colourBarTitle() const { return title_text_; }
   QRectF colourBarTitleTextBox() const { return title_full_; }
   /// Repaints that drew a new state so far (redraw-rate measurement).
   long renders() const { return renders_; }
@@ -134,6 +136,7 @@ public:
 
   /// A title shown over the colour bar's (e.g. "difference: this run - reference").
   void setCaption(const QString& caption);
+  QString caption() const { return caption_; }
   /// The frames are differences of two runs: signed colour map and range
   /// whatever the field (takes effect with the next showFrame).
   void setDifferenceMode(bool on);
@@ -210,6 +213,7 @@ private:
   bool user_view_ = false; // zoomed or panned: keep it across frames
   QString caption_;
   QRectF title_box_, title_full_;
+  QString title_text_;
   // The colour bar's bins, drawn once into bar_image_ (at bar_at_, device
   // pixels / ratio) for the table and rectangle in bar_key_.
   bool bar_cache_ = true;

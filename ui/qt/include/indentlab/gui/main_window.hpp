@@ -58,7 +58,13 @@ public:
   void reset();
   /// A new scene: restart the run cleanly (keeps running if it was).
   void setScene(const Scene& scene);
+  /// Show `field`: the list, the worker's next frames (and those of every
+  /// later run), a replay's frames and the exports follow. A replay shows
+  /// only fields its snapshots hold (else the first stored, with a status
+  /// message); a field the geometry does not list is ignored.
   void setField(FieldKind field);
+  /// The field shown (the one owner of that state; main_window_field.cpp).
+  FieldKind field() const { return field_; }
   /// Axisymmetric scenes: the revolved 3-D view (true) or the mirrored (r, z)
   /// section (false). False, with a status message, where refused.
   bool setRevolvedView(bool on);
@@ -158,10 +164,12 @@ private:
   void replay_fill_fields();  // the replay's frames' field from the snapshots
   QString dialog_dir() const;
   void show_field(const Frame& frame);
+  void adopt_field(FieldKind field); // field_, the list and the worker
 
   MainWindowOptions options_;
   RunController controller_;
   Scene scene_;
+  FieldKind field_ = FieldKind::SigmaYY; // the field shown
 
   FieldView* view_ = nullptr;
   PlotPanel* plots_ = nullptr;
