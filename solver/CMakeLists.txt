@@ -13,6 +13,7 @@ add_library(indentlab_solver STATIC
   src/grid/active_region.cpp
   src/kernels/axisym_rows.cpp
   src/kernels/plane_rows.cpp
+  src/kernels/version.cpp
   src/step/engine_axisym.cpp
   src/step/engine_plane.cpp
   src/run/diagnostics.cpp
@@ -78,8 +79,9 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(indentlab_solver PUBLIC OpenMP::OpenMP_CXX)
 endif()
 # The interior kernel is built for the portable baseline and, on x86-64 with
-# GCC, also for x86-64-v3 and x86-64-v4, picked at load time (kernels/*.cpp,
-# function multiversioning): packages stay portable and run at the CPU's vector width.
+# GCC, also for x86-64-v3 and x86-64-v4, the widest the CPU has picked at run
+# time (kernels/*.cpp; INDENTLAB_ROW_KERNEL overrides): packages stay portable
+# and run at the CPU's vector width.
 # No FMA contraction, so every clone gives the same bits. -O3 unrolls and
 # vectorises the fused loops.
 target_compile_options(indentlab_solver PRIVATE $<$<CONFIG:Release>:-O3> -ffp-contract=off)

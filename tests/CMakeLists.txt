@@ -41,6 +41,8 @@ indentlab_add_test(test_blocking quick solver/test_blocking.cpp)
 indentlab_add_test(test_blocking_threads slow solver/test_blocking.cpp)
 target_compile_definitions(test_blocking_threads PRIVATE INDENTLAB_BLOCKING_THREADS_LONG)
 indentlab_add_test(test_active_cost quick solver/test_active_cost.cpp)
+indentlab_add_test(test_row_kernels quick solver/test_row_kernels.cpp)
+add_dependencies(test_row_kernels indentlab-batch)
 # contact/: nodal contact, receding contact, impact.
 indentlab_add_test(test_contact_conditions quick contact/test_contact_conditions.cpp)
 indentlab_add_test(test_receding_contact quick contact/test_receding_contact.cpp)

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "indentlab/row_kernel.hpp"
 #include "indentlab/simulation.hpp"
 #include "step/engine.hpp"
 
@@ -14,6 +15,7 @@ namespace indentlab {
 
 Simulation::Simulation(const Scene& scene) {
   validate(scene);
+  row_kernel_in_use(); // refuses a bad INDENTLAB_ROW_KERNEL before any step
   if (scene.scheme.precision == Precision::Float)
     impl_ = scene.geometry == Geometry::Axisymmetric
                 ? std::unique_ptr<Impl>(std::make_unique<Engine<float, AxisymGeometry>>(scene))

@@ -14,24 +14,24 @@ INDENTLAB_FOR_EACH_CPU(INDENTLAB_DEFINE_ROW_VERSION)
 INDENTLAB_FOR_EACH_CPU(INDENTLAB_DEFINE_ROW_PAIR_VERSION)
 } // namespace
 
-// The dispatch (an ifunc on x86-64 with GCC) resolved in this file, where the versions are.
+// The dispatch to the version in use (kernels/row_driver.hpp).
 void interior_row(const double* pu, const double* pv, double* qu, double* qv, const double* keep,
                   const double* scale, const axisym::RowCoefficients<double>& c, int i0, int i1,
                   std::ptrdiff_t S) {
-  row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+  INDENTLAB_CALL_CPU_VERSION(row_version, pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 void interior_row(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
                   const float* scale, const axisym::RowCoefficients<float>& c, int i0, int i1,
                   std::ptrdiff_t S) {
-  row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+  INDENTLAB_CALL_CPU_VERSION(row_version, pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 void interior_row_pair(const double* pu, const double* pv, double* qu, double* qv,
                        const axisym::RowCoefficients<double>& c, int i0, int i1, std::ptrdiff_t S) {
-  pair_version(pu, pv, qu, qv, c, i0, i1, S);
+  INDENTLAB_CALL_CPU_VERSION(pair_version, pu, pv, qu, qv, c, i0, i1, S);
 }
 void interior_row_pair(const float* pu, const float* pv, float* qu, float* qv,
                        const axisym::RowCoefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {
-  pair_version(pu, pv, qu, qv, c, i0, i1, S);
+  INDENTLAB_CALL_CPU_VERSION(pair_version, pu, pv, qu, qv, c, i0, i1, S);
 }
 
 } // namespace indentlab::kernels

@@ -7,14 +7,13 @@
 #include <cstddef>
 #include <cstring>
 
-// Function multiversioning of the row kernels (one version per vector width,
-// an ifunc that the loader resolves): GCC on x86-64 Linux only, and not under
-// ThreadSanitizer, whose instrumented resolver would run during relocation,
-// before TSan's runtime is up, and crash the program at load. Without it the
-// baseline version runs, which gives the same bits.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) &&                 \
-    !defined(__SANITIZE_THREAD__)
-#define INDENTLAB_FUNCTION_MULTIVERSIONING 1
+// The row kernels in one version per vector width, the one in use chosen at
+// run time (indentlab/row_kernel.hpp): GCC on x86-64 Linux, whose target
+// attributes build a function for an ISA level and whose
+// __builtin_cpu_supports tells the levels the CPU has. Elsewhere the baseline
+// version alone, which gives the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define INDENTLAB_CPU_VERSIONS 1
 #endif
 
 namespace indentlab::lanes {

@@ -13,16 +13,16 @@ using RowStencil = plane::Stencil;
 INDENTLAB_FOR_EACH_CPU(INDENTLAB_DEFINE_ROW_VERSION)
 } // namespace
 
-// The dispatch (an ifunc on x86-64 with GCC) resolved in this file, where the versions are.
+// The dispatch to the version in use (kernels/row_driver.hpp).
 void interior_row(const double* pu, const double* pv, double* qu, double* qv, const double* keep,
                   const double* scale, const plane::Stencil::Coefficients<double>& c, int i0, int i1,
                   std::ptrdiff_t S) {
-  row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+  INDENTLAB_CALL_CPU_VERSION(row_version, pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 void interior_row(const float* pu, const float* pv, float* qu, float* qv, const float* keep,
                   const float* scale, const plane::Stencil::Coefficients<float>& c, int i0, int i1,
                   std::ptrdiff_t S) {
-  row_version(pu, pv, qu, qv, keep, scale, c, i0, i1, S);
+  INDENTLAB_CALL_CPU_VERSION(row_version, pu, pv, qu, qv, keep, scale, c, i0, i1, S);
 }
 
 } // namespace indentlab::kernels

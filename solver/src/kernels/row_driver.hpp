@@ -26,6 +26,7 @@
 
 #include <cstddef>
 
+#include "indentlab/row_kernel.hpp"
 #include "kernels/lanes.hpp"
 
 namespace indentlab::kernels {
@@ -149,42 +150,54 @@ template <typename Stencil, int W, typename Real>
 } // namespace indentlab::kernels
 
 // The CPU versions: on x86-64 with GCC (kernels/lanes.hpp,
-// INDENTLAB_FUNCTION_MULTIVERSIONING) a function defined through
+// INDENTLAB_CPU_VERSIONS) a function defined through
 // INDENTLAB_FOR_EACH_CPU(DEFINE) is built for the baseline (SSE2, 16-byte
-// vectors), x86-64-v3 (AVX2, 32 bytes) and x86-64-v4 (AVX-512, 64 bytes), and
-// the loader picks the best one the CPU has (function multiversioning, an
-// ifunc resolved in the file that defines the versions): a portable binary
-// runs at the machine's vector width. Elsewhere the baseline only.
-// DEFINE(ATTRIBUTE, BYTES) defines one version, ATTRIBUTE its target attribute.
-#ifdef INDENTLAB_FUNCTION_MULTIVERSIONING
+// vectors), x86-64-v3 (AVX2, 32 bytes) and x86-64-v4 (AVX-512, 64 bytes), each
+// under its own name; INDENTLAB_CALL_CPU_VERSION calls the one in use
+// (indentlab/row_kernel.hpp: the widest the CPU has unless
+// INDENTLAB_ROW_KERNEL says otherwise). A portable binary runs at the
+// machine's vector width. Elsewhere the baseline only.
+// DEFINE(ATTRIBUTE, BYTES, VERSION) defines one version, ATTRIBUTE its target
+// attribute, VERSION its RowKernel name (the suffix of its function's name).
+#ifdef INDENTLAB_CPU_VERSIONS
 #define INDENTLAB_FOR_EACH_CPU(DEFINE)                                                                       \
-  DEFINE(__attribute__((target("default"))), 16)                                                             \
-  DEFINE(__attribute__((target("arch=x86-64-v3"))), 32)                                                      \
-  DEFINE(__attribute__((target("arch=x86-64-v4"))), 64)
+  DEFINE(, 16, portable)                                                                                     \
+  DEFINE(__attribute__((target("arch=x86-64-v3"))), 32, avx2)                                                \
+  DEFINE(__attribute__((target("arch=x86-64-v4"))), 64, avx512)
+/// Return FUNCTION_VERSION(...) for the version in use.
+#define INDENTLAB_CALL_CPU_VERSION(FUNCTION, ...)                                                            \
+  switch (::indentlab::row_kernel_in_use()) {                                                                \
+  case ::indentlab::RowKernel::avx512: return FUNCTION##_avx512(__VA_ARGS__);                                \
+  case ::indentlab::RowKernel::avx2: return FUNCTION##_avx2(__VA_ARGS__);                                    \
+  default: return FUNCTION##_portable(__VA_ARGS__);                                                          \
+  }
 #else
-#define INDENTLAB_FOR_EACH_CPU(DEFINE) DEFINE(, 16)
+#define INDENTLAB_FOR_EACH_CPU(DEFINE) DEFINE(, 16, portable)
+#define INDENTLAB_CALL_CPU_VERSION(FUNCTION, ...) return FUNCTION##_portable(__VA_ARGS__)
 #endif
 
 // One version of the interior row (row_kernel) and of the row pair
 // (row_pair) of the Stencil named RowStencil where they are instantiated, in
 // double and float, for INDENTLAB_FOR_EACH_CPU.
-#define INDENTLAB_DEFINE_ROW_VERSION(ATTRIBUTE, BYTES)                                                       \
-  ATTRIBUTE void row_version(const double* pu, const double* pv, double* qu, double* qv, const double* keep, \
-                             const double* scale, const RowStencil::Coefficients<double>& c, int i0, int i1, \
-                             std::ptrdiff_t S) {                                                             \
+#define INDENTLAB_DEFINE_ROW_VERSION(ATTRIBUTE, BYTES, VERSION)                                              \
+  ATTRIBUTE void row_version_##VERSION(                                                                      \
+      const double* pu, const double* pv, double* qu, double* qv, const double* keep, const double* scale,   \
+      const RowStencil::Coefficients<double>& c, int i0, int i1, std::ptrdiff_t S) {                         \
     kernels::row_kernel<RowStencil, (BYTES) / 8>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);                 \
   }                                                                                                          \
-  ATTRIBUTE void row_version(const float* pu, const float* pv, float* qu, float* qv, const float* keep,      \
-                             const float* scale, const RowStencil::Coefficients<float>& c, int i0, int i1,   \
-                             std::ptrdiff_t S) {                                                             \
+  ATTRIBUTE void row_version_##VERSION(                                                                      \
+      const float* pu, const float* pv, float* qu, float* qv, const float* keep, const float* scale,         \
+      const RowStencil::Coefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {                          \
     kernels::row_kernel<RowStencil, (BYTES) / 4>(pu, pv, qu, qv, keep, scale, c, i0, i1, S);                 \
   }
-#define INDENTLAB_DEFINE_ROW_PAIR_VERSION(ATTRIBUTE, BYTES)                                                  \
-  ATTRIBUTE void pair_version(const double* pu, const double* pv, double* qu, double* qv,                    \
-                              const RowStencil::Coefficients<double>& c, int i0, int i1, std::ptrdiff_t S) { \
+#define INDENTLAB_DEFINE_ROW_PAIR_VERSION(ATTRIBUTE, BYTES, VERSION)                                         \
+  ATTRIBUTE void pair_version_##VERSION(const double* pu, const double* pv, double* qu, double* qv,          \
+                                        const RowStencil::Coefficients<double>& c, int i0, int i1,           \
+                                        std::ptrdiff_t S) {                                                  \
     kernels::row_pair<RowStencil, (BYTES) / 8>(pu, pv, qu, qv, c, i0, i1, S);                                \
   }                                                                                                          \
-  ATTRIBUTE void pair_version(const float* pu, const float* pv, float* qu, float* qv,                        \
-                              const RowStencil::Coefficients<float>& c, int i0, int i1, std::ptrdiff_t S) {  \
+  ATTRIBUTE void pair_version_##VERSION(const float* pu, const float* pv, float* qu, float* qv,              \
+                                        const RowStencil::Coefficients<float>& c, int i0, int i1,            \
+                                        std::ptrdiff_t S) {                                                  \
     kernels::row_pair<RowStencil, (BYTES) / 4>(pu, pv, qu, qv, c, i0, i1, S);                                \
   }
