@@ -11,11 +11,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <vector>
 
 #include "indentlab/error.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
 
+#include "support/convergence_order.hpp"
 #include "support/cylinder_impact_scene.hpp"
 
 using namespace indentlab;
@@ -149,21 +152,56 @@ TEST(Impact, SupersonicStageOfTheCylinder) {
 }
 
 // Rebound: the punch stops, comes back and leaves the surface with a speed
-// below V0 (restitution < 1: the rest has left as waves). Without a force the
-// summary's radiated fraction is 1 - e^2, and it agrees with the energy left
-// in the solid and the layer plus the contact loss.
-TEST(Impact, ReboundWithRestitutionBelowOne) {
-  Scene s = impact_scene(SurfaceScheme::Sbp, ContactKind::Smooth, 0.04, 1.5, 0.05, 0.1);
-  RunOptions opt;
-  const RunSummary r = run_scene(s, opt);
-  ASSERT_TRUE(r.contact_time.has_value());
-  ASSERT_TRUE(r.restitution.has_value());
-  EXPECT_GT(*r.restitution, 0.0);
-  EXPECT_LT(*r.restitution, 1.0);
-  EXPECT_NEAR(*r.energy_radiated_fraction, 1.0 - *r.restitution * *r.restitution, 1e-12);
-  EXPECT_LT(std::abs(*r.energy_balance_error), 1e-12);
-  EXPECT_GT(r.max_load, 0.0);
-  EXPECT_GT(r.max_penetration, 0.0);
+// below V0 (restitution < 1: the rest has left as waves). The summary's
+// radiated fraction, 1 - K_sep / (M V0^2/2 + F p_sep) from the punch's speed
+// at separation, against the energy bookkeeping of the solid at that step:
+// what is left in it (elastic), what the layer absorbed and the contact loss,
+// over the energy put in (Simulation::energy_budget, the discrete identity).
+// Without a force the two are the same sum to round-off (measured 2e-15 and
+// 5e-15 at d/25 and d/50). With a small force (F p_sep is then 1.2 % of the
+// energy put in, and 1 - e^2 no longer the fraction) the summary's work F p_sep
+// and the leapfrog's sum of F (p^{n+1} - p^{n-1})/2 differ by O(dt): measured
+// 5.2e-5 and 2.6e-5, first order.
+TEST(Impact, RadiatedFractionIsTheEnergyLeftInTheSolid) {
+  const std::vector<double> h{0.04, 0.02};
+  for (double F : {0.0, 0.0005}) {
+    SCOPED_TRACE(F);
+    std::vector<double> difference;
+    for (double dx : h) {
+      const Scene s = impact_scene(SurfaceScheme::Sbp, ContactKind::Smooth, dx, 1.5, 0.05, 0.1, F);
+      const RunSummary r = run_scene(s, RunOptions{});
+      ASSERT_TRUE(r.contact_time.has_value());
+      ASSERT_TRUE(r.restitution.has_value());
+      EXPECT_GT(*r.restitution, 0.0);
+      EXPECT_LT(*r.restitution, 1.0);
+      EXPECT_LT(std::abs(*r.energy_balance_error), 1e-12);
+      EXPECT_GT(r.max_load, 0.0);
+      EXPECT_GT(r.max_penetration, 0.0);
+      Simulation sim(s);
+      bool touched = false;
+      std::optional<double> left_in_solid;
+      while (!sim.finished() && !left_in_solid) {
+        sim.step();
+        if (sim.load() > 0)
+          touched = true;
+        else if (touched) {
+          const Simulation::EnergyBudget b = sim.energy_budget();
+          left_in_solid = (b.elastic + b.absorbed + b.contact_loss) / (b.initial_kinetic + b.force_work);
+        }
+      }
+      ASSERT_TRUE(left_in_solid.has_value());
+      std::printf("F %g, dx %g: radiated %.15f, left in the solid %.15f, 1 - e^2 %.15f\n", F, dx,
+                  *r.energy_radiated_fraction, *left_in_solid, 1 - *r.restitution * *r.restitution);
+      difference.push_back(std::abs(*r.energy_radiated_fraction - *left_in_solid));
+    }
+    if (F == 0.0) {
+      for (double d : difference)
+        EXPECT_LT(d, 1e-13);
+    } else {
+      EXPECT_LT(difference[0], 2 * 5.2e-5);
+      EXPECT_TRUE(indentlab::testing::converges_at_order(1.0, 0.1, h, difference));
+    }
+  }
 }
 
 // The impact presets: they run to separation inside a domain that no
