@@ -35,6 +35,7 @@ add_library(indentlab_solver STATIC
   src/run/receivers.cpp
   src/run/events.cpp
   src/scene/units.cpp
+  src/scene/unit_input.cpp
   src/xml.cpp
   src/run/frame.cpp
   src/run/recorder.cpp

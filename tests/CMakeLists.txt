@@ -56,6 +56,7 @@ indentlab_add_test(test_validation slow validation/test_validation.cpp)
 indentlab_add_test(test_axisym_validation slow validation/test_axisym_validation.cpp)
 # Not yet in a folder of their part.
 indentlab_add_test(test_scene quick test_scene.cpp)
+indentlab_add_test(test_unit_input quick test_unit_input.cpp)
 indentlab_add_test(test_output quick test_output.cpp)
 indentlab_add_test(test_snapshot_writer quick test_snapshot_writer.cpp)
 indentlab_add_test(test_replay quick test_replay.cpp)

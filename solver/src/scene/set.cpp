@@ -1,14 +1,17 @@
 /// @file set.cpp
 /// A dotted assignment "punch.tan_theta=0.2" applied to a Scene (scene.hpp):
 /// the key walked through the schema, the value parsed as JSON when it
-/// parses, the whole scene read again so that every type check applies.
+/// parses, or as a number with an SI unit for a numeric key (unit_input.hpp),
+/// the whole scene read again so that every type check applies.
 
 #include <algorithm>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "indentlab/error.hpp"
 #include "indentlab/scene.hpp"
+#include "indentlab/unit_input.hpp"
 #include "parse.hpp"
 #include "schema.hpp"
 #include "text.hpp"
@@ -55,7 +58,9 @@ void apply_set(Scene& s, const std::string& assignment) {
       start = dot + 1;
     }
     json value = json::parse(text, nullptr, false, false);
-    if (value.is_discarded()) value = text;
+    std::optional<double> converted;
+    if (value.is_discarded() && node->is_number()) converted = value_with_unit(s, key, text);
+    if (value.is_discarded()) value = converted ? json(*converted) : json(text);
     *node = std::move(value);
     s = scene_from_parsed(j);
   } catch (const json::exception& e) {
