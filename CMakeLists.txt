@@ -28,6 +28,22 @@ find_package(ZLIB REQUIRED) # snapshots compressed off the solver thread (solver
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenMP COMPONENTS CXX)
+# The Python module (app/python/, docs/python.md) is built for one interpreter:
+# Python_EXECUTABLE, by default the system's /usr/bin/python3 (Debian's, with
+# numpy and pandas), with Debian's pybind11 (pybind11-dev).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module indentlab is built for")
+endif()
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  find_package(pybind11 2.10 CONFIG)
+endif()
+
+if(pybind11_FOUND)
+  option(INDENTLAB_BUILD_PYTHON "Build the Python module indentlab (app/python/)" ON)
+else()
+  option(INDENTLAB_BUILD_PYTHON "Build the Python module indentlab (app/python/)" OFF)
+endif()
 
 add_subdirectory(solver)
 if(INDENTLAB_BUILD_GUI)

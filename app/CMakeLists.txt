@@ -55,3 +55,8 @@ else()
 endif()
 indentlab_set_warnings(indentlab-sweep)
 install(TARGETS indentlab-sweep RUNTIME DESTINATION bin)
+
+# The Python module indentlab (docs/python.md).
+if(INDENTLAB_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -88,6 +88,11 @@ indentlab_add_test(test_sweep quick test_sweep.cpp)
 target_compile_definitions(test_sweep PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
 add_dependencies(test_sweep indentlab-sweep indentlab-batch)
 
+# The Python module and the example notebooks (pytest, jupyter nbconvert).
+if(INDENTLAB_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # The documentation against the tree (label quick): every link and anchor of
 # README.md and docs/ resolves, every docs page the code cites exists, the
 # gallery has every preset, no user page names a work item.

@@ -1,0 +1,13 @@
+# The Python module against the programs (pytest, label quick): one ctest per
+# file, the module from the build tree, /usr/bin/python3 (Python_EXECUTABLE).
+set(python_test_env
+  "PYTHONPATH=${INDENTLAB_PYTHON_BUILD_DIR}"
+  "INDENTLAB_BATCH_EXE=$<TARGET_FILE:indentlab-batch>"
+  "INDENTLAB_SWEEP_EXE=$<TARGET_FILE:indentlab-sweep>"
+  "OMP_NUM_THREADS=2")
+foreach(part scene run sweep threads interrupt)
+  add_test(NAME python.${part}
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}.py)
+  set_tests_properties(python.${part} PROPERTIES LABELS quick ENVIRONMENT "${python_test_env}")
+endforeach()

@@ -1,0 +1,50 @@
+"""Shared fixtures of the module's tests: the programs the module is
+compared with (their paths from ctest's environment, tests/python/CMakeLists.txt)
+and small scenes that run in a fraction of a second."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+
+# A coarse Fig. 2 (d/25): the preset's physics on a grid that runs in ~0.1 s,
+# with a receiver so that every part of the run file is there.
+SMALL_FIG2 = {"grid.dx": 0.04, "boundary.layer_cells": 12, "receivers": [[0.3, 0.2]],
+              "output.receiver_fields": ["sigma_yy"]}
+
+
+def _program(variable):
+    path = os.environ.get(variable)
+    if not path:
+        pytest.skip(f"{variable} is not set (run through ctest)")
+    return path
+
+
+@pytest.fixture(scope="session")
+def batch():
+    """Path of indentlab-batch."""
+    return _program("INDENTLAB_BATCH_EXE")
+
+
+@pytest.fixture(scope="session")
+def sweep_program():
+    """Path of indentlab-sweep."""
+    return _program("INDENTLAB_SWEEP_EXE")
+
+
+def set_args(changes):
+    """The --set arguments of a dict of dotted changes, each value as JSON."""
+    args = []
+    for key, value in changes.items():
+        args += ["--set", f"{key}={json.dumps(value)}"]
+    return args
+
+
+def run_program(args, **kwargs):
+    """Runs a program, returning the CompletedProcess (text output)."""
+    return subprocess.run(args, capture_output=True, text=True, timeout=300, **kwargs)

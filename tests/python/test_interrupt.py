@@ -1,0 +1,87 @@
+"""Ctrl-C: SIGINT raises KeyboardInterrupt out of indentlab.run after the
+step under way and leaves the partial run file (complete = 0) that
+indentlab-batch leaves when it is interrupted; a sweep interrupted keeps its
+finished rows and is continued with resume=True."""
+import os
+import signal
+import subprocess
+import threading
+import time
+
+import h5py
+import pandas as pd
+import pytest
+
+import indentlab
+from conftest import set_args
+
+# Long enough (10 000 steps) not to end before the signal; a slow punch, so
+# that its contact stays inside the grid.
+LONG = {"motion.V": 0.0004, "grid.dx": 0.04, "boundary.layer_cells": 12, "time.t_end": 200.0, "output.snapshot_interval": 20.0}
+
+
+def interrupt_when(event):
+    """Sends SIGINT to this process once `event` is set (from another thread)."""
+    def send():
+        assert event.wait(120)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    thread = threading.Thread(target=send, daemon=True)
+    thread.start()
+    return thread
+
+
+def wait_for_file(path, process):
+    deadline = time.monotonic() + 120
+    while not os.path.exists(path):
+        assert process.poll() is None and time.monotonic() < deadline, "the program never opened its file"
+        time.sleep(0.01)
+
+
+def layout(path):
+    with h5py.File(path, "r") as f:
+        names = []
+        f.visit(names.append)
+        return sorted(names), int(f.attrs["complete"])
+
+
+def test_ctrl_c_stops_the_run_and_leaves_the_programs_partial_file(batch, tmp_path):
+    scene = indentlab.scene("fig2", LONG)
+    started = threading.Event()
+    sender = interrupt_when(started)
+    out = tmp_path / "module.h5"
+    with pytest.raises(KeyboardInterrupt):
+        indentlab.run(scene, output=out, progress=lambda p: started.set())
+    sender.join()
+    partial = indentlab.open_run(out)
+    assert not partial.complete and not (tmp_path / "module.h5.partial").exists()
+    assert 0 < partial.steps_done < 10000
+    assert partial.summary["complete"] is False
+
+    program_out = tmp_path / "batch.h5"
+    program = subprocess.Popen([batch, "--preset", "fig2", *set_args(LONG), "--quiet", "--output",
+                                str(program_out)], stderr=subprocess.PIPE, text=True)
+    wait_for_file(f"{program_out}.partial", program)
+    program.send_signal(signal.SIGINT)
+    _, err = program.communicate(timeout=120)
+    assert program.returncode == 128 + signal.SIGINT, err
+    assert "partial results written" in err
+    assert layout(out) == layout(program_out)
+    assert layout(out)[1] == 0
+
+
+def test_ctrl_c_in_a_sweep_keeps_the_finished_rows(tmp_path):
+    spec = {"base": {"preset": "fig2"},
+            "set": {"grid.dx": 0.03, "boundary.layer_cells": 15, "output.snapshot_interval": 0},
+            "axes": {"motion.V": [0.01, 0.015, 0.02, 0.025, 0.03, 0.035]}}
+    first_row = threading.Event()
+    sender = interrupt_when(first_row)
+    out = tmp_path / "out"
+    with pytest.raises(KeyboardInterrupt):
+        indentlab.sweep(spec, out=out, jobs=1, progress=lambda line: first_row.set())
+    sender.join()
+    kept = pd.read_csv(out / "results.csv")
+    assert 1 <= len(kept) < 6
+    resumed = indentlab.sweep(spec, out=out, jobs=1, resume=True)
+    assert resumed.attrs["outcome"]["reused"] == len(kept)
+    assert len(resumed) == 6 and (resumed["status"] == "ok").all()
