@@ -112,7 +112,8 @@ TEST(UnitInput, PlainNumbersAndWordsAsBefore) {
 
 TEST(UnitInput, RefusedWithoutAMaterial) {
   const Scene s = indentlab::scene_from_preset("fig2");
-  expect_refused(s, "motion.V=120m/s", "motion.V", {"'120m/s'", "units.material", "steel", "units.d", "in c1"});
+  expect_refused(s, "motion.V=120m/s", "motion.V",
+                 {"'120m/s'", "units.material", "steel", "units.d", "in c1"});
   expect_refused(s, "grid.dx=0.2mm", "grid.dx", {"'0.2mm'", "units.material", "in d"});
   expect_refused(s, "time.t_end=3us", "time.t_end", {"'3us'", "units.material", "in d/c1"});
 }
@@ -120,9 +121,11 @@ TEST(UnitInput, RefusedWithoutAMaterial) {
 TEST(UnitInput, RefusedWhenTheUnitDoesNotFitTheKey) {
   const Scene s = steel_fig2();
   expect_refused(s, "motion.V=120mm", "motion.V", {"'mm'", "velocity", "allowed: m/s, km/s", "in c1"});
-  expect_refused(s, "grid.dx=3us", "grid.dx", {"'us'", "length", "allowed: m, cm, mm, um, \xC2\xB5m", "in d"});
+  expect_refused(s, "grid.dx=3us", "grid.dx",
+                 {"'us'", "length", "allowed: m, cm, mm, um, \xC2\xB5m", "in d"});
   expect_refused(s, "time.t_end=2m/s", "time.t_end", {"'m/s'", "time", "allowed: s, ms, us, \xC2\xB5s, ns"});
   expect_refused(s, "motion.V=120furlongs", "motion.V", {"'furlongs'", "allowed: m/s, km/s"});
   expect_refused(s, "units.d=1s", "units.d", {"'s'", "length", "in metres"});
-  expect_refused(s, "material.kappa=0.3mm", "material.kappa", {"'0.3mm'", "'mm'", "takes no unit", "plain number"});
+  expect_refused(s, "material.kappa=0.3mm", "material.kappa",
+                 {"'0.3mm'", "'mm'", "takes no unit", "plain number"});
 }

@@ -28,6 +28,16 @@ def test_dotted_changes_as_set(batch):
     assert indentlab.scene(expected) == expected
 
 
+def test_string_values_are_read_as_set_reads_them(batch):
+    changes = {"units.material": "steel", "motion.V": "120m/s", "grid.dx": "0.2mm", "punch.shape": "wedge"}
+    args = []
+    for key, value in changes.items():
+        args += ["--set", f"{key}={value}"]
+    printed = run_program([batch, "--preset", "fig2", *args, "--print-scene"])
+    assert printed.returncode == 0, printed.stderr
+    assert indentlab.scene("fig2", changes) == json.loads(printed.stdout)
+
+
 def test_scene_file(tmp_path):
     path = tmp_path / "mine.json"
     path.write_text(json.dumps({"material": {"kappa": 0.25}}))

@@ -15,10 +15,10 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <iostream>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -59,7 +59,8 @@ Scene coarse_preset(const std::string& name, Precision precision) {
 RunResult run(const Scene& s, RowKernel k) {
   indentlab::testing::use_row_kernel(k);
   Simulation sim(s);
-  while (!sim.finished()) sim.step();
+  while (!sim.finished())
+    sim.step();
   RunResult r;
   sim.compute_field(FieldKind::U, r.u);
   sim.compute_field(FieldKind::V, r.v);
@@ -112,11 +113,13 @@ TEST_P(RowKernelVersions, EveryVersionGivesThePortableBits) {
   // Every preset was compared for every version beyond the portable one.
   EXPECT_EQ(compared, static_cast<int>(preset_names().size() * (versions.size() - 1)));
   std::cout << "compared " << compared << " runs: versions";
-  for (RowKernel k : versions) std::cout << " " << to_string(k);
+  for (RowKernel k : versions)
+    std::cout << " " << to_string(k);
   std::cout << "\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(Precisions, RowKernelVersions, ::testing::Values(Precision::Double, Precision::Float),
+INSTANTIATE_TEST_SUITE_P(Precisions, RowKernelVersions,
+                         ::testing::Values(Precision::Double, Precision::Float),
                          [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
 // With no override the widest version runs; a named one runs when supported.
@@ -125,7 +128,8 @@ TEST(RowKernelChoice, DefaultIsTheWidestAndANamedOneIsTaken) {
   EXPECT_EQ(choose_row_kernel("", three), RowKernel::avx512);
   EXPECT_EQ(choose_row_kernel("", {RowKernel::portable, RowKernel::avx2}), RowKernel::avx2);
   EXPECT_EQ(choose_row_kernel("", {RowKernel::portable}), RowKernel::portable);
-  for (RowKernel k : three) EXPECT_EQ(choose_row_kernel(to_string(k), three), k);
+  for (RowKernel k : three)
+    EXPECT_EQ(choose_row_kernel(to_string(k), three), k);
 }
 
 // A version the CPU lacks: refused, naming the variable, the value and what the CPU runs.
@@ -164,7 +168,8 @@ TEST(RowKernelChoice, BatchRunnerTakesTheVariable) {
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
-  for (RowKernel k : supported_row_kernels()) EXPECT_EQ(batch(std::string(to_string(k))), 0) << to_string(k);
+  for (RowKernel k : supported_row_kernels())
+    EXPECT_EQ(batch(std::string(to_string(k))), 0) << to_string(k);
   EXPECT_EQ(batch("sse4"), 2);
   std::ifstream in(dir / "err");
   std::stringstream err;

@@ -53,7 +53,11 @@ def field_names() -> List[str]:
     return list(_core.field_names())
 
 
-def _json_value(value: Any) -> str:
+def _set_value(value: Any) -> str:
+    """The VALUE of KEY=VALUE: a string as given (parsed as --set parses it:
+    JSON when it parses, a number with a unit, else text), else JSON."""
+    if isinstance(value, str):
+        return value
     return json.dumps(value, default=lambda v: v.item() if isinstance(v, np.generic) else v.tolist())
 
 
@@ -74,7 +78,7 @@ def _source(source: SceneSource) -> tuple:
 
 def _scene_text(source: SceneSource, changes: Optional[Mapping[str, Any]] = None) -> tuple:
     kind, text = _source(source)
-    sets = [f"{key}={_json_value(value)}" for key, value in (changes or {}).items()]
+    sets = [f"{key}={_set_value(value)}" for key, value in (changes or {}).items()]
     return _core.scene_text(kind, text, sets)
 
 
@@ -85,7 +89,10 @@ def scene(source: SceneSource = "fig2", changes: Optional[Mapping[str, Any]] = N
              defaults) or the path of a scene JSON file
     changes  dotted changes applied in order, as --set KEY=VALUE does:
              ``scene("fig2", {"motion.V": 0.03, "grid.dx": 0.01})``; keyword
-             arguments too: ``scene("fig2", **{"motion.V": 0.03})``
+             arguments too: ``scene("fig2", **{"motion.V": 0.03})``. A
+             string value is read as the text after --set KEY= is: with
+             a material chosen, ``{"motion.V": "120m/s"}`` is in SI units
+             (docs/units.md)
 
     Raises SceneError (a ValueError) with indentlab-batch's one-line message
     naming the key and its allowed range. Warnings of the validation (a far

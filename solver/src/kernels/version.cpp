@@ -25,7 +25,8 @@ std::atomic<int> in_use{-1};
 
 std::string names(const std::vector<RowKernel>& ks) {
   std::string s;
-  for (RowKernel k : ks) s += (s.empty() ? "" : ", ") + std::string(to_string(k));
+  for (RowKernel k : ks)
+    s += (s.empty() ? "" : ", ") + std::string(to_string(k));
   return s;
 }
 
@@ -33,12 +34,9 @@ std::string names(const std::vector<RowKernel>& ks) {
 
 std::string_view to_string(RowKernel k) {
   switch (k) {
-  case RowKernel::avx2:
-    return "avx2";
-  case RowKernel::avx512:
-    return "avx512";
-  default:
-    return "portable";
+  case RowKernel::avx2: return "avx2";
+  case RowKernel::avx512: return "avx512";
+  default: return "portable";
   }
 }
 

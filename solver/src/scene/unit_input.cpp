@@ -125,7 +125,8 @@ std::optional<double> value_with_unit(const Scene& s, const std::string& key, co
   double number = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), number);
   if (ec != std::errc() || end == t.data() + t.size() || !std::isfinite(number)) return std::nullopt;
-  const std::string_view unit = trim(std::string_view(end, static_cast<std::size_t>(t.data() + t.size() - end)));
+  const std::string_view unit =
+      trim(std::string_view(end, static_cast<std::size_t>(t.data() + t.size() - end)));
   if (!looks_like_unit(unit)) return std::nullopt;
   std::string given = "'";
   given.append(one_line_text(t)).append("'");
@@ -133,11 +134,12 @@ std::optional<double> value_with_unit(const Scene& s, const std::string& key, co
   if (!q)
     throw InputError(key, given + ": the unit '" + one_line_text(unit) +
                               "' given, but this key takes no unit; allowed: a plain number");
-  const auto symbol = std::find_if(kUnits.begin(), kUnits.end(), [&](const UnitSymbol& u) { return u.symbol == unit; });
+  const auto symbol =
+      std::find_if(kUnits.begin(), kUnits.end(), [&](const UnitSymbol& u) { return u.symbol == unit; });
   if (symbol == kUnits.end() || symbol->quantity != *q)
-    throw InputError(key, given + ": the unit '" + one_line_text(unit) + "' does not fit " + quantity_noun(*q) +
-                              "; allowed: " + allowed_units(key) + ", or a plain number in " +
-                              (key == "units.d" ? "metres" : program_unit(*q)));
+    throw InputError(key, given + ": the unit '" + one_line_text(unit) + "' does not fit " +
+                              quantity_noun(*q) + "; allowed: " + allowed_units(key) +
+                              ", or a plain number in " + (key == "units.d" ? "metres" : program_unit(*q)));
   const double si = number * symbol->times / symbol->over;
   if (key == "units.d") return si;
   if (s.units.material.empty()) {
@@ -146,9 +148,10 @@ std::optional<double> value_with_unit(const Scene& s, const std::string& key, co
       if (!names.empty()) names += ", ";
       names += m.name;
     }
-    throw InputError(key, given + " is in SI units, which need a material and a length scale: set units.material (" +
-                              names + ") and units.d (in metres) first, or give " + key.substr(key.find('.') + 1) +
-                              " in " + program_unit(*q) + " as a plain number");
+    throw InputError(
+        key, given + " is in SI units, which need a material and a length scale: set units.material (" +
+                 names + ") and units.d (in metres) first, or give " + key.substr(key.find('.') + 1) +
+                 " in " + program_unit(*q) + " as a plain number");
   }
   return UnitScale(material(s.units.material), s.units.d).from_si(*q, si);
 }
