@@ -34,6 +34,7 @@ add_library(indentlab_solver STATIC
   src/punch.cpp
   src/run/receivers.cpp
   src/run/events.cpp
+  src/run/lesson.cpp
   src/scene/units.cpp
   src/scene/unit_input.cpp
   src/xml.cpp
@@ -44,6 +45,7 @@ add_library(indentlab_solver STATIC
   src/run/summary_json.cpp
   src/run/replay.cpp
   src/scene/checks.cpp
+  src/scene/claims.cpp
   src/scene/members.cpp
   src/scene/parse.cpp
   src/scene/read.cpp

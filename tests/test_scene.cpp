@@ -151,7 +151,7 @@ TEST(SceneJson, RoundTrip) {
 TEST(SceneJson, EveryKeyIsSerialised) {
   const json j = indentlab::scene_to_json(Scene{});
   for (const char* k : {"geometry", "material", "punch", "motion", "contact", "grid", "time", "scheme",
-                        "boundary", "output", "units", "receivers", "name", "lesson"})
+                        "boundary", "output", "units", "receivers", "name", "lesson", "claims"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["punch"].size(), 7u);
   EXPECT_EQ(j["motion"].size(), 7u);

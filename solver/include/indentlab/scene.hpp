@@ -12,6 +12,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "indentlab/lesson_claim.hpp"
+
 namespace indentlab {
 
 enum class PunchShape { Wedge, Parabola, Profile, Power, Cone, Sphere };
@@ -120,6 +122,9 @@ struct Scene {
   /// Teaching text of a preset (what is shown, what to watch, the number to
   /// compare with), informational; empty for user scenes.
   std::string lesson;
+  /// The lesson's claims as data (lesson_claim.hpp), checked against the run
+  /// by lesson.hpp; empty for user scenes.
+  std::vector<LessonClaim> claims;
 
   /// Number of grid points along x (x_i = i h, i = 0..nx-1) and y.
   int nx() const;

@@ -67,6 +67,7 @@ template <class SceneT, class Visitor> void visit_scene(SceneT& s, Visitor& v) {
   v.value("receivers", s.receivers);
   v.value("name", s.name);
   v.value("lesson", s.lesson);
+  v.value("claims", s.claims);
 }
 
 } // namespace indentlab::scene_detail

@@ -30,6 +30,12 @@ void read_value(const nlohmann::json& v, const std::string& key, std::string& ou
 /// An array of [x, y] pairs of numbers.
 void read_value(const nlohmann::json& v, const std::string& key, PointTable& out);
 void read_value(const nlohmann::json& v, const std::string& key, std::vector<std::string>& out);
+/// A lesson's claims (lesson_claim.hpp): an array of objects, each with
+/// exactly one of "regime", "quantity", "event" and the keys that kind allows
+/// (claims.cpp).
+void read_value(const nlohmann::json& v, const std::string& key, std::vector<LessonClaim>& out);
+/// The claims as the reader reads them back.
+nlohmann::json claims_to_json(const std::vector<LessonClaim>& claims);
 
 /// One of the names of an enum's table.
 template <class E, std::size_t N>

@@ -7,6 +7,7 @@
 
 #include "indentlab/scene.hpp"
 #include "sections.hpp"
+#include "values.hpp"
 
 namespace indentlab {
 
@@ -24,6 +25,8 @@ struct KeyWriter {
       for (const auto& p : member)
         a.push_back(json::array({p.first, p.second}));
       object[key] = a;
+    } else if constexpr (std::is_same_v<T, std::vector<LessonClaim>>) {
+      object[key] = scene_detail::claims_to_json(member);
     } else {
       object[key] = member;
     }
