@@ -11,3 +11,15 @@ foreach(part scene run sweep threads interrupt)
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}.py)
   set_tests_properties(python.${part} PROPERTIES LABELS quick ENVIRONMENT "${python_test_env}")
 endforeach()
+
+# The example notebooks, executed as Jupyter executes them (nbconvert with
+# the python3 kernel, Debian's ipykernel); any error fails the test.
+foreach(notebook lecturer_first_lecture student_regime_map)
+  add_test(NAME examples.${notebook}
+           COMMAND ${Python_EXECUTABLE} -m nbconvert --to notebook --execute
+                   --ExecutePreprocessor.kernel_name=python3 --ExecutePreprocessor.timeout=300
+                   --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks
+                   ${PROJECT_SOURCE_DIR}/examples/${notebook}.ipynb)
+  set_tests_properties(examples.${notebook} PROPERTIES LABELS "slow;notebook"
+                       ENVIRONMENT "${python_test_env};PYDEVD_DISABLE_FILE_VALIDATION=1")
+endforeach()
