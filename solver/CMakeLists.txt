@@ -56,6 +56,7 @@ add_library(indentlab_solver STATIC
   src/scene/validate_boundary.cpp
   src/scene/validate_geometry.cpp
   src/scene/validate_grid.cpp
+  src/scene/validate_contact.cpp
   src/scene/validate_material.cpp
   src/scene/validate_motion.cpp
   src/scene/validate_output.cpp

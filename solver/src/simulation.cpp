@@ -75,6 +75,10 @@ double Simulation::edge_subgrid() const {
 int Simulation::edge_index() const {
   return impl_->edge;
 }
+double Simulation::stick_edge() const {
+  const int e = impl_->stick_edge_index();
+  return e < 0 ? -1.0 : e * impl_->h;
+}
 double Simulation::load() const {
   return impl_->load;
 }
@@ -98,6 +102,8 @@ Simulation::EnergyBudget Simulation::energy_budget() const {
   b.absorbed = m.mirror * m.absorbed;
   b.contact_loss = m.mirror * m.contact_loss;
   b.punch_work = m.mirror * m.punch_work;
+  b.friction_loss = m.mirror * m.friction_loss;
+  b.friction_dissipation = m.mirror * m.friction_dissipation;
   if (m.impact) {
     const double M = m.dyn.mass(), V = m.dyn.velocity(), V0 = m.scene.motion.V0;
     b.initial_kinetic = 0.5 * M * V0 * V0;

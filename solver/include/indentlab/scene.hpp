@@ -23,7 +23,9 @@ enum class Geometry { Plane, Axisymmetric };
 /// Prescribed p(t) (velocity, acceleration, table), or Impact: a rigid punch
 /// of mass M striking at V0, M p'' = F - P (docs/method.md section 6.2).
 enum class MotionKind { Velocity, Acceleration, Table, Impact };
-enum class ContactKind { Smooth, Adhesive };
+/// Contact law under the punch: smooth (no shear), adhesive (no slip), or
+/// Coulomb friction (stick or slip, |shear| <= mu * pressure; docs/friction.md).
+enum class ContactKind { Smooth, Adhesive, Friction };
 /// Surface closure: the paper's first-order one-sided closure with the
 /// iterated grid-point edge (section 3), or the second-order half-cell
 /// summation-by-parts row with nodal contact (section 4, "what a probe found").
@@ -59,6 +61,11 @@ struct MotionSpec {
   double V0 = 0.1;      ///< impact: speed at first touch (t = 0), over c1
   double force =
       0.0; ///< impact: constant force pushing the punch, per unit length, in (lam+2mu) d (axisymmetric: d^2)
+};
+
+/// Coulomb friction (contact = friction only; docs/friction.md).
+struct FrictionSpec {
+  double mu = 0.3; ///< friction coefficient, >= 0 (0: smooth contact; large: adhesive)
 };
 
 struct GridSpec {
@@ -108,6 +115,8 @@ struct Scene {
   PunchSpec punch;
   MotionSpec motion;
   ContactKind contact = ContactKind::Smooth;
+  /// Written and read only with contact = friction ("friction": {"mu": ...}).
+  FrictionSpec friction;
   GridSpec grid;
   TimeSpec time;
   SchemeSpec scheme;

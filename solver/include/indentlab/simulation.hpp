@@ -25,6 +25,12 @@ struct SurfaceState {
   std::vector<double> sigma_yy; ///< contact stress sigma_yy(x_i, 0), in lam + 2 mu (0 where free)
   std::vector<double> v;        ///< v(x_i, 0) (d)
   std::vector<double> u;        ///< u(x_i, 0) (d)
+  /// Friction contact (docs/friction.md): the shear traction sigma_xy(x_i, 0)
+  /// the punch exerts, in lam + 2 mu (0 where free or in slip-free contact),
+  /// at the time of sigma_yy; and 1 where the node sticks to the punch, 0
+  /// where it slips or is free. Zero for the other contact laws.
+  std::vector<double> sigma_xy;
+  std::vector<char> stick;
 };
 
 /// One elastodynamic run. Not thread-safe: one thread steps it. Throws
@@ -68,6 +74,10 @@ public:
   /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (docs/method.md 4.5).
   double edge_subgrid() const;
   int edge_index() const; ///< index of the last node in contact, -1 if none
+  /// Friction contact: x of the last node of the stick zone around x = 0
+  /// (the run of sticking nodes from the centre), in d; -1 if the centre
+  /// does not stick (or another contact law).
+  double stick_edge() const;
   /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d; axisymmetric:
   /// F = -2 pi Int_0^a sigma_zz r dr, in (lam+2mu) d^2.
   double load() const;
@@ -82,24 +92,33 @@ public:
   /// Discrete energy budget of the SBP closure, full domain (both halves),
   /// in (lam+2mu) d^2, or the whole solid in (lam+2mu) d^3 axisymmetric (docs/impact.md). The identity, exact
   /// to round-off:
-  ///   elastic + absorbed + contact_loss = punch_work,
+  ///   elastic + absorbed + contact_loss + friction_loss = punch_work,
   /// and for an impact (the punch's own leapfrog energy)
-  ///   elastic + absorbed + contact_loss + punch_kinetic = initial_kinetic + force_work.
+  ///   elastic + absorbed + contact_loss + friction_loss + punch_kinetic = initial_kinetic + force_work.
   /// contact_loss >= 0 (smooth contact) is what the rigid nodal constraint takes
   /// when a node is picked up with a gap two levels before; it vanishes under
   /// refinement (measured in docs/impact.md).
   struct EnergyBudget {
-    bool available = false;     ///< false for the paper's closure (no discrete energy identity)
-    double elastic = 0;         ///< 2 energy(): leapfrog energy at the half step
-    double absorbed = 0;        ///< taken by the damping layer
-    double contact_loss = 0;    ///< taken by the nodal contact constraint at pickups
-    double punch_work = 0;      ///< sum P^n (p^{n+1} - p^{n-1}) / 2
+    bool available = false;  ///< false for the paper's closure (no discrete energy identity)
+    double elastic = 0;      ///< 2 energy(): leapfrog energy at the half step
+    double absorbed = 0;     ///< taken by the damping layer
+    double contact_loss = 0; ///< taken by the nodal contact constraint at pickups
+    double punch_work = 0;   ///< sum P^n (p^{n+1} - p^{n-1}) / 2
+    /// Friction contact: the work the shear takes from the solid,
+    /// -sum R_t^n (u^{n+1} - u^{n-1}) / 2 over the contact nodes (R_t the
+    /// tangential nodal force; the punch does not slide), the term of the identity.
+    double friction_loss = 0;
+    /// Friction contact: the Coulomb dissipation of the rule itself,
+    /// sum mu R_n^n |u^{n+1} - u^n| over the slipping nodes (R_n the normal
+    /// nodal force), >= 0 by construction; friction_loss tends to it under
+    /// refinement (docs/friction.md).
+    double friction_dissipation = 0;
     double punch_kinetic = 0;   ///< impact: M V^2 / 2 at the half step
     double initial_kinetic = 0; ///< impact: M V0^2 / 2
     double force_work = 0;      ///< impact: work of motion.force
   };
   /// The budget at the current step (computes energy(): one operator application).
-  /// Tracked for impacts with the SBP closure (available = false otherwise).
+  /// Tracked for impacts and friction contact with the SBP closure (available = false otherwise).
   EnergyBudget energy_budget() const;
   const SurfaceState& surface() const;
   /// Time the contact stress of surface().sigma_yy refers to. The SBP closure

@@ -1,5 +1,6 @@
 // The sub-grid contact edge (docs/method.md section 4.5): the last node of
-// the contact run from x = 0 and the fit of the gaps beyond it.
+// the contact run from x = 0 and the fit of the gaps beyond it; and the
+// edge of the stick zone under friction (docs/friction.md).
 
 #include "contact/edge.hpp"
 
@@ -55,6 +56,13 @@ void Simulation::Impl::update_edge() {
   auto gap = [&](int i) { return surface.v[i] - face(i); };
   const double X = contact::fit_edge((e + 1) * h, h, gap(e + 1), gap(e + 2), gap(e + 3));
   edge_sub = std::isfinite(X) ? std::clamp(X, e * h, (e + 1) * h) : e * h;
+}
+
+int Simulation::Impl::stick_edge_index() const {
+  int e = -1;
+  while (e + 1 < nx && in_contact[e + 1] && surface.stick[e + 1])
+    ++e;
+  return e;
 }
 
 } // namespace indentlab

@@ -15,8 +15,9 @@ namespace indentlab {
 // above the punch face, v0 = f and the reaction gives
 // sigma_yy = -(h/2)(f - v_free)/dt^2 <= 0; conditions (a) and (b) hold
 // node by node, whether the contact grows or recedes. Adhesive contact
-// also freezes u0 while the node is in contact; a node whose reaction
-// would be tensile is released (docs/impact.md).
+// also freezes u0 while the node is in contact; friction holds it by
+// Coulomb's law (contact/friction_node.hpp); a node whose reaction would
+// be tensile is released (docs/impact.md).
 // p_in: the prescribed p^{n+1}, or for an impact the free flight q_free:
 // then the punch and the nodes are solved together (impact.hpp),
 //   p^{n+1} = q_free - dt^2 P^n / M,  P^n = sum of the nodal reactions,
@@ -50,6 +51,8 @@ template <typename Real, typename Geometry> double Engine<Real, Geometry>::conta
       if (adhesive) {
         if (!in_contact[i]) u_frozen[i] = levels.u_prev[k0];
         levels.u_prev[k0] = static_cast<Real>(u_frozen[i]);
+      } else if (friction) {
+        friction_node(i, k0, f - v_free);
       }
       if (track_energy) {
         // Nodal forces with the mass m_i of the energy's weights (row 0: 1/2).
@@ -60,6 +63,10 @@ template <typename Real, typename Geometry> double Engine<Real, Geometry>::conta
       in_contact[i] = 1;
     } else {
       surface.sigma_yy[i] = 0.0;
+      if (friction) {
+        surface.sigma_xy[i] = 0.0;
+        surface.stick[i] = 0;
+      }
       in_contact[i] = 0;
       if (track_energy) react_v[i] = react_u[i] = 0.0;
     }

@@ -59,12 +59,30 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
   double on_solid = 0, by_punch = 0;
   for (int i = 0; i < ia; ++i) {
     if (!in_contact[i]) continue;
-    on_solid += 0.5 * (react_v[i] * (static_cast<double>(levels.v_prev[levels.at(i, 0)]) - old_surface_v[i]) +
-                       react_u[i] * (static_cast<double>(levels.u_prev[levels.at(i, 0)]) - old_surface_u[i]));
+    if (friction) {
+      account_friction(i);
+      on_solid += 0.5 * react_v[i] * (static_cast<double>(levels.v_prev[levels.at(i, 0)]) - old_surface_v[i]);
+    } else {
+      on_solid +=
+          0.5 * (react_v[i] * (static_cast<double>(levels.v_prev[levels.at(i, 0)]) - old_surface_v[i]) +
+                 react_u[i] * (static_cast<double>(levels.u_prev[levels.at(i, 0)]) - old_surface_u[i]));
+    }
     by_punch += 0.5 * react_v[i] * dp;
   }
   punch_work += by_punch;
   contact_loss += by_punch - on_solid;
+}
+
+// Friction (docs/friction.md): the shear's work on the solid over the
+// leapfrog's centred displacement, R_t (u^{n+1} - u^{n-1}) / 2, is taken
+// from it (the punch does not slide: it does no tangential work); the
+// rule's own dissipation is -R_t (u^{n+1} - u^n) = mu R_n |slip| at a
+// slipping node and 0 at a sticking one (its slip is exactly zero).
+template <typename Real, typename Geometry> void Engine<Real, Geometry>::account_friction(int i) {
+  const size_t k0 = levels.at(i, 0);
+  const double u_next = levels.u_prev[k0], u_now = levels.u_now[k0];
+  friction_loss -= 0.5 * react_u[i] * (u_next - old_surface_u[i]);
+  friction_dissipation -= react_u[i] * (u_next - u_now);
 }
 
 } // namespace indentlab

@@ -45,9 +45,12 @@ double Engine<Real, Geometry>::node_value(FieldKind kind, int i, int j) const {
   // u_z likewise from the shear traction sigma_rz = kappa (u_z + v_r): 0 on
   // the free surface and under smooth contact, so u_z = -v_r there; under
   // adhesive contact (a shear reaction the closure does not record) the
-  // second-order one-sided (-3 u_0 + 4 u_1 - u_2) / (2h); centred below.
+  // second-order one-sided (-3 u_0 + 4 u_1 - u_2) / (2h); under friction
+  // from the shear traction the law records (contact/friction_node.hpp),
+  // as dz_v from sigma_zz; centred below.
   auto dz_u = [&]() {
     if (j != 0) return dy_of(U);
+    if (friction) return surface.sigma_xy[i] / kappa - dx_of(Vv, false);
     const bool sheared = scene.contact == ContactKind::Adhesive && in_contact[i];
     if (!sheared || ny < 3) return -dx_of(Vv, false);
     return (-3.0 * U(i, 0) + 4.0 * U(i, 1) - U(i, 2)) * r2;

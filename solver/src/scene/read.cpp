@@ -51,6 +51,15 @@ public:
     SectionReader keys{Section(j_, name)};
     fill(keys);
   }
+  // A section of one choice only (friction: contact = friction); `present`
+  // is that choice as read so far (the choice is visited before it).
+  template <class Fill> void section_if(const char* name, bool present, Fill fill) const {
+    if (!j_.contains(name)) return;
+    if (!present)
+      throw InputError(name, std::string("the '") + name + "' section is only valid with \"contact\": \"" +
+                                 name + "\" (contact is " + show(j_.value("contact", json("smooth"))) + ")");
+    section(name, fill);
+  }
 
 private:
   const json& j_;

@@ -33,6 +33,7 @@ struct KeyLister : SectionKeys {
     names.emplace_back(name);
     sections.emplace_back(name, std::move(keys.names));
   }
+  template <class Fill> void section_if(const char* name, bool, Fill fill) { section(name, fill); }
 };
 
 const KeyLister& schema_keys() {

@@ -34,7 +34,8 @@ inline constexpr EnumName<MotionKind> kMotions[] = {{MotionKind::Velocity, "velo
                                                     {MotionKind::Table, "table"},
                                                     {MotionKind::Impact, "impact"}};
 inline constexpr EnumName<ContactKind> kContacts[] = {{ContactKind::Smooth, "smooth"},
-                                                      {ContactKind::Adhesive, "adhesive"}};
+                                                      {ContactKind::Adhesive, "adhesive"},
+                                                      {ContactKind::Friction, "friction"}};
 inline constexpr EnumName<SurfaceScheme> kSurfaces[] = {{SurfaceScheme::Sbp, "sbp"},
                                                         {SurfaceScheme::Paper, "paper"}};
 inline constexpr EnumName<Precision> kPrecisions[] = {{Precision::Double, "double"},

@@ -14,6 +14,9 @@ namespace indentlab::scene_detail {
 ///   v.value(key, member)         a top-level key holding a value,
 ///   v.choice(key, names, member) a top-level key holding an enum named by `names`,
 ///   v.section(name, fill)        a section: fill(f) visits its keys through f,
+///   v.section_if(name, present, fill)  a section that belongs to the scene only
+///                                when `present` (written only then; read only
+///                                then, refused otherwise; always listed),
 /// and the section's visitor f has value(key, member) and choice(key, names, member).
 template <class SceneT, class Visitor> void visit_scene(SceneT& s, Visitor& v) {
   v.choice("geometry", kGeometries, s.geometry);
@@ -37,6 +40,8 @@ template <class SceneT, class Visitor> void visit_scene(SceneT& s, Visitor& v) {
     m.value("force", s.motion.force);
   });
   v.choice("contact", kContacts, s.contact);
+  v.section_if("friction", s.contact == ContactKind::Friction,
+               [&](auto& f) { f.value("mu", s.friction.mu); });
   v.section("grid", [&](auto& g) {
     g.value("dx", s.grid.dx);
     g.value("courant", s.grid.courant);

@@ -50,8 +50,12 @@ void apply_set(Scene& s, const std::string& assignment) {
       if (!node->is_object())
         throw InputError(key, "'" + section + "' is a value, not a section; cannot set '" + key + "'");
       const auto& allowed = section_keys(section);
-      if (std::find(allowed.begin(), allowed.end(), part) == allowed.end() || !node->contains(part))
+      if (std::find(allowed.begin(), allowed.end(), part) == allowed.end())
         throw InputError(here, "unknown key; allowed: " + join(allowed));
+      if (!node->contains(part))
+        throw InputError(here, "not part of this scene: the '" + part +
+                                   "' section belongs to one choice only (friction: contact=friction); "
+                                   "set that first");
       node = &(*node)[part];
       section = here;
       if (dot == std::string::npos) break;
@@ -62,6 +66,8 @@ void apply_set(Scene& s, const std::string& assignment) {
     if (value.is_discarded() && node->is_number()) converted = value_with_unit(s, key, text);
     if (value.is_discarded()) value = converted ? json(*converted) : json(text);
     *node = std::move(value);
+    // A section of one choice leaves with it (friction with contact = friction).
+    if (j.value("contact", json()) != json("friction")) j.erase("friction");
     s = scene_from_parsed(j);
   } catch (const json::exception& e) {
     throw InputError(key, strip_nlohmann(e.what()));

@@ -42,6 +42,7 @@ std::vector<std::string> validate(const Scene& s) {
   check_punch(s);
   check_time(s);
   check_motion(s);
+  check_contact(s);
   refuse_unsupported_combinations(s);
   check_sphere_clears_penetration(s);
   check_grid(s);

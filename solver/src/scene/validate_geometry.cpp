@@ -15,6 +15,11 @@ void refuse_unsupported_combinations(const Scene& s) {
     throw InputError("scheme.surface", "scheme.surface = " + std::string(to_string(s.scheme.surface)) +
                                            ": geometry = axisymmetric supports only sbp (the paper's "
                                            "closure is plane strain only)");
+  // Friction is a law of the nodal contact of the SBP closure (docs/friction.md).
+  if (s.contact == ContactKind::Friction && s.scheme.surface != SurfaceScheme::Sbp)
+    throw InputError("scheme.surface", "scheme.surface = " + std::string(to_string(s.scheme.surface)) +
+                                           ": contact = friction supports only sbp (the paper's closure "
+                                           "has no friction law)");
 }
 
 } // namespace indentlab::scene_detail

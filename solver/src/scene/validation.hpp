@@ -46,6 +46,8 @@ void check_punch(const Scene& s);
 void check_time(const Scene& s);
 /// The active motion kind's parameters (validate_motion.cpp).
 void check_motion(const Scene& s);
+/// friction.mu when contact = friction (validate_contact.cpp).
+void check_contact(const Scene& s);
 /// The one place that refuses combinations an engine does not implement
 /// (validate_geometry.cpp).
 void refuse_unsupported_combinations(const Scene& s);

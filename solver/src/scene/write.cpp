@@ -39,6 +39,9 @@ struct KeyWriter {
     KeyWriter keys{object[name]};
     fill(keys);
   }
+  template <class Fill> void section_if(const char* name, bool present, Fill fill) const {
+    if (present) section(name, fill);
+  }
 };
 
 } // namespace

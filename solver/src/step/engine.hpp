@@ -25,6 +25,7 @@
 ///   closure/sbp_surface.hpp    the SBP surface row
 ///   closure/paper.hpp          the paper's closure and its edge iteration
 ///   contact/nodal.hpp          nodal contact (with impact)
+///   contact/friction_node.hpp  Coulomb friction at a contact node
 ///   energy/budget.hpp          the energy budget
 ///   fields/node_value.hpp      derived fields
 
@@ -111,11 +112,13 @@ private:
                        const damping::Layer<Real>& d) const;
 
   double contact_nodal(double p_in);
+  void friction_node(int i, size_t k0, double normal_gap);
   void check_impact_domain(double p_bound, double t_new) const;
 
   void save_old_levels();
   template <typename Fn> void for_layer_cells(Fn&& fn) const;
   void account_energy(double p_next);
+  void account_friction(int i);
 
   // The paper's closure: converged when a Gauss-Seidel sweep changes nothing
   // above a few units of round-off.

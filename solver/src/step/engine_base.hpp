@@ -57,10 +57,15 @@ struct Simulation::Impl {
   detail::PunchDynamics dyn;
   bool track_energy = false;
   double absorbed = 0, contact_loss = 0, punch_work = 0;
+  // Friction contact (docs/friction.md): the budget's friction terms.
+  bool friction = false;
+  double friction_loss = 0, friction_dissipation = 0;
   explicit Impl(const Scene& s) : scene(s), punch(s) {
     impact = s.motion.kind == MotionKind::Impact;
-    // The budget costs a pass over the damping layer a step: impacts only.
-    track_energy = impact && s.scheme.surface == SurfaceScheme::Sbp;
+    friction = s.contact == ContactKind::Friction;
+    // The budget costs a pass over the damping layer a step: impacts and
+    // friction only.
+    track_energy = (impact || friction) && s.scheme.surface == SurfaceScheme::Sbp;
     if (impact) {
       dyn = detail::PunchDynamics(s.motion.mass, s.motion.V0, s.motion.force, s.dt());
       p_before = dyn.p_prev(); // p^{-1} = -V0 dt
@@ -91,6 +96,8 @@ struct Simulation::Impl {
 
   // Last node of the contiguous contact run from x = 0, and the sub-grid edge.
   void update_edge();
+  // Friction: last node of the contiguous stick run from x = 0, -1 if none.
+  int stick_edge_index() const;
   // P = -2 Int_0^X sigma_yy dx (plane) or F = -2 pi Int_0^a sigma_zz r dr (r-z),
   // with the geometry's nodal weights. Nodes i >= ia have never been reached:
   // their stress is zero (ia only grows).

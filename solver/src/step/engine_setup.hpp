@@ -28,6 +28,8 @@ Engine<Real, Geometry>::Engine(const Scene& s) : Simulation::Impl(s) {
   surface.sigma_yy.assign(nx, 0.0);
   surface.v.assign(nx, 0.0);
   surface.u.assign(nx, 0.0);
+  surface.sigma_xy.assign(nx, 0.0);
+  surface.stick.assign(nx, 0);
   profile.resize(nx);
   for (int i = 0; i < nx; ++i)
     profile[i] = punch.profile(i * h);
