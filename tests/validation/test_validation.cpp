@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/runner.hpp"
@@ -73,7 +75,9 @@ TEST(Convergence, ContactStressOrder) {
 
 // Fig. 2: the contact speed converges to relation (19). The paper's scheme:
 // first order (about 1 % low at d/50, docs/method.md section 3); SBP with the
-// sub-grid edge: within 0.1 % from d/100 on.
+// sub-grid edge at second order: measured relative errors 6.7e-4, 1.3e-4,
+// 3.0e-5 at d/100, d/200, d/400 (order 2.2), so each within 1.5 x the
+// measured constant times h^2 (6.7 h^2 at d/100) and the fitted order 2 - 0.3.
 TEST(Convergence, SubsonicContactSpeed) {
   const double ref = *analytic::wedge_alpha(0.3, 0.1, 0.0273861);
   double prev_paper = 1.0;
@@ -83,10 +87,14 @@ TEST(Convergence, SubsonicContactSpeed) {
     EXPECT_LT(e_paper, prev_paper) << "dx " << dx;
     prev_paper = e_paper;
   }
-  for (double dx : {0.01, 0.005, 0.0025}) {
-    const double e = std::abs(contact_speed(fig2(dx, SurfaceScheme::Sbp)) - ref) / ref;
-    EXPECT_LT(e, 1e-3) << "dx " << dx;
+  const std::vector<double> h{0.01, 0.005, 0.0025};
+  std::vector<double> errors;
+  for (double dx : h) {
+    errors.push_back(std::abs(contact_speed(fig2(dx, SurfaceScheme::Sbp)) - ref) / ref);
+    EXPECT_LT(errors.back(), 1.5 * 6.7 * dx * dx) << "dx " << dx;
   }
+  std::printf("Fig. 2, sbp: relative errors %.2e %.2e %.2e\n", errors[0], errors[1], errors[2]);
+  EXPECT_TRUE(converges_at_order(2.0, 0.3, h, errors));
 }
 
 // Fig. 4, supersonic: alpha = alpha0 = V/tan(theta) = 1.2.
@@ -100,13 +108,60 @@ TEST(Convergence, SupersonicContactSpeed) {
   }
 }
 
-// Fig. 3, transonic: no closed form; converged value 0.72626 (docs/method.md 4).
+// Fig. 3, transonic: no closed form (docs/method.md section 4). Checked
+// against independent bounds and by two closures converging to one limit,
+// not against a stored value. At d/100, d/200 and d/400 the contact speed of
+// both closures lies above the geometric edge's speed alpha0 = V / tan(theta)
+// (the surface ahead of the edge is lifted towards the punch), above cR and
+// c2 (transonic), below c1 (the edge is supersonic only from V = c1 tan(theta)
+// on, and then alpha = alpha0). The paper's closure converges at least at its
+// first order (successive differences 1.65e-4, 5.3e-5: 1.65); the gap between
+// the two closures closes at least at first order (2.0e-4, 5.4e-5, 2.5e-5);
+// the SBP closure's value at d/400 lies within the Richardson correction of
+// the paper's (its observed order) of the paper's extrapolated limit
+// (measured: 1.7e-7 off, correction 2.5e-5). The SBP values themselves sit at
+// the sub-grid edge's floor from d/100 on (0.7263026, 0.7262872, 0.7262634:
+// differences 1.5e-5, 2.4e-5, no order visible), each step below the paper's.
 TEST(Convergence, TransonicContactSpeed) {
+  const double kappa = 0.3;
   Scene s = scene_from_preset("fig3");
   s.output.snapshot_interval = 0;
   s.grid.width = s.grid.depth = 1.2;
-  s.grid.dx = 0.005;
-  EXPECT_NEAR(contact_speed(s), 0.72626, 1e-3 * 0.72626);
+  const double alpha0 = s.motion.V / s.punch.tan_theta, c2 = std::sqrt(kappa);
+  ASSERT_LT(s.motion.V, s.punch.tan_theta); // below c1 tan(theta): not supersonic
+  const std::vector<double> h{0.01, 0.005, 0.0025};
+  std::vector<double> sbp, paper;
+  for (double dx : h)
+    for (auto scheme : {SurfaceScheme::Sbp, SurfaceScheme::Paper}) {
+      s.grid.dx = dx;
+      s.scheme.surface = scheme;
+      const double a = contact_speed(s);
+      (scheme == SurfaceScheme::Sbp ? sbp : paper).push_back(a);
+      SCOPED_TRACE(dx);
+      EXPECT_GT(a, alpha0);
+      EXPECT_GT(a, c2);
+      EXPECT_GT(a, analytic::rayleigh_speed(kappa));
+      EXPECT_LT(a, 1.0);
+    }
+  std::vector<double> d_paper, d_sbp, gap;
+  for (size_t k = 0; k < h.size(); ++k) {
+    gap.push_back(std::abs(sbp[k] - paper[k]));
+    if (k == 0) continue;
+    d_paper.push_back(std::abs(paper[k - 1] - paper[k]));
+    d_sbp.push_back(std::abs(sbp[k - 1] - sbp[k]));
+  }
+  const double ratio = d_paper[0] / d_paper[1];
+  const double correction = d_paper[1] / (ratio - 1), limit = paper[2] - correction;
+  std::printf(
+      "Fig. 3: sbp %.7f %.7f %.7f, paper %.7f %.7f %.7f (alpha0 %.4f); paper's limit %.7f (correction "
+      "%.2e), sbp at d/400 %.2e off\n",
+      sbp[0], sbp[1], sbp[2], paper[0], paper[1], paper[2], alpha0, limit, correction,
+      std::abs(sbp[2] - limit));
+  EXPECT_TRUE(converges_at_order(1.0, 0.2, {h[0], h[1]}, d_paper)) << "paper";
+  EXPECT_TRUE(converges_at_order(1.0, 0.2, h, gap)) << "gap between the closures";
+  EXPECT_LT(std::abs(sbp[2] - limit), std::abs(correction));
+  for (size_t k = 0; k < d_sbp.size(); ++k)
+    EXPECT_LT(d_sbp[k], d_paper[k]) << "dx " << h[k + 1];
 }
 
 // Fig. 7, accelerated parabola: relation (P), alpha = 0.2096452. Measured
