@@ -117,7 +117,9 @@ TEST(Impact, ContactLossFallsUnderRefinement) {
 // (p ~ V0 t: a heavy punch, M = 10, slows down by 0.2 % by then). At two
 // grids: the grid edge is the last node inside X0, the sub-grid edge is X0
 // to 0.15 h (measured 0.086 h at both), and the surface outside is at rest to 5e-5 p up to 0.7 t*.
-// Measured: the stage ends at t* to 1e-5 at both grids.
+// The stage's end is seen at the step nearest t* (t* is a grid time here; the
+// punch slowing by 0.2 % moves the end earlier by about 3e-4, under half a step):
+// measured at t* to 1e-9 at both grids.
 TEST(Impact, SupersonicStageOfTheCylinder) {
   const double b = 0.25, V0 = 0.1, t_star = V0 / (4 * b);
   for (double dx : {0.01, 0.005}) {
@@ -143,9 +145,9 @@ TEST(Impact, SupersonicStageOfTheCylinder) {
           v_out = std::max(v_out, std::abs(sim.surface().v[i]) / p);
     }
     std::printf(
-        "dx %g: stage ends at t = %.5f (t* = %.5f), max |X_sub - X0| = %.2e h, surface outside %.2e p\n", dx,
+        "dx %g: stage ends at t = %.9f (t* = %.9f), max |X_sub - X0| = %.2e h, surface outside %.2e p\n", dx,
         t_end_stage, t_star, sub_err / dx, v_out);
-    EXPECT_NEAR(t_end_stage, t_star, 0.01 * t_star + sim.dt());
+    EXPECT_NEAR(t_end_stage, t_star, 0.5 * sim.dt());
     EXPECT_LT(sub_err, 0.15 * dx);
     EXPECT_LT(v_out, 5e-5);
   }
