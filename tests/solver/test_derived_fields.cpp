@@ -34,6 +34,25 @@ template <class Case> Scene derived_fields_scene(double kappa, double h) {
   return s;
 }
 
+// The max error each field measured at h = 0.05 (double; float the same to
+// three digits, its round-off about 1e-7 / h far below), plane and r-z. The
+// tests allow 1.5 x this, scaled by (h / 0.05)^2 (the second order they assert).
+double measured_error_at_h005(Geometry g, FieldKind kind) {
+  const bool axi = g == Geometry::Axisymmetric;
+  switch (kind) {
+  case FieldKind::SigmaTT: return axi ? 3.36e-3 : 9.31e-4;
+  case FieldKind::Divergence: return axi ? 4.66e-3 : 2.33e-3;
+  case FieldKind::MaxShear: return axi ? 1.35e-3 : 1.05e-3;
+  case FieldKind::SigmaXY: return axi ? 3.91e-4 : 3.02e-4;
+  default: return axi ? 1.50e-3 : 1.09e-3; // curl
+  }
+}
+
+// The error allowed at h: 1.5 x the measured error scaled at second order.
+double allowed_error(Geometry g, FieldKind kind, double h) {
+  return 1.5 * measured_error_at_h005(g, kind) * (h / 0.05) * (h / 0.05);
+}
+
 template <class Case> class DerivedFields : public ::testing::Test {};
 TYPED_TEST_SUITE(DerivedFields, indentlab::testing::BothGeometriesAndPrecisions,
                  indentlab::testing::CaseName);
@@ -86,7 +105,8 @@ TYPED_TEST(DerivedFields, HoopStressFieldIsSecondOrder) {
   EXPECT_TRUE(converges_at_order(2.0, 0.2, {0.05, 0.025}, {err[0], err[1]}));
   // Measured max errors at h = 0.05, 0.025: 9.31e-4, 2.33e-4 (plane), 3.36e-3, 8.41e-4 (r-z), order
   // 2.00; float the same to three digits (its round-off, about 1e-7 / h, is far below): the same bounds.
-  EXPECT_LT(err[1], 2e-3);
+  EXPECT_LT(err[0], allowed_error(geometry, FieldKind::SigmaTT, 0.05));
+  EXPECT_LT(err[1], allowed_error(geometry, FieldKind::SigmaTT, 0.025));
 }
 
 // The derived fields that take z-derivatives, surface row included, against
@@ -152,9 +172,10 @@ TYPED_TEST(DerivedFields, SurfaceRowDerivedFieldsAreSecondOrder) {
                 to_string(TypeParam::precision), to_string(kind), err[0], err[1], err_surface[0],
                 err_surface[1], observed_order({0.05, 0.025}, {err[0], err[1]}));
     EXPECT_TRUE(converges_at_order(2.0, 0.2, {0.05, 0.025}, {err[0], err[1]})) << to_string(kind);
-    // Measured at h = 0.025: 1.2e-3 (div, r-z) and below, orders 1.96-2.00; float within 1e-7 of
-    // double and the same orders: the same bounds.
-    EXPECT_LT(err[1], 2e-3) << to_string(kind);
+    // Measured at h = 0.05 (measured_error_at_h005) and a quarter of it at 0.025, orders 1.96-2.00;
+    // float within 1e-7 of double and the same orders: the same bounds.
+    EXPECT_LT(err[0], allowed_error(geometry, kind, 0.05)) << to_string(kind);
+    EXPECT_LT(err[1], allowed_error(geometry, kind, 0.025)) << to_string(kind);
   }
 }
 
