@@ -104,6 +104,13 @@ add_test(NAME docs.LinksCitationsAndGallery
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.LinksCitationsAndGallery PROPERTIES LABELS quick)
 
+# tests/data/alpha_rt.csv against the formulas it comes from (label quick):
+# scripts/relation19_table.py recomputes every row (tests/data/README.md).
+add_test(NAME analytic.AlphaTableFromFormula
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/relation19_table.py --check
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/alpha_rt.csv)
+set_tests_properties(analytic.AlphaTableFromFormula PROPERTIES LABELS quick)
+
 # scripts/install-deps.sh against stand-ins for dpkg-query and apt-get (label
 # quick): the users' and the tests' groups, and no removal unless asked for.
 add_test(NAME package.InstallDepsGroupsAndRemovals

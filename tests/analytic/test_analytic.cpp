@@ -1,6 +1,6 @@
 /// @file test_analytic.cpp
 /// Tests of the analytic references (docs/method.md sections 2 and 4): relation (19)
-/// against reference/alpha_rt.csv, the Rayleigh speed, relation (P) for Fig. 7,
+/// against tests/data/alpha_rt.csv, the Rayleigh speed, relation (P) for Fig. 7,
 /// the Hertz limit, the rationalised R(-m^2), and input validation.
 
 #include "indentlab/analytic.hpp"
@@ -81,7 +81,9 @@ double naive_r(double kappa, double m) {
 
 } // namespace
 
-// --------------------------------------------------------- reference/alpha_rt.csv
+// ---------------------------------------------------------- tests/data/alpha_rt.csv
+// Made by scripts/relation19_table.py from the formulas (tests/data/README.md),
+// which the test analytic.AlphaTableFromFormula reruns against the file.
 
 TEST(Analytic, AlphaRtCsvEveryRow) {
   const auto rows = read_alpha_rt();
@@ -197,17 +199,22 @@ TEST(Analytic, Relation19LhsIsIncreasing) {
   EXPECT_NEAR(at - below, above - at, 1e-3 * (above - at));
 }
 
+// The reference values of Figs. 2 and 5: relation (19) evaluated by
+// scripts/relation19_table.py, plain Python independent of the solver's
+// evaluation (its own quadrature and root finder, quadrature error 1e-15):
+// row(0.3, 0.1, 0.0273861) = 0.18839121, row(1/3, 0.1, 0.0346410) = 0.27228135.
+// (The paper prints 0.207 for Fig. 2; its own numerical 0.19 is the better figure.)
 TEST(Analytic, Fig2SubsonicWedge) {
-  // kappa 0.3, tan 0.1, V/c2 = 0.05: alpha/c1 = 0.18839 (not the paper's 0.207).
+  // kappa 0.3, tan 0.1, V/c2 = 0.05.
   const auto alpha = an::wedge_alpha(0.3, 0.1, 0.0273861);
   ASSERT_TRUE(alpha.has_value());
-  EXPECT_NEAR(*alpha, 0.18839, 5e-6);
+  EXPECT_NEAR(*alpha, 0.18839121, 2e-8);
 }
 
 TEST(Analytic, Fig5SmoothWedge) {
   const auto alpha = an::wedge_alpha(1.0 / 3.0, 0.1, 0.0346410);
   ASSERT_TRUE(alpha.has_value());
-  EXPECT_NEAR(*alpha, 0.27228, 5e-6);
+  EXPECT_NEAR(*alpha, 0.27228135, 2e-8);
 }
 
 TEST(Analytic, Fig4SupersonicAlpha0) {
