@@ -117,7 +117,8 @@ TEST(LessonClaims, EveryPresetClaimHoldsInItsRun) {
     for (const LessonClaim& c : r.scene.claims)
       for (const LessonClaim& b : broken(c)) {
         const ClaimVerdict v = check_claim(b, r.scene, &run);
-        EXPECT_EQ(v.state, ClaimState::Fails) << name << ": the broken claim " << v.claim << " -- " << v.found;
+        EXPECT_EQ(v.state, ClaimState::Fails)
+            << name << ": the broken claim " << v.claim << " -- " << v.found;
       }
   }
 }

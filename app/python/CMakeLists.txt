@@ -19,7 +19,7 @@ indentlab_set_warnings(indentlab_python)
 
 set(indentlab_python_files
   indentlab/__init__.py indentlab/_errors.py indentlab/_results.py indentlab/_sweep.py
-  indentlab/_core.pyi indentlab/py.typed)
+  indentlab/analytic.py indentlab/analytic.pyi indentlab/_core.pyi indentlab/py.typed)
 set(copied)
 foreach(file IN LISTS indentlab_python_files)
   add_custom_command(OUTPUT ${INDENTLAB_PYTHON_BUILD_DIR}/${file}

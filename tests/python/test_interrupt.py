@@ -5,6 +5,7 @@ finished rows and is continued with resume=True."""
 import os
 import signal
 import subprocess
+import sys
 import threading
 import time
 
@@ -85,3 +86,43 @@ def test_ctrl_c_in_a_sweep_keeps_the_finished_rows(tmp_path):
     resumed = indentlab.sweep(spec, out=out, jobs=1, resume=True)
     assert resumed.attrs["outcome"]["reused"] == len(kept)
     assert len(resumed) == 6 and (resumed["status"] == "ok").all()
+
+
+CHILD = """
+import sys
+import indentlab
+
+scene = indentlab.scene("fig2", {changes!r})
+try:
+    indentlab.run(scene, output=sys.argv[1], progress=lambda p: print("step", p.step, flush=True))
+except KeyboardInterrupt:
+    print("KeyboardInterrupt", flush=True)
+    sys.exit(3)
+"""
+
+
+def test_ctrl_c_to_a_python_process_running_a_run(tmp_path):
+    out = tmp_path / "child.h5"
+    child = subprocess.Popen([sys.executable, "-c", CHILD.format(changes=LONG), str(out)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert child.stdout.readline().startswith("step 1"), child.stderr.read()
+    child.send_signal(signal.SIGINT)
+    said, err = child.communicate(timeout=120)
+    assert child.returncode == 3, err
+    assert said.splitlines()[-1] == "KeyboardInterrupt"
+    partial = indentlab.open_run(out)
+    assert not partial.complete and 0 < partial.steps_done < 10000
+
+
+def test_an_exception_from_progress_stops_the_run_and_is_raised(tmp_path):
+    class Enough(Exception):
+        pass
+
+    def progress(p):
+        raise Enough(p.step)
+
+    out = tmp_path / "run.h5"
+    with pytest.raises(Enough):
+        indentlab.run(indentlab.scene("fig2", LONG), output=out, progress=progress)
+    partial = indentlab.open_run(out)
+    assert not partial.complete and 0 < partial.steps_done < 10000

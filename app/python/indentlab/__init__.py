@@ -24,7 +24,7 @@ from typing import Any, Callable, List, Mapping, Optional, Union
 import numpy as np
 
 from . import _core
-from ._core import analytic
+from . import analytic
 from ._errors import Error, RunError, RunFileError, SceneError
 from ._results import Progress, Receivers, RunResult, Snapshots, Surface, open_run
 from ._sweep import read_sweep, sweep

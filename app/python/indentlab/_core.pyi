@@ -1,10 +1,11 @@
 """Type stubs of the extension indentlab._core (app/python/*.cpp); the
 package indentlab wraps it (see help(indentlab))."""
+from types import ModuleType
 from typing import Callable, Dict, List, Optional, Tuple
 
 import numpy as np
 
-from . import analytic as analytic
+analytic: ModuleType
 
 def preset_names() -> List[str]: ...
 def preset_text(name: str) -> str: ...

@@ -21,3 +21,7 @@ class RunFileError(Error, OSError):
 class RunError(Error):
     """A run failed while in progress (a diverging solution, naming step and
     cell); the run file keeps the steps done before it."""
+
+
+for _error in (Error, SceneError, RunFileError, RunError):
+    _error.__module__ = "indentlab"

@@ -52,7 +52,8 @@ ClaimVerdict check_regime(const LessonClaim& c, const Scene& scene, const Lesson
   const std::string predicted = predicted_regime(scene);
   if (predicted == "unknown") return undecided(claim, "decided by the run (no closed form for this scene)");
   const std::string found = "predicted " + predicted + " (" + reference_contact_speed_source(scene) +
-                            (reference_contact_speed_source(scene).empty() ? "" : ", ") + "docs/method.md 6.1)";
+                            (reference_contact_speed_source(scene).empty() ? "" : ", ") +
+                            "docs/method.md 6.1)";
   if (predicted == "transonic" && c.regime.rfind("transonic (", 0) == 0)
     return undecided(claim, "predicted transonic; cR..c2 or c2..c1 is decided by the run");
   return verdict(regime_matches(c.regime, predicted), claim, found);
@@ -96,15 +97,19 @@ ClaimVerdict check_event(const LessonClaim& c, const LessonRun* run) {
   if (c.value) claim += " at t = " + num(*c.value) + " ± " + num(c.tolerance);
   if (!run) return undecided(claim, "decided by the run");
   const auto& ev = run->summary.events;
-  const auto it = std::find_if(ev.begin(), ev.end(), [&](const Event& e) { return c.event == to_string(e.kind); });
-  if (c.absent) return verdict(it == ev.end(), claim, it == ev.end() ? "not in the run" : "the run: at t = " + num(it->t));
+  const auto it =
+      std::find_if(ev.begin(), ev.end(), [&](const Event& e) { return c.event == to_string(e.kind); });
+  if (c.absent)
+    return verdict(it == ev.end(), claim,
+                   it == ev.end() ? "not in the run" : "the run: at t = " + num(it->t));
   if (it == ev.end()) return verdict(false, claim, "not in the run");
   const bool on_time = !c.value || std::abs(it->t - *c.value) <= c.tolerance;
   return verdict(on_time, claim, "the run: at t = " + num(it->t));
 }
 
 /// Keys of a flattened scene JSON ("grid.dx") with their values.
-void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+void flatten(const nlohmann::json& j, const std::string& prefix,
+             std::vector<std::pair<std::string, std::string>>& out) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
     if (it->is_object())

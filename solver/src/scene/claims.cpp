@@ -13,10 +13,10 @@
 namespace indentlab {
 
 const std::vector<std::string>& claim_quantity_names() {
-  static const std::vector<std::string> names = {
-      "contact_speed", "contact_speed_reference", "edge_end",     "max_edge",    "max_edge_time",
-      "load_end",      "max_load",                "max_penetration", "contact_time", "restitution",
-      "energy_radiated_fraction"};
+  static const std::vector<std::string> names = {"contact_speed", "contact_speed_reference", "edge_end",
+                                                 "max_edge",      "max_edge_time",           "load_end",
+                                                 "max_load",      "max_penetration",         "contact_time",
+                                                 "restitution",   "energy_radiated_fraction"};
   return names;
 }
 
@@ -57,7 +57,8 @@ std::string read_name(const json& obj, const char* name, const std::string& key,
 void read_number(const json& obj, const std::string& key, LessonClaim& c, bool required) {
   const bool has_value = obj.contains("value"), has_tol = obj.contains("tolerance");
   if (!has_value && !has_tol) {
-    if (required) throw InputError(key + ".value", "missing: a quantity claim quotes a value and its tolerance");
+    if (required)
+      throw InputError(key + ".value", "missing: a quantity claim quotes a value and its tolerance");
     return;
   }
   if (has_value != has_tol)
@@ -73,7 +74,8 @@ void read_number(const json& obj, const std::string& key, LessonClaim& c, bool r
 }
 
 LessonClaim read_claim(const json& obj, const std::string& key) {
-  static const std::vector<std::string> allowed = {"regime", "quantity", "event", "value", "tolerance", "absent"};
+  static const std::vector<std::string> allowed = {"regime", "quantity",  "event",
+                                                   "value",  "tolerance", "absent"};
   if (!obj.is_object()) type_error(key, obj, "an object with one of the keys regime, quantity, event");
   for (auto it = obj.begin(); it != obj.end(); ++it)
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end())
