@@ -126,3 +126,25 @@ def test_an_exception_from_progress_stops_the_run_and_is_raised(tmp_path):
         indentlab.run(indentlab.scene("fig2", LONG), output=out, progress=progress)
     partial = indentlab.open_run(out)
     assert not partial.complete and 0 < partial.steps_done < 10000
+
+
+def test_ctrl_c_stops_simulation_step_and_the_simulation_steps_on():
+    from indentlab import _core
+
+    sim = indentlab.Simulation(indentlab.scene("fig2", LONG))
+    inside = threading.Event()
+
+    def watch():
+        while _core.gil_free_threads()[0] == 0:
+            time.sleep(0.001)
+        inside.set()
+
+    threading.Thread(target=watch, daemon=True).start()
+    sender = interrupt_when(inside)
+    with pytest.raises(KeyboardInterrupt):
+        sim.step(sim.steps)
+    sender.join()
+    stopped_at = sim.step_index
+    assert 0 < stopped_at < sim.steps
+    sim.step(3)
+    assert sim.step_index == stopped_at + 3
