@@ -4,10 +4,14 @@
 //    predicted arrivals marked; a click on the field places a receiver;
 //  - the lesson panel shows the preset's text and the events at the times
 //    the solver library reports for the same run; pausing at events;
+//  - the lesson follows the scene: its claims decided as a headless run
+//    decides them, and after a parameter change no preset text, the change
+//    named and which claims still hold;
 //  - physical units: the SI readout is the round trip of the frame's values;
 //  - presenter mode hides the panels and enlarges the fonts, and comes back;
 //  - the paper-grid toggle switches between d/50 and the preset's grid.
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -36,9 +40,11 @@
 #include "indentlab/gui/lesson_panel.hpp"
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plots.hpp"
+#include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/gui/speed_gauge.hpp"
 #include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/gui/trace_plot.hpp"
+#include "indentlab/lesson.hpp"
 #include "indentlab/receivers.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
@@ -146,9 +152,11 @@ TEST(Teach, LessonAndEventsAtTheTimesTheSolverReports) {
   scene.scheme.threads = 1;
   scene.output.snapshot_interval = 0;
   auto w = open_window(scene, 1400, 900);
+  // The grid is not the preset's (d/100): the panel names the change instead
+  // of stating the preset's lesson (TheLessonFollowsTheScene).
   const QString text = w->teachTools()->lessonPanel()->lessonLabel()->text();
-  EXPECT_EQ(text.toStdString(), scene.lesson);
-  EXPECT_NE(text.indexOf("0.52"), -1) << "the number to compare with";
+  EXPECT_NE(text.indexOf("grid.dx"), -1) << text.toStdString();
+  EXPECT_EQ(text.indexOf(QString::fromStdString(scene.lesson)), -1) << "the preset's text as if it applied";
   ASSERT_TRUE(w->runSteps(scene.steps(), 60000));
   pump(100);
 
@@ -196,6 +204,91 @@ TEST(Teach, LessonAndEventsAtTheTimesTheSolverReports) {
   ASSERT_NE(w->shownFrame(), nullptr);
   EXPECT_GE(w->shownFrame()->t, want[0].t);
   EXPECT_LT(w->shownFrame()->t, scene.time.t_end);
+}
+
+namespace {
+
+/// Waits (up to 60 s, which only ends a hang) until no claim is left open.
+bool wait_for_verdicts(const gui::LessonPanel* lesson) {
+  QElapsedTimer c;
+  c.start();
+  const auto decided = [&] {
+    const auto& v = lesson->verdicts();
+    return !v.empty() && std::none_of(v.begin(), v.end(),
+                                      [](const ClaimVerdict& x) { return x.state == ClaimState::Undecided; });
+  };
+  while (!decided() && c.elapsed() < 60000)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  return decided();
+}
+
+int count_of(const QString& text, const QString& word) {
+  return static_cast<int>(text.count(word));
+}
+
+} // namespace
+
+TEST(Teach, TheLessonFollowsTheScene) {
+  // Fig. 3 at its own grid (threads and snapshots do not change a run): the
+  // preset's lesson, its claims open until the run ends (the scene says
+  // transonic, not which half), then every one decided as a headless run of
+  // the same scene decides it (lesson.hpp).
+  Scene scene = scene_from_preset("fig3");
+  scene.scheme.threads = 1;
+  scene.output.snapshot_interval = 0;
+  auto w = open_window(scene, 1400, 900);
+  const gui::LessonPanel* lesson = w->teachTools()->lessonPanel();
+  EXPECT_EQ(lesson->lessonLabel()->text().toStdString(), scene.lesson);
+  EXPECT_TRUE(lesson->changedKeys().empty());
+  ASSERT_EQ(lesson->verdicts().size(), scene.claims.size());
+  for (const ClaimVerdict& v : lesson->verdicts())
+    EXPECT_EQ(v.state, ClaimState::Undecided) << v.claim;
+  w->runOrPause();
+  ASSERT_TRUE(wait_for_verdicts(lesson));
+  RunSummary summary;
+  std::vector<double> t, X;
+  RunOptions opt;
+  opt.after_step = [&](const Simulation& sim, const RunRecorder& rec) {
+    if (sim.finished()) t = rec.t(), X = rec.edge();
+  };
+  summary = run_scene(scene, opt);
+  const LessonRun run{summary, t, X};
+  const auto want = check_claims(scene, &run);
+  ASSERT_EQ(lesson->verdicts().size(), want.size());
+  for (std::size_t k = 0; k < want.size(); ++k) {
+    EXPECT_EQ(lesson->verdicts()[k].state, ClaimState::Holds) << want[k].claim;
+    EXPECT_EQ(lesson->verdicts()[k].found, want[k].found);
+  }
+  EXPECT_EQ(count_of(lesson->claimsLabel()->text(), "✓ holds"), static_cast<int>(want.size()));
+
+  // V made 0.02 c1 (below V_R = 0.0467): a custom scene. The preset's text is
+  // gone, the change named; relation (19) refutes the regime at once, the
+  // quoted speed waits for the run and then fails too.
+  ASSERT_TRUE(w->scenePanel()->enter("motion.V", "0.02")) << w->scenePanel()->lastError().toStdString();
+  const QString custom = lesson->lessonLabel()->text();
+  EXPECT_EQ(custom.indexOf(QString::fromStdString(scene.lesson)), -1);
+  EXPECT_EQ(custom.indexOf("between c2 and c1"), -1);
+  EXPECT_NE(custom.indexOf("motion.V"), -1) << custom.toStdString();
+  EXPECT_NE(custom.indexOf("fig3"), -1) << custom.toStdString();
+  ASSERT_EQ(lesson->changedKeys(), std::vector<std::string>{"motion.V"});
+  ASSERT_EQ(lesson->verdicts().size(), 2u);
+  EXPECT_EQ(lesson->verdicts()[0].state, ClaimState::Fails) << lesson->verdicts()[0].found; // the regime
+  EXPECT_EQ(lesson->verdicts()[1].state, ClaimState::Undecided);                            // the number
+  if (w->controller().state() != RunState::Running) w->runOrPause();
+  ASSERT_TRUE(wait_for_verdicts(lesson));
+  EXPECT_EQ(lesson->verdicts()[0].state, ClaimState::Fails);
+  EXPECT_EQ(lesson->verdicts()[1].state, ClaimState::Fails);
+  EXPECT_EQ(count_of(lesson->claimsLabel()->text(), "✗ does not hold"), 2);
+
+  // V = 0.08 c1: still transonic; the run decides that the edge is between
+  // c2 and c1 as the preset's was (the claim still holds), its speed not.
+  ASSERT_TRUE(w->scenePanel()->enter("motion.V", "0.08"));
+  EXPECT_EQ(lesson->verdicts()[0].state, ClaimState::Undecided);
+  if (w->controller().state() != RunState::Running) w->runOrPause();
+  ASSERT_TRUE(wait_for_verdicts(lesson));
+  EXPECT_EQ(lesson->verdicts()[0].state, ClaimState::Holds) << lesson->verdicts()[0].found;
+  EXPECT_EQ(lesson->verdicts()[1].state, ClaimState::Fails);
+  EXPECT_EQ(lesson->lessonLabel()->text().indexOf(QString::fromStdString(scene.lesson)), -1);
 }
 
 TEST(Teach, ImpactEventsAtTheTimesTheSolverReports) {

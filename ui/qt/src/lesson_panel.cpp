@@ -11,6 +11,8 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <optional>
+#include <string>
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/geometry_words.hpp"
@@ -27,6 +29,13 @@ LessonPanel::LessonPanel(QWidget* parent) : QWidget(parent) {
   text_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   l->addWidget(text_);
+  claims_ = new QLabel(this);
+  claims_->setObjectName("lesson_claims");
+  claims_->setWordWrap(true);
+  claims_->setTextFormat(Qt::PlainText);
+  claims_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  claims_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  l->addWidget(claims_);
 
   auto* ev = new QGroupBox(tr("Events (time axis)"), this);
   auto* el = new QVBoxLayout(ev);
@@ -90,11 +99,45 @@ void LessonPanel::set_speed_note(Geometry geometry) {
                            .arg(kEdgeSpeedWindow));
 }
 
+namespace {
+
+std::string join_keys(const std::vector<std::string>& keys) {
+  std::string out;
+  for (const auto& k : keys)
+    out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+/// The preset a scene was made from: its name, less the scene panel's " (edited)".
+std::optional<Scene> preset_of(const Scene& scene) {
+  std::string name = scene.name;
+  const std::string edited = " (edited)";
+  if (name.size() > edited.size() && name.compare(name.size() - edited.size(), edited.size(), edited) == 0)
+    name.resize(name.size() - edited.size());
+  const auto names = preset_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) return std::nullopt;
+  return scene_from_preset(name);
+}
+
+} // namespace
+
 void LessonPanel::setScene(const Scene& scene) {
   scene_ = scene;
   set_speed_note(scene.geometry);
-  text_->setText(scene.lesson.empty() ? tr("No lesson for this scene. The presets (fig2 ... fig7) carry one.")
-                                      : QString::fromStdString(scene.lesson));
+  const auto preset = preset_of(scene);
+  preset_ = preset ? preset->name : std::string();
+  changed_ = preset ? changed_keys(scene, *preset) : std::vector<std::string>{};
+  if (scene.lesson.empty())
+    text_->setText(tr("No lesson for this scene. The presets (fig2 ... fig7) carry one."));
+  else if (!changed_.empty())
+    text_->setText(
+        tr("Custom scene: changed from the preset %1 in %2. The preset's lesson was written for %1 "
+           "and does not describe this scene; which of its claims still hold is listed below.")
+            .arg(QString::fromStdString(preset_), QString::fromStdString(join_keys(changed_))));
+  else
+    text_->setText(QString::fromStdString(scene.lesson));
+  verdicts_ = check_claims(scene);
+  show_claims();
   events_.clear();
   list_->clear();
   if (!scene.units.material.empty() || material_->currentIndex() == 0)
@@ -132,6 +175,32 @@ void LessonPanel::setEdgeHistory(const std::vector<double>& t, const std::vector
   }
   for (const Event& e : fresh)
     emit eventReached(e);
+}
+
+void LessonPanel::setRunResults(const RunSummary& summary, const std::vector<double>& t,
+                                const std::vector<double>& X) {
+  const LessonRun run{summary, t, X};
+  verdicts_ = check_claims(scene_, &run);
+  show_claims();
+}
+
+void LessonPanel::show_claims() {
+  claims_->setVisible(!verdicts_.empty());
+  if (verdicts_.empty()) {
+    claims_->clear();
+    return;
+  }
+  QString text = changed_.empty()
+                     ? tr("The lesson's claims:")
+                     : tr("The preset %1's claims, for this scene:").arg(QString::fromStdString(preset_));
+  for (const ClaimVerdict& v : verdicts_) {
+    const QString mark = v.state == ClaimState::Holds   ? tr("✓ holds")
+                         : v.state == ClaimState::Fails ? tr("✗ does not hold")
+                                                        : tr("… open");
+    text += QStringLiteral("\n%1: %2 (%3)")
+                .arg(mark, QString::fromStdString(v.claim), QString::fromStdString(v.found));
+  }
+  claims_->setText(text);
 }
 
 bool LessonPanel::pauseAtEvents() const {

@@ -275,6 +275,7 @@ SweepSpec RegimeTab::specFromControls() const {
   s.receivers.clear(); // the table needs none of these
   s.output.snapshot_interval = 0;
   s.lesson.clear();
+  s.claims.clear();
   nlohmann::ordered_json doc;
   doc["name"] = (s.name.empty() ? std::string("scene") : s.name) + " regime";
   doc["base"] = nlohmann::ordered_json::parse(scene_to_json(s).dump());

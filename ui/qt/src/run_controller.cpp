@@ -61,6 +61,7 @@ void RunController::start(const Scene& scene, bool paused) {
   stop();
   remove_recording();
   scene_ = scene;
+  results_.reset();
   error_.clear();
   const std::uint64_t generation = hand_off_.restart();
   {
@@ -341,6 +342,17 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     RunSummary summary = w.recorder.summary(w.sim, wall);
     w.recorder.finish(summary);
+    if (w.sim.finished()) {
+      Results results{summary, w.recorder.t(), w.recorder.edge()};
+      QMetaObject::invokeMethod(
+          this,
+          [this, generation, results = std::move(results)]() mutable {
+            if (generation != hand_off_.generation()) return; // a run that has been replaced
+            results_ = std::move(results);
+            emit resultsReady();
+          },
+          Qt::QueuedConnection);
+    }
     post_state(generation, w.sim.finished() ? RunState::Finished : RunState::Idle);
     // Finished: stay, so that a new field can be shown from the final state.
     std::unique_lock lock(control_mutex_);

@@ -15,6 +15,7 @@
 #include "indentlab/geometry_words.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/lesson_panel.hpp"
+#include "indentlab/gui/run_controller.hpp"
 #include "indentlab/gui/trace_plot.hpp"
 #include "indentlab/units.hpp"
 
@@ -67,6 +68,10 @@ TeachTools::TeachTools(QMainWindow* window, QToolBar* toolbar, RunController* co
   window->statusBar()->addWidget(si_label_, 1);
 
   connect(lesson_, &LessonPanel::unitsChanged, this, [this] { traces_->setUnits(lesson_->units()); });
+  connect(controller_, &RunController::resultsReady, this, [this] {
+    if (const RunController::Results* r = controller_->results())
+      lesson_->setRunResults(r->summary, r->t, r->X);
+  });
   connect(lesson_, &LessonPanel::applyMaterialKappa, this, [this](double kappa) {
     Scene s = scene_;
     s.material.kappa = kappa;

@@ -1,7 +1,10 @@
 #pragma once
 /// @file lesson_panel.hpp
 /// The lesson side panel (docs/lessons.md): the preset's text (what is shown,
-/// what to watch, the number to compare with), the run's events as the
+/// what to watch, the number to compare with) and its claims with their
+/// verdicts (lesson.hpp) for the scene shown and, once it has finished, its
+/// run; for a scene changed from its preset, no preset text but which of its
+/// claims still hold; the run's events as the
 /// solver library reports them (events.hpp), an option to pause at each,
 /// and the physical units (material preset and length scale d, units.hpp).
 
@@ -11,6 +14,7 @@
 #include <QWidget>
 
 #include "indentlab/events.hpp"
+#include "indentlab/lesson.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/units.hpp"
 
@@ -28,8 +32,18 @@ class LessonPanel : public QWidget {
 public:
   explicit LessonPanel(QWidget* parent = nullptr);
 
-  /// A new run: the lesson text, units from scene.units, events cleared.
+  /// A new run: the lesson text (or, for a scene changed from its preset,
+  /// the keys changed), the claims decided from the scene alone, units from
+  /// scene.units, events cleared.
   void setScene(const Scene& scene);
+  /// The run of the scene finished: every claim decided from its results.
+  void setRunResults(const RunSummary& summary, const std::vector<double>& t, const std::vector<double>& X);
+  /// The claims' verdicts as shown (in the order of scene.claims).
+  const std::vector<ClaimVerdict>& verdicts() const { return verdicts_; }
+  /// The keys in which the scene differs from its preset (empty: the
+  /// preset's lesson applies, or the scene is no preset's).
+  const std::vector<std::string>& changedKeys() const { return changed_; }
+  QLabel* claimsLabel() const { return claims_; }
   /// Recompute the events from the run's edge history so far (t, sub-grid X)
   /// and, if given, its punch history (contact events of impacts and load
   /// tables). Emits eventReached for each event that is new since the last call.
@@ -58,8 +72,13 @@ signals:
 private:
   void update_units_text();
   void set_speed_note(Geometry geometry);
+  void show_claims();
 
   Scene scene_;
+  std::vector<std::string> changed_;
+  std::string preset_; // the preset the scene was made from, "" if none
+  std::vector<ClaimVerdict> verdicts_;
+  QLabel* claims_ = nullptr;
   std::vector<Event> events_;
   QLabel *text_ = nullptr, *units_text_ = nullptr;
   QLabel* speed_note_ = nullptr; // how the edge (plane) or radius (r-z) speed is measured

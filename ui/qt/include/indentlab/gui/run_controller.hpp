@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,6 +23,7 @@
 
 #include "indentlab/frame.hpp"
 #include "indentlab/gui/worker_hand_off.hpp"
+#include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
 
 namespace indentlab::gui {
@@ -112,8 +114,21 @@ public:
   /// file is then marked incomplete). Throws indentlab::IoError.
   void saveRun(const std::string& path);
 
+  /// A finished run's results: its summary and its edge history (time and
+  /// sub-grid X of every step, RunRecorder::t and edge), what a lesson's
+  /// claims are checked against (lesson.hpp). Null before the current run
+  /// has finished.
+  struct Results {
+    RunSummary summary;
+    std::vector<double> t, X;
+  };
+  const Results* results() const { return results_ ? &*results_ : nullptr; }
+
 signals:
   void frameReady();
+  /// The current run finished and results() holds its results (emitted
+  /// before stateChanged(Finished)).
+  void resultsReady();
   void stateChanged(indentlab::gui::RunState state);
   void failed(const QString& message);
 
@@ -133,6 +148,7 @@ private:
   void remove_recording();
 
   Scene scene_;
+  std::optional<Results> results_;
   RunState state_ = RunState::Idle;
   QString error_;
   std::thread worker_;
