@@ -39,10 +39,16 @@ if(Python_FOUND)
   find_package(pybind11 2.10 CONFIG)
 endif()
 
-if(pybind11_FOUND)
+# Off by default in the sanitizer builds: an instrumented extension loads only
+# into an interpreter started with the sanitizer's runtime preloaded.
+if(pybind11_FOUND AND NOT INDENTLAB_SANITIZE_ADDRESS AND NOT INDENTLAB_SANITIZE_THREAD)
   option(INDENTLAB_BUILD_PYTHON "Build the Python module indentlab (app/python/)" ON)
 else()
   option(INDENTLAB_BUILD_PYTHON "Build the Python module indentlab (app/python/)" OFF)
+endif()
+if(INDENTLAB_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "INDENTLAB_BUILD_PYTHON needs pybind11 (pybind11-dev) and Python 3 with its "
+                      "headers (python3-dev) for Python_EXECUTABLE")
 endif()
 
 add_subdirectory(solver)
