@@ -275,6 +275,7 @@ TEST(SweepRun, TenCaseWedgeSweepAtAccuracy1e3MatchesTheReferences) {
   ASSERT_EQ(rows.size(), 10u);
   const double VR = analytic::wedge_speed_limit(kKappa, kTan);
   std::set<std::string> regimes;
+  int transonic_rows = 0;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const auto& row = rows[k];
     EXPECT_EQ(row.case_index, static_cast<long>(k));
@@ -292,13 +293,22 @@ TEST(SweepRun, TenCaseWedgeSweepAtAccuracy1e3MatchesTheReferences) {
       EXPECT_EQ(row.regime, "supersonic") << V;
       EXPECT_NEAR(alpha, V / kTan, 1e-4 * V / kTan) << "V = " << V;
     } else {
+      // No closed form: the independent bounds. Above V_R relation (19) has
+      // no root below cR, so alpha >= cR; the surface ahead of the edge is
+      // lifted towards the punch, alpha > alpha0 = V / tan(theta); below
+      // c1 tan(theta) the edge is not supersonic, alpha < c1.
       EXPECT_EQ(row.regime, "transonic") << V;
       EXPECT_FALSE(row.contact_speed_reference.has_value());
       EXPECT_FALSE(row.contact_speed_error.has_value());
+      EXPECT_GT(alpha, V / kTan) << "V = " << V;
+      EXPECT_GT(alpha, analytic::rayleigh_speed(kKappa)) << "V = " << V;
+      EXPECT_LT(alpha, 1.0) << "V = " << V;
+      ++transonic_rows;
     }
     regimes.insert(row.regime);
   }
   EXPECT_EQ(regimes.size(), 3u);
+  EXPECT_GT(transonic_rows, 0);
   // The HDF5 copy holds the same table.
   const auto h5 = read_h5_doubles(d / "out" / "results.h5", "contact_speed");
   ASSERT_EQ(h5.size(), rows.size());

@@ -98,7 +98,8 @@ TYPED_TEST(Friction, LimitsAreSmoothAndAdhesive) {
     double mu;
     ContactKind other;
   };
-  for (const Limit& l : {Limit{"mu = 0", 0.0, ContactKind::Smooth}, Limit{"mu = 1e6", 1e6, ContactKind::Adhesive}}) {
+  for (const Limit& l :
+       {Limit{"mu = 0", 0.0, ContactKind::Smooth}, Limit{"mu = 1e6", 1e6, ContactKind::Adhesive}}) {
     SCOPED_TRACE(l.name);
     Simulation fr(pressed<TypeParam>(ContactKind::Friction, l.mu));
     Simulation other(pressed<TypeParam>(l.other, 0.3));
@@ -180,8 +181,9 @@ TYPED_TEST(Friction, EnergyBalance) {
       const auto b = sim.energy_budget();
       ASSERT_TRUE(b.available);
       if (b.punch_work <= 0) continue;
-      worst = std::max(worst, std::abs(b.elastic + b.absorbed + b.contact_loss + b.friction_loss - b.punch_work) /
-                                  b.punch_work);
+      worst =
+          std::max(worst, std::abs(b.elastic + b.absorbed + b.contact_loss + b.friction_loss - b.punch_work) /
+                              b.punch_work);
       ASSERT_GE(b.friction_dissipation, 0.0);
     }
     const auto b = sim.energy_budget();

@@ -190,7 +190,9 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
   };
   std::vector<Killed> killed;
   long in_flush = 0, unreadable = 0, no_flush_yet = 0, lost_objects = 0,
-       complete_partials = 0; // no_flush_yet: before the first row was flushed
+       complete_partials = 0;                       // no_flush_yet: before the first row was flushed
+  long no_flush_readable = 0, no_flush_refused = 0; // of those, a partial file read empty or refused
+  long refused_by_reader = 0;                       // after a stored row, not readable (a failure)
   for (const auto& [n, torn] : points) {
     const fs::path sub = dir / ("k" + std::to_string(n) + (torn ? "t" : ""));
     fs::create_directories(sub);
@@ -217,8 +219,14 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
       ++no_flush_yet;
       if (fs::exists(partial)) {
         try {
-          (void)read_run_file(partial.string());
-        } catch (const IoError&) {
+          const RunFile empty = read_run_file(partial.string());
+          EXPECT_FALSE(empty.complete) << "write " << n;
+          EXPECT_TRUE(empty.t.empty()) << "write " << n << ": rows read that no flush stored";
+          ++no_flush_readable;
+        } catch (const IoError& e) {
+          EXPECT_NE(std::string(e.what()).find(partial.filename().string()), std::string::npos)
+              << "write " << n << ": the error names no file: " << e.what();
+          ++no_flush_refused;
         }
       }
       continue;
@@ -230,6 +238,7 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
       f = read_run_file(partial.string());
     } catch (const IoError& e) {
       ++unreadable;
+      ++refused_by_reader;
       ADD_FAILURE() << "our reader: " << e.what();
       continue;
     }
@@ -284,8 +293,14 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
       "%ld read with an object lost\n",
       in_flush, no_flush_yet, unreadable, lost_objects);
 
+  std::printf("  before the first row: %ld partial files read empty, %ld refused with an error\n",
+              no_flush_readable, no_flush_refused);
+  // Every kill point is accounted for, and most come after the first row was
+  // flushed (the flushes before it are few of the writes): h5py has files to check.
+  EXPECT_EQ(static_cast<long>(killed.size()) + no_flush_yet + refused_by_reader,
+            static_cast<long>(points.size()));
+  ASSERT_FALSE(killed.empty()) << "no kill point after the first stored row: nothing for h5py";
   // h5py, once over all files.
-  if (killed.empty()) return;
   const fs::path script = dir / "check.py";
   std::ofstream(script) << kH5pyCheck;
   std::string cmd = "timeout 600 /usr/bin/python3 " + script.string();

@@ -152,6 +152,9 @@ TEST(Signals, SigkillMidRunLeavesNoFileOrAReadablePartial) {
     fs::remove_all(dir);
   }
   std::printf("SIGKILL: %d readable partial files, %d without a file\n", partial_files, no_file);
+  // Every kill comes after the first flush (above): each leaves a readable partial file.
+  EXPECT_EQ(partial_files, 3);
+  EXPECT_EQ(no_file, 0);
 }
 
 TEST(Signals, SigintWritesWhatItHasAndExits130) {

@@ -209,7 +209,12 @@ TEST(Soak, BatchRunsWithRandomScenesKillsAndANearlyFullDisk) {
       "crashes\n",
       disk.mechanism(), elapsed(), runs, ok, finished.size(), disk_full, killed, unreadable_after_kill,
       signalled, before_main, other_fail);
+  // Each outcome the loop checks was reached (the seed and the 20 s give
+  // dozens of runs; measured here: every branch several times).
   EXPECT_GT(ok, 0);
+  EXPECT_GT(killed, 0);
+  EXPECT_GT(signalled, 0);
+  EXPECT_GT(disk_full, 0);
 }
 
 #ifdef INDENTLAB_SWEEP_EXE
@@ -332,12 +337,15 @@ TEST(Soak, SweepKilledAndResumedKeepsFinishedRowsAndFlatMemory) {
               "process group) and %d --resume; memory compared in %d processes\n",
               elapsed(), sweeps, total, completed, kills, group_kills, resumes, memory_checked);
   EXPECT_GT(completed, 0);
+  EXPECT_GT(kills, 0);
+  EXPECT_GT(resumes, 0);
 #if defined(__SANITIZE_ADDRESS__)
   // AddressSanitizer keeps freed blocks in its quarantine (256 MB by default)
   // and so grows the resident set by design (measured 10-25 % over 40 cases):
   // the figures are printed above, the memory check belongs to normal builds.
   std::printf("memory growth not checked under AddressSanitizer (its quarantine holds freed memory)\n");
 #else
+  EXPECT_GT(memory_checked, 0) << "no process ran long enough to compare its memory";
   for (double g : growth)
     EXPECT_LT(g, 0.10) << "resident memory grows over the cases of one sweep";
 #endif

@@ -27,9 +27,11 @@ void Engine<Real, Geometry>::friction_node(int i, size_t k0, double normal_gap) 
   }
   const double punch_step = 0.0; // the punch's tangential displacement over the step
   const double u_now = levels.u_now[k0];
-  const contact::CoulombStep c = contact::coulomb_step((u_free - u_now) - punch_step, normal_gap, scene.friction.mu);
+  const contact::CoulombStep c =
+      contact::coulomb_step((u_free - u_now) - punch_step, normal_gap, scene.friction.mu);
   const bool stick = c.state == contact::Tangential::Stick;
-  levels.u_prev[k0] = stick ? static_cast<Real>(u_now + punch_step) : static_cast<Real>(u_free + c.correction);
+  levels.u_prev[k0] =
+      stick ? static_cast<Real>(u_now + punch_step) : static_cast<Real>(u_free + c.correction);
   surface.stick[i] = stick ? 1 : 0;
   surface.sigma_xy[i] = -0.5 * h / (dt * dt) * (static_cast<double>(levels.u_prev[k0]) - u_free);
 }
