@@ -57,6 +57,7 @@ add_library(indentlab_gui STATIC
   src/painter_revolved.cpp
   src/painter_revolved.hpp
   src/plot.cpp
+  src/plot_input.cpp
   src/plot_layout.hpp
   src/plot_paint.cpp
   src/plots.cpp

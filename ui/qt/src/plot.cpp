@@ -96,6 +96,8 @@ Plot::Plot(const QString& title, const QString& x_label, const QString& y_label,
     : QWidget(parent), title_(title), x_label_(x_label), y_label_(y_label) {
   setAttribute(Qt::WA_OpaquePaintEvent);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+  setToolTip(tr("Wheel: zoom about the cursor (over an axis: that axis only); drag: pan; "
+                "double click: the automatic range"));
 }
 
 PlotSeries* Plot::addSeries(const QString& name, const QColor& colour, Qt::PenStyle style, qreal width) {
@@ -135,14 +137,20 @@ void Plot::setMarkers(std::vector<PlotMarker> markers) {
 void Plot::setXRange(double lo, double hi) {
   auto_x_ = false;
   if (!(hi > lo)) hi = lo + 1e-12;
-  x_ = {lo, hi};
+  home_x_ = {lo, hi};
   changed();
 }
 
 void Plot::setYRange(double lo, double hi) {
   auto_y_ = false;
   if (!(hi > lo)) hi = lo + 1e-12;
-  y_ = {lo, hi};
+  home_y_ = {lo, hi};
+  changed();
+}
+
+void Plot::setYIncludes(std::vector<double> values) {
+  if (values == y_includes_) return;
+  y_includes_ = std::move(values);
   changed();
 }
 
@@ -242,7 +250,7 @@ void Plot::update_ranges() {
         }
     }
     // x: the data's own extent (a time axis from 0 to now, a profile over x).
-    if (hi > lo) x_ = {lo, hi};
+    if (hi > lo) home_x_ = {lo, hi};
     have_auto_x_ = hi > lo;
   }
   if (auto_y_) {
@@ -250,7 +258,7 @@ void Plot::update_ranges() {
     for (const auto& s : series_) {
       if (!s->visible_ || !s->fits_range_) continue;
       for (const QPointF& p : s->points_)
-        if (p.x() >= x_[0] && p.x() <= x_[1] && std::isfinite(p.y())) {
+        if (p.x() >= home_x_[0] && p.x() <= home_x_[1] && std::isfinite(p.y())) {
           lo = std::min(lo, p.y());
           hi = std::max(hi, p.y());
         }
@@ -259,8 +267,15 @@ void Plot::update_ranges() {
       lo = std::min(lo, *y_include_);
       hi = std::max(hi, *y_include_);
     }
-    keep_or_fit(y_, have_auto_y_, lo, hi);
+    for (double v : y_includes_)
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    keep_or_fit(home_y_, have_auto_y_, lo, hi);
   }
+  x_ = view_ ? std::array<double, 2>{(*view_)[0], (*view_)[1]} : home_x_;
+  y_ = view_ ? std::array<double, 2>{(*view_)[2], (*view_)[3]} : home_y_;
 }
 
 Plot::~Plot() = default;

@@ -11,6 +11,7 @@
 #include "indentlab/diagnostics.hpp"
 #include "indentlab/geometry_words.hpp"
 #include "indentlab/punch.hpp"
+#include "indentlab/ui/field_style.hpp"
 
 namespace indentlab::gui {
 
@@ -251,15 +252,21 @@ void PlotPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<d
   edge_->replace(std::move(pts));
 }
 
-void PlotPanel::fit_x_axes(const Frame& f) {
-  // Everything that moves lies within the P front c1 t of the punch; the
-  // half-width is rounded up to a tick step so that the axis moves in steps.
+void PlotPanel::fit_x_axes(const Frame& f, double reference_half_width) {
+  // Rounded up to a tick step, so that an axis moves in steps.
   const double width = (f.nx - 1) * f.h;
-  const double reach = std::min(width, std::max(1.1 * f.t, 10 * f.h));
-  const double step = nice_ticks(0, reach, 4).step;
-  const double r = step > 0 ? std::min(width, std::ceil(reach / step - 1e-9) * step) : reach;
-  stress_plot_->setXRange(-r, r);
-  v_plot_->setXRange(-r, r);
+  auto rounded = [width](double reach) {
+    const double step = nice_ticks(0, reach, 4).step;
+    return step > 0 ? std::min(width, std::ceil(reach / step - 1e-9) * step) : reach;
+  };
+  // The waves (v): everything that moves lies within the P front c1 t.
+  const double fronts = rounded(std::min(width, std::max(1.1 * f.t, 10 * f.h)));
+  v_plot_->setXRange(-fronts, fronts);
+  // The contact stress: kContactReach half-widths of the contact either side
+  // (the run's edge or the reference's, the wider), at least a few cells.
+  const double half = std::max({ui::shown_edge(f), reference_half_width, kMinContactCells * f.h});
+  const double contact = rounded(std::min(width, kContactReach * half));
+  stress_plot_->setXRange(-contact, contact);
 }
 
 void PlotPanel::setEvents(const std::vector<Event>& events) {
@@ -274,10 +281,12 @@ void PlotPanel::showFrame(const Frame& f) {
   const int nx = f.nx;
   if (nx <= 0 || static_cast<int>(f.v.size()) < nx) return;
   QList<QPointF> sref;
+  double ref_half = 0; // the reference's contact half-width
   if (wedge_rt_ && f.t > 0) {
     const double kappa = scene_.material.kappa, tan_t = scene_.punch.tan_theta;
     const auto alpha = analytic::wedge_alpha(kappa, tan_t, scene_.motion.V);
     const double X = *alpha * f.t;
+    ref_half = X;
     const int n = 200;
     for (int k = -n; k <= n; ++k) {
       const double x = X * k / n;
@@ -285,14 +294,27 @@ void PlotPanel::showFrame(const Frame& f) {
       sref.append(QPointF(x, analytic::wedge_stress(kappa, tan_t, *alpha, x, f.t)));
     }
   }
-  if (axisym_ref_) // the quasi-static pressure at the frame's penetration
+  if (axisym_ref_) { // the quasi-static pressure at the frame's penetration
+    ref_half = axisym_ref_.radius(f.penetration);
     for (const auto& q : axisym_ref_.surface_stress(f.penetration, f.h))
       sref.append(QPointF(q[0], q[1]));
+  }
+  // The y range holds the reference from the first node out (at the
+  // singular tip of a wedge or a cone its points would set the range).
+  std::vector<double> ref_extent;
+  for (const QPointF& q : sref)
+    if (std::fabs(q.x()) >= f.h) ref_extent.push_back(q.y());
+  if (!ref_extent.empty()) {
+    const auto [lo, hi] = std::minmax_element(ref_extent.begin(), ref_extent.end());
+    stress_plot_->setYIncludes({*lo, *hi});
+  } else {
+    stress_plot_->setYIncludes({});
+  }
   stress_->replace(mirrored(f, f.sigma_yy));
   stress_ref_->replace(std::move(sref));
   v_->replace(mirrored(f, f.v));
   face_->replace(mirrored(f, f.face));
-  fit_x_axes(f);
+  fit_x_axes(f, ref_half);
 }
 
 void PlotPanel::setReference(const QString& label, const std::vector<double>& t,

@@ -158,6 +158,26 @@ public:
   void setAutoY(bool on, std::optional<double> include = std::nullopt);
   /// Forget the kept automatic ranges (a new run).
   void resetAutoRanges();
+  /// Additional values the automatic y range holds (e.g. a reference's
+  /// extent away from a singular point, whose own points do not fit the
+  /// range); empty: none. Set again to the same values, nothing changes.
+  void setYIncludes(std::vector<double> values);
+
+  /// The user's view: the mouse wheel zooms about the cursor (over the data,
+  /// both axes; over the x tick labels, x only; left of the data, y only),
+  /// a drag pans, a double click returns to the automatic (or fixed) ranges.
+  /// While zoomed or panned the ranges shown are the user's, whatever the
+  /// data or setXRange/setYRange do; they stay across frames and runs.
+  bool userView() const { return view_.has_value(); }
+  /// Return to the automatic (or fixed) ranges (as a double click).
+  void resetView();
+  /// Zoom by `factor` (< 1: in) about the data point under widget position
+  /// `at`, on the axes given (the wheel's action; tests).
+  void zoomAt(QPointF at, double factor, bool zoom_x = true, bool zoom_y = true);
+  /// Pan the view by a drag of `pixels` (the drag's action; tests).
+  void panBy(QPointF pixels);
+  /// The data point under a widget position (the inverse of toWidget).
+  QPointF toData(const QPointF& widget);
   /// y grows downwards (depth): larger values lower on screen.
   void setYReversed(bool on);
   bool yReversed() const { return y_reversed_; }
@@ -197,6 +217,11 @@ public:
 protected:
   void paintEvent(QPaintEvent* event) override;
   void changeEvent(QEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
 
 private:
   friend class PlotSeries;
@@ -226,7 +251,13 @@ private:
   std::vector<PlotMarker> markers_;
   bool auto_x_ = true, auto_y_ = true, y_reversed_ = false;
   std::optional<double> y_include_;
-  std::array<double, 2> x_{0, 1}, y_{0, 1};
+  std::vector<double> y_includes_;
+  // home_x_, home_y_: the automatic (or fixed) ranges; x_, y_: the ranges
+  // shown, the user's view_ (x0, x1, y0, y1) where one is set.
+  std::array<double, 2> home_x_{0, 1}, home_y_{0, 1}, x_{0, 1}, y_{0, 1};
+  std::optional<std::array<double, 4>> view_;
+  bool dragging_ = false;
+  QPointF drag_last_;
   bool have_auto_x_ = false, have_auto_y_ = false;
   bool ranges_dirty_ = true;
   long paints_ = 0;

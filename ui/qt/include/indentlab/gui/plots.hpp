@@ -8,6 +8,10 @@
 /// geometric X0(t). Surface curves are drawn mirrored to x < 0 (sigma_yy, v
 /// even in x).
 ///
+/// Ranges: the contact stress over the contact (kContactReach half-widths
+/// either side), its y range holding the reference curve from the first node
+/// out; the surface over the P front. Every plot zooms and pans (Plot).
+///
 /// Impact and load-unload tables (issue 12, item 5; docs/impact.md): a fourth
 /// column with the punch's penetration p(t) and load P(t) (shown for
 /// `motion.kind` impact and table), X0 of the actual p(t) in the X(t) plot,
@@ -99,8 +103,15 @@ public:
   /// The plots: stress, surface, X(t), then p(t) and P(t) (hidden unless punchPlotsShown()).
   std::vector<Plot*> plots() const { return {stress_plot_, v_plot_, edge_plot_, pen_plot_, load_plot_}; }
 
+  /// The contact-stress plot's x range: kContactReach times the contact's
+  /// half-width either side (the run's edge or the reference's, the wider;
+  /// at least kMinContactCells cells), rounded up to a tick step. The surface
+  /// plot's: the P front, 1.1 c1 t.
+  static constexpr double kContactReach = 3.0;
+  static constexpr double kMinContactCells = 4.0;
+
 private:
-  void fit_x_axes(const Frame& frame);
+  void fit_x_axes(const Frame& frame, double reference_half_width);
 
   Scene scene_;
   std::optional<double> alpha_ref_;
