@@ -51,6 +51,8 @@ TEST(UnitInput, VelocitiesInMetresPerSecondOverC1) {
   Scene s = steel_fig2();
   apply_set(s, "motion.V=120m/s");
   EXPECT_DOUBLE_EQ(s.motion.V, 0.020338983050847458); // 120 / 5900
+  apply_set(s, "motion.V=\"120 m/s\""); // a JSON string, as the Python module passes its changes
+  EXPECT_DOUBLE_EQ(s.motion.V, 0.020338983050847458);
   apply_set(s, "motion.V = 1.5 km/s");
   EXPECT_DOUBLE_EQ(s.motion.V, 0.25423728813559322); // 1500 / 5900
   apply_set(s, "motion.kind=impact");

@@ -137,3 +137,14 @@ if(INDENTLAB_BUILD_BENCHMARKS)
   add_dependencies(bench_gui indentlab-batch)
   indentlab_set_warnings(bench_gui)
 endif()
+
+# The parameter panel with physical units: SI values beside the fields and
+# values with units, against conversions worked by hand.
+add_executable(test_scene_panel_units test_scene_panel_units.cpp)
+target_link_libraries(test_scene_panel_units PRIVATE IndentLab::gui GTest::gtest)
+indentlab_set_warnings(test_scene_panel_units)
+indentlab_use_egl_view(test_scene_panel_units)
+set_target_properties(test_scene_panel_units PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_scene_panel_units
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)

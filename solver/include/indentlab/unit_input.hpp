@@ -32,4 +32,9 @@ std::string allowed_units(const std::string& key);
 /// converts to metres and needs no material.
 std::optional<double> value_with_unit(const Scene& s, const std::string& key, const std::string& text);
 
+/// The same with the scale given directly (the GUI's chosen material and d):
+/// std::nullopt for `scale` is "no material chosen".
+std::optional<double> value_with_unit(const std::optional<UnitScale>& scale, const std::string& key,
+                                      const std::string& text);
+
 } // namespace indentlab

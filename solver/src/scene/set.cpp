@@ -62,9 +62,14 @@ void apply_set(Scene& s, const std::string& assignment) {
       start = dot + 1;
     }
     json value = json::parse(text, nullptr, false, false);
+    // A number with a unit, as typed ("120m/s") or as a JSON string (the Python module's changes).
     std::optional<double> converted;
-    if (value.is_discarded() && node->is_number()) converted = value_with_unit(s, key, text);
-    if (value.is_discarded()) value = converted ? json(*converted) : json(text);
+    if (node->is_number() && (value.is_discarded() || value.is_string()))
+      converted = value_with_unit(s, key, value.is_string() ? value.get<std::string>() : text);
+    if (converted)
+      value = *converted;
+    else if (value.is_discarded())
+      value = text;
     *node = std::move(value);
     // A section of one choice leaves with it (friction with contact = friction).
     if (j.value("contact", json()) != json("friction")) j.erase("friction");

@@ -121,6 +121,12 @@ std::string allowed_units(const std::string& key) {
 }
 
 std::optional<double> value_with_unit(const Scene& s, const std::string& key, const std::string& text) {
+  if (s.units.material.empty()) return value_with_unit(std::optional<UnitScale>(), key, text);
+  return value_with_unit(UnitScale(material(s.units.material), s.units.d), key, text);
+}
+
+std::optional<double> value_with_unit(const std::optional<UnitScale>& scale, const std::string& key,
+                                      const std::string& text) {
   const std::string_view t = trim(text);
   double number = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), number);
@@ -142,7 +148,7 @@ std::optional<double> value_with_unit(const Scene& s, const std::string& key, co
                               ", or a plain number in " + (key == "units.d" ? "metres" : program_unit(*q)));
   const double si = number * symbol->times / symbol->over;
   if (key == "units.d") return si;
-  if (s.units.material.empty()) {
+  if (!scale) {
     std::string names;
     for (const auto& m : materials()) {
       if (!names.empty()) names += ", ";
@@ -153,7 +159,7 @@ std::optional<double> value_with_unit(const Scene& s, const std::string& key, co
                  names + ") and units.d (in metres) first, or give " + key.substr(key.find('.') + 1) +
                  " in " + program_unit(*q) + " as a plain number");
   }
-  return UnitScale(material(s.units.material), s.units.d).from_si(*q, si);
+  return scale->from_si(*q, si);
 }
 
 } // namespace indentlab

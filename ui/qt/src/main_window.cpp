@@ -58,6 +58,9 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   teach_ = new TeachTools(this, toolbar_, &controller_, view_);
   connect(teach_, &TeachTools::sceneRequested, this, &MainWindow::setScene);
   connect(view_, &FieldView::clicked, teach_, &TeachTools::addReceiver);
+  // The Lesson dock's material and d: SI values beside the parameters, and units on input.
+  connect(teach_->lessonPanel(), &LessonPanel::unitsChanged, this,
+          [this] { panel_->setUnits(teach_->lessonPanel()->units()); });
   regime_ = new RegimeTab(this);
   status_ = std::make_unique<StatusReadouts>(statusBar());
   connect_parts();
@@ -232,6 +235,7 @@ void MainWindow::start_run(bool paused) {
   show_scene_geometry();
   plots_->setScene(scene_);
   teach_->setScene(scene_);
+  panel_->setUnits(teach_->lessonPanel()->units());
   speed_row_->setScene(scene_);
   setWindowTitle(tr("IndentLab — %1").arg(QString::fromStdString(scene_.name)));
   controller_.setStepsPerFrame(toolbar_->stepsPerFrame()->value());

@@ -19,6 +19,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/error.hpp"
 #include "indentlab/geometry_words.hpp"
+#include "indentlab/unit_input.hpp"
 
 namespace indentlab::gui {
 
@@ -40,14 +41,28 @@ NumberField::NumberField(QString key, Getter get, Setter set, QWidget* parent)
   setAlignment(Qt::AlignRight);
 }
 
-void NumberField::load(const Scene& scene) {
-  setText(num(get_(scene)));
+void NumberField::load(const Scene& scene, const std::optional<UnitScale>& units) {
+  const double v = get_(scene);
+  setText(num(v));
   setInvalid({});
+  if (!si_) return;
+  const auto q = key_quantity(key_.toStdString());
+  si_->setText(units && q
+                   ? QStringLiteral("= %1").arg(QString::fromStdString(format_si(units->to_si(*q, v), *q)))
+                   : QString());
+  si_->setToolTip(units && q ? QObject::tr("Also takes a value with a unit: %1")
+                                   .arg(QString::fromStdString(allowed_units(key_.toStdString())))
+                             : QString());
 }
 
-Scene NumberField::candidate(const Scene& scene) const {
+Scene NumberField::candidate(const Scene& scene, const std::optional<UnitScale>& units) const {
   bool ok = false;
-  const double v = QLocale::c().toDouble(text().trimmed(), &ok);
+  double v = QLocale::c().toDouble(text().trimmed(), &ok);
+  if (!ok) {
+    const auto with_unit = value_with_unit(units, key_.toStdString(), text().toStdString());
+    ok = with_unit.has_value();
+    v = with_unit.value_or(v);
+  }
   if (!ok || !std::isfinite(v))
     throw InputError(key_.toStdString(), "'" + text().toStdString() + "' is not a number");
   Scene c = scene;
@@ -323,7 +338,25 @@ void ScenePanel::connect_choices() {
 
 void ScenePanel::add_field(QFormLayout* form, const QString& label, NumberField* f, const QString& unit) {
   if (!unit.isEmpty()) f->setPlaceholderText(unit);
-  form->addRow(label, f);
+  if (!key_quantity(f->key().toStdString())) {
+    form->addRow(label, f);
+    return;
+  }
+  // A quantity with SI units: its SI value beside it (when a material is chosen).
+  auto* row = new QWidget;
+  auto* h = new QHBoxLayout(row);
+  h->setContentsMargins(0, 0, 0, 0);
+  h->addWidget(f, 1);
+  auto* si = new QLabel;
+  si->setObjectName(f->key() + ".si");
+  h->addWidget(si);
+  f->setSiLabel(si);
+  form->addRow(label, row);
+}
+
+void ScenePanel::setUnits(const std::optional<UnitScale>& units) {
+  units_ = units;
+  load_all();
 }
 
 QWidget* ScenePanel::field_widget(const QString& key) const {
@@ -345,7 +378,7 @@ void ScenePanel::setScene(const Scene& scene) {
 void ScenePanel::load_all() {
   loading_ = true;
   for (auto* f : fields_)
-    f->load(scene_);
+    f->load(scene_, units_);
   const int p = preset_->findText(QString::fromStdString(scene_.name));
   preset_->setCurrentIndex(p >= 0 ? p : preset_->count() - 1);
   auto select = [](QComboBox* box, int v) { box->setCurrentIndex(std::max(0, box->findData(v))); };
@@ -431,7 +464,7 @@ void ScenePanel::on_field_edited(NumberField* f) {
   if (loading_) return;
   Scene c;
   try {
-    c = f->candidate(scene_);
+    c = f->candidate(scene_, units_);
   } catch (const Error& e) {
     error_label_->setText(QString::fromStdString(e.what()));
     f->setInvalid(error_label_->text());

@@ -9,15 +9,19 @@
 /// indentlab::validate on a candidate scene: a value that does not validate
 /// is refused at its field (marked, with the InputError message naming the
 /// allowed range) and the scene is left unchanged. The stability bound
-/// (Scene::courant_limit) is shown with the grid.
+/// (Scene::courant_limit) is shown with the grid. With a material chosen
+/// (setUnits), a velocity, length or time field shows its SI value beside it
+/// and takes a value with a unit ("120m/s", unit_input.hpp).
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <QLineEdit>
 #include <QWidget>
 
 #include "indentlab/scene.hpp"
+#include "indentlab/units.hpp"
 
 class QComboBox;
 class QFormLayout;
@@ -36,16 +40,21 @@ public:
   using Setter = std::function<void(Scene&, double)>;
   NumberField(QString key, Getter get, Setter set, QWidget* parent = nullptr);
   const QString& key() const { return key_; }
-  void load(const Scene& scene);
+  /// The scene's value, and its SI value beside the field when `units` is set.
+  void load(const Scene& scene, const std::optional<UnitScale>& units);
   /// Try the text on a copy of `scene`: the candidate on success, else throws
-  /// InputError (unparsable text or a range the scene refuses).
-  Scene candidate(const Scene& scene) const;
+  /// InputError (unparsable text, a unit that does not fit or no `units`
+  /// to convert it with, or a range the scene refuses).
+  Scene candidate(const Scene& scene, const std::optional<UnitScale>& units) const;
   void setInvalid(const QString& message);
+  /// The label beside the field that shows the SI value (none: not shown).
+  void setSiLabel(QLabel* label) { si_ = label; }
 
 private:
   QString key_;
   Getter get_;
   Setter set_;
+  QLabel* si_ = nullptr;
 };
 
 class ScenePanel : public QWidget {
@@ -62,6 +71,9 @@ public:
   /// The message of the last refused value ("" if the last edit was accepted).
   QString lastError() const;
   NumberField* field(const QString& key) const;
+  /// The material and length scale the fields show SI values in and convert
+  /// values with units by (the Lesson dock's choice); std::nullopt: none.
+  void setUnits(const std::optional<UnitScale>& units);
   /// The motion table editor (two columns t, p; one row a point).
   QTableWidget* motionTable() const { return table_; }
   /// Put `points` into the table editor and apply it as the user's "Apply"
@@ -96,6 +108,7 @@ private:
   void apply_table();
 
   Scene scene_;
+  std::optional<UnitScale> units_;
   std::vector<NumberField*> fields_;
   QComboBox *preset_ = nullptr, *geometry_ = nullptr, *shape_, *motion_, *contact_, *scheme_;
   QLabel *mass_label_ = nullptr, *force_label_ = nullptr, *width_label_ = nullptr;
