@@ -8,7 +8,7 @@
 # The presets are embedded in the executables (cmake/EmbedScenes.cmake), so
 # an installed indentlab-batch --preset fig2 needs no file; they are also
 # installed as examples of scene files, and the sweep specs of
-# resources/sweeps/ beside them. Runtime dependencies on shared
+# resources/sweeps/ beside them (the README's sweep commands use them). Runtime dependencies on shared
 # libraries come from the build (dpkg-shlibdeps on the installed binaries);
 # what is loaded at run time without being linked (Mesa's DRI drivers for
 # EGL, Qt's platform plugins, the font) is listed by hand.
@@ -27,6 +27,11 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/screenshots/
         DESTINATION share/doc/indentlab/resources/screenshots FILES_MATCHING PATTERN "*.png")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/bench/
         DESTINATION share/doc/indentlab/resources/bench FILES_MATCHING PATTERN "*.png")
+# The notebooks, beside the documentation that links them.
+if(EXISTS ${PROJECT_SOURCE_DIR}/examples)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION share/doc/indentlab/examples
+          FILES_MATCHING PATTERN "*.ipynb" PATTERN "*.md" PATTERN "*.json" PATTERN "*.py")
+endif()
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME indentlab)
@@ -46,6 +51,17 @@ set(CPACK_DEBIAN_PACKAGE_MAINTAINER "IndentLab developers <indentlab@localhost>"
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, qt6-qpa-plugins, fonts-dejavu-core")
+# The Python module (app/python/, installed in /usr/lib/python3/dist-packages)
+# is built for one minor version of the system Python and returns numpy
+# arrays and pandas tables.
+if(INDENTLAB_BUILD_PYTHON)
+  math(EXPR _indentlab_next_minor "${Python_VERSION_MINOR} + 1")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
+         ", python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}),"
+         " python3 (<< ${Python_VERSION_MAJOR}.${_indentlab_next_minor}), python3-numpy, python3-pandas")
+endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+# The notebooks of /usr/share/doc/indentlab/examples.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "jupyter-notebook, python3-matplotlib")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

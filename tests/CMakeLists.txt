@@ -123,8 +123,10 @@ set_tests_properties(package.InstallDepsGroupsAndRemovals PROPERTIES LABELS quic
 # Not in the sanitizer builds (their binaries are not what users install).
 if(NOT INDENTLAB_SANITIZE_ADDRESS AND NOT INDENTLAB_SANITIZE_THREAD)
   add_test(NAME package.DebInstallsAndRuns
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.sh ${PROJECT_BINARY_DIR})
-  set_tests_properties(package.DebInstallsAndRuns PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL TRUE)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.DebInstallsAndRuns PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL TRUE
+                       SKIP_RETURN_CODE 77)
 endif()
 
 # indentlab-sweep --emit slurm against a real single-node Slurm the test starts

@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # The Debian package (label package): built with CPack from the build tree,
 # its control fields, Depends and contents checked with dpkg-deb, its Depends
-# resolved by apt (simulated), then unpacked into a clean root (dpkg -x) and
-# the installed indentlab-batch run from there, from another directory, with
-# LD_LIBRARY_PATH unset and no source or build tree in reach.
-#   tests/package/test_package.sh BUILD_DIR
+# resolved by apt (simulated), then unpacked (dpkg -x) and the installed
+# indentlab-batch run from there, from another directory, with
+# LD_LIBRARY_PATH unset and no source or build tree in reach; the installed
+# README's links checked in the installed tree; last, installed with dpkg -i
+# in a clean root (clean_root.sh) and the README's sweep command and the
+# Python module run there.
+#   tests/package/test_package.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$(cd "$1" && pwd)
+src=$(cd "$2" && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "package: $*" >&2; exit 1; }
@@ -44,11 +49,56 @@ files=(./usr/bin/indentlab-batch ./usr/bin/indentlab-sweep ./usr/share/indentlab
 for f in "${files[@]}"; do
   grep -qx -- "$f" <<<"$contents" || fail "the package lacks $f"
 done
+# Every sweep spec of resources/sweeps (the README's sweep commands use them).
+for f in "$src"/resources/sweeps/*.json; do
+  grep -qx -- "./usr/share/indentlab/sweeps/$(basename "$f")" <<<"$contents" || fail "the package lacks the sweep spec $(basename "$f")"
+done
+# The Python module for the system Python, when the build has it.
+python_module=0
+grep -q '^INDENTLAB_BUILD_PYTHON:BOOL=ON' "$build/CMakeCache.txt" && python_module=1
+if [ $python_module -eq 1 ]; then
+  for f in __init__.py _core.pyi; do
+    grep -qx -- "./usr/lib/python3/dist-packages/indentlab/$f" <<<"$contents" || fail "the package lacks indentlab/$f"
+  done
+  grep -q '^\./usr/lib/python3/dist-packages/indentlab/_core\..*\.so$' <<<"$contents" || fail "the package lacks indentlab's _core extension"
+  for d in python3-numpy python3-pandas; do
+    grep -q "\b$d" <<<"$depends" || fail "Depends lacks $d (the Python module)"
+  done
+fi
+# The notebooks of examples/.
+for f in "$src"/examples/*.ipynb; do
+  [ -e "$f" ] || continue
+  grep -qx -- "./usr/share/doc/indentlab/examples/$(basename "$f")" <<<"$contents" || fail "the package lacks the example $(basename "$f")"
+done
 outside=$(grep -v '^\./$' <<<"$contents" | grep -v '^\./usr/' || true)
 [ -z "$outside" ] || fail "files outside /usr: $outside"
 
 root="$work/root"
 dpkg -x "$deb" "$root"
+# The installed README and docs: every relative link of README.md and every
+# image of every page resolves in the installed tree (the docs' other links
+# may name source files, which the package does not carry).
+python3 - "$root/usr/share/doc/indentlab" <<'PY' || fail "links of the installed documentation do not resolve"
+import glob, os, re, sys
+doc = sys.argv[1]
+readme = os.path.join(doc, "README.md")
+bad = []
+pages = [readme] + glob.glob(os.path.join(doc, "docs", "**", "*.md"), recursive=True)
+for page in pages:
+    text = open(page, encoding="utf-8").read()
+    for image, target in re.findall(r"(!?)\[[^\]]*\]\(([^)\s]+)\)", text):
+        if re.match(r"[a-z]+:", target) or (page != readme and not image):
+            continue
+        path = target.partition("#")[0]
+        if path and not os.path.exists(os.path.normpath(os.path.join(os.path.dirname(page), path))):
+            bad.append(f"{os.path.relpath(page, doc)}: {target}")
+for b in bad:
+    print("package: not installed:", b)
+if bad:
+    sys.exit(1)
+n = sum(len(re.findall(r"!\[", open(p, encoding="utf-8").read())) for p in pages)
+print(f"package: the installed documentation's links resolve ({len(pages)} pages, {n} images)")
+PY
 if [ $gui -eq 1 ]; then
   exec_line=$(grep '^Exec=' "$root/usr/share/applications/indentlab.desktop" | cut -d= -f2 | cut -d' ' -f1)
   [ -x "$root/usr/bin/$exec_line" ] || fail "the desktop entry runs '$exec_line', not installed"
@@ -93,4 +143,53 @@ fi
 if [ $gui -eq 1 ]; then
   env -u LD_LIBRARY_PATH "$root/usr/bin/indentlab" --help > /dev/null || fail "the installed indentlab --help failed"
 fi
+
+# Installed with dpkg -i in a clean root (clean_root.sh: the system's packages,
+# no source or build tree): the README's sweep command, with the installed
+# program and sweep specs, gives the build tree's results; the system Python
+# imports the module from /usr/lib/python3/dist-packages and runs a scene.
+readme_sweep=$(grep -m1 -E '^    build/app/indentlab-sweep resources/sweeps/[a-z_]+\.json --out [a-z_]+$' "$src/README.md" || true)
+[ -n "$readme_sweep" ] || fail "README.md has no sweep command of the form build/app/indentlab-sweep resources/sweeps/SPEC.json --out DIR"
+read -r _ spec _ out <<<"$readme_sweep"
+installed_sweep="indentlab-sweep /usr/share/indentlab/sweeps/$(basename "$spec") --out $out"
+renderer=0
+[ -d "$build/ui/render" ] && renderer=1
+cat > "$work/in_root.sh" <<SH
+set -euo pipefail
+echo "package: in the clean root: \$(command -v indentlab-sweep), $installed_sweep"
+$installed_sweep --quiet
+[ -s $out/results.csv ] || { echo "no $out/results.csv"; exit 1; }
+if [ $renderer -eq 1 ]; then [ -s $out/regime_map.png ] || { echo "no $out/regime_map.png"; exit 1; }; fi
+mkdir -p /tmp/out && cp $out/results.csv /tmp/out/
+if [ $python_module -eq 1 ]; then
+  python3 /tmp/python_check.py
+fi
+SH
+cat > "$work/python_check.py" <<'PY'
+import indentlab
+# The system Python's own package directory, not a build tree.
+assert indentlab.__file__ == "/usr/lib/python3/dist-packages/indentlab/__init__.py", indentlab.__file__
+assert "fig2" in indentlab.presets(), indentlab.presets()
+# A value with a unit: 120 m/s in steel (c1 = 5900 m/s, docs/units.md) is 120/5900 c1.
+s = indentlab.scene("fig2", {"units.material": "steel", "motion.V": "120m/s"})
+assert abs(s["motion"]["V"] - 120 / 5900) < 1e-15, s["motion"]["V"]
+r = indentlab.run(indentlab.scene("fig2", {"grid.dx": 0.04, "output.snapshot_interval": 0}))
+ref = r.summary["contact_speed_reference"]
+assert r.summary["complete"] is True, r.summary
+assert abs(ref - 0.1883912) < 1e-6, ref  # (19), docs/method.md section 4.1
+print("package: in the clean root: import indentlab from %s, fig2 at dx = 0.04: alpha/c1 = %.4f, (19) %.7f"
+      % (indentlab.__file__, r.summary["contact_speed"], ref))
+PY
+"$build/app/indentlab-sweep" "$src/$spec" --out "$work/$out-build" --quiet || fail "the build tree's $spec failed"
+status=0
+CLEAN_ROOT_OUT="$work/from_root" bash "$here/clean_root.sh" "$deb" "$work/in_root.sh" "$work/python_check.py" || status=$?
+[ $status -eq 77 ] && { echo "package: the clean-root install skipped (needs root and overlayfs)"; exit 77; }
+[ $status -eq 0 ] || fail "the clean-root install and run failed"
+# Every column but the wall time, row for row.
+strip_wall() { python3 -c 'import csv,sys
+rows=list(csv.reader(open(sys.argv[1]))); i=rows[0].index("wall_seconds")
+[print(",".join(r[:i]+r[i+1:])) for r in rows]' "$1"; }
+diff <(strip_wall "$work/$out-build/results.csv") <(strip_wall "$work/from_root/results.csv") \
+  || fail "the installed $installed_sweep differs from the build tree's"
+echo "package: the installed sweep's $(($(wc -l < "$work/from_root/results.csv") - 1)) cases equal the build tree's"
 echo "package: ok"
