@@ -28,10 +28,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/screenshots/
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/bench/
         DESTINATION share/doc/indentlab/resources/bench FILES_MATCHING PATTERN "*.png")
 # The notebooks, beside the documentation that links them.
-if(EXISTS ${PROJECT_SOURCE_DIR}/examples)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION share/doc/indentlab/examples
-          FILES_MATCHING PATTERN "*.ipynb" PATTERN "*.md" PATTERN "*.json" PATTERN "*.py")
-endif()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION share/doc/indentlab/examples
+        FILES_MATCHING PATTERN "*.ipynb" PATTERN "*.md")
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME indentlab)

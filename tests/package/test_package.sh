@@ -65,9 +65,10 @@ if [ $python_module -eq 1 ]; then
     grep -q "\b$d" <<<"$depends" || fail "Depends lacks $d (the Python module)"
   done
 fi
-# The notebooks of examples/.
-for f in "$src"/examples/*.ipynb; do
-  [ -e "$f" ] || continue
+# The notebooks of examples/ and their README.
+notebooks=()
+for f in "$src"/examples/*.ipynb "$src"/examples/README.md; do
+  [[ $f == *.ipynb ]] && notebooks+=("$(basename "$f")")
   grep -qx -- "./usr/share/doc/indentlab/examples/$(basename "$f")" <<<"$contents" || fail "the package lacks the example $(basename "$f")"
 done
 outside=$(grep -v '^\./$' <<<"$contents" | grep -v '^\./usr/' || true)
@@ -75,19 +76,21 @@ outside=$(grep -v '^\./$' <<<"$contents" | grep -v '^\./usr/' || true)
 
 root="$work/root"
 dpkg -x "$deb" "$root"
-# The installed README and docs: every relative link of README.md and every
-# image of every page resolves in the installed tree (the docs' other links
-# may name source files, which the package does not carry).
+# The installed README and docs: every relative link of README.md and of
+# examples/README.md, and every image of every page, resolves in the
+# installed tree (the docs' other links may name source files, which the
+# package does not carry).
 python3 - "$root/usr/share/doc/indentlab" <<'PY' || fail "links of the installed documentation do not resolve"
 import glob, os, re, sys
 doc = sys.argv[1]
 readme = os.path.join(doc, "README.md")
+examples = os.path.join(doc, "examples", "README.md")
 bad = []
-pages = [readme] + glob.glob(os.path.join(doc, "docs", "**", "*.md"), recursive=True)
+pages = [readme, examples] + glob.glob(os.path.join(doc, "docs", "**", "*.md"), recursive=True)
 for page in pages:
     text = open(page, encoding="utf-8").read()
     for image, target in re.findall(r"(!?)\[[^\]]*\]\(([^)\s]+)\)", text):
-        if re.match(r"[a-z]+:", target) or (page != readme and not image):
+        if re.match(r"[a-z]+:", target) or (page not in (readme, examples) and not image):
             continue
         path = target.partition("#")[0]
         if path and not os.path.exists(os.path.normpath(os.path.join(os.path.dirname(page), path))):
@@ -162,10 +165,20 @@ $installed_sweep --quiet
 if [ $renderer -eq 1 ]; then [ -s $out/regime_map.png ] || { echo "no $out/regime_map.png"; exit 1; }; fi
 mkdir -p /tmp/out && cp $out/results.csv /tmp/out/
 if [ $python_module -eq 1 ]; then
+  indentlab-batch --preset fig2 --set grid.dx=0.04 --set boundary.layer_cells=10 --set output.snapshot_interval=0 \\
+    --summary /tmp/batch_summary.json --quiet
   python3 /tmp/python_check.py
+  # The notebooks as installed, executed as Jupyter does (nbconvert, the python3 kernel).
+  for nb in ${notebooks[*]}; do
+    python3 -m nbconvert --to notebook --execute --ExecutePreprocessor.kernel_name=python3 \\
+      --ExecutePreprocessor.timeout=300 --output-dir /tmp/notebooks /usr/share/doc/indentlab/examples/\$nb \\
+      > /tmp/nbconvert.log 2>&1 || { cat /tmp/nbconvert.log; echo "the installed \$nb failed"; exit 1; }
+    echo "package: in the clean root: /usr/share/doc/indentlab/examples/\$nb executed"
+  done
 fi
 SH
 cat > "$work/python_check.py" <<'PY'
+import json
 import indentlab
 # The system Python's own package directory, not a build tree.
 assert indentlab.__file__ == "/usr/lib/python3/dist-packages/indentlab/__init__.py", indentlab.__file__
@@ -173,12 +186,16 @@ assert "fig2" in indentlab.presets(), indentlab.presets()
 # A value with a unit: 120 m/s in steel (c1 = 5900 m/s, docs/units.md) is 120/5900 c1.
 s = indentlab.scene("fig2", {"units.material": "steel", "motion.V": "120m/s"})
 assert abs(s["motion"]["V"] - 120 / 5900) < 1e-15, s["motion"]["V"]
-r = indentlab.run(indentlab.scene("fig2", {"grid.dx": 0.04, "output.snapshot_interval": 0}))
+r = indentlab.run(indentlab.scene("fig2", {"grid.dx": 0.04, "boundary.layer_cells": 10, "output.snapshot_interval": 0}))
 ref = r.summary["contact_speed_reference"]
 assert r.summary["complete"] is True, r.summary
 assert abs(ref - 0.1883912) < 1e-6, ref  # (19), docs/method.md section 4.1
-print("package: in the clean root: import indentlab from %s, fig2 at dx = 0.04: alpha/c1 = %.4f, (19) %.7f"
-      % (indentlab.__file__, r.summary["contact_speed"], ref))
+# The same scene through the installed indentlab-batch: the same contact speed and steps.
+batch = json.load(open("/tmp/batch_summary.json"))
+for key in ("contact_speed", "steps", "complete"):
+    assert r.summary[key] == batch[key], (key, r.summary[key], batch[key])
+print("package: in the clean root: import indentlab from %s, fig2 at dx = 0.04: alpha/c1 = %.4f as"
+      " indentlab-batch's, (19) %.7f" % (indentlab.__file__, r.summary["contact_speed"], ref))
 PY
 "$build/app/indentlab-sweep" "$src/$spec" --out "$work/$out-build" --quiet || fail "the build tree's $spec failed"
 status=0
