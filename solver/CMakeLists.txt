@@ -9,6 +9,7 @@ add_library(indentlab_solver STATIC
   src/analytic/axisym.cpp
   src/geometry/axisym_operator.cpp
   src/contact/edge.cpp
+  src/contact/sliding_edges.cpp
   src/contact/load.cpp
   src/grid/active_region.cpp
   src/kernels/axisym_rows.cpp
@@ -16,6 +17,7 @@ add_library(indentlab_solver STATIC
   src/kernels/version.cpp
   src/step/engine_axisym.cpp
   src/step/engine_plane.cpp
+  src/step/engine_full_plane.cpp
   src/run/diagnostics.cpp
   src/step/test_access.cpp
   src/fields/field_names.cpp

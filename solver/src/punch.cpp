@@ -61,7 +61,8 @@ double MonotoneCubic::inverse(double y) const {
 
 Punch::Punch(const Scene& s)
     : shape_(s.punch.shape), kind_(s.motion.kind), tan_theta_(s.punch.tan_theta), b_(s.punch.b),
-      k_(s.punch.k), n_(s.punch.n), R_(s.punch.radius), V_(s.motion.V), a_(s.motion.a) {
+      k_(s.punch.k), n_(s.punch.n), R_(s.punch.radius), V_(s.motion.V), a_(s.motion.a),
+      U_(s.motion.U.value_or(0.0)) {
   if (shape_ == PunchShape::Profile) profile_table_ = MonotoneCubic(s.punch.points);
   if (kind_ == MotionKind::Table) {
     motion_table_ = MonotoneCubic(s.motion.points);

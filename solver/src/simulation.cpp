@@ -16,6 +16,14 @@ namespace indentlab {
 Simulation::Simulation(const Scene& scene) {
   validate(scene);
   row_kernel_in_use(); // refuses a bad INDENTLAB_ROW_KERNEL before any step
+  // A sliding punch: the whole width (geometry/full_plane.hpp); plane strain only (validate).
+  if (scene.sliding()) {
+    if (scene.scheme.precision == Precision::Float)
+      impl_ = std::make_unique<Engine<float, FullPlaneGeometry>>(scene);
+    else
+      impl_ = std::make_unique<Engine<double, FullPlaneGeometry>>(scene);
+    return;
+  }
   if (scene.scheme.precision == Precision::Float)
     impl_ = scene.geometry == Geometry::Axisymmetric
                 ? std::unique_ptr<Impl>(std::make_unique<Engine<float, AxisymGeometry>>(scene))
@@ -66,8 +74,24 @@ int Simulation::step_index() const {
 double Simulation::time() const {
   return impl_->step * impl_->dt;
 }
+double Simulation::node_x(int i) const {
+  return impl_->x_of(i);
+}
+double Simulation::x_origin() const {
+  return impl_->x_of(0);
+}
 double Simulation::edge_grid() const {
-  return impl_->edge < 0 ? -1.0 : impl_->edge * impl_->h;
+  return impl_->edge < 0 ? -1.0 : impl_->x_of(impl_->edge);
+}
+double Simulation::edge_left_subgrid() const {
+  return impl_->sliding ? impl_->edge_left_sub : -impl_->edge_sub;
+}
+double Simulation::edge_left_grid() const {
+  if (!impl_->sliding) return -edge_grid();
+  return impl_->edge_left < 0 ? impl_->x_punch : impl_->x_of(impl_->edge_left);
+}
+double Simulation::punch_position() const {
+  return impl_->punch.position(time());
 }
 double Simulation::edge_subgrid() const {
   return impl_->edge_sub;

@@ -33,8 +33,13 @@ public:
   /// Penetration p(t) (d), p(0) = 0, of a prescribed motion; 0 for an impact,
   /// whose p(t) is part of the solution (Simulation::penetration()).
   double penetration(double t) const;
-  /// Face f(x,t) = p(t) - h(|x|) (d).
-  double face(double x, double t) const { return penetration(t) - profile(x); }
+  /// Horizontal position of the punch's axis, x_p(t) = U t (d); 0 when it
+  /// does not slide (scene.hpp, MotionSpec::U).
+  double position(double t) const { return U_ * t; }
+  /// Horizontal speed U (c1); 0 when it does not slide.
+  double sliding_speed() const { return U_; }
+  /// Face f(x,t) = p(t) - h(|x - x_p(t)|) (d).
+  double face(double x, double t) const { return penetration(t) - profile(x - position(t)); }
   /// Geometric first guess of the contact edge, X0: h(X0) = p(t).
   double geometric_edge(double t) const;
   /// X0 for a given penetration p (d): h(X0) = p; 0 for p <= 0.
@@ -47,7 +52,7 @@ public:
 private:
   PunchShape shape_;
   MotionKind kind_;
-  double tan_theta_, b_, k_, n_, R_, V_, a_;
+  double tan_theta_, b_, k_, n_, R_, V_, a_, U_;
   MonotoneCubic profile_table_, motion_table_;
   PointTable motion_points_;
 };

@@ -6,6 +6,7 @@
 /// All quantities are dimensionless (docs/method.md section 2: lengths in d,
 /// time in d/c1, velocities over c1, stresses in lam + 2 mu).
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,6 +62,11 @@ struct MotionSpec {
   double V0 = 0.1;      ///< impact: speed at first touch (t = 0), over c1
   double force =
       0.0; ///< impact: constant force pushing the punch, per unit length, in (lam+2mu) d (axisymmetric: d^2)
+  /// Sliding (docs/sliding.md): the punch's horizontal speed U/c1, constant,
+  /// x_p(t) = U t, with any of the vertical motions above; plane strain only.
+  /// Absent: the punch does not slide and the run is the symmetric half
+  /// domain x >= 0. Present (0 included): the whole width x in [-width, width].
+  std::optional<double> U;
 };
 
 /// Coulomb friction (contact = friction only; docs/friction.md).
@@ -71,7 +77,7 @@ struct FrictionSpec {
 struct GridSpec {
   double dx = 0.02;     ///< h = dx = dy, in d
   double courant = 0.5; ///< c1 dt / h
-  double width = 2.0;   ///< computed half-width (x in [0, width])
+  double width = 2.0;   ///< computed half-width (x in [0, width]; sliding: [-width, width])
   double depth = 2.0;   ///< computed depth (y in [0, depth])
 };
 
@@ -135,8 +141,12 @@ struct Scene {
   /// by lesson.hpp; empty for user scenes.
   std::vector<LessonClaim> claims;
 
-  /// Number of grid points along x (x_i = i h, i = 0..nx-1) and y.
+  /// The punch slides (motion.U given): the whole width is computed.
+  bool sliding() const { return motion.U.has_value(); }
+  /// Number of grid points along x and y: x_i = x_origin() + i h, i = 0..nx-1.
   int nx() const;
+  /// x of node 0: 0 (the half domain x >= 0), or -grid.width when sliding.
+  double x_origin() const;
   int ny() const;
   /// Time step and step count: dt = t_end / steps with steps = ceil(t_end/(courant h)).
   int steps() const;

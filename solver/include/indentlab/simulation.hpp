@@ -69,7 +69,13 @@ public:
   int step_index() const; ///< steps done
   double time() const;    ///< step_index() * dt
 
+  /// x of node i (d): i h on the half domain, x_origin() + i h when sliding.
+  double node_x(int i) const;
+  /// x of node 0: 0, or -grid.width rounded to the grid when the punch slides.
+  double x_origin() const;
+
   /// Contact edge on the grid: x of the last node in contact (d); -1 if none.
+  /// Sliding: x of the contact's rightmost node.
   double edge_grid() const;
   /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (docs/method.md 4.5).
   double edge_subgrid() const;
@@ -78,6 +84,14 @@ public:
   /// (the run of sticking nodes from the centre), in d; -1 if the centre
   /// does not stick (or another contact law).
   double stick_edge() const;
+  /// Sliding (docs/sliding.md): the contact is [edge_left_subgrid(),
+  /// edge_subgrid()], both in x (d), from the gaps beyond each end; both at the
+  /// punch's axis without contact. Not sliding: -edge_subgrid() (the mirror image).
+  double edge_left_subgrid() const;
+  /// Sliding: x of the contact's leftmost node; not sliding: -edge_grid().
+  double edge_left_grid() const;
+  /// The punch's axis x_p(t) = U t (d); 0 when it does not slide.
+  double punch_position() const;
   /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d; axisymmetric:
   /// F = -2 pi Int_0^a sigma_zz r dr, in (lam+2mu) d^2.
   double load() const;

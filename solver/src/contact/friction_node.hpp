@@ -13,7 +13,8 @@ namespace indentlab {
 // normal_gap = f - v_free >= 0); u_prev holds its free update u_free, u_now
 // its u^n. A node that was in contact at level n sticks or slips by
 // contact::coulomb_step (trial stick: u^{n+1} = u^n plus the punch's
-// tangential displacement, zero here: the punch does not slide); one that
+// tangential displacement over the step, x_p^{n+1} - x_p^n, zero unless it
+// slides: docs/sliding.md); one that
 // enters contact in this step carries no shear in it, as under adhesive
 // contact (the adhesive law freezes u0 from that level on). The shear
 // traction sigma_xy = -(h/2) (u^{n+1} - u_free) / dt^2, at the time of sigma_yy.
@@ -25,7 +26,7 @@ void Engine<Real, Geometry>::friction_node(int i, size_t k0, double normal_gap) 
     surface.stick[i] = 0;
     return;
   }
-  const double punch_step = 0.0; // the punch's tangential displacement over the step
+  const double punch_step = sliding_step(); // the punch's tangential displacement over the step
   const double u_now = levels.u_now[k0];
   const contact::CoulombStep c =
       contact::coulomb_step((u_free - u_now) - punch_step, normal_gap, scene.friction.mu);

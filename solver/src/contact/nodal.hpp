@@ -49,8 +49,9 @@ template <typename Real, typename Geometry> double Engine<Real, Geometry>::conta
       levels.v_prev[k0] = static_cast<Real>(f);
       double u_free = levels.u_prev[k0];
       if (adhesive) {
-        if (!in_contact[i]) u_frozen[i] = levels.u_prev[k0];
-        levels.u_prev[k0] = static_cast<Real>(u_frozen[i]);
+        // u - x_p is frozen: the node moves with the punch (x_p = 0 unless it slides).
+        if (!in_contact[i]) u_frozen[i] = static_cast<double>(levels.u_prev[k0]) - x_punch;
+        levels.u_prev[k0] = static_cast<Real>(u_frozen[i] + x_punch);
       } else if (friction) {
         friction_node(i, k0, f - v_free);
       }
@@ -90,7 +91,7 @@ void Engine<Real, Geometry>::check_impact_domain(double p_bound, double t_new) c
        << ", beyond its radius; enlarge punch.radius or lower motion.V0";
     throw RunError(os.str());
   }
-  const double x0 = punch.edge_at(p_bound);
+  const double x0 = punch.edge_at(p_bound) + punch.position(t_new); // sliding: carried to x_p
   if (!(x0 <= room)) {
     std::ostringstream os;
     os << "grid.width = " << scene.grid.width << ": at t = " << t_new

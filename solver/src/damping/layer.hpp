@@ -12,7 +12,8 @@
 
 namespace indentlab::damping {
 
-/// Quadratic damping profile over the last `cells` columns and rows:
+/// Quadratic damping profile over the last `cells` columns and rows (and,
+/// for the whole-width plane of a sliding punch, the first `cells` columns):
 /// g(s) = g_max s^2 with s in (0, 1] the depth into the layer, and
 /// g_max = 3 ln(1/R) c1 / (2 L) for a target normal reflection R = 1e-4.
 /// Stored as the update's coefficients keep = 1 - g dt/2 and
@@ -23,16 +24,44 @@ template <typename Real> struct Layer {
   std::vector<double> gx, gy; ///< g dt / 2 per column (nx) / row (ny)
   std::vector<Real> keep_x, scale_x, keep_bottom, scale_bottom;
   int cells = 0, first_bottom_row = 0;
+  /// Damped columns at the left end, [0, left_cells): 0 on the half domain
+  /// (its left end is the symmetry line), `cells` on the whole width.
+  int left_cells = 0;
 
   /// The layer of a scene with absorbing far boundaries: layer_cells thick,
-  /// at most min(nx, ny) - 1.
-  static Layer absorbing(int nx, int ny, int layer_cells, double dt, double h) {
-    return build(nx, ny, std::min(layer_cells, std::min(nx, ny) - 1), dt, h);
+  /// at most min(nx, ny) - 1; at both ends of x when both_ends (the whole
+  /// width), at x = width only otherwise.
+  static Layer absorbing(int nx, int ny, int layer_cells, double dt, double h, bool both_ends = false) {
+    const int layer = std::min(layer_cells, std::min(both_ends ? nx / 2 : nx, ny) - 1);
+    Layer d = build(nx, ny, layer, dt, h);
+    if (both_ends) d.add_left_end(layer, dt, h);
+    return d;
   }
   /// No layer: no cells, keep = scale = 1 in every column.
   static Layer none(int nx, int ny) { return build(nx, ny, 0, 0.0, 1.0); }
 
 private:
+  // The mirror image of the right end's profile over columns [0, layer),
+  // added to the column coefficients and the bottom layer's cells.
+  void add_left_end(int layer, double dt, double h) {
+    left_cells = layer;
+    const int nx = static_cast<int>(gx.size()), ny = static_cast<int>(gy.size());
+    const double g_max = 3.0 * std::log(1.0e4) / (2.0 * std::max(layer, 1) * h);
+    for (int i = 0; i < layer; ++i) {
+      const double sx = static_cast<double>(layer - i) / layer;
+      gx[i] = 0.5 * dt * g_max * sx * sx;
+      keep_x[i] = static_cast<Real>(1.0 - gx[i]);
+      scale_x[i] = static_cast<Real>(1.0 / (1.0 + gx[i]));
+    }
+    for (int j = first_bottom_row; j < ny; ++j)
+      for (int i = 0; i < layer; ++i) {
+        const double g = gx[i] + gy[j];
+        const size_t k = static_cast<size_t>(j - first_bottom_row) * nx + i;
+        keep_bottom[k] = static_cast<Real>(1.0 - g);
+        scale_bottom[k] = static_cast<Real>(1.0 / (1.0 + g));
+      }
+  }
+
   static Layer build(int nx, int ny, int layer, double dt, double h) {
     Layer d;
     d.gx.assign(nx, 0.0);

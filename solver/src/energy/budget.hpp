@@ -29,14 +29,20 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::save_ol
   });
 }
 
-// Cells of the active region inside the damping layer, in a fixed order.
+// Cells of the active region inside the damping layer, in a fixed order
+// (a row's left end first: the whole-width plane has one).
 template <typename Real, typename Geometry>
 template <typename Fn>
 void Engine<Real, Geometry>::for_layer_cells(Fn&& fn) const {
   const int i_layer = nx - damping.cells;
-  for (int j = 0; j < ja; ++j)
-    for (int i = j >= damping.first_bottom_row ? 0 : std::max(0, i_layer); i < ia; ++i)
+  for (int j = 0; j < ja; ++j) {
+    const bool bottom = j >= damping.first_bottom_row;
+    const int left = bottom ? 0 : std::min(damping.left_cells, std::max(0, i_layer));
+    for (int i = 0; i < std::min(left, ia); ++i)
       fn(i, j);
+    for (int i = bottom ? 0 : std::max(left, i_layer); i < ia; ++i)
+      fn(i, j);
+  }
 }
 
 template <typename Real, typename Geometry> void Engine<Real, Geometry>::account_energy(double p_next) {
@@ -54,7 +60,9 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
   });
   absorbed += 0.5 * cell_volume * inv_dt2 * sum;
   if (!contact_enabled) return;
-  // Work of the reactions on the solid, and of the punch's motion against them.
+  // Work of the reactions on the solid, and of the punch's motion against
+  // them: the face at node i moves by f_i^{n+1} - f_i^{n-1}, which is
+  // p^{n+1} - p^{n-1} unless the punch slides (sliding_face_change).
   const double dp = p_next - p_before;
   double on_solid = 0, by_punch = 0;
   for (int i = 0; i < ia; ++i) {
@@ -67,7 +75,10 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
           0.5 * (react_v[i] * (static_cast<double>(levels.v_prev[levels.at(i, 0)]) - old_surface_v[i]) +
                  react_u[i] * (static_cast<double>(levels.u_prev[levels.at(i, 0)]) - old_surface_u[i]));
     }
-    by_punch += 0.5 * react_v[i] * dp;
+    if (sliding)
+      by_punch += 0.5 * (react_v[i] * sliding_face_change(i, dp) + react_u[i] * sliding_shift());
+    else
+      by_punch += 0.5 * react_v[i] * dp;
   }
   punch_work += by_punch;
   contact_loss += by_punch - on_solid;
@@ -75,14 +86,15 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
 
 // Friction (docs/friction.md): the shear's work on the solid over the
 // leapfrog's centred displacement, R_t (u^{n+1} - u^{n-1}) / 2, is taken
-// from it (the punch does not slide: it does no tangential work); the
-// rule's own dissipation is -R_t (u^{n+1} - u^n) = mu R_n |slip| at a
-// slipping node and 0 at a sticking one (its slip is exactly zero).
+// from it (a sliding punch's tangential work, R_t (x_p^{n+1} - x_p^{n-1}) / 2,
+// is in punch_work); the rule's own dissipation is
+// -R_t (u^{n+1} - u^n - (x_p^{n+1} - x_p^n)) = mu R_n |slip| at a slipping
+// node and 0 at a sticking one (its slip is exactly zero).
 template <typename Real, typename Geometry> void Engine<Real, Geometry>::account_friction(int i) {
   const size_t k0 = levels.at(i, 0);
   const double u_next = levels.u_prev[k0], u_now = levels.u_now[k0];
   friction_loss -= 0.5 * react_u[i] * (u_next - old_surface_u[i]);
-  friction_dissipation -= react_u[i] * (u_next - u_now);
+  friction_dissipation -= react_u[i] * ((u_next - u_now) - sliding_step());
 }
 
 } // namespace indentlab

@@ -21,9 +21,14 @@ double Engine<Real, Geometry>::node_value(FieldKind kind, int i, int j) const {
   auto Vv = [&](int ii, int jj) { return static_cast<double>(levels.v_now[levels.at(ii, jj)]); };
   // Centred differences; on row 0 the z-derivatives from the closure's traction
   // (dz_v, dz_u), one-sided (first order) on the last row/column.
-  // x-derivative; at i = 0 from the symmetry of section 3.3 (u odd: u_x = u1/h; v even: v_x = 0).
+  // x-derivative; at i = 0 from the symmetry of section 3.3 (u odd: u_x = u1/h; v even: v_x = 0),
+  // one-sided where column 0 is a far end (the whole width of a sliding punch).
   auto dx_of = [&](auto& w, bool odd) {
-    if (i == 0) return odd ? w(1, j) * r1 : 0.0;
+    if constexpr (Geometry::symmetry_line) {
+      if (i == 0) return odd ? w(1, j) * r1 : 0.0;
+    } else {
+      if (i == 0) return (w(1, j) - w(0, j)) * r1;
+    }
     if (i == nx - 1) return (w(i, j) - w(i - 1, j)) * r1;
     return (w(i + 1, j) - w(i - 1, j)) * r2;
   };

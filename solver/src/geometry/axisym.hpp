@@ -26,6 +26,9 @@ struct AxisymGeometry {
   static constexpr bool paper_closure = false;
   /// The weights cover the whole solid.
   static constexpr double mirror = 1.0;
+  /// Column 0 lies on the line of symmetry x = 0 (the axis in r-z): the
+  /// derived fields take their x-derivatives there from the symmetry.
+  static constexpr bool symmetry_line = true;
   /// Column weight of the mass, rho_i / h (energy/mass_weights.hpp).
   static double column_weight(int i) { return energy::axisym_column_weight(i); }
   /// Surface each node's contact stress acts on: 2 pi rho_i h.

@@ -19,6 +19,9 @@ struct PlaneGeometry {
   static constexpr bool paper_closure = true;
   /// The weights cover the half domain x >= 0: the full domain is twice it.
   static constexpr double mirror = 2.0;
+  /// Column 0 lies on the line of symmetry x = 0 (the axis in r-z): the
+  /// derived fields take their x-derivatives there from the symmetry.
+  static constexpr bool symmetry_line = true;
   /// Column weight of the mass (energy/mass_weights.hpp).
   static double column_weight(int i) { return energy::plane_column_weight(i); }
   /// Surface each node's contact stress acts on (the load's quadrature

@@ -16,6 +16,12 @@ void Simulation::Impl::grow_active_region(double t, double p_next) {
     ja = ny;
     return;
   }
+  // Sliding (docs/sliding.md): every column, the rows the waves have reached.
+  if (sliding) {
+    ia = nx;
+    ja = std::min(ny, static_cast<int>(std::ceil((t + dt) / h)) + grid::kActiveMargin);
+    return;
+  }
   // Disturbances start where the punch touches (x <= X0(t)) and travel at c1 = 1.
   front = std::max(front + dt, punch.edge_at(p_next));
   ia = std::min(nx, static_cast<int>(std::ceil(front / h)) + grid::kActiveMargin);

@@ -83,7 +83,7 @@ double sample_field(const Simulation& sim, FieldKind kind, double x, double y) {
   };
   int i0 = 0, j0 = 0;
   double fx = 0, fy = 0;
-  locate(x, nx, i0, fx);
+  locate(x - sim.x_origin(), nx, i0, fx);
   locate(y, ny, j0, fy);
   auto node = [&](int i, int j) { return sim.node_value(kind, i, j); };
   // Weights that vanish are not evaluated (a receiver on a node reads that node).

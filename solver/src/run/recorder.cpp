@@ -58,7 +58,7 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
   flat.emplace_back("sigma_yy_time_lag", s.scheme.surface == SurfaceScheme::Sbp ? sim.dt() : 0.0);
   std::vector<double> x(sim.nx()), y(sim.ny());
   for (int i = 0; i < sim.nx(); ++i)
-    x[i] = i * sim.h();
+    x[i] = sim.node_x(i);
   for (int j = 0; j < sim.ny(); ++j)
     y[j] = j * sim.h();
   writer_ = std::make_unique<RunWriter>(output_path, scene_to_json_text(s), flat, x, y);

@@ -16,7 +16,12 @@ using scene_detail::points_along;
 using scene_detail::steps_double;
 
 int Scene::nx() const {
-  return clamp_to_int(points_along(grid.width, grid.dx));
+  const int half = clamp_to_int(points_along(grid.width, grid.dx));
+  // Sliding: both sides of x = 0, the node at x = 0 once.
+  return sliding() ? clamp_to_int(2.0 * half - 1.0) : half;
+}
+double Scene::x_origin() const {
+  return sliding() ? -(clamp_to_int(points_along(grid.width, grid.dx)) - 1) * grid.dx : 0.0;
 }
 int Scene::ny() const {
   return clamp_to_int(points_along(grid.depth, grid.dx));
@@ -36,7 +41,8 @@ double Scene::courant_limit() const {
 double Scene::memory_bytes() const {
   const double bytes_per_real = scheme.precision == Precision::Double ? 8.0 : 4.0;
   // u, v at two time levels plus two work arrays; surface histories are streamed.
-  return points_along(grid.width, grid.dx) * points_along(grid.depth, grid.dx) * bytes_per_real * 6.0;
+  return (sliding() ? 2.0 : 1.0) * points_along(grid.width, grid.dx) * points_along(grid.depth, grid.dx) *
+         bytes_per_real * 6.0;
 }
 
 } // namespace indentlab

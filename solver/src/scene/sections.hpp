@@ -38,6 +38,7 @@ template <class SceneT, class Visitor> void visit_scene(SceneT& s, Visitor& v) {
     m.value("mass", s.motion.mass);
     m.value("V0", s.motion.V0);
     m.value("force", s.motion.force);
+    m.value("U", s.motion.U);
   });
   v.choice("contact", kContacts, s.contact);
   v.section_if("friction", s.contact == ContactKind::Friction,

@@ -52,7 +52,9 @@ void apply_set(Scene& s, const std::string& assignment) {
       const auto& allowed = section_keys(section);
       if (std::find(allowed.begin(), allowed.end(), part) == allowed.end())
         throw InputError(here, "unknown key; allowed: " + join(allowed));
-      if (!node->contains(part))
+      // motion.U is the one optional value: a scene without it can be given one.
+      const bool optional_value = section == "motion" && part == "U" && dot == std::string::npos;
+      if (!node->contains(part) && !optional_value)
         throw InputError(here, "not part of this scene: the '" + part +
                                    "' section belongs to one choice only (friction: contact=friction); "
                                    "set that first");

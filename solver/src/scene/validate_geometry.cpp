@@ -20,6 +20,13 @@ void refuse_unsupported_combinations(const Scene& s) {
     throw InputError("scheme.surface", "scheme.surface = " + std::string(to_string(s.scheme.surface)) +
                                            ": contact = friction supports only sbp (the paper's closure "
                                            "has no friction law)");
+  // The sliding punch: the plane's whole width with the SBP closure only.
+  if (s.sliding() && s.geometry == Geometry::Axisymmetric)
+    throw InputError("motion.U", "motion.U is set: a sliding punch needs geometry = plane (an axisymmetric "
+                                 "punch cannot slide along its axis of symmetry); remove motion.U");
+  if (s.sliding() && s.scheme.surface != SurfaceScheme::Sbp)
+    throw InputError("scheme.surface", "scheme.surface = " + std::string(to_string(s.scheme.surface)) +
+                                           ": a sliding punch (motion.U) supports only sbp");
 }
 
 } // namespace indentlab::scene_detail

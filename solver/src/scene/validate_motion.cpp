@@ -30,6 +30,9 @@ void check_motion(const Scene& s) {
     check_range("motion.force", s.motion.force, 0.0, false, 1e4, false);
     break;
   }
+  // Sliding (docs/sliding.md): U/c1 from 0 (today's punch on the whole
+  // width) to 3 c1, well past the supersonic boundary c1.
+  if (s.motion.U) check_range("motion.U", *s.motion.U, 0.0, false, 3.0, false);
 }
 
 } // namespace indentlab::scene_detail

@@ -66,13 +66,16 @@ void check_receivers(const Scene& s) {
   if (s.receivers.size() > kMaxReceivers)
     throw InputError("receivers", "receivers has " + std::to_string(s.receivers.size()) +
                                       " points: at most " + std::to_string(kMaxReceivers) + " are allowed");
+  // A sliding punch computes the whole width, x in [-width, width].
+  const double x_min = s.sliding() ? -s.grid.width : 0.0;
   for (std::size_t i = 0; i < s.receivers.size(); ++i) {
     const auto& [x, y] = s.receivers[i];
-    if (!(x >= 0.0 && x <= s.grid.width && y >= 0.0 && y <= s.grid.depth)) {
+    if (!(x >= x_min && x <= s.grid.width && y >= 0.0 && y <= s.grid.depth)) {
       const std::string k = "receivers[" + std::to_string(i) + "]";
       throw InputError(k, k + " = " + pair_text(s.receivers[i]) +
-                              ": outside the computed domain; allowed x in [0, grid.width = " +
-                              fmt(s.grid.width) + "], y in [0, grid.depth = " + fmt(s.grid.depth) + "]");
+                              ": outside the computed domain; allowed x in [" +
+                              (s.sliding() ? "-grid.width" : "0") + ", grid.width = " + fmt(s.grid.width) +
+                              "], y in [0, grid.depth = " + fmt(s.grid.depth) + "]");
     }
   }
 }

@@ -34,6 +34,12 @@ void read_value(const json& v, const std::string& key, double& out) {
   out = v.get<double>();
 }
 
+void read_value(const json& v, const std::string& key, std::optional<double>& out) {
+  double value = 0.0;
+  read_value(v, key, value);
+  out = value;
+}
+
 void read_value(const json& v, const std::string& key, int& out) {
   if (v.is_number_unsigned()) {
     const auto u = v.get<std::uint64_t>();

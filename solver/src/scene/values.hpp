@@ -4,6 +4,7 @@
 /// `key` is always the full dotted key; every error is an InputError naming it.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ namespace indentlab::scene_detail {
 void check_keys(const nlohmann::json& obj, const std::string& section);
 
 void read_value(const nlohmann::json& v, const std::string& key, double& out);
+/// A number; its presence sets the optional.
+void read_value(const nlohmann::json& v, const std::string& key, std::optional<double>& out);
 /// An integer within int's range; a float only if it is a whole number.
 void read_value(const nlohmann::json& v, const std::string& key, int& out);
 void read_value(const nlohmann::json& v, const std::string& key, bool& out);

@@ -1,6 +1,7 @@
 /// @file write.cpp
 /// A Scene back to JSON, every key, defaults included (scene.hpp).
 
+#include <optional>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
@@ -16,7 +17,8 @@ using nlohmann::json;
 namespace {
 
 /// visit_scene's writer: each member into the key of its object, an enum by
-/// its JSON name, a point table as an array of [x, y] pairs.
+/// its JSON name, a point table as an array of [x, y] pairs, an optional
+/// value only when it is set (a scene without it writes what it wrote before).
 struct KeyWriter {
   json& object;
   template <class T> void value(const char* key, const T& member) const {
@@ -27,6 +29,8 @@ struct KeyWriter {
       object[key] = a;
     } else if constexpr (std::is_same_v<T, std::vector<LessonClaim>>) {
       object[key] = scene_detail::claims_to_json(member);
+    } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+      if (member) object[key] = *member;
     } else {
       object[key] = member;
     }

@@ -17,6 +17,7 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::advance
   // Impact: free flight bounds p^{n+1} (the load only holds the punch back);
   // the paper's closure takes the explicit centred step with P^n at t_n.
   const double p_bound = impact ? dyn.predict() : punch.penetration(t_new);
+  if (sliding) place_punch(t_new);
   if (impact) check_impact_domain(p_bound, t_new);
   grow_active_region(step * dt, p_bound);
   fill_symmetry_ghosts();
@@ -53,7 +54,10 @@ void Engine<Real, Geometry>::finish_step(double p_next, bool check_field) {
   p_before = p_now;
   p_now = p_next;
   check_finite(check_field);
-  update_edge();
+  if (sliding)
+    update_sliding_edges();
+  else
+    update_edge();
   update_load();
   updates += static_cast<double>(ia) * static_cast<double>(ja);
 }
@@ -85,9 +89,14 @@ void Engine<Real, Geometry>::sweep_rows(const Real* pu, const Real* pv, Real* qu
       return;
     }
     const size_t row = levels.at(0, j);
-    // Undamped part (no branches, contiguous), then the damping layer.
+    // The damping layer's left end (the whole-width plane only), the
+    // undamped part (no branches, contiguous), then the damping layer.
+    const int left = j >= bottom ? 0 : std::min(d.left_cells, i_undamped);
+    if (left > 0)
+      geometry_row(pu + row, pv + row, qu + row, qv + row, d.keep_x.data(), d.scale_x.data(), 0, left, C2,
+                   cu_y, cxy);
     const int split = j >= bottom ? 0 : i_undamped;
-    geometry_row(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, 0, split, C2, cu_y, cxy);
+    geometry_row(pu + row, pv + row, qu + row, qv + row, nullptr, nullptr, left, split, C2, cu_y, cxy);
     if (split < i_end) {
       const Real* keep = j >= bottom ? &d.keep_bottom[static_cast<size_t>(j - bottom) * nx] : d.keep_x.data();
       const Real* scale =

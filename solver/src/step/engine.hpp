@@ -14,7 +14,7 @@
 /// per component and level, padded 64-byte aligned rows with ghost columns).
 ///
 /// The member functions are defined by idea, one file each, and instantiated
-/// in step/engine_plane.cpp and step/engine_axisym.cpp:
+/// in step/engine_plane.cpp, step/engine_axisym.cpp and step/engine_full_plane.cpp:
 ///   step/engine_setup.hpp      construction (storage, geometry coefficients)
 ///   step/advance.hpp           one step, and the row sweep of a step
 ///   step/blocked.hpp           temporal blocking (several steps per pass)
@@ -36,6 +36,7 @@
 
 #include "damping/layer.hpp"
 #include "geometry/axisym.hpp"
+#include "geometry/full_plane.hpp"
 #include "geometry/plane.hpp"
 #include "grid/field_levels.hpp"
 #include "grid/zero_array.hpp"
@@ -140,5 +141,7 @@ extern template class Engine<double, PlaneGeometry>;
 extern template class Engine<float, PlaneGeometry>;
 extern template class Engine<double, AxisymGeometry>;
 extern template class Engine<float, AxisymGeometry>;
+extern template class Engine<double, FullPlaneGeometry>;
+extern template class Engine<float, FullPlaneGeometry>;
 
 } // namespace indentlab

@@ -6,6 +6,7 @@
 /// contact/load.cpp).
 /// Internal header.
 
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -24,10 +25,20 @@ struct Simulation::Impl {
   double h = 0, dt = 0;
   double kappa = 0, lambda = 0;
   SurfaceState surface;
-  std::vector<double> profile; // h(x_i)
+  std::vector<double> profile; // h(x_i - x_p) at the level the contact is solved for
   std::vector<char> in_contact;
   int edge = -1;
   double edge_sub = -1;
+  // The sliding punch (docs/sliding.md): the whole width, node i at
+  // x_i = (i + i_origin) h (i_origin = 0 on the half domain); the punch's
+  // axis at x_punch = x_p(t) of the level the contact is solved for (0 when
+  // it does not slide), and the contact's left edge (edge, edge_sub are then
+  // its right edge, in x).
+  bool sliding = false;
+  int i_origin = 0;
+  double x_punch = 0;
+  int edge_left = -1;
+  double edge_left_sub = 0;
   double load = 0;
   // Surface area each node's contact stress acts on (the load's quadrature
   // weights): (i == 0 ? 1 : 2) h in the plane (both sides of x = 0), 2 pi rho_i h in r-z.
@@ -63,9 +74,11 @@ struct Simulation::Impl {
   explicit Impl(const Scene& s) : scene(s), punch(s) {
     impact = s.motion.kind == MotionKind::Impact;
     friction = s.contact == ContactKind::Friction;
-    // The budget costs a pass over the damping layer a step: impacts and
-    // friction only.
-    track_energy = (impact || friction) && s.scheme.surface == SurfaceScheme::Sbp;
+    sliding = s.sliding();
+    i_origin = static_cast<int>(std::lround(s.x_origin() / s.grid.dx));
+    // The budget costs a pass over the damping layer a step: impacts,
+    // friction and sliding punches only.
+    track_energy = (impact || friction || sliding) && s.scheme.surface == SurfaceScheme::Sbp;
     if (impact) {
       dyn = detail::PunchDynamics(s.motion.mass, s.motion.V0, s.motion.force, s.dt());
       p_before = dyn.p_prev(); // p^{-1} = -V0 dt
@@ -91,6 +104,7 @@ struct Simulation::Impl {
                      std::vector<double>& Lv) const = 0;
 
   double face(int i) const { return p_now - profile[i]; }
+  double x_of(int i) const { return (i + i_origin) * h; }
   // Mass weight w_ij of node (i, j) (energy/mass_weights.hpp): its mass is cell_volume * w_ij.
   double mass_weight(int i, int j) const { return energy::mass_weight(column_weight[i], j); }
 
@@ -98,6 +112,19 @@ struct Simulation::Impl {
   void update_edge();
   // Friction: last node of the contiguous stick run from x = 0, -1 if none.
   int stick_edge_index() const;
+  // Sliding (contact/sliding_edges.cpp): both ends of the contact run about
+  // the punch's axis and their sub-grid edges.
+  void update_sliding_edges();
+  // Sliding: the punch's axis x_p(t) and the profile h(x_i - x_p(t)) for the
+  // level at t (contact/sliding_edges.cpp).
+  void place_punch(double t);
+  // Sliding, for the energy budget: f_i^{n+1} - f_i^{n-1} at node i (the
+  // profile now at t_{n+1}), dp = p^{n+1} - p^{n-1}; and x_p^{n+1} - x_p^{n-1}.
+  double sliding_face_change(int i, double dp) const;
+  double sliding_shift() const;
+  // The punch's tangential displacement over the step n -> n+1, x_p^{n+1} - x_p^n
+  // (0 unless it slides; within the step, x_punch holding level n+1).
+  double sliding_step() const { return x_punch - punch.position(step * dt); }
   // P = -2 Int_0^X sigma_yy dx (plane) or F = -2 pi Int_0^a sigma_zz r dr (r-z),
   // with the geometry's nodal weights. Nodes i >= ia have never been reached:
   // their stress is zero (ia only grows).

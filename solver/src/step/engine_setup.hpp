@@ -32,13 +32,13 @@ Engine<Real, Geometry>::Engine(const Scene& s) : Simulation::Impl(s) {
   surface.stick.assign(nx, 0);
   profile.resize(nx);
   for (int i = 0; i < nx; ++i)
-    profile[i] = punch.profile(i * h);
+    profile[i] = punch.profile((i + i_origin) * h);
   in_contact.assign(nx, 0);
   u_frozen.assign(nx, 0.0);
   react_v.assign(nx, 0.0);
   react_u.assign(nx, 0.0);
   damping = scene.boundary.far == FarBoundary::Absorbing
-                ? damping::Layer<Real>::absorbing(nx, ny, scene.boundary.layer_cells, dt, h)
+                ? damping::Layer<Real>::absorbing(nx, ny, scene.boundary.layer_cells, dt, h, sliding)
                 : damping::Layer<Real>::none(nx, ny);
   undamped = damping::Layer<Real>::none(nx, ny);
   // The geometry's weights: the load's surface areas, the columns' mass

@@ -1,0 +1,23 @@
+// The engine of the whole-width plane (geometry/full_plane.hpp: the sliding
+// punch), in double and float: every part of a step (step/engine.hpp lists
+// the files) instantiated here.
+
+#include "closure/sbp_surface.hpp"
+#include "contact/nodal.hpp"
+#include "damping/layer.hpp"
+#include "energy/budget.hpp"
+#include "fields/node_value.hpp"
+#include "geometry/full_plane.hpp"
+#include "geometry/rows.hpp"
+#include "step/advance.hpp"
+#include "step/blocked.hpp"
+#include "step/divergence_check.hpp"
+#include "step/engine_setup.hpp"
+#include "step/state_access.hpp"
+
+namespace indentlab {
+
+template class Engine<double, FullPlaneGeometry>;
+template class Engine<float, FullPlaneGeometry>;
+
+} // namespace indentlab
