@@ -54,6 +54,8 @@ indentlab_add_test(test_axisym_impact_slow slow contact/test_axisym_impact_slow.
 indentlab_add_test(test_axisym_unload_slow slow contact/test_axisym_unload_slow.cpp)
 # sliding/: the sliding punch (docs/sliding.md).
 indentlab_add_test(test_sliding_limits quick sliding/test_sliding_limits.cpp)
+indentlab_add_test(test_sliding_output quick sliding/test_sliding_output.cpp)
+indentlab_add_test(test_sliding_mach quick sliding/test_sliding_mach.cpp)
 # validation/: convergence and the analytic references (slow).
 indentlab_add_test(test_validation slow validation/test_validation.cpp)
 indentlab_add_test(test_axisym_validation slow validation/test_axisym_validation.cpp)

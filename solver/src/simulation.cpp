@@ -81,20 +81,23 @@ double Simulation::x_origin() const {
   return impl_->x_of(0);
 }
 double Simulation::edge_grid() const {
-  return impl_->edge < 0 ? -1.0 : impl_->x_of(impl_->edge);
+  const auto& m = *impl_;
+  if (m.edge < 0) return -1.0;
+  return m.sliding ? 0.5 * (m.edge - m.edge_left) * m.h : m.x_of(m.edge);
 }
-double Simulation::edge_left_subgrid() const {
+double Simulation::edge_subgrid() const {
+  const auto& m = *impl_;
+  if (!m.sliding) return m.edge_sub;
+  return m.edge < 0 ? -1.0 : 0.5 * (m.edge_sub - m.edge_left_sub);
+}
+double Simulation::contact_left() const {
   return impl_->sliding ? impl_->edge_left_sub : -impl_->edge_sub;
 }
-double Simulation::edge_left_grid() const {
-  if (!impl_->sliding) return -edge_grid();
-  return impl_->edge_left < 0 ? impl_->x_punch : impl_->x_of(impl_->edge_left);
+double Simulation::contact_right() const {
+  return impl_->edge_sub;
 }
 double Simulation::punch_position() const {
   return impl_->punch.position(time());
-}
-double Simulation::edge_subgrid() const {
-  return impl_->edge_sub;
 }
 int Simulation::edge_index() const {
   return impl_->edge;

@@ -84,7 +84,8 @@ double u_zero_mismatch(const Scene& half_scene) {
     m.add(whole.load(), half.load(), std::max(1e-300, std::abs(half.load())));
     m.add(whole.penetration(), half.penetration(), std::max(1e-300, std::abs(half.penetration())));
     m.add(whole.edge_subgrid(), half.edge_subgrid(), half_scene.grid.dx);
-    m.add(whole.edge_left_subgrid(), -half.edge_subgrid(), half_scene.grid.dx);
+    m.add(whole.contact_right(), half.edge_subgrid(), half_scene.grid.dx);
+    m.add(whole.contact_left(), -half.edge_subgrid(), half_scene.grid.dx);
     m.add(whole.edge_grid(), half.edge_grid(), half_scene.grid.dx);
     EXPECT_EQ(whole.punch_position(), 0.0);
   }
@@ -116,18 +117,21 @@ constexpr double kRoundOff = 1e-12;
 } // namespace
 
 TEST(SlidingLimits, UZeroIsTodaysWedge) {
-  EXPECT_LT(u_zero_mismatch(small_scene(PunchShape::Wedge, MotionKind::Velocity, ContactKind::Smooth)), kRoundOff);
+  EXPECT_LT(u_zero_mismatch(small_scene(PunchShape::Wedge, MotionKind::Velocity, ContactKind::Smooth)),
+            kRoundOff);
 }
 
 TEST(SlidingLimits, UZeroIsTodaysParabolaSmoothAndAdhesive) {
   for (auto contact : {ContactKind::Smooth, ContactKind::Adhesive}) {
     SCOPED_TRACE(to_string(contact));
-    EXPECT_LT(u_zero_mismatch(small_scene(PunchShape::Parabola, MotionKind::Acceleration, contact)), kRoundOff);
+    EXPECT_LT(u_zero_mismatch(small_scene(PunchShape::Parabola, MotionKind::Acceleration, contact)),
+              kRoundOff);
   }
 }
 
 TEST(SlidingLimits, UZeroIsTodaysDeadLoadedCylinder) {
-  Scene s = indentlab::testing::impact_scene(SurfaceScheme::Sbp, ContactKind::Smooth, 0.04, 1.0, 0.05, 0.05, 0.004);
+  Scene s =
+      indentlab::testing::impact_scene(SurfaceScheme::Sbp, ContactKind::Smooth, 0.04, 1.0, 0.05, 0.05, 0.004);
   EXPECT_LT(u_zero_mismatch(s), kRoundOff);
 }
 
@@ -203,7 +207,7 @@ TEST(SlidingLimits, EnergyIdentityWhileSliding) {
     // The leading edge's pickups cost energy that vanishes with h.
     EXPECT_GE(coarse.loss_fraction, 0.0);
     EXPECT_LT(fine.loss_fraction, coarse.loss_fraction);
-    std::printf("%s: identity %.2e %.2e, contact loss / work %.4e %.4e\n", to_string(contact), coarse.identity,
-                fine.identity, coarse.loss_fraction, fine.loss_fraction);
+    std::printf("%s: identity %.2e %.2e, contact loss / work %.4e %.4e\n", to_string(contact),
+                coarse.identity, fine.identity, coarse.loss_fraction, fine.loss_fraction);
   }
 }

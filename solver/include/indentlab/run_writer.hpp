@@ -54,6 +54,13 @@ public:
   /// Append one sample time: values[f] holds r values of field f (in the
   /// order given to add_receivers).
   void append_receivers(double t, const std::vector<std::vector<double>>& values);
+  /// More per-step series in group `group` (one double a row each, named
+  /// `names`), written at the rows of append_step (append_step_series first,
+  /// then append_step); before the first flush, once. The sliding punch's
+  /// /sliding/x_p, X_left, X_right (docs/sliding.md).
+  void add_step_series(const std::string& group, const std::vector<std::string>& names);
+  /// One row of the series of add_step_series, in its order.
+  void append_step_series(const std::vector<double>& values);
   /// Update steps_done and flush to disk (H5Fflush). Between flushes the
   /// file on disk stays as of the last one (metadata is written only here).
   /// The first flush puts the file in HDF5's SWMR write mode (1.10 file

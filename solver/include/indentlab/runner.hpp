@@ -53,6 +53,11 @@ struct RunSummary {
   std::optional<double> energy_balance_error;     ///< impact, SBP: relative error of the energy identity
   std::optional<double> energy_contact_loss;      ///< impact, SBP: contact loss over the energy put in
   std::optional<double> energy_absorbed;          ///< impact, SBP: damping layer's share of the energy put in
+  // The sliding punch (docs/sliding.md); sliding_speed unset when it does not slide.
+  std::optional<double> sliding_speed;               ///< U/c1
+  std::string sliding_regime, sliding_regime_detail; ///< U against cR, c2, c1 (as the edge's regime)
+  double punch_position = 0;                         ///< x_p(t_end) (d)
+  double contact_left = 0, contact_right = 0;        ///< the contact region in x at t_end (d)
 };
 
 nlohmann::json summary_to_json(const RunSummary& s);
@@ -96,6 +101,7 @@ public:
 
 private:
   void impact_summary(const Simulation& sim, RunSummary& r) const;
+  void sliding_summary(const Simulation& sim, RunSummary& r) const;
   ReceiverTraces receivers_;
   std::vector<double> t_, X_, Xg_, P_, p_, V_;
   double load_lag_ = 0; ///< time() - stress_time(): the load refers to t - lag

@@ -75,21 +75,22 @@ public:
   double x_origin() const;
 
   /// Contact edge on the grid: x of the last node in contact (d); -1 if none.
-  /// Sliding: x of the contact's rightmost node.
+  /// Sliding: half the distance between the contact's end nodes.
   double edge_grid() const;
   /// Sub-grid contact edge from the gap fit gap^(2/3) ~ (x - X) (docs/method.md 4.5).
+  /// Sliding: the contact's half-width (contact_right() - contact_left()) / 2; -1 if none.
   double edge_subgrid() const;
-  int edge_index() const; ///< index of the last node in contact, -1 if none
+  int edge_index() const; ///< index of the last node in contact, -1 if none (sliding: the rightmost)
+  /// The contact region [contact_left(), contact_right()] in x (d), from the
+  /// sub-grid edges: not sliding, [-edge_subgrid(), edge_subgrid()]; sliding
+  /// (docs/sliding.md), each end from the gaps beyond it, both at the punch's
+  /// axis without contact.
+  double contact_left() const;
+  double contact_right() const;
   /// Friction contact: x of the last node of the stick zone around x = 0
   /// (the run of sticking nodes from the centre), in d; -1 if the centre
   /// does not stick (or another contact law).
   double stick_edge() const;
-  /// Sliding (docs/sliding.md): the contact is [edge_left_subgrid(),
-  /// edge_subgrid()], both in x (d), from the gaps beyond each end; both at the
-  /// punch's axis without contact. Not sliding: -edge_subgrid() (the mirror image).
-  double edge_left_subgrid() const;
-  /// Sliding: x of the contact's leftmost node; not sliding: -edge_grid().
-  double edge_left_grid() const;
   /// The punch's axis x_p(t) = U t (d); 0 when it does not slide.
   double punch_position() const;
   /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d; axisymmetric:

@@ -24,9 +24,12 @@ void Simulation::Impl::update_sliding_edges() {
   const int axis = std::clamp(static_cast<int>(std::lround(x_punch / h)) - i_origin, 0, nx - 1);
   int c = -1;
   for (int d = 0; d < nx && c < 0; ++d) {
-    if (axis - d >= 0 && in_contact[axis - d]) c = axis - d;
-    else if (axis + d < nx && in_contact[axis + d]) c = axis + d;
-    else if (axis - d < 0 && axis + d >= nx) break;
+    if (axis - d >= 0 && in_contact[axis - d])
+      c = axis - d;
+    else if (axis + d < nx && in_contact[axis + d])
+      c = axis + d;
+    else if (axis - d < 0 && axis + d >= nx)
+      break;
   }
   if (c < 0) {
     edge = edge_left = -1;

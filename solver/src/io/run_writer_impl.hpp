@@ -58,6 +58,10 @@ struct RunWriter::Impl {
   h5::Hid receiver_t;
   std::vector<std::string> receiver_names;
   std::vector<h5::Hid> receiver_fields;
+  std::string step_group; ///< add_step_series' group ("" if none)
+  std::vector<std::string> step_names;
+  std::vector<h5::Hid> step_series;
+  hsize_t n_step_series = 0;
 
   ~Impl() { release_memory(); }
 

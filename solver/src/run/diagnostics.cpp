@@ -142,10 +142,16 @@ const References& references(const Scene& s) {
   return for_geometry(s.geometry, kPlaneReferences, kAxisymReferences);
 }
 
+// The references are those of a punch pressed in place: a sliding punch
+// (U > 0) has none of them (docs/sliding.md).
+bool slides(const Scene& s) {
+  return s.sliding() && *s.motion.U != 0.0;
+}
+
 } // namespace
 
 std::optional<double> reference_contact_speed(const Scene& s) {
-  if (s.contact != ContactKind::Smooth) return std::nullopt;
+  if (s.contact != ContactKind::Smooth || slides(s)) return std::nullopt;
   return references(s).contact_speed(s);
 }
 
@@ -155,12 +161,12 @@ std::string reference_contact_speed_source(const Scene& s) {
 }
 
 std::string predicted_regime(const Scene& s) {
-  if (s.contact != ContactKind::Smooth) return "unknown";
+  if (s.contact != ContactKind::Smooth || slides(s)) return "unknown";
   return references(s).predicted_regime(s);
 }
 
 bool load_fit_applies(const Scene& s) {
-  return s.contact == ContactKind::Smooth && references(s).load_fit_applies(s);
+  return s.contact == ContactKind::Smooth && !slides(s) && references(s).load_fit_applies(s);
 }
 
 } // namespace indentlab

@@ -74,6 +74,8 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
     }
     writer_->add_receivers(receivers_.positions(), names, ap, as, ar);
   }
+  // The sliding punch (docs/sliding.md): its axis and both contact edges, in x.
+  if (s.sliding()) writer_->add_step_series("sliding", {"x_p", "X_left", "X_right"});
   if (snapshot_every_ > 0 && !snapshot_fields_.empty()) {
     std::vector<std::string> names;
     for (FieldKind f : snapshot_fields_)
@@ -131,6 +133,8 @@ void RunRecorder::record(const Simulation& sim) {
   const int n = sim.step_index();
   if (n % sim.scene().output.surface_every == 0 || sim.finished()) {
     const auto& surf = sim.surface();
+    if (sim.scene().sliding())
+      writer_->append_step_series({sim.punch_position(), sim.contact_left(), sim.contact_right()});
     writer_->append_step(sim.time(), sim.edge_grid(), sim.edge_subgrid(), sim.load(), sim.penetration(),
                          surf.sigma_yy, surf.v, surf.u, sim.punch_velocity(), sim.stress_time());
   }

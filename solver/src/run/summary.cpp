@@ -93,7 +93,28 @@ RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) cons
   for (const Event& e : run_events(s, t_, X_, &punch))
     if (e.t <= sim.time()) r.events.push_back(e);
   impact_summary(sim, r);
+  if (s.sliding()) sliding_summary(sim, r);
   return r;
+}
+
+// The sliding punch (docs/sliding.md): its speed's regime, where it is and
+// its contact; the energy identity of the budget (no punch kinetic energy:
+// the motion is prescribed, or for an impact the identity above).
+void RunRecorder::sliding_summary(const Simulation& sim, RunSummary& r) const {
+  const Scene& s = sim.scene();
+  r.sliding_speed = *s.motion.U;
+  const Regime regime = classify_speed(*s.motion.U, s.material.kappa);
+  r.sliding_regime = regime_name(regime);
+  r.sliding_regime_detail = regime_detail(regime);
+  r.punch_position = sim.punch_position();
+  r.contact_left = sim.contact_left();
+  r.contact_right = sim.contact_right();
+  const Simulation::EnergyBudget b = sim.energy_budget();
+  if (b.available && s.motion.kind != MotionKind::Impact && b.punch_work != 0.0) {
+    r.energy_balance_error = (b.elastic + b.absorbed + b.contact_loss - b.punch_work) / b.punch_work;
+    r.energy_contact_loss = b.contact_loss / b.punch_work;
+    r.energy_absorbed = b.absorbed / b.punch_work;
+  }
 }
 
 } // namespace indentlab

@@ -78,6 +78,15 @@ nlohmann::json summary_to_json(const RunSummary& s) {
   j["energy_balance_error"] = optional_json(s.energy_balance_error);
   j["energy_contact_loss"] = optional_json(s.energy_contact_loss);
   j["energy_absorbed"] = optional_json(s.energy_absorbed);
+  // Only a sliding run has these keys (docs/sliding.md).
+  if (s.sliding_speed) {
+    j["sliding_speed"] = *s.sliding_speed;
+    j["sliding_regime"] = s.sliding_regime;
+    j["sliding_regime_detail"] = s.sliding_regime_detail;
+    j["punch_position"] = s.punch_position;
+    j["contact_left"] = s.contact_left;
+    j["contact_right"] = s.contact_right;
+  }
   return j;
 }
 

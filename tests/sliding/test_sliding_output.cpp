@@ -1,0 +1,136 @@
+/// @file test_sliding_output.cpp
+/// The sliding punch's outputs (docs/sliding.md): the run file's
+/// /sliding/x_p, X_left, X_right at the rows of the step series, x_p = U t
+/// (the prescribed motion), the contact about the punch and inside the
+/// geometric one; the grid's x over the whole width; the summary's sliding
+/// keys and regime (U against cR, c2, c1). A run that does not slide has
+/// neither the group nor the keys.
+
+#include <gtest/gtest.h>
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "indentlab/analytic.hpp"
+#include "indentlab/runner.hpp"
+
+using namespace indentlab;
+
+namespace {
+
+std::vector<double> read_doubles(hid_t f, const char* path) {
+  std::vector<double> out;
+  if (H5Lexists(f, path, H5P_DEFAULT) <= 0) return out;
+  const hid_t d = H5Dopen2(f, path, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  out.resize(static_cast<size_t>(H5Sget_simple_extent_npoints(space)));
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  H5Sclose(space);
+  H5Dclose(d);
+  return out;
+}
+
+Scene sliding_scene(double U) {
+  Scene s;
+  s.punch.shape = PunchShape::Parabola;
+  s.punch.b = 0.4;
+  s.motion.kind = MotionKind::Acceleration;
+  s.motion.a = 0.08;
+  s.motion.U = U;
+  s.grid.dx = 0.04;
+  s.grid.width = 1.2;
+  s.grid.depth = 1.0;
+  s.boundary.layer_cells = 8;
+  s.time.t_end = 0.6;
+  s.scheme.threads = 1;
+  return s;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("indentlab_sliding_" + name + ".h5")).string();
+}
+
+} // namespace
+
+TEST(SlidingOutput, SeriesAndSummary) {
+  const double U = 0.3;
+  const Scene s = sliding_scene(U);
+  RunOptions o;
+  o.output = temp_path("series");
+  const RunSummary r = run_scene(s, o);
+  const hid_t f = H5Fopen(o.output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const auto t = read_doubles(f, "/series/t"), xp = read_doubles(f, "/sliding/x_p"),
+             left = read_doubles(f, "/sliding/X_left"), right = read_doubles(f, "/sliding/X_right"),
+             half = read_doubles(f, "/series/X_subgrid"), x = read_doubles(f, "/grid/x");
+  H5Fclose(f);
+  std::filesystem::remove(o.output);
+  ASSERT_EQ(xp.size(), t.size());
+  ASSERT_EQ(left.size(), t.size());
+  ASSERT_EQ(right.size(), t.size());
+  ASSERT_EQ(x.size(), static_cast<size_t>(2 * 31 - 1));
+  EXPECT_DOUBLE_EQ(x.front(), -1.2);
+  EXPECT_DOUBLE_EQ(x[30], 0.0);
+  EXPECT_DOUBLE_EQ(x.back(), 1.2);
+  int touching = 0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    EXPECT_DOUBLE_EQ(xp[k], U * t[k]);
+    if (half[k] < 0) continue; // no contact yet
+    ++touching;
+    // The contact holds the punch's axis and lies inside the geometric
+    // contact h(x - x_p) <= p (plus a cell: the sub-grid fit's reach).
+    const double p = 0.5 * 0.08 * t[k] * t[k], X0 = std::sqrt(p / 0.4);
+    EXPECT_LE(left[k], xp[k] + s.grid.dx);
+    EXPECT_GE(right[k], xp[k] - s.grid.dx);
+    EXPECT_GE(left[k], xp[k] - X0 - s.grid.dx);
+    EXPECT_LE(right[k], xp[k] + X0 + s.grid.dx);
+    EXPECT_NEAR(half[k], 0.5 * (right[k] - left[k]), 1e-15);
+  }
+  EXPECT_GT(touching, static_cast<int>(t.size()) / 2);
+  const nlohmann::json j = summary_to_json(r);
+  EXPECT_DOUBLE_EQ(j.at("sliding_speed").get<double>(), U);
+  EXPECT_EQ(j.at("sliding_regime").get<std::string>(), "sub-Rayleigh");
+  EXPECT_DOUBLE_EQ(j.at("punch_position").get<double>(), U * 0.6);
+  EXPECT_TRUE(j.at("contact_speed_reference").is_null()); // no reference for a sliding punch
+  EXPECT_LT(std::abs(j.at("energy_balance_error").get<double>()), 1e-12);
+}
+
+TEST(SlidingOutput, RegimeOfTheSlidingSpeed) {
+  const double kappa = 0.3, cR = analytic::rayleigh_speed(kappa), c2 = std::sqrt(kappa);
+  const struct {
+    double U;
+    const char* detail;
+  } cases[] = {{0.9 * cR, "sub-Rayleigh"},
+               {0.5 * (cR + c2), "transonic (cR..c2)"},
+               {0.5 * (c2 + 1.0), "transonic (c2..c1)"},
+               {1.2, "supersonic"}};
+  for (const auto& c : cases) {
+    Scene s = sliding_scene(c.U);
+    s.time.t_end = 0.1;
+    s.grid.width = 1.2 + c.U * 0.1;
+    const RunSummary r = run_scene(s, RunOptions{});
+    EXPECT_EQ(r.sliding_regime_detail, c.detail) << "U = " << c.U;
+  }
+}
+
+TEST(SlidingOutput, NotSlidingHasNeither) {
+  Scene s = sliding_scene(0.0);
+  s.motion.U.reset();
+  RunOptions o;
+  o.output = temp_path("still");
+  const RunSummary r = run_scene(s, o);
+  const hid_t f = H5Fopen(o.output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_LE(H5Lexists(f, "/sliding", H5P_DEFAULT), 0);
+  H5Fclose(f);
+  std::filesystem::remove(o.output);
+  const nlohmann::json j = summary_to_json(r);
+  EXPECT_FALSE(j.contains("sliding_speed"));
+  EXPECT_FALSE(j.contains("punch_position"));
+}
