@@ -130,6 +130,7 @@ Simulation::EnergyBudget Simulation::energy_budget() const {
   b.contact_loss = m.mirror * m.contact_loss;
   b.punch_work = m.mirror * m.punch_work;
   b.friction_loss = m.mirror * m.friction_loss;
+  b.sliding_work = m.mirror * m.sliding_work;
   b.friction_dissipation = m.mirror * m.friction_dissipation;
   if (m.impact) {
     const double M = m.dyn.mass(), V = m.dyn.velocity(), V0 = m.scene.motion.V0;

@@ -211,3 +211,93 @@ TEST(SlidingLimits, EnergyIdentityWhileSliding) {
                 coarse.identity, fine.identity, coarse.loss_fraction, fine.loss_fraction);
   }
 }
+
+namespace {
+
+// One sliding run at U = 0.3 (the budget's scene) with the given contact.
+struct SlidingRun {
+  std::vector<double> load, left, right, u_mid;
+  Simulation::EnergyBudget budget;
+};
+
+SlidingRun sliding_run(ContactKind contact, double mu) {
+  Scene s = small_scene(PunchShape::Parabola, MotionKind::Velocity, contact);
+  s.friction.mu = mu;
+  s.grid.width = 1.6;
+  s.boundary.layer_cells = 8;
+  s.time.t_end = 0.8;
+  s.motion.V = 0.02;
+  s.motion.U = 0.3;
+  Simulation sim(s);
+  SlidingRun r;
+  while (!sim.finished()) {
+    sim.step();
+    r.load.push_back(sim.load());
+    r.left.push_back(sim.contact_left());
+    r.right.push_back(sim.contact_right());
+    for (double u : sim.surface().u)
+      r.u_mid.push_back(u);
+  }
+  r.budget = sim.energy_budget();
+  return r;
+}
+
+} // namespace
+
+// Coulomb friction while sliding: mu = 0 is the smooth slider and a large mu
+// the adhesive one, every step, bit for bit as the friction law is without
+// sliding (docs/friction.md); the budget with friction's term holds to round-off
+// and what friction takes is positive (the punch drags the surface).
+TEST(SlidingLimits, FrictionLimitsWhileSliding) {
+  const SlidingRun smooth = sliding_run(ContactKind::Smooth, 0.0),
+                   none = sliding_run(ContactKind::Friction, 0.0);
+  EXPECT_EQ(smooth.load, none.load);
+  EXPECT_EQ(smooth.left, none.left);
+  EXPECT_EQ(smooth.right, none.right);
+  EXPECT_EQ(smooth.u_mid, none.u_mid);
+  // Sticking nodes follow the punch by u^n + (x_p^{n+1} - x_p^n), adhesive
+  // ones by u_pickup + (x_p^{n+1} - x_p^pickup): the same to round-off.
+  const SlidingRun adhesive = sliding_run(ContactKind::Adhesive, 0.0),
+                   sticky = sliding_run(ContactKind::Friction, 1e6);
+  auto worst = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double scale = 1e-300, d = 0;
+    for (size_t k = 0; k < a.size(); ++k) {
+      scale = std::max(scale, std::abs(a[k]));
+      d = std::max(d, std::abs(a[k] - b[k]));
+    }
+    return d / scale;
+  };
+  ASSERT_EQ(adhesive.load.size(), sticky.load.size());
+  ASSERT_EQ(adhesive.u_mid.size(), sticky.u_mid.size());
+  const double load_diff = worst(adhesive.load, sticky.load), u_diff = worst(adhesive.u_mid, sticky.u_mid);
+  std::printf("adhesive against mu = 1e6: load %.2e, surface u %.2e\n", load_diff, u_diff);
+  EXPECT_LT(load_diff, kRoundOff);
+  EXPECT_LT(u_diff, kRoundOff);
+  const SlidingRun rough = sliding_run(ContactKind::Friction, 0.3);
+  const auto& b = rough.budget;
+  EXPECT_LT(std::abs(b.elastic + b.absorbed + b.contact_loss + b.friction_loss - b.punch_work) / b.punch_work,
+            1e-12);
+  EXPECT_GT(b.friction_loss, 0.0);
+  EXPECT_GT(b.friction_dissipation, 0.0);
+}
+
+// A dead-loaded cylinder (impact with a force) sliding at U = 0.3: the
+// punch's own leapfrog energy joins the budget, and the work of its
+// horizontal motion (sliding_work) is put in beside the force's:
+//   elastic + absorbed + contact_loss + punch_kinetic = initial + force_work + sliding_work.
+TEST(SlidingLimits, DeadLoadedSliderEnergy) {
+  Scene s =
+      indentlab::testing::impact_scene(SurfaceScheme::Sbp, ContactKind::Smooth, 0.04, 1.5, 0.02, 0.01, 0.002);
+  s.motion.U = 0.3;
+  s.grid.width = 1.6;
+  Simulation sim(s);
+  double worst = 0;
+  while (!sim.finished()) {
+    sim.advance(10);
+    const auto b = sim.energy_budget();
+    const double in = b.initial_kinetic + b.force_work + b.sliding_work;
+    worst = std::max(worst, std::abs(b.elastic + b.absorbed + b.contact_loss + b.punch_kinetic - in) / in);
+  }
+  EXPECT_GT(sim.energy_budget().sliding_work, 0.0); // sliding costs work
+  EXPECT_LT(worst, 1e-12);
+}

@@ -111,8 +111,8 @@ TEST(SlidingMach, FrontsAtTheMachAngles) {
   const double deg = 180.0 / std::numbers::pi;
   const double beta_p = std::asin(1.0 / kU) * deg, beta_s = std::asin(std::sqrt(kKappa) / kU) * deg;
   const FrontAngles a = measured_angles(0.01);
-  std::printf("P front %.3f (Mach %.3f), S front %.3f (Mach %.3f) degrees from the surface\n", a.p, beta_p, a.s,
-              beta_s);
+  std::printf("P front %.3f (Mach %.3f), S front %.3f (Mach %.3f) degrees from the surface\n", a.p, beta_p,
+              a.s, beta_s);
   EXPECT_NEAR(a.p, beta_p, 0.35);
   EXPECT_NEAR(a.s, beta_s, 0.7);
 }

@@ -128,6 +128,10 @@ public:
     /// nodal force), >= 0 by construction; friction_loss tends to it under
     /// refinement (docs/friction.md).
     double friction_dissipation = 0;
+    /// Sliding (docs/sliding.md): the part of punch_work done by the punch's
+    /// horizontal motion (the sliding resistance's work); for a sliding
+    /// impact it joins the input side: ... = initial_kinetic + force_work + sliding_work.
+    double sliding_work = 0;
     double punch_kinetic = 0;   ///< impact: M V^2 / 2 at the half step
     double initial_kinetic = 0; ///< impact: M V0^2 / 2
     double force_work = 0;      ///< impact: work of motion.force

@@ -63,8 +63,12 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
   // Work of the reactions on the solid, and of the punch's motion against
   // them: the face at node i moves by f_i^{n+1} - f_i^{n-1}, which is
   // p^{n+1} - p^{n-1} unless the punch slides (sliding_face_change).
+  // A sliding punch also does the tangential work R_t (x_p^{n+1} - x_p^{n-1}) / 2
+  // (sliding_shift): under friction it goes with the shear's work on the
+  // solid into friction_loss (account_friction), otherwise into the balance
+  // of the contact constraint.
   const double dp = p_next - p_before;
-  double on_solid = 0, by_punch = 0;
+  double on_solid = 0, by_punch = 0, tangential_by_punch = 0;
   for (int i = 0; i < ia; ++i) {
     if (!in_contact[i]) continue;
     if (friction) {
@@ -75,25 +79,32 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
           0.5 * (react_v[i] * (static_cast<double>(levels.v_prev[levels.at(i, 0)]) - old_surface_v[i]) +
                  react_u[i] * (static_cast<double>(levels.u_prev[levels.at(i, 0)]) - old_surface_u[i]));
     }
-    if (sliding)
-      by_punch += 0.5 * (react_v[i] * sliding_face_change(i, dp) + react_u[i] * sliding_shift());
-    else
+    if (!sliding) {
       by_punch += 0.5 * react_v[i] * dp;
+    } else {
+      const double face = 0.5 * react_v[i] * sliding_face_change(i, dp),
+                   shift = 0.5 * react_u[i] * sliding_shift();
+      by_punch += friction ? face : face + shift;
+      if (friction) tangential_by_punch += shift;
+      sliding_work += face - 0.5 * react_v[i] * dp + shift;
+    }
   }
-  punch_work += by_punch;
+  punch_work += by_punch + tangential_by_punch;
   contact_loss += by_punch - on_solid;
 }
 
 // Friction (docs/friction.md): the shear's work on the solid over the
 // leapfrog's centred displacement, R_t (u^{n+1} - u^{n-1}) / 2, is taken
-// from it (a sliding punch's tangential work, R_t (x_p^{n+1} - x_p^{n-1}) / 2,
-// is in punch_work); the rule's own dissipation is
+// from it, and a sliding punch's tangential work, R_t (x_p^{n+1} - x_p^{n-1}) / 2,
+// added (so that friction_loss stays what the shear takes between punch and
+// solid, which tends to the dissipation); the rule's own dissipation is
 // -R_t (u^{n+1} - u^n - (x_p^{n+1} - x_p^n)) = mu R_n |slip| at a slipping
 // node and 0 at a sticking one (its slip is exactly zero).
 template <typename Real, typename Geometry> void Engine<Real, Geometry>::account_friction(int i) {
   const size_t k0 = levels.at(i, 0);
   const double u_next = levels.u_prev[k0], u_now = levels.u_now[k0];
   friction_loss -= 0.5 * react_u[i] * (u_next - old_surface_u[i]);
+  if (sliding) friction_loss += 0.5 * react_u[i] * sliding_shift();
   friction_dissipation -= react_u[i] * ((u_next - u_now) - sliding_step());
 }
 

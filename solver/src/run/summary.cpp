@@ -42,7 +42,7 @@ void RunRecorder::impact_summary(const Simulation& sim, RunSummary& r) const {
   }
   const Simulation::EnergyBudget b = sim.energy_budget();
   if (b.available) {
-    const double put_in = b.initial_kinetic + b.force_work;
+    const double put_in = b.initial_kinetic + b.force_work + b.sliding_work;
     r.energy_balance_error =
         (b.elastic + b.absorbed + b.contact_loss + b.friction_loss + b.punch_kinetic - put_in) / put_in;
     r.energy_contact_loss = b.contact_loss / put_in;

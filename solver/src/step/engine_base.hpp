@@ -71,6 +71,9 @@ struct Simulation::Impl {
   // Friction contact (docs/friction.md): the budget's friction terms.
   bool friction = false;
   double friction_loss = 0, friction_dissipation = 0;
+  // Sliding: the part of punch_work that the punch's horizontal motion does
+  // (the profile moving under the nodes, the tangential reactions).
+  double sliding_work = 0;
   explicit Impl(const Scene& s) : scene(s), punch(s) {
     impact = s.motion.kind == MotionKind::Impact;
     friction = s.contact == ContactKind::Friction;

@@ -3,6 +3,7 @@
 // the files) instantiated here.
 
 #include "closure/sbp_surface.hpp"
+#include "contact/friction_node.hpp"
 #include "contact/nodal.hpp"
 #include "damping/layer.hpp"
 #include "energy/budget.hpp"
