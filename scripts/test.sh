@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh --tests
 scripts/build.sh -DINDENTLAB_WERROR="${WERROR:-OFF}" -DINDENTLAB_BUILD_TESTS=ON
-args=(--test-dir build --output-on-failure -j "$(nproc)" --timeout 900)
+# build/ctest-junit.xml: every test's status and output (.ci/check_skips.py reads the skips).
+args=(--test-dir build --output-on-failure -j "$(nproc)" --timeout 900 --output-junit ctest-junit.xml)
 [ -n "${LABEL:-}" ] && args+=(-L "$LABEL")
 ctest "${args[@]}"
