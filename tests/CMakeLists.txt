@@ -122,14 +122,17 @@ add_test(NAME package.InstallDepsGroupsAndRemovals
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_install_deps.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.InstallDepsGroupsAndRemovals PROPERTIES LABELS quick)
 
-# The Debian package (label package): cpack in this build tree, dpkg-deb
-# contents and Depends, the installed indentlab-batch run from a clean root.
+# The Debian package (labels package, slow): cpack in this build tree,
+# dpkg-deb contents and Depends, the installed documentation's links, then
+# dpkg -i in a clean root (package/clean_root.sh; root and overlayfs, else
+# skipped): the README's sweep command, the Python module and the notebooks
+# run there.
 # Not in the sanitizer builds (their binaries are not what users install).
 if(NOT INDENTLAB_SANITIZE_ADDRESS AND NOT INDENTLAB_SANITIZE_THREAD)
   add_test(NAME package.DebInstallsAndRuns
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.sh ${PROJECT_BINARY_DIR}
                    ${PROJECT_SOURCE_DIR})
-  set_tests_properties(package.DebInstallsAndRuns PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL TRUE
+  set_tests_properties(package.DebInstallsAndRuns PROPERTIES LABELS "package;slow" TIMEOUT 900 RUN_SERIAL TRUE
                        SKIP_RETURN_CODE 77)
 endif()
 
