@@ -48,6 +48,7 @@ indentlab_add_test(test_contact_conditions quick contact/test_contact_conditions
 indentlab_add_test(test_receding_contact quick contact/test_receding_contact.cpp)
 indentlab_add_test(test_impact_balance quick contact/test_impact_balance.cpp)
 indentlab_add_test(test_impact quick contact/test_impact.cpp)
+indentlab_add_test(test_punch_references quick contact/test_punch_references.cpp)
 indentlab_add_test(test_friction quick contact/test_friction.cpp)
 indentlab_add_test(test_axisym_impact quick contact/test_axisym_impact.cpp)
 indentlab_add_test(test_axisym_impact_slow slow contact/test_axisym_impact_slow.cpp)
