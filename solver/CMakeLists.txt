@@ -7,6 +7,7 @@ add_library(indentlab_solver STATIC
   src/scene/accuracy.cpp
   src/analytic/plane.cpp
   src/analytic/axisym.cpp
+  src/analytic/sliding.cpp
   src/geometry/axisym_operator.cpp
   src/contact/edge.cpp
   src/contact/sliding_edges.cpp

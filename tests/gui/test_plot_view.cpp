@@ -48,7 +48,8 @@ Frame frame_at(const char* preset, double t, Scene* out_scene, double dx = 0) {
 /// the plots' code: the formulas of the papers).
 double reference_half_width(const Scene& s, const Frame& f) {
   const double kappa = s.material.kappa;
-  if (s.geometry == Geometry::Plane) return *analytic::wedge_alpha(kappa, s.punch.tan_theta, s.motion.V) * f.t;
+  if (s.geometry == Geometry::Plane)
+    return *analytic::wedge_alpha(kappa, s.punch.tan_theta, s.motion.V) * f.t;
   if (s.punch.shape == PunchShape::Cone) return 2 * f.penetration / (std::numbers::pi * s.punch.tan_theta);
   return std::sqrt(s.punch.radius * f.penetration); // Hertz
 }
