@@ -24,8 +24,8 @@ using namespace indentlab;
 
 namespace {
 
-constexpr double kB = 0.4;             // Fig. 7's parabola, b d
-constexpr double kAlphaP = 0.2096452;  // relation (P) for Fig. 7 (docs/method.md section 4)
+constexpr double kB = 0.4;            // Fig. 7's parabola, b d
+constexpr double kAlphaP = 0.2096452; // relation (P) for Fig. 7 (docs/method.md section 4)
 
 Scene fig7(double dx) {
   Scene s = scene_from_preset("fig7");
@@ -56,7 +56,8 @@ Scene as_table(Scene s, double spacing, double x_end) {
 double table_error(double spacing, double x_end) {
   const Punch table(as_table(fig7(0.02), spacing, x_end));
   double e = 0;
-  for (double x = 0; x < x_end; x += spacing / 64) e = std::max(e, std::abs(table.profile(x) - kB * x * x));
+  for (double x = 0; x < x_end; x += spacing / 64)
+    e = std::max(e, std::abs(table.profile(x) - kB * x * x));
   return e;
 }
 
@@ -133,6 +134,7 @@ TEST(PunchReferences, LoadEstimateOfTheWedgeIsRelation19) {
     err.push_back(std::abs(*r.contact_speed_load - ref) / ref);
     EXPECT_LT(err.back(), 1.5 * 2.8 * dx * dx) << "dx " << dx;
   }
-  std::printf("load estimate: relative errors %.2e %.2e %.2e against (19) %.7f\n", err[0], err[1], err[2], ref);
+  std::printf("load estimate: relative errors %.2e %.2e %.2e against (19) %.7f\n", err[0], err[1], err[2],
+              ref);
   EXPECT_TRUE(indentlab::testing::converges_at_order(2.0, 0.3, h, err));
 }

@@ -2,8 +2,8 @@
 /// The derived fields against smooth analytic states set as the engine's
 /// state, in both geometries and both precisions (typed tests): the hoop
 /// stress (sigma_zz in the plane) and the fields that take z-derivatives,
-/// surface row included, converge at second order; on a pressed surface the
-/// sigma_yy field's surface row is the contact stress.
+/// surface row included, converge at second order (under adhesive contact
+/// too); on a pressed surface the sigma_yy field's surface row is the contact stress.
 
 #include <gtest/gtest.h>
 
@@ -197,4 +197,63 @@ TYPED_TEST(DerivedFields, StressFieldConsistentWithSurface) {
     EXPECT_TRUE(std::isfinite(x));
   const int far = static_cast<int>(0.9 / s.grid.dx);
   EXPECT_EQ(f[static_cast<size_t>(far) * sim.nx() + 1], 0.0f);
+}
+
+// Under adhesive contact the surface row's u_z is not the free surface's -v_r
+// (a shear reaction holds the surface) but the second-order one-sided
+// difference (-3 u_0 + 4 u_1 - u_2) / (2h). Checked against the definition
+// sigma_rz = kappa (u_z + v_r), curl = v_r - u_z on a smooth state set while
+// an adhesive cone holds the nodes 0..edge in contact (r-z, and the plane the
+// same): u = r e^{-r^2} e^z, v = e^{-r^2} (1 + z^2), so at z = 0
+//   u_z = r e^{-r^2},  v_r = -2 r e^{-r^2}.
+// Max error over the contact nodes at h = 0.05 and 0.025: second order.
+TYPED_TEST(DerivedFields, AdhesiveSurfaceShearIsItsDefinition) {
+  const double kappa = 0.3;
+  const std::vector<double> hs{0.05, 0.025};
+  std::vector<double> err_sxy, err_curl;
+  for (double h : hs) {
+    Scene s = indentlab::testing::small_scene<TypeParam>(kappa);
+    s.grid.dx = h;
+    s.contact = ContactKind::Adhesive;
+    s.punch.shape = TypeParam::axisymmetric ? PunchShape::Cone : PunchShape::Wedge;
+    s.punch.tan_theta = 0.2;
+    s.motion.V = 0.05;
+    s.time.t_end = 1.0;
+    Simulation sim(s);
+    while (!sim.finished() && sim.edge_index() * h < 0.15)
+      sim.step();
+    const int edge = sim.edge_index();
+    ASSERT_GE(edge, 2) << "h " << h;
+    const int nx = sim.nx(), ny = sim.ny();
+    std::vector<double> u(static_cast<size_t>(nx) * ny), v(u.size());
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double r = i * h, z = j * h;
+        u[static_cast<size_t>(j) * nx + i] = r * std::exp(-r * r) * std::exp(z);
+        v[static_cast<size_t>(j) * nx + i] = std::exp(-r * r) * (1 + z * z);
+      }
+    SimulationTestAccess::set_state(sim, u, v, u, v);
+    std::vector<double> sxy, curl;
+    sim.compute_field(FieldKind::SigmaXY, sxy);
+    sim.compute_field(FieldKind::Curl, curl);
+    double e_sxy = 0, e_curl = 0;
+    for (int i = 1; i <= edge; ++i) {
+      const double r = i * h, uz = r * std::exp(-r * r), vr = -2 * r * std::exp(-r * r);
+      e_sxy = std::max(e_sxy, std::abs(sxy[static_cast<size_t>(i)] - kappa * (uz + vr)));
+      e_curl = std::max(e_curl, std::abs(curl[static_cast<size_t>(i)] - (vr - uz)));
+    }
+    err_sxy.push_back(e_sxy);
+    err_curl.push_back(e_curl);
+    std::printf("%s adhesive, h %g: contact nodes 0..%d, max error sigma_rz %.3e, curl %.3e\n",
+                to_string(TypeParam::geometry), h, edge, e_sxy, e_curl);
+  }
+  EXPECT_TRUE(converges_at_order(2.0, 0.2, hs, err_sxy)) << "sigma_rz";
+  EXPECT_TRUE(converges_at_order(2.0, 0.2, hs, err_curl)) << "curl";
+  // Measured at h = 0.05: 1.78e-4 (sigma_rz) and 8.48e-4 (curl), both geometries and precisions;
+  // 1.5 x that scaled at second order.
+  for (std::size_t k = 0; k < hs.size(); ++k) {
+    const double scale = 1.5 * (hs[k] / 0.05) * (hs[k] / 0.05);
+    EXPECT_LT(err_sxy[k], scale * 1.78e-4) << "h " << hs[k];
+    EXPECT_LT(err_curl[k], scale * 8.48e-4) << "h " << hs[k];
+  }
 }
