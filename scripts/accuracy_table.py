@@ -66,7 +66,7 @@ for acc in accuracies:
     for kappa, b, a in parabolas:
         spec = {"base": {"preset": "fig7"},
                 "set": {"material.kappa": kappa, "punch.b": b, "time.t_end": t_end, "output.snapshot_interval": 0},
-                "axes": {"motion.a": [a]}, "accuracy": acc}
+                "axes": {"motion.a": [a, 2 * a]}, "accuracy": acc}
         rows, wall = run(spec, f"parabola_k{kappa}_b{b}_a{acc}")
         rows_all += [dict(r, kind="parabola") for r in rows]
         wall_all += wall

@@ -53,6 +53,7 @@ add_library(indentlab_solver STATIC
   src/scene/members.cpp
   src/scene/parse.cpp
   src/scene/read.cpp
+  src/scene/reads.cpp
   src/scene/schema.cpp
   src/scene/set.cpp
   src/scene/text.cpp

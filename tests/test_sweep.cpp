@@ -141,7 +141,7 @@ TEST(SweepSpec, BinaryExitsTwoWithOneLine) {
   r = run_sweep_exe(d, (d / "missing.json").string() + " --out " + (d / "o").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("SPEC"), std::string::npos) << r.err;
-  write(d / "ok.json", R"({"axes": {"motion.V": [0.02]}})");
+  write(d / "ok.json", R"({"axes": {"motion.V": [0.02, 0.03]}})");
   r = run_sweep_exe(d, (d / "ok.json").string() + " --out " + (d / "o").string() + " --jobs 0");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--jobs"), std::string::npos) << r.err;
@@ -333,7 +333,7 @@ TEST(SweepRun, RefusedCaseIsARowAndTheExitCodeIsOne) {
   EXPECT_EQ(rows[1].status, "refused");
   EXPECT_NE(rows[1].message.find("material.kappa"), std::string::npos) << rows[1].message;
   // A --resume with another SPEC into this directory is refused.
-  write(d / "other.json", R"({"axes": {"material.kappa": [0.2]}})");
+  write(d / "other.json", R"({"axes": {"material.kappa": [0.2, 0.25]}})");
   const Result o =
       run_sweep_exe(d, (d / "other.json").string() + " --out " + (d / "out").string() + " --resume");
   EXPECT_EQ(o.code, 2);
@@ -452,4 +452,49 @@ TEST(SweepPresets, EveryPresetParsesAndEveryCaseIsValid) {
       EXPECT_EQ(sweep_case(spec, k).refusal, "") << e.path() << " " << k;
   }
   EXPECT_GE(count, 3);
+}
+
+TEST(SweepSpec, RefusesAxesThatCannotVary) {
+  // A key the base scene does not read: fig6 presses at constant
+  // acceleration, so motion.V changes nothing (scene.hpp, unread_key_reason).
+  std::string e = error_of(R"({"base": {"preset": "fig6"}, "axes": {"motion.V": [0.01, 0.2]}})");
+  EXPECT_EQ(e.substr(0, e.find('|')), "axes.motion.V") << e;
+  EXPECT_NE(e.find("does not read"), std::string::npos) << e;
+  EXPECT_NE(e.find("motion.kind = acceleration (it reads motion.a)"), std::string::npos) << e;
+  e = error_of(R"({"axes": {"punch.b": [0.2, 0.4]}})"); // fig2's wedge reads tan_theta
+  EXPECT_EQ(e.substr(0, e.find('|')), "axes.punch.b") << e;
+  EXPECT_NE(e.find("punch.shape = wedge (it reads punch.tan_theta)"), std::string::npos) << e;
+  e = error_of(R"({"base": {"preset": "impact_wedge"}, "axes": {"boundary.layer_cells": [20, 40]}})");
+  EXPECT_EQ(e.substr(0, e.find('|')), "axes.boundary.layer_cells") << e;
+  // Read in some cases: another axis chooses a kind that reads it.
+  EXPECT_EQ(error_of(R"({"base": {"preset": "fig6"}, "axes": {"motion.kind": ["velocity", "acceleration"],
+      "motion.V": [0.01, 0.2]}})"),
+            "(accepted)");
+  EXPECT_EQ(error_of(R"({"base": {"preset": "fig6"}, "axes": {"motion.a": [0.04, 0.08]}})"), "(accepted)");
+  // One value, as a list, a range of one step, or a range from = to.
+  for (const char* spec : {R"({"axes": {"motion.V": [0.02]}})", R"({"axes": {"motion.V": [0.02, 0.02]}})",
+                           R"({"axes": {"motion.V": {"from": 0.02, "to": 0.02, "steps": 1}}})",
+                           R"({"axes": {"motion.V": {"from": 0.02, "to": 0.02, "steps": 4}}})"}) {
+    e = error_of(spec);
+    EXPECT_EQ(e.substr(0, e.find('|')), "axes.motion.V") << spec << " -> " << e;
+    EXPECT_NE(e.find("has one value (0.02)"), std::string::npos) << e;
+  }
+}
+
+TEST(SweepSpec, BinaryRefusesAnUnreadKeyBeforeAnyCase) {
+  // The same message from indentlab-sweep, exit code 2, before any case ran.
+  const fs::path d = fresh_dir();
+  write(d / "v.json",
+        R"({"base": {"preset": "fig6"}, "axes": {"motion.V": {"from": 0.01, "to": 0.2, "steps": 6}}})");
+  Result r = run_sweep_exe(d, (d / "v.json").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(r.code, 2);
+  ASSERT_EQ(lines_of(r.err).size(), 1u) << r.err;
+  const std::string want = error_of(R"({"base": {"preset": "fig6"}, "axes": {"motion.V": [0.01, 0.2]}})");
+  EXPECT_NE(r.err.find(want.substr(want.find('|') + 1)), std::string::npos) << r.err << "\nwant " << want;
+  EXPECT_FALSE(fs::exists(d / "o" / "results.csv"));
+  write(d / "one.json", R"({"axes": {"motion.V": [0.02]}})");
+  r = run_sweep_exe(d, (d / "one.json").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("axes.motion.V has one value (0.02)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "o" / "results.csv"));
 }

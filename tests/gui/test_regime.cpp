@@ -29,6 +29,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QPushButton>
@@ -40,6 +41,7 @@
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/regime_tab.hpp"
+#include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/sweep.hpp"
 
@@ -340,4 +342,75 @@ int main(int argc, char** argv) {
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();
+}
+
+TEST(Regime, RefusesWhatCannotVaryBeforeAnyCase) {
+  // fig6 presses at constant acceleration: motion.V is not read, six "cases"
+  // would be one run six times. Refused with indentlab-sweep's message
+  // (tests/test_sweep.cpp, SweepSpec.BinaryRefusesAnUnreadKeyBeforeAnyCase),
+  // before any case runs.
+  Scene fig6 = small_fig2();
+  fig6.name = "fig6";
+  fig6.motion.kind = MotionKind::Acceleration;
+  fig6.motion.a = 0.08;
+  auto w = open_window(fig6);
+  RegimeTab* tab = w->regimeTab();
+  tab->secondAxisBox()->setChecked(false);
+  tab->accuracyBox()->setChecked(false);
+  tab->keyBox(0)->setCurrentText("motion.V");
+  tab->fromEdit(0)->setText("0.01");
+  tab->toEdit(0)->setText("0.2");
+  tab->stepsBox(0)->setValue(6);
+  tab->runButton()->click();
+  EXPECT_FALSE(tab->controller().active());
+  EXPECT_TRUE(tab->rows().empty());
+  const std::string status = tab->statusText().toStdString();
+  EXPECT_NE(status.find("axes.motion.V: the base scene (fig6) does not read it: motion.V is not read by "
+                        "motion.kind = acceleration (it reads motion.a)"),
+            std::string::npos)
+      << status;
+  // One value: refused too.
+  tab->keyBox(0)->setCurrentText("motion.a");
+  tab->fromEdit(0)->setText("0.08");
+  tab->toEdit(0)->setText("0.08");
+  tab->stepsBox(0)->setValue(1);
+  tab->runButton()->click();
+  EXPECT_FALSE(tab->controller().active());
+  EXPECT_NE(tab->statusText().indexOf("axes.motion.a has one value (0.08)"), -1)
+      << tab->statusText().toStdString();
+}
+
+TEST(Regime, AnOpenedCaseIsNotTakenAsTheNextBase) {
+  // After a dot is opened the main view shows that case; the next sweep would
+  // silently take it as its base. The tab names the base, refuses while the
+  // view shows the opened case, and takes the scene once it is changed.
+  auto w = open_window(small_fig2());
+  RegimeTab* tab = w->regimeTab();
+  EXPECT_NE(tab->baseLabel()->text().indexOf("the scene in the main view, fig2"), -1)
+      << tab->baseLabel()->text().toStdString();
+  tab->secondAxisBox()->setChecked(false);
+  tab->accuracyBox()->setChecked(false);
+  tab->keyBox(0)->setCurrentText("motion.V");
+  tab->fromEdit(0)->setText("0.02");
+  tab->toEdit(0)->setText("0.05");
+  tab->stepsBox(0)->setValue(2);
+  tab->jobsBox()->setValue(1);
+  tab->runButton()->click();
+  ASSERT_TRUE(tab->waitUntilDone(100000));
+  ASSERT_EQ(tab->rows().size(), 2u);
+  ASSERT_TRUE(tab->openCase(1));
+  EXPECT_EQ(w->controller().scene().motion.V, 0.05);
+  EXPECT_NE(tab->baseLabel()->text().indexOf("case 1 of the last sweep (motion.V = 0.05)"), -1)
+      << tab->baseLabel()->text().toStdString();
+  tab->runButton()->click();
+  EXPECT_FALSE(tab->controller().active());
+  EXPECT_NE(tab->statusText().indexOf("Not started: the main view shows case 1 of the last sweep"), -1)
+      << tab->statusText().toStdString();
+  ASSERT_EQ(tab->rows().size(), 2u) << "the last sweep's table is kept";
+  // Changed in the Parameters panel: a scene of the user's choosing, taken as the base.
+  ASSERT_TRUE(w->scenePanel()->enter("punch.theta_deg", "8"));
+  EXPECT_EQ(tab->baseLabel()->text().indexOf("case 1"), -1) << tab->baseLabel()->text().toStdString();
+  const SweepSpec spec = tab->specFromControls();
+  EXPECT_NEAR(spec.base.punch.tan_theta, std::tan(8 * M_PI / 180), 1e-12);
+  EXPECT_EQ(spec.base.motion.V, 0.05);
 }

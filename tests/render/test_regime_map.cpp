@@ -93,8 +93,8 @@ TEST(RegimeMap, TwoAxesDrawTheAnalyticBoundaries) {
   ASSERT_EQ(p.lines.size(), 1u);
   EXPECT_EQ(p.lines[0].orientation, c::RefLine::Vertical);
   EXPECT_EQ(p.lines[0].value, 1.0);
-  EXPECT_THROW(ui::regime_map_figure(sweep_spec_from_json_text(R"({"axes": {"motion.V": [0.01],
-      "material.kappa": [0.3], "punch.tan_theta": [0.1]}})"),
+  EXPECT_THROW(ui::regime_map_figure(sweep_spec_from_json_text(R"({"axes": {"motion.V": [0.01, 0.02],
+      "material.kappa": [0.3, 0.35], "punch.tan_theta": [0.1, 0.2]}})"),
                                      {}),
                InputError);
 }

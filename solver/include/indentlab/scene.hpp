@@ -179,6 +179,12 @@ std::string scene_to_json_text(const Scene& s, int indent = 2);
 /// Throws InputError naming the key.
 void apply_set(Scene& s, const std::string& assignment);
 
+/// Why `s` does not read the dotted `key`, or "" if it does: a punch key of
+/// another shape ("punch.b" of a wedge), a motion key of another kind
+/// ("motion.V" of a constant acceleration), boundary.layer_cells of a fixed
+/// far boundary. A key the scene does not read cannot change its run.
+std::string unread_key_reason(const Scene& s, const std::string& key);
+
 /// Range checks of every value (docs/method.md sections 1-3). Throws InputError
 /// with the key, the value and the allowed range. Returns warnings (for
 /// example: a far-boundary reflection can reach the surface region before

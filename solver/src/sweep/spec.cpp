@@ -181,6 +181,35 @@ std::optional<double> read_accuracy(const ojson& doc) {
   return acc;
 }
 
+/// An axis takes at least two different values: with one, every case is the same run.
+void check_axis_varies(const SweepAxis& axis, const std::string& k) {
+  for (const auto& v : axis.values)
+    if (v != axis.values.front()) return;
+  throw InputError(k,
+                   k + " has one value (" + axis.values.front().dump() +
+                       "): a sweep axis needs at least two different values; put a fixed value in \"set\"");
+}
+
+/// An axis key some case reads (unread_key_reason): read by the base, or by
+/// the base with a value of an axis that chooses what is read (punch.shape,
+/// motion.kind, boundary.far).
+void check_axis_read(const SweepSpec& spec, const SweepAxis& axis) {
+  const std::string why = unread_key_reason(spec.base, axis.key);
+  if (why.empty()) return;
+  for (const SweepAxis& chooser : spec.axes) {
+    if (chooser.key != "punch.shape" && chooser.key != "motion.kind" && chooser.key != "boundary.far")
+      continue;
+    for (const auto& v : chooser.values) {
+      Scene probe = spec.base;
+      apply_value(probe, chooser.key, ojson::parse(v.dump()));
+      if (unread_key_reason(probe, axis.key).empty()) return;
+    }
+  }
+  throw InputError("axes." + axis.key,
+                   "the base scene (" + (spec.base.name.empty() ? std::string("scene") : spec.base.name) +
+                       ") does not read it: " + why + "; every case would be the same run");
+}
+
 /// "axes": dotted key -> values, each key and value checked against the base scene.
 void read_axes(const ojson& doc, SweepSpec& spec) {
   if (!doc.contains("axes")) throw InputError("axes", "missing; give at least one dotted key -> values");
@@ -199,9 +228,12 @@ void read_axes(const ojson& doc, SweepSpec& spec) {
       throw InputError(k, "chosen by the accuracy rule; remove it or remove \"accuracy\"");
     check_axis_key(spec.base, key, k);
     check_axis_values(spec.base, key, value, axis, k);
+    check_axis_varies(axis, k);
     count *= static_cast<double>(axis.values.size());
     spec.axes.push_back(std::move(axis));
   }
+  for (const SweepAxis& axis : spec.axes)
+    check_axis_read(spec, axis);
   if (count > static_cast<double>(kMaxCases))
     throw InputError("axes", "the product has " + ojson(count).dump() + " cases; at most " +
                                  std::to_string(kMaxCases));

@@ -1,5 +1,7 @@
 #include "indentlab/gui/regime_tab.hpp"
 
+#include "indentlab/gui/scene_panel.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -100,10 +102,29 @@ RegimeTab::RegimeTab(MainWindow* window) : QWidget(nullptr), window_(window) {
     if (!coalesce_.isActive()) coalesce_.start();
   });
   connect(&controller_, &SweepController::stateChanged, this, &RegimeTab::on_state);
+  connect(window_->scenePanel(), &ScenePanel::sceneChanged, this, [this] { update_base(); });
   suggest_range(0);
   suggest_range(1);
   update_buttons();
+  update_base();
   redraw();
+}
+
+QString RegimeTab::opened_case_in_view() const {
+  if (opened_ < 0 || opened_scene_ != scene_to_json_text(window_->scenePanel()->scene())) return {};
+  return tr("case %1 of the last sweep (%2)").arg(opened_).arg(opened_what_);
+}
+
+void RegimeTab::update_base() {
+  const QString opened = opened_case_in_view();
+  const Scene& s = window_->scenePanel()->scene();
+  if (!opened.isEmpty())
+    base_->setText(tr("Base of the next sweep: none. The main view shows %1, not a base; pick a preset or "
+                      "change a value in the Parameters panel to sweep around a scene.")
+                       .arg(opened));
+  else
+    base_->setText(tr("Base of the next sweep: the scene in the main view, %1.")
+                       .arg(QString::fromStdString(s.name.empty() ? std::string("scene") : s.name)));
 }
 
 RegimeTab::~RegimeTab() {
@@ -114,6 +135,10 @@ RegimeTab::~RegimeTab() {
 void RegimeTab::build() {
   auto* top = new QVBoxLayout(this);
   top->setContentsMargins(4, 4, 4, 4);
+  base_ = new QLabel;
+  base_->setObjectName("regime_base");
+  base_->setWordWrap(true);
+  top->addWidget(base_);
   build_axes(top);
   build_options(top);
   build_buttons(top);
@@ -304,6 +329,13 @@ SweepSpec RegimeTab::specFromControls() const {
 }
 
 bool RegimeTab::run() {
+  update_base();
+  if (const QString opened = opened_case_in_view(); !opened.isEmpty()) {
+    set_status(tr("Not started: the main view shows %1, which would become the base of the new sweep; "
+                  "pick a preset or change a value in the Parameters panel first (the last sweep's base: %2)")
+                   .arg(opened, QString::fromStdString(spec_ ? spec_->base.name : std::string())));
+    return false;
+  }
   try {
     return start(specFromControls(), false);
   } catch (const std::exception& e) {

@@ -16,6 +16,7 @@
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/regime_tab.hpp"
+#include "indentlab/gui/scene_panel.hpp"
 #include "regime_tab_rows.hpp"
 
 namespace indentlab::gui {
@@ -45,6 +46,9 @@ bool RegimeTab::openCase(long index) {
                                                                      : c.values[a].dump()));
   window_->setScene(c.scene);
   opened_ = index;
+  opened_scene_ = scene_to_json_text(window_->scenePanel()->scene());
+  opened_what_ = what.join(QStringLiteral(", "));
+  update_base();
   set_status(tr("Case %1 open in the main view: %2 (dx = %3)")
                  .arg(index)
                  .arg(what.join(QStringLiteral(", ")))

@@ -104,6 +104,8 @@ public:
   QDoubleSpinBox* accuracyValue() const { return accuracy_; }
   QSpinBox* jobsBox() const { return jobs_; }
   QPushButton* runButton() const { return run_button_; }
+  /// The line that names the next sweep's base (the scene in the main view).
+  QLabel* baseLabel() const { return base_; }
   QPushButton* cancelButton() const { return cancel_button_; }
 
 signals:
@@ -134,6 +136,11 @@ private:
   void set_status(const QString& text);
   bool start(const SweepSpec& spec, bool resume);
   void show_spec_in_controls(const SweepSpec& spec);
+  /// Names the next sweep's base in base_; says so when it is an opened case.
+  void update_base();
+  /// The opened case's words ("case 3 of the last sweep (motion.V = 0.05)")
+  /// when the main view still shows it unchanged; "" otherwise.
+  QString opened_case_in_view() const;
 
   MainWindow* window_;
   QDockWidget* dock_ = nullptr;
@@ -142,7 +149,10 @@ private:
   std::unique_ptr<QTemporaryDir> work_; // the running sweep's directory
   std::optional<SweepSpec> spec_;
   std::vector<SweepRow> rows_;
-  long opened_ = -1; // case shown in the main view
+  long opened_ = -1;         // case shown in the main view
+  std::string opened_scene_; // its scene (JSON text), to tell whether the view still shows it
+  QString opened_what_;      // its axis values, in words
+  QLabel* base_ = nullptr;
   bool suggested_ = false;
   QString progress_;
 
