@@ -32,6 +32,7 @@ add_library(indentlab_solver STATIC
   src/io/run_writer.cpp
   src/io/run_writer_create.cpp
   src/io/run_writer_series.cpp
+  src/io/run_writer_friction.cpp
   src/io/snapshot_codec.cpp
   src/io/write_guards.cpp
   src/io/xdmf.cpp

@@ -27,7 +27,10 @@ enum class EventKind {
   MaximumApproach, ///< the punch's penetration p at its maximum (velocity through zero)
   MaximumForce,    ///< the largest load of the first contact
   Separation,      ///< first zero load after contact (the summary's contact_time)
-  ContactAgain     ///< load > 0 again after a separation
+  ContactAgain,    ///< load > 0 again after a separation
+  StickZoneForms,  ///< friction: the centre sticks for the first time
+  FullSlip,        ///< friction: in contact, the centre slips (after a stick zone formed)
+  StickAgain       ///< friction: the centre sticks again after full slip
 };
 
 struct Event {
@@ -88,10 +91,21 @@ struct ContactHistory {
 /// about its own time (a prefix of the history gives a prefix of the events).
 std::vector<Event> contact_events(const Scene& scene, const ContactHistory& punch);
 
+/// The stick and slip of friction contact (docs/friction.md), from the
+/// stick zone's edge C (Simulation::stick_edge, -1 where the centre does not
+/// stick) and the contact edge X (-1 without contact), one sample per t:
+///  - StickZoneForms at the first sample with C >= 0;
+///  - FullSlip at the first later sample in contact (X >= 0) with C < 0;
+///  - StickAgain at the first sample after that with C >= 0.
+/// Each at most once; empty unless contact = friction.
+std::vector<Event> friction_events(const Scene& scene, const std::vector<double>& t,
+                                   const std::vector<double>& X, const std::vector<double>& C);
+
 /// All of the above for a run's edge history (and punch history, if given:
-/// contact events), sorted by time.
+/// contact events; and the stick edge, if given: friction events), sorted by time.
 std::vector<Event> run_events(const Scene& scene, const std::vector<double>& t, const std::vector<double>& X,
-                              const ContactHistory* punch = nullptr);
+                              const ContactHistory* punch = nullptr,
+                              const std::vector<double>* stick_edge = nullptr);
 
 const char* to_string(EventKind kind);
 

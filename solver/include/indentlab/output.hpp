@@ -20,6 +20,8 @@
 ///   /surface/u        [n x nx]
 ///   /snapshots/t      [m]
 ///   /snapshots/<field> [m x ny x nx]  field snapshots, y slowest... x fastest
+///   /friction/stick_edge [n], /friction/sigma_xy, state [n x nx]  friction runs only:
+///                          the stick zone's edge, the surface shear, 0 free / 1 stick / 2 slip
 ///   /receivers/positions [r x 2]  receiver (x, y) (d), when the scene has receivers
 ///   /receivers/arrival_P, arrival_S, arrival_R [r]  predicted arrivals (d/c1)
 ///   /receivers/t      [m]   time of each sample (every step)

@@ -19,6 +19,10 @@ struct RunFile {
   std::vector<double> p_dot, t_P; ///< empty in files written before they existed
   int nx = 0;
   std::vector<double> sigma_yy, v, u; ///< t.size() x nx, row-major
+  /// Friction runs (empty otherwise, docs/friction.md): the stick zone's edge
+  /// per stored step (d, -1: the centre does not stick), and t.size() x nx
+  /// rows of the surface shear sigma_xy and each node's state (0 free, 1 stick, 2 slip).
+  std::vector<double> stick_edge, sigma_xy, state;
   std::vector<double> snapshot_t;
   /// Receivers (empty without): positions, predicted arrivals, sample times,
   /// and per field (receiver_fields) receiver_t.size() x r values, row-major.

@@ -61,6 +61,15 @@ public:
   void add_step_series(const std::string& group, const std::vector<std::string>& names);
   /// One row of the series of add_step_series, in its order.
   void append_step_series(const std::vector<double>& values);
+  /// Friction runs (docs/friction.md): create the /friction group,
+  /// stick_edge [n] and sigma_xy, state [n x nx], before the first flush.
+  /// Call once; then append_friction() before each append_step().
+  void add_friction();
+  /// One stored step of a friction run: the stick zone's edge (d, -1 if the
+  /// centre does not stick), the surface shear sigma_xy (nx values, lam +
+  /// 2 mu) and each node's state (nx values: 0 free, 1 stick, 2 slip).
+  void append_friction(double stick_edge, const std::vector<double>& sigma_xy,
+                       const std::vector<double>& state);
   /// Update steps_done and flush to disk (H5Fflush). Between flushes the
   /// file on disk stays as of the last one (metadata is written only here).
   /// The first flush puts the file in HDF5's SWMR write mode (1.10 file

@@ -91,6 +91,8 @@ public:
   const std::vector<double>& edge() const { return X_; }
   const std::vector<double>& edge_grid() const { return Xg_; }
   const std::vector<double>& load() const { return P_; }
+  /// Friction runs: the stick zone's edge at each step (Simulation::stick_edge; empty otherwise).
+  const std::vector<double>& stick_edge() const { return C_; }
   /// The receivers' traces (every step; empty without receivers).
   const ReceiverTraces& receivers() const { return receivers_; }
   const std::vector<double>& penetration() const { return p_; }
@@ -104,7 +106,10 @@ private:
   void sliding_summary(const Simulation& sim, RunSummary& r) const;
   ReceiverTraces receivers_;
   std::vector<double> t_, X_, Xg_, P_, p_, V_;
-  double load_lag_ = 0; ///< time() - stress_time(): the load refers to t - lag
+  bool friction_ = false;
+  std::vector<double> C_;         ///< friction: stick edge per step
+  std::vector<double> state_row_; ///< friction: the state row being written (0 free, 1 stick, 2 slip)
+  double load_lag_ = 0;           ///< time() - stress_time(): the load refers to t - lag
   /// Writes the snapshot being compressed, if any, once it is done; true if
   /// one was written.
   bool write_compressed_snapshot();

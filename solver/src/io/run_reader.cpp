@@ -271,6 +271,28 @@ void read_receivers(hid_t f, const std::string& path, RunFile& r, Salvage& salva
     v.resize(m * nr);
 }
 
+/// The /friction group of a friction run (none otherwise), cut to the
+/// stored steps of the series.
+void read_friction(hid_t f, const std::string& path, RunFile& r) {
+  if (!link_exists(f, "friction/stick_edge", path)) return;
+  const std::size_t n = r.t.size(), nx = r.x.size();
+  r.stick_edge = read_doubles_1d(f, "friction/stick_edge", path);
+  std::vector<double>* rows[2] = {&r.sigma_xy, &r.state};
+  const char* names[2] = {"friction/sigma_xy", "friction/state"};
+  std::size_t m = std::min(n, r.stick_edge.size());
+  for (int i = 0; i < 2; ++i) {
+    std::vector<hsize_t> dims;
+    *rows[i] = read_doubles(f, names[i], 2, dims, path);
+    if (dims[1] != nx)
+      throw IoError("'" + path + "': dataset '" + names[i] + "' has " + std::to_string(dims[1]) +
+                    " columns, expected nx = " + std::to_string(nx));
+    m = std::min(m, static_cast<std::size_t>(dims[0]));
+  }
+  r.stick_edge.resize(m);
+  for (auto* row : rows)
+    row->resize(m * nx);
+}
+
 } // namespace
 
 RunFile read_run_file(const std::string& path) {
@@ -290,6 +312,11 @@ RunFile read_run_file(const std::string& path) {
   if (!salvage("snapshots", "no snapshots are read", [&] { read_snapshot_index(f, path, r, salvage); })) {
     r.snapshot_t.clear();
     r.snapshot_fields.clear();
+  }
+  if (!salvage("friction", "no friction rows are read", [&] { read_friction(f, path, r); })) {
+    r.stick_edge.clear();
+    r.sigma_xy.clear();
+    r.state.clear();
   }
   if (!salvage("receivers", "no receivers are read", [&] { read_receivers(f, path, r, salvage); })) {
     r.receiver_positions.clear();

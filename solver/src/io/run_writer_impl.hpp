@@ -62,6 +62,11 @@ struct RunWriter::Impl {
   std::vector<std::string> step_names;
   std::vector<h5::Hid> step_series;
   hsize_t n_step_series = 0;
+  /// Friction runs only (add_friction): the stick edge series and the
+  /// surface shear and state rows, appended with the surface.
+  h5::Hid friction_edge;
+  h5::Hid friction_rows[2]; ///< sigma_xy, state
+  hsize_t n_friction = 0;
 
   ~Impl() { release_memory(); }
 

@@ -113,6 +113,9 @@ void RunWriter::Impl::park(const std::string& why) {
   for (auto& h : receiver_fields)
     h.drop();
   receiver_t.drop();
+  friction_edge.drop();
+  for (auto& h : friction_rows)
+    h.drop();
   for (auto& h : snap_fields)
     h.drop();
   snap_t.drop();
@@ -138,6 +141,9 @@ bool RunWriter::Impl::close_all() {
     ok = h.reset() >= 0 && ok;
   receiver_fields.clear();
   ok = receiver_t.reset() >= 0 && ok;
+  ok = friction_edge.reset() >= 0 && ok;
+  for (auto& h : friction_rows)
+    ok = h.reset() >= 0 && ok;
   for (auto& h : snap_fields)
     ok = h.reset() >= 0 && ok;
   snap_fields.clear();

@@ -152,13 +152,36 @@ std::vector<Event> contact_events(const Scene& scene, const ContactHistory& h) {
   return events;
 }
 
+std::vector<Event> friction_events(const Scene& scene, const std::vector<double>& t,
+                                   const std::vector<double>& X, const std::vector<double>& C) {
+  std::vector<Event> events;
+  if (scene.contact != ContactKind::Friction) return events;
+  const std::size_t n = std::min({t.size(), X.size(), C.size()});
+  std::size_t k = 0;
+  auto next = [&](auto&& holds) {
+    while (k < n && !holds(k))
+      ++k;
+    return k < n;
+  };
+  if (!next([&](std::size_t j) { return C[j] >= 0; })) return events;
+  events.push_back({EventKind::StickZoneForms, t[k], "stick zone"});
+  if (!next([&](std::size_t j) { return X[j] >= 0 && C[j] < 0; })) return events;
+  events.push_back({EventKind::FullSlip, t[k], "full slip"});
+  if (!next([&](std::size_t j) { return C[j] >= 0; })) return events;
+  events.push_back({EventKind::StickAgain, t[k], "stick again"});
+  return events;
+}
+
 std::vector<Event> run_events(const Scene& scene, const std::vector<double>& t, const std::vector<double>& X,
-                              const ContactHistory* punch) {
+                              const ContactHistory* punch, const std::vector<double>* stick_edge) {
   std::vector<Event> events = edge_speed_events(t, X, scene.material.kappa);
   for (const Event& e : boundary_events(scene))
     events.push_back(e);
   if (punch)
     for (const Event& e : contact_events(scene, *punch))
+      events.push_back(e);
+  if (stick_edge)
+    for (const Event& e : friction_events(scene, t, X, *stick_edge))
       events.push_back(e);
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
   return events;
@@ -179,6 +202,9 @@ const char* to_string(EventKind k) {
   case EventKind::MaximumForce: return "maximum_force";
   case EventKind::Separation: return "separation";
   case EventKind::ContactAgain: return "contact_again";
+  case EventKind::StickZoneForms: return "stick_zone_forms";
+  case EventKind::FullSlip: return "full_slip";
+  case EventKind::StickAgain: return "stick_again";
   }
   return "?";
 }

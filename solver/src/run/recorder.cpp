@@ -52,6 +52,7 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
         snapshot_fields_.push_back(field_from_string(name));
   }
   load_lag_ = s.scheme.surface == SurfaceScheme::Sbp ? sim.dt() : 0.0;
+  friction_ = s.contact == ContactKind::Friction;
   if (output_path.empty()) return;
   std::vector<std::pair<std::string, double>> flat;
   flatten(scene_to_json(s), "", flat);
@@ -90,6 +91,7 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
       }
     }
   }
+  if (friction_) writer_->add_friction();
   // The structure is complete: the first flush puts the file in SWMR mode,
   // safe against a kill at any moment (output.hpp).
   writer_->flush(0);
@@ -123,6 +125,7 @@ void RunRecorder::record(const Simulation& sim) {
   p_.push_back(sim.penetration());
   receivers_.record(sim);
   V_.push_back(sim.punch_velocity());
+  if (friction_) C_.push_back(sim.stick_edge());
   if (!writer_) return;
   if (receivers_.count() > 0) {
     std::vector<std::vector<double>> values;
@@ -135,6 +138,13 @@ void RunRecorder::record(const Simulation& sim) {
     const auto& surf = sim.surface();
     if (sim.scene().sliding())
       writer_->append_step_series({sim.punch_position(), sim.contact_left(), sim.contact_right()});
+    if (friction_) {
+      // State: in contact where the contact stress is compressive (< 0).
+      state_row_.resize(surf.sigma_yy.size());
+      for (size_t i = 0; i < state_row_.size(); ++i)
+        state_row_[i] = surf.sigma_yy[i] < 0.0 ? (surf.stick[i] ? 1.0 : 2.0) : 0.0;
+      writer_->append_friction(sim.stick_edge(), surf.sigma_xy, state_row_);
+    }
     writer_->append_step(sim.time(), sim.edge_grid(), sim.edge_subgrid(), sim.load(), sim.penetration(),
                          surf.sigma_yy, surf.v, surf.u, sim.punch_velocity(), sim.stress_time());
   }

@@ -90,7 +90,7 @@ RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) cons
   punch.t_P.reserve(t_.size());
   for (const double t : t_)
     punch.t_P.push_back(t - load_lag_);
-  for (const Event& e : run_events(s, t_, X_, &punch))
+  for (const Event& e : run_events(s, t_, X_, &punch, friction_ ? &C_ : nullptr))
     if (e.t <= sim.time()) r.events.push_back(e);
   impact_summary(sim, r);
   if (s.sliding()) sliding_summary(sim, r);
