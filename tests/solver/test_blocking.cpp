@@ -161,15 +161,17 @@ TEST(TimeBlocking, PaperClosureIsNotBlocked) {
 
 // Two threads, each on its own columns, one barrier per wave: a grid that
 // goes parallel (401 x 251), both contacts, both precisions, 40 steps here;
-// the 1000-step runs are in test_blocking_threads (slow).
+// the 1000-step runs are in test_blocking_threads (slow). The pass is forced
+// (T given): the automatic choice steps a grid this small on two threads
+// one step at a time (indentlab/pass_choice.hpp).
 TYPED_TEST(TimeBlockingGeometry, TwoThreadsShort) {
-  Case smooth{"smooth, damping layer, whole grid, 2 threads, double, 40 steps",
+  Case smooth{"smooth, damping layer, whole grid, 2 threads, double, T = 16, 40 steps",
               ContactKind::Smooth,
               FarBoundary::Absorbing,
               false,
               2,
               Precision::Double,
-              0,
+              16,
               SurfaceScheme::Sbp,
               40,
               0.005};
@@ -191,17 +193,17 @@ TYPED_TEST(TimeBlockingGeometry, TwoThreadsShort) {
 
 #else
 TEST(TimeBlocking, TwoThreads1000Steps) {
-  expect_same_run({"smooth, damping layer, whole grid, 2 threads, double", ContactKind::Smooth,
-                   FarBoundary::Absorbing, false, 2, Precision::Double, 0, SurfaceScheme::Sbp, 1000, 0.005});
+  expect_same_run({"smooth, damping layer, whole grid, 2 threads, double, T = 16", ContactKind::Smooth,
+                   FarBoundary::Absorbing, false, 2, Precision::Double, 16, SurfaceScheme::Sbp, 1000, 0.005});
   expect_same_run({"adhesive, fixed, active region, 2 threads, double, T = 6", ContactKind::Adhesive,
                    FarBoundary::Fixed, true, 2, Precision::Double, 6, SurfaceScheme::Sbp, 1000, 0.005});
-  Case rz{"r-z, smooth, damping layer, whole grid, 2 threads, double",
+  Case rz{"r-z, smooth, damping layer, whole grid, 2 threads, double, T = 16",
           ContactKind::Smooth,
           FarBoundary::Absorbing,
           false,
           2,
           Precision::Double,
-          0,
+          16,
           SurfaceScheme::Sbp,
           1000,
           0.005};

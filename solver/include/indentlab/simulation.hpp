@@ -52,11 +52,13 @@ public:
   /// are computed time_block() at a time in one pass over the grid (temporal
   /// blocking, docs/engineering/performance.md), with the same results as step().
   void advance(int n, const std::function<void()>& on_step = {});
-  /// Steps per pass of advance(): 0 chooses from the L2 cache size (default),
-  /// 1 turns blocking off, T > 1 fixes it.
+  /// Steps per pass of advance(): 0 chooses (default; choose_steps_per_pass
+  /// in indentlab/pass_choice.hpp), 1 turns blocking off, T > 1 fixes it.
   void set_time_block(int steps_per_pass);
-  /// Steps advance() computes per pass (1: unblocked; always 1 for the
-  /// paper's closure, whose surface solve is global along the surface).
+  /// Steps advance() computes per pass now (1: step by step), the one
+  /// choice of path (indentlab/pass_choice.hpp): always 1 for the paper's
+  /// closure (its surface solve is global along the surface) and impact;
+  /// it may change as the active region grows.
   int time_block() const;
   bool finished() const;
 

@@ -40,10 +40,12 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     };
     // Receivers read the field at their nodes every step: no blocking then.
     const bool fields_each_step = options.fields_every == 1 || recorder.receivers().count() > 0;
-    const int block = fields_each_step ? 1 : sim.time_block();
-    auto until_multiple = [&](int every) { return every > 0 ? every - sim.step_index() % every : block; };
+    // The path (step by step or blocked, and the steps per pass) is chosen
+    // again before each pass: it follows the active region's growth.
     while (!sim.finished()) {
       if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
+      const int block = fields_each_step ? 1 : sim.time_block();
+      auto until_multiple = [&](int every) { return every > 0 ? every - sim.step_index() % every : block; };
       const int n = std::min({block, until_multiple(recorder.snapshot_every()),
                               until_multiple(std::max(0, options.fields_every))});
       if (n <= 1) {

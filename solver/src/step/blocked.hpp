@@ -6,14 +6,13 @@
 #include <algorithm>
 #include <utility>
 
-#include <unistd.h>
-
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
 #include "grid/active_region.hpp"
 #include "grid/flush_denormals.hpp"
+#include "indentlab/pass_choice.hpp"
 #include "step/engine.hpp"
 
 namespace indentlab {
@@ -46,25 +45,22 @@ void Engine<Real, Geometry>::advance_many(int n, const std::function<void()>& on
   }
 }
 
-// Steps per pass: the rows a wave touches, 2T + 1 of the four arrays over
-// a thread's columns, should fit in half of the L2 cache.
+// Steps per pass: the one choice of path (indentlab/pass_choice.hpp).
 template <typename Real, typename Geometry> int Engine<Real, Geometry>::block_length() const {
   // Not blocked: the paper's closure (its surface solve and edge iteration
   // are global along the surface within a step) and impact (the punch's
   // motion depends on the load of every step; the energy budget reads the
   // levels the sweep overwrites). Both geometries: r-z sweeps its own row
   // kernel and has no mirror ghost column.
-  if (scene.scheme.surface != SurfaceScheme::Sbp || impact || track_energy || time_block == 1) return 1;
-  if (time_block > 1) return time_block;
-  long l2 = 0;
-#ifdef _SC_LEVEL2_CACHE_SIZE
-  l2 = sysconf(_SC_LEVEL2_CACHE_SIZE);
-#endif
-  if (l2 <= 0) l2 = 256 * 1024;
-  const double cols = std::max(1.0, static_cast<double>(nx) / std::max(1, threads));
-  const double row_bytes = 4.0 * sizeof(Real) * cols;
-  const int T = static_cast<int>((0.5 * static_cast<double>(l2) / row_bytes - 1.0) / 2.0);
-  return std::clamp(T, 1, 16);
+  PassInputs in;
+  in.blockable = scene.scheme.surface == SurfaceScheme::Sbp && !impact && !track_energy;
+  in.requested = time_block;
+  in.columns = nx;
+  in.active_columns = ia;
+  in.active_rows = ja;
+  in.threads = threads;
+  in.real_bytes = sizeof(Real);
+  return choose_steps_per_pass(in);
 }
 
 // One pass of T levels: the plan (each level's active region and arrays),

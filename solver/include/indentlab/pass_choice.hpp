@@ -1,0 +1,46 @@
+#pragma once
+/// @file pass_choice.hpp
+/// The one choice of stepping path: one step per sweep over the grid, or
+/// temporal blocking (several steps per pass, step/blocked.hpp), and the
+/// steps per pass. Every caller of Simulation::advance (run_scene, hence
+/// indentlab-batch and sweep cases, and the Python module) takes it through
+/// Simulation::time_block(). The model and the measurements behind it:
+/// docs/engineering/performance.md, "Which path".
+
+#include <cstddef>
+
+namespace indentlab {
+
+/// What the choice depends on.
+struct PassInputs {
+  /// The run can be blocked at all (SBP closure, no impact, no energy budget).
+  bool blockable = true;
+  /// Steps per pass asked for (Simulation::set_time_block): 0 chooses, 1 is
+  /// step by step, T > 1 forces T.
+  int requested = 0;
+  int columns = 0;        ///< grid columns (nodes along x)
+  int active_columns = 0; ///< columns of the active region now
+  int active_rows = 0;    ///< rows of the active region now
+  int threads = 1;
+  std::size_t real_bytes = 8; ///< bytes of one field value (4 float, 8 double)
+  long l2_bytes = 0;          ///< L2 cache of one core, bytes; 0: this machine's (256 KiB if unknown)
+};
+
+/// Four arrays (u, v at two levels) of a sweep smaller than this, on more
+/// than one thread, are stepped one step at a time: the two-thread pass
+/// there runs at about half the rate of step by step (measured at 1000 x 500,
+/// 16 MB in double), while at 4000 x 2000 (256 MB) it runs faster.
+constexpr double kThreadedBlockingMinBytes = 64.0 * 1024 * 1024;
+
+/// Steps per pass from the L2 model alone: 2T + 1 rows of the four arrays
+/// over one thread's columns fill half of the L2 cache, T in [1, 16].
+int cache_steps_per_pass(const PassInputs& in);
+
+/// Steps per pass of Simulation::advance: 1 (step by step) when the run
+/// cannot be blocked or 1 is asked for; T when T > 1 is asked for; else 1
+/// when the sweep runs on more than one thread (at least 1e5 active cells
+/// and 32 columns a thread) over less than kThreadedBlockingMinBytes of
+/// arrays, and cache_steps_per_pass otherwise.
+int choose_steps_per_pass(const PassInputs& in);
+
+} // namespace indentlab
