@@ -182,27 +182,49 @@ void FieldView::rebuild() {
   const double top = 0.16 * std::max(depth_shown_, xmax_ * 0.5);
   rect_ = {mirror_ ? -xmax_ : 0.0, xmax_, -depth_shown_, top};
 
+  // The colour range, chosen here for every path (the VTK scenes take it
+  // as a fixed one): clipped away from a singular tip when it follows the data.
+  const bool is_signed = field_is_signed(f.field) || difference_mode_;
+  choose_colour_range(rows, is_signed);
+  ui::ViewOptions& shown = scene_options_;
+  shown = o;
+  shown.follow_range = false;
+  shown.range_min = range_[0];
+  shown.range_max = range_[1];
   if (revolved_ && (vtk_ || painter_revolved_)) { // only the view shown is updated
-    revolvedScene()->update(f, o, sphere_radius_);
+    revolvedScene()->update(f, shown, sphere_radius_);
     range_ = revolvedScene()->colour_range();
     if (painter_revolved_) painter_revolved_->dirty = true;
     return;
   }
   if (vtk_section()) { // the VTK scene maps the field itself
-    vtk_->scene.update(f, o);
+    vtk_->scene.update(f, shown);
     range_ = vtk_->scene.colour_range();
     return;
   }
-  // Colour range; the image is resampled at paint time, for the pixels the
-  // view shows (draw()).
-  const bool is_signed = field_is_signed(f.field) || difference_mode_;
-  if (o.follow_range)
-    range_ = ui::follow_colour_range(f, rows, is_signed);
-  else
-    range_ = {o.range_min, o.range_max > o.range_min ? o.range_max : o.range_min + 1e-12};
+  // The image is resampled at paint time, for the pixels the view shows (draw()).
   ++frame_serial_;
   if (geometry_changed) user_view_ = false;
   if (!user_view_) fit_view();
+}
+
+void FieldView::choose_colour_range(int rows, bool is_signed) {
+  const Frame& f = frame_;
+  const ui::ViewOptions& o = options_;
+  clip_note_.clear();
+  if (o.follow_range) {
+    const ui::ClippedRange c = ui::clipped_colour_range(f, rows, is_signed, kClipPercentile);
+    range_ = c.range;
+    if (c.clipped) clip_note_ = tr("clipped at the %1th percentile").arg(kClipPercentile);
+    return;
+  }
+  range_ = {o.range_min, o.range_max > o.range_min ? o.range_max : o.range_min + 1e-12};
+  const size_t n = std::min(f.values.size(), static_cast<size_t>(std::max(f.nx, 0)) * rows);
+  for (size_t k = 0; k < n; ++k)
+    if (f.values[k] < range_[0] || f.values[k] > range_[1]) {
+      clip_note_ = tr("clipped at the range set");
+      break;
+    }
 }
 
 void FieldView::fit_view() {

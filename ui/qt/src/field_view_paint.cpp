@@ -300,12 +300,14 @@ void FieldView::draw_colour_bar(QPainter& p, QFont& font) {
   const double vw = width(), vh = height();
   const QFontMetricsF fm(font);
   double scale = 1;
-  std::string title = ui::colour_bar_title(f.field, range_, &scale, f.geometry);
-  if (difference_mode_) title = "\u0394 " + title; // a difference of two runs
+  QString title_text = QString::fromStdString(ui::colour_bar_title(f.field, range_, &scale, f.geometry));
+  if (difference_mode_) title_text.prepend(QStringLiteral("\u0394 ")); // a difference of two runs
+  if (!clip_note_.isEmpty()) // a short form where the whole would be cut at the view's left edge
+    title_text +=
+        QLatin1Char('\n') + (fm.horizontalAdvance(clip_note_) < 0.95 * vw ? clip_note_ : tr("clipped"));
   // The title (two lines: name, [unit]) ends at the bar's top, 0.18 of the
   // height down; in a view too low for that (below about 160 px) its top
   // is 2 px below the view's, and the bar starts under it.
-  const QString title_text = QString::fromStdString(title);
   const double title_h =
       fm.boundingRect(QRectF(0, 0, vw, vh), Qt::AlignRight | Qt::AlignTop, title_text).height();
   const double title_bottom = std::max(0.18 * vh, 2.0 + title_h);

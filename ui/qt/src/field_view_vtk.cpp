@@ -113,9 +113,9 @@ void FieldView::render_vtk() {
       v.window->SetSize(w, h);
     if (has_frame_) { // fonts and camera follow the size
       if (revolved_)
-        v.revolved->update(frame_, options_, sphere_radius_);
+        v.revolved->update(frame_, scene_options_, sphere_radius_);
       else if (!paint_section_)
-        v.scene.update(frame_, options_);
+        v.scene.update(frame_, scene_options_);
     }
   }
   if (v.egl) {

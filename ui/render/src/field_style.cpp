@@ -104,6 +104,36 @@ std::array<double, 2> follow_colour_range(const Frame& f, int rows, bool is_sign
   return is_signed ? std::array<double, 2>{-m, m} : std::array<double, 2>{0.0, m};
 }
 
+ClippedRange clipped_colour_range(const Frame& f, int rows, bool is_signed, double percentile) {
+  const size_t nx = static_cast<size_t>(std::max(f.nx, 0));
+  const bool have_values = f.values.size() == nx * static_cast<size_t>(std::max(f.ny, 0));
+  const size_t n = have_values ? nx * static_cast<size_t>(std::clamp(rows, 0, f.ny)) : 0;
+  const size_t stride = std::max<size_t>(1, n / 65536); // as follow_colour_range
+  std::vector<float> sample;
+  sample.reserve(n / stride + 1);
+  float largest = 0;
+  for (size_t k = 0; k < n; k += stride) {
+    const float v = is_signed ? std::fabs(f.values[k]) : f.values[k];
+    if (!std::isfinite(v) || f.values[k] == 0.0f) continue;
+    sample.push_back(v);
+    largest = std::max(largest, v);
+  }
+  ClippedRange out;
+  out.percentile = std::clamp(percentile, 0.0, 100.0);
+  double m = 0;
+  if (!sample.empty()) {
+    const size_t q = std::min(
+        sample.size() - 1, static_cast<size_t>(out.percentile / 100.0 * static_cast<double>(sample.size())));
+    std::nth_element(sample.begin(), sample.begin() + static_cast<std::ptrdiff_t>(q), sample.end());
+    m = sample[q];
+    if (m <= 0) m = largest;
+  }
+  if (!(m > 0)) m = 1e-6;
+  out.clipped = largest > m;
+  out.range = is_signed ? std::array<double, 2>{-m, m} : std::array<double, 2>{0.0, m};
+  return out;
+}
+
 void resample_field(const Frame& f, bool mirror, int rows, const std::array<double, 2>& range, bool is_signed,
                     const PixelGrid& g, std::uint32_t* out, std::ptrdiff_t stride) {
   if (g.width <= 0 || g.height <= 0) return;

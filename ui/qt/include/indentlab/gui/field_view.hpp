@@ -100,8 +100,20 @@ public:
   void refresh();
   /// Show the whole half-space again (after zoom or pan).
   void resetCamera();
-  /// Colour range of the last update.
+  /// Colour range of the last update. Following the data, the
+  /// kClipPercentile-th percentile of |value| over the disturbed nodes
+  /// (ui::clipped_colour_range): a singular tip (a cone's, a wedge's) and
+  /// the strong field about the contact saturate rather than setting the
+  /// range, and the waves keep their colours. For indent_cone's sigma_zz it
+  /// holds at 4e-4 to 7e-4 from t = 1 to 10 while the tip grows from 0.30 to
+  /// 0.49 (the 99th: 3.5e-3 to 4.8e-3; the exporter's rule, 99.5th of all
+  /// nodes, 1e-5 to 1e-2 as the disturbed part grows): see docs/engineering/gui.md.
   std::array<double, 2> colourRange() const { return range_; }
+  static constexpr int kClipPercentile = 95;
+  /// How the range clips the field, said under the colour bar's title:
+  /// "clipped at the 95th percentile", "clipped at the range set", or ""
+  /// when every value shown lies inside the range.
+  QString clipNote() const { return clip_note_; }
   bool hasFrame() const { return has_frame_; }
   const Frame& frame() const { return frame_; }
   /// Draw the view now into an image of the widget's size (PNG export, tests).
@@ -180,10 +192,11 @@ private:
   bool init_egl();
   void render_vtk();
   void draw_markers(QPainter& p);
-  void sync_view();          // VTK: focus and scale from the camera
-  void apply_view();         // VTK: focus and scale to the camera
-  void rebuild();            // frame + options -> image, range, geometry
-  void fit_view();           // the camera that shows the data rectangle
+  void sync_view();                                   // VTK: focus and scale from the camera
+  void apply_view();                                  // VTK: focus and scale to the camera
+  void rebuild();                                     // frame + options -> image, range, geometry
+  void choose_colour_range(int rows, bool is_signed); // range_ and clip_note_
+  void fit_view();                                    // the camera that shows the data rectangle
   void compose(QPainter& p); // the picture: VTK's or the painted one, then the markers
   void draw(QPainter& p);    // the painted picture (field_view_paint.cpp)
   void draw_painter_revolved(QPainter& p);
@@ -195,6 +208,7 @@ private:
   void request(); // a new state to show: repaint once
 
   ui::ViewOptions options_;
+  ui::ViewOptions scene_options_; // options_ with the range chosen here, as the VTK scenes take them
   Frame frame_;
   bool has_frame_ = false;
   // Painter: the field resampled at the pixels it covers (ui::resample_field),
@@ -204,6 +218,7 @@ private:
   long frame_serial_ = 0;
   std::array<double, 6> image_key_{};
   std::array<double, 2> range_{-1, 1};
+  QString clip_note_;
   std::array<double, 4> rect_{-1, 1, -1, 0.1}; // world data rectangle xmin, xmax, Ymin, Ymax
   double depth_shown_ = 1, xmax_ = 1;
   int rows_shown_ = 1; // node rows shown (depth 0 .. depth_shown_)

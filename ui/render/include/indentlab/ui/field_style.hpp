@@ -45,6 +45,20 @@ constexpr std::uint32_t kNanColour = 0x808080;
 /// is_signed: field_is_signed(frame.field), or true for a difference.
 std::array<double, 2> follow_colour_range(const Frame& frame, int rows, bool is_signed);
 
+/// A colour range that leaves a singular point out (the GUI's field view):
+/// the `percentile`-th percentile m of |value| (of value for unsigned
+/// values) over the disturbed nodes of the rows shown, those whose value is
+/// not exactly zero (the half-space starts at rest, so nodes the P front has
+/// not reached hold zeros that would otherwise make the percentile pick the
+/// largest few values near a tip), [-m, m] or [0, m]; sampled as
+/// follow_colour_range. `clipped`: some values lie outside (they saturate).
+struct ClippedRange {
+  std::array<double, 2> range{0, 1};
+  bool clipped = false;
+  double percentile = 99;
+};
+ClippedRange clipped_colour_range(const Frame& frame, int rows, bool is_signed, double percentile = 99);
+
 /// The pixels of a view of the field: column k's centre at world x =
 /// x0 + k * step, row m's centre at world Y = Y0 - m * step (rows downwards).
 struct PixelGrid {
