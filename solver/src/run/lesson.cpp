@@ -38,6 +38,16 @@ bool regime_matches(const std::string& claimed, const std::string& detail) {
 }
 
 ClaimVerdict check_regime(const LessonClaim& c, const Scene& scene, const LessonRun* run) {
+  // A sliding punch's regime is that of its speed U against cR, c2, c1
+  // (docs/sliding.md), known from the scene.
+  if (scene.sliding() && *scene.motion.U > 0.0) {
+    const std::string detail = regime_detail(classify_speed(*scene.motion.U, scene.material.kappa));
+    char found[160];
+    std::snprintf(found, sizeof found, "the scene: U/c1 = %.5g (cR = %.5g, c2 = %.5g): %s", *scene.motion.U,
+                  analytic::rayleigh_speed(scene.material.kappa), std::sqrt(scene.material.kappa),
+                  detail.c_str());
+    return verdict(regime_matches(c.regime, detail), "the punch slides " + c.regime, found);
+  }
   const std::string claim = "the edge is " + c.regime;
   if (run) {
     const double alpha = run->summary.contact_speed;
@@ -72,6 +82,8 @@ std::optional<double> quantity(const std::string& q, const Scene& scene, const L
   if (q == "contact_time") return s.contact_time;
   if (q == "restitution") return s.restitution;
   if (q == "energy_radiated_fraction") return s.energy_radiated_fraction;
+  if (s.sliding_speed && q == "contact_left") return s.contact_left;
+  if (s.sliding_speed && q == "contact_right") return s.contact_right;
   if ((q == "max_edge" || q == "max_edge_time") && !run->X.empty() && run->X.size() == run->t.size()) {
     const auto k = static_cast<std::size_t>(std::max_element(run->X.begin(), run->X.end()) - run->X.begin());
     return q == "max_edge" ? run->X[k] : run->t[k];

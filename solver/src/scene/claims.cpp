@@ -13,10 +13,19 @@
 namespace indentlab {
 
 const std::vector<std::string>& claim_quantity_names() {
-  static const std::vector<std::string> names = {"contact_speed", "contact_speed_reference", "edge_end",
-                                                 "max_edge",      "max_edge_time",           "load_end",
-                                                 "max_load",      "max_penetration",         "contact_time",
-                                                 "restitution",   "energy_radiated_fraction"};
+  static const std::vector<std::string> names = {"contact_speed",
+                                                 "contact_speed_reference",
+                                                 "edge_end",
+                                                 "max_edge",
+                                                 "max_edge_time",
+                                                 "load_end",
+                                                 "max_load",
+                                                 "max_penetration",
+                                                 "contact_time",
+                                                 "restitution",
+                                                 "energy_radiated_fraction",
+                                                 "contact_left",
+                                                 "contact_right"};
   return names;
 }
 
