@@ -53,6 +53,23 @@ using namespace indentlab;
 using gui::MainWindow;
 using gui::RunState;
 
+/// Processes Qt events until done() holds, at most timeout_ms (which only
+/// ends a hang); returns done().
+template <typename Done> bool wait_until(Done done, int timeout_ms = 30000) {
+  QElapsedTimer c;
+  c.start();
+  while (!done() && c.elapsed() < timeout_ms)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  return done();
+}
+
+/// CPU time of the thread whose clock is `clock` (s).
+double cpu_seconds(clockid_t clock) {
+  timespec t{};
+  clock_gettime(clock, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 /// Threads of this process (/proc/self/task).
 int thread_count() {
   int n = 0;
@@ -174,15 +191,19 @@ public:
 TEST(Gui, TheRedrawBudgetSeesTheCoresBusyOutsideTheGuiThread) {
   // The budget's measure against a real thread of known load: a spinning
   // thread, whose own CPU clock says what share of a core it got over the
-  // window (all of one on a free core, less under load: at load 10 on 2
-  // cores about 0.2, under the fixed 0.3 this test had), and an idle window
-  // (no run), none.
+  // window (all of one on a free core, less under load), and an idle window
+  // (no run), none. A window lasts at least 300 ms (the measure's own windows
+  // are at least 250 ms), and those with a spinner until the spinner has had
+  // 100 ms of CPU by its own clock as well (a condition, not a time: on a
+  // loaded machine a fixed 300 ms could give it almost none).
   auto w = open_window(scene_from_preset("fig2"));
-  const auto wait_window = [](auto&& during) {
-    QElapsedTimer clock;
-    clock.start();
-    while (clock.elapsed() < 300)
+  const auto spin_until = [](clockid_t clock, auto&& during) {
+    const double start = cpu_seconds(clock);
+    QElapsedTimer wall;
+    wall.start();
+    while ((cpu_seconds(clock) - start < 0.1 || wall.elapsed() < 300) && wall.elapsed() < 30000)
       during();
+    return cpu_seconds(clock) - start;
   };
   QElapsedTimer window;
   window.start();
@@ -195,30 +216,34 @@ TEST(Gui, TheRedrawBudgetSeesTheCoresBusyOutsideTheGuiThread) {
   });
   clockid_t spinner_clock{};
   ASSERT_EQ(pthread_getcpuclockid(spinner.native_handle(), &spinner_clock), 0);
-  wait_window([] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); });
+  spin_until(spinner_clock, [] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); });
   // The spinner's CPU read before the window closes and the wall read after
   // it: share is at most what the window saw of the spinner alone.
-  timespec spun{};
-  clock_gettime(spinner_clock, &spun);
+  const double spun = cpu_seconds(spinner_clock);
   const double busy = w->busyCoresOutsideGui();
-  const double share = (static_cast<double>(spun.tv_sec) + 1e-9 * static_cast<double>(spun.tv_nsec)) /
-                       (1e-3 * static_cast<double>(window.elapsed()));
+  const double share = spun / (1e-3 * static_cast<double>(window.elapsed()));
   stop = true;
   spinner.join();
   (void)w->busyCoresOutsideGui();
-  wait_window([] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); });
+  QElapsedTimer idle_window;
+  idle_window.start();
+  while (idle_window.elapsed() < 300)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const double idle = w->busyCoresOutsideGui();
-  std::printf("busy cores outside the GUI thread: spinner %.3f (its own clock: %.3f), idle %.3f\n", busy,
-              share, idle);
-  EXPECT_GT(share, 0.0) << "the spinner never ran";
+  std::printf(
+      "busy cores outside the GUI thread: spinner %.3f (its own clock: %.3f, %.3f s of CPU), idle %.3f\n",
+      busy, share, spun, idle);
+  EXPECT_GE(spun, 0.1) << "the spinner had under 100 ms of CPU in 30 s";
   EXPECT_GE(busy, 0.95 * share) << "the measure misses the spinner's CPU";
   EXPECT_LT(busy, 1.5);
   EXPECT_GE(idle, 0.0);
   EXPECT_LT(idle, 0.3);
-  // The GUI thread's own work is not counted: spin on this thread instead.
+  // The GUI thread's own work is not counted: spin on this thread instead,
+  // until it has had 100 ms of CPU.
   (void)w->busyCoresOutsideGui();
   volatile double y = 1;
-  wait_window([&y] { y = y * 1.0000001 + 1e-9; });
+  const double gui_spun = spin_until(CLOCK_THREAD_CPUTIME_ID, [&y] { y = y * 1.0000001 + 1e-9; });
+  EXPECT_GE(gui_spun, 0.1);
   EXPECT_LT(w->busyCoresOutsideGui(), 0.3);
 }
 
@@ -426,7 +451,8 @@ TEST(Gui, ChangingAParameterMidRunRestartsWithoutCrashOrLeak) {
     EXPECT_GT(w->shownFrame()->step, 0) << "the restarted run produces frames";
     EXPECT_TRUE(w->bannerText().isEmpty()) << w->bannerText().toStdString();
   }
-  pump(200);
+  // The replaced runs' workers and recordings go as their threads end: wait for that (30 s ends a hang).
+  wait_until([&] { return thread_count() <= threads0 && count_recordings() <= 1; });
   EXPECT_LE(thread_count(), threads0) << "worker threads are joined";
   EXPECT_LT(rss_mb() - rss0, 60.0) << "resident memory after 12 restarts";
   EXPECT_LE(count_recordings(), 1) << "recordings of replaced runs are removed";
@@ -497,7 +523,8 @@ TEST(Gui, SaveOpenAndReplayARun) {
   while (w->controller().state() != RunState::Finished && c.elapsed() < 30000)
     QApplication::processEvents(QEventLoop::AllEvents, 10);
   ASSERT_EQ(w->controller().state(), RunState::Finished);
-  pump(100);
+  wait_until([&] { return w->shownFrame() && w->shownFrame()->step == scene.steps(); });
+  ASSERT_NE(w->shownFrame(), nullptr);
   ASSERT_EQ(w->shownFrame()->step, scene.steps()) << "the final frame is shown once the run ends";
   const std::string dir = QDir::tempPath().toStdString() + "/indentlab_test_gui_" +
                           std::to_string(QCoreApplication::applicationPid());
