@@ -2,7 +2,7 @@
 # has no QOpenGLWidget, so every test command runs through xvfb-run (the
 # CROSSCOMPILING_EMULATOR is used for discovery and for the test commands).
 # The plots' tick algorithm (no display needed).
-add_executable(test_plot_ticks test_plot_ticks.cpp test_plot_markers.cpp test_speed_readout.cpp
+add_executable(test_plot_ticks test_plot_ticks.cpp test_plot_markers.cpp test_speed_readout.cpp test_drawn_text.cpp
                                test_worker_hand_off.cpp)
 target_link_libraries(test_plot_ticks PRIVATE IndentLab::gui GTest::gtest_main)
 indentlab_set_warnings(test_plot_ticks)
@@ -112,6 +112,21 @@ add_test(NAME gui.BadSweepExitsTwo
   COMMAND sh -c "$<TARGET_FILE:indentlab> --sweep /nonexistent/sweep 2>&1 | grep -q -- '--sweep.*nonexistent/sweep' && { $<TARGET_FILE:indentlab> --sweep /nonexistent/sweep 2>/dev/null; test $? -eq 2; }")
 set_tests_properties(gui.BadSweepExitsTwo PROPERTIES LABELS gui)
 
+# Layouts that hold: the window at three sizes and in presenter mode, every
+# drawn text checked for overlap and clipping. Its own screen of 1920 x 1080
+# (presenter mode is full screen at that size).
+add_executable(test_layout test_layout.cpp)
+target_link_libraries(test_layout PRIVATE IndentLab::gui GTest::gtest)
+target_compile_definitions(test_layout PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>"
+                                               INDENTLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_layout indentlab-sweep)
+indentlab_set_warnings(test_layout)
+set_target_properties(test_layout PROPERTIES CROSSCOMPILING_EMULATOR
+                      "${INDENTLAB_XVFB_RUN};-a;-s;-screen 0 1920x1080x24")
+gtest_discover_tests(test_layout
+  PROPERTIES LABELS "gui;slow" RESOURCE_LOCK xvfb TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)
+
 # The field view's EGL context against its GLX one (issue 11, item 1): the
 # same picture within the render tests' thresholds.
 add_executable(test_field_view_gl test_field_view_gl.cpp)
@@ -124,7 +139,7 @@ gtest_discover_tests(test_field_view_gl
 
 # The GUI tests draw their field views as the application does: on
 # surfaceless EGL where it works.
-foreach(t test_gui test_view test_teach test_regime test_impact_gui test_axisym_gui test_gui_faults test_field_view_gl)
+foreach(t test_gui test_view test_teach test_layout test_regime test_impact_gui test_axisym_gui test_gui_faults test_field_view_gl)
   indentlab_use_egl_view(${t})
 endforeach()
 

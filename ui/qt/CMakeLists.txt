@@ -28,6 +28,8 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/lesson_panel.hpp
   include/indentlab/gui/teach_tools.hpp
   include/indentlab/gui/trace_plot.hpp
+  include/indentlab/gui/drawn_text.hpp
+  src/drawn_text.cpp
   src/flow_layout.cpp
   src/flow_layout.hpp
   src/lesson_panel.cpp
@@ -58,6 +60,7 @@ add_library(indentlab_gui STATIC
   src/painter_revolved.hpp
   src/plot.cpp
   src/plot_input.cpp
+  src/plot_layout.cpp
   src/plot_layout.hpp
   src/plot_paint.cpp
   src/plots.cpp

@@ -281,6 +281,7 @@ void FieldView::apply_view() {
 // The picture: the VTK render (the section's labels drawn over it) or the
 // painted one, then the markers.
 void FieldView::compose(QPainter& p) {
+  text_log_.clear();
   if ((revolved_ && vtk_) || vtk_section()) { // painter mode's 3-D view: draw()
     if (vtk_->dirty) render_vtk();
     p.drawImage(0, 0, vtk_->image);

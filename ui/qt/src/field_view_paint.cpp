@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <QApplication>
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QPolygonF>
@@ -68,13 +69,14 @@ struct SectionView {
 };
 
 /// The lines over the painted field: the displaced surface, the P and S
-/// fronts, the punch, the contact region and the Rayleigh point, then their
-/// letters outside the clip.
+/// fronts, the punch, the contact region and the Rayleigh point; then
+/// (letters(), after the view's labels) their letters outside the clip, each
+/// left out where it would cover a text drawn before it.
 class SectionLines {
 public:
   SectionLines(QPainter& p, const Frame& f, const ui::ViewOptions& o, const SectionView& v,
-               const QFontMetricsF& fm)
-      : p_(p), f_(f), o_(o), v_(v), fm_(fm), h_(f.h > 0 ? f.h : 1.0), nx_(f.nx),
+               const QFontMetricsF& fm, DrawnTextLog& log)
+      : p_(p), log_(log), f_(f), o_(o), v_(v), fm_(fm), h_(f.h > 0 ? f.h : 1.0), nx_(f.nx),
         i0_(v.mirror ? -(f.nx - 1) : 0), rw_(v.rect[1] - v.rect[0]),
         have_face_(static_cast<int>(f.face.size()) == f.nx) {}
 
@@ -91,12 +93,18 @@ public:
     const double xr = analytic::rayleigh_speed(f_.kappa) * f_.t;
     if (o_.show_rayleigh && f_.t > 0) rayleigh(xr);
     p_.restore();
-    if (o_.show_wavefronts) {
-      label(lp, QStringLiteral("P"), kWaveP);
-      label(ls, QStringLiteral("S"), kWaveS);
-    }
-    if (o_.show_rayleigh) label({xr, 0.026 * rw_}, QStringLiteral("R"), Qt::white);
     p_.setRenderHint(QPainter::Antialiasing, false);
+    lp_ = lp;
+    ls_ = ls;
+    xr_ = xr;
+  }
+
+  void letters() {
+    if (o_.show_wavefronts) {
+      label(lp_, QStringLiteral("P"), kWaveP);
+      label(ls_, QStringLiteral("S"), kWaveS);
+    }
+    if (o_.show_rayleigh) label({xr_, 0.026 * rw_}, QStringLiteral("R"), Qt::white);
   }
 
 private:
@@ -111,9 +119,13 @@ private:
 
   void label(const std::array<double, 2>& at, const QString& text, const QColor& c) {
     if (!v_.inside(at[0], at[1]) || f_.t <= 0) return;
-    p_.setPen(c);
     // As the VTK text actor: its lower left corner a little right and below.
-    p_.drawText(v_.at(at[0] + 0.012 * rw_, at[1] - 0.01 * rw_) - QPointF(0, fm_.descent()), text);
+    const QPointF base = v_.at(at[0] + 0.012 * rw_, at[1] - 0.01 * rw_) - QPointF(0, fm_.descent());
+    const QRectF box(base.x(), base.y() - fm_.ascent(), fm_.horizontalAdvance(text), fm_.height());
+    for (const DrawnText& t : log_.items())
+      if (t.box.intersects(box)) return;
+    p_.setPen(c);
+    log_.draw(p_, base, text);
   }
 
   /// The surface, displaced by v (y into the solid is world -Y).
@@ -191,6 +203,7 @@ private:
   }
 
   QPainter& p_;
+  DrawnTextLog& log_;
   const Frame& f_;
   const ui::ViewOptions& o_;
   const SectionView& v_;
@@ -199,6 +212,8 @@ private:
   const int nx_, i0_;
   const double rw_;
   const bool have_face_;
+  std::array<double, 2> lp_{0, 0}, ls_{0, 0}; // where the P and S letters go
+  double xr_ = 0;                             // the Rayleigh point
 };
 
 } // namespace
@@ -220,12 +235,17 @@ void FieldView::draw(QPainter& p) {
                          static_cast<double>(height())};
   draw_field_image(p, QRectF(view.at(rect_[0], 0), view.at(rect_[1], rect_[2])));
   QFont font = p.font();
-  font.setPixelSize(std::max(11, static_cast<int>(view.vh / 38)));
+  font.setPixelSize(label_pixels(view.vh / 38, 11));
   font.setBold(true);
   p.setFont(font);
   const QFontMetricsF fm(font);
-  SectionLines(p, frame_, o, view, fm).draw();
+  SectionLines lines(p, frame_, o, view, fm, text_log_);
+  lines.draw();
   draw_labels(p);
+  p.setFont(font);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  lines.letters();
+  p.setRenderHint(QPainter::Antialiasing, false);
 }
 
 void FieldView::draw_painter_revolved(QPainter& p) {
@@ -285,7 +305,7 @@ void FieldView::draw_labels(QPainter& p) {
   p.save();
   p.setRenderHint(QPainter::Antialiasing, false);
   QFont font = p.font();
-  font.setPixelSize(std::max(11, static_cast<int>(height() / 38.0)));
+  font.setPixelSize(label_pixels(height() / 38.0, 11));
   font.setBold(true);
   p.setFont(font);
   if (o.show_colour_bar) draw_colour_bar(p, font);
@@ -311,7 +331,9 @@ void FieldView::draw_colour_bar(QPainter& p, QFont& font) {
   const double title_h =
       fm.boundingRect(QRectF(0, 0, vw, vh), Qt::AlignRight | Qt::AlignTop, title_text).height();
   const double title_bottom = std::max(0.18 * vh, 2.0 + title_h);
-  const double bar_top = title_bottom, bar_bottom = std::max(bar_top + 8.0, 0.92 * vh);
+  // The bar starts half a line below its title: the label of its top tick,
+  // centred on it, then ends at the title's bottom.
+  const double bar_top = title_bottom + 0.5 * fm.height(), bar_bottom = std::max(bar_top + 8.0, 0.92 * vh);
   const QRectF bar(0.875 * vw, bar_top, std::max(8.0, 0.032 * vw), bar_bottom - bar_top);
   draw_colour_bins(p, bar);
   font.setBold(false);
@@ -324,8 +346,8 @@ void FieldView::draw_colour_bar(QPainter& p, QFont& font) {
     p.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + 4, y));
     QString s = t.labels[k];
     if (t.exponent != 0) s = QString::number(t.values[k], 'g', 3);
-    p.drawText(QRectF(bar.right() + 6, y - fm.height(), vw, 2 * fm.height()),
-               Qt::AlignLeft | Qt::AlignVCenter, s);
+    text_log_.draw(p, QRectF(bar.right() + 6, y - fm.height(), vw - bar.right() - 6, 2 * fm.height()),
+                   Qt::AlignLeft | Qt::AlignVCenter, s);
   }
   font.setBold(true);
   p.setFont(font);
@@ -333,7 +355,7 @@ void FieldView::draw_colour_bar(QPainter& p, QFont& font) {
   // drawText clips to its rectangle: the old one, 0.11 of the height, cut
   // the first line off in views below about 240 px.
   const QRectF title_rect(0, title_bottom - title_h, 0.985 * vw, title_h);
-  p.drawText(title_rect, Qt::AlignRight | Qt::AlignBottom, title_text, &title_full_);
+  text_log_.draw(p, title_rect, Qt::AlignRight | Qt::AlignBottom, title_text, &title_full_);
   title_box_ = title_full_ & title_rect;
   title_text_ = title_text;
 }
@@ -377,20 +399,44 @@ void FieldView::draw_colour_bins(QPainter& p, const QRectF& bar) {
 }
 
 // The time label (with the punch's state if asked) at the top left, the
-// caption at the top right.
+// caption on the line under it, both left of the colour bar's title (drawn
+// before them) and shortened with an ellipsis where they would reach it.
 void FieldView::draw_time_label(QPainter& p, const QFont& font) {
   const double vw = width(), vh = height();
   const std::string text = ui::time_label_text(frame_, options_.show_punch_state);
   QFont big = font;
-  big.setPixelSize(std::max(13, static_cast<int>(vh / 28)));
+  big.setPixelSize(label_pixels(vh / 28, 13));
   p.setFont(big);
   p.setPen(kText);
-  p.drawText(QRectF(0.02 * vw, 0.012 * vh, vw, 0.06 * vh), Qt::AlignLeft | Qt::AlignVCenter,
-             QString::fromStdString(text));
+  const QFontMetricsF fb(big);
+  const double left = 0.02 * vw, top = 0.012 * vh, line_h = std::max(0.06 * vh, fb.height() + 2);
+  // Right of the texts: the colour bar's title where it reaches this high, else the bar.
+  auto room = [&](double y0, double y1) {
+    double right = options_.show_colour_bar ? 0.86 * vw : 0.985 * vw;
+    if (!title_full_.isEmpty() && title_full_.top() < y1 && title_full_.bottom() > y0)
+      right = std::min(right, title_full_.left() - 8);
+    return std::max(0.0, right - left);
+  };
+  const double w = room(top, top + line_h);
+  text_log_.draw(p, QRectF(left, top, w, line_h), Qt::AlignLeft | Qt::AlignVCenter,
+                 fb.elidedText(QString::fromStdString(text), Qt::ElideRight, w));
   if (!caption_.isEmpty()) {
+    p.setFont(font);
+    const QFontMetricsF fc(font);
+    const double cy = top + line_h, cw = room(cy, cy + fc.height() + 2);
     p.setPen(kContact);
-    p.drawText(QRectF(0, 0.012 * vh, 0.84 * vw, 0.06 * vh), Qt::AlignRight | Qt::AlignVCenter, caption_);
+    text_log_.draw(p, QRectF(left, cy, cw, fc.height() + 2), Qt::AlignLeft | Qt::AlignVCenter,
+                   fc.elidedText(caption_, Qt::ElideRight, cw));
   }
+}
+
+// Label sizes follow the view's height and, in presenter mode, the window's
+// larger font: `pixels` (at least `least`) times the ratio of the widget's
+// font to the application's.
+int FieldView::label_pixels(double pixels, int least) const {
+  const double app = QApplication::font().pointSizeF(), own = font().pointSizeF();
+  const double factor = app > 0 && own > 0 ? std::max(1.0, own / app) : 1.0;
+  return static_cast<int>(std::max<double>(least, pixels) * factor);
 }
 
 void FieldView::draw_markers(QPainter& p) {
@@ -404,7 +450,7 @@ void FieldView::draw_markers(QPainter& p) {
     p.setBrush(Qt::NoBrush);
     if (!mk.label.isEmpty()) {
       p.setPen(mk.colour);
-      p.drawText(c + QPointF(8, -6), mk.label);
+      text_log_.draw(p, c + QPointF(8, -6), mk.label);
     }
   }
 }

@@ -47,6 +47,39 @@
 
 namespace indentlab::gui {
 
+namespace {
+
+/// The time readout under the view: a fixed size (the widest text of a run
+/// up to 10^7 steps), made again when the font changes (presenter mode).
+/// Its text changes every frame, and a label whose minimum and maximum
+/// sizes differ invalidates its parent's layout on each change
+/// (QWidget::updateGeometry), which relays out the field pane and the
+/// splitter (QLabel::sizeHint, QBoxLayout::heightForWidth in a profile of
+/// idle redraws).
+class TimeReadout : public QLabel {
+public:
+  explicit TimeReadout(QWidget* parent) : QLabel(MainWindow::tr("t = 0"), parent) {
+    setObjectName("time_readout");
+    fit();
+  }
+
+protected:
+  void changeEvent(QEvent* event) override {
+    QLabel::changeEvent(event);
+    if (event->type() == QEvent::FontChange) fit();
+  }
+
+private:
+  void fit() {
+    const QFontMetrics fm(font());
+    const int wide =
+        fm.horizontalAdvance(MainWindow::tr("t = %1  (step %2)").arg(8888.8888, 0, 'f', 4).arg(8888888));
+    setFixedSize(std::max(150, wide + 8), fm.height() + 2);
+  }
+};
+
+} // namespace
+
 MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* parent)
     : QMainWindow(parent), options_(options), scene_(scene) {
   setWindowTitle(tr("IndentLab"));
@@ -123,16 +156,7 @@ QWidget* MainWindow::build_time_slider(QWidget* parent) {
   slider_->setObjectName("time_slider");
   slider_->setRange(0, 0);
   slider_->setToolTip(tr("Scrub back through the frames of this run (Left/Right, Home/End)"));
-  slider_label_ = new QLabel(tr("t = 0"), under);
-  slider_label_->setObjectName("time_readout");
-  // A fixed size (the widest text of a run up to 10^7 steps): its text
-  // changes every frame, and a label whose minimum and maximum sizes differ
-  // invalidates its parent's layout on each change (QWidget::updateGeometry),
-  // which relays out the field pane and the splitter (QLabel::sizeHint,
-  // QBoxLayout::heightForWidth in a profile of idle redraws).
-  const QFontMetrics fm(slider_label_->font());
-  const int wide = fm.horizontalAdvance(tr("t = %1  (step %2)").arg(8888.8888, 0, 'f', 4).arg(8888888));
-  slider_label_->setFixedSize(std::max(150, wide + 8), slider_label_->sizeHint().height());
+  slider_label_ = new TimeReadout(under);
   ul->addWidget(new QLabel(tr("Time"), under));
   ul->addWidget(slider_, 1);
   ul->addWidget(slider_label_);

@@ -295,44 +295,41 @@ const Plot::Layout& Plot::layout_now() {
   const QFontMetricsF fb(bold);
   const double pad = 6, W = width(), H = height();
   L.title_h = title_.isEmpty() ? pad : fb.height() + pad;
-  // Legend: entries flow in rows; an entry wider than a row wraps its text.
-  double y = L.title_h, x = pad;
-  const double row_w = std::max(40.0, W - 2 * pad);
-  double row_h = 0;
-  for (const auto& s : series_) {
-    if (!s->visible_ || !s->in_legend_ || s->name_.isEmpty()) continue;
-    const double text_w = std::min(fm.horizontalAdvance(s->name_) + 1, row_w - detail::kLegendSample - 6);
-    const QRectF text = fm.boundingRect(QRectF(0, 0, text_w, 1e4), Qt::TextWordWrap, s->name_);
-    const double w = detail::kLegendSample + 6 + text.width() + 14, h = text.height() + 2;
-    if (x > pad && x + w > pad + row_w) {
-      y += row_h;
-      x = pad;
-      row_h = 0;
-    }
-    L.legend.push_back({s.get(), QRectF(x, y, w, h)});
-    x += w;
-    row_h = std::max(row_h, h);
-  }
-  const double top = y + row_h + (L.legend.empty() ? 0 : 4) + fm.height() * 0.5;
+  const double legend_bottom =
+      detail::lay_out_legend(series(), font(), pad, L.title_h, std::max(40.0, W - 2 * pad), H, L);
+  double top = legend_bottom + (L.legend.empty() ? 0 : 4) + fm.height() * 0.5;
   const double bottom = fm.height() * 2 + 10; // tick labels, x label
-  const double plot_h = std::max(20.0, H - top - bottom);
-  L.yt = nice_ticks(y_[0], y_[1], std::max(2, static_cast<int>(plot_h / (fm.height() * 2.2))));
-  double label_w = 0;
-  for (const auto& s : L.yt.labels)
-    label_w = std::max(label_w, fm.horizontalAdvance(s));
-  const double left = pad + fm.height() + 6 + label_w + 5;
-  const double right = pad + fm.horizontalAdvance(QStringLiteral("0.000")) * 0.5;
-  const double plot_w = std::max(20.0, W - left - right);
-  // x ticks: as many as fit with their labels a little apart.
-  int n = std::max(2, static_cast<int>(plot_w / 60));
-  for (;; --n) {
-    L.xt = nice_ticks(x_[0], x_[1], n);
-    double need = 0;
-    for (const auto& s : L.xt.labels)
-      need = std::max(need, fm.horizontalAdvance(s));
-    if (n <= 2 || (need + 14) * static_cast<double>(L.xt.values.size()) <= plot_w) break;
+  // The axes below `top`: y ticks as many as fit, the left margin their
+  // labels' width, x ticks as many as fit with their labels a little apart.
+  auto axes = [&] {
+    const double plot_h = std::max(20.0, H - top - bottom);
+    L.yt = nice_ticks(y_[0], y_[1], std::max(2, static_cast<int>(plot_h / (fm.height() * 2.2))));
+    double label_w = 0;
+    for (const auto& s : L.yt.labels)
+      label_w = std::max(label_w, fm.horizontalAdvance(s));
+    const double left = pad + fm.height() + 6 + label_w + 5;
+    const double right = pad + fm.horizontalAdvance(QStringLiteral("0.000")) * 0.5;
+    const double plot_w = std::max(20.0, W - left - right);
+    // Adjacent labels at least 8 px apart (one tick, or two, on the narrowest plots).
+    for (int n = std::max(2, static_cast<int>(plot_w / 60));; --n) {
+      L.xt = nice_ticks(x_[0], x_[1], n);
+      double need = 0;
+      for (const auto& s : L.xt.labels)
+        need = std::max(need, fm.horizontalAdvance(s));
+      if (n <= 1 || L.xt.step / (x_[1] - x_[0]) * plot_w >= need + 8) break;
+    }
+    L.area = QRectF(left, top, plot_w, plot_h);
+  };
+  axes();
+  // The marker labels' rows above the data rectangle (then the axes again, lower).
+  L.marker_rows = detail::marker_label_rows(markers_, x_, L.area.left(), L.area.width(), L.area.height(), fm);
+  if (L.marker_rows > 0) {
+    L.marker_band = QRectF(L.area.left(), top, L.area.width(), L.marker_rows * fm.height());
+    top += L.marker_band.height() + 2;
+    axes();
+    L.marker_band.setLeft(L.area.left());
+    L.marker_band.setWidth(L.area.width());
   }
-  L.area = QRectF(left, top, plot_w, plot_h);
   // The static series before the first visible live one go into the
   // background (a live series empty now counts: its points come without a
   // new layout).
@@ -364,11 +361,11 @@ Ticks Plot::yTicks() {
 
 std::vector<std::optional<QRectF>> place_marker_labels(const std::vector<double>& line_x,
                                                        const std::vector<double>& widths, const QRectF& area,
-                                                       double line_height) {
+                                                       double line_height, std::optional<int> max_rows) {
   const size_t n = line_x.size();
   std::vector<std::optional<QRectF>> boxes(n);
-  if (n == 0 || line_height <= 0 || area.height() < line_height) return boxes;
-  const int rows = std::max(1, static_cast<int>(0.5 * area.height() / line_height));
+  if (n == 0 || line_height <= 0 || (!max_rows && area.height() < line_height)) return boxes;
+  const int rows = max_rows ? *max_rows : std::max(1, static_cast<int>(0.5 * area.height() / line_height));
   std::vector<size_t> order(n);
   for (size_t k = 0; k < n; ++k)
     order[k] = k;

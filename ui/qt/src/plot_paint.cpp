@@ -61,14 +61,17 @@ void Plot::paintEvent(QPaintEvent*) {
       background_.setDevicePixelRatio(dpr);
       QPainter bp(&background_);
       bp.setFont(font());
+      background_text_.clear();
       paint_background(bp, L);
       background_key_ = layout_key_;
       ++background_builds_;
     }
     p.drawPixmap(0, 0, background_);
   } else {
+    background_text_.clear();
     paint_background(p, L);
   }
+  curve_text_.clear();
   paint_curves(p, L);
   ++paints_;
 }
@@ -90,7 +93,7 @@ void Plot::paint_background(QPainter& p, const Layout& L) {
     p.setPen(QColor(30, 30, 30));
     // A title wider than the plot is elided ("…"), not cut at both ends.
     const QString shown = QFontMetricsF(bold).elidedText(title_, Qt::ElideRight, width() - 6);
-    p.drawText(QRectF(0, 3, width(), L.title_h), Qt::AlignHCenter | Qt::AlignTop, shown);
+    background_text_.draw(p, QRectF(0, 3, width(), L.title_h), Qt::AlignHCenter | Qt::AlignTop, shown);
     p.setFont(font());
   }
   // Grid and ticks.
@@ -104,46 +107,49 @@ void Plot::paint_background(QPainter& p, const Layout& L) {
     p.drawLine(QPointF(a.left(), py(0)), QPointF(a.right(), py(0)));
   }
   p.setPen(QColor(60, 60, 60));
+  // An x tick label that would touch the one before it (a narrow plot with a
+  // fixed range) is left out; its tick is drawn.
+  double label_end = -std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < L.xt.values.size(); ++k) {
     const double x = px(L.xt.values[k]);
     p.drawLine(QPointF(x, a.bottom()), QPointF(x, a.bottom() + 4));
-    p.drawText(QRectF(x - 60, a.bottom() + 4, 120, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
-               L.xt.labels[k]);
+    const double half = 0.5 * fm.horizontalAdvance(L.xt.labels[k]);
+    if (x - half < label_end + 4) continue;
+    label_end = x + half;
+    background_text_.draw(p, QRectF(x - 60, a.bottom() + 4, 120, fm.height()),
+                          Qt::AlignHCenter | Qt::AlignTop, L.xt.labels[k]);
   }
+  // A y tick label at the bottom of the axis is raised to end above the x
+  // tick labels (the first of which reaches left under it).
+  const double y_label_lowest = a.bottom() + 3 - 0.5 * fm.height();
   for (size_t k = 0; k < L.yt.values.size(); ++k) {
-    const double y = py(L.yt.values[k]);
+    const double y = py(L.yt.values[k]), yc = std::min(y, y_label_lowest);
     p.drawLine(QPointF(a.left() - 4, y), QPointF(a.left(), y));
-    p.drawText(QRectF(0, y - fm.height(), a.left() - 6, 2 * fm.height()), Qt::AlignRight | Qt::AlignVCenter,
-               L.yt.labels[k]);
+    background_text_.draw(p, QRectF(0, yc - fm.height(), a.left() - 6, 2 * fm.height()),
+                          Qt::AlignRight | Qt::AlignVCenter, L.yt.labels[k]);
   }
-  // Axis labels (with the exponent of the tick labels).
-  p.drawText(QRectF(a.left(), a.bottom() + 4 + fm.height(), a.width(), fm.height() + 4),
-             Qt::AlignHCenter | Qt::AlignTop, with_exponent(x_label_, L.xt.exponent));
+  // Axis labels (with the exponent of the tick labels). The x label is
+  // centred under the data rectangle, moved in to stay inside the widget
+  // where it is wider than the rectangle, and shortened in its middle (the
+  // exponent at its end kept) only where it is wider than the widget; the y
+  // label is held to the data rectangle's height (above it are the legend
+  // and the title).
+  {
+    const QString xl = with_exponent(x_label_, L.xt.exponent);
+    const double w = std::min(fm.horizontalAdvance(xl) + 2, width() - 4.0);
+    const double left = std::clamp(a.center().x() - 0.5 * w, 2.0, width() - 2.0 - w);
+    background_text_.draw(p, QRectF(left, a.bottom() + 4 + fm.height(), w, fm.height() + 4),
+                          Qt::AlignHCenter | Qt::AlignTop, fm.elidedText(xl, Qt::ElideMiddle, w));
+  }
   p.save();
   p.translate(4, a.center().y());
   p.rotate(-90);
-  p.drawText(QRectF(-a.height(), 0, 2 * a.height(), fm.height() + 2), Qt::AlignHCenter | Qt::AlignTop,
-             with_exponent(y_label_, L.yt.exponent));
+  background_text_.draw(p, QRectF(-0.5 * a.height(), 0, a.height(), fm.height() + 2),
+                        Qt::AlignHCenter | Qt::AlignTop,
+                        fm.elidedText(with_exponent(y_label_, L.yt.exponent), Qt::ElideMiddle, a.height()));
   p.restore();
 
-  // Legend (above the data rectangle: nothing drawn later covers it).
-  p.setRenderHint(QPainter::Antialiasing, true);
-  for (const auto& e : L.legend) {
-    const double ym = e.box.top() + fm.height() * 0.5 + 1;
-    p.setPen(e.s->pen_);
-    p.drawLine(QPointF(e.box.left(), ym), QPointF(e.box.left() + kLegendSample, ym));
-    if (e.s->point_radius_ > 0) {
-      p.setPen(Qt::NoPen);
-      p.setBrush(e.s->pen_.color());
-      p.drawEllipse(QPointF(e.box.left() + kLegendSample * 0.5, ym), e.s->point_radius_, e.s->point_radius_);
-      p.setBrush(Qt::NoBrush);
-    }
-    p.setPen(QColor(40, 40, 40));
-    p.drawText(QRectF(e.box.left() + kLegendSample + 6, e.box.top(), e.box.width() - kLegendSample - 6,
-                      e.box.height()),
-               Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignTop, e.s->name_);
-  }
-  p.setRenderHint(QPainter::Antialiasing, false);
+  paint_legend(p, L);
 
   // Marker lines and the static series, clipped to the data rectangle (below every live curve).
   p.save();
@@ -158,6 +164,31 @@ void Plot::paint_background(QPainter& p, const Layout& L) {
   }
   draw_lines(p, m, 0, background_series_);
   p.restore();
+}
+
+// The legend, above the data rectangle: nothing drawn later covers it.
+void Plot::paint_legend(QPainter& p, const Layout& L) {
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setFont(L.legend_font);
+  const QFontMetricsF lm(L.legend_font);
+  for (const auto& e : L.legend) {
+    const double ym = e.box.top() + lm.height() * 0.5 + 1;
+    p.setPen(e.s->pen_);
+    p.drawLine(QPointF(e.box.left(), ym), QPointF(e.box.left() + kLegendSample, ym));
+    if (e.s->point_radius_ > 0) {
+      p.setPen(Qt::NoPen);
+      p.setBrush(e.s->pen_.color());
+      p.drawEllipse(QPointF(e.box.left() + kLegendSample * 0.5, ym), e.s->point_radius_, e.s->point_radius_);
+      p.setBrush(Qt::NoBrush);
+    }
+    p.setPen(QColor(40, 40, 40));
+    background_text_.draw(p,
+                          QRectF(e.box.left() + kLegendSample + 6, e.box.top(),
+                                 e.box.width() - kLegendSample - 6, e.box.height()),
+                          Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignTop, e.s->name_);
+  }
+  p.setFont(font());
+  p.setRenderHint(QPainter::Antialiasing, false);
 }
 
 void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to) {
@@ -208,31 +239,30 @@ void Plot::paint_curves(QPainter& p, const Layout& L) {
   }
   p.setBrush(Qt::NoBrush);
   p.setRenderHint(QPainter::Antialiasing, false);
-  std::vector<const PlotMarker*> labelled;
-  std::vector<double> line_x, widths;
-  for (const PlotMarker& m : markers_) {
-    if (m.x < x_[0] || m.x > x_[1] || m.label.isEmpty()) continue;
-    labelled.push_back(&m);
-    line_x.push_back(px(m.x));
-    widths.push_back(fm.horizontalAdvance(m.label) + 6);
-  }
-  const auto boxes = place_marker_labels(line_x, widths, a.adjusted(0, 1, 0, 0), fm.height());
-  for (size_t k = 0; k < labelled.size(); ++k) {
+  p.restore();
+  // The marker labels in their band above the data rectangle.
+  const auto boxes = detail::marker_label_boxes(markers_, x_, a, L.marker_band, L.marker_rows, fm);
+  for (size_t k = 0; k < markers_.size(); ++k) {
     if (!boxes[k]) continue;
+    const PlotMarker& m = markers_[k];
     p.fillRect(*boxes[k], QColor(255, 255, 255, 220));
-    p.setPen(labelled[k]->colour);
+    p.setPen(m.colour);
     // A label wider than the plot (an impact's "max approach p = 0.03544" on
     // a 150 px plot) is cut at its end with an ellipsis, not clipped at both
     // ends by its centred box.
-    const QString text = widths[k] > boxes[k]->width()
-                             ? fm.elidedText(labelled[k]->label, Qt::ElideRight, boxes[k]->width() - 6)
-                             : labelled[k]->label;
-    p.drawText(*boxes[k], Qt::AlignCenter, text);
+    const bool wide = fm.horizontalAdvance(m.label) + 6 > boxes[k]->width();
+    curve_text_.draw(p, *boxes[k], Qt::AlignCenter,
+                     wide ? fm.elidedText(m.label, Qt::ElideRight, boxes[k]->width() - 6) : m.label);
   }
-  p.restore();
   // Frame.
   p.setPen(QPen(QColor(120, 120, 125), 1));
   p.drawRect(a);
+}
+
+std::vector<DrawnText> Plot::drawnText() const {
+  std::vector<DrawnText> all = background_text_.items();
+  all.insert(all.end(), curve_text_.items().begin(), curve_text_.items().end());
+  return all;
 }
 
 } // namespace indentlab::gui

@@ -34,6 +34,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flow_layout.hpp"
 #include "indentlab/accuracy.hpp"
 #include "indentlab/error.hpp"
 #include "indentlab/files.hpp"
@@ -161,12 +162,13 @@ void RegimeTab::build() {
 }
 
 void RegimeTab::build_axes(QVBoxLayout* top) {
+  // Each axis on two rows (its key, then from, to, steps and scale): on one
+  // row the form was 384 px wide and scrolled sideways in a 280 px dock.
   auto* grid = new QGridLayout;
-  grid->addWidget(new QLabel(tr("key")), 0, 1);
-  grid->addWidget(new QLabel(tr("from")), 0, 2);
-  grid->addWidget(new QLabel(tr("to")), 0, 3);
-  grid->addWidget(new QLabel(tr("steps")), 0, 4);
-  grid->addWidget(new QLabel(tr("scale")), 0, 5);
+  grid->addWidget(new QLabel(tr("from")), 0, 1);
+  grid->addWidget(new QLabel(tr("to")), 0, 2);
+  grid->addWidget(new QLabel(tr("steps")), 0, 3);
+  grid->addWidget(new QLabel(tr("scale")), 0, 4);
   for (int a = 0; a < 2; ++a) {
     AxisControls& c = axis_[a];
     if (a == 0) {
@@ -175,10 +177,12 @@ void RegimeTab::build_axes(QVBoxLayout* top) {
       second_ = new QCheckBox(tr("Axis 2"));
       second_->setObjectName("regime_second_axis");
       second_->setToolTip(tr("Sweep a second key: the map of the two axes, coloured by regime"));
-      grid->addWidget(second_, 2, 0);
+      grid->addWidget(second_, 3, 0);
     }
     c.key = new QComboBox;
     c.key->setEditable(true);
+    c.key->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    c.key->setMinimumContentsLength(8);
     for (const char* k : kKeys)
       c.key->addItem(QString::fromLatin1(k));
     c.key->setCurrentText(a == 0 ? QStringLiteral("motion.V") : QStringLiteral("material.kappa"));
@@ -197,20 +201,26 @@ void RegimeTab::build_axes(QVBoxLayout* top) {
     c.scale = new QComboBox;
     c.scale->addItems({QStringLiteral("linear"), QStringLiteral("log")});
     c.scale->setObjectName(QStringLiteral("regime_scale_%1").arg(a + 1));
-    grid->addWidget(c.key, a + 1, 1);
-    grid->addWidget(c.from, a + 1, 2);
-    grid->addWidget(c.to, a + 1, 3);
-    grid->addWidget(c.steps, a + 1, 4);
-    grid->addWidget(c.scale, a + 1, 5);
+    const int row = 1 + 2 * a;
+    grid->addWidget(c.key, row, 1, 1, 4);
+    grid->addWidget(c.from, row + 1, 1);
+    grid->addWidget(c.to, row + 1, 2);
+    grid->addWidget(c.steps, row + 1, 3);
+    grid->addWidget(c.scale, row + 1, 4);
     connect(c.key, &QComboBox::activated, this, [this, a](int) { suggest_range(a); });
     connect(c.key->lineEdit(), &QLineEdit::editingFinished, this, [this, a] { suggest_range(a); });
   }
   grid->setColumnStretch(1, 1);
+  grid->setColumnStretch(2, 1);
   top->addLayout(grid);
 }
 
+// The options and the buttons flow in rows (FlowLayout): the panel fits a
+// dock of 280 px (a 1280 px screen) without scrolling sideways.
 void RegimeTab::build_options(QVBoxLayout* top) {
-  auto* opts = new QHBoxLayout;
+  auto* row = new QWidget;
+  auto* opts = new FlowLayout(row);
+  opts->setContentsMargins(0, 0, 0, 0);
   use_accuracy_ = new QCheckBox(tr("accuracy"));
   use_accuracy_->setObjectName("regime_use_accuracy");
   use_accuracy_->setChecked(true);
@@ -230,16 +240,16 @@ void RegimeTab::build_options(QVBoxLayout* top) {
   jobs_->setToolTip(tr("Cases run at once (threads)"));
   opts->addWidget(use_accuracy_);
   opts->addWidget(accuracy_);
-  opts->addSpacing(8);
   opts->addWidget(new QLabel(tr("jobs")));
   opts->addWidget(jobs_);
-  opts->addStretch(1);
   connect(use_accuracy_, &QCheckBox::toggled, accuracy_, &QWidget::setEnabled);
-  top->addLayout(opts);
+  top->addWidget(row);
 }
 
 void RegimeTab::build_buttons(QVBoxLayout* top) {
-  auto* buttons = new QHBoxLayout;
+  auto* row = new QWidget;
+  auto* buttons = new FlowLayout(row);
+  buttons->setContentsMargins(0, 0, 0, 0);
   run_button_ = new QPushButton(tr("Run sweep"));
   run_button_->setObjectName("regime_run");
   cancel_button_ = new QPushButton(tr("Cancel"));
@@ -253,7 +263,7 @@ void RegimeTab::build_buttons(QVBoxLayout* top) {
   load_button_->setObjectName("regime_load");
   for (auto* b : {run_button_, cancel_button_, continue_button_, save_button_, load_button_})
     buttons->addWidget(b);
-  top->addLayout(buttons);
+  top->addWidget(row);
   connect(run_button_, &QPushButton::clicked, this, [this] { run(); });
   connect(cancel_button_, &QPushButton::clicked, this, &RegimeTab::cancel);
   connect(continue_button_, &QPushButton::clicked, this, [this] { continueSweep(); });

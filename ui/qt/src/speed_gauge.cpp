@@ -145,6 +145,7 @@ std::vector<QRectF> SpeedGauge::markLabelRects() const {
 
 void SpeedGauge::paintEvent(QPaintEvent*) {
   QPainter p(this);
+  text_log_.clear();
   p.setRenderHint(QPainter::Antialiasing);
   const double vmax = scaleEnd();
   const double left = 8, right = width() - 8.0, y = height() * 0.45;
@@ -170,7 +171,7 @@ void SpeedGauge::paintEvent(QPaintEvent*) {
   const double speeds[] = {cR_, c2_, 1.0};
   for (std::size_t k = 0; k < 3; ++k) {
     p.drawLine(QPointF(X(speeds[k]), y - 9), QPointF(X(speeds[k]), y + 9));
-    p.drawText(boxes[k], Qt::AlignHCenter | Qt::AlignTop, QString::fromLatin1(names[k]));
+    text_log_.draw(p, boxes[k], Qt::AlignHCenter | Qt::AlignTop, QString::fromLatin1(names[k]));
   }
   if (reference_) { // reference speed: open triangle
     QPainterPath tri;

@@ -9,6 +9,7 @@
 #include <QMainWindow>
 #include <QScrollArea>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 
 #include "indentlab/error.hpp"
@@ -168,6 +169,9 @@ void TeachTools::setPresenterMode(bool on) {
   presenter_ = on;
   if (presenter_action_->isChecked() != on) presenter_action_->setChecked(on);
   if (on) {
+    // Leaving presenter mode gives back the window and its docks exactly as they were.
+    normal_state_ = window_->saveState();
+    normal_geometry_ = window_->saveGeometry();
     hidden_.clear();
     auto hide = [this](QWidget* w) {
       if (w && w->isVisible()) {
@@ -188,14 +192,21 @@ void TeachTools::setPresenterMode(bool on) {
     was_maximized_ = window_->isMaximized();
     window_->showFullScreen();
   } else {
+    // The font first: the status bar sizes its rows for its font when shown.
+    window_->setFont(normal_font_);
     for (QWidget* w : hidden_)
       w->show();
     hidden_.clear();
-    window_->setFont(normal_font_);
     if (was_maximized_)
       window_->showMaximized();
     else
       window_->showNormal();
+    window_->restoreGeometry(normal_geometry_);
+    // A tab bar the window made for its docks in presenter mode keeps the
+    // larger font (QMainWindow sets the font it had then); restored over
+    // its taller tabs, the docks' split came back 3 px off.
+    window_->restoreState(normal_state_);
+    QTimer::singleShot(0, window_, [w = window_, state = normal_state_] { w->restoreState(state); });
   }
 }
 

@@ -46,6 +46,8 @@
 #include <QSurfaceFormat>
 #include <QWidget>
 
+#include "indentlab/gui/drawn_text.hpp"
+
 #include "indentlab/frame.hpp"
 #include "indentlab/ui/field_scene.hpp"
 #include "indentlab/ui/revolved_scene.hpp"
@@ -125,6 +127,9 @@ public:
   /// The colour bar's title of the last paint ("div u\n[1]"; "" when none was drawn).
   QString colourBarTitle() const { return title_text_; }
   QRectF colourBarTitleTextBox() const { return title_full_; }
+  /// Every text of the last paint (time label, caption, colour bar, the
+  /// fronts' letters, receivers), widget pixels, as drawn (layout tests).
+  const std::vector<DrawnText>& drawnText() const { return text_log_.items(); }
   /// Repaints that drew a new state so far (redraw-rate measurement).
   long renders() const { return renders_; }
   /// The colour bar is drawn from one cached image, made again when the
@@ -205,6 +210,7 @@ private:
   void draw_colour_bar(QPainter& p, QFont& font);
   void draw_colour_bins(QPainter& p, const QRectF& bar);
   void draw_time_label(QPainter& p, const QFont& font);
+  int label_pixels(double pixels, int least) const;
   void request(); // a new state to show: repaint once
 
   ui::ViewOptions options_;
@@ -229,6 +235,7 @@ private:
   QString caption_;
   QRectF title_box_, title_full_;
   QString title_text_;
+  DrawnTextLog text_log_;
   // The colour bar's bins, drawn once into bar_image_ (at bar_at_, device
   // pixels / ratio) for the table and rectangle in bar_key_.
   bool bar_cache_ = true;

@@ -43,6 +43,8 @@
 #include <QString>
 #include <QWidget>
 
+#include "indentlab/gui/drawn_text.hpp"
+
 namespace indentlab::gui {
 
 /// Tick positions and labels of one axis.
@@ -125,14 +127,15 @@ struct PlotMarker {
 /// `line_height` to the right of its line (pulled left at the right edge),
 /// in the first row from the top of `area` where it overlaps no label placed
 /// before it (markers taken by increasing x). Rows are stacked down to half
-/// the height of `area`; a label that finds no free row there is not drawn
-/// (std::nullopt: its line still is). No two returned boxes intersect, and
-/// every box lies inside `area`.
+/// the height of `area` (or `rows` of them, if given); a label that finds no
+/// free row there is not drawn (std::nullopt: its line still is). No two
+/// returned boxes intersect, and every box lies inside `area`'s columns.
 /// @param line_x   x of each marker's line, widget pixels (any order).
 /// @param widths   width of each label's box, pixels (same length).
 std::vector<std::optional<QRectF>> place_marker_labels(const std::vector<double>& line_x,
                                                        const std::vector<double>& widths, const QRectF& area,
-                                                       double line_height);
+                                                       double line_height,
+                                                       std::optional<int> rows = std::nullopt);
 
 class Plot : public QWidget {
 public:
@@ -196,6 +199,9 @@ public:
   /// (widget pixels), as the next paint lays them out (hit-testing, tests).
   QRectF dataRect();
   QPointF toWidget(const QPointF& data);
+  /// Every text of the last paint (title, tick and axis labels, legend,
+  /// marker labels), widget pixels, as drawn (layout tests).
+  std::vector<DrawnText> drawnText() const;
   /// Paints so far (benchmarks, tests).
   long paints() const { return paints_; }
   /// Keep the layout and the background pixmap between repaints (default
@@ -211,6 +217,10 @@ public:
   /// Something changed: repaint once, later (series call this themselves).
   void changed();
 
+  /// Where the title, ticks, legend and data rectangle go (plot_layout.hpp,
+  /// seen by the plot's own sources only).
+  struct Layout;
+
   QSize sizeHint() const override { return {360, 260}; }
   QSize minimumSizeHint() const override { return {150, 140}; }
 
@@ -225,7 +235,6 @@ protected:
 
 private:
   friend class PlotSeries;
-  struct Layout;
   /// Everything the layout and the background depend on.
   struct CacheKey {
     int w = -1, h = -1;
@@ -242,6 +251,7 @@ private:
   void restyled();
   void paint_background(QPainter& p, const Layout& L);
   void paint_curves(QPainter& p, const Layout& L);
+  void paint_legend(QPainter& p, const Layout& L);
   struct Mapper;
   /// The lines of series_[from, to) (visible, two points or more).
   void draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to);
@@ -268,6 +278,7 @@ private:
   std::unique_ptr<Layout> layout_;
   CacheKey layout_key_, background_key_;
   QPixmap background_;
+  DrawnTextLog background_text_, curve_text_; // the texts of the background and of the last paint
   long layout_builds_ = 0, background_builds_ = 0;
 };
 

@@ -15,6 +15,8 @@
 #include <QString>
 #include <QWidget>
 
+#include "indentlab/gui/drawn_text.hpp"
+
 #include "indentlab/diagnostics.hpp"
 #include "indentlab/scene.hpp"
 
@@ -73,6 +75,8 @@ public:
   /// pixels), in that order: centred under the mark unless two would
   /// overlap, then each on the outer side of its own mark.
   std::vector<QRectF> markLabelRects() const;
+  /// The texts of the last paint (the marks' labels), widget pixels (layout tests).
+  const std::vector<DrawnText>& drawnText() const { return text_log_.items(); }
 
 protected:
   void paintEvent(QPaintEvent* event) override;
@@ -84,6 +88,7 @@ private:
   Geometry geometry_ = Geometry::Plane;
   std::optional<double> alpha_, reference_;
   Regime regime_ = Regime::SubRayleigh;
+  DrawnTextLog text_log_;
 };
 
 } // namespace indentlab::gui

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include <QByteArray>
 #include <QFont>
 #include <QObject>
 
@@ -81,6 +82,7 @@ private:
   bool presenter_ = false;
   std::vector<QWidget*> hidden_; // what presenter mode hid
   QFont normal_font_;
+  QByteArray normal_state_, normal_geometry_; // the window before presenter mode (saveState, saveGeometry)
   bool was_maximized_ = false;
 };
 
