@@ -127,6 +127,17 @@ gtest_discover_tests(test_layout
   PROPERTIES LABELS "gui;slow" RESOURCE_LOCK xvfb TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
+# The window's keys (a field being edited takes Space and the arrows) and
+# the PNG export at a size asked.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(test_window_keys test_window_keys.cpp)
+target_link_libraries(test_window_keys PRIVATE IndentLab::gui GTest::gtest Qt6::Test)
+indentlab_set_warnings(test_window_keys)
+set_target_properties(test_window_keys PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_window_keys
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)
+
 # The field view's EGL context against its GLX one (issue 11, item 1): the
 # same picture within the render tests' thresholds.
 add_executable(test_field_view_gl test_field_view_gl.cpp)
@@ -139,7 +150,7 @@ gtest_discover_tests(test_field_view_gl
 
 # The GUI tests draw their field views as the application does: on
 # surfaceless EGL where it works.
-foreach(t test_gui test_view test_teach test_layout test_regime test_impact_gui test_axisym_gui test_gui_faults test_field_view_gl)
+foreach(t test_gui test_view test_teach test_layout test_window_keys test_regime test_impact_gui test_axisym_gui test_gui_faults test_field_view_gl)
   indentlab_use_egl_view(${t})
 endforeach()
 

@@ -18,8 +18,8 @@ DrawnText text(const char* s, QRectF box) {
 }
 
 TEST(DrawnText, TwoOverlappingBoxesAreReported) {
-  const auto p = text_layout_problems({text("t = 1.0", {10, 10, 60, 14}), text("difference", {50, 20, 80, 14})},
-                                      kWidget);
+  const auto p = text_layout_problems(
+      {text("t = 1.0", {10, 10, 60, 14}), text("difference", {50, 20, 80, 14})}, kWidget);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_TRUE(p[0].startsWith("overlap: 't = 1.0'")) << p[0].toStdString();
   EXPECT_TRUE(p[0].contains("'difference'")) << p[0].toStdString();
@@ -27,10 +27,10 @@ TEST(DrawnText, TwoOverlappingBoxesAreReported) {
 
 TEST(DrawnText, BoxesThatTouchOrLieApartAreNot) {
   // One row under the other (touching), and one beside them.
-  EXPECT_TRUE(text_layout_problems({text("a", {10, 10, 60, 14}), text("b", {10, 24, 60, 14}),
-                                    text("c", {120, 10, 30, 14})},
-                                   kWidget)
-                  .empty());
+  EXPECT_TRUE(
+      text_layout_problems(
+          {text("a", {10, 10, 60, 14}), text("b", {10, 24, 60, 14}), text("c", {120, 10, 30, 14})}, kWidget)
+          .empty());
 }
 
 TEST(DrawnText, ABoxOutOfItsWidgetOrItsRectangleIsCut) {
@@ -42,7 +42,8 @@ TEST(DrawnText, ABoxOutOfItsWidgetOrItsRectangleIsCut) {
 }
 
 TEST(DrawnText, EmptyTextsAreIgnored) {
-  EXPECT_TRUE(text_layout_problems({text("  ", {10, 10, 60, 14}), text("b", {10, 10, 60, 14})}, kWidget).empty());
+  EXPECT_TRUE(
+      text_layout_problems({text("  ", {10, 10, 60, 14}), text("b", {10, 10, 60, 14})}, kWidget).empty());
 }
 
 } // namespace

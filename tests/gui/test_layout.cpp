@@ -81,7 +81,8 @@ void settle(MainWindow& w, std::optional<QSize> size = std::nullopt) {
 QString where(const QWidget* widget) {
   QString name = widget->objectName();
   if (const auto* plot = dynamic_cast<const Plot*>(widget)) name += " '" + plot->title() + "'";
-  return QStringLiteral("%1%2").arg(QString::fromLatin1(widget->metaObject()->className()), name.isEmpty() ? "" : " " + name);
+  return QStringLiteral("%1%2").arg(QString::fromLatin1(widget->metaObject()->className()),
+                                    name.isEmpty() ? "" : " " + name);
 }
 
 /// Every layout problem of the window as it is shown now: texts over texts
@@ -104,8 +105,8 @@ std::vector<std::string> layout_problems(MainWindow& w) {
   for (QScrollArea* s : w.findChildren<QScrollArea*>())
     if (s->isVisible() && s->horizontalScrollBar()->isVisible())
       out.push_back((where(s) + " in " + where(s->parentWidget()) + ": scrolls sideways (" +
-                     QString::number(s->widget() ? s->widget()->minimumSizeHint().width() : 0) + " px wanted, " +
-                     QString::number(s->viewport()->width()) + " px shown)")
+                     QString::number(s->widget() ? s->widget()->minimumSizeHint().width() : 0) +
+                     " px wanted, " + QString::number(s->viewport()->width()) + " px shown)")
                         .toStdString());
   for (QLabel* l : w.findChildren<QLabel*>()) {
     if (!l->isVisible() || l->wordWrap() || l->text().isEmpty() || Qt::mightBeRichText(l->text())) continue;

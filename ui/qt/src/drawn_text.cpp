@@ -40,8 +40,7 @@ void DrawnTextLog::draw(QPainter& p, const QRectF& rect, int flags, const QStrin
   if (bounding) *bounding = box;
   QRectF allowed = rect;
   if ((flags & Qt::TextDontClip) && p.device())
-    allowed = p.worldTransform().inverted().mapRect(
-        QRectF(0, 0, p.device()->width(), p.device()->height()));
+    allowed = p.worldTransform().inverted().mapRect(QRectF(0, 0, p.device()->width(), p.device()->height()));
   add(p, text, box, allowed);
 }
 
@@ -49,9 +48,10 @@ void DrawnTextLog::draw(QPainter& p, const QPointF& baseline, const QString& tex
   p.drawText(baseline, text);
   const QFontMetricsF fm(p.font());
   const QRectF box(baseline.x(), baseline.y() - fm.ascent(), fm.horizontalAdvance(text), fm.height());
-  const QRectF all = p.device() ? p.worldTransform().inverted().mapRect(
-                                      QRectF(0, 0, p.device()->width(), p.device()->height()))
-                                : box;
+  const QRectF all =
+      p.device()
+          ? p.worldTransform().inverted().mapRect(QRectF(0, 0, p.device()->width(), p.device()->height()))
+          : box;
   add(p, text, box, all);
 }
 

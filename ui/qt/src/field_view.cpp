@@ -310,6 +310,15 @@ QImage FieldView::grabView() {
   return out;
 }
 
+QImage FieldView::grabView(const QSize& size) {
+  const QSize shown = this->size();
+  if (size.isEmpty() || size == shown) return grabView();
+  resize(size);
+  QImage out = grabView();
+  resize(shown);
+  return out;
+}
+
 void FieldView::setColourBarCache(bool on) {
   if (bar_cache_ == on) return;
   bar_cache_ = on;

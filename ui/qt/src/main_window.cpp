@@ -19,7 +19,10 @@
 #include <QFileInfo>
 #include <QFontMetrics>
 #include <QHBoxLayout>
+#include <QInputDialog>
+#include <QKeyEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPixmap>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -108,6 +111,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   resize(1400, 900);
   if (options_.use_settings) restoreGeometry(WindowSettings::load().geometry);
   update_status();
+  qApp->installEventFilter(this);
 }
 
 MainWindow::~MainWindow() {
@@ -220,7 +224,15 @@ void MainWindow::build_actions() {
   c.export_view = [this] {
     const QString p =
         QFileDialog::getSaveFileName(this, tr("Export the view"), dialog_dir(), tr("PNG (*.png)"));
-    if (!p.isEmpty()) exportView(p);
+    if (p.isEmpty()) return;
+    const auto sizes = exportSizes(view_->size());
+    QStringList names;
+    for (const auto& s : sizes)
+      names << s.first;
+    bool ok = false;
+    const QString chosen =
+        QInputDialog::getItem(this, tr("Export the view"), tr("Size of the picture"), names, 0, false, &ok);
+    if (ok) exportView(p, sizes[static_cast<size_t>(names.indexOf(chosen))].second);
   };
   c.export_plot_data = [this] {
     const QString p =
@@ -544,6 +556,19 @@ void MainWindow::showEvent(QShowEvent* event) {
     }
   }
   resizeDocks(docks, widths, Qt::Horizontal);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::KeyPress) {
+    const int key = static_cast<QKeyEvent*>(event)->key();
+    auto* edit = qobject_cast<QLineEdit*>(watched);
+    if (edit && edit->window() == this &&
+        (key == Qt::Key_Return || key == Qt::Key_Enter || key == Qt::Key_Escape))
+      // After the field has taken the key (its value committed).
+      QMetaObject::invokeMethod(
+          view_, [v = view_] { v->setFocus(Qt::OtherFocusReason); }, Qt::QueuedConnection);
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -91,9 +91,17 @@ bool MainWindow::openRun(const QString& path) {
   return true;
 }
 
-bool MainWindow::exportView(const QString& path) {
+std::vector<std::pair<QString, QSize>> MainWindow::exportSizes(QSize shown) {
+  auto named = [](const QString& what, QSize s) {
+    return std::pair{tr("%1 (%2 x %3)").arg(what).arg(s.width()).arg(s.height()), s};
+  };
+  return {named(tr("As shown"), shown), named(tr("Twice"), shown * 2), named(tr("Three times"), shown * 3),
+          named(tr("Full HD"), QSize(1920, 1080)), named(tr("4K"), QSize(3840, 2160))};
+}
+
+bool MainWindow::exportView(const QString& path, QSize size) {
   try {
-    QImage image = view_->grabView();
+    QImage image = view_->grabView(size);
     // What the picture shows, in the PNG's text: the colour bar's field.
     if (view_->hasFrame())
       image.setText(QStringLiteral("Field"),

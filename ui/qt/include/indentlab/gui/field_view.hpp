@@ -120,6 +120,11 @@ public:
   const Frame& frame() const { return frame_; }
   /// Draw the view now into an image of the widget's size (PNG export, tests).
   QImage grabView();
+  /// The view drawn at `size` pixels: laid out at that size (the fit, the
+  /// labels and the colour bar follow it), drawn, and given back its own
+  /// size; nothing is painted on screen in between (PNG export at 2x or
+  /// 1920 x 1080).
+  QImage grabView(const QSize& size);
   /// Where the last paint put the colour bar's title, widget pixels: the
   /// part of its text drawn (inside the rectangle the text is clipped to)
   /// and the text's whole bounding box; empty when none was drawn.

@@ -7,8 +7,12 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include <QMainWindow>
+#include <QSize>
+#include <QString>
 #include <QTimer>
 
 #include "indentlab/frame.hpp"
@@ -70,7 +74,13 @@ public:
   bool setRevolvedView(bool on);
   bool saveRun(const QString& path);
   bool openRun(const QString& path);
-  bool exportView(const QString& path);
+  /// The field view as a PNG at `size` pixels (empty: as shown), laid out
+  /// at that size for the picture (the labels follow it) and then back,
+  /// nothing shown on screen in between.
+  bool exportView(const QString& path, QSize size = {});
+  /// The sizes Export view as PNG… offers for a view of `shown` pixels:
+  /// as shown, twice, three times, 1920 x 1080 and 3840 x 2160.
+  static std::vector<std::pair<QString, QSize>> exportSizes(QSize shown);
   bool exportPlotData(const QString& path);
 
   /// Run exactly `steps` more steps (pausing the run first) and wait, with
@@ -135,6 +145,11 @@ public:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  /// Enter or Escape in a text field of the window (a parameter, a sweep
+  /// range) ends its editing: the focus goes to the field view, and Space,
+  /// the arrows, Home, End and "." run, step and scrub again (while a text
+  /// field has the focus they edit it).
+  bool eventFilter(QObject* watched, QEvent* event) override;
   /// First show: the docks' widths follow the window's (a 1280 px screen
   /// leaves the field and plots most of it), unless a saved state was restored.
   void showEvent(QShowEvent* event) override;
