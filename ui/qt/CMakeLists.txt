@@ -49,6 +49,8 @@ add_library(indentlab_gui STATIC
   src/reference_pin.cpp
   src/run_replay.cpp
   src/run_toolbar.cpp
+  src/time_readout.cpp
+  src/time_readout.hpp
   src/view_export.cpp
   src/view_export.hpp
   src/window_icon.cpp

@@ -45,43 +45,11 @@
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/gui/speed_gauge.hpp"
 #include "indentlab/gui/teach_tools.hpp"
+#include "time_readout.hpp"
 #include "window_icon.hpp"
 #include "window_settings.hpp"
 
 namespace indentlab::gui {
-
-namespace {
-
-/// The time readout under the view: a fixed size (the widest text of a run
-/// up to 10^7 steps), made again when the font changes (presenter mode).
-/// Its text changes every frame, and a label whose minimum and maximum
-/// sizes differ invalidates its parent's layout on each change
-/// (QWidget::updateGeometry), which relays out the field pane and the
-/// splitter (QLabel::sizeHint, QBoxLayout::heightForWidth in a profile of
-/// idle redraws).
-class TimeReadout : public QLabel {
-public:
-  explicit TimeReadout(QWidget* parent) : QLabel(MainWindow::tr("t = 0"), parent) {
-    setObjectName("time_readout");
-    fit();
-  }
-
-protected:
-  void changeEvent(QEvent* event) override {
-    QLabel::changeEvent(event);
-    if (event->type() == QEvent::FontChange) fit();
-  }
-
-private:
-  void fit() {
-    const QFontMetrics fm(font());
-    const int wide =
-        fm.horizontalAdvance(MainWindow::tr("t = %1  (step %2)").arg(8888.8888, 0, 'f', 4).arg(8888888));
-    setFixedSize(std::max(150, wide + 8), fm.height() + 2);
-  }
-};
-
-} // namespace
 
 MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* parent)
     : QMainWindow(parent), options_(options), scene_(scene) {
