@@ -113,6 +113,12 @@ add_test(NAME docs.LinksCitationsAndGallery
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.LinksCitationsAndGallery PROPERTIES LABELS quick)
 
+# The screenshots of README.md and docs/ against the commands the pages
+# print (label quick): scripts/screenshots.py runs exactly those.
+add_test(NAME docs.ScreenshotCommandsArePrinted
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/screenshots.py --check)
+set_tests_properties(docs.ScreenshotCommandsArePrinted PROPERTIES LABELS quick)
+
 # tests/data/alpha_rt.csv against the formulas it comes from (label quick):
 # scripts/relation19_table.py recomputes every row (tests/data/README.md).
 add_test(NAME analytic.AlphaTableFromFormula
