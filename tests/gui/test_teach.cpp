@@ -291,6 +291,40 @@ TEST(Teach, TheLessonFollowsTheScene) {
   EXPECT_EQ(lesson->lessonLabel()->text().indexOf(QString::fromStdString(scene.lesson)), -1);
 }
 
+TEST(Teach, ARefusedValueSaysWhyUnderItsFieldInItsUnits) {
+  // θ is typed in degrees, the scene keeps tan θ in (0, 10]: the reason under
+  // the field gives θ's own range, (0°, atan 10 = 84.2894°], and keeps "90".
+  auto w = open_window(small_fig2(), 1400, 900);
+  gui::ScenePanel* panel = w->scenePanel();
+  gui::NumberField* theta = panel->field("punch.theta_deg");
+  ASSERT_NE(theta, nullptr);
+  QLabel* why = theta->reasonLabel();
+  ASSERT_NE(why, nullptr);
+  EXPECT_TRUE(why->isHidden());
+  EXPECT_FALSE(panel->enter("punch.theta_deg", "90"));
+  EXPECT_EQ(theta->text().toStdString(), "90");
+  EXPECT_FALSE(why->isHidden());
+  const QString want = QStringLiteral("θ = 90°: allowed range (0°, %1°]")
+                           .arg(QString::number(std::atan(10.0) * 180 / 3.14159265358979323846, 'g', 6));
+  EXPECT_TRUE(why->text().startsWith(want)) << why->text().toStdString() << "\nwant " << want.toStdString();
+  EXPECT_NE(why->text().indexOf("punch.tan_theta"), -1) << "and the scene's own reason";
+  EXPECT_EQ(theta->toolTip(), why->text());
+  EXPECT_EQ(panel->scene().punch.tan_theta, 0.1) << "the scene unchanged";
+  EXPECT_TRUE(panel->enter("punch.theta_deg", "10"));
+  EXPECT_TRUE(why->isHidden());
+  // c2/c1 in its own terms: kappa = (c2/c1)^2 <= 1/2 is c2/c1 <= 0.707107.
+  gui::NumberField* ratio = panel->field("material.c2_over_c1");
+  EXPECT_FALSE(panel->enter("material.c2_over_c1", "0.9"));
+  EXPECT_EQ(ratio->text().toStdString(), "0.9");
+  EXPECT_TRUE(ratio->reasonLabel()->text().startsWith("c2/c1 = 0.9: allowed range (0, 0.707107]"))
+      << ratio->reasonLabel()->text().toStdString();
+  // A field in the scene's own units keeps the scene's message.
+  EXPECT_FALSE(panel->enter("grid.dx", "-1"));
+  EXPECT_TRUE(panel->field("grid.dx")->reasonLabel()->text().startsWith("grid.dx = -1"))
+      << panel->field("grid.dx")->reasonLabel()->text().toStdString();
+  EXPECT_FALSE(panel->field("grid.dx")->reasonLabel()->isHidden());
+}
+
 TEST(Teach, ImpactEventsAtTheTimesTheSolverReports) {
   // The cylinder impact: contact, the edge slowing through c1, c2 and cR,
   // maximum force and approach, separation; as run_events reports them from

@@ -72,6 +72,7 @@ add_library(indentlab_gui STATIC
   src/regime_tab_rows.hpp
   src/punch_history.cpp
   src/run_controller.cpp
+  src/number_field.cpp
   src/scene_panel.cpp
   src/speed_gauge.cpp
   src/sweep_controller.cpp)

@@ -33,49 +33,6 @@ QString num(double v, int digits = 6) {
 
 } // namespace
 
-// --- NumberField ---------------------------------------------------------
-
-NumberField::NumberField(QString key, Getter get, Setter set, QWidget* parent)
-    : QLineEdit(parent), key_(std::move(key)), get_(std::move(get)), set_(std::move(set)) {
-  setObjectName(key_);
-  setAlignment(Qt::AlignRight);
-}
-
-void NumberField::load(const Scene& scene, const std::optional<UnitScale>& units) {
-  const double v = get_(scene);
-  setText(num(v));
-  setInvalid({});
-  if (!si_) return;
-  const auto q = key_quantity(key_.toStdString());
-  si_->setText(units && q
-                   ? QStringLiteral("= %1").arg(QString::fromStdString(format_si(units->to_si(*q, v), *q)))
-                   : QString());
-  si_->setToolTip(units && q ? QObject::tr("Also takes a value with a unit: %1")
-                                   .arg(QString::fromStdString(allowed_units(key_.toStdString())))
-                             : QString());
-}
-
-Scene NumberField::candidate(const Scene& scene, const std::optional<UnitScale>& units) const {
-  bool ok = false;
-  double v = QLocale::c().toDouble(text().trimmed(), &ok);
-  if (!ok) {
-    const auto with_unit = value_with_unit(units, key_.toStdString(), text().toStdString());
-    ok = with_unit.has_value();
-    v = with_unit.value_or(v);
-  }
-  if (!ok || !std::isfinite(v))
-    throw InputError(key_.toStdString(), "'" + text().toStdString() + "' is not a number");
-  Scene c = scene;
-  set_(c, v);
-  validate(c);
-  return c;
-}
-
-void NumberField::setInvalid(const QString& message) {
-  setStyleSheet(message.isEmpty() ? QString() : QStringLiteral("QLineEdit { border: 2px solid #c8282e; }"));
-  setToolTip(message);
-}
-
 // --- ScenePanel ----------------------------------------------------------
 
 ScenePanel::ScenePanel(QWidget* parent) : QWidget(parent) {
@@ -152,6 +109,9 @@ void ScenePanel::build_punch_section(QVBoxLayout* top) {
             make_field(
                 "punch.theta_deg", [](const Scene& s) { return std::atan(s.punch.tan_theta) / kDeg; },
                 [](Scene& s, double deg) { s.punch.tan_theta = std::tan(deg * kDeg); }));
+  field("punch.theta_deg")->setDerived("punch.tan_theta", tr("θ"), QStringLiteral("°"), [](double tan_theta) {
+    return std::atan(tan_theta) / kDeg;
+  });
   tan_label_ = new QLabel;
   f->addRow(tr("tan θ"), tan_label_);
   f = add_form_page(shape_stack_);
@@ -268,6 +228,9 @@ void ScenePanel::build_material_section(QVBoxLayout* top) {
             make_field(
                 "material.c2_over_c1", [](const Scene& s) { return std::sqrt(s.material.kappa); },
                 [](Scene& s, double r) { s.material.kappa = r * r; }));
+  field("material.c2_over_c1")->setDerived("material.kappa", tr("c2/c1"), QString(), [](double kappa) {
+    return std::sqrt(kappa);
+  });
   material_label_ = new QLabel;
   material_label_->setWordWrap(true);
   mat->addRow(material_label_);
@@ -338,6 +301,18 @@ void ScenePanel::connect_choices() {
 
 void ScenePanel::add_field(QFormLayout* form, const QString& label, NumberField* f, const QString& unit) {
   if (!unit.isEmpty()) f->setPlaceholderText(unit);
+  // Why a value was refused, under the field (hidden until one is).
+  auto* reason = new QLabel;
+  reason->setObjectName(f->key() + ".reason");
+  reason->setWordWrap(true);
+  reason->setStyleSheet("QLabel { color: #c8282e; }");
+  reason->setVisible(false);
+  f->setReasonLabel(reason);
+  add_value_row(form, label, f);
+  form->addRow(reason);
+}
+
+void ScenePanel::add_value_row(QFormLayout* form, const QString& label, NumberField* f) {
   if (!key_quantity(f->key().toStdString())) {
     form->addRow(label, f);
     return;
@@ -446,9 +421,15 @@ bool ScenePanel::try_apply(const Scene& candidate, QWidget* origin) {
     validate(candidate);
   } catch (const Error& e) {
     error_label_->setText(QString::fromStdString(e.what()));
+    auto* f = qobject_cast<NumberField*>(origin);
+    const QString why = f ? f->reason(e) : QString();
+    const QString typed = f ? f->text() : QString();
     // A combo box goes back to the scene's value; a field keeps the text, marked.
     load_all();
-    if (auto* f = qobject_cast<NumberField*>(origin)) f->setInvalid(error_label_->text());
+    if (f) {
+      f->setText(typed);
+      f->setInvalid(why);
+    }
     return false;
   }
   scene_ = candidate;
@@ -467,7 +448,7 @@ void ScenePanel::on_field_edited(NumberField* f) {
     c = f->candidate(scene_, units_);
   } catch (const Error& e) {
     error_label_->setText(QString::fromStdString(e.what()));
-    f->setInvalid(error_label_->text());
+    f->setInvalid(f->reason(e));
     return; // refused: the scene is unchanged, the field keeps what was typed
   }
   // Unchanged value (e.g. focus left the field): nothing to do.

@@ -20,6 +20,7 @@
 #include <QLineEdit>
 #include <QWidget>
 
+#include "indentlab/error.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/units.hpp"
 
@@ -46,15 +47,32 @@ public:
   /// InputError (unparsable text, a unit that does not fit or no `units`
   /// to convert it with, or a range the scene refuses).
   Scene candidate(const Scene& scene, const std::optional<UnitScale>& units) const;
+  /// Marks the field refused (message non-empty) or not: a red frame, and the
+  /// message in the label under the field (shown only while refused) and
+  /// in the tooltip. The text typed stays for editing.
   void setInvalid(const QString& message);
+  /// The reason `e` refused the text, in the field's own units: for a field
+  /// derived from a scene value (setDerived) whose key the error names, the
+  /// typed value and the allowed range converted to the field ("θ = 90°:
+  /// allowed range (0°, 84.2894°]"), followed by the scene's message.
+  QString reason(const Error& e) const;
+  /// The field shows scene value `scene_key` through `from_scene` (θ in
+  /// degrees from punch.tan_theta), named `name` with unit suffix `unit`.
+  void setDerived(QString scene_key, QString name, QString unit, std::function<double(double)> from_scene);
   /// The label beside the field that shows the SI value (none: not shown).
   void setSiLabel(QLabel* label) { si_ = label; }
+  /// The label under the field that shows why a value was refused.
+  void setReasonLabel(QLabel* label) { reason_ = label; }
+  QLabel* reasonLabel() const { return reason_; }
 
 private:
   QString key_;
   Getter get_;
   Setter set_;
   QLabel* si_ = nullptr;
+  QLabel* reason_ = nullptr;
+  QString derived_key_, derived_name_, derived_unit_;
+  std::function<double(double)> from_scene_;
 };
 
 class ScenePanel : public QWidget {
@@ -97,6 +115,8 @@ private:
   /// A field bound to a scene value, edited through on_field_edited.
   NumberField* make_field(const char* key, NumberField::Getter get, NumberField::Setter set);
   void add_field(QFormLayout* form, const QString& label, NumberField* f, const QString& unit = {});
+  /// The field's row: the field, with its SI value beside it for a quantity with units.
+  void add_value_row(QFormLayout* form, const QString& label, NumberField* f);
   bool try_apply(const Scene& candidate, QWidget* origin);
   void on_field_edited(NumberField* f);
   void on_preset(int index);
