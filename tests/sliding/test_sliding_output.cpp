@@ -10,6 +10,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -19,6 +20,7 @@
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/runner.hpp"
+#include "indentlab/sweep.hpp"
 
 using namespace indentlab;
 
@@ -133,4 +135,46 @@ TEST(SlidingOutput, NotSlidingHasNeither) {
   const nlohmann::json j = summary_to_json(r);
   EXPECT_FALSE(j.contains("sliding_speed"));
   EXPECT_FALSE(j.contains("punch_position"));
+}
+
+// A sweep over U: the table gains sliding_regime after regime (U against
+// cR, c2, c1), written and read back; a sweep that does not slide has no
+// such column.
+TEST(SlidingOutput, SweepTableHasTheSlidingRegime) {
+  const SweepSpec spec = sweep_spec_from_json_text(R"({
+    "set": {"punch.shape": "parabola", "motion.kind": "acceleration", "motion.a": 0.08,
+            "grid.dx": 0.04, "grid.width": 1.5, "grid.depth": 1.0, "boundary.layer_cells": 8,
+            "time.t_end": 0.3},
+    "axes": {"motion.U": [0.3, 0.53, 0.8, 1.5]}})");
+  ASSERT_TRUE(sweep_slides(spec));
+  const auto columns = sweep_columns(spec);
+  const auto at = std::find(columns.begin(), columns.end(), "regime");
+  ASSERT_NE(at, columns.end());
+  EXPECT_EQ(*(at + 1), "sliding_regime");
+  std::vector<SweepRow> rows;
+  for (long k = 0; k < spec.case_count(); ++k) {
+    const auto r = run_sweep_case(spec, sweep_case(spec, k), nullptr);
+    ASSERT_TRUE(r.has_value());
+    rows.push_back(*r);
+  }
+  const char* expected[] = {"sub-Rayleigh", "transonic", "transonic", "supersonic"};
+  for (size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_TRUE(rows[k].sliding_regime.has_value());
+    EXPECT_EQ(*rows[k].sliding_regime, expected[k]) << rows[k].message;
+  }
+  const std::string path = temp_path("sweep") + ".csv";
+  write_sweep_csv(path, columns, rows);
+  const auto back = read_sweep_csv(path, columns);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.size(), rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(back[k].sliding_regime, rows[k].sliding_regime);
+    EXPECT_EQ(back[k].regime, rows[k].regime);
+    ASSERT_TRUE(back[k].load && rows[k].load);
+    EXPECT_NEAR(*back[k].load, *rows[k].load, 1e-9 * *rows[k].load); // written to 10 digits
+  }
+  const SweepSpec still = sweep_spec_from_json_text(R"({"axes": {"motion.V": [0.01, 0.02]}})");
+  EXPECT_FALSE(sweep_slides(still));
+  const auto plain = sweep_columns(still);
+  EXPECT_EQ(std::find(plain.begin(), plain.end(), "sliding_regime"), plain.end());
 }

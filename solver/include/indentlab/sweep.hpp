@@ -87,7 +87,14 @@ struct SweepRow {
   std::optional<long> steps;
   double wall_seconds = 0;
   std::string regime, status, message;
+  /// A sweep of sliding punches (sweep_slides): the regime of U against cR,
+  /// c2, c1 (docs/sliding.md), "" for a case that did not run; unset otherwise.
+  std::optional<std::string> sliding_regime;
 };
+
+/// The sweep's punches slide (its base scene has motion.U, or an axis sets it):
+/// its table gains the column sliding_regime after regime.
+bool sweep_slides(const SweepSpec& spec);
 
 /// The header line fields for a spec.
 std::vector<std::string> sweep_columns(const SweepSpec& spec);

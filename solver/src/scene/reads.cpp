@@ -1,6 +1,6 @@
 /// @file reads.cpp
 /// Which keys a scene reads (scene.hpp): a punch key belongs to its shapes,
-/// a motion key to its kind, the damping layer's thickness to an absorbing
+/// a motion key to its kind (motion.U to all), the damping layer's thickness to an absorbing
 /// far boundary; every other key is read by every scene.
 
 #include <string>
@@ -53,7 +53,8 @@ std::string unread_key_reason(const Scene& s, const std::string& key) {
       return key + " is not read by punch.shape = " + to_string(s.punch.shape) + " (it reads " +
              scene_detail::join(keys) + ")";
   }
-  if (section_of("motion.") && key != "motion.kind") {
+  // motion.U (the sliding speed, docs/sliding.md) goes with every kind.
+  if (section_of("motion.") && key != "motion.kind" && key != "motion.U") {
     const auto keys = motion_keys(s.motion.kind);
     if (!listed(keys, key))
       return key + " is not read by motion.kind = " + to_string(s.motion.kind) + " (it reads " +

@@ -159,11 +159,11 @@ std::string sweep_spec_text(const SweepSpec& spec) {
 
 std::optional<SweepRow> run_sweep_case(const SweepSpec& spec, const SweepCase& c,
                                        const std::atomic<bool>* cancel) {
-  (void)spec;
   SweepRow r;
   r.case_index = c.index;
   for (const auto& v : c.values)
     r.values.push_back(value_text(v));
+  if (sweep_slides(spec)) r.sliding_regime = "";
   if (!c.refusal.empty()) {
     r.status = "refused";
     r.message = c.refusal;
@@ -184,6 +184,7 @@ std::optional<SweepRow> run_sweep_case(const SweepSpec& spec, const SweepCase& c
     r.dx = s.dx;
     r.steps = s.steps;
     r.regime = s.regime;
+    if (r.sliding_regime) r.sliding_regime = s.sliding_regime;
     if (std::isfinite(s.load)) r.load = s.load;
     if (std::isfinite(s.contact_speed)) r.contact_speed = s.contact_speed;
     r.contact_speed_reference = s.contact_speed_reference;

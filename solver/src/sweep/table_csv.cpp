@@ -99,7 +99,13 @@ std::vector<std::string> sweep_columns(const SweepSpec& spec) {
   for (const auto& a : spec.axes)
     c.push_back(a.key);
   c.insert(c.end(), kResultColumns.begin(), kResultColumns.end());
+  if (sweep_slides(spec)) c.insert(std::find(c.begin(), c.end(), "regime") + 1, "sliding_regime");
   return c;
+}
+
+bool sweep_slides(const SweepSpec& spec) {
+  return spec.base.sliding() || std::any_of(spec.axes.begin(), spec.axes.end(),
+                                            [](const SweepAxis& a) { return a.key == "motion.U"; });
 }
 
 std::string sweep_csv_line(const SweepRow& r) {
@@ -114,6 +120,7 @@ std::string sweep_csv_line(const SweepRow& r) {
   field(optional_number(r.contact_speed_reference));
   field(optional_number(r.contact_speed_error));
   field(quote(r.regime));
+  if (r.sliding_regime) field(quote(*r.sliding_regime));
   field(optional_number(r.load));
   field(optional_number(r.dx));
   field(r.steps ? std::to_string(*r.steps) : std::string());
@@ -136,7 +143,8 @@ std::vector<SweepRow> read_sweep_csv(const std::string& path, const std::vector<
   std::size_t pos = 0;
   long line_no = 0;
   std::vector<std::string> f;
-  const std::size_t naxes = columns.size() - 1 - kResultColumns.size();
+  const bool sliding = std::find(columns.begin(), columns.end(), "sliding_regime") != columns.end();
+  const std::size_t naxes = columns.size() - 1 - kResultColumns.size() - (sliding ? 1 : 0);
   while (pos < text.size()) {
     const std::size_t nl = text.find('\n', pos);
     if (nl == std::string::npos) { // torn last line: written only in part
@@ -165,6 +173,7 @@ std::vector<SweepRow> read_sweep_csv(const std::string& path, const std::vector<
       r.contact_speed_reference = parse_optional(f[k++]);
       r.contact_speed_error = parse_optional(f[k++]);
       r.regime = f[k++];
+      if (sliding) r.sliding_regime = f[k++];
       r.load = parse_optional(f[k++]);
       r.dx = parse_optional(f[k++]);
       if (!f[k].empty()) r.steps = std::stol(f[k]);

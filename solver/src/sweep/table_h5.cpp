@@ -174,6 +174,9 @@ void write_sweep_h5(const std::string& path, const SweepSpec& spec, const std::v
     write_numbers(g.id, "contact_speed_error",
                   numbers([](const SweepRow& r) { return r.contact_speed_error; }), tmp);
     write_strings(g.id, "regime", strings([](const SweepRow& r) { return r.regime; }), tmp);
+    if (std::any_of(rows.begin(), rows.end(), [](const SweepRow& r) { return r.sliding_regime.has_value(); }))
+      write_strings(g.id, "sliding_regime",
+                    strings([](const SweepRow& r) { return r.sliding_regime.value_or(""); }), tmp);
     write_numbers(g.id, "load", numbers([](const SweepRow& r) { return r.load; }), tmp);
     write_numbers(g.id, "dx", numbers([](const SweepRow& r) { return r.dx; }), tmp);
     write_ints(g.id, "steps", steps, tmp);
