@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "indentlab/row_kernel.hpp"
@@ -168,7 +169,17 @@ void Simulation::compute_field(FieldKind kind, std::vector<double>& out) const {
       out[static_cast<size_t>(j) * nx + i] = impl_->node_value(kind, i, j);
 }
 double Simulation::node_value(FieldKind kind, int i, int j) const {
-  return impl_->node_value(kind, i, j);
+  const auto& m = *impl_;
+  if (m.probe_level >= 0) {
+    const std::size_t n = m.probes.size();
+    for (std::size_t p = 0; p < n; ++p)
+      if (m.probes[p].kind == kind && m.probes[p].i == i && m.probes[p].j == j)
+        return m.probe_levels[static_cast<std::size_t>(m.probe_level) * n + p];
+  }
+  return m.node_value(kind, i, j);
+}
+void Simulation::set_probes(std::vector<Probe> probes) {
+  impl_->probes = std::move(probes);
 }
 double Simulation::energy() const {
   return impl_->energy();

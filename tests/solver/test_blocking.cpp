@@ -254,9 +254,9 @@ TEST(TimeBlocking, ImpactIsNotBlocked) {
 }
 
 // The runner: blocked between field reads (fields_every = 0) against step by
-// step (fields_every = 1), with and without receivers (which read the field
-// every step, so the runner must not block them): every step's edge and load,
-// and the receivers' traces, identical.
+// step (fields_every = 1), with and without receivers (whose nodes the pass
+// samples at each level): every step's edge and load, and the receivers'
+// traces, identical.
 TEST(TimeBlocking, RunnerWithAndWithoutReceivers) {
   for (bool receivers : {false, true}) {
     Case c{receivers ? "runner, receivers" : "runner",

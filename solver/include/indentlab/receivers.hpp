@@ -17,10 +17,9 @@
 
 #include "indentlab/field_kind.hpp"
 #include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
 
 namespace indentlab {
-
-class Simulation;
 
 /// Predicted first arrivals at a point (d/c1). The waves leave the contact
 /// region, which starts at the punch axis (x = 0, y = 0) at t = 0 and whose
@@ -51,6 +50,10 @@ public:
 
   /// Append the samples of the current state (time sim.time()).
   void record(const Simulation& sim);
+  /// The nodes record() reads (each field's, each receiver's nodes of
+  /// nonzero weight), for Simulation::set_probes: then record() inside a
+  /// blocked pass's on_step() samples each step as step() would.
+  std::vector<Simulation::Probe> probes(const Simulation& sim) const;
 
   std::size_t count() const { return positions_.size(); }
   const PointTable& positions() const { return positions_; }

@@ -158,6 +158,16 @@ public:
   /// One derived field at node (i, j) (x = i h, y = j h), in double: the
   /// value compute_field() stores there; 0 outside the grid or the active region.
   double node_value(FieldKind kind, int i, int j) const;
+  /// A node whose derived value is read at every step (a receiver's node).
+  struct Probe {
+    FieldKind kind = FieldKind::U;
+    int i = 0, j = 0;
+  };
+  /// Nodes that node_value() gives exactly inside advance()'s on_step(),
+  /// blocked or not: a blocked pass samples them at each level as soon as
+  /// the rows they read are final (step/blocked.hpp). Other nodes read
+  /// there give the last level's field (see advance()).
+  void set_probes(std::vector<Probe> probes);
   /// Discrete energy at the half step (SBP closure: conserved exactly without
   /// forcing and with fixed far boundaries): 1/2 |(u^n - u^{n-1})/dt|_M^2 + 1/2 a(u^n, u^{n-1}).
   double energy() const;

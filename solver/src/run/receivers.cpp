@@ -73,18 +73,30 @@ Arrivals predicted_arrivals(const Scene& scene, double x, double y) {
   return a;
 }
 
-double sample_field(const Simulation& sim, FieldKind kind, double x, double y) {
-  const int nx = sim.nx(), ny = sim.ny();
+namespace {
+
+// The cell that holds (x, y): its first node (i0, j0) and the fractions fx, fy.
+struct Cell {
+  int i0 = 0, j0 = 0;
+  double fx = 0, fy = 0;
+};
+Cell cell_of(const Simulation& sim, double x, double y) {
   const double h = sim.h();
   auto locate = [h](double p, int n, int& i0, double& f) {
     const double q = std::clamp(p / h, 0.0, static_cast<double>(n - 1));
     i0 = std::min(static_cast<int>(std::floor(q)), std::max(0, n - 2));
     f = q - i0;
   };
-  int i0 = 0, j0 = 0;
-  double fx = 0, fy = 0;
-  locate(x - sim.x_origin(), nx, i0, fx);
-  locate(y, ny, j0, fy);
+  Cell c;
+  locate(x - sim.x_origin(), sim.nx(), c.i0, c.fx);
+  locate(y, sim.ny(), c.j0, c.fy);
+  return c;
+}
+
+} // namespace
+
+double sample_field(const Simulation& sim, FieldKind kind, double x, double y) {
+  const auto [i0, j0, fx, fy] = cell_of(sim, x, y);
   auto node = [&](int i, int j) { return sim.node_value(kind, i, j); };
   // Weights that vanish are not evaluated (a receiver on a node reads that node).
   double sum = 0;
@@ -102,6 +114,20 @@ ReceiverTraces::ReceiverTraces(const Scene& scene) : positions_(scene.receivers)
   values_.resize(fields_.size());
   for (const auto& [x, y] : positions_)
     arrivals_.push_back(predicted_arrivals(scene, x, y));
+}
+
+std::vector<Simulation::Probe> ReceiverTraces::probes(const Simulation& sim) const {
+  std::vector<Simulation::Probe> out;
+  for (FieldKind kind : fields_)
+    for (const auto& [x, y] : positions_) {
+      const auto [i0, j0, fx, fy] = cell_of(sim, x, y);
+      // The nodes sample_field evaluates: those of nonzero weight.
+      if ((1 - fx) * (1 - fy) != 0) out.push_back({kind, i0, j0});
+      if (fx * (1 - fy) != 0) out.push_back({kind, i0 + 1, j0});
+      if ((1 - fx) * fy != 0) out.push_back({kind, i0, j0 + 1});
+      if (fx * fy != 0) out.push_back({kind, i0 + 1, j0 + 1});
+    }
+  return out;
 }
 
 void ReceiverTraces::record(const Simulation& sim) {

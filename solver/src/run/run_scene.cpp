@@ -38,8 +38,10 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       recorder.record(sim);
       if (options.after_step) options.after_step(sim, recorder);
     };
-    // Receivers read the field at their nodes every step: no blocking then.
-    const bool fields_each_step = options.fields_every == 1 || recorder.receivers().count() > 0;
+    // Receivers read the field at their nodes every step: the pass samples
+    // those nodes at each level (Simulation::set_probes).
+    sim.set_probes(recorder.receivers().probes(sim));
+    const bool fields_each_step = options.fields_every == 1;
     // The path (step by step or blocked, and the steps per pass) is chosen
     // again before each pass: it follows the active region's growth.
     while (!sim.finished()) {

@@ -13,6 +13,7 @@
 #include "grid/active_region.hpp"
 #include "grid/flush_denormals.hpp"
 #include "indentlab/pass_choice.hpp"
+#include "step/block_probes.hpp"
 #include "step/engine.hpp"
 
 namespace indentlab {
@@ -98,6 +99,8 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
   b.ia_max = b.ia_k[T];
   b.ja_max = b.ja_k[T];
   b.waves = b.ja_max + 2 * (T - 1) + 2; // + 2: the contact of the last level
+  block_plan_probes(b);
+  probe_levels.resize(probes.size() * static_cast<size_t>(T));
   const bool parallel = threads > 1 && static_cast<double>(b.ia_max) * b.ja_max >= grid::kParallelCells &&
                         b.ia_max >= 32 * threads;
   // Serial runs sweep outside any OpenMP region: libgomp allocates a team
@@ -154,34 +157,43 @@ void Engine<Real, Geometry>::block_sweep_waves(const BlockPlan& b, int tid, int 
   for (int w = 0; w < b.waves; ++w) {
     if (tid == 0 && w >= 1 && (w - 1) % 2 == 0 && (w - 1) / 2 + 1 <= T)
       block_finish_surface(b, (w - 1) / 2 + 1);
-    const grid::FlushDenormals flush(true); // the rows of this wave (not the contact above)
-    for (int k = 1; k <= T; ++k) {
-      const int r = w - 2 * (k - 1);
-      if (r < 0 || r >= b.ja_k[k]) continue;
-      const int i1 = std::min(c1, b.ia_k[k]);
-      Real* const* src = k % 2 == 1 ? b.A : b.B;
-      Real* const* dst = k % 2 == 1 ? b.B : b.A;
-      if (r == 0) {
-        if (c0 < i1) surface_row_sbp(src[0], src[1], dst[0], dst[1], c0, i1, damping);
-        continue;
+    {
+      const grid::FlushDenormals flush(true); // the rows of this wave (not the contact above)
+      for (int k = 1; k <= T; ++k) {
+        const int r = w - 2 * (k - 1);
+        if (r < 0 || r >= b.ja_k[k]) continue;
+        const int i1 = std::min(c1, b.ia_k[k]);
+        Real* const* src = k % 2 == 1 ? b.A : b.B;
+        Real* const* dst = k % 2 == 1 ? b.B : b.A;
+        if (r == 0) {
+          if (c0 < i1) surface_row_sbp(src[0], src[1], dst[0], dst[1], c0, i1, damping);
+          continue;
+        }
+        const size_t row = levels.at(0, r);
+        const Real *pu = src[0] + row, *pv = src[1] + row;
+        Real *qu = dst[0] + row, *qv = dst[1] + row;
+        const int i_undamped = std::min(b.ia_k[k], nx - damping.cells);
+        const int split = std::clamp(r >= b.bottom ? 0 : i_undamped, c0, std::max(c0, i1));
+        if (c0 < split) geometry_row(pu, pv, qu, qv, nullptr, nullptr, c0, split, b.C2, b.cu_y, b.cxy);
+        if (split < i1) {
+          const Real* keep = r >= b.bottom ? &damping.keep_bottom[static_cast<size_t>(r - b.bottom) * nx]
+                                           : damping.keep_x.data();
+          const Real* scale = r >= b.bottom ? &damping.scale_bottom[static_cast<size_t>(r - b.bottom) * nx]
+                                            : damping.scale_x.data();
+          geometry_row(pu, pv, qu, qv, keep, scale, split, i1, b.C2, b.cu_y, b.cxy);
+        }
+        if (tid == 0) Geometry::mirror_row(qu, qv);
       }
-      const size_t row = levels.at(0, r);
-      const Real *pu = src[0] + row, *pv = src[1] + row;
-      Real *qu = dst[0] + row, *qv = dst[1] + row;
-      const int i_undamped = std::min(b.ia_k[k], nx - damping.cells);
-      const int split = std::clamp(r >= b.bottom ? 0 : i_undamped, c0, std::max(c0, i1));
-      if (c0 < split) geometry_row(pu, pv, qu, qv, nullptr, nullptr, c0, split, b.C2, b.cu_y, b.cxy);
-      if (split < i1) {
-        const Real* keep = r >= b.bottom ? &damping.keep_bottom[static_cast<size_t>(r - b.bottom) * nx]
-                                         : damping.keep_x.data();
-        const Real* scale = r >= b.bottom ? &damping.scale_bottom[static_cast<size_t>(r - b.bottom) * nx]
-                                          : damping.scale_x.data();
-        geometry_row(pu, pv, qu, qv, keep, scale, split, i1, b.C2, b.cu_y, b.cxy);
-      }
-      if (tid == 0) Geometry::mirror_row(qu, qv);
     }
     if (nt > 1) {
 #pragma omp barrier
+    }
+    // In the caller's floating-point environment, as node_value() after step().
+    if (b.wave_samples[static_cast<size_t>(w)]) {
+      if (tid == 0) block_sample_probes(b, w);
+      if (nt > 1) {
+#pragma omp barrier
+      }
     }
   }
 }
@@ -194,6 +206,10 @@ void Engine<Real, Geometry>::block_hand_over(const BlockPlan& b, const std::func
   bool field_check = false;
   for (int k = 1; k <= T; ++k)
     field_check = field_check || field_check_due(step0 + k);
+  struct Outside {
+    int& level;
+    ~Outside() { level = -1; }
+  } outside{probe_level};
   for (int k = 1; k <= T; ++k) {
     step = step0 + k;
     ia = b.ia_k[k];
@@ -208,6 +224,7 @@ void Engine<Real, Geometry>::block_hand_over(const BlockPlan& b, const std::func
     // The field is that of the last level: checked after it.
     finish_step(punch.penetration(step * dt), k == T && field_check);
     solves = 1;
+    probe_level = k - 1;
     if (on_step) on_step();
   }
 }

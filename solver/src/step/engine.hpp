@@ -70,6 +70,10 @@ private:
     Real* B[2] = {nullptr, nullptr};
     Real C2 = 0, cu_y = 0, cxy = 0;
     int bottom = 0, ia_max = 0, ja_max = 0, waves = 0;
+    // The wave after which probe p of level k is sampled ([k - 1][p]), and
+    // whether any is sampled after wave w.
+    std::vector<int> probe_wave;
+    std::vector<char> wave_samples;
   };
 
   grid::FieldLevels<Real> levels;                // u and v at levels n and n-1
@@ -108,6 +112,8 @@ private:
   void block_finish_surface(const BlockPlan& b, int k);
   void block_sweep_waves(const BlockPlan& b, int tid, int nt);
   void block_hand_over(const BlockPlan& b, const std::function<void()>& on_step);
+  void block_plan_probes(BlockPlan& b) const;
+  void block_sample_probes(const BlockPlan& b, int w);
 
   void surface_row_sbp(const Real* pu, const Real* pv, Real* qu, Real* qv, int i0, int i1,
                        const damping::Layer<Real>& d) const;

@@ -57,6 +57,12 @@ struct Simulation::Impl {
   int threads = 1;
   bool contact_enabled = true;
   int time_block = 0; // steps per pass of temporal blocking: 0 automatic, 1 off
+  // Nodes read at every step (Simulation::set_probes), their values at each
+  // level of a blocked pass ([level - 1][probe]), and the level handed to
+  // on_step() (-1 outside a pass's hand-over: node_value computes).
+  std::vector<Simulation::Probe> probes;
+  std::vector<double> probe_levels;
+  int probe_level = -1;
   // Penetration at the current level, p^n (prescribed: p(t_n); impact: the
   // punch's state), and at the level before.
   double p_now = 0, p_before = 0;
