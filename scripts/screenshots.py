@@ -29,7 +29,8 @@ ROOT = Path(__file__).resolve().parent.parent
 SHOTS_DIR = ROOT / "resources" / "screenshots"
 GALLERY = ROOT / "docs" / "gallery.md"
 
-# (picture, commands as printed in docs/gallery.md, the file the last one writes)
+# (picture, commands as printed in docs/gallery.md, the file the last one
+# writes: a name, or a pattern of which the last file in name order is taken)
 SHOTS = [
     ("fig2_sigma_yy.png",
      ["indentlab-batch --preset fig2 --frames out --field sigma_yy --every 10"],
@@ -39,7 +40,7 @@ SHOTS = [
      "gui_transonic.png"),
     ("fig4_v_plots.png",
      ["indentlab-batch --preset fig4 --frames out --field v --every 1000 --layout plots"],
-     "out/v_01000.png"),
+     "out/v_*.png"),
     ("gui_accelerating_div.png",
      ["xvfb-run -a indentlab --preset fig6 --field div --screenshot gui_accelerating_div.png --steps 90"],
      "gui_accelerating_div.png"),
@@ -56,7 +57,7 @@ SHOTS = [
      "gui_axisym_revolved.png"),
     ("gui_presenter.png",
      ['xvfb-run -a -s "-screen 0 1920x1080x24" indentlab --preset fig4 --presenter '
-      "--screenshot gui_presenter.png --steps 80"],
+      "--screenshot gui_presenter.png --steps 80 --size 1920x1080"],
      "gui_presenter.png"),
     ("gui_lesson.png",
      ["xvfb-run -a indentlab --preset fig6 --screenshot gui_lesson.png"],
@@ -126,7 +127,11 @@ def make(build, only):
             for c in commands:
                 print(f"[{name}] {c}", flush=True)
                 subprocess.run(["sh", "-c", c], cwd=scratch, env=env, check=True)
-            shutil.copyfile(Path(scratch) / written, SHOTS_DIR / name)
+            # A pattern: the last file it matches (the run's last frame).
+            files = sorted(Path(scratch).glob(written))
+            if not files:
+                raise SystemExit(f"screenshots: {name}: the commands wrote no {written}")
+            shutil.copyfile(files[-1], SHOTS_DIR / name)
         print(f"  -> resources/screenshots/{name}", flush=True)
 
 
