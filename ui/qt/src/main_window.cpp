@@ -76,6 +76,7 @@ MainWindow::MainWindow(const Scene& scene, MainWindowOptions options, QWidget* p
   speedGauge()->setMaterial(scene_.material.kappa);
   field_ = field_bar_->field(); // the list's default, or the field the settings kept
   start_run(!options_.autostart);
+  wall_.start();
   resize(1400, 900);
   if (options_.use_settings) restoreGeometry(WindowSettings::load().geometry);
   update_status();
@@ -245,6 +246,7 @@ void MainWindow::start_run(bool paused) {
   controller_.setStepsPerFrame(toolbar_->stepsPerFrame()->value());
   controller_.setPaced(toolbar_->paced()->isChecked());
   controller_.setField(field_);
+  advance_.clear();
   controller_.start(scene_, paused);
 }
 
@@ -367,6 +369,7 @@ void MainWindow::take_frame() {
   steps_per_second_ = packet_.steps_per_second;
   cells_per_second_ = packet_.cell_updates_per_second;
   total_steps_ = packet_.total_steps;
+  advance_.sample(1e-3 * static_cast<double>(wall_.elapsed()), packet_.frame.step);
   teach_->onPacket(packet_, history_.edge_t, history_.edge_X);
   plots_->setEvents(teach_->lessonPanel()->events());
   // No copy: the frame moves into the history and packet_.frame takes the
@@ -432,6 +435,7 @@ void MainWindow::update_status() {
   line.steps_per_second = steps_per_second_;
   line.cells_per_second = cells_per_second_;
   line.redraw_rate = budget_.rate();
+  line.advance_rate = controller_.state() == RunState::Running ? advance_.rate() : 0.0;
   line.contact = plots_->contactStatus(f ? f->t : 0.0);
   status_->show(line);
 }

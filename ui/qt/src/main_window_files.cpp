@@ -33,7 +33,9 @@ QString MainWindow::dialog_dir() const {
 
 // --- files -------------------------------------------------------------------
 
-bool MainWindow::saveRun(const QString& path) {
+bool MainWindow::saveRun(const QString& chosen) {
+  // Open lists "*.h5": a name without a suffix gets it (the dialog may not add it).
+  const QString path = QFileInfo(chosen).suffix().isEmpty() ? chosen + QStringLiteral(".h5") : chosen;
   try {
     if (replay_) {
       copy_file_atomically(replay_->path(), path.toStdString());

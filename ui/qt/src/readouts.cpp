@@ -77,9 +77,30 @@ void EdgeSpeedRow::showSpeed(const Scene& scene, const std::vector<double>& t, c
   text_->setText(text);
 }
 
+QString count_noun(long n, const QString& one, const QString& many) {
+  return QStringLiteral("%1 %2").arg(n).arg(n == 1 ? one : many);
+}
+
+void AdvanceRate::sample(double wall, int step) {
+  samples_.emplace_back(wall, step);
+  // Keep the newest sample before the window too: the rate spans the whole window.
+  size_t drop = 0;
+  while (drop + 1 < samples_.size() && samples_[drop + 1].first <= wall - window_)
+    ++drop;
+  samples_.erase(samples_.begin(), samples_.begin() + static_cast<std::ptrdiff_t>(drop));
+}
+
+double AdvanceRate::rate() const {
+  if (samples_.size() < 2) return 0;
+  const auto& [t0, s0] = samples_.front();
+  const auto& [t1, s1] = samples_.back();
+  return t1 > t0 ? (s1 - s0) / (t1 - t0) : 0.0;
+}
+
 StatusReadouts::StatusReadouts(QStatusBar* bar)
     : state_(new QLabel), step_(new QLabel), rate_(new QLabel), fps_(new QLabel), contact_(new QLabel) {
   contact_->setObjectName("contact_status");
+  rate_->setObjectName("rate_readout");
   contact_->setStyleSheet("QLabel { color: #7a3fb0; font-weight: bold; }");
   for (auto* l : {contact_, state_, step_, rate_, fps_})
     bar->addPermanentWidget(l);
@@ -90,10 +111,18 @@ void StatusReadouts::show(const StatusLine& s) {
   const int total = s.total_steps;
   state_->setText(s.state);
   step_->setText(tr("step %1/%2   t = %3").arg(f ? f->step : 0).arg(total).arg(f ? f->t : 0.0, 0, 'f', 4));
+  // What the user sees advance, then what the solver could do (its stepping
+  // time only): a paced run shows 30 frames a second whatever the capacity.
   rate_->setText(s.replay ? QString()
-                          : tr("solver %1 steps/s, %2 Mcell/s")
-                                .arg(s.steps_per_second, 0, 'f', 0)
-                                .arg(s.cells_per_second / 1e6, 0, 'f', 1));
+                          : tr("advancing %1 steps/s; solver capacity %2 steps/s")
+                                .arg(s.advance_rate, 0, 'f', 0)
+                                .arg(s.steps_per_second, 0, 'f', 0));
+  rate_->setToolTip(s.replay ? QString()
+                             : tr("The run shown advances %1 steps a second; the solver steps at %2 a second "
+                                  "(%3 Mcell/s) over its stepping time alone, paced or not")
+                                   .arg(s.advance_rate, 0, 'f', 0)
+                                   .arg(s.steps_per_second, 0, 'f', 0)
+                                   .arg(s.cells_per_second / 1e6, 0, 'f', 1));
   fps_->setText(tr("redraw %1/s").arg(s.redraw_rate, 0, 'f', 0));
   contact_->setText(s.contact);
   // The readouts that change every frame take the width of their widest text
@@ -106,7 +135,8 @@ void StatusReadouts::show(const StatusLine& s) {
     if (l->minimumWidth() != w || l->maximumWidth() != w) l->setFixedWidth(w);
   };
   fix(step_, tr("step %1/%2   t = %3").arg(total).arg(total).arg(std::max(1.0, s.t_end), 0, 'f', 4));
-  fix(rate_, s.replay ? QString() : tr("solver %1 steps/s, %2 Mcell/s").arg(999999).arg(9999.9, 0, 'f', 1));
+  fix(rate_,
+      s.replay ? QString() : tr("advancing %1 steps/s; solver capacity %2 steps/s").arg(99999).arg(999999));
   fix(fps_, tr("redraw %1/s").arg(999));
 }
 

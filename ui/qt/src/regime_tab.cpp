@@ -1,5 +1,6 @@
 #include "indentlab/gui/regime_tab.hpp"
 
+#include "indentlab/gui/readouts.hpp"
 #include "indentlab/gui/scene_panel.hpp"
 
 #include <algorithm>
@@ -394,7 +395,9 @@ bool RegimeTab::start(const SweepSpec& spec, bool resume) {
   progress_.clear();
   plot_->resetAutoRanges();
   controller_.start(spec, work_->path().toStdString(), jobs_->value(), resume);
-  set_status(tr("Running %1 cases on %2 threads…").arg(spec.case_count()).arg(jobs_->value()));
+  set_status(tr("Running %1 on %2…")
+                 .arg(count_noun(spec.case_count(), tr("case"), tr("cases")),
+                      count_noun(jobs_->value(), tr("thread"), tr("threads"))));
   redraw();
   return true;
 }

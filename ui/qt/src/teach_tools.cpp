@@ -68,6 +68,7 @@ TeachTools::TeachTools(QMainWindow* window, QToolBar* toolbar, RunController* co
   si_label_->setObjectName("si_readout");
   window->statusBar()->addWidget(si_label_, 1);
 
+  connect(traces_, &TracePlot::removeRequested, this, &TeachTools::removeReceiver);
   connect(lesson_, &LessonPanel::unitsChanged, this, [this] { traces_->setUnits(lesson_->units()); });
   connect(controller_, &RunController::resultsReady, this, [this] {
     if (const RunController::Results* r = controller_->results())
@@ -113,8 +114,8 @@ void TeachTools::setScene(const Scene& scene) {
   si_label_->clear();
   std::vector<FieldMarker> markers;
   for (std::size_t r = 0; r < scene.receivers.size(); ++r)
-    markers.push_back({scene.receivers[r].first, scene.receivers[r].second, QStringLiteral("R%1").arg(r + 1),
-                       QColor(255, 255, 255)});
+    markers.push_back(
+        {scene.receivers[r].first, scene.receivers[r].second, receiver_name(r), QColor(255, 255, 255)});
   if (view_) view_->setMarkers(std::move(markers));
 }
 
@@ -161,6 +162,13 @@ void TeachTools::addReceiver(double x, double y) {
   }
   trace_dock_->show();
   trace_dock_->raise();
+  emit sceneRequested(s);
+}
+
+void TeachTools::removeReceiver(std::size_t r) {
+  if (r >= scene_.receivers.size()) return;
+  Scene s = scene_;
+  s.receivers.erase(s.receivers.begin() + static_cast<std::ptrdiff_t>(r));
   emit sceneRequested(s);
 }
 

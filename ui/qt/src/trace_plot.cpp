@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 #include "indentlab/geometry_words.hpp"
@@ -17,6 +18,10 @@ QString num(double v) {
 }
 } // namespace
 
+QString receiver_name(std::size_t r) {
+  return QStringLiteral("Rx%1").arg(r + 1);
+}
+
 TracePlot::TracePlot(QWidget* parent) : QWidget(parent) {
   setObjectName("trace_plot");
   auto* l = new QVBoxLayout(this);
@@ -29,7 +34,24 @@ TracePlot::TracePlot(QWidget* parent) : QWidget(parent) {
   component_box_->setCurrentIndex(1);
   bar->addWidget(component_box_);
   bar->addStretch(1);
+  receiver_box_ = new QComboBox(this);
+  receiver_box_->setObjectName("receiver_list");
+  receiver_box_->setToolTip(tr("The receiver to remove"));
+  remove_ = new QPushButton(tr("Remove"), this);
+  remove_->setObjectName("remove_receiver");
+  remove_->setToolTip(tr("Remove the receiver chosen (the run restarts without it)"));
+  // Their own row, the list no wider than it must be: the dock keeps its width.
+  receiver_box_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  receiver_box_->setMinimumContentsLength(8);
+  auto* edit = new QHBoxLayout;
+  edit->addWidget(receiver_box_, 1);
+  edit->addWidget(remove_);
+  connect(remove_, &QPushButton::clicked, this, [this] {
+    if (receiver_box_->currentIndex() >= 0)
+      emit removeRequested(static_cast<std::size_t>(receiver_box_->currentIndex()));
+  });
   l->addLayout(bar);
+  l->addLayout(edit);
   plot_ = new Plot(tr("Receiver traces"), tr("t (d/c1)"), tr("v (d)"), this);
   l->addWidget(plot_, 1);
   connect(component_box_, &QComboBox::currentIndexChanged, this,
@@ -55,6 +77,13 @@ void TracePlot::setScene(const Scene& scene) {
   rebuild_series();
   update_markers();
   update_labels();
+  receiver_box_->clear();
+  for (std::size_t r = 0; r < positions_.size(); ++r)
+    receiver_box_->addItem(
+        receiver_name(r) +
+        QStringLiteral(" (%1, %2)").arg(num(positions_[r].first), num(positions_[r].second)));
+  receiver_box_->setEnabled(!positions_.empty());
+  remove_->setEnabled(!positions_.empty());
 }
 
 void TracePlot::rebuild_series() {
@@ -65,7 +94,9 @@ void TracePlot::rebuild_series() {
   const auto& src = component_ == 0 ? u_ : v_;
   for (std::size_t r = 0; r < n; ++r) {
     PlotSeries* s = plot_->addSeries(
-        QStringLiteral("(%1, %2)").arg(num(positions_[r].first), num(positions_[r].second)), kColours[r % 8]);
+        receiver_name(r) +
+            QStringLiteral(" (%1, %2)").arg(num(positions_[r].first), num(positions_[r].second)),
+        kColours[r % 8]);
     QList<QPointF> pts;
     pts.reserve(static_cast<qsizetype>(t_.size()));
     for (std::size_t k = 0; k < t_.size(); ++k)

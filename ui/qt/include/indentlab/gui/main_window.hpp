@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QSize>
 #include <QString>
@@ -72,6 +73,8 @@ public:
   /// Axisymmetric scenes: the revolved 3-D view (true) or the mirrored (r, z)
   /// section (false). False, with a status message, where refused.
   bool setRevolvedView(bool on);
+  /// Save the run (HDF5) to `path`, with ".h5" appended to a name without a
+  /// suffix (Open lists *.h5). False, with a banner, on failure.
   bool saveRun(const QString& path);
   bool openRun(const QString& path);
   /// The field view as a PNG at `size` pixels (empty: as shown), laid out
@@ -217,6 +220,8 @@ private:
   Frame difference_frame_;
 
   RedrawBudget budget_;
+  AdvanceRate advance_; // the steps shown per second of wall time
+  QElapsedTimer wall_;
 };
 
 } // namespace indentlab::gui

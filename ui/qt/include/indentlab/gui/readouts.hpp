@@ -6,6 +6,7 @@
 /// contact status).
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <QCoreApplication>
@@ -40,6 +41,28 @@ private:
   QLabel *caption_ = nullptr, *text_ = nullptr;
 };
 
+/// "1 thread", "2 threads": n and the noun in the number n takes.
+QString count_noun(long n, const QString& one, const QString& many);
+
+/// The rate at which the run shown advances, steps per second of wall time:
+/// the steps between the oldest and the newest of the samples (wall time
+/// s, step shown) taken over the last `window` seconds. A paced run advances
+/// at most 30 frames of steps/frame steps a second, whatever the solver
+/// could do. No Qt, no clock of its own (the caller's times).
+class AdvanceRate {
+public:
+  explicit AdvanceRate(double window = 1.0) : window_(window) {}
+  /// A frame of step `step` shown at wall time `wall` (s, non-decreasing).
+  void sample(double wall, int step);
+  /// Steps per second over the window; 0 with fewer than two samples in it.
+  double rate() const;
+  void clear() { samples_.clear(); }
+
+private:
+  double window_;
+  std::vector<std::pair<double, int>> samples_;
+};
+
 /// What the status bar shows.
 struct StatusLine {
   QString state;      ///< "Running", "replay: run.h5", ...
@@ -47,8 +70,9 @@ struct StatusLine {
   int total_steps;    ///< of the run (the stored steps of a replay)
   double t_end;       ///< the run's end time (a replay's last stored time)
   bool replay;        ///< no solver rate for a replay
-  double steps_per_second, cells_per_second, redraw_rate;
-  QString contact; ///< the contact status (impacts, tables), or ""
+  double steps_per_second, cells_per_second, redraw_rate; ///< the solver's capacity (stepping time only)
+  double advance_rate; ///< steps per second the run shown advances (AdvanceRate); 0 when not running
+  QString contact;     ///< the contact status (impacts, tables), or ""
 };
 
 /// The status bar's labels, at the fixed width of their widest text in the run.

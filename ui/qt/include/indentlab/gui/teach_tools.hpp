@@ -67,6 +67,8 @@ public:
   /// A receiver at (x, y) (d; from a click on the field, x folded to >= 0):
   /// added to the scene, and the run restarted to record it from t = 0.
   void addReceiver(double x, double y);
+  /// Receiver r (0-based) removed from the scene, the run restarted without it.
+  void removeReceiver(std::size_t r);
 
 private:
   QMainWindow* window_;

@@ -16,8 +16,13 @@
 #include "indentlab/units.hpp"
 
 class QComboBox;
+class QPushButton;
 
 namespace indentlab::gui {
+
+/// A receiver's name on the field and in the legend: "Rx1" for receiver 0
+/// (the arrivals are "P1", "S1" and "R1", Rayleigh's, at receiver 1).
+QString receiver_name(std::size_t r);
 
 class TracePlot : public QWidget {
   Q_OBJECT
@@ -47,6 +52,11 @@ public:
   Plot* plot() const { return plot_; }
   QComboBox* componentBox() const { return component_box_; }
 
+signals:
+  /// The user asked to remove receiver r (the list "receiver_list" and the
+  /// button "remove_receiver" beside the component).
+  void removeRequested(std::size_t r);
+
 private:
   void rebuild_series();
   void update_markers();
@@ -54,6 +64,8 @@ private:
 
   Plot* plot_ = nullptr;
   QComboBox* component_box_ = nullptr;
+  QComboBox* receiver_box_ = nullptr;
+  QPushButton* remove_ = nullptr;
   std::vector<PlotSeries*> series_;
   PointTable positions_;
   std::vector<Arrivals> arrivals_;
