@@ -6,7 +6,8 @@
 //   kernel  the solver stepped in this process (Simulation::step, whole grid:
 //           surface row, contact, damping layer, diagnostics);
 //   blocked the same through Simulation::advance: temporal blocking, several
-//           steps per pass over the grid;
+//           steps per pass over the grid (T from the L2 model, forced even
+//           where the path choice would step one step at a time);
 //   runner  run_scene, what indentlab-batch runs (construction, recording and
 //           summary included), without and with an HDF5 file;
 // interleaved (plain, kernel, blocked, runner, ... repeated --reps times,
@@ -35,6 +36,7 @@
 #include <xmmintrin.h>
 #endif
 
+#include "indentlab/pass_choice.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
 #include "plain_stencil.h"
@@ -69,6 +71,15 @@ double cpu_now() {
 // blocked: Simulation::advance (temporal blocking), else step() by step.
 double kernel_rate(const Scene& s, bool blocked, double* cpu_rate, int* block = nullptr) {
   Simulation sim(s);
+  if (blocked) {
+    // The blocked kernel with the L2 model's T, whatever the path choice
+    // (indentlab/pass_choice.hpp) would take: the runner's column has that.
+    PassInputs in;
+    in.columns = sim.nx();
+    in.threads = s.scheme.threads;
+    in.real_bytes = s.scheme.precision == Precision::Float ? 4 : 8;
+    sim.set_time_block(cache_steps_per_pass(in));
+  }
   sim.step(); // first touch
   if (block) *block = sim.time_block();
   const double before = sim.cell_updates();

@@ -24,9 +24,9 @@ using namespace indentlab;
 
 namespace {
 
-const FieldKind kAllKinds[] = {FieldKind::U,       FieldKind::V,       FieldKind::Displacement,
-                               FieldKind::Speed,   FieldKind::Divergence, FieldKind::Curl,
-                               FieldKind::SigmaXX, FieldKind::SigmaYY, FieldKind::SigmaXY,
+const FieldKind kAllKinds[] = {FieldKind::U,        FieldKind::V,          FieldKind::Displacement,
+                               FieldKind::Speed,    FieldKind::Divergence, FieldKind::Curl,
+                               FieldKind::SigmaXX,  FieldKind::SigmaYY,    FieldKind::SigmaXY,
                                FieldKind::MaxShear, FieldKind::SigmaTT};
 
 Scene probe_scene(Geometry geometry, Precision precision, ContactKind contact, int threads, double dx) {
@@ -78,8 +78,8 @@ void expect_probes_equal(const Scene& s, int T) {
     const bool d = std::memcmp(&a[k], &b[k], sizeof(double)) != 0;
     if (d && differ < 12) {
       const auto& p = probes[k % probes.size()];
-      ADD_FAILURE() << "step " << k / probes.size() + 1 << " kind " << static_cast<int>(p.kind) << " i " << p.i
-                    << " j " << p.j << ": " << a[k] << " vs " << b[k];
+      ADD_FAILURE() << "step " << k / probes.size() + 1 << " kind " << static_cast<int>(p.kind) << " i "
+                    << p.i << " j " << p.j << ": " << a[k] << " vs " << b[k];
     }
     differ += d;
     nonzero += a[k] != 0;
@@ -89,7 +89,8 @@ void expect_probes_equal(const Scene& s, int T) {
 }
 
 template <class C> class BlockedProbes : public ::testing::Test {};
-TYPED_TEST_SUITE(BlockedProbes, indentlab::testing::BothGeometriesAndPrecisions, indentlab::testing::CaseName);
+TYPED_TEST_SUITE(BlockedProbes, indentlab::testing::BothGeometriesAndPrecisions,
+                 indentlab::testing::CaseName);
 
 TYPED_TEST(BlockedProbes, OneThreadEqualsStepByStep) {
   for (ContactKind contact : {ContactKind::Smooth, ContactKind::Adhesive}) {

@@ -22,7 +22,8 @@ namespace indentlab {
 // more for row 2 (they do not read level k - 1). A node beyond the last
 // wave (j > ja of level k) reads nothing (node_value's 0 outside the active
 // region): the last wave.
-template <typename Real, typename Geometry> void Engine<Real, Geometry>::block_plan_probes(BlockPlan& b) const {
+template <typename Real, typename Geometry>
+void Engine<Real, Geometry>::block_plan_probes(BlockPlan& b) const {
   const std::size_t n = probes.size();
   b.probe_wave.assign(n * static_cast<std::size_t>(b.T), 0);
   b.wave_samples.assign(static_cast<std::size_t>(b.waves), 0);
@@ -54,7 +55,8 @@ void Engine<Real, Geometry>::block_sample_probes(const BlockPlan& b, int w) {
     ia = b.ia_k[k];
     ja = b.ja_k[k];
     for (std::size_t p = 0; p < n; ++p)
-      if (b.probe_wave[off + p] == w) probe_levels[off + p] = node_value(probes[p].kind, probes[p].i, probes[p].j);
+      if (b.probe_wave[off + p] == w)
+        probe_levels[off + p] = node_value(probes[p].kind, probes[p].i, probes[p].j);
     if (odd) levels.swap_levels();
   }
   ia = ia_now;
