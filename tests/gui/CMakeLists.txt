@@ -124,7 +124,7 @@ indentlab_set_warnings(test_layout)
 set_target_properties(test_layout PROPERTIES CROSSCOMPILING_EMULATOR
                       "${INDENTLAB_XVFB_RUN};-a;-s;-screen 0 1920x1080x24")
 gtest_discover_tests(test_layout
-  PROPERTIES LABELS "gui;slow" RESOURCE_LOCK xvfb TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
 # The window's keys (a field being edited takes Space and the arrows) and
