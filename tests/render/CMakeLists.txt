@@ -97,3 +97,13 @@ add_executable(test_resample test_resample.cpp)
 target_link_libraries(test_resample PRIVATE IndentLab::render GTest::gtest_main)
 indentlab_set_warnings(test_resample)
 gtest_discover_tests(test_resample PROPERTIES LABELS "quick;render" DISCOVERY_TIMEOUT 60)
+
+# A sliding punch's whole-width frame drawn where its nodes are: the stress
+# peak's column against the punch's axis x_p = U t on the camera, not mirrored.
+add_executable(test_sliding_render test_sliding_render.cpp)
+indentlab_use_offscreen(test_sliding_render)
+target_link_libraries(test_sliding_render PRIVATE IndentLab::solver GTest::gtest_main)
+indentlab_set_warnings(test_sliding_render)
+gtest_discover_tests(test_sliding_render
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)

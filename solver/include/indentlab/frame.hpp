@@ -18,18 +18,28 @@ struct Frame {
   int step = 0; ///< steps done
   double t = 0; ///< time (d/c1)
   int nx = 0, ny = 0;
-  double h = 0; ///< grid spacing (d); node (i, j) is at x = i h, y = j h
+  double h = 0; ///< grid spacing (d); node (i, j) is at x = x0 + i h, y = j h
+  /// x of node 0 (d): 0 on the half domain x >= 0 (mirrored to draw); -width
+  /// (rounded to the grid) when the punch slides and the run covers the whole
+  /// width (docs/sliding.md), drawn as it is, never mirrored.
+  double x0 = 0;
+  double punch_x = 0; ///< the punch's axis x_p(t) (d); 0 when it does not slide
+  /// The contact region [contact_left, contact_right] in x (d): [-edge_subgrid,
+  /// edge_subgrid] when the punch does not slide; both at punch_x without contact.
+  double contact_left = 0, contact_right = 0;
   double kappa = 0.3;
   /// Plane strain (x, y) or axisymmetric (r, z): x is r, y is z, node i at r = i h.
   Geometry geometry = Geometry::Plane;
   FieldKind field = FieldKind::SigmaYY;
-  std::vector<float> values;                ///< the field, ny*nx, x fastest, x >= 0 only (mirror to draw)
+  std::vector<float> values; ///< the field, ny*nx, x fastest, from x0 (mirror to draw when x0 = 0)
   std::vector<double> sigma_yy, v, u, face; ///< surface, nx each (face: punch f(x_i, t))
   double edge = -1;                         ///< contact edge, grid node (d)
   double edge_subgrid = -1;                 ///< contact edge, sub-grid (d)
   double load = 0;                          ///< P(t) ((lam+2mu) d)
   double penetration = 0;                   ///< p(t) (d)
   int active_columns = 0, active_rows = 0;
+  /// True when the frame covers the whole width x in [x0, -x0] (a sliding run).
+  bool whole_width() const { return x0 < 0; }
 };
 
 /// Fill a frame from the current state; computes the one field asked for.

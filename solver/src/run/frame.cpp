@@ -12,6 +12,8 @@ void fill_frame(const Simulation& sim, FieldKind field, Frame& f) {
   f.nx = sim.nx();
   f.ny = sim.ny();
   f.h = sim.h();
+  f.x0 = sim.x_origin();
+  f.punch_x = sim.punch_position();
   f.kappa = sim.scene().material.kappa;
   f.geometry = sim.scene().geometry;
   f.field = field;
@@ -22,6 +24,8 @@ void fill_frame(const Simulation& sim, FieldKind field, Frame& f) {
   f.face = sim.punch_face();
   f.edge = sim.edge_grid();
   f.edge_subgrid = sim.edge_subgrid();
+  f.contact_left = sim.contact_left();
+  f.contact_right = sim.contact_right();
   f.load = sim.load();
   f.penetration = sim.penetration();
   f.active_columns = sim.active_columns();

@@ -43,6 +43,8 @@ Frame replay_frame(const RunFile& file, const Scene& scene, std::size_t row, Fie
   f.nx = nx;
   f.ny = static_cast<int>(file.y.size());
   f.h = nx > 1 ? file.x[1] - file.x[0] : scene.grid.dx;
+  f.x0 = file.x.empty() ? 0.0 : file.x[0];
+  f.punch_x = punch.position(f.t);
   f.kappa = scene.material.kappa;
   f.geometry = scene.geometry;
   f.field = field;
@@ -52,13 +54,18 @@ Frame replay_frame(const RunFile& file, const Scene& scene, std::size_t row, Fie
   f.u.assign(file.u.begin() + off, file.u.begin() + off + nx);
   f.edge = file.X[row];
   f.edge_subgrid = file.X_subgrid[row];
+  // The contact region about the punch's axis, half-width X_subgrid (exact
+  // when the punch does not slide; a sliding run's own ends are not read back).
+  const double half = std::max(0.0, f.edge_subgrid);
+  f.contact_left = f.punch_x - half;
+  f.contact_right = f.punch_x + half;
   f.load = file.P[row];
   f.penetration = file.p[row];
   // The face f(x, t) = p(t) - h(x) at the stored p: for an impact p(t) is the
   // punch's equation of motion's, not a prescribed one.
   f.face.resize(nx);
   for (int i = 0; i < nx; ++i)
-    f.face[i] = f.penetration - punch.profile(file.x[i]);
+    f.face[i] = f.penetration - punch.profile(file.x[i] - f.punch_x);
   return f;
 }
 

@@ -94,12 +94,13 @@ private:
   double z_;
 };
 
-/// The part of a frame shown: node columns (mirrored to x < 0 or not) and
-/// rows down to the view's depth, in world coordinates.
+/// The part of a frame shown: node columns (mirrored to x < 0 or not; a
+/// whole-width frame as it is, node i at x0 + i h) and rows down to the
+/// view's depth, in world coordinates.
 struct ShownSection {
   int nx, ny, jmax, rows, cols, i0;
-  double h, xmax, depth, top; ///< top: the room above the surface for the punch
-  bool mirror;
+  double h, x0, xmin, xmax, depth, top; ///< top: the room above the surface for the punch
+  bool mirror, whole;
   std::array<double, 4> clip; ///< the data rectangle and a little
 };
 
@@ -110,14 +111,35 @@ ShownSection shown_section(const Frame& f, const ViewOptions& o) {
   s.h = f.h > 0 ? f.h : 1.0;
   s.jmax = s.ny - 1;
   if (o.view_depth > 0) s.jmax = std::clamp(static_cast<int>(std::ceil(o.view_depth / s.h)), 1, s.ny - 1);
-  s.mirror = o.mirror;
+  s.whole = f.whole_width();
+  s.mirror = o.mirror && !s.whole;
   s.cols = s.mirror ? 2 * s.nx - 1 : s.nx;
   s.rows = s.jmax + 1;
   s.i0 = s.mirror ? -(s.nx - 1) : 0;
-  s.xmax = (s.nx - 1) * s.h;
+  s.x0 = s.whole ? f.x0 : 0.0;
+  s.xmax = s.x0 + (s.nx - 1) * s.h;
+  s.xmin = s.whole ? s.x0 : s.mirror ? -s.xmax : 0.0;
   s.depth = s.jmax * s.h;
   s.top = 0.16 * std::max(s.depth, s.xmax * 0.5);
   return s;
+}
+
+/// A whole-width frame's contact: the face from xl to xr through the nodes
+/// between; a point contact (xr - xl under h) as a short mark about its centre.
+template <typename FaceY>
+std::vector<std::array<double, 2>> contact_line(double xl, double xr, const ShownSection& s, FaceY fy) {
+  std::vector<std::array<double, 2>> line;
+  if (xr - xl < s.h) {
+    const double c = 0.5 * (xl + xr);
+    return {{c - 0.5 * s.h, fy(c)}, {c + 0.5 * s.h, fy(c)}};
+  }
+  line.push_back({xl, fy(xl)});
+  for (int i = 0; i < s.nx; ++i) {
+    const double x = s.x0 + i * s.h;
+    if (x > xl && x < xr) line.push_back({x, fy(x)});
+  }
+  line.push_back({xr, fy(xr)});
+  return line;
 }
 
 } // namespace
@@ -271,7 +293,7 @@ void FieldScene::Impl::update_image(const Frame& f, const ShownSection& s) {
   const bool have_values = f.values.size() == static_cast<size_t>(s.nx) * static_cast<size_t>(s.ny);
   image->SetDimensions(s.cols, s.rows, 1);
   image->SetSpacing(s.h, s.h, 1);
-  image->SetOrigin(s.mirror ? -s.xmax : 0.0, -s.depth, 0);
+  image->SetOrigin(s.xmin, -s.depth, 0);
   vtkNew<vtkFloatArray> scalars;
   scalars->SetName(to_string(f.field));
   scalars->SetNumberOfTuples(static_cast<vtkIdType>(s.cols) * s.rows);
@@ -292,11 +314,12 @@ void FieldScene::Impl::update_image(const Frame& f, const ShownSection& s) {
 }
 
 void FieldScene::Impl::update_camera(const ViewOptions& o, ShownSection& s) {
-  rect = {s.mirror ? -s.xmax : 0.0, s.xmax, -s.depth, s.top};
+  rect = {s.xmin, s.xmax, -s.depth, s.top};
   s.clip = {rect[0] - 1e-9, rect[1] + 1e-9, rect[2] - 1e-9, rect[3] + 1e-9};
   char key[160];
-  std::snprintf(key, sizeof key, "%d %d %.9g %d %d %d %d", s.nx, s.rows, s.h, int(s.mirror), viewport_width(),
-                viewport_height(), int(o.show_colour_bar) * 2 + int(o.show_time_label));
+  std::snprintf(key, sizeof key, "%d %d %.9g %d %d %d %d", s.nx, s.rows, s.h,
+                int(s.mirror) + 2 * int(s.whole), viewport_width(), viewport_height(),
+                int(o.show_colour_bar) * 2 + int(o.show_time_label));
   if (geometry_key != key) {
     geometry_key = key;
     apply_font_sizes(viewport_height());
@@ -314,7 +337,7 @@ void FieldScene::Impl::update_punch(const Frame& f, const ViewOptions& o, const 
     std::vector<vtkIdType> strip;
     std::vector<std::array<double, 2>> face;
     for (int i = s.i0; i < s.nx; ++i) {
-      const double x = i * s.h, y = face_y(i);
+      const double x = s.x0 + i * s.h, y = face_y(i);
       strip.push_back(punch_points->InsertNextPoint(x, y, 0.3));
       strip.push_back(punch_points->InsertNextPoint(x, s.top, 0.3));
       face.push_back({x, y});
@@ -337,20 +360,22 @@ void FieldScene::Impl::update_surface(const Frame& f, const ViewOptions& o, cons
   {
     std::vector<std::array<double, 2>> line;
     for (int i = s.i0; i < nx; ++i)
-      line.push_back({i * h, have_v ? -f.v[static_cast<size_t>(std::abs(i))] : 0.0});
+      line.push_back({s.x0 + i * h, have_v ? -f.v[static_cast<size_t>(std::abs(i))] : 0.0});
     surface.add(line, s.clip);
   }
   const bool have_face = f.face.size() == static_cast<size_t>(nx);
-  if (o.show_contact && X >= 0 && have_face) {
+  auto fy = [&](double x) { // the face between nodes, linear
+    const double q = s.whole ? std::clamp((x - s.x0) / h, 0.0, nx - 1.0) : std::fabs(x) / h;
+    const int a = std::min(nx - 1, static_cast<int>(q));
+    const int b = std::min(nx - 1, a + 1);
+    const double w = q - a;
+    return -((1 - w) * f.face[static_cast<size_t>(a)] + w * f.face[static_cast<size_t>(b)]);
+  };
+  if (o.show_contact && X >= 0 && have_face && s.whole) {
+    contact.add(contact_line(f.contact_left, f.contact_right, s, fy), s.clip);
+  } else if (o.show_contact && X >= 0 && have_face) {
     std::vector<std::array<double, 2>> line;
     const int ie = std::min(nx - 1, static_cast<int>(std::floor(X / h)));
-    auto fy = [&](double x) { // the face between nodes, linear
-      const double q = std::fabs(x) / h;
-      const int a = std::min(nx - 1, static_cast<int>(q));
-      const int b = std::min(nx - 1, a + 1);
-      const double w = q - a;
-      return -((1 - w) * f.face[static_cast<size_t>(a)] + w * f.face[static_cast<size_t>(b)]);
-    };
     if (s.mirror) line.push_back({-X, fy(X)});
     for (int i = s.mirror ? -ie : 0; i <= ie; ++i)
       line.push_back({i * h, fy(i * h)});
@@ -379,8 +404,10 @@ void FieldScene::Impl::update_fronts(const Frame& f, const ViewOptions& o, const
   auto front = [&](Lines& lines, double c) {
     lines.clear();
     std::array<double, 2> label{0, 0};
+    // The fronts of a symmetric contact's spreading edge; a sliding punch's
+    // (its Mach fronts, docs/sliding.md) are not drawn.
     const auto pts = front_polyline(c, f.t, X, s.mirror, &label);
-    if (!pts.empty()) lines.add(pts, s.clip);
+    if (!pts.empty() && !s.whole) lines.add(pts, s.clip);
     lines.done();
     return label;
   };
@@ -389,8 +416,8 @@ void FieldScene::Impl::update_fronts(const Frame& f, const ViewOptions& o, const
   const auto ls = front(wave_s, c2);
   wave_p.actor->SetVisibility(o.show_wavefronts);
   wave_s.actor->SetVisibility(o.show_wavefronts);
-  place(front_p, lp, o.show_wavefronts, "P", f.t);
-  place(front_s, ls, o.show_wavefronts, "S", f.t);
+  place(front_p, lp, o.show_wavefronts && !s.whole, "P", f.t);
+  place(front_s, ls, o.show_wavefronts && !s.whole, "S", f.t);
 }
 
 // The Rayleigh point x = cR t: a small triangle pointing at the surface.
@@ -400,7 +427,7 @@ void FieldScene::Impl::update_rayleigh(const Frame& f, const ViewOptions& o, con
   if (o.show_rayleigh && f.t > 0) {
     const double m = 0.018 * (rect[1] - rect[0]);
     for (double sx : {1.0, -1.0}) {
-      if (sx < 0 && !s.mirror) continue;
+      if (sx < 0 && !s.mirror && !s.whole) continue;
       const double x = sx * xr;
       rayleigh.add({{x - 0.6 * m, 1.6 * m}, {x, 0.2 * m}, {x + 0.6 * m, 1.6 * m}, {x - 0.6 * m, 1.6 * m}},
                    s.clip);
@@ -429,6 +456,13 @@ std::array<double, 2> FieldScene::colour_range() const {
 }
 void FieldScene::reset_camera() {
   impl_->reset_camera();
+}
+std::array<double, 2> FieldScene::to_display(double x, double y) const {
+  impl_->renderer->SetWorldPoint(x, y, 0, 1);
+  impl_->renderer->WorldToDisplay();
+  double d[3];
+  impl_->renderer->GetDisplayPoint(d);
+  return {d[0], d[1]};
 }
 void FieldScene::set_viewport(double xmin, double ymin, double xmax, double ymax) {
   impl_->renderer->SetViewport(xmin, ymin, xmax, ymax);

@@ -250,20 +250,26 @@ void SurfacePlots::update(const Frame& f, const std::vector<double>& t, const st
     c->chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(x + " / d");
   const int nx = f.nx;
   const double h = f.h;
+  // A whole-width frame (a sliding punch) is drawn as it is over [x0, -x0],
+  // the near-contact test about the punch's axis; a half-domain one mirrored.
+  const bool whole = f.whole_width();
   const double W = (nx - 1) * h;
+  const double x_lo = whole ? f.x0 : -W, x_hi = whole ? f.x0 + W : W;
   auto mirrored = [&](Chart& c, const std::vector<std::vector<double>>& ys, double& lo, double& hi) {
-    const vtkIdType n = nx > 0 ? 2 * nx - 1 : 0;
+    const vtkIdType n = nx > 0 ? (whole ? nx : 2 * nx - 1) : 0;
     c.set_rows(n);
     lo = 0;
     hi = 0;
     for (vtkIdType r = 0; r < n; ++r) {
-      const int i = static_cast<int>(r) - (nx - 1);
-      c.columns[0]->SetValue(r, i * h);
+      const int i = whole ? static_cast<int>(r) : static_cast<int>(r) - (nx - 1);
+      const double x_i = whole ? f.x0 + i * h : i * h, off_axis = whole ? x_i - f.punch_x : i * h;
+      c.columns[0]->SetValue(r, x_i);
       for (size_t s = 0; s < ys.size(); ++s) {
         const auto& y = ys[s];
         const double v = y.size() == static_cast<size_t>(nx) ? y[static_cast<size_t>(std::abs(i))] : 0.0;
         c.columns[s + 1]->SetValue(r, v);
-        if (s == 0 || std::fabs(i * h) <= std::max(0.0, f.edge) * 2 + 2 * h) { // the face only near contact
+        if (s == 0 ||
+            std::fabs(off_axis) <= std::max(0.0, f.edge) * 2 + 2 * h) { // the face only near contact
           lo = std::min(lo, v);
           hi = std::max(hi, v);
         }
@@ -280,13 +286,13 @@ void SurfacePlots::update(const Frame& f, const std::vector<double>& t, const st
     for (const auto& q : pts)
       if (std::fabs(q[0]) >= h) lo = std::min(lo, q[1]);
   }
-  impl_->stress.finish(-W, W, lo, hi);
+  impl_->stress.finish(x_lo, x_hi, lo, hi);
   // v is positive into the solid: plot -v and -f so that up is up on screen.
   std::vector<double> mv(f.v.size()), mf(f.face.size());
   std::transform(f.v.begin(), f.v.end(), mv.begin(), [](double v) { return -v; });
   std::transform(f.face.begin(), f.face.end(), mf.begin(), [](double v) { return -v; });
   mirrored(impl_->surface, {mv, mf}, lo, hi);
-  impl_->surface.finish(-W, W, lo, hi);
+  impl_->surface.finish(x_lo, x_hi, lo, hi);
 
   Chart& e = impl_->edge;
   const size_t n = std::min(t.size(), X.size());

@@ -58,6 +58,10 @@ public:
   /// when the grid, the mirror or the view depth change; pan/zoom otherwise
   /// stay as the user left them).
   void reset_camera();
+  /// Where the world point (x, y) (d; y = 0 the surface, up positive) is
+  /// drawn by the current camera: display pixels (x right, y up from the
+  /// window's bottom left).
+  std::array<double, 2> to_display(double x, double y) const;
   /// Part of the window this scene draws in, normalised (default: all of it).
   void set_viewport(double xmin, double ymin, double xmax, double ymax);
 
