@@ -33,18 +33,20 @@ double field_at(FieldKind k, double x, double depth) {
   return 0.9 * across * std::cos(kB * depth);
 }
 
-/// nx x ny nodes at spacing h of field_at (x >= 0 only, as frames are).
-Frame frame_of(FieldKind k, int nx, int ny, double h) {
+/// nx x ny nodes at spacing h of field_at (x >= 0 only, as frames are; or,
+/// with x0 < 0, a whole-width frame from x0 of field_at(x - shift)).
+Frame frame_of(FieldKind k, int nx, int ny, double h, double x0 = 0, double shift = 0) {
   Frame f;
   f.nx = nx;
   f.ny = ny;
   f.h = h;
+  f.x0 = x0;
   f.field = k;
   f.values.resize(static_cast<size_t>(nx) * static_cast<size_t>(ny));
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       f.values[static_cast<size_t>(j) * static_cast<size_t>(nx) + static_cast<size_t>(i)] =
-          static_cast<float>(field_at(k, i * h, j * h));
+          static_cast<float>(field_at(k, x0 + i * h - shift, j * h));
   return f;
 }
 
@@ -58,10 +60,12 @@ struct Outcome {
 };
 
 /// The picture of the whole mirrored half-space (x in [-xmax, xmax], depth
-/// [0, depth]) in `width` pixels across, against field_at.
-Outcome check(FieldKind k, int nx, int ny, double h, int width) {
-  const Frame f = frame_of(k, nx, ny, h);
-  const double xmax = (nx - 1) * h, depth = (ny - 1) * h;
+/// [0, depth]) in `width` pixels across, against field_at; with whole, a
+/// whole-width frame of nx nodes over [-xmax, xmax] of field_at(x - shift),
+/// asked to be mirrored (which it must not be).
+Outcome check(FieldKind k, int nx, int ny, double h, int width, bool whole = false, double shift = 0) {
+  const double xmax = whole ? 0.5 * (nx - 1) * h : (nx - 1) * h, depth = (ny - 1) * h;
+  const Frame f = whole ? frame_of(k, nx, ny, h, -xmax, shift) : frame_of(k, nx, ny, h);
   ui::PixelGrid g;
   g.step = 2 * xmax / width;
   g.width = width;
@@ -76,7 +80,7 @@ Outcome check(FieldKind k, int nx, int ny, double h, int width) {
   for (int m = 0; m < g.height; ++m)
     for (int q = 0; q < g.width; ++q) {
       const double x = g.x0 + q * g.step, d = -(g.Y0 - m * g.step);
-      const int want = bin_of(field_at(k, x, d), range);
+      const int want = bin_of(field_at(k, x - shift, d), range);
       const std::uint32_t got = image[static_cast<size_t>(m) * static_cast<size_t>(g.width) + q] & 0xffffffu;
       ++o.pixels;
       if (got == table[static_cast<size_t>(want)])
@@ -149,3 +153,15 @@ TEST(Resample, SaturatesOutsideTheRangeAndMarksNaN) {
 }
 
 } // namespace
+
+TEST(Resample, WholeWidthFrameIsDrawnWhereItsNodesAreNotMirrored) {
+  // A sliding punch's frame: 201 x 51 nodes over x in [-2, 2] at d/50, the
+  // field centred at x = 0.3 (not symmetric about x = 0), in 950 px.
+  for (FieldKind k : {FieldKind::SigmaYY, FieldKind::U}) {
+    const Outcome o = check(k, 201, 51, 0.02, 950, true, 0.3);
+    ASSERT_GT(o.pixels, 10000);
+    EXPECT_EQ(o.worse, 0) << to_string(k);
+    EXPECT_LE(static_cast<double>(o.off_by_one) / static_cast<double>(o.pixels), allowed_off_by_one(0.02))
+        << to_string(k);
+  }
+}

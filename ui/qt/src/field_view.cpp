@@ -175,12 +175,17 @@ void FieldView::rebuild() {
   if (o.view_depth > 0) jmax = std::clamp(static_cast<int>(std::ceil(o.view_depth / h)), 1, ny - 1);
   const int rows = jmax + 1;
   rows_shown_ = rows;
-  const bool geometry_changed = mirror_ != o.mirror || xmax_ != (nx - 1) * h || depth_shown_ != jmax * h;
-  mirror_ = o.mirror;
-  xmax_ = (nx - 1) * h;
+  // A whole-width frame (a sliding punch): node i at x0 + i h, never mirrored.
+  const bool mirror = o.mirror && !f.whole_width();
+  const double x0 = f.whole_width() ? f.x0 : 0.0;
+  const bool geometry_changed =
+      mirror_ != mirror || x0_ != x0 || xmax_ != x0 + (nx - 1) * h || depth_shown_ != jmax * h;
+  mirror_ = mirror;
+  x0_ = x0;
+  xmax_ = x0 + (nx - 1) * h;
   depth_shown_ = jmax * h;
   const double top = 0.16 * std::max(depth_shown_, xmax_ * 0.5);
-  rect_ = {mirror_ ? -xmax_ : 0.0, xmax_, -depth_shown_, top};
+  rect_ = {f.whole_width() ? x0 : mirror_ ? -xmax_ : 0.0, xmax_, -depth_shown_, top};
 
   // The colour range, chosen here for every path (the VTK scenes take it
   // as a fixed one): clipped away from a singular tip when it follows the data.

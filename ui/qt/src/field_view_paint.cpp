@@ -76,8 +76,8 @@ class SectionLines {
 public:
   SectionLines(QPainter& p, const Frame& f, const ui::ViewOptions& o, const SectionView& v,
                const QFontMetricsF& fm, DrawnTextLog& log)
-      : p_(p), log_(log), f_(f), o_(o), v_(v), fm_(fm), h_(f.h > 0 ? f.h : 1.0), nx_(f.nx),
-        i0_(v.mirror ? -(f.nx - 1) : 0), rw_(v.rect[1] - v.rect[0]),
+      : p_(p), log_(log), f_(f), o_(o), v_(v), fm_(fm), h_(f.h > 0 ? f.h : 1.0), whole_(f.whole_width()),
+        x0_(whole_ ? f.x0 : 0.0), nx_(f.nx), i0_(v.mirror ? -(f.nx - 1) : 0), rw_(v.rect[1] - v.rect[0]),
         have_face_(static_cast<int>(f.face.size()) == f.nx) {}
 
   void draw() {
@@ -87,9 +87,10 @@ public:
     surface();
     const double X = ui::shown_edge(f_);
     std::array<double, 2> lp{0, 0}, ls{0, 0};
-    if (o_.show_wavefronts) fronts(X, lp, ls);
+    if (o_.show_wavefronts && !whole_) fronts(X, lp, ls); // a sliding punch's are its Mach fronts
     if (o_.show_punch && have_face_) punch();
-    if (o_.show_contact && X >= 0 && have_face_) contact(X);
+    if (o_.show_contact && X >= 0 && have_face_ && whole_) contact_between(f_.contact_left, f_.contact_right);
+    if (o_.show_contact && X >= 0 && have_face_ && !whole_) contact(X);
     const double xr = analytic::rayleigh_speed(f_.kappa) * f_.t;
     if (o_.show_rayleigh && f_.t > 0) rayleigh(xr);
     p_.restore();
@@ -100,7 +101,7 @@ public:
   }
 
   void letters() {
-    if (o_.show_wavefronts) {
+    if (o_.show_wavefronts && !whole_) {
       label(lp_, QStringLiteral("P"), kWaveP);
       label(ls_, QStringLiteral("S"), kWaveS);
     }
@@ -135,7 +136,7 @@ private:
     std::vector<std::array<double, 2>> line;
     line.reserve(static_cast<size_t>(nx_ - i0_));
     for (int i = i0_; i < nx_; ++i)
-      line.push_back({i * h_, have_v ? -f_.v[static_cast<size_t>(std::abs(i))] : 0.0});
+      line.push_back({x0_ + i * h_, have_v ? -f_.v[static_cast<size_t>(std::abs(i))] : 0.0});
     polyline(line, QPen(kSurface, 1.5));
   }
 
@@ -154,11 +155,11 @@ private:
     std::vector<std::array<double, 2>> face;
     for (int i = i0_; i < nx_; ++i) {
       const double y = std::min(-f_.face[static_cast<size_t>(std::abs(i))], top);
-      thin(body, v_.at(i * h_, y));
-      face.push_back({i * h_, y});
+      thin(body, v_.at(x0_ + i * h_, y));
+      face.push_back({x0_ + i * h_, y});
     }
-    body.append(v_.at((nx_ - 1) * h_, top));
-    body.append(v_.at(i0_ * h_, top));
+    body.append(v_.at(x0_ + (nx_ - 1) * h_, top));
+    body.append(v_.at(x0_ + i0_ * h_, top));
     p_.setPen(Qt::NoPen);
     p_.setBrush(kPunchBody);
     p_.drawPolygon(body);
@@ -190,11 +191,36 @@ private:
     polyline(line, pen);
   }
 
+  /// A whole-width frame's contact [xl, xr] on the face (node i at x0 + i h);
+  /// a short mark about its centre for a point contact.
+  void contact_between(double xl, double xr) {
+    auto fy = [&](double x) { // the face between nodes, linear
+      const double s = std::clamp((x - x0_) / h_, 0.0, nx_ - 1.0);
+      const int a = std::min(nx_ - 1, static_cast<int>(s));
+      const int b = std::min(nx_ - 1, a + 1);
+      const double w = s - a;
+      return -((1 - w) * f_.face[static_cast<size_t>(a)] + w * f_.face[static_cast<size_t>(b)]);
+    };
+    std::vector<std::array<double, 2>> line;
+    if (xr - xl < h_) {
+      const double c = 0.5 * (xl + xr);
+      line = {{c - 0.5 * h_, fy(c)}, {c + 0.5 * h_, fy(c)}};
+    } else {
+      line.push_back({xl, fy(xl)});
+      for (int i = 0; i < nx_; ++i)
+        if (const double x = x0_ + i * h_; x > xl && x < xr) line.push_back({x, fy(x)});
+      line.push_back({xr, fy(xr)});
+    }
+    QPen pen(kContact, 5.0);
+    pen.setCapStyle(Qt::FlatCap);
+    polyline(line, pen);
+  }
+
   /// The Rayleigh point x = cR t: a small triangle pointing at the surface.
   void rayleigh(double xr) {
     const double m = 0.018 * rw_;
     for (double sx : {1.0, -1.0}) {
-      if (sx < 0 && !v_.mirror) continue;
+      if (sx < 0 && !v_.mirror && !whole_) continue;
       const double x = sx * xr;
       if (!v_.inside(x, 0)) continue;
       polyline({{x - 0.6 * m, 1.6 * m}, {x, 0.2 * m}, {x + 0.6 * m, 1.6 * m}, {x - 0.6 * m, 1.6 * m}},
@@ -209,6 +235,8 @@ private:
   const SectionView& v_;
   const QFontMetricsF& fm_;
   const double h_;
+  const bool whole_; // a whole-width frame (a sliding punch): node i at x0_ + i h_, never mirrored
+  const double x0_;
   const int nx_, i0_;
   const double rw_;
   const bool have_face_;

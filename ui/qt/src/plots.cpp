@@ -25,11 +25,18 @@ QColor pale(const QColor& c) {
   return QColor::fromHsvF(c.hsvHueF(), 0.45f * c.hsvSaturationF(), 0.75f);
 }
 
-/// A mirrored surface curve: i = nx-1 .. 1 at x < 0, then i = 0 .. nx-1.
+/// A mirrored surface curve: i = nx-1 .. 1 at x < 0, then i = 0 .. nx-1; a
+/// whole-width frame's (a sliding punch) as it is, node i at x0 + i h.
 QList<QPointF> mirrored(const Frame& f, const std::vector<double>& values) {
   QList<QPointF> out;
   const int nx = f.nx;
   if (nx <= 0 || static_cast<int>(values.size()) < nx) return out;
+  if (f.whole_width()) {
+    out.reserve(nx);
+    for (int i = 0; i < nx; ++i)
+      out.append(QPointF(f.x0 + i * f.h, values[static_cast<size_t>(i)]));
+    return out;
+  }
   out.reserve(2 * nx - 1);
   for (int k = 0; k < 2 * nx - 1; ++k) {
     const int i = k < nx - 1 ? nx - 1 - k : k - (nx - 1);
@@ -254,7 +261,9 @@ void PlotPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<d
 
 void PlotPanel::fit_x_axes(const Frame& f, double reference_half_width) {
   // Rounded up to a tick step, so that an axis moves in steps.
-  const double width = (f.nx - 1) * f.h;
+  // A whole-width frame: the half-width -x0 about x = 0, the contact's axis at x_p.
+  const double width = f.whole_width() ? -f.x0 : (f.nx - 1) * f.h;
+  const double axis = f.whole_width() ? f.punch_x : 0.0;
   auto rounded = [width](double reach) {
     const double step = nice_ticks(0, reach, 4).step;
     return step > 0 ? std::min(width, std::ceil(reach / step - 1e-9) * step) : reach;
@@ -266,7 +275,7 @@ void PlotPanel::fit_x_axes(const Frame& f, double reference_half_width) {
   // (the run's edge or the reference's, the wider), at least a few cells.
   const double half = std::max({ui::shown_edge(f), reference_half_width, kMinContactCells * f.h});
   const double contact = rounded(std::min(width, kContactReach * half));
-  stress_plot_->setXRange(-contact, contact);
+  stress_plot_->setXRange(axis - contact, axis + contact);
 }
 
 void PlotPanel::setEvents(const std::vector<Event>& events) {

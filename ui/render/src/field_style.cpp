@@ -145,14 +145,17 @@ void resample_field(const Frame& f, bool mirror, int rows, const std::array<doub
   const float lo = static_cast<float>(range[0]);
   const float k = static_cast<float>(256.0 / (range[1] - range[0]));
   const float sign = mirror_sign(f);
-  // Node columns c = 0 .. cols-1 at x = (c - c_axis) h (the mirrored side
-  // first). Per pixel column, once: its left node and the right one's weight.
+  // A whole-width frame (a sliding punch) as it is: node i at x0 + i h.
+  mirror = mirror && !f.whole_width();
+  const double x_shift = f.whole_width() ? f.x0 : 0.0;
+  // Node columns c = 0 .. cols-1 at x = x_shift + (c - c_axis) h (the mirrored
+  // side first). Per pixel column, once: its left node and the right one's weight.
   const int cols = mirror ? 2 * nx - 1 : nx;
   const int c_axis = mirror ? nx - 1 : 0;
   std::vector<int> c0s(static_cast<size_t>(g.width));
   std::vector<float> ws(static_cast<size_t>(g.width));
   for (int q = 0; q < g.width; ++q) {
-    const double c = (g.x0 + q * g.step) / h + c_axis;
+    const double c = (g.x0 + q * g.step - x_shift) / h + c_axis;
     int c0 = static_cast<int>(std::floor(c));
     double w = c - c0;
     if (c0 < 0) {

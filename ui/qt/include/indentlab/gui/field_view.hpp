@@ -232,6 +232,7 @@ private:
   QString clip_note_;
   std::array<double, 4> rect_{-1, 1, -1, 0.1}; // world data rectangle xmin, xmax, Ymin, Ymax
   double depth_shown_ = 1, xmax_ = 1;
+  double x0_ = 0;      ///< x of the frame's node 0 as drawn: 0, or -width for a whole-width frame
   int rows_shown_ = 1; // node rows shown (depth 0 .. depth_shown_)
   bool mirror_ = true;
   // View: widget = centre + (world - focus) * scale (Y up on screen).

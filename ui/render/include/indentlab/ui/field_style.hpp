@@ -69,7 +69,8 @@ struct PixelGrid {
 /// The field of a frame colour mapped at the centres of a grid of pixels
 /// (0xffRRGGBB words, row m at out + m * stride): the value interpolated
 /// bilinearly between the four nearest nodes (nodes at x = i h, Y = -j h,
-/// mirrored to x < 0 by mirror_sign when `mirror`; beyond the outer nodes the
+/// mirrored to x < 0 by mirror_sign when `mirror`; a whole-width frame's nodes
+/// at x0 + i h, never mirrored; beyond the outer nodes the
 /// edge value), then mapped through colour_table(is_signed) over `range` as
 /// the field view does (256 bins, the ends saturate, kNanColour where the
 /// value is not finite). Only the rows 0..rows-1 (the depth shown) are read.
