@@ -175,3 +175,11 @@ set_target_properties(test_scene_panel_units PROPERTIES CROSSCOMPILING_EMULATOR 
 gtest_discover_tests(test_scene_panel_units
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
+
+# The Scene panel's sliding speed: set, cleared, and refused with the scene's range.
+add_executable(test_scene_panel_slide test_scene_panel_slide.cpp)
+target_link_libraries(test_scene_panel_slide PRIVATE IndentLab::gui GTest::gtest)
+indentlab_set_warnings(test_scene_panel_slide)
+set_target_properties(test_scene_panel_slide PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_scene_panel_slide
+  PROPERTIES LABELS "gui;quick" RESOURCE_LOCK xvfb TIMEOUT 60 DISCOVERY_TIMEOUT 60)

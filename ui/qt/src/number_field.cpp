@@ -32,7 +32,7 @@ NumberField::NumberField(QString key, Getter get, Setter set, QWidget* parent)
 
 void NumberField::load(const Scene& scene, const std::optional<UnitScale>& units) {
   const double v = get_(scene);
-  setText(num(v));
+  setText(clear_ && std::isnan(v) ? QString() : num(v));
   setInvalid({});
   if (!si_) return;
   const auto q = key_quantity(key_.toStdString());
@@ -44,7 +44,18 @@ void NumberField::load(const Scene& scene, const std::optional<UnitScale>& units
                              : QString());
 }
 
+void NumberField::setBlankClears(std::function<void(Scene&)> clear, const QString& placeholder) {
+  clear_ = std::move(clear);
+  setPlaceholderText(placeholder);
+}
+
 Scene NumberField::candidate(const Scene& scene, const std::optional<UnitScale>& units) const {
+  if (clear_ && text().trimmed().isEmpty()) {
+    Scene c = scene;
+    clear_(c);
+    validate(c);
+    return c;
+  }
   bool ok = false;
   double v = QLocale::c().toDouble(text().trimmed(), &ok);
   if (!ok) {

@@ -161,6 +161,12 @@ void ScenePanel::build_motion_section(QVBoxLayout* top) {
   motion_stack_->addWidget(build_table_editor());
   build_impact_page(add_form_page(motion_stack_));
   motion->addRow(motion_stack_);
+  // With any motion: the punch slides at U (docs/sliding.md), blank: pressed in place.
+  add_field(motion, tr("slide U / c1"),
+            make_field(
+                "motion.U", [](const Scene& s) { return s.motion.U.value_or(std::nan("")); },
+                [](Scene& s, double v) { s.motion.U = v; }));
+  field("motion.U")->setBlankClears([](Scene& s) { s.motion.U.reset(); }, tr("none (0 to 3, plane strain)"));
   contact_ = new QComboBox(this);
   contact_->setObjectName("contact");
   contact_->addItem(tr("smooth (σyx = 0)"), static_cast<int>(ContactKind::Smooth));

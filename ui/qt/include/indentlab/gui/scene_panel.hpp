@@ -59,6 +59,10 @@ public:
   /// The field shows scene value `scene_key` through `from_scene` (θ in
   /// degrees from punch.tan_theta), named `name` with unit suffix `unit`.
   void setDerived(QString scene_key, QString name, QString unit, std::function<double(double)> from_scene);
+  /// An optional scene value (motion.U): a blank field runs `clear` on the
+  /// candidate (the value absent), and a getter's NaN (absent) loads as blank,
+  /// with `placeholder` shown in it.
+  void setBlankClears(std::function<void(Scene&)> clear, const QString& placeholder);
   /// The label beside the field that shows the SI value (none: not shown).
   void setSiLabel(QLabel* label) { si_ = label; }
   /// The label under the field that shows why a value was refused.
@@ -73,6 +77,7 @@ private:
   QLabel* reason_ = nullptr;
   QString derived_key_, derived_name_, derived_unit_;
   std::function<double(double)> from_scene_;
+  std::function<void(Scene&)> clear_;
 };
 
 class ScenePanel : public QWidget {
