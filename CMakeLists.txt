@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled as well as CXX: Debian's VTK 9.1 config needs it (issue 2, item 1).
+# C is enabled as well as CXX: Debian's VTK 9.1 config needs it.
 project(IndentLab VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)

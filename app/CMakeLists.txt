@@ -22,7 +22,7 @@ endfunction()
 add_executable(indentlab-batch batch_main.cpp batch/args.cpp batch/prepare.cpp batch/run.cpp
                batch/signals.cpp scene_args.cpp)
 if(INDENTLAB_HAVE_RENDER)
-  # Frames, films and paper figures (issue 4).
+  # Frames, films and paper figures.
   target_sources(indentlab-batch PRIVATE batch/budget.cpp batch/paper_figure.cpp)
   indentlab_use_render_plugin(indentlab-batch)
 else()
@@ -33,7 +33,7 @@ indentlab_set_warnings(indentlab-batch)
 install(TARGETS indentlab-batch RUNTIME DESTINATION bin)
 
 if(INDENTLAB_HAVE_GUI)
-  # The visualiser (issue 3): Qt6 widgets and the VTK field view.
+  # The visualiser: Qt6 widgets and the VTK field view.
   add_executable(indentlab gui_main.cpp scene_args.cpp)
   target_link_libraries(indentlab PRIVATE IndentLab::gui)
   indentlab_use_egl_view(indentlab) # the field view may draw on surfaceless EGL
@@ -44,7 +44,7 @@ if(INDENTLAB_HAVE_GUI)
           DESTINATION share/icons/hicolor/scalable/apps)
 endif()
 
-# Parameter sweeps (issue 9): local pool, --resume, Slurm job arrays.
+# Parameter sweeps: local pool, --resume, Slurm job arrays.
 add_executable(indentlab-sweep sweep_main.cpp scene_args.cpp)
 if(INDENTLAB_HAVE_RENDER)
   # The regime map (SVG, and PNG through the offscreen renderer), drawn at

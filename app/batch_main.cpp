@@ -1,4 +1,4 @@
-// indentlab-batch: the headless runner (issue 2, item 4). Parses the command
+// indentlab-batch: the headless runner. Parses the command
 // line, builds the scene, starts the run; no physics here (app/batch/).
 
 #include "batch/run.hpp"

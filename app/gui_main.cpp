@@ -1,4 +1,4 @@
-// indentlab: the interactive visualiser (issue 3). Parses the command line,
+// indentlab: the interactive visualiser. Parses the command line,
 // builds the scene and starts the main window; no physics and no drawing here.
 
 #include <cstdio>

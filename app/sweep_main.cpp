@@ -1,4 +1,4 @@
-// indentlab-sweep: parameter sweeps (issue 9). Parses the command line and
+// indentlab-sweep: parameter sweeps. Parses the command line and
 // starts the sweep of the solver library (indentlab/sweep.hpp); no physics here.
 
 #include <atomic>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Error reached against accuracy asked (issue 9, item 2; docs/sweeps.md).
+"""Error reached against accuracy asked (docs/sweeps.md).
 
 Runs indentlab-sweep with "accuracy" on cases that no test and no
 calibration of the rule uses (kappa, tan(theta), b, a below), and prints per

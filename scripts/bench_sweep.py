@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark (issue 9, item 4): a 40-case V sweep of the wedge (kappa 0.3,
+"""Benchmark: a 40-case V sweep of the wedge (kappa 0.3,
 tan(theta) 0.1) over the three regimes at accuracy 0.001, run by
 indentlab-sweep (--jobs = cores, cases single-threaded) against the same
 cases one by one through indentlab-batch --accuracy 0.001 (each run using

@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target over the scene reader and validator with clang
-# (-fsanitize=fuzzer,address,undefined) and runs it for a bounded time
-# (issue 6, item 1).
+# (-fsanitize=fuzzer,address,undefined) and runs it for a bounded time.
 #   scripts/fuzz.sh                 60 s on one core
 #   FUZZ_SECONDS=600 scripts/fuzz.sh
 #   FUZZ_JOBS=2 scripts/fuzz.sh     two fuzzing processes

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI's last step (issue 15): ParaView opens a run's XDMF sidecar and sees the
+# CI's last step: ParaView opens a run's XDMF sidecar and sees the
 # time steps, points and arrays as written (tests/paraview/check_xdmf.py).
 #
 # Debian's python3-paraview conflicts with python3-vtk9 and so takes

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Plot run time against error from bench_accuracy's CSV (issue 5, item 6).
+"""Plot run time against error from bench_accuracy's CSV.
 
 usage: plot_bench.py bench_accuracy.csv out.png
 """

@@ -1,6 +1,5 @@
 #!/usr/bin/env bash
-# Builds IndentLab with sanitizers and runs the test suite under each
-# (issue 6, item 4).
+# Builds IndentLab with sanitizers and runs the test suite under each.
 #   scripts/sanitize.sh            ASan+UBSan, then TSan
 #   scripts/sanitize.sh asan       only ASan+UBSan (build-asan)
 #   scripts/sanitize.sh tsan       only TSan (build-tsan)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Long unattended soak of indentlab-batch and indentlab-sweep (issue 10,
-# item 4; docs/engineering/reliability.md): random scenes, random SIGKILL/SIGTERM/SIGINT,
+# Long unattended soak of indentlab-batch and indentlab-sweep
+# (docs/engineering/reliability.md): random scenes, random SIGKILL/SIGTERM/SIGINT,
 # a nearly full disk (a 3 MiB tmpfs in the test's own mount namespace when
 # run as root, else the faultfs LD_PRELOAD shim). Half the time on the batch
 # runner, half on the sweep (killed and resumed). Prints the figures.

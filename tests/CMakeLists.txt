@@ -97,7 +97,7 @@ endif()
 add_subdirectory(fuzz)
 add_subdirectory(reliability)
 
-# Parameter sweeps (issue 9): through the real indentlab-sweep binary.
+# Parameter sweeps: through the real indentlab-sweep binary.
 indentlab_add_test(test_sweep quick test_sweep.cpp)
 target_compile_definitions(test_sweep PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
 add_dependencies(test_sweep indentlab-sweep indentlab-batch)

@@ -1,4 +1,4 @@
-// The headless runner's command-line contract (issue 2, item 4), run as a
+// The headless runner's command-line contract, run as a
 // real child process.
 
 #include <gtest/gtest.h>

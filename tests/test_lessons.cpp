@@ -1,4 +1,4 @@
-// Lessons and units (issue 11, items 4 and 5): the run events against exact
+// Lessons and units: the run events against exact
 // and converged crossing times, the presets' lesson texts, the SI
 // conversion's round trip and the material presets against their known
 // elastic moduli.

@@ -1,4 +1,4 @@
-// Receivers (issue 11, item 2): validation of the scene key, the samples
+// Receivers: validation of the scene key, the samples
 // against the field interpolated here independently, the predicted arrivals
 // against closed forms, causality of the recorded trace, the HDF5 round trip
 // and the batch runner's --receiver.

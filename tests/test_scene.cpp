@@ -231,7 +231,7 @@ TEST(ScenePresets, AllLoadAndValidate) {
     EXPECT_DOUBLE_EQ(s.grid.depth, 2.0);
     EXPECT_EQ(s.steps(), static_cast<int>(std::lround(1.0 / (0.5 * s.grid.dx))));
   }
-  // Accuracy first (issue 11, item 7): the coarsest grid reaching 0.1 % on the
+  // Accuracy first: the coarsest grid reaching 0.1 % on the
   // preset's reference, never coarser than the paper's d/50 (docs/lessons.md).
   const std::vector<std::pair<std::string, double>> dx = {
       {"fig2", 0.01},         {"fig3", 0.02}, {"fig4", 0.02}, {"fig5", 0.008},

@@ -1,5 +1,5 @@
 // indentlab-sweep --emit slurm end to end against a REAL single-node Slurm
-// (issue 9, item 5) that this test starts and stops itself: munged (as user
+// that this test starts and stops itself: munged (as user
 // munge, key from mungekey -c), slurmctld and slurmd from Debian 12's
 // packages with a minimal slurm.conf in a temporary directory. The table the
 // job array leaves must equal the one a local run of the same SPEC leaves

@@ -1,4 +1,4 @@
-// Parameter sweeps (issue 9): the SPEC's checks, the case product, the table's
+// Parameter sweeps: the SPEC's checks, the case product, the table's
 // durability, and sweeps through the real indentlab-sweep binary, checked
 // against relation (19), alpha0 = V/tan(theta) and the regime boundaries of
 // docs/method.md section 6.1 (V_R, c1 tan(theta)), none of which the sweep computes
@@ -380,7 +380,7 @@ TEST(SweepRun, KillNineThenResumeCompletesWithoutDuplicatesOrRecomputation) {
   }
   // A torn line as a crash of the machine could leave it is dropped on resume.
   { std::ofstream(out / "results.csv", std::ios::app) << "11,0.06,0.3"; }
-  // What a kill inside a write leaves in the folder (issue 10): the resume
+  // What a kill inside a write leaves in the folder: the resume
   // removes it; a symbolic link of such a name (and what it points to) and
   // other names are left alone.
   const std::vector<std::string> strays{"regime_map.png.partial", "regime_map.svg.partial",

@@ -1,4 +1,4 @@
-// Run time against error (issue 5, item 6): Fig. 2 (subsonic), Fig. 4
+// Run time against error: Fig. 2 (subsonic), Fig. 4
 // (supersonic) and the Fig. 7 parabola, both surface closures, h from d/25
 // to d/1600. For each run: wall time, contact-speed error against (19),
 // alpha0 or (P), and the contact-stress error on the window [0.25 X, 0.75 X]

@@ -1,4 +1,4 @@
-// Throughput benchmark (issues 5 and 14): cell updates per second, on one
+// Throughput benchmark: cell updates per second, on one
 // grid, of
 //   plain   the plain C loop of the interior stencil (plain_stencil.c, gcc -O3
 //           -march=native -fopenmp, a function per row with restrict): the

@@ -1,4 +1,4 @@
-/* The reference loop of bench_throughput (issue 14): the interior scheme of
+/* The reference loop of bench_throughput: the interior scheme of
  * docs/method.md section 3.1 as a plain C loop, a function per row with
  * restrict arguments, built with gcc -O3 -march=native -fopenmp. Nothing but
  * the fused u/v update over rows 1..ny-1, columns 0..nx-1, ghost columns

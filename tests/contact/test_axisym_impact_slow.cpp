@@ -67,7 +67,7 @@ TEST(AxisymImpactSlow, HertzQuasiStaticLimit) {
     EXPECT_NEAR(d.delta, delta_model, 0.005);
     EXPECT_NEAR(d.F, F_model, 0.005);
     EXPECT_LT(std::abs(d.tc), 0.006);
-    if (eps == 0.005) { // the criterion: within 2 % of Hertz
+    if (eps == 0.005) { // within 2 % of Hertz
       EXPECT_LT(std::abs(d.delta), 0.02);
       EXPECT_LT(std::abs(d.F), 0.02);
       EXPECT_LT(std::abs(d.tc), 0.02);

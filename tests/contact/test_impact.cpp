@@ -1,4 +1,4 @@
-// Receding contact and impact in the plane (issue 12, docs/impact.md;
+// Receding contact and impact in the plane (docs/impact.md;
 // equations in docs/method.md section 6.2): a surface left free and
 // stress-free behind outgoing waves, the contact loss under refinement, the
 // cylinder's supersonic stage, rebound and the impact presets. The

@@ -1,4 +1,4 @@
-# Fuzzing of the scene reader and validator (issue 6, item 1).
+# Fuzzing of the scene reader and validator.
 #   fuzz_replay  - the fuzz entry point with a plain main, replaying the seed
 #                  corpus (resources/scenes) and the regression inputs in
 #                  corpus/ once; any compiler; ctest label quick.

@@ -1,4 +1,4 @@
-// libFuzzer target over the scene reader and validator (issue 6, item 1).
+// libFuzzer target over the scene reader and validator.
 //
 // Input: bytes split at NUL. The first piece is scene JSON text (the seed
 // corpus is resources/scenes/*.json, so a preset is a valid input); every

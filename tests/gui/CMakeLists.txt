@@ -34,7 +34,7 @@ gtest_discover_tests(test_teach
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
-# The Regime tab (issue 9, item 7): its sweeps against indentlab-sweep.
+# The Regime tab: its sweeps against indentlab-sweep.
 add_executable(test_regime test_regime.cpp)
 target_link_libraries(test_regime PRIVATE IndentLab::gui GTest::gtest)
 target_compile_definitions(test_regime PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
@@ -45,7 +45,7 @@ gtest_discover_tests(test_regime
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
-# The GUI of an impact (issue 12, item 5): panel, separation status, p/P plots, gauge.
+# The GUI of an impact: panel, separation status, p/P plots, gauge.
 add_executable(test_impact_gui test_impact_gui.cpp)
 target_link_libraries(test_impact_gui PRIVATE IndentLab::gui GTest::gtest)
 target_compile_definitions(test_impact_gui PRIVATE INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
@@ -56,7 +56,7 @@ gtest_discover_tests(test_impact_gui
   PROPERTIES LABELS "gui;render" RESOURCE_LOCK xvfb TIMEOUT 180 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
-# The GUI of an axisymmetric run (issue 13, item 5): geometry switch, hoop
+# The GUI of an axisymmetric run: geometry switch, hoop
 # stress, revolved 3-D view, Hertz and Sneddon overlays.
 add_executable(test_axisym_gui test_axisym_gui.cpp)
 target_link_libraries(test_axisym_gui PRIVATE IndentLab::gui GTest::gtest)
@@ -69,7 +69,7 @@ gtest_discover_tests(test_axisym_gui
   PROPERTIES LABELS "gui;render" RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
-# The plots' background cache (issue 11, item 1): the cached picture is the
+# The plots' background cache: the cached picture is the
 # picture drawn directly, rebuilt when a range, style or size changes.
 add_executable(test_plot_cache test_plot_cache.cpp)
 target_link_libraries(test_plot_cache PRIVATE IndentLab::gui GTest::gtest)
@@ -78,7 +78,7 @@ set_target_properties(test_plot_cache PROPERTIES CROSSCOMPILING_EMULATOR "${_xvf
 gtest_discover_tests(test_plot_cache
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 
-# The GUI under faults of the machine (issue 10): full and read-only places, .partial files.
+# The GUI under faults of the machine: full and read-only places, .partial files.
 add_executable(test_gui_faults test_gui_faults.cpp)
 target_link_libraries(test_gui_faults PRIVATE IndentLab::gui GTest::gtest)
 indentlab_set_warnings(test_gui_faults)
@@ -87,7 +87,7 @@ gtest_discover_tests(test_gui_faults
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
-# What the window shows (issue 22): one field state, the plots' ranges, zoom
+# What the window shows: one field state, the plots' ranges, zoom
 # and pan, the colour range's clipping, the status readouts, receivers.
 add_executable(test_view test_view_main.cpp test_field_state.cpp test_plot_view.cpp
                          test_colour_clip.cpp test_small_items.cpp)
@@ -138,7 +138,7 @@ gtest_discover_tests(test_window_keys
   PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
 
-# The field view's EGL context against its GLX one (issue 11, item 1): the
+# The field view's EGL context against its GLX one: the
 # same picture within the render tests' thresholds.
 add_executable(test_field_view_gl test_field_view_gl.cpp)
 target_link_libraries(test_field_view_gl PRIVATE IndentLab::gui GTest::gtest)

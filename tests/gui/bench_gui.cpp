@@ -1,7 +1,7 @@
 // bench_gui: the redraw rate of the main window per window size and grid, the
 // cost of one redraw split into its parts, and the solver's throughput with
-// the GUI attached against indentlab-batch on the same scene (issue 11,
-// item 1). Not a test (it prints figures); run under a display:
+// the GUI attached against indentlab-batch on the same scene.
+// Not a test (it prints figures); run under a display:
 //   xvfb-run -a -s "-screen 0 1600x1200x24" build/tests/gui/bench_gui [reps] [--size WxH]
 //       [--grid default|fine|DX] [--phase idle,paced,unpaced] [--redraws N]
 // Grids: the default scene's own (fig2, d/100) and 4x finer (d/400).
@@ -323,7 +323,7 @@ IdleFigures idle_in_window(const Scene& scene, Size size, double seconds) {
   return out;
 }
 
-/// Axisymmetric (issue 13): CPU ms of one field-view update and repaint, the
+/// Axisymmetric: CPU ms of one field-view update and repaint, the
 /// (r, z) section against the revolved 3-D view, alternating between two
 /// frames of an indent_cone run, the two views interleaved round by round.
 void views_in_window(Size size, int reps) {

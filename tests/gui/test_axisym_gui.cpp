@@ -1,4 +1,4 @@
-// The GUI of an axisymmetric run (issue 13, item 5), under Xvfb:
+// The GUI of an axisymmetric run, under Xvfb:
 //  - the geometry switch restarts the run on the axisymmetric engine (its
 //    load is that of a Simulation of the r-z scene, not the plane one), with
 //    the punch read in r (wedge -> cone); a combination the r-z engine does

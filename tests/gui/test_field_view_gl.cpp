@@ -1,4 +1,4 @@
-// The field view's two OpenGL paths (issue 11, item 1): the surfaceless EGL
+// The field view's two OpenGL paths: the surfaceless EGL
 // context (the default where it works) against Qt's GLX context on an
 // offscreen surface, the path the view had before. Run under Xvfb.
 //  - the same frame at the same size draws the same picture on both, within

@@ -1,4 +1,4 @@
-// GUI tests (issue 3, "done when"): run under Xvfb (xvfb-run, see CMakeLists).
+// GUI tests: run under Xvfb (xvfb-run, see CMakeLists).
 //  - the plots of the main window hold the same surface data as a batch run
 //    (indentlab::Simulation stepped directly) of the same scene;
 //  - a grab of the field view is not blank;
@@ -592,7 +592,7 @@ TEST(Gui, WorkerErrorsAreShown) {
   EXPECT_NE(w->bannerText().indexOf("grid.dx"), -1) << w->bannerText().toStdString();
 }
 
-// GUI soak (issue 6, item 6): a few hundred random parameter changes (valid
+// GUI soak: a few hundred random parameter changes (valid
 // and invalid), runs, pauses, single steps, resets and field changes, then a
 // close while running. No crash, no deadlock (each action returns), no failed
 // run, worker threads joined; under ASan (scripts/sanitize.sh asan with

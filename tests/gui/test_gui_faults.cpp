@@ -1,4 +1,4 @@
-// The GUI under faults of the machine (issue 10, item 3), under Xvfb:
+// The GUI under faults of the machine, under Xvfb:
 //  - saving the run, exporting the view (PNG) and the plot data (CSV) to a
 //    full place and to a read-only place fail with the cause in the banner,
 //    leave nothing there, and keep the run: it is saved elsewhere afterwards;

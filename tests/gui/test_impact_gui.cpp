@@ -1,4 +1,4 @@
-// The GUI of an impact (issue 12, item 5), under Xvfb:
+// The GUI of an impact, under Xvfb:
 //  - the motion panel's impact fields (M, V0, F) and its table editor
 //    round-trip to the scene the run uses, and refuse what the scene refuses;
 //  - a run of the impact_cylinder preset says "separated" in the status bar

@@ -1,4 +1,4 @@
-// The plots' background cache (issue 11, item 1: the plots re-laid out and
+// The plots' background cache (the plots re-laid out and
 // re-drew their text every frame). A Plot keeps its layout and a pixmap of
 // the title, grid, ticks, tick labels, axis labels and legend, and redraws
 // only the curves, markers and frame per repaint. Checked here: the cached

@@ -1,4 +1,4 @@
-// The plots' marker labels (issue 11: event labels overlapped on small
+// The plots' marker labels (event labels overlapped on small
 // plots): no two label boxes intersect, every box lies in the data area and
 // starts at its line (or is pulled left at the right edge), close events
 // stack into rows, and a label that finds no row is left out, not drawn over

@@ -1,4 +1,4 @@
-// The plots' tick algorithm (issue 11, item 6) against hand-computed cases:
+// The plots' tick algorithm against hand-computed cases:
 // steps are 1, 2 or 5 x 10^k, labels carry the decimals the step needs, and
 // small or large magnitudes are scaled by 10^(3m).
 //
@@ -42,7 +42,7 @@ TEST(PlotTicks, UnitIntervalInFiveSteps) {
                {"0.0", "0.2", "0.4", "0.6", "0.8", "1.0"});
 }
 
-TEST(PlotTicks, TheIssuesExampleRange) {
+TEST(PlotTicks, AnAxisOnceTickedAtItsRawBounds) {
   // The axis that used to tick at -0.0331 and 0.00736.
   expect_ticks(nice_ticks(-0.0331, 0.00736, 4), 0.02, {-0.02, 0}, 0, 2, {kMinus + "0.02", "0.00"});
   // raw 0.00506 -> 0.01: -0.03 ... 0.

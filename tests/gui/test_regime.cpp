@@ -1,4 +1,4 @@
-// GUI tests of the Regime tab (issue 9, item 7), under Xvfb:
+// GUI tests of the Regime tab, under Xvfb:
 //  - a small sweep run from the tab's controls completes while the main view
 //    keeps stepping, and its rows equal those indentlab-sweep (a separate
 //    process: the CLI) computes from the SPEC file the tab saved; a click on

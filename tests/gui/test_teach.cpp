@@ -1,4 +1,4 @@
-// GUI tests of the teaching tools (issue 11, items 2, 4, 5, 7), under Xvfb:
+// GUI tests of the teaching tools, under Xvfb:
 //  - a receiver's trace in the window equals the field of an independent
 //    run sampled at that point (bilinear, written here) to 1e-12, with the
 //    predicted arrivals marked; a click on the field places a receiver;

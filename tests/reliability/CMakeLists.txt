@@ -1,4 +1,4 @@
-# Reliability tests (issue 6): bad inputs through the real batch runner,
+# Reliability tests: bad inputs through the real batch runner,
 # numerical stress, long runs, crash and interrupt safety of the run file.
 indentlab_add_test(test_bad_inputs quick test_bad_inputs.cpp)
 add_dependencies(test_bad_inputs indentlab-batch)
@@ -8,7 +8,7 @@ add_dependencies(test_crash_safety indentlab-batch)
 indentlab_add_test(test_signals slow test_signals.cpp)
 add_dependencies(test_signals indentlab-batch)
 indentlab_add_test(test_long_run slow test_long_run.cpp)
-# The fault table (issue 10): faults of the machine around a run. faultfs is
+# The fault table: faults of the machine around a run. faultfs is
 # the LD_PRELOAD shim that fills a directory up without mounting anything.
 add_library(faultfs SHARED faultfs.c)
 target_link_libraries(faultfs PRIVATE ${CMAKE_DL_LIBS})
@@ -37,7 +37,7 @@ foreach(group quick slow)
     target_compile_definitions(${name} PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
   endif()
 endforeach()
-# The soak (issue 10, item 4): 40 s in the suite; INDENTLAB_SOAK_SECONDS for longer (scripts/soak.sh).
+# The soak: 40 s in the suite; INDENTLAB_SOAK_SECONDS for longer (scripts/soak.sh).
 indentlab_add_test(test_soak slow test_soak.cpp)
 add_dependencies(test_soak indentlab-batch faultfs)
 target_compile_definitions(test_soak PRIVATE INDENTLAB_FAULTFS_LIB="$<TARGET_FILE:faultfs>")
@@ -45,7 +45,7 @@ if(TARGET indentlab-sweep)
   add_dependencies(test_soak indentlab-sweep)
   target_compile_definitions(test_soak PRIVATE INDENTLAB_SWEEP_EXE="$<TARGET_FILE:indentlab-sweep>")
 endif()
-# killwrite: SIGKILL at the N-th write to the run file (test_kill_points, issue 10).
+# killwrite: SIGKILL at the N-th write to the run file (test_kill_points).
 add_library(killwrite SHARED killwrite.c)
 target_include_directories(killwrite SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(killwrite PRIVATE ${CMAKE_DL_LIBS} ${HDF5_C_LIBRARIES})
@@ -54,7 +54,7 @@ indentlab_add_test(test_kill_points quick test_kill_points.cpp)
 add_dependencies(test_kill_points indentlab-batch killwrite)
 target_compile_definitions(test_kill_points PRIVATE INDENTLAB_KILLWRITE_LIB="$<TARGET_FILE:killwrite>")
 target_link_libraries(test_kill_points PRIVATE ${CMAKE_DL_LIBS})
-# The fault table of every other writer (issue 21): the sweep's folder and
+# The fault table of every other writer: the sweep's folder and
 # tables, and with the renderer frames and paper figures.
 if(TARGET indentlab-sweep)
   indentlab_add_test(test_faults_writers quick test_faults_writers.cpp)

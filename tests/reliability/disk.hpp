@@ -1,5 +1,5 @@
 #pragma once
-// A nearly full file system for the fault table and the soak (issue 10): a
+// A nearly full file system for the fault table and the soak: a
 // small tmpfs mounted in the test process's own mount namespace when that
 // works (root with CAP_SYS_ADMIN; the mount is invisible to the rest of the
 // machine and goes away with the process), else the faultfs LD_PRELOAD shim

@@ -1,5 +1,5 @@
 /* faultfs: an LD_PRELOAD shim that makes a directory behave like a nearly
- * full, or failing, file system, without mounting anything (issue 10). The
+ * full, or failing, file system, without mounting anything. The
  * fault table uses it where a small tmpfs cannot be mounted, and for the
  * faults a tmpfs cannot produce (a failing fsync or rename).
  *

@@ -1,7 +1,7 @@
 /* killwrite: an LD_PRELOAD shim that SIGKILLs the program at its N-th write
  * to a file whose name ends in KILLWRITE_SUFFIX (default ".partial"), to
  * test what a kill at any point of an HDF5 run file's life, inside a flush
- * included, leaves on disk (test_kill_points.cpp, issue 10).
+ * included, leaves on disk (test_kill_points.cpp).
  *
  * Environment:
  *   KILLWRITE_N       kill at the N-th write (1-based); 0 or unset: never

@@ -1,4 +1,4 @@
-// The table of bad inputs (issue 6, item 2), each run through the real
+// The table of bad inputs, each run through the real
 // indentlab-batch binary as a child process: exit code 2, exactly one line
 // on stderr naming the offending key (or path), nothing on stdout, no run
 // file, partial file, sidecar or summary left behind, and no allocation

@@ -1,4 +1,4 @@
-// Data safety of the run file (issue 6, items 3 and 5): a run that diverges
+// Data safety of the run file: a run that diverges
 // reports RunError with the step and the cell and keeps a readable file
 // without NaN; corrupt and foreign HDF5 files give a clear IoError. The
 // signal tests with a child process are in test_signals.cpp (slow).

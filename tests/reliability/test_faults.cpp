@@ -1,4 +1,4 @@
-// The fault table (issue 10): faults of the machine around a run, each one
+// The fault table: faults of the machine around a run, each one
 // run through the real indentlab-batch binary as a child process. Every row
 // checks what the user sees (exit code, exactly one line on stderr naming the
 // file and the cause, never a crash or a hang) and what stays on disk (a
@@ -179,10 +179,10 @@ QUICK_ROW(Faults, DiskFullAtStartExitsOneAndLeavesNothing) {
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
 }
 
-// Regression, issue 10: "with the disk full, indentlab-batch --output prints a
+// Regression: "with the disk full, indentlab-batch --output prints a
 // multi-line HDF5 error and segfaults (exit 139)". The same run on a 1 MiB
 // file system (the case found: snapshots every 0.05 of four fields).
-QUICK_ROW(Faults, DiskFullDuringSnapshotsNoSegfaultIssue10) {
+QUICK_ROW(Faults, DiskFullDuringSnapshotsNoSegfault) {
   const fs::path dir = fresh_dir();
   Disk disk(dir / "disk", 1u << 20);
   std::printf("  mechanism: %s\n", disk.mechanism());
@@ -191,7 +191,7 @@ QUICK_ROW(Faults, DiskFullDuringSnapshotsNoSegfaultIssue10) {
                      "output.fields=[\"u\",\"v\",\"sigma_yy\",\"sigma_xx\"]"}),
           dir, 0, disk.options());
   ASSERT_TRUE(c.wait(120));
-  EXPECT_NE(c.code(), -SIGSEGV) << "the disk-full segfault of issue 10";
+  EXPECT_NE(c.code(), -SIGSEGV) << "the disk-full segfault";
   expect_one_line_failure(c, out.string() + ".partial", "No space left on device");
   EXPECT_FALSE(fs::exists(out)) << "a failed run must not take the final name";
   const RunFile f = expect_readable_partial(out.string() + ".partial");

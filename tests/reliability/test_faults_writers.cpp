@@ -1,5 +1,5 @@
-// The fault table for the files IndentLab writes besides the run file (issue
-// 21, item 5): a sweep's folder, sweep.json, results.csv and results.h5
+// The fault table for the files IndentLab writes besides the run file:
+// a sweep's folder, sweep.json, results.csv and results.h5
 // (and, where the renderer is built, frames and paper figures). Every
 // writer goes through the one output path of files.hpp, so each must fail as
 // the run file does (test_faults.cpp): exit 1 (2 for a folder that cannot be

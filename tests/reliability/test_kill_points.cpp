@@ -1,4 +1,4 @@
-// SIGKILL at any point of a run file's life (issue 10): the real
+// SIGKILL at any point of a run file's life: the real
 // indentlab-batch is killed at its N-th write() to the partial run file (the
 // killwrite LD_PRELOAD shim), inside HDF5 flushes included, and optionally
 // after half of that write (whole pages, as a kill between the pages of a

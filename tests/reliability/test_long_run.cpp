@@ -1,4 +1,4 @@
-// Long runs (issue 6, item 3): 10^5 steps on a small grid for each surface
+// Long runs: 10^5 steps on a small grid for each surface
 // closure and contact type, absorbing far boundaries, Courant number 0.95 of
 // the bound. The punch is pressed in (table motion) and then held, so that
 // after the transient nothing drives the solution: a slowly growing mode

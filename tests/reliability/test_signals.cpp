@@ -1,5 +1,5 @@
 // Crash and interrupt safety with a real indentlab-batch child process
-// (issue 6, item 5): SIGKILL mid-run leaves no file or a readable partial
+//: SIGKILL mid-run leaves no file or a readable partial
 // one whose steps are consistent; SIGINT finishes the current step, writes
 // what it has (complete = 0) and exits 130. About 20 s: label slow.
 

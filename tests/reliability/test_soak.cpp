@@ -1,4 +1,4 @@
-// Long unattended operation (issue 10, item 4): random scenes, random kills
+// Long unattended operation: random scenes, random kills
 // and a nearly full disk, through the real indentlab-batch and
 // indentlab-sweep binaries. Checks: no crash (no SIGSEGV/SIGABRT/SIGBUS, only
 // the documented exit codes), one line on stderr for a failure, every

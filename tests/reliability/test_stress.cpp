@@ -1,4 +1,4 @@
-// Numerical stress matrix (issue 6, item 3): every surface closure, contact
+// Numerical stress matrix: every surface closure, contact
 // type and punch shape (one test each), and within each kappa in
 // {0.05, 0.3, 0.5}, Courant number 0.5 and exactly at Scene::courant_limit(),
 // every motion kind, slow and fast indentation. At every step: the surface
@@ -168,7 +168,7 @@ INSTANTIATE_TEST_SUITE_P(Matrix, Stress,
 
 } // namespace
 
-// Impacts (issue 12) in the matrix: both closures, both contacts, parabola
+// Impacts in the matrix: both closures, both contacts, parabola
 // and wedge, light and heavy punches, slow and fast. At every step: finite,
 // bounded by the largest penetration, (a) and (b) as above; the SBP
 // closure's energy identity holds (docs/impact.md: elastic + layer + pickup

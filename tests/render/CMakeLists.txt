@@ -1,4 +1,4 @@
-# Render tests (issue 4): offscreen frames through OSMesa and EGL, without an
+# Render tests: offscreen frames through OSMesa and EGL, without an
 # X server. Label "render".
 add_executable(test_render test_render.cpp)
 indentlab_use_offscreen(test_render)
@@ -53,7 +53,7 @@ gtest_discover_tests(test_paper_figure
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
 
-# The regime map of a sweep (issue 9): figure checked against analytic.hpp, files written.
+# The regime map of a sweep: figure checked against analytic.hpp, files written.
 add_executable(test_regime_map test_regime_map.cpp)
 indentlab_use_offscreen(test_regime_map)
 target_link_libraries(test_regime_map PRIVATE IndentLab::solver GTest::gtest_main)
@@ -75,7 +75,7 @@ gtest_discover_tests(test_film
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
 
-# Axisymmetric views (issue 13, item 5): the mirrored (r, z) section, the
+# Axisymmetric views: the mirrored (r, z) section, the
 # revolved solid with a quarter cut, and their headless export.
 add_executable(test_axisym_render test_axisym_render.cpp)
 indentlab_use_offscreen(test_axisym_render)
@@ -91,8 +91,8 @@ gtest_discover_tests(test_axisym_render
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
 
-# ui::resample_field, the painter's field picture at the view's pixels (issue
-# 11): against the analytic field at the pixel centres. No display needed.
+# ui::resample_field, the painter's field picture at the view's pixels:
+# against the analytic field at the pixel centres. No display needed.
 add_executable(test_resample test_resample.cpp)
 target_link_libraries(test_resample PRIVATE IndentLab::render GTest::gtest_main)
 indentlab_set_warnings(test_resample)

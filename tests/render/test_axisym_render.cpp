@@ -1,4 +1,4 @@
-// Axisymmetric views (issue 13, item 5), offscreen: the (r, z) section
+// Axisymmetric views, offscreen: the (r, z) section
 // mirrored about the axis and the solid revolved over 270 degrees with a
 // quarter cut away (ui::RevolvedScene), and their headless export. Checked
 // against geometry the code does not produce itself: the mirror symmetry of

@@ -72,7 +72,7 @@ int yellow_pixels(const indentlab::ui::RgbaImage& img, double x0, double y0, dou
 
 } // namespace
 
-// Frames and a film of an impact (issue 12, item 5): the plots layout gains
+// Frames and a film of an impact: the plots layout gains
 // a fourth chart, p(t) and P(t), under X(t); a prescribed motion keeps three.
 TEST(Film, AnImpactsFramesShowTheLoadAndBecomeAFilm) {
   ASSERT_TRUE(indentlab::ui::ffmpeg_available());

@@ -1,4 +1,4 @@
-// The regime map of a sweep (issue 9, item 6): its reference curve, speed
+// The regime map of a sweep: its reference curve, speed
 // lines and regime boundaries come from the analytic references, checked
 // here against analytic.hpp directly; the PNG is drawn offscreen.
 

@@ -1,4 +1,4 @@
-// Render tests (issue 4): offscreen frames through OSMesa and EGL with no X
+// Render tests: offscreen frames through OSMesa and EGL with no X
 // server. Image baselines live in tests/render/baselines; a missing or failing
 // baseline writes the rendered image to the build tree (out/) for a person to
 // look at, and the test fails. To (re)make a baseline, look at out/<name>.png

@@ -1,4 +1,4 @@
-// ui::resample_field (issue 11, item 1): the field colour mapped at the
+// ui::resample_field: the field colour mapped at the
 // centres of the view's pixels, the painter's picture at every grid. Checked
 // against the analytic field the frame was sampled from, evaluated at each
 // pixel centre and mapped by the colour rule of the field view (256 bins over

@@ -1,4 +1,4 @@
-// Cost that grows with the work, not the grid (issue 14, item 3): the field
+// Cost that grows with the work, not the grid: the field
 // arrays are not initialised up front, so the memory a run touches follows
 // the active region (the cells a wave can have reached). Observed
 // independently of the solver: the process's resident memory, from the

@@ -1,4 +1,4 @@
-// Temporal blocking (issue 14, item 2): Simulation::advance(), T steps per
+// Temporal blocking: Simulation::advance(), T steps per
 // pass over the grid, against step() one step at a time (the reference: the
 // unblocked sweep). Same operations on the same values, so the results are
 // compared bit for bit, at every step (surface, edge, load) and after 1000

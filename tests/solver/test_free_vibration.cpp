@@ -108,7 +108,7 @@ TYPED_TEST(FreeVibration, UVanishesOnAxis) {
   EXPECT_GT(u_next, 0.0); // the column next to the axis does move
 }
 
-// Absorbing far boundaries (issue 5, item 3): a pulse below the free surface
+// Absorbing far boundaries: a pulse below the free surface
 // radiates P, S and Rayleigh waves into the damping layer; the energy left in
 // the model once the direct waves have entered the layer bounds the
 // reflected energy. Measured: 0.19 % (plane) and 0.070 % (r-z) at t = 8 (30

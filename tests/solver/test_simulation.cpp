@@ -43,7 +43,7 @@ TEST(Fields, NamesRoundTripAndUnknownNameIsRefused) {
   }
 }
 
-// Long run (issue 5, item 1): 100,000 steps without forcing, energy never
+// Long run: 100,000 steps without forcing, energy never
 // grows, for kappa from 0.05 to 0.5 at the closure's Courant bound.
 TEST(Energy, NeverGrowsOverLongRuns) {
   for (double kappa : {0.05, 0.2, 0.5}) {

@@ -1,6 +1,6 @@
 # ui/render/: the VTK scene of the half-space (no Qt), shared by the GUI's
 # field view and the headless frame exporter (docs/method.md section 5), and the
-# offscreen renderer (OSMesa / EGL, issue 4).
+# offscreen renderer (OSMesa / EGL).
 find_path(INDENTLAB_OSMESA_INCLUDE_DIR GL/osmesa.h)
 find_library(INDENTLAB_OSMESA_LIBRARY NAMES OSMesa)
 find_path(INDENTLAB_EGL_INCLUDE_DIR EGL/egl.h)
@@ -52,7 +52,7 @@ indentlab_set_warnings(indentlab_render)
 # return null (or crash).
 vtk_module_autoinit(TARGETS indentlab_render MODULES ${VTK_LIBRARIES})
 
-# The GL symbol shims of the offscreen renderer (issue 4): compiled into the
+# The GL symbol shims of the offscreen renderer: compiled into the
 # executable that renders offscreen (the GUI links the EGL-only build
 # below), exported with -rdynamic, and libOSMesa put ahead of libGL in the
 # lookup order.
@@ -67,10 +67,10 @@ if(INDENTLAB_EGL_LIBRARY)
 endif()
 indentlab_set_warnings(indentlab_gl_shims)
 
-# The same shims for the GUI (issue 11): its field view renders on a
+# The same shims for the GUI: its field view renders on a
 # surfaceless EGL context where asked or where GLX fails (FieldView::init_egl),
 # and the painter fallback draws its revolved 3-D view through OSMesa
-# (issue 13, item 5). The shims answer from OSMesa or EGL only while such a
+#. The shims answer from OSMesa or EGL only while such a
 # context is current; otherwise (the GUI's GLX path, Qt) the real GLX
 # answers. Only the shims' symbols are exported, not the whole executable's.
 add_library(indentlab_gl_shims_egl OBJECT src/gl_shims.cpp)

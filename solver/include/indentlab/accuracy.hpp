@@ -1,6 +1,6 @@
 #pragma once
 /// @file accuracy.hpp
-/// Resolution from an accuracy target (issue 9, item 2; docs/sweeps.md).
+/// Resolution from an accuracy target (docs/sweeps.md).
 ///
 /// Given a scene and a relative target on the contact-edge speed alpha, the
 /// rule chooses grid.dx, grid.width, grid.depth and boundary.far from what is

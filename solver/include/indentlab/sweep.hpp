@@ -1,6 +1,6 @@
 #pragma once
 /// @file sweep.hpp
-/// Parameter sweeps (issue 9; docs/sweeps.md): the SPEC, its cases (the
+/// Parameter sweeps (docs/sweeps.md): the SPEC, its cases (the
 /// product of the axes), the results table (CSV written row by row, and
 /// HDF5), and the executor (a thread pool; or one chunk of a Slurm job array).
 ///

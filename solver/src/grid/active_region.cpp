@@ -1,4 +1,4 @@
-// The active region (issue 5, item 4: work only where waves can have
+// The active region (work only where waves can have
 // reached): the columns and rows a step updates.
 
 #include "grid/active_region.hpp"

@@ -5,7 +5,7 @@
 namespace indentlab::grid {
 
 // Cells beyond the front c1 t + margin that the active region keeps
-// (issue 5, item 4: work only where waves can have reached). The discrete solution ahead of the physical
+// (work only where waves can have reached). The discrete solution ahead of the physical
 // front decays faster than exponentially; 16 cells keep the difference from a
 // full-domain run at round-off (ActiveRegion.MatchesFullDomain).
 constexpr int kActiveMargin = 16;

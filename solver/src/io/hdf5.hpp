@@ -15,7 +15,7 @@
 ///
 /// HDF5 1.10 cannot close a file whose writes failed: H5Fclose frees the file
 /// but leaves its identifier registered, and the library's exit handler then
-/// closes it again (the disk-full segfault of issue 10). So the library's
+/// closes it again (a segfault when the disk was full). So the library's
 /// exit handler is disabled before main (H5dont_atexit, in hdf5.cpp), and a
 /// writer whose call failed drops its identifiers (Hid::drop) instead of
 /// closing them (docs/engineering/reliability.md).

@@ -1,6 +1,6 @@
 #pragma once
 /// @file blocked.hpp
-/// Temporal blocking (issue 14, item 2; SBP closure): several steps in one
+/// Temporal blocking (SBP closure): several steps in one
 /// pass over the rows. Included by the engine's instantiations.
 
 #include <algorithm>
@@ -18,7 +18,7 @@
 
 namespace indentlab {
 
-// Temporal blocking (issue 14, item 2; SBP closure): T steps in one pass
+// Temporal blocking (SBP closure): T steps in one pass
 // over the rows. Level k = 1..T (step0 + k) is computed at row r in wave
 // w = r + 2 (k - 1), so that a wave touches 2T - 1 consecutive rows, which
 // stay in cache. Level k reads rows r-1..r+1 of level k-1, finished at

@@ -1,6 +1,6 @@
 #pragma once
 /// @file painter_revolved.hpp
-/// The revolved 3-D view of the painter fallback (issue 13, item 5): where
+/// The revolved 3-D view of the painter fallback: where
 /// the field view has no OpenGL context of its own, the revolved scene
 /// (ui::RevolvedScene, the exporter's) is rendered offscreen through OSMesa
 /// (ui::OffscreenRenderer) into an image that the painter draws.

@@ -1,4 +1,4 @@
-// GL symbol shims for offscreen rendering with Debian's VTK 9.1 (issue 4).
+// GL symbol shims for offscreen rendering with Debian's VTK 9.1.
 //
 // Debian builds VTK 9.1 for GLX only: it loads every GL entry point through
 // GLEW, and GLEW asks glXGetProcAddressARB, which knows nothing of an OSMesa

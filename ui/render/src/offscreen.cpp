@@ -1,5 +1,5 @@
 // OffscreenRenderer: a vtkGenericOpenGLRenderWindow driven on a context of our
-// own (OSMesa or surfaceless EGL), issue 4. See offscreen.hpp for the why.
+// own (OSMesa or surfaceless EGL). See offscreen.hpp for the why.
 
 #include "indentlab/ui/offscreen.hpp"
 

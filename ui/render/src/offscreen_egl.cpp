@@ -1,4 +1,4 @@
-// EGL backend of the offscreen renderer (issue 4): Mesa's surfaceless platform,
+// EGL backend of the offscreen renderer: Mesa's surfaceless platform,
 // an OpenGL 3.2 core context without any surface. VTK renders into its own
 // framebuffer objects, so no surface is needed.
 

@@ -1,4 +1,4 @@
-// OSMesa backend of the offscreen renderer (issue 4): an OpenGL 3.2 core
+// OSMesa backend of the offscreen renderer: an OpenGL 3.2 core
 // context on a memory buffer. VTK draws into its own framebuffer objects;
 // the buffer is only there to make the context current.
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file field_view.hpp
-/// The field view (issue 11, item 1): the shared VTK scene of ui/render
+/// The field view: the shared VTK scene of ui/render
 /// (indentlab::ui::FieldScene, as the headless exporter draws it: the field
 /// as one vtkImageData with a lookup table, punch, contact, P and S fronts,
 /// Rayleigh point, colour bar, time label, overlays updated in place)
@@ -18,7 +18,7 @@
 /// second (measured: bench_gui, docs/engineering/redraw_rate.md); a raster window repaints only
 /// what changed.
 ///
-/// Axisymmetric scenes (issue 13, item 5): setRevolved(true) shows the solid
+/// Axisymmetric scenes: setRevolved(true) shows the solid
 /// revolved about the axis with a quarter cut away (ui::RevolvedScene) in
 /// place of the (r, z) section; its VTK pipeline is built the first time it
 /// is shown, and only the view shown is updated. Drag orbits, the wheel

@@ -1,6 +1,6 @@
 #pragma once
 /// @file main_window.hpp
-/// The IndentLab main window (issue 3): field view, live plots, speed
+/// The IndentLab main window: field view, live plots, speed
 /// readout, parameter panels, run controls, time slider, save/open/export,
 /// status bar. The solver runs in the RunController's worker; this window
 /// only takes frames (coalesced by a short timer) and draws them.
@@ -128,7 +128,7 @@ public:
   /// on the GUI thread.
   double busyCoresOutsideGui() { return budget_.others_busy_cores(); }
 
-  // Compare runs (issue 11, item 3; docs/engineering/gui.md).
+  // Compare runs (docs/engineering/gui.md).
   /// Pin the current run as the reference: its curves stay in all plots
   /// (dashed) while the next runs draw over them.
   void pinReference();

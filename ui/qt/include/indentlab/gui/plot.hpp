@@ -1,6 +1,6 @@
 #pragma once
 /// @file plot.hpp
-/// A light 2-D line plot drawn with QPainter (issue 11, items 1 and 6): series
+/// A light 2-D line plot drawn with QPainter: series
 /// updated in place (no rebuild, one repaint), dashed or dotted reference
 /// series, vertical event markers, axis ticks at 1-2-5 multiples with a
 /// precision that follows the tick step, axis labels with units, an optional
@@ -20,7 +20,7 @@
 /// with setXRange/setYRange. All coordinates are data units; nothing is
 /// owned by the caller (series belong to their plot).
 ///
-/// Redraw cost (issue 11, item 1): what does not change between frames (the
+/// Redraw cost: what does not change between frames (the
 /// layout, and the picture of the title, grid, ticks, tick labels, axis
 /// labels and legend) is kept, a background pixmap rebuilt only when the
 /// size, the ranges, the font, the markers or a style (title, labels, a

@@ -12,15 +12,15 @@
 /// either side), its y range holding the reference curve from the first node
 /// out; the surface over the P front. Every plot zooms and pans (Plot).
 ///
-/// Impact and load-unload tables (issue 12, item 5; docs/impact.md): a fourth
+/// Impact and load-unload tables (docs/impact.md): a fourth
 /// column with the punch's penetration p(t) and load P(t) (shown for
 /// `motion.kind` impact and table), X0 of the actual p(t) in the X(t) plot,
 /// and the contact status (separation, landing) found in the load.
 ///
-/// Compare runs (issue 11, item 3): a pinned reference run's curves stay in
+/// Compare runs: a pinned reference run's curves stay in
 /// all three plots, dashed, while the current run draws over them.
 ///
-/// Axisymmetric scenes (issue 13, item 5; docs/axisymmetric.md): sigma_zz(r,
+/// Axisymmetric scenes (docs/axisymmetric.md): sigma_zz(r,
 /// 0, t), the surface u_z(r, 0, t) and the contact radius a(t), with the
 /// quasi-static references of the analytic module (smooth contact):
 /// Hertz's pressure -p0 sqrt(1 - r^2/a^2) and a = sqrt(R p) for the sphere

@@ -1,7 +1,7 @@
 #pragma once
 /// @file punch_history.hpp
-/// The punch's side of a run as the GUI sees it (issue 12, item 5;
-/// docs/impact.md): per step the penetration p (d), the load P
+/// The punch's side of a run as the GUI sees it
+/// (docs/impact.md): per step the penetration p (d), the load P
 /// ((lam+2mu) d) and the time the load refers to, t_P (d/c1; t - dt for the
 /// default closure), exactly the run file's /series/p, /series/P and
 /// /series/t_P; and the changes of contact found in them: contact ends at

@@ -1,6 +1,6 @@
 #pragma once
 /// @file regime_tab.hpp
-/// The Regime tab of the main window (issue 9, item 7; docs/sweeps.md, "The
+/// The Regime tab of the main window (docs/sweeps.md, "The
 /// Regime tab"): sweep one or two keys of the current scene (range, steps,
 /// scale, optional accuracy target), run the sweep in the background on a
 /// pool of threads while the main view stays usable, and draw the cases as

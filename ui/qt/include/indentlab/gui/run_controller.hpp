@@ -1,6 +1,6 @@
 #pragma once
 /// @file run_controller.hpp
-/// The run controller (issue 3, item 1; docs/method.md section 5): owns the worker
+/// The run controller (docs/method.md section 5): owns the worker
 /// thread that steps an indentlab::Simulation and records the run with an
 /// indentlab::RunRecorder (HDF5, the batch runner's format). After every N
 /// steps the worker fills a mutex-guarded latest-frame slot and signals; the

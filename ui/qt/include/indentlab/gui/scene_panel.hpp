@@ -1,10 +1,10 @@
 #pragma once
 /// @file scene_panel.hpp
-/// Parameter panels (issue 3, item 4): preset, geometry (plane strain or
-/// axisymmetric r-z, issue 13 item 5: the punch shapes offered follow it),
+/// Parameter panels: preset, geometry (plane strain or
+/// axisymmetric r-z: the punch shapes offered follow it),
 /// punch shape, motion (constant
 /// speed, acceleration, a (t, p) table edited in place, or an impact with
-/// mass M, speed V0 and force F: issue 12, item 5), contact,
+/// mass M, speed V0 and force F), contact,
 /// material, grid and time, scheme. Every edit is checked by
 /// indentlab::validate on a candidate scene: a value that does not validate
 /// is refused at its field (marked, with the InputError message naming the

@@ -1,6 +1,6 @@
 #pragma once
 /// @file teach_tools.hpp
-/// The teaching tools of the main window (issue 11, items 2, 4, 5, 7;
+/// The teaching tools of the main window (7;
 /// docs/lessons.md): the Lesson dock (lesson text, events, physical units), the
 /// Receivers dock (traces with predicted arrivals), presenter mode (F11:
 /// larger fonts, panels hidden, full screen), the "Paper grid (d/50)" toggle

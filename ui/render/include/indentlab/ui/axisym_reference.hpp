@@ -1,7 +1,7 @@
 #pragma once
 /// @file axisym_reference.hpp
 /// The quasi-static references the plots of an axisymmetric scene are drawn
-/// against (issue 13, item 4; docs/engineering/gui.md, "Axisymmetric scenes"): Hertz for
+/// against (docs/engineering/gui.md, "Axisymmetric scenes"): Hertz for
 /// the sphere (its R) and the paraboloid h = b r^2 (R = 1/(2b)), Sneddon for
 /// the cone, smooth contact only; none otherwise. One source of the reference
 /// curves for the GUI's plots (ui/qt PlotPanel) and the exporter's plots

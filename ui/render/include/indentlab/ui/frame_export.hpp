@@ -1,6 +1,6 @@
 #pragma once
 /// @file frame_export.hpp
-/// Headless frame export of a run (indentlab-batch --frames, issue 4): numbered
+/// Headless frame export of a run (indentlab-batch --frames): numbered
 /// PNG frames of chosen fields every N steps and at the last step, drawn by
 /// FieldScene (and SurfacePlots for the "plots" layout) through an
 /// OffscreenRenderer; optionally a film assembled by ffmpeg.

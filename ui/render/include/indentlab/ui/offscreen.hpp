@@ -1,7 +1,7 @@
 #pragma once
 /// @file offscreen.hpp
 /// Offscreen rendering of FieldScene (and SurfacePlots) into RGBA pixels and
-/// PNG files, without an X server (issue 4). Backends:
+/// PNG files, without an X server. Backends:
 ///   - "osmesa": Mesa's software OSMesa, an OpenGL 3.2+ core context on a
 ///     memory buffer. Debian's VTK 9.1 is GLX-only, so this needs the GL
 ///     shims of gl_shims.cpp compiled into the executable, exported with
@@ -90,8 +90,8 @@ public:
   /// (width() * height() * 4 bytes, rows from top to bottom) straight from
   /// VTK's render framebuffer: VTK's copy of each frame into its display
   /// framebuffer is skipped (SetSwapBuffers(false); render() turns it back
-  /// on). For a host that paints the pixels itself (the GUI's field view,
-  /// issue 11). Throws RenderError.
+  /// on). For a host that paints the pixels itself (the GUI's field view).
+  /// Throws RenderError.
   void render_into(unsigned char* pixels, PixelOrder order = PixelOrder::Rgba);
   /// Leave the renderer's context not current on this thread (the next call
   /// makes it current again). A thread with an EGL context current cannot

@@ -1,6 +1,6 @@
 #pragma once
 /// @file regime_map.hpp
-/// The regime map of a sweep (issue 9, item 6; docs/sweeps.md), drawn
+/// The regime map of a sweep (docs/sweeps.md), drawn
 /// headless with the chart module (chart.hpp): SVG always, PNG through the
 /// offscreen renderer.
 ///

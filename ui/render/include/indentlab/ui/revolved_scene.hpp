@@ -1,6 +1,6 @@
 #pragma once
 /// @file revolved_scene.hpp
-/// The 3-D view of an axisymmetric run (issue 13, item 5; docs/axisymmetric.md):
+/// The 3-D view of an axisymmetric run (docs/axisymmetric.md):
 /// the computed (r, z) half-plane revolved about the axis over 270 degrees,
 /// the quarter 270..360 degrees cut away so that the section shows, coloured
 /// by the frame's field (the colour map and range rule of the 2-D section),

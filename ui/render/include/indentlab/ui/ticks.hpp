@@ -1,6 +1,6 @@
 #pragma once
 /// @file ticks.hpp
-/// Axis ticks at 1-2-5 multiples (issue 11, item 6), one implementation for
+/// Axis ticks at 1-2-5 multiples, one implementation for
 /// the GUI's plots (indentlab::gui::Plot) and the figure charts of ui/render
 /// (indentlab::ui::chart): plain C++, no Qt and no VTK.
 ///
