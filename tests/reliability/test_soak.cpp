@@ -283,7 +283,11 @@ TEST(Soak, SweepKilledAndResumedKeepsFinishedRowsAndFlatMemory) {
         ++resumes;
       }
       // Half the kills go to the process group (the sweep in a group of its own).
-      const bool kill = attempt < 3 && rng() % 2 == 0;
+      // The first sweep's first process is never killed: it runs every case,
+      // so the memory of one process is compared at least once whatever the
+      // machine's speed makes of the random kill times.
+      const bool spared = sweeps == 1 && attempt == 0;
+      const bool kill = attempt < 3 && rng() % 2 == 0 && !spared;
       const bool group = rng() % 2 == 0;
       const double kill_at = 0.001 * static_cast<double>(rng() % 1500);
       sweep.own_group = group;
@@ -303,7 +307,9 @@ TEST(Soak, SweepKilledAndResumedKeepsFinishedRowsAndFlatMemory) {
           ++kills;
           break;
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        // The spared process is sampled every millisecond: a case can take as
+        // little as 10 ms, and each quarter of the cases needs three samples.
+        std::this_thread::sleep_for(std::chrono::milliseconds(spared ? 1 : 10));
       }
       ASSERT_TRUE(c.wait(300)) << "indentlab-sweep did not end within 300 s";
       ASSERT_FALSE(crashed(c.code())) << c.err();
