@@ -4,7 +4,9 @@
 // every motion kind, slow and fast indentation. At every step: the surface
 // state is finite and bounded by the penetration, the contact conditions (a)
 // and (b) hold (as in tests/contact/test_contact_conditions.cpp),
-// and the discrete energy stays below the work done by the punch.
+// and the energy: for the SBP closure its exact identity (elastic + absorbed +
+// contact loss = the punch's work, to round-off), for the paper's closure a
+// bound by a multiple of the work done.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +14,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <tuple>
 
@@ -26,6 +29,7 @@ std::atomic<int> g_cases{0};
 
 struct Stats {
   double v_over_p = 0, u_over_p = 0, e_over_w = 0;
+  double balance = 0; ///< SBP: worst |identity residual| / punch work
 };
 
 Scene stress_scene(SurfaceScheme scheme, ContactKind contact, PunchShape shape, double kappa,
@@ -66,15 +70,28 @@ std::string describe(const Scene& s) {
   return buf;
 }
 
+/// The SBP closure's run again with contact = friction, whose energy budget
+/// is kept: mu = 0 is the smooth law and mu = 1e6 the adhesive one, the same
+/// run bit for bit (tests/contact/test_friction.cpp; asserted here too).
+std::unique_ptr<Simulation> budget_twin(const Scene& s) {
+  if (s.scheme.surface != SurfaceScheme::Sbp) return nullptr;
+  Scene twin = s;
+  twin.contact = ContactKind::Friction;
+  twin.friction.mu = s.contact == ContactKind::Smooth ? 0.0 : 1e6;
+  return std::make_unique<Simulation>(twin);
+}
+
 void run_case(const Scene& s, Stats& stats) {
   SCOPED_TRACE(describe(s));
   Simulation sim(s);
   const bool sbp = s.scheme.surface == SurfaceScheme::Sbp;
+  const std::unique_ptr<Simulation> twin = budget_twin(s);
   double work = 0; // work of the punch on the half domain, sum of (P/2) dp
   double p_prev = 0, P_prev = 0;
   double E_max_seen = 0;
   while (!sim.finished()) {
     sim.step();
+    if (twin) twin->step();
     const int n = sim.step_index();
     const auto& surf = sim.surface();
     const auto f = sim.punch_face();
@@ -122,10 +139,26 @@ void run_case(const Scene& s, Stats& stats) {
       ASSERT_GE(E, -1e-12 * std::max(1.0, work)) << "step " << n;
       E_max_seen = std::max(E_max_seen, E);
       if (work > 0) stats.e_over_w = std::max(stats.e_over_w, E / work);
-      // The SBP closure's energy identity makes E the work done (up to the
-      // one-step stress lag); the paper's closure has no discrete energy
-      // identity, and E (in the SBP form) is only bounded by a multiple.
-      ASSERT_LE(E, (sbp ? 1.25 : 3.0) * work + 1e-15) << "energy above the punch's work: step " << n;
+      if (twin) {
+        // The SBP closure's exact identity (docs/friction.md): elastic +
+        // absorbed + contact loss + friction loss = the punch's work, to
+        // round-off; the contact loss and friction loss are >= 0.
+        ASSERT_EQ(twin->surface().v, surf.v) << "the twin is not the same run: step " << n;
+        ASSERT_EQ(twin->surface().sigma_yy, surf.sigma_yy) << "step " << n;
+        const auto b = twin->energy_budget();
+        ASSERT_TRUE(b.available);
+        const double input = std::max(b.punch_work, 1e-300);
+        const double balance =
+            std::abs(b.elastic + b.absorbed + b.contact_loss + b.friction_loss - b.punch_work);
+        stats.balance = std::max(stats.balance, b.punch_work > 0 ? balance / input : balance);
+        ASSERT_LE(balance, 1e-12 * input + 1e-15) << "energy identity: step " << n;
+        ASSERT_GE(b.contact_loss, -1e-12 * input) << "step " << n;
+        ASSERT_LE(b.elastic, b.punch_work * (1 + 1e-12) + 1e-15) << "step " << n;
+      } else {
+        // The paper's closure has no discrete energy identity: E (in the SBP
+        // form) is only bounded by a multiple of the work done.
+        ASSERT_LE(E, 3.0 * work + 1e-15) << "energy above the punch's work: step " << n;
+      }
     }
   }
   ++g_cases;
@@ -150,8 +183,10 @@ TEST_P(Stress, FiniteBoundedAndContactConditionsHold) {
           if (HasFatalFailure()) return;
         }
   EXPECT_EQ(runs, 90);
-  std::printf("%d stress cases: max |v|/p %.3f, max |u|/p %.3f, max E/W %.3f\n", runs, stats.v_over_p,
+  std::printf("%d stress cases: max |v|/p %.3f, max |u|/p %.3f, max E/W %.3f", runs, stats.v_over_p,
               stats.u_over_p, stats.e_over_w);
+  if (scheme == SurfaceScheme::Sbp) std::printf(", worst energy identity residual %.2e", stats.balance);
+  std::printf("\n");
 }
 
 std::string param_name(const ::testing::TestParamInfo<Param>& info) {
