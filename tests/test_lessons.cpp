@@ -44,12 +44,11 @@ TEST(Events, CrossingsOfAUniformlyAcceleratedEdge) {
   EXPECT_EQ(live[1].t, ev[1].t);
 }
 
-TEST(Events, Fig6EdgePassesRayleighNearTheConvergedTime) {
-  // Converged finite differences (docs/method.md section 4): the edge of
-  // Fig. 6 passes cR near t = 0.52 (two digits) and stays below c1 up to
-  // t = 1. Measured crossing: 0.551, 0.537, 0.533, 0.529 at d/50, d/100,
-  // d/200, d/400 (first order, towards about 0.525): at d/100 the grid
-  // error (~0.012) and the reference's last digit fit in 0.02.
+TEST(Events, Fig6EdgePassesRayleighThenShearNotDilatational) {
+  // The events of Fig. 6 at the preset's grid d/100: the edge passes cR,
+  // then c2, and stays below c1 up to t = 1. When it passes cR is checked
+  // in validation/test_fig6_crossing.cpp (both closures converging at five
+  // grids to one limit).
   Scene s = scene_from_preset("fig6");
   s.grid.dx = 0.01;
   s.scheme.threads = 1;
@@ -62,9 +61,10 @@ TEST(Events, Fig6EdgePassesRayleighNearTheConvergedTime) {
     X.push_back(sim.edge_subgrid());
   }
   const auto ev = run_events(s, t, X);
-  ASSERT_FALSE(ev.empty());
+  ASSERT_GE(ev.size(), 2u);
   EXPECT_EQ(ev[0].kind, EventKind::EdgeCrossesRayleigh);
-  EXPECT_NEAR(ev[0].t, 0.52, 0.02);
+  EXPECT_EQ(ev[1].kind, EventKind::EdgeCrossesShear);
+  EXPECT_LT(ev[0].t, ev[1].t);
   for (const auto& e : ev)
     EXPECT_NE(e.kind, EventKind::EdgeCrossesDilatational);
 }
