@@ -66,6 +66,7 @@ indentlab_add_test(test_validation slow validation/test_validation.cpp)
 indentlab_add_test(test_axisym_validation slow validation/test_axisym_validation.cpp)
 indentlab_add_test(test_friction_stick_zone slow validation/test_friction_stick_zone.cpp)
 indentlab_add_test(test_fig6_crossing slow validation/test_fig6_crossing.cpp)
+indentlab_add_test(test_friction_cone_stick_zone slow validation/test_friction_cone_stick_zone.cpp)
 # Not yet in a folder of their part.
 indentlab_add_test(test_scene quick test_scene.cpp)
 indentlab_add_test(test_unit_input quick test_unit_input.cpp)
@@ -127,6 +128,15 @@ add_test(NAME analytic.AlphaTableFromFormula
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/relation19_table.py --check
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/alpha_rt.csv)
 set_tests_properties(analytic.AlphaTableFromFormula PROPERTIES LABELS quick)
+
+# tests/data/cone_stick_zone.csv against the boundary-element model it comes
+# from (label quick): scripts/spence_cone_stick_zone.py runs its ring-kernel
+# checks and the frictionless limits and recomputes the rows of at most 50
+# annuli (tests/data/README.md); it needs scipy (python3-scipy).
+add_test(NAME analytic.ConeStickZoneTable
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/spence_cone_stick_zone.py
+                 --check-table ${CMAKE_CURRENT_SOURCE_DIR}/data/cone_stick_zone.csv)
+set_tests_properties(analytic.ConeStickZoneTable PROPERTIES LABELS quick)
 
 # scripts/install-deps.sh against stand-ins for dpkg-query and apt-get (label
 # quick): the users' and the tests' groups, and no removal unless asked for.
