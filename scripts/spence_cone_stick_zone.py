@@ -92,18 +92,46 @@ c against a over the second half of the loading (least squares), and its
 independence of the load (self-similarity, Spence 1975) is checked by the
 slopes over the third and the last quarter apart.
 
+The uncoupled limit by Abel's method (a second route to c/a)
+-----------------------------------------------------------
+Leaving out the shear's effect on the pressure (Spence's uncoupled
+approximation), c/a follows from one increment without any discretisation of
+the contact. As the contact radius grows past a, the punch moves the whole
+contact down by d delta whatever its profile, so the pressure increment is
+the flat punch's, dp = D / sqrt(a^2 - r^2); the rim c < r < a slips,
+dq = mu dp (outward: the pressure draws the surface in), and the stuck
+centre r < c does not move: du_r = 0 there. Write dq = mu dp 1(r < a) + q',
+with q' = 0 for r > c and, on r < c, the displacement
+  g(r) = -u_r[dp](r) - mu u_r[dp 1(r < a)](r),
+  u_r[dp](r) = -(1 - 2 nu) D (a - sqrt(a^2 - r^2)) / (2 G r)   (the coupling step),
+u_r[dp 1(r < a)] the radial ring kernel integrated against D / sqrt(a^2 - s^2).
+With the order-1 Hankel transform Q(xi) = int q' J1(xi r) r dr and
+u_r(r) = ((1 - nu) / G) int_0^inf Q J1(xi r) dxi, the representation
+Q(xi) = int_0^c phi(t) sin(xi t) dt gives q' = 0 for r > c
+(int_0^inf sin(xi t) xi J1(xi r) dxi = 0 for t < r) and, on r < c,
+u_r(r) = ((1 - nu) / (G r)) int_0^r t phi(t) / sqrt(r^2 - t^2) dt
+(int_0^inf sin(xi t) J1(xi r) dxi = t / (r sqrt(r^2 - t^2)), t < r), an Abel
+equation: phi(t) = (2 G / (pi (1 - nu) t)) d/dt int_0^t r^2 g(r) / sqrt(t^2 - r^2) dr.
+q' behaves as phi(c) / sqrt(c - r) at the stick edge, so the shear is bounded
+there, Spence's condition for the stick edge, when
+  d/dc int_0^(pi/2) c^2 sin^2(t) g(c sin t) dt = 0      (r = c sin t),
+one equation for c/a, independent of D, with mu and beta only through beta / mu.
+abel_uncoupled_fraction solves it (Gauss-Legendre in t, Brent's root); the
+boundary-element model run with coupled=False must give the same fraction.
+
 Usage: /usr/bin/python3 scripts/spence_cone_stick_zone.py [kappa] [mu] [cone|sphere]
 (default kappa = 0.3, mu = 0.3, cone): c/a at 25, 50, 100 and 200 annuli;
 --check: the kernel checks and the frictionless limit alone;
 --write-table FILE: the table of tests/data/cone_stick_zone.csv (minutes);
---check-table FILE: the checks and the table's rows of at most 50 annuli
-recomputed (seconds; ctest analytic.ConeStickZoneTable).
+--check-table FILE: the checks, the uncoupled limit against Abel's route,
+and the table's rows of at most 50 annuli recomputed (seconds; ctest
+analytic.ConeStickZoneTable).
 """
 
 import sys
 
 import numpy as np
-from scipy import integrate, special
+from scipy import integrate, interpolate, optimize, special
 
 
 class Solid:
@@ -390,6 +418,39 @@ def check_frictionless(sol, shape, n_contact=50):
     return a, W / punch.load(a), p[i] / exact[i]
 
 
+def abel_uncoupled_fraction(sol, mu):
+    """c/a of the uncoupled limit by Abel's method (the docstring): the root of
+    d/dc int_0^(pi/2) c^2 sin^2(t) g(c sin t) dt in 0 < c/a < 1, a = 1."""
+    def u_pressure(r):  # u_r of dp = 1 / sqrt(1 - s^2) on s < 1, the coupling step
+        return -(1.0 - 2.0 * sol.nu) * (1.0 - np.sqrt(1.0 - r * r)) / (2.0 * sol.G * r)
+
+    def u_slip(r):  # u_r of a radial traction 1 / sqrt(1 - s^2) on s < 1
+        f = lambda s: ur_radial_ring(sol, r, s) / np.sqrt(1.0 + s)
+        inner = integrate.quad(lambda s: f(s) / np.sqrt(1.0 - s), 0.0, r, limit=200)[0]
+        outer = integrate.quad(f, r, 1.0, weight="alg", wvar=(0.0, -0.5), limit=200)[0]
+        return inner + outer
+
+    nodes = np.linspace(0.002, 0.995, 500)
+    slip = interpolate.CubicSpline(nodes, [u_slip(r) for r in nodes])
+    t, w = np.polynomial.legendre.leggauss(200)
+    t, w = 0.25 * np.pi * (t + 1.0), 0.25 * np.pi * w
+
+    def abel_integral(c):
+        r = c * np.sin(t)
+        return np.sum(w * r * r * (-u_pressure(r) - mu * slip(r)))
+
+    def edge_condition(k, e=1e-4):
+        return (abel_integral(k + e) - abel_integral(k - e)) / (2.0 * e)
+
+    ks = np.linspace(0.05, 0.98, 40)
+    vals = [edge_condition(k) for k in ks]
+    roots = [optimize.brentq(edge_condition, ks[i], ks[i + 1], xtol=1e-8)
+             for i in range(len(ks) - 1) if vals[i] * vals[i + 1] < 0]
+    if len(roots) != 1:
+        raise RuntimeError("the edge condition has %d roots in 0.05 < c/a < 0.98" % len(roots))
+    return roots[0]
+
+
 TABLE_CASES = [("cone", 0.3, 0.3), ("cone", 0.3, 0.15), ("sphere", 0.3, 0.3), ("sphere", 0.3, 0.15)]
 TABLE_COUNTS = [25, 50, 100, 200]
 TABLE_HEADER = "shape,kappa,mu,annuli,c_over_a,third_quarter,last_quarter"
@@ -423,8 +484,10 @@ def check_table(path):
     if lines[0] != TABLE_HEADER:
         sys.exit("%s: header %r, expected %r" % (path, lines[0], TABLE_HEADER))
     checked = 0
+    ratios = {}
     for line in filter(None, lines[1:]):
-        shape, kappa, mu, annuli = line.split(",")[:4]
+        shape, kappa, mu, annuli, ratio = line.split(",")[:5]
+        ratios[(shape, kappa, mu, int(annuli))] = float(ratio)
         if int(annuli) > 50:
             continue
         row = table_row(shape, float(kappa), float(mu), int(annuli))
@@ -433,7 +496,16 @@ def check_table(path):
         checked += 1
     if checked == 0:
         sys.exit("%s: no row to recompute" % path)
-    print("kernels, frictionless limits and %d rows of %s agree" % (checked, path))
+    # The uncoupled limit: the model at 50 annuli against Abel's route, within
+    # the model's measured convergence there (its 50- to 100-annulus change).
+    for mu in ("0.3", "0.15"):
+        tolerance = abs(ratios[("cone", "0.3", mu, 50)] - ratios[("cone", "0.3", mu, 100)])
+        _, bem = stick_ratio(50, sol, float(mu), "cone", coupled=False)
+        abel = abel_uncoupled_fraction(sol, float(mu))
+        print("uncoupled, mu = %s: model (50 annuli) %.4f, Abel %.4f, tolerance %.4f" % (mu, bem, abel, tolerance))
+        if abs(bem - abel) > tolerance:
+            sys.exit("uncoupled limit at mu = %s: model %.4f against Abel's %.4f" % (mu, bem, abel))
+    print("kernels, frictionless limits, the uncoupled limit and %d rows of %s agree" % (checked, path))
 
 
 def main():
