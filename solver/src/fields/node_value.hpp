@@ -85,13 +85,4 @@ double Engine<Real, Geometry>::node_value(FieldKind kind, int i, int j) const {
   return 0.0;
 }
 
-template <typename Real, typename Geometry>
-void Engine<Real, Geometry>::field(FieldKind kind, std::vector<float>& out) const {
-  out.assign(static_cast<size_t>(nx) * ny, 0.0f);
-  const int jmax = std::min(ny, ja + 1), imax = std::min(nx, ia + 1);
-  for (int j = 0; j < jmax; ++j)
-    for (int i = 0; i < imax; ++i)
-      out[static_cast<size_t>(j) * nx + i] = static_cast<float>(node_value(kind, i, j));
-}
-
 } // namespace indentlab

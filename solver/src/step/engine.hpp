@@ -27,7 +27,8 @@
 ///   contact/nodal.hpp          nodal contact (with impact)
 ///   contact/friction_node.hpp  Coulomb friction at a contact node
 ///   energy/budget.hpp          the energy budget
-///   fields/node_value.hpp      derived fields
+///   fields/node_value.hpp      derived fields (one node)
+///   fields/field_sweep.hpp     derived fields (the whole grid, row by row)
 
 #include <cstddef>
 #include <functional>
@@ -58,6 +59,8 @@ public:
   double energy() const override;
   double node_value(FieldKind kind, int i, int j) const override;
   void field(FieldKind kind, std::vector<float>& out) const override;
+  // Interior nodes 1 <= i < i_end of row j of field() (fields/field_sweep.hpp).
+  void interior_row(FieldKind kind, int j, int i_end, float* row) const;
 
 private:
   template <typename T> using ZeroArray = grid::ZeroArray<T>;

@@ -7,6 +7,7 @@
 #include "contact/nodal.hpp"
 #include "damping/layer.hpp"
 #include "energy/budget.hpp"
+#include "fields/field_sweep.hpp"
 #include "fields/node_value.hpp"
 #include "geometry/rows.hpp"
 #include "step/advance.hpp"
