@@ -5,6 +5,7 @@
 /// plus the surface data; no Qt, no VTK. Owned by value; copied or swapped
 /// under the hand-off lock.
 
+#include <cstdint>
 #include <vector>
 
 #include "indentlab/field_kind.hpp"
@@ -13,6 +14,18 @@
 namespace indentlab {
 
 class Simulation;
+
+/// A surface node's contact state under friction (docs/friction.md), as the
+/// run file's /friction/state stores it: out of contact, sticking to the
+/// punch, or slipping along it.
+enum class NodeContact : std::uint8_t { Free = 0, Stick = 1, Slip = 2 };
+
+/// The state of a node from its contact stress (in contact where
+/// sigma_yy < 0) and the friction law's stick flag.
+inline NodeContact node_contact(double sigma_yy, bool stick) {
+  if (!(sigma_yy < 0.0)) return NodeContact::Free;
+  return stick ? NodeContact::Stick : NodeContact::Slip;
+}
 
 struct Frame {
   int step = 0; ///< steps done
@@ -38,6 +51,14 @@ struct Frame {
   double load = 0;                          ///< P(t) ((lam+2mu) d)
   double penetration = 0;                   ///< p(t) (d)
   int active_columns = 0, active_rows = 0;
+  /// Friction runs only (empty for every other contact law): each surface
+  /// node's state, nx values, and the shear sigma_xy(x_i, 0) the punch
+  /// exerts, nx values ((lam+2mu), at the time of sigma_yy).
+  std::vector<NodeContact> contact_state;
+  std::vector<double> sigma_xy;
+  /// Friction runs: x of the stick zone's edge (d); -1 when the centre does
+  /// not stick or the run has no friction.
+  double stick_edge = -1;
   /// True when the frame covers the whole width x in [x0, -x0] (a sliding run).
   bool whole_width() const { return x0 < 0; }
 };

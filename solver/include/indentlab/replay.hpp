@@ -31,8 +31,11 @@ FieldKind replay_field(const RunFile& file, FieldKind wanted);
 /// (t / scene.dt(), rounded), grid size and spacing, kappa and geometry from
 /// `scene` (the file's own scene), the surface arrays (nx each, copied from
 /// the file), the punch face f(x_i, t) of Punch(scene), contact edge, load
-/// and penetration. frame.field is `field`; frame.values is empty (fill it
-/// with replay_fill_field). Active region counts stay 0 (not stored).
+/// and penetration; a sliding run's punch axis and contact ends from its
+/// /sliding group, a friction run's node states, surface shear and stick
+/// edge from its /friction group (as fill_frame gives them live). frame.field
+/// is `field`; frame.values is empty (fill it with replay_fill_field). Active
+/// region counts stay 0 (not stored).
 Frame replay_frame(const RunFile& file, const Scene& scene, std::size_t row, FieldKind field);
 
 /// Sets frame.field = field and frame.values to that field (ny*nx, x fastest)

@@ -23,6 +23,10 @@ struct RunFile {
   /// per stored step (d, -1: the centre does not stick), and t.size() x nx
   /// rows of the surface shear sigma_xy and each node's state (0 free, 1 stick, 2 slip).
   std::vector<double> stick_edge, sigma_xy, state;
+  /// Sliding runs (empty otherwise, docs/sliding.md): per stored step the
+  /// punch's axis x_p and the contact's two ends X_left, X_right (d), the
+  /// file's /sliding group.
+  std::vector<double> slide_x_p, slide_left, slide_right;
   std::vector<double> snapshot_t;
   /// Receivers (empty without): positions, predicted arrivals, sample times,
   /// and per field (receiver_fields) receiver_t.size() x r values, row-major.

@@ -293,6 +293,21 @@ void read_friction(hid_t f, const std::string& path, RunFile& r) {
     row->resize(m * nx);
 }
 
+/// The /sliding group of a sliding run (none otherwise), cut to the stored
+/// steps of the series.
+void read_sliding(hid_t f, const std::string& path, RunFile& r) {
+  if (!link_exists(f, "sliding/x_p", path)) return;
+  std::vector<double>* series[3] = {&r.slide_x_p, &r.slide_left, &r.slide_right};
+  const char* names[3] = {"sliding/x_p", "sliding/X_left", "sliding/X_right"};
+  std::size_t m = r.t.size();
+  for (int i = 0; i < 3; ++i) {
+    *series[i] = read_doubles_1d(f, names[i], path);
+    m = std::min(m, series[i]->size());
+  }
+  for (auto* s : series)
+    s->resize(m);
+}
+
 } // namespace
 
 RunFile read_run_file(const std::string& path) {
@@ -317,6 +332,11 @@ RunFile read_run_file(const std::string& path) {
     r.stick_edge.clear();
     r.sigma_xy.clear();
     r.state.clear();
+  }
+  if (!salvage("sliding", "the contact's ends are not read", [&] { read_sliding(f, path, r); })) {
+    r.slide_x_p.clear();
+    r.slide_left.clear();
+    r.slide_right.clear();
   }
   if (!salvage("receivers", "no receivers are read", [&] { read_receivers(f, path, r, salvage); })) {
     r.receiver_positions.clear();

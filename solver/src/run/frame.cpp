@@ -30,6 +30,16 @@ void fill_frame(const Simulation& sim, FieldKind field, Frame& f) {
   f.penetration = sim.penetration();
   f.active_columns = sim.active_columns();
   f.active_rows = sim.active_rows();
+  f.contact_state.clear();
+  f.sigma_xy.clear();
+  f.stick_edge = -1;
+  if (sim.scene().contact != ContactKind::Friction) return;
+  const SurfaceState& s = sim.surface();
+  f.sigma_xy = s.sigma_xy;
+  f.contact_state.resize(s.sigma_yy.size());
+  for (size_t i = 0; i < s.sigma_yy.size(); ++i)
+    f.contact_state[i] = node_contact(s.sigma_yy[i], s.stick[i] != 0);
+  f.stick_edge = sim.stick_edge();
 }
 
 } // namespace indentlab

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "indentlab/frame.hpp"
 #include "indentlab/output.hpp"
 #include "indentlab/runner.hpp"
 #include "snapshot_compressor.hpp"
@@ -139,10 +140,10 @@ void RunRecorder::record(const Simulation& sim) {
     if (sim.scene().sliding())
       writer_->append_step_series({sim.punch_position(), sim.contact_left(), sim.contact_right()});
     if (friction_) {
-      // State: in contact where the contact stress is compressive (< 0).
+      // State: in contact where the contact stress is compressive (< 0) (node_contact).
       state_row_.resize(surf.sigma_yy.size());
       for (size_t i = 0; i < state_row_.size(); ++i)
-        state_row_[i] = surf.sigma_yy[i] < 0.0 ? (surf.stick[i] ? 1.0 : 2.0) : 0.0;
+        state_row_[i] = static_cast<double>(node_contact(surf.sigma_yy[i], surf.stick[i] != 0));
       writer_->append_friction(sim.stick_edge(), surf.sigma_xy, state_row_);
     }
     writer_->append_step(sim.time(), sim.edge_grid(), sim.edge_subgrid(), sim.load(), sim.penetration(),

@@ -14,6 +14,20 @@ bool stores_snapshots_of(const RunFile& file, FieldKind field) {
   return std::find(names.begin(), names.end(), to_string(field)) != names.end();
 }
 
+/// A friction run's stored step `row`: each node's state, the surface shear
+/// and the stick zone's edge (the file's /friction group).
+void fill_friction(const RunFile& file, std::size_t row, Frame& f) {
+  const std::size_t nx = static_cast<std::size_t>(file.nx), off = row * nx;
+  f.stick_edge = file.stick_edge[row];
+  f.sigma_xy.assign(file.sigma_xy.begin() + static_cast<long>(off),
+                    file.sigma_xy.begin() + static_cast<long>(off + nx));
+  f.contact_state.resize(nx);
+  for (std::size_t i = 0; i < nx; ++i) {
+    const double s = file.state[off + i];
+    f.contact_state[i] = s == 1.0 ? NodeContact::Stick : s == 2.0 ? NodeContact::Slip : NodeContact::Free;
+  }
+}
+
 } // namespace
 
 std::vector<std::size_t> replay_rows(std::size_t stored_steps, std::size_t count) {
@@ -44,7 +58,8 @@ Frame replay_frame(const RunFile& file, const Scene& scene, std::size_t row, Fie
   f.ny = static_cast<int>(file.y.size());
   f.h = nx > 1 ? file.x[1] - file.x[0] : scene.grid.dx;
   f.x0 = file.x.empty() ? 0.0 : file.x[0];
-  f.punch_x = punch.position(f.t);
+  const bool slides = row < file.slide_x_p.size();
+  f.punch_x = slides ? file.slide_x_p[row] : punch.position(f.t);
   f.kappa = scene.material.kappa;
   f.geometry = scene.geometry;
   f.field = field;
@@ -54,11 +69,12 @@ Frame replay_frame(const RunFile& file, const Scene& scene, std::size_t row, Fie
   f.u.assign(file.u.begin() + off, file.u.begin() + off + nx);
   f.edge = file.X[row];
   f.edge_subgrid = file.X_subgrid[row];
-  // The contact region about the punch's axis, half-width X_subgrid (exact
-  // when the punch does not slide; a sliding run's own ends are not read back).
+  // The contact region: a sliding run's own ends (its /sliding group), else
+  // the region about the punch's axis of half-width X_subgrid.
   const double half = std::max(0.0, f.edge_subgrid);
-  f.contact_left = f.punch_x - half;
-  f.contact_right = f.punch_x + half;
+  f.contact_left = slides ? file.slide_left[row] : f.punch_x - half;
+  f.contact_right = slides ? file.slide_right[row] : f.punch_x + half;
+  if (row < file.stick_edge.size()) fill_friction(file, row, f);
   f.load = file.P[row];
   f.penetration = file.p[row];
   // The face f(x, t) = p(t) - h(x) at the stored p: for an impact p(t) is the
