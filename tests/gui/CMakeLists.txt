@@ -183,3 +183,16 @@ indentlab_set_warnings(test_scene_panel_slide)
 set_target_properties(test_scene_panel_slide PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
 gtest_discover_tests(test_scene_panel_slide
   PROPERTIES LABELS "gui;quick" RESOURCE_LOCK xvfb TIMEOUT 60 DISCOVERY_TIMEOUT 60)
+
+# Friction in the GUI: the contact bar by node state, the surface shear plot
+# and their replay, against indentlab-batch's run file of the same scene.
+add_executable(test_friction_gui test_friction_gui.cpp)
+target_link_libraries(test_friction_gui PRIVATE IndentLab::gui GTest::gtest)
+target_compile_definitions(test_friction_gui PRIVATE INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
+add_dependencies(test_friction_gui indentlab-batch)
+indentlab_set_warnings(test_friction_gui)
+indentlab_use_egl_view(test_friction_gui)
+set_target_properties(test_friction_gui PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_friction_gui
+  PROPERTIES LABELS "gui;render" RESOURCE_LOCK xvfb TIMEOUT 180 ENVIRONMENT OMP_WAIT_POLICY=passive
+  DISCOVERY_TIMEOUT 60)

@@ -28,6 +28,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/lesson_panel.hpp
   include/indentlab/gui/teach_tools.hpp
   include/indentlab/gui/trace_plot.hpp
+  include/indentlab/gui/shear_plot.hpp
   include/indentlab/gui/drawn_text.hpp
   src/drawn_text.cpp
   src/flow_layout.cpp
@@ -38,6 +39,8 @@ add_library(indentlab_gui STATIC
   src/field_view.cpp
   src/field_view_backends.hpp
   src/field_view_paint.cpp
+  src/contact_paint.cpp
+  src/contact_paint.hpp
   src/field_view_vtk.cpp
   src/field_bar.cpp
   src/frame_history.cpp
@@ -66,6 +69,7 @@ add_library(indentlab_gui STATIC
   src/plot_layout.hpp
   src/plot_paint.cpp
   src/plots.cpp
+  src/shear_plot.cpp
   src/regime_tab.cpp
   src/regime_tab_files.cpp
   src/regime_tab_plot.cpp

@@ -12,6 +12,7 @@ add_library(indentlab_render STATIC
   src/colour_maps.cpp
   src/colour_legend.cpp
   src/field_style.cpp
+  src/contact_bar.cpp
   src/axisym_reference.cpp
   src/surface_plots.cpp
   src/offscreen.cpp

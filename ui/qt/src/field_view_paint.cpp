@@ -16,10 +16,12 @@
 #include <QPainter>
 #include <QPolygonF>
 
+#include "contact_paint.hpp"
 #include "field_view_backends.hpp"
 #include "indentlab/analytic.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/plot.hpp"
+#include "indentlab/ui/contact_bar.hpp"
 #include "indentlab/ui/field_style.hpp"
 
 namespace indentlab::gui {
@@ -169,6 +171,7 @@ private:
 
   /// The contact region |x| <= X on the face; a short mark for a point contact.
   void contact(double X) {
+    if (contact_states()) return;
     auto fy = [&](double x) { // the face between nodes, linear
       const double s = std::fabs(x) / h_;
       const int a = std::min(nx_ - 1, static_cast<int>(s));
@@ -194,6 +197,7 @@ private:
   /// A whole-width frame's contact [xl, xr] on the face (node i at x0 + i h);
   /// a short mark about its centre for a point contact.
   void contact_between(double xl, double xr) {
+    if (contact_states()) return;
     auto fy = [&](double x) { // the face between nodes, linear
       const double s = std::clamp((x - x0_) / h_, 0.0, nx_ - 1.0);
       const int a = std::min(nx_ - 1, static_cast<int>(s));
@@ -214,6 +218,13 @@ private:
     QPen pen(kContact, 5.0);
     pen.setCapStyle(Qt::FlatCap);
     polyline(line, pen);
+  }
+
+  /// A friction run's bar, by node state (contact_paint.hpp); false without states.
+  bool contact_states() {
+    if (!ui::has_contact_states(f_)) return false;
+    paint_contact_states(p_, f_, v_.mirror, [this](double x, double Y) { return v_.at(x, Y); });
+    return true;
   }
 
   /// The Rayleigh point x = cR t: a small triangle pointing at the surface.
@@ -338,6 +349,7 @@ void FieldView::draw_labels(QPainter& p) {
   p.setFont(font);
   if (o.show_colour_bar) draw_colour_bar(p, font);
   if (o.show_time_label) draw_time_label(p, font);
+  if (o.show_contact && !revolved_) paint_contact_legend(p, frame_, QRectF(rect()), font, text_log_);
   p.restore();
 }
 

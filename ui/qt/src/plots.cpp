@@ -86,7 +86,9 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
 
   for (auto* s : {pin_stress_, pin_v_, pin_edge_})
     s->setVisible(false);
-  for (auto* p : {stress_plot_, v_plot_, edge_plot_})
+  shear_plot_ = new ShearPlot(this);
+  shear_plot_->hide();
+  for (Plot* p : {stress_plot_, v_plot_, edge_plot_, static_cast<Plot*>(shear_plot_)})
     layout->addWidget(p, 1);
 
   // The punch column: p(t) over P(t) (impact and table motions).
@@ -156,6 +158,7 @@ void PlotPanel::setScene(const Scene& scene) {
     s->clear();
   for (auto* p : {stress_plot_, v_plot_, edge_plot_, pen_plot_, load_plot_})
     p->resetAutoRanges();
+  shear_plot_->setScene(scene);
   punch_.clear();
   punch_drawn_ = static_cast<size_t>(-1);
   punch_shown_ = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
@@ -276,6 +279,7 @@ void PlotPanel::fit_x_axes(const Frame& f, double reference_half_width) {
   const double half = std::max({ui::shown_edge(f), reference_half_width, kMinContactCells * f.h});
   const double contact = rounded(std::min(width, kContactReach * half));
   stress_plot_->setXRange(axis - contact, axis + contact);
+  if (shear_plot_->wanted()) shear_plot_->setXRange(axis - contact, axis + contact);
 }
 
 void PlotPanel::setEvents(const std::vector<Event>& events) {
@@ -323,6 +327,7 @@ void PlotPanel::showFrame(const Frame& f) {
   stress_ref_->replace(std::move(sref));
   v_->replace(mirrored(f, f.v));
   face_->replace(mirrored(f, f.face));
+  shear_plot_->showFrame(f);
   fit_x_axes(f, ref_half);
 }
 
@@ -374,6 +379,12 @@ std::string PlotPanel::csv() const {
   os << "# " << edge << "(t): t, " << edge << "\n";
   for (auto* s : {edge_, edge_ref_, edge_geo_, pin_edge_})
     write_series(os, s);
+  if (shear_plot_->wanted()) {
+    const std::string tau = w.components_ascii[4];
+    os << "# " << tau << "(" << x << ",0,t): " << x << ", " << tau << "\n";
+    for (auto* s : shear_plot_->series())
+      write_series(os, s);
+  }
   if (punch_shown_) {
     os << "# p(t): t, p;  " << load << "(t): t_" << load << ", " << load << "\n";
     for (auto* s : {pen_, load_})

@@ -171,7 +171,16 @@ void ScenePanel::build_motion_section(QVBoxLayout* top) {
   contact_->setObjectName("contact");
   contact_->addItem(tr("smooth (σyx = 0)"), static_cast<int>(ContactKind::Smooth));
   contact_->addItem(tr("adhesive (no slip)"), static_cast<int>(ContactKind::Adhesive));
+  contact_->addItem(tr("Coulomb friction (stick or slip)"), static_cast<int>(ContactKind::Friction));
   motion->addRow(tr("Contact"), contact_);
+  // Friction contact only (docs/friction.md): blank restores the default.
+  add_field(motion, tr("friction μ"),
+            make_field(
+                "friction.mu", [](const Scene& s) { return s.friction.mu; },
+                [](Scene& s, double v) { s.friction.mu = v; }));
+  field("friction.mu")
+      ->setBlankClears([](Scene& s) { s.friction.mu = FrictionSpec{}.mu; },
+                       tr("%1 (default; 0 to ∞)").arg(FrictionSpec{}.mu));
 }
 
 QWidget* ScenePanel::build_table_editor() {
@@ -368,6 +377,7 @@ void ScenePanel::load_all() {
   select(shape_, static_cast<int>(scene_.punch.shape));
   select(motion_, static_cast<int>(scene_.motion.kind));
   select(contact_, static_cast<int>(scene_.contact));
+  field("friction.mu")->setEnabled(scene_.contact == ContactKind::Friction);
   select(scheme_, static_cast<int>(scene_.scheme.surface));
   const int shape_page[] = {0, 1, 3, 2, 0, 4}; // Wedge, Parabola, Profile, Power, Cone (θ), Sphere
   shape_stack_->setCurrentIndex(shape_page[static_cast<int>(scene_.punch.shape)]);

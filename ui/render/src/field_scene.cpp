@@ -39,6 +39,7 @@
 
 #include "colour_legend.hpp"
 #include "indentlab/analytic.hpp"
+#include "indentlab/ui/contact_bar.hpp"
 #include "indentlab/ui/field_style.hpp"
 
 namespace indentlab::ui {
@@ -55,6 +56,7 @@ struct Lines {
   vtkNew<vtkPolyDataMapper> mapper;
   vtkNew<vtkActor> actor;
 
+  Lines(const std::array<double, 3>& rgb, double width, double z) : Lines(rgb[0], rgb[1], rgb[2], width, z) {}
   Lines(double r, double g, double b, double width, double z) : z_(z) {
     data->SetPoints(points);
     data->SetLines(cells);
@@ -161,6 +163,10 @@ struct FieldScene::Impl {
   Lines punch_face{0.80, 0.83, 0.88, 2.0, 0.3};
   Lines surface{0.72, 0.74, 0.78, 1.5, 0.2};
   Lines contact{1.00, 0.82, 0.25, 5.0, 0.4};
+  // A friction run's bar by node state (contact_bar.hpp), over its outline.
+  Lines contact_outline{kContactBarOutline, kContactBarOutlineWidth, 0.39};
+  Lines contact_stick{contact_state_colour(NodeContact::Stick), kContactBarWidth, 0.41};
+  Lines contact_slip{contact_state_colour(NodeContact::Slip), kContactBarWidth, 0.41};
   Lines wave_p{0.55, 0.95, 0.85, 1.5, 0.25};
   Lines wave_s{0.98, 0.55, 0.85, 1.5, 0.25};
   Lines rayleigh{1.0, 1.0, 1.0, 3.0, 0.45};
@@ -195,7 +201,8 @@ struct FieldScene::Impl {
     punch_actor->GetProperty()->SetOpacity(1.0);
     punch_actor->GetProperty()->SetLighting(false);
     renderer->AddActor(punch_actor);
-    for (Lines* l : {&surface, &wave_p, &wave_s, &punch_face, &contact, &rayleigh})
+    for (Lines* l : {&surface, &wave_p, &wave_s, &punch_face, &contact, &contact_outline, &contact_stick,
+                     &contact_slip, &rayleigh})
       renderer->AddActor(l->actor);
 
     legend.add_to(renderer);
@@ -353,7 +360,8 @@ void FieldScene::Impl::update_punch(const Frame& f, const ViewOptions& o, const 
 
 void FieldScene::Impl::update_surface(const Frame& f, const ViewOptions& o, const ShownSection& s, double X) {
   surface.clear();
-  contact.clear();
+  for (Lines* l : {&contact, &contact_outline, &contact_stick, &contact_slip})
+    l->clear();
   const int nx = s.nx;
   const double h = s.h;
   const bool have_v = f.v.size() == static_cast<size_t>(nx);
@@ -371,7 +379,12 @@ void FieldScene::Impl::update_surface(const Frame& f, const ViewOptions& o, cons
     const double w = q - a;
     return -((1 - w) * f.face[static_cast<size_t>(a)] + w * f.face[static_cast<size_t>(b)]);
   };
-  if (o.show_contact && X >= 0 && have_face && s.whole) {
+  if (o.show_contact && X >= 0 && have_face && has_contact_states(f)) {
+    for (const ContactBarPiece& piece : contact_bar_pieces(f, s.mirror)) {
+      contact_outline.add(piece.line, s.clip);
+      (piece.state == NodeContact::Stick ? contact_stick : contact_slip).add(piece.line, s.clip);
+    }
+  } else if (o.show_contact && X >= 0 && have_face && s.whole) {
     contact.add(contact_line(f.contact_left, f.contact_right, s, fy), s.clip);
   } else if (o.show_contact && X >= 0 && have_face) {
     std::vector<std::array<double, 2>> line;
@@ -386,7 +399,8 @@ void FieldScene::Impl::update_surface(const Frame& f, const ViewOptions& o, cons
     contact.add(line, s.clip);
   }
   surface.done();
-  contact.done();
+  for (Lines* l : {&contact, &contact_outline, &contact_stick, &contact_slip})
+    l->done();
 }
 
 void FieldScene::Impl::place(vtkTextActor* a, const std::array<double, 2>& p, bool visible, const char* text,

@@ -17,6 +17,10 @@
 /// `motion.kind` impact and table), X0 of the actual p(t) in the X(t) plot,
 /// and the contact status (separation, landing) found in the load.
 ///
+/// Friction runs (docs/friction.md): a fourth plot beside X(t), the
+/// surface shear with the stick zone's edge (ShearPlot), over the contact
+/// stress plot's x range; hidden for other contact laws.
+///
 /// Compare runs: a pinned reference run's curves stay in
 /// all three plots, dashed, while the current run draws over them.
 ///
@@ -38,6 +42,7 @@
 #include "indentlab/frame.hpp"
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/punch_history.hpp"
+#include "indentlab/gui/shear_plot.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/ui/axisym_reference.hpp"
 
@@ -93,6 +98,8 @@ public:
   /// p(t) (t, p) and P(t) (t_P, P): the run file's series up to the frame shown.
   PlotSeries* penetrationSeries() const { return pen_; }
   PlotSeries* loadSeries() const { return load_; }
+  /// The surface shear plot (shown for friction contact only).
+  ShearPlot* shearPlot() const { return shear_plot_; }
   /// The pinned run's curves (empty and hidden without a reference).
   PlotSeries* pinnedStressSeries() const { return pin_stress_; }
   PlotSeries* pinnedDisplacementSeries() const { return pin_v_; }
@@ -120,6 +127,7 @@ private:
   ui::AxisymReference axisym_ref_; // Hertz or Sneddon (r-z, smooth), the exporter's too
   bool has_reference_ = false;
   Plot *stress_plot_, *v_plot_, *edge_plot_, *pen_plot_, *load_plot_;
+  ShearPlot* shear_plot_;
   QWidget* punch_column_;
   PlotSeries *stress_, *stress_ref_, *v_, *face_, *edge_, *edge_ref_, *edge_geo_, *pen_, *load_;
   PunchHistory punch_;
