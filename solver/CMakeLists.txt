@@ -5,6 +5,7 @@ indentlab_embed_scenes(${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
 
 add_library(indentlab_solver STATIC
   src/scene/accuracy.cpp
+  src/scene/precision_choice.cpp
   src/analytic/plane.cpp
   src/analytic/axisym.cpp
   src/analytic/sliding.cpp

@@ -74,6 +74,9 @@ indentlab_add_test(test_unit_input quick test_unit_input.cpp)
 indentlab_add_test(test_output quick test_output.cpp)
 indentlab_add_test(test_snapshot_writer quick test_snapshot_writer.cpp)
 indentlab_add_test(test_replay quick test_replay.cpp)
+# accuracy/: float or double chosen by an accuracy target.
+indentlab_add_test(test_precision_choice quick accuracy/test_precision_choice.cpp)
+add_dependencies(test_precision_choice indentlab-batch)
 indentlab_add_test(test_batch quick test_batch.cpp)
 add_dependencies(test_batch indentlab-batch)
 # The command line the batch runner and the visualiser share (app/scene_args.hpp).

@@ -13,7 +13,8 @@ namespace indentlab::app::batch {
 namespace {
 
 constexpr const char* kUsage = R"(usage: indentlab-batch [SCENE.json | --preset NAME] [--set KEY=VALUE]...
-                       [--output RUN.h5] [--summary PATH|-] [--accuracy A] [--quiet]
+                       [--output RUN.h5] [--summary PATH|-] [--accuracy A]
+                       [--precision double|float] [--quiet]
                        [--receiver X,Y]...
                        [--frames DIR [--field NAME[,NAME...]] [--every N] [--size WxH]
                         [--backend osmesa|egl|auto] [--layout field|plots] [--view section|revolved]
@@ -29,7 +30,13 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
                         --set scheme.surface=paper --set time.t_end=2
   --accuracy A        relative target on the contact-edge speed (1e-4..0.1):
                         grid.dx, grid.width, grid.depth and boundary.far are
-                        chosen by the rule of docs/sweeps.md (after --set)
+                        chosen by the rule of docs/sweeps.md (after --set),
+                        and the precision: float where its measured extra
+                        error on that grid is within a tenth of A, else
+                        double (docs/reference/accuracy.md); printed before
+                        the run and in the summary (precision_choice)
+  --precision P       double or float: the arithmetic (scheme.precision),
+                        which --accuracy then keeps
   --receiver X,Y      a receiver at (X, Y) (d, x >= 0, y into the solid),
                         repeatable; u and v (and output.receiver_fields) are
                         sampled there every step into /receivers/ of the run
@@ -121,6 +128,8 @@ Args parse(int argc, char** argv) {
       a.summary = value(k, arg);
     else if (arg == "--accuracy")
       a.accuracy = value(k, arg);
+    else if (arg == "--precision")
+      a.precision = value(k, arg);
     else if (arg == "--quiet" || arg == "-q")
       a.quiet = true;
     else if (arg == "--print-scene")

@@ -14,7 +14,7 @@ namespace indentlab::app::batch {
 
 struct Args {
   indentlab::app::SceneArgs scene; ///< SCENE.json | --preset NAME, --set KEY=VALUE (scene_args.hpp)
-  std::string output, summary, accuracy;
+  std::string output, summary, accuracy, precision;
   std::vector<std::pair<double, double>> receivers;
   bool quiet = false, print_scene = false, help = false;
   // Frame export (--frames ...): the raw values, checked in check_frames().

@@ -5,6 +5,7 @@
 #include "run.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "indentlab/accuracy.hpp"
 #include "indentlab/error.hpp"
 #include "indentlab/files.hpp"
+#include "indentlab/precision_choice.hpp"
 #ifdef INDENTLAB_HAVE_RENDER
 #include "budget.hpp"
 #include "indentlab/ui/offscreen.hpp"
@@ -75,21 +77,50 @@ int paper_figure(const Args& args) {
 #endif
 }
 
+/// --precision P: scheme.precision, checked.
+void apply_precision_option(const std::string& precision, Scene& scene) {
+  if (precision.empty()) return;
+  if (precision != "double" && precision != "float")
+    throw InputError("--precision", "--precision " + precision + ": expected double or float");
+  scene.scheme.precision = precision == "float" ? Precision::Float : Precision::Double;
+}
+
+/// The precision was given on the command line: --precision or --set scheme.precision=.
+bool precision_given(const Args& args) {
+  if (!args.precision.empty()) return true;
+  for (const std::string& s : args.scene.sets)
+    if (s.rfind("scheme.precision=", 0) == 0) return true;
+  return false;
+}
+
 /// --accuracy A: grid.dx, grid.width, grid.depth and boundary.far by the
-/// rule of docs/sweeps.md; the rule's caveat, if any.
-std::string apply_accuracy(const std::string& accuracy, Scene& scene) {
+/// rule of docs/sweeps.md, and the precision by precision_choice.hpp unless
+/// given on the command line; the rule's caveat as a warning, the plan.
+void apply_accuracy(const Args& args, Prepared& run) {
   char* end = nullptr;
-  const double acc = std::strtod(accuracy.c_str(), &end);
-  if (end == accuracy.c_str() || *end != '\0')
-    throw InputError("--accuracy", "--accuracy " + accuracy + ": expected a number in [1e-4, 0.1]");
+  const double acc = std::strtod(args.accuracy.c_str(), &end);
+  if (end == args.accuracy.c_str() || *end != '\0')
+    throw InputError("--accuracy", "--accuracy " + args.accuracy + ": expected a number in [1e-4, 0.1]");
+  ResolutionPlan plan;
   try {
-    const ResolutionPlan plan = plan_resolution(scene, acc);
-    scene = apply_resolution(scene, plan);
-    return plan.caveat.empty() ? std::string() : "--accuracy: " + plan.caveat;
+    plan = plan_resolution(run.scene, acc);
   } catch (const InputError& e) {
     if (e.key() != "accuracy") throw;
     throw InputError("--accuracy", std::string("--") + e.what());
   }
+  run.scene = apply_resolution(run.scene, plan);
+  if (precision_given(args)) {
+    run.precision_choice = std::string(to_string(run.scene.scheme.precision)) + ": given on the command line";
+  } else {
+    const PrecisionChoice choice = choose_precision(run.scene, plan);
+    run.scene.scheme.precision = choice.precision;
+    run.precision_choice = choice.reason;
+  }
+  char grid[200];
+  std::snprintf(grid, sizeof grid, "dx = %.6g (%.0f cells across the contact), width %.6g, depth %.6g; ",
+                plan.dx, plan.cells, plan.width, plan.depth);
+  run.plan = "--accuracy " + args.accuracy + ": " + grid + run.precision_choice;
+  if (!plan.caveat.empty()) run.warnings.push_back("--accuracy: " + plan.caveat);
 }
 
 /// The frames' budget and options, with the renderer opened for them; false
@@ -117,11 +148,18 @@ std::optional<int> prepare_or_throw(int argc, char** argv, Args& args, Prepared&
   }
   if (!args.paper_figure.empty()) return paper_figure(args);
   run.scene = load_scene(args.scene);
-  std::string accuracy_caveat;
-  if (!args.accuracy.empty()) accuracy_caveat = apply_accuracy(args.accuracy, run.scene);
+  apply_precision_option(args.precision, run.scene);
+  Prepared accuracy;
+  if (!args.accuracy.empty()) {
+    accuracy.scene = run.scene;
+    apply_accuracy(args, accuracy);
+    run.scene = accuracy.scene;
+    run.plan = accuracy.plan;
+    run.precision_choice = accuracy.precision_choice;
+  }
   run.scene.receivers.insert(run.scene.receivers.end(), args.receivers.begin(), args.receivers.end());
   run.warnings = validate(run.scene);
-  if (!accuracy_caveat.empty()) run.warnings.push_back(accuracy_caveat);
+  run.warnings.insert(run.warnings.end(), accuracy.warnings.begin(), accuracy.warnings.end());
   if (!check_frames(args, run.scene)) return 1;
   if (!args.summary.empty() && args.summary != "-") check_writable("--summary", args.summary, true);
   if (!args.output.empty()) check_writable("--output", args.output, false);

@@ -162,6 +162,7 @@ std::optional<int> finish_frames(const Args& args, ui::FrameSink& exporter) {
 } // namespace
 
 int run_batch(const Args& args, const Prepared& run) {
+  if (!args.quiet && !run.plan.empty()) std::cerr << "indentlab-batch: " << run.plan << "\n";
   if (!args.quiet)
     for (const auto& w : run.warnings)
       std::cerr << "indentlab-batch: warning: " << w << "\n";
@@ -171,6 +172,7 @@ int run_batch(const Args& args, const Prepared& run) {
   Progress progress(args.quiet);
   RunOptions options;
   options.output = args.output;
+  options.precision_choice = run.precision_choice;
   options.cancel = &g_interrupted;
   // The progress line reads only the surface state: fields are needed at the
   // frames alone, so the steps between go blocked in time.

@@ -21,6 +21,8 @@ namespace indentlab::app::batch {
 struct Prepared {
   Scene scene;                       ///< resolved (--set, --accuracy, --receiver) and validated
   std::vector<std::string> warnings; ///< validation's, and --accuracy's caveat
+  std::string plan;                  ///< --accuracy: the grid and precision chosen, and why ("" without)
+  std::string precision_choice;      ///< --accuracy: the precision and why, for the summary ("" without)
 };
 
 /// Reads argv and prepares the run. Returns the exit code when the program

@@ -39,6 +39,8 @@ struct RunSummary {
   double cell_updates_per_second = 0; ///< over the steps: cell updates / (wall - setup)
   bool complete = false;
   std::string scheme, precision;
+  /// With an accuracy target: which precision was chosen and why (precision_choice.hpp); else "".
+  std::string precision_choice;
   std::vector<std::string> warnings;
   std::string output;             ///< path of the HDF5 file written, or ""
   PointTable receivers;           ///< receiver positions (d)
@@ -135,6 +137,8 @@ struct RunOptions {
   /// still sees every step's time, surface, edge and load. 1 (default):
   /// one step at a time; so too with receivers (they read the field every step).
   int fields_every = 1;
+  /// Copied into the summary (RunSummary::precision_choice) and so into the run file.
+  std::string precision_choice;
 };
 
 /// Run a validated scene to t_end (or until cancelled: complete = false).

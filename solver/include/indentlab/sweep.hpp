@@ -73,8 +73,15 @@ struct SweepCase {
   std::vector<nlohmann::json> values;
   Scene scene;
   std::string refusal;
-  std::string note; ///< the accuracy rule's caveat, written as the message of an ok row
+  /// The accuracy rule's caveat and its choice of precision (and why),
+  /// written as the message of an ok row.
+  std::string note;
 };
+
+/// The spec fixes the precision ("set" or an axis has scheme.precision): an
+/// accuracy target then keeps it; otherwise each case's precision is chosen
+/// with its grid (precision_choice.hpp).
+bool sweep_sets_precision(const SweepSpec& spec);
 
 /// Case `index` of the product (first axis slowest).
 SweepCase sweep_case(const SweepSpec& spec, long index);

@@ -25,6 +25,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   // stepping: the stepping rate is that of the steps (with their recording).
   const double setup = elapsed();
   auto with_rate = [&](RunSummary r) {
+    r.precision_choice = options.precision_choice;
     r.setup_seconds = setup;
     const double stepping = r.wall_seconds - setup;
     r.cell_updates_per_second = stepping > 0 ? sim.cell_updates() / stepping : 0.0;
@@ -70,6 +71,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     recorder.release_memory_reserve();
     try {
       RunSummary partial = recorder.summary(sim, elapsed());
+      partial.precision_choice = options.precision_choice;
       partial.complete = false;
       partial.steps = static_cast<int>(recorder.t().size());
       recorder.finish(partial);

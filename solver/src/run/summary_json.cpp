@@ -50,6 +50,7 @@ nlohmann::json summary_to_json(const RunSummary& s) {
   j["complete"] = s.complete;
   j["scheme"] = s.scheme;
   j["precision"] = s.precision;
+  if (!s.precision_choice.empty()) j["precision_choice"] = s.precision_choice;
   j["warnings"] = s.warnings;
   j["output"] = s.output.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.output);
   nlohmann::json rec = nlohmann::json::array();

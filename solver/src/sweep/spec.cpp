@@ -10,6 +10,7 @@
 
 #include "indentlab/accuracy.hpp"
 #include "indentlab/error.hpp"
+#include "indentlab/precision_choice.hpp"
 #include "indentlab/sweep.hpp"
 
 namespace indentlab {
@@ -286,6 +287,14 @@ SweepSpec sweep_spec_from_file(const std::string& path) {
   return sweep_spec_from_json_text(ss.str(), path);
 }
 
+bool sweep_sets_precision(const SweepSpec& spec) {
+  const ojson& doc = spec.document;
+  if (doc.contains("set") && doc["set"].is_object() && doc["set"].contains("scheme.precision")) return true;
+  for (const SweepAxis& axis : spec.axes)
+    if (axis.key == "scheme.precision") return true;
+  return false;
+}
+
 SweepCase sweep_case(const SweepSpec& spec, long index) {
   SweepCase c;
   c.index = index;
@@ -304,6 +313,11 @@ SweepCase sweep_case(const SweepSpec& spec, long index) {
       const ResolutionPlan plan = plan_resolution(c.scene, *spec.accuracy);
       c.scene = apply_resolution(c.scene, plan);
       c.note = plan.caveat;
+      if (!sweep_sets_precision(spec)) {
+        const PrecisionChoice choice = choose_precision(c.scene, plan);
+        c.scene.scheme.precision = choice.precision;
+        c.note += (c.note.empty() ? "" : "; ") + choice.reason;
+      }
     }
     validate(c.scene);
   } catch (const Error& e) {
