@@ -30,11 +30,11 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
-#include <QDir>
-#include <QSurfaceFormat>
 #include <QComboBox>
+#include <QDir>
 #include <QImage>
 #include <QLineEdit>
+#include <QSurfaceFormat>
 
 #include "indentlab/frame.hpp"
 #include "indentlab/gui/field_view.hpp"
@@ -103,7 +103,8 @@ void remove_run(const std::string& h5) {
 /// The state a drawn pixel shows: the colour of stick or of slip (within
 /// 40 levels in each channel), else Free (no bar there).
 NodeContact drawn_state(const QImage& image, QPointF at) {
-  const QColor c = image.pixelColor(static_cast<int>(std::floor(at.x())), static_cast<int>(std::floor(at.y())));
+  const QColor c =
+      image.pixelColor(static_cast<int>(std::floor(at.x())), static_cast<int>(std::floor(at.y())));
   for (NodeContact s : {NodeContact::Stick, NodeContact::Slip}) {
     const auto rgb = ui::contact_state_colour(s);
     if (std::abs(c.red() - 255 * rgb[0]) <= 40 && std::abs(c.green() - 255 * rgb[1]) <= 40 &&
@@ -115,7 +116,8 @@ NodeContact drawn_state(const QImage& image, QPointF at) {
 
 /// The file's state of node i at stored step `row`.
 NodeContact file_state(const RunFile& f, size_t row, int i) {
-  return static_cast<NodeContact>(static_cast<int>(f.state[row * static_cast<size_t>(f.nx) + static_cast<size_t>(i)]));
+  return static_cast<NodeContact>(
+      static_cast<int>(f.state[row * static_cast<size_t>(f.nx) + static_cast<size_t>(i)]));
 }
 
 /// The colour drawn at each node's centre on the face (x_i, depth f_i), both
@@ -123,8 +125,8 @@ NodeContact file_state(const RunFile& f, size_t row, int i) {
 /// checked for no bar only away from the contact's ends (within half a cell
 /// of X the bar's end may cover them). Returns the state drawn at each node
 /// shown (by signed index: -i at -x_i), for the replay's comparison.
-std::map<int, int> expect_bar_is_file_state(FieldView& view, const Frame& f, const RunFile& file,
-                                                  size_t row, const char* what) {
+std::map<int, int> expect_bar_is_file_state(FieldView& view, const Frame& f, const RunFile& file, size_t row,
+                                            const char* what) {
   const QImage image = view.grabView();
   const double X = f.edge_subgrid;
   std::map<int, int> seen; // signed node index -> state drawn
@@ -181,7 +183,8 @@ void expect_shear_plot_is_file_shear(gui::ShearPlot& plot, const RunFile& file, 
   for (int i = 1; i < f.nx; ++i) {
     if (f.contact_state[static_cast<size_t>(i)] != NodeContact::Stick || i * f.h > xr[1]) continue;
     const QPointF at = plot.toWidget(QPointF(i * f.h, f.sigma_xy[static_cast<size_t>(i)]));
-    const QColor px = image.pixelColor(static_cast<int>(std::floor(at.x())), static_cast<int>(std::floor(at.y())));
+    const QColor px =
+        image.pixelColor(static_cast<int>(std::floor(at.x())), static_cast<int>(std::floor(at.y())));
     EXPECT_LE(std::abs(px.red() - curve.red()) + std::abs(px.green() - curve.green()) +
                   std::abs(px.blue() - curve.blue()),
               90)

@@ -16,8 +16,8 @@ namespace {
 /// The face's Y = -f at x, linear between nodes (|x| on the half domain).
 double face_y(const Frame& f, double x) {
   const int nx = f.nx;
-  const double q = f.whole_width() ? std::clamp((x - f.x0) / f.h, 0.0, nx - 1.0)
-                                   : std::min(std::fabs(x) / f.h, nx - 1.0);
+  const double q =
+      f.whole_width() ? std::clamp((x - f.x0) / f.h, 0.0, nx - 1.0) : std::min(std::fabs(x) / f.h, nx - 1.0);
   const int a = std::min(nx - 1, static_cast<int>(q));
   const int b = std::min(nx - 1, a + 1);
   const double w = q - a;
@@ -96,12 +96,9 @@ std::array<double, 3> contact_state_colour(NodeContact state) {
 
 const char* contact_state_name(NodeContact state) {
   switch (state) {
-  case NodeContact::Stick:
-    return "stick";
-  case NodeContact::Slip:
-    return "slip";
-  case NodeContact::Free:
-    break;
+  case NodeContact::Stick: return "stick";
+  case NodeContact::Slip: return "slip";
+  case NodeContact::Free: break;
   }
   return "out of contact";
 }
