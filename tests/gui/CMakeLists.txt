@@ -89,7 +89,7 @@ gtest_discover_tests(test_gui_faults
 
 # What the window shows: one field state, the plots' ranges, zoom
 # and pan, the colour range's clipping, the status readouts, receivers.
-add_executable(test_view test_view_main.cpp test_field_state.cpp test_plot_view.cpp
+add_executable(test_view test_view_main.cpp test_field_state.cpp test_plot_view.cpp test_worker_passes.cpp
                          test_colour_clip.cpp test_small_items.cpp)
 target_link_libraries(test_view PRIVATE IndentLab::gui GTest::gtest)
 indentlab_set_warnings(test_view)

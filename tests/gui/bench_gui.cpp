@@ -218,8 +218,11 @@ struct Window {
 struct RunFigures {
   double seconds = 0, redraws_per_second = 0;
   long redraws = 0;
-  double solver_cpu = 0; // CPU s of every thread but the GUI thread (the solver's worker)
-  double gui_cpu = 0;    // CPU s of the GUI thread
+  double solver_cpu = 0;         // CPU s of every thread but the GUI thread (the solver's worker)
+  double gui_cpu = 0;            // CPU s of the GUI thread
+  long passes = 0;               // the worker's passes (RunController::passes)
+  int longest_pass = 0;          // steps of its longest pass
+  long published = 0, taken = 0; // frames the worker filled, frames the GUI took
 };
 
 /// Run the scene to its end in the window; field renders per second.
@@ -240,6 +243,10 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   r.solver_cpu = cpu_seconds() - p0 - r.gui_cpu;
   r.redraws = w.fieldView()->renders() - renders0;
   r.redraws_per_second = static_cast<double>(r.redraws) / r.seconds;
+  r.passes = w.controller().passes();
+  r.longest_pass = w.controller().longestPass();
+  r.published = w.controller().framesPublished();
+  r.taken = w.controller().framesTaken();
   w.close();
   return r;
 }
@@ -648,9 +655,12 @@ int main(int argc, char** argv) {
           const double steps = summary["steps"].get<double>();
           std::printf(
               "  (run %d: %s %dx%d: indentlab-batch %.2f s wall %.2f s CPU, %.0f steps/s; GUI unpaced "
-              "%.2f s wall, %.0f steps/s, solver %.2f s CPU, GUI thread %.2f s CPU; load %.1f)\n",
+              "%.2f s wall, %.0f steps/s, solver %.2f s CPU, GUI thread %.2f s CPU; GUI/batch %.0f %% "
+              "wall, %.0f %% CPU; %.1f redraws/s; worker: %ld passes (longest %d steps), %ld frames filled, "
+              "%ld taken; load %.1f)\n",
               r + 1, g.name, s.w, s.h, head, head_cpu, steps / head, u.seconds, steps / u.seconds,
-              u.solver_cpu, u.gui_cpu, load_average());
+              u.solver_cpu, u.gui_cpu, 100 * head / u.seconds, 100 * head_cpu / u.solver_cpu,
+              u.redraws_per_second, u.passes, u.longest_pass, u.published, u.taken, load_average());
           unpaced.push_back(u.redraws_per_second);
           // CPU ms per redraw while running: the GUI thread's (the solver's is the rest).
           ucpu.push_back(1e3 * u.gui_cpu / static_cast<double>(std::max(1L, u.redraws)));
@@ -671,6 +681,11 @@ int main(int argc, char** argv) {
           d.push_back(i.plots_paint_ms);
         }
       }
+      if (run_unpaced)
+        std::printf("  => %s %dx%d: the GUI's solver at %.0f %% of indentlab-batch (wall, median of %d; "
+                    "target >= 90 %%), %.0f %% by CPU time, %.1f redraws a second unpaced; load %.1f\n",
+                    g.name, s.w, s.h, median(wall_share), reps, median(cpu_share), median(unpaced),
+                    load_average());
       char window[32];
       std::snprintf(window, sizeof window, "%dx%d", s.w, s.h);
       std::printf(

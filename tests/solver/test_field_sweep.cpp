@@ -21,10 +21,10 @@ using namespace indentlab;
 
 namespace {
 
-constexpr FieldKind kFields[] = {FieldKind::U,          FieldKind::V,       FieldKind::Displacement,
-                                 FieldKind::Speed,      FieldKind::Divergence, FieldKind::Curl,
-                                 FieldKind::SigmaXX,    FieldKind::SigmaYY, FieldKind::SigmaXY,
-                                 FieldKind::MaxShear,   FieldKind::SigmaTT};
+constexpr FieldKind kFields[] = {FieldKind::U,        FieldKind::V,          FieldKind::Displacement,
+                                 FieldKind::Speed,    FieldKind::Divergence, FieldKind::Curl,
+                                 FieldKind::SigmaXX,  FieldKind::SigmaYY,    FieldKind::SigmaXY,
+                                 FieldKind::MaxShear, FieldKind::SigmaTT};
 
 struct SweepCase {
   const char* name;

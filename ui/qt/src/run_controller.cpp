@@ -2,6 +2,7 @@
 
 #include "indentlab/files.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <utility>
@@ -72,6 +73,9 @@ void RunController::start(const Scene& scene, bool paused) {
     committed_ = 0;
   }
   frames_published_.store(0);
+  frames_taken_.store(0);
+  passes_.store(0);
+  longest_pass_.store(0);
   recording_ = QDir(QDir::tempPath())
                    .filePath(QStringLiteral("indentlab-gui-%1-%2-%3.h5")
                                  .arg(QCoreApplication::applicationPid())
@@ -163,7 +167,7 @@ bool RunController::takeFrame(FramePacket& out) {
   out.receiver_t.clear();
   out.receiver_u.clear();
   out.receiver_v.clear();
-  return hand_off_.take([&out](FramePacket& slot, bool full) {
+  const bool taken = hand_off_.take([&out](FramePacket& slot, bool full) {
     if (!full) return;
     std::swap(out.frame, slot.frame);
     std::swap(out.t, slot.t);
@@ -179,6 +183,8 @@ bool RunController::takeFrame(FramePacket& out) {
     out.cell_updates_per_second = slot.cell_updates_per_second;
     out.total_steps = slot.total_steps;
   });
+  if (taken) frames_taken_.fetch_add(1);
+  return taken;
 }
 
 std::string RunController::recordingPath() const {
@@ -214,7 +220,11 @@ void RunController::post_state(std::uint64_t generation, RunState state, const Q
 
 /// What the worker keeps between its steps (worker_main's run).
 struct RunController::WorkerRun {
-  WorkerRun(const Scene& scene, const std::string& path) : sim(scene), recorder(sim, path) {}
+  WorkerRun(const Scene& scene, const std::string& path) : sim(scene), recorder(sim, path) {
+    // Receivers read the field at their nodes every step: a blocked pass
+    // samples those nodes at each level (Simulation::set_probes).
+    sim.set_probes(recorder.receivers().probes(sim));
+  }
   Simulation sim;
   RunRecorder recorder;
   Frame frame;                                  // filled, then swapped into the slot
@@ -256,7 +266,7 @@ void RunController::publish(WorkerRun& w) {
   if (notify) emit frameReady();
 }
 
-bool RunController::begin_step(WorkerRun& w, bool& end_of_budget) {
+int RunController::begin_pass(WorkerRun& w, bool& end_of_budget) {
   std::unique_lock lock(control_mutex_);
   if (paused_ && step_budget_ == 0) {
     if (w.since_frame > 0) { // show where the pause caught the run
@@ -276,28 +286,52 @@ bool RunController::begin_step(WorkerRun& w, bool& end_of_budget) {
     }
     w.next_frame = Clock::now();
   }
-  if (hand_off_.cancel_requested()) return false;
-  if (paused_ && step_budget_ > 0) end_of_budget = --step_budget_ == 0;
+  if (hand_off_.cancel_requested()) return 0;
+  const int n = pass_length(w, paused_ ? step_budget_ : 0);
+  if (paused_ && step_budget_ > 0) end_of_budget = (step_budget_ -= n) == 0;
   republish_ = false; // the next frame has the new field anyway
-  committed_ = w.sim.step_index() + 1;
-  return true;
+  committed_ = w.sim.step_index() + n;
+  return n;
 }
 
-void RunController::step_and_record(WorkerRun& w) {
+int RunController::pass_length(const WorkerRun& w, int budget) const {
+  // The engine's one choice of path (Simulation::time_block), then cut so
+  // that the pass ends where something reads the fields: a snapshot step of
+  // the recording, the step a paced frame is due, the end of a step budget
+  // (run_scene cuts its passes the same way). Unpaced frames are taken where
+  // a pass ends.
+  const int step = w.sim.step_index();
+  int n = std::min(w.sim.time_block(), w.sim.steps() - step);
+  if (const int every = w.recorder.snapshot_every(); every > 0) n = std::min(n, every - step % every);
+  if (paced_.load()) n = std::min(n, steps_per_frame_.load(std::memory_order_relaxed) - w.since_frame);
+  if (budget > 0) n = std::min(n, budget);
+  return std::max(1, n);
+}
+
+void RunController::advance_and_record(WorkerRun& w, int n) {
+  auto on_step = [&w] {
+    w.recorder.record(w.sim);
+    ++w.done;
+    w.t.push_back(w.sim.time());
+    w.X.push_back(w.sim.edge_subgrid());
+    w.Xg.push_back(w.sim.edge_grid());
+    w.pen.push_back(w.sim.penetration());
+    w.load.push_back(w.sim.load());
+    w.t_P.push_back(w.sim.stress_time());
+  };
   const auto t0 = Clock::now();
-  w.sim.step();
-  w.recorder.record(w.sim);
+  if (n <= 1) {
+    w.sim.step();
+    on_step();
+  } else {
+    w.sim.advance(n, on_step);
+  }
   w.stepping += std::chrono::duration<double>(Clock::now() - t0).count();
-  ++w.done;
-  w.t.push_back(w.sim.time());
-  w.X.push_back(w.sim.edge_subgrid());
-  w.Xg.push_back(w.sim.edge_grid());
-  w.pen.push_back(w.sim.penetration());
-  w.load.push_back(w.sim.load());
-  w.t_P.push_back(w.sim.stress_time());
+  passes_.fetch_add(1, std::memory_order_relaxed);
+  if (n > longest_pass_.load(std::memory_order_relaxed)) longest_pass_.store(n, std::memory_order_relaxed);
 }
 
-void RunController::frame_after_step(WorkerRun& w, bool end_of_budget) {
+void RunController::frame_after_pass(WorkerRun& w, int n, bool end_of_budget) {
   // Unpaced, a frame (fill_frame: the whole field) at most max_unpaced_fps
   // times a second and only once the GUI has taken the last one: the GUI
   // cannot show more, and filling one every step of a small grid cost the
@@ -306,7 +340,8 @@ void RunController::frame_after_step(WorkerRun& w, bool end_of_budget) {
   static const auto min_unpaced_interval =
       std::chrono::microseconds(static_cast<long>(1e6 / max_unpaced_fps));
   const bool forced = w.sim.finished() || end_of_budget;
-  const bool due = ++w.since_frame >= steps_per_frame_.load(std::memory_order_relaxed);
+  w.since_frame += n;
+  const bool due = w.since_frame >= steps_per_frame_.load(std::memory_order_relaxed);
   if (!(forced || (due && (paced_.load() ||
                            (Clock::now() - w.last_publish >= min_unpaced_interval && !hand_off_.full())))))
     return;
@@ -330,14 +365,15 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
     publish(w); // step 0: the half-space at rest
     w.last_publish = Clock::now();
     w.next_frame = Clock::now();
-    // The cancel flag is checked once per step, under the control lock
-    // before the step begins (stop() sets it under the same lock).
+    // The cancel flag is checked once per pass, under the control lock
+    // before the pass begins (stop() sets it under the same lock).
     while (!w.sim.finished()) {
       if (hand_off_.cancel_requested()) break;
       bool end_of_budget = false;
-      if (!begin_step(w, end_of_budget)) break;
-      step_and_record(w);
-      frame_after_step(w, end_of_budget);
+      const int n = begin_pass(w, end_of_budget);
+      if (n == 0) break;
+      advance_and_record(w, n);
+      frame_after_pass(w, n, end_of_budget);
     }
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     RunSummary summary = w.recorder.summary(w.sim, wall);

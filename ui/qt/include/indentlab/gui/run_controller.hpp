@@ -2,8 +2,12 @@
 /// @file run_controller.hpp
 /// The run controller (docs/method.md section 5): owns the worker
 /// thread that steps an indentlab::Simulation and records the run with an
-/// indentlab::RunRecorder (HDF5, the batch runner's format). After every N
-/// steps the worker fills a mutex-guarded latest-frame slot and signals; the
+/// indentlab::RunRecorder (HDF5, the batch runner's format). It steps in
+/// passes of the engine's choice (Simulation::time_block: one step, or
+/// several in one blocked pass), as indentlab-batch does, each pass cut where
+/// a snapshot or a paced frame is due. After every N steps (unpaced: at the
+/// end of a pass, once the GUI has taken the last frame) the worker fills a
+/// mutex-guarded latest-frame slot and signals; the
 /// GUI swaps the slot out under a short lock (takeFrame) and draws outside it.
 /// The worker never waits for the GUI: an untaken frame is overwritten, and
 /// at most one frameReady notification is pending at any time (the hand-off
@@ -70,7 +74,7 @@ public:
   /// to the run's length), or -1 if not paused.
   int step(int steps = 1);
   /// Cancel the run and join the worker (state Idle unless it had finished
-  /// or failed). Returns within one solver step.
+  /// or failed). Returns within one solver pass (Simulation::time_block() steps).
   void stop();
 
   RunState state() const { return state_; }
@@ -97,12 +101,21 @@ public:
 
   /// Swap the latest frame out (short lock). False if nothing new.
   bool takeFrame(FramePacket& out);
-  /// Frames published and frames taken so far in this run (tests, benchmark).
+  /// Frames published (a field computed and handed over) and frames taken
+  /// by the GUI so far in this run (tests, benchmark). Unpaced, a frame is
+  /// published only once the GUI has taken the last one (or at the run's end,
+  /// a pause or the end of a step budget).
   long framesPublished() const { return frames_published_.load(); }
+  long framesTaken() const { return frames_taken_.load(); }
+  /// Passes the worker has stepped in this run (each one Simulation::advance
+  /// of the engine's steps per pass, or one step), and the longest of them.
+  long passes() const { return passes_.load(); }
+  int longestPass() const { return longest_pass_.load(); }
   /// Steps the last stop() found begun when it set the cancel flag, and the
   /// steps begun when its worker ended (-1 before any stop() of a running
   /// worker). The worker checks the flag under the same lock before it
-  /// begins each step, so the two are equal: stop() waits for one step at most.
+  /// begins each pass (and commits the pass's steps then), so the two are
+  /// equal: stop() waits for one pass at most.
   int stepsBegunAtCancel() const { return steps_at_cancel_; }
   int stepsBegunAtJoin() const { return steps_at_join_; }
 
@@ -139,11 +152,17 @@ private:
   /// Fills a frame of the run and hands it over (with the X(t) samples since the last).
   void publish(WorkerRun& w);
   /// Waits while paused (publishing where the pause caught the run or on a
-  /// new field); false if cancelled. Commits the step about to begin.
-  bool begin_step(WorkerRun& w, bool& end_of_budget);
-  void step_and_record(WorkerRun& w);
-  /// Publishes a frame when one is due (paced: then waits for the next frame time).
-  void frame_after_step(WorkerRun& w, bool end_of_budget);
+  /// new field); 0 if cancelled, else the steps of the pass about to begin,
+  /// which it commits.
+  int begin_pass(WorkerRun& w, bool& end_of_budget);
+  /// Steps of the next pass: the engine's choice (Simulation::time_block),
+  /// ending at the next snapshot step, paced frame or end of `budget` (> 0).
+  int pass_length(const WorkerRun& w, int budget) const;
+  /// n steps in one pass (Simulation::advance), each recorded.
+  void advance_and_record(WorkerRun& w, int n);
+  /// After a pass of n steps: publishes a frame when one is due (paced: then
+  /// waits for the next frame time).
+  void frame_after_pass(WorkerRun& w, int n, bool end_of_budget);
   void post_state(std::uint64_t generation, RunState state, const QString& message = {});
   void remove_recording();
 
@@ -158,7 +177,8 @@ private:
   std::atomic<int> steps_per_frame_{1};
   std::atomic<bool> paced_{true};
   std::atomic<int> field_{static_cast<int>(FieldKind::SigmaYY)};
-  std::atomic<long> frames_published_{0};
+  std::atomic<long> frames_published_{0}, frames_taken_{0}, passes_{0};
+  std::atomic<int> longest_pass_{0};
 
   // Pause / single step: guarded by control_mutex_.
   std::mutex control_mutex_;
