@@ -77,6 +77,7 @@ indentlab_add_test(test_replay quick test_replay.cpp)
 # accuracy/: float or double chosen by an accuracy target.
 indentlab_add_test(test_precision_choice quick accuracy/test_precision_choice.cpp)
 add_dependencies(test_precision_choice indentlab-batch)
+indentlab_add_test(test_precision_choice_fine slow accuracy/test_precision_choice_fine.cpp)
 indentlab_add_test(test_batch quick test_batch.cpp)
 add_dependencies(test_batch indentlab-batch)
 # The command line the batch runner and the visualiser share (app/scene_args.hpp).

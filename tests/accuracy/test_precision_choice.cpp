@@ -22,21 +22,14 @@
 #include "indentlab/scene.hpp"
 #include "indentlab/sweep.hpp"
 
+#include "accuracy/float_runs.hpp"
+
 #include <nlohmann/json.hpp>
 
 using namespace indentlab;
+using namespace indentlab::float_runs;
 
 namespace {
-
-/// A scene: a preset and --set assignments.
-Scene make_scene(const std::string& preset, const std::vector<std::string>& sets) {
-  Scene s = scene_from_preset(preset);
-  s.output.snapshot_interval = 0;
-  s.scheme.threads = 1;
-  for (const auto& a : sets)
-    apply_set(s, a);
-  return s;
-}
 
 /// The scenes of the table's cases (scripts/measure_float_excess.py, CASES).
 Scene table_scene(const std::string& name, const std::string& closure) {
@@ -83,17 +76,6 @@ std::vector<TableRow> table_rows() {
     rows.push_back({f[0], f[1], f[2], std::stod(f[3]), std::stol(f[6]), std::stod(f[9])});
   }
   return rows;
-}
-
-/// |alpha_float - alpha_double| / alpha_double on the scene's grid.
-double float_excess(Scene s) {
-  RunOptions o;
-  o.fields_every = 0;
-  s.scheme.precision = Precision::Double;
-  const double d = run_scene(s, o).contact_speed;
-  s.scheme.precision = Precision::Float;
-  const double f = run_scene(s, o).contact_speed;
-  return std::abs(f - d) / std::abs(d);
 }
 
 } // namespace
@@ -166,31 +148,6 @@ TEST(PrecisionChoice, EveryFamilyAtSeveralTargets) {
   EXPECT_EQ(c.precision, Precision::Double);
   EXPECT_NE(c.reason.find("beyond 2 x the 4000 steps"), std::string::npos) << c.reason;
 }
-
-namespace {
-
-/// Cases of each family with parameters the table was not measured at.
-struct FreshCase {
-  const char* what;
-  const char* preset;
-  std::vector<std::string> sets;
-};
-
-const std::vector<FreshCase>& fresh_cases() {
-  static const std::vector<FreshCase> cases{
-      {"wedge", "fig2", {"material.kappa=0.27", "punch.tan_theta=0.15", "motion.V=0.05"}},
-      {"wedge adhesive", "fig5", {"motion.V=0.03"}},
-      {"parabola", "fig7", {"punch.b=0.6", "motion.a=0.1"}},
-      {"cylinder", "fig7", {"punch.shape=sphere", "punch.radius=0.8"}},
-      {"cone r-z", "indent_cone", {"punch.tan_theta=0.3", "motion.V=0.02", "time.t_end=5"}},
-      {"sphere r-z", "indent_cone", {"punch.shape=sphere", "punch.radius=1.5", "time.t_end=5"}},
-      {"friction", "fig7", {"contact=friction", "friction.mu=0.5"}},
-      {"sliding", "fig2", {"motion.U=0.2"}},
-  };
-  return cases;
-}
-
-} // namespace
 
 // (b) The independent check: where the rule chooses float, the float run and
 // the double run on the same grid differ in alpha by at most a tenth of the

@@ -117,6 +117,7 @@ TEST(Fig6Crossing, BothClosuresConvergeToOneCrossingTime) {
   EXPECT_TRUE(converges_at_order(0.6, 0.1, kGrids, gap)) << "gap between the closures";
   for (std::size_t k = 0; k < kGrids.size(); ++k) {
     EXPECT_LT(sbp.t[k] - sbp.limit, 1.5 * 0.343 * std::pow(kGrids[k], 0.671)) << "sbp, dx " << kGrids[k];
-    EXPECT_LT(paper.t[k] - paper.limit, 1.5 * 0.565 * std::pow(kGrids[k], 0.602)) << "paper, dx " << kGrids[k];
+    EXPECT_LT(paper.t[k] - paper.limit, 1.5 * 0.565 * std::pow(kGrids[k], 0.602))
+        << "paper, dx " << kGrids[k];
   }
 }
