@@ -131,3 +131,41 @@ TEST(UnitInput, RefusedWhenTheUnitDoesNotFitTheKey) {
   expect_refused(s, "material.kappa=0.3mm", "material.kappa",
                  {"'0.3mm'", "'mm'", "takes no unit", "plain number"});
 }
+
+// The sliding speed U (docs/sliding.md) as a velocity: 2950 m/s in steel is
+// 0.5 c1, set where the scene had no U, had one, or had a table of U(t).
+TEST(UnitInput, SlidingSpeedInMetresPerSecondOverC1) {
+  Scene s = steel_fig2();
+  ASSERT_FALSE(s.sliding());
+  apply_set(s, "motion.U=2950m/s");
+  ASSERT_TRUE(s.motion.U.has_value());
+  EXPECT_DOUBLE_EQ(*s.motion.U, 0.5); // 2950 / 5900
+  apply_set(s, "motion.U=1.18 km/s");
+  EXPECT_DOUBLE_EQ(*s.motion.U, 0.2); // 1180 / 5900
+  apply_set(s, "motion.U=[[0, 0.1], [3, 0.2]]");
+  apply_set(s, "motion.U=\"590 m/s\"");
+  EXPECT_DOUBLE_EQ(*s.motion.U, 0.1);
+  EXPECT_TRUE(s.motion.U_table.empty());
+}
+
+// A value given with a unit and outside its key's range: refused in the
+// unit typed, with the program's range and the scale beside it. U: [0, 3] c1
+// is [0, 17700] m/s = [0, 17.7] km/s in steel; V: (0, 10] c1 is (0, 59] km/s;
+// grid.dx: (0, 1] d is (0, 10] mm with d = 10 mm; t_end: (0, 1e4] d/c1 is
+// (0, 16949.2] us (1e4 * 0.01 / 5900 s).
+TEST(UnitInput, OutOfRangeRefusedInTheUnitGiven) {
+  const Scene s = steel_fig2();
+  expect_refused(s, "motion.U=20km/s", "motion.U",
+                 {"'20km/s'", "(3.38983 c1)", "allowed range [0, 17.7] km/s", "[0, 3] c1", "5900 m/s"});
+  expect_refused(s, "motion.U=-10m/s", "motion.U", {"allowed range [0, 17700] m/s"});
+  expect_refused(s, "motion.V=60km/s", "motion.V", {"allowed range (0, 59] km/s", "(0, 10] c1"});
+  expect_refused(s, "grid.dx=11mm", "grid.dx", {"'11mm'", "1.1 d", "allowed range (0, 10] mm", "(0, 1] d"});
+  expect_refused(s, "time.t_end=20000us", "time.t_end", {"allowed range (0, 16949.2] us"});
+  expect_refused(s, "units.d=2000m", "units.d", {"'2000m'", "allowed range (0, 1000] m"});
+  // Within the range, as before; and a plain number out of range is left to validate().
+  Scene ok = s;
+  apply_set(ok, "motion.U=17.7km/s");
+  EXPECT_DOUBLE_EQ(*ok.motion.U, 3.0);
+  apply_set(ok, "motion.U=5");
+  EXPECT_THROW(indentlab::validate(ok), InputError);
+}

@@ -29,6 +29,33 @@ MonotoneCubic::MonotoneCubic(const PointTable& points) {
     const double w0 = 2 * h1 + h0, w1 = h1 + 2 * h0;
     slope_[k] = (w0 + w1) / (w0 / s0 + w1 / s1);
   }
+  // The Hermite basis integrated over a whole interval: h00, h01 give 1/2, h10 1/12, h11 -1/12.
+  area_.assign(n, 0.0);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double hk = x_[k + 1] - x_[k];
+    area_[k + 1] = area_[k] + hk * (0.5 * (y_[k] + y_[k + 1]) + hk * (slope_[k] - slope_[k + 1]) / 12.0);
+  }
+}
+
+// Int_{x_k}^{x} of the cubic on [x_k, x_k+1], s = (x - x_k)/h_k, from the integrated basis
+//   H00 = s - s^3 + s^4/2, H10 = s^2/2 - 2 s^3/3 + s^4/4, H01 = s^3 - s^4/2, H11 = s^4/4 - s^3/3;
+// outside the table the linear continuation y + m (x - x_end) integrated.
+double MonotoneCubic::integral(double x) const {
+  if (x_.empty()) return 0.0;
+  if (x <= x_.front()) {
+    const double dx = x - x_.front();
+    return dx * (y_.front() + 0.5 * slope_.front() * dx);
+  }
+  if (x >= x_.back()) {
+    const double dx = x - x_.back();
+    return area_.back() + dx * (y_.back() + 0.5 * slope_.back() * dx);
+  }
+  const size_t k = static_cast<size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin()) - 1;
+  const double hk = x_[k + 1] - x_[k];
+  const double s = (x - x_[k]) / hk, s2 = s * s, s3 = s2 * s, s4 = s3 * s;
+  const double H00 = s - s3 + 0.5 * s4, H10 = 0.5 * s2 - 2.0 * s3 / 3.0 + 0.25 * s4;
+  const double H01 = s3 - 0.5 * s4, H11 = 0.25 * s4 - s3 / 3.0;
+  return area_[k] + hk * (H00 * y_[k] + H10 * hk * slope_[k] + H01 * y_[k + 1] + H11 * hk * slope_[k + 1]);
 }
 
 double MonotoneCubic::operator()(double x) const {
@@ -67,6 +94,14 @@ Punch::Punch(const Scene& s)
   if (kind_ == MotionKind::Table) {
     motion_table_ = MonotoneCubic(s.motion.points);
     motion_points_ = s.motion.points;
+  }
+  if (!s.motion.U_table.empty()) {
+    speed_table_ = true;
+    U_ = s.motion.U_table.front().second;
+    PointTable change = s.motion.U_table;
+    for (auto& point : change)
+      point.second -= U_;
+    speed_change_ = MonotoneCubic(change);
   }
 }
 

@@ -64,9 +64,15 @@ struct MotionSpec {
       0.0; ///< impact: constant force pushing the punch, per unit length, in (lam+2mu) d (axisymmetric: d^2)
   /// Sliding (docs/sliding.md): the punch's horizontal speed U/c1, constant,
   /// x_p(t) = U t, with any of the vertical motions above; plane strain only.
-  /// Absent: the punch does not slide and the run is the symmetric half
-  /// domain x >= 0. Present (0 included): the whole width x in [-width, width].
+  /// Absent (and no U_table): the punch does not slide and the run is the
+  /// symmetric half domain x >= 0. Present (0 included): the whole width
+  /// x in [-width, width].
   std::optional<double> U;
+  /// Sliding with a speed that changes: the table (t, U/c1) of U(t), t
+  /// increasing from 0 to at least time.t_end, interpolated as motion.points
+  /// is (monotone cubic), x_p(t) its exact integral. The JSON key "U" holds
+  /// either a number (U) or this table; at most one of the two is set.
+  PointTable U_table;
 };
 
 /// Coulomb friction (contact = friction only; docs/friction.md).
@@ -141,8 +147,8 @@ struct Scene {
   /// by lesson.hpp; empty for user scenes.
   std::vector<LessonClaim> claims;
 
-  /// The punch slides (motion.U given): the whole width is computed.
-  bool sliding() const { return motion.U.has_value(); }
+  /// The punch slides (motion.U given, a number or a table): the whole width is computed.
+  bool sliding() const { return motion.U.has_value() || !motion.U_table.empty(); }
   /// Number of grid points along x and y: x_i = x_origin() + i h, i = 0..nx-1.
   int nx() const;
   /// x of node 0: 0 (the half domain x >= 0), or -grid.width when sliding.

@@ -32,6 +32,14 @@ std::string allowed_units(const std::string& key);
 /// converts to metres and needs no material.
 std::optional<double> value_with_unit(const Scene& s, const std::string& key, const std::string& text);
 
+/// value_with_unit(s, key, text), the value then held to the key's fixed
+/// range (validate's), the error given in the unit typed as well as in the
+/// program's: "motion.U = '20 km/s' (3.39 c1): allowed range [0, 17.7] km/s
+/// ([0, 3] c1 with steel's c1 = 5900 m/s and d = 0.01 m)". apply_set uses it,
+/// so that --set, sweeps and the Python module refuse an SI value in its unit.
+std::optional<double> checked_value_with_unit(const Scene& s, const std::string& key,
+                                              const std::string& text);
+
 /// The same with the scale given directly (the GUI's chosen material and d):
 /// std::nullopt for `scale` is "no material chosen".
 std::optional<double> value_with_unit(const std::optional<UnitScale>& scale, const std::string& key,

@@ -1,5 +1,6 @@
 #include "indentlab/diagnostics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -143,9 +144,11 @@ const References& references(const Scene& s) {
 }
 
 // The references are those of a punch pressed in place: a sliding punch
-// (U > 0) has none of them (docs/sliding.md).
+// (U > 0, or a table of U(t) with a U > 0) has none of them (docs/sliding.md).
 bool slides(const Scene& s) {
-  return s.sliding() && *s.motion.U != 0.0;
+  if (s.motion.U) return *s.motion.U != 0.0;
+  const auto& table = s.motion.U_table;
+  return std::any_of(table.begin(), table.end(), [](const auto& point) { return point.second != 0.0; });
 }
 
 } // namespace

@@ -12,6 +12,7 @@
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/diagnostics.hpp"
+#include "indentlab/punch.hpp"
 
 namespace indentlab {
 
@@ -39,11 +40,12 @@ bool regime_matches(const std::string& claimed, const std::string& detail) {
 
 ClaimVerdict check_regime(const LessonClaim& c, const Scene& scene, const LessonRun* run) {
   // A sliding punch's regime is that of its speed U against cR, c2, c1
-  // (docs/sliding.md), known from the scene.
-  if (scene.sliding() && *scene.motion.U > 0.0) {
-    const std::string detail = regime_detail(classify_speed(*scene.motion.U, scene.material.kappa));
+  // (docs/sliding.md), known from the scene (a table of U(t): the speed it ends at).
+  const double U = scene.sliding() ? Punch(scene).sliding_speed(scene.time.t_end) : 0.0;
+  if (U > 0.0) {
+    const std::string detail = regime_detail(classify_speed(U, scene.material.kappa));
     char found[160];
-    std::snprintf(found, sizeof found, "the scene: U/c1 = %.5g (cR = %.5g, c2 = %.5g): %s", *scene.motion.U,
+    std::snprintf(found, sizeof found, "the scene: U/c1 = %.5g (cR = %.5g, c2 = %.5g): %s", U,
                   analytic::rayleigh_speed(scene.material.kappa), std::sqrt(scene.material.kappa),
                   detail.c_str());
     return verdict(regime_matches(c.regime, detail), "the punch slides " + c.regime, found);

@@ -10,6 +10,7 @@
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/diagnostics.hpp"
+#include "indentlab/punch.hpp"
 #include "indentlab/runner.hpp"
 
 namespace indentlab {
@@ -102,8 +103,9 @@ RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) cons
 // the motion is prescribed, or for an impact the identity above).
 void RunRecorder::sliding_summary(const Simulation& sim, RunSummary& r) const {
   const Scene& s = sim.scene();
-  r.sliding_speed = *s.motion.U;
-  const Regime regime = classify_speed(*s.motion.U, s.material.kappa);
+  // A table of U(t): the speed it ends at.
+  r.sliding_speed = Punch(s).sliding_speed(s.time.t_end);
+  const Regime regime = classify_speed(*r.sliding_speed, s.material.kappa);
   r.sliding_regime = regime_name(regime);
   r.sliding_regime_detail = regime_detail(regime);
   r.punch_position = sim.punch_position();

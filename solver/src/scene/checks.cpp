@@ -19,6 +19,30 @@ void check_range(const std::string& key, double v, double lo, bool lo_open, doub
     throw InputError(key, key + " = " + fmt(v) + ": allowed range " + range_text(lo, lo_open, hi, hi_open));
 }
 
+const KeyRange* key_range(const std::string& key) {
+  struct Entry {
+    const char* key;
+    KeyRange range;
+  };
+  static const Entry kRanges[] = {
+      {"material.kappa", {0.0, true, 0.5, false}},   {"units.d", {0.0, true, 1e3, false}},
+      {"punch.tan_theta", {0.0, true, 10.0, false}}, {"punch.radius", {0.0, true, 1e4, false}},
+      {"punch.b", {0.0, true, 1000.0, false}},       {"punch.n", {1.0, false, 8.0, false}},
+      {"time.t_end", {0.0, true, 1e4, false}},       {"motion.V", {0.0, true, 10.0, false}},
+      {"motion.a", {0.0, true, 100.0, false}},       {"motion.mass", {0.0, true, 1e6, false}},
+      {"motion.V0", {0.0, true, 1.0, false}},        {"motion.force", {0.0, false, 1e4, false}},
+      {"motion.U", {0.0, false, 3.0, false}},        {"grid.dx", {0.0, true, 1.0, false}},
+  };
+  for (const auto& e : kRanges)
+    if (key == e.key) return &e.range;
+  return nullptr;
+}
+
+void check_range(const std::string& key, double v) {
+  const KeyRange& r = *key_range(key);
+  check_range(key, v, r.lo, r.lo_open, r.hi, r.hi_open);
+}
+
 void check_int_range(const std::string& key, int v, int lo, int hi) {
   if (v < lo || v > hi)
     throw InputError(key, key + " = " + std::to_string(v) + ": allowed range [" + std::to_string(lo) + ", " +

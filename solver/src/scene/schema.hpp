@@ -18,6 +18,11 @@ const std::vector<std::string>& section_keys(const std::string& section);
 /// The strings of v separated by sep.
 std::string join(const std::vector<std::string>& v, const char* sep = ", ");
 
+/// motion.U as the scene's visitors see it (sections.hpp): a number
+/// (MotionSpec::U) or a table of U(t) (MotionSpec::U_table), one JSON key.
+/// Motion is MotionSpec, or const MotionSpec for the writer and the lister.
+template <class Motion> struct SlidingSpeedKey { Motion& motion; };
+
 /// One enum value and its JSON name.
 template <class E> struct EnumName {
   E value;

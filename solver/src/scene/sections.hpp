@@ -6,6 +6,8 @@
 /// each one, and the schema (schema.cpp) lists the allowed keys with it, so a
 /// new key is one line here.
 
+#include <type_traits>
+
 #include "schema.hpp"
 
 namespace indentlab::scene_detail {
@@ -38,7 +40,8 @@ template <class SceneT, class Visitor> void visit_scene(SceneT& s, Visitor& v) {
     m.value("mass", s.motion.mass);
     m.value("V0", s.motion.V0);
     m.value("force", s.motion.force);
-    m.value("U", s.motion.U);
+    SlidingSpeedKey<std::remove_reference_t<decltype((s.motion))>> speed{s.motion};
+    m.value("U", speed);
   });
   v.choice("contact", kContacts, s.contact);
   v.section_if("friction", s.contact == ContactKind::Friction,

@@ -41,6 +41,7 @@ void apply_set(Scene& s, const std::string& assignment) {
     json j = scene_to_json(s);
     json* node = &j;
     std::string section; // dotted prefix walked so far
+    bool optional_value = false;
     std::size_t start = 0;
     while (true) {
       const auto dot = key.find('.', start);
@@ -53,7 +54,7 @@ void apply_set(Scene& s, const std::string& assignment) {
       if (std::find(allowed.begin(), allowed.end(), part) == allowed.end())
         throw InputError(here, "unknown key; allowed: " + join(allowed));
       // motion.U is the one optional value: a scene without it can be given one.
-      const bool optional_value = section == "motion" && part == "U" && dot == std::string::npos;
+      optional_value = section == "motion" && part == "U" && dot == std::string::npos;
       if (!node->contains(part) && !optional_value)
         throw InputError(here, "not part of this scene: the '" + part +
                                    "' section belongs to one choice only (friction: contact=friction); "
@@ -65,9 +66,11 @@ void apply_set(Scene& s, const std::string& assignment) {
     }
     json value = json::parse(text, nullptr, false, false);
     // A number with a unit, as typed ("120m/s") or as a JSON string (the Python module's changes).
+    // motion.U takes a speed with a unit whether it is absent, a number or a table.
     std::optional<double> converted;
-    if (node->is_number() && (value.is_discarded() || value.is_string()))
-      converted = value_with_unit(s, key, value.is_string() ? value.get<std::string>() : text);
+    const bool numeric = node->is_number() || optional_value;
+    if (numeric && (value.is_discarded() || value.is_string()))
+      converted = checked_value_with_unit(s, key, value.is_string() ? value.get<std::string>() : text);
     if (converted)
       value = *converted;
     else if (value.is_discarded())

@@ -13,9 +13,12 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <string_view>
 
 #include "indentlab/error.hpp"
+#include "text.hpp"
+#include "validation.hpp"
 
 namespace indentlab {
 
@@ -50,8 +53,9 @@ struct KeyQuantity {
   Quantity quantity;
 };
 
-constexpr std::array<KeyQuantity, 10> kKeys{{
+constexpr std::array<KeyQuantity, 11> kKeys{{
     {"motion.V", Quantity::Velocity},
+    {"motion.U", Quantity::Velocity},
     {"motion.V0", Quantity::Velocity},
     {"motion.a", Quantity::Acceleration},
     {"grid.dx", Quantity::Length},
@@ -125,8 +129,16 @@ std::optional<double> value_with_unit(const Scene& s, const std::string& key, co
   return value_with_unit(UnitScale(material(s.units.material), s.units.d), key, text);
 }
 
-std::optional<double> value_with_unit(const std::optional<UnitScale>& scale, const std::string& key,
-                                      const std::string& text) {
+namespace {
+
+/// A number with a unit as typed, converted: the value in program units and the unit found.
+struct Converted {
+  double value = 0;
+  const UnitSymbol* unit = nullptr;
+};
+
+std::optional<Converted> convert(const std::optional<UnitScale>& scale, const std::string& key,
+                                 const std::string& text) {
   const std::string_view t = trim(text);
   double number = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), number);
@@ -147,7 +159,7 @@ std::optional<double> value_with_unit(const std::optional<UnitScale>& scale, con
                               quantity_noun(*q) + "; allowed: " + allowed_units(key) +
                               ", or a plain number in " + (key == "units.d" ? "metres" : program_unit(*q)));
   const double si = number * symbol->times / symbol->over;
-  if (key == "units.d") return si;
+  if (key == "units.d") return Converted{si, &*symbol};
   if (!scale) {
     std::string names;
     for (const auto& m : materials()) {
@@ -159,7 +171,55 @@ std::optional<double> value_with_unit(const std::optional<UnitScale>& scale, con
                  names + ") and units.d (in metres) first, or give " + key.substr(key.find('.') + 1) +
                  " in " + program_unit(*q) + " as a plain number");
   }
-  return scale->from_si(*q, si);
+  return Converted{scale->from_si(*q, si), &*symbol};
+}
+
+} // namespace
+
+std::optional<double> value_with_unit(const std::optional<UnitScale>& scale, const std::string& key,
+                                      const std::string& text) {
+  const auto c = convert(scale, key, text);
+  if (!c) return std::nullopt;
+  return c->value;
+}
+
+namespace {
+
+/// Six significant digits, as a value typed by hand is read back ("17.7", "16949.2").
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+} // namespace
+
+// The range's ends in the unit typed: program units -> SI (the scale) -> the
+// unit (over / times), the inverse of the conversion of the value.
+std::optional<double> checked_value_with_unit(const Scene& s, const std::string& key,
+                                              const std::string& text) {
+  std::optional<UnitScale> scale;
+  if (!s.units.material.empty()) scale = UnitScale(material(s.units.material), s.units.d);
+  const auto c = convert(scale, key, text);
+  if (!c) return std::nullopt;
+  const scene_detail::KeyRange* r = scene_detail::key_range(key);
+  if (!r) return c->value;
+  const bool ok = (r->lo_open ? c->value > r->lo : c->value >= r->lo) &&
+                  (r->hi_open ? c->value < r->hi : c->value <= r->hi);
+  if (ok) return c->value;
+  const Quantity q = c->unit->quantity;
+  const bool metres = key == "units.d";
+  auto in_unit = [&](double v) { return (metres ? v : scale->to_si(q, v)) * c->unit->over / c->unit->times; };
+  const std::string unit(c->unit->symbol);
+  std::string message = key + " = '" + std::string(one_line_text(trim(text))) + "'";
+  if (!metres) message += " (" + short_number(c->value) + " " + program_unit(q) + ")";
+  message += std::string(": allowed range ") + (r->lo_open ? "(" : "[") + short_number(in_unit(r->lo)) +
+             ", " + short_number(in_unit(r->hi)) + (r->hi_open ? ")" : "]") + " " + unit;
+  if (!metres)
+    message += " (" + scene_detail::range_text(r->lo, r->lo_open, r->hi, r->hi_open) + " " + program_unit(q) +
+               " with " + s.units.material + "'s c1 = " + scene_detail::fmt(scale->c1) +
+               " m/s and d = " + scene_detail::fmt(s.units.d) + " m)";
+  throw InputError(key, message);
 }
 
 } // namespace indentlab

@@ -23,6 +23,7 @@ void check_all_finite(const Scene& s) {
   check_finite("motion.V0", s.motion.V0);
   check_finite("motion.force", s.motion.force);
   if (s.motion.U) check_finite("motion.U", *s.motion.U);
+  check_table_finite("motion.U", s.motion.U_table);
   check_finite("grid.dx", s.grid.dx);
   check_finite("grid.courant", s.grid.courant);
   check_finite("grid.width", s.grid.width);

@@ -30,7 +30,7 @@ double physical_memory_bytes() {
 } // namespace
 
 void check_grid(const Scene& s) {
-  check_range("grid.dx", s.grid.dx, 0.0, true, 1.0, false);
+  check_range("grid.dx", s.grid.dx);
   for (const auto& [key, v] : {std::pair<const char*, double>{"grid.width", s.grid.width},
                                std::pair<const char*, double>{"grid.depth", s.grid.depth}}) {
     const double lo = 4.0 * s.grid.dx;
@@ -84,17 +84,18 @@ void check_step_count(const Scene& s) {
 // impact's p(t) is not known in advance: the solver checks it as it goes
 // (a RunError naming grid.width).
 void check_contact_region(const Scene& s) {
-  // Sliding: the contact region is carried to x_p(t_end) = U t_end; the
-  // domain [-width, width] must hold it there.
-  const double x0 =
-      Punch(s).max_geometric_edge(s.time.t_end) + (s.sliding() ? *s.motion.U * s.time.t_end : 0.0);
+  // Sliding: the contact region is carried to x_p(t_end) (U t_end, or the
+  // integral of U(t) >= 0, the farthest it gets); the domain [-width, width]
+  // must hold it there.
+  const Punch punch(s);
+  const double x0 = punch.max_geometric_edge(s.time.t_end) + punch.position(s.time.t_end);
   const double layer = s.boundary.far == FarBoundary::Absorbing ? s.boundary.layer_cells * s.grid.dx : 0.0;
   const double room = s.grid.width - layer - 4.0 * s.grid.dx;
   if (!(x0 <= room))
     throw InputError(
         "grid.width",
         "grid.width = " + fmt(s.grid.width) + ": the punch's contact region reaches x = " + fmt(x0) +
-            " (where h(x - U t) = max p(t), t <= time.t_end); the domain must extend beyond it " +
+            " (where h(x - x_p(t)) = max p(t), t <= time.t_end); the domain must extend beyond it " +
             "by the damping layer and 4 cells, i.e. grid.width > " + fmt(x0 + layer + 4.0 * s.grid.dx));
 }
 

@@ -11,7 +11,7 @@ namespace indentlab::scene_detail {
 
 void check_material(const Scene& s) {
   // Material (section 2): 0 < kappa <= 1/2 (lam >= 0).
-  check_range("material.kappa", s.material.kappa, 0.0, true, 0.5, false);
+  check_range("material.kappa", s.material.kappa);
 }
 
 void check_units(const Scene& s, std::vector<std::string>& warnings) {
@@ -24,7 +24,7 @@ void check_units(const Scene& s, std::vector<std::string>& warnings) {
                          "; SI values use its c1 and density; set material.kappa = " + fmt(m.kappa()) +
                          " to simulate it");
   }
-  check_range("units.d", s.units.d, 0.0, true, 1e3, false);
+  check_range("units.d", s.units.d);
 }
 
 } // namespace indentlab::scene_detail

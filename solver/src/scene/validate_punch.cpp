@@ -14,14 +14,14 @@ void check_punch(const Scene& s) {
   // Punch (section 1); only the active shape's parameters are checked.
   switch (s.punch.shape) {
   case PunchShape::Wedge:
-  case PunchShape::Cone: check_range("punch.tan_theta", s.punch.tan_theta, 0.0, true, 10.0, false); break;
-  case PunchShape::Sphere: check_range("punch.radius", s.punch.radius, 0.0, true, 1e4, false); break;
-  case PunchShape::Parabola: check_range("punch.b", s.punch.b, 0.0, true, 1000.0, false); break;
+  case PunchShape::Cone: check_range("punch.tan_theta", s.punch.tan_theta); break;
+  case PunchShape::Sphere: check_range("punch.radius", s.punch.radius); break;
+  case PunchShape::Parabola: check_range("punch.b", s.punch.b); break;
   case PunchShape::Profile: check_table("punch.points", s.punch.points, "x", "h", "a profile"); break;
   case PunchShape::Power:
     if (!(s.punch.k > 0.0))
       throw InputError("punch.k", "punch.k = " + fmt(s.punch.k) + ": allowed range k > 0");
-    check_range("punch.n", s.punch.n, 1.0, false, 8.0, false);
+    check_range("punch.n", s.punch.n);
     break;
   }
 }

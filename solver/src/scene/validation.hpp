@@ -20,6 +20,19 @@ namespace indentlab::scene_detail {
 std::string range_text(double lo, bool lo_open, double hi, bool hi_open);
 /// key = v within lo .. hi, each end open or closed.
 void check_range(const std::string& key, double v, double lo, bool lo_open, double hi, bool hi_open);
+/// A key's fixed allowed range, lo .. hi, each end open or closed.
+struct KeyRange {
+  double lo;
+  bool lo_open;
+  double hi;
+  bool hi_open;
+};
+/// The fixed range of a scalar key (validate's, in program units), or
+/// nullptr for a key without one: the one table of these ranges, also read
+/// where a value given with an SI unit is checked in that unit (unit_input.cpp).
+const KeyRange* key_range(const std::string& key);
+/// key = v within key_range(key).
+void check_range(const std::string& key, double v);
 /// key = v within [lo, hi].
 void check_int_range(const std::string& key, int v, int lo, int hi);
 void check_finite(const std::string& key, double v);

@@ -40,6 +40,17 @@ void read_value(const json& v, const std::string& key, std::optional<double>& ou
   out = value;
 }
 
+void read_value(const json& v, const std::string& key, SlidingSpeedKey<MotionSpec>& out) {
+  if (v.is_array()) {
+    read_value(v, key, out.motion.U_table);
+    out.motion.U.reset();
+    return;
+  }
+  if (!v.is_number()) type_error(key, v, "a number or an array of [t, U] pairs");
+  read_value(v, key, out.motion.U);
+  out.motion.U_table.clear();
+}
+
 void read_value(const json& v, const std::string& key, int& out) {
   if (v.is_number_unsigned()) {
     const auto u = v.get<std::uint64_t>();

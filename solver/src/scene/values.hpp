@@ -25,6 +25,9 @@ void check_keys(const nlohmann::json& obj, const std::string& section);
 void read_value(const nlohmann::json& v, const std::string& key, double& out);
 /// A number; its presence sets the optional.
 void read_value(const nlohmann::json& v, const std::string& key, std::optional<double>& out);
+/// motion.U: a number (MotionSpec::U) or an array of [t, U] pairs
+/// (MotionSpec::U_table); either one clears the other.
+void read_value(const nlohmann::json& v, const std::string& key, SlidingSpeedKey<MotionSpec>& out);
 /// An integer within int's range; a float only if it is a whole number.
 void read_value(const nlohmann::json& v, const std::string& key, int& out);
 void read_value(const nlohmann::json& v, const std::string& key, bool& out);

@@ -18,15 +18,18 @@ namespace {
 
 /// visit_scene's writer: each member into the key of its object, an enum by
 /// its JSON name, a point table as an array of [x, y] pairs, an optional
-/// value only when it is set (a scene without it writes what it wrote before).
+/// value only when it is set (a scene without it writes what it wrote before),
+/// motion.U as its number or its table (neither when the punch does not slide).
 struct KeyWriter {
   json& object;
   template <class T> void value(const char* key, const T& member) const {
     if constexpr (std::is_same_v<T, PointTable>) {
-      json a = json::array();
-      for (const auto& p : member)
-        a.push_back(json::array({p.first, p.second}));
-      object[key] = a;
+      object[key] = table(member);
+    } else if constexpr (std::is_same_v<T, scene_detail::SlidingSpeedKey<const MotionSpec>>) {
+      if (member.motion.U)
+        object[key] = *member.motion.U;
+      else if (!member.motion.U_table.empty())
+        object[key] = table(member.motion.U_table);
     } else if constexpr (std::is_same_v<T, std::vector<LessonClaim>>) {
       object[key] = scene_detail::claims_to_json(member);
     } else if constexpr (std::is_same_v<T, std::optional<double>>) {
@@ -34,6 +37,12 @@ struct KeyWriter {
     } else {
       object[key] = member;
     }
+  }
+  static json table(const PointTable& points) {
+    json a = json::array();
+    for (const auto& p : points)
+      a.push_back(json::array({p.first, p.second}));
+    return a;
   }
   template <class E, std::size_t N>
   void choice(const char* key, const scene_detail::EnumName<E> (&names)[N], E member) const {
