@@ -17,6 +17,7 @@
 //    ends, the live run's own, not about the punch's axis.
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -37,6 +38,7 @@
 #include <QSurfaceFormat>
 
 #include "indentlab/frame.hpp"
+#include "indentlab/gui/drawn_text.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/plots.hpp"
@@ -121,31 +123,60 @@ NodeContact file_state(const RunFile& f, size_t row, int i) {
 }
 
 /// The colour drawn at each node's centre on the face (x_i, depth f_i), both
-/// sides of the axis, against the file's state; nodes out of contact are
-/// checked for no bar only away from the contact's ends (within half a cell
-/// of X the bar's end may cover them). Returns the state drawn at each node
-/// shown (by signed index: -i at -x_i), for the replay's comparison.
+/// sides of the axis (a whole-width frame's nodes at x0 + i h), against the
+/// file's state; nodes out of contact are checked for no bar only away from
+/// the contact's ends (within half a cell of an end the bar may cover them).
+/// `both`: the centre sticks and the rim slips, at least 3 nodes each.
+/// Returns the state drawn at each node shown (by signed index: -i at -x_i),
+/// for the replay's comparison.
 std::map<int, int> expect_bar_is_file_state(FieldView& view, const Frame& f, const RunFile& file, size_t row,
-                                            const char* what) {
+                                            const char* what, bool both = true) {
   const QImage image = view.grabView();
-  const double X = f.edge_subgrid;
+  const bool whole = f.whole_width();
+  const double left = whole ? f.contact_left : -f.edge_subgrid,
+               right = whole ? f.contact_right : f.edge_subgrid;
   std::map<int, int> seen; // signed node index -> state drawn
   int stick = 0, slip = 0;
-  for (double side : {1.0, -1.0})
-    for (int i = side > 0 ? 0 : 1; i < f.nx; ++i) {
-      const double x = side * i * f.h;
-      if (!view.worldAt(view.widgetAt(x, 0.01))) continue; // outside the view
-      const NodeContact want = file_state(file, row, i);
-      const NodeContact got = drawn_state(image, view.widgetAt(x, f.face[static_cast<size_t>(i)]));
-      seen[static_cast<int>(side) * i] = static_cast<int>(got);
-      if (want == NodeContact::Free && std::fabs(i * f.h - X) < 0.5 * f.h) continue;
-      EXPECT_EQ(static_cast<int>(got), static_cast<int>(want)) << what << ": node " << i << " at x = " << x;
-      stick += want == NodeContact::Stick;
-      slip += want == NodeContact::Slip;
-    }
-  EXPECT_GT(stick, 2) << what << ": the centre sticks";
-  EXPECT_GT(slip, 2) << what << ": the rim slips";
+  for (int k = whole ? 0 : 1 - f.nx; k < f.nx; ++k) {
+    const int i = std::abs(k);
+    const double x = whole ? f.x0 + k * f.h : k * f.h;
+    if (!view.worldAt(view.widgetAt(x, 0.01))) continue; // outside the view
+    const NodeContact want = file_state(file, row, i);
+    const NodeContact got = drawn_state(image, view.widgetAt(x, f.face[static_cast<size_t>(i)]));
+    seen[k] = static_cast<int>(got);
+    if (want == NodeContact::Free && std::min(std::fabs(x - left), std::fabs(x - right)) < 0.5 * f.h)
+      continue;
+    EXPECT_EQ(static_cast<int>(got), static_cast<int>(want)) << what << ": node " << i << " at x = " << x;
+    stick += want == NodeContact::Stick;
+    slip += want == NodeContact::Slip;
+  }
+  if (both) {
+    EXPECT_GT(stick, 2) << what << ": the centre sticks";
+    EXPECT_GT(slip, 2) << what << ": the rim slips";
+  } else {
+    EXPECT_GT(stick + slip, 2) << what << ": nodes in contact";
+  }
   return seen;
+}
+
+/// The legend of the view's last paint: the two states named, the stick
+/// zone's edge the file's (to the 3 decimals shown), and no text over
+/// another or cut at an edge.
+void expect_legend_reads_file(FieldView& view, const RunFile& file, size_t row) {
+  bool stick = false, slip = false, zone = false;
+  char edge[32];
+  std::snprintf(edge, sizeof edge, "%.3f d", file.stick_edge[row]);
+  for (const gui::DrawnText& t : view.drawnText()) {
+    stick = stick || t.text == QStringLiteral("stick");
+    slip = slip || t.text == QStringLiteral("slip");
+    if (t.text.startsWith(QStringLiteral("stick zone"))) {
+      zone = true;
+      EXPECT_TRUE(t.text.contains(QString::fromLatin1(edge))) << t.text.toStdString() << " for c = " << edge;
+    }
+  }
+  EXPECT_TRUE(stick && slip && zone);
+  for (const QString& problem : gui::text_layout_problems(view.drawnText(), QRectF(view.rect())))
+    ADD_FAILURE() << problem.toStdString();
 }
 
 /// The file's shear at `row` as the plot draws it: mirrored with `sign`.
@@ -213,9 +244,12 @@ void check_friction_gui(Geometry g) {
   FieldView vtk(nullptr, FieldView::Backend::Glx);
   vtk.resize(900, 480);
   vtk.showFrame(live);
-  const auto by_vtk = expect_bar_is_file_state(vtk, live, file, row, "live, VTK");
-  (void)by_vtk;
+  expect_bar_is_file_state(vtk, live, file, row, "live, VTK");
+  expect_legend_reads_file(*w->fieldView(), file, row);
+  expect_legend_reads_file(vtk, file, row);
   expect_shear_plot_is_file_shear(*w->plots()->shearPlot(), file, row, g, live);
+  const std::string csv = w->plots()->csv();
+  EXPECT_NE(csv.find(g == Geometry::Plane ? "# sigma_xy(x,0,t)" : "# sigma_rz(r,0,t)"), std::string::npos);
 
   // Replayed: the same frame's friction data, bar and curve.
   ASSERT_TRUE(w->openRun(QString::fromStdString(h5)));
@@ -255,6 +289,38 @@ TEST(FrictionGui, ASmoothRunHasNoStatesAndNoShearPlot) {
   EXPECT_TRUE(w->shownFrame()->sigma_xy.empty());
   EXPECT_FALSE(w->plots()->shearPlot()->isVisible());
   EXPECT_TRUE(w->plots()->shearPlot()->shearSeries()->points().isEmpty());
+}
+
+// A slider with friction (whole-width frames, the punch's axis at x_p):
+// the bar's colours are the file's states there too, live and replayed.
+TEST(FrictionGui, ASlidingFrictionRunsBarIsTheSolversLiveAndReplayed) {
+  Scene s = scene_from_preset("slide_subrayleigh");
+  s.contact = ContactKind::Friction;
+  s.friction.mu = 0.3;
+  s.grid.dx = 0.04; // some 9 px a cell in the view
+  s.boundary.layer_cells = 10;
+  s.output.snapshot_interval = 0;
+  validate(s);
+  const std::string h5 = temp_path("slide_friction.h5");
+  const RunFile file = run_headless(s, h5);
+  ASSERT_FALSE(file.state.empty());
+  const size_t row = file.t.size() - 1;
+  auto w = open_window(s, 1400, 900);
+  ASSERT_TRUE(w->runSteps(s.steps(), 60000));
+  const Frame live = *w->shownFrame();
+  ASSERT_TRUE(live.whole_width());
+  const auto in_window = expect_bar_is_file_state(*w->fieldView(), live, file, row, "sliding, live", false);
+  ASSERT_TRUE(w->openRun(QString::fromStdString(h5)));
+  const Frame replayed = *w->shownFrame();
+  EXPECT_EQ(replayed.contact_state, live.contact_state);
+  const auto in_replay =
+      expect_bar_is_file_state(*w->fieldView(), replayed, file, row, "sliding, replay", false);
+  for (const auto& [node, state] : in_window) {
+    if (const auto it = in_replay.find(node); it != in_replay.end()) {
+      EXPECT_EQ(it->second, state) << "the colour drawn at node " << node;
+    }
+  }
+  remove_run(h5);
 }
 
 // A frictionless slider's contact is not symmetric about the punch's axis:
