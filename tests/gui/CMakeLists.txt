@@ -196,3 +196,12 @@ set_target_properties(test_friction_gui PROPERTIES CROSSCOMPILING_EMULATOR "${_x
 gtest_discover_tests(test_friction_gui
   PROPERTIES LABELS "gui;render" RESOURCE_LOCK xvfb TIMEOUT 180 ENVIRONMENT OMP_WAIT_POLICY=passive
   DISCOVERY_TIMEOUT 60)
+
+# The field view of a sliding punch: the painted Mach lines against asin(c/U).
+add_executable(test_slide_view test_slide_view.cpp)
+target_link_libraries(test_slide_view PRIVATE IndentLab::gui GTest::gtest)
+target_include_directories(test_slide_view PRIVATE ${PROJECT_SOURCE_DIR}/tests) # support/line_fit.hpp
+indentlab_set_warnings(test_slide_view)
+set_target_properties(test_slide_view PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
+gtest_discover_tests(test_slide_view
+  PROPERTIES LABELS gui RESOURCE_LOCK xvfb TIMEOUT 120 DISCOVERY_TIMEOUT 60)

@@ -107,3 +107,14 @@ indentlab_set_warnings(test_sliding_render)
 gtest_discover_tests(test_sliding_render
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
+
+# A sliding punch's Mach lines: the drawn line's angle against asin(c/U), and
+# the field's fronts (|div u|, |curl u|) of the same frame along depths.
+add_executable(test_mach_lines test_mach_lines.cpp)
+indentlab_use_offscreen(test_mach_lines)
+target_link_libraries(test_mach_lines PRIVATE IndentLab::solver GTest::gtest_main)
+target_include_directories(test_mach_lines PRIVATE ${PROJECT_SOURCE_DIR}/tests) # support/line_fit.hpp
+indentlab_set_warnings(test_mach_lines)
+gtest_discover_tests(test_mach_lines
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)

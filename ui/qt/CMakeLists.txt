@@ -43,6 +43,8 @@ add_library(indentlab_gui STATIC
   src/contact_paint.hpp
   src/field_view_vtk.cpp
   src/field_bar.cpp
+  src/mach_lines_paint.cpp
+  src/mach_lines_paint.hpp
   src/frame_history.cpp
   src/main_window.cpp
   src/main_window_field.cpp

@@ -13,6 +13,9 @@ add_library(indentlab_render STATIC
   src/colour_legend.cpp
   src/field_style.cpp
   src/contact_bar.cpp
+  src/mach_lines.cpp
+  src/mach_overlay.cpp
+  src/mach_overlay.hpp
   src/axisym_reference.cpp
   src/surface_plots.cpp
   src/offscreen.cpp

@@ -53,7 +53,10 @@ FieldBar::FieldBar(Geometry geometry, QWidget* parent) : QWidget(parent) {
   contact_ = new QCheckBox(tr("contact"), overlay_group);
   fronts_ = new QCheckBox(tr("P/S fronts"), overlay_group);
   rayleigh_ = new QCheckBox(tr("Rayleigh point"), overlay_group);
-  for (auto* c : {mirror_, punch_, contact_, fronts_, rayleigh_}) {
+  mach_ = new QCheckBox(tr("Mach lines"), overlay_group);
+  mach_->setToolTip(tr("A punch sliding faster than c2 (S) or c1 (P): its Mach fronts, "
+                       "at asin(c/U) to the surface"));
+  for (auto* c : {mirror_, punch_, contact_, fronts_, rayleigh_, mach_}) {
     c->setChecked(true);
     og->addWidget(c);
     connect(c, &QCheckBox::toggled, this, &FieldBar::optionsChanged);
@@ -116,6 +119,7 @@ bool FieldBar::applyTo(ui::ViewOptions& o) const {
   o.show_contact = contact_->isChecked();
   o.show_wavefronts = fronts_->isChecked();
   o.show_rayleigh = rayleigh_->isChecked();
+  o.show_mach_lines = mach_->isChecked();
   o.follow_range = follow_->isChecked();
   if (o.follow_range) return true;
   bool ok1 = false, ok2 = false;

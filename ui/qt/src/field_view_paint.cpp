@@ -23,6 +23,7 @@
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/ui/contact_bar.hpp"
 #include "indentlab/ui/field_style.hpp"
+#include "mach_lines_paint.hpp"
 
 namespace indentlab::gui {
 namespace {
@@ -95,6 +96,8 @@ public:
     if (o_.show_contact && X >= 0 && have_face_ && !whole_) contact(X);
     const double xr = analytic::rayleigh_speed(f_.kappa) * f_.t;
     if (o_.show_rayleigh && f_.t > 0) rayleigh(xr);
+    if (o_.show_mach_lines && whole_) mach_ = ui::mach_lines(f_);
+    detail::paint_mach_lines(p_, mach_, [this](double x, double Y) { return v_.at(x, Y); });
     p_.restore();
     p_.setRenderHint(QPainter::Antialiasing, false);
     lp_ = lp;
@@ -108,6 +111,9 @@ public:
       label(ls_, QStringLiteral("S"), kWaveS);
     }
     if (o_.show_rayleigh) label({xr_, 0.026 * rw_}, QStringLiteral("R"), Qt::white);
+    detail::paint_mach_labels(
+        p_, mach_, [this](double x, double Y) { return v_.at(x, Y); },
+        [this](double x, double Y) { return v_.inside(x, Y); }, fm_, log_);
   }
 
 private:
@@ -253,6 +259,7 @@ private:
   const bool have_face_;
   std::array<double, 2> lp_{0, 0}, ls_{0, 0}; // where the P and S letters go
   double xr_ = 0;                             // the Rayleigh point
+  std::vector<ui::MachLine> mach_;            // a sliding punch's Mach lines, when shown
 };
 
 } // namespace

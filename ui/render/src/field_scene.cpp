@@ -41,6 +41,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/ui/contact_bar.hpp"
 #include "indentlab/ui/field_style.hpp"
+#include "mach_overlay.hpp"
 
 namespace indentlab::ui {
 
@@ -170,6 +171,7 @@ struct FieldScene::Impl {
   Lines wave_p{0.55, 0.95, 0.85, 1.5, 0.25};
   Lines wave_s{0.98, 0.55, 0.85, 1.5, 0.25};
   Lines rayleigh{1.0, 1.0, 1.0, 3.0, 0.45};
+  detail::MachOverlay mach;
 
   std::array<double, 2> range{-1, 1};
   // Geometry that fixes the camera: the data rectangle (world) and a key.
@@ -205,6 +207,7 @@ struct FieldScene::Impl {
                      &contact_slip, &rayleigh})
       renderer->AddActor(l->actor);
 
+    mach.add_to(renderer);
     legend.add_to(renderer);
     caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     caption->SetPosition(0.84, 0.935);
@@ -227,6 +230,7 @@ struct FieldScene::Impl {
     style_text(front_p->GetTextProperty(), base, 0.55, 0.95, 0.85, true);
     style_text(front_s->GetTextProperty(), base, 0.98, 0.55, 0.85, true);
     style_text(rayleigh_label->GetTextProperty(), base, 1.0, 1.0, 1.0, true);
+    mach.apply_font_size(base);
     style_text(caption->GetTextProperty(), base, 1.0, 0.82, 0.25, true);
     caption->GetTextProperty()->SetJustificationToRight();
   }
@@ -291,6 +295,7 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   update_surface(f, o, s, X);
   update_fronts(f, o, s, X);
   update_rayleigh(f, o, s);
+  mach.update(f, o, rect);
 
   if (labels) legend.time_label->SetInput(time_label_text(f, o.show_punch_state).c_str());
   legend.time_label->SetVisibility(o.show_time_label && labels);

@@ -31,6 +31,7 @@ ViewOptions FrameExportOptions::default_export_view() {
   ViewOptions v;
   v.show_wavefronts = true;
   v.show_rayleigh = true;
+  v.show_mach_lines = true;
   return v;
 }
 

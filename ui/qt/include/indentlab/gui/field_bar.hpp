@@ -2,7 +2,8 @@
 /// @file field_bar.hpp
 /// The bar over the field view: the field list of the scene's geometry
 /// (geometry_words), the colour range (follows the data, or two numbers),
-/// the overlays (mirror, punch, contact, P/S fronts, Rayleigh point), the 3-D
+/// the overlays (mirror, punch, contact, P/S fronts, Rayleigh point, a
+/// sliding punch's Mach lines), the 3-D
 /// revolved view and the difference to a pinned reference. Its groups wrap
 /// as a whole (FlowLayout): a narrow window gets a second row instead of
 /// growing wider.
@@ -30,6 +31,7 @@ public:
   QCheckBox* mirror() const { return mirror_; }
   QCheckBox* wavefronts() const { return fronts_; }
   QCheckBox* rayleigh() const { return rayleigh_; }
+  QCheckBox* machLines() const { return mach_; }
   /// Lists the fields of `geometry` (object name "field"); the field shown
   /// stays where the new list has it, else sigma_yy (sigma_zz in r-z).
   void loadFields(Geometry geometry);
@@ -55,7 +57,8 @@ private:
   QComboBox* field_ = nullptr;
   Geometry geometry_ = Geometry::Plane; // the geometry field_ lists the fields of
   QCheckBox *follow_ = nullptr, *mirror_ = nullptr, *punch_ = nullptr, *contact_ = nullptr,
-            *fronts_ = nullptr, *rayleigh_ = nullptr, *revolved_ = nullptr, *difference_ = nullptr;
+            *fronts_ = nullptr, *rayleigh_ = nullptr, *mach_ = nullptr, *revolved_ = nullptr,
+            *difference_ = nullptr;
   QLineEdit *range_lo_ = nullptr, *range_hi_ = nullptr;
 };
 

@@ -25,6 +25,7 @@ struct ViewOptions {
   bool show_contact = true;             ///< contact region on the surface
   bool show_wavefronts = false;         ///< P (c1 t) and S (c2 t) fronts
   bool show_rayleigh = false;           ///< Rayleigh point cR t on the surface
+  bool show_mach_lines = false;         ///< a sliding punch's P and S Mach fronts (mach_lines.hpp)
   bool show_colour_bar = true;
   bool show_time_label = true;
   bool show_punch_state = false;  ///< the time label also gives p and P (impact, load-unload table)
