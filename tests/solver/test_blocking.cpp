@@ -17,6 +17,7 @@
 #include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
 #include "indentlab/sweep.hpp"
+#include "indentlab/testing/simulation_access.hpp"
 
 #include "support/geometry_cases.hpp"
 
@@ -37,6 +38,8 @@ struct Case {
   double dx = 0.01;      // 201 x 126 nodes; 0.005 (401 x 251) goes parallel with 2 threads
   bool receding = false; // p(t) of the preset unload_wedge: 0.02 at t = 0.5, back to 0 at t = 1
   Geometry geometry = Geometry::Plane;
+  int tile_columns = 0; // columns per tile of the pass: 0 automatic
+  int min_tiles = 0;    // the fewest tiles a pass must have had (the tiling is exercised)
 };
 
 Scene scene_of(const Case& c) {
@@ -66,6 +69,8 @@ void expect_same_run(const Case& c) {
   const Scene s = scene_of(c);
   Simulation ref(s), blocked(s);
   blocked.set_time_block(c.block);
+  SimulationTestAccess::set_tile_columns(blocked, c.tile_columns);
+  int most_tiles = 0;
   if (c.surface == SurfaceScheme::Sbp) {
     EXPECT_GT(blocked.time_block(), 1);
   } else {
@@ -76,6 +81,7 @@ void expect_same_run(const Case& c) {
   // A pass size that does not divide the run, so that passes end anywhere.
   while (!blocked.finished()) {
     blocked.advance(37, [&] {
+      most_tiles = std::max(most_tiles, SimulationTestAccess::last_pass_tiles(blocked));
       ref.step();
       ASSERT_EQ(ref.step_index(), blocked.step_index());
       max_edge = std::max(max_edge, ref.edge_index());
@@ -89,6 +95,7 @@ void expect_same_run(const Case& c) {
     });
   }
   EXPECT_EQ(mismatches, 0);
+  EXPECT_GE(most_tiles, c.min_tiles) << "column tiles in a pass";
   EXPECT_TRUE(ref.finished());
   EXPECT_EQ(ref.cell_updates(), blocked.cell_updates());
   if (c.receding) {
@@ -189,6 +196,101 @@ TYPED_TEST(TimeBlockingGeometry, TwoThreadsShort) {
                 0.005};
   adhesive.geometry = TypeParam::geometry;
   expect_same_run(adhesive);
+}
+
+// Column tiles (step/blocked.hpp: edges leaning one column a level, each
+// tile after the one to its right): one thread over several tiles, the cuts
+// at odd columns (201 columns in tiles of 37: cuts at 33, 67, 100, 134, 167),
+// whole grid and active region (whose width and depth start below the tiles'
+// and T: at first one tile, T beyond the active rows), both contacts, T = 16,
+// 16 and 3 (the tiles at their narrowest, 32 columns, leaning 15 columns).
+TYPED_TEST(TimeBlockingCase, TilesOneThread) {
+  Case whole{"smooth, damping layer, whole grid, 1 thread, T = 16, tiles of 37",
+             ContactKind::Smooth,
+             FarBoundary::Absorbing,
+             false,
+             1,
+             Precision::Double,
+             16};
+  whole.steps = 300;
+  whole.tile_columns = 37;
+  whole.min_tiles = 6;
+  expect_same_run(in<TypeParam>(whole));
+  Case narrow{"adhesive, fixed, active region, 1 thread, T = 16, tiles of 32",
+              ContactKind::Adhesive,
+              FarBoundary::Fixed,
+              true,
+              1,
+              Precision::Double,
+              16};
+  narrow.steps = 300;
+  narrow.tile_columns = 1; // the narrowest the pass allows
+  narrow.min_tiles = 5;    // the active region reaches about 170 columns
+  expect_same_run(in<TypeParam>(narrow));
+  Case shallow{"smooth, damping layer, active region, 1 thread, T = 3, tiles of 40",
+               ContactKind::Smooth,
+               FarBoundary::Absorbing,
+               true,
+               1,
+               Precision::Double,
+               3};
+  shallow.steps = 300;
+  shallow.tile_columns = 40;
+  shallow.min_tiles = 4;
+  expect_same_run(in<TypeParam>(shallow));
+}
+
+// Two threads over several tiles each, every tile waiting for the one to its
+// right (401 x 251, tiles of 45 and 64 columns: 8 and 6 tiles), both
+// contacts, whole grid and active region, 60 steps.
+TYPED_TEST(TimeBlockingCase, TilesTwoThreads) {
+  Case smooth{"smooth, damping layer, whole grid, 2 threads, T = 9, tiles of 45",
+              ContactKind::Smooth,
+              FarBoundary::Absorbing,
+              false,
+              2,
+              Precision::Double,
+              9,
+              SurfaceScheme::Sbp,
+              60,
+              0.005};
+  smooth.tile_columns = 45;
+  smooth.min_tiles = 8;
+  expect_same_run(in<TypeParam>(smooth));
+  Case adhesive{"adhesive, fixed, whole grid, 2 threads, T = 14, tiles of 64",
+                ContactKind::Adhesive,
+                FarBoundary::Fixed,
+                false,
+                2,
+                Precision::Double,
+                14,
+                SurfaceScheme::Sbp,
+                60,
+                0.005};
+  adhesive.tile_columns = 64;
+  adhesive.min_tiles = 6;
+  expect_same_run(in<TypeParam>(adhesive));
+}
+
+// The receding contact over tiles of 33 columns on one thread (nodes leave
+// the contact inside a pass, in the first tile, whose edge leans over it).
+TYPED_TEST(TimeBlockingGeometry, TilesRecedingContact) {
+  for (ContactKind contact : {ContactKind::Smooth, ContactKind::Adhesive}) {
+    Case c{contact == ContactKind::Smooth ? "receding, smooth, T = 6, tiles of 33"
+                                          : "receding, adhesive, T = 6, tiles of 33",
+           contact,
+           FarBoundary::Absorbing,
+           false,
+           1,
+           Precision::Double,
+           6};
+    c.steps = 200;
+    c.receding = true;
+    c.tile_columns = 33;
+    c.min_tiles = 6;
+    c.geometry = TypeParam::geometry;
+    expect_same_run(c);
+  }
 }
 
 #else

@@ -18,12 +18,18 @@ struct PassInputs {
   /// Steps per pass asked for (Simulation::set_time_block): 0 chooses, 1 is
   /// step by step, T > 1 forces T.
   int requested = 0;
+  /// Columns per tile asked for (tests, benchmarks): 0 chooses; the pass
+  /// keeps each tile at least min_tile_columns wide.
+  int requested_tile_columns = 0;
   int columns = 0;        ///< grid columns (nodes along x)
   int active_columns = 0; ///< columns of the active region now
   int active_rows = 0;    ///< rows of the active region now
   int threads = 1;
   std::size_t real_bytes = 8; ///< bytes of one field value (4 float, 8 double)
   long l2_bytes = 0;          ///< L2 cache of one core, bytes; 0: this machine's (256 KiB if unknown)
+  /// Nodes are sampled inside the pass (Simulation::set_probes): one tile a
+  /// thread, the team meeting at a barrier where they are sampled.
+  bool probes = false;
 };
 
 /// Four arrays (u, v at two levels) of a sweep smaller than this, on more
@@ -42,5 +48,21 @@ int cache_steps_per_pass(const PassInputs& in);
 /// and 32 columns a thread) over less than kThreadedBlockingMinBytes of
 /// arrays, and cache_steps_per_pass otherwise.
 int choose_steps_per_pass(const PassInputs& in);
+
+/// The narrowest tile of a pass of T steps, in columns: max(32, 2T). A tile's
+/// edges lean by one column a level (step/blocked.hpp), so the last one loses
+/// T - 1 columns over the pass and a tile must be at least 2 wide throughout.
+int min_tile_columns(int T);
+
+/// Threads of a blocked pass of T steps: in.threads when the pass is large
+/// enough to pay (at least 1e5 active cells) and each thread gets at least
+/// min_tile_columns(T) columns of in.active_columns; else 1.
+int pass_threads(const PassInputs& in, int T);
+
+/// Column tiles of a blocked pass of T steps on nt threads, a multiple of nt:
+/// as many as the requested tile width gives, or where none is asked for,
+/// enough that the 2T + 1 rows of a tile's four arrays fit in half of the L2
+/// cache; never narrower than min_tile_columns(T), at least nt.
+int pass_tiles(const PassInputs& in, int T, int nt);
 
 } // namespace indentlab

@@ -10,8 +10,8 @@
 namespace indentlab {
 
 // Node i is in contact at level n+1, its normal reaction applied (v0 = f,
-// normal_gap = f - v_free >= 0); u_prev holds its free update u_free, u_now
-// its u^n. A node that was in contact at level n sticks or slips by
+// normal_gap = f - v_free >= 0); u0 holds its free update u_free, u_now
+// is its u^n. A node that was in contact at level n sticks or slips by
 // contact::coulomb_step (trial stick: u^{n+1} = u^n plus the punch's
 // tangential displacement over the step, x_p^{n+1} - x_p^n, zero unless it
 // slides: docs/sliding.md); one that
@@ -19,22 +19,20 @@ namespace indentlab {
 // contact (the adhesive law freezes u0 from that level on). The shear
 // traction sigma_xy = -(h/2) (u^{n+1} - u_free) / dt^2, at the time of sigma_yy.
 template <typename Real, typename Geometry>
-void Engine<Real, Geometry>::friction_node(int i, size_t k0, double normal_gap) {
-  const double u_free = levels.u_prev[k0];
+void Engine<Real, Geometry>::friction_node(int i, Real& u0, double u_now, double normal_gap) {
+  const double u_free = u0;
   if (!in_contact[i]) {
     surface.sigma_xy[i] = 0.0;
     surface.stick[i] = 0;
     return;
   }
   const double punch_step = sliding_step(); // the punch's tangential displacement over the step
-  const double u_now = levels.u_now[k0];
   const contact::CoulombStep c =
       contact::coulomb_step((u_free - u_now) - punch_step, normal_gap, scene.friction.mu);
   const bool stick = c.state == contact::Tangential::Stick;
-  levels.u_prev[k0] =
-      stick ? static_cast<Real>(u_now + punch_step) : static_cast<Real>(u_free + c.correction);
+  u0 = stick ? static_cast<Real>(u_now + punch_step) : static_cast<Real>(u_free + c.correction);
   surface.stick[i] = stick ? 1 : 0;
-  surface.sigma_xy[i] = -0.5 * h / (dt * dt) * (static_cast<double>(levels.u_prev[k0]) - u_free);
+  surface.sigma_xy[i] = -0.5 * h / (dt * dt) * (static_cast<double>(u0) - u_free);
 }
 
 } // namespace indentlab

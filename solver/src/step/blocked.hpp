@@ -4,6 +4,7 @@
 /// pass over the rows. Included by the engine's instantiations.
 
 #include <algorithm>
+#include <memory>
 #include <utility>
 
 #ifdef _OPENMP
@@ -15,6 +16,7 @@
 #include "indentlab/pass_choice.hpp"
 #include "step/block_probes.hpp"
 #include "step/engine.hpp"
+#include "step/tile_progress.hpp"
 
 namespace indentlab {
 
@@ -23,13 +25,25 @@ namespace indentlab {
 // w = r + 2 (k - 1), so that a wave touches 2T - 1 consecutive rows, which
 // stay in cache. Level k reads rows r-1..r+1 of level k-1, finished at
 // least one wave earlier, and overwrites level k-2 (same array), whose last
-// reader ran one wave earlier too: the threads, each on its own columns,
-// need one barrier per wave. The surface row is one more row of the
-// sweep; its contact (local per node) and the ghost of row 0 follow one
-// wave later, on one thread, while the others go on with rows >= 1 of
-// other levels, which do not touch row 0 of that level. The surface state
-// of every level is kept and handed to on_step() after the pass. Same
-// operations on the same values as advance(): identical results.
+// reader ran one wave earlier too.
+//
+// The columns are cut into tiles whose edges lean by one column per level:
+// tile m holds columns [e_m + k - 1, e_{m+1} + k - 1) of level k (the first
+// from column 0, the last to the level's active width). Level k of a tile
+// then reads level k-1 only in its own columns and in the first column of
+// the tile to its right, and no tile's level reads what the tile to its left
+// writes: a tile depends on its right neighbour alone. Its wave w may start
+// once the right neighbour has finished wave w - 1 (the rows its own level k
+// reads, and the last reads of the level k-2 it overwrites); each tile
+// publishes its finished waves (step/tile_progress.hpp) and the tile to its
+// left waits for them, with no barrier. The tiles are swept from right to
+// left, dealt round to the threads; a thread's tiles narrow enough to keep
+// the 2T - 1 rows of the wave in its L2 cache let T grow on wide grids.
+//
+// The surface row is one more row of the sweep; its contact (local per node)
+// and the ghost of row 0 follow one wave later, on each tile's own columns.
+// The surface state of every level is kept and handed to on_step() after the
+// pass. Same operations on the same values as advance(): identical results.
 template <typename Real, typename Geometry>
 void Engine<Real, Geometry>::advance_many(int n, const std::function<void()>& on_step) {
   n = std::min(n, steps - step);
@@ -46,8 +60,8 @@ void Engine<Real, Geometry>::advance_many(int n, const std::function<void()>& on
   }
 }
 
-// Steps per pass: the one choice of path (indentlab/pass_choice.hpp).
-template <typename Real, typename Geometry> int Engine<Real, Geometry>::block_length() const {
+// The path's inputs (indentlab/pass_choice.hpp) for the run as it is now.
+template <typename Real, typename Geometry> PassInputs Engine<Real, Geometry>::pass_inputs() const {
   // Not blocked: the paper's closure (its surface solve and edge iteration
   // are global along the surface within a step) and impact (the punch's
   // motion depends on the load of every step; the energy budget reads the
@@ -56,16 +70,23 @@ template <typename Real, typename Geometry> int Engine<Real, Geometry>::block_le
   PassInputs in;
   in.blockable = scene.scheme.surface == SurfaceScheme::Sbp && !impact && !track_energy;
   in.requested = time_block;
+  in.requested_tile_columns = tile_columns;
   in.columns = nx;
   in.active_columns = ia;
   in.active_rows = ja;
   in.threads = threads;
   in.real_bytes = sizeof(Real);
-  return choose_steps_per_pass(in);
+  in.probes = !probes.empty();
+  return in;
 }
 
-// One pass of T levels: the plan (each level's active region and arrays),
-// the waves over the rows, then the levels handed over as advance() would.
+// Steps per pass: the one choice of path (indentlab/pass_choice.hpp).
+template <typename Real, typename Geometry> int Engine<Real, Geometry>::block_length() const {
+  return choose_steps_per_pass(pass_inputs());
+}
+
+// One pass of T levels: the plan (each level's active region, penetration
+// and arrays), the tiles swept, then the levels handed over as advance() would.
 template <typename Real, typename Geometry>
 void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& on_step) {
   BlockPlan b;
@@ -73,10 +94,12 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
   b.step0 = step;
   b.ia_k.resize(T + 1);
   b.ja_k.resize(T + 1);
+  b.p_k.resize(T + 1);
   for (int k = 1; k <= T; ++k) {
     grow_active_region((b.step0 + k - 1) * dt, punch.penetration((b.step0 + k) * dt));
     b.ia_k[k] = ia;
     b.ja_k[k] = ja;
+    b.p_k[k] = punch.penetration((b.step0 + k) * dt);
   }
   ja = b.ja_k[1];
   fill_symmetry_ghosts();
@@ -101,68 +124,95 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
   b.waves = b.ja_max + 2 * (T - 1) + 2; // + 2: the contact of the last level
   block_plan_probes(b);
   probe_levels.resize(probes.size() * static_cast<size_t>(T));
-  const bool parallel = threads > 1 && static_cast<double>(b.ia_max) * b.ja_max >= grid::kParallelCells &&
-                        b.ia_max >= 32 * threads;
+  PassInputs in = pass_inputs();
+  in.active_columns = b.ia_k[1];
+  in.active_rows = b.ja_max;
+  const int team = pass_threads(in, T);
   // Serial runs sweep outside any OpenMP region: libgomp allocates a team
   // for every region, even a region of one thread (if (false)), and that
   // allocation is fatal when memory runs out (docs/engineering/reliability.md).
-  if (parallel) {
-#pragma omp parallel num_threads(threads)
+  if (team > 1) {
+#pragma omp parallel num_threads(team)
     {
 #ifdef _OPENMP
-      block_sweep_waves(b, omp_get_thread_num(), omp_get_num_threads());
+      const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
 #else
-      block_sweep_waves(b, 0, 1);
+      const int tid = 0, nt = 1;
 #endif
+      // Probes are sampled between barriers of the whole team: one tile a thread.
+#pragma omp single
+      block_plan_tiles(b, probes.empty() ? pass_tiles(in, T, nt) : nt);
+      for (int q = tid; q < b.tiles; q += nt)
+        block_sweep_tile(b, b.tiles - 1 - q, nt > 1 && !probes.empty());
     }
   } else {
-    block_sweep_waves(b, 0, 1);
+    block_plan_tiles(b, probes.empty() ? pass_tiles(in, T, 1) : 1);
+    for (int m = b.tiles - 1; m >= 0; --m)
+      block_sweep_tile(b, m, false);
   }
+  last_pass_tiles = b.tiles;
   if (T % 2 == 1) {
     levels.swap_levels();
   }
   block_hand_over(b, on_step);
 }
 
-// Contact and surface state of level k (its row 0 done), on one thread.
+// The tiles' left edges at level 1 (columns [0, ia of level 1) cut evenly)
+// and their progress.
 template <typename Real, typename Geometry>
-void Engine<Real, Geometry>::block_finish_surface(const BlockPlan& b, int k) {
-  const size_t per = static_cast<size_t>(nx);
-  const bool even = k % 2 == 0;
-  if (even) {
-    levels.swap_levels();
-  }
-  ia = b.ia_k[k];
-  if (contact_enabled) contact_nodal(punch.penetration((b.step0 + k) * dt));
+void Engine<Real, Geometry>::block_plan_tiles(BlockPlan& b, int tiles) {
+  b.tiles = tiles;
+  b.edge.resize(static_cast<size_t>(tiles) + 1);
+  for (int m = 0; m <= tiles; ++m)
+    b.edge[static_cast<size_t>(m)] = static_cast<int>(static_cast<long>(b.ia_k[1]) * m / tiles);
+  b.progress = std::make_unique<TileProgress[]>(static_cast<size_t>(tiles));
+}
+
+// Columns [*i0, *i1) of tile m at level k.
+template <typename Real, typename Geometry>
+void Engine<Real, Geometry>::BlockPlan::columns_of(int m, int k, int* i0, int* i1) const {
+  *i0 = m == 0 ? 0 : edge[static_cast<size_t>(m)] + k - 1;
+  *i1 = m == tiles - 1 ? ia_k[k] : edge[static_cast<size_t>(m) + 1] + k - 1;
+}
+
+// Contact and surface state of level k (its row 0 done) on tile m's columns.
+template <typename Real, typename Geometry>
+void Engine<Real, Geometry>::block_finish_surface(const BlockPlan& b, int k, int m) {
+  int i0 = 0, i1 = 0;
+  b.columns_of(m, k, &i0, &i1);
+  Real* const* level = k % 2 == 1 ? b.B : b.A;  // level k
+  Real* const* before = k % 2 == 1 ? b.A : b.B; // level k - 1
+  const size_t row0 = levels.at(0, 0);
+  Real *u0 = level[0] + row0, *v0 = level[1] + row0;
+  if (contact_enabled) contact_columns(b.p_k[k], i0, i1, u0, v0, before[0] + row0);
   // The active nodes only (the others are at rest: zero, out of contact).
-  const size_t off = per * static_cast<size_t>(k - 1);
-  for (int i = 0; i < ia; ++i) {
-    level_u[off + i] = static_cast<double>(levels.u_prev[levels.at(i, 0)]);
-    level_v[off + i] = static_cast<double>(levels.v_prev[levels.at(i, 0)]);
+  const size_t off = static_cast<size_t>(nx) * static_cast<size_t>(k - 1);
+  for (int i = i0; i < i1; ++i) {
+    level_u[off + i] = static_cast<double>(u0[i]);
+    level_v[off + i] = static_cast<double>(v0[i]);
     level_s[off + i] = surface.sigma_yy[i];
     level_c[off + i] = in_contact[i];
   }
-  Geometry::mirror_row(levels.u_prev.data() + levels.at(0, 0), levels.v_prev.data() + levels.at(0, 0));
-  if (even) {
-    levels.swap_levels();
-  }
+  if (m == 0) Geometry::mirror_row(u0, v0);
 }
 
-// Thread tid of nt sweeps columns [c0, c1) of every wave.
+// Every wave of tile m, each once the tile to its right has finished the
+// wave before. team: the whole team samples the probes between barriers
+// (one tile a thread).
 template <typename Real, typename Geometry>
-void Engine<Real, Geometry>::block_sweep_waves(const BlockPlan& b, int tid, int nt) {
+void Engine<Real, Geometry>::block_sweep_tile(const BlockPlan& b, int m, bool team) {
   const int T = b.T;
-  const int c0 = static_cast<int>(static_cast<long>(b.ia_max) * tid / nt);
-  const int c1 = static_cast<int>(static_cast<long>(b.ia_max) * (tid + 1) / nt);
+  const TileProgress* right = m + 1 < b.tiles ? &b.progress[static_cast<size_t>(m) + 1] : nullptr;
   for (int w = 0; w < b.waves; ++w) {
-    if (tid == 0 && w >= 1 && (w - 1) % 2 == 0 && (w - 1) / 2 + 1 <= T)
-      block_finish_surface(b, (w - 1) / 2 + 1);
+    if (right != nullptr) right->wait_for(w);
+    if (w >= 1 && (w - 1) % 2 == 0 && (w - 1) / 2 + 1 <= T) block_finish_surface(b, (w - 1) / 2 + 1, m);
     {
       const grid::FlushDenormals flush(true); // the rows of this wave (not the contact above)
       for (int k = 1; k <= T; ++k) {
         const int r = w - 2 * (k - 1);
         if (r < 0 || r >= b.ja_k[k]) continue;
-        const int i1 = std::min(c1, b.ia_k[k]);
+        int c0 = 0, i1 = 0;
+        b.columns_of(m, k, &c0, &i1);
         Real* const* src = k % 2 == 1 ? b.A : b.B;
         Real* const* dst = k % 2 == 1 ? b.B : b.A;
         if (r == 0) {
@@ -182,16 +232,18 @@ void Engine<Real, Geometry>::block_sweep_waves(const BlockPlan& b, int tid, int 
                                             : damping.scale_x.data();
           geometry_row(pu, pv, qu, qv, keep, scale, split, i1, b.C2, b.cu_y, b.cxy);
         }
-        if (tid == 0) Geometry::mirror_row(qu, qv);
+        if (m == 0) Geometry::mirror_row(qu, qv);
       }
     }
-    if (nt > 1) {
-#pragma omp barrier
-    }
-    // In the caller's floating-point environment, as node_value() after step().
+    b.progress[static_cast<size_t>(m)].publish(w + 1);
+    // In the caller's floating-point environment, as node_value() after step(),
+    // with every tile at the end of wave w.
     if (b.wave_samples[static_cast<size_t>(w)]) {
-      if (tid == 0) block_sample_probes(b, w);
-      if (nt > 1) {
+      if (team) {
+#pragma omp barrier
+      }
+      if (m == 0) block_sample_probes(b, w);
+      if (team) {
 #pragma omp barrier
       }
     }

@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "damping/layer.hpp"
@@ -41,7 +42,9 @@
 #include "geometry/plane.hpp"
 #include "grid/field_levels.hpp"
 #include "grid/zero_array.hpp"
+#include "indentlab/pass_choice.hpp"
 #include "step/engine_base.hpp"
+#include "step/tile_progress.hpp"
 
 namespace indentlab {
 
@@ -65,10 +68,12 @@ public:
 private:
   template <typename T> using ZeroArray = grid::ZeroArray<T>;
   // One pass of temporal blocking (step/blocked.hpp): T levels, the active
-  // region of each, and the arrays each level reads and writes.
+  // region and penetration of each, the arrays each level reads and writes,
+  // and the column tiles.
   struct BlockPlan {
     int T = 0, step0 = 0;
     std::vector<int> ia_k, ja_k;
+    std::vector<double> p_k;
     Real* A[2] = {nullptr, nullptr};
     Real* B[2] = {nullptr, nullptr};
     Real C2 = 0, cu_y = 0, cxy = 0;
@@ -77,6 +82,12 @@ private:
     // whether any is sampled after wave w.
     std::vector<int> probe_wave;
     std::vector<char> wave_samples;
+    // The tiles: their left edges at level 1 (edge[0] = 0, edge[tiles] =
+    // the active width of level 1) and the waves each has finished.
+    int tiles = 1;
+    std::vector<int> edge;
+    std::unique_ptr<TileProgress[]> progress;
+    void columns_of(int m, int k, int* i0, int* i1) const;
   };
 
   grid::FieldLevels<Real> levels;                // u and v at levels n and n-1
@@ -111,9 +122,11 @@ private:
   void operator_sweep(ZeroArray<Real>& pu, ZeroArray<Real>& pv, ZeroArray<Real>& qu,
                       ZeroArray<Real>& qv) const;
 
+  PassInputs pass_inputs() const;
   void advance_block(int T, const std::function<void()>& on_step);
-  void block_finish_surface(const BlockPlan& b, int k);
-  void block_sweep_waves(const BlockPlan& b, int tid, int nt);
+  void block_plan_tiles(BlockPlan& b, int tiles);
+  void block_finish_surface(const BlockPlan& b, int k, int m);
+  void block_sweep_tile(const BlockPlan& b, int m, bool team);
   void block_hand_over(const BlockPlan& b, const std::function<void()>& on_step);
   void block_plan_probes(BlockPlan& b) const;
   void block_sample_probes(const BlockPlan& b, int w);
@@ -122,7 +135,8 @@ private:
                        const damping::Layer<Real>& d) const;
 
   double contact_nodal(double p_in);
-  void friction_node(int i, size_t k0, double normal_gap);
+  void contact_columns(double p, int i0, int i1, Real* u0, Real* v0, const Real* u_old);
+  void friction_node(int i, Real& u0, double u_now, double normal_gap);
   void check_impact_domain(double p_bound, double t_new) const;
 
   void save_old_levels();

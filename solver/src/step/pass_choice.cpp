@@ -45,4 +45,30 @@ int choose_steps_per_pass(const PassInputs& in) {
   return cache_steps_per_pass(in);
 }
 
+int min_tile_columns(int T) {
+  return std::max(32, 2 * T);
+}
+
+int pass_threads(const PassInputs& in, int T) {
+  const double cells = static_cast<double>(in.active_columns) * in.active_rows;
+  const bool threaded = in.threads > 1 && cells >= grid::kParallelCells &&
+                        in.active_columns >= in.threads * min_tile_columns(T);
+  return threaded ? in.threads : 1;
+}
+
+int pass_tiles(const PassInputs& in, int T, int nt) {
+  nt = std::max(1, nt);
+  const int widest = std::max(1, in.active_columns / min_tile_columns(T)); // tiles at the narrowest
+  if (widest < nt) return nt;
+  long columns = in.requested_tile_columns;
+  if (columns <= 0) {
+    const long l2 = in.l2_bytes > 0 ? in.l2_bytes : machine_l2_bytes();
+    const double row_bytes = 4.0 * static_cast<double>(in.real_bytes);
+    columns = static_cast<long>(0.5 * static_cast<double>(l2) / (row_bytes * (2.0 * T + 1.0)));
+  }
+  const long wanted = (in.active_columns + std::max(1L, columns) - 1) / std::max(1L, columns);
+  const long tiles = std::min<long>(std::max<long>(wanted, nt), widest);
+  return static_cast<int>(std::max<long>(nt, tiles / nt * nt));
+}
+
 } // namespace indentlab

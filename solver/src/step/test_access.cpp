@@ -22,6 +22,14 @@ void SimulationTestAccess::disable_contact(Simulation& sim) {
   sim.impl_->contact_enabled = false;
 }
 
+void SimulationTestAccess::set_tile_columns(Simulation& sim, int columns) {
+  sim.impl_->tile_columns = columns;
+}
+
+int SimulationTestAccess::last_pass_tiles(const Simulation& sim) {
+  return sim.impl_->last_pass_tiles;
+}
+
 std::vector<double> SimulationTestAccess::mass_weights(const Simulation& sim) {
   const Simulation::Impl& m = *sim.impl_;
   std::vector<double> w(static_cast<size_t>(m.nx) * m.ny);

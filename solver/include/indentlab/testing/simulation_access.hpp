@@ -29,6 +29,12 @@ public:
   /// 1/2 on row 0 and 1/2 on column 0 (1/4 at the corner), r-z rho_i / h
   /// times 1/2 on row 0.
   static std::vector<double> mass_weights(const Simulation& sim);
+  /// Columns per tile of the blocked pass (step/blocked.hpp), 0 to choose
+  /// (indentlab/pass_choice.hpp, pass_tiles): for the equality tests of the
+  /// tiling and the benchmarks.
+  static void set_tile_columns(Simulation& sim, int columns);
+  /// Column tiles of the last blocked pass (0 before any).
+  static int last_pass_tiles(const Simulation& sim);
 };
 
 } // namespace indentlab
