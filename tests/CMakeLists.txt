@@ -63,6 +63,7 @@ indentlab_add_test(test_sliding_output quick sliding/test_sliding_output.cpp)
 indentlab_add_test(test_sliding_mach quick sliding/test_sliding_mach.cpp)
 indentlab_add_test(test_sliding_steady quick sliding/test_sliding_steady.cpp)
 indentlab_add_test(test_sliding_speed_table quick sliding/test_sliding_speed_table.cpp)
+indentlab_add_test(test_sliding_stick_zone quick sliding/test_sliding_stick_zone.cpp)
 # validation/: convergence and the analytic references (slow).
 indentlab_add_test(test_validation slow validation/test_validation.cpp)
 indentlab_add_test(test_axisym_validation slow validation/test_axisym_validation.cpp)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -106,6 +107,14 @@ int Simulation::edge_index() const {
 double Simulation::stick_edge() const {
   const int e = impl_->stick_edge_index();
   return e < 0 ? -1.0 : e * impl_->h;
+}
+double Simulation::stick_left() const {
+  const int i = impl_->stick_zone_indices().first;
+  return i < 0 ? std::numeric_limits<double>::quiet_NaN() : impl_->x_of(i);
+}
+double Simulation::stick_right() const {
+  const int i = impl_->stick_zone_indices().second;
+  return i < 0 ? std::numeric_limits<double>::quiet_NaN() : impl_->x_of(i);
 }
 double Simulation::load() const {
   return impl_->load;

@@ -33,7 +33,6 @@ inline double float_excess(Scene s) {
   return std::abs(f - d) / std::abs(d);
 }
 
-
 /// Cases of each family with parameters the table was not measured at.
 struct FreshCase {
   const char* what;
@@ -54,6 +53,5 @@ inline const std::vector<FreshCase>& fresh_cases() {
   };
   return cases;
 }
-
 
 } // namespace indentlab::float_runs

@@ -102,7 +102,8 @@ TEST(SlidingSpeedTable, ConstantTableIsTheConstantRun) {
 // line (the monotone cubic of points on a line is that line).
 TEST(SlidingSpeedTable, RampPositionIsTheAnalyticIntegral) {
   const double U0 = 0.1, U1 = 0.5, T = 0.8;
-  for (const PointTable& table : {PointTable{{0.0, U0}, {T, U1}}, PointTable{{0.0, U0}, {0.3, 0.25}, {T, U1}}}) {
+  for (const PointTable& table :
+       {PointTable{{0.0, U0}, {T, U1}}, PointTable{{0.0, U0}, {0.3, 0.25}, {T, U1}}}) {
     Scene s = sliding_scene(ContactKind::Smooth);
     s.motion.U_table = table;
     Simulation sim(s);
@@ -159,8 +160,9 @@ TEST(SlidingSpeedTable, EnergyIdentityWhileTheSpeedChanges) {
       sim.advance(10);
       const auto b = sim.energy_budget();
       ASSERT_TRUE(b.available);
-      worst = std::max(worst, std::abs(b.elastic + b.absorbed + b.contact_loss + b.friction_loss - b.punch_work) /
-                                  std::max(1e-300, std::abs(b.punch_work)));
+      worst =
+          std::max(worst, std::abs(b.elastic + b.absorbed + b.contact_loss + b.friction_loss - b.punch_work) /
+                              std::max(1e-300, std::abs(b.punch_work)));
     }
     EXPECT_LT(worst, 1e-12);
     EXPECT_GT(sim.energy_budget().absorbed, 0.0);

@@ -60,6 +60,10 @@ struct RunSummary {
   std::string sliding_regime, sliding_regime_detail; ///< U against cR, c2, c1 (as the edge's regime)
   double punch_position = 0;                         ///< x_p(t_end) (d)
   double contact_left = 0, contact_right = 0;        ///< the contact region in x at t_end (d)
+  /// Sliding with friction (docs/friction.md): the stick zone's ends in x at
+  /// t_end (d, Simulation::stick_left/right); unset when no node sticks then.
+  std::optional<double> stick_left, stick_right;
+  bool sliding_friction = false; ///< the run slides with friction: the summary has stick_left, stick_right
 };
 
 nlohmann::json summary_to_json(const RunSummary& s);

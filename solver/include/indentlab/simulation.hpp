@@ -92,7 +92,17 @@ public:
   /// Friction contact: x of the last node of the stick zone around x = 0
   /// (the run of sticking nodes from the centre), in d; -1 if the centre
   /// does not stick (or another contact law).
+  /// Not for a sliding punch, whose stick zone is not about x = 0 (-1 there
+  /// while node 0 is out of contact): see stick_left(), stick_right().
   double stick_edge() const;
+  /// Friction contact, any geometry and motion (docs/friction.md): x (d) of
+  /// the first and the last node of the stick zone, the longest run of
+  /// neighbouring nodes in contact that stick (the leftmost of equal runs);
+  /// NaN when no node sticks. A sliding punch's stick zone is not centred on
+  /// its axis, so both ends are given; the run file's /sliding/stick_left,
+  /// stick_right of a sliding friction run hold them per stored step.
+  double stick_left() const;
+  double stick_right() const;
   /// The punch's axis x_p(t) = U t (d); 0 when it does not slide.
   double punch_position() const;
   /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d; axisymmetric:

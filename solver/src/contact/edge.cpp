@@ -65,4 +65,20 @@ int Simulation::Impl::stick_edge_index() const {
   return e;
 }
 
+std::pair<int, int> Simulation::Impl::stick_zone_indices() const {
+  std::pair<int, int> best{-1, -1};
+  for (int i = 0; i < nx;) {
+    if (!(in_contact[i] && surface.stick[i])) {
+      ++i;
+      continue;
+    }
+    int j = i;
+    while (j + 1 < nx && in_contact[j + 1] && surface.stick[j + 1])
+      ++j;
+    if (best.first < 0 || j - i > best.second - best.first) best = {i, j};
+    i = j + 1;
+  }
+  return best;
+}
+
 } // namespace indentlab

@@ -76,8 +76,12 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
     }
     writer_->add_receivers(receivers_.positions(), names, ap, as, ar);
   }
-  // The sliding punch (docs/sliding.md): its axis and both contact edges, in x.
-  if (s.sliding()) writer_->add_step_series("sliding", {"x_p", "X_left", "X_right"});
+  // The sliding punch (docs/sliding.md): its axis and both contact edges, in
+  // x; with friction also both ends of the stick zone (docs/friction.md).
+  if (s.sliding() && friction_)
+    writer_->add_step_series("sliding", {"x_p", "X_left", "X_right", "stick_left", "stick_right"});
+  else if (s.sliding())
+    writer_->add_step_series("sliding", {"x_p", "X_left", "X_right"});
   if (snapshot_every_ > 0 && !snapshot_fields_.empty()) {
     std::vector<std::string> names;
     for (FieldKind f : snapshot_fields_)
@@ -137,7 +141,10 @@ void RunRecorder::record(const Simulation& sim) {
   const int n = sim.step_index();
   if (n % sim.scene().output.surface_every == 0 || sim.finished()) {
     const auto& surf = sim.surface();
-    if (sim.scene().sliding())
+    if (sim.scene().sliding() && friction_)
+      writer_->append_step_series({sim.punch_position(), sim.contact_left(), sim.contact_right(),
+                                   sim.stick_left(), sim.stick_right()});
+    else if (sim.scene().sliding())
       writer_->append_step_series({sim.punch_position(), sim.contact_left(), sim.contact_right()});
     if (friction_) {
       // State: in contact where the contact stress is compressive (< 0) (node_contact).

@@ -111,6 +111,13 @@ void RunRecorder::sliding_summary(const Simulation& sim, RunSummary& r) const {
   r.punch_position = sim.punch_position();
   r.contact_left = sim.contact_left();
   r.contact_right = sim.contact_right();
+  if (s.contact == ContactKind::Friction) {
+    r.sliding_friction = true;
+    if (std::isfinite(sim.stick_left())) {
+      r.stick_left = sim.stick_left();
+      r.stick_right = sim.stick_right();
+    }
+  }
   const Simulation::EnergyBudget b = sim.energy_budget();
   if (b.available && s.motion.kind != MotionKind::Impact && b.punch_work != 0.0) {
     r.energy_balance_error = (b.elastic + b.absorbed + b.contact_loss - b.punch_work) / b.punch_work;

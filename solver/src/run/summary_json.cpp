@@ -87,6 +87,10 @@ nlohmann::json summary_to_json(const RunSummary& s) {
     j["punch_position"] = s.punch_position;
     j["contact_left"] = s.contact_left;
     j["contact_right"] = s.contact_right;
+    if (s.sliding_friction) {
+      j["stick_left"] = optional_json(s.stick_left);
+      j["stick_right"] = optional_json(s.stick_right);
+    }
   }
   return j;
 }

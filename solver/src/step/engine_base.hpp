@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "contact/impact.hpp"
@@ -123,6 +124,9 @@ struct Simulation::Impl {
   void update_edge();
   // Friction: last node of the contiguous stick run from x = 0, -1 if none.
   int stick_edge_index() const;
+  // Friction, sliding: the first and last node of the longest run of
+  // sticking nodes in contact (the leftmost of equal runs); {-1, -1} if none.
+  std::pair<int, int> stick_zone_indices() const;
   // Sliding (contact/sliding_edges.cpp): both ends of the contact run about
   // the punch's axis and their sub-grid edges.
   void update_sliding_edges();
