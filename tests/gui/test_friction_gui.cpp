@@ -16,6 +16,7 @@
 //  - a sliding run replayed draws its contact between the /sliding group's
 //    ends, the live run's own, not about the punch's axis.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -225,6 +226,25 @@ void expect_shear_plot_is_file_shear(gui::ShearPlot& plot, const RunFile& file, 
   EXPECT_GT(checked, 2);
 }
 
+/// The X(t) plot's c(t): at each frame's time the file's stick edge of
+/// that step (0 where the centre does not stick), up to the step shown.
+void expect_stick_history_is_file(gui::PlotPanel& plots, const RunFile& file, const char* what) {
+  const QList<QPointF>& pts = plots.stickEdgeSeries()->points();
+  ASSERT_TRUE(plots.stickEdgeSeries()->isVisible()) << what;
+  ASSERT_GE(pts.size(), 2) << what;
+  for (const QPointF& q : pts) {
+    if (q.x() == 0) { // the step-0 frame (not stored): the punch just touches, nothing sticks yet
+      EXPECT_EQ(q.y(), 0.0) << what;
+      continue;
+    }
+    const auto it = std::lower_bound(file.t.begin(), file.t.end(), q.x() - 1e-12);
+    ASSERT_TRUE(it != file.t.end() && std::fabs(*it - q.x()) < 1e-12) << what << ": t = " << q.x();
+    EXPECT_EQ(q.y(), std::max(0.0, file.stick_edge[static_cast<size_t>(it - file.t.begin())]))
+        << what << ": t = " << q.x();
+  }
+  EXPECT_EQ(pts.back().x(), file.t.back()) << what;
+}
+
 void check_friction_gui(Geometry g) {
   const Scene scene = friction_scene(g);
   const std::string h5 = temp_path(g == Geometry::Plane ? "plane.h5" : "rz.h5");
@@ -248,6 +268,7 @@ void check_friction_gui(Geometry g) {
   expect_legend_reads_file(*w->fieldView(), file, row);
   expect_legend_reads_file(vtk, file, row);
   expect_shear_plot_is_file_shear(*w->plots()->shearPlot(), file, row, g, live);
+  expect_stick_history_is_file(*w->plots(), file, "live");
   const std::string csv = w->plots()->csv();
   EXPECT_NE(csv.find(g == Geometry::Plane ? "# sigma_xy(x,0,t)" : "# sigma_rz(r,0,t)"), std::string::npos);
 
@@ -269,6 +290,7 @@ void check_friction_gui(Geometry g) {
     }
   EXPECT_GT(compared, 2 * static_cast<int>(std::ceil(live.edge_subgrid / live.h)));
   expect_shear_plot_is_file_shear(*w->plots()->shearPlot(), file, row, g, replayed);
+  expect_stick_history_is_file(*w->plots(), file, "replay");
   remove_run(h5);
 }
 
@@ -289,6 +311,8 @@ TEST(FrictionGui, ASmoothRunHasNoStatesAndNoShearPlot) {
   EXPECT_TRUE(w->shownFrame()->sigma_xy.empty());
   EXPECT_FALSE(w->plots()->shearPlot()->isVisible());
   EXPECT_TRUE(w->plots()->shearPlot()->shearSeries()->points().isEmpty());
+  EXPECT_FALSE(w->plots()->stickEdgeSeries()->isVisible());
+  EXPECT_TRUE(w->plots()->stickEdgeSeries()->points().isEmpty());
 }
 
 // A slider with friction (whole-width frames, the punch's axis at x_p):

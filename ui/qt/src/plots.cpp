@@ -83,6 +83,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   edge_geo_ = edge_plot_->addSeries(tr("X0(t), geometric"), QColor(150, 150, 150), Qt::DotLine, 1.5);
   pin_edge_->setStatic(true); // a pinned run's whole X(t), set once
   edge_ = edge_plot_->addSeries(tr("X (sub-grid)"), kEdge);
+  stick_ = edge_plot_->addSeries(tr("c, stick zone's edge"), QColor(0, 114, 178), Qt::SolidLine, 1.6);
 
   for (auto* s : {pin_stress_, pin_v_, pin_edge_})
     s->setVisible(false);
@@ -159,6 +160,8 @@ void PlotPanel::setScene(const Scene& scene) {
   for (auto* p : {stress_plot_, v_plot_, edge_plot_, pen_plot_, load_plot_})
     p->resetAutoRanges();
   shear_plot_->setScene(scene);
+  stick_->clear();
+  stick_->setVisible(shear_plot_->wanted());
   punch_.clear();
   punch_drawn_ = static_cast<size_t>(-1);
   punch_shown_ = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
@@ -260,6 +263,17 @@ void PlotPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<d
     pts.append(QPointF(t[k], std::max(0.0, X[k])));
   if (n > 0 && (n - 1) % stride != 0) pts.append(QPointF(t[n - 1], std::max(0.0, X[n - 1])));
   edge_->replace(std::move(pts));
+}
+
+void PlotPanel::showStickHistory(const FrameHistory& history, size_t upto) {
+  if (!shear_plot_->wanted() || history.empty()) return;
+  const size_t n = std::min(upto + 1, history.size());
+  const size_t stride = std::max<size_t>(1, n / 2000);
+  QList<QPointF> pts;
+  for (size_t k = 0; k < n; k += stride)
+    pts.append(QPointF(history[k].t, std::max(0.0, history[k].stick_edge)));
+  if ((n - 1) % stride != 0) pts.append(QPointF(history[n - 1].t, std::max(0.0, history[n - 1].stick_edge)));
+  stick_->replace(std::move(pts));
 }
 
 void PlotPanel::fit_x_axes(const Frame& f, double reference_half_width) {
@@ -377,7 +391,7 @@ std::string PlotPanel::csv() const {
   for (auto* s : {v_, face_, pin_v_})
     write_series(os, s);
   os << "# " << edge << "(t): t, " << edge << "\n";
-  for (auto* s : {edge_, edge_ref_, edge_geo_, pin_edge_})
+  for (auto* s : {edge_, edge_ref_, edge_geo_, pin_edge_, stick_})
     write_series(os, s);
   if (shear_plot_->wanted()) {
     const std::string tau = w.components_ascii[4];

@@ -19,7 +19,8 @@
 ///
 /// Friction runs (docs/friction.md): a fourth plot beside X(t), the
 /// surface shear with the stick zone's edge (ShearPlot), over the contact
-/// stress plot's x range; hidden for other contact laws.
+/// stress plot's x range; hidden for other contact laws. The X(t) plot
+/// gains the stick zone's edge c(t) over the frames kept (showStickHistory).
 ///
 /// Compare runs: a pinned reference run's curves stay in
 /// all three plots, dashed, while the current run draws over them.
@@ -40,6 +41,7 @@
 
 #include "indentlab/events.hpp"
 #include "indentlab/frame.hpp"
+#include "indentlab/gui/frame_history.hpp"
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/punch_history.hpp"
 #include "indentlab/gui/shear_plot.hpp"
@@ -59,6 +61,10 @@ public:
   void setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X, size_t n);
   /// Surface curves of one frame.
   void showFrame(const Frame& frame);
+  /// Friction runs: the stick edge c(t) of frames 0..upto of `history` in
+  /// the X(t) plot (at most ~2000 points); nothing for other contact laws.
+  void showStickHistory(const FrameHistory& history, size_t upto);
+  PlotSeries* stickEdgeSeries() const { return stick_; }
 
   /// Append per-step punch samples (a packet's t, p, t_P, P) to the run's history.
   void appendPunch(const std::vector<double>& t, const std::vector<double>& p, const std::vector<double>& t_P,
@@ -128,6 +134,7 @@ private:
   bool has_reference_ = false;
   Plot *stress_plot_, *v_plot_, *edge_plot_, *pen_plot_, *load_plot_;
   ShearPlot* shear_plot_;
+  PlotSeries* stick_; // c(t), friction runs only
   QWidget* punch_column_;
   PlotSeries *stress_, *stress_ref_, *v_, *face_, *edge_, *edge_ref_, *edge_geo_, *pen_, *load_;
   PunchHistory punch_;
