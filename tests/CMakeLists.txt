@@ -145,6 +145,14 @@ add_test(NAME analytic.ConeStickZoneTable
                  --check-table ${CMAKE_CURRENT_SOURCE_DIR}/data/cone_stick_zone.csv)
 set_tests_properties(analytic.ConeStickZoneTable PROPERTIES LABELS quick)
 
+# tests/data/fig6_crossing_bie.csv and the boundary-integral model it comes
+# from (label slow, about 10 s of CPU): scripts/lamb_contact_bie.py --check
+# holds the model to the closed forms (relation (19), alpha0, the short-time
+# impedance) and recomputes the table's coarsest row.
+add_test(NAME fig6.BoundaryIntegralReference
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/lamb_contact_bie.py --check)
+set_tests_properties(fig6.BoundaryIntegralReference PROPERTIES LABELS slow)
+
 # scripts/install-deps.sh against stand-ins for dpkg-query and apt-get (label
 # quick): the users' and the tests' groups, and no removal unless asked for.
 add_test(NAME package.InstallDepsGroupsAndRemovals

@@ -47,8 +47,8 @@ TEST(Events, CrossingsOfAUniformlyAcceleratedEdge) {
 TEST(Events, Fig6EdgePassesRayleighThenShearNotDilatational) {
   // The events of Fig. 6 at the preset's grid d/100: the edge passes cR,
   // then c2, and stays below c1 up to t = 1. When it passes cR is checked
-  // in validation/test_fig6_crossing.cpp (both closures converging at five
-  // grids to one limit).
+  // in validation/test_fig6_crossing.cpp (both closures converging at six
+  // grids to one limit, and that limit against a boundary-integral reference).
   Scene s = scene_from_preset("fig6");
   s.grid.dx = 0.01;
   s.scheme.threads = 1;
