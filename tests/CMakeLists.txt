@@ -73,7 +73,7 @@ indentlab_add_test(test_validation slow validation/test_validation.cpp)
 indentlab_add_test(test_axisym_validation slow validation/test_axisym_validation.cpp)
 indentlab_add_test(test_friction_stick_zone slow validation/test_friction_stick_zone.cpp)
 indentlab_add_test(test_fig6_crossing slow validation/test_fig6_crossing.cpp)
-indentlab_add_test(test_friction_cone_stick_zone slow validation/test_friction_cone_stick_zone.cpp)
+indentlab_add_test(test_friction_cone_stick_zone quick validation/test_friction_cone_stick_zone.cpp)
 # Not yet in a folder of their part.
 indentlab_add_test(test_scene quick test_scene.cpp)
 indentlab_add_test(test_unit_input quick test_unit_input.cpp)

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -94,6 +95,7 @@ StickZone stick_zone(double mu) {
   s.grid.width = s.grid.depth = 2.2;
   s.boundary.layer_cells = 110;
   s.time.t_end = 3.0;
+  s.scheme.threads = 1;
   Simulation sim(s);
   std::vector<double> a, c;
   while (!sim.finished()) {
@@ -111,12 +113,13 @@ StickZone stick_zone(double mu) {
 // Reference (tests/data/cone_stick_zone.csv, 200 annuli; uncertainty the
 // 100-annulus row's difference): mu = 0.3: 0.8777 +- 0.0022; mu = 0.15:
 // 0.4453 +- 0.0022. The finite differences at h = d/100, d/200, d/300, d/400:
-// mu = 0.3: 0.850, 0.876, 0.869, 0.886; mu = 0.15: 0.486, 0.447, 0.439, -
+// mu = 0.3: 0.850, 0.878, 0.869, 0.886; mu = 0.15: 0.486, 0.453, 0.439, -
 // (docs/engineering/friction.md): their errors stay within one cell of the
 // final contact, h / a, the grid's resolution of a fraction read from grid
 // edges (0.050, 0.024, 0.016, 0.012). The tolerance is that resolution plus
-// the reference's uncertainty: 0.027 here, against 0.002 (mu = 0.3) and
-// 0.002 (mu = 0.15) measured at this grid.
+// the reference's uncertainty: 0.027 here, against 0.0003 (mu = 0.3, 0.8780)
+// and 0.0076 (mu = 0.15, 0.4529) measured at this grid (printed). One thread:
+// the same bits as two, and 1.3 s instead of 13 s on the loaded 2-core machine.
 TEST(FrictionStickZone, ConeMatchesBoundaryElementFraction) {
   for (const double mu : {0.3, 0.15}) {
     SCOPED_TRACE("mu = " + std::to_string(mu));
@@ -124,6 +127,9 @@ TEST(FrictionStickZone, ConeMatchesBoundaryElementFraction) {
     ASSERT_GT(ref.ratio, 0.0);
     const StickZone z = stick_zone(mu);
     ASSERT_GT(z.contact, 40 * 0.005);
-    EXPECT_NEAR(z.ratio, ref.ratio, 0.005 / z.contact + ref.uncertainty);
+    const double tolerance = 0.005 / z.contact + ref.uncertainty;
+    std::printf("cone, mu = %.2f: c/a %.4f (a = %.4f), reference %.4f +- %.4f, tolerance %.4f\n", mu, z.ratio,
+                z.contact, ref.ratio, ref.uncertainty, tolerance);
+    EXPECT_NEAR(z.ratio, ref.ratio, tolerance);
   }
 }
