@@ -31,6 +31,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
@@ -345,6 +347,56 @@ TEST(FrictionGui, ASlidingFrictionRunsBarIsTheSolversLiveAndReplayed) {
     }
   }
   remove_run(h5);
+}
+
+// A slow slider's stick zone lies off its axis (sliding.md): the legend's
+// ends and the shear plot's markers are those of the batch summary's
+// stick_left, stick_right (Simulation's own), the centre-based c(t) hidden.
+TEST(FrictionGui, ASlowSlidersStickZoneIsTheSolversEnds) {
+  Scene s;
+  s.name = "slow_slider";
+  s.punch.shape = PunchShape::Parabola;
+  s.punch.b = 0.4;
+  s.motion.V = 0.02;
+  s.motion.U = 0.003;
+  s.contact = ContactKind::Friction;
+  s.friction.mu = 0.3;
+  s.grid.dx = 0.04;
+  s.grid.width = 1.6;
+  s.grid.depth = 1.0;
+  s.boundary.layer_cells = 8;
+  s.time.t_end = 0.8;
+  validate(s);
+  const std::string json = temp_path("slow_slider.json"), summary = temp_path("slow_slider_summary.json");
+  {
+    std::ofstream out(json);
+    out << scene_to_json_text(s);
+  }
+  const std::string cmd =
+      std::string(INDENTLAB_BATCH_EXE) + " " + json + " --summary " + summary + " --quiet";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  nlohmann::json sum;
+  std::ifstream(summary) >> sum;
+  std::filesystem::remove(json);
+  std::filesystem::remove(summary);
+  ASSERT_TRUE(sum["stick_left"].is_number()) << sum.dump();
+  const double left = sum["stick_left"], right = sum["stick_right"];
+
+  auto w = open_window(s, 1400, 900);
+  ASSERT_TRUE(w->runSteps(s.steps(), 60000));
+  char want[64];
+  std::snprintf(want, sizeof want, "stick zone x = %.3f to %.3f d", left, right);
+  bool found = false;
+  (void)w->fieldView()->grabView();
+  for (const gui::DrawnText& t : w->fieldView()->drawnText())
+    found = found || t.text == QString::fromLatin1(want);
+  EXPECT_TRUE(found) << "no legend '" << want << "'";
+  const auto& m = w->plots()->shearPlot()->markers();
+  ASSERT_EQ(m.size(), 2u);
+  // The same nodes: x0 + i h here, the solver's node_x(i), to round-off.
+  EXPECT_NEAR(m[0].x, left, 1e-12);
+  EXPECT_NEAR(m[1].x, right, 1e-12);
+  EXPECT_FALSE(w->plots()->stickEdgeSeries()->isVisible());
 }
 
 // A frictionless slider's contact is not symmetric about the punch's axis:

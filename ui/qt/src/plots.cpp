@@ -161,7 +161,7 @@ void PlotPanel::setScene(const Scene& scene) {
     p->resetAutoRanges();
   shear_plot_->setScene(scene);
   stick_->clear();
-  stick_->setVisible(shear_plot_->wanted());
+  stick_->setVisible(shear_plot_->wanted() && !scene.sliding()); // a slider's zone is not about x = 0
   punch_.clear();
   punch_drawn_ = static_cast<size_t>(-1);
   punch_shown_ = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;

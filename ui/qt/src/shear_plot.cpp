@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "indentlab/geometry_words.hpp"
+#include "indentlab/ui/contact_bar.hpp"
 
 namespace indentlab::gui {
 
@@ -68,14 +69,13 @@ void ShearPlot::showFrame(const Frame& f) {
   bound_hi_->replace(std::move(hi));
   bound_lo_->replace(std::move(lo));
   std::vector<PlotMarker> m;
-  if (f.stick_edge >= 0) {
-    const QString label = tr("stick");
-    if (f.whole_width()) {
-      m.push_back({f.stick_edge, label, kStickMark, Qt::DashLine});
-    } else {
-      m.push_back({-f.stick_edge, QString(), kStickMark, Qt::DashLine});
-      m.push_back({f.stick_edge, label, kStickMark, Qt::DashLine});
-    }
+  const std::array<double, 2> run = ui::stick_run(f);
+  if (f.whole_width() && std::isfinite(run[0])) { // a slider's stick zone, wherever it lies
+    m.push_back({run[0], QString(), kStickMark, Qt::DashLine});
+    m.push_back({run[1], tr("stick"), kStickMark, Qt::DashLine});
+  } else if (!f.whole_width() && f.stick_edge >= 0) {
+    m.push_back({-f.stick_edge, QString(), kStickMark, Qt::DashLine});
+    m.push_back({f.stick_edge, tr("stick"), kStickMark, Qt::DashLine});
   }
   if (markers().size() != m.size() || (!m.empty() && markers().back().x != m.back().x)) setMarkers(m);
 }

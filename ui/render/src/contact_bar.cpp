@@ -103,6 +103,24 @@ const char* contact_state_name(NodeContact state) {
   return "out of contact";
 }
 
+std::array<double, 2> stick_run(const Frame& f) {
+  const double nan = std::nan("");
+  if (!has_contact_states(f)) return {nan, nan};
+  int best = -1, best_len = 0;
+  for (int i = 0; i < f.nx;) {
+    int j = i;
+    while (j < f.nx && f.contact_state[static_cast<size_t>(j)] == NodeContact::Stick)
+      ++j;
+    if (j - i > best_len) {
+      best = i;
+      best_len = j - i;
+    }
+    i = j > i ? j : i + 1;
+  }
+  if (best < 0) return {nan, nan};
+  return {f.x0 + best * f.h, f.x0 + (best + best_len - 1) * f.h};
+}
+
 std::string stick_zone_text(const Frame& f) {
   if (!has_contact_states(f)) return {};
   const bool slipping =
@@ -113,8 +131,8 @@ std::string stick_zone_text(const Frame& f) {
   if (f.stick_edge >= 0 && !f.whole_width() && X > 0)
     std::snprintf(text, sizeof text, "stick zone |%s| <= %.3f d (%.2f of %s)", w.lateral, f.stick_edge,
                   f.stick_edge / X, w.edge);
-  else if (f.stick_edge >= 0)
-    std::snprintf(text, sizeof text, "stick zone to %s = %.3f d", w.lateral, f.stick_edge);
+  else if (const auto run = stick_run(f); f.whole_width() && std::isfinite(run[0]))
+    std::snprintf(text, sizeof text, "stick zone %s = %.3f to %.3f d", w.lateral, run[0], run[1]);
   else if (slipping)
     std::snprintf(text, sizeof text, "full slip");
   else

@@ -26,7 +26,8 @@ public:
   void setScene(const Scene& scene);
   bool wanted() const { return wanted_; }
   /// The frame's shear, the cone's bounds and the stick edge's markers
-  /// ("stick" at +-stick_edge; none when the centre does not stick).
+  /// ("stick" at +-stick_edge; a whole-width frame's at the ends of its
+  /// stick zone, ui::stick_run; none when nothing sticks).
   void showFrame(const Frame& frame);
   PlotSeries* shearSeries() const { return shear_; }
   PlotSeries* boundSeries() const { return bound_hi_; }

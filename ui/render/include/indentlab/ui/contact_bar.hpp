@@ -45,9 +45,16 @@ constexpr std::array<double, 3> kContactBarOutline{0.04, 0.04, 0.05};
 /// The width of the bar and of its outline, pixels (the one-coloured bar's is 5).
 constexpr double kContactBarWidth = 5.0, kContactBarOutlineWidth = 9.0;
 
+/// A whole-width frame's stick zone (a sliding punch's, not about x = 0):
+/// x of the first and last node of the longest run of neighbouring sticking
+/// nodes (the leftmost of equal runs), as Simulation::stick_left() and
+/// stick_right() find it from the same states; {NaN, NaN} when none sticks.
+std::array<double, 2> stick_run(const Frame& f);
+
 /// The legend a lecturer reads: "stick" and "slip", and the stick zone
-/// "stick zone |x| <= 0.241 d (0.62 of X)" (r-z: r, a), or "full slip" when
-/// the centre does not stick while in contact.
+/// "stick zone |x| <= 0.241 d (0.62 of X)" (r-z: r, a); a whole-width
+/// frame's "stick zone x = 0.402 to 0.455 d" (stick_run); or "full slip"
+/// when nothing sticks (the centre, for a punch pressed in place) while in contact.
 const char* contact_state_name(NodeContact state);
 std::string stick_zone_text(const Frame& f);
 
