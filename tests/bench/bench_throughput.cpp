@@ -6,10 +6,11 @@
 //   kernel  the solver stepped in this process (Simulation::step, whole grid:
 //           surface row, contact, damping layer, diagnostics);
 //   blocked the same through Simulation::advance: temporal blocking, several
-//           steps per pass over the grid (T from the L2 model, forced even
-//           where the path choice would step one step at a time);
+//           steps per pass over the grid (T from the L2 model, at least 2, or
+//           --block; tiles from the model or --tile);
 //   runner  run_scene, what indentlab-batch runs (construction, recording and
-//           summary included), without and with an HDF5 file;
+//           summary included; the path choice's pass), without and with an
+//           HDF5 file;
 // interleaved (plain, kernel, blocked, runner, ... repeated --reps times,
 // double and float alternating with --precision both) so that all see the
 // same machine state; it prints the median and the spread (smallest,
@@ -19,6 +20,8 @@
 //
 //   bench_throughput [--nx 1000] [--ny 500] [--steps 1000] [--precision double|float|both]
 //                    [--reps 3] [--threads N]   (N: only that thread count; default 1 and 2)
+//                    [--block T] [--tile C]   (the blocked column's steps per pass and columns per
+//                                              tile; default: the path choice's, T >= 2)
 //                    [--ftz 1]   (x86-64: flush denormals to zero, FTZ and DAZ in MXCSR, for the
 //                                 whole process: how much the waves' denormal precursor costs)
 
@@ -39,6 +42,7 @@
 #include "indentlab/pass_choice.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
+#include "indentlab/testing/simulation_access.hpp"
 #include "plain_stencil.h"
 
 using namespace indentlab;
@@ -69,16 +73,22 @@ double cpu_now() {
 
 // Wall-clock rate; *cpu_rate the same per second of process CPU time.
 // blocked: Simulation::advance (temporal blocking), else step() by step.
-double kernel_rate(const Scene& s, bool blocked, double* cpu_rate, int* block = nullptr) {
+// block, tile: the blocked pass's steps per pass and columns per tile (0: the path choice's).
+double kernel_rate(const Scene& s, bool blocked, double* cpu_rate, int* block = nullptr, int force_block = 0,
+                   int tile = 0) {
   Simulation sim(s);
   if (blocked) {
-    // The blocked kernel with the L2 model's T, whatever the path choice
-    // (indentlab/pass_choice.hpp) would take: the runner's column has that.
+    // The blocked kernel with the path choice's T (indentlab/pass_choice.hpp)
+    // on the whole grid, at least 2 even where the choice is step by step:
+    // the runner's column has the choice itself.
     PassInputs in;
     in.columns = sim.nx();
+    in.active_columns = sim.nx();
+    in.active_rows = sim.ny();
     in.threads = s.scheme.threads;
     in.real_bytes = s.scheme.precision == Precision::Float ? 4 : 8;
-    sim.set_time_block(cache_steps_per_pass(in));
+    sim.set_time_block(force_block > 1 ? force_block : std::max(2, cache_steps_per_pass(in)));
+    SimulationTestAccess::set_tile_columns(sim, tile);
   }
   sim.step(); // first touch
   if (block) *block = sim.time_block();
@@ -135,7 +145,7 @@ std::string load_average() {
 } // namespace
 
 int main(int argc, char** argv) {
-  int nx = 1000, ny = 500, steps = 1000, reps = 3, only_threads = 0;
+  int nx = 1000, ny = 500, steps = 1000, reps = 3, only_threads = 0, force_block = 0, tile = 0;
   bool ftz = false;
   std::vector<Precision> precisions = {Precision::Double};
   for (int k = 1; k + 1 < argc; k += 2) {
@@ -150,6 +160,10 @@ int main(int argc, char** argv) {
       reps = std::max(1, std::atoi(argv[k + 1]));
     else if (a == "--threads")
       only_threads = std::atoi(argv[k + 1]);
+    else if (a == "--block")
+      force_block = std::atoi(argv[k + 1]);
+    else if (a == "--tile")
+      tile = std::atoi(argv[k + 1]);
     else if (a == "--ftz")
       ftz = std::atoi(argv[k + 1]) != 0;
     else if (a == "--precision")
@@ -192,7 +206,7 @@ int main(int argc, char** argv) {
           r[0][0].push_back(p), r[0][1].push_back(cpu);
           const double k = kernel_rate(s, false, &cpu);
           r[1][0].push_back(k), r[1][1].push_back(cpu);
-          const double b = kernel_rate(s, true, &cpu, &block[q]);
+          const double b = kernel_rate(s, true, &cpu, &block[q], force_block, tile);
           r[2][0].push_back(b), r[2][1].push_back(cpu);
           const double rr = runner_rate(s, "", &cpu);
           r[3][0].push_back(rr), r[3][1].push_back(cpu);

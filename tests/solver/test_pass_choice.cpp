@@ -27,39 +27,68 @@ PassInputs whole_grid(int nx, int ny, int threads, std::size_t real_bytes) {
 
 } // namespace
 
-// 2T + 1 rows of four double arrays over 1000 columns in half of 2 MiB:
-// (2^20 / 32000 - 1) / 2 = 15.9 -> 15 (the figure the documentation gives).
+// 2T + 1 rows of four double arrays over a tile in half of the L2: 1000
+// columns on one thread are cut into tiles of at most 512 (16 KiB a row),
+// (2^20 / 16384 - 1) / 2 = 31.5 -> at most 16 with 2 MiB. 4000 columns on
+// two threads: tiles of at most 512 columns in double, 1024
+// in float (kTileRowBytes, 16 KiB a row), (2^20 / 16384 - 1) / 2 = 31.5 ->
+// at most 16; with this machine's 1 MiB L2, (2^19 / 16384 - 1) / 2 = 15.5 -> 15.
 TEST(PassChoice, CacheModel) {
-  EXPECT_EQ(cache_steps_per_pass(whole_grid(1000, 500, 1, 8)), 15);
-  EXPECT_EQ(cache_steps_per_pass(whole_grid(4000, 2000, 2, 8)), 7);
+  EXPECT_EQ(cache_steps_per_pass(whole_grid(1000, 500, 1, 8)), 16);
+  EXPECT_EQ(cache_steps_per_pass(whole_grid(4000, 2000, 2, 8)), 16);
+  EXPECT_EQ(cache_steps_per_pass(whole_grid(4000, 2000, 2, 4)), 16);
+  PassInputs small_l2 = whole_grid(4000, 2000, 2, 8);
+  small_l2.l2_bytes = 1024L * 1024;
+  EXPECT_EQ(cache_steps_per_pass(small_l2), 15);
+  small_l2.real_bytes = 4;
+  EXPECT_EQ(cache_steps_per_pass(small_l2), 15);
   EXPECT_EQ(cache_steps_per_pass(whole_grid(100, 50, 1, 4)), 16) << "at most 16";
-  EXPECT_EQ(cache_steps_per_pass(whole_grid(100000, 50, 1, 8)), 1) << "at least 1";
+  PassInputs tiny_l2 = whole_grid(100000, 50, 1, 8);
+  tiny_l2.l2_bytes = 64L * 1024;
+  EXPECT_EQ(cache_steps_per_pass(tiny_l2), 1) << "at least 1";
 }
 
-// 1000 x 500 on two threads (blocked measured at 0.54 of step by step): step
-// by step, double and float; one thread there and 4000 x 2000 on two: blocked.
-TEST(PassChoice, MeasuredCases) {
+// The tiled pass has no barrier: blocked on one and two threads, small and
+// large grids, double and float (docs/engineering/performance.md, "Which
+// path": the measurements against step by step).
+TEST(PassChoice, BlockedOnEveryThreadCount) {
   for (std::size_t bytes : {std::size_t{8}, std::size_t{4}}) {
     SCOPED_TRACE(bytes);
-    EXPECT_EQ(choose_steps_per_pass(whole_grid(1000, 500, 2, bytes)), 1);
-    EXPECT_EQ(choose_steps_per_pass(whole_grid(1000, 500, 1, bytes)),
-              cache_steps_per_pass(whole_grid(1000, 500, 1, bytes)));
-    EXPECT_GT(choose_steps_per_pass(whole_grid(1000, 500, 1, bytes)), 1);
-    EXPECT_GT(choose_steps_per_pass(whole_grid(4000, 2000, 2, bytes)), 1);
+    for (int threads : {1, 2}) {
+      EXPECT_EQ(choose_steps_per_pass(whole_grid(1000, 500, threads, bytes)),
+                cache_steps_per_pass(whole_grid(1000, 500, threads, bytes)));
+      EXPECT_GT(choose_steps_per_pass(whole_grid(1000, 500, threads, bytes)), 1);
+      EXPECT_GT(choose_steps_per_pass(whole_grid(4000, 2000, threads, bytes)), 1);
+    }
   }
 }
 
-// Two threads: the arrays' size decides, on either side of the threshold;
-// an active region below the parallel size is swept on one thread: blocked.
-TEST(PassChoice, ThreadsAgainstCache) {
-  const double cells_at_threshold = kThreadedBlockingMinBytes / (4.0 * 8);
-  const int ny = 1000, below = static_cast<int>(cells_at_threshold / ny) - 1;
-  EXPECT_EQ(choose_steps_per_pass(whole_grid(below, ny, 2, 8)), 1);
-  EXPECT_GT(choose_steps_per_pass(whole_grid(below + 2, ny, 2, 8)), 1);
+// Threads and tiles of a pass: two threads from 1e5 cells and 2 x 32
+// columns (T <= 16), one below; tiles a multiple of the threads, each
+// within half the L2 with its 2T + 1 rows, none narrower than 32 columns.
+TEST(PassChoice, ThreadsAndTiles) {
+  PassInputs in = whole_grid(4000, 2000, 2, 8);
+  EXPECT_EQ(pass_threads(in, 7), 2);
+  // 2^20 / (32 x 15) = 2184 columns a tile: 2 tiles, one a thread.
+  EXPECT_EQ(pass_tiles(in, 7, 2), 2);
+  in.l2_bytes = 1024L * 1024; // 1092 columns a tile: 4
+  EXPECT_EQ(pass_tiles(in, 7, 2), 4);
+  EXPECT_EQ(pass_tiles(in, 7, 1), 4);
+  in.requested_tile_columns = 37;
+  EXPECT_EQ(pass_tiles(in, 7, 2), 108) << "ceil(4000 / 37) = 109, down to a multiple of 2";
+  in.requested_tile_columns = 1;
+  EXPECT_EQ(pass_tiles(in, 16, 2), 124) << "4000 / 32, down to a multiple of 2";
   PassInputs small = whole_grid(4000, 2000, 2, 8);
   small.active_columns = 200;
   small.active_rows = 100; // 2e4 cells: one thread
-  EXPECT_GT(choose_steps_per_pass(small), 1);
+  EXPECT_EQ(pass_threads(small, 7), 1);
+  small.active_rows = 1000;
+  EXPECT_EQ(pass_threads(small, 7), 2);
+  small.active_columns = 63; // 63 x 1600 cells, under 2 x 32 columns
+  small.active_rows = 1600;
+  EXPECT_EQ(pass_threads(small, 7), 1);
+  EXPECT_EQ(min_tile_columns(16), 32);
+  EXPECT_EQ(min_tile_columns(20), 40);
 }
 
 // What is asked for, and what cannot be blocked.
@@ -76,8 +105,8 @@ TEST(PassChoice, RequestsAndUnblockable) {
 }
 
 // Simulation::time_block() is the choice: a 301 x 401 whole grid (1.2e5
-// cells, 3.9 MB) goes step by step on two threads, blocked on one (T >= 6
-// with an L2 of 256 KiB or more); the paper's closure never.
+// cells, 3.9 MB) is blocked on one and two threads (T >= 6 with an L2 of
+// 256 KiB or more); the paper's closure never.
 TEST(PassChoice, SimulationTakesIt) {
   Scene s;
   s.grid.dx = 0.002;
@@ -86,7 +115,7 @@ TEST(PassChoice, SimulationTakesIt) {
   s.scheme.active_region = false;
   s.output.snapshot_interval = 0;
   s.scheme.threads = 2;
-  EXPECT_EQ(Simulation(s).time_block(), 1);
+  EXPECT_GT(Simulation(s).time_block(), 1);
   s.scheme.threads = 1;
   EXPECT_GT(Simulation(s).time_block(), 1);
   s.scheme.surface = SurfaceScheme::Paper;

@@ -32,21 +32,23 @@ struct PassInputs {
   bool probes = false;
 };
 
-/// Four arrays (u, v at two levels) of a sweep smaller than this, on more
-/// than one thread, are stepped one step at a time: the two-thread pass
-/// there runs at about half the rate of step by step (measured at 1000 x 500,
-/// 16 MB in double), while at 4000 x 2000 (256 MB) it runs faster.
-constexpr double kThreadedBlockingMinBytes = 64.0 * 1024 * 1024;
+/// One row of a tile's four arrays (u, v at two levels) holds at most this
+/// many bytes: 512 columns in double, 1024 in float. Wider grids are cut
+/// into more tiles than threads, so that T does not shrink with the width
+/// (4000 x 2000, two threads, 1 MiB L2: T = 15 over tiles of 500 columns ran
+/// 1.3 times the rate of T = 7 over tiles of 1000; docs/engineering/performance.md).
+constexpr double kTileRowBytes = 16.0 * 1024;
 
-/// Steps per pass from the L2 model alone: 2T + 1 rows of the four arrays
-/// over one thread's columns fill half of the L2 cache, T in [1, 16].
+/// Steps per pass from the L2 model: 2T + 1 rows of the four arrays over one
+/// tile (one thread's share of the columns, at most kTileRowBytes a row)
+/// fill half of the L2 cache, T in [1, 16].
 int cache_steps_per_pass(const PassInputs& in);
 
 /// Steps per pass of Simulation::advance: 1 (step by step) when the run
-/// cannot be blocked or 1 is asked for; T when T > 1 is asked for; else 1
-/// when the sweep runs on more than one thread (at least 1e5 active cells
-/// and 32 columns a thread) over less than kThreadedBlockingMinBytes of
-/// arrays, and cache_steps_per_pass otherwise.
+/// cannot be blocked or 1 is asked for; T when T > 1 is asked for; else
+/// cache_steps_per_pass, on any number of threads (the tiled pass has no
+/// barrier; docs/engineering/performance.md, "Which path", has the
+/// measurements against step by step).
 int choose_steps_per_pass(const PassInputs& in);
 
 /// The narrowest tile of a pass of T steps, in columns: max(32, 2T). A tile's

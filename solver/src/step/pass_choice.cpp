@@ -28,7 +28,9 @@ long machine_l2_bytes() {
 
 int cache_steps_per_pass(const PassInputs& in) {
   const long l2 = in.l2_bytes > 0 ? in.l2_bytes : machine_l2_bytes();
-  const double cols = std::max(1.0, static_cast<double>(in.columns) / std::max(1, in.threads));
+  const double share = static_cast<double>(in.columns) / std::max(1, in.threads);
+  const double widest_tile = kTileRowBytes / (4.0 * static_cast<double>(in.real_bytes));
+  const double cols = std::clamp(share, 1.0, widest_tile);
   const double row_bytes = 4.0 * static_cast<double>(in.real_bytes) * cols;
   const int T = static_cast<int>((0.5 * static_cast<double>(l2) / row_bytes - 1.0) / 2.0);
   return std::clamp(T, 1, 16);
@@ -37,11 +39,6 @@ int cache_steps_per_pass(const PassInputs& in) {
 int choose_steps_per_pass(const PassInputs& in) {
   if (!in.blockable || in.requested == 1) return 1;
   if (in.requested > 1) return in.requested;
-  // The pass's own test for running on several threads (step/blocked.hpp).
-  const double cells = static_cast<double>(in.active_columns) * in.active_rows;
-  const bool threaded =
-      in.threads > 1 && cells >= grid::kParallelCells && in.active_columns >= 32 * in.threads;
-  if (threaded && 4.0 * static_cast<double>(in.real_bytes) * cells < kThreadedBlockingMinBytes) return 1;
   return cache_steps_per_pass(in);
 }
 
