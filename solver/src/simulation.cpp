@@ -101,6 +101,9 @@ double Simulation::contact_right() const {
 double Simulation::punch_position() const {
   return impl_->punch.position(time());
 }
+double Simulation::punch_speed() const {
+  return impl_->punch.sliding_speed(time());
+}
 int Simulation::edge_index() const {
   return impl_->edge;
 }

@@ -118,3 +118,13 @@ indentlab_set_warnings(test_mach_lines)
 gtest_discover_tests(test_mach_lines
   PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
   DISCOVERY_MODE PRE_TEST)
+
+# The view following a sliding punch: the punch's column across frames and
+# where its field is drawn, against the frames' nodes.
+add_executable(test_follow_view test_follow_view.cpp)
+indentlab_use_offscreen(test_follow_view)
+target_link_libraries(test_follow_view PRIVATE IndentLab::solver GTest::gtest_main)
+indentlab_set_warnings(test_follow_view)
+gtest_discover_tests(test_follow_view
+  PROPERTIES LABELS render ENVIRONMENT "DISPLAY=" DISCOVERY_TIMEOUT 60
+  DISCOVERY_MODE PRE_TEST)

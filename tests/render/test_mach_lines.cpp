@@ -25,8 +25,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <string>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "indentlab/frame.hpp"

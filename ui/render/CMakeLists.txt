@@ -14,6 +14,7 @@ add_library(indentlab_render STATIC
   src/field_style.cpp
   src/contact_bar.cpp
   src/mach_lines.cpp
+  src/follow_view.cpp
   src/mach_overlay.cpp
   src/mach_overlay.hpp
   src/axisym_reference.cpp

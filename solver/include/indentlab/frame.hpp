@@ -37,7 +37,7 @@ struct Frame {
   /// width (docs/sliding.md), drawn as it is, never mirrored.
   double x0 = 0;
   double punch_x = 0;     ///< the punch's axis x_p(t) (d); 0 when it does not slide
-  double punch_speed = 0; ///< the punch's horizontal speed U (c1, scene motion.U); 0 when it does not slide
+  double punch_speed = 0; ///< the punch's horizontal speed U(t) (c1); 0 when it does not slide
   /// The contact region [contact_left, contact_right] in x (d): [-edge_subgrid,
   /// edge_subgrid] when the punch does not slide; both at punch_x without contact.
   double contact_left = 0, contact_right = 0;

@@ -105,6 +105,8 @@ public:
   double stick_right() const;
   /// The punch's axis x_p(t) = U t (d); 0 when it does not slide.
   double punch_position() const;
+  /// The punch's horizontal speed U(t) (c1; constant U or the table's); 0 when it does not slide.
+  double punch_speed() const;
   /// Load on the punch P = -2 Int_0^X sigma_yy dx, in (lam+2mu) d; axisymmetric:
   /// F = -2 pi Int_0^a sigma_zz r dr, in (lam+2mu) d^2.
   double load() const;

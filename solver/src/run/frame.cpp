@@ -14,7 +14,7 @@ void fill_frame(const Simulation& sim, FieldKind field, Frame& f) {
   f.h = sim.h();
   f.x0 = sim.x_origin();
   f.punch_x = sim.punch_position();
-  f.punch_speed = sim.scene().motion.U.value_or(0.0);
+  f.punch_speed = sim.punch_speed();
   f.kappa = sim.scene().material.kappa;
   f.geometry = sim.scene().geometry;
   f.field = field;

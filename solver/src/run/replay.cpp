@@ -60,7 +60,7 @@ Frame replay_frame(const RunFile& file, const Scene& scene, std::size_t row, Fie
   f.x0 = file.x.empty() ? 0.0 : file.x[0];
   const bool slides = row < file.slide_x_p.size();
   f.punch_x = slides ? file.slide_x_p[row] : punch.position(f.t);
-  f.punch_speed = scene.motion.U.value_or(0.0);
+  f.punch_speed = punch.sliding_speed(f.t);
   f.kappa = scene.material.kappa;
   f.geometry = scene.geometry;
   f.field = field;

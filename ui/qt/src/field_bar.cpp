@@ -61,6 +61,13 @@ FieldBar::FieldBar(Geometry geometry, QWidget* parent) : QWidget(parent) {
     og->addWidget(c);
     connect(c, &QCheckBox::toggled, this, &FieldBar::optionsChanged);
   }
+  follow_punch_ = new QCheckBox(tr("follow punch"), this);
+  follow_punch_->setObjectName("follow_punch");
+  follow_punch_->setToolTip(tr("A sliding punch: the view shows a window centred on the punch and "
+                               "moves with it (on by default for a sliding run)"));
+  follow_punch_->setEnabled(false);
+  flow->addWidget(follow_punch_); // wraps on its own
+  connect(follow_punch_, &QCheckBox::toggled, this, &FieldBar::optionsChanged);
   revolved_ = new QCheckBox(tr("3-D revolved"), this);
   revolved_->setObjectName("revolved");
   revolved_->setToolTip(
@@ -96,6 +103,13 @@ void FieldBar::loadFields(Geometry geometry) {
   geometry_ = geometry;
 }
 
+void FieldBar::setSliding(bool sliding) {
+  if (sliding == sliding_) return;
+  sliding_ = sliding;
+  follow_punch_->setEnabled(sliding);
+  follow_punch_->setChecked(sliding);
+}
+
 FieldKind FieldBar::field() const {
   return static_cast<FieldKind>(field_->currentData().toInt());
 }
@@ -120,6 +134,7 @@ bool FieldBar::applyTo(ui::ViewOptions& o) const {
   o.show_wavefronts = fronts_->isChecked();
   o.show_rayleigh = rayleigh_->isChecked();
   o.show_mach_lines = mach_->isChecked();
+  o.follow_punch = follow_punch_->isChecked();
   o.follow_range = follow_->isChecked();
   if (o.follow_range) return true;
   bool ok1 = false, ok2 = false;

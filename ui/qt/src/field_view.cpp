@@ -19,6 +19,7 @@
 
 #include "field_view_backends.hpp"
 #include "indentlab/ui/field_style.hpp"
+#include "indentlab/ui/follow_view.hpp"
 
 namespace indentlab::gui {
 FieldView::FieldView(QWidget* parent, bool painter)
@@ -178,14 +179,22 @@ void FieldView::rebuild() {
   // A whole-width frame (a sliding punch): node i at x0 + i h, never mirrored.
   const bool mirror = o.mirror && !f.whole_width();
   const double x0 = f.whole_width() ? f.x0 : 0.0;
-  const bool geometry_changed =
-      mirror_ != mirror || x0_ != x0 || xmax_ != x0 + (nx - 1) * h || depth_shown_ != jmax * h;
+  // A follow view (ui::follow_window): the window about the punch, panned with it.
+  const auto window = ui::follow_window(f, o);
+  const double follow_width = window ? (*window)[1] - (*window)[0] : -1;
+  const bool geometry_changed = mirror_ != mirror || x0_ != x0 || xmax_ != x0 + (nx - 1) * h ||
+                                depth_shown_ != jmax * h || follow_width_ != follow_width;
   mirror_ = mirror;
   x0_ = x0;
   xmax_ = x0 + (nx - 1) * h;
   depth_shown_ = jmax * h;
+  follow_width_ = follow_width;
   const double top = 0.16 * std::max(depth_shown_, xmax_ * 0.5);
   rect_ = {f.whole_width() ? x0 : mirror_ ? -xmax_ : 0.0, xmax_, -depth_shown_, top};
+  domain_x_ = {rect_[0], rect_[1]};
+  if (window) rect_[0] = (*window)[0], rect_[1] = (*window)[1];
+  const double moved = window ? f.punch_x - followed_x_ : 0.0;
+  followed_x_ = f.punch_x;
 
   // The colour range, chosen here for every path (the VTK scenes take it
   // as a fixed one): clipped away from a singular tip when it follows the data.
@@ -210,7 +219,10 @@ void FieldView::rebuild() {
   // The image is resampled at paint time, for the pixels the view shows (draw()).
   ++frame_serial_;
   if (geometry_changed) user_view_ = false;
-  if (!user_view_) fit_view();
+  if (!user_view_)
+    fit_view();
+  else
+    focus_x_ += moved; // zoomed or panned, and following: the punch keeps its place
 }
 
 void FieldView::choose_colour_range(int rows, bool is_signed) {

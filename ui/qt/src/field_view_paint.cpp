@@ -279,7 +279,9 @@ void FieldView::draw(QPainter& p) {
                          scale_,
                          static_cast<double>(width()),
                          static_cast<double>(height())};
-  draw_field_image(p, QRectF(view.at(rect_[0], 0), view.at(rect_[1], rect_[2])));
+  // The field where the grid is (a follow view's window may reach beyond it).
+  draw_field_image(p, QRectF(view.at(std::max(rect_[0], domain_x_[0]), 0),
+                             view.at(std::min(rect_[1], domain_x_[1]), rect_[2])));
   QFont font = p.font();
   font.setPixelSize(label_pixels(view.vh / 38, 11));
   font.setBold(true);

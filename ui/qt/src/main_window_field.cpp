@@ -48,6 +48,7 @@ void MainWindow::show_scene_geometry() {
     field_bar_->loadFields(scene_.geometry);
     adopt_field(field_bar_->field()); // field_, or the geometry's default if it is not listed
   }
+  field_bar_->setSliding(scene_.sliding()); // a live run's and a replay's alike
   const bool axisym = scene_.geometry == Geometry::Axisymmetric;
   view_->setAxisymmetric(axisym, scene_.punch.shape == PunchShape::Sphere ? scene_.punch.radius : 0.0);
   // Painter mode: through OSMesa where it works (setRevolvedView says if not).

@@ -41,6 +41,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/ui/contact_bar.hpp"
 #include "indentlab/ui/field_style.hpp"
+#include "indentlab/ui/follow_view.hpp"
 #include "mach_overlay.hpp"
 
 namespace indentlab::ui {
@@ -177,6 +178,7 @@ struct FieldScene::Impl {
   // Geometry that fixes the camera: the data rectangle (world) and a key.
   std::array<double, 4> rect{-1, 1, -1, 0.1}; // xmin, xmax, ymin, ymax
   std::string geometry_key;
+  double followed_x = 0; // the punch's axis the camera was last placed for (a follow view)
   bool attached_once = false;
   bool room_bar = true, room_label = true; // room kept for the colour bar and the time label
 
@@ -257,7 +259,7 @@ struct FieldScene::Impl {
 
 private:
   void update_image(const Frame& f, const ShownSection& s);
-  void update_camera(const ViewOptions& o, ShownSection& s); // the data rectangle, s.clip
+  void update_camera(const Frame& f, const ViewOptions& o, ShownSection& s); // the data rectangle, s.clip
   void update_punch(const Frame& f, const ViewOptions& o, const ShownSection& s);
   void update_surface(const Frame& f, const ViewOptions& o, const ShownSection& s,
                       double X); // and the contact
@@ -289,7 +291,7 @@ void FieldScene::Impl::update(const Frame& f, const ViewOptions& o) {
   caption->SetInput(o.caption.c_str());
   caption->SetVisibility(!o.caption.empty() && labels);
 
-  update_camera(o, s);
+  update_camera(f, o, s);
   update_punch(f, o, s);
   const double X = shown_edge(f);
   update_surface(f, o, s, X);
@@ -325,18 +327,36 @@ void FieldScene::Impl::update_image(const Frame& f, const ShownSection& s) {
   image->Modified();
 }
 
-void FieldScene::Impl::update_camera(const ViewOptions& o, ShownSection& s) {
-  rect = {s.xmin, s.xmax, -s.depth, s.top};
+// A follow view (follow_view.hpp): the rectangle is the window about the
+// punch, fitted when the geometry changes; later frames pan the camera by the
+// punch's motion, a zoom kept. The image is cropped to the window's nodes.
+void FieldScene::Impl::update_camera(const Frame& f, const ViewOptions& o, ShownSection& s) {
+  const auto window = follow_window(f, o);
+  rect = {window ? (*window)[0] : s.xmin, window ? (*window)[1] : s.xmax, -s.depth, s.top};
   s.clip = {rect[0] - 1e-9, rect[1] + 1e-9, rect[2] - 1e-9, rect[3] + 1e-9};
-  char key[160];
-  std::snprintf(key, sizeof key, "%d %d %.9g %d %d %d %d", s.nx, s.rows, s.h,
+  image_mapper->SetCropping(window.has_value());
+  if (window)
+    image_mapper->SetCroppingRegion(
+        std::max(0, static_cast<int>(std::ceil((rect[0] - s.xmin) / s.h))),
+        std::min(s.cols - 1, static_cast<int>(std::floor((rect[1] - s.xmin) / s.h))), 0, s.rows - 1, 0, 0);
+  char key[200];
+  std::snprintf(key, sizeof key, "%d %d %.9g %d %d %d %d %.9g", s.nx, s.rows, s.h,
                 int(s.mirror) + 2 * int(s.whole), viewport_width(), viewport_height(),
-                int(o.show_colour_bar) * 2 + int(o.show_time_label));
+                int(o.show_colour_bar) * 2 + int(o.show_time_label),
+                window ? (*window)[1] - (*window)[0] : -1.0);
   if (geometry_key != key) {
     geometry_key = key;
     apply_font_sizes(viewport_height());
     reset_camera();
+  } else if (window && f.punch_x != followed_x) {
+    vtkCamera* cam = renderer->GetActiveCamera();
+    double fp[3], pos[3];
+    cam->GetFocalPoint(fp);
+    cam->GetPosition(pos);
+    cam->SetFocalPoint(fp[0] + f.punch_x - followed_x, fp[1], fp[2]);
+    cam->SetPosition(pos[0] + f.punch_x - followed_x, pos[1], pos[2]);
   }
+  followed_x = f.punch_x;
 }
 
 void FieldScene::Impl::update_punch(const Frame& f, const ViewOptions& o, const ShownSection& s) {

@@ -136,6 +136,8 @@ FrameExporter::FrameExporter(const FrameExportOptions& options, const Scene& sce
   // Impacts and load-unload tables: p and P in the time label, and a p(t), P(t) chart.
   const bool punch = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
   impl_->options.view.show_punch_state = impl_->options.view.show_punch_state || punch;
+  // A sliding punch: the frames follow it (follow_view.hpp).
+  impl_->options.view.follow_punch = impl_->options.view.follow_punch || scene.sliding();
   const bool revolved = options.view_mode == "revolved";
   if (revolved && scene.geometry != Geometry::Axisymmetric)
     throw InputError(

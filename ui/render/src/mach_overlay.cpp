@@ -36,8 +36,10 @@ bool clip(std::array<double, 2>& a, std::array<double, 2>& b, const std::array<d
       continue;
     }
     const double t = q[k] / p[k];
-    if (p[k] < 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (p[k] < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
   }
   if (t0 > t1) return false;
   const std::array<double, 2> a0 = a;

@@ -3,7 +3,7 @@
 /// The bar over the field view: the field list of the scene's geometry
 /// (geometry_words), the colour range (follows the data, or two numbers),
 /// the overlays (mirror, punch, contact, P/S fronts, Rayleigh point, a
-/// sliding punch's Mach lines), the 3-D
+/// sliding punch's Mach lines, following the punch), the 3-D
 /// revolved view and the difference to a pinned reference. Its groups wrap
 /// as a whole (FlowLayout): a narrow window gets a second row instead of
 /// growing wider.
@@ -32,6 +32,11 @@ public:
   QCheckBox* wavefronts() const { return fronts_; }
   QCheckBox* rayleigh() const { return rayleigh_; }
   QCheckBox* machLines() const { return mach_; }
+  QCheckBox* followPunch() const { return follow_punch_; }
+  /// The scene's punch slides (or not): "follow punch" is enabled and
+  /// checked when that changes to sliding, unchecked and disabled when it
+  /// changes back; otherwise the user's choice stays.
+  void setSliding(bool sliding);
   /// Lists the fields of `geometry` (object name "field"); the field shown
   /// stays where the new list has it, else sigma_yy (sigma_zz in r-z).
   void loadFields(Geometry geometry);
@@ -56,9 +61,10 @@ signals:
 private:
   QComboBox* field_ = nullptr;
   Geometry geometry_ = Geometry::Plane; // the geometry field_ lists the fields of
+  bool sliding_ = false;                // the scene's punch slides (setSliding)
   QCheckBox *follow_ = nullptr, *mirror_ = nullptr, *punch_ = nullptr, *contact_ = nullptr,
-            *fronts_ = nullptr, *rayleigh_ = nullptr, *mach_ = nullptr, *revolved_ = nullptr,
-            *difference_ = nullptr;
+            *fronts_ = nullptr, *rayleigh_ = nullptr, *mach_ = nullptr, *follow_punch_ = nullptr,
+            *revolved_ = nullptr, *difference_ = nullptr;
   QLineEdit *range_lo_ = nullptr, *range_hi_ = nullptr;
 };
 

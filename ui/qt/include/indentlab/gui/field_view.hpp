@@ -231,6 +231,8 @@ private:
   std::array<double, 2> range_{-1, 1};
   QString clip_note_;
   std::array<double, 4> rect_{-1, 1, -1, 0.1}; // world data rectangle xmin, xmax, Ymin, Ymax
+  std::array<double, 2> domain_x_{-1, 1};      // x of the grid drawn (the rectangle unless following)
+  double follow_width_ = -1, followed_x_ = 0;  // a follow view's window width (-1: none), its punch_x
   double depth_shown_ = 1, xmax_ = 1;
   double x0_ = 0;      ///< x of the frame's node 0 as drawn: 0, or -width for a whole-width frame
   int rows_shown_ = 1; // node rows shown (depth 0 .. depth_shown_)

@@ -26,6 +26,11 @@ struct ViewOptions {
   bool show_wavefronts = false;         ///< P (c1 t) and S (c2 t) fronts
   bool show_rayleigh = false;           ///< Rayleigh point cR t on the surface
   bool show_mach_lines = false;         ///< a sliding punch's P and S Mach fronts (mach_lines.hpp)
+  /// A sliding punch's frame: the view shows a window centred on the punch
+  /// (follow_view.hpp), and later frames pan the camera with punch_x, a zoom
+  /// kept; the punch stays at one place on screen.
+  bool follow_punch = false;
+  double follow_width = 0; ///< that window's width (d); 0: half the whole width (grid.width)
   bool show_colour_bar = true;
   bool show_time_label = true;
   bool show_punch_state = false;  ///< the time label also gives p and P (impact, load-unload table)

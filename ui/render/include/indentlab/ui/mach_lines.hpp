@@ -14,7 +14,8 @@
 
 namespace indentlab::ui {
 
-/// One Mach front: the straight line behind a punch sliding at U > c, at the
+/// One Mach front: the straight line behind a punch sliding at U > c (the
+/// frame's punch_speed: the current U(t) when U follows a table), at the
 /// angle beta to the surface with sin(beta) = c / U (c = c1 = 1 for P, c2 =
 /// sqrt(kappa) for S, in c1).
 ///
@@ -25,11 +26,11 @@ namespace indentlab::ui {
 /// where the load was at tau), whose far end touches the circle c t of the
 /// start. Ahead of the line the solid has not yet heard of the punch.
 struct MachLine {
-  char wave = 'P';                 ///< 'P' or 'S'
-  double angle = 0;                ///< beta (rad) between the front and the surface
-  std::array<double, 2> from{};    ///< on the surface (x, Y = 0), world d
-  std::array<double, 2> to{};      ///< the far end, world d
-  std::array<double, 2> label{};   ///< where its label goes: just past the far end
+  char wave = 'P';               ///< 'P' or 'S'
+  double angle = 0;              ///< beta (rad) between the front and the surface
+  std::array<double, 2> from{};  ///< on the surface (x, Y = 0), world d
+  std::array<double, 2> to{};    ///< the far end, world d
+  std::array<double, 2> label{}; ///< where its label goes: just past the far end
 };
 
 /// The Mach lines of a frame: none unless it is a sliding run's whole-width
