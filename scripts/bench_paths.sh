@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Old and new builds side by side, interleaved: tests/bench/bench_throughput
-# (plain C loop, kernel step by step, blocked kernel, run_scene on the path it chooses)
+# (plain C loop, kernel step by step, blocked kernel, run_scene step by step)
 # and indentlab-batch's own summary rate (the path a user gets: the stepping
 # rate of cell_updates_per_second in its summary), at 1000 x 500 and
 # 4000 x 2000, 1 and 2 threads, double and float, fixed far boundary.
@@ -73,7 +73,7 @@ for path in glob.glob(os.path.join(raw, "batch_*.json")):
     cells.setdefault((int(nx), int(threads), precision, side), {}).setdefault("batch", []).append(rate)
 med = lambda xs: statistics.median(xs) if xs else float("nan")
 print("\nwall-clock cell updates per second, medians over the rounds (fixed far boundary);")
-print("runner: run_scene (the path it chooses); batch: indentlab-batch's summary rate (its own path)\n")
+print("runner: run_scene step by step (fields_every = 1); batch: indentlab-batch's summary rate (its own path)\n")
 print("| grid | threads | precision | build | plain C | kernel | blocked (T) | runner | batch | batch / kernel |")
 print("|---|---|---|---|---|---|---|---|---|---|")
 for key in sorted(cells):

@@ -9,8 +9,8 @@
 //           steps per pass over the grid (T from the L2 model, at least 2, or
 //           --block; tiles from the model or --tile);
 //   runner  run_scene, what indentlab-batch runs (construction, recording and
-//           summary included; the path choice's pass), without and with an
-//           HDF5 file;
+//           summary included), with RunOptions' default fields_every = 1:
+//           step by step; without and with an HDF5 file;
 // interleaved (plain, kernel, blocked, runner, ... repeated --reps times,
 // double and float alternating with --precision both) so that all see the
 // same machine state; it prints the median and the spread (smallest,
