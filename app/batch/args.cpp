@@ -18,7 +18,7 @@ constexpr const char* kUsage = R"(usage: indentlab-batch [SCENE.json | --preset 
                        [--receiver X,Y]...
                        [--frames DIR [--field NAME[,NAME...]] [--every N] [--size WxH]
                         [--backend osmesa|egl|auto] [--layout field|plots] [--view section|revolved]
-                        [--video FILE.mp4]]
+                        [--follow auto|off|W] [--video FILE.mp4]]
        indentlab-batch --preset figN --paper-figure DIR [--set KEY=VALUE]... [--summary PATH|-]
 
 Runs one IndentLab scene headless: the dynamic indentation of an elastic
@@ -64,6 +64,9 @@ lengths in d, time in d/c1, stresses in lam + 2 mu).
   --view NAME         section (default): the (x, y) or (r, z) plane, mirrored;
                         revolved (geometry = axisymmetric only): the solid
                         revolved about the axis, a quarter cut away
+  --follow auto|off|W a sliding punch: the frames show a window centred on it
+                        that moves with it (auto, the default: as wide as
+                        grid.width; W: W wide, in d); off: the whole width
   --video FILE.mp4    assemble a film of the frames with ffmpeg (one per field
                         when there are several: FILE_<field>.mp4)
   --paper-figure DIR  the paper's figure of --preset fig2 ... fig7 (fig5: the
@@ -137,7 +140,8 @@ Args parse(int argc, char** argv) {
     else if (arg == "--paper-figure")
       a.paper_figure = value(k, arg);
     else if (arg == "--frames" || arg == "--field" || arg == "--every" || arg == "--size" ||
-             arg == "--backend" || arg == "--layout" || arg == "--view" || arg == "--video") {
+             arg == "--backend" || arg == "--layout" || arg == "--view" || arg == "--video" ||
+             arg == "--follow") {
       const std::string v = value(k, arg);
       if (arg != "--frames" && a.first_frame_option.empty()) a.first_frame_option = arg;
       (arg == "--frames"    ? a.frames
@@ -147,6 +151,7 @@ Args parse(int argc, char** argv) {
        : arg == "--backend" ? a.backend
        : arg == "--layout"  ? a.layout
        : arg == "--view"    ? a.view
+       : arg == "--follow"  ? a.follow
                             : a.video) = v;
     } else
       unknown_option(arg);

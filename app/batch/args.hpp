@@ -18,7 +18,7 @@ struct Args {
   std::vector<std::pair<double, double>> receivers;
   bool quiet = false, print_scene = false, help = false;
   // Frame export (--frames ...): the raw values, checked in check_frames().
-  std::string frames, field, every, size, backend, layout, view, video;
+  std::string frames, field, every, size, backend, layout, view, video, follow;
   std::string first_frame_option; ///< the first frame option seen (for "needs --frames")
   std::string paper_figure;       ///< --paper-figure DIR
 };

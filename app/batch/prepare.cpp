@@ -183,7 +183,7 @@ std::optional<int> prepare(int argc, char** argv, Args& args, Prepared& run) {
 
 #ifdef INDENTLAB_HAVE_RENDER
 ui::FrameRequest frame_request(const Args& a) {
-  return {a.frames, a.field, a.every, a.size, a.backend, a.layout, a.view, a.video};
+  return {a.frames, a.field, a.every, a.size, a.backend, a.layout, a.view, a.video, a.follow};
 }
 #endif
 

@@ -12,11 +12,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
+#include "indentlab/error.hpp"
 #include "indentlab/frame.hpp"
 #include "indentlab/ui/field_scene.hpp"
 #include "indentlab/ui/field_style.hpp"
+#include "indentlab/ui/frame_export.hpp"
 #include "indentlab/ui/offscreen.hpp"
 
 using namespace indentlab;
@@ -42,7 +45,8 @@ Frame moving_frame(double x_p) {
   for (int j = 0; j < f.ny; ++j)
     for (int i = 0; i < f.nx; ++i) {
       const double x = f.x0 + i * f.h - x_p, d = j * f.h;
-      f.values[static_cast<size_t>(j) * f.nx + i] = static_cast<float>(std::exp(-(x * x + d * d) / (kS * kS)));
+      f.values[static_cast<size_t>(j) * f.nx + i] =
+          static_cast<float>(std::exp(-(x * x + d * d) / (kS * kS)));
     }
   return f;
 }
@@ -121,10 +125,27 @@ TEST(FollowView, ThePunchStaysAtOneColumnWhereItsFieldIs) {
   const ViewOptions o;
   for (int k = 0; k < 3; ++k)
     EXPECT_NEAR(b[k], 255 * o.background[k], 1.5) << "channel " << k << " beyond the grid";
-  EXPECT_GT(std::abs(in[0] - b[0]) + std::abs(in[1] - b[1]) + std::abs(in[2] - b[2]), 10) << "the field inside";
+  EXPECT_GT(std::abs(in[0] - b[0]) + std::abs(in[1] - b[1]) + std::abs(in[2] - b[2]), 10)
+      << "the field inside";
 }
 
 TEST(FollowView, WithoutFollowingThePunchCrossesTheView) {
   const Columns c = render_sequence(false);
   EXPECT_GT(c.peak.back() - c.peak.front(), 100) << "the whole width is shown, the punch moves right";
+}
+
+TEST(FollowView, TheFollowOptionTakesAutoOffOrAWidth) {
+  EXPECT_EQ(parse_follow("auto", "--follow"), "auto");
+  EXPECT_EQ(parse_follow("off", "--follow"), "off");
+  EXPECT_EQ(parse_follow("0.8", "--follow"), "0.8");
+  for (const char* bad : {"", "0", "-1", "1x", "nan", "inf", "on"}) {
+    try {
+      parse_follow(bad, "--follow");
+      ADD_FAILURE() << "'" << bad << "' taken";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("--follow"), std::string::npos) << m;
+      EXPECT_NE(m.find("auto, off, or its width in d (> 0)"), std::string::npos) << m;
+    }
+  }
 }

@@ -76,8 +76,8 @@ constexpr const char* kSpec = R"({
 
 TEST(SlidingSweep, UMuMapRowsAreTheirSingleRuns) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / ("indentlab_sliding_sweep_" + std::to_string(::getpid()) +
-                                                  "_" + info->name());
+  const fs::path d = fs::temp_directory_path() /
+                     ("indentlab_sliding_sweep_" + std::to_string(::getpid()) + "_" + info->name());
   fs::remove_all(d);
   fs::create_directories(d);
   std::ofstream(d / "spec.json") << kSpec;
@@ -108,7 +108,8 @@ TEST(SlidingSweep, UMuMapRowsAreTheirSingleRuns) {
     // The table's numbers have 10 significant digits.
     ASSERT_TRUE(row.load && row.contact_speed);
     EXPECT_NEAR(*row.load, single.at("load").get<double>(), 1e-9 * std::abs(*row.load));
-    EXPECT_NEAR(*row.contact_speed, single.at("contact_speed").get<double>(), 1e-9 * std::abs(*row.contact_speed));
+    EXPECT_NEAR(*row.contact_speed, single.at("contact_speed").get<double>(),
+                1e-9 * std::abs(*row.contact_speed));
   }
   fs::remove_all(d);
 }

@@ -370,6 +370,7 @@ void FieldScene::Impl::update_punch(const Frame& f, const ViewOptions& o, const 
     std::vector<std::array<double, 2>> face;
     for (int i = s.i0; i < s.nx; ++i) {
       const double x = s.x0 + i * s.h, y = face_y(i);
+      if (x < s.clip[0] || x > s.clip[1]) continue; // outside a follow view's window
       strip.push_back(punch_points->InsertNextPoint(x, y, 0.3));
       strip.push_back(punch_points->InsertNextPoint(x, s.top, 0.3));
       face.push_back({x, y});

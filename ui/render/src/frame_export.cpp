@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -104,6 +105,15 @@ std::string parse_view_mode(const std::string& value, const std::string& option)
   return value;
 }
 
+std::string parse_follow(const std::string& value, const std::string& option) {
+  if (value == "auto" || value == "off") return value;
+  char* end = nullptr;
+  const double w = std::strtod(value.c_str(), &end);
+  INDENTLAB_VERIFY(!value.empty() && end == value.c_str() + value.size() && std::isfinite(w) && w > 0, option,
+                   "'" << value << "' is not a window; allowed: auto, off, or its width in d (> 0)");
+  return value;
+}
+
 std::string frame_path(const std::string& dir, FieldKind field, int step, Geometry geometry) {
   char name[64];
   std::snprintf(name, sizeof name, "%s_%05d.png", field_name(field, geometry), step);
@@ -136,8 +146,11 @@ FrameExporter::FrameExporter(const FrameExportOptions& options, const Scene& sce
   // Impacts and load-unload tables: p and P in the time label, and a p(t), P(t) chart.
   const bool punch = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
   impl_->options.view.show_punch_state = impl_->options.view.show_punch_state || punch;
-  // A sliding punch: the frames follow it (follow_view.hpp).
-  impl_->options.view.follow_punch = impl_->options.view.follow_punch || scene.sliding();
+  // A sliding punch: the frames follow it (follow_view.hpp) unless --follow off.
+  const std::string follow = parse_follow(options.follow, "--follow");
+  impl_->options.view.follow_punch = scene.sliding() && follow != "off";
+  if (follow != "auto" && follow != "off")
+    impl_->options.view.follow_width = std::strtod(follow.c_str(), nullptr);
   const bool revolved = options.view_mode == "revolved";
   if (revolved && scene.geometry != Geometry::Axisymmetric)
     throw InputError(

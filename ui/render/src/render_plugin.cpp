@@ -22,6 +22,7 @@ FrameExportOptions frame_options(const FrameRequest& a) {
   if (!a.backend.empty()) o.backend = parse_backend(a.backend, "--backend");
   if (!a.layout.empty()) o.layout = parse_layout(a.layout, "--layout");
   if (!a.view.empty()) o.view_mode = parse_view_mode(a.view, "--view");
+  if (!a.follow.empty()) o.follow = parse_follow(a.follow, "--follow");
   if (!a.video.empty()) {
     const auto dot = a.video.rfind('.');
     if (dot == std::string::npos || a.video.substr(dot) != ".mp4")

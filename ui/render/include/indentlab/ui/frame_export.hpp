@@ -30,6 +30,10 @@ struct FrameExportOptions {
   /// the axisymmetric solid revolved with a quarter cut (RevolvedScene;
   /// geometry = axisymmetric only, else the exporter throws InputError("--view")).
   std::string view_mode = "section";
+  /// --follow: auto (a sliding punch's frames follow it, a window of
+  /// grid.width; follow_view.hpp), off (the whole width), or the window's
+  /// width in d (> 0; a punch that does not slide is never followed).
+  std::string follow = "auto";
   std::string video; ///< FILE.mp4 or "" for none
   int fps = 20;      ///< frames per second of the film
   ViewOptions view = default_export_view();
@@ -44,6 +48,8 @@ void parse_size(const std::string& value, const std::string& option, int& width,
 std::string parse_backend(const std::string& value, const std::string& option);
 std::string parse_layout(const std::string& value, const std::string& option);
 std::string parse_view_mode(const std::string& value, const std::string& option);
+/// auto, off, or a finite width > 0 (d) as written.
+std::string parse_follow(const std::string& value, const std::string& option);
 
 /// Path of the frame of `field` at `step`, the field named by field_name(field, geometry).
 std::string frame_path(const std::string& dir, FieldKind field, int step,

@@ -28,7 +28,7 @@ namespace indentlab::ui {
 
 /// The --frames options as given on the command line ("" = not given).
 struct FrameRequest {
-  std::string dir, field, every, size, backend, layout, view, video;
+  std::string dir, field, every, size, backend, layout, view, video, follow;
 };
 
 /// A frame exporter (FrameExporter) behind the plugin boundary.
@@ -47,7 +47,7 @@ public:
 };
 
 /// Raise it with every change of this file.
-constexpr int kRenderApiVersion = 3;
+constexpr int kRenderApiVersion = 4;
 
 struct RenderApi {
   int version = kRenderApiVersion;
