@@ -57,7 +57,13 @@ function(indentlab_add_gui_test name)
   else()
     set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${_xvfb}")
   endif()
-  set(properties LABELS "${arg_LABELS}" RESOURCE_LOCK xvfb TIMEOUT ${arg_TIMEOUT})
+  # One LABELS pair per label: gtest_discover_tests splits a "gui;render" value
+  # into words and reads "render" as a property name, which shifts every
+  # property after it (the tests lost their second label, timeout and lock).
+  set(properties RESOURCE_LOCK xvfb TIMEOUT ${arg_TIMEOUT})
+  foreach(label IN LISTS arg_LABELS)
+    list(APPEND properties LABELS ${label})
+  endforeach()
   if(arg_PASSIVE_OMP)
     list(APPEND properties ENVIRONMENT OMP_WAIT_POLICY=passive)
   endif()

@@ -96,7 +96,7 @@ gtest_discover_tests(test_axisym_render
 add_executable(test_resample test_resample.cpp)
 target_link_libraries(test_resample PRIVATE IndentLab::render GTest::gtest_main)
 indentlab_set_warnings(test_resample)
-gtest_discover_tests(test_resample PROPERTIES LABELS "quick;render" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_resample PROPERTIES LABELS quick LABELS render DISCOVERY_TIMEOUT 60)
 
 # A sliding punch's whole-width frame drawn where its nodes are: the stress
 # peak's column against the punch's axis x_p = U t on the camera, not mirrored.
