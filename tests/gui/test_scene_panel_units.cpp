@@ -80,6 +80,21 @@ TEST(ScenePanelUnits, ShowsSiAndTakesValuesWithUnits) {
   EXPECT_EQ(si_text(panel, "motion.V"), QString());
 }
 
+// motion.U is optional: blank (fig2 does not slide) has no SI reading, not
+// "= nan m/s"; a value reads in SI, 0.3 c1 = 0.3 * 5900 m/s = 1.77 km/s.
+TEST(ScenePanelUnits, AnOptionalValueLeftBlankHasNoSiReading) {
+  ScenePanel panel;
+  panel.setScene(scene_from_preset("fig2"));
+  panel.setUnits(steel_10mm());
+  EXPECT_EQ(panel.field("motion.U")->text(), QString());
+  EXPECT_EQ(si_text(panel, "motion.U"), QString());
+  ASSERT_TRUE(panel.enter("motion.U", "0.3")) << panel.lastError().toStdString();
+  EXPECT_EQ(si_text(panel, "motion.U"), QString::fromUtf8("= 1.77 km/s"));
+  ASSERT_TRUE(panel.enter("motion.U", "")) << panel.lastError().toStdString();
+  EXPECT_FALSE(panel.scene().motion.U.has_value());
+  EXPECT_EQ(si_text(panel, "motion.U"), QString());
+}
+
 TEST(ScenePanelUnits, TheLessonDocksMaterialReachesThePanel) {
   auto w = indentlab::gui::testing::open_window(scene_from_preset("fig2"));
   auto* material = w->findChild<QComboBox*>("units_material");

@@ -36,7 +36,8 @@ void NumberField::load(const Scene& scene, const std::optional<UnitScale>& units
   setInvalid({});
   if (!si_) return;
   const auto q = key_quantity(key_.toStdString());
-  si_->setText(units && q
+  // A blank optional value (NaN from its getter) has no SI reading.
+  si_->setText(units && q && !std::isnan(v)
                    ? QStringLiteral("= %1").arg(QString::fromStdString(format_si(units->to_si(*q, v), *q)))
                    : QString());
   si_->setToolTip(units && q ? QObject::tr("Also takes a value with a unit: %1")
