@@ -46,6 +46,9 @@ void Simulation::advance(int n, const std::function<void()>& on_step) {
 void Simulation::set_time_block(int steps_per_pass) {
   impl_->time_block = std::max(0, steps_per_pass);
 }
+void Simulation::set_cores_shared(bool shared) {
+  impl_->cores_shared = shared;
+}
 int Simulation::time_block() const {
   return impl_->block_length();
 }

@@ -1,6 +1,6 @@
 // The one choice of stepping path (indentlab/pass_choice.hpp) against the
 // measurements it was drawn from (docs/engineering/performance.md, "Which
-// path"): step by step where the two-thread pass ran at half its rate,
+// path"): step by step where the two-thread pass ran slower,
 // blocked where the pass ran faster, the L2 model's steps per pass as
 // documented, and every caller's runs equal to step by step.
 
@@ -48,19 +48,31 @@ TEST(PassChoice, CacheModel) {
   EXPECT_EQ(cache_steps_per_pass(tiny_l2), 1) << "at least 1";
 }
 
-// The tiled pass has no barrier: blocked on one and two threads, small and
-// large grids, double and float (docs/engineering/performance.md, "Which
-// path": the measurements against step by step).
-TEST(PassChoice, BlockedOnEveryThreadCount) {
+// One thread: blocked on small and large grids. Two threads: step by step
+// while the four arrays of the active region are under 64 MiB (1000 x 500:
+// 16 MiB double, 8 MiB float), blocked above (4000 x 2000: 256 and 128 MiB),
+// where each path was the faster one on the quiet machine
+// (docs/engineering/performance.md, "Which path").
+TEST(PassChoice, BlockedWhereItWasFaster) {
   for (std::size_t bytes : {std::size_t{8}, std::size_t{4}}) {
     SCOPED_TRACE(bytes);
-    for (int threads : {1, 2}) {
-      EXPECT_EQ(choose_steps_per_pass(whole_grid(1000, 500, threads, bytes)),
-                cache_steps_per_pass(whole_grid(1000, 500, threads, bytes)));
-      EXPECT_GT(choose_steps_per_pass(whole_grid(1000, 500, threads, bytes)), 1);
-      EXPECT_GT(choose_steps_per_pass(whole_grid(4000, 2000, threads, bytes)), 1);
-    }
+    EXPECT_EQ(choose_steps_per_pass(whole_grid(1000, 500, 1, bytes)),
+              cache_steps_per_pass(whole_grid(1000, 500, 1, bytes)));
+    EXPECT_GT(choose_steps_per_pass(whole_grid(1000, 500, 1, bytes)), 1);
+    EXPECT_GT(choose_steps_per_pass(whole_grid(4000, 2000, 1, bytes)), 1);
+    EXPECT_EQ(choose_steps_per_pass(whole_grid(1000, 500, 2, bytes)), 1);
+    EXPECT_EQ(choose_steps_per_pass(whole_grid(4000, 2000, 2, bytes)),
+              cache_steps_per_pass(whole_grid(4000, 2000, 2, bytes)));
+    EXPECT_GT(choose_steps_per_pass(whole_grid(4000, 2000, 2, bytes)), 1);
   }
+  // With the cores shared (the GUI's worker), blocked on two threads too.
+  PassInputs shared = whole_grid(1000, 500, 2, 8);
+  shared.cores_shared = true;
+  EXPECT_EQ(choose_steps_per_pass(shared), cache_steps_per_pass(shared));
+  EXPECT_GT(choose_steps_per_pass(shared), 1);
+  // The threshold itself: 2 threads over 2048 x 1024 double is 64 MiB.
+  EXPECT_EQ(choose_steps_per_pass(whole_grid(2048, 1023, 2, 8)), 1);
+  EXPECT_GT(choose_steps_per_pass(whole_grid(2048, 1024, 2, 8)), 1);
 }
 
 // Threads and tiles of a pass: two threads from 1e5 cells and 2 x 32
@@ -105,8 +117,9 @@ TEST(PassChoice, RequestsAndUnblockable) {
 }
 
 // Simulation::time_block() is the choice: a 301 x 401 whole grid (1.2e5
-// cells, 3.9 MB) is blocked on one and two threads (T >= 6 with an L2 of
-// 256 KiB or more); the paper's closure never.
+// cells, 3.9 MB) is stepped one step at a time on two threads (a threaded
+// pass under 64 MiB) and blocked on one (T >= 6 with an L2 of 256 KiB or
+// more); the paper's closure never.
 TEST(PassChoice, SimulationTakesIt) {
   Scene s;
   s.grid.dx = 0.002;
@@ -115,7 +128,7 @@ TEST(PassChoice, SimulationTakesIt) {
   s.scheme.active_region = false;
   s.output.snapshot_interval = 0;
   s.scheme.threads = 2;
-  EXPECT_GT(Simulation(s).time_block(), 1);
+  EXPECT_EQ(Simulation(s).time_block(), 1);
   s.scheme.threads = 1;
   EXPECT_GT(Simulation(s).time_block(), 1);
   s.scheme.surface = SurfaceScheme::Paper;

@@ -55,6 +55,11 @@ public:
   /// Steps per pass of advance(): 0 chooses (default; choose_steps_per_pass
   /// in indentlab/pass_choice.hpp), 1 turns blocking off, T > 1 fixes it.
   void set_time_block(int steps_per_pass);
+  /// The caller keeps the same cores busy while the solver runs (the GUI:
+  /// its thread and a software renderer draw between the steps), so a
+  /// threaded pass is blocked at any size (PassInputs::cores_shared). Off
+  /// by default.
+  void set_cores_shared(bool shared);
   /// Steps advance() computes per pass now (1: step by step), the one
   /// choice of path (indentlab/pass_choice.hpp): always 1 for the paper's
   /// closure (its surface solve is global along the surface) and impact;

@@ -77,6 +77,7 @@ template <typename Real, typename Geometry> PassInputs Engine<Real, Geometry>::p
   in.threads = threads;
   in.real_bytes = sizeof(Real);
   in.probes = !probes.empty();
+  in.cores_shared = cores_shared;
   return in;
 }
 

@@ -57,9 +57,10 @@ struct Simulation::Impl {
   double updates = 0;
   int threads = 1;
   bool contact_enabled = true;
-  int time_block = 0;      // steps per pass of temporal blocking: 0 automatic, 1 off
-  int tile_columns = 0;    // columns per tile of a blocked pass: 0 automatic (tests and benchmarks set it)
-  int last_pass_tiles = 0; // column tiles of the last blocked pass
+  int time_block = 0;        // steps per pass of temporal blocking: 0 automatic, 1 off
+  bool cores_shared = false; // the caller draws on the same cores (Simulation::set_cores_shared)
+  int tile_columns = 0;      // columns per tile of a blocked pass: 0 automatic (tests and benchmarks set it)
+  int last_pass_tiles = 0;   // column tiles of the last blocked pass
   // Nodes read at every step (Simulation::set_probes), their values at each
   // level of a blocked pass ([level - 1][probe]), and the level handed to
   // on_step() (-1 outside a pass's hand-over: node_value computes).

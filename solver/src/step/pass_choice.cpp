@@ -39,7 +39,12 @@ int cache_steps_per_pass(const PassInputs& in) {
 int choose_steps_per_pass(const PassInputs& in) {
   if (!in.blockable || in.requested == 1) return 1;
   if (in.requested > 1) return in.requested;
-  return cache_steps_per_pass(in);
+  const int T = cache_steps_per_pass(in);
+  const double cells = static_cast<double>(in.active_columns) * in.active_rows;
+  if (!in.cores_shared && pass_threads(in, T) > 1 &&
+      4.0 * static_cast<double>(in.real_bytes) * cells < kThreadedBlockingMinBytes)
+    return 1;
+  return T;
 }
 
 int min_tile_columns(int T) {

@@ -224,6 +224,8 @@ struct RunController::WorkerRun {
     // Receivers read the field at their nodes every step: a blocked pass
     // samples those nodes at each level (Simulation::set_probes).
     sim.set_probes(recorder.receivers().probes(sim));
+    // The GUI thread and the renderer draw on the solver's cores.
+    sim.set_cores_shared(true);
   }
   Simulation sim;
   RunRecorder recorder;
