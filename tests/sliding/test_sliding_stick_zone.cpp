@@ -23,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "indentlab/events.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
 
@@ -125,6 +126,19 @@ TEST(SlidingStickZone, SeriesAreTheLongestStickRunOfTheStoredStates) {
   }
   EXPECT_GT(inside, static_cast<int>(t.size()) / 2);
   EXPECT_GT(off_centre, static_cast<int>(t.size()) / 4);
+  // The "stick zone" event at the first stored step whose series has a stick
+  // zone (the series is stored every step).
+  std::size_t first = 0;
+  while (first < t.size() && std::isnan(left[first]))
+    ++first;
+  ASSERT_LT(first, t.size());
+  int stick_events = 0;
+  for (const Event& e : r.events)
+    if (e.kind == EventKind::StickZoneForms) {
+      ++stick_events;
+      EXPECT_EQ(e.t, t[first]);
+    }
+  EXPECT_EQ(stick_events, 1);
   const nlohmann::json j = summary_to_json(r);
   EXPECT_EQ(j.at("stick_left").get<double>(), left.back());
   EXPECT_EQ(j.at("stick_right").get<double>(), right.back());
@@ -159,6 +173,13 @@ TEST(SlidingStickZone, LimitsOfMu) {
   const nlohmann::json j = summary_to_json(none);
   EXPECT_TRUE(j.at("stick_left").is_null());
   EXPECT_TRUE(j.at("stick_right").is_null());
+  for (const Event& e : none.events)
+    EXPECT_NE(e.kind, EventKind::StickZoneForms) << "mu = 0: nothing sticks";
+  const RunSummary all = run_scene(sliding_scene(0.003, 0.02, 1e6), RunOptions{});
+  int stick_events = 0;
+  for (const Event& e : all.events)
+    stick_events += e.kind == EventKind::StickZoneForms;
+  EXPECT_EQ(stick_events, 1) << "mu = 1e6: the contact sticks";
   Simulation smooth(sliding_scene(0.3, 0.02, 0.0));
   while (!smooth.finished()) {
     smooth.step();

@@ -97,7 +97,10 @@ public:
   const std::vector<double>& edge() const { return X_; }
   const std::vector<double>& edge_grid() const { return Xg_; }
   const std::vector<double>& load() const { return P_; }
-  /// Friction runs: the stick zone's edge at each step (Simulation::stick_edge; empty otherwise).
+  /// Friction runs: the stick zone's edge at each step (Simulation::stick_edge;
+  /// a sliding punch: half the stick zone's length, stick_right - stick_left
+  /// over 2), -1 without a stick zone; empty otherwise. The friction events
+  /// (stick zone, full slip, stick again) are read from it.
   const std::vector<double>& stick_edge() const { return C_; }
   /// The receivers' traces (every step; empty without receivers).
   const ReceiverTraces& receivers() const { return receivers_; }
@@ -113,7 +116,7 @@ private:
   ReceiverTraces receivers_;
   std::vector<double> t_, X_, Xg_, P_, p_, V_;
   bool friction_ = false;
-  std::vector<double> C_;         ///< friction: stick edge per step
+  std::vector<double> C_;         ///< friction: stick edge (a slider: half the zone) per step
   std::vector<double> state_row_; ///< friction: the state row being written (0 free, 1 stick, 2 slip)
   double load_lag_ = 0;           ///< time() - stress_time(): the load refers to t - lag
   /// Writes the snapshot being compressed, if any, once it is done; true if

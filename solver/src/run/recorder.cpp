@@ -130,7 +130,11 @@ void RunRecorder::record(const Simulation& sim) {
   p_.push_back(sim.penetration());
   receivers_.record(sim);
   V_.push_back(sim.punch_velocity());
-  if (friction_) C_.push_back(sim.stick_edge());
+  // A slider's stick zone need not hold x = 0: its half-length, -1 without one.
+  if (friction_)
+    C_.push_back(!sim.scene().sliding()            ? sim.stick_edge()
+                 : std::isfinite(sim.stick_left()) ? 0.5 * (sim.stick_right() - sim.stick_left())
+                                                   : -1.0);
   if (!writer_) return;
   if (receivers_.count() > 0) {
     std::vector<std::vector<double>> values;
