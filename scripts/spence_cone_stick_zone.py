@@ -133,6 +133,8 @@ import sys
 import numpy as np
 from scipy import integrate, interpolate, optimize, special
 
+from spence_stick_zone import update_stick_set
+
 
 class Solid:
     """Elastic constants in IndentLab's units for kappa = (c2/c1)^2."""
@@ -358,7 +360,6 @@ def stick_ratio(n_contact, sol, mu, shape="cone", per_element=2, coupled=True, m
         W = punch.load((k / per_element) * d)
         dropped = -1  # a node taken out at this increment is not put back in it
         for _ in range(400):
-            changed = False
             p, q, delta = solve_increment(nc, W, stick, sign, ur_prev, mats, mu, punch, coupled)
             ur, uz = displacements(p, q, mats, coupled)
             if nc > 1 and p[nc - 1] < 0:
@@ -370,14 +371,7 @@ def stick_ratio(n_contact, sol, mu, shape="cone", per_element=2, coupled=True, m
                 stick[nc] = True  # a node entering contact tries to stick at its free position
                 nc += 1
                 continue
-            for i in range(nc):
-                if stick[i] and abs(q[i]) > mu * p[i]:
-                    stick[i] = False
-                    sign[i] = np.sign(q[i]) if q[i] != 0 else 1.0
-                    changed = True
-                elif not stick[i] and sign[i] * (ur[i] - ur_prev[i]) > 0:
-                    stick[i] = True
-                    changed = True
+            changed = update_stick_set(stick, sign, p, q, ur - ur_prev, mu, nc)
             if not changed:
                 break
         else:

@@ -130,7 +130,6 @@ def stick_ratio(n_contact, kappa, mu, tan_theta=0.1, per_element=2):
         W = E * tan_theta * (k / per_element) * d  # frictionless: P = E* tan(theta) a
         dropped = -1  # a node taken out at this increment is not put back in it
         for _ in range(200):
-            changed = False
             p, q, delta = solve_increment(nc, W, stick, sign, ux_prev, mats, mu, tan_theta, d)
             ux, uz = displacements(p, q, mats, n)
             if nc > 1 and p[nc - 1] < 0:
@@ -143,14 +142,7 @@ def stick_ratio(n_contact, kappa, mu, tan_theta=0.1, per_element=2):
                 stick[nc] = True
                 nc += 1
                 continue
-            for i in range(nc):
-                if stick[i] and abs(q[i]) > mu * p[i]:
-                    stick[i] = False
-                    sign[i] = np.sign(q[i]) if q[i] != 0 else 1.0
-                    changed = True
-                elif not stick[i] and sign[i] * (ux[i] - ux_prev[i]) > 0:
-                    stick[i] = True
-                    changed = True
+            changed = update_stick_set(stick, sign, p, q, ux - ux_prev, mu, nc)
             if not changed:
                 break
         else:
@@ -165,6 +157,23 @@ def stick_ratio(n_contact, kappa, mu, tan_theta=0.1, per_element=2):
     # (least squares): the staircase of both edges averages out.
     a, c = np.array(history[len(history) // 2:]).T
     return history, np.polyfit(a, c, 1)[0]
+
+
+def update_stick_set(stick, sign, p, q, slip_increment, mu, nc):
+    """One pass of the stick/slip rule over the nc contact nodes, in place:
+    a sticking node whose shear exceeds the cone |q| <= mu p slips, opposing
+    its shear (sign); a slipping node whose slip increment runs against
+    sign sticks again. Returns whether any node changed."""
+    changed = False
+    for i in range(nc):
+        if stick[i] and abs(q[i]) > mu * p[i]:
+            stick[i] = False
+            sign[i] = np.sign(q[i]) if q[i] != 0 else 1.0
+            changed = True
+        elif not stick[i] and sign[i] * slip_increment[i] > 0:
+            stick[i] = True
+            changed = True
+    return changed
 
 
 def main():
