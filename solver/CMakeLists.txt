@@ -47,6 +47,7 @@ add_library(indentlab_solver STATIC
   src/xml.cpp
   src/run/frame.cpp
   src/run/recorder.cpp
+  src/run/run_memory.cpp
   src/run/run_scene.cpp
   src/run/summary.cpp
   src/run/summary_json.cpp

@@ -79,6 +79,7 @@ indentlab_add_test(test_scene quick test_scene.cpp)
 indentlab_add_test(test_unit_input quick test_unit_input.cpp)
 indentlab_add_test(test_output quick test_output.cpp)
 indentlab_add_test(test_snapshot_writer quick test_snapshot_writer.cpp)
+indentlab_add_test(test_run_memory quick test_run_memory.cpp)
 indentlab_add_test(test_replay quick test_replay.cpp)
 # accuracy/: float or double chosen by an accuracy target.
 indentlab_add_test(test_precision_choice quick accuracy/test_precision_choice.cpp)

@@ -36,6 +36,11 @@ struct RunFile {
   std::vector<std::string> receiver_fields;
   std::vector<std::vector<double>> receiver_values;
   std::vector<std::string> snapshot_fields;
+  /// A run kept in memory (RunOptions::results) only: per snapshot field (in
+  /// snapshot_fields' order) its snapshots, snapshot_t.size() x ny x nx
+  /// floats, row-major (x fastest). Empty for a file read back: read_snapshot
+  /// reads those from the file.
+  std::vector<std::vector<float>> snapshot_values;
   /// What could not be read from a file with complete = 0, one line each:
   /// "surface/v: <the HDF5 error>; its values are NaN". A kill that tears
   /// a metadata write between two pages (a block whose checksum then

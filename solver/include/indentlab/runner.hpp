@@ -19,8 +19,10 @@
 
 namespace indentlab {
 
+class RunMemory;
 class RunWriter;
 class SnapshotCompressor;
+struct RunFile;
 
 /// Final figures of a run (the batch runner's --summary).
 struct RunSummary {
@@ -68,7 +70,8 @@ struct RunSummary {
 
 nlohmann::json summary_to_json(const RunSummary& s);
 
-/// Records a run as it goes: time series in memory, the HDF5 file on disk.
+/// Records a run as it goes: time series in memory, the HDF5 file on disk,
+/// and on request what the file holds in a RunFile in memory.
 class RunRecorder {
 public:
   /// output_path empty: no file. Throws IoError if the file cannot be created.
@@ -77,7 +80,12 @@ public:
   /// of the next snapshot, or by finish() (or the destructor); false:
   /// compressed and written by the record() that makes them. The file's
   /// data are the same (tests/test_snapshot_writer.cpp).
-  RunRecorder(const Simulation& sim, const std::string& output_path, bool compress_apart = true);
+  /// results (not owned; null: none): filled, file or not, with what
+  /// read_run_file would read from the run's file, the snapshots' values
+  /// included (RunFile::snapshot_values); the summary, complete and
+  /// steps_done by finish(). Snapshots are then made without a file too.
+  RunRecorder(const Simulation& sim, const std::string& output_path, bool compress_apart = true,
+              RunFile* results = nullptr);
   ~RunRecorder();
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
@@ -107,7 +115,8 @@ public:
   const std::vector<double>& penetration() const { return p_; }
   const std::vector<double>& punch_velocity() const { return V_; }
   double load_lag() const { return load_lag_; }
-  /// Steps between field snapshots (0: none, also without an output file).
+  /// Steps between field snapshots (0: none, also without an output file
+  /// unless the results are kept in memory).
   int snapshot_every() const { return snapshot_every_; }
 
 private:
@@ -122,8 +131,17 @@ private:
   /// Writes the snapshot being compressed, if any, once it is done; true if
   /// one was written.
   bool write_compressed_snapshot();
+  /// A stored step (every output.surface_every steps and the last): the
+  /// file's rows and the results' (state_row_ made first with friction).
+  void record_stored_step(const Simulation& sim);
+  /// A snapshot made, kept and written (or handed to the compressor); true
+  /// if a snapshot reached the file (then flushed).
+  bool record_snapshot(const Simulation& sim);
+  /// finish() of the file: the last snapshot, the summary, closed and renamed.
+  void finish_file(const RunSummary& summary);
   std::unique_ptr<RunWriter> writer_;
   std::unique_ptr<SnapshotCompressor> compressor_; ///< after writer_: stopped before it closes
+  std::unique_ptr<RunMemory> memory_;              ///< with results: the RunFile filled as the file is
   std::vector<FieldKind> snapshot_fields_;
   std::vector<std::string> snapshot_names_;
   int snapshot_every_ = 0;
@@ -146,6 +164,11 @@ struct RunOptions {
   int fields_every = 1;
   /// Copied into the summary (RunSummary::precision_choice) and so into the run file.
   std::string precision_choice;
+  /// Not owned; null: none. Filled with what the run file holds (output or
+  /// not), as read_run_file would read it, and the snapshots' values
+  /// (RunRecorder): a run's results without a file. The steps go as with a
+  /// file: passes end at the snapshots either way.
+  RunFile* results = nullptr;
 };
 
 /// Run a validated scene to t_end (or until cancelled: complete = false).

@@ -14,6 +14,7 @@
 #include "indentlab/frame.hpp"
 #include "indentlab/output.hpp"
 #include "indentlab/runner.hpp"
+#include "run_memory.hpp"
 #include "snapshot_compressor.hpp"
 
 namespace indentlab {
@@ -39,11 +40,12 @@ double wall_now() {
 
 } // namespace
 
-RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, bool compress_apart)
+RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, bool compress_apart,
+                         RunFile* results)
     : receivers_(sim.scene()), path_(output_path) {
   const Scene& s = sim.scene();
-  // Snapshots are written, so only made with an output file.
-  if (s.output.snapshot_interval > 0 && !output_path.empty()) {
+  // Snapshots are written or kept, so only made with an output file or results.
+  if (s.output.snapshot_interval > 0 && (!output_path.empty() || results != nullptr)) {
     snapshot_every_ = std::max(1, static_cast<int>(std::lround(s.output.snapshot_interval / sim.dt())));
     if (s.output.fields.empty())
       snapshot_fields_ = {FieldKind::U, FieldKind::V, FieldKind::SigmaXX, FieldKind::SigmaYY,
@@ -54,6 +56,9 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
   }
   load_lag_ = s.scheme.surface == SurfaceScheme::Sbp ? sim.dt() : 0.0;
   friction_ = s.contact == ContactKind::Friction;
+  for (FieldKind f : snapshot_fields_)
+    snapshot_names_.emplace_back(to_string(f));
+  if (results != nullptr) memory_ = std::make_unique<RunMemory>(*results, sim, receivers_, snapshot_names_);
   if (output_path.empty()) return;
   std::vector<std::pair<std::string, double>> flat;
   flatten(scene_to_json(s), "", flat);
@@ -83,11 +88,7 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
   else if (s.sliding())
     writer_->add_step_series("sliding", {"x_p", "X_left", "X_right"});
   if (snapshot_every_ > 0 && !snapshot_fields_.empty()) {
-    std::vector<std::string> names;
-    for (FieldKind f : snapshot_fields_)
-      names.emplace_back(to_string(f));
-    writer_->declare_snapshot_fields(names);
-    snapshot_names_ = names;
+    writer_->declare_snapshot_fields(snapshot_names_);
     if (compress_apart) {
       try {
         compressor_ = std::make_unique<SnapshotCompressor>();
@@ -135,52 +136,17 @@ void RunRecorder::record(const Simulation& sim) {
     C_.push_back(!sim.scene().sliding()            ? sim.stick_edge()
                  : std::isfinite(sim.stick_left()) ? 0.5 * (sim.stick_right() - sim.stick_left())
                                                    : -1.0);
-  if (!writer_) return;
-  if (receivers_.count() > 0) {
+  if (!writer_ && !memory_) return;
+  if (writer_ && receivers_.count() > 0) {
     std::vector<std::vector<double>> values;
     for (std::size_t f = 0; f < receivers_.fields().size(); ++f)
       values.push_back(receivers_.last(f));
     writer_->append_receivers(sim.time(), values);
   }
   const int n = sim.step_index();
-  if (n % sim.scene().output.surface_every == 0 || sim.finished()) {
-    const auto& surf = sim.surface();
-    if (sim.scene().sliding() && friction_)
-      writer_->append_step_series({sim.punch_position(), sim.contact_left(), sim.contact_right(),
-                                   sim.stick_left(), sim.stick_right()});
-    else if (sim.scene().sliding())
-      writer_->append_step_series({sim.punch_position(), sim.contact_left(), sim.contact_right()});
-    if (friction_) {
-      // State: in contact where the contact stress is compressive (< 0) (node_contact).
-      state_row_.resize(surf.sigma_yy.size());
-      for (size_t i = 0; i < state_row_.size(); ++i)
-        state_row_[i] = static_cast<double>(node_contact(surf.sigma_yy[i], surf.stick[i] != 0));
-      writer_->append_friction(sim.stick_edge(), surf.sigma_xy, state_row_);
-    }
-    writer_->append_step(sim.time(), sim.edge_grid(), sim.edge_subgrid(), sim.load(), sim.penetration(),
-                         surf.sigma_yy, surf.v, surf.u, sim.punch_velocity(), sim.stress_time());
-  }
-  bool snapshot_written = false;
-  if (snapshot_every_ > 0 && n % snapshot_every_ == 0) {
-    // The one before goes first, once compressed (waiting for it only if
-    // its compression took longer than the steps since): a snapshot reaches
-    // the file at the next snapshot's step or at the end, so the file is
-    // written and flushed at the same steps whatever the timing; and its
-    // memory is freed before the new fields are made (one snapshot held).
-    if (compressor_) snapshot_written = write_compressed_snapshot();
-    std::vector<std::vector<float>> data(snapshot_fields_.size());
-    for (size_t k = 0; k < snapshot_fields_.size(); ++k)
-      sim.compute_field(snapshot_fields_[k], data[k]);
-    if (compressor_) {
-      compressor_->submit(sim.time(), snapshot_names_, std::move(data));
-    } else {
-      std::vector<std::pair<std::string, const std::vector<float>*>> named;
-      for (size_t k = 0; k < snapshot_fields_.size(); ++k)
-        named.emplace_back(snapshot_names_[k], &data[k]);
-      writer_->append_snapshot(sim.time(), named);
-      snapshot_written = true;
-    }
-  }
+  if (n % sim.scene().output.surface_every == 0 || sim.finished()) record_stored_step(sim);
+  const bool snapshot_written = snapshot_every_ > 0 && n % snapshot_every_ == 0 && record_snapshot(sim);
+  if (!writer_) return;
   const double now = wall_now();
   // Flushed after each snapshot written too: a fault later keeps it.
   if (snapshot_written || now - last_flush_ > 2.0) {
@@ -189,8 +155,56 @@ void RunRecorder::record(const Simulation& sim) {
   }
 }
 
-void RunRecorder::finish(const RunSummary& summary) {
+void RunRecorder::record_stored_step(const Simulation& sim) {
+  const auto& surf = sim.surface();
+  if (friction_) {
+    // State: in contact where the contact stress is compressive (< 0) (node_contact).
+    state_row_.resize(surf.sigma_yy.size());
+    for (size_t i = 0; i < state_row_.size(); ++i)
+      state_row_[i] = static_cast<double>(node_contact(surf.sigma_yy[i], surf.stick[i] != 0));
+  }
+  if (memory_) memory_->stored_step(sim, friction_ ? &state_row_ : nullptr);
   if (!writer_) return;
+  if (sim.scene().sliding() && friction_)
+    writer_->append_step_series(
+        {sim.punch_position(), sim.contact_left(), sim.contact_right(), sim.stick_left(), sim.stick_right()});
+  else if (sim.scene().sliding())
+    writer_->append_step_series({sim.punch_position(), sim.contact_left(), sim.contact_right()});
+  if (friction_) writer_->append_friction(sim.stick_edge(), surf.sigma_xy, state_row_);
+  writer_->append_step(sim.time(), sim.edge_grid(), sim.edge_subgrid(), sim.load(), sim.penetration(),
+                       surf.sigma_yy, surf.v, surf.u, sim.punch_velocity(), sim.stress_time());
+}
+
+bool RunRecorder::record_snapshot(const Simulation& sim) {
+  // The one before goes first, once compressed (waiting for it only if
+  // its compression took longer than the steps since): a snapshot reaches
+  // the file at the next snapshot's step or at the end, so the file is
+  // written and flushed at the same steps whatever the timing; and its
+  // memory is freed before the new fields are made (one snapshot held).
+  const bool written_before = compressor_ && write_compressed_snapshot();
+  std::vector<std::vector<float>> data(snapshot_fields_.size());
+  for (size_t k = 0; k < snapshot_fields_.size(); ++k)
+    sim.compute_field(snapshot_fields_[k], data[k]);
+  if (memory_) memory_->snapshot(sim.time(), data);
+  if (!writer_) return false;
+  if (compressor_) {
+    compressor_->submit(sim.time(), snapshot_names_, std::move(data));
+    return written_before;
+  }
+  std::vector<std::pair<std::string, const std::vector<float>*>> named;
+  for (size_t k = 0; k < snapshot_fields_.size(); ++k)
+    named.emplace_back(snapshot_names_[k], &data[k]);
+  writer_->append_snapshot(sim.time(), named);
+  return true;
+}
+
+void RunRecorder::finish(const RunSummary& summary) {
+  if (writer_) finish_file(summary);
+  // After the file: a failure here leaves the file as closed.
+  if (memory_) memory_->finish(receivers_, summary);
+}
+
+void RunRecorder::finish_file(const RunSummary& summary) {
   try {
     // Flushed after it, as every snapshot is.
     if (write_compressed_snapshot()) writer_->flush(summary.steps);
