@@ -4,7 +4,8 @@
 /// the entry points the package indentlab (app/python/indentlab/) wraps.
 /// Each part binds its own functions; module.cpp puts them together.
 /// Arrays go to Python as NumPy copies: they stay valid whatever the solver
-/// does next.
+/// does next. A run kept in memory hands its snapshots over as read-only
+/// views of its RunFile, which they keep alive (run.cpp).
 
 #include <cstddef>
 #include <vector>
@@ -19,7 +20,8 @@ namespace py = pybind11;
 /// scene.cpp: the presets, a scene from a preset, a file or JSON text with
 /// dotted changes, validation; the solver's errors as the package's exceptions.
 void bind_scene(py::module_& m);
-/// run.cpp: a whole run (run_scene) and run files read back (read_run_file).
+/// run.cpp: a whole run (run_scene) into a file or kept in memory, and run
+/// files read back (read_run_file).
 void bind_run(py::module_& m);
 /// simulation.cpp: a Simulation stepped by hand.
 void bind_simulation(py::module_& m);

@@ -1,9 +1,11 @@
 /// @file run.cpp
 /// A whole run from Python (bindings.hpp): run_scene with the GIL released,
-/// Ctrl-C and a progress callback seen between steps; and run files read
-/// back (read_run_file) with their arrays as NumPy arrays.
+/// Ctrl-C and a progress callback seen between steps, into a run file or
+/// kept in memory (RunOptions::results); and run files read back
+/// (read_run_file) with their arrays as NumPy arrays.
 
 #include <chrono>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -42,10 +44,11 @@ private:
   Clock::time_point last_;
 };
 
-/// run_scene of the scene's JSON text into `output` ("" for none), as
-/// indentlab-batch runs it (no frames: the steps go blocked in time). Returns
-/// the summary as JSON text.
-std::string run(const std::string& scene_text, const std::string& output, const py::object& progress) {
+/// run_scene of the scene's JSON text into `output` ("" for none) and, when
+/// given, `results`, as indentlab-batch runs it (no frames: the steps go
+/// blocked in time). Returns the summary as JSON text.
+std::string run_into(const std::string& scene_text, const std::string& output, RunFile* results,
+                     const py::object& progress) {
   const Scene scene = scene_from_json_text(scene_text, "scene");
   PythonStop stop;
   ProgressCalls calls(progress);
@@ -54,6 +57,7 @@ std::string run(const std::string& scene_text, const std::string& output, const 
     SolverSection section(stop);
     RunOptions options;
     options.output = output;
+    options.results = results;
     options.cancel = &stop.flag;
     options.fields_every = 0;
     options.after_step = [&](const Simulation& sim, const RunRecorder&) {
@@ -67,13 +71,44 @@ std::string run(const std::string& scene_text, const std::string& output, const 
   return summary_to_json(summary).dump();
 }
 
+std::string run(const std::string& scene_text, const std::string& output, const py::object& progress) {
+  return run_into(scene_text, output, nullptr, progress);
+}
+
+/// The run with no file: (summary JSON text, the RunFile it would have written).
+py::tuple run_in_memory(const std::string& scene_text, const py::object& progress) {
+  RunFile results;
+  std::string summary = run_into(scene_text, "", &results, progress);
+  return py::make_tuple(std::move(summary), std::move(results));
+}
+
+/// The snapshots of a run kept in memory, per field an array (m, ny, nx)
+/// of float32 over the RunFile's own values (no copy; `self` keeps them).
+py::dict snapshot_values(const py::object& self) {
+  const auto& r = self.cast<const RunFile&>();
+  py::dict d;
+  const auto m = static_cast<py::ssize_t>(r.snapshot_t.size());
+  const auto ny = static_cast<py::ssize_t>(r.y.size()), nx = static_cast<py::ssize_t>(r.nx);
+  for (std::size_t k = 0; k < r.snapshot_values.size() && k < r.snapshot_fields.size(); ++k) {
+    if (r.snapshot_values[k].size() != static_cast<std::size_t>(m * ny * nx))
+      throw std::logic_error("snapshot_values: field '" + r.snapshot_fields[k] + "' holds " +
+                             std::to_string(r.snapshot_values[k].size()) + " values, not m x ny x nx");
+    py::array_t<float> values({m, ny, nx}, r.snapshot_values[k].data(), self);
+    values.attr("setflags")(py::arg("write") = false);
+    d[py::str(r.snapshot_fields[k])] = values;
+  }
+  return d;
+}
+
 RunFile open_run_file(const std::string& path) {
   py::gil_scoped_release release;
   return read_run_file(path);
 }
 
 void bind_run_file(py::module_& m) {
-  py::class_<RunFile>(m, "RunFile", "A run file read back (read_run_file); arrays are copies.")
+  py::class_<RunFile>(m, "RunFile",
+                      "A run file read back (read_run_file) or a run kept in memory (run_in_memory); "
+                      "arrays are copies, but snapshot_values: read-only views of its memory.")
       .def_readonly("scene_json", &RunFile::scene_json)
       .def_readonly("summary_json", &RunFile::summary_json)
       .def_readonly("complete", &RunFile::complete)
@@ -103,6 +138,9 @@ void bind_run_file(py::module_& m) {
                              })
       .def_property_readonly("snapshot_t", [](const RunFile& r) { return to_array(r.snapshot_t); })
       .def_readonly("snapshot_fields", &RunFile::snapshot_fields)
+      .def_property_readonly("snapshot_values", &snapshot_values,
+                             "A run kept in memory: {field: (m, ny, nx) float32, read-only}; "
+                             "empty for a file read back (read_snapshot).")
       .def_readonly("receiver_positions", &RunFile::receiver_positions)
       .def_property_readonly("receiver_arrivals",
                              [](const RunFile& r) {
@@ -145,6 +183,9 @@ void bind_run(py::module_& m) {
         "Runs the scene (JSON text) into `output` ('' for no file), the GIL released; "
         "progress(step, steps, t, edge, load) or None. Returns the summary as JSON text.");
   bind_run_file(m);
+  m.def("run_in_memory", &run_in_memory, py::arg("scene_text"), py::arg("progress"),
+        "Runs the scene (JSON text) with no file, the GIL released; progress as for run. Returns "
+        "(summary as JSON text, RunFile of what the run file would hold, snapshot_values included).");
   m.def("read_run_file", &open_run_file, py::arg("path"), "Reads a run file (complete or partial).");
 }
 

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from typing import Any, Callable, List, Mapping, Optional, Union
 
 import numpy as np
@@ -113,8 +112,9 @@ def run(scene: SceneSource, output: "Optional[os.PathLike[str] | str]" = None,
 
     scene     a scene dict, preset name or scene file (validated first)
     output    path of the run file to write (the same file as
-              ``indentlab-batch --output``); None: the run is read back into
-              memory, snapshots included, and no file is kept
+              ``indentlab-batch --output``); None: no file, the results
+              (snapshots included) come from the run's memory, the same
+              values the file would hold
     progress  called with a Progress (step, steps, t, edge, load) after the
               first step, about five times a second, and after the last;
               an exception it raises stops the run and is raised
@@ -130,13 +130,9 @@ def run(scene: SceneSource, output: "Optional[os.PathLike[str] | str]" = None,
         path = os.fspath(output)
         summary = json.loads(_core.run(text, path, callback))
         return RunResult(_core.read_run_file(path), path, summary)
-    with tempfile.TemporaryDirectory(prefix="indentlab-run-") as folder:
-        path = os.path.join(folder, "run.h5")
-        summary = json.loads(_core.run(text, path, callback))
-        result = RunResult(_core.read_run_file(path), path, summary)
-        result.snapshots._load_all()
-    result.path = None
-    result.summary["output"] = ""
+    summary_text, results = _core.run_in_memory(text, callback)
+    result = RunResult(results, None, json.loads(summary_text))
+    result.summary["output"] = ""  # no file (the summary's JSON has null)
     return result
 
 

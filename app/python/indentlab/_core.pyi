@@ -13,6 +13,8 @@ def scene_text(kind: str, source: str, sets: List[str]) -> Tuple[str, List[str]]
 def field_names() -> List[str]: ...
 def run(scene_text: str, output: str,
         progress: Optional[Callable[[int, int, float, float, float], object]]) -> str: ...
+def run_in_memory(scene_text: str,
+                  progress: Optional[Callable[[int, int, float, float, float], object]]) -> Tuple[str, RunFile]: ...
 def read_run_file(path: str) -> RunFile: ...
 def sweep(kind: str, source: str, out_dir: str, jobs: int, resume: bool,
           progress: Optional[Callable[[str], object]]) -> Dict[str, object]: ...
@@ -31,6 +33,7 @@ class RunFile:
     surface: Dict[str, np.ndarray]
     snapshot_t: np.ndarray
     snapshot_fields: List[str]
+    snapshot_values: Dict[str, np.ndarray]
     receiver_positions: List[Tuple[float, float]]
     receiver_arrivals: Dict[str, np.ndarray]
     receiver_t: np.ndarray

@@ -40,12 +40,13 @@ class Surface:
 class Snapshots:
     """Field snapshots at the times ``t``: ``snapshots["sigma_yy"]`` is an
     array (len(t), ny, nx) of float32 (row j at depth y[j], column i at x[i]),
-    read from the run file when first asked for; ``frame(field, k)`` one of them."""
+    read-only, read from the run file when first asked for (a run without a
+    file holds them already); ``frame(field, k)`` one of them."""
 
     def __init__(self, run_file: _core.RunFile, path: Optional[str], x: np.ndarray, y: np.ndarray):
         self._file = run_file
         self._path = path
-        self._cache: Dict[str, np.ndarray] = {}
+        self._cache: Dict[str, np.ndarray] = dict(run_file.snapshot_values)
         self.t: np.ndarray = run_file.snapshot_t
         self.fields: List[str] = list(run_file.snapshot_fields)
         self.x, self.y = x, y
@@ -67,19 +68,12 @@ class Snapshots:
         if name not in self.fields:
             raise KeyError(f"{name!r}: the run file holds snapshots of {self.fields or 'no field'}")
         if name not in self._cache:
-            if self._path is None:
-                raise RuntimeError("the run's file is gone; run with output= to read snapshots later")
             frames = [self._file.read_snapshot(self._path, name, k) for k in range(len(self.t))]
             shape = (0, len(self.y), len(self.x))
             values = np.stack(frames) if frames else np.zeros(shape, np.float32)
             values.setflags(write=False)
             self._cache[name] = values
         return self._cache[name]
-
-    def _load_all(self) -> None:
-        for name in self.fields:
-            self[name]
-        self._path = None
 
 
 @dataclass
