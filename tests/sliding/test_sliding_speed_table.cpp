@@ -50,7 +50,7 @@ struct History {
   std::vector<double> x_p, load, left, right, u, v, sigma_yy, sigma_xy;
 };
 
-// advance() steps a friction run one step at a time and a smooth one in blocks.
+// Every step of a run through advance() (blocked: tests/solver/test_blocking_budget.cpp).
 History run(const Scene& s) {
   Simulation sim(s);
   History h;

@@ -134,3 +134,33 @@ TEST(PassChoice, SimulationTakesIt) {
   s.scheme.surface = SurfaceScheme::Paper;
   EXPECT_EQ(Simulation(s).time_block(), 1);
 }
+
+// Friction and the sliding punch are blocked (their energy budget keeps
+// what it reads of the levels a pass overwrites: energy/block_budget.hpp),
+// in the plane, in r-z and over the whole width of a slider, on one thread;
+// an impact never (its punch moves by each step's load), sliding or not.
+TEST(PassChoice, FrictionAndSlidingAreBlocked) {
+  Scene s;
+  s.grid.dx = 0.01;
+  s.output.snapshot_interval = 0;
+  s.scheme.threads = 1;
+  s.contact = ContactKind::Friction;
+  EXPECT_GT(Simulation(s).time_block(), 1) << "plane friction";
+  Scene cone = s;
+  cone.geometry = Geometry::Axisymmetric;
+  cone.punch.shape = PunchShape::Cone;
+  cone.punch.tan_theta = 0.2;
+  EXPECT_GT(Simulation(cone).time_block(), 1) << "r-z friction";
+  Scene slider = s;
+  slider.punch.shape = PunchShape::Parabola;
+  slider.motion.U = 0.3;
+  EXPECT_GT(Simulation(slider).time_block(), 1) << "sliding, friction";
+  slider.contact = ContactKind::Smooth;
+  EXPECT_GT(Simulation(slider).time_block(), 1) << "sliding, smooth";
+  slider.motion.kind = MotionKind::Impact;
+  slider.motion.mass = 0.02;
+  EXPECT_EQ(Simulation(slider).time_block(), 1) << "a sliding impact";
+  s.motion.kind = MotionKind::Impact;
+  s.motion.mass = 0.2;
+  EXPECT_EQ(Simulation(s).time_block(), 1) << "an impact with friction";
+}

@@ -13,7 +13,7 @@ namespace indentlab {
 
 /// What the choice depends on.
 struct PassInputs {
-  /// The run can be blocked at all (SBP closure, no impact, no energy budget).
+  /// The run can be blocked at all (SBP closure, no impact).
   bool blockable = true;
   /// Steps per pass asked for (Simulation::set_time_block): 0 chooses, 1 is
   /// step by step, T > 1 forces T.

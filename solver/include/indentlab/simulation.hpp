@@ -46,9 +46,10 @@ public:
   /// Advance one time step (dt). Does nothing once steps() are done.
   void step();
   /// Advance up to n steps (fewer at the end of the run), calling on_step()
-  /// (if given) after each with that step's time, surface(), edge and load in
-  /// place. The fields (compute_field, energy, set_state) are those of the
-  /// last step only when advance() returns. With the SBP closure the steps
+  /// (if given) after each with that step's time, surface(), edge, load and
+  /// energy_budget() terms in place. The fields (compute_field, energy,
+  /// set_state, and the budget's elastic energy) are those of the last step
+  /// only when advance() returns. With the SBP closure the steps
   /// are computed time_block() at a time in one pass over the grid (temporal
   /// blocking, docs/engineering/performance.md), with the same results as step().
   void advance(int n, const std::function<void()>& on_step = {});

@@ -18,15 +18,16 @@ namespace indentlab {
 // enters contact in this step carries no shear in it, as under adhesive
 // contact (the adhesive law freezes u0 from that level on). The shear
 // traction sigma_xy = -(h/2) (u^{n+1} - u_free) / dt^2, at the time of sigma_yy.
+// punch_step: x_p^{n+1} - x_p^n.
 template <typename Real, typename Geometry>
-void Engine<Real, Geometry>::friction_node(int i, Real& u0, double u_now, double normal_gap) {
+void Engine<Real, Geometry>::friction_node(int i, Real& u0, double u_now, double normal_gap,
+                                           double punch_step) {
   const double u_free = u0;
   if (!in_contact[i]) {
     surface.sigma_xy[i] = 0.0;
     surface.stick[i] = 0;
     return;
   }
-  const double punch_step = sliding_step(); // the punch's tangential displacement over the step
   const contact::CoulombStep c =
       contact::coulomb_step((u_free - u_now) - punch_step, normal_gap, scene.friction.mu);
   const bool stick = c.state == contact::Tangential::Stick;

@@ -37,26 +37,28 @@ template <typename Real, typename Geometry> double Engine<Real, Geometry>::conta
     p = detail::solve_coupled_contact(p_in, 0.5 * h * h / dyn.mass(), cand_s, cand_c);
   }
   // Nodes i >= ia are at rest, out of contact, with zero stress (ia only grows).
-  contact_columns(p, 0, ia, levels.u_prev.data() + levels.at(0, 0), levels.v_prev.data() + levels.at(0, 0),
-                  levels.u_now.data() + levels.at(0, 0));
+  const PunchLevel at{profile.data(), x_punch, sliding_step()};
+  contact_columns(p, at, 0, ia, levels.u_prev.data() + levels.at(0, 0),
+                  levels.v_prev.data() + levels.at(0, 0), levels.u_now.data() + levels.at(0, 0));
   if (!impact) return p;
   update_load();
   return dyn.next(load);
 }
 
-// The nodal contact of nodes [i0, i1) at penetration p: u0, v0 point at
-// row 0 (column 0) of the new level (the free update, overwritten where the
-// node touches), u_old at row 0 of the level before (friction's u^n). Local
-// per node: the blocked pass (step/blocked.hpp) calls it on each tile's
-// columns, with the same operations on the same values as contact_nodal.
+// The nodal contact of nodes [i0, i1) at penetration p, the punch placed
+// at `at`: u0, v0 point at row 0 (column 0) of the new level (the free
+// update, overwritten where the node touches), u_old at row 0 of the level
+// before (friction's u^n). Local per node: the blocked pass (step/blocked.hpp)
+// calls it on each tile's columns, with the same operations on the same
+// values as contact_nodal.
 template <typename Real, typename Geometry>
-void Engine<Real, Geometry>::contact_columns(double p, int i0, int i1, Real* u0, Real* v0,
-                                             const Real* u_old) {
+void Engine<Real, Geometry>::contact_columns(double p, const PunchLevel& at, int i0, int i1, Real* u0,
+                                             Real* v0, const Real* u_old) {
   const double inv_dt2 = 1.0 / (dt * dt);
   const double react = -0.5 * h * inv_dt2;
   const bool adhesive = scene.contact == ContactKind::Adhesive;
   for (int i = i0; i < i1; ++i) {
-    const double f = p - profile[i];
+    const double f = p - at.profile[i];
     const double v_free = v0[i];
     if (v_free < f) {
       surface.sigma_yy[i] = react * (f - v_free);
@@ -64,10 +66,10 @@ void Engine<Real, Geometry>::contact_columns(double p, int i0, int i1, Real* u0,
       double u_free = u0[i];
       if (adhesive) {
         // u - x_p is frozen: the node moves with the punch (x_p = 0 unless it slides).
-        if (!in_contact[i]) u_frozen[i] = static_cast<double>(u0[i]) - x_punch;
-        u0[i] = static_cast<Real>(u_frozen[i] + x_punch);
+        if (!in_contact[i]) u_frozen[i] = static_cast<double>(u0[i]) - at.x_punch;
+        u0[i] = static_cast<Real>(u_frozen[i] + at.x_punch);
       } else if (friction) {
-        friction_node(i, u0[i], u_old[i], f - v_free);
+        friction_node(i, u0[i], u_old[i], f - v_free, at.shift);
       }
       if (track_energy) {
         // Nodal forces with the mass m_i of the energy's weights (row 0: 1/2).

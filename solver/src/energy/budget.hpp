@@ -45,7 +45,28 @@ void Engine<Real, Geometry>::for_layer_cells(Fn&& fn) const {
   }
 }
 
-template <typename Real, typename Geometry> void Engine<Real, Geometry>::account_energy(double p_next) {
+// Step by step (advance()): level n+1 in u_prev (the sweep and the contact
+// done), n in u_now, n-1 as save_old_levels kept it. Cell k of
+// for_layer_cells, at (i, j).
+template <typename Real, typename Geometry> struct Engine<Real, Geometry>::StepLevels {
+  const Engine& e;
+  void layer_change(size_t k, int i, int j, double* du, double* dv) const {
+    *du = static_cast<double>(e.levels.u_prev[e.levels.at(i, j)]) - e.old_layer[2 * k];
+    *dv = static_cast<double>(e.levels.v_prev[e.levels.at(i, j)]) - e.old_layer[2 * k + 1];
+  }
+  double u_next(int i) const { return e.levels.u_prev[e.levels.at(i, 0)]; }
+  double v_next(int i) const { return e.levels.v_prev[e.levels.at(i, 0)]; }
+  double u_now(int i) const { return e.levels.u_now[e.levels.at(i, 0)]; }
+  double u_old(int i) const { return e.old_surface_u[i]; }
+  double v_old(int i) const { return e.old_surface_v[i]; }
+};
+
+// The step n -> n+1's terms, in one order whatever reads the levels: the
+// layer's cells in for_layer_cells order, then the nodes in contact from
+// i = 0 (the reactions react_u, react_v and in_contact of level n+1 set).
+template <typename Real, typename Geometry>
+template <typename Levels>
+void Engine<Real, Geometry>::account_energy(double p_next, const Levels& at) {
   const double inv_dt2 = 1.0 / (dt * dt);
   // The layer's cells (none without a layer: absorbed gains +0).
   size_t k = 0;
@@ -53,9 +74,8 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
   for_layer_cells([&](int i, int j) {
     const double g = damping.gx[i] + (j >= damping.first_bottom_row ? damping.gy[j] : 0.0);
     const double w = mass_weight(i, j);
-    const double du = static_cast<double>(levels.u_prev[levels.at(i, j)]) - old_layer[k];
-    const double dv = static_cast<double>(levels.v_prev[levels.at(i, j)]) - old_layer[k + 1];
-    k += 2;
+    double du = 0, dv = 0;
+    at.layer_change(k++, i, j, &du, &dv);
     sum += w * g * (du * du + dv * dv);
   });
   absorbed += 0.5 * cell_volume * inv_dt2 * sum;
@@ -72,12 +92,11 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
   for (int i = 0; i < ia; ++i) {
     if (!in_contact[i]) continue;
     if (friction) {
-      account_friction(i);
-      on_solid += 0.5 * react_v[i] * (static_cast<double>(levels.v_prev[levels.at(i, 0)]) - old_surface_v[i]);
+      account_friction(i, at);
+      on_solid += 0.5 * react_v[i] * (at.v_next(i) - at.v_old(i));
     } else {
       on_solid +=
-          0.5 * (react_v[i] * (static_cast<double>(levels.v_prev[levels.at(i, 0)]) - old_surface_v[i]) +
-                 react_u[i] * (static_cast<double>(levels.u_prev[levels.at(i, 0)]) - old_surface_u[i]));
+          0.5 * (react_v[i] * (at.v_next(i) - at.v_old(i)) + react_u[i] * (at.u_next(i) - at.u_old(i)));
     }
     if (!sliding) {
       by_punch += 0.5 * react_v[i] * dp;
@@ -100,10 +119,11 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::account
 // solid, which tends to the dissipation); the rule's own dissipation is
 // -R_t (u^{n+1} - u^n - (x_p^{n+1} - x_p^n)) = mu R_n |slip| at a slipping
 // node and 0 at a sticking one (its slip is exactly zero).
-template <typename Real, typename Geometry> void Engine<Real, Geometry>::account_friction(int i) {
-  const size_t k0 = levels.at(i, 0);
-  const double u_next = levels.u_prev[k0], u_now = levels.u_now[k0];
-  friction_loss -= 0.5 * react_u[i] * (u_next - old_surface_u[i]);
+template <typename Real, typename Geometry>
+template <typename Levels>
+void Engine<Real, Geometry>::account_friction(int i, const Levels& at) {
+  const double u_next = at.u_next(i), u_now = at.u_now(i);
+  friction_loss -= 0.5 * react_u[i] * (u_next - at.u_old(i));
   if (sliding) friction_loss += 0.5 * react_u[i] * sliding_shift();
   friction_dissipation -= react_u[i] * ((u_next - u_now) - sliding_step());
 }

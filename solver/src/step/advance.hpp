@@ -32,7 +32,7 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::advance
   } else if constexpr (Geometry::paper_closure) {
     contact_paper(p_next); // (validation refuses it where the geometry has none)
   }
-  if (track) account_energy(p_next);
+  if (track) account_energy(p_next, StepLevels{*this});
   // SBP: contact_nodal has set load to P^n, the reaction of this step.
   if (impact) dyn.advance(p_next, load);
   levels.swap_levels();

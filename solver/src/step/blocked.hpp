@@ -64,11 +64,12 @@ void Engine<Real, Geometry>::advance_many(int n, const std::function<void()>& on
 template <typename Real, typename Geometry> PassInputs Engine<Real, Geometry>::pass_inputs() const {
   // Not blocked: the paper's closure (its surface solve and edge iteration
   // are global along the surface within a step) and impact (the punch's
-  // motion depends on the load of every step; the energy budget reads the
-  // levels the sweep overwrites). Both geometries: r-z sweeps its own row
-  // kernel and has no mirror ghost column.
+  // motion depends on the load of every step). Every geometry: r-z sweeps
+  // its own row kernel and has no mirror ghost column. The energy budget
+  // keeps what it reads of the levels the sweep overwrites
+  // (energy/block_budget.hpp).
   PassInputs in;
-  in.blockable = scene.scheme.surface == SurfaceScheme::Sbp && !impact && !track_energy;
+  in.blockable = scene.scheme.surface == SurfaceScheme::Sbp && !impact;
   in.requested = time_block;
   in.requested_tile_columns = tile_columns;
   in.columns = nx;
@@ -102,6 +103,8 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
     b.ja_k[k] = ja;
     b.p_k[k] = punch.penetration((b.step0 + k) * dt);
   }
+  block_plan_contact(b);
+  block_plan_budget(b);
   ja = b.ja_k[1];
   fill_symmetry_ghosts();
   const size_t per = static_cast<size_t>(nx);
@@ -185,7 +188,8 @@ void Engine<Real, Geometry>::block_finish_surface(const BlockPlan& b, int k, int
   Real* const* before = k % 2 == 1 ? b.A : b.B; // level k - 1
   const size_t row0 = levels.at(0, 0);
   Real *u0 = level[0] + row0, *v0 = level[1] + row0;
-  if (contact_enabled) contact_columns(b.p_k[k], i0, i1, u0, v0, before[0] + row0);
+  if (contact_enabled) contact_columns(b.p_k[k], block_punch_level(b, k), i0, i1, u0, v0, before[0] + row0);
+  block_keep_contact(k, i0, i1);
   // The active nodes only (the others are at rest: zero, out of contact).
   const size_t off = static_cast<size_t>(nx) * static_cast<size_t>(k - 1);
   for (int i = i0; i < i1; ++i) {
@@ -216,6 +220,7 @@ void Engine<Real, Geometry>::block_sweep_tile(const BlockPlan& b, int m, bool te
         b.columns_of(m, k, &c0, &i1);
         Real* const* src = k % 2 == 1 ? b.A : b.B;
         Real* const* dst = k % 2 == 1 ? b.B : b.A;
+        if (track_energy) block_keep_old(b, k, r, c0, i1, dst[0] + levels.at(0, r), dst[1] + levels.at(0, r));
         if (r == 0) {
           if (c0 < i1) surface_row_sbp(src[0], src[1], dst[0], dst[1], c0, i1, damping);
           continue;
@@ -223,9 +228,15 @@ void Engine<Real, Geometry>::block_sweep_tile(const BlockPlan& b, int m, bool te
         const size_t row = levels.at(0, r);
         const Real *pu = src[0] + row, *pv = src[1] + row;
         Real *qu = dst[0] + row, *qv = dst[1] + row;
+        // The layer's left end (the whole-width plane), the undamped part, the layer.
         const int i_undamped = std::min(b.ia_k[k], nx - damping.cells);
-        const int split = std::clamp(r >= b.bottom ? 0 : i_undamped, c0, std::max(c0, i1));
-        if (c0 < split) geometry_row(pu, pv, qu, qv, nullptr, nullptr, c0, split, b.C2, b.cu_y, b.cxy);
+        const int left =
+            std::clamp(r >= b.bottom ? 0 : std::min(damping.left_cells, i_undamped), c0, std::max(c0, i1));
+        const int split = std::clamp(r >= b.bottom ? 0 : i_undamped, left, std::max(left, i1));
+        if (c0 < left)
+          geometry_row(pu, pv, qu, qv, damping.keep_x.data(), damping.scale_x.data(), c0, left, b.C2, b.cu_y,
+                       b.cxy);
+        if (left < split) geometry_row(pu, pv, qu, qv, nullptr, nullptr, left, split, b.C2, b.cu_y, b.cxy);
         if (split < i1) {
           const Real* keep = r >= b.bottom ? &damping.keep_bottom[static_cast<size_t>(r - b.bottom) * nx]
                                            : damping.keep_x.data();
@@ -274,6 +285,8 @@ void Engine<Real, Geometry>::block_hand_over(const BlockPlan& b, const std::func
       surface.sigma_yy[i] = level_s[off + i];
       in_contact[i] = level_c[off + i];
     }
+    block_restore_contact(b, k);
+    block_account_energy(b, k);
     // The field is that of the last level: checked after it.
     finish_step(punch.penetration(step * dt), k == T && field_check);
     solves = 1;

@@ -27,6 +27,8 @@
 ///   contact/nodal.hpp          nodal contact (with impact)
 ///   contact/friction_node.hpp  Coulomb friction at a contact node
 ///   energy/budget.hpp          the energy budget
+///   energy/block_budget.hpp    the energy budget of a blocked pass
+///   contact/block_contact.hpp  the contact state of each level of a blocked pass
 ///   fields/node_value.hpp      derived fields (one node)
 ///   fields/field_sweep.hpp     derived fields (the whole grid, row by row)
 
@@ -74,6 +76,9 @@ private:
     int T = 0, step0 = 0;
     std::vector<int> ia_k, ja_k;
     std::vector<double> p_k;
+    // The punch's tangential place x_p of each level and its displacement
+    // over the level's step, x_p^k - x_p^(k-1) (contact/block_contact.hpp).
+    std::vector<double> x_k, shift_k;
     Real* A[2] = {nullptr, nullptr};
     Real* B[2] = {nullptr, nullptr};
     Real C2 = 0, cu_y = 0, cxy = 0;
@@ -93,6 +98,14 @@ private:
   grid::FieldLevels<Real> levels;                // u and v at levels n and n-1
   std::vector<double> level_u, level_v, level_s; // surface u, v, sigma_yy of each level of a block
   std::vector<char> level_c;                     // in_contact of each level of a block
+  // Friction and the energy budget in a block (contact/block_contact.hpp):
+  // each level's shear and stick state, nodal reactions, and the sliding
+  // punch's profile ([level - 1][node]).
+  std::vector<double> level_xy, level_react_u, level_react_v, level_profile;
+  std::vector<char> level_stick;
+  // The energy budget in a block (energy/block_budget.hpp): the level k - 2
+  // that level k overwrites, at the cells the budget reads ([level - 1][cell]).
+  std::vector<Real> level_old_u, level_old_v;
   std::vector<double> u_frozen;
   // Impact and energy budget: candidate contact nodes, half-domain nodal
   // reactions of this step, and the levels n-1 the sweep overwrites.
@@ -134,15 +147,36 @@ private:
   void surface_row_sbp(const Real* pu, const Real* pv, Real* qu, Real* qv, int i0, int i1,
                        const damping::Layer<Real>& d) const;
 
+  // The punch at the level a contact is solved for: its profile h(x_i - x_p)
+  // (nx values), its tangential place x_p and displacement over the step.
+  struct PunchLevel {
+    const double* profile = nullptr;
+    double x_punch = 0, shift = 0;
+  };
   double contact_nodal(double p_in);
-  void contact_columns(double p, int i0, int i1, Real* u0, Real* v0, const Real* u_old);
-  void friction_node(int i, Real& u0, double u_now, double normal_gap);
+  void contact_columns(double p, const PunchLevel& at, int i0, int i1, Real* u0, Real* v0, const Real* u_old);
+  void friction_node(int i, Real& u0, double u_now, double normal_gap, double punch_shift);
   void check_impact_domain(double p_bound, double t_new) const;
 
   void save_old_levels();
   template <typename Fn> void for_layer_cells(Fn&& fn) const;
-  void account_energy(double p_next);
-  void account_friction(int i);
+  // The budget's terms of one step from the levels n-1, n, n+1 that Levels
+  // reads (energy/budget.hpp: step by step; energy/block_budget.hpp: a pass).
+  template <typename Levels> void account_energy(double p_next, const Levels& at);
+  template <typename Levels> void account_friction(int i, const Levels& at);
+  struct StepLevels;
+  struct BlockLevels;
+  // The blocked pass's part of the budget (energy/block_budget.hpp).
+  size_t budget_cells() const;
+  size_t budget_cell(int i, int j) const;
+  void block_plan_budget(const BlockPlan& b);
+  void block_keep_old(const BlockPlan& b, int k, int r, int c0, int i1, const Real* qu, const Real* qv);
+  void block_account_energy(const BlockPlan& b, int k);
+  // Each level's contact state in a pass (contact/block_contact.hpp).
+  void block_plan_contact(BlockPlan& b);
+  PunchLevel block_punch_level(const BlockPlan& b, int k) const;
+  void block_keep_contact(int k, int i0, int i1);
+  void block_restore_contact(const BlockPlan& b, int k);
 
   // The paper's closure: converged when a Gauss-Seidel sweep changes nothing
   // above a few units of round-off.

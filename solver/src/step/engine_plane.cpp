@@ -3,9 +3,11 @@
 
 #include "closure/paper.hpp"
 #include "closure/sbp_surface.hpp"
+#include "contact/block_contact.hpp"
 #include "contact/friction_node.hpp"
 #include "contact/nodal.hpp"
 #include "damping/layer.hpp"
+#include "energy/block_budget.hpp"
 #include "energy/budget.hpp"
 #include "fields/field_sweep.hpp"
 #include "fields/node_value.hpp"
