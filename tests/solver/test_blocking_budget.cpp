@@ -15,8 +15,10 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
 #include "indentlab/testing/simulation_access.hpp"
 
@@ -31,7 +33,7 @@ struct Case {
   Geometry geometry = Geometry::Plane;
   Precision precision = Precision::Double;
   ContactKind contact = ContactKind::Friction;
-  bool sliding = false;    // the whole width, the punch sliding at U = 0.3
+  bool sliding = false;     // the whole width, the punch sliding at U = 0.3
   bool speed_table = false; // sliding at U(t) from a table instead
   int threads = 1;
   int block = 0;        // steps per pass: 0 automatic
@@ -101,9 +103,9 @@ int step_mismatches(const Simulation& a, const Simulation& b) {
   const std::vector<double> fa = a.punch_face(), fb = b.punch_face();
   for (int i = 0; i < a.nx(); ++i)
     if (!same(fa[i], fb[i])) ++n;
-  for (auto value : {&Simulation::edge_subgrid, &Simulation::contact_left, &Simulation::contact_right,
-                     &Simulation::load, &Simulation::stick_edge, &Simulation::stick_left,
-                     &Simulation::stick_right, &Simulation::penetration})
+  for (auto value :
+       {&Simulation::edge_subgrid, &Simulation::contact_left, &Simulation::contact_right, &Simulation::load,
+        &Simulation::stick_edge, &Simulation::stick_left, &Simulation::stick_right, &Simulation::penetration})
     if (!same((a.*value)(), (b.*value)())) ++n;
   if (a.edge_index() != b.edge_index() || a.active_columns() != b.active_columns() ||
       a.active_rows() != b.active_rows())
@@ -181,11 +183,10 @@ template <class G> Case in(Case c) {
 }
 
 template <class G> class BlockedFriction : public ::testing::Test {};
-TYPED_TEST_SUITE(BlockedFriction, indentlab::testing::BothGeometriesAndPrecisions, indentlab::testing::CaseName);
+TYPED_TEST_SUITE(BlockedFriction, indentlab::testing::BothGeometriesAndPrecisions,
+                 indentlab::testing::CaseName);
 
-template <Precision P> struct PrecisionCase {
-  static constexpr Precision precision = P;
-};
+template <Precision P> struct PrecisionCase { static constexpr Precision precision = P; };
 struct PrecisionName {
   template <class C> static std::string GetName(int) { return to_string(C::precision); }
 };
@@ -286,4 +287,49 @@ TYPED_TEST(BlockedSliding, LeftDampingLayer) {
     for (int i = 0; i < 20; ++i)
       largest = std::max(largest, std::abs(u[static_cast<size_t>(j) * sim.nx() + i]));
   EXPECT_GT(largest, 1e-6) << "the waves reached the left layer";
+}
+
+// The runner: a friction run and a sliding one with receivers (sampled at
+// each level of a pass), blocked between field reads (fields_every = 0)
+// against step by step (fields_every = 1): every step's edges, load, stick
+// zone and budget terms, the receivers' traces and the slider's energy
+// balance in the summary, identical.
+TEST(BlockedBudget, RunnerWithReceivers) {
+  for (bool sliding : {false, true}) {
+    Case c{sliding ? "runner, sliding friction, receivers" : "runner, friction, receivers"};
+    c.sliding = sliding;
+    c.steps = 200;
+    Scene s = scene_of(c);
+    s.receivers = {{0.1, 0.0}, {0.2, 0.3}};
+    ASSERT_GT(Simulation(s).time_block(), 1) << "blocked between field reads";
+    std::vector<double> series[2];
+    double balance[2] = {0, 0};
+    for (int every : {1, 0}) {
+      RunOptions o;
+      o.fields_every = every;
+      auto& out = series[every];
+      o.after_step = [&](const Simulation& sim, const RunRecorder& rec) {
+        const auto b = sim.energy_budget();
+        for (double x :
+             {sim.contact_left(), sim.contact_right(), sim.load(), sim.stick_edge(), b.absorbed,
+              b.contact_loss, b.punch_work, b.friction_loss, b.friction_dissipation, b.sliding_work})
+          out.push_back(x);
+        for (std::size_t f = 0; f < rec.receivers().fields().size(); ++f) {
+          const auto last = rec.receivers().last(f);
+          out.insert(out.end(), last.begin(), last.end());
+        }
+      };
+      const RunSummary r = run_scene(s, o);
+      // The summary's balance is a slider's (docs/sliding.md).
+      ASSERT_EQ(r.energy_balance_error.has_value(), sliding);
+      balance[every] = r.energy_balance_error.value_or(0.0);
+    }
+    SCOPED_TRACE(c.name);
+    ASSERT_EQ(series[0].size(), series[1].size());
+    int mismatches = 0;
+    for (std::size_t k = 0; k < series[0].size(); ++k)
+      if (!same(series[0][k], series[1][k])) ++mismatches;
+    EXPECT_EQ(mismatches, 0);
+    EXPECT_TRUE(same(balance[0], balance[1]));
+  }
 }

@@ -39,14 +39,16 @@ template <typename Real, typename Geometry> void Engine<Real, Geometry>::block_p
 
 template <typename Real, typename Geometry>
 typename Engine<Real, Geometry>::PunchLevel Engine<Real, Geometry>::block_punch_level(const BlockPlan& b,
-                                                                                     int k) const {
-  const double* at = sliding ? &level_profile[static_cast<size_t>(nx) * static_cast<size_t>(k - 1)] : profile.data();
+                                                                                      int k) const {
+  const double* at =
+      sliding ? &level_profile[static_cast<size_t>(nx) * static_cast<size_t>(k - 1)] : profile.data();
   return {at, b.x_k[k], b.shift_k[k]};
 }
 
 // After level k's contact on nodes [i0, i1): what the next level's contact
 // overwrites, kept.
-template <typename Real, typename Geometry> void Engine<Real, Geometry>::block_keep_contact(int k, int i0, int i1) {
+template <typename Real, typename Geometry>
+void Engine<Real, Geometry>::block_keep_contact(int k, int i0, int i1) {
   const size_t off = static_cast<size_t>(nx) * static_cast<size_t>(k - 1);
   for (int i = i0; i < i1; ++i) {
     if (friction) {

@@ -30,8 +30,8 @@ template <typename Real, typename Geometry> size_t Engine<Real, Geometry>::budge
   const size_t side = static_cast<size_t>(left) + static_cast<size_t>(nx - std::max(left, right));
   if (j == 0) return static_cast<size_t>(i);
   if (j >= bottom)
-    return static_cast<size_t>(nx) * (1 + static_cast<size_t>(j - bottom)) + side * static_cast<size_t>(bottom - 1) +
-           static_cast<size_t>(i);
+    return static_cast<size_t>(nx) * (1 + static_cast<size_t>(j - bottom)) +
+           side * static_cast<size_t>(bottom - 1) + static_cast<size_t>(i);
   const size_t row = static_cast<size_t>(nx) + side * static_cast<size_t>(j - 1);
   return row + static_cast<size_t>(i < left ? i : left + i - std::max(left, right));
 }
@@ -40,7 +40,8 @@ template <typename Real, typename Geometry> size_t Engine<Real, Geometry>::budge
   return budget_cell(0, ny);
 }
 
-template <typename Real, typename Geometry> void Engine<Real, Geometry>::block_plan_budget(const BlockPlan& b) {
+template <typename Real, typename Geometry>
+void Engine<Real, Geometry>::block_plan_budget(const BlockPlan& b) {
   if (!track_energy) return;
   const size_t n = budget_cells() * static_cast<size_t>(b.T);
   if (level_old_u.size() < n) {
