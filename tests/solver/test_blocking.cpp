@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <vector>
 
 #if defined(__x86_64__)
@@ -40,6 +41,9 @@ struct Case {
   Geometry geometry = Geometry::Plane;
   int tile_columns = 0; // columns per tile of the pass: 0 automatic
   int min_tiles = 0;    // the fewest tiles a pass must have had (the tiling is exercised)
+  // Leans the passes of two tiles or more must have had (cut_tiles in
+  // indentlab/pass_choice.hpp): one column a level, a cache line a level.
+  bool lean_column = false, lean_line = false;
 };
 
 Scene scene_of(const Case& c) {
@@ -71,6 +75,7 @@ void expect_same_run(const Case& c) {
   blocked.set_time_block(c.block);
   SimulationTestAccess::set_tile_columns(blocked, c.tile_columns);
   int most_tiles = 0;
+  std::set<int> leans; // of the passes of two tiles or more
   if (c.surface == SurfaceScheme::Sbp) {
     EXPECT_GT(blocked.time_block(), 1);
   } else {
@@ -81,7 +86,9 @@ void expect_same_run(const Case& c) {
   // A pass size that does not divide the run, so that passes end anywhere.
   while (!blocked.finished()) {
     blocked.advance(37, [&] {
-      most_tiles = std::max(most_tiles, SimulationTestAccess::last_pass_tiles(blocked));
+      const int tiles = SimulationTestAccess::last_pass_tiles(blocked);
+      if (tiles >= 2) leans.insert(SimulationTestAccess::last_pass_lean(blocked));
+      most_tiles = std::max(most_tiles, tiles);
       ref.step();
       ASSERT_EQ(ref.step_index(), blocked.step_index());
       max_edge = std::max(max_edge, ref.edge_index());
@@ -96,6 +103,15 @@ void expect_same_run(const Case& c) {
   }
   EXPECT_EQ(mismatches, 0);
   EXPECT_GE(most_tiles, c.min_tiles) << "column tiles in a pass";
+  const int line = c.precision == Precision::Float ? 16 : 8; // values per 64-byte cache line
+  for (int lean : leans)
+    EXPECT_TRUE(lean == 1 || lean == line) << "a tile lean of " << lean;
+  if (c.lean_column) {
+    EXPECT_EQ(leans.count(1), 1u) << "tiles leaning one column a level";
+  }
+  if (c.lean_line) {
+    EXPECT_EQ(leans.count(line), 1u) << "tiles leaning a cache line a level";
+  }
   EXPECT_TRUE(ref.finished());
   EXPECT_EQ(ref.cell_updates(), blocked.cell_updates());
   if (c.receding) {
@@ -166,7 +182,7 @@ TEST(TimeBlocking, PaperClosureIsNotBlocked) {
                    1, Precision::Double, 0, SurfaceScheme::Paper});
 }
 
-// Two threads, each on its own columns, one barrier per wave: a grid that
+// Two threads, each on its own tiles, each tile after the one to its right: a grid that
 // goes parallel (401 x 251), both contacts, both precisions, 40 steps here;
 // the 1000-step runs are in test_blocking_threads (slow). The pass is forced
 // (T given): the automatic choice steps a grid this small on two threads
@@ -215,6 +231,7 @@ TYPED_TEST(TimeBlockingCase, TilesOneThread) {
   whole.steps = 300;
   whole.tile_columns = 37;
   whole.min_tiles = 6;
+  whole.lean_column = true;
   expect_same_run(in<TypeParam>(whole));
   Case narrow{"adhesive, fixed, active region, 1 thread, T = 16, tiles of 32",
               ContactKind::Adhesive,
@@ -226,6 +243,7 @@ TYPED_TEST(TimeBlockingCase, TilesOneThread) {
   narrow.steps = 300;
   narrow.tile_columns = 1; // the narrowest the pass allows
   narrow.min_tiles = 5;    // the active region reaches about 170 columns
+  narrow.lean_column = true;
   expect_same_run(in<TypeParam>(narrow));
   Case shallow{"smooth, damping layer, active region, 1 thread, T = 3, tiles of 40",
                ContactKind::Smooth,
@@ -270,6 +288,41 @@ TYPED_TEST(TimeBlockingCase, TilesTwoThreads) {
   adhesive.tile_columns = 64;
   adhesive.min_tiles = 6;
   expect_same_run(in<TypeParam>(adhesive));
+}
+
+// Tiles wide enough to lean a cache line a level (cut_tiles: edges on cache
+// lines, the inner ones moved left by half the pass's lean), two threads,
+// both contacts: two tiles of about 200 columns at T = 16 and four of about
+// 100 at T = 9 (401 x 251), in double (8 columns a line) and float (16).
+TYPED_TEST(TimeBlockingCase, TilesLeanACacheLine) {
+  Case two{"smooth, damping layer, whole grid, 2 threads, T = 16, tiles of 200",
+           ContactKind::Smooth,
+           FarBoundary::Absorbing,
+           false,
+           2,
+           Precision::Double,
+           16,
+           SurfaceScheme::Sbp,
+           60,
+           0.005};
+  two.tile_columns = 200;
+  two.min_tiles = 2;
+  two.lean_line = true;
+  expect_same_run(in<TypeParam>(two));
+  Case four{"adhesive, fixed, whole grid, 2 threads, T = 9, tiles of 100",
+            ContactKind::Adhesive,
+            FarBoundary::Fixed,
+            false,
+            2,
+            Precision::Double,
+            9,
+            SurfaceScheme::Sbp,
+            60,
+            0.005};
+  four.tile_columns = 100;
+  four.min_tiles = 4;
+  four.lean_line = true;
+  expect_same_run(in<TypeParam>(four));
 }
 
 // The receding contact over tiles of 33 columns on one thread (nodes leave

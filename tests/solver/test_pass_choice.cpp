@@ -103,6 +103,50 @@ TEST(PassChoice, ThreadsAndTiles) {
   EXPECT_EQ(min_tile_columns(20), 40);
 }
 
+// The tiles' cuts (cut_tiles), checked against the conditions of the pass
+// (step/blocked.hpp) computed here from the edges: every tile but the last at
+// least lean + 1 columns wide (a level reads that far into its right
+// neighbour), the last at least lean (T - 1) at level 1 (it loses lean
+// columns a level), edges on cache lines where the lean is a line.
+TEST(PassChoice, TileCuts) {
+  struct Want {
+    int columns, tiles, T;
+    std::size_t bytes;
+    int lean;
+  };
+  // 1000 columns, 2 tiles, T = 15, double: shift 8 x 7 = 56, cut at 500 - 56 = 444 -> 440.
+  // 4000, 8 tiles of 500, T = 15, double, and 4000, 4 tiles, T = 16, float.
+  // 201 columns in tiles of 37 at T = 16 (shift 56 > 37): one column a level.
+  // 401 in 4 at T = 9 in float (shift 64): 32, 96, 96, 177 >= 16 x 8.
+  for (const Want& w : {Want{1000, 2, 15, 8, 8}, Want{4000, 8, 15, 8, 8}, Want{4000, 4, 16, 4, 16},
+                        Want{201, 6, 16, 8, 1}, Want{401, 4, 9, 4, 16}, Want{401, 4, 16, 4, 1}}) {
+    SCOPED_TRACE(::testing::Message() << w.columns << " columns, " << w.tiles << " tiles, T = " << w.T);
+    const TileCuts cuts = cut_tiles(w.columns, w.tiles, w.T, w.bytes);
+    ASSERT_EQ(cuts.edge.size(), static_cast<size_t>(w.tiles) + 1);
+    EXPECT_EQ(cuts.lean, w.lean);
+    EXPECT_EQ(cuts.edge.front(), 0);
+    EXPECT_EQ(cuts.edge.back(), w.columns);
+    const int line = static_cast<int>(64 / w.bytes);
+    for (int m = 0; m < w.tiles; ++m) {
+      const int width = cuts.edge[m + 1] - cuts.edge[m];
+      if (m + 1 < w.tiles) {
+        EXPECT_GE(width, cuts.lean + 1) << "tile " << m;
+      } else {
+        EXPECT_GE(width, cuts.lean * (w.T - 1)) << "the last tile";
+      }
+      if (cuts.lean == line && m > 0) {
+        EXPECT_EQ(cuts.edge[m] % line, 0) << "edge " << m << " on a cache line";
+      }
+    }
+  }
+  const TileCuts two = cut_tiles(1000, 2, 15, 8);
+  EXPECT_EQ(two.edge[1], 440) << "500 - 8 x 7, down to a cache line";
+  // Averaged over the 15 levels, the first tile holds 440 + 8 x 7 = 496
+  // columns and the last 560 - 56 = 504: as wide as each other within a line.
+  const TileCuts narrow = cut_tiles(201, 6, 16, 8);
+  EXPECT_EQ(narrow.edge[1], 33) << "even cuts where a line's lean does not fit: 201 / 6";
+}
+
 // What is asked for, and what cannot be blocked.
 TEST(PassChoice, RequestsAndUnblockable) {
   PassInputs in = whole_grid(1000, 500, 2, 8);

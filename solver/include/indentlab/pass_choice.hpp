@@ -8,6 +8,7 @@
 /// docs/engineering/performance.md, "Which path".
 
 #include <cstddef>
+#include <vector>
 
 namespace indentlab {
 
@@ -68,9 +69,33 @@ constexpr double kThreadedBlockingMinBytes = 64.0 * 1024 * 1024;
 int choose_steps_per_pass(const PassInputs& in);
 
 /// The narrowest tile of a pass of T steps, in columns: max(32, 2T). A tile's
-/// edges lean by one column a level (step/blocked.hpp), so the last one loses
-/// T - 1 columns over the pass and a tile must be at least 2 wide throughout.
+/// edges lean at least one column a level (step/blocked.hpp), so the last one
+/// loses T - 1 columns or more over the pass and must stay at least 2 wide.
 int min_tile_columns(int T);
+
+/// The column tiles of one pass (step/blocked.hpp): tile m holds columns
+/// [edge[m] + lean (k - 1), edge[m + 1] + lean (k - 1)) of level k = 1..T,
+/// the first from column 0 and the last to the level's active width.
+struct TileCuts {
+  std::vector<int> edge; ///< tiles + 1 left edges at level 1: edge[0] = 0, edge[tiles] = active width
+  int lean = 1;          ///< columns the edges move right per level
+};
+
+/// The tiles of a pass of T levels over the active_columns of level 1.
+/// Where they are wide enough, the edges lean a cache line a level
+/// (line = 64 / real_bytes columns) and lie on cache lines: two threads then
+/// never write into one line, and each line of a tile's edge passes from one
+/// core to the other once a pass (tiles meeting mid-line made the two cores
+/// trade it every level: 1000 x 500 on two threads, quiet machine, 1.53-1.58e9
+/// cell updates/s against 1.71-1.79e9 in double, 2.37-2.62e9 against
+/// 2.67-3.02e9 in float; docs/engineering/performance.md). The inner edges
+/// sit line * ((T - 1) / 2) columns left of an even cut, so that the first tile,
+/// which gains lean columns a level, and the last, which loses them, are as wide
+/// as the others on average. Every tile but the last is then at least line + 1
+/// columns wide at every level (a level reads that far into its right
+/// neighbour) and the last at least line (T - 1) at level 1; where that cannot
+/// be had, the edges are cut evenly and lean one column a level.
+TileCuts cut_tiles(int active_columns, int tiles, int T, std::size_t real_bytes);
 
 /// Threads of a blocked pass of T steps: in.threads when the pass is large
 /// enough to pay (at least 1e5 active cells) and each thread gets at least

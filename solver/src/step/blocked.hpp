@@ -27,12 +27,14 @@ namespace indentlab {
 // least one wave earlier, and overwrites level k-2 (same array), whose last
 // reader ran one wave earlier too.
 //
-// The columns are cut into tiles whose edges lean by one column per level:
-// tile m holds columns [e_m + k - 1, e_{m+1} + k - 1) of level k (the first
-// from column 0, the last to the level's active width). Level k of a tile
-// then reads level k-1 only in its own columns and in the first column of
-// the tile to its right, and no tile's level reads what the tile to its left
-// writes: a tile depends on its right neighbour alone. Its wave w may start
+// The columns are cut into tiles whose edges lean by s columns per level
+// (a cache line where the tiles are wide enough, else 1: cut_tiles in
+// indentlab/pass_choice.hpp): tile m holds columns
+// [e_m + s (k - 1), e_{m+1} + s (k - 1)) of level k (the first from column 0,
+// the last to the level's active width). Level k of a tile then reads level
+// k-1 only in its own columns and in the first s + 1 columns of the tile to
+// its right, and no tile's level reads what the tile to its left writes: a
+// tile depends on its right neighbour alone. Its wave w may start
 // once the right neighbour has finished wave w - 1 (the rows its own level k
 // reads, and the last reads of the level k-2 it overwrites); each tile
 // publishes its finished waves (step/tile_progress.hpp) and the tile to its
@@ -155,28 +157,29 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
       block_sweep_tile(b, m, false);
   }
   last_pass_tiles = b.tiles;
+  last_pass_lean = b.lean;
   if (T % 2 == 1) {
     levels.swap_levels();
   }
   block_hand_over(b, on_step);
 }
 
-// The tiles' left edges at level 1 (columns [0, ia of level 1) cut evenly)
-// and their progress.
+// The tiles (cut_tiles: their left edges at level 1 and their lean) and
+// their progress.
 template <typename Real, typename Geometry>
 void Engine<Real, Geometry>::block_plan_tiles(BlockPlan& b, int tiles) {
+  TileCuts cuts = cut_tiles(b.ia_k[1], tiles, b.T, sizeof(Real));
   b.tiles = tiles;
-  b.edge.resize(static_cast<size_t>(tiles) + 1);
-  for (int m = 0; m <= tiles; ++m)
-    b.edge[static_cast<size_t>(m)] = static_cast<int>(static_cast<long>(b.ia_k[1]) * m / tiles);
+  b.lean = cuts.lean;
+  b.edge = std::move(cuts.edge);
   b.progress = std::make_unique<TileProgress[]>(static_cast<size_t>(tiles));
 }
 
 // Columns [*i0, *i1) of tile m at level k.
 template <typename Real, typename Geometry>
 void Engine<Real, Geometry>::BlockPlan::columns_of(int m, int k, int* i0, int* i1) const {
-  *i0 = m == 0 ? 0 : edge[static_cast<size_t>(m)] + k - 1;
-  *i1 = m == tiles - 1 ? ia_k[k] : edge[static_cast<size_t>(m) + 1] + k - 1;
+  *i0 = m == 0 ? 0 : edge[static_cast<size_t>(m)] + lean * (k - 1);
+  *i1 = m == tiles - 1 ? ia_k[k] : edge[static_cast<size_t>(m) + 1] + lean * (k - 1);
 }
 
 // Contact and surface state of level k (its row 0 done) on tile m's columns.

@@ -87,9 +87,10 @@ private:
     // whether any is sampled after wave w.
     std::vector<int> probe_wave;
     std::vector<char> wave_samples;
-    // The tiles: their left edges at level 1 (edge[0] = 0, edge[tiles] =
-    // the active width of level 1) and the waves each has finished.
-    int tiles = 1;
+    // The tiles (indentlab/pass_choice.hpp, cut_tiles): their left edges at
+    // level 1 (edge[0] = 0, edge[tiles] = the active width of level 1), the
+    // columns they lean a level, and the waves each has finished.
+    int tiles = 1, lean = 1;
     std::vector<int> edge;
     std::unique_ptr<TileProgress[]> progress;
     void columns_of(int m, int k, int* i0, int* i1) const;

@@ -61,6 +61,7 @@ struct Simulation::Impl {
   bool cores_shared = false; // the caller draws on the same cores (Simulation::set_cores_shared)
   int tile_columns = 0;      // columns per tile of a blocked pass: 0 automatic (tests and benchmarks set it)
   int last_pass_tiles = 0;   // column tiles of the last blocked pass
+  int last_pass_lean = 0;    // columns its tiles' edges leaned a level (indentlab/pass_choice.hpp, cut_tiles)
   // Nodes read at every step (Simulation::set_probes), their values at each
   // level of a blocked pass ([level - 1][probe]), and the level handed to
   // on_step() (-1 outside a pass's hand-over: node_value computes).

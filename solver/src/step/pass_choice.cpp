@@ -51,6 +51,29 @@ int min_tile_columns(int T) {
   return std::max(32, 2 * T);
 }
 
+TileCuts cut_tiles(int active_columns, int tiles, int T, std::size_t real_bytes) {
+  const int line = static_cast<int>(64 / std::max<std::size_t>(1, real_bytes));
+  TileCuts cuts;
+  cuts.edge.resize(static_cast<size_t>(tiles) + 1);
+  const int shift = line * ((T - 1) / 2);
+  cuts.lean = line;
+  for (int m = 0; m <= tiles; ++m) {
+    const long even = static_cast<long>(active_columns) * m / tiles;
+    const long e = m == 0 ? 0 : m == tiles ? active_columns : std::max(0L, even - shift) / line * line;
+    cuts.edge[static_cast<size_t>(m)] = static_cast<int>(e);
+  }
+  bool wide = true;
+  for (int m = 0; m + 1 < tiles; ++m)
+    wide = wide && cuts.edge[static_cast<size_t>(m) + 1] - cuts.edge[static_cast<size_t>(m)] >= line + 1;
+  wide = wide &&
+         cuts.edge[static_cast<size_t>(tiles)] - cuts.edge[static_cast<size_t>(tiles) - 1] >= line * (T - 1);
+  if (wide || line == 1) return cuts;
+  cuts.lean = 1;
+  for (int m = 0; m <= tiles; ++m)
+    cuts.edge[static_cast<size_t>(m)] = static_cast<int>(static_cast<long>(active_columns) * m / tiles);
+  return cuts;
+}
+
 int pass_threads(const PassInputs& in, int T) {
   const double cells = static_cast<double>(in.active_columns) * in.active_rows;
   const bool threaded = in.threads > 1 && cells >= grid::kParallelCells &&

@@ -30,6 +30,10 @@ int SimulationTestAccess::last_pass_tiles(const Simulation& sim) {
   return sim.impl_->last_pass_tiles;
 }
 
+int SimulationTestAccess::last_pass_lean(const Simulation& sim) {
+  return sim.impl_->last_pass_lean;
+}
+
 std::vector<double> SimulationTestAccess::mass_weights(const Simulation& sim) {
   const Simulation::Impl& m = *sim.impl_;
   std::vector<double> w(static_cast<size_t>(m.nx) * m.ny);

@@ -35,6 +35,9 @@ public:
   static void set_tile_columns(Simulation& sim, int columns);
   /// Column tiles of the last blocked pass (0 before any).
   static int last_pass_tiles(const Simulation& sim);
+  /// Columns the tiles' edges of the last blocked pass leaned a level
+  /// (indentlab/pass_choice.hpp, cut_tiles: a cache line or 1; 0 before any).
+  static int last_pass_lean(const Simulation& sim);
 };
 
 } // namespace indentlab
