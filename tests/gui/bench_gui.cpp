@@ -220,6 +220,7 @@ struct RunFigures {
   long redraws = 0;
   double solver_cpu = 0;         // CPU s of every thread but the GUI thread (the solver's worker)
   double gui_cpu = 0;            // CPU s of the GUI thread
+  double x_cpu = 0;              // CPU s of the X server (it copies every repainted pixel)
   long passes = 0;               // the worker's passes (RunController::passes)
   int longest_pass = 0;          // steps of its longest pass
   long published = 0, taken = 0; // frames the worker filled, frames the GUI took
@@ -232,7 +233,7 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   w.controller().setStepsPerFrame(1);
   const long renders0 = w.fieldView()->renders();
   const auto t0 = Clock::now();
-  const double p0 = cpu_seconds(), g0 = thread_cpu_seconds();
+  const double p0 = cpu_seconds(), g0 = thread_cpu_seconds(), x0 = xserver_cpu_seconds();
   w.runOrPause();
   w.controller().setPaced(paced);
   wait_until(&w.controller(), &gui::RunController::stateChanged,
@@ -241,6 +242,7 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   r.seconds = seconds_since(t0);
   r.gui_cpu = thread_cpu_seconds() - g0;
   r.solver_cpu = cpu_seconds() - p0 - r.gui_cpu;
+  r.x_cpu = xserver_cpu_seconds() - x0;
   r.redraws = w.fieldView()->renders() - renders0;
   r.redraws_per_second = static_cast<double>(r.redraws) / r.seconds;
   r.passes = w.controller().passes();
@@ -655,11 +657,12 @@ int main(int argc, char** argv) {
           const double steps = summary["steps"].get<double>();
           std::printf(
               "  (run %d: %s %dx%d: indentlab-batch %.2f s wall %.2f s CPU, %.0f steps/s; GUI unpaced "
-              "%.2f s wall, %.0f steps/s, solver %.2f s CPU, GUI thread %.2f s CPU; GUI/batch %.0f %% "
+              "%.2f s wall, %.0f steps/s, solver %.2f s CPU, GUI thread %.2f s CPU, X server %.2f s CPU; "
+              "GUI/batch %.0f %% "
               "wall, %.0f %% CPU; %.1f redraws/s; worker: %ld passes (longest %d steps), %ld frames filled, "
               "%ld taken; load %.1f)\n",
               r + 1, g.name, s.w, s.h, head, head_cpu, steps / head, u.seconds, steps / u.seconds,
-              u.solver_cpu, u.gui_cpu, 100 * head / u.seconds, 100 * head_cpu / u.solver_cpu,
+              u.solver_cpu, u.gui_cpu, u.x_cpu, 100 * head / u.seconds, 100 * head_cpu / u.solver_cpu,
               u.redraws_per_second, u.passes, u.longest_pass, u.published, u.taken, load_average());
           unpaced.push_back(u.redraws_per_second);
           // CPU ms per redraw while running: the GUI thread's (the solver's is the rest).

@@ -45,6 +45,7 @@ add_library(indentlab_gui STATIC
   src/field_bar.cpp
   src/mach_lines_paint.cpp
   src/mach_lines_paint.hpp
+  src/frame_buffer.cpp
   src/frame_history.cpp
   src/main_window.cpp
   src/main_window_field.cpp

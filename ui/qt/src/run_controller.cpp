@@ -1,6 +1,7 @@
 #include "indentlab/gui/run_controller.hpp"
 
 #include "indentlab/files.hpp"
+#include "indentlab/gui/frame_buffer.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -239,6 +240,11 @@ struct RunController::WorkerRun {
 };
 
 void RunController::publish(WorkerRun& w) {
+  // A frame the history retired comes back with its buffer; while the
+  // history grows the buffer is new, and its pages are mapped in one call
+  // rather than a fault a page while the solver's other threads wait.
+  reserve_prefaulted(w.frame.values,
+                     static_cast<std::size_t>(w.sim.nx()) * static_cast<std::size_t>(w.sim.ny()));
   fill_frame(w.sim, field(), w.frame);
   const bool notify = hand_off_.publish([&w](FramePacket& slot) {
     const ReceiverTraces& rec = w.recorder.receivers();
