@@ -35,7 +35,8 @@ template <class T> bool same_bits(const std::vector<T>& a, const std::vector<T>&
 
 /// The file's run (read back into `file`) and the memory's, compared member by member.
 void expect_same_as_file(const Scene& scene, const std::string& name, RunFile& file) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("indentlab_run_memory_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("indentlab_run_memory_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string path = (dir / (name + ".h5")).string();
   RunOptions to_file;
@@ -108,8 +109,9 @@ void expect_same_as_file(const Scene& scene, const std::string& name, RunFile& f
 } // namespace
 
 TEST(RunMemory, PlaneWithReceiversAndSnapshotsIsTheFile) {
-  const Scene s = scene_with("fig2", {"grid.dx=0.04", "boundary.layer_cells=12", "receivers=[[0.3,0.2],[0.5,0]]",
-                                      R"(output.receiver_fields=["sigma_yy"])", "output.surface_every=3"});
+  const Scene s =
+      scene_with("fig2", {"grid.dx=0.04", "boundary.layer_cells=12", "receivers=[[0.3,0.2],[0.5,0]]",
+                          R"(output.receiver_fields=["sigma_yy"])", "output.surface_every=3"});
   RunFile file;
   expect_same_as_file(s, "plane", file);
   EXPECT_GT(file.snapshot_t.size(), 2u);
@@ -119,9 +121,10 @@ TEST(RunMemory, PlaneWithReceiversAndSnapshotsIsTheFile) {
 
 TEST(RunMemory, AxisymmetricIsTheFile) {
   RunFile file;
-  expect_same_as_file(scene_with("indent_cone", {"grid.dx=0.1", "grid.width=3", "grid.depth=3", "time.t_end=2",
-                                                 "boundary.layer_cells=8", "output.snapshot_interval=0.4"}),
-                      "rz", file);
+  expect_same_as_file(
+      scene_with("indent_cone", {"grid.dx=0.1", "grid.width=3", "grid.depth=3", "time.t_end=2",
+                                 "boundary.layer_cells=8", "output.snapshot_interval=0.4"}),
+      "rz", file);
   EXPECT_GT(file.snapshot_t.size(), 2u);
 }
 
@@ -135,8 +138,8 @@ TEST(RunMemory, FrictionIsTheFile) {
 
 TEST(RunMemory, SlidingWithFrictionIsTheFile) {
   RunFile file;
-  expect_same_as_file(scene_with("slide_subrayleigh",
-                                 {"grid.dx=0.04", "boundary.layer_cells=12", "contact=friction", "time.t_end=0.6"}),
+  expect_same_as_file(scene_with("slide_subrayleigh", {"grid.dx=0.04", "boundary.layer_cells=12",
+                                                       "contact=friction", "time.t_end=0.6"}),
                       "sliding", file);
   EXPECT_EQ(file.slide_x_p.size(), file.t.size());
   EXPECT_EQ(file.stick_edge.size(), file.t.size());

@@ -58,7 +58,8 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
   friction_ = s.contact == ContactKind::Friction;
   for (FieldKind f : snapshot_fields_)
     snapshot_names_.emplace_back(to_string(f));
-  if (results != nullptr) memory_ = std::make_unique<RunMemory>(*results, sim, receivers_, snapshot_names_);
+  if (results != nullptr)
+    memory_ = std::make_unique<RunMemory>(*results, sim, receivers_, snapshot_names_, snapshot_every_);
   if (output_path.empty()) return;
   std::vector<std::pair<std::string, double>> flat;
   flatten(scene_to_json(s), "", flat);

@@ -22,7 +22,7 @@ void append(std::vector<double>& rows, const std::vector<double>& row) {
 } // namespace
 
 RunMemory::RunMemory(RunFile& out, const Simulation& sim, const ReceiverTraces& receivers,
-                     const std::vector<std::string>& snapshot_names)
+                     const std::vector<std::string>& snapshot_names, int snapshot_every)
     : out_(out) {
   out_ = RunFile{};
   out_.scene_json = scene_to_json_text(sim.scene());
@@ -45,6 +45,23 @@ RunMemory::RunMemory(RunFile& out, const Simulation& sim, const ReceiverTraces& 
   }
   out_.snapshot_fields = snapshot_names;
   out_.snapshot_values.resize(snapshot_names.size());
+  reserve(sim, snapshot_every);
+}
+
+void RunMemory::reserve(const Simulation& sim, int snapshot_every) {
+  // Stored steps: every surface_every-th of steps 1..steps, and the last.
+  const auto steps = static_cast<std::size_t>(sim.steps());
+  const auto every = static_cast<std::size_t>(sim.scene().output.surface_every);
+  const std::size_t rows = steps / every + (steps % every != 0 ? 1 : 0);
+  const std::size_t nx = out_.x.size();
+  for (auto* series : {&out_.t, &out_.X, &out_.X_subgrid, &out_.P, &out_.p, &out_.p_dot, &out_.t_P})
+    series->reserve(rows);
+  for (auto* surface : {&out_.sigma_yy, &out_.v, &out_.u})
+    surface->reserve(rows * nx);
+  const std::size_t frames = snapshot_every > 0 ? steps / static_cast<std::size_t>(snapshot_every) : 0;
+  out_.snapshot_t.reserve(frames);
+  for (auto& values : out_.snapshot_values)
+    values.reserve(frames * nx * out_.y.size());
 }
 
 void RunMemory::stored_step(const Simulation& sim, const std::vector<double>* state_row) {

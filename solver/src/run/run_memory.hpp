@@ -22,9 +22,11 @@ struct RunSummary;
 class RunMemory {
 public:
   /// The scene, grid, receivers' positions and arrivals and the snapshot
-  /// fields' names (empty: no snapshots).
+  /// fields' names (empty: no snapshots), taken every snapshot_every steps
+  /// (0: none); the arrays' room for the whole run is reserved here, so
+  /// that none is copied as it grows.
   RunMemory(RunFile& out, const Simulation& sim, const ReceiverTraces& receivers,
-            const std::vector<std::string>& snapshot_names);
+            const std::vector<std::string>& snapshot_names, int snapshot_every);
   /// One stored step: the series, the surface rows, the sliding punch's
   /// axis and contact ends, and with friction (state_row: each node's
   /// state, nx values; null without friction) the stick edge, surface shear and states.
@@ -36,6 +38,8 @@ public:
   void finish(const ReceiverTraces& receivers, const RunSummary& summary);
 
 private:
+  /// Room for the series, surface rows and snapshots of sim.steps() steps.
+  void reserve(const Simulation& sim, int snapshot_every);
   RunFile& out_;
 };
 
