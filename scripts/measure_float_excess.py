@@ -11,8 +11,14 @@ at their own grid and at dx/2, dx/4 for the record.
 
 usage: /usr/bin/python3 scripts/measure_float_excess.py BATCH OUT.csv
        /usr/bin/python3 scripts/measure_float_excess.py --fit OUT.csv
+       /usr/bin/python3 scripts/measure_float_excess.py --held-out BATCH OUT.csv
 The second form fits the model E(n) = C eps n^q of precision_choice.hpp per
-family and closure and prints C, q and the largest n measured.
+family and closure and prints C, q and the largest n measured. The third
+measures the same E on cases the fit never saw (HELD_OUT: other parameters,
+and the paper closure on the adhesive and accelerated wedges and on the
+cylinder), at targets A_k = 1e-2 2^(-k/8) around where the rule turns from
+float to double, for tests/accuracy/test_precision_choice.cpp to check the
+rule against (its column k; the rule itself is not run here).
 """
 import csv
 import json
@@ -46,6 +52,52 @@ CASES = [
      ["--preset", "fig7", "--set", "contact=friction", "--set", "friction.mu=0.3"], 2.5e-4),
     ("sliding", "fig2_sliding", "sbp", ["--preset", "fig2", "--set", "motion.U=0.1"], 5e-4),
     ("sliding", "fig7_sliding", "sbp", ["--preset", "fig7", "--set", "motion.U=0.3"], 5e-4),
+]
+
+def ks(*ranges):
+    return [k for r in ranges for k in (range(r[0], r[1] + 1) if isinstance(r, tuple) else [r])]
+
+
+# (family, case, closure, batch arguments, ladder indices k of A_k = 1e-2 2^(-k/8)): two coarse
+# targets, then the rungs either side of where the rule turns from float to double (found with
+# the rule on the same ladder), and for the paper closure and the SBP parabola on to where the
+# model is 2 to 2.5 x the margin (what a rule that much looser would take).
+HELD_OUT = [
+    ("wedge", "fig2_heldout", "sbp",
+     ["--preset", "fig2", "--set", "material.kappa=0.27", "--set", "punch.tan_theta=0.15",
+      "--set", "motion.V=0.05"], ks(8, 16, (51, 52))),
+    ("wedge", "fig2_heldout", "paper",
+     ["--preset", "fig2", "--set", "scheme.surface=paper", "--set", "material.kappa=0.27",
+      "--set", "punch.tan_theta=0.15", "--set", "motion.V=0.05"], ks(8, 16, (22, 29))),
+    ("wedge", "fig5", "paper", ["--preset", "fig5", "--set", "scheme.surface=paper"],
+     ks(8, 16, (22, 29))),
+    ("wedge", "fig6", "paper", ["--preset", "fig6", "--set", "scheme.surface=paper"],
+     ks(8, 16, (20, 27))),
+    ("parabola", "fig7_heldout", "sbp",
+     ["--preset", "fig7", "--set", "punch.b=0.6", "--set", "motion.a=0.1"], ks(8, 16, (48, 51))),
+    ("parabola", "fig7_heldout", "paper",
+     ["--preset", "fig7", "--set", "scheme.surface=paper", "--set", "punch.b=0.6",
+      "--set", "motion.a=0.1"], ks(8, 16, (36, 41))),
+    ("parabola", "cylinder_heldout", "sbp",
+     ["--preset", "fig7", "--set", "punch.shape=sphere", "--set", "punch.radius=0.8"],
+     ks(8, 16, (46, 47))),
+    ("parabola", "cylinder_heldout", "paper",
+     ["--preset", "fig7", "--set", "scheme.surface=paper", "--set", "punch.shape=sphere",
+      "--set", "punch.radius=0.8"], ks(8, 16, (34, 39))),
+    ("axisymmetric", "cone_heldout", "sbp",
+     ["--preset", "indent_cone", "--set", "punch.tan_theta=0.3", "--set", "motion.V=0.02",
+      "--set", "time.t_end=5"], ks(8, 16, 24)),
+    ("axisymmetric", "sphere_heldout", "sbp",
+     ["--preset", "indent_cone", "--set", "punch.shape=sphere", "--set", "punch.radius=1.5",
+      "--set", "time.t_end=5"], ks(8, 16, 24)),
+    ("friction", "fig2_friction_heldout", "sbp",
+     ["--preset", "fig2", "--set", "contact=friction", "--set", "friction.mu=0.5"],
+     ks(8, 16, (45, 46))),
+    ("friction", "fig7_friction_heldout", "sbp",
+     ["--preset", "fig7", "--set", "contact=friction", "--set", "friction.mu=0.5"],
+     ks(8, 16, (44, 45))),
+    ("sliding", "fig2_sliding_heldout", "sbp", ["--preset", "fig2", "--set", "motion.U=0.2"],
+     ks(8, 16, (43, 44))),
 ]
 
 IMPACT = [("impact", p, "sbp") for p in ("impact_wedge", "impact_cylinder", "impact_sphere",
@@ -109,9 +161,30 @@ def fit(path):
         print(f"{family} {closure}: q_fit {q_fit:.4f} q {q:.4f} C {C:.4g} (rounded up) n_max {n_max}")
 
 
+def held_out(batch, out_path):
+    fields = ["family", "case", "closure", "k", "target", "dx", "steps", "alpha_double",
+              "alpha_float", "float_excess"]
+    with open(out_path, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(fields)
+        for family, case, closure, args, k_list in HELD_OUT:
+            for k in k_list:
+                target = 1e-2 * 2.0 ** (-k / 8)
+                a = args + ["--accuracy", repr(target)]
+                d, s = run(batch, a, "double"), run(batch, a, "float")
+                excess = abs(s["contact_speed"] - d["contact_speed"]) / abs(d["contact_speed"])
+                w.writerow([family, case, closure, k, repr(target), d["dx"], d["steps"],
+                            repr(d["contact_speed"]), repr(s["contact_speed"]), f"{excess:.3e}"])
+                f.flush()
+                print(family, case, closure, k, d["steps"], f"{excess:.3e}", flush=True)
+
+
 def main():
     if sys.argv[1] == "--fit":
         fit(sys.argv[2])
+        return
+    if sys.argv[1] == "--held-out":
+        held_out(sys.argv[2], sys.argv[3])
         return
     batch, out_path = sys.argv[1], sys.argv[2]
     fields = ["family", "case", "closure", "target", "cells", "dx", "steps", "alpha_double",

@@ -86,6 +86,8 @@ indentlab_add_test(test_replay quick test_replay.cpp)
 indentlab_add_test(test_precision_choice quick accuracy/test_precision_choice.cpp)
 add_dependencies(test_precision_choice indentlab-batch)
 indentlab_add_test(test_precision_choice_fine slow accuracy/test_precision_choice_fine.cpp)
+indentlab_add_test(test_precision_turn quick accuracy/test_precision_turn.cpp)
+indentlab_add_test(test_precision_turn_sbp slow accuracy/test_precision_turn_sbp.cpp)
 indentlab_add_test(test_batch quick test_batch.cpp)
 add_dependencies(test_batch indentlab-batch)
 # The command line the batch runner and the visualiser share (app/scene_args.hpp).

@@ -109,27 +109,101 @@ TEST(PrecisionChoice, AgreesWithTheMeasuredTable) {
   EXPECT_GE(doubles, 2); // the paper closure on the finest wedge grids
 }
 
-// (a) Every family at a few targets: the reason names the family and the
-// choice; impact and unmeasured punches stay in double.
-TEST(PrecisionChoice, EveryFamilyAtSeveralTargets) {
-  const std::vector<std::pair<std::string, std::string>> families{
-      {"fig2", "sbp"},        {"fig2", "paper"},        {"fig7", "sbp"},        {"fig7", "paper"},
-      {"indent_cone", "sbp"}, {"fig2_friction", "sbp"}, {"fig2_sliding", "sbp"}};
-  for (const auto& [name, closure] : families)
-    for (const double target : {1e-2, 1e-3, 1e-4}) {
-      const Scene s = table_scene(name, closure);
+namespace {
+
+struct HeldOutRow {
+  std::string family, name, closure;
+  int k = 0;
+  double target = 0, dx = 0;
+  long steps = 0;
+  double excess = 0;
+};
+
+/// The rows of tests/data/float_excess_heldout.csv: cases the model was not
+/// fitted to, on the ladder of targets around where the rule turns.
+std::vector<HeldOutRow> held_out_rows() {
+  std::ifstream in(std::string(INDENTLAB_REFERENCE_DIR) + "/float_excess_heldout.csv");
+  std::vector<HeldOutRow> rows;
+  std::string line;
+  std::getline(in, line); // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');)
+      f.push_back(cell);
+    if (f.size() != 10) continue;
+    rows.push_back({f[0], f[1], f[2], std::stoi(f[3]), std::stod(f[4]), std::stod(f[5]), std::stol(f[6]),
+                    std::stod(f[9])});
+  }
+  return rows;
+}
+
+} // namespace
+
+// (b) The rule against measured rows it was not fitted on: each held-out
+// case and closure on the ladder of targets through the rung where the rule
+// turns to double. Wherever the rule takes float, the measured excess is
+// within a tenth of the target; at the first rung in double, float either
+// would really miss the margin there or the model is at or above the
+// measured excess (the rule gave float up only where the model is
+// conservative). Every plane case has rows on both sides of its turn.
+TEST(PrecisionChoice, AgreesWithHeldOutMeasurements) {
+  const auto rows = held_out_rows();
+  ASSERT_GE(rows.size(), 60u);
+  std::map<std::string, int> floats, doubles;
+  std::map<std::string, std::string> family;
+  int would_miss = 0;
+  for (const HeldOutRow& r : rows) {
+    const Scene s = held_out_scene(r.name, r.closure);
+    const ResolutionPlan plan = plan_resolution(s, r.target);
+    const Scene planned = apply_resolution(s, plan);
+    const PrecisionChoice c = choose_precision(planned, plan);
+    const std::string where = r.name + " " + r.closure + " k " + std::to_string(r.k);
+    const std::string key = r.name + " " + r.closure;
+    family[key] = r.family;
+    ASSERT_NEAR(plan.dx, r.dx, 1e-12 * r.dx) << where << ": not the grid that was measured";
+    ASSERT_LE(std::abs(c.steps - r.steps), 1) << where;
+    EXPECT_EQ(c.family, r.family) << where;
+    const double model = c.predicted_excess;
+    if (c.precision == Precision::Float) {
+      EXPECT_EQ(doubles[key], 0) << where << ": float again after double";
+      ++floats[key];
+      EXPECT_LE(r.excess, kPromisedMargin * r.target)
+          << where << ": float chosen where float misses; " << c.reason;
+    } else if (doubles[key]++ == 0) {
+      const bool misses = r.excess > kPromisedMargin * r.target;
+      would_miss += misses;
+      if (!misses) {
+        EXPECT_GE(model, r.excess) << where
+                                   << ": double at the turn though the model is below float's excess";
+      }
+      std::printf(
+          "%-22s %-5s turns at k %d (%ld steps): float's excess %.2e, margin %.2e, model %.2e (%.1f x)\n",
+          r.name.c_str(), r.closure.c_str(), r.k, c.steps, r.excess, kPromisedMargin * r.target, model,
+          model / r.excess);
+    }
+  }
+  EXPECT_EQ(floats.size(), 13u);
+  for (const auto& [key, n] : floats) {
+    EXPECT_GE(n, 2) << key;
+    // r-z turns only at twice the steps measured (16000 and more), too many cells to measure.
+    if (family[key] != "axisymmetric") {
+      EXPECT_GT(doubles[key], 0) << key << ": the turn is not in the measured rows";
+    }
+  }
+  std::printf("%d turns where float would really miss\n", would_miss);
+}
+
+// The reason names the family and why; what was never measured stays in
+// double, and so does a grid beyond twice the steps measured.
+TEST(PrecisionChoice, ReasonsNameTheFamilyAndUnmeasuredStaysDouble) {
+  for (const char* name : {"fig2", "fig7", "indent_cone", "fig2_friction", "fig2_sliding"})
+    for (const double target : {1e-2, 1e-3}) {
+      const Scene s = table_scene(name, "sbp");
       const ResolutionPlan plan = plan_resolution(s, target);
       const PrecisionChoice c = choose_precision(apply_resolution(s, plan), plan);
-      const FloatExcessModel* m = float_excess_model(s);
-      ASSERT_NE(m, nullptr) << name;
-      const bool measured = c.steps <= 2 * m->n_measured;
-      const bool inside = measured && predicted_float_excess(*m, c.steps) <= 0.1 * target;
-      EXPECT_EQ(c.precision == Precision::Float, inside) << name << " " << closure << " " << target;
-      EXPECT_EQ(c.reason.rfind(inside ? "float: " : "double: ", 0), 0u) << c.reason;
-      if (!measured) {
-        EXPECT_NE(c.reason.find("beyond"), std::string::npos) << c.reason;
-      }
-      EXPECT_NE(c.reason.find(c.family), std::string::npos) << c.reason;
+      EXPECT_EQ(c.reason.rfind(c.precision == Precision::Float ? "float: " : "double: ", 0), 0u) << c.reason;
+      EXPECT_NE(c.reason.find(c.family + " family"), std::string::npos) << c.reason;
     }
   Scene power = make_scene("fig2", {"punch.shape=power"});
   ResolutionPlan plan = plan_resolution(power, 1e-2);
