@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "energy/budget.hpp"
+#include "energy/budget_cells.hpp"
 #include "step/engine.hpp"
 
 namespace indentlab {
@@ -13,37 +14,20 @@ namespace indentlab {
 // The budget of step n -> n+1 reads levels n-1 and n+1 on the surface row
 // and in the damping layer, and level n on the surface row (friction). In a
 // pass, level k is written over level k - 2: before it is, the cells the
-// budget reads are copied (block_keep_old), level k - 2 into the store of
-// level k. So the store of level k holds level k - 2, that of level k + 1
-// level k - 1 and that of level k + 2 level k; the last two levels are the
-// arrays after the pass. The terms of each level are then summed at the
-// hand-over by account_energy itself, in its order, from the same values:
-// the sums of step by step to the bit.
-//
-// The cells: row 0 whole ([0, nx): the surface nodes), then rows 1.. of the
-// layer, each with its left end [0, left) and right end [right, nx) above
-// the bottom layer and whole within it (for_layer_cells' cells, row by row).
-template <typename Real, typename Geometry> size_t Engine<Real, Geometry>::budget_cell(int i, int j) const {
-  const int bottom = damping.first_bottom_row;
-  const int right = nx - damping.cells;
-  const int left = std::min(damping.left_cells, std::max(0, right));
-  const size_t side = static_cast<size_t>(left) + static_cast<size_t>(nx - std::max(left, right));
-  if (j == 0) return static_cast<size_t>(i);
-  if (j >= bottom)
-    return static_cast<size_t>(nx) * (1 + static_cast<size_t>(j - bottom)) +
-           side * static_cast<size_t>(bottom - 1) + static_cast<size_t>(i);
-  const size_t row = static_cast<size_t>(nx) + side * static_cast<size_t>(j - 1);
-  return row + static_cast<size_t>(i < left ? i : left + i - std::max(left, right));
-}
-
-template <typename Real, typename Geometry> size_t Engine<Real, Geometry>::budget_cells() const {
-  return budget_cell(0, ny);
+// budget reads (energy/budget_cells.hpp) are copied (block_keep_old), level
+// k - 2 into the store of level k. So the store of level k holds level
+// k - 2, that of level k + 1 level k - 1 and that of level k + 2 level k;
+// the last two levels are the arrays after the pass. The terms of each
+// level are then summed at the hand-over by account_energy itself, in its
+// order, from the same values: the sums of step by step to the bit.
+template <typename Real, typename Geometry> energy::BudgetCells Engine<Real, Geometry>::budget_cells() const {
+  return energy::BudgetCells::of(nx, ny, damping.cells, damping.left_cells, damping.first_bottom_row);
 }
 
 template <typename Real, typename Geometry>
 void Engine<Real, Geometry>::block_plan_budget(const BlockPlan& b) {
   if (!track_energy) return;
-  const size_t n = budget_cells() * static_cast<size_t>(b.T);
+  const size_t n = budget_cells().count * static_cast<size_t>(b.T);
   if (level_old_u.size() < n) {
     level_old_u.resize(n);
     level_old_v.resize(n);
@@ -53,51 +37,59 @@ void Engine<Real, Geometry>::block_plan_budget(const BlockPlan& b) {
 // Level k is about to write columns [c0, i1) of row r over level k - 2 (qu,
 // qv: that row at column 0): the cells the budget reads, kept.
 template <typename Real, typename Geometry>
-void Engine<Real, Geometry>::block_keep_old(const BlockPlan&, int k, int r, int c0, int i1, const Real* qu,
-                                            const Real* qv) {
-  const size_t level = budget_cells() * static_cast<size_t>(k - 1);
+void Engine<Real, Geometry>::block_keep_old(int k, int r, int c0, int i1, const Real* qu, const Real* qv) {
+  const energy::BudgetCells cells = budget_cells();
+  const size_t level = cells.count * static_cast<size_t>(k - 1);
   auto keep = [&](int from, int to) {
     const int a = std::max(from, c0), z = std::min(to, i1);
     if (a >= z) return;
-    const size_t c = level + budget_cell(a, r);
-    std::copy(qu + a, qu + z, level_old_u.begin() + static_cast<long>(c));
-    std::copy(qv + a, qv + z, level_old_v.begin() + static_cast<long>(c));
+    const long c = static_cast<long>(level + cells.at(a, r));
+    std::copy(qu + a, qu + z, level_old_u.begin() + c);
+    std::copy(qv + a, qv + z, level_old_v.begin() + c);
   };
-  const int right = nx - damping.cells;
-  if (r == 0 || r >= damping.first_bottom_row) {
+  if (r == 0 || r >= cells.bottom) {
     keep(0, nx);
     return;
   }
-  const int left = std::min(damping.left_cells, std::max(0, right));
-  keep(0, left);
-  keep(std::max(left, right), nx);
+  keep(0, cells.left);
+  keep(cells.right(), nx);
 }
 
-// The levels of step k of a pass (levels n-1, n, n+1 = k - 2, k - 1, k),
-// read at the hand-over (the arrays hold levels T in u_now, T - 1 in u_prev).
+// The levels of step k of a pass (levels n-1, n, n+1 = k - 2, k - 1, k), at
+// the hand-over: a level's store where it holds the level, else the arrays
+// (level T in u_now, T - 1 in u_prev).
 template <typename Real, typename Geometry> struct Engine<Real, Geometry>::BlockLevels {
   const Engine& e;
-  const BlockPlan& b;
-  int k;
-  // Level k - 2 + d at cell (i, j): the store of level k + d, or the arrays.
-  double at_level(int d, bool v, int i, int j) const {
-    if (k + d <= b.T) {
-      const size_t c = e.budget_cells() * static_cast<size_t>(k + d - 1) + e.budget_cell(i, j);
-      return static_cast<double>(v ? e.level_old_v[c] : e.level_old_u[c]);
+  energy::BudgetCells cells;
+  // Level k - 2 + d in the store (null: in the arrays), d = 0, 1, 2.
+  const Real *u[3] = {nullptr, nullptr, nullptr}, *v[3] = {nullptr, nullptr, nullptr};
+  const Real *u_arr[3] = {nullptr, nullptr, nullptr}, *v_arr[3] = {nullptr, nullptr, nullptr};
+
+  BlockLevels(const Engine& engine, const BlockPlan& b, int k) : e(engine), cells(engine.budget_cells()) {
+    for (int d = 0; d < 3; ++d) {
+      if (k + d <= b.T) {
+        const size_t off = cells.count * static_cast<size_t>(k + d - 1);
+        u[d] = e.level_old_u.data() + off;
+        v[d] = e.level_old_v.data() + off;
+      } else {
+        const bool last = k - 2 + d == b.T;
+        u_arr[d] = (last ? e.levels.u_now : e.levels.u_prev).data();
+        v_arr[d] = (last ? e.levels.v_now : e.levels.v_prev).data();
+      }
     }
-    const bool last = k - 2 + d == b.T;
-    const auto& a = v ? (last ? e.levels.v_now : e.levels.v_prev) : (last ? e.levels.u_now : e.levels.u_prev);
-    return static_cast<double>(a[e.levels.at(i, j)]);
+  }
+  double at(const Real* const* store, const Real* const* arrays, int d, int i, int j) const {
+    return static_cast<double>(store[d] != nullptr ? store[d][cells.at(i, j)] : arrays[d][e.levels.at(i, j)]);
   }
   void layer_change(size_t, int i, int j, double* du, double* dv) const {
-    *du = at_level(2, false, i, j) - at_level(0, false, i, j);
-    *dv = at_level(2, true, i, j) - at_level(0, true, i, j);
+    *du = at(u, u_arr, 2, i, j) - at(u, u_arr, 0, i, j);
+    *dv = at(v, v_arr, 2, i, j) - at(v, v_arr, 0, i, j);
   }
-  double u_next(int i) const { return at_level(2, false, i, 0); }
-  double v_next(int i) const { return at_level(2, true, i, 0); }
-  double u_now(int i) const { return at_level(1, false, i, 0); }
-  double u_old(int i) const { return at_level(0, false, i, 0); }
-  double v_old(int i) const { return at_level(0, true, i, 0); }
+  double u_next(int i) const { return at(u, u_arr, 2, i, 0); }
+  double v_next(int i) const { return at(v, v_arr, 2, i, 0); }
+  double u_now(int i) const { return at(u, u_arr, 1, i, 0); }
+  double u_old(int i) const { return at(u, u_arr, 0, i, 0); }
+  double v_old(int i) const { return at(v, v_arr, 0, i, 0); }
 };
 
 // The budget's terms of level k, as advance() sums them within its step
@@ -107,7 +99,7 @@ void Engine<Real, Geometry>::block_account_energy(const BlockPlan& b, int k) {
   if (!track_energy) return;
   const int now = step;
   step = b.step0 + k - 1;
-  account_energy(b.p_k[k], BlockLevels{*this, b, k});
+  account_energy(b.p_k[k], BlockLevels(*this, b, k));
   step = now;
 }
 

@@ -223,7 +223,7 @@ void Engine<Real, Geometry>::block_sweep_tile(const BlockPlan& b, int m, bool te
         b.columns_of(m, k, &c0, &i1);
         Real* const* src = k % 2 == 1 ? b.A : b.B;
         Real* const* dst = k % 2 == 1 ? b.B : b.A;
-        if (track_energy) block_keep_old(b, k, r, c0, i1, dst[0] + levels.at(0, r), dst[1] + levels.at(0, r));
+        if (track_energy) block_keep_old(k, r, c0, i1, dst[0] + levels.at(0, r), dst[1] + levels.at(0, r));
         if (r == 0) {
           if (c0 < i1) surface_row_sbp(src[0], src[1], dst[0], dst[1], c0, i1, damping);
           continue;

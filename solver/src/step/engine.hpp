@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "damping/layer.hpp"
+#include "energy/budget_cells.hpp"
 #include "geometry/axisym.hpp"
 #include "geometry/full_plane.hpp"
 #include "geometry/plane.hpp"
@@ -168,10 +169,9 @@ private:
   struct StepLevels;
   struct BlockLevels;
   // The blocked pass's part of the budget (energy/block_budget.hpp).
-  size_t budget_cells() const;
-  size_t budget_cell(int i, int j) const;
+  energy::BudgetCells budget_cells() const;
   void block_plan_budget(const BlockPlan& b);
-  void block_keep_old(const BlockPlan& b, int k, int r, int c0, int i1, const Real* qu, const Real* qv);
+  void block_keep_old(int k, int r, int c0, int i1, const Real* qu, const Real* qv);
   void block_account_energy(const BlockPlan& b, int k);
   // Each level's contact state in a pass (contact/block_contact.hpp).
   void block_plan_contact(BlockPlan& b);
