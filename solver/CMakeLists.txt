@@ -21,6 +21,7 @@ add_library(indentlab_solver STATIC
   src/step/engine_plane.cpp
   src/step/engine_full_plane.cpp
   src/step/pass_choice.cpp
+  src/step/path_selector.cpp
   src/run/diagnostics.cpp
   src/step/test_access.cpp
   src/fields/field_names.cpp

@@ -49,7 +49,8 @@ TEST(FrameBuffer, UntouchedMemoryReadsAsNotResident) {
 
 TEST(FrameBuffer, ANewBufferIsMappedBeforeItIsWritten) {
   std::vector<float> v;
-  if (!reserve_prefaulted(v, kNodes)) GTEST_SKIP() << "the kernel does not populate pages (MADV_POPULATE_WRITE)";
+  if (!reserve_prefaulted(v, kNodes))
+    GTEST_SKIP() << "the kernel does not populate pages (MADV_POPULATE_WRITE)";
   ASSERT_GE(v.capacity(), kNodes);
   EXPECT_TRUE(v.empty());
   const auto [resident, pages] = resident_pages(v.data(), kNodes * sizeof(float));

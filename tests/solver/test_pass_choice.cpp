@@ -1,8 +1,8 @@
 // The one choice of stepping path (indentlab/pass_choice.hpp) against the
 // measurements it was drawn from (docs/engineering/performance.md, "Which
-// path"): step by step where the two-thread pass ran slower,
-// blocked where the pass ran faster, the L2 model's steps per pass as
-// documented, and every caller's runs equal to step by step.
+// path"): blocked on one thread, measured against step by step on two, the
+// L2 model's steps per pass as documented, and every caller's runs equal to
+// step by step.
 
 #include <gtest/gtest.h>
 
@@ -48,31 +48,37 @@ TEST(PassChoice, CacheModel) {
   EXPECT_EQ(cache_steps_per_pass(tiny_l2), 1) << "at least 1";
 }
 
-// One thread: blocked on small and large grids. Two threads: step by step
-// while the four arrays of the active region are under 64 MiB (1000 x 500:
-// 16 MiB double, 8 MiB float), blocked above (4000 x 2000: 256 and 128 MiB),
-// where each path was the faster one on the quiet machine
-// (docs/engineering/performance.md, "Which path").
-TEST(PassChoice, BlockedWhereItWasFaster) {
+// One thread: blocked at any size (1000 x 500: 0.99e9 cell updates/s
+// against 0.70e9 step by step, double). More than one thread: the pass's T,
+// measured against step by step while the run goes (path_measured,
+// indentlab/path_selector.hpp), unless T is asked for or the cores are
+// shared (the GUI's worker: blocked); a pass too small for two threads is
+// not measured.
+TEST(PassChoice, BlockedOnOneThreadMeasuredOnTwo) {
   for (std::size_t bytes : {std::size_t{8}, std::size_t{4}}) {
     SCOPED_TRACE(bytes);
-    EXPECT_EQ(choose_steps_per_pass(whole_grid(1000, 500, 1, bytes)),
-              cache_steps_per_pass(whole_grid(1000, 500, 1, bytes)));
-    EXPECT_GT(choose_steps_per_pass(whole_grid(1000, 500, 1, bytes)), 1);
-    EXPECT_GT(choose_steps_per_pass(whole_grid(4000, 2000, 1, bytes)), 1);
-    EXPECT_EQ(choose_steps_per_pass(whole_grid(1000, 500, 2, bytes)), 1);
-    EXPECT_EQ(choose_steps_per_pass(whole_grid(4000, 2000, 2, bytes)),
-              cache_steps_per_pass(whole_grid(4000, 2000, 2, bytes)));
-    EXPECT_GT(choose_steps_per_pass(whole_grid(4000, 2000, 2, bytes)), 1);
+    for (auto [nx, ny] : {std::pair{1000, 500}, std::pair{4000, 2000}}) {
+      const PassInputs one = whole_grid(nx, ny, 1, bytes), two = whole_grid(nx, ny, 2, bytes);
+      EXPECT_EQ(choose_steps_per_pass(one), cache_steps_per_pass(one));
+      EXPECT_GT(choose_steps_per_pass(one), 1);
+      EXPECT_FALSE(path_measured(one, choose_steps_per_pass(one)));
+      EXPECT_EQ(choose_steps_per_pass(two), cache_steps_per_pass(two));
+      EXPECT_TRUE(path_measured(two, choose_steps_per_pass(two)));
+    }
   }
-  // With the cores shared (the GUI's worker), blocked on two threads too.
   PassInputs shared = whole_grid(1000, 500, 2, 8);
   shared.cores_shared = true;
-  EXPECT_EQ(choose_steps_per_pass(shared), cache_steps_per_pass(shared));
   EXPECT_GT(choose_steps_per_pass(shared), 1);
-  // The threshold itself: 2 threads over 2048 x 1024 double is 64 MiB.
-  EXPECT_EQ(choose_steps_per_pass(whole_grid(2048, 1023, 2, 8)), 1);
-  EXPECT_GT(choose_steps_per_pass(whole_grid(2048, 1024, 2, 8)), 1);
+  EXPECT_FALSE(path_measured(shared, choose_steps_per_pass(shared))) << "the GUI's worker: blocked";
+  PassInputs forced = whole_grid(1000, 500, 2, 8);
+  forced.requested = 6;
+  EXPECT_FALSE(path_measured(forced, choose_steps_per_pass(forced)));
+  PassInputs small = whole_grid(300, 300, 2, 8); // 9e4 cells: one thread
+  EXPECT_FALSE(path_measured(small, choose_steps_per_pass(small)));
+  PassInputs paper = whole_grid(1000, 500, 2, 8);
+  paper.blockable = false;
+  EXPECT_EQ(choose_steps_per_pass(paper), 1);
+  EXPECT_FALSE(path_measured(paper, 1));
 }
 
 // Threads and tiles of a pass: two threads from 1e5 cells and 2 x 32
@@ -161,9 +167,9 @@ TEST(PassChoice, RequestsAndUnblockable) {
 }
 
 // Simulation::time_block() is the choice: a 301 x 401 whole grid (1.2e5
-// cells, 3.9 MB) is stepped one step at a time on two threads (a threaded
-// pass under 64 MiB) and blocked on one (T >= 6 with an L2 of 256 KiB or
-// more); the paper's closure never.
+// cells) starts blocked on two threads (the first window the path selector
+// measures) and is blocked on one (T >= 6 with an L2 of 256 KiB or more);
+// the paper's closure never.
 TEST(PassChoice, SimulationTakesIt) {
   Scene s;
   s.grid.dx = 0.002;
@@ -172,7 +178,7 @@ TEST(PassChoice, SimulationTakesIt) {
   s.scheme.active_region = false;
   s.output.snapshot_interval = 0;
   s.scheme.threads = 2;
-  EXPECT_EQ(Simulation(s).time_block(), 1);
+  EXPECT_GT(Simulation(s).time_block(), 1) << "measured, starting blocked";
   s.scheme.threads = 1;
   EXPECT_GT(Simulation(s).time_block(), 1);
   s.scheme.surface = SurfaceScheme::Paper;

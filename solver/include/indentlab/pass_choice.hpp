@@ -33,8 +33,8 @@ struct PassInputs {
   bool probes = false;
   /// Other work shares the cores while the solver runs (the GUI's thread and
   /// a software renderer's threads): step by step's team barrier once a step
-  /// then waits on them, while the tiled pass has none. kThreadedBlockingMinBytes
-  /// does not apply: in bench_gui at d/400 (801 x 801, 2 threads, quiet
+  /// then waits on them, while the tiled pass has none. The path is not
+  /// measured (path_measured) but blocked: in bench_gui at d/400 (801 x 801, 2 threads, quiet
   /// machine) the GUI's solver ran at 80 % of indentlab-batch blocked against
   /// 69 % step by step (medians of 3).
   bool cores_shared = false;
@@ -52,21 +52,18 @@ constexpr double kTileRowBytes = 16.0 * 1024;
 /// fill half of the L2 cache, T in [1, 16].
 int cache_steps_per_pass(const PassInputs& in);
 
-/// Below this many bytes of the four arrays (u, v at two levels) over the
-/// active region, a pass on more than one thread is slower than step by
-/// step: on the quiet 2-core machine (load 0.6-1.5), 1000 x 500 on two
-/// threads stepped at 1.27e9 cell updates/s (double) and 2.16e9 (float)
-/// against 1.11e9 and 1.50e9 blocked, while 4000 x 2000 (256 MiB double,
-/// 128 MiB float) blocked at 1.14e9 and 2.25e9 against 0.94e9 and 2.24e9
-/// (docs/engineering/performance.md, "Which path").
-constexpr double kThreadedBlockingMinBytes = 64.0 * 1024 * 1024;
-
 /// Steps per pass of Simulation::advance: 1 (step by step) when the run
-/// cannot be blocked or 1 is asked for; T when T > 1 is asked for; 1 when
-/// the pass would run on several threads (pass_threads) over less than
-/// kThreadedBlockingMinBytes and the cores are not shared; else
-/// cache_steps_per_pass.
+/// cannot be blocked or 1 is asked for; T when T > 1 is asked for; else
+/// cache_steps_per_pass. Where path_measured, the run then measures this
+/// pass against step by step and takes the faster (indentlab/path_selector.hpp).
 int choose_steps_per_pass(const PassInputs& in);
+
+/// Whether a run measures its blocked pass of T steps against step by step
+/// while it goes (indentlab/path_selector.hpp) rather than taking the pass:
+/// on more than one thread (pass_threads), where the cost of the tiles'
+/// edges between the cores decides, unless T was asked for or the cores are
+/// shared (the GUI's worker: blocked, its figures at cores_shared).
+bool path_measured(const PassInputs& in, int T);
 
 /// The narrowest tile of a pass of T steps, in columns: max(32, 2T). A tile's
 /// edges lean at least one column a level (step/blocked.hpp), so the last one

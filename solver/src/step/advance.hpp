@@ -3,6 +3,7 @@
 /// One step (advance) and the row sweep of a step (advance_rows, sweep_rows). Included by
 /// the engine's instantiations.
 
+#include <chrono>
 #include <utility>
 
 #include "grid/active_region.hpp"
@@ -12,6 +13,15 @@
 namespace indentlab {
 
 template <typename Real, typename Geometry> void Engine<Real, Geometry>::advance() {
+  const bool timed = path_timed;
+  const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  advance_step();
+  if (timed)
+    path_selector.record(PathSelector::Path::StepByStep, static_cast<double>(ia) * static_cast<double>(ja),
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+template <typename Real, typename Geometry> void Engine<Real, Geometry>::advance_step() {
   const double t_new = (step + 1) * dt;
   const bool sbp = scene.scheme.surface == SurfaceScheme::Sbp;
   // Impact: free flight bounds p^{n+1} (the load only holds the punch back);

@@ -4,6 +4,7 @@
 /// pass over the rows. Included by the engine's instantiations.
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <utility>
 
@@ -85,14 +86,20 @@ template <typename Real, typename Geometry> PassInputs Engine<Real, Geometry>::p
 }
 
 // Steps per pass: the one choice of path (indentlab/pass_choice.hpp).
+// Where both paths are measured (path_measured), the one the selector has.
 template <typename Real, typename Geometry> int Engine<Real, Geometry>::block_length() const {
-  return choose_steps_per_pass(pass_inputs());
+  const PassInputs in = pass_inputs();
+  const int T = choose_steps_per_pass(in);
+  path_timed = T > 1 && path_measured(in, T);
+  return path_timed && path_selector.path() == PathSelector::Path::StepByStep ? 1 : T;
 }
 
 // One pass of T levels: the plan (each level's active region, penetration
 // and arrays), the tiles swept, then the levels handed over as advance() would.
 template <typename Real, typename Geometry>
 void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& on_step) {
+  const auto start = std::chrono::steady_clock::now();
+  const double updates_before = updates;
   BlockPlan b;
   b.T = T;
   b.step0 = step;
@@ -162,6 +169,9 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
     levels.swap_levels();
   }
   block_hand_over(b, on_step);
+  if (path_timed)
+    path_selector.record(PathSelector::Path::Blocked, updates - updates_before,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 // The tiles (cut_tiles: their left edges at level 1 and their lean) and

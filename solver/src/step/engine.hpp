@@ -56,6 +56,7 @@ public:
   explicit Engine(const Scene& s);
 
   void advance() override;
+  void advance_step(); // one step, as advance() without its timing
   void advance_many(int n, const std::function<void()>& on_step) override;
   int block_length() const override;
   void set_state(const std::vector<double>& un, const std::vector<double>& vn, const std::vector<double>& up,

@@ -13,6 +13,7 @@
 
 #include "contact/impact.hpp"
 #include "energy/mass_weights.hpp"
+#include "indentlab/path_selector.hpp"
 #include "indentlab/punch.hpp"
 #include "indentlab/simulation.hpp"
 
@@ -62,6 +63,10 @@ struct Simulation::Impl {
   int tile_columns = 0;      // columns per tile of a blocked pass: 0 automatic (tests and benchmarks set it)
   int last_pass_tiles = 0;   // column tiles of the last blocked pass
   int last_pass_lean = 0;    // columns its tiles' edges leaned a level (indentlab/pass_choice.hpp, cut_tiles)
+  // Step by step or blocked by measurement (indentlab/path_selector.hpp), and
+  // whether the path is being measured now (set where the path is chosen).
+  PathSelector path_selector;
+  mutable bool path_timed = false;
   // Nodes read at every step (Simulation::set_probes), their values at each
   // level of a blocked pass ([level - 1][probe]), and the level handed to
   // on_step() (-1 outside a pass's hand-over: node_value computes).

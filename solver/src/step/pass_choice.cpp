@@ -39,12 +39,11 @@ int cache_steps_per_pass(const PassInputs& in) {
 int choose_steps_per_pass(const PassInputs& in) {
   if (!in.blockable || in.requested == 1) return 1;
   if (in.requested > 1) return in.requested;
-  const int T = cache_steps_per_pass(in);
-  const double cells = static_cast<double>(in.active_columns) * in.active_rows;
-  if (!in.cores_shared && pass_threads(in, T) > 1 &&
-      4.0 * static_cast<double>(in.real_bytes) * cells < kThreadedBlockingMinBytes)
-    return 1;
-  return T;
+  return cache_steps_per_pass(in);
+}
+
+bool path_measured(const PassInputs& in, int T) {
+  return in.blockable && in.requested == 0 && T > 1 && !in.cores_shared && pass_threads(in, T) > 1;
 }
 
 int min_tile_columns(int T) {

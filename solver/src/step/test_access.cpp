@@ -30,6 +30,14 @@ int SimulationTestAccess::last_pass_tiles(const Simulation& sim) {
   return sim.impl_->last_pass_tiles;
 }
 
+void SimulationTestAccess::set_path_selector(Simulation& sim, const PathSelector::Settings& settings) {
+  sim.impl_->path_selector = PathSelector(settings);
+}
+
+long long SimulationTestAccess::path_windows(const Simulation& sim) {
+  return sim.impl_->path_selector.windows();
+}
+
 int SimulationTestAccess::last_pass_lean(const Simulation& sim) {
   return sim.impl_->last_pass_lean;
 }

@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "indentlab/path_selector.hpp"
 #include "indentlab/simulation.hpp"
 
 namespace indentlab {
@@ -38,6 +39,11 @@ public:
   /// Columns the tiles' edges of the last blocked pass leaned a level
   /// (indentlab/pass_choice.hpp, cut_tiles: a cache line or 1; 0 before any).
   static int last_pass_lean(const Simulation& sim);
+  /// Replaces the measured choice of path (indentlab/path_selector.hpp) by a
+  /// new one with these settings (tests: small windows switch often).
+  static void set_path_selector(Simulation& sim, const PathSelector::Settings& settings);
+  /// Measuring windows the path selector has finished.
+  static long long path_windows(const Simulation& sim);
 };
 
 } // namespace indentlab

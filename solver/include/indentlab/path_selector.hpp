@@ -1,0 +1,70 @@
+#pragma once
+/// @file path_selector.hpp
+/// Step by step or blocked, chosen by measuring both while a run goes
+/// (indentlab/pass_choice.hpp, path_measured). Both paths give the same bits
+/// (the pass does the same operations on the same values), so the choice only
+/// moves the run time.
+///
+/// On two threads the tiled pass waits for the tile to its right and reads its
+/// edge from the other core's cache at every wave; how much that costs depends
+/// on how far apart the machine's two cores are. On the 2-core VM where it was
+/// measured, the round trip of a cache line between the two threads moved
+/// between 140 and 560 ns from one quarter of an hour to the next, and the
+/// pass at 1000 x 500 (double) with it between 1.8e9 and 1.1e9 cell updates/s,
+/// against 1.1-1.2e9 step by step either way (docs/engineering/performance.md,
+/// "Which path"). No fixed rule is right at both ends, so the run measures.
+
+#include <cstdint>
+
+namespace indentlab {
+
+/// Which path the next steps take, from the rates measured so far.
+///
+/// Work is measured in windows of at least window_cells cell updates. The run
+/// starts with one window blocked and one step by step, then takes the faster
+/// (by at least `margin`, else it keeps the one it has) for
+/// exploit_windows windows, then measures the other one again for one window,
+/// and so on: a change of the machine is followed within one round, at the
+/// cost of one window in exploit_windows + 1 on the slower path.
+class PathSelector {
+public:
+  enum class Path : std::uint8_t { Blocked, StepByStep };
+
+  struct Settings {
+    double window_cells = 2e7;  ///< cell updates in one measuring window (about 20 ms here)
+    int exploit_windows = 24;   ///< windows on the faster path before the other is measured again
+    double margin = 0.03;       ///< the other path must be this much faster to be taken
+  };
+
+  PathSelector() = default;
+  explicit PathSelector(Settings s) : settings_(s) {}
+
+  /// The path of the next steps.
+  Path path() const { return current_; }
+
+  /// Work done on path p: cells updated in `seconds` of wall-clock time
+  /// (ignored unless p is path(): steps taken one at a time for another
+  /// reason do not measure the step-by-step path).
+  void record(Path p, double cells, double seconds);
+
+  /// Cell updates per second of each path's last finished window (0: none yet).
+  double rate(Path p) const { return rate_[index(p)]; }
+
+  /// Windows finished so far.
+  std::int64_t windows() const { return windows_; }
+
+private:
+  static int index(Path p) { return p == Path::Blocked ? 0 : 1; }
+  static Path other(Path p) { return p == Path::Blocked ? Path::StepByStep : Path::Blocked; }
+  void finish_window();
+
+  Settings settings_{};
+  Path current_ = Path::Blocked;
+  Path best_ = Path::Blocked;
+  double cells_ = 0, seconds_ = 0; // of the window being measured
+  double rate_[2] = {0, 0};
+  int on_best_ = 0;                // windows on the best path since the other was measured
+  std::int64_t windows_ = 0;
+};
+
+} // namespace indentlab

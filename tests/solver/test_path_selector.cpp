@@ -1,0 +1,175 @@
+// The measured choice of path (indentlab/path_selector.hpp) on a simulated
+// machine whose two rates are known and change during the run: the selector
+// is held against the oracle that knows them (the faster path's time), and a
+// Simulation on two threads that lets it choose gives every step bit for bit
+// what step by step gives.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "indentlab/path_selector.hpp"
+#include "indentlab/simulation.hpp"
+#include "indentlab/testing/simulation_access.hpp"
+
+using namespace indentlab;
+using Path = PathSelector::Path;
+
+namespace {
+
+// A run of `chunks` chunks of `cells` cell updates on a machine whose rates
+// (cell updates per second) of the two paths are rate(chunk): the seconds the
+// selector's run takes, the oracle's (each chunk on the faster path), the
+// slower path's, and the chunks spent on each path.
+struct Outcome {
+  double seconds = 0, oracle = 0, worse = 0;
+  int blocked = 0, stepped = 0;
+};
+
+template <typename Rates> Outcome simulate(PathSelector& sel, int chunks, double cells, Rates rate) {
+  Outcome o;
+  for (int c = 0; c < chunks; ++c) {
+    const auto [blocked, stepped] = rate(c);
+    const Path p = sel.path();
+    const double s = cells / (p == Path::Blocked ? blocked : stepped);
+    (p == Path::Blocked ? o.blocked : o.stepped) += 1;
+    o.seconds += s;
+    o.oracle += cells / std::max(blocked, stepped);
+    o.worse += cells / std::min(blocked, stepped);
+    sel.record(p, cells, s);
+  }
+  return o;
+}
+
+PathSelector::Settings small_windows() {
+  PathSelector::Settings s;
+  s.window_cells = 1e6; // one chunk a window
+  s.exploit_windows = 24;
+  s.margin = 0.03;
+  return s;
+}
+
+} // namespace
+
+// Each path is measured once, then the faster one is taken: blocked 1.75e9
+// against 1.2e9 step by step (the fast end measured on two threads at
+// 1000 x 500), and the reverse (1.1e9 against 1.2e9, the slow end).
+TEST(PathSelector, TakesTheFasterAfterMeasuringBoth) {
+  for (const auto& [blocked, stepped] : {std::pair{1.75e9, 1.2e9}, std::pair{1.1e9, 1.2e9}}) {
+    PathSelector sel(small_windows());
+    EXPECT_EQ(sel.path(), Path::Blocked) << "the first window is blocked";
+    sel.record(Path::Blocked, 1e6, 1e6 / blocked);
+    EXPECT_EQ(sel.path(), Path::StepByStep) << "the second steps";
+    sel.record(Path::StepByStep, 1e6, 1e6 / stepped);
+    EXPECT_EQ(sel.path(), blocked > stepped ? Path::Blocked : Path::StepByStep);
+    EXPECT_DOUBLE_EQ(sel.rate(Path::Blocked), blocked);
+    EXPECT_DOUBLE_EQ(sel.rate(Path::StepByStep), stepped);
+  }
+}
+
+// Steps taken one at a time for another reason (a pass too short to block)
+// do not count as the step-by-step path's measurement, and work below a
+// window does not end it.
+TEST(PathSelector, OnlyThePathInUseIsMeasured) {
+  PathSelector sel(small_windows());
+  sel.record(Path::StepByStep, 5e6, 1e-3);
+  EXPECT_EQ(sel.windows(), 0);
+  EXPECT_EQ(sel.rate(Path::StepByStep), 0.0);
+  sel.record(Path::Blocked, 4e5, 1e-4);
+  sel.record(Path::Blocked, 4e5, 1e-4);
+  EXPECT_EQ(sel.windows(), 0) << "8e5 of 1e6 cells";
+  sel.record(Path::Blocked, 4e5, 1e-4);
+  EXPECT_EQ(sel.windows(), 1);
+  EXPECT_DOUBLE_EQ(sel.rate(Path::Blocked), 1.2e6 / 3e-4);
+}
+
+// Against the oracle over a run of 2000 windows: with fixed rates the
+// selector's time exceeds the faster path's by at most the share of its
+// probes (one window in exploit_windows + 1 on the slower path, and the two
+// first windows); a path 2 % faster than the one in use (under the 3 %
+// margin) is not taken.
+TEST(PathSelector, WithinItsProbesOfTheOracle) {
+  for (const auto& [blocked, stepped] : {std::pair{1.75e9, 1.2e9}, std::pair{1.1e9, 1.2e9}}) {
+    PathSelector sel(small_windows());
+    const Outcome o = simulate(sel, 2000, 1e6, [&](int) { return std::pair{blocked, stepped}; });
+    const double slow = std::max(blocked, stepped) / std::min(blocked, stepped);
+    const double probes = 2.0 + 2000.0 / 25.0;
+    const double bound = o.oracle * (1.0 + (slow - 1.0) * probes / 2000.0) * (1.0 + 1e-12);
+    EXPECT_LE(o.seconds, bound) << "oracle " << o.oracle << " s";
+    EXPECT_LT(o.seconds, o.worse);
+  }
+  PathSelector near(small_windows());
+  const Outcome o = simulate(near, 100, 1e6, [](int) { return std::pair{1.0e9, 1.02e9}; });
+  EXPECT_EQ(o.stepped, 1 + 3) << "one first window and one probe every 25 windows (100 windows): "
+                              << o.blocked << " blocked";
+}
+
+// The machine changes mid-run (the cores' round trip moved between 140 and
+// 560 ns on the VM measured): blocked faster for the first 500 windows, step
+// by step faster after. The selector follows within one round of
+// exploit_windows + 1 windows, and stays within its probes of the oracle.
+TEST(PathSelector, FollowsAChangeOfTheMachine) {
+  PathSelector sel(small_windows());
+  auto rate = [](int c) { return c < 500 ? std::pair{1.8e9, 1.2e9} : std::pair{1.1e9, 1.2e9}; };
+  Outcome first = simulate(sel, 500, 1e6, rate);
+  // The change: within 26 windows the selector is on step by step.
+  int taken = -1, stepped_after = 0;
+  for (int c = 500; c < 600; ++c) {
+    const auto [b, s] = rate(c);
+    const Path p = sel.path();
+    sel.record(p, 1e6, 1e6 / (p == Path::Blocked ? b : s));
+    if (taken < 0 && sel.path() == Path::StepByStep && p == Path::StepByStep) taken = c - 500;
+    if (taken >= 0 && p == Path::StepByStep) ++stepped_after;
+  }
+  EXPECT_GE(taken, 0);
+  EXPECT_LE(taken, 26) << "windows after the change";
+  EXPECT_GE(stepped_after, (100 - taken) * 24 / 25 - 1) << "on step by step but for its probes";
+  EXPECT_GT(first.blocked, 450);
+}
+
+// A Simulation on two threads lets the selector choose (small windows, so
+// that it switches often): every step's surface, edge and load equal step
+// by step's, and both paths were taken.
+TEST(PathSelector, SimulationSwitchesPathsWithTheSameBits) {
+  Scene s;
+  s.grid.dx = 0.005; // 401 x 251: two threads
+  s.grid.width = 2.0;
+  s.grid.depth = 1.25;
+  s.time.t_end = 400 * s.grid.courant * s.grid.dx;
+  s.scheme.active_region = false;
+  s.scheme.threads = 2;
+  s.output.snapshot_interval = 0;
+  s.motion.V = 0.02;
+  Simulation ref(s), chosen(s);
+  PathSelector::Settings small;
+  small.window_cells = 2e5; // two steps a window
+  small.exploit_windows = 3;
+  SimulationTestAccess::set_path_selector(chosen, small);
+  ASSERT_GT(chosen.time_block(), 1) << "starts blocked";
+  int blocked_passes = 0, single_steps = 0, mismatches = 0;
+  auto compare = [&] {
+    ref.step();
+    const auto& a = ref.surface();
+    const auto& b = chosen.surface();
+    for (int i = 0; i < ref.nx(); ++i)
+      if (a.u[i] != b.u[i] || a.v[i] != b.v[i] || a.sigma_yy[i] != b.sigma_yy[i]) ++mismatches;
+    if (ref.edge_subgrid() != chosen.edge_subgrid() || ref.load() != chosen.load()) ++mismatches;
+  };
+  while (!chosen.finished()) {
+    const int T = chosen.time_block();
+    if (T > 1) {
+      ++blocked_passes;
+      chosen.advance(T, compare);
+    } else {
+      ++single_steps;
+      chosen.step();
+      compare();
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(blocked_passes, 2);
+  EXPECT_GT(single_steps, 2);
+  EXPECT_GT(SimulationTestAccess::path_windows(chosen), 4);
+  EXPECT_EQ(ref.energy(), chosen.energy());
+}
