@@ -4,6 +4,7 @@
 /// Included by the engine's instantiations.
 
 #include <algorithm>
+#include <vector>
 
 #include "energy/budget.hpp"
 #include "energy/budget_cells.hpp"
@@ -57,39 +58,39 @@ void Engine<Real, Geometry>::block_keep_old(int k, int r, int c0, int i1, const 
 
 // The levels of step k of a pass (levels n-1, n, n+1 = k - 2, k - 1, k), at
 // the hand-over: a level's store where it holds the level, else the arrays
-// (level T in u_now, T - 1 in u_prev).
+// (level T in u_now, T - 1 in u_prev). Level k - 2 is always in the store.
 template <typename Real, typename Geometry> struct Engine<Real, Geometry>::BlockLevels {
   const Engine& e;
   energy::BudgetCells cells;
-  // Level k - 2 + d in the store (null: in the arrays), d = 0, 1, 2.
-  const Real *u[3] = {nullptr, nullptr, nullptr}, *v[3] = {nullptr, nullptr, nullptr};
-  const Real *u_arr[3] = {nullptr, nullptr, nullptr}, *v_arr[3] = {nullptr, nullptr, nullptr};
+  const Real *old_u = nullptr, *old_v = nullptr;   // level k - 2, by cell
+  const Real* now_u = nullptr;                     // level k - 1, by cell or (now_stored false) by node
+  const Real *next_u = nullptr, *next_v = nullptr; // level k, by cell or (next_stored false) by node
+  bool now_stored = true, next_stored = true;
 
   BlockLevels(const Engine& engine, const BlockPlan& b, int k) : e(engine), cells(engine.budget_cells()) {
-    for (int d = 0; d < 3; ++d) {
-      if (k + d <= b.T) {
-        const size_t off = cells.count * static_cast<size_t>(k + d - 1);
-        u[d] = e.level_old_u.data() + off;
-        v[d] = e.level_old_v.data() + off;
-      } else {
-        const bool last = k - 2 + d == b.T;
-        u_arr[d] = (last ? e.levels.u_now : e.levels.u_prev).data();
-        v_arr[d] = (last ? e.levels.v_now : e.levels.v_prev).data();
-      }
-    }
-  }
-  double at(const Real* const* store, const Real* const* arrays, int d, int i, int j) const {
-    return static_cast<double>(store[d] != nullptr ? store[d][cells.at(i, j)] : arrays[d][e.levels.at(i, j)]);
+    auto store = [&](const std::vector<Real>& s, int level) {
+      return s.data() + cells.count * static_cast<size_t>(level - 1);
+    };
+    old_u = store(e.level_old_u, k);
+    old_v = store(e.level_old_v, k);
+    now_stored = k + 1 <= b.T;
+    now_u = now_stored ? store(e.level_old_u, k + 1) : e.levels.u_prev.data(); // k = T: level T - 1
+    next_stored = k + 2 <= b.T;
+    const bool last = k == b.T;
+    next_u = next_stored ? store(e.level_old_u, k + 2) : (last ? e.levels.u_now : e.levels.u_prev).data();
+    next_v = next_stored ? store(e.level_old_v, k + 2) : (last ? e.levels.v_now : e.levels.v_prev).data();
   }
   void layer_change(size_t, int i, int j, double* du, double* dv) const {
-    *du = at(u, u_arr, 2, i, j) - at(u, u_arr, 0, i, j);
-    *dv = at(v, v_arr, 2, i, j) - at(v, v_arr, 0, i, j);
+    const size_t c = cells.at(i, j), n = next_stored ? c : e.levels.at(i, j);
+    *du = static_cast<double>(next_u[n]) - static_cast<double>(old_u[c]);
+    *dv = static_cast<double>(next_v[n]) - static_cast<double>(old_v[c]);
   }
-  double u_next(int i) const { return at(u, u_arr, 2, i, 0); }
-  double v_next(int i) const { return at(v, v_arr, 2, i, 0); }
-  double u_now(int i) const { return at(u, u_arr, 1, i, 0); }
-  double u_old(int i) const { return at(u, u_arr, 0, i, 0); }
-  double v_old(int i) const { return at(v, v_arr, 0, i, 0); }
+  // Row 0: cell i is node i of the store.
+  double u_next(int i) const { return next_u[next_stored ? i : e.levels.at(i, 0)]; }
+  double v_next(int i) const { return next_v[next_stored ? i : e.levels.at(i, 0)]; }
+  double u_now(int i) const { return now_u[now_stored ? i : e.levels.at(i, 0)]; }
+  double u_old(int i) const { return old_u[i]; }
+  double v_old(int i) const { return old_v[i]; }
 };
 
 // The budget's terms of level k, as advance() sums them within its step

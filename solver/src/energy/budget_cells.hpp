@@ -35,7 +35,8 @@ struct BudgetCells {
   /// The number of cell (i, j), which must be one of the budget's.
   std::size_t at(int i, int j) const {
     if (j == 0) return static_cast<std::size_t>(i);
-    if (j >= bottom) return bottom_base + nx * static_cast<std::size_t>(j - bottom) + static_cast<std::size_t>(i);
+    if (j >= bottom)
+      return bottom_base + nx * static_cast<std::size_t>(j - bottom) + static_cast<std::size_t>(i);
     return nx + side * static_cast<std::size_t>(j - 1) + static_cast<std::size_t>(i < left ? i : i - gap);
   }
 };
