@@ -333,3 +333,21 @@ TEST(BlockedBudget, RunnerWithReceivers) {
     EXPECT_TRUE(same(balance[0], balance[1]));
   }
 }
+
+// The adhesive slider (whole width, U = 0.3): a touching node moves with
+// the punch, u = u_frozen + x_p of its level, so each level's x_p reaches
+// the contact itself, not only the budget; one thread, T chosen and T = 7
+// over the narrowest tiles.
+TYPED_TEST(BlockedSliding, Adhesive) {
+  Case c{"sliding, adhesive, 1 thread, automatic T"};
+  c.precision = TypeParam::precision;
+  c.contact = ContactKind::Adhesive;
+  c.sliding = true;
+  c.steps = 200;
+  expect_same_run(c);
+  c.name = "sliding, adhesive, 1 thread, T = 7, tiles of 32";
+  c.block = 7;
+  c.tile_columns = 1;
+  c.min_tiles = 4;
+  expect_same_run(c);
+}
