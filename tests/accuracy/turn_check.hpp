@@ -27,7 +27,8 @@ inline void check_turn(const std::string& name, const std::string& closure, cons
   const double margin_double = kPromisedMargin * ladder_target(t.k_double);
   EXPECT_LE(m.excess_float, margin_float) << name << " " << closure << ": " << t.at_float.reason;
   if (m.excess_double <= margin_double) {
-    EXPECT_GE(t.at_double.predicted_excess, m.excess_double) << name << " " << closure << ": " << t.at_double.reason;
+    EXPECT_GE(t.at_double.predicted_excess, m.excess_double)
+        << name << " " << closure << ": " << t.at_double.reason;
   }
   std::printf("%-22s %-5s float at %.3e (%ld steps): excess %.2e, margin %.2e | double at %.3e (%ld steps): "
               "excess %.2e, margin %.2e, model %.2e\n",

@@ -31,9 +31,9 @@ public:
   enum class Path : std::uint8_t { Blocked, StepByStep };
 
   struct Settings {
-    double window_cells = 2e7;  ///< cell updates in one measuring window (about 20 ms here)
-    int exploit_windows = 24;   ///< windows on the faster path before the other is measured again
-    double margin = 0.03;       ///< the other path must be this much faster to be taken
+    double window_cells = 2e7; ///< cell updates in one measuring window (about 20 ms here)
+    int exploit_windows = 24;  ///< windows on the faster path before the other is measured again
+    double margin = 0.03;      ///< the other path must be this much faster to be taken
   };
 
   PathSelector() = default;
@@ -63,7 +63,7 @@ private:
   Path best_ = Path::Blocked;
   double cells_ = 0, seconds_ = 0; // of the window being measured
   double rate_[2] = {0, 0};
-  int on_best_ = 0;                // windows on the best path since the other was measured
+  int on_best_ = 0; // windows on the best path since the other was measured
   std::int64_t windows_ = 0;
 };
 
