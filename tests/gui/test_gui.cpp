@@ -276,6 +276,41 @@ TEST(Gui, TimeReadoutChangeDoesNotRequestALayout) {
   label->setText(before);
 }
 
+// The edge speed's readout beside the gauge changes its text every frame
+// too; its label sits in a holder of a size of its own, so that the change
+// does not relay out the row, the field pane and the splitter (a profile
+// of idle redraws at fig2 d/400: QLabel::minimumSizeHint under
+// QSplitter::event, 7 % of the GUI thread's instructions).
+TEST(Gui, SpeedReadoutChangeDoesNotRequestALayout) {
+  auto w = open_window(scene_from_preset("fig2"));
+  for (int k = 0; k < 8; ++k)
+    ASSERT_TRUE(w->runSteps(25)); // a frame each
+  auto* label = w->findChild<QLabel*>("speed_readout");
+  ASSERT_NE(label, nullptr);
+  auto* row = w->findChild<QWidget*>("speed_row");
+  ASSERT_NE(row, nullptr);
+  ASSERT_TRUE(row->isAncestorOf(label));
+  LayoutRequestCounter counter;
+  row->installEventFilter(&counter);
+  QSlider* slider = w->timeSlider();
+  ASSERT_GE(slider->maximum(), 6);
+  QApplication::processEvents();
+  counter.count = 0;
+  QStringList texts;
+  for (int k = 2; k <= 6; ++k) {
+    slider->setValue(slider->maximum() * k / 6);
+    QApplication::processEvents();
+    texts << label->text();
+  }
+  texts.removeDuplicates();
+  EXPECT_GE(texts.size(), 3); // the text did change
+  EXPECT_EQ(counter.count, 0);
+  // Every line of the text is shown whole.
+  EXPECT_LE(label->sizeHint().width(), label->width());
+  EXPECT_LE(label->sizeHint().height(), label->height());
+  row->removeEventFilter(&counter);
+}
+
 TEST(Gui, FieldViewGrabIsNotBlank) {
   Scene scene = scene_from_preset("fig2");
   auto w = open_window(scene);

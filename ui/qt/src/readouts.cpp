@@ -9,6 +9,7 @@
 #include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QStatusBar>
 
 #include "indentlab/analytic.hpp"
@@ -18,19 +19,63 @@
 
 namespace indentlab::gui {
 
+/// The speed readout's label in a box of a size of its own: the label's text
+/// changes every frame, and a label in a layout posts a layout request to its
+/// parent on each change (QWidget::updateGeometry), which relaid out the row,
+/// the field pane and the splitter. The box has no layout: the label fills it,
+/// and the box's size is the largest the label has asked for since the scene
+/// was set (grown, and relaid out, only when a text needs more).
+class SpeedTextBox : public QWidget {
+public:
+  explicit SpeedTextBox(QWidget* parent) : QWidget(parent), label_(new QLabel(this)) {}
+  QLabel* label() const { return label_; }
+  QSize sizeHint() const override { return hint_; }
+  QSize minimumSizeHint() const override { return hint_; }
+  /// Starts the size over from the label's present text (a new scene).
+  void refit() {
+    fitted_.clear();
+    hint_ = QSize();
+    fit();
+  }
+  /// Grows the size to hold the label's present text. Measured (a layout
+  /// of the rich text, as costly as the relayout it saves) only when the
+  /// text differs from the last one measured in more than its digits.
+  void fit() {
+    QString shape = label_->text();
+    for (QChar& c : shape)
+      if (c.isDigit()) c = QLatin1Char('0');
+    if (shape == fitted_) return;
+    fitted_ = shape;
+    const QSize need = hint_.expandedTo(label_->sizeHint());
+    if (need == hint_) return;
+    hint_ = need;
+    updateGeometry();
+  }
+
+protected:
+  void resizeEvent(QResizeEvent*) override { label_->setGeometry(rect()); }
+
+private:
+  QLabel* label_;
+  QSize hint_;
+  QString fitted_; ///< the last text measured, its digits as 0
+};
+
 EdgeSpeedRow::EdgeSpeedRow(QWidget* parent) : QWidget(parent) {
+  setObjectName("speed_row");
   auto* rl = new QHBoxLayout(this);
   rl->setContentsMargins(4, 0, 4, 2);
   gauge_ = new SpeedGauge(this);
   gauge_->setMinimumWidth(220);
-  text_ = new QLabel(this);
+  text_box_ = new SpeedTextBox(this);
+  text_ = text_box_->label();
   text_->setObjectName("speed_readout");
   text_->setTextFormat(Qt::RichText); // short lines, no word wrap: a fixed height
   caption_ = new QLabel(gauge_->caption(), this);
   caption_->setObjectName("speed_caption");
   rl->addWidget(caption_);
   rl->addWidget(gauge_, 1);
-  rl->addWidget(text_, 1);
+  rl->addWidget(text_box_, 1);
 }
 
 void EdgeSpeedRow::setScene(const Scene& scene) {
@@ -39,6 +84,7 @@ void EdgeSpeedRow::setScene(const Scene& scene) {
   caption_->setText(gauge_->caption());
   gauge_->setSpeed(std::nullopt, reference_contact_speed(scene));
   text_->clear();
+  text_box_->refit();
 }
 
 void EdgeSpeedRow::showSpeed(const Scene& scene, const std::vector<double>& t, const std::vector<double>& X,
@@ -75,6 +121,7 @@ void EdgeSpeedRow::showSpeed(const Scene& scene, const std::vector<double>& t, c
                 .arg(QString::fromStdString(reference_contact_speed_source(scene)))
                 .arg(*ref, 0, 'f', 4);
   text_->setText(text);
+  text_box_->fit();
 }
 
 QString count_noun(long n, const QString& one, const QString& many) {

@@ -22,8 +22,10 @@ class QStatusBar;
 namespace indentlab::gui {
 
 class SpeedGauge;
+class SpeedTextBox;
 
-/// Caption ("speed_caption"), gauge and text ("speed_readout") in a row.
+/// Caption ("speed_caption"), gauge and text ("speed_readout") in a row
+/// ("speed_row"); the text's changes do not relay out the window.
 class EdgeSpeedRow : public QWidget {
   Q_OBJECT
 public:
@@ -39,6 +41,7 @@ public:
 private:
   SpeedGauge* gauge_ = nullptr;
   QLabel *caption_ = nullptr, *text_ = nullptr;
+  SpeedTextBox* text_box_ = nullptr; ///< holds text_ (readouts.cpp)
 };
 
 /// "1 thread", "2 threads": n and the noun in the number n takes.
