@@ -128,6 +128,29 @@ TEST(PathSelector, FollowsAChangeOfTheMachine) {
   EXPECT_GT(first.blocked, 450);
 }
 
+// The other way round: step by step faster for the first 500 windows, then
+// the blocked pass faster (the round trip back to its fast end) while the
+// run steps. The path in use keeps its rate, so only the probe of the other
+// one finds the change: the selector is on the blocked pass within one round
+// of exploit_windows + 1 windows, and stays there but for its probes.
+TEST(PathSelector, FindsTheOtherPathGrownFaster) {
+  PathSelector sel(small_windows());
+  auto rate = [](int c) { return c < 500 ? std::pair{1.1e9, 1.2e9} : std::pair{1.8e9, 1.2e9}; };
+  const Outcome first = simulate(sel, 500, 1e6, rate);
+  EXPECT_GT(first.stepped, 450);
+  int taken = -1, blocked_after = 0;
+  for (int c = 500; c < 600; ++c) {
+    const auto [b, s] = rate(c);
+    const Path p = sel.path();
+    sel.record(p, 1e6, 1e6 / (p == Path::Blocked ? b : s));
+    if (taken < 0 && sel.path() == Path::Blocked && p == Path::Blocked) taken = c - 500;
+    if (taken >= 0 && p == Path::Blocked) ++blocked_after;
+  }
+  EXPECT_GE(taken, 0);
+  EXPECT_LE(taken, 26) << "windows after the change";
+  EXPECT_GE(blocked_after, (100 - taken) * 24 / 25 - 1) << "on the blocked pass but for its probes";
+}
+
 // A Simulation on two threads lets the selector choose (small windows, so
 // that it switches often): every step's surface, edge and load equal step
 // by step's, and both paths were taken.
