@@ -103,6 +103,23 @@ TEST(SlidingOutput, SeriesAndSummary) {
   EXPECT_LT(std::abs(j.at("energy_balance_error").get<double>()), 1e-12);
 }
 
+// With friction the budget's identity holds with the shear's share:
+// elastic + absorbed + contact_loss + friction_loss = punch_work (docs/sliding.md),
+// so the summary's balance is round-off, and the shear took a share of the work.
+TEST(SlidingOutput, FrictionBalanceHoldsWithTheShearsShare) {
+  Scene s = sliding_scene(0.3);
+  s.contact = ContactKind::Friction;
+  s.friction.mu = 0.3;
+  const RunSummary r = run_scene(s, RunOptions{});
+  ASSERT_TRUE(r.energy_balance_error.has_value());
+  EXPECT_LT(std::abs(*r.energy_balance_error), 1e-12);
+  Simulation sim(s);
+  while (!sim.finished())
+    sim.step();
+  const Simulation::EnergyBudget b = sim.energy_budget();
+  EXPECT_GT(b.friction_loss / b.punch_work, 0.01) << "the shear's share of the punch's work";
+}
+
 TEST(SlidingOutput, RegimeOfTheSlidingSpeed) {
   const double kappa = 0.3, cR = analytic::rayleigh_speed(kappa), c2 = std::sqrt(kappa);
   const struct {

@@ -99,8 +99,9 @@ RunSummary RunRecorder::summary(const Simulation& sim, double wall_seconds) cons
 }
 
 // The sliding punch (docs/sliding.md): its speed's regime, where it is and
-// its contact; the energy identity of the budget (no punch kinetic energy:
-// the motion is prescribed, or for an impact the identity above).
+// its contact; the energy identity of the budget, elastic + absorbed +
+// contact_loss + friction_loss = punch_work (no punch kinetic energy: the
+// motion is prescribed, or for an impact the identity above).
 void RunRecorder::sliding_summary(const Simulation& sim, RunSummary& r) const {
   const Scene& s = sim.scene();
   // A table of U(t): the speed it ends at.
@@ -120,7 +121,9 @@ void RunRecorder::sliding_summary(const Simulation& sim, RunSummary& r) const {
   }
   const Simulation::EnergyBudget b = sim.energy_budget();
   if (b.available && s.motion.kind != MotionKind::Impact && b.punch_work != 0.0) {
-    r.energy_balance_error = (b.elastic + b.absorbed + b.contact_loss - b.punch_work) / b.punch_work;
+    // friction_loss: the shear's work on the solid (0 for smooth contact).
+    r.energy_balance_error =
+        (b.elastic + b.absorbed + b.contact_loss + b.friction_loss - b.punch_work) / b.punch_work;
     r.energy_contact_loss = b.contact_loss / b.punch_work;
     r.energy_absorbed = b.absorbed / b.punch_work;
   }
