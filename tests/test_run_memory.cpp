@@ -10,6 +10,7 @@
 #include "indentlab/scene.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstring>
 #include <filesystem>
@@ -55,6 +56,8 @@ void expect_same_as_file(const Scene& scene, const std::string& name, RunFile& f
   EXPECT_EQ(memory.steps_done, file.steps_done);
   EXPECT_EQ(memory.nx, file.nx);
   EXPECT_EQ(memory_summary.output, "");
+  // The summary the memory holds is the run's (the file's has its own timings).
+  EXPECT_EQ(memory.summary_json, summary_to_json(memory_summary).dump());
   EXPECT_EQ(file_summary.steps, memory_summary.steps);
   const std::pair<const char*, std::vector<double> RunFile::*> doubles[] = {
       {"x", &RunFile::x},
