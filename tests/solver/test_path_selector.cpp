@@ -47,6 +47,7 @@ PathSelector::Settings small_windows() {
   s.window_cells = 1e6; // one chunk a window
   s.exploit_windows = 24;
   s.margin = 0.03;
+  s.warmup_windows = 0;
   return s;
 }
 
@@ -66,6 +67,23 @@ TEST(PathSelector, TakesTheFasterAfterMeasuringBoth) {
     EXPECT_DOUBLE_EQ(sel.rate(Path::Blocked), blocked);
     EXPECT_DOUBLE_EQ(sel.rate(Path::StepByStep), stepped);
   }
+}
+
+// The first window of a run is slow on whichever path it takes (the arrays'
+// first touch, the threads' start): it is not measured, so a first blocked
+// window at a third of the rate does not send the run to step by step.
+TEST(PathSelector, TheWarmUpWindowIsNotMeasured) {
+  PathSelector::Settings s = small_windows();
+  s.warmup_windows = 1;
+  PathSelector sel(s);
+  sel.record(Path::Blocked, 1e6, 1e6 / 5.3e8);
+  EXPECT_EQ(sel.path(), Path::Blocked) << "still blocked after the warm-up";
+  EXPECT_EQ(sel.rate(Path::Blocked), 0.0);
+  sel.record(Path::Blocked, 1e6, 1e6 / 1.7e9);
+  EXPECT_EQ(sel.path(), Path::StepByStep);
+  sel.record(Path::StepByStep, 1e6, 1e6 / 1.1e9);
+  EXPECT_EQ(sel.path(), Path::Blocked);
+  EXPECT_DOUBLE_EQ(sel.rate(Path::Blocked), 1.7e9);
 }
 
 // Steps taken one at a time for another reason (a pass too short to block)
@@ -99,6 +117,13 @@ TEST(PathSelector, WithinItsProbesOfTheOracle) {
     EXPECT_LE(o.seconds, bound) << "oracle " << o.oracle << " s";
     EXPECT_LT(o.seconds, o.worse);
   }
+  // Twice as fast (the pass at 4000 x 2000 on two threads): the slower path
+  // measured every (2 - 1) / 0.01 = 100 windows, so its windows cost 1 %.
+  PathSelector twice(small_windows());
+  const Outcome far = simulate(twice, 2000, 1e6, [](int) { return std::pair{1.8e9, 0.9e9}; });
+  EXPECT_LE(far.stepped, 1 + 2000 / 101 + 1);
+  EXPECT_GE(far.stepped, 1 + 2000 / 101 - 1);
+  EXPECT_LE(far.seconds, far.oracle * 1.011);
   PathSelector near(small_windows());
   const Outcome o = simulate(near, 100, 1e6, [](int) { return std::pair{1.0e9, 1.02e9}; });
   EXPECT_EQ(o.stepped, 1 + 3) << "one first window and one probe every 25 windows (100 windows): "
@@ -168,6 +193,8 @@ TEST(PathSelector, SimulationSwitchesPathsWithTheSameBits) {
   PathSelector::Settings small;
   small.window_cells = 2e5; // two steps a window
   small.exploit_windows = 3;
+  small.warmup_windows = 0;
+  small.max_exploit_windows = 3;
   SimulationTestAccess::set_path_selector(chosen, small);
   ASSERT_GT(chosen.time_block(), 1) << "starts blocked";
   int blocked_passes = 0, single_steps = 0, mismatches = 0;

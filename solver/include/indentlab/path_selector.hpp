@@ -20,20 +20,35 @@ namespace indentlab {
 
 /// Which path the next steps take, from the rates measured so far.
 ///
-/// Work is measured in windows of at least window_cells cell updates. The run
-/// starts with one window blocked and one step by step, then takes the faster
-/// (by at least `margin`, else it keeps the one it has) for
-/// exploit_windows windows, then measures the other one again for one window,
-/// and so on: a change of the machine is followed within one round, at the
-/// cost of one window in exploit_windows + 1 on the slower path.
+/// Work is measured in windows of at least window_cells cell updates. After
+/// warmup_windows blocked windows that are not measured, the run takes one
+/// window blocked and one step by step, then takes the faster
+/// (by at least `margin`, else it keeps the one it has) for between
+/// exploit_windows and max_exploit_windows windows (fewer the closer the two
+/// rates: see probe_cost), then measures the other one again for one window,
+/// and so on. A slowdown of the path in use is seen at the next window; a
+/// speed-up of the other one at its next measurement.
 class PathSelector {
 public:
   enum class Path : std::uint8_t { Blocked, StepByStep };
 
   struct Settings {
     double window_cells = 2e7; ///< cell updates in one measuring window (about 20 ms here)
-    int exploit_windows = 24;  ///< windows on the faster path before the other is measured again
-    double margin = 0.03;      ///< the other path must be this much faster to be taken
+    int exploit_windows = 24;  ///< fewest windows on the faster path before the other is measured again
+    /// The share of the time the measuring of the slower path may cost: the
+    /// faster path runs (ratio - 1) / probe_cost windows between two
+    /// measurements of the other (ratio: faster over slower rate), at least
+    /// exploit_windows and at most max_exploit_windows. At 4000 x 2000 on two
+    /// threads, where the pass runs at twice step by step, a probe every 24
+    /// windows cost 4 %; every 100, 1 %.
+    double probe_cost = 0.01;
+    int max_exploit_windows = 400; ///< most windows between two measurements of the slower path
+    double margin = 0.03;          ///< the other path must be this much faster to be taken
+    /// Windows at the start not measured: the first touch of the field arrays
+    /// (their pages are mapped as they are first written) and the threads'
+    /// start make the first window of a run slow on whichever path it is
+    /// (fig2 at 1000 x 500, two threads: 5.3e8 blocked, against 1.7e9 after).
+    int warmup_windows = 1;
   };
 
   PathSelector() = default;
@@ -57,6 +72,7 @@ private:
   static int index(Path p) { return p == Path::Blocked ? 0 : 1; }
   static Path other(Path p) { return p == Path::Blocked ? Path::StepByStep : Path::Blocked; }
   void finish_window();
+  int exploit_windows() const;
 
   Settings settings_{};
   Path current_ = Path::Blocked;
