@@ -72,6 +72,12 @@ for path in glob.glob(os.path.join(raw, "batch_*.json")):
     rate = json.load(open(path))["cell_updates_per_second"]
     cells.setdefault((int(nx), int(threads), precision, side), {}).setdefault("batch", []).append(rate)
 med = lambda xs: statistics.median(xs) if xs else float("nan")
+trips = [float(m) for path in glob.glob(os.path.join(raw, "bench_*.txt"))
+         for m in re.findall(r"cache-line round trip (\d+) ns", open(path).read())]
+if trips:
+    print(f"\ncache-line round trip between the two threads over the runs: {min(trips):.0f}-{max(trips):.0f} ns "
+          f"(median {statistics.median(trips):.0f}; about 140 ns and 400-560 ns are the machine's two states, "
+          f"docs/engineering/performance.md)")
 print("\nwall-clock cell updates per second, medians over the rounds (fixed far boundary);")
 print("runner: run_scene step by step (fields_every = 1); batch: indentlab-batch's summary rate (its own path)\n")
 print("| grid | threads | precision | build | plain C | kernel | blocked (T) | runner | batch | batch / kernel |")

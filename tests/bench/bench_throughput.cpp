@@ -16,7 +16,8 @@
 // same machine state; it prints the median and the spread (smallest,
 // largest) of the repetitions, the ratios of the medians, the float/double
 // ratios, the load average before and after, and a STREAM-like triad for
-// the memory bandwidth. Not a test: it prints figures (docs/engineering/performance.md).
+// the memory bandwidth, and on two threads the round trip of a cache line
+// between them (the machine's state). Not a test: it prints figures (docs/engineering/performance.md).
 //
 //   bench_throughput [--nx 1000] [--ny 500] [--steps 1000] [--precision double|float|both]
 //                    [--reps 3] [--threads N]   (N: only that thread count; default 1 and 2)
@@ -26,6 +27,7 @@
 //                                 whole process: how much the waves' denormal precursor costs)
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +35,7 @@
 #include <ctime>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #if defined(__x86_64__)
@@ -49,6 +52,37 @@ using namespace indentlab;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+// The round trip of one cache line between two threads, ns (median of 5
+// runs of 2e5 hand-overs through an atomic): on the 2-core VM it moved
+// between about 140 and 560 ns from one quarter of an hour to the next, and
+// the two-thread blocked pass with it (docs/engineering/performance.md,
+// "Which path"), so every two-thread figure is printed beside it.
+double cache_line_round_trip_ns() {
+  constexpr int kHandOvers = 200000;
+  std::vector<double> runs;
+  for (int run = 0; run < 5; ++run) {
+    alignas(64) std::atomic<int> flag{0};
+    std::thread pong([&] {
+      for (int i = 0; i < kHandOvers; ++i) {
+        while (flag.load(std::memory_order_acquire) != 2 * i + 1) {
+        }
+        flag.store(2 * i + 2, std::memory_order_release);
+      }
+    });
+    const auto start = Clock::now();
+    for (int i = 0; i < kHandOvers; ++i) {
+      flag.store(2 * i + 1, std::memory_order_release);
+      while (flag.load(std::memory_order_acquire) != 2 * i + 2) {
+      }
+    }
+    const double ns = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    pong.join();
+    runs.push_back(ns / kHandOvers);
+  }
+  std::sort(runs.begin(), runs.end());
+  return runs[runs.size() / 2];
+}
 
 Scene bench_scene(int nx, int ny, int steps, int threads, Precision precision, FarBoundary far) {
   Scene s;
@@ -187,6 +221,8 @@ int main(int argc, char** argv) {
   for (int threads : thread_counts) {
     const double bw = stream_triad(static_cast<size_t>(1) << 25, 5, threads);
     std::printf("threads %d: triad bandwidth %.3g GB/s (3 x 256 MiB arrays)\n", threads, bw * 1e-9);
+    if (threads > 1)
+      std::printf("threads %d: cache-line round trip %.0f ns\n", threads, cache_line_round_trip_ns());
     for (FarBoundary far : {FarBoundary::Fixed, FarBoundary::Absorbing}) {
       const char* far_name = far == FarBoundary::Fixed ? "fixed" : "absorbing";
       // rate[precision][variant][clock][rep]; clock 0: wall, 1: process CPU time.
