@@ -149,6 +149,12 @@ TEST(PassChoice, TileCuts) {
   EXPECT_EQ(two.edge[1], 440) << "500 - 8 x 7, down to a cache line";
   // Averaged over the 15 levels, the first tile holds 440 + 8 x 7 = 496
   // columns and the last 560 - 56 = 504: as wide as each other within a line.
+  // The first tile's width at its edge: 48 columns in 2 tiles at T = 3
+  // (shift 8) cut at 24 - 8 = 16 >= 8 + 1, a line's lean; 47 at 23 - 8 = 15 -> 8,
+  // under 9: one column a level.
+  EXPECT_EQ(cut_tiles(48, 2, 3, 8).lean, 8);
+  EXPECT_EQ(cut_tiles(48, 2, 3, 8).edge[1], 16);
+  EXPECT_EQ(cut_tiles(47, 2, 3, 8).lean, 1);
   const TileCuts narrow = cut_tiles(201, 6, 16, 8);
   EXPECT_EQ(narrow.edge[1], 33) << "even cuts where a line's lean does not fit: 201 / 6";
 }
