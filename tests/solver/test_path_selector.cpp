@@ -42,6 +42,25 @@ template <typename Rates> Outcome simulate(PathSelector& sel, int chunks, double
   return o;
 }
 
+// Windows 500 to 599 of a run whose rates change at window 500: the first
+// window after which the selector stays on `target` (taken, counted from the
+// change; -1 if never) and the windows on it from then on.
+struct AfterChange {
+  int taken = -1, on_target = 0;
+};
+
+template <typename Rates> AfterChange run_after_change(PathSelector& sel, Rates rate, Path target) {
+  AfterChange a;
+  for (int c = 500; c < 600; ++c) {
+    const auto [blocked, stepped] = rate(c);
+    const Path p = sel.path();
+    sel.record(p, 1e6, 1e6 / (p == Path::Blocked ? blocked : stepped));
+    if (a.taken < 0 && sel.path() == target && p == target) a.taken = c - 500;
+    if (a.taken >= 0 && p == target) ++a.on_target;
+  }
+  return a;
+}
+
 PathSelector::Settings small_windows() {
   PathSelector::Settings s;
   s.window_cells = 1e6; // one chunk a window
@@ -139,17 +158,10 @@ TEST(PathSelector, FollowsAChangeOfTheMachine) {
   auto rate = [](int c) { return c < 500 ? std::pair{1.8e9, 1.2e9} : std::pair{1.1e9, 1.2e9}; };
   Outcome first = simulate(sel, 500, 1e6, rate);
   // The change: within 26 windows the selector is on step by step.
-  int taken = -1, stepped_after = 0;
-  for (int c = 500; c < 600; ++c) {
-    const auto [b, s] = rate(c);
-    const Path p = sel.path();
-    sel.record(p, 1e6, 1e6 / (p == Path::Blocked ? b : s));
-    if (taken < 0 && sel.path() == Path::StepByStep && p == Path::StepByStep) taken = c - 500;
-    if (taken >= 0 && p == Path::StepByStep) ++stepped_after;
-  }
-  EXPECT_GE(taken, 0);
-  EXPECT_LE(taken, 26) << "windows after the change";
-  EXPECT_GE(stepped_after, (100 - taken) * 24 / 25 - 1) << "on step by step but for its probes";
+  const AfterChange after = run_after_change(sel, rate, Path::StepByStep);
+  EXPECT_GE(after.taken, 0);
+  EXPECT_LE(after.taken, 26) << "windows after the change";
+  EXPECT_GE(after.on_target, (100 - after.taken) * 24 / 25 - 1) << "on step by step but for its probes";
   EXPECT_GT(first.blocked, 450);
 }
 
@@ -163,17 +175,10 @@ TEST(PathSelector, FindsTheOtherPathGrownFaster) {
   auto rate = [](int c) { return c < 500 ? std::pair{1.1e9, 1.2e9} : std::pair{1.8e9, 1.2e9}; };
   const Outcome first = simulate(sel, 500, 1e6, rate);
   EXPECT_GT(first.stepped, 450);
-  int taken = -1, blocked_after = 0;
-  for (int c = 500; c < 600; ++c) {
-    const auto [b, s] = rate(c);
-    const Path p = sel.path();
-    sel.record(p, 1e6, 1e6 / (p == Path::Blocked ? b : s));
-    if (taken < 0 && sel.path() == Path::Blocked && p == Path::Blocked) taken = c - 500;
-    if (taken >= 0 && p == Path::Blocked) ++blocked_after;
-  }
-  EXPECT_GE(taken, 0);
-  EXPECT_LE(taken, 26) << "windows after the change";
-  EXPECT_GE(blocked_after, (100 - taken) * 24 / 25 - 1) << "on the blocked pass but for its probes";
+  const AfterChange after = run_after_change(sel, rate, Path::Blocked);
+  EXPECT_GE(after.taken, 0);
+  EXPECT_LE(after.taken, 26) << "windows after the change";
+  EXPECT_GE(after.on_target, (100 - after.taken) * 24 / 25 - 1) << "on the blocked pass but for its probes";
 }
 
 // A Simulation on two threads lets the selector choose (small windows, so
