@@ -75,6 +75,7 @@ void expect_same_run(const Case& c) {
   blocked.set_time_block(c.block);
   SimulationTestAccess::set_tile_columns(blocked, c.tile_columns);
   int most_tiles = 0;
+  int most_threads = 0;
   std::set<int> leans; // of the passes of two tiles or more
   if (c.surface == SurfaceScheme::Sbp) {
     EXPECT_GT(blocked.time_block(), 1);
@@ -89,6 +90,7 @@ void expect_same_run(const Case& c) {
       const int tiles = SimulationTestAccess::last_pass_tiles(blocked);
       if (tiles >= 2) leans.insert(SimulationTestAccess::last_pass_lean(blocked));
       most_tiles = std::max(most_tiles, tiles);
+      most_threads = std::max(most_threads, SimulationTestAccess::last_pass_threads(blocked));
       ref.step();
       ASSERT_EQ(ref.step_index(), blocked.step_index());
       max_edge = std::max(max_edge, ref.edge_index());
@@ -103,6 +105,9 @@ void expect_same_run(const Case& c) {
   }
   EXPECT_EQ(mismatches, 0);
   EXPECT_GE(most_tiles, c.min_tiles) << "column tiles in a pass";
+  if (c.threads > 1 && c.min_tiles > 0) {
+    EXPECT_EQ(most_threads, c.threads) << "threads of the tiled passes";
+  }
   const int line = c.precision == Precision::Float ? 16 : 8; // values per 64-byte cache line
   for (int lean : leans)
     EXPECT_TRUE(lean == 1 || lean == line) << "a tile lean of " << lean;

@@ -136,11 +136,12 @@ void expect_same_run(const Case& c) {
   ASSERT_TRUE(ref.energy_budget().available);
   EXPECT_GT(blocked.time_block(), 1) << "the run is blocked";
   ASSERT_EQ(ref.steps(), c.steps);
-  int mismatches = 0, most_tiles = 0, first_bad = -1;
+  int mismatches = 0, most_tiles = 0, most_threads = 0, first_bad = -1;
   // A pass size that does not divide the run, so that passes end anywhere.
   while (!blocked.finished()) {
     blocked.advance(37, [&] {
       most_tiles = std::max(most_tiles, SimulationTestAccess::last_pass_tiles(blocked));
+      most_threads = std::max(most_threads, SimulationTestAccess::last_pass_threads(blocked));
       ref.step();
       ASSERT_EQ(ref.step_index(), blocked.step_index());
       const int n = step_mismatches(ref, blocked);
@@ -150,6 +151,9 @@ void expect_same_run(const Case& c) {
   }
   EXPECT_EQ(mismatches, 0) << "first at step " << first_bad;
   EXPECT_GE(most_tiles, c.min_tiles) << "column tiles in a pass";
+  if (c.threads > 1 && c.min_tiles > 0) {
+    EXPECT_EQ(most_threads, c.threads) << "threads of the tiled passes";
+  }
   EXPECT_TRUE(ref.finished());
   EXPECT_EQ(ref.cell_updates(), blocked.cell_updates());
   EXPECT_TRUE(same(ref.energy_budget().elastic, blocked.energy_budget().elastic));

@@ -165,6 +165,7 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
   }
   last_pass_tiles = b.tiles;
   last_pass_lean = b.lean;
+  last_pass_threads = team;
   if (T % 2 == 1) {
     levels.swap_levels();
   }

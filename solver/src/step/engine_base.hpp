@@ -62,6 +62,7 @@ struct Simulation::Impl {
   bool cores_shared = false; // the caller draws on the same cores (Simulation::set_cores_shared)
   int tile_columns = 0;      // columns per tile of a blocked pass: 0 automatic (tests and benchmarks set it)
   int last_pass_tiles = 0;   // column tiles of the last blocked pass
+  int last_pass_threads = 0; // threads that swept the last blocked pass
   int last_pass_lean = 0;    // columns its tiles' edges leaned a level (indentlab/pass_choice.hpp, cut_tiles)
   // Step by step or blocked by measurement (indentlab/path_selector.hpp), and
   // whether the path is being measured now (set where the path is chosen).

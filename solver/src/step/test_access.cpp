@@ -38,6 +38,10 @@ long long SimulationTestAccess::path_windows(const Simulation& sim) {
   return sim.impl_->path_selector.windows();
 }
 
+int SimulationTestAccess::last_pass_threads(const Simulation& sim) {
+  return sim.impl_->last_pass_threads;
+}
+
 int SimulationTestAccess::last_pass_lean(const Simulation& sim) {
   return sim.impl_->last_pass_lean;
 }

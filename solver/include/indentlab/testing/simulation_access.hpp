@@ -39,6 +39,8 @@ public:
   /// Columns the tiles' edges of the last blocked pass leaned a level
   /// (indentlab/pass_choice.hpp, cut_tiles: a cache line or 1; 0 before any).
   static int last_pass_lean(const Simulation& sim);
+  /// Threads that swept the last blocked pass (1 when it ran serially; 0 before any).
+  static int last_pass_threads(const Simulation& sim);
   /// Replaces the measured choice of path (indentlab/path_selector.hpp) by a
   /// new one with these settings (tests: small windows switch often).
   static void set_path_selector(Simulation& sim, const PathSelector::Settings& settings);
