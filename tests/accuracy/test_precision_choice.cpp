@@ -14,6 +14,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "indentlab/accuracy.hpp"
@@ -54,6 +55,23 @@ Scene table_scene(const std::string& name, const std::string& closure) {
   return s;
 }
 
+/// The comma-separated cells of each line of tests/data/NAME after its
+/// header, the lines of ten cells only.
+std::vector<std::vector<std::string>> csv_rows(const std::string& name) {
+  std::ifstream in(std::string(INDENTLAB_REFERENCE_DIR) + "/" + name);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  std::getline(in, line); // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');)
+      f.push_back(cell);
+    if (f.size() == 10) rows.push_back(std::move(f));
+  }
+  return rows;
+}
+
 struct TableRow {
   std::string family, name, closure;
   double target = 0;
@@ -63,16 +81,9 @@ struct TableRow {
 
 /// The rows of tests/data/float_excess.csv measured at an accuracy target.
 std::vector<TableRow> table_rows() {
-  std::ifstream in(std::string(INDENTLAB_REFERENCE_DIR) + "/float_excess.csv");
   std::vector<TableRow> rows;
-  std::string line;
-  std::getline(in, line); // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');)
-      f.push_back(cell);
-    if (f.size() != 10 || f[3].empty()) continue; // the impact rows: no target
+  for (const auto& f : csv_rows("float_excess.csv")) {
+    if (f[3].empty()) continue; // the impact rows: no target
     rows.push_back({f[0], f[1], f[2], std::stod(f[3]), std::stol(f[6]), std::stod(f[9])});
   }
   return rows;
@@ -122,19 +133,10 @@ struct HeldOutRow {
 /// The rows of tests/data/float_excess_heldout.csv: cases the model was not
 /// fitted to, on the ladder of targets around where the rule turns.
 std::vector<HeldOutRow> held_out_rows() {
-  std::ifstream in(std::string(INDENTLAB_REFERENCE_DIR) + "/float_excess_heldout.csv");
   std::vector<HeldOutRow> rows;
-  std::string line;
-  std::getline(in, line); // header
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');)
-      f.push_back(cell);
-    if (f.size() != 10) continue;
+  for (const auto& f : csv_rows("float_excess_heldout.csv"))
     rows.push_back({f[0], f[1], f[2], std::stoi(f[3]), std::stod(f[4]), std::stod(f[5]), std::stol(f[6]),
                     std::stod(f[9])});
-  }
   return rows;
 }
 
