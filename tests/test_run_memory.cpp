@@ -78,6 +78,8 @@ void expect_same_as_file(const Scene& scene, const std::string& name, RunFile& f
       {"slide_x_p", &RunFile::slide_x_p},
       {"slide_left", &RunFile::slide_left},
       {"slide_right", &RunFile::slide_right},
+      {"slide_stick_left", &RunFile::slide_stick_left},
+      {"slide_stick_right", &RunFile::slide_stick_right},
       {"snapshot_t", &RunFile::snapshot_t},
       {"receiver_arrival_p", &RunFile::receiver_arrival_p},
       {"receiver_arrival_s", &RunFile::receiver_arrival_s},
@@ -145,5 +147,6 @@ TEST(RunMemory, SlidingWithFrictionIsTheFile) {
                                                        "contact=friction", "time.t_end=0.6"}),
                       "sliding", file);
   EXPECT_EQ(file.slide_x_p.size(), file.t.size());
+  EXPECT_EQ(file.slide_stick_left.size(), file.t.size());
   EXPECT_EQ(file.stick_edge.size(), file.t.size());
 }

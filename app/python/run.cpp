@@ -100,6 +100,46 @@ py::dict snapshot_values(const py::object& self) {
   return d;
 }
 
+/// The scene's contact law is friction / its punch slides (its JSON holds
+/// motion.U): the runs whose file has a /friction / /sliding group.
+bool scene_has_friction(const RunFile& r) {
+  const auto scene = nlohmann::json::parse(r.scene_json);
+  return scene.value("contact", "") == "friction";
+}
+bool scene_slides(const RunFile& r) {
+  const auto scene = nlohmann::json::parse(r.scene_json);
+  return scene.contains("motion") && scene["motion"].contains("U");
+}
+
+/// The /friction group by the file's names (empty without friction).
+py::dict friction_rows(const RunFile& r) {
+  py::dict d;
+  if (!scene_has_friction(r)) return d;
+  const auto nx = static_cast<std::size_t>(r.nx);
+  const std::size_t rows = r.stick_edge.size();
+  if (r.sigma_xy.size() != rows * nx || r.state.size() != rows * nx)
+    throw std::logic_error("friction: sigma_xy and state do not hold stick_edge.size() x nx values");
+  d["stick_edge"] = to_array(r.stick_edge);
+  d["sigma_xy"] = to_array(r.sigma_xy, rows, nx);
+  d["state"] = to_array(r.state, rows, nx);
+  return d;
+}
+
+/// The /sliding group by the file's names (empty for a punch pressed in
+/// place); stick_left, stick_right in sliding friction runs only.
+py::dict sliding_series(const RunFile& r) {
+  py::dict d;
+  if (!scene_slides(r)) return d;
+  d["x_p"] = to_array(r.slide_x_p);
+  d["X_left"] = to_array(r.slide_left);
+  d["X_right"] = to_array(r.slide_right);
+  if (scene_has_friction(r)) {
+    d["stick_left"] = to_array(r.slide_stick_left);
+    d["stick_right"] = to_array(r.slide_stick_right);
+  }
+  return d;
+}
+
 RunFile open_run_file(const std::string& path) {
   py::gil_scoped_release release;
   return read_run_file(path);
@@ -136,6 +176,12 @@ void bind_run_file(py::module_& m) {
                                d["u"] = to_array(r.u, r.t.size(), nx);
                                return d;
                              })
+      .def_property_readonly("friction", &friction_rows,
+                             "A friction run's /friction group: {stick_edge: (n,), sigma_xy, state: "
+                             "(n, nx)} float64; empty for another contact law.")
+      .def_property_readonly("sliding", &sliding_series,
+                             "A sliding run's /sliding group: {x_p, X_left, X_right: (n,)} float64, with "
+                             "friction also stick_left, stick_right; empty for a punch pressed in place.")
       .def_property_readonly("snapshot_t", [](const RunFile& r) { return to_array(r.snapshot_t); })
       .def_readonly("snapshot_fields", &RunFile::snapshot_fields)
       .def_property_readonly("snapshot_values", &snapshot_values,

@@ -5,7 +5,7 @@ set(python_test_env
   "INDENTLAB_BATCH_EXE=$<TARGET_FILE:indentlab-batch>"
   "INDENTLAB_SWEEP_EXE=$<TARGET_FILE:indentlab-sweep>"
   "OMP_NUM_THREADS=2")
-foreach(part scene run run_memory sweep threads interrupt analytic)
+foreach(part scene run run_memory friction_sliding sweep threads interrupt analytic)
   add_test(NAME python.${part}
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}.py)

@@ -31,6 +31,8 @@ class RunFile:
     y: np.ndarray
     series: Dict[str, np.ndarray]
     surface: Dict[str, np.ndarray]
+    friction: Dict[str, np.ndarray]
+    sliding: Dict[str, np.ndarray]
     snapshot_t: np.ndarray
     snapshot_fields: List[str]
     snapshot_values: Dict[str, np.ndarray]

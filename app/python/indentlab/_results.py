@@ -110,6 +110,12 @@ class RunResult:
     series     time series by the file's names: t, X (grid edge),
                X_subgrid, P, p, p_dot, t_P (one value per stored step)
     surface    surface histories over x and t (Surface)
+    friction   a friction run's /friction group by the file's names:
+               stick_edge (one value per stored step), sigma_xy and state
+               (len(t), nx); empty for another contact law
+    sliding    a sliding run's /sliding group by the file's names: x_p,
+               X_left, X_right and, with friction, stick_left, stick_right
+               (one value per stored step); empty for a punch pressed in place
     snapshots  field snapshots (Snapshots)
     receivers  receiver traces (Receivers)
     path       the run file, or None when the run kept no file
@@ -129,6 +135,8 @@ class RunResult:
         self.series: Dict[str, np.ndarray] = dict(run_file.series)
         surf = run_file.surface
         self.surface = Surface(self.x, self.series["t"], surf["sigma_yy"], surf["v"], surf["u"])
+        self.friction: Dict[str, np.ndarray] = dict(run_file.friction)
+        self.sliding: Dict[str, np.ndarray] = dict(run_file.sliding)
         self.snapshots = Snapshots(run_file, path, self.x, self.y)
         positions = np.array(run_file.receiver_positions, dtype=float).reshape(-1, 2)
         self.receivers = Receivers(positions, run_file.receiver_t, dict(run_file.receiver_arrivals),

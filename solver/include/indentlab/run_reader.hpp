@@ -27,6 +27,10 @@ struct RunFile {
   /// punch's axis x_p and the contact's two ends X_left, X_right (d), the
   /// file's /sliding group.
   std::vector<double> slide_x_p, slide_left, slide_right;
+  /// Sliding friction runs (empty otherwise, docs/friction.md): per stored
+  /// step the stick zone's end nodes in x (d; NaN where no node sticks), the
+  /// file's /sliding/stick_left, stick_right.
+  std::vector<double> slide_stick_left, slide_stick_right;
   std::vector<double> snapshot_t;
   /// Receivers (empty without): positions, predicted arrivals, sample times,
   /// and per field (receiver_fields) receiver_t.size() x r values, row-major.

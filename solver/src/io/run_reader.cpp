@@ -293,14 +293,18 @@ void read_friction(hid_t f, const std::string& path, RunFile& r) {
     row->resize(m * nx);
 }
 
-/// The /sliding group of a sliding run (none otherwise), cut to the stored
-/// steps of the series.
+/// The /sliding group of a sliding run (none otherwise), with a sliding
+/// friction run's stick zone ends, cut to the stored steps of the series.
 void read_sliding(hid_t f, const std::string& path, RunFile& r) {
   if (!link_exists(f, "sliding/x_p", path)) return;
-  std::vector<double>* series[3] = {&r.slide_x_p, &r.slide_left, &r.slide_right};
-  const char* names[3] = {"sliding/x_p", "sliding/X_left", "sliding/X_right"};
+  std::vector<std::vector<double>*> series = {&r.slide_x_p, &r.slide_left, &r.slide_right};
+  std::vector<const char*> names = {"sliding/x_p", "sliding/X_left", "sliding/X_right"};
+  if (link_exists(f, "sliding/stick_left", path)) {
+    series.insert(series.end(), {&r.slide_stick_left, &r.slide_stick_right});
+    names.insert(names.end(), {"sliding/stick_left", "sliding/stick_right"});
+  }
   std::size_t m = r.t.size();
-  for (int i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < series.size(); ++i) {
     *series[i] = read_doubles_1d(f, names[i], path);
     m = std::min(m, series[i]->size());
   }
@@ -337,6 +341,8 @@ RunFile read_run_file(const std::string& path) {
     r.slide_x_p.clear();
     r.slide_left.clear();
     r.slide_right.clear();
+    r.slide_stick_left.clear();
+    r.slide_stick_right.clear();
   }
   if (!salvage("receivers", "no receivers are read", [&] { read_receivers(f, path, r, salvage); })) {
     r.receiver_positions.clear();

@@ -58,6 +58,18 @@ void RunMemory::reserve(const Simulation& sim, int snapshot_every) {
     series->reserve(rows);
   for (auto* surface : {&out_.sigma_yy, &out_.v, &out_.u})
     surface->reserve(rows * nx);
+  const bool friction = sim.scene().contact == ContactKind::Friction;
+  if (friction) {
+    out_.stick_edge.reserve(rows);
+    out_.sigma_xy.reserve(rows * nx);
+    out_.state.reserve(rows * nx);
+  }
+  if (sim.scene().sliding())
+    for (auto* series : {&out_.slide_x_p, &out_.slide_left, &out_.slide_right})
+      series->reserve(rows);
+  if (sim.scene().sliding() && friction)
+    for (auto* series : {&out_.slide_stick_left, &out_.slide_stick_right})
+      series->reserve(rows);
   const std::size_t frames = snapshot_every > 0 ? steps / static_cast<std::size_t>(snapshot_every) : 0;
   out_.snapshot_t.reserve(frames);
   for (auto& values : out_.snapshot_values)
@@ -82,6 +94,10 @@ void RunMemory::stored_step(const Simulation& sim, const std::vector<double>* st
     out_.slide_x_p.push_back(sim.punch_position());
     out_.slide_left.push_back(sim.contact_left());
     out_.slide_right.push_back(sim.contact_right());
+  }
+  if (sim.scene().sliding() && state_row != nullptr) {
+    out_.slide_stick_left.push_back(sim.stick_left());
+    out_.slide_stick_right.push_back(sim.stick_right());
   }
   if (state_row != nullptr) {
     out_.stick_edge.push_back(sim.stick_edge());

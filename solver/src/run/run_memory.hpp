@@ -29,7 +29,8 @@ public:
             const std::vector<std::string>& snapshot_names, int snapshot_every);
   /// One stored step: the series, the surface rows, the sliding punch's
   /// axis and contact ends, and with friction (state_row: each node's
-  /// state, nx values; null without friction) the stick edge, surface shear and states.
+  /// state, nx values; null without friction) the stick edge, surface shear
+  /// and states, and a sliding punch's stick zone ends.
   void stored_step(const Simulation& sim, const std::vector<double>* state_row);
   /// One snapshot at time t: fields[k] holds ny*nx values of snapshot field k.
   void snapshot(double t, const std::vector<std::vector<float>>& fields);
