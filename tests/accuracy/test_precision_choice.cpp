@@ -21,6 +21,7 @@
 #include "indentlab/precision_choice.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
+#include "indentlab/simulation.hpp"
 #include "indentlab/sweep.hpp"
 
 #include "accuracy/float_runs.hpp"
@@ -223,6 +224,33 @@ TEST(PrecisionChoice, ReasonsNameTheFamilyAndUnmeasuredStaysDouble) {
   c = choose_precision(table_scene("indent_cone", "sbp"), plan);
   EXPECT_EQ(c.precision, Precision::Double);
   EXPECT_NE(c.reason.find("beyond 2 x the 4000 steps"), std::string::npos) << c.reason;
+}
+
+// The steps the rule weighs are the steps the run takes: the plan's count
+// against Simulation's, on the plans of several families and targets, and
+// on grids where t_end / (courant dx) lies a hair above or below an integer
+// (the quotient's rounding: Scene::steps() takes a hair off before ceil).
+TEST(PrecisionChoice, PlannedStepsAreTheSimulationsSteps) {
+  for (const char* name : {"fig2", "fig7", "indent_cone", "fig2_friction", "fig2_sliding"})
+    for (const double target : {4e-3, 1e-3}) {
+      const Scene s = table_scene(name, "sbp");
+      const ResolutionPlan plan = plan_resolution(s, target);
+      const Scene planned = apply_resolution(s, plan);
+      const long steps = Simulation(planned).steps();
+      EXPECT_EQ(planned_steps(s, plan.dx), steps) << name << " at " << target;
+      EXPECT_EQ(choose_precision(planned, plan).steps, steps) << name << " at " << target;
+    }
+  // fig2 at d/25 and courant 0.5: t_end = 50 courant dx (1 + offset), the
+  // quotient 50 (1 + offset): within the hair (1e-9) of 50 it is 50 steps,
+  // beyond it above 51.
+  const std::pair<double, long> offsets[] = {{-1e-10, 50}, {-1e-13, 50}, {0.0, 50}, {1e-13, 50}, {1e-10, 51}};
+  for (const auto& [offset, expected] : offsets) {
+    Scene s = make_scene("fig2", {"grid.dx=0.04", "grid.courant=0.5", "boundary.layer_cells=12"});
+    s.time.t_end = 50 * 0.5 * 0.04 * (1 + offset);
+    const long steps = Simulation(s).steps();
+    EXPECT_EQ(steps, expected) << "offset " << offset;
+    EXPECT_EQ(planned_steps(s, s.grid.dx), steps) << "offset " << offset;
+  }
 }
 
 // (b) The independent check: where the rule chooses float, the float run and

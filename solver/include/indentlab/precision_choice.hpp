@@ -61,7 +61,8 @@ const FloatExcessModel* float_excess_model(const Scene& scene);
 /// C eps n^q: the modelled extra relative error of alpha in float after n steps.
 double predicted_float_excess(const FloatExcessModel& model, long steps);
 
-/// Time steps of a run on grid spacing dx: ceil(t_end / (courant dx)).
+/// Time steps of a run of the scene on grid spacing dx: Scene::steps() of
+/// the scene with grid.dx = dx, the count Simulation runs.
 long planned_steps(const Scene& scene, double dx);
 
 /// What the rule decided.

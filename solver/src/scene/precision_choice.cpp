@@ -55,7 +55,9 @@ double predicted_float_excess(const FloatExcessModel& model, long steps) {
 }
 
 long planned_steps(const Scene& scene, double dx) {
-  return static_cast<long>(std::ceil(scene.time.t_end / (scene.grid.courant * dx)));
+  Scene on_grid = scene;
+  on_grid.grid.dx = dx;
+  return on_grid.steps();
 }
 
 PrecisionChoice choose_precision(const Scene& scene, const ResolutionPlan& plan, double margin_fraction) {
