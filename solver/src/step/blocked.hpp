@@ -21,6 +21,19 @@
 
 namespace indentlab {
 
+// A tile whose right neighbour is swept on another core keeps this many waves
+// behind it, and asks for the lines it reads from and writes into at the
+// seam (block_fetch_seam) kFetchAheadWaves waves ahead, so that their
+// transfer between the cores overlaps its work instead of stalling it at
+// the tile's edge. Measured at 1000 x 500 on two threads (fixed and
+// absorbing boundaries, double and float, docs/engineering/performance.md):
+// where a cache line takes 360-560 ns from one core to the other and back,
+// the pass went from 1.05-1.2e9 to 1.5-1.64e9 cell updates/s in double
+// (step by step 1.0-1.25e9), 1.55-2.2e9 to 2.5-2.6e9 in float; where it
+// takes 90-140 ns, within the runs' spread of one wave behind.
+inline constexpr int kBehindWaves = 24;
+inline constexpr int kFetchAheadWaves = 6;
+
 // Temporal blocking (SBP closure): T steps in one pass
 // over the rows. Level k = 1..T (step0 + k) is computed at row r in wave
 // w = r + 2 (k - 1), so that a wave touches 2T - 1 consecutive rows, which
@@ -154,7 +167,10 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
 #endif
       // Probes are sampled between barriers of the whole team: one tile a thread.
 #pragma omp single
-      block_plan_tiles(b, probes.empty() ? pass_tiles(in, T, nt) : nt);
+      {
+        block_plan_tiles(b, probes.empty() ? pass_tiles(in, T, nt) : nt);
+        b.remote_neighbour = nt > 1;
+      }
       for (int q = tid; q < b.tiles; q += nt)
         block_sweep_tile(b, b.tiles - 1 - q, nt > 1 && !probes.empty());
     }
@@ -215,15 +231,50 @@ void Engine<Real, Geometry>::block_finish_surface(const BlockPlan& b, int k, int
   if (m == 0) Geometry::mirror_row(u0, v0);
 }
 
+// The lines at tile m's right edge that wave w reads from (level k - 1)
+// and writes over (level k - 2) in its right neighbour's columns, asked for
+// ahead of the wave: [i1 - lean, i1] of level k - 1 at row r + 1 (the new row
+// of the three level k reads) and [i1 - 2 lean, i1) of level k - 2 at row r
+// (with intent to write), r = w - 2 (k - 1). The neighbour has finished
+// wave w and writes none of them again in this pass (its columns lean right).
+template <typename Real, typename Geometry>
+void Engine<Real, Geometry>::block_fetch_seam(const BlockPlan& b, int m, int w) const {
+  const int line = static_cast<int>(64 / sizeof(Real));
+  for (int k = 2; k <= b.T; ++k) {
+    const int r = w - 2 * (k - 1);
+    if (r < 1 || r + 1 >= b.ja_k[k]) continue;
+    int i0 = 0, i1 = 0;
+    b.columns_of(m, k, &i0, &i1);
+    if (i1 >= nx || i1 - 2 * b.lean < i0) continue;
+    const Real* const* read = k % 2 == 1 ? b.A : b.B;
+    Real* const* written = k % 2 == 1 ? b.B : b.A;
+    const size_t next = levels.at(0, r + 1), here = levels.at(0, r);
+    for (int a = 0; a < 2; ++a) {
+      for (int c = i1 - b.lean; c < i1 + line; c += line)
+        __builtin_prefetch(read[a] + next + std::min(c, i1), 0);
+      for (int c = i1 - 2 * b.lean; c < i1; c += line)
+        __builtin_prefetch(written[a] + here + c, 1);
+      __builtin_prefetch(written[a] + here + i1 - 1, 1);
+    }
+  }
+}
+
 // Every wave of tile m, each once the tile to its right has finished the
-// wave before. team: the whole team samples the probes between barriers
-// (one tile a thread).
+// wave before (or kBehindWaves waves more, on another core). team: the whole
+// team samples the probes between barriers (one tile a thread).
 template <typename Real, typename Geometry>
 void Engine<Real, Geometry>::block_sweep_tile(const BlockPlan& b, int m, bool team) {
   const int T = b.T;
   const TileProgress* right = m + 1 < b.tiles ? &b.progress[static_cast<size_t>(m) + 1] : nullptr;
+  // Behind a neighbour on another core (not where the team meets at the
+  // probes' barriers, which would deadlock on it): kBehindWaves behind it,
+  // fetching the seam's lines kFetchAheadWaves ahead.
+  const int behind = b.remote_neighbour && !team ? kBehindWaves : 1;
   for (int w = 0; w < b.waves; ++w) {
-    if (right != nullptr) right->wait_for(w);
+    if (right != nullptr) {
+      right->wait_for(std::min(w + behind, b.waves));
+      if (behind > 1) block_fetch_seam(b, m, w + kFetchAheadWaves);
+    }
     if (w >= 1 && (w - 1) % 2 == 0 && (w - 1) / 2 + 1 <= T) block_finish_surface(b, (w - 1) / 2 + 1, m);
     {
       const grid::FlushDenormals flush(true); // the rows of this wave (not the contact above)

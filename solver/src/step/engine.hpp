@@ -93,6 +93,8 @@ private:
     // level 1 (edge[0] = 0, edge[tiles] = the active width of level 1), the
     // columns they lean a level, and the waves each has finished.
     int tiles = 1, lean = 1;
+    // Each tile's right neighbour is swept by another thread.
+    bool remote_neighbour = false;
     std::vector<int> edge;
     std::unique_ptr<TileProgress[]> progress;
     void columns_of(int m, int k, int* i0, int* i1) const;
@@ -143,6 +145,7 @@ private:
   void block_plan_tiles(BlockPlan& b, int tiles);
   void block_finish_surface(const BlockPlan& b, int k, int m);
   void block_sweep_tile(const BlockPlan& b, int m, bool team);
+  void block_fetch_seam(const BlockPlan& b, int m, int w) const;
   void block_hand_over(const BlockPlan& b, const std::function<void()>& on_step);
   void block_plan_probes(BlockPlan& b) const;
   void block_sample_probes(const BlockPlan& b, int w);
