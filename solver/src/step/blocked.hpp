@@ -269,11 +269,11 @@ void Engine<Real, Geometry>::block_sweep_tile(const BlockPlan& b, int m, bool te
   // Behind a neighbour on another core (not where the team meets at the
   // probes' barriers, which would deadlock on it): kBehindWaves behind it,
   // fetching the seam's lines kFetchAheadWaves ahead.
-  const int behind = b.remote_neighbour && !team ? kBehindWaves : 1;
+  const bool behind = b.remote_neighbour && !team;
   for (int w = 0; w < b.waves; ++w) {
     if (right != nullptr) {
-      right->wait_for(std::min(w + behind, b.waves));
-      if (behind > 1) block_fetch_seam(b, m, w + kFetchAheadWaves);
+      right->wait_for(behind ? std::min(w + kBehindWaves, b.waves) : w);
+      if (behind) block_fetch_seam(b, m, w + kFetchAheadWaves);
     }
     if (w >= 1 && (w - 1) % 2 == 0 && (w - 1) / 2 + 1 <= T) block_finish_surface(b, (w - 1) / 2 + 1, m);
     {
