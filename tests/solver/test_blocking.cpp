@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <vector>
 
 #if defined(__x86_64__)
@@ -20,6 +19,7 @@
 #include "indentlab/sweep.hpp"
 #include "indentlab/testing/simulation_access.hpp"
 
+#include "support/blocked_alongside.hpp"
 #include "support/geometry_cases.hpp"
 
 using namespace indentlab;
@@ -70,55 +70,29 @@ Scene scene_of(const Case& c) {
 
 void expect_same_run(const Case& c) {
   SCOPED_TRACE(c.name);
-  const Scene s = scene_of(c);
-  Simulation ref(s), blocked(s);
-  blocked.set_time_block(c.block);
-  SimulationTestAccess::set_tile_columns(blocked, c.tile_columns);
-  int most_tiles = 0;
-  int most_threads = 0;
-  std::set<int> leans; // of the passes of two tiles or more
+  indentlab::testing::BlockedAlongside run(scene_of(c), c.block, c.tile_columns);
+  const Simulation &ref = run.ref, &blocked = run.blocked;
   if (c.surface == SurfaceScheme::Sbp) {
     EXPECT_GT(blocked.time_block(), 1);
   } else {
     EXPECT_EQ(blocked.time_block(), 1) << "the paper's closure is never blocked";
   }
   ASSERT_EQ(ref.steps(), c.steps);
-  int mismatches = 0, max_edge = -1;
-  // A pass size that does not divide the run, so that passes end anywhere.
-  while (!blocked.finished()) {
-    blocked.advance(37, [&] {
-      const int tiles = SimulationTestAccess::last_pass_tiles(blocked);
-      if (tiles >= 2) leans.insert(SimulationTestAccess::last_pass_lean(blocked));
-      most_tiles = std::max(most_tiles, tiles);
-      most_threads = std::max(most_threads, SimulationTestAccess::last_pass_threads(blocked));
-      ref.step();
-      ASSERT_EQ(ref.step_index(), blocked.step_index());
-      max_edge = std::max(max_edge, ref.edge_index());
-      const auto& a = ref.surface();
-      const auto& b = blocked.surface();
-      for (int i = 0; i < ref.nx(); ++i)
-        if (a.u[i] != b.u[i] || a.v[i] != b.v[i] || a.sigma_yy[i] != b.sigma_yy[i]) ++mismatches;
-      if (ref.edge_subgrid() != blocked.edge_subgrid() || ref.load() != blocked.load() ||
-          ref.active_columns() != blocked.active_columns() || ref.active_rows() != blocked.active_rows())
-        ++mismatches;
-    });
-  }
-  EXPECT_EQ(mismatches, 0);
-  EXPECT_GE(most_tiles, c.min_tiles) << "column tiles in a pass";
-  if (c.threads > 1 && c.min_tiles > 0) {
-    EXPECT_EQ(most_threads, c.threads) << "threads of the tiled passes";
-  }
+  int max_edge = -1;
+  run.step_to_end([&](const Simulation& a, const Simulation& b) {
+    max_edge = std::max(max_edge, a.edge_index());
+    return indentlab::testing::surface_mismatches(a, b);
+  });
+  run.expect_same_end(c.min_tiles, c.threads);
   const int line = c.precision == Precision::Float ? 16 : 8; // values per 64-byte cache line
-  for (int lean : leans)
+  for (int lean : run.leans)
     EXPECT_TRUE(lean == 1 || lean == line) << "a tile lean of " << lean;
   if (c.lean_column) {
-    EXPECT_EQ(leans.count(1), 1u) << "tiles leaning one column a level";
+    EXPECT_EQ(run.leans.count(1), 1u) << "tiles leaning one column a level";
   }
   if (c.lean_line) {
-    EXPECT_EQ(leans.count(line), 1u) << "tiles leaning a cache line a level";
+    EXPECT_EQ(run.leans.count(line), 1u) << "tiles leaning a cache line a level";
   }
-  EXPECT_TRUE(ref.finished());
-  EXPECT_EQ(ref.cell_updates(), blocked.cell_updates());
   if (c.receding) {
     EXPECT_GT(max_edge, 5) << "the contact grew";
     if (c.geometry == Geometry::Plane) {
@@ -132,12 +106,6 @@ void expect_same_run(const Case& c) {
     EXPECT_GT(ref.load(), 0.0) << "the punch is in contact";
   }
   EXPECT_EQ(ref.energy(), blocked.energy());
-  std::vector<float> fa, fb;
-  for (FieldKind f : {FieldKind::U, FieldKind::V}) {
-    ref.compute_field(f, fa);
-    blocked.compute_field(f, fb);
-    EXPECT_EQ(fa, fb) << to_string(f);
-  }
 }
 
 // Each test below runs in both geometries (typed tests: r-z has its own row
@@ -219,6 +187,32 @@ TYPED_TEST(TimeBlockingGeometry, TwoThreadsShort) {
   expect_same_run(adhesive);
 }
 
+namespace {
+
+// One thread over tiles of `tile_columns` columns, at least `min_tiles` in
+// a pass, T = `block`, on 201 x 126 (h = 0.01), double, 300 steps.
+Case one_thread_on_tiles(const char* name, ContactKind contact, FarBoundary far, bool active_region,
+                         int block, int tile_columns, int min_tiles) {
+  Case c{name, contact, far, active_region, 1, Precision::Double, block};
+  c.steps = 300;
+  c.tile_columns = tile_columns;
+  c.min_tiles = min_tiles;
+  return c;
+}
+
+// Two threads over tiles of `tile_columns` columns, at least `min_tiles` in
+// a pass, T = `block`, on the whole grid of 401 x 251 (h = 0.005: the pass
+// goes parallel), double, 60 steps.
+Case two_threads_on_tiles(const char* name, ContactKind contact, FarBoundary far, int block, int tile_columns,
+                          int min_tiles) {
+  Case c{name, contact, far, false, 2, Precision::Double, block, SurfaceScheme::Sbp, 60, 0.005};
+  c.tile_columns = tile_columns;
+  c.min_tiles = min_tiles;
+  return c;
+}
+
+} // namespace
+
 // Column tiles (step/blocked.hpp: edges leaning one column a level, each
 // tile after the one to its right): one thread over several tiles, the cuts
 // at odd columns (201 columns in tiles of 37: cuts at 33, 67, 100, 134, 167),
@@ -226,73 +220,30 @@ TYPED_TEST(TimeBlockingGeometry, TwoThreadsShort) {
 // and T: at first one tile, T beyond the active rows), both contacts, T = 16,
 // 16 and 3 (the tiles at their narrowest, 32 columns, leaning 15 columns).
 TYPED_TEST(TimeBlockingCase, TilesOneThread) {
-  Case whole{"smooth, damping layer, whole grid, 1 thread, T = 16, tiles of 37",
-             ContactKind::Smooth,
-             FarBoundary::Absorbing,
-             false,
-             1,
-             Precision::Double,
-             16};
-  whole.steps = 300;
-  whole.tile_columns = 37;
-  whole.min_tiles = 6;
+  Case whole = one_thread_on_tiles("smooth, damping layer, whole grid, 1 thread, T = 16, tiles of 37",
+                                   ContactKind::Smooth, FarBoundary::Absorbing, false, 16, 37, 6);
   whole.lean_column = true;
   expect_same_run(in<TypeParam>(whole));
-  Case narrow{"adhesive, fixed, active region, 1 thread, T = 16, tiles of 32",
-              ContactKind::Adhesive,
-              FarBoundary::Fixed,
-              true,
-              1,
-              Precision::Double,
-              16};
-  narrow.steps = 300;
-  narrow.tile_columns = 1; // the narrowest the pass allows
-  narrow.min_tiles = 5;    // the active region reaches about 170 columns
+  // Tiles of 1: the narrowest the pass allows; the active region reaches about 170 columns.
+  Case narrow = one_thread_on_tiles("adhesive, fixed, active region, 1 thread, T = 16, tiles of 32",
+                                    ContactKind::Adhesive, FarBoundary::Fixed, true, 16, 1, 5);
   narrow.lean_column = true;
   expect_same_run(in<TypeParam>(narrow));
-  Case shallow{"smooth, damping layer, active region, 1 thread, T = 3, tiles of 40",
-               ContactKind::Smooth,
-               FarBoundary::Absorbing,
-               true,
-               1,
-               Precision::Double,
-               3};
-  shallow.steps = 300;
-  shallow.tile_columns = 40;
-  shallow.min_tiles = 4;
-  expect_same_run(in<TypeParam>(shallow));
+  expect_same_run(
+      in<TypeParam>(one_thread_on_tiles("smooth, damping layer, active region, 1 thread, T = 3, tiles of 40",
+                                        ContactKind::Smooth, FarBoundary::Absorbing, true, 3, 40, 4)));
 }
 
 // Two threads over several tiles each, every tile waiting for the one to its
 // right (401 x 251, tiles of 45 and 64 columns: 8 and 6 tiles), both
 // contacts, whole grid and active region, 60 steps.
 TYPED_TEST(TimeBlockingCase, TilesTwoThreads) {
-  Case smooth{"smooth, damping layer, whole grid, 2 threads, T = 9, tiles of 45",
-              ContactKind::Smooth,
-              FarBoundary::Absorbing,
-              false,
-              2,
-              Precision::Double,
-              9,
-              SurfaceScheme::Sbp,
-              60,
-              0.005};
-  smooth.tile_columns = 45;
-  smooth.min_tiles = 8;
-  expect_same_run(in<TypeParam>(smooth));
-  Case adhesive{"adhesive, fixed, whole grid, 2 threads, T = 14, tiles of 64",
-                ContactKind::Adhesive,
-                FarBoundary::Fixed,
-                false,
-                2,
-                Precision::Double,
-                14,
-                SurfaceScheme::Sbp,
-                60,
-                0.005};
-  adhesive.tile_columns = 64;
-  adhesive.min_tiles = 6;
-  expect_same_run(in<TypeParam>(adhesive));
+  expect_same_run(
+      in<TypeParam>(two_threads_on_tiles("smooth, damping layer, whole grid, 2 threads, T = 9, tiles of 45",
+                                         ContactKind::Smooth, FarBoundary::Absorbing, 9, 45, 8)));
+  expect_same_run(
+      in<TypeParam>(two_threads_on_tiles("adhesive, fixed, whole grid, 2 threads, T = 14, tiles of 64",
+                                         ContactKind::Adhesive, FarBoundary::Fixed, 14, 64, 6)));
 }
 
 // Tiles wide enough to lean a cache line a level (cut_tiles: edges on cache
@@ -300,32 +251,12 @@ TYPED_TEST(TimeBlockingCase, TilesTwoThreads) {
 // both contacts: two tiles of about 200 columns at T = 16 and four of about
 // 100 at T = 9 (401 x 251), in double (8 columns a line) and float (16).
 TYPED_TEST(TimeBlockingCase, TilesLeanACacheLine) {
-  Case two{"smooth, damping layer, whole grid, 2 threads, T = 16, tiles of 200",
-           ContactKind::Smooth,
-           FarBoundary::Absorbing,
-           false,
-           2,
-           Precision::Double,
-           16,
-           SurfaceScheme::Sbp,
-           60,
-           0.005};
-  two.tile_columns = 200;
-  two.min_tiles = 2;
+  Case two = two_threads_on_tiles("smooth, damping layer, whole grid, 2 threads, T = 16, tiles of 200",
+                                  ContactKind::Smooth, FarBoundary::Absorbing, 16, 200, 2);
   two.lean_line = true;
   expect_same_run(in<TypeParam>(two));
-  Case four{"adhesive, fixed, whole grid, 2 threads, T = 9, tiles of 100",
-            ContactKind::Adhesive,
-            FarBoundary::Fixed,
-            false,
-            2,
-            Precision::Double,
-            9,
-            SurfaceScheme::Sbp,
-            60,
-            0.005};
-  four.tile_columns = 100;
-  four.min_tiles = 4;
+  Case four = two_threads_on_tiles("adhesive, fixed, whole grid, 2 threads, T = 9, tiles of 100",
+                                   ContactKind::Adhesive, FarBoundary::Fixed, 9, 100, 4);
   four.lean_line = true;
   expect_same_run(in<TypeParam>(four));
 }

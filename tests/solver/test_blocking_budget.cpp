@@ -12,9 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,6 +20,7 @@
 #include "indentlab/simulation.hpp"
 #include "indentlab/testing/simulation_access.hpp"
 
+#include "support/blocked_alongside.hpp"
 #include "support/geometry_cases.hpp"
 
 using namespace indentlab;
@@ -88,42 +87,36 @@ Scene scene_of(const Case& c) {
   return s;
 }
 
-// Equal to the bit (NaN equals NaN: stick_left without a stick zone).
-bool same(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
+using indentlab::testing::BlockedAlongside;
+using indentlab::testing::same_bits;
 
+// More than the surface and the edge (surface_mismatches): the shear, the
+// stick flags, the punch's face, the contact's ends, the stick zone, the
+// penetration, the edge node and every term of the budget.
 int step_mismatches(const Simulation& a, const Simulation& b) {
-  int n = 0;
+  int n = indentlab::testing::surface_mismatches(a, b);
   const SurfaceState &sa = a.surface(), &sb = b.surface();
   for (int i = 0; i < a.nx(); ++i)
-    if (!same(sa.u[i], sb.u[i]) || !same(sa.v[i], sb.v[i]) || !same(sa.sigma_yy[i], sb.sigma_yy[i]) ||
-        !same(sa.sigma_xy[i], sb.sigma_xy[i]) || sa.stick[i] != sb.stick[i])
-      ++n;
+    if (!same_bits(sa.sigma_xy[i], sb.sigma_xy[i]) || sa.stick[i] != sb.stick[i]) ++n;
   const std::vector<double> fa = a.punch_face(), fb = b.punch_face();
   for (int i = 0; i < a.nx(); ++i)
-    if (!same(fa[i], fb[i])) ++n;
-  for (auto value :
-       {&Simulation::edge_subgrid, &Simulation::contact_left, &Simulation::contact_right, &Simulation::load,
-        &Simulation::stick_edge, &Simulation::stick_left, &Simulation::stick_right, &Simulation::penetration})
-    if (!same((a.*value)(), (b.*value)())) ++n;
-  if (a.edge_index() != b.edge_index() || a.active_columns() != b.active_columns() ||
-      a.active_rows() != b.active_rows())
-    ++n;
+    if (!same_bits(fa[i], fb[i])) ++n;
+  for (auto value : {&Simulation::contact_left, &Simulation::contact_right, &Simulation::stick_edge,
+                     &Simulation::stick_left, &Simulation::stick_right, &Simulation::penetration})
+    if (!same_bits((a.*value)(), (b.*value)())) ++n;
+  if (a.edge_index() != b.edge_index()) ++n;
   const Simulation::EnergyBudget ea = a.energy_budget(), eb = b.energy_budget();
   for (auto term : {&Simulation::EnergyBudget::absorbed, &Simulation::EnergyBudget::contact_loss,
                     &Simulation::EnergyBudget::punch_work, &Simulation::EnergyBudget::friction_loss,
                     &Simulation::EnergyBudget::friction_dissipation, &Simulation::EnergyBudget::sliding_work})
-    if (!same(ea.*term, eb.*term)) ++n;
+    if (!same_bits(ea.*term, eb.*term)) ++n;
   return n;
 }
 
 void expect_same_run(const Case& c) {
   SCOPED_TRACE(c.name);
-  const Scene s = scene_of(c);
-  Simulation ref(s), blocked(s);
-  blocked.set_time_block(c.block);
-  SimulationTestAccess::set_tile_columns(blocked, c.tile_columns);
+  BlockedAlongside run(scene_of(c), c.block, c.tile_columns);
+  Simulation &ref = run.ref, &blocked = run.blocked;
   if (c.noisy) {
     std::vector<double> u, v;
     indentlab::testing::random_state(ref, 25, u, v);
@@ -136,33 +129,9 @@ void expect_same_run(const Case& c) {
   ASSERT_TRUE(ref.energy_budget().available);
   EXPECT_GT(blocked.time_block(), 1) << "the run is blocked";
   ASSERT_EQ(ref.steps(), c.steps);
-  int mismatches = 0, most_tiles = 0, most_threads = 0, first_bad = -1;
-  // A pass size that does not divide the run, so that passes end anywhere.
-  while (!blocked.finished()) {
-    blocked.advance(37, [&] {
-      most_tiles = std::max(most_tiles, SimulationTestAccess::last_pass_tiles(blocked));
-      most_threads = std::max(most_threads, SimulationTestAccess::last_pass_threads(blocked));
-      ref.step();
-      ASSERT_EQ(ref.step_index(), blocked.step_index());
-      const int n = step_mismatches(ref, blocked);
-      if (n > 0 && first_bad < 0) first_bad = ref.step_index();
-      mismatches += n;
-    });
-  }
-  EXPECT_EQ(mismatches, 0) << "first at step " << first_bad;
-  EXPECT_GE(most_tiles, c.min_tiles) << "column tiles in a pass";
-  if (c.threads > 1 && c.min_tiles > 0) {
-    EXPECT_EQ(most_threads, c.threads) << "threads of the tiled passes";
-  }
-  EXPECT_TRUE(ref.finished());
-  EXPECT_EQ(ref.cell_updates(), blocked.cell_updates());
-  EXPECT_TRUE(same(ref.energy_budget().elastic, blocked.energy_budget().elastic));
-  std::vector<float> fa, fb;
-  for (FieldKind f : {FieldKind::U, FieldKind::V}) {
-    ref.compute_field(f, fa);
-    blocked.compute_field(f, fb);
-    EXPECT_EQ(fa, fb) << to_string(f);
-  }
+  run.step_to_end(step_mismatches);
+  run.expect_same_end(c.min_tiles, c.threads);
+  EXPECT_TRUE(same_bits(ref.energy_budget().elastic, blocked.energy_budget().elastic));
   // What is compared is there: contact, waves in the layer, and under
   // friction slip (and, under a punch that does not slide, stick).
   const Simulation::EnergyBudget e = ref.energy_budget();
@@ -186,6 +155,37 @@ template <class G> Case in(Case c) {
   return c;
 }
 
+// The sliding punch over the whole width (scene_of), 200 steps, in P's precision.
+template <class P> Case sliding_case(const char* name, ContactKind contact) {
+  Case c{name};
+  c.precision = P::precision;
+  c.contact = contact;
+  c.sliding = true;
+  c.steps = 200;
+  return c;
+}
+
+// The case as `name`: T = `block` over tiles of `tile_columns` columns (1:
+// the narrowest, 32), at least `min_tiles` in a pass.
+Case on_tiles(Case c, const char* name, int block, int tile_columns, int min_tiles) {
+  c.name = name;
+  c.block = block;
+  c.tile_columns = tile_columns;
+  c.min_tiles = min_tiles;
+  return c;
+}
+
+// The case on two threads over the whole grid (no active region) at h = dx,
+// `steps` steps from noise (in the layer from the start).
+Case two_threads_from_noise(Case c, double dx, int steps) {
+  c.threads = 2;
+  c.dx = dx;
+  c.steps = steps;
+  c.noisy = true;
+  c.active_region = false;
+  return c;
+}
+
 template <class G> class BlockedFriction : public ::testing::Test {};
 TYPED_TEST_SUITE(BlockedFriction, indentlab::testing::BothGeometriesAndPrecisions,
                  indentlab::testing::CaseName);
@@ -204,28 +204,17 @@ TYPED_TEST_SUITE(BlockedSliding, BothPrecisions, PrecisionName);
 // columns, leaning 15 columns over a pass), the active region growing under them.
 TYPED_TEST(BlockedFriction, OneThread) {
   expect_same_run(in<TypeParam>({"friction, 1 thread, automatic T"}));
-  Case narrow = in<TypeParam>({"friction, 1 thread, T = 16, tiles of 32"});
-  narrow.block = 16;
-  narrow.tile_columns = 1;
-  narrow.min_tiles = 3;
-  expect_same_run(narrow);
+  expect_same_run(on_tiles(in<TypeParam>({""}), "friction, 1 thread, T = 16, tiles of 32", 16, 1, 3));
 }
 
 // Two threads over tiles of 45 columns (2.0 x 1.25 at h = 0.005: 401 x 251,
 // whole grid, so that the pass goes parallel), T = 9, 60 steps from noise
 // (in the layer from the start).
 TYPED_TEST(BlockedFriction, TwoThreads) {
-  Case c = in<TypeParam>({"friction, 2 threads, T = 9, tiles of 45"});
-  c.threads = 2;
-  c.block = 9;
-  c.tile_columns = 45;
-  c.min_tiles = 6;
-  c.dx = 0.005;
+  Case c = two_threads_from_noise(
+      on_tiles(in<TypeParam>({""}), "friction, 2 threads, T = 9, tiles of 45", 9, 45, 6), 0.005, 60);
   c.width = 2.0;
   c.depth = 1.25;
-  c.steps = 60;
-  c.noisy = true;
-  c.active_region = false;
   expect_same_run(c);
 }
 
@@ -237,31 +226,16 @@ TYPED_TEST(BlockedFriction, TwoThreads) {
 TYPED_TEST(BlockedSliding, OneAndTwoThreads) {
   for (ContactKind contact : {ContactKind::Smooth, ContactKind::Friction})
     for (bool table : {false, true}) {
-      Case c{"sliding, 1 thread, automatic T"};
-      c.precision = TypeParam::precision;
-      c.contact = contact;
-      c.sliding = true;
+      Case c = sliding_case<TypeParam>("sliding, 1 thread, automatic T", contact);
       c.speed_table = table;
-      c.steps = 200;
       SCOPED_TRACE(std::string(to_string(contact)) + (table ? ", U(t) table" : ", U = 0.3"));
       expect_same_run(c);
-      c.name = "sliding, 1 thread, T = 7, tiles of 32";
-      c.block = 7;
-      c.tile_columns = 1;
-      c.min_tiles = 4;
-      expect_same_run(c);
+      expect_same_run(on_tiles(c, "sliding, 1 thread, T = 7, tiles of 32", 7, 1, 4));
       if (table != (contact == ContactKind::Friction)) continue;
-      c.name = "sliding, 2 threads, T = 5, tiles of 40";
-      c.threads = 2;
-      c.block = 5;
-      c.tile_columns = 40;
-      c.min_tiles = 6;
-      c.dx = 0.004;
-      c.depth = 1.0;
-      c.steps = 60;
-      c.noisy = true;
-      c.active_region = false;
-      expect_same_run(c);
+      Case two =
+          two_threads_from_noise(on_tiles(c, "sliding, 2 threads, T = 5, tiles of 40", 5, 40, 6), 0.004, 60);
+      two.depth = 1.0;
+      expect_same_run(two);
     }
 }
 
@@ -271,14 +245,8 @@ TYPED_TEST(BlockedSliding, OneAndTwoThreads) {
 // in the left layer is nonzero at the end, and the blocked run steps it
 // with the layer's coefficients as advance() does.
 TYPED_TEST(BlockedSliding, LeftDampingLayer) {
-  Case c{"sliding, smooth, left layer, T = 6, tiles of 32"};
-  c.precision = TypeParam::precision;
-  c.contact = ContactKind::Smooth;
-  c.sliding = true;
-  c.steps = 200;
-  c.block = 6;
-  c.tile_columns = 1;
-  c.min_tiles = 4;
+  const Case c = on_tiles(sliding_case<TypeParam>("", ContactKind::Smooth),
+                          "sliding, smooth, left layer, T = 6, tiles of 32", 6, 1, 4);
   expect_same_run(c);
   Simulation sim(scene_of(c));
   sim.set_time_block(6);
@@ -332,9 +300,9 @@ TEST(BlockedBudget, RunnerWithReceivers) {
     ASSERT_EQ(series[0].size(), series[1].size());
     int mismatches = 0;
     for (std::size_t k = 0; k < series[0].size(); ++k)
-      if (!same(series[0][k], series[1][k])) ++mismatches;
+      if (!same_bits(series[0][k], series[1][k])) ++mismatches;
     EXPECT_EQ(mismatches, 0);
-    EXPECT_TRUE(same(balance[0], balance[1]));
+    EXPECT_TRUE(same_bits(balance[0], balance[1]));
   }
 }
 
@@ -343,15 +311,7 @@ TEST(BlockedBudget, RunnerWithReceivers) {
 // the contact itself, not only the budget; one thread, T chosen and T = 7
 // over the narrowest tiles.
 TYPED_TEST(BlockedSliding, Adhesive) {
-  Case c{"sliding, adhesive, 1 thread, automatic T"};
-  c.precision = TypeParam::precision;
-  c.contact = ContactKind::Adhesive;
-  c.sliding = true;
-  c.steps = 200;
+  const Case c = sliding_case<TypeParam>("sliding, adhesive, 1 thread, automatic T", ContactKind::Adhesive);
   expect_same_run(c);
-  c.name = "sliding, adhesive, 1 thread, T = 7, tiles of 32";
-  c.block = 7;
-  c.tile_columns = 1;
-  c.min_tiles = 4;
-  expect_same_run(c);
+  expect_same_run(on_tiles(c, "sliding, adhesive, 1 thread, T = 7, tiles of 32", 7, 1, 4));
 }
