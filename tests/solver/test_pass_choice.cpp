@@ -1,6 +1,6 @@
 // The one choice of stepping path (indentlab/pass_choice.hpp) against the
 // measurements it was drawn from (docs/engineering/performance.md, "Which
-// path"): blocked on one thread, measured against step by step on two, the
+// path"): measured against step by step on any number of threads, the
 // L2 model's steps per pass as documented, and every caller's runs equal to
 // step by step.
 
@@ -48,22 +48,20 @@ TEST(PassChoice, CacheModel) {
   EXPECT_EQ(cache_steps_per_pass(tiny_l2), 1) << "at least 1";
 }
 
-// One thread: blocked at any size (1000 x 500: 0.99e9 cell updates/s
-// against 0.70e9 step by step, double). More than one thread: the pass's T,
-// measured against step by step while the run goes (path_measured,
-// indentlab/path_selector.hpp), unless T is asked for or the cores are
-// shared (the GUI's worker: blocked); a pass too small for two threads is
-// not measured.
-TEST(PassChoice, BlockedOnOneThreadMeasuredOnTwo) {
+// On any number of threads: the pass's T, measured against step by step
+// while the run goes (path_measured, indentlab/path_selector.hpp), unless T
+// is asked for or the cores are shared (the GUI's worker: blocked). One
+// thread is measured too: the pass gains nothing on small grids there.
+TEST(PassChoice, MeasuredOnEveryThreadCount) {
   for (std::size_t bytes : {std::size_t{8}, std::size_t{4}}) {
     SCOPED_TRACE(bytes);
-    for (auto [nx, ny] : {std::pair{1000, 500}, std::pair{4000, 2000}}) {
-      const PassInputs one = whole_grid(nx, ny, 1, bytes), two = whole_grid(nx, ny, 2, bytes);
-      EXPECT_EQ(choose_steps_per_pass(one), cache_steps_per_pass(one));
-      EXPECT_GT(choose_steps_per_pass(one), 1);
-      EXPECT_FALSE(path_measured(one, choose_steps_per_pass(one)));
-      EXPECT_EQ(choose_steps_per_pass(two), cache_steps_per_pass(two));
-      EXPECT_TRUE(path_measured(two, choose_steps_per_pass(two)));
+    for (auto [nx, ny] : {std::pair{300, 300}, std::pair{1000, 500}, std::pair{4000, 2000}}) {
+      for (int threads : {1, 2}) {
+        const PassInputs in = whole_grid(nx, ny, threads, bytes);
+        EXPECT_EQ(choose_steps_per_pass(in), cache_steps_per_pass(in));
+        EXPECT_GT(choose_steps_per_pass(in), 1);
+        EXPECT_TRUE(path_measured(in, choose_steps_per_pass(in))) << nx << " x " << ny << ", " << threads;
+      }
     }
   }
   PassInputs shared = whole_grid(1000, 500, 2, 8);
@@ -73,8 +71,6 @@ TEST(PassChoice, BlockedOnOneThreadMeasuredOnTwo) {
   PassInputs forced = whole_grid(1000, 500, 2, 8);
   forced.requested = 6;
   EXPECT_FALSE(path_measured(forced, choose_steps_per_pass(forced)));
-  PassInputs small = whole_grid(300, 300, 2, 8); // 9e4 cells: one thread
-  EXPECT_FALSE(path_measured(small, choose_steps_per_pass(small)));
   PassInputs paper = whole_grid(1000, 500, 2, 8);
   paper.blockable = false;
   EXPECT_EQ(choose_steps_per_pass(paper), 1);
@@ -173,9 +169,9 @@ TEST(PassChoice, RequestsAndUnblockable) {
 }
 
 // Simulation::time_block() is the choice: a 301 x 401 whole grid (1.2e5
-// cells) starts blocked on two threads (the first window the path selector
-// measures) and is blocked on one (T >= 6 with an L2 of 256 KiB or more);
-// the paper's closure never.
+// cells) starts blocked on one and two threads (the first window the path
+// selector measures; T >= 6 with an L2 of 256 KiB or more); the paper's
+// closure never.
 TEST(PassChoice, SimulationTakesIt) {
   Scene s;
   s.grid.dx = 0.002;

@@ -121,6 +121,27 @@ TEST(PathSelector, OnlyThePathInUseIsMeasured) {
   EXPECT_DOUBLE_EQ(sel.rate(Path::Blocked), 1.2e6 / 3e-4);
 }
 
+// The other path's window (its measurement) is probe_share of a window:
+// after one blocked window of 1e6 cells, 2.5e5 cells step by step end the
+// step-by-step window; back on the faster path, a window is 1e6 again.
+TEST(PathSelector, TheOtherPathsWindowIsShorter) {
+  PathSelector::Settings s = small_windows();
+  s.probe_share = 0.25;
+  PathSelector sel(s);
+  sel.record(Path::Blocked, 1e6, 1e6 / 1.75e9);
+  ASSERT_EQ(sel.path(), Path::StepByStep);
+  sel.record(Path::StepByStep, 2e5, 2e5 / 1.2e9);
+  EXPECT_EQ(sel.windows(), 1) << "2e5 of 2.5e5 cells";
+  sel.record(Path::StepByStep, 5e4, 5e4 / 1.2e9);
+  EXPECT_EQ(sel.windows(), 2);
+  EXPECT_DOUBLE_EQ(sel.rate(Path::StepByStep), 1.2e9);
+  ASSERT_EQ(sel.path(), Path::Blocked);
+  sel.record(Path::Blocked, 9e5, 9e5 / 1.75e9);
+  EXPECT_EQ(sel.windows(), 2) << "the faster path's window is whole";
+  sel.record(Path::Blocked, 1e5, 1e5 / 1.75e9);
+  EXPECT_EQ(sel.windows(), 3);
+}
+
 // Against the oracle over a run of 2000 windows: with fixed rates the
 // selector's time exceeds the faster path's by at most the share of its
 // probes (one window in exploit_windows + 1 on the slower path, and the two
@@ -181,17 +202,19 @@ TEST(PathSelector, FindsTheOtherPathGrownFaster) {
   EXPECT_GE(after.on_target, (100 - after.taken) * 24 / 25 - 1) << "on the blocked pass but for its probes";
 }
 
-// A Simulation on two threads lets the selector choose (small windows, so
-// that it switches often): every step's surface, edge and load equal step
-// by step's, and both paths were taken.
-TEST(PathSelector, SimulationSwitchesPathsWithTheSameBits) {
+namespace {
+
+// A Simulation on `threads` threads lets the selector choose (small
+// windows, so that it switches often): every step's surface, edge and load
+// equal step by step's, and both paths were taken.
+void expect_switches_with_the_same_bits(int threads) {
   Scene s;
-  s.grid.dx = 0.005; // 401 x 251: two threads
+  s.grid.dx = 0.005; // 401 x 251: two threads go parallel
   s.grid.width = 2.0;
   s.grid.depth = 1.25;
   s.time.t_end = 400 * s.grid.courant * s.grid.dx;
   s.scheme.active_region = false;
-  s.scheme.threads = 2;
+  s.scheme.threads = threads;
   s.output.snapshot_interval = 0;
   s.motion.V = 0.02;
   Simulation ref(s), chosen(s);
@@ -227,4 +250,14 @@ TEST(PathSelector, SimulationSwitchesPathsWithTheSameBits) {
   EXPECT_GT(single_steps, 2);
   EXPECT_GT(SimulationTestAccess::path_windows(chosen), 4);
   EXPECT_EQ(ref.energy(), chosen.energy());
+}
+
+} // namespace
+
+// On one thread and on two.
+TEST(PathSelector, SimulationSwitchesPathsWithTheSameBits) {
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE(threads);
+    expect_switches_with_the_same_bits(threads);
+  }
 }

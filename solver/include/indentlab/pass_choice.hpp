@@ -60,9 +60,13 @@ int choose_steps_per_pass(const PassInputs& in);
 
 /// Whether a run measures its blocked pass of T steps against step by step
 /// while it goes (indentlab/path_selector.hpp) rather than taking the pass:
-/// on more than one thread (pass_threads), where the cost of the tiles'
-/// edges between the cores decides, unless T was asked for or the cores are
-/// shared (the GUI's worker: blocked, its figures at cores_shared).
+/// whenever it could take either, unless T was asked for or the cores are
+/// shared (the GUI's worker: blocked, its figures at cores_shared). On two
+/// threads the cost of the tiles' edges between the cores decides, and it
+/// moves with the machine; on one thread the pass wins by 1.4-2 times on
+/// large grids in double but gains nothing on small ones (300 x 300 and
+/// 500 x 250, float: 0.93 and 0.955 of step by step's rate; double: 1.0;
+/// docs/engineering/performance.md, "Which path").
 bool path_measured(const PassInputs& in, int T);
 
 /// The narrowest tile of a pass of T steps, in columns: max(32, 2T). A tile's

@@ -20,7 +20,8 @@ namespace indentlab {
 
 /// Which path the next steps take, from the rates measured so far.
 ///
-/// Work is measured in windows of at least window_cells cell updates. After
+/// Work is measured in windows of at least window_cells cell updates (a
+/// quarter of that for the slower path's: probe_share). After
 /// warmup_windows blocked windows that are not measured, the run takes one
 /// window blocked and one step by step, then takes the faster
 /// (by at least `margin`, else it keeps the one it has) for between
@@ -49,6 +50,11 @@ public:
     /// start make the first window of a run slow on whichever path it is
     /// (fig2 at 1000 x 500, two threads: 5.3e8 blocked, against 1.7e9 after).
     int warmup_windows = 1;
+    /// A window of the path other than the faster one (its measurement) is
+    /// this share of window_cells: measuring it costs a quarter as much. On
+    /// one thread at 1000 x 500, where the pass runs at 1.4 times step by
+    /// step, full windows cost the 400-step run of bench_paths.sh 2-5 %.
+    double probe_share = 0.25;
   };
 
   PathSelector() = default;

@@ -43,7 +43,7 @@ int choose_steps_per_pass(const PassInputs& in) {
 }
 
 bool path_measured(const PassInputs& in, int T) {
-  return in.blockable && in.requested == 0 && T > 1 && !in.cores_shared && pass_threads(in, T) > 1;
+  return in.blockable && in.requested == 0 && T > 1 && !in.cores_shared;
 }
 
 int min_tile_columns(int T) {

@@ -23,7 +23,9 @@ void PathSelector::record(Path p, double cells, double seconds) {
   if (p != current_ || cells <= 0 || seconds < 0) return;
   cells_ += cells;
   seconds_ += seconds;
-  if (cells_ >= settings_.window_cells && seconds_ > 0) finish_window();
+  const double window =
+      current_ == best_ ? settings_.window_cells : settings_.probe_share * settings_.window_cells;
+  if (cells_ >= window && seconds_ > 0) finish_window();
 }
 
 // A window of the current path is done: its rate replaces the last one of
