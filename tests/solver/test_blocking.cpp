@@ -236,7 +236,7 @@ TYPED_TEST(TimeBlockingCase, TilesOneThread) {
 
 // Two threads over several tiles each, every tile waiting for the one to its
 // right (401 x 251, tiles of 45 and 64 columns: 8 and 6 tiles), both
-// contacts, whole grid and active region, 60 steps.
+// contacts, whole grid, 60 steps.
 TYPED_TEST(TimeBlockingCase, TilesTwoThreads) {
   expect_same_run(
       in<TypeParam>(two_threads_on_tiles("smooth, damping layer, whole grid, 2 threads, T = 9, tiles of 45",
