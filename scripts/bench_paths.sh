@@ -5,8 +5,8 @@
 # rate of cell_updates_per_second in its summary), at 1000 x 500 and
 # 4000 x 2000, 1 and 2 threads, double and float, fixed far boundary.
 # One table of medians over the rounds, wall-clock cell updates per second.
-# Meant for a quiet machine (it prints the load average); about 4-5 minutes
-# with the default 3 rounds on 2 cores (estimated, not yet timed quiet).
+# Meant for a quiet machine (it prints the load average); 2 rounds took
+# 3 min 9 s on 2 cores with nothing else running, so the default 3 about 4.5.
 #   scripts/bench_paths.sh OLD_BUILD NEW_BUILD [ROUNDS]
 # OLD_BUILD, NEW_BUILD: build directories holding tests/bench/bench_throughput
 # and app/indentlab-batch (e.g. a build of main before the change, and build).
