@@ -65,7 +65,8 @@ public:
         most_threads = std::max(most_threads, SimulationTestAccess::last_pass_threads(blocked));
         ref.step();
         ASSERT_EQ(ref.step_index(), blocked.step_index());
-        const int n = mismatches(static_cast<const Simulation&>(ref), static_cast<const Simulation&>(blocked));
+        const int n =
+            mismatches(static_cast<const Simulation&>(ref), static_cast<const Simulation&>(blocked));
         if (n > 0 && first_bad < 0) first_bad = ref.step_index();
         total_mismatches += n;
       });

@@ -6,14 +6,15 @@
 /// moves the run time.
 ///
 /// On two threads the tiled pass waits for the tile to its right and reads its
-/// edge from the other core's cache at every wave; how much that costs depends
-/// on how far apart the machine's two cores are. On the 2-core VM where it was
-/// measured, the round trip of a cache line between the two threads moved
-/// between 140 and 560 ns from one quarter of an hour to the next, and the
-/// pass at 1000 x 500 (double) with it between 1.8e9 and 1.1e9 cell updates/s,
-/// against 1.1-1.2e9 step by step either way (docs/engineering/performance.md,
-/// "Which path"). No fixed rule is right at both ends, so the run measures.
-
+/// edge from the other core's cache; how much that costs depends on how far
+/// apart the machine's two cores are. On the 2-core VM where it was measured,
+/// the round trip of a cache line between the two threads moved between 90
+/// and 560 ns from one quarter of an hour to the next, and the pass at
+/// 1000 x 500 (double) ran at 1.3-1.5 times step by step at both ends (it ran
+/// at 0.9-1.0 times in the slow one before its tiles kept behind their
+/// neighbours: step/blocked.hpp); on one thread the pass gains nothing on
+/// small grids (docs/engineering/performance.md, "Which path"). A rule fixed
+/// from one machine's figures can be wrong on the next, so the run measures.
 #include <cstdint>
 
 namespace indentlab {
