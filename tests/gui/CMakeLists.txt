@@ -3,7 +3,7 @@
 # CROSSCOMPILING_EMULATOR is used for discovery and for the test commands).
 # The plots' tick algorithm, the hand-off, frame buffers (no display needed).
 add_executable(test_plot_ticks test_plot_ticks.cpp test_plot_markers.cpp test_speed_readout.cpp test_drawn_text.cpp
-                               test_worker_hand_off.cpp test_frame_buffer.cpp)
+                               test_worker_hand_off.cpp test_frame_buffer.cpp test_frame_stock.cpp)
 target_link_libraries(test_plot_ticks PRIVATE IndentLab::gui GTest::gtest_main)
 indentlab_set_warnings(test_plot_ticks)
 gtest_discover_tests(test_plot_ticks PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)

@@ -224,6 +224,7 @@ struct RunFigures {
   long passes = 0;               // the worker's passes (RunController::passes)
   int longest_pass = 0;          // steps of its longest pass
   long published = 0, taken = 0; // frames the worker filled, frames the GUI took
+  long stocked = 0;              // frames filled into buffers the frame stock wrote ahead
 };
 
 /// Run the scene to its end in the window; field renders per second.
@@ -249,6 +250,7 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   r.longest_pass = w.controller().longestPass();
   r.published = w.controller().framesPublished();
   r.taken = w.controller().framesTaken();
+  r.stocked = w.controller().framesStocked();
   w.close();
   return r;
 }
@@ -660,10 +662,11 @@ int main(int argc, char** argv) {
               "%.2f s wall, %.0f steps/s, solver %.2f s CPU, GUI thread %.2f s CPU, X server %.2f s CPU; "
               "GUI/batch %.0f %% "
               "wall, %.0f %% CPU; %.1f redraws/s; worker: %ld passes (longest %d steps), %ld frames filled, "
-              "%ld taken; load %.1f)\n",
+              "%ld taken, %ld in written-ahead buffers; load %.1f)\n",
               r + 1, g.name, s.w, s.h, head, head_cpu, steps / head, u.seconds, steps / u.seconds,
               u.solver_cpu, u.gui_cpu, u.x_cpu, 100 * head / u.seconds, 100 * head_cpu / u.solver_cpu,
-              u.redraws_per_second, u.passes, u.longest_pass, u.published, u.taken, load_average());
+              u.redraws_per_second, u.passes, u.longest_pass, u.published, u.taken, u.stocked,
+              load_average());
           unpaced.push_back(u.redraws_per_second);
           // CPU ms per redraw while running: the GUI thread's (the solver's is the rest).
           ucpu.push_back(1e3 * u.gui_cpu / static_cast<double>(std::max(1L, u.redraws)));

@@ -9,6 +9,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/field_bar.hpp
   include/indentlab/gui/field_view.hpp
   include/indentlab/gui/frame_history.hpp
+  include/indentlab/gui/frame_stock.hpp
   include/indentlab/gui/main_window.hpp
   include/indentlab/gui/paper_figure_action.hpp
   include/indentlab/gui/plot.hpp
@@ -46,6 +47,7 @@ add_library(indentlab_gui STATIC
   src/mach_lines_paint.cpp
   src/mach_lines_paint.hpp
   src/frame_buffer.cpp
+  src/frame_stock.cpp
   src/frame_history.cpp
   src/main_window.cpp
   src/main_window_field.cpp

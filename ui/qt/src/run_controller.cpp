@@ -2,6 +2,7 @@
 
 #include "indentlab/files.hpp"
 #include "indentlab/gui/frame_buffer.hpp"
+#include "indentlab/gui/frame_stock.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -75,6 +76,7 @@ void RunController::start(const Scene& scene, bool paused) {
   }
   frames_published_.store(0);
   frames_taken_.store(0);
+  frames_stocked_.store(0);
   passes_.store(0);
   longest_pass_.store(0);
   recording_ = QDir(QDir::tempPath())
@@ -221,7 +223,9 @@ void RunController::post_state(std::uint64_t generation, RunState state, const Q
 
 /// What the worker keeps between its steps (worker_main's run).
 struct RunController::WorkerRun {
-  WorkerRun(const Scene& scene, const std::string& path) : sim(scene), recorder(sim, path) {
+  WorkerRun(const Scene& scene, const std::string& path)
+      : sim(scene), recorder(sim, path),
+        stock(static_cast<std::size_t>(sim.nx()) * static_cast<std::size_t>(sim.ny())) {
     // Receivers read the field at their nodes every step: a blocked pass
     // samples those nodes at each level (Simulation::set_probes).
     sim.set_probes(recorder.receivers().probes(sim));
@@ -230,6 +234,7 @@ struct RunController::WorkerRun {
   }
   Simulation sim;
   RunRecorder recorder;
+  FrameStock stock;                             // new frame buffers, written ahead at idle priority
   Frame frame;                                  // filled, then swapped into the slot
   std::vector<double> t, X, Xg, pen, load, t_P; // per step since the last frame
   double stepping = 0;                          // seconds spent stepping and recording
@@ -241,10 +246,13 @@ struct RunController::WorkerRun {
 
 void RunController::publish(WorkerRun& w) {
   // A frame the history retired comes back with its buffer; while the
-  // history grows the buffer is new, and its pages are mapped in one call
-  // rather than a fault a page while the solver's other threads wait.
-  reserve_prefaulted(w.frame.values,
-                     static_cast<std::size_t>(w.sim.nx()) * static_cast<std::size_t>(w.sim.ny()));
+  // history grows the buffer is new: one the stock wrote ahead where a core
+  // was idle, else one whose pages are mapped in one call rather than a
+  // fault a page while the solver's other threads wait.
+  if (w.stock.refill(w.frame.values))
+    frames_stocked_.fetch_add(1, std::memory_order_relaxed);
+  else
+    reserve_prefaulted(w.frame.values, w.stock.floats());
   fill_frame(w.sim, field(), w.frame);
   const bool notify = hand_off_.publish([&w](FramePacket& slot) {
     const ReceiverTraces& rec = w.recorder.receivers();

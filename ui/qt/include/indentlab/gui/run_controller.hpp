@@ -107,6 +107,9 @@ public:
   /// a pause or the end of a step budget).
   long framesPublished() const { return frames_published_.load(); }
   long framesTaken() const { return frames_taken_.load(); }
+  /// Frames published into a buffer the frame stock had written ahead
+  /// (frame_stock.hpp) rather than into new memory (benchmark).
+  long framesStocked() const { return frames_stocked_.load(); }
   /// Passes the worker has stepped in this run (each one Simulation::advance
   /// of the engine's steps per pass, or one step), and the longest of them.
   long passes() const { return passes_.load(); }
@@ -177,7 +180,7 @@ private:
   std::atomic<int> steps_per_frame_{1};
   std::atomic<bool> paced_{true};
   std::atomic<int> field_{static_cast<int>(FieldKind::SigmaYY)};
-  std::atomic<long> frames_published_{0}, frames_taken_{0}, passes_{0};
+  std::atomic<long> frames_published_{0}, frames_taken_{0}, frames_stocked_{0}, passes_{0};
   std::atomic<int> longest_pass_{0};
 
   // Pause / single step: guarded by control_mutex_.

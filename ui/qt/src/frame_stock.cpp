@@ -1,0 +1,78 @@
+// Frame buffers written ahead on a thread of idle priority (see frame_stock.hpp).
+
+#include "indentlab/gui/frame_stock.hpp"
+
+#include <chrono>
+#include <utility>
+
+#include <pthread.h>
+#include <sched.h>
+
+#include "indentlab/gui/frame_buffer.hpp"
+
+namespace indentlab::gui {
+
+FrameStock::FrameStock(std::size_t floats, std::size_t depth)
+    : floats_(floats), depth_(depth), thread_([this] { run(); }) {}
+
+FrameStock::~FrameStock() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+bool FrameStock::refill(std::vector<float>& values) {
+  if (values.capacity() >= floats_) return false;
+  {
+    std::lock_guard lock(mutex_);
+    if (ready_.empty()) return false;
+    values.swap(ready_.back());
+    ready_.pop_back();
+  }
+  cv_.notify_all();
+  return true;
+}
+
+std::size_t FrameStock::ready() const {
+  std::lock_guard lock(mutex_);
+  return ready_.size();
+}
+
+bool FrameStock::wait_ready(std::size_t n, double seconds) const {
+  std::unique_lock lock(mutex_);
+  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return ready_.size() >= n; });
+}
+
+bool FrameStock::idle_priority() const {
+  std::lock_guard lock(mutex_);
+  return idle_priority_;
+}
+
+void FrameStock::run() {
+  bool idle = false;
+#ifdef SCHED_IDLE
+  // Idle priority needs no privilege (Linux >= 2.6.39).
+  sched_param none{};
+  idle = pthread_setschedparam(pthread_self(), SCHED_IDLE, &none) == 0;
+#endif
+  std::unique_lock lock(mutex_);
+  idle_priority_ = idle;
+  for (;;) {
+    cv_.wait(lock, [&] { return stop_ || ready_.size() < depth_; });
+    if (stop_) return;
+    lock.unlock();
+    // Mapped in one call where the kernel offers it, then written from
+    // this thread: on a VM the first user write of each page is the cost.
+    std::vector<float> buffer;
+    reserve_prefaulted(buffer, floats_);
+    buffer.resize(floats_);
+    lock.lock();
+    ready_.push_back(std::move(buffer));
+    cv_.notify_all();
+  }
+}
+
+} // namespace indentlab::gui
