@@ -14,6 +14,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/paper_figure_action.hpp
   include/indentlab/gui/plot.hpp
   include/indentlab/gui/plots.hpp
+  include/indentlab/gui/polyline_clip.hpp
   include/indentlab/gui/regime_tab.hpp
   include/indentlab/gui/punch_history.hpp
   include/indentlab/gui/readouts.hpp
@@ -74,6 +75,7 @@ add_library(indentlab_gui STATIC
   src/plot_layout.hpp
   src/plot_paint.cpp
   src/plots.cpp
+  src/polyline_clip.cpp
   src/shear_plot.cpp
   src/regime_tab.cpp
   src/regime_tab_files.cpp

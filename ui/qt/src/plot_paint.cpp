@@ -11,6 +11,7 @@
 #include <QPolygonF>
 
 #include "indentlab/gui/plot.hpp"
+#include "indentlab/gui/polyline_clip.hpp"
 #include "plot_layout.hpp"
 
 namespace indentlab::gui {
@@ -199,8 +200,10 @@ void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to) {
     p.setPen(s.pen_);
     poly.clear();
     poly.reserve(s.points_.size());
+    // The clip is the data rectangle widened by a pixel (paint_curves,
+    // paint_background): points far beyond it in x are not stroked.
     auto flush = [&] {
-      if (poly.size() >= 2) p.drawPolyline(poly);
+      if (poly.size() >= 2) draw_clipped_polyline(p, poly, m.a.left() - 1, m.a.right() + 1);
       poly.clear();
     };
     for (const QPointF& q : s.points_) {

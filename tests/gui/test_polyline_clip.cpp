@@ -1,0 +1,160 @@
+// draw_clipped_polyline (polyline_clip.hpp): a plot's curve stroked without
+// the points beyond its clip is, inside the clip, pixel for pixel Qt's
+// stroke of the whole polyline (the reference: QPainter::drawPolyline of
+// every point, as the plots drew before). Plot widths of 120 to 777 px,
+// smooth and spiky data of 1601 points (the surface nodes at d/400), noise,
+// zoomed so that most points lie left and right of the clip, the x order
+// reversed, the live curves' solid pen and a wide one (a dashed or dotted
+// pen is passed whole); and the span itself: only points beyond the margin
+// are left out, the nearest of them kept.
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <QImage>
+#include <QPainter>
+#include <QPen>
+#include <QPolygonF>
+
+#include "indentlab/gui/polyline_clip.hpp"
+
+namespace {
+
+using indentlab::gui::draw_clipped_polyline;
+using indentlab::gui::polyline_margin;
+using indentlab::gui::polyline_span;
+
+enum class Data { Smooth, Spiky, Noise };
+
+/// n points over x in [x0, x1] (device pixels) of the kind asked, y about the middle of a plot h high.
+QPolygonF curve(Data kind, int n, double x0, double x1, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, 1);
+  QPolygonF poly;
+  for (int k = 0; k < n; ++k) {
+    const double x = x0 + (x1 - x0) * k / (n - 1);
+    double y = 0.5 * h + 0.3 * h * std::sin(x / 17.0);
+    if (kind == Data::Spiky && k % 37 == 0) y += 0.4 * h * g(rng);
+    if (kind == Data::Noise) y = 0.5 * h + 0.15 * h * g(rng);
+    poly.append(QPointF(x, y));
+  }
+  return poly;
+}
+
+QPen plot_pen(Qt::PenStyle style, double width) {
+  QPen pen(QColor(200, 40, 40));
+  pen.setWidthF(width);
+  pen.setStyle(style);
+  pen.setCapStyle(Qt::FlatCap);
+  pen.setJoinStyle(Qt::RoundJoin);
+  return pen;
+}
+
+/// The polyline as a plot strokes it (clip to the data rectangle widened by
+/// a pixel, antialiased), whole or through draw_clipped_polyline.
+QImage stroke(const QPolygonF& poly, const QPen& pen, int w, int h, bool clipped) {
+  QImage img(w, h, QImage::Format_ARGB32_Premultiplied);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  const QRectF clip = QRectF(40, 20, w - 50, h - 40).adjusted(-1, -1, 1, 1);
+  p.setClipRect(clip);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setPen(pen);
+  if (clipped)
+    draw_clipped_polyline(p, poly, clip.left(), clip.right());
+  else
+    p.drawPolyline(poly);
+  return img;
+}
+
+long differing_pixels(const QImage& a, const QImage& b) {
+  long n = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    const auto* ra = reinterpret_cast<const QRgb*>(a.constScanLine(y));
+    const auto* rb = reinterpret_cast<const QRgb*>(b.constScanLine(y));
+    for (int x = 0; x < a.width(); ++x)
+      n += ra[x] != rb[x];
+  }
+  return n;
+}
+
+long coloured_pixels(const QImage& a) {
+  long n = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    const auto* r = reinterpret_cast<const QRgb*>(a.constScanLine(y));
+    for (int x = 0; x < a.width(); ++x)
+      n += r[x] != qRgb(255, 255, 255);
+  }
+  return n;
+}
+
+} // namespace
+
+TEST(PolylineClip, TheStrokeInsideTheClipIsTheWholePolylines) {
+  const int h = 361;
+  int cases = 0;
+  for (int w : {120, 254, 777})
+    for (Data kind : {Data::Smooth, Data::Spiky, Data::Noise})
+      for (double zoom : {1.0, 12.0}) // the curve's x extent over the plot's
+        for (bool reversed : {false, true}) {
+          // Centred a little off the middle: more points beyond one side than the other.
+          const double c = 0.45 * w, half = 0.5 * zoom * w;
+          // Noise: 801 points (its overlapping strokes are slow to fill).
+          QPolygonF poly = curve(kind, kind == Data::Noise ? 801 : 1601, reversed ? c + half : c - half, reversed ? c - half : c + half, h,
+                                 static_cast<unsigned>(w + 7 * cases));
+          // The live curves' pen; a wide one on the spiky data (its joins reach far).
+          std::vector<QPen> pens{plot_pen(Qt::SolidLine, 2.0)};
+          if (kind == Data::Spiky) pens.push_back(plot_pen(Qt::SolidLine, 7.0));
+          for (const QPen& pen : pens) {
+            const QImage whole = stroke(poly, pen, w, h, false), clipped = stroke(poly, pen, w, h, true);
+            ASSERT_GT(coloured_pixels(whole), 200) << w << " px";
+            EXPECT_EQ(differing_pixels(whole, clipped), 0)
+                << w << " px, data " << static_cast<int>(kind) << ", zoom " << zoom << ", reversed " << reversed
+                << ", pen width " << pen.widthF();
+            ++cases;
+          }
+        }
+  EXPECT_EQ(cases, 3 * 3 * 2 * 2 + 3 * 2 * 2);
+}
+
+TEST(PolylineClip, ADashedPenIsStrokedWhole) {
+  // Its pattern's phase at a dropped point was not reproduced pixel for
+  // pixel by the dash offset (measured): such a line is passed to Qt whole.
+  const int w = 254, h = 361;
+  const QPolygonF poly = curve(Data::Spiky, 1601, -3 * w, 4 * w, h, 5);
+  for (Qt::PenStyle style : {Qt::DashLine, Qt::DotLine}) {
+    const QPen pen = plot_pen(style, 1.5);
+    EXPECT_EQ(differing_pixels(stroke(poly, pen, w, h, false), stroke(poly, pen, w, h, true)), 0);
+  }
+}
+
+TEST(PolylineClip, TheSpanLeavesOutOnlyPointsBeyondTheMargin) {
+  const QPolygonF poly = curve(Data::Smooth, 1601, -1000, 2000, 300, 1); // 1.875 px apart
+  const double left = 0, right = 400, margin = polyline_margin(plot_pen(Qt::SolidLine, 2.0));
+  EXPECT_DOUBLE_EQ(margin, 3.0);
+  const auto s = polyline_span(poly, left, right, margin);
+  ASSERT_FALSE(s.empty());
+  // The kept ends are the nearest points beyond the margin; all between are kept.
+  EXPECT_LT(poly[s.first].x(), left - margin);
+  EXPECT_GE(poly[s.first + 1].x(), left - margin);
+  EXPECT_GT(poly[s.last].x(), right + margin);
+  EXPECT_LE(poly[s.last - 1].x(), right + margin);
+  // About 400 / 1.875 points in view of 1601.
+  EXPECT_LT(s.last - s.first, 240);
+  EXPECT_GT(s.last - s.first, 210);
+}
+
+TEST(PolylineClip, ALineWhollyBeyondOneSideIsNotDrawnOneAcrossIsKept) {
+  QPolygonF left_only, across;
+  for (int k = 0; k < 50; ++k)
+    left_only.append(QPointF(-100 + k, 10 + k % 3));
+  EXPECT_TRUE(polyline_span(left_only, 0, 100, 3).empty());
+  across << QPointF(-50, 0) << QPointF(150, 10); // one segment through the whole clip
+  const auto s = polyline_span(across, 0, 100, 3);
+  EXPECT_EQ(s.first, 0);
+  EXPECT_EQ(s.last, 1);
+}
