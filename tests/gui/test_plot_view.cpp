@@ -94,6 +94,29 @@ TEST(PlotView, ContactStressSpansTheContactWithRobinsonThompson) {
   expect_contact_in_view("fig2", 0.5, 0.02);
 }
 
+TEST(PlotView, TheRobinsonThompsonCurveIsRelation18AtEveryFrame) {
+  // Two frames of one scene: the curve spans [-alpha t, alpha t] with alpha
+  // the root of relation (19), and its points are (18) there.
+  Scene s;
+  const Frame early = frame_at("fig2", 0.3, &s, 0.02);
+  const Frame late = frame_at("fig2", 0.5, &s, 0.02);
+  gui::PlotPanel panel;
+  panel.setScene(s);
+  const double kappa = s.material.kappa, tan_t = s.punch.tan_theta;
+  const double alpha = *analytic::wedge_alpha(kappa, tan_t, s.motion.V);
+  for (const Frame* f : {&early, &late}) {
+    panel.showFrame(*f);
+    const auto& pts = panel.stressReferenceSeries()->points();
+    ASSERT_GT(pts.size(), 100);
+    double reach = 0;
+    for (const QPointF& q : pts) {
+      reach = std::max(reach, std::fabs(q.x()));
+      EXPECT_EQ(q.y(), analytic::wedge_stress(kappa, tan_t, alpha, q.x(), f->t)) << "x = " << q.x();
+    }
+    EXPECT_DOUBLE_EQ(reach, alpha * f->t);
+  }
+}
+
 TEST(PlotView, ContactStressSpansTheContactWithSneddon) {
   expect_contact_in_view("indent_cone", 3.0);
 }

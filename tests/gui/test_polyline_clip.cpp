@@ -104,8 +104,8 @@ TEST(PolylineClip, TheStrokeInsideTheClipIsTheWholePolylines) {
           // Centred a little off the middle: more points beyond one side than the other.
           const double c = 0.45 * w, half = 0.5 * zoom * w;
           // Noise: 801 points (its overlapping strokes are slow to fill).
-          QPolygonF poly = curve(kind, kind == Data::Noise ? 801 : 1601, reversed ? c + half : c - half, reversed ? c - half : c + half, h,
-                                 static_cast<unsigned>(w + 7 * cases));
+          QPolygonF poly = curve(kind, kind == Data::Noise ? 801 : 1601, reversed ? c + half : c - half,
+                                 reversed ? c - half : c + half, h, static_cast<unsigned>(w + 7 * cases));
           // The live curves' pen; a wide one on the spiky data (its joins reach far).
           std::vector<QPen> pens{plot_pen(Qt::SolidLine, 2.0)};
           if (kind == Data::Spiky) pens.push_back(plot_pen(Qt::SolidLine, 7.0));
@@ -113,8 +113,8 @@ TEST(PolylineClip, TheStrokeInsideTheClipIsTheWholePolylines) {
             const QImage whole = stroke(poly, pen, w, h, false), clipped = stroke(poly, pen, w, h, true);
             ASSERT_GT(coloured_pixels(whole), 200) << w << " px";
             EXPECT_EQ(differing_pixels(whole, clipped), 0)
-                << w << " px, data " << static_cast<int>(kind) << ", zoom " << zoom << ", reversed " << reversed
-                << ", pen width " << pen.widthF();
+                << w << " px, data " << static_cast<int>(kind) << ", zoom " << zoom << ", reversed "
+                << reversed << ", pen width " << pen.widthF();
             ++cases;
           }
         }

@@ -115,9 +115,11 @@ void PlotPanel::setScene(const Scene& scene) {
   scene_ = scene;
   alpha_ref_ = reference_contact_speed(scene);
   ref_source_ = reference_contact_speed_source(scene);
+  // Relation (19)'s root, found once per scene (a root search over
+  // quadratures: it cost every frame about 0.1 ms).
+  wedge_alpha_ = analytic::wedge_alpha(scene.material.kappa, scene.punch.tan_theta, scene.motion.V);
   wedge_rt_ = scene.punch.shape == PunchShape::Wedge && scene.motion.kind == MotionKind::Velocity &&
-              scene.contact == ContactKind::Smooth &&
-              analytic::wedge_alpha(scene.material.kappa, scene.punch.tan_theta, scene.motion.V).has_value();
+              scene.contact == ContactKind::Smooth && wedge_alpha_.has_value();
   const bool axisym = scene.geometry == Geometry::Axisymmetric;
   axisym_ref_ = ui::AxisymReference(scene);
   if (axisym) wedge_rt_ = false;
@@ -311,14 +313,14 @@ void PlotPanel::showFrame(const Frame& f) {
   double ref_half = 0; // the reference's contact half-width
   if (wedge_rt_ && f.t > 0) {
     const double kappa = scene_.material.kappa, tan_t = scene_.punch.tan_theta;
-    const auto alpha = analytic::wedge_alpha(kappa, tan_t, scene_.motion.V);
-    const double X = *alpha * f.t;
+    const double alpha = *wedge_alpha_;
+    const double X = alpha * f.t;
     ref_half = X;
     const int n = 200;
     for (int k = -n; k <= n; ++k) {
       const double x = X * k / n;
       if (x == 0) continue; // logarithmic singularity at the tip
-      sref.append(QPointF(x, analytic::wedge_stress(kappa, tan_t, *alpha, x, f.t)));
+      sref.append(QPointF(x, analytic::wedge_stress(kappa, tan_t, alpha, x, f.t)));
     }
   }
   if (axisym_ref_) { // the quasi-static pressure at the frame's penetration

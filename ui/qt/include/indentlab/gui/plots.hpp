@@ -129,8 +129,9 @@ private:
   Scene scene_;
   std::optional<double> alpha_ref_;
   std::string ref_source_;
-  bool wedge_rt_ = false;          // Robinson-Thompson stress (18) applies
-  ui::AxisymReference axisym_ref_; // Hertz or Sneddon (r-z, smooth), the exporter's too
+  bool wedge_rt_ = false;             // Robinson-Thompson stress (18) applies
+  std::optional<double> wedge_alpha_; // its alpha, relation (19), for the scene's kappa, tan theta and V
+  ui::AxisymReference axisym_ref_;    // Hertz or Sneddon (r-z, smooth), the exporter's too
   bool has_reference_ = false;
   Plot *stress_plot_, *v_plot_, *edge_plot_, *pen_plot_, *load_plot_;
   ShearPlot* shear_plot_;
