@@ -150,3 +150,15 @@ TEST(RunMemory, SlidingWithFrictionIsTheFile) {
   EXPECT_EQ(file.slide_stick_left.size(), file.t.size());
   EXPECT_EQ(file.stick_edge.size(), file.t.size());
 }
+
+// A smooth slider: the file has /sliding's x_p, X_left and X_right but no
+// stick zone ends, and memory keeps none either (they belong to friction).
+TEST(RunMemory, SmoothSlidingIsTheFile) {
+  RunFile file;
+  expect_same_as_file(
+      scene_with("slide_subrayleigh", {"grid.dx=0.04", "boundary.layer_cells=12", "time.t_end=0.6"}),
+      "smooth_sliding", file);
+  EXPECT_EQ(file.slide_x_p.size(), file.t.size());
+  EXPECT_TRUE(file.slide_stick_left.empty() && file.slide_stick_right.empty());
+  EXPECT_TRUE(file.stick_edge.empty());
+}
