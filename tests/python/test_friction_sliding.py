@@ -73,6 +73,35 @@ def test_friction_and_sliding_are_the_files_datasets(case):
             assert_group_is_the_files(result.sliding, f, "sliding")
 
 
+def test_rows_beyond_the_series_are_cut_to_it(batch, tmp_path):
+    """A step's /sliding and /friction rows reach the file before its
+    /series row (RunRecorder::record_stored_step), so a file whose writer
+    stopped between them holds more of those rows than of t. Made here from
+    batch's file by two more rows in every /sliding and /friction dataset
+    (h5py): open_run gives each array the first len(t) rows of its dataset,
+    stick_left and stick_right among them."""
+    preset, changes = CASES["sliding_friction"]
+    path = tmp_path / "rows_beyond.h5"
+    done = run_program([batch, "--preset", preset, *set_args(changes), "--quiet", "--output", str(path)])
+    assert done.returncode == 0, done.stderr
+    expected = {}
+    with h5py.File(path, "r+") as f:
+        n = len(f["series/t"])
+        for group in ("sliding", "friction"):
+            for name, dataset in f[group].items():
+                expected[group, name] = dataset[()]
+                dataset.resize(n + 2, axis=0)
+                dataset[n:] = 7.0
+        assert sorted(name for group, name in expected if group == "sliding") == [
+            "X_left", "X_right", "stick_left", "stick_right", "x_p"]
+    result = indentlab.open_run(path)
+    assert len(result.series["t"]) == n
+    for (group, name), rows in expected.items():
+        got = getattr(result, group)[name]
+        assert len(rows) == n and got.shape == rows.shape, (group, name, got.shape, rows.shape)
+        assert got.tobytes() == rows.tobytes(), (group, name)
+
+
 def test_a_run_without_friction_or_sliding_has_neither():
     result = indentlab.run(indentlab.scene("fig2", {"grid.dx": 0.04, "boundary.layer_cells": 12,
                                                     "output.snapshot_interval": 0}))
