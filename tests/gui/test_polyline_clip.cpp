@@ -4,9 +4,9 @@
 // every point, as the plots drew before). Plot widths of 120 to 777 px,
 // smooth and spiky data of 1601 points (the surface nodes at d/400), noise,
 // zoomed so that most points lie left and right of the clip, the x order
-// reversed, the live curves' solid pen and a wide one (a dashed or dotted
-// pen is passed whole); and the span itself: only points beyond the margin
-// are left out, the nearest of them kept.
+// reversed, the live curves' solid pen and a wide one, dashed and dotted
+// pens (which keep their leading points); and the span itself: only points
+// beyond the margin are left out, the nearest of them kept.
 
 #include <cmath>
 #include <cstdint>
@@ -121,15 +121,27 @@ TEST(PolylineClip, TheStrokeInsideTheClipIsTheWholePolylines) {
   EXPECT_EQ(cases, 3 * 3 * 2 * 2 + 3 * 2 * 2);
 }
 
-TEST(PolylineClip, ADashedPenIsStrokedWhole) {
-  // Its pattern's phase at a dropped point was not reproduced pixel for
-  // pixel by the dash offset (measured): such a line is passed to Qt whole.
-  const int w = 254, h = 361;
-  const QPolygonF poly = curve(Data::Spiky, 1601, -3 * w, 4 * w, h, 5);
-  for (Qt::PenStyle style : {Qt::DashLine, Qt::DotLine}) {
-    const QPen pen = plot_pen(style, 1.5);
-    EXPECT_EQ(differing_pixels(stroke(poly, pen, w, h, false), stroke(poly, pen, w, h, true)), 0);
-  }
+TEST(PolylineClip, ADashedPenLosesOnlyItsTrailingPoints) {
+  // Its pattern runs from the first point: the leading points stay (a dash
+  // offset for the dropped length did not give the same pixels, measured),
+  // the trailing ones beyond the clip go.
+  const int h = 361;
+  int cases = 0;
+  for (int w : {120, 254, 777})
+    for (Data kind : {Data::Smooth, Data::Spiky})
+      for (bool reversed : {false, true}) {
+        const double c = 0.45 * w, half = 6.0 * w;
+        const QPolygonF poly = curve(kind, 1601, reversed ? c + half : c - half,
+                                     reversed ? c - half : c + half, h, static_cast<unsigned>(w + cases));
+        for (Qt::PenStyle style : {Qt::DashLine, Qt::DotLine}) {
+          const QPen pen = plot_pen(style, 1.5);
+          EXPECT_EQ(differing_pixels(stroke(poly, pen, w, h, false), stroke(poly, pen, w, h, true)), 0)
+              << w << " px, data " << static_cast<int>(kind) << ", reversed " << reversed << ", style "
+              << static_cast<int>(style);
+          ++cases;
+        }
+      }
+  EXPECT_EQ(cases, 3 * 2 * 2 * 2);
 }
 
 TEST(PolylineClip, TheSpanLeavesOutOnlyPointsBeyondTheMargin) {

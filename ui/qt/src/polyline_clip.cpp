@@ -44,13 +44,11 @@ qreal polyline_margin(const QPen& pen) {
 }
 
 void draw_clipped_polyline(QPainter& p, const QPolygonF& poly, qreal left, qreal right) {
-  if (p.pen().style() != Qt::SolidLine) {
-    p.drawPolyline(poly);
-    return;
-  }
   const PolylineSpan s = polyline_span(poly, left, right, polyline_margin(p.pen()));
-  if (s.empty() || s.last - s.first < 1) return;
-  p.drawPolyline(poly.constData() + s.first, static_cast<int>(s.last - s.first + 1));
+  // A dashed pen's pattern runs from the first point: only its trailing points go.
+  const qsizetype first = p.pen().style() == Qt::SolidLine ? s.first : 0;
+  if (s.empty() || s.last - first < 1) return;
+  p.drawPolyline(poly.constData() + first, static_cast<int>(s.last - first + 1));
 }
 
 } // namespace indentlab::gui

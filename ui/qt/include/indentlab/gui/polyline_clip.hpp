@@ -13,9 +13,10 @@
 /// pixel inside, so the antialiased stroke inside the clip is the same,
 /// pixel for pixel, for a margin of half the pen's width and two pixels
 /// (round joins and flat caps reach half the width from a point). A dashed
-/// or dotted pen is stroked whole: its pattern's phase at the first point
-/// kept, set by the dash offset, did not give the same pixels (measured).
-/// Checked against Qt's stroke of the whole polyline (test_polyline_clip).
+/// or dotted pen keeps its leading points (its pattern runs from the first
+/// point; setting the dash offset to the dropped length did not give the
+/// same pixels, measured) and loses only the trailing ones. Checked against
+/// Qt's stroke of the whole polyline (test_polyline_clip).
 
 #include <QPainter>
 #include <QPen>
@@ -36,9 +37,9 @@ PolylineSpan polyline_span(const QPolygonF& poly, qreal left, qreal right, qreal
 /// The margin for `pen`: half its width and two pixels.
 qreal polyline_margin(const QPen& pen);
 
-/// Strokes `poly` with the painter's pen as drawPolyline does; a solid pen's
-/// points that polyline_span leaves out are not passed to Qt. [left, right]
-/// is the painter's clip in x (set by the caller).
+/// Strokes `poly` with the painter's pen as drawPolyline does; the points
+/// polyline_span leaves out (a dashed pen's trailing ones only) are not
+/// passed to Qt. [left, right] is the painter's clip in x (set by the caller).
 void draw_clipped_polyline(QPainter& p, const QPolygonF& poly, qreal left, qreal right);
 
 } // namespace indentlab::gui
