@@ -38,6 +38,7 @@
 #include "gui_harness.hpp"
 #include "indentlab/frame.hpp"
 #include "indentlab/gui/field_view.hpp"
+#include "indentlab/gui/frame_stock.hpp"
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/paper_figure_action.hpp"
 #include "indentlab/gui/plots.hpp"
@@ -245,6 +246,30 @@ TEST(Gui, TheRedrawBudgetSeesTheCoresBusyOutsideTheGuiThread) {
   const double gui_spun = spin_until(CLOCK_THREAD_CPUTIME_ID, [&y] { y = y * 1.0000001 + 1e-9; });
   EXPECT_GE(gui_spun, 0.1);
   EXPECT_LT(w->busyCoresOutsideGui(), 0.3);
+}
+
+TEST(Gui, TheRedrawBudgetDoesNotCountTheFrameStocksIdleTime) {
+  // A frame stock writing 40 buffers of a d/400 frame ahead at idle
+  // priority (frame_stock.hpp) uses only what would have idled: the budget's
+  // measure leaves it out, by the stock's own CPU clock.
+  auto w = open_window(scene_from_preset("fig2"));
+  (void)w->busyCoresOutsideGui(); // opens a window
+  QElapsedTimer window;
+  window.start();
+  const double cpu0 = gui::FrameStock::cpu_seconds_all();
+  {
+    gui::FrameStock stock(801 * 801, 40);
+    ASSERT_TRUE(stock.wait_ready(40, 120));
+  }
+  while (window.elapsed() < 300)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const double stock_cpu = gui::FrameStock::cpu_seconds_all() - cpu0;
+  const double busy = w->busyCoresOutsideGui();
+  const double stock_share = stock_cpu / (1e-3 * static_cast<double>(window.elapsed()));
+  std::printf("frame stock: %.3f s of CPU, %.3f of a core over the window; measured busy %.3f\n", stock_cpu,
+              stock_share, busy);
+  ASSERT_GT(stock_cpu, 0.02) << "the stock wrote 100 MB";
+  EXPECT_LT(busy, 0.5 * stock_share);
 }
 
 TEST(Gui, TimeReadoutChangeDoesNotRequestALayout) {

@@ -2,7 +2,9 @@
 
 #include "indentlab/gui/frame_stock.hpp"
 
+#include <atomic>
 #include <chrono>
+#include <ctime>
 #include <utility>
 
 #include <pthread.h>
@@ -11,6 +13,22 @@
 #include "indentlab/gui/frame_buffer.hpp"
 
 namespace indentlab::gui {
+
+namespace {
+
+std::atomic<long long> g_stock_cpu_ns{0}; // every stock thread's CPU so far
+
+long long thread_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+} // namespace
+
+double FrameStock::cpu_seconds_all() {
+  return 1e-9 * static_cast<double>(g_stock_cpu_ns.load(std::memory_order_relaxed));
+}
 
 FrameStock::FrameStock(std::size_t floats, std::size_t depth)
     : floats_(floats), depth_(depth), thread_([this] { run(); }) {}
@@ -66,9 +84,11 @@ void FrameStock::run() {
     lock.unlock();
     // Mapped in one call where the kernel offers it, then written from
     // this thread: on a VM the first user write of each page is the cost.
+    const long long cpu0 = thread_cpu_ns();
     std::vector<float> buffer;
     reserve_prefaulted(buffer, floats_);
     buffer.resize(floats_);
+    g_stock_cpu_ns.fetch_add(thread_cpu_ns() - cpu0, std::memory_order_relaxed);
     lock.lock();
     ready_.push_back(std::move(buffer));
     cv_.notify_all();

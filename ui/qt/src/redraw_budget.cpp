@@ -2,6 +2,8 @@
 
 #include "indentlab/gui/redraw_budget.hpp"
 
+#include "indentlab/gui/frame_stock.hpp"
+
 #include <algorithm>
 #include <ctime>
 #include <thread>
@@ -43,13 +45,15 @@ int RedrawBudget::wait_ms(bool running, bool paced, const Scene& scene) {
 }
 
 double RedrawBudget::others_busy_cores() {
-  // Cores busy outside the GUI thread: (process CPU - this thread's CPU) /
+  // Cores busy outside the GUI thread: (process CPU - this thread's CPU -
+  // the frame stock's idle-priority CPU, time a core would have idled) /
   // wall, over windows of at least 250 ms; -1 before the first window.
   timespec proc{}, self{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &proc);
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &self); // called on the GUI thread
   const double others_s = static_cast<double>(proc.tv_sec - self.tv_sec) +
-                          1e-9 * static_cast<double>(proc.tv_nsec - self.tv_nsec);
+                          1e-9 * static_cast<double>(proc.tv_nsec - self.tv_nsec) -
+                          FrameStock::cpu_seconds_all();
   const qint64 now = clock_.elapsed();
   if (cpu_sample_ms_ < 0 || now - cpu_sample_ms_ >= 250) {
     if (cpu_sample_ms_ >= 0)

@@ -43,6 +43,10 @@ public:
   bool wait_ready(std::size_t n, double seconds) const;
   /// Whether the thread runs at idle priority (SCHED_IDLE was granted).
   bool idle_priority() const;
+  /// CPU seconds every stock's thread in the process has used so far (each
+  /// adds its own after every buffer): time a core would have idled, which
+  /// the redraw budget does not count as the solver's (redraw_budget.hpp).
+  static double cpu_seconds_all();
 
 private:
   void run();
