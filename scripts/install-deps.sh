@@ -36,7 +36,7 @@ tests_ci=(
   xvfb xauth
   python3-h5py python3-matplotlib python3-scipy
   python3-pytest jupyter-notebook python3-nbconvert python3-ipykernel
-  clang libclang-rt-14-dev clang-format
+  clang libclang-rt-14-dev libomp-14-dev clang-format
   slurmctld slurmd slurm-client munge
 )
 

@@ -3,6 +3,10 @@
 #   scripts/sanitize.sh            ASan+UBSan, then TSan
 #   scripts/sanitize.sh asan       only ASan+UBSan (build-asan)
 #   scripts/sanitize.sh tsan       only TSan (build-tsan)
+#   scripts/sanitize.sh tsan-omp   TSan with OpenMP (build-tsan-omp; not in the
+#                                  default run): clang, LLVM's libomp and its
+#                                  Archer tool, which tells TSan how OpenMP's
+#                                  regions and barriers order the threads
 # Environment:
 #   BUILD_ROOT=/tmp     where build-asan / build-tsan go (default: the checkout)
 #   LABEL=quick         ctest -L LABEL (default: every test)
@@ -12,11 +16,21 @@
 #                       covers the worker-thread frame hand-off (tests labelled
 #                       gui, run under xvfb-run when there is no display).
 #   JOBS=N              parallel build and test jobs (default nproc)
+#   TARGETS="a b"       tsan-omp: build only these targets (default: all), e.g.
+#                       "test_blocking test_blocking_probes test_blocking_budget"
+#   TESTS=regex         tsan-omp: ctest -R regex (default: every test), e.g.
+#                       "Blocked|TimeBlocking" with the TARGETS above
 # Options come from cmake/Warnings.cmake: INDENTLAB_SANITIZE_ADDRESS (ASan +
 # UBSan, -fno-sanitize-recover) and INDENTLAB_SANITIZE_THREAD. The TSan build
 # disables OpenMP: libgomp is not instrumented and TSan reports its internal
 # synchronisation as races; the solver then runs serially and TSan checks the
-# threads the project creates itself (the GUI's run controller).
+# threads the project creates itself (the GUI's run controller). tsan-omp
+# checks the solver's threads (scripts/install-deps.sh --tests installs clang
+# and libomp-14-dev): a blocked pass's tiles waiting for their neighbours'
+# waves (step/tile_progress.hpp) and the probes' team barriers. A tile under
+# those barriers that waited for its neighbour's wave w - 2 where it needs
+# w - 1 gave every value right in the equality tests on this machine; TSan
+# with Archer reports the race on every run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$(pwd)
@@ -77,5 +91,27 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   [ "$gui" = ON ] || echo "sanitize.sh: TSan: no GUI built (GUI=$gui); the GUI worker-thread hand-off was not covered"
   echo "sanitize.sh: TSan: build $((built - start)) s, tests $(($(date +%s) - built)) s, $([ $tstatus = 0 ] && echo passed || echo FAILED)"
   [ $tstatus = 0 ] || status=1
+fi
+if [ "$which" = tsan-omp ]; then
+  dir="$root/build-tsan-omp"
+  start=$(date +%s)
+  archer=$(clang++ -print-file-name=libarcher.so)
+  [ -f "$archer" ] || archer=$(ls /usr/lib/llvm-*/lib/libarcher.so 2>/dev/null | tail -n 1)
+  [ -f "$archer" ] || { echo "sanitize.sh: tsan-omp needs libarcher.so (Debian: libomp-14-dev)" >&2; exit 2; }
+  # libomp loads Archer as an OpenMP tool (libomp itself is not instrumented).
+  export OMP_TOOL_LIBRARIES=$archer OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$src/scripts/tsan.supp}
+  cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+    -DCMAKE_CXX_COMPILER=clang++ -DINDENTLAB_SANITIZE_THREAD=ON -DINDENTLAB_BUILD_GUI=OFF \
+    -DINDENTLAB_BUILD_BENCHMARKS=OFF -DINDENTLAB_WERROR=OFF >/dev/null
+  targets=()
+  [ -n "${TARGETS:-}" ] && read -r -a targets <<<"$TARGETS"
+  cmake --build "$dir" -j "$jobs" ${targets[@]+--target "${targets[@]}"}
+  built=$(date +%s)
+  [ -n "${TESTS:-}" ] && ctest_args+=(-R "$TESTS")
+  ostatus=0
+  ctest --test-dir "$dir" "${ctest_args[@]}" || ostatus=1
+  echo "sanitize.sh: TSan with OpenMP ($archer): build $((built - start)) s, tests $(($(date +%s) - built)) s, $([ $ostatus = 0 ] && echo passed || echo FAILED)"
+  [ $ostatus = 0 ] || status=1
 fi
 exit $status
