@@ -6,6 +6,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Each test's TIMEOUT: without one ctest waits 1e7 s, so a deadlock (a tile
+# of a blocked pass waiting for a wave its neighbour never publishes, or for
+# a neighbour held at the probes' team barrier) would hold the suite instead
+# of failing its test. A quick test takes seconds (the longest 42 s under
+# ASan in its last run here): 300 s; the sanitizer builds and the slow tests
+# 1800 s, the --timeout of scripts/sanitize.sh.
+if(INDENTLAB_SANITIZE_ADDRESS OR INDENTLAB_SANITIZE_THREAD)
+  set(indentlab_quick_timeout 1800)
+else()
+  set(indentlab_quick_timeout 300)
+endif()
+
 function(indentlab_add_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE IndentLab::solver GTest::gtest_main)
@@ -18,7 +30,12 @@ function(indentlab_add_test name label)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${HDF5_C_LIBRARIES})
   indentlab_set_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(label STREQUAL "quick")
+    set(timeout ${indentlab_quick_timeout})
+  else()
+    set(timeout 1800)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # Grouped by the part they check (tests/README.md). Typed tests run over

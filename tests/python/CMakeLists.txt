@@ -9,7 +9,7 @@ foreach(part scene run run_memory friction_sliding sweep threads interrupt analy
   add_test(NAME python.${part}
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}.py)
-  set_tests_properties(python.${part} PROPERTIES LABELS quick ENVIRONMENT "${python_test_env}")
+  set_tests_properties(python.${part} PROPERTIES LABELS quick TIMEOUT 300 ENVIRONMENT "${python_test_env}")
 endforeach()
 
 # The example notebooks, executed as Jupyter executes them (nbconvert with
