@@ -6,7 +6,10 @@
 // zoomed so that most points lie left and right of the clip, the x order
 // reversed, the live curves' solid pen and a wide one, dashed and dotted
 // pens (which keep their leading points); and the span itself: only points
-// beyond the margin are left out, the nearest of them kept.
+// beyond the margin are left out, the nearest of them kept. And a Plot's own
+// clip (Plot::draw_lines passes it): a straight curve from far left of the
+// plot's x range to far right of it colours every pixel column of its data
+// rectangle, in either x order.
 
 #include <cmath>
 #include <cstdint>
@@ -20,6 +23,7 @@
 #include <QPen>
 #include <QPolygonF>
 
+#include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/polyline_clip.hpp"
 
 namespace {
@@ -169,4 +173,31 @@ TEST(PolylineClip, ALineWhollyBeyondOneSideIsNotDrawnOneAcrossIsKept) {
   const auto s = polyline_span(across, 0, 100, 3);
   EXPECT_EQ(s.first, 0);
   EXPECT_EQ(s.last, 1);
+}
+
+TEST(PolylineClip, APlotsCurveBeyondItsRangeCrossesTheWholeDataRectangle) {
+  for (const bool reversed : {false, true}) {
+    SCOPED_TRACE(reversed ? "x decreasing" : "x increasing");
+    indentlab::gui::Plot plot(QStringLiteral("line"), QStringLiteral("x"), QStringLiteral("y"));
+    plot.resize(520, 300);
+    plot.setXRange(-1, 1);
+    plot.setYRange(-1, 1);
+    indentlab::gui::PlotSeries* line = plot.addSeries(QStringLiteral("y = 0.3"), QColor(255, 0, 0));
+    line->setInLegend(false);
+    QList<QPointF> points; // x in [-8, 8]: 15 of every 16 points beyond the range
+    for (int k = 0; k <= 1600; ++k)
+      points.append(QPointF(reversed ? 8.0 - 0.01 * k : -8.0 + 0.01 * k, 0.3));
+    line->replace(points);
+    const QImage image = plot.grab().toImage().convertToFormat(QImage::Format_ARGB32);
+    const QRectF data = plot.dataRect();
+    const int row = static_cast<int>(std::lround(plot.toWidget(QPointF(0, 0.3)).y()));
+    ASSERT_GT(data.width(), 300);
+    int missing = 0, columns = 0;
+    for (int x = static_cast<int>(std::ceil(data.left())) + 2; x <= static_cast<int>(data.right()) - 2; ++x) {
+      const QRgb c = image.pixel(x, row);
+      missing += !(qRed(c) > 200 && qGreen(c) < 80 && qBlue(c) < 80);
+      ++columns;
+    }
+    EXPECT_EQ(missing, 0) << "of " << columns << " columns at row " << row;
+  }
 }
