@@ -275,8 +275,9 @@ TEST(KillPoints, EveryPartialReadsBackWithWhatWasFlushed) {
       std::printf("  killed at write %ld%s: %zu object(s) lost: %s\n", n, torn ? " (torn)" : "",
                   f.lost.size(), f.lost.front().c_str());
       EXPECT_FALSE(f.complete);
-      EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const Flushed& fl) {
-        return n > fl.before && n <= fl.writes;
+      // n by value: clang 14 cannot capture a structured binding.
+      EXPECT_TRUE(std::any_of(all.begin(), all.end(), [killed_at = n](const Flushed& fl) {
+        return killed_at > fl.before && killed_at <= fl.writes;
       })) << "an object lost outside a flush";
       std::ofstream names(partial.string() + ".lost");
       for (const std::string& l : f.lost)

@@ -148,9 +148,10 @@ TEST(PathSelector, TheOtherPathsWindowIsShorter) {
 // first windows); a path 2 % faster than the one in use (under the 3 %
 // margin) is not taken.
 TEST(PathSelector, WithinItsProbesOfTheOracle) {
-  for (const auto& [blocked, stepped] : {std::pair{1.75e9, 1.2e9}, std::pair{1.1e9, 1.2e9}}) {
+  for (const auto& rates : {std::pair{1.75e9, 1.2e9}, std::pair{1.1e9, 1.2e9}}) {
+    const auto [blocked, stepped] = rates; // not captured below: clang 14 cannot capture a binding
     PathSelector sel(small_windows());
-    const Outcome o = simulate(sel, 2000, 1e6, [&](int) { return std::pair{blocked, stepped}; });
+    const Outcome o = simulate(sel, 2000, 1e6, [&](int) { return rates; });
     const double slow = std::max(blocked, stepped) / std::min(blocked, stepped);
     const double probes = 2.0 + 2000.0 / 25.0;
     const double bound = o.oracle * (1.0 + (slow - 1.0) * probes / 2000.0) * (1.0 + 1e-12);
