@@ -109,6 +109,9 @@ if [ "$which" = tsan-omp ]; then
   cmake --build "$dir" -j "$jobs" ${targets[@]+--target "${targets[@]}"}
   built=$(date +%s)
   [ -n "${TESTS:-}" ] && ctest_args+=(-R "$TESTS")
+  # Counts libgomp's regions (its gompcount shim wraps GOMP_parallel), which
+  # libomp's do not pass through.
+  ctest_args+=(-E 'Faults\.OneThreadStartsNoOpenMPRegion')
   ostatus=0
   ctest --test-dir "$dir" "${ctest_args[@]}" || ostatus=1
   echo "sanitize.sh: TSan with OpenMP ($archer): build $((built - start)) s, tests $(($(date +%s) - built)) s, $([ $ostatus = 0 ] && echo passed || echo FAILED)"
