@@ -117,6 +117,37 @@ TEST(PlotView, TheRobinsonThompsonCurveIsRelation18AtEveryFrame) {
   }
 }
 
+// motion.V is checked only for a punch pressed at speed V and punch.tan_theta
+// only for a wedge or a cone (validate): a press that follows a table with
+// V = 0, and a parabola with tan_theta = 0, are valid scenes, and the panel
+// takes them and their frames (relation (19), which needs both positive, is
+// not theirs).
+TEST(PlotView, TakesScenesWhoseVOrTanThetaIsNotUsed) {
+  Scene table = scene_from_preset("fig2");
+  table.motion.kind = MotionKind::Table;
+  table.motion.points = {{0.0, 0.0}, {1.0, 0.02}};
+  table.motion.V = 0;
+  Scene parabola = scene_from_preset("fig2");
+  parabola.punch.shape = PunchShape::Parabola;
+  parabola.punch.tan_theta = 0;
+  for (Scene s : {table, parabola}) {
+    s.grid.dx = 0.04;
+    s.grid.width = 2.0;
+    s.grid.depth = 2.0;
+    s.boundary.layer_cells = 12;
+    s.time.t_end = 0.2;
+    ASSERT_NO_THROW(validate(s));
+    Simulation sim(s);
+    while (!sim.finished())
+      sim.step();
+    Frame f;
+    fill_frame(sim, FieldKind::SigmaYY, f);
+    gui::PlotPanel panel;
+    EXPECT_NO_THROW(panel.setScene(s)) << to_string(s.motion.kind) << ", " << to_string(s.punch.shape);
+    EXPECT_NO_THROW(panel.showFrame(f)) << to_string(s.motion.kind) << ", " << to_string(s.punch.shape);
+  }
+}
+
 TEST(PlotView, ContactStressSpansTheContactWithSneddon) {
   expect_contact_in_view("indent_cone", 3.0);
 }

@@ -116,10 +116,15 @@ void PlotPanel::setScene(const Scene& scene) {
   alpha_ref_ = reference_contact_speed(scene);
   ref_source_ = reference_contact_speed_source(scene);
   // Relation (19)'s root, found once per scene (a root search over
-  // quadratures: it cost every frame about 0.1 ms).
-  wedge_alpha_ = analytic::wedge_alpha(scene.material.kappa, scene.punch.tan_theta, scene.motion.V);
+  // quadratures: it cost every frame about 0.1 ms), and only for a wedge
+  // pressed at speed V: validate checks V and tan theta only where they are
+  // used, and (19) needs both > 0.
   wedge_rt_ = scene.punch.shape == PunchShape::Wedge && scene.motion.kind == MotionKind::Velocity &&
-              scene.contact == ContactKind::Smooth && wedge_alpha_.has_value();
+              scene.contact == ContactKind::Smooth;
+  wedge_alpha_.reset();
+  if (wedge_rt_)
+    wedge_alpha_ = analytic::wedge_alpha(scene.material.kappa, scene.punch.tan_theta, scene.motion.V);
+  wedge_rt_ = wedge_rt_ && wedge_alpha_.has_value();
   const bool axisym = scene.geometry == Geometry::Axisymmetric;
   axisym_ref_ = ui::AxisymReference(scene);
   if (axisym) wedge_rt_ = false;
