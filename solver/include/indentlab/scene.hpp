@@ -154,7 +154,9 @@ struct Scene {
   /// x of node 0: 0 (the half domain x >= 0), or -grid.width when sliding.
   double x_origin() const;
   int ny() const;
-  /// Time step and step count: dt = t_end / steps with steps = ceil(t_end/(courant h)).
+  /// Time step and step count: dt = t_end / steps with
+  /// steps = max(1, ceil(t_end / (courant h) - 1e-9)) (a quotient a rounding
+  /// error above an integer takes that integer).
   int steps() const;
   double dt() const;
   /// Stability bound on c1 dt / h: (7), 1 / sqrt(1 + kappa), for the paper's

@@ -33,6 +33,9 @@ namespace indentlab {
 // takes 90-140 ns, within the runs' spread of one wave behind.
 inline constexpr int kBehindWaves = 24;
 inline constexpr int kFetchAheadWaves = 6;
+// The lines fetched ahead are final only where the neighbour has finished
+// their wave (block_fetch_seam).
+static_assert(kFetchAheadWaves < kBehindWaves);
 
 // Temporal blocking (SBP closure): T steps in one pass
 // over the rows. Level k = 1..T (step0 + k) is computed at row r in wave
