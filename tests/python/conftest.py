@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -48,3 +49,12 @@ def set_args(changes):
 def run_program(args, **kwargs):
     """Runs a program, returning the CompletedProcess (text output)."""
     return subprocess.run(args, capture_output=True, text=True, timeout=300, **kwargs)
+
+
+def assert_same(array, dataset, name):
+    """`array` has the same dtype, shape and bytes as the file's h5py dataset."""
+    stored = dataset[()]
+    assert isinstance(array, np.ndarray), name
+    assert array.dtype == stored.dtype and array.shape == stored.shape, (name, array.dtype, array.shape,
+                                                                         stored.dtype, stored.shape)
+    assert array.tobytes() == stored.tobytes(), name

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import indentlab
-from conftest import run_program, set_args
+from conftest import assert_same, run_program, set_args
 
 CASES = {
     "friction": ("fig2", {"grid.dx": 0.04, "boundary.layer_cells": 12, "contact": "friction"}),
@@ -38,15 +38,6 @@ def case(request, batch, tmp_path_factory):
     results = {"memory": indentlab.run(scene), "output": indentlab.run(scene, output=folder / "module.h5"),
                "open_run": indentlab.open_run(program_file)}
     return request.param, results, program_file
-
-
-def assert_same(array, dataset, name):
-    """The same dtype, shape and bytes as the file's dataset."""
-    stored = dataset[()]
-    assert isinstance(array, np.ndarray), name
-    assert array.dtype == stored.dtype and array.shape == stored.shape, (name, array.dtype, array.shape,
-                                                                         stored.dtype, stored.shape)
-    assert array.tobytes() == stored.tobytes(), name
 
 
 def assert_group_is_the_files(arrays, f, group):

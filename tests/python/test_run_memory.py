@@ -12,7 +12,7 @@ import pytest
 
 import indentlab
 from compare_runs import compare, without_timing
-from conftest import SMALL_FIG2, run_program, set_args
+from conftest import SMALL_FIG2, assert_same, run_program, set_args
 
 CASES = {
     "plane": ("fig2", SMALL_FIG2),
@@ -37,15 +37,6 @@ def case(request, batch, tmp_path_factory):
     in_memory = indentlab.run(scene)
     with_file = indentlab.run(scene, output=folder / "module" / "run.h5")
     return in_memory, with_file, program_file, json.loads(summary_file.read_text())
-
-
-def assert_same(array, dataset, name):
-    """The same dtype, shape and bytes as the file's dataset."""
-    stored = dataset[()]
-    assert isinstance(array, np.ndarray), name
-    assert array.dtype == stored.dtype and array.shape == stored.shape, (name, array.dtype, array.shape,
-                                                                         stored.dtype, stored.shape)
-    assert array.tobytes() == stored.tobytes(), name
 
 
 def datasets(group, leave_out=()):
