@@ -1,10 +1,12 @@
 #pragma once
 /// @file gui_harness.hpp
-/// What the GUI tests share: pumping the event loop, and a main window opened
-/// paused, without the user's settings, with its step-0 frame shown.
+/// What the GUI tests share: pumping the event loop, a main window opened
+/// paused, without the user's settings, with its step-0 frame shown, and a
+/// pixel-for-pixel comparison of two pictures.
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QImage>
 
 #include <memory>
 
@@ -19,6 +21,20 @@ inline void pump(int ms) {
   c.start();
   while (c.elapsed() < ms)
     QApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+/// Pixels of `a` and `b` that differ in any channel (both 32-bit images);
+/// -1 if their sizes differ.
+inline long differing_pixels(const QImage& a, const QImage& b) {
+  if (a.size() != b.size()) return -1;
+  long n = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    const auto* p = reinterpret_cast<const QRgb*>(a.constScanLine(y));
+    const auto* q = reinterpret_cast<const QRgb*>(b.constScanLine(y));
+    for (int x = 0; x < a.width(); ++x)
+      n += p[x] != q[x];
+  }
+  return n;
 }
 
 /// Opens `scene` paused (no autostart, no QSettings) at width x height pixels.

@@ -17,7 +17,10 @@
 #include <QApplication>
 #include <QImage>
 
+#include "gui_harness.hpp"
 #include "indentlab/gui/plot.hpp"
+
+using indentlab::gui::testing::differing_pixels;
 
 namespace {
 
@@ -61,26 +64,13 @@ struct Fixture {
   QImage shot() { return plot.grab().toImage().convertToFormat(QImage::Format_ARGB32); }
 };
 
-/// Pixels that differ (any channel); -1 if the sizes differ.
-long differing(const QImage& a, const QImage& b) {
-  if (a.size() != b.size()) return -1;
-  long n = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    const auto* p = reinterpret_cast<const QRgb*>(a.constScanLine(y));
-    const auto* q = reinterpret_cast<const QRgb*>(b.constScanLine(y));
-    for (int x = 0; x < a.width(); ++x)
-      n += p[x] != q[x];
-  }
-  return n;
-}
-
 TEST(PlotCache, CachedPictureIsThePictureDrawnDirectly) {
   Fixture cached(true), direct(false);
   const QImage first = cached.shot(), second = cached.shot(), ref = direct.shot();
   EXPECT_EQ(cached.plot.backgroundBuilds(), 1);
   EXPECT_EQ(direct.plot.backgroundBuilds(), 0);
-  EXPECT_EQ(differing(first, ref), 0);
-  EXPECT_EQ(differing(second, ref), 0) << "the kept pixmap drew another picture";
+  EXPECT_EQ(differing_pixels(first, ref), 0);
+  EXPECT_EQ(differing_pixels(second, ref), 0) << "the kept pixmap drew another picture";
 }
 
 TEST(PlotCache, NewPointsInsideTheRangesKeepTheBackground) {
@@ -96,7 +86,7 @@ TEST(PlotCache, NewPointsInsideTheRangesKeepTheBackground) {
     cached.plot.setTitle(cached.plot.title());
     const QImage a = cached.shot(), b = direct.shot();
     EXPECT_EQ(cached.plot.yRange(), y0);
-    EXPECT_EQ(differing(a, b), 0) << phase;
+    EXPECT_EQ(differing_pixels(a, b), 0) << phase;
   }
   EXPECT_EQ(cached.plot.backgroundBuilds(), 1) << "new points inside the ranges rebuilt the background";
   EXPECT_EQ(cached.plot.layoutBuilds(), 1);
@@ -113,15 +103,15 @@ TEST(PlotCache, ARangeChangeRebuildsTheBackground) {
   Fixture direct(false);
   direct.curves(3.0, 0.0);
   EXPECT_EQ(cached.plot.yRange(), direct.plot.yRange());
-  EXPECT_GT(differing(before, after), 0);
-  EXPECT_EQ(differing(after, direct.shot()), 0) << "stale background after an automatic range change";
+  EXPECT_GT(differing_pixels(before, after), 0);
+  EXPECT_EQ(differing_pixels(after, direct.shot()), 0) << "stale background after an automatic range change";
   // A fixed x range moved (the surface plots' x axis follows the wave front).
   cached.plot.setXRange(-2, 2);
   direct.plot.setXRange(-2, 2);
-  EXPECT_EQ(differing(cached.shot(), direct.shot()), 0) << "stale background after setXRange";
+  EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0) << "stale background after setXRange";
   cached.plot.setYRange(-5, 1);
   direct.plot.setYRange(-5, 1);
-  EXPECT_EQ(differing(cached.shot(), direct.shot()), 0) << "stale background after setYRange";
+  EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0) << "stale background after setYRange";
   EXPECT_EQ(cached.plot.backgroundBuilds(), builds + 3);
 }
 
@@ -131,7 +121,7 @@ TEST(PlotCache, StyleAndSizeChangesRebuildTheBackground) {
   auto both = [&](auto&& change) {
     change(cached);
     change(direct);
-    return differing(cached.shot(), direct.shot());
+    return differing_pixels(cached.shot(), direct.shot());
   };
   EXPECT_EQ(both([](Fixture& f) { f.plot.setTitle(QStringLiteral("Contact radius a(t)")); }), 0);
   EXPECT_EQ(both([](Fixture& f) { f.plot.setYLabel(QStringLiteral("a / d")); }), 0);
@@ -154,7 +144,7 @@ TEST(PlotCache, StaticSeriesAndMarkersGoIntoTheBackground) {
   Fixture cached(true), direct(false);
   cached.ref->setStatic(true);
   direct.ref->setStatic(true);
-  EXPECT_EQ(differing(cached.shot(), direct.shot()), 0);
+  EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0);
   const long builds = cached.plot.backgroundBuilds();
   for (double phase : {0.4, 1.1}) { // the live curves move, the reference stays
     QList<QPointF> a;
@@ -164,7 +154,7 @@ TEST(PlotCache, StaticSeriesAndMarkersGoIntoTheBackground) {
     }
     cached.num->replace(a);
     direct.num->replace(a);
-    EXPECT_EQ(differing(cached.shot(), direct.shot()), 0) << phase;
+    EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0) << phase;
   }
   EXPECT_EQ(cached.plot.backgroundBuilds(), builds);
   // The reference itself changes: a stale background would show the old one.
@@ -173,13 +163,13 @@ TEST(PlotCache, StaticSeriesAndMarkersGoIntoTheBackground) {
     flat.append(QPointF(-1 + 0.1 * k, -0.6));
   cached.ref->replace(flat);
   direct.ref->replace(flat);
-  EXPECT_EQ(differing(cached.shot(), direct.shot()), 0) << "stale static series";
+  EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0) << "stale static series";
   EXPECT_EQ(cached.plot.backgroundBuilds(), builds + 1);
   // New markers (events found): their lines are in the background.
   const std::vector<PlotMarker> m{{0.6, QStringLiteral("c1"), QColor("#ff7f0e"), Qt::SolidLine}};
   cached.plot.setMarkers(m);
   direct.plot.setMarkers(m);
-  EXPECT_EQ(differing(cached.shot(), direct.shot()), 0) << "stale marker lines";
+  EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0) << "stale marker lines";
   EXPECT_EQ(cached.plot.backgroundBuilds(), builds + 2);
 }
 
@@ -194,7 +184,7 @@ TEST(PlotCache, ALiveSeriesEmptyAtFirstIsDrawnWhenItsPointsCome) {
     f->num->clear();
     f->dots->clear();
   }
-  EXPECT_EQ(differing(cached.shot(), direct.shot()), 0);
+  EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0);
   QList<QPointF> pts; // the live curve alone (the static reference unchanged)
   for (int k = 0; k <= 200; ++k) {
     const double x = -1 + 2.0 * k / 200;
@@ -203,7 +193,7 @@ TEST(PlotCache, ALiveSeriesEmptyAtFirstIsDrawnWhenItsPointsCome) {
   cached.num->replace(pts);
   direct.num->replace(pts);
   const QImage a = cached.shot(), b = direct.shot();
-  EXPECT_EQ(differing(a, b), 0) << "the live curve is missing";
+  EXPECT_EQ(differing_pixels(a, b), 0) << "the live curve is missing";
   long red = 0; // the live curve's colour, 200, 40, 40
   for (int y = 0; y < a.height(); ++y)
     for (int x = 0; x < a.width(); ++x)

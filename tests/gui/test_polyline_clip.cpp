@@ -23,8 +23,11 @@
 #include <QPen>
 #include <QPolygonF>
 
+#include "gui_harness.hpp"
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/polyline_clip.hpp"
+
+using indentlab::gui::testing::differing_pixels;
 
 namespace {
 
@@ -73,17 +76,6 @@ QImage stroke(const QPolygonF& poly, const QPen& pen, int w, int h, bool clipped
   else
     p.drawPolyline(poly);
   return img;
-}
-
-long differing_pixels(const QImage& a, const QImage& b) {
-  long n = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    const auto* ra = reinterpret_cast<const QRgb*>(a.constScanLine(y));
-    const auto* rb = reinterpret_cast<const QRgb*>(b.constScanLine(y));
-    for (int x = 0; x < a.width(); ++x)
-      n += ra[x] != rb[x];
-  }
-  return n;
 }
 
 long coloured_pixels(const QImage& a) {
