@@ -32,7 +32,8 @@ void bind_analytic(py::module_& m);
 
 /// A copy of v as a 1-D float64 array.
 py::array_t<double> to_array(const std::vector<double>& v);
-/// A copy of v (rows x cols, row-major) as a 2-D float64 array.
+/// A copy of v (rows x cols, row-major) as a 2-D float64 array; std::logic_error
+/// unless v holds rows * cols values.
 py::array_t<double> to_array(const std::vector<double>& v, std::size_t rows, std::size_t cols);
 
 } // namespace indentlab::python

@@ -4,6 +4,9 @@
 #include "bindings.hpp"
 #include "gil.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace indentlab::python {
 
 py::array_t<double> to_array(const std::vector<double>& v) {
@@ -11,6 +14,11 @@ py::array_t<double> to_array(const std::vector<double>& v) {
 }
 
 py::array_t<double> to_array(const std::vector<double>& v, std::size_t rows, std::size_t cols) {
+  // The copy reads rows * cols values from v.data(): fewer would read past
+  // the vector's end (a library bug: every caller's shapes come from its data).
+  if (v.size() != rows * cols)
+    throw std::logic_error("to_array: " + std::to_string(v.size()) + " values for a " + std::to_string(rows) +
+                           " x " + std::to_string(cols) + " array");
   return py::array_t<double>({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)}, v.data());
 }
 

@@ -117,8 +117,6 @@ py::dict friction_rows(const RunFile& r) {
   if (!scene_has_friction(r)) return d;
   const auto nx = static_cast<std::size_t>(r.nx);
   const std::size_t rows = r.stick_edge.size();
-  if (r.sigma_xy.size() != rows * nx || r.state.size() != rows * nx)
-    throw std::logic_error("friction: sigma_xy and state do not hold stick_edge.size() x nx values");
   d["stick_edge"] = to_array(r.stick_edge);
   d["sigma_xy"] = to_array(r.sigma_xy, rows, nx);
   d["state"] = to_array(r.state, rows, nx);
