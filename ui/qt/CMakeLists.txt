@@ -74,6 +74,7 @@ add_library(indentlab_gui STATIC
   src/plot_layout.cpp
   src/plot_layout.hpp
   src/plot_paint.cpp
+  src/plot_trail.cpp
   src/plots.cpp
   src/polyline_clip.cpp
   src/shear_plot.cpp

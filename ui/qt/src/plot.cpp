@@ -42,20 +42,30 @@ void PlotSeries::setName(const QString& name) {
   name_ = name;
   plot_->restyled();
 }
-void PlotSeries::replace(QList<QPointF> points) {
-  points_ = std::move(points);
+void PlotSeries::points_changed(bool extends) {
+  extended_ = extends;
+  if (!extends) ++revision_;
   if (static_) ++plot_->still_;
   plot_->changed();
+}
+void PlotSeries::replace(QList<QPointF> points) {
+  // Exactly the same leading points (QPointF's == is fuzzy), a NaN where a NaN was.
+  auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  const bool extends =
+      points.size() >= points_.size() &&
+      std::equal(points_.cbegin(), points_.cend(), points.cbegin(), [&](const QPointF& a, const QPointF& b) {
+        return same(a.x(), b.x()) && same(a.y(), b.y());
+      });
+  points_ = std::move(points);
+  points_changed(extends);
 }
 void PlotSeries::append(const QPointF& p) {
   points_.append(p);
-  if (static_) ++plot_->still_;
-  plot_->changed();
+  points_changed(true);
 }
 void PlotSeries::clear() {
   points_.clear();
-  if (static_) ++plot_->still_;
-  plot_->changed();
+  points_changed(false);
 }
 void PlotSeries::setStatic(bool on) {
   if (on == static_) return;

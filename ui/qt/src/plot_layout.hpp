@@ -31,6 +31,18 @@ struct Plot::Layout {
   int marker_rows = 0;
 };
 
+/// Widget pixels of data coordinates in the data rectangle `a`.
+struct Plot::Mapper {
+  QRectF a;
+  std::array<double, 2> x, y;
+  bool reversed;
+  double px(double v) const { return a.left() + (v - x[0]) / (x[1] - x[0]) * a.width(); }
+  double py(double v) const {
+    const double s = (v - y[0]) / (y[1] - y[0]);
+    return reversed ? a.top() + s * a.height() : a.bottom() - s * a.height();
+  }
+};
+
 namespace detail {
 constexpr double kLegendSample = 24; // px of line in a legend entry
 

@@ -39,21 +39,10 @@ QString with_exponent(const QString& label, int exponent) {
 
 } // namespace
 
-/// Widget pixels of data coordinates in the data rectangle `a`.
-struct Plot::Mapper {
-  QRectF a;
-  std::array<double, 2> x, y;
-  bool reversed;
-  double px(double v) const { return a.left() + (v - x[0]) / (x[1] - x[0]) * a.width(); }
-  double py(double v) const {
-    const double s = (v - y[0]) / (y[1] - y[0]);
-    return reversed ? a.top() + s * a.height() : a.bottom() - s * a.height();
-  }
-};
-
 void Plot::paintEvent(QPaintEvent*) {
   const Layout& L = layout_now();
   QPainter p(this);
+  size_t first_live = background_series_;
   if (cache_on_) {
     if (background_key_ != layout_key_ || background_.isNull()) {
       const qreal dpr = devicePixelRatioF();
@@ -67,13 +56,21 @@ void Plot::paintEvent(QPaintEvent*) {
       background_key_ = layout_key_;
       ++background_builds_;
     }
-    p.drawPixmap(0, 0, background_);
+    const size_t end = trail_end();
+    if (end > background_series_) {
+      update_trail(L, end);
+      p.drawPixmap(0, 0, trail_);
+      first_live = end;
+    } else {
+      trail_series_.clear();
+      p.drawPixmap(0, 0, background_);
+    }
   } else {
     background_text_.clear();
     paint_background(p, L);
   }
   curve_text_.clear();
-  paint_curves(p, L);
+  paint_curves(p, L, first_live);
   ++paints_;
 }
 
@@ -163,7 +160,7 @@ void Plot::paint_background(QPainter& p, const Layout& L) {
     const double x = px(mk.x);
     p.drawLine(QPointF(x, a.top()), QPointF(x, a.bottom()));
   }
-  draw_lines(p, m, 0, background_series_);
+  draw_lines(p, m, 0, background_series_, a.left() - 1, a.right() + 1);
   p.restore();
 }
 
@@ -192,7 +189,7 @@ void Plot::paint_legend(QPainter& p, const Layout& L) {
   p.setRenderHint(QPainter::Antialiasing, false);
 }
 
-void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to) {
+void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, qreal left, qreal right) {
   QPolygonF poly;
   for (size_t k = from; k < to; ++k) {
     const PlotSeries& s = *series_[k];
@@ -200,10 +197,9 @@ void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to) {
     p.setPen(s.pen_);
     poly.clear();
     poly.reserve(s.points_.size());
-    // The clip is the data rectangle widened by a pixel (paint_curves,
-    // paint_background): points far beyond it in x are not stroked.
+    // Points far beyond the clip in x are not stroked.
     auto flush = [&] {
-      if (poly.size() >= 2) draw_clipped_polyline(p, poly, m.a.left() - 1, m.a.right() + 1);
+      if (poly.size() >= 2) draw_clipped_polyline(p, poly, left, right);
       poly.clear();
     };
     for (const QPointF& q : s.points_) {
@@ -220,7 +216,7 @@ void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to) {
 }
 
 // What changes every frame: the live curves, dots, marker labels and the frame over them.
-void Plot::paint_curves(QPainter& p, const Layout& L) {
+void Plot::paint_curves(QPainter& p, const Layout& L, size_t first) {
   const QFontMetricsF fm(font());
   const QRectF& a = L.area;
   const Mapper mp{a, x_, y_, y_reversed_};
@@ -231,7 +227,7 @@ void Plot::paint_curves(QPainter& p, const Layout& L) {
   p.save();
   p.setClipRect(a.adjusted(-1, -1, 1, 1));
   p.setRenderHint(QPainter::Antialiasing, true);
-  draw_lines(p, mp, background_series_, series_.size());
+  draw_lines(p, mp, first, series_.size(), a.left() - 1, a.right() + 1);
   for (const auto& s : series_) { // dots over every line
     if (!s->visible_ || s->point_radius_ <= 0) continue;
     p.setPen(Qt::NoPen);

@@ -28,6 +28,16 @@
 /// lines and the static series (PlotSeries::setStatic) too. A repaint draws
 /// that pixmap and then only the live curves, the marker labels and the frame. setBackgroundCache(false)
 /// draws everything directly, the same picture (the tests compare them).
+///
+/// A live series that only grows (each change keeps its points and adds
+/// some at its end: X(t), p(t), P(t) during a run) is kept too, in a second
+/// pixmap, the trail: the background with those curves stroked over it. A
+/// repaint restores the background and strokes the curves again only in the
+/// columns the new points can colour, then draws the trail. The trail is the
+/// same picture as the whole curves stroked at once (plot_trail.cpp says
+/// why; test_plot_trail compares them); it is rebuilt with the background
+/// and whenever such a series changes otherwise (a new run, a scrub back, a
+/// new pen).
 
 #include <array>
 #include <memory>
@@ -107,12 +117,16 @@ public:
 private:
   friend class Plot;
   explicit PlotSeries(Plot* plot) : plot_(plot) {}
+  /// The points change: `extends` if every point is kept and new ones come after them.
+  void points_changed(bool extends);
   Plot* plot_;
   QString name_;
   QList<QPointF> points_;
   QPen pen_;
   bool visible_ = true, in_legend_ = true, fits_range_ = true, static_ = false;
   qreal point_radius_ = 0;
+  unsigned long revision_ = 0; // bumped by every change of the points but an extension
+  bool extended_ = false;      // the last change of the points was an extension
 };
 
 /// A vertical line at x with a short label at its top (events, arrivals).
@@ -213,6 +227,10 @@ public:
   /// a range change rebuilds them, new points inside the ranges do not).
   long layoutBuilds() const { return layout_builds_; }
   long backgroundBuilds() const { return background_builds_; }
+  /// Times the trail (the background with the growing curves) was drawn
+  /// whole, and how many series it holds now (tests).
+  long trailBuilds() const { return trail_builds_; }
+  std::size_t trailSeries() const { return trail_series_.size(); }
 
   /// Something changed: repaint once, later (series call this themselves).
   void changed();
@@ -250,11 +268,18 @@ private:
   /// A style changed (title, labels, a series' name, pen, visibility, legend): re-lay out.
   void restyled();
   void paint_background(QPainter& p, const Layout& L);
-  void paint_curves(QPainter& p, const Layout& L);
+  /// The live series from `first` on, the dots, the marker labels and the frame.
+  void paint_curves(QPainter& p, const Layout& L, size_t first);
   void paint_legend(QPainter& p, const Layout& L);
   struct Mapper;
-  /// The lines of series_[from, to) (visible, two points or more).
-  void draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to);
+  /// The lines of series_[from, to) (visible, two points or more), the
+  /// painter clipped to [left, right] in x (widget pixels).
+  void draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, qreal left, qreal right);
+  /// The end of the live series that go into the trail: series_[background_series_, end)
+  /// are solid lines whose last change was an extension (or invisible).
+  size_t trail_end() const;
+  /// Bring the trail up to date with series_[background_series_, end) (the background current).
+  void update_trail(const Layout& L, size_t end);
 
   QString title_, x_label_, y_label_;
   std::vector<std::unique_ptr<PlotSeries>> series_;
@@ -278,6 +303,17 @@ private:
   std::unique_ptr<Layout> layout_;
   CacheKey layout_key_, background_key_;
   QPixmap background_;
+  // The trail: background_ with the growing series stroked over it, as of
+  // trail_series_ (each one's revision and the points drawn).
+  struct TrailSeries {
+    const PlotSeries* s;
+    unsigned long revision;
+    qsizetype count;
+  };
+  QPixmap trail_;
+  std::vector<TrailSeries> trail_series_;
+  long trail_background_ = -1; // background_builds_ the trail was drawn on
+  long trail_builds_ = 0;
   DrawnTextLog background_text_, curve_text_; // the texts of the background and of the last paint
   long layout_builds_ = 0, background_builds_ = 0;
 };
