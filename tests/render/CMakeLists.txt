@@ -98,6 +98,13 @@ target_link_libraries(test_resample PRIVATE IndentLab::render GTest::gtest_main)
 indentlab_set_warnings(test_resample)
 gtest_discover_tests(test_resample PROPERTIES LABELS quick LABELS render DISCOVERY_TIMEOUT 60)
 
+# ui::resample_field against the straightforward resampling it replaced:
+# the same bytes over sizes, views, fields and special values.
+add_executable(test_resample_exact test_resample_exact.cpp)
+target_link_libraries(test_resample_exact PRIVATE IndentLab::render GTest::gtest_main)
+indentlab_set_warnings(test_resample_exact)
+gtest_discover_tests(test_resample_exact PROPERTIES LABELS quick LABELS render DISCOVERY_TIMEOUT 60)
+
 # A sliding punch's whole-width frame drawn where its nodes are: the stress
 # peak's column against the punch's axis x_p = U t on the camera, not mirrored.
 add_executable(test_sliding_render test_sliding_render.cpp)

@@ -134,26 +134,22 @@ ClippedRange clipped_colour_range(const Frame& f, int rows, bool is_signed, doub
   return out;
 }
 
-void resample_field(const Frame& f, bool mirror, int rows, const std::array<double, 2>& range, bool is_signed,
-                    const PixelGrid& g, std::uint32_t* out, std::ptrdiff_t stride) {
-  if (g.width <= 0 || g.height <= 0) return;
-  const int nx = std::max(f.nx, 1), ny = std::max(f.ny, 1);
-  rows = std::clamp(rows, 1, ny);
-  const double h = f.h > 0 ? f.h : 1.0;
-  const bool have_values = f.values.size() == static_cast<size_t>(nx) * static_cast<size_t>(ny);
-  const auto& table = colour_table(is_signed);
-  const float lo = static_cast<float>(range[0]);
-  const float k = static_cast<float>(256.0 / (range[1] - range[0]));
-  const float sign = mirror_sign(f);
-  // A whole-width frame (a sliding punch) as it is: node i at x0 + i h.
-  mirror = mirror && !f.whole_width();
-  const double x_shift = f.whole_width() ? f.x0 : 0.0;
-  // Node columns c = 0 .. cols-1 at x = x_shift + (c - c_axis) h (the mirrored
-  // side first). Per pixel column, once: its left node and the right one's weight.
-  const int cols = mirror ? 2 * nx - 1 : nx;
-  const int c_axis = mirror ? nx - 1 : 0;
-  std::vector<int> c0s(static_cast<size_t>(g.width));
-  std::vector<float> ws(static_cast<size_t>(g.width));
+namespace {
+
+/// Per pixel column q: the left node column c0[q] of the line (the mirrored
+/// side first, c = 0 .. cols-1) and the right one's weight w[q]; lo, hi: the
+/// node columns any pixel reads (hi may be cols, the pad after the last).
+struct ColumnTaps {
+  std::vector<int> c0;
+  std::vector<float> w;
+  int lo = 0, hi = 0;
+};
+
+ColumnTaps column_taps(const PixelGrid& g, double x_shift, double h, int c_axis, int cols) {
+  ColumnTaps t;
+  t.c0.resize(static_cast<size_t>(g.width));
+  t.w.resize(static_cast<size_t>(g.width));
+  t.lo = cols;
   for (int q = 0; q < g.width; ++q) {
     const double c = (g.x0 + q * g.step - x_shift) / h + c_axis;
     int c0 = static_cast<int>(std::floor(c));
@@ -165,13 +161,81 @@ void resample_field(const Frame& f, bool mirror, int rows, const std::array<doub
       c0 = cols - 1;
       w = 0;
     }
-    c0s[static_cast<size_t>(q)] = c0;
-    ws[static_cast<size_t>(q)] = static_cast<float>(w);
+    t.c0[static_cast<size_t>(q)] = c0;
+    t.w[static_cast<size_t>(q)] = static_cast<float>(w);
+    t.lo = std::min(t.lo, c0);
+    t.hi = std::max(t.hi, c0 + 1);
   }
+  return t;
+}
+
+/// The line of one image row, columns lo .. hi of `line` (cols + 1 entries,
+/// the last a copy of the one before): node rows a and b interpolated in
+/// depth with weight vr, line[c_axis + i] = a[i] + vr (b[i] - a[i]) for
+/// i >= 0, and the mirrored side line[c_axis - i] = sign (the same) for
+/// i > 0. Each entry is the same float as computing the half row first and
+/// mirroring it.
+void row_line(const float* a, const float* b, float vr, float sign, int c_axis, int cols, int lo, int hi,
+              float* line) {
+  for (int c = lo; c <= std::min(hi, c_axis - 1); ++c) { // mirrored: node i = c_axis - c
+    const int i = c_axis - c;
+    line[c] = sign * (a[i] + vr * (b[i] - a[i]));
+  }
+  float* half = line + c_axis;
+  for (int i = std::max(lo - c_axis, 0); i <= std::min(hi, cols - 1) - c_axis; ++i)
+    half[i] = a[i] + vr * (b[i] - a[i]);
+  line[cols] = line[cols - 1]; // c0 = cols - 1 reads c0 + 1
+}
+
+/// The colour table's index of each value: the bin of (v - lo) k, 256 bins,
+/// the ends saturating (NaN of t: bin 0), and 256 (kNanColour) where v is
+/// not finite. Branch free, so that the loop vectorises.
+void colour_indices(const float* __restrict value, std::size_t n, float lo, float k,
+                    std::int32_t* __restrict index) {
+  for (std::size_t q = 0; q < n; ++q) {
+    const float v = value[q];
+    float t = (v - lo) * k;
+    t = t > 0 ? t : 0; // NaN: 0
+    t = t < 255 ? t : 255;
+    std::uint32_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    const bool finite = (bits & 0x7fffffffu) < 0x7f800000u; // exponent not all ones
+    index[q] = finite ? static_cast<std::int32_t>(t) : 256;
+  }
+}
+
+} // namespace
+
+void resample_field(const Frame& f, bool mirror, int rows, const std::array<double, 2>& range, bool is_signed,
+                    const PixelGrid& g, std::uint32_t* out, std::ptrdiff_t stride) {
+  if (g.width <= 0 || g.height <= 0) return;
+  const int nx = std::max(f.nx, 1), ny = std::max(f.ny, 1);
+  rows = std::clamp(rows, 1, ny);
+  const double h = f.h > 0 ? f.h : 1.0;
+  const bool have_values = f.values.size() == static_cast<size_t>(nx) * static_cast<size_t>(ny);
+  // The 256 bins with their alpha, then the colour of a value not finite.
+  std::array<std::uint32_t, 257> colours{};
+  const auto& table = colour_table(is_signed);
+  for (size_t i = 0; i < 256; ++i)
+    colours[i] = 0xff000000u | table[i];
+  colours[256] = 0xff000000u | kNanColour;
+  const float lo = static_cast<float>(range[0]);
+  const float k = static_cast<float>(256.0 / (range[1] - range[0]));
+  const float sign = mirror_sign(f);
+  // A whole-width frame (a sliding punch) as it is: node i at x0 + i h.
+  mirror = mirror && !f.whole_width();
+  const double x_shift = f.whole_width() ? f.x0 : 0.0;
+  // Node columns c = 0 .. cols-1 at x = x_shift + (c - c_axis) h (the mirrored
+  // side first). Per pixel column, once: its left node and the right one's weight.
+  const int cols = mirror ? 2 * nx - 1 : nx;
+  const int c_axis = mirror ? nx - 1 : 0;
+  const ColumnTaps taps = column_taps(g, x_shift, h, c_axis, cols);
+  const size_t width = static_cast<size_t>(g.width);
   // One row of the image: the two node rows interpolated in depth (the
-  // mirrored half by parity), then across at each pixel, then mapped.
-  std::vector<float> line(static_cast<size_t>(cols) + 1, 0.0f), value(static_cast<size_t>(g.width));
-  float* half = line.data() + c_axis; // half[i], i = 0 .. nx-1: x = i h
+  // mirrored half by parity) at the columns read, then across at each
+  // pixel, then the colour index of each value, then its colour.
+  std::vector<float> line(static_cast<size_t>(cols) + 1, 0.0f), value(width);
+  std::vector<std::int32_t> index(width);
   for (int m = 0; m < g.height; ++m) {
     const double r = -(g.Y0 - m * g.step) / h; // node row (depth j), fractional
     int r0 = static_cast<int>(std::floor(r));
@@ -184,28 +248,18 @@ void resample_field(const Frame& f, bool mirror, int rows, const std::array<doub
       wr = 0;
     }
     const int r1 = std::min(rows - 1, r0 + 1);
-    if (have_values) {
-      const float* a = f.values.data() + static_cast<size_t>(r0) * static_cast<size_t>(nx);
-      const float* b = f.values.data() + static_cast<size_t>(r1) * static_cast<size_t>(nx);
-      const float vr = static_cast<float>(wr);
-      for (int i = 0; i < nx; ++i)
-        half[i] = a[i] + vr * (b[i] - a[i]);
-      for (int i = 1; i <= c_axis; ++i)
-        half[-i] = sign * half[i];
+    if (have_values)
+      row_line(f.values.data() + static_cast<size_t>(r0) * static_cast<size_t>(nx),
+               f.values.data() + static_cast<size_t>(r1) * static_cast<size_t>(nx), static_cast<float>(wr),
+               sign, c_axis, cols, taps.lo, taps.hi, line.data());
+    for (size_t q = 0; q < width; ++q) {
+      const float* l = line.data() + taps.c0[q];
+      value[q] = l[0] + taps.w[q] * (l[1] - l[0]);
     }
-    line[static_cast<size_t>(cols)] = line[static_cast<size_t>(cols) - 1]; // c0 = cols - 1 reads c0 + 1
-    for (int q = 0; q < g.width; ++q) {
-      const float* l = line.data() + c0s[static_cast<size_t>(q)];
-      value[static_cast<size_t>(q)] = l[0] + ws[static_cast<size_t>(q)] * (l[1] - l[0]);
-    }
+    colour_indices(value.data(), width, lo, k, index.data());
     std::uint32_t* dst = out + static_cast<std::ptrdiff_t>(m) * stride;
-    for (int q = 0; q < g.width; ++q) {
-      const float v = value[static_cast<size_t>(q)];
-      float t = (v - lo) * k;
-      t = t > 0 ? (t < 255 ? t : 255) : 0; // NaN: 0, coloured kNanColour below
-      const std::uint32_t c = table[static_cast<size_t>(static_cast<int>(t))];
-      dst[q] = 0xff000000u | (std::isfinite(v) ? c : kNanColour);
-    }
+    for (size_t q = 0; q < width; ++q)
+      dst[q] = colours[static_cast<size_t>(index[q])];
   }
 }
 
