@@ -98,6 +98,9 @@ indentlab_add_test(test_scene quick test_scene.cpp)
 indentlab_add_test(test_unit_input quick test_unit_input.cpp)
 indentlab_add_test(test_output quick test_output.cpp)
 indentlab_add_test(test_snapshot_writer quick test_snapshot_writer.cpp)
+indentlab_add_test(test_snapshot_compressor quick test_snapshot_compressor.cpp)
+# The recorder's compressor threads are internal to solver/src/run.
+target_include_directories(test_snapshot_compressor PRIVATE ${PROJECT_SOURCE_DIR}/solver/src/run)
 indentlab_add_test(test_run_memory quick test_run_memory.cpp)
 indentlab_add_test(test_replay quick test_replay.cpp)
 # accuracy/: float or double chosen by an accuracy target.

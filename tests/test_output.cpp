@@ -5,6 +5,7 @@
 #include "indentlab/error.hpp"
 #include "indentlab/output.hpp"
 #include "indentlab/xml.hpp"
+#include "support/stored_chunk.hpp"
 
 #include <gtest/gtest.h>
 
@@ -454,24 +455,6 @@ std::vector<double> big_axis(int n) {
   return v;
 }
 
-/// The raw (stored) bytes of chunk k of snapshots/<field> and its filter mask.
-std::vector<unsigned char> stored_chunk(const std::string& path, const std::string& field, int k,
-                                        std::uint32_t& mask) {
-  std::vector<unsigned char> out;
-  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, test_h5_default());
-  if (f < 0) return out;
-  const hid_t d = H5Dopen2(f, ("snapshots/" + field).c_str(), test_h5_default());
-  const hsize_t offset[3] = {static_cast<hsize_t>(k), 0, 0};
-  hsize_t size = 0;
-  if (d >= 0 && H5Dget_chunk_storage_size(d, offset, &size) >= 0) {
-    out.resize(size);
-    if (H5Dread_chunk(d, test_h5_default(), offset, &mask, out.data()) < 0) out.clear();
-  }
-  if (d >= 0) H5Dclose(d);
-  H5Fclose(f);
-  return out;
-}
-
 /// The filters of snapshots/<field>, in pipeline order.
 std::vector<H5Z_filter_t> filters_of(const std::string& path, const std::string& field) {
   std::vector<H5Z_filter_t> out;
@@ -521,8 +504,8 @@ TEST_F(OutputTest, PrecompressedSnapshotsAreTheChunksHdf5sFiltersWrite) {
     EXPECT_EQ(r.snapshot_t[k], 0.1 * k);
     for (std::size_t f = 0; f < names.size(); ++f) {
       std::uint32_t mask_piped = 99, mask_direct = 99;
-      const auto a = stored_chunk(piped, names[f], k, mask_piped);
-      const auto b = stored_chunk(direct, names[f], k, mask_direct);
+      const auto a = indentlab::testing::stored_chunk(piped, names[f], k, mask_piped);
+      const auto b = indentlab::testing::stored_chunk(direct, names[f], k, mask_direct);
       ASSERT_FALSE(a.empty());
       EXPECT_LT(a.size(), 4u * kBigNx * kBigNy) << "the chunk is compressed";
       EXPECT_EQ(mask_piped, 0u);

@@ -92,7 +92,7 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
     writer_->declare_snapshot_fields(snapshot_names_);
     if (compress_apart) {
       try {
-        compressor_ = std::make_unique<SnapshotCompressor>();
+        compressor_ = std::make_unique<SnapshotCompressor>(1);
       } catch (const std::system_error&) {
         // No thread to be had (a process or thread limit): compressed here.
       }

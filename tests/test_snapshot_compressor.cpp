@@ -1,0 +1,263 @@
+/// @file test_snapshot_compressor.cpp
+/// SnapshotCompressor (the recorder's compressor threads) against HDF5's own
+/// filter pipeline: the same snapshots written once compressed on the
+/// workers (RunWriter::append_snapshot of the CompressedSnapshot, through
+/// H5Dwrite_chunk) and once as floats that HDF5's shuffle and deflate
+/// filters compress themselves; the stored chunks must be the same bytes.
+/// Also: the fields of one snapshot are compressed side by side, and a
+/// field whose compression throws reaches the caller once and costs only
+/// that snapshot.
+
+#include "indentlab/output.hpp"
+#include "indentlab/run_writer.hpp"
+#include "indentlab/snapshot_codec.hpp"
+#include "snapshot_compressor.hpp"
+#include "support/stored_chunk.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <mutex>
+#include <new>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <unistd.h>
+#include <vector>
+
+namespace fs = std::filesystem;
+using indentlab::CompressedSnapshot;
+using indentlab::FieldCompressor;
+using indentlab::RunWriter;
+using indentlab::SnapshotCompressor;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d =
+      fs::path(::testing::TempDir()) / ("indentlab_compressor_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<double> axis(int n) {
+  std::vector<double> v(n);
+  for (int i = 0; i < n; ++i)
+    v[i] = 0.01 * i;
+  return v;
+}
+
+/// Field f of snapshot s on an nx x ny grid, of one of three kinds: a
+/// wave front (zero beyond a quarter circle, smooth inside, a denormal and
+/// a negative zero), noise of full mantissas (next to incompressible:
+/// deflate's stored blocks), and mostly zero with a few spikes. Element 0
+/// holds s + f / 100, so that a codec can tell which field it is given.
+std::vector<float> field(int nx, int ny, int s, int f) {
+  std::vector<float> v(static_cast<std::size_t>(nx) * ny, 0.0f);
+  std::uint32_t lcg = 12345u + 977u * static_cast<std::uint32_t>(s * 31 + f);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      float& x = v[static_cast<std::size_t>(j) * nx + i];
+      if (f % 3 == 0 && i * i + j * j < (nx * nx + ny * ny) / 4)
+        x = static_cast<float>(std::sin(0.37 * i + 0.11 * j * (s + 1)) / (1.0 + i + j) * 1e-3);
+      else if (f % 3 == 1) {
+        lcg = lcg * 1664525u + 1013904223u;
+        x = static_cast<float>(lcg) * 1e-9f - 2.0f;
+      } else if (f % 3 == 2 && (i * 7 + j * 3) % 97 == 0)
+        x = 1.0f + static_cast<float>(i);
+    }
+  if (v.size() > 6) {
+    v[5] = 1e-42f;
+    v[6] = -0.0f;
+  }
+  v[0] = static_cast<float>(s) + 0.01f * static_cast<float>(f);
+  return v;
+}
+
+std::vector<std::string> names_of(int fields) {
+  std::vector<std::string> n;
+  for (int f = 0; f < fields; ++f)
+    n.push_back(std::string(1, 'f').append(std::to_string(f)));
+  return n;
+}
+
+std::vector<std::vector<float>> snapshot(int nx, int ny, int s, int fields) {
+  std::vector<std::vector<float>> v;
+  for (int f = 0; f < fields; ++f)
+    v.push_back(field(nx, ny, s, f));
+  return v;
+}
+
+/// The snapshots `which` written through HDF5's own filters: the reference.
+void write_through_hdf5(const std::string& path, int nx, int ny, int fields, const std::vector<int>& which) {
+  RunWriter w(path, "{}", {}, axis(nx), axis(ny));
+  const std::vector<std::string> names = names_of(fields);
+  for (int s : which) {
+    const auto values = snapshot(nx, ny, s, fields);
+    std::vector<std::pair<std::string, const std::vector<float>*>> named;
+    for (int f = 0; f < fields; ++f)
+      named.emplace_back(names[f], &values[f]);
+    w.append_snapshot(0.1 * s, named);
+    w.flush(s);
+  }
+  w.finish("{}", true, 0);
+}
+
+/// Every chunk of the two files the same bytes with every filter applied,
+/// and HDF5's reading of `direct` the floats given, bit for bit.
+void expect_same_chunks(const std::string& piped, const std::string& direct, int nx, int ny, int fields,
+                        const std::vector<int>& which) {
+  const indentlab::RunFile r = indentlab::read_run_file(direct);
+  ASSERT_EQ(r.snapshot_t.size(), which.size());
+  const std::vector<std::string> names = names_of(fields);
+  for (std::size_t k = 0; k < which.size(); ++k) {
+    EXPECT_EQ(r.snapshot_t[k], 0.1 * which[k]);
+    for (int f = 0; f < fields; ++f) {
+      std::uint32_t mask_piped = 99, mask_direct = 99;
+      const auto a = indentlab::testing::stored_chunk(piped, names[f], static_cast<int>(k), mask_piped);
+      const auto b = indentlab::testing::stored_chunk(direct, names[f], static_cast<int>(k), mask_direct);
+      ASSERT_FALSE(a.empty()) << names[f] << " " << k;
+      EXPECT_EQ(mask_piped, 0u);
+      EXPECT_EQ(mask_direct, 0u);
+      EXPECT_TRUE(a == b) << nx << " x " << ny << ", field " << f << " of snapshot " << which[k] << ": "
+                          << a.size() << " bytes from HDF5's filters, " << b.size() << " from the workers";
+      const std::vector<float> back = r.read_snapshot(direct, names[f], static_cast<int>(k));
+      const std::vector<float> given = field(nx, ny, which[k], f);
+      ASSERT_EQ(back.size(), given.size());
+      EXPECT_EQ(std::memcmp(back.data(), given.data(), 4 * given.size()), 0) << names[f] << " " << k;
+    }
+  }
+}
+
+} // namespace
+
+// Snapshots handed over one at a time as the recorder does (the one before
+// taken and written just before the next is submitted), on grids from one
+// node to one of several deflate blocks a field, 1 to 7 fields, 1 to 8
+// workers (more workers than fields included).
+TEST(SnapshotCompressor, ParallelFieldsAreTheChunksHdf5sFiltersWrite) {
+  struct Case {
+    int nx, ny, fields;
+    std::size_t threads;
+  };
+  const fs::path dir = fresh_dir("chunks");
+  for (const Case c : {Case{1, 1, 3, 2}, Case{5, 3, 1, 4}, Case{61, 37, 5, 3}, Case{257, 131, 7, 3},
+                       Case{101, 1, 2, 8}, Case{61, 37, 4, 1}}) {
+    const std::string tag = std::to_string(c.nx) + "x" + std::to_string(c.ny) + "_" + std::to_string(c.fields) +
+                            "_" + std::to_string(c.threads);
+    const std::string piped = (dir / (tag + "_piped.h5")).string(), direct = (dir / (tag + "_direct.h5")).string();
+    const std::vector<int> which = {0, 1, 2, 3};
+    write_through_hdf5(piped, c.nx, c.ny, c.fields, which);
+    {
+      RunWriter w(direct, "{}", {}, axis(c.nx), axis(c.ny));
+      SnapshotCompressor compressor(c.threads);
+      ASSERT_GE(compressor.threads(), 1u);
+      for (int s : which) {
+        if (std::optional<CompressedSnapshot> done = compressor.take()) w.append_snapshot(*done);
+        compressor.submit(0.1 * s, names_of(c.fields), snapshot(c.nx, c.ny, s, c.fields));
+      }
+      std::optional<CompressedSnapshot> last = compressor.take();
+      ASSERT_TRUE(last.has_value());
+      w.append_snapshot(*last);
+      EXPECT_FALSE(compressor.take().has_value()) << "nothing pending";
+      w.finish("{}", true, 0);
+    }
+    SCOPED_TRACE(tag);
+    expect_same_chunks(piped, direct, c.nx, c.ny, c.fields, which);
+  }
+}
+
+// Three workers, three fields: each field's codec waits until all three
+// are being compressed at once, so the snapshot completes only if its
+// fields are compressed side by side (a wait for that condition, with a
+// bound that only a serial compressor reaches). The chunks are those one
+// FieldCompressor makes alone, field after field.
+TEST(SnapshotCompressor, FieldsOfASnapshotAreCompressedSideBySide) {
+  std::mutex m;
+  std::condition_variable cv;
+  int busy = 0, most = 0;
+  const SnapshotCompressor::FieldCodec codec = [&](FieldCompressor& c, const std::vector<float>& v) {
+    {
+      std::unique_lock lock(m);
+      most = std::max(most, ++busy);
+      cv.notify_all();
+      cv.wait_for(lock, std::chrono::seconds(60), [&] { return most >= 3; });
+    }
+    std::vector<unsigned char> chunk = c.compress(v);
+    std::lock_guard lock(m);
+    --busy;
+    return chunk;
+  };
+  SnapshotCompressor compressor(3, codec);
+  ASSERT_EQ(compressor.threads(), 3u);
+  compressor.submit(0.5, names_of(3), snapshot(257, 131, 2, 3));
+  const std::optional<CompressedSnapshot> done = compressor.take();
+  ASSERT_TRUE(done.has_value());
+  EXPECT_EQ(most, 3) << "the three fields were never compressed at once";
+  FieldCompressor alone;
+  ASSERT_EQ(done->chunks.size(), 3u);
+  for (int f = 0; f < 3; ++f) {
+    EXPECT_TRUE(done->chunks[f] == alone.compress(field(257, 131, 2, f))) << "field " << f;
+    EXPECT_TRUE(done->values[f] == field(257, 131, 2, f)) << "field " << f << " given back as it was";
+  }
+  EXPECT_EQ(done->names, names_of(3));
+  EXPECT_EQ(done->t, 0.5);
+}
+
+// Field 1 of snapshot 2 runs out of memory, and in snapshot 3 fields 0 and
+// 2 both do: each failure reaches take() once, as std::bad_alloc, and costs
+// that snapshot only; the compressor goes on, and the file keeps every
+// snapshot written before and after, the bytes HDF5's filters make.
+TEST(SnapshotCompressor, AFieldsFailureReachesTheCallerOnceAndCostsThatSnapshotOnly) {
+  const int nx = 61, ny = 37, fields = 3;
+  const SnapshotCompressor::FieldCodec codec = [](FieldCompressor& c, const std::vector<float>& v) {
+    const float id = v[0]; // s + f / 100 (field())
+    if (id == field(1, 1, 2, 1)[0] || id == field(1, 1, 3, 0)[0] || id == field(1, 1, 3, 2)[0])
+      throw std::bad_alloc();
+    return c.compress(v);
+  };
+  const fs::path dir = fresh_dir("failure");
+  const std::string piped = (dir / "piped.h5").string(), direct = (dir / "direct.h5").string();
+  const std::vector<int> kept = {0, 1, 4, 5};
+  write_through_hdf5(piped, nx, ny, fields, kept);
+  int failures = 0;
+  {
+    RunWriter w(direct, "{}", {}, axis(nx), axis(ny));
+    SnapshotCompressor compressor(3, codec);
+    for (int s = 0; s < 6; ++s) {
+      try {
+        if (std::optional<CompressedSnapshot> done = compressor.take()) w.append_snapshot(*done);
+      } catch (const std::bad_alloc&) {
+        ++failures;
+        EXPECT_FALSE(compressor.take().has_value()) << "the failed snapshot is not pending any more";
+      }
+      compressor.submit(0.1 * s, names_of(fields), snapshot(nx, ny, s, fields));
+    }
+    std::optional<CompressedSnapshot> last = compressor.take();
+    ASSERT_TRUE(last.has_value());
+    w.append_snapshot(*last);
+    w.finish("{}", false, 0);
+  }
+  EXPECT_EQ(failures, 2) << "snapshots 2 and 3, once each";
+  expect_same_chunks(piped, direct, nx, ny, fields, kept);
+}
+
+// A FieldCompressor keeps its buffers from one field to the next (grown for
+// a large incompressible field, then used for smaller ones): each chunk is
+// the one a fresh FieldCompressor makes of that field alone (which the
+// tests above check against HDF5's filters).
+TEST(SnapshotCompressor, AKeptFieldCompressorMakesTheChunksOfAFreshOne) {
+  FieldCompressor kept;
+  for (const auto& [nx, ny, f] : {std::tuple{257, 131, 1}, std::tuple{1, 1, 0}, std::tuple{61, 37, 2},
+                                  std::tuple{257, 131, 0}, std::tuple{3, 2, 1}}) {
+    const std::vector<float> v = field(nx, ny, 7, f);
+    FieldCompressor fresh;
+    EXPECT_TRUE(kept.compress(v) == fresh.compress(v)) << nx << " x " << ny << ", kind " << f;
+  }
+}
