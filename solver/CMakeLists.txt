@@ -42,6 +42,7 @@ add_library(indentlab_solver STATIC
   src/punch.cpp
   src/run/receivers.cpp
   src/run/events.cpp
+  src/run/live_events.cpp
   src/run/lesson.cpp
   src/scene/units.cpp
   src/scene/unit_input.cpp

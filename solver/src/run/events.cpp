@@ -9,81 +9,23 @@
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/geometry_words.hpp"
+#include "indentlab/live_events.hpp"
 
 namespace indentlab {
 
+// Both are the live trackers (live_events.hpp) fed the whole history once:
+// one computation for the live run and the finished one.
 SmoothedSpeed smoothed_edge_speed(const std::vector<double>& t, const std::vector<double>& X, double w) {
-  const std::size_t n = std::min(t.size(), X.size());
-  SmoothedSpeed out;
-  if (n < 2) return out;
-  const double t_last = t[n - 1];
-  std::size_t lo = 0, hi = 0; // window [lo, hi)
-  for (std::size_t k = 0; k < n; ++k) {
-    if (t[k] + w > t_last * (1 + 1e-12)) break;
-    while (lo < n && t[lo] < t[k] - w)
-      ++lo;
-    while (hi < n && t[hi] <= t[k] + w)
-      ++hi;
-    // Centred least squares over [lo, hi): slope = sum (t - mt)(X - mX) / sum (t - mt)^2.
-    double m = 0, mt = 0, mx = 0;
-    for (std::size_t j = lo; j < hi; ++j) {
-      m += 1;
-      mt += t[j];
-      mx += X[j];
-    }
-    if (m < 2) continue;
-    mt /= m;
-    mx /= m;
-    double stt = 0, stx = 0;
-    for (std::size_t j = lo; j < hi; ++j) {
-      stt += (t[j] - mt) * (t[j] - mt);
-      stx += (t[j] - mt) * (X[j] - mx);
-    }
-    if (stt > 0) {
-      out.t.push_back(mt);
-      out.speed.push_back(stx / stt);
-    }
-  }
-  return out;
+  SmoothedEdgeSpeed smoothed(w);
+  smoothed.update(t, X);
+  return smoothed.speed();
 }
 
 std::vector<Event> edge_speed_events(const std::vector<double>& t, const std::vector<double>& X, double kappa,
                                      double w) {
-  const SmoothedSpeed sm = smoothed_edge_speed(t, X, w);
-  const std::vector<double>& s = sm.speed;
-  struct Level {
-    EventKind kind;
-    double c;
-    const char* label;
-  };
-  const Level levels[] = {{EventKind::EdgeCrossesRayleigh, analytic::rayleigh_speed(kappa), "edge > cR"},
-                          {EventKind::EdgeCrossesShear, std::sqrt(kappa), "edge > c2"},
-                          {EventKind::EdgeCrossesDilatational, 1.0, "edge > c1"}};
-  const Level down[] = {{EventKind::EdgeSlowsBelowRayleigh, analytic::rayleigh_speed(kappa), "edge < cR"},
-                        {EventKind::EdgeSlowsBelowShear, std::sqrt(kappa), "edge < c2"},
-                        {EventKind::EdgeSlowsBelowDilatational, 1.0, "edge < c1"}};
-  std::vector<Event> events;
-  auto at = [&](std::size_t k, double c) { // linear between samples k-1 and k
-    const double f = (c - s[k - 1]) / (s[k] - s[k - 1]);
-    return sm.t[k - 1] + f * (sm.t[k] - sm.t[k - 1]);
-  };
-  for (const Level& L : levels) {
-    for (std::size_t k = 1; k < s.size(); ++k) {
-      if (s[k - 1] < L.c && s[k] >= L.c) {
-        events.push_back({L.kind, at(k, L.c), L.label});
-        break;
-      }
-    }
-  }
-  for (const Level& L : down) {
-    for (std::size_t k = 1; k < s.size(); ++k) {
-      if (s[k - 1] >= L.c && s[k] < L.c) {
-        events.push_back({L.kind, at(k, L.c), L.label});
-        break;
-      }
-    }
-  }
-  return events;
+  EdgeSpeedEvents events(kappa, w);
+  events.update(t, X);
+  return events.events();
 }
 
 std::vector<Event> boundary_events(const Scene& s) {
@@ -172,9 +114,9 @@ std::vector<Event> friction_events(const Scene& scene, const std::vector<double>
   return events;
 }
 
-std::vector<Event> run_events(const Scene& scene, const std::vector<double>& t, const std::vector<double>& X,
-                              const ContactHistory* punch, const std::vector<double>* stick_edge) {
-  std::vector<Event> events = edge_speed_events(t, X, scene.material.kappa);
+std::vector<Event> with_other_events(std::vector<Event> events, const Scene& scene,
+                                     const std::vector<double>& t, const std::vector<double>& X,
+                                     const ContactHistory* punch, const std::vector<double>* stick_edge) {
   for (const Event& e : boundary_events(scene))
     events.push_back(e);
   if (punch)
@@ -185,6 +127,11 @@ std::vector<Event> run_events(const Scene& scene, const std::vector<double>& t, 
       events.push_back(e);
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
   return events;
+}
+
+std::vector<Event> run_events(const Scene& scene, const std::vector<double>& t, const std::vector<double>& X,
+                              const ContactHistory* punch, const std::vector<double>* stick_edge) {
+  return with_other_events(edge_speed_events(t, X, scene.material.kappa), scene, t, X, punch, stick_edge);
 }
 
 const char* to_string(EventKind k) {

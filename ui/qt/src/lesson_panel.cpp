@@ -139,6 +139,7 @@ void LessonPanel::setScene(const Scene& scene) {
   verdicts_ = check_claims(scene);
   show_claims();
   events_.clear();
+  live_.reset(scene);
   list_->clear();
   if (!scene.units.material.empty() || material_->currentIndex() == 0)
     setUnits(scene.units.material, scene.units.d);
@@ -147,7 +148,7 @@ void LessonPanel::setScene(const Scene& scene) {
 
 void LessonPanel::setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X,
                                  const ContactHistory* punch) {
-  std::vector<Event> now = run_events(scene_, t, X, punch);
+  std::vector<Event> now = live_.update(t, X, punch);
   // Boundary events are analytic: show them once their time has come.
   const double t_last = t.empty() ? 0.0 : t.back();
   std::vector<Event> reached;

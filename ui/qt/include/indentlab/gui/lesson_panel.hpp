@@ -15,6 +15,7 @@
 
 #include "indentlab/events.hpp"
 #include "indentlab/lesson.hpp"
+#include "indentlab/live_events.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/units.hpp"
 
@@ -44,9 +45,11 @@ public:
   /// preset's lesson applies, or the scene is no preset's).
   const std::vector<std::string>& changedKeys() const { return changed_; }
   QLabel* claimsLabel() const { return claims_; }
-  /// Recompute the events from the run's edge history so far (t, sub-grid X)
-  /// and, if given, its punch history (contact events of impacts and load
-  /// tables). Emits eventReached for each event that is new since the last call.
+  /// The events of the run's edge history so far (t, sub-grid X) and, if
+  /// given, its punch history (contact events of impacts and load tables):
+  /// run_events of them, the edge's crossings kept up to date from the new
+  /// samples alone while the history grows (LiveRunEvents). Emits
+  /// eventReached for each event that is new since the last call.
   void setEdgeHistory(const std::vector<double>& t, const std::vector<double>& X,
                       const ContactHistory* punch = nullptr);
 
@@ -80,6 +83,7 @@ private:
   std::vector<ClaimVerdict> verdicts_;
   QLabel* claims_ = nullptr;
   std::vector<Event> events_;
+  LiveRunEvents live_; // reset with the scene
   QLabel *text_ = nullptr, *units_text_ = nullptr;
   QLabel* speed_note_ = nullptr; // how the edge (plane) or radius (r-z) speed is measured
   QListWidget* list_ = nullptr;
