@@ -1,7 +1,8 @@
 // The window's smaller readouts and controls: the status bar's rate says
 // what the user sees advance and the solver's capacity as such; counts take
 // their plural; receivers are named Rx1, Rx2 (the arrivals keep P1, S1, R1)
-// and can be removed; a run saved without a suffix gets ".h5" (Open lists *.h5).
+// and can be removed; a run saved without a suffix gets ".h5" (Open lists *.h5);
+// showing a frame relays out neither the window nor its status bar.
 
 #include <algorithm>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QPushButton>
+#include <QSlider>
 #include <QStatusBar>
 
 #include "gui_harness.hpp"
@@ -61,6 +63,47 @@ TEST(SmallItems, TheStatusBarSaysTheAdvanceAndTheCapacity) {
   const QLabel* rate = bar.findChild<QLabel*>("rate_readout");
   EXPECT_EQ(rate->text().toStdString(), "advancing 30 steps/s; solver capacity 5310 steps/s");
   EXPECT_TRUE(rate->toolTip().contains(QStringLiteral("21.2 Mcell/s"))) << rate->toolTip().toStdString();
+}
+
+/// Counts the layout requests a widget receives (QEvent::LayoutRequest:
+/// each one lays the widget's layout out again, and the window's after it).
+class LayoutRequests : public QObject {
+public:
+  explicit LayoutRequests(QObject* watched) { watched->installEventFilter(this); }
+  long count = 0;
+
+protected:
+  bool eventFilter(QObject*, QEvent* e) override {
+    if (e->type() == QEvent::LayoutRequest) ++count;
+    return false;
+  }
+};
+
+TEST(SmallItems, ShowingAFrameRelaysOutNothing) {
+  // The readouts that change with every frame (step, time, rates, the
+  // edge's speed, the SI line while no units are chosen) keep their sizes:
+  // scrubbing between two frames, once each has been shown, posts no layout
+  // request to the window or its status bar.
+  Scene s = scene_from_preset("fig2");
+  s.grid.dx = 0.02;
+  auto w = open_window(s);
+  ASSERT_TRUE(w->runSteps(30));
+  QSlider* slider = w->timeSlider();
+  const int last = slider->maximum();
+  ASSERT_GE(last, 2);
+  auto show = [&](int index) {
+    slider->setValue(index);
+    QApplication::processEvents();
+  };
+  show(last / 2);
+  show(last);
+  indentlab::gui::testing::pump(100);
+  LayoutRequests window(w.get()), bar(w->statusBar());
+  for (int k = 0; k < 10; ++k)
+    show(k % 2 ? last : last / 2);
+  indentlab::gui::testing::pump(50);
+  EXPECT_EQ(window.count, 0);
+  EXPECT_EQ(bar.count, 0);
 }
 
 TEST(SmallItems, CountsTakeTheirPlural) {

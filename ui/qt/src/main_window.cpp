@@ -418,7 +418,7 @@ void MainWindow::show_index(int index) {
   plots_->setEdgeHistory(edge_t, history_.edge_X, upto);
   plots_->showStickHistory(history_, static_cast<size_t>(index));
   plots_->showPunchUpTo(f.t);
-  speed_row_->showSpeed(scene_, edge_t, history_.edge_X, upto);
+  speed_row_->showSpeed(edge_t, history_.edge_X, upto);
   slider_label_->setText(tr("t = %1  (step %2)").arg(f.t, 0, 'f', 4).arg(f.step));
   budget_.redraw_drawn();
   update_status();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <optional>
 
 #include <QFontMetrics>
@@ -61,6 +62,46 @@ private:
   QString fitted_; ///< the last text measured, its digits as 0
 };
 
+/// A status bar label in a box of its own, at the fixed width of the
+/// widest text it is to show: a label in the bar's layout posts a layout
+/// request on every change of text (QLabel::setText calls updateGeometry
+/// unless the label's size is fixed in both directions), and the bar's
+/// relayout relaid out the whole window (QLayout::activate updates the
+/// geometry of the widget it lays out). The box has no layout and its
+/// label a fixed size (the box's): a new text only repaints the label.
+class StatusTextBox : public QWidget {
+public:
+  explicit StatusTextBox(QLabel* label) : label_(label) { label_->setParent(this); }
+  QSize sizeHint() const override { return hint_; }
+  QSize minimumSizeHint() const override { return hint_; }
+  /// Width to hold `widest` (its digits as 8s) in the label's font; the
+  /// bar is relaid out only when that width or the font changes.
+  void fitTo(QString widest) {
+    for (QChar& c : widest)
+      if (c.isDigit()) c = QLatin1Char('8');
+    const QFont font = label_->font();
+    if (widest == fitted_ && font == font_) return;
+    fitted_ = widest;
+    font_ = font;
+    const QFontMetrics fm(font);
+    const QSize hint(fm.horizontalAdvance(widest) + 2 * label_->margin() + 4,
+                     fm.height() + 2 * label_->margin());
+    if (hint == hint_) return;
+    hint_ = hint;
+    setFixedWidth(hint.width());
+    updateGeometry();
+  }
+
+protected:
+  void resizeEvent(QResizeEvent*) override { label_->setFixedSize(size()); }
+
+private:
+  QLabel* label_;
+  QSize hint_;
+  QString fitted_; ///< the widest text fitted, its digits as 8s
+  QFont font_;     ///< the font it was fitted in
+};
+
 EdgeSpeedRow::EdgeSpeedRow(QWidget* parent) : QWidget(parent) {
   setObjectName("speed_row");
   auto* rl = new QHBoxLayout(this);
@@ -79,16 +120,29 @@ EdgeSpeedRow::EdgeSpeedRow(QWidget* parent) : QWidget(parent) {
 }
 
 void EdgeSpeedRow::setScene(const Scene& scene) {
-  gauge_->setMaterial(scene.material.kappa);
+  changing_ = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
+  dt_ = scene.dt();
+  dx_ = scene.grid.dx;
+  kappa_ = scene.material.kappa;
+  // The reference (relation (19): a root of an integral equation) and the
+  // lines that name it depend on the scene alone: computed once here.
+  reference_ = reference_contact_speed(scene);
+  levels_text_ = tr("<br>cR = %1, c2 = %2, c1 = 1")
+                     .arg(analytic::rayleigh_speed(kappa_), 0, 'f', 4)
+                     .arg(std::sqrt(kappa_), 0, 'f', 4);
+  if (reference_)
+    levels_text_ += tr("<br>reference, %1: %2 c1")
+                        .arg(QString::fromStdString(reference_contact_speed_source(scene)))
+                        .arg(*reference_, 0, 'f', 4);
+  gauge_->setMaterial(kappa_);
   gauge_->setSceneGeometry(scene.geometry);
   caption_->setText(gauge_->caption());
-  gauge_->setSpeed(std::nullopt, reference_contact_speed(scene));
+  gauge_->setSpeed(std::nullopt, reference_);
   text_->clear();
   text_box_->refit();
 }
 
-void EdgeSpeedRow::showSpeed(const Scene& scene, const std::vector<double>& t, const std::vector<double>& X,
-                             size_t n) {
+void EdgeSpeedRow::showSpeed(const std::vector<double>& t, const std::vector<double>& X, size_t n) {
   // alpha = dX/dt (da/dt in r-z) at the newest sample shown: live_edge_speed
   // (speed_gauge.hpp), over at least the lessons' smoothing window
   // (2 kEdgeSpeedWindow) for an impact or a table, whose edge speed changes
@@ -98,29 +152,19 @@ void EdgeSpeedRow::showSpeed(const Scene& scene, const std::vector<double>& t, c
   std::optional<double> alpha;
   if (n >= 3 && n <= t.size()) {
     const double t_now = t[n - 1];
-    const bool changing = scene.motion.kind == MotionKind::Impact || scene.motion.kind == MotionKind::Table;
-    const double window = changing ? 2 * kEdgeSpeedWindow : std::max(0.2 * t_now, 8 * scene.dt());
-    alpha = live_edge_speed(t, X, n, scene.grid.dx, window);
+    const double window = changing_ ? 2 * kEdgeSpeedWindow : std::max(0.2 * t_now, 8 * dt_);
+    alpha = live_edge_speed(t, X, n, dx_, window);
   }
-  const auto ref = reference_contact_speed(scene);
-  gauge_->setSpeed(alpha, ref);
-  const double kappa = scene.material.kappa;
+  gauge_->setSpeed(alpha, reference_);
   QString text;
   if (alpha) {
-    const SpeedReadout r = speed_readout(*alpha, kappa, 4);
+    const SpeedReadout r = speed_readout(*alpha, kappa_, 4);
     text = tr("%1 = <b>%2</b> c1 &nbsp; <span style='color:%3'><b>%4</b></span>")
                .arg(gauge_->speedSymbol(), r.number, r.colour.name(), r.word);
   } else {
     text = tr("%1: —").arg(gauge_->speedSymbol());
   }
-  text += tr("<br>cR = %1, c2 = %2, c1 = 1")
-              .arg(analytic::rayleigh_speed(kappa), 0, 'f', 4)
-              .arg(std::sqrt(kappa), 0, 'f', 4);
-  if (ref)
-    text += tr("<br>reference, %1: %2 c1")
-                .arg(QString::fromStdString(reference_contact_speed_source(scene)))
-                .arg(*ref, 0, 'f', 4);
-  text_->setText(text);
+  text_->setText(text + levels_text_);
   text_box_->fit();
 }
 
@@ -145,12 +189,14 @@ double AdvanceRate::rate() const {
 }
 
 StatusReadouts::StatusReadouts(QStatusBar* bar)
-    : state_(new QLabel), step_(new QLabel), rate_(new QLabel), fps_(new QLabel), contact_(new QLabel) {
+    : state_(new QLabel), step_(new QLabel), rate_(new QLabel), fps_(new QLabel), contact_(new QLabel),
+      step_box_(new StatusTextBox(step_)), rate_box_(new StatusTextBox(rate_)),
+      fps_box_(new StatusTextBox(fps_)) {
   contact_->setObjectName("contact_status");
   rate_->setObjectName("rate_readout");
   contact_->setStyleSheet("QLabel { color: #7a3fb0; font-weight: bold; }");
-  for (auto* l : {contact_, state_, step_, rate_, fps_})
-    bar->addPermanentWidget(l);
+  for (QWidget* w : std::initializer_list<QWidget*>{contact_, state_, step_box_, rate_box_, fps_box_})
+    bar->addPermanentWidget(w);
 }
 
 void StatusReadouts::show(const StatusLine& s) {
@@ -175,16 +221,10 @@ void StatusReadouts::show(const StatusLine& s) {
   // The readouts that change every frame take the width of their widest text
   // in this run (digits as 8s), fixed: "step 99" -> "step 100" no longer
   // moves the labels beside them nor re-lays out the bar.
-  auto fix = [](QLabel* l, QString widest) {
-    for (QChar& c : widest)
-      if (c.isDigit()) c = QLatin1Char('8');
-    const int w = QFontMetrics(l->font()).horizontalAdvance(widest) + 2 * l->margin() + 4;
-    if (l->minimumWidth() != w || l->maximumWidth() != w) l->setFixedWidth(w);
-  };
-  fix(step_, tr("step %1/%2   t = %3").arg(total).arg(total).arg(std::max(1.0, s.t_end), 0, 'f', 4));
-  fix(rate_,
-      s.replay ? QString() : tr("advancing %1 steps/s; solver capacity %2 steps/s").arg(99999).arg(999999));
-  fix(fps_, tr("redraw %1/s").arg(999));
+  step_box_->fitTo(tr("step %1/%2   t = %3").arg(total).arg(total).arg(std::max(1.0, s.t_end), 0, 'f', 4));
+  rate_box_->fitTo(s.replay ? QString()
+                            : tr("advancing %1 steps/s; solver capacity %2 steps/s").arg(99999).arg(999999));
+  fps_box_->fitTo(tr("redraw %1/s").arg(999));
 }
 
 QString StatusReadouts::contact() const {

@@ -133,7 +133,9 @@ void TeachTools::onPacket(const FramePacket& packet, const std::vector<double>& 
 void TeachTools::onFrame(const Frame& f) {
   const auto u = lesson_->units();
   if (!u) {
-    si_label_->clear();
+    // QLabel::clear() asks for a relayout of the status bar (and so of the
+    // window) even when the label is empty already.
+    if (!si_label_->text().isEmpty()) si_label_->clear();
     return;
   }
   auto si = [&](Quantity q, double v) { return QString::fromStdString(format_si(u->to_si(q, v), q)); };

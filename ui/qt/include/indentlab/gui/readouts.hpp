@@ -6,6 +6,7 @@
 /// contact status).
 
 #include <cstddef>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -23,6 +24,7 @@ namespace indentlab::gui {
 
 class SpeedGauge;
 class SpeedTextBox;
+class StatusTextBox;
 
 /// Caption ("speed_caption"), gauge and text ("speed_readout") in a row
 /// ("speed_row"); the text's changes do not relay out the window.
@@ -31,14 +33,20 @@ class EdgeSpeedRow : public QWidget {
 public:
   explicit EdgeSpeedRow(QWidget* parent);
   SpeedGauge* gauge() const { return gauge_; }
-  /// A new run of `scene`: the material, the geometry's words, the
-  /// reference speed; no speed yet.
+  /// A new run of `scene` (a live one or a replay): the material, the
+  /// geometry's words, the reference speed (computed here, once a scene);
+  /// no speed yet.
   void setScene(const Scene& scene);
-  /// alpha = dX/dt (da/dt in r-z) at sample n - 1 of the run's X(t)
-  /// (live_edge_speed over the window that fits the motion).
-  void showSpeed(const Scene& scene, const std::vector<double>& t, const std::vector<double>& X, size_t n);
+  /// alpha = dX/dt (da/dt in r-z) at sample n - 1 of X(t) of a run of the
+  /// last setScene's scene (live_edge_speed over the window that fits the motion).
+  void showSpeed(const std::vector<double>& t, const std::vector<double>& X, size_t n);
 
 private:
+  // What showSpeed needs of the scene, taken by setScene.
+  bool changing_ = false; ///< impact or table: the edge's speed changes through the run
+  double dt_ = 0, dx_ = 0, kappa_ = 0.3;
+  std::optional<double> reference_;
+  QString levels_text_; ///< the lines under the speed: cR, c2, c1 and the reference
   SpeedGauge* gauge_ = nullptr;
   QLabel *caption_ = nullptr, *text_ = nullptr;
   SpeedTextBox* text_box_ = nullptr; ///< holds text_ (readouts.cpp)
@@ -78,7 +86,9 @@ struct StatusLine {
   QString contact;     ///< the contact status (impacts, tables), or ""
 };
 
-/// The status bar's labels, at the fixed width of their widest text in the run.
+/// The status bar's labels; those that change every frame (step and time,
+/// rates) at the fixed width of their widest text in the run, in boxes whose
+/// size their texts do not change (no relayout of the window per frame).
 class StatusReadouts {
   Q_DECLARE_TR_FUNCTIONS(StatusReadouts)
 public:
@@ -88,6 +98,7 @@ public:
 
 private:
   QLabel *state_, *step_, *rate_, *fps_, *contact_;
+  StatusTextBox *step_box_, *rate_box_, *fps_box_; ///< hold step_, rate_, fps_ (readouts.cpp)
 };
 
 } // namespace indentlab::gui
