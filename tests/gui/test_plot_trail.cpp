@@ -152,26 +152,28 @@ TEST(PlotTrail, AGrowingCurveIsTheWholeCurveStrokedAtOnce) {
 }
 
 TEST(PlotTrail, AResizeAZoomAScrubBackAndAGapRedrawItWhole) {
-  EdgePlot cached(true, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap)), direct(false, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap));
+  EdgePlot cached(true, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap)),
+      direct(false, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap));
   long builds_before_scrub = 0, builds_after_scrub = 0;
   size_t kept_at_scrub = 99;
   auto both = [&](auto&& f) {
     f(cached.plot);
     f(direct.plot);
   };
-  const Outcome o = grow(cached, direct, RunData(1500, 3), [&](int frame, QList<QPointF>& e, QList<QPointF>& s) {
-    if (frame == 10) both([](Plot& p) { p.resize(300, 330); });
-    if (frame == 20) both([](Plot& p) { p.zoomAt(p.toWidget(QPointF(0.2, 0.1)), 0.5); });
-    if (frame == 30) both([](Plot& p) { p.resetView(); });
-    if (frame == 40) e.append(QPointF(e.back().x() + 1e-4, std::nan(""))); // the curve breaks there
-    if (frame == 50) { // scrubbed back to half the run so far
-      builds_before_scrub = cached.plot.trailBuilds();
-      e.resize(e.size() / 2);
-      s.resize(s.size() / 2);
-    }
-    if (frame == 51) kept_at_scrub = cached.plot.trailSeries();
-    if (frame == 52) builds_after_scrub = cached.plot.trailBuilds();
-  });
+  const Outcome o =
+      grow(cached, direct, RunData(1500, 3), [&](int frame, QList<QPointF>& e, QList<QPointF>& s) {
+        if (frame == 10) both([](Plot& p) { p.resize(300, 330); });
+        if (frame == 20) both([](Plot& p) { p.zoomAt(p.toWidget(QPointF(0.2, 0.1)), 0.5); });
+        if (frame == 30) both([](Plot& p) { p.resetView(); });
+        if (frame == 40) e.append(QPointF(e.back().x() + 1e-4, std::nan(""))); // the curve breaks there
+        if (frame == 50) { // scrubbed back to half the run so far
+          builds_before_scrub = cached.plot.trailBuilds();
+          e.resize(e.size() / 2);
+          s.resize(s.size() / 2);
+        }
+        if (frame == 51) kept_at_scrub = cached.plot.trailSeries();
+        if (frame == 52) builds_after_scrub = cached.plot.trailBuilds();
+      });
   EXPECT_EQ(o.worst, 0);
   EXPECT_GT(o.frames, 60);
   // The frame scrubbed back draws its curves directly, the next one draws the trail whole.
@@ -191,7 +193,8 @@ TEST(PlotTrail, PensItCannotDrawExactlyStayOutOfTheTrail) {
 }
 
 TEST(PlotTrail, CurvesThatChangeEveryFrameAreNotKept) {
-  EdgePlot cached(true, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap)), direct(false, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap));
+  EdgePlot cached(true, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap)),
+      direct(false, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap));
   for (int frame = 0; frame < 20; ++frame) {
     QList<QPointF> e;
     for (int k = 0; k <= 300; ++k)

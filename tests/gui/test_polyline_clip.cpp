@@ -6,11 +6,17 @@
 // zoomed so that most points lie left and right of the clip, the x order
 // reversed, the live curves' solid pen and a wide one, dashed and dotted
 // pens (which keep their leading points); and the span itself: only points
-// beyond the margin are left out, the nearest of them kept. And a Plot's own
+// beyond the margin are left out, the nearest of them kept. The clip in y
+// too: a V (the punch face) from above the clip into it and out again,
+// solid, dotted and dashed. Level runs merged (merge_level_runs): surface
+// curves exactly level off the contact or beyond the front, solid pens of
+// 1 to 7 px (1 px is not merged) with every join and cap, in view and zoomed, against the
+// whole polyline. And a Plot's own
 // clip (Plot::draw_lines passes it): a straight curve from far left of the
 // plot's x range to far right of it colours every pixel column of its data
 // rectangle, in either x order.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -76,6 +82,37 @@ QImage stroke(const QPolygonF& poly, const QPen& pen, int w, int h, bool clipped
   else
     p.drawPolyline(poly);
   return img;
+}
+
+/// As stroke(), clipped in x and y (draw_clipped_polyline with the clip rectangle).
+QImage stroke_in_rect(const QPolygonF& poly, const QPen& pen, int w, int h, bool clipped) {
+  QImage img(w, h, QImage::Format_ARGB32_Premultiplied);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  const QRectF clip = QRectF(40, 20, w - 50, h - 40).adjusted(-1, -1, 1, 1);
+  p.setClipRect(clip);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setPen(pen);
+  if (clipped)
+    draw_clipped_polyline(p, poly, clip);
+  else
+    p.drawPolyline(poly);
+  return img;
+}
+
+/// A surface curve as the plots get it: exactly level (y0) beyond |x - c| >
+/// reach (a contact stress off the contact, a displacement beyond the P
+/// front), a cusp or waves within; n points over [x0, x1].
+QPolygonF level_and_cusp(int n, double x0, double x1, double c, double reach, double y0, double depth,
+                         bool waves) {
+  QPolygonF poly;
+  for (int k = 0; k < n; ++k) {
+    const double x = x0 + (x1 - x0) * k / (n - 1), r = std::abs(x - c) / reach;
+    double y = y0;
+    if (r < 1) y = waves ? y0 + depth * (1 - r) * std::cos(9 * r) : y0 + depth * (1 - std::sqrt(r));
+    poly.append(QPointF(x, y));
+  }
+  return poly;
 }
 
 long coloured_pixels(const QImage& a) {
@@ -192,4 +229,76 @@ TEST(PolylineClip, APlotsCurveBeyondItsRangeCrossesTheWholeDataRectangle) {
     }
     EXPECT_EQ(missing, 0) << "of " << columns << " columns at row " << row;
   }
+}
+
+TEST(PolylineClip, LevelRunsMergedStrokeTheSamePixels) {
+  // Solid pens of every join and cap, 1 to 7 px; the contact stress's cusp
+  // and the displacement's waves; in view and zoomed 4x; either x order.
+  const int w = 254, h = 361;
+  int cases = 0;
+  for (const bool waves : {false, true})
+    for (const double zoom : {1.0, 4.0})
+      for (const bool reversed : {false, true}) {
+        const double c = 0.5 * w, half = 0.5 * zoom * (w - 50);
+        QPolygonF poly = level_and_cusp(1601, c - half, c + half, c + 3, 0.3 * half, 0.3 * h, 0.5 * h, waves);
+        if (reversed) std::reverse(poly.begin(), poly.end());
+        const QPolygonF merged = indentlab::gui::merge_level_runs(poly, 0, poly.size() - 1);
+        ASSERT_LT(merged.size(), poly.size() / 2) << "the level runs were not merged";
+        for (const double width : {1.0, 1.5, 2.0, 3.0, 7.0})
+          for (const Qt::PenJoinStyle join : {Qt::RoundJoin, Qt::BevelJoin, Qt::MiterJoin})
+            for (const Qt::PenCapStyle cap : {Qt::FlatCap, Qt::RoundCap, Qt::SquareCap}) {
+              QPen pen = plot_pen(Qt::SolidLine, width);
+              pen.setJoinStyle(join);
+              pen.setCapStyle(cap);
+              const QImage whole = stroke_in_rect(poly, pen, w, h, false);
+              ASSERT_GT(coloured_pixels(whole), 300);
+              EXPECT_EQ(differing_pixels(whole, stroke_in_rect(poly, pen, w, h, true)), 0)
+                  << (waves ? "waves" : "cusp") << ", zoom " << zoom << ", reversed " << reversed
+                  << ", width " << width << ", join " << join << ", cap " << cap;
+              ++cases;
+            }
+      }
+  EXPECT_EQ(cases, 2 * 2 * 2 * 5 * 3 * 3);
+}
+
+TEST(PolylineClip, MergeLevelRunsKeepsTheEndsOfEachRunAndTurnsBack) {
+  QPolygonF poly;
+  poly << QPointF(0, 5) << QPointF(1, 0); // into a level run of 6 points
+  for (int k = 2; k <= 7; ++k)
+    poly << QPointF(k, 0);
+  poly << QPointF(6.5, 0) << QPointF(6, 0) << QPointF(8, 3); // turns back on the level: a run of its own
+  const QPolygonF m = indentlab::gui::merge_level_runs(poly, 0, poly.size() - 1);
+  const QPolygonF want{QPointF(0, 5), QPointF(1, 0),   QPointF(2, 0), QPointF(6, 0),
+                       QPointF(7, 0), QPointF(6.5, 0), QPointF(6, 0), QPointF(8, 3)};
+  EXPECT_EQ(m, want);
+  // Four level points: nothing to leave out.
+  const QPolygonF four{QPointF(0, 1), QPointF(1, 1), QPointF(2, 1), QPointF(3, 1)};
+  EXPECT_EQ(indentlab::gui::merge_level_runs(four, 0, 3), four);
+}
+
+TEST(PolylineClip, SegmentsBeyondTheTopOrBottomAreLeftOut) {
+  // The punch face: a V from far above the clip down into it and up again,
+  // solid and dotted (which keeps its leading points, above the clip).
+  const int w = 254, h = 361;
+  QPolygonF v;
+  for (int k = 0; k <= 800; ++k) {
+    const double x = 40 + (w - 50) * k / 800.0;
+    v.append(QPointF(x, 0.8 * h - 6.0 * std::abs(x - 0.5 * w)));
+  }
+  const QRectF clip = QRectF(40, 20, w - 50, h - 40).adjusted(-1, -1, 1, 1);
+  for (const Qt::PenStyle style : {Qt::SolidLine, Qt::DotLine, Qt::DashLine}) {
+    const QPen pen = plot_pen(style, 1.5);
+    const QImage whole = stroke_in_rect(v, pen, w, h, false);
+    ASSERT_GT(coloured_pixels(whole), 100);
+    EXPECT_EQ(differing_pixels(whole, stroke_in_rect(v, pen, w, h, true)), 0) << "style " << style;
+  }
+  const double margin = polyline_margin(plot_pen(Qt::DotLine, 1.5));
+  const auto s = polyline_span(v, clip, margin);
+  ASSERT_FALSE(s.empty());
+  // Kept: from the last point of the left arm above the clip to the first of the right arm above it.
+  EXPECT_LT(v[s.first].y(), clip.top() - margin);
+  EXPECT_GE(v[s.first + 1].y(), clip.top() - margin);
+  EXPECT_LT(v[s.last].y(), clip.top() - margin);
+  EXPECT_GE(v[s.last - 1].y(), clip.top() - margin);
+  EXPECT_LT(s.last - s.first, v.size() / 2); // the arms are in view over 90 of their 204 px
 }

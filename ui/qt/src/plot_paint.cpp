@@ -160,7 +160,7 @@ void Plot::paint_background(QPainter& p, const Layout& L) {
     const double x = px(mk.x);
     p.drawLine(QPointF(x, a.top()), QPointF(x, a.bottom()));
   }
-  draw_lines(p, m, 0, background_series_, a.left() - 1, a.right() + 1);
+  draw_lines(p, m, 0, background_series_, a.adjusted(-1, -1, 1, 1));
   p.restore();
 }
 
@@ -189,7 +189,7 @@ void Plot::paint_legend(QPainter& p, const Layout& L) {
   p.setRenderHint(QPainter::Antialiasing, false);
 }
 
-void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, qreal left, qreal right) {
+void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, const QRectF& clip) {
   QPolygonF poly;
   for (size_t k = from; k < to; ++k) {
     const PlotSeries& s = *series_[k];
@@ -197,9 +197,9 @@ void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, qrea
     p.setPen(s.pen_);
     poly.clear();
     poly.reserve(s.points_.size());
-    // Points far beyond the clip in x are not stroked.
+    // Points far beyond the clip are not stroked.
     auto flush = [&] {
-      if (poly.size() >= 2) draw_clipped_polyline(p, poly, left, right);
+      if (poly.size() >= 2) draw_clipped_polyline(p, poly, clip);
       poly.clear();
     };
     for (const QPointF& q : s.points_) {
@@ -227,7 +227,7 @@ void Plot::paint_curves(QPainter& p, const Layout& L, size_t first) {
   p.save();
   p.setClipRect(a.adjusted(-1, -1, 1, 1));
   p.setRenderHint(QPainter::Antialiasing, true);
-  draw_lines(p, mp, first, series_.size(), a.left() - 1, a.right() + 1);
+  draw_lines(p, mp, first, series_.size(), a.adjusted(-1, -1, 1, 1));
   for (const auto& s : series_) { // dots over every line
     if (!s->visible_ || s->point_radius_ <= 0) continue;
     p.setPen(Qt::NoPen);

@@ -32,7 +32,8 @@ namespace {
 
 /// A pen whose stroke reaches no further than half its width from its points.
 bool trail_pen(const QPen& pen) {
-  return pen.style() == Qt::SolidLine && (pen.joinStyle() == Qt::RoundJoin || pen.joinStyle() == Qt::BevelJoin) &&
+  return pen.style() == Qt::SolidLine &&
+         (pen.joinStyle() == Qt::RoundJoin || pen.joinStyle() == Qt::BevelJoin) &&
          (pen.capStyle() == Qt::FlatCap || pen.capStyle() == Qt::RoundCap);
 }
 
@@ -72,7 +73,7 @@ void Plot::update_trail(const Layout& L, size_t end) {
     tp.setCompositionMode(QPainter::CompositionMode_SourceOver);
     tp.setClipRect(clip);
     tp.setRenderHint(QPainter::Antialiasing, true);
-    draw_lines(tp, m, from, end, clip.left(), clip.right());
+    draw_lines(tp, m, from, end, clip);
     trail_background_ = background_builds_;
     ++trail_builds_;
   } else {
@@ -82,7 +83,8 @@ void Plot::update_trail(const Layout& L, size_t end) {
       const PlotSeries& s = *series_[k];
       if (!s.visible_) continue;
       const double reach = 0.5 * std::max<qreal>(1.0, s.pen_.widthF());
-      for (qsizetype i = std::max<qsizetype>(0, trail_series_[k - from].count - 1); i < s.points_.size(); ++i) {
+      for (qsizetype i = std::max<qsizetype>(0, trail_series_[k - from].count - 1); i < s.points_.size();
+           ++i) {
         const QPointF& q = s.points_[i];
         if (!std::isfinite(q.x()) || !std::isfinite(q.y())) continue;
         const double X = std::clamp(m.px(q.x()), -1e5, 1e5);
@@ -94,14 +96,15 @@ void Plot::update_trail(const Layout& L, size_t end) {
       const qreal dpr = trail_.devicePixelRatio();
       const double left = std::floor((std::max(lo, clip.left() - 2) - 1) * dpr) / dpr;
       const double right = std::ceil((std::min(hi, clip.right() + 2) + 1) * dpr) / dpr;
+      const QRectF strip(left, clip.top(), right - left, clip.height());
       QPainter tp(&trail_);
       tp.setClipRect(clip);
-      tp.setClipRect(QRectF(left, clip.top(), right - left, clip.height()), Qt::IntersectClip);
+      tp.setClipRect(strip, Qt::IntersectClip);
       tp.setCompositionMode(QPainter::CompositionMode_Source);
       tp.drawPixmap(0, 0, background_);
       tp.setCompositionMode(QPainter::CompositionMode_SourceOver);
       tp.setRenderHint(QPainter::Antialiasing, true);
-      draw_lines(tp, m, from, end, left, right);
+      draw_lines(tp, m, from, end, strip);
     }
   }
   trail_series_.clear();

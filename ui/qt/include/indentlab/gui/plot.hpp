@@ -273,8 +273,8 @@ private:
   void paint_legend(QPainter& p, const Layout& L);
   struct Mapper;
   /// The lines of series_[from, to) (visible, two points or more), the
-  /// painter clipped to [left, right] in x (widget pixels).
-  void draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, qreal left, qreal right);
+  /// painter clipped to `clip` (widget pixels).
+  void draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, const QRectF& clip);
   /// The end of the live series that go into the trail: series_[background_series_, end)
   /// are solid lines whose last change was an extension (or invisible).
   size_t trail_end() const;
