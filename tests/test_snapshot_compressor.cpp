@@ -149,9 +149,10 @@ TEST(SnapshotCompressor, ParallelFieldsAreTheChunksHdf5sFiltersWrite) {
   const fs::path dir = fresh_dir("chunks");
   for (const Case c : {Case{1, 1, 3, 2}, Case{5, 3, 1, 4}, Case{61, 37, 5, 3}, Case{257, 131, 7, 3},
                        Case{101, 1, 2, 8}, Case{61, 37, 4, 1}}) {
-    const std::string tag = std::to_string(c.nx) + "x" + std::to_string(c.ny) + "_" + std::to_string(c.fields) +
-                            "_" + std::to_string(c.threads);
-    const std::string piped = (dir / (tag + "_piped.h5")).string(), direct = (dir / (tag + "_direct.h5")).string();
+    const std::string tag = std::to_string(c.nx) + "x" + std::to_string(c.ny) + "_" +
+                            std::to_string(c.fields) + "_" + std::to_string(c.threads);
+    const std::string piped = (dir / (tag + "_piped.h5")).string(),
+                      direct = (dir / (tag + "_direct.h5")).string();
     const std::vector<int> which = {0, 1, 2, 3};
     write_through_hdf5(piped, c.nx, c.ny, c.fields, which);
     {

@@ -8,6 +8,7 @@
 #include <new>
 #include <optional>
 #include <system_error>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -92,7 +93,10 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
     writer_->declare_snapshot_fields(snapshot_names_);
     if (compress_apart) {
       try {
-        compressor_ = std::make_unique<SnapshotCompressor>(1);
+        // One worker per core and one more, up to the fields: a snapshot's
+        // fields are compressed side by side (docs/engineering/output.md).
+        const std::size_t cores = std::thread::hardware_concurrency();
+        compressor_ = std::make_unique<SnapshotCompressor>(std::min(snapshot_fields_.size(), cores + 1));
       } catch (const std::system_error&) {
         // No thread to be had (a process or thread limit): compressed here.
       }
