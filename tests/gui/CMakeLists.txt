@@ -87,6 +87,9 @@ indentlab_add_gui_test(test_axisym_gui test_axisym_gui.cpp BATCH TEST_INCLUDES L
 # picture drawn directly, rebuilt when a range, style or size changes; a
 # curve stroked without its points beyond the clip is the whole curve's stroke.
 indentlab_add_gui_test(test_plot_cache test_plot_cache.cpp test_polyline_clip.cpp test_plot_trail.cpp)
+# The field view's lines without the inner vertices of their flat runs: the
+# same stroke as the whole lines, pixel for pixel.
+indentlab_add_gui_test(test_section_polyline test_section_polyline.cpp)
 # The GUI under faults of the machine: full and read-only places, .partial files.
 indentlab_add_gui_test(test_gui_faults test_gui_faults.cpp PASSIVE_OMP EGL_VIEW)
 # What the window shows: one field state, the plots' ranges, zoom

@@ -84,7 +84,8 @@ void reference_resample(const Frame& f, bool mirror, int rows, const std::array<
       float t = (v - lo) * k;
       t = t > 0 ? (t < 255 ? t : 255) : 0;
       const std::uint32_t colour = table[static_cast<size_t>(static_cast<int>(t))];
-      out[static_cast<std::ptrdiff_t>(m) * stride + q] = 0xff000000u | (std::isfinite(v) ? colour : ui::kNanColour);
+      out[static_cast<std::ptrdiff_t>(m) * stride + q] =
+          0xff000000u | (std::isfinite(v) ? colour : ui::kNanColour);
     }
   }
 }
@@ -112,7 +113,7 @@ Frame frame_of(FieldKind k, int nx, int ny, double h, double x0, bool specials, 
     for (float s : {nan, inf, -inf, nan, inf, -inf, std::numeric_limits<float>::max(),
                     -std::numeric_limits<float>::max(), 0.0f, -0.0f})
       f.values[node(rng)] = s;
-    f.values[0] = nan;                    // the axis at the surface
+    f.values[0] = nan;                           // the axis at the surface
     f.values[static_cast<size_t>(nx) - 1] = inf; // the far edge
   }
   return f;
@@ -207,10 +208,10 @@ TEST(ResampleExact, SameBytesForWholeWidthAndAxisymmetricFrames) {
 TEST(ResampleExact, SameBytesForDegenerateRangesAndFrames) {
   std::mt19937 rng(3);
   const double huge = std::numeric_limits<double>::max();
-  const std::array<std::array<double, 2>, 6> ranges{{{0.25, 0.25}, // zero width: k infinite
+  const std::array<std::array<double, 2>, 6> ranges{{{0.25, 0.25},         // zero width: k infinite
                                                      {1e30, 1e30 + 1e-12}, // zero width in float too
-                                                     {1, -1},       // reversed
-                                                     {-huge, huge}, // k = 0 in float
+                                                     {1, -1},              // reversed
+                                                     {-huge, huge},        // k = 0 in float
                                                      {-1e-30, 1e-30},
                                                      {-3, 0.5}}};
   for (const auto& range : ranges)

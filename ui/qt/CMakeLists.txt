@@ -16,6 +16,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/plots.hpp
   include/indentlab/gui/polyline_clip.hpp
   include/indentlab/gui/regime_tab.hpp
+  include/indentlab/gui/section_polyline.hpp
   include/indentlab/gui/punch_history.hpp
   include/indentlab/gui/readouts.hpp
   include/indentlab/gui/redraw_budget.hpp
@@ -77,6 +78,7 @@ add_library(indentlab_gui STATIC
   src/plot_trail.cpp
   src/plots.cpp
   src/polyline_clip.cpp
+  src/section_polyline.cpp
   src/shear_plot.cpp
   src/regime_tab.cpp
   src/regime_tab_files.cpp

@@ -21,6 +21,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/plot.hpp"
+#include "indentlab/gui/section_polyline.hpp"
 #include "indentlab/ui/contact_bar.hpp"
 #include "indentlab/ui/field_style.hpp"
 #include "mach_lines_paint.hpp"
@@ -37,23 +38,6 @@ const QColor kPunchBody = rgb(0.46, 0.50, 0.58, 0.85), kPunchFace = rgb(0.80, 0.
              kSurface = rgb(0.72, 0.74, 0.78), kContact = rgb(1.00, 0.82, 0.25),
              kWaveP = rgb(0.55, 0.95, 0.85), kWaveS = rgb(0.98, 0.55, 0.85), kText = rgb(0.93, 0.94, 0.96),
              kBarText = rgb(0.85, 0.86, 0.90);
-
-/// A vertex less than 1 px (in x and in y) from the last one kept is left
-/// out, the last one always kept: the surface and the punch face of the 4x
-/// finer grid have 1601 points across ~950 px, and Qt's stroker of the
-/// antialiased lines cost about 1 ms a redraw (callgrind: 9.5 M
-/// instructions of the field view's 18 M).
-void thin(QPolygonF& poly, QPointF q) {
-  if (poly.size() < 2) {
-    poly.append(q);
-    return;
-  }
-  const QPointF d = q - poly[poly.size() - 2];
-  if (std::fabs(d.x()) < 1.0 && std::fabs(d.y()) < 1.0)
-    poly.back() = q; // the last point stays the newest
-  else
-    poly.append(q);
-}
 
 /// The view of the section: the world data rectangle (x, Y with Y = -depth)
 /// and its map to widget pixels, widget = centre + (world - focus) * scale,
@@ -122,8 +106,8 @@ private:
     QPolygonF poly;
     poly.reserve(static_cast<qsizetype>(pts.size()));
     for (const auto& q : pts)
-      thin(poly, v_.at(q[0], q[1]));
-    p_.drawPolyline(poly);
+      append_thinned(poly, v_.at(q[0], q[1]));
+    p_.drawPolyline(without_flat_interior(poly));
   }
 
   void label(const std::array<double, 2>& at, const QString& text, const QColor& c) {
@@ -163,7 +147,7 @@ private:
     std::vector<std::array<double, 2>> face;
     for (int i = i0_; i < nx_; ++i) {
       const double y = std::min(-f_.face[static_cast<size_t>(std::abs(i))], top);
-      thin(body, v_.at(x0_ + i * h_, y));
+      append_thinned(body, v_.at(x0_ + i * h_, y));
       face.push_back({x0_ + i * h_, y});
     }
     body.append(v_.at(x0_ + (nx_ - 1) * h_, top));
