@@ -194,7 +194,8 @@ TEST(LiveEvents, WedgeAtConstantSpeedHasItsSpeedEverywhereAndNoCrossing) {
   SmoothedEdgeSpeed smoothed;
   EdgeSpeedEvents events(kappa);
   for (std::size_t n = 50; n <= t.size(); n += 50) {
-    const Series tp(t.begin(), t.begin() + static_cast<long>(n)), Xp(X.begin(), X.begin() + static_cast<long>(n));
+    const Series tp(t.begin(), t.begin() + static_cast<long>(n)),
+        Xp(X.begin(), X.begin() + static_cast<long>(n));
     smoothed.update(tp, Xp);
     events.update(tp, Xp);
   }

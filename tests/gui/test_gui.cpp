@@ -6,6 +6,7 @@
 //  - closing the window while running exits within a second;
 //  - save, open and replay; exports; refused values.
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -42,6 +43,7 @@
 #include "indentlab/gui/main_window.hpp"
 #include "indentlab/gui/paper_figure_action.hpp"
 #include "indentlab/gui/plots.hpp"
+#include "indentlab/gui/redraw_budget.hpp"
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
@@ -270,6 +272,38 @@ TEST(Gui, TheRedrawBudgetDoesNotCountTheFrameStocksIdleTime) {
               stock_share, busy);
   ASSERT_GT(stock_cpu, 0.02) << "the stock wrote 100 MB";
   EXPECT_LT(busy, 0.5 * stock_share);
+}
+
+// While a run goes the budget holds the redraws to kMaxRunningRate a second
+// also where no core is free: there its other bound, a share of the wall
+// time, lets a cheap redraw come again after 2.5 times its cost, and a
+// redraw made cheaper would only have meant more of them (with the bound
+// applied only where a core is free, a 0.02 ms redraw came back after the
+// 16 ms coalescing wait: 62 a second).
+TEST(Gui, TheRedrawBudgetBoundsTheRateWhereNoCoreIsFree) {
+  Scene scene = scene_from_preset("fig2");
+  scene.grid.dx = 0.0025; // 801 x 801 nodes: the solver on every core
+  scene.scheme.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  validate(scene);
+  gui::RedrawBudget budget;
+  for (int k = 0; k < 30; ++k) { // redraws costing next to nothing
+    budget.redraw_started();
+    budget.rendered();
+  }
+  ASSERT_LT(budget.cost_ms(), 0.1);
+  const double least_ms = 1000.0 / gui::RedrawBudget::kMaxRunningRate;
+  for (const bool paced : {false, true}) {
+    budget.redraw_started();
+    QElapsedTimer since;
+    since.start();
+    const int wait = budget.wait_ms(true, paced, scene);
+    // wait_ms rounds down and reads the clock after `since` started.
+    EXPECT_GE(wait + since.elapsed() + 1, least_ms) << (paced ? "paced" : "unpaced");
+    EXPECT_LE(wait, least_ms) << "the rate's bound, not the redraw cost's";
+  }
+  // Not running: the coalescing wait alone.
+  budget.redraw_started();
+  EXPECT_LE(budget.wait_ms(false, false, scene), gui::RedrawBudget::kCoalesceMs);
 }
 
 TEST(Gui, TimeReadoutChangeDoesNotRequestALayout) {

@@ -23,12 +23,14 @@ int RedrawBudget::wait_ms(bool running, bool paced, const Scene& scene) {
   const double since = static_cast<double>(clock_.elapsed() - last_redraw_ms_);
   double wait = kCoalesceMs - since;
   if (running) {
-    // Where the solver leaves a core free (one thread below 1e5 cells, or
-    // fewer threads than cores), redraws may take most of the GUI thread's
-    // time, up to 34 a second (more are not seen, and they still cost the
-    // solver its share of the caches and of the X server). Else a share of
-    // the wall time: two fifths unpaced (docs/engineering/redraw_rate.md, "The budget after the
-    // compressor thread").
+    // At most kMaxRunningRate redraws a second (more are hardly seen, and they cost
+    // the solver its share of the cores, the caches and the X server). Where
+    // the solver leaves a core free (one thread below 1e5 cells, or fewer
+    // threads than cores), redraws may take most of the GUI thread's time up
+    // to that rate; else also at most a share of the wall time: two fifths
+    // unpaced (docs/engineering/redraw_rate.md, "The budget after the
+    // compressor thread"). Without the rate's bound there, a cheaper redraw
+    // would only mean more of them for the same share of a core.
     const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const double cells = static_cast<double>(scene.nx()) * scene.ny();
     const int solver_threads = cells < 1e5 ? 1 : scene.scheme.threads > 0 ? scene.scheme.threads : cores;
@@ -38,8 +40,7 @@ int RedrawBudget::wait_ms(bool running, bool paced, const Scene& scene) {
     const double busy = others_busy_cores();
     const bool core_free = busy >= 0 ? busy < cores - 0.75 : solver_threads < cores;
     const double duty = core_free ? 1.25 : paced ? 2.0 : 2.5;
-    wait = std::max(wait, std::min(1000.0, duty * cost_ms_ - since));
-    if (core_free) wait = std::max(wait, 1000.0 / 34.0 - since);
+    wait = std::max({wait, std::min(1000.0, duty * cost_ms_ - since), 1000.0 / kMaxRunningRate - since});
   }
   return static_cast<int>(std::clamp(wait, 0.0, 1000.0));
 }

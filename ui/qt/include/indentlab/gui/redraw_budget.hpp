@@ -1,11 +1,12 @@
 #pragma once
 /// @file redraw_budget.hpp
 /// How often the window redraws while the solver runs (docs/engineering/gui.md, "Redraw
-/// budget"): frames from the worker are coalesced for a short time; where the
-/// solver leaves a core free redraws may take most of the GUI thread, at most
-/// 34 a second, else a share of the wall time (two fifths unpaced, a half
-/// paced), so that a slow display (software OpenGL) never slows the solver
-/// much. Also counts the redraws and their rate. Call on the GUI thread.
+/// budget"): frames from the worker are coalesced for a short time; while a
+/// run goes at most kMaxRunningRate redraws a second, and where the solver
+/// leaves no core free also at most a share of the wall time (two fifths
+/// unpaced, a half paced), so that a slow display (software OpenGL) never
+/// slows the solver much. Also counts the redraws and their rate. Call on
+/// the GUI thread.
 
 #include <QElapsedTimer>
 
@@ -17,11 +18,14 @@ class RedrawBudget {
 public:
   /// The shortest coalescing wait, ms (from the start of the last redraw).
   static constexpr int kCoalesceMs = 16;
+  /// The most redraws a second while a run goes, paced or not.
+  static constexpr double kMaxRunningRate = 34.0;
 
   RedrawBudget();
   /// The wait before the next frame is taken, ms in [0, 1000]: kCoalesceMs
-  /// from the start of the last redraw; while `running` (and a frame of the
-  /// run has been shown) also the duty cycle of the measured redraw cost.
+  /// from the start of the last redraw; while `running` also 1 / kMaxRunningRate
+  /// s from it and, where no core is free, the duty cycle of the measured
+  /// redraw cost.
   int wait_ms(bool running, bool paced, const Scene& scene);
   /// Cores busy outside the GUI thread (solver, output) over the last window
   /// of at least 250 ms; -1 before the first window.
