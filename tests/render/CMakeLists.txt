@@ -105,6 +105,13 @@ target_link_libraries(test_resample_exact PRIVATE IndentLab::render GTest::gtest
 indentlab_set_warnings(test_resample_exact)
 gtest_discover_tests(test_resample_exact PROPERTIES LABELS quick LABELS render DISCOVERY_TIMEOUT 60)
 
+# ui::clipped_colour_range against the sample kept one node at a time: the
+# same range over field shapes, sizes and percentiles.
+add_executable(test_colour_range_exact test_colour_range_exact.cpp)
+target_link_libraries(test_colour_range_exact PRIVATE IndentLab::render GTest::gtest_main)
+indentlab_set_warnings(test_colour_range_exact)
+gtest_discover_tests(test_colour_range_exact PROPERTIES LABELS quick LABELS render DISCOVERY_TIMEOUT 60)
+
 # A sliding punch's whole-width frame drawn where its nodes are: the stress
 # peak's column against the punch's axis x_p = U t on the camera, not mirrored.
 add_executable(test_sliding_render test_sliding_render.cpp)

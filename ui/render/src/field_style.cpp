@@ -109,15 +109,27 @@ ClippedRange clipped_colour_range(const Frame& f, int rows, bool is_signed, doub
   const bool have_values = f.values.size() == nx * static_cast<size_t>(std::max(f.ny, 0));
   const size_t n = have_values ? nx * static_cast<size_t>(std::clamp(rows, 0, f.ny)) : 0;
   const size_t stride = std::max<size_t>(1, n / 65536); // as follow_colour_range
-  std::vector<float> sample;
-  sample.reserve(n / stride + 1);
+  // Branch free: every node sampled is written, and the count moves on only
+  // for the disturbed, finite ones (the sample in the same order as kept
+  // one by one, so the same selection below).
+  std::vector<float> sample(n / stride + 1);
+  size_t kept = 0;
   float largest = 0;
+  const std::uint32_t value_bits = is_signed ? 0x7fffffffu : 0xffffffffu; // |value| when signed
   for (size_t k = 0; k < n; k += stride) {
-    const float v = is_signed ? std::fabs(f.values[k]) : f.values[k];
-    if (!std::isfinite(v) || f.values[k] == 0.0f) continue;
-    sample.push_back(v);
-    largest = std::max(largest, v);
+    std::uint32_t bits;
+    std::memcpy(&bits, &f.values[k], sizeof bits);
+    const std::uint32_t magnitude = bits & 0x7fffffffu;
+    bits &= value_bits;
+    float v;
+    std::memcpy(&v, &bits, sizeof v);
+    sample[kept] = v;
+    const bool keep = magnitude - 1u < 0x7f7fffffu; // not +-0, not infinite or NaN
+    kept += keep;
+    const float shown = keep ? v : 0.0f;
+    largest = largest > shown ? largest : shown;
   }
+  sample.resize(kept);
   ClippedRange out;
   out.percentile = std::clamp(percentile, 0.0, 100.0);
   double m = 0;
