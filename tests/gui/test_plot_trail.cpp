@@ -8,7 +8,9 @@
 // a second growing curve above the first, pens of 1 to 5 px with round and
 // bevel joins, flat and round caps, a translucent one, the plot zoomed in
 // (most of the curve beyond the ranges) and not, a gap (NaN) in the curve,
-// a resize, a zoom and a scrub back in the middle of a run. And that the
+// a resize, a zoom and a scrub back in the middle of a run, and a long
+// history thinned as the panel thins it (its last point replaced each
+// frame). And that the
 // trail is what draws (built once per background, not per frame), and that
 // pens it cannot draw exactly (dashed, miter joins) are left out of it.
 
@@ -90,11 +92,24 @@ struct Outcome {
   long worst = 0; // differing pixels of the worst frame
 };
 
+/// The samples so far as the panel draws a long history: at most about
+/// `most` points, every stride-th and the last (0: all of them).
+QList<QPointF> thinned(const QList<QPointF>& all, qsizetype most) {
+  if (most == 0) return all;
+  const qsizetype n = all.size(), stride = std::max<qsizetype>(1, n / most);
+  QList<QPointF> out;
+  for (qsizetype k = 0; k < n; k += stride)
+    out.append(all[k]);
+  if (n > 0 && (n - 1) % stride != 0) out.append(all[n - 1]);
+  return out;
+}
+
 /// Grows both plots' curves over a run, frame by frame, comparing each
 /// frame's pictures. `events(frame, edge, stick)` may change the points so
 /// far before both plots get them (and do to both plots what a user does).
+/// `most`: the curves thinned (thinned()) as they grow.
 template <class Events>
-Outcome grow(EdgePlot& cached, EdgePlot& direct, const RunData& data, Events&& events) {
+Outcome grow(EdgePlot& cached, EdgePlot& direct, const RunData& data, Events&& events, qsizetype most = 0) {
   Outcome out;
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> step(1, 40);
@@ -108,8 +123,8 @@ Outcome grow(EdgePlot& cached, EdgePlot& direct, const RunData& data, Events&& e
     }
     events(out.frames, e, s);
     for (EdgePlot* p : {&cached, &direct}) {
-      p->edge->replace(e); // as the panel does: the whole history so far, every frame
-      p->stick->replace(s);
+      p->edge->replace(thinned(e, most)); // as the panel does: the whole history so far, every frame
+      p->stick->replace(thinned(s, most));
     }
     out.worst = std::max(out.worst, differing_pixels(cached.shot(), direct.shot()));
     ++out.frames;
@@ -179,6 +194,59 @@ TEST(PlotTrail, AResizeAZoomAScrubBackAndAGapRedrawItWhole) {
   // The frame scrubbed back draws its curves directly, the next one draws the trail whole.
   EXPECT_EQ(kept_at_scrub, 0u);
   EXPECT_EQ(builds_after_scrub, builds_before_scrub + 1) << "the trail was not drawn whole after the scrub";
+}
+
+// A long history thinned as the panel thins it (every stride-th sample and
+// the last, here to about 100 points): each frame replaces the last point;
+// the stride's change replaces them all.
+TEST(PlotTrail, AThinnedCurveWhoseLastPointMovesIsTheWholeCurve) {
+  for (const bool zoomed : {false, true}) {
+    EdgePlot cached(true, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap)),
+        direct(false, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap));
+    if (zoomed)
+      for (EdgePlot* p : {&cached, &direct}) {
+        p->plot.setYRange(0, 0.7);
+        p->plot.zoomAt(p->plot.toWidget(QPointF(0.4, 0.25)), 0.25);
+      }
+    int kept = 0; // frames drawn through the trail (seen at the next frame)
+    const Outcome o = grow(
+        cached, direct, RunData(1500, 21),
+        [&](int frame, QList<QPointF>&, QList<QPointF>&) {
+          kept += frame > 0 && cached.plot.trailSeries() == 2;
+        },
+        100);
+    EXPECT_EQ(o.worst, 0) << "zoomed " << zoomed;
+    EXPECT_GT(kept, 0.7 * o.frames) << "of " << o.frames;
+    // Drawn whole with the background and after each of the stride's 14 changes, not every frame.
+    EXPECT_LE(cached.plot.trailBuilds(), cached.plot.backgroundBuilds() + 15);
+    EXPECT_LT(cached.plot.trailBuilds(), o.frames / 2);
+  }
+}
+
+// The last point replaced by points short of it (x back to the left): the
+// columns it coloured are restored too.
+TEST(PlotTrail, ALastPointReplacedShortOfItIsErased) {
+  EdgePlot cached(true, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap)),
+      direct(false, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap));
+  QList<QPointF> e;
+  for (int k = 0; k <= 40; ++k)
+    e.append(QPointF(0.01 * k, 0.2 + 0.05 * std::sin(0.3 * k)));
+  for (EdgePlot* p : {&cached, &direct})
+    p->plot.setYRange(0, 0.7);
+  long worst = 0;
+  for (int frame = 0; frame < 3; ++frame) {
+    if (frame == 1) e.append(QPointF(0.9, 0.6)); // far right
+    if (frame == 2) {                            // that point gone, two short of it in its place
+      e.back() = QPointF(0.45, 0.3);
+      e.append(QPointF(0.5, 0.25));
+    }
+    for (EdgePlot* p : {&cached, &direct})
+      p->edge->replace(e);
+    worst = std::max(worst, differing_pixels(cached.shot(), direct.shot()));
+  }
+  EXPECT_EQ(worst, 0) << "the replaced point's stroke is left in the trail";
+  EXPECT_EQ(cached.plot.trailSeries(), 1u);
+  EXPECT_EQ(cached.plot.trailBuilds(), 1);
 }
 
 TEST(PlotTrail, PensItCannotDrawExactlyStayOutOfTheTrail) {

@@ -42,30 +42,30 @@ void PlotSeries::setName(const QString& name) {
   name_ = name;
   plot_->restyled();
 }
-void PlotSeries::points_changed(bool extends) {
-  extended_ = extends;
-  if (!extends) ++revision_;
+void PlotSeries::points_changed(qsizetype kept, qsizetype before) {
+  grows_ = points_.size() >= before && kept + 1 >= before;
+  unchanged_ = std::min(unchanged_, kept);
   if (static_) ++plot_->still_;
   plot_->changed();
 }
 void PlotSeries::replace(QList<QPointF> points) {
-  // Exactly the same leading points (QPointF's == is fuzzy), a NaN where a NaN was.
+  // The leading points exactly as before (QPointF's == is fuzzy), a NaN where a NaN was.
   auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
-  const bool extends =
-      points.size() >= points_.size() &&
-      std::equal(points_.cbegin(), points_.cend(), points.cbegin(), [&](const QPointF& a, const QPointF& b) {
-        return same(a.x(), b.x()) && same(a.y(), b.y());
-      });
+  const qsizetype before = points_.size(), n = std::min(before, points.size());
+  qsizetype kept = 0;
+  while (kept < n && same(points_[kept].x(), points[kept].x()) && same(points_[kept].y(), points[kept].y()))
+    ++kept;
   points_ = std::move(points);
-  points_changed(extends);
+  points_changed(kept, before);
 }
 void PlotSeries::append(const QPointF& p) {
   points_.append(p);
-  points_changed(true);
+  points_changed(points_.size() - 1, points_.size() - 1);
 }
 void PlotSeries::clear() {
+  const qsizetype before = points_.size();
   points_.clear();
-  points_changed(false);
+  points_changed(0, before);
 }
 void PlotSeries::setStatic(bool on) {
   if (on == static_) return;

@@ -1,16 +1,16 @@
 // The plot's trail (plot.hpp): the background with the live series that
 // only grow (X(t), p(t), P(t) during a run) stroked over it, kept between
-// repaints. New points are drawn by restoring the background in the columns
-// they can colour and stroking the curves again there.
+// repaints. Changed points are drawn by restoring the background in the
+// columns they can colour and stroking the curves again there.
 //
 // Why that is the picture of the whole curves stroked at once: a solid pen
 // with round or bevel joins and flat or round caps colours only pixels
-// within half its width of a segment, and the stroke of points 0..n differs
-// from the stroke of points 0..c only in the join at point c - 1 (a cap
-// there before) and the segments and joins after it, all within half the
-// width of points c - 1..n. Outside the columns that reach (widened to
-// whole device pixels and a pixel more) the trail keeps the stroke of 0..c,
-// which is there the stroke of 0..n. Inside them it is stroked again, with
+// within half its width of a segment. Two polylines with the same first k
+// points have strokes that differ only in the join or cap at point k - 1
+// and in what follows it: within half the width of points k - 1.. of
+// either (the old ones are kept for that, as widget x). Outside the columns
+// that reach (widened to whole device pixels and a pixel more) the trail
+// keeps the old stroke, which is there the new one. Inside them it is stroked again, with
 // draw_clipped_polyline, whose stroke inside its clip is pixel for pixel
 // the whole polyline's (polyline_clip.hpp). Pens outside that set (dashed:
 // their pattern runs from the first point; miter joins and square caps,
@@ -43,7 +43,7 @@ size_t Plot::trail_end() const {
   size_t end = background_series_;
   while (end < series_.size()) {
     const PlotSeries& s = *series_[end];
-    if (s.visible_ && !(s.extended_ && trail_pen(s.pen_))) break;
+    if (s.visible_ && !(s.grows_ && trail_pen(s.pen_))) break;
     ++end;
   }
   while (end > background_series_ && !series_[end - 1]->visible_) // invisible ones at the end add nothing
@@ -57,11 +57,12 @@ void Plot::update_trail(const Layout& L, size_t end) {
   const QRectF clip = L.area.adjusted(-1, -1, 1, 1); // as paint_curves clips
   bool whole = trail_.isNull() || trail_.size() != background_.size() ||
                trail_background_ != background_builds_ || trail_series_.size() != end - from;
-  for (size_t k = from; !whole && k < end; ++k) {
-    const TrailSeries& t = trail_series_[k - from];
-    const PlotSeries& s = *series_[k];
-    whole = t.s != &s || t.revision != s.revision_ || t.count > s.points_.size();
-  }
+  for (size_t k = from; !whole && k < end; ++k)
+    whole = trail_series_[k - from].s != series_[k].get();
+  auto widget_x = [&](const QPointF& q) {
+    return std::isfinite(q.x()) && std::isfinite(q.y()) ? std::clamp(m.px(q.x()), -1e5, 1e5)
+                                                        : std::numeric_limits<double>::quiet_NaN();
+  };
   if (whole) {
     if (trail_.size() != background_.size()) {
       trail_ = QPixmap(background_.size());
@@ -77,20 +78,24 @@ void Plot::update_trail(const Layout& L, size_t end) {
     trail_background_ = background_builds_;
     ++trail_builds_;
   } else {
-    // The columns the new points (and the last one drawn, whose cap becomes a join) can colour.
+    // The columns that the points drawn but changed since, the points new
+    // now, and the last point kept (whose join or cap changes) can colour.
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    auto cover = [&](double x, double reach) {
+      if (std::isnan(x)) return;
+      lo = std::min(lo, x - reach);
+      hi = std::max(hi, x + reach);
+    };
     for (size_t k = from; k < end; ++k) {
       const PlotSeries& s = *series_[k];
-      if (!s.visible_) continue;
+      const std::vector<double>& drawn = trail_series_[k - from].x;
+      const qsizetype kept = std::min<qsizetype>(s.unchanged_, static_cast<qsizetype>(drawn.size()));
       const double reach = 0.5 * std::max<qreal>(1.0, s.pen_.widthF());
-      for (qsizetype i = std::max<qsizetype>(0, trail_series_[k - from].count - 1); i < s.points_.size();
-           ++i) {
-        const QPointF& q = s.points_[i];
-        if (!std::isfinite(q.x()) || !std::isfinite(q.y())) continue;
-        const double X = std::clamp(m.px(q.x()), -1e5, 1e5);
-        lo = std::min(lo, X - reach);
-        hi = std::max(hi, X + reach);
-      }
+      for (qsizetype i = std::max<qsizetype>(0, kept - 1); i < static_cast<qsizetype>(drawn.size()); ++i)
+        cover(drawn[static_cast<size_t>(i)], reach);
+      if (s.visible_)
+        for (qsizetype i = std::max<qsizetype>(0, kept - 1); i < s.points_.size(); ++i)
+          cover(widget_x(s.points_[i]), reach);
     }
     if (hi >= lo && hi >= clip.left() - 2 && lo <= clip.right() + 2) {
       const qreal dpr = trail_.devicePixelRatio();
@@ -107,9 +112,17 @@ void Plot::update_trail(const Layout& L, size_t end) {
       draw_lines(tp, m, from, end, strip);
     }
   }
-  trail_series_.clear();
-  for (size_t k = from; k < end; ++k)
-    trail_series_.push_back({series_[k].get(), series_[k]->revision_, series_[k]->points_.size()});
+  trail_series_.resize(end - from);
+  for (size_t k = from; k < end; ++k) {
+    PlotSeries& s = *series_[k];
+    TrailSeries& t = trail_series_[k - from];
+    t.s = &s;
+    t.x.clear();
+    if (s.visible_)
+      for (const QPointF& q : s.points_)
+        t.x.push_back(widget_x(q));
+    s.unchanged_ = s.points_.size();
+  }
 }
 
 } // namespace indentlab::gui

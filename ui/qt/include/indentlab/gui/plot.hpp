@@ -29,11 +29,12 @@
 /// that pixmap and then only the live curves, the marker labels and the frame. setBackgroundCache(false)
 /// draws everything directly, the same picture (the tests compare them).
 ///
-/// A live series that only grows (each change keeps its points and adds
-/// some at its end: X(t), p(t), P(t) during a run) is kept too, in a second
-/// pixmap, the trail: the background with those curves stroked over it. A
-/// repaint restores the background and strokes the curves again only in the
-/// columns the new points can colour, then draws the trail. The trail is the
+/// A live series that only grows (each change keeps its points, but perhaps
+/// the last one, and adds some at its end: X(t), p(t), P(t) during a run,
+/// thinned or not) is kept too, in a second pixmap, the trail: the
+/// background with those curves stroked over it. A repaint restores the
+/// background and strokes the curves again only in the columns the changed
+/// points (gone and new) can colour, then draws the trail. The trail is the
 /// same picture as the whole curves stroked at once (plot_trail.cpp says
 /// why; test_plot_trail compares them); it is rebuilt with the background
 /// and whenever such a series changes otherwise (a new run, a scrub back, a
@@ -117,16 +118,16 @@ public:
 private:
   friend class Plot;
   explicit PlotSeries(Plot* plot) : plot_(plot) {}
-  /// The points change: `extends` if every point is kept and new ones come after them.
-  void points_changed(bool extends);
+  /// The points changed: their first `kept` are those before, of `before` points.
+  void points_changed(qsizetype kept, qsizetype before);
   Plot* plot_;
   QString name_;
   QList<QPointF> points_;
   QPen pen_;
   bool visible_ = true, in_legend_ = true, fits_range_ = true, static_ = false;
   qreal point_radius_ = 0;
-  unsigned long revision_ = 0; // bumped by every change of the points but an extension
-  bool extended_ = false;      // the last change of the points was an extension
+  bool grows_ = false;      // the last change kept every point but perhaps the last one, and lost none
+  qsizetype unchanged_ = 0; // leading points unchanged since the plot's trail last drew them
 };
 
 /// A vertical line at x with a short label at its top (events, arrivals).
@@ -304,11 +305,10 @@ private:
   CacheKey layout_key_, background_key_;
   QPixmap background_;
   // The trail: background_ with the growing series stroked over it, as of
-  // trail_series_ (each one's revision and the points drawn).
+  // trail_series_ (where each one's points were drawn).
   struct TrailSeries {
     const PlotSeries* s;
-    unsigned long revision;
-    qsizetype count;
+    std::vector<double> x; // widget x of each point drawn (NaN: not finite)
   };
   QPixmap trail_;
   std::vector<TrailSeries> trail_series_;
