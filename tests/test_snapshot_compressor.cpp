@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -250,15 +251,28 @@ TEST(SnapshotCompressor, AFieldsFailureReachesTheCallerOnceAndCostsThatSnapshotO
 }
 
 // A FieldCompressor keeps its buffers from one field to the next (grown for
-// a large incompressible field, then used for smaller ones): each chunk is
-// the one a fresh FieldCompressor makes of that field alone (which the
-// tests above check against HDF5's filters).
+// a large field, then used for smaller ones, then grown again for a large
+// incompressible one): each chunk is the one a fresh FieldCompressor makes
+// of that field alone (which the tests above check against HDF5's
+// filters), and what it keeps stays within held_bytes' bound.
 TEST(SnapshotCompressor, AKeptFieldCompressorMakesTheChunksOfAFreshOne) {
   FieldCompressor kept;
-  for (const auto& [nx, ny, f] : {std::tuple{257, 131, 1}, std::tuple{1, 1, 0}, std::tuple{61, 37, 2},
-                                  std::tuple{257, 131, 0}, std::tuple{3, 2, 1}}) {
-    const std::vector<float> v = field(nx, ny, 7, f);
+  double largest_field = 0, largest_chunk = 0;
+  for (const auto& [nx, ny, f] : {std::tuple{257, 131, 0}, std::tuple{1, 1, 0}, std::tuple{61, 37, 2},
+                                  std::tuple{257, 131, 1}, std::tuple{3, 2, 1}}) {
+    const std::vector<float> v = field(nx, ny, 0, f);
     FieldCompressor fresh;
-    EXPECT_TRUE(kept.compress(v) == fresh.compress(v)) << nx << " x " << ny << ", kind " << f;
+    const std::vector<unsigned char> chunk = kept.compress(v);
+    EXPECT_TRUE(chunk == fresh.compress(v)) << nx << " x " << ny << ", kind " << f;
+    // What it keeps (held_bytes' bound): the shuffle buffer, and deflate's
+    // output within 1.25 times the largest chunk (or an eighth of the
+    // largest field) and within zlib's compressBound (whose formula,
+    // zlib.h: n + n/4096 + n/16384 + n/2^25 + 13 bytes, is below 1.001 n + 13).
+    largest_field = std::max(largest_field, 4.0 * static_cast<double>(v.size()));
+    largest_chunk = std::max(largest_chunk, static_cast<double>(chunk.size()));
+    const double output = static_cast<double>(kept.held_bytes()) - largest_field;
+    EXPECT_LE(output, std::max(largest_field / 8.0 + 64, 1.25 * largest_chunk + 1)) << nx << " x " << ny;
+    EXPECT_LE(output, 1.001 * largest_field + 13) << nx << " x " << ny;
   }
+  EXPECT_GT(largest_chunk, largest_field / 2) << "the noise field is next to incompressible";
 }

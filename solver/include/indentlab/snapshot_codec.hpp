@@ -23,7 +23,7 @@ struct CompressedSnapshot {
 
 /// Compresses fields one after another on one thread, into buffers it
 /// keeps: the shuffled bytes (4 bytes a float) and zlib's output (grown
-/// to the largest compressed field seen), so that a field costs no
+/// by quarters to the largest compressed field seen), so that a field costs no
 /// zero-filling and no fresh pages but for the chunk it returns. Not
 /// thread-safe: one per thread (SnapshotCompressor's workers each own one).
 class FieldCompressor {
@@ -35,6 +35,11 @@ public:
   /// Throws std::bad_alloc when zlib or a buffer cannot get memory,
   /// IoError on any other zlib error.
   std::vector<unsigned char> compress(const std::vector<float>& field);
+  /// Bytes the buffers hold between fields: 4 n for the largest field so
+  /// far (n floats), and for zlib's output at most the larger of n / 2 and
+  /// 1.25 times the largest compressed field, never more than zlib's
+  /// compressBound(4 n).
+  std::size_t held_bytes() const { return shuffled_size_ + deflated_size_; }
 
 private:
   std::unique_ptr<unsigned char[]> shuffled_, deflated_;

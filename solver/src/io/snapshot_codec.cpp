@@ -73,8 +73,14 @@ std::vector<unsigned char> FieldCompressor::compress(const std::vector<float>& f
     if (z.avail_out == 0) {
       const std::size_t used = z.total_out;
       if (used == deflated_size_) {
-        const std::size_t grown =
-            std::max<std::size_t>(2 * deflated_size_, std::max<std::size_t>(bytes / 8, 4096));
+        // An eighth of the field to start with, then a quarter more each
+        // time, up to compressBound (deflate's output never exceeds it; the
+        // 4096 only keeps the loop going if it did): at most the larger of
+        // an eighth of the field and 1.25 times its compressed size.
+        const std::size_t bound = compressBound(static_cast<uLong>(bytes));
+        const std::size_t step =
+            std::min(bound, std::max({deflated_size_ + deflated_size_ / 4, bytes / 8, std::size_t{64}}));
+        const std::size_t grown = std::max(step, used + 4096 * (step <= used));
         auto bigger = std::make_unique_for_overwrite<unsigned char[]>(grown);
         if (used > 0) std::memcpy(bigger.get(), deflated_.get(), used);
         deflated_ = std::move(bigger);
