@@ -75,7 +75,7 @@ nlohmann::json summary_to_json(const RunSummary& s);
 class RunRecorder {
 public:
   /// output_path empty: no file. Throws IoError if the file cannot be created.
-  /// compress_apart: snapshots are compressed on a thread of their own
+  /// compress_apart: snapshots are compressed on threads of their own
   /// while the caller steps on, and written (then flushed) by the record()
   /// of the next snapshot, or by finish() (or the destructor); false:
   /// compressed and written by the record() that makes them. The file's
