@@ -109,9 +109,9 @@ ClippedRange clipped_colour_range(const Frame& f, int rows, bool is_signed, doub
   const bool have_values = f.values.size() == nx * static_cast<size_t>(std::max(f.ny, 0));
   const size_t n = have_values ? nx * static_cast<size_t>(std::clamp(rows, 0, f.ny)) : 0;
   const size_t stride = std::max<size_t>(1, n / 65536); // as follow_colour_range
-  // Branch free: every node sampled is written, and the count moves on only
-  // for the disturbed, finite ones (the sample in the same order as kept
-  // one by one, so the same selection below).
+  // One integer test a node for "finite and not +-0" (a branch the
+  // predictor learns: the undisturbed nodes lie in runs), the kept values
+  // stored into room made beforehand, in the order met.
   std::vector<float> sample(n / stride + 1);
   size_t kept = 0;
   float largest = 0;
@@ -119,15 +119,12 @@ ClippedRange clipped_colour_range(const Frame& f, int rows, bool is_signed, doub
   for (size_t k = 0; k < n; k += stride) {
     std::uint32_t bits;
     std::memcpy(&bits, &f.values[k], sizeof bits);
-    const std::uint32_t magnitude = bits & 0x7fffffffu;
+    if ((bits & 0x7fffffffu) - 1u >= 0x7f7fffffu) continue; // +-0, infinite or NaN
     bits &= value_bits;
     float v;
     std::memcpy(&v, &bits, sizeof v);
-    sample[kept] = v;
-    const bool keep = magnitude - 1u < 0x7f7fffffu; // not +-0, not infinite or NaN
-    kept += keep;
-    const float shown = keep ? v : 0.0f;
-    largest = largest > shown ? largest : shown;
+    sample[kept++] = v;
+    largest = largest > v ? largest : v;
   }
   sample.resize(kept);
   ClippedRange out;
