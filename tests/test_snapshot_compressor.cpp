@@ -276,3 +276,64 @@ TEST(SnapshotCompressor, AKeptFieldCompressorMakesTheChunksOfAFreshOne) {
   }
   EXPECT_GT(largest_chunk, largest_field / 2) << "the noise field is next to incompressible";
 }
+
+// Of three fields on two workers, field 1 fails at once and field 0 goes on
+// compressing until the caller is inside take(), which must wait for it:
+// a take() that returned as soon as an error was recorded would leave
+// field 0's worker writing its chunk and its count into the job after it,
+// costing (or corrupting) the next snapshot too. The next snapshot is then
+// the chunks a FieldCompressor makes of it alone.
+TEST(SnapshotCompressor, AFailedSnapshotIsTakenOnlyOnceEveryFieldIsDone) {
+  std::mutex m;
+  std::condition_variable cv;
+  bool error_recorded = false, taking = false, field0_done = false;
+  const SnapshotCompressor::FieldCodec codec = [&](FieldCompressor& c, const std::vector<float>& v) {
+    const float id = v[0]; // s + f / 100 (field())
+    if (id == field(1, 1, 0, 1)[0]) throw std::bad_alloc();
+    if (id == field(1, 1, 0, 2)[0]) {
+      // Field 2 goes to the worker that failed field 1, once it has
+      // recorded that failure (under the compressor's lock).
+      std::lock_guard lock(m);
+      error_recorded = true;
+      cv.notify_all();
+    }
+    if (id == field(1, 1, 0, 0)[0]) {
+      std::unique_lock lock(m);
+      cv.wait_for(lock, std::chrono::seconds(60), [&] { return taking; });
+    }
+    std::vector<unsigned char> chunk = c.compress(v);
+    if (id == field(1, 1, 0, 0)[0]) {
+      std::lock_guard lock(m);
+      field0_done = true;
+    }
+    return chunk;
+  };
+  SnapshotCompressor compressor(2, codec);
+  ASSERT_EQ(compressor.threads(), 2u);
+  // Field 0 large (a few milliseconds of deflate after the caller enters
+  // take()), fields 1 and 2 small.
+  std::vector<std::vector<float>> first = {field(401, 401, 0, 1), field(5, 3, 0, 1), field(5, 3, 0, 2)};
+  first[0][0] = field(1, 1, 0, 0)[0];
+  compressor.submit(0.0, names_of(3), first);
+  {
+    std::unique_lock lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(60), [&] { return error_recorded; }));
+    taking = true;
+    cv.notify_all();
+  }
+  EXPECT_THROW(compressor.take(), std::bad_alloc);
+  bool done_before_take_returned = false;
+  {
+    std::lock_guard lock(m);
+    done_before_take_returned = field0_done;
+  }
+  ASSERT_TRUE(done_before_take_returned) << "take() returned while field 0 was still being compressed";
+  compressor.submit(0.1, names_of(3), snapshot(61, 37, 1, 3));
+  const std::optional<CompressedSnapshot> next = compressor.take();
+  ASSERT_TRUE(next.has_value());
+  ASSERT_EQ(next->chunks.size(), 3u);
+  FieldCompressor alone;
+  for (int f = 0; f < 3; ++f)
+    EXPECT_TRUE(next->chunks[f] == alone.compress(field(61, 37, 1, f))) << "field " << f;
+  EXPECT_EQ(next->t, 0.1);
+}
