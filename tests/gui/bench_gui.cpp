@@ -26,7 +26,13 @@
 //    RunController::max_fps frames a second, 1 step a frame);
 //  - unpaced: the solver running flat out, the GUI drawing what it can;
 //    solver throughput against indentlab-batch of the same scene (both record
-//    the HDF5 file, both use the scene's threads);
+//    the HDF5 file, both use the scene's threads), over the same span in
+//    both: the summary's wall_seconds, from before the first step to after
+//    the last (with the recording and, in the window, the frames), without
+//    the file's finish (the last snapshot's write, the fsync: a quarter of
+//    a second at d/400), which batch's summary leaves out; the whole runs
+//    too (the window from start to finished, batch's process from start to
+//    exit);
 //  - cpu: CPU time per idle redraw of the whole process and of the GUI
 //    thread alone (the rest: llvmpipe's rasterising threads), steadier than
 //    wall time when the machine is loaded (the load average is printed);
@@ -217,6 +223,10 @@ struct Window {
 
 struct RunFigures {
   double seconds = 0, redraws_per_second = 0;
+  /// The run's own summary wall_seconds: from the worker's first frame to
+  /// its last step (the steps, their recording, the frames), as
+  /// indentlab-batch's summary times its steps; 0 if the run left none.
+  double stepping_seconds = 0;
   long redraws = 0;
   double solver_cpu = 0;         // CPU s of every thread but the GUI thread (the solver's worker)
   double gui_cpu = 0;            // CPU s of the GUI thread
@@ -245,6 +255,8 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   r.solver_cpu = cpu_seconds() - p0 - r.gui_cpu;
   r.x_cpu = xserver_cpu_seconds() - x0;
   r.redraws = w.fieldView()->renders() - renders0;
+  if (const gui::RunController::Results* res = w.controller().results())
+    r.stepping_seconds = res->summary.wall_seconds;
   r.redraws_per_second = static_cast<double>(r.redraws) / r.seconds;
   r.passes = w.controller().passes();
   r.longest_pass = w.controller().longestPass();
@@ -513,9 +525,13 @@ void plots_in_window(const Scene& scene, Size size, const char* grid) {
   w.close();
 }
 
-/// indentlab-batch on the same scene, recording the HDF5 file: wall seconds.
-double batch_seconds(const Scene& scene, nlohmann::json& summary, double* cpu) {
+/// indentlab-batch on the same scene, recording the HDF5 file: its summary's
+/// wall_seconds (set-up and steps: the file's finish, its last snapshot and
+/// fsync, come after); *cpu its CPU time, *process its wall from start to
+/// exit (with the process's start and the file's finish).
+double batch_seconds(const Scene& scene, nlohmann::json& summary, double* cpu, double* process) {
   const double c0 = children_cpu_seconds();
+  const auto t0 = Clock::now();
   const std::string tmp = QDir::tempPath().toStdString() + "/bench_gui_headless.h5";
   QProcess batch;
   batch.start(QStringLiteral(INDENTLAB_BATCH_EXE),
@@ -527,6 +543,7 @@ double batch_seconds(const Scene& scene, nlohmann::json& summary, double* cpu) {
     std::fprintf(stderr, "bench_gui: indentlab-batch failed\n");
     std::exit(1);
   }
+  *process = seconds_since(t0);
   summary = nlohmann::json::parse(batch.readAllStandardOutput().toStdString());
   std::remove(tmp.c_str());
   *cpu = children_cpu_seconds() - c0;
@@ -648,29 +665,33 @@ int main(int argc, char** argv) {
     Scene paced_scene = scene; // paced: about 4 s of run
     paced_scene.time.t_end = std::min(g.t_end, 120 * scene.dt());
     for (const Size& s : sizes) {
-      std::vector<double> idle, cpu, gms, xms, paced, unpaced, ucpu, wall_share, cpu_share, gui_load, a, b, c,
-          d;
+      std::vector<double> idle, cpu, gms, xms, paced, unpaced, ucpu, wall_share, whole_share, cpu_share,
+          gui_load, a, b, c, d;
       for (int r = 0; r < reps; ++r) {
         if (run_unpaced) {
           nlohmann::json summary;
-          double head_cpu = 0;
-          const double head = batch_seconds(scene, summary, &head_cpu);
+          double head_cpu = 0, head_process = 0;
+          const double head = batch_seconds(scene, summary, &head_cpu, &head_process);
           const RunFigures u = run_in_window(scene, s, false);
           const double steps = summary["steps"].get<double>();
           std::printf(
-              "  (run %d: %s %dx%d: indentlab-batch %.2f s wall %.2f s CPU, %.0f steps/s; GUI unpaced "
-              "%.2f s wall, %.0f steps/s, solver %.2f s CPU, GUI thread %.2f s CPU, X server %.2f s CPU; "
-              "GUI/batch %.0f %% "
-              "wall, %.0f %% CPU; %.1f redraws/s; worker: %ld passes (longest %d steps), %ld frames filled, "
+              "  (run %d: %s %dx%d: indentlab-batch %.2f s stepping (%.2f s process) %.2f s CPU, %.0f "
+              "steps/s; "
+              "GUI unpaced %.2f s stepping (%.2f s start to finished), %.0f steps/s, solver %.2f s CPU, GUI "
+              "thread %.2f s CPU, X server %.2f s CPU; GUI/batch %.0f %% stepping, %.0f %% whole run, %.0f "
+              "%% "
+              "CPU; %.1f redraws/s; worker: %ld passes (longest %d steps), %ld frames filled, "
               "%ld taken, %ld in written-ahead buffers; load %.1f)\n",
-              r + 1, g.name, s.w, s.h, head, head_cpu, steps / head, u.seconds, steps / u.seconds,
-              u.solver_cpu, u.gui_cpu, u.x_cpu, 100 * head / u.seconds, 100 * head_cpu / u.solver_cpu,
+              r + 1, g.name, s.w, s.h, head, head_process, head_cpu, steps / head, u.stepping_seconds,
+              u.seconds, steps / u.stepping_seconds, u.solver_cpu, u.gui_cpu, u.x_cpu,
+              100 * head / u.stepping_seconds, 100 * head_process / u.seconds, 100 * head_cpu / u.solver_cpu,
               u.redraws_per_second, u.passes, u.longest_pass, u.published, u.taken, u.stocked,
               load_average());
           unpaced.push_back(u.redraws_per_second);
           // CPU ms per redraw while running: the GUI thread's (the solver's is the rest).
           ucpu.push_back(1e3 * u.gui_cpu / static_cast<double>(std::max(1L, u.redraws)));
-          wall_share.push_back(100 * head / u.seconds);
+          wall_share.push_back(100 * head / u.stepping_seconds);
+          whole_share.push_back(100 * head_process / u.seconds);
           cpu_share.push_back(100 * head_cpu / u.solver_cpu);
           gui_load.push_back(100 * u.gui_cpu / u.seconds);
         }
@@ -688,10 +709,12 @@ int main(int argc, char** argv) {
         }
       }
       if (run_unpaced)
-        std::printf("  => %s %dx%d: the GUI's solver at %.0f %% of indentlab-batch (wall, median of %d; "
-                    "target >= 90 %%), %.0f %% by CPU time, %.1f redraws a second unpaced; load %.1f\n",
-                    g.name, s.w, s.h, median(wall_share), reps, median(cpu_share), median(unpaced),
-                    load_average());
+        std::printf(
+            "  => %s %dx%d: the GUI's solver at %.0f %% of indentlab-batch (stepping wall, median of %d; "
+            "target >= 90 %%), the whole run at %.0f %%, %.0f %% by CPU time, %.1f redraws a second "
+            "unpaced; load %.1f\n",
+            g.name, s.w, s.h, median(wall_share), reps, median(whole_share), median(cpu_share),
+            median(unpaced), load_average());
       char window[32];
       std::snprintf(window, sizeof window, "%dx%d", s.w, s.h);
       std::printf(
@@ -710,7 +733,8 @@ int main(int argc, char** argv) {
       "unpaced:\n"
       "flat out); u-cpu: GUI thread CPU ms per redraw while running unpaced; solver: the GUI's solver steps "
       "a\n"
-      "second / indentlab-batch's on the same scene (unpaced; the target is >= 90 %%); cpu %%: "
+      "second / indentlab-batch's on the same scene, over the steps (unpaced; the target is >= 90 %%); cpu "
+      "%%: "
       "indentlab-batch\n"
       "CPU time / the GUI run's CPU time of every thread but the GUI thread (solver, llvmpipe); gui %%: GUI\n"
       "thread CPU / wall while running unpaced; v-up, v-pt, p-up, p-pt: CPU ms of the field view's update\n"

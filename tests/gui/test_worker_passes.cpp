@@ -167,3 +167,33 @@ TEST(WorkerPasses, AStepBudgetEndsAPassWhereItEnds) {
 }
 
 } // namespace
+
+// A window starts its runs paused (until the user presses Run) and a run
+// may be paused midway: the run's summary times the run without those
+// waits, as indentlab-batch's summary times its steps, so that its rates
+// (cell_updates_per_second, in the saved file too) are the run's. Before,
+// its wall time ran from the worker's start, the waiting included.
+TEST(WorkerPasses, TheRunsWallTimeLeavesOutTheTimePaused) {
+  const Scene scene = blocked_scene(0.5);
+  QElapsedTimer since_open;
+  since_open.start();
+  auto w = open_window(scene);
+  constexpr qint64 kPauseMs = 800; // the window sits paused before Run
+  while (since_open.elapsed() < kPauseMs)
+    QApplication::processEvents(QEventLoop::AllEvents, 10);
+  w->controller().setPaced(false);
+  QElapsedTimer since_run;
+  since_run.start();
+  w->runOrPause();
+  wait_for_the_end(*w, scene.steps());
+  const double open_to_end = 1e-3 * static_cast<double>(since_open.elapsed());
+  const double run_to_end = 1e-3 * static_cast<double>(since_run.elapsed());
+  const gui::RunController::Results* results = w->controller().results();
+  ASSERT_NE(results, nullptr);
+  const double wall = results->summary.wall_seconds;
+  EXPECT_GT(wall, 0.0);
+  // The worker starts its clock after it is set up and shows step 0, both
+  // within the pause: at most the time from Run to the end, the 0.8 s paused
+  // left out (before: about open_to_end).
+  EXPECT_LE(wall, run_to_end) << "opened to end " << open_to_end << " s";
+}

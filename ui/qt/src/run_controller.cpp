@@ -238,6 +238,7 @@ struct RunController::WorkerRun {
   Frame frame;                                  // filled, then swapped into the slot
   std::vector<double> t, X, Xg, pen, load, t_P; // per step since the last frame
   double stepping = 0;                          // seconds spent stepping and recording
+  double paused = 0;                            // seconds spent paused (waiting for the user)
   int done = 0;                                 // steps done
   std::size_t receivers_sent = 0;               // receiver samples handed over so far
   int since_frame = 0;                          // steps since the last frame
@@ -292,8 +293,10 @@ int RunController::begin_pass(WorkerRun& w, bool& end_of_budget) {
       lock.lock();
     }
     for (;;) {
+      const auto wait_from = Clock::now();
       control_cv_.wait(
           lock, [&] { return hand_off_.cancel_requested() || !paused_ || step_budget_ > 0 || republish_; });
+      w.paused += std::chrono::duration<double>(Clock::now() - wait_from).count();
       if (!republish_ || hand_off_.cancel_requested()) break;
       republish_ = false;
       lock.unlock();
@@ -391,7 +394,11 @@ void RunController::worker_main(Scene scene, std::string path, std::uint64_t gen
       advance_and_record(w, n);
       frame_after_pass(w, n, end_of_budget);
     }
-    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    // The run's wall time, as batch's summary has it: from before the first
+    // step to after the last, without the time it sat paused (a window
+    // starts its runs paused until the user presses Run), so that the
+    // summary's rates are the run's.
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count() - w.paused;
     RunSummary summary = w.recorder.summary(w.sim, wall);
     w.recorder.finish(summary);
     if (w.sim.finished()) {
