@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
+#include <span>
 
 #include <vtkLookupTable.h>
 
@@ -111,8 +113,10 @@ ClippedRange clipped_colour_range(const Frame& f, int rows, bool is_signed, doub
   const size_t stride = std::max<size_t>(1, n / 65536); // as follow_colour_range
   // One integer test a node for "finite and not +-0" (a branch the
   // predictor learns: the undisturbed nodes lie in runs), the kept values
-  // stored into room made beforehand, in the order met.
-  std::vector<float> sample(n / stride + 1);
+  // stored into room made beforehand (not zeroed: ~290 kB a frame at d/400),
+  // in the order met.
+  const std::unique_ptr<float[]> room = std::make_unique_for_overwrite<float[]>(n / stride + 1);
+  float* const sample_at = room.get();
   size_t kept = 0;
   float largest = 0;
   const std::uint32_t value_bits = is_signed ? 0x7fffffffu : 0xffffffffu; // |value| when signed
@@ -123,10 +127,10 @@ ClippedRange clipped_colour_range(const Frame& f, int rows, bool is_signed, doub
     bits &= value_bits;
     float v;
     std::memcpy(&v, &bits, sizeof v);
-    sample[kept++] = v;
+    sample_at[kept++] = v;
     largest = largest > v ? largest : v;
   }
-  sample.resize(kept);
+  const std::span<float> sample(sample_at, kept);
   ClippedRange out;
   out.percentile = std::clamp(percentile, 0.0, 100.0);
   double m = 0;
