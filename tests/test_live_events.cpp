@@ -365,3 +365,34 @@ TEST(LiveEvents, TheWholeHistoryFunctionsAreTheOracle) {
   expect_same_events(edge_speed_events(r.t, r.X, s.material.kappa), oracle_events(r.t, r.X, s.material.kappa),
                      r.t.size());
 }
+
+// A new run at another time step whose edge has not moved yet: its first
+// samples have the same X as the last run's (all 0, bit for bit) at other
+// times, so only its t tells it from an extension of that run. Its speed
+// and events are the oracle's of its own history.
+TEST(LiveEvents, ANewRunWithTheSameEdgeAtOtherTimesStartsOver) {
+  const double kappa = 0.3;
+  Series t_first, X_first, t_next, X_next;
+  for (int k = 0; k < 300; ++k) {
+    t_first.push_back(0.001 * k);
+    X_first.push_back(0.0);
+  }
+  for (int k = 0; k < 900; ++k) {
+    const double t = 0.002 * k;
+    t_next.push_back(t);
+    X_next.push_back(k < 300 ? 0.0 : 0.9 * (t - 0.6) * (t - 0.6) / 0.6);
+  }
+  SmoothedEdgeSpeed smoothed;
+  EdgeSpeedEvents events(kappa);
+  EXPECT_TRUE(smoothed.update(t_first, X_first));
+  events.update(t_first, X_first);
+  ASSERT_GT(smoothed.final_samples(), 0u);
+  EXPECT_FALSE(smoothed.update(t_next, X_next));
+  events.update(t_next, X_next);
+  const SmoothedSpeed want = oracle_speed(t_next, X_next);
+  EXPECT_EQ(smoothed.speed().t, want.t);
+  EXPECT_EQ(smoothed.speed().speed, want.speed);
+  const std::vector<Event> want_events = oracle_events(t_next, X_next, kappa);
+  EXPECT_FALSE(want_events.empty()) << "the speed 3 (t - 0.6) passes cR, c2 and c1 = 1 before t = 1";
+  expect_same_events(events.events(), want_events, t_next.size());
+}
