@@ -355,14 +355,28 @@ void FieldView::draw_colour_bar(QPainter& p, QFont& font) {
   double scale = 1;
   QString title_text = QString::fromStdString(ui::colour_bar_title(f.field, range_, &scale, f.geometry));
   if (difference_mode_) title_text.prepend(QStringLiteral("\u0394 ")); // a difference of two runs
-  if (!clip_note_.isEmpty()) // a short form where the whole would be cut at the view's left edge
-    title_text +=
-        QLatin1Char('\n') + (fm.horizontalAdvance(clip_note_) < 0.95 * vw ? clip_note_ : tr("clipped"));
+  TitleMeasure& measured = title_measure_;
+  if (measured.font != font) {
+    measured = TitleMeasure{};
+    measured.font = font;
+  }
+  if (!clip_note_.isEmpty()) { // a short form where the whole would be cut at the view's left edge
+    if (measured.note != clip_note_) {
+      measured.note = clip_note_;
+      measured.note_width = fm.horizontalAdvance(clip_note_);
+    }
+    title_text += QLatin1Char('\n') + (measured.note_width < 0.95 * vw ? clip_note_ : tr("clipped"));
+  }
   // The title (two lines: name, [unit]) ends at the bar's top, 0.18 of the
   // height down; in a view too low for that (below about 160 px) its top
   // is 2 px below the view's, and the bar starts under it.
-  const double title_h =
-      fm.boundingRect(QRectF(0, 0, vw, vh), Qt::AlignRight | Qt::AlignTop, title_text).height();
+  if (measured.text != title_text || measured.view != QSizeF(vw, vh)) {
+    measured.text = title_text;
+    measured.view = QSizeF(vw, vh);
+    measured.height =
+        fm.boundingRect(QRectF(0, 0, vw, vh), Qt::AlignRight | Qt::AlignTop, title_text).height();
+  }
+  const double title_h = measured.height;
   const double title_bottom = std::max(0.18 * vh, 2.0 + title_h);
   // The bar starts half a line below its title: the label of its top tick,
   // centred on it, then ends at the title's bottom.

@@ -40,8 +40,10 @@
 #include <vector>
 
 #include <QColor>
+#include <QFont>
 #include <QImage>
 #include <QPoint>
+#include <QSizeF>
 #include <QString>
 #include <QSurfaceFormat>
 #include <QWidget>
@@ -243,6 +245,16 @@ private:
   QString caption_;
   QRectF title_box_, title_full_;
   QString title_text_;
+  // The colour bar title's height and the clip note's width, measured for
+  // the texts, font and view size beside them (they change with the field,
+  // the range's power of ten or the size, not with every frame).
+  struct TitleMeasure {
+    QString text, note;
+    QFont font;
+    QSizeF view;
+    double height = 0, note_width = 0;
+  };
+  TitleMeasure title_measure_;
   DrawnTextLog text_log_;
   // The colour bar's bins, drawn once into bar_image_ (at bar_at_, device
   // pixels / ratio) for the table and rectangle in bar_key_.
