@@ -249,6 +249,33 @@ TEST(PlotTrail, ALastPointReplacedShortOfItIsErased) {
   EXPECT_EQ(cached.plot.trailBuilds(), 1);
 }
 
+// Two changes between repaints (packets come faster than the redraws): the
+// last four points moved, then one appended. The repaint must restore the
+// columns of every point changed since the trail drew them, not only of
+// those the last change replaced.
+TEST(PlotTrail, ChangesBetweenTwoRepaintsAllCount) {
+  EdgePlot cached(true, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap)),
+      direct(false, pen_of(2.0, Qt::RoundJoin, Qt::FlatCap));
+  QList<QPointF> e;
+  for (int k = 0; k <= 40; ++k)
+    e.append(QPointF(0.01 * k, 0.2 + 0.05 * std::sin(0.3 * k)));
+  for (EdgePlot* p : {&cached, &direct}) {
+    p->plot.setYRange(0, 0.7);
+    p->edge->replace(e);
+  }
+  EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0);
+  for (qsizetype k = e.size() - 4; k < e.size(); ++k)
+    e[k].ry() += 0.15;
+  for (EdgePlot* p : {&cached, &direct})
+    p->edge->replace(e);
+  e.append(QPointF(0.45, 0.3));
+  for (EdgePlot* p : {&cached, &direct})
+    p->edge->replace(e);
+  EXPECT_EQ(differing_pixels(cached.shot(), direct.shot()), 0) << "the points moved before the last change";
+  EXPECT_EQ(cached.plot.trailSeries(), 1u);
+  EXPECT_EQ(cached.plot.trailBuilds(), 1) << "drawn through the trail, not rebuilt";
+}
+
 TEST(PlotTrail, PensItCannotDrawExactlyStayOutOfTheTrail) {
   for (const QPen& pen : {QPen(QColor(20, 140, 60), 2.0, Qt::DashLine, Qt::FlatCap, Qt::RoundJoin),
                           QPen(QColor(20, 140, 60), 2.0, Qt::SolidLine, Qt::FlatCap, Qt::MiterJoin),
