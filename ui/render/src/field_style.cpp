@@ -184,19 +184,20 @@ ColumnTaps column_taps(const PixelGrid& g, double x_shift, double h, int c_axis,
 
 /// The line of one image row, columns lo .. hi of `line` (cols + 1 entries,
 /// the last a copy of the one before): node rows a and b interpolated in
-/// depth with weight vr, line[c_axis + i] = a[i] + vr (b[i] - a[i]) for
-/// i >= 0, and the mirrored side line[c_axis - i] = sign (the same) for
-/// i > 0. Each entry is the same float as computing the half row first and
-/// mirroring it.
+/// depth with weight vr, half[i] = a[i] + vr (b[i] - a[i]) for the nodes
+/// i >= 0 read (half = line + c_axis), in one pass forwards through the two
+/// rows, then the mirrored side line[c_axis - i] = sign half[i] copied.
 void row_line(const float* a, const float* b, float vr, float sign, int c_axis, int cols, int lo, int hi,
               float* line) {
-  for (int c = lo; c <= std::min(hi, c_axis - 1); ++c) { // mirrored: node i = c_axis - c
-    const int i = c_axis - c;
-    line[c] = sign * (a[i] + vr * (b[i] - a[i]));
-  }
+  // The nodes read, i = |c - c_axis| for c in lo .. hi (hi may be the pad).
+  const int d_lo = lo - c_axis, d_hi = std::min(hi, cols - 1) - c_axis;
+  const int i_lo = d_lo <= 0 && d_hi >= 0 ? 0 : std::min(std::abs(d_lo), std::abs(d_hi));
+  const int i_hi = std::max(std::abs(d_lo), std::abs(d_hi));
   float* half = line + c_axis;
-  for (int i = std::max(lo - c_axis, 0); i <= std::min(hi, cols - 1) - c_axis; ++i)
+  for (int i = i_lo; i <= i_hi; ++i)
     half[i] = a[i] + vr * (b[i] - a[i]);
+  for (int c = lo; c <= std::min(hi, c_axis - 1); ++c)
+    line[c] = sign * half[c_axis - c];
   line[cols] = line[cols - 1]; // c0 = cols - 1 reads c0 + 1
 }
 
