@@ -17,6 +17,7 @@
 #include "indentlab/simulation.hpp"
 #include "indentlab/units.hpp"
 #include "support/hertz_impact_scene.hpp"
+#include "support/stepped_run.hpp"
 
 using namespace indentlab;
 
@@ -87,25 +88,8 @@ namespace {
 
 /// A run stepped here (not through the runner): its edge and punch history
 /// as the GUI receives them, and the load history the events must follow.
-struct SteppedRun {
-  std::vector<double> t, X;
-  ContactHistory punch;
-};
-
-SteppedRun step_through(const Scene& s) {
-  Simulation sim(s);
-  SteppedRun r;
-  while (!sim.finished()) {
-    sim.step();
-    r.t.push_back(sim.time());
-    r.X.push_back(sim.edge_subgrid());
-    r.punch.t.push_back(sim.time());
-    r.punch.p.push_back(sim.penetration());
-    r.punch.t_P.push_back(sim.stress_time());
-    r.punch.P.push_back(sim.load());
-  }
-  return r;
-}
+using indentlab::testing::step_through;
+using indentlab::testing::SteppedRun;
 
 const Event* find(const std::vector<Event>& ev, EventKind kind) {
   for (const Event& e : ev)

@@ -19,10 +19,14 @@
 #include "indentlab/live_events.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
+#include "support/stepped_run.hpp"
 
 using namespace indentlab;
 
 namespace {
+
+using indentlab::testing::step_through;
+using indentlab::testing::SteppedRun;
 
 using Series = std::vector<double>;
 
@@ -162,26 +166,11 @@ void wedge_edge(const std::function<double(double)>& p, double tan_theta, double
   }
 }
 
-struct SteppedRun {
-  Series t, X;
-  ContactHistory punch;
-};
-
-SteppedRun step_through(Scene s) {
+/// The scene on one thread, without snapshots, stepped one step at a time.
+SteppedRun step_through_alone(Scene s) {
   s.scheme.threads = 1;
   s.output.snapshot_interval = 0;
-  Simulation sim(s);
-  SteppedRun r;
-  while (!sim.finished()) {
-    sim.step();
-    r.t.push_back(sim.time());
-    r.X.push_back(sim.edge_subgrid());
-    r.punch.t.push_back(sim.time());
-    r.punch.p.push_back(sim.penetration());
-    r.punch.t_P.push_back(sim.stress_time());
-    r.punch.P.push_back(sim.load());
-  }
-  return r;
+  return step_through(s);
 }
 
 } // namespace
@@ -296,7 +285,7 @@ TEST(LiveEvents, EveryPacketSplittingGivesTheWholeHistorysAnswer) {
     SCOPED_TRACE("fig6 (d/50), the solver's sub-grid edge");
     Scene s = scene_from_preset("fig6");
     s.grid.dx = 0.02;
-    const SteppedRun r = step_through(s);
+    const SteppedRun r = step_through_alone(s);
     check_all_splittings(r.t, r.X, s.material.kappa);
   }
 }
@@ -306,7 +295,7 @@ TEST(LiveEvents, LiveRunEventsEqualRunEventsForAnImpact) {
   // course from the punch's history, after every packet.
   Scene s = scene_from_preset("impact_cylinder");
   s.grid.dx = 0.02;
-  const SteppedRun r = step_through(s);
+  const SteppedRun r = step_through_alone(s);
   LiveRunEvents live;
   live.reset(s);
   SteppedRun part;
@@ -358,7 +347,7 @@ TEST(LiveEvents, TheWholeHistoryFunctionsAreTheOracle) {
   // the oracle's values for a whole run.
   Scene s = scene_from_preset("fig6");
   s.grid.dx = 0.02;
-  const SteppedRun r = step_through(s);
+  const SteppedRun r = step_through_alone(s);
   const SmoothedSpeed got = smoothed_edge_speed(r.t, r.X), want = oracle_speed(r.t, r.X);
   EXPECT_EQ(got.t, want.t);
   EXPECT_EQ(got.speed, want.speed);
