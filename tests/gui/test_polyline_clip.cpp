@@ -67,25 +67,13 @@ QPen plot_pen(Qt::PenStyle style, double width) {
   return pen;
 }
 
-/// The polyline as a plot strokes it (clip to the data rectangle widened by
-/// a pixel, antialiased), whole or through draw_clipped_polyline.
-QImage stroke(const QPolygonF& poly, const QPen& pen, int w, int h, bool clipped) {
-  QImage img(w, h, QImage::Format_ARGB32_Premultiplied);
-  img.fill(Qt::white);
-  QPainter p(&img);
-  const QRectF clip = QRectF(40, 20, w - 50, h - 40).adjusted(-1, -1, 1, 1);
-  p.setClipRect(clip);
-  p.setRenderHint(QPainter::Antialiasing, true);
-  p.setPen(pen);
-  if (clipped)
-    draw_clipped_polyline(p, poly, clip.left(), clip.right());
-  else
-    p.drawPolyline(poly);
-  return img;
-}
+/// How a test strokes the polyline: whole, or through draw_clipped_polyline
+/// clipped in x alone or in x and y (the clip rectangle).
+enum class Drawn { Whole, ClippedInX, ClippedInRect };
 
-/// As stroke(), clipped in x and y (draw_clipped_polyline with the clip rectangle).
-QImage stroke_in_rect(const QPolygonF& poly, const QPen& pen, int w, int h, bool clipped) {
+/// The polyline as a plot strokes it (clip to the data rectangle widened by
+/// a pixel, antialiased).
+QImage stroke(const QPolygonF& poly, const QPen& pen, int w, int h, Drawn how) {
   QImage img(w, h, QImage::Format_ARGB32_Premultiplied);
   img.fill(Qt::white);
   QPainter p(&img);
@@ -93,10 +81,11 @@ QImage stroke_in_rect(const QPolygonF& poly, const QPen& pen, int w, int h, bool
   p.setClipRect(clip);
   p.setRenderHint(QPainter::Antialiasing, true);
   p.setPen(pen);
-  if (clipped)
-    draw_clipped_polyline(p, poly, clip);
-  else
-    p.drawPolyline(poly);
+  switch (how) {
+  case Drawn::Whole: p.drawPolyline(poly); break;
+  case Drawn::ClippedInX: draw_clipped_polyline(p, poly, clip.left(), clip.right()); break;
+  case Drawn::ClippedInRect: draw_clipped_polyline(p, poly, clip); break;
+  }
   return img;
 }
 
@@ -143,7 +132,8 @@ TEST(PolylineClip, TheStrokeInsideTheClipIsTheWholePolylines) {
           std::vector<QPen> pens{plot_pen(Qt::SolidLine, 2.0)};
           if (kind == Data::Spiky) pens.push_back(plot_pen(Qt::SolidLine, 7.0));
           for (const QPen& pen : pens) {
-            const QImage whole = stroke(poly, pen, w, h, false), clipped = stroke(poly, pen, w, h, true);
+            const QImage whole = stroke(poly, pen, w, h, Drawn::Whole),
+                         clipped = stroke(poly, pen, w, h, Drawn::ClippedInX);
             ASSERT_GT(coloured_pixels(whole), 200) << w << " px";
             EXPECT_EQ(differing_pixels(whole, clipped), 0)
                 << w << " px, data " << static_cast<int>(kind) << ", zoom " << zoom << ", reversed "
@@ -168,7 +158,9 @@ TEST(PolylineClip, ADashedPenLosesOnlyItsTrailingPoints) {
                                      reversed ? c - half : c + half, h, static_cast<unsigned>(w + cases));
         for (Qt::PenStyle style : {Qt::DashLine, Qt::DotLine}) {
           const QPen pen = plot_pen(style, 1.5);
-          EXPECT_EQ(differing_pixels(stroke(poly, pen, w, h, false), stroke(poly, pen, w, h, true)), 0)
+          EXPECT_EQ(differing_pixels(stroke(poly, pen, w, h, Drawn::Whole),
+                                     stroke(poly, pen, w, h, Drawn::ClippedInX)),
+                    0)
               << w << " px, data " << static_cast<int>(kind) << ", reversed " << reversed << ", style "
               << static_cast<int>(style);
           ++cases;
@@ -250,9 +242,9 @@ TEST(PolylineClip, LevelRunsMergedStrokeTheSamePixels) {
               QPen pen = plot_pen(Qt::SolidLine, width);
               pen.setJoinStyle(join);
               pen.setCapStyle(cap);
-              const QImage whole = stroke_in_rect(poly, pen, w, h, false);
+              const QImage whole = stroke(poly, pen, w, h, Drawn::Whole);
               ASSERT_GT(coloured_pixels(whole), 300);
-              EXPECT_EQ(differing_pixels(whole, stroke_in_rect(poly, pen, w, h, true)), 0)
+              EXPECT_EQ(differing_pixels(whole, stroke(poly, pen, w, h, Drawn::ClippedInRect)), 0)
                   << (waves ? "waves" : "cusp") << ", zoom " << zoom << ", reversed " << reversed
                   << ", width " << width << ", join " << join << ", cap " << cap;
               ++cases;
@@ -288,9 +280,9 @@ TEST(PolylineClip, SegmentsBeyondTheTopOrBottomAreLeftOut) {
   const QRectF clip = QRectF(40, 20, w - 50, h - 40).adjusted(-1, -1, 1, 1);
   for (const Qt::PenStyle style : {Qt::SolidLine, Qt::DotLine, Qt::DashLine}) {
     const QPen pen = plot_pen(style, 1.5);
-    const QImage whole = stroke_in_rect(v, pen, w, h, false);
+    const QImage whole = stroke(v, pen, w, h, Drawn::Whole);
     ASSERT_GT(coloured_pixels(whole), 100);
-    EXPECT_EQ(differing_pixels(whole, stroke_in_rect(v, pen, w, h, true)), 0) << "style " << style;
+    EXPECT_EQ(differing_pixels(whole, stroke(v, pen, w, h, Drawn::ClippedInRect)), 0) << "style " << style;
   }
   const double margin = polyline_margin(plot_pen(Qt::DotLine, 1.5));
   const auto s = polyline_span(v, clip, margin);
