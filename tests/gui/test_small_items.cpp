@@ -1,6 +1,7 @@
 // The window's smaller readouts and controls: the status bar's rate says
-// what the user sees advance and the solver's capacity as such; counts take
-// their plural; receivers are named Rx1, Rx2 (the arrivals keep P1, S1, R1)
+// what the user sees advance and the solver's capacity as such, in a box
+// that holds it at any rate the solver reaches; counts take their plural;
+// receivers are named Rx1, Rx2 (the arrivals keep P1, S1, R1)
 // and can be removed; a run saved without a suffix gets ".h5" (Open lists *.h5);
 // showing a frame relays out neither the window nor its status bar.
 
@@ -63,6 +64,35 @@ TEST(SmallItems, TheStatusBarSaysTheAdvanceAndTheCapacity) {
   const QLabel* rate = bar.findChild<QLabel*>("rate_readout");
   EXPECT_EQ(rate->text().toStdString(), "advancing 30 steps/s; solver capacity 5310 steps/s");
   EXPECT_TRUE(rate->toolTip().contains(QStringLiteral("21.2 Mcell/s"))) << rate->toolTip().toStdString();
+}
+
+TEST(SmallItems, TheRateFitsItsBoxFromTheSlowestRunToTheFastest) {
+  // The rate box keeps one width through a run (no relayout per frame), so
+  // that width must hold the text at any rate shown: from a run not
+  // advancing (0) to the fastest a step can go. fig2 on 19 x 19 points, near
+  // the smallest grid the scene validator allows, steps about 1.7e5 times a
+  // second on 2 loaded cores; 99 999 999 steps/s is 10 ns a step.
+  QStatusBar bar;
+  bar.resize(1800, 40);
+  gui::StatusReadouts readouts(&bar);
+  bar.show();
+  const QLabel* rate = bar.findChild<QLabel*>("rate_readout");
+  ASSERT_NE(rate, nullptr);
+  gui::StatusLine line{};
+  line.state = QStringLiteral("running");
+  line.total_steps = 1000;
+  line.t_end = 1;
+  for (const double capacity : {0.0, 0.4, 30.0, 5310.0, 173000.0, 2.5e6, 99999999.0})
+    for (const double advance : {0.0, 30.0, capacity}) {
+      line.steps_per_second = capacity;
+      line.cells_per_second = 361 * capacity;
+      line.advance_rate = advance;
+      readouts.show(line);
+      QApplication::processEvents();
+      const int text = QFontMetrics(rate->font()).horizontalAdvance(rate->text());
+      EXPECT_LE(text, rate->parentWidget()->contentsRect().width()) << rate->text().toStdString();
+      EXPECT_LE(text, rate->contentsRect().width()) << rate->text().toStdString();
+    }
 }
 
 /// Counts the layout requests a widget receives (QEvent::LayoutRequest:

@@ -188,6 +188,13 @@ double AdvanceRate::rate() const {
   return t1 > t0 ? (s1 - s0) / (t1 - t0) : 0.0;
 }
 
+/// The widest rate the status bar holds, steps a second: 8 digits, 10 ns a
+/// step. Near the smallest grid the scene validator allows (the damping
+/// layer's 4 cells each side, 4 more beyond the contact region), fig2 on
+/// 19 x 19 points steps 1.7e5 times a second (indentlab-batch, 2 cores under
+/// a load of 3); the advance shown is at most about the solver's rate.
+constexpr int kWidestStepRate = 99'999'999;
+
 StatusReadouts::StatusReadouts(QStatusBar* bar)
     : state_(new QLabel), step_(new QLabel), rate_(new QLabel), fps_(new QLabel), contact_(new QLabel),
       step_box_(new StatusTextBox(step_)), rate_box_(new StatusTextBox(rate_)),
@@ -222,8 +229,10 @@ void StatusReadouts::show(const StatusLine& s) {
   // in this run (digits as 8s), fixed: "step 99" -> "step 100" no longer
   // moves the labels beside them nor re-lays out the bar.
   step_box_->fitTo(tr("step %1/%2   t = %3").arg(total).arg(total).arg(std::max(1.0, s.t_end), 0, 'f', 4));
-  rate_box_->fitTo(s.replay ? QString()
-                            : tr("advancing %1 steps/s; solver capacity %2 steps/s").arg(99999).arg(999999));
+  rate_box_->fitTo(
+      s.replay
+          ? QString()
+          : tr("advancing %1 steps/s; solver capacity %2 steps/s").arg(kWidestStepRate).arg(kWidestStepRate));
   fps_box_->fitTo(tr("redraw %1/s").arg(999));
 }
 
