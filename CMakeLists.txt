@@ -24,7 +24,10 @@ include(cmake/Warnings.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(ZLIB REQUIRED) # snapshots compressed off the solver thread (solver/src/io/snapshot_codec.cpp)
+# Snapshots deflated off the solver thread (solver/src/io/snapshot_codec.cpp):
+# libdeflate (Debian's libdeflate-dev), found through its pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenMP COMPONENTS CXX)

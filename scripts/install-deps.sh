@@ -21,7 +21,7 @@ set -euo pipefail
 # What the programs need to build and run.
 build_run=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libhdf5-dev zlib1g-dev nlohmann-json3-dev
+  libeigen3-dev libhdf5-dev libdeflate-dev nlohmann-json3-dev
   # The visualiser and the offscreen renderer (frames, figures, regime maps).
   libvtk9-dev qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins fonts-dejavu-core
   libosmesa6-dev libegl-dev libgl-dev libgl1-mesa-dri

@@ -89,7 +89,7 @@ target_include_directories(indentlab_solver SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(indentlab_solver PRIVATE ${HDF5_DEFINITIONS})
 target_link_libraries(indentlab_solver
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE Eigen3::Eigen ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
+  PRIVATE Eigen3::Eigen ${HDF5_C_LIBRARIES} PkgConfig::LIBDEFLATE)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(indentlab_solver PUBLIC OpenMP::OpenMP_CXX)
 endif()

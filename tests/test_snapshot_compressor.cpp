@@ -1,9 +1,10 @@
 /// @file test_snapshot_compressor.cpp
 /// SnapshotCompressor (the recorder's compressor threads) against HDF5's own
-/// filter pipeline: the same snapshots written once compressed on the
-/// workers (RunWriter::append_snapshot of the CompressedSnapshot, through
-/// H5Dwrite_chunk) and once as floats that HDF5's shuffle and deflate
-/// filters compress themselves; the stored chunks must be the same bytes.
+/// filter pipeline: snapshots compressed on the workers and written as
+/// chunks (RunWriter::append_snapshot of the CompressedSnapshot, through
+/// H5Dwrite_chunk) must read back through HDF5's shuffle and deflate
+/// filters as the floats given, bit for bit, and be the bytes one
+/// FieldCompressor makes of each field alone, whichever worker made them.
 /// Also: the fields of one snapshot are compressed side by side, and a
 /// field whose compression throws reaches the caller once and costs only
 /// that snapshot.
@@ -95,41 +96,27 @@ std::vector<std::vector<float>> snapshot(int nx, int ny, int s, int fields) {
   return v;
 }
 
-/// The snapshots `which` written through HDF5's own filters: the reference.
-void write_through_hdf5(const std::string& path, int nx, int ny, int fields, const std::vector<int>& which) {
-  RunWriter w(path, "{}", {}, axis(nx), axis(ny));
-  const std::vector<std::string> names = names_of(fields);
-  for (int s : which) {
-    const auto values = snapshot(nx, ny, s, fields);
-    std::vector<std::pair<std::string, const std::vector<float>*>> named;
-    for (int f = 0; f < fields; ++f)
-      named.emplace_back(names[f], &values[f]);
-    w.append_snapshot(0.1 * s, named);
-    w.flush(s);
-  }
-  w.finish("{}", true, 0);
-}
-
-/// Every chunk of the two files the same bytes with every filter applied,
-/// and HDF5's reading of `direct` the floats given, bit for bit.
-void expect_same_chunks(const std::string& piped, const std::string& direct, int nx, int ny, int fields,
-                        const std::vector<int>& which) {
+/// Every stored chunk of `direct` made with both of its dataset's filters
+/// (mask 0), the bytes one FieldCompressor makes of that field alone, and
+/// HDF5's reading of it (its own deflate and shuffle filters, inflating
+/// with zlib) the floats given, bit for bit.
+void expect_chunks_read_back(const std::string& direct, int nx, int ny, int fields, const std::vector<int>& which) {
   const indentlab::RunFile r = indentlab::read_run_file(direct);
   ASSERT_EQ(r.snapshot_t.size(), which.size());
   const std::vector<std::string> names = names_of(fields);
   for (std::size_t k = 0; k < which.size(); ++k) {
     EXPECT_EQ(r.snapshot_t[k], 0.1 * which[k]);
     for (int f = 0; f < fields; ++f) {
-      std::uint32_t mask_piped = 99, mask_direct = 99;
-      const auto a = indentlab::testing::stored_chunk(piped, names[f], static_cast<int>(k), mask_piped);
-      const auto b = indentlab::testing::stored_chunk(direct, names[f], static_cast<int>(k), mask_direct);
-      ASSERT_FALSE(a.empty()) << names[f] << " " << k;
-      EXPECT_EQ(mask_piped, 0u);
-      EXPECT_EQ(mask_direct, 0u);
-      EXPECT_TRUE(a == b) << nx << " x " << ny << ", field " << f << " of snapshot " << which[k] << ": "
-                          << a.size() << " bytes from HDF5's filters, " << b.size() << " from the workers";
-      const std::vector<float> back = r.read_snapshot(direct, names[f], static_cast<int>(k));
+      std::uint32_t mask = 99;
+      const auto stored = indentlab::testing::stored_chunk(direct, names[f], static_cast<int>(k), mask);
+      ASSERT_FALSE(stored.empty()) << names[f] << " " << k;
+      EXPECT_EQ(mask, 0u);
       const std::vector<float> given = field(nx, ny, which[k], f);
+      FieldCompressor alone;
+      EXPECT_TRUE(stored == alone.compress(given))
+          << nx << " x " << ny << ", field " << f << " of snapshot " << which[k] << ": " << stored.size()
+          << " bytes from the workers, not those of one FieldCompressor";
+      const std::vector<float> back = r.read_snapshot(direct, names[f], static_cast<int>(k));
       ASSERT_EQ(back.size(), given.size());
       EXPECT_EQ(std::memcmp(back.data(), given.data(), 4 * given.size()), 0) << names[f] << " " << k;
     }
@@ -142,7 +129,7 @@ void expect_same_chunks(const std::string& piped, const std::string& direct, int
 // taken and written just before the next is submitted), on grids from one
 // node to one of several deflate blocks a field, 1 to 7 fields, 1 to 8
 // workers (more workers than fields included).
-TEST(SnapshotCompressor, ParallelFieldsAreTheChunksHdf5sFiltersWrite) {
+TEST(SnapshotCompressor, ParallelFieldsAreChunksHdf5sFiltersReadBack) {
   struct Case {
     int nx, ny, fields;
     std::size_t threads;
@@ -152,10 +139,8 @@ TEST(SnapshotCompressor, ParallelFieldsAreTheChunksHdf5sFiltersWrite) {
                        Case{101, 1, 2, 8}, Case{61, 37, 4, 1}}) {
     const std::string tag = std::to_string(c.nx) + "x" + std::to_string(c.ny) + "_" +
                             std::to_string(c.fields) + "_" + std::to_string(c.threads);
-    const std::string piped = (dir / (tag + "_piped.h5")).string(),
-                      direct = (dir / (tag + "_direct.h5")).string();
+    const std::string direct = (dir / (tag + "_direct.h5")).string();
     const std::vector<int> which = {0, 1, 2, 3};
-    write_through_hdf5(piped, c.nx, c.ny, c.fields, which);
     {
       RunWriter w(direct, "{}", {}, axis(c.nx), axis(c.ny));
       SnapshotCompressor compressor(c.threads);
@@ -171,7 +156,7 @@ TEST(SnapshotCompressor, ParallelFieldsAreTheChunksHdf5sFiltersWrite) {
       w.finish("{}", true, 0);
     }
     SCOPED_TRACE(tag);
-    expect_same_chunks(piped, direct, c.nx, c.ny, c.fields, which);
+    expect_chunks_read_back(direct, c.nx, c.ny, c.fields, which);
   }
 }
 
@@ -215,7 +200,7 @@ TEST(SnapshotCompressor, FieldsOfASnapshotAreCompressedSideBySide) {
 // Field 1 of snapshot 2 runs out of memory, and in snapshot 3 fields 0 and
 // 2 both do: each failure reaches take() once, as std::bad_alloc, and costs
 // that snapshot only; the compressor goes on, and the file keeps every
-// snapshot written before and after, the bytes HDF5's filters make.
+// snapshot written before and after, read back by HDF5's filters.
 TEST(SnapshotCompressor, AFieldsFailureReachesTheCallerOnceAndCostsThatSnapshotOnly) {
   const int nx = 61, ny = 37, fields = 3;
   const SnapshotCompressor::FieldCodec codec = [](FieldCompressor& c, const std::vector<float>& v) {
@@ -225,9 +210,8 @@ TEST(SnapshotCompressor, AFieldsFailureReachesTheCallerOnceAndCostsThatSnapshotO
     return c.compress(v);
   };
   const fs::path dir = fresh_dir("failure");
-  const std::string piped = (dir / "piped.h5").string(), direct = (dir / "direct.h5").string();
+  const std::string direct = (dir / "direct.h5").string();
   const std::vector<int> kept = {0, 1, 4, 5};
-  write_through_hdf5(piped, nx, ny, fields, kept);
   int failures = 0;
   {
     RunWriter w(direct, "{}", {}, axis(nx), axis(ny));
@@ -247,7 +231,7 @@ TEST(SnapshotCompressor, AFieldsFailureReachesTheCallerOnceAndCostsThatSnapshotO
     w.finish("{}", false, 0);
   }
   EXPECT_EQ(failures, 2) << "snapshots 2 and 3, once each";
-  expect_same_chunks(piped, direct, nx, ny, fields, kept);
+  expect_chunks_read_back(direct, nx, ny, fields, kept);
 }
 
 // A FieldCompressor keeps its buffers from one field to the next (grown for
@@ -264,15 +248,15 @@ TEST(SnapshotCompressor, AKeptFieldCompressorMakesTheChunksOfAFreshOne) {
     FieldCompressor fresh;
     const std::vector<unsigned char> chunk = kept.compress(v);
     EXPECT_TRUE(chunk == fresh.compress(v)) << nx << " x " << ny << ", kind " << f;
-    // What it keeps (held_bytes' bound): the shuffle buffer, and deflate's
-    // output within 1.25 times the largest chunk (or an eighth of the
-    // largest field) and within zlib's compressBound (whose formula,
-    // zlib.h: n + n/4096 + n/16384 + n/2^25 + 13 bytes, is below 1.001 n + 13).
+    // What it keeps (held_bytes' bound): the shuffle buffer, and room for
+    // the deflate stream of the largest field, at least the largest chunk
+    // and within 1 % of the field and a few bytes (libdeflate's bound: the
+    // field, 5 bytes a block of at least 5000 bytes, a header and padding).
     largest_field = std::max(largest_field, 4.0 * static_cast<double>(v.size()));
     largest_chunk = std::max(largest_chunk, static_cast<double>(chunk.size()));
     const double output = static_cast<double>(kept.held_bytes()) - largest_field;
-    EXPECT_LE(output, std::max(largest_field / 8.0 + 64, 1.25 * largest_chunk + 1)) << nx << " x " << ny;
-    EXPECT_LE(output, 1.001 * largest_field + 13) << nx << " x " << ny;
+    EXPECT_GE(output, largest_chunk) << nx << " x " << ny;
+    EXPECT_LE(output, 1.01 * largest_field + 64) << nx << " x " << ny;
   }
   EXPECT_GT(largest_chunk, largest_field / 2) << "the noise field is next to incompressible";
 }

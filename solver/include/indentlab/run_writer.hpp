@@ -38,8 +38,9 @@ public:
                        const std::vector<std::pair<std::string, const std::vector<float>*>>& fields);
   /// The same from a snapshot compressed beforehand (compress_snapshot):
   /// its chunks are written as they are (H5Dwrite_chunk), so this thread
-  /// does no compression; the file is the same as append_snapshot's. In a
-  /// file whose HDF5 has no deflate encoder, the values are written instead.
+  /// does no compression; the file holds the same floats as append_snapshot's
+  /// (HDF5's own deflate makes other bytes of them). In a file whose HDF5
+  /// has no deflate encoder, the values are written instead.
   void append_snapshot(const CompressedSnapshot& snapshot);
   /// Create the snapshot datasets now (the names the snapshots will carry),
   /// before the first flush (see flush()). Optional: append_snapshot()

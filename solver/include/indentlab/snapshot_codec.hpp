@@ -1,19 +1,22 @@
 #pragma once
 /// @file snapshot_codec.hpp
 /// Snapshots compressed away from the run file's writer (docs/engineering/output.md,
-/// "Who compresses"): the bytes HDF5's own filters would store, made without HDF5.
+/// "Who compresses"): the chunks of the snapshot datasets, shuffled and deflated as
+/// their HDF5 filters declare, made without HDF5.
 
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
+struct libdeflate_compressor;
+
 namespace indentlab {
 
 /// One snapshot made ready for the file away from the writer's thread
-/// (compress_snapshot): each field's ny*nx floats, and the same bytes as
-/// the snapshot datasets' filters store them (HDF5's shuffle, then zlib's
-/// compress2 at level 1, what HDF5's deflate filter calls).
+/// (compress_snapshot): each field's ny*nx floats, and each as its chunk
+/// (HDF5's shuffle, then a zlib stream at level 1: what the snapshot
+/// datasets' shuffle and deflate filters read back as those floats).
 struct CompressedSnapshot {
   double t = 0;
   std::vector<std::string> names;
@@ -22,26 +25,36 @@ struct CompressedSnapshot {
 };
 
 /// Compresses fields one after another on one thread, into buffers it
-/// keeps: the shuffled bytes (4 bytes a float) and zlib's output (grown
-/// by quarters to the largest compressed field seen), so that a field costs no
-/// zero-filling and no fresh pages but for the chunk it returns. Not
+/// keeps: the shuffled bytes (4 bytes a float) and the deflate stream
+/// (libdeflate's bound for the largest field seen), so that a field costs
+/// no zero-filling and no fresh pages but for the chunk it returns. Not
 /// thread-safe: one per thread (SnapshotCompressor's workers each own one).
 class FieldCompressor {
 public:
-  /// The chunk HDF5's filters store for `field` (no HDF5 call): HDF5's
-  /// shuffle filter for 4-byte elements (H5Zshuffle.c: byte j of element
-  /// i goes to j * n + i), then deflated as zlib's compress2 at level 1
-  /// does it (H5Zdeflate.c's call), exactly the compressed size long.
-  /// Throws std::bad_alloc when zlib or a buffer cannot get memory,
-  /// IoError on any other zlib error.
+  FieldCompressor();
+  ~FieldCompressor();
+  FieldCompressor(const FieldCompressor&) = delete;
+  FieldCompressor& operator=(const FieldCompressor&) = delete;
+
+  /// The chunk of `field` for a dataset with HDF5's shuffle and deflate
+  /// filters (no HDF5 call): HDF5's shuffle for 4-byte elements
+  /// (H5Zshuffle.c: byte j of element i goes to j * n + i), then one zlib
+  /// stream (RFC 1950) at compression level 1, made by libdeflate, exactly
+  /// its size long; HDF5's deflate filter inflates it to the shuffled bytes.
+  /// Deterministic: the same field gives the same bytes. Throws
+  /// std::bad_alloc when a buffer or the compressor cannot get memory.
   std::vector<unsigned char> compress(const std::vector<float>& field);
   /// Bytes the buffers hold between fields: 4 n for the largest field so
-  /// far (n floats), and for zlib's output at most the larger of n / 2 and
-  /// 1.25 times the largest compressed field, never more than zlib's
-  /// compressBound(4 n).
+  /// far (n floats) and libdeflate's bound of its stream for it
+  /// (libdeflate_zlib_compress_bound: 4 n, 5 bytes a block of at least 5000
+  /// bytes, and a header: about 1.001 times 4 n).
   std::size_t held_bytes() const { return shuffled_size_ + deflated_size_; }
 
 private:
+  struct DeflaterFree {
+    void operator()(libdeflate_compressor* c) const noexcept;
+  };
+  std::unique_ptr<libdeflate_compressor, DeflaterFree> deflater_; ///< level 1, made at the first field
   std::unique_ptr<unsigned char[]> shuffled_, deflated_;
   std::size_t shuffled_size_ = 0, deflated_size_ = 0; ///< bytes allocated
 };

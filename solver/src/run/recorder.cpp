@@ -196,10 +196,8 @@ bool RunRecorder::record_snapshot(const Simulation& sim) {
     compressor_->submit(sim.time(), snapshot_names_, std::move(data));
     return written_before;
   }
-  std::vector<std::pair<std::string, const std::vector<float>*>> named;
-  for (size_t k = 0; k < snapshot_fields_.size(); ++k)
-    named.emplace_back(snapshot_names_[k], &data[k]);
-  writer_->append_snapshot(sim.time(), named);
+  // No compressor threads: compressed here, into the same chunks.
+  writer_->append_snapshot(compress_snapshot(sim.time(), snapshot_names_, std::move(data)));
   return true;
 }
 
