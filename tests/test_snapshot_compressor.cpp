@@ -100,7 +100,8 @@ std::vector<std::vector<float>> snapshot(int nx, int ny, int s, int fields) {
 /// (mask 0), the bytes one FieldCompressor makes of that field alone, and
 /// HDF5's reading of it (its own deflate and shuffle filters, inflating
 /// with zlib) the floats given, bit for bit.
-void expect_chunks_read_back(const std::string& direct, int nx, int ny, int fields, const std::vector<int>& which) {
+void expect_chunks_read_back(const std::string& direct, int nx, int ny, int fields,
+                             const std::vector<int>& which) {
   const indentlab::RunFile r = indentlab::read_run_file(direct);
   ASSERT_EQ(r.snapshot_t.size(), which.size());
   const std::vector<std::string> names = names_of(fields);

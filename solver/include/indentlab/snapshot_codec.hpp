@@ -64,7 +64,7 @@ private:
 void shuffle4(const float* src, std::size_t n, unsigned char* out) noexcept;
 
 /// Shuffles and deflates each field on the calling thread (no HDF5 call:
-/// safe on any thread). Throws std::bad_alloc when zlib or the buffers
+/// safe on any thread). Throws std::bad_alloc when the compressor or the buffers
 /// cannot get memory.
 CompressedSnapshot compress_snapshot(double t, std::vector<std::string> names,
                                      std::vector<std::vector<float>> values);

@@ -21,7 +21,7 @@
 namespace indentlab {
 
 /// Compresses one snapshot at a time on threads of their own (RunRecorder),
-/// so that the solver's thread steps on while zlib runs: the fields of the
+/// so that the solver's thread steps on while they deflate: the fields of the
 /// snapshot are compressed side by side, each a deflate stream of its own
 /// on whichever worker takes it first (each worker with its own
 /// FieldCompressor), so the chunks are the bytes one thread would make.
