@@ -16,10 +16,13 @@
 #                       covers the worker-thread frame hand-off (tests labelled
 #                       gui, run under xvfb-run when there is no display).
 #   JOBS=N              parallel build and test jobs (default nproc)
-#   TARGETS="a b"       tsan-omp: build only these targets (default: all), e.g.
-#                       "test_blocking test_blocking_probes test_blocking_budget"
-#   TESTS=regex         tsan-omp: ctest -R regex (default: every test), e.g.
-#                       "Blocked|TimeBlocking" with the TARGETS above
+#   TARGETS="a b"       every mode: build only these ninja targets (default:
+#                       all), e.g. "test_blocking test_blocking_probes
+#                       test_blocking_budget"
+#   TESTS=regex         every mode: ctest -R regex (default: every test), e.g.
+#                       "Blocked|TimeBlocking" with the TARGETS above; set it
+#                       with TARGETS: each test executable not built stands
+#                       in ctest as one failing test, <target>_NOT_BUILT
 # Options come from cmake/Warnings.cmake: INDENTLAB_SANITIZE_ADDRESS (ASan +
 # UBSan, -fno-sanitize-recover) and INDENTLAB_SANITIZE_THREAD. The TSan build
 # disables OpenMP: libgomp is not instrumented and TSan reports its internal
@@ -44,6 +47,13 @@ fi
 ctest_args=(--output-on-failure -j "$jobs" --timeout 1800)
 [ -n "${LABEL:-}" ] && ctest_args+=(-L "$LABEL")
 [ -n "${EXCLUDE:-}" ] && ctest_args+=(-LE "$EXCLUDE")
+[ -n "${TESTS:-}" ] && ctest_args+=(-R "$TESTS")
+targets=()
+[ -n "${TARGETS:-}" ] && read -r -a targets <<<"$TARGETS"
+
+build() { # dir: TARGETS, else everything
+  cmake --build "$1" -j "$jobs" ${targets[@]+--target "${targets[@]}"}
+}
 
 run_ctest() { # dir
   if [ "$gui" = ON ] && [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
@@ -66,7 +76,7 @@ if [ "$which" = all ] || [ "$which" = asan ]; then
   export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$src/scripts/lsan.supp}
   cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINDENTLAB_SANITIZE_ADDRESS=ON \
     -DINDENTLAB_BUILD_GUI="$gui" -DINDENTLAB_BUILD_BENCHMARKS=OFF -DINDENTLAB_WERROR=OFF >/dev/null
-  cmake --build "$dir" -j "$jobs"
+  build "$dir"
   built=$(date +%s)
   run_ctest "$dir" || status=1
   echo "sanitize.sh: ASan+UBSan: build $((built - start)) s, tests $(($(date +%s) - built)) s, $([ $status = 0 ] && echo passed || echo FAILED)"
@@ -83,7 +93,7 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINDENTLAB_SANITIZE_THREAD=ON \
     -DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON -DINDENTLAB_BUILD_GUI="$gui" -DINDENTLAB_BUILD_BENCHMARKS=OFF \
     -DINDENTLAB_WERROR=OFF >/dev/null
-  cmake --build "$dir" -j "$jobs"
+  build "$dir"
   built=$(date +%s)
   tstatus=0
   run_ctest "$dir" || tstatus=1
@@ -104,11 +114,8 @@ if [ "$which" = tsan-omp ]; then
   cmake -S "$src" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
     -DCMAKE_CXX_COMPILER=clang++ -DINDENTLAB_SANITIZE_THREAD=ON -DINDENTLAB_BUILD_GUI=OFF \
     -DINDENTLAB_BUILD_BENCHMARKS=OFF -DINDENTLAB_WERROR=OFF >/dev/null
-  targets=()
-  [ -n "${TARGETS:-}" ] && read -r -a targets <<<"$TARGETS"
-  cmake --build "$dir" -j "$jobs" ${targets[@]+--target "${targets[@]}"}
+  build "$dir"
   built=$(date +%s)
-  [ -n "${TESTS:-}" ] && ctest_args+=(-R "$TESTS")
   # Counts libgomp's regions (its gompcount shim wraps GOMP_parallel), which
   # libomp's do not pass through.
   ctest_args+=(-E 'Faults\.OneThreadStartsNoOpenMPRegion')

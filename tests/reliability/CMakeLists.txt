@@ -65,3 +65,9 @@ if(TARGET indentlab-sweep)
     target_compile_definitions(test_faults_writers PRIVATE INDENTLAB_HAVE_RENDER)
   endif()
 endif()
+# scripts/sanitize.sh against stand-ins for cmake, ctest and clang++ (label
+# quick): every mode builds TARGETS alone and runs TESTS alone, everything
+# without them.
+add_test(NAME reliability.SanitizeBuildsTargetsAndRunsTests
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sanitize_options.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(reliability.SanitizeBuildsTargetsAndRunsTests PROPERTIES LABELS quick)
