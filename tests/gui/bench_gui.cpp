@@ -6,7 +6,8 @@
 //       [--grid default|fine|DX] [--phase idle,paced,unpaced] [--redraws N]
 // Grids: the default scene's own (fig2, d/100) and 4x finer (d/400).
 // --redraws N: the idle phase draws N redraws instead of for 3 s (for
-// callgrind: `--collect-atstart=no --toggle-collect=*idle_redraws*`).
+// callgrind: `--collect-atstart=no --toggle-collect=*idle_redraws*`; the
+// running phases: `--toggle-collect=*running_redraws* --separate-threads=yes`).
 // The field view's context: INDENTLAB_FIELD_GL=egl|glx|painter (default glx,
 // else egl; egl or glx also make VTK draw the section on a software
 // renderer, where it is painted by default); printed in the first line with
@@ -237,6 +238,15 @@ struct RunFigures {
   long stocked = 0;              // frames filled into buffers the frame stock wrote ahead
 };
 
+/// Start the window's run and wait for its end.
+/// Not inlined: callgrind's --toggle-collect=*running_redraws* counts this alone.
+__attribute__((noinline)) void running_redraws(gui::MainWindow& w, bool paced) {
+  w.runOrPause();
+  w.controller().setPaced(paced);
+  wait_until(&w.controller(), &gui::RunController::stateChanged,
+             [&] { return w.controller().state() != gui::RunState::Running; });
+}
+
 /// Run the scene to its end in the window; field renders per second.
 RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   Window win(scene, size);
@@ -245,10 +255,7 @@ RunFigures run_in_window(const Scene& scene, Size size, bool paced) {
   const long renders0 = w.fieldView()->renders();
   const auto t0 = Clock::now();
   const double p0 = cpu_seconds(), g0 = thread_cpu_seconds(), x0 = xserver_cpu_seconds();
-  w.runOrPause();
-  w.controller().setPaced(paced);
-  wait_until(&w.controller(), &gui::RunController::stateChanged,
-             [&] { return w.controller().state() != gui::RunState::Running; });
+  running_redraws(w, paced);
   RunFigures r;
   r.seconds = seconds_since(t0);
   r.gui_cpu = thread_cpu_seconds() - g0;

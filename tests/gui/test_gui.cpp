@@ -37,6 +37,7 @@
 #include <QSurfaceFormat>
 
 #include "gui_harness.hpp"
+#include "indentlab/analytic.hpp"
 #include "indentlab/frame.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/frame_stock.hpp"
@@ -368,6 +369,38 @@ TEST(Gui, SpeedReadoutChangeDoesNotRequestALayout) {
   EXPECT_LE(label->sizeHint().width(), label->width());
   EXPECT_LE(label->sizeHint().height(), label->height());
   row->removeEventFilter(&counter);
+}
+
+// The speeds the edge's speed is read against (cR, c2, c1 and the
+// reference) are a line of their own under the speed's, set once a scene:
+// shown whole, below the speed's line, with the Rayleigh speed of the
+// scene's material (analytic::rayleigh_speed), and the same while the
+// speed's line changes frame by frame.
+TEST(Gui, SpeedLevelsAreShownWholeUnderTheSpeed) {
+  const Scene scene = scene_from_preset("fig2");
+  auto w = open_window(scene);
+  for (int k = 0; k < 4; ++k)
+    ASSERT_TRUE(w->runSteps(25));
+  pump(50);
+  auto* speed = w->findChild<QLabel*>("speed_readout");
+  auto* levels = w->findChild<QLabel*>("speed_levels");
+  ASSERT_TRUE(speed && levels);
+  const QString cR = QString::number(analytic::rayleigh_speed(scene.material.kappa), 'f', 4);
+  EXPECT_TRUE(levels->text().startsWith(QStringLiteral("cR = %1, c2 = ").arg(cR)))
+      << levels->text().toStdString();
+  EXPECT_TRUE(levels->text().contains(QStringLiteral("\nreference, "))) << levels->text().toStdString();
+  EXPECT_FALSE(speed->text().contains(QStringLiteral("cR = "))) << speed->text().toStdString();
+  const QString before = levels->text();
+  QSlider* slider = w->timeSlider();
+  for (int k = 1; k <= 3; ++k) {
+    slider->setValue(slider->maximum() * k / 3);
+    QApplication::processEvents();
+    EXPECT_EQ(levels->text(), before);
+    EXPECT_GE(levels->geometry().top(), speed->geometry().bottom());
+    EXPECT_LE(levels->sizeHint().width(), levels->width());
+    EXPECT_LE(levels->sizeHint().height(), levels->height());
+    EXPECT_TRUE(levels->isVisible());
+  }
 }
 
 TEST(Gui, FieldViewGrabIsNotBlank) {

@@ -20,45 +20,68 @@
 
 namespace indentlab::gui {
 
-/// The speed readout's label in a box of a size of its own: the label's text
-/// changes every frame, and a label in a layout posts a layout request to its
-/// parent on each change (QWidget::updateGeometry), which relaid out the row,
-/// the field pane and the splitter. The box has no layout: the label fills it,
-/// and the box's size is the largest the label has asked for since the scene
-/// was set (grown, and relaid out, only when a text needs more).
+/// The speed readout's labels in a box of a size of its own: the speed's
+/// line ("speed_readout", rich text: the number and the regime's word in
+/// bold, the word in the regime's colour) changes every frame, and a label
+/// in a layout posts a layout request to its parent on each change
+/// (QWidget::updateGeometry), which relaid out the row, the field pane and
+/// the splitter. The box has no layout: the speed's line fills its top, the
+/// lines under it ("speed_levels": cR, c2, c1 and the reference, plain text,
+/// set once a scene) the rest, and the box's size is the largest the labels
+/// have asked for since the scene was set (grown, and relaid out, only when
+/// a text needs more). The constant lines have a label of their own so that
+/// the rich text laid out and painted every frame is the one line that
+/// changes (its layout was a tenth of the GUI thread's instructions in a
+/// running redraw when it held all three lines).
 class SpeedTextBox : public QWidget {
 public:
-  explicit SpeedTextBox(QWidget* parent) : QWidget(parent), label_(new QLabel(this)) {}
+  explicit SpeedTextBox(QWidget* parent)
+      : QWidget(parent), label_(new QLabel(this)), levels_(new QLabel(this)) {
+    levels_->setObjectName("speed_levels");
+    levels_->setTextFormat(Qt::PlainText);
+  }
   QLabel* label() const { return label_; }
+  QLabel* levels() const { return levels_; }
   QSize sizeHint() const override { return hint_; }
   QSize minimumSizeHint() const override { return hint_; }
-  /// Starts the size over from the label's present text (a new scene).
+  /// Starts the size over from the labels' present texts (a new scene).
   void refit() {
     fitted_.clear();
     hint_ = QSize();
+    line_h_ = 0;
     fit();
   }
-  /// Grows the size to hold the label's present text. Measured (a layout
+  /// Grows the size to hold the labels' present texts. Measured (a layout
   /// of the rich text, as costly as the relayout it saves) only when the
-  /// text differs from the last one measured in more than its digits.
+  /// speed's text differs from the last one measured in more than its digits.
   void fit() {
     QString shape = label_->text();
     for (QChar& c : shape)
       if (c.isDigit()) c = QLatin1Char('0');
     if (shape == fitted_) return;
     fitted_ = shape;
-    const QSize need = hint_.expandedTo(label_->sizeHint());
+    line_h_ = std::max(line_h_, label_->sizeHint().height());
+    const QSize lv = levels_->text().isEmpty() ? QSize() : levels_->sizeHint();
+    const QSize need =
+        hint_.expandedTo(QSize(std::max(label_->sizeHint().width(), lv.width()), line_h_ + lv.height()));
+    place();
     if (need == hint_) return;
     hint_ = need;
     updateGeometry();
   }
 
 protected:
-  void resizeEvent(QResizeEvent*) override { label_->setGeometry(rect()); }
+  void resizeEvent(QResizeEvent*) override { place(); }
 
 private:
+  void place() {
+    label_->setGeometry(0, 0, width(), std::min(height(), line_h_));
+    levels_->setGeometry(0, label_->height(), width(), std::max(0, height() - label_->height()));
+  }
   QLabel* label_;
+  QLabel* levels_;
   QSize hint_;
+  int line_h_ = 0; ///< the speed line's height, the largest asked for since the scene was set
   QString fitted_; ///< the last text measured, its digits as 0
 };
 
@@ -127,17 +150,18 @@ void EdgeSpeedRow::setScene(const Scene& scene) {
   // The reference (relation (19): a root of an integral equation) and the
   // lines that name it depend on the scene alone: computed once here.
   reference_ = reference_contact_speed(scene);
-  levels_text_ = tr("<br>cR = %1, c2 = %2, c1 = 1")
-                     .arg(analytic::rayleigh_speed(kappa_), 0, 'f', 4)
-                     .arg(std::sqrt(kappa_), 0, 'f', 4);
+  QString levels = tr("cR = %1, c2 = %2, c1 = 1")
+                       .arg(analytic::rayleigh_speed(kappa_), 0, 'f', 4)
+                       .arg(std::sqrt(kappa_), 0, 'f', 4);
   if (reference_)
-    levels_text_ += tr("<br>reference, %1: %2 c1")
-                        .arg(QString::fromStdString(reference_contact_speed_source(scene)))
-                        .arg(*reference_, 0, 'f', 4);
+    levels += tr("\nreference, %1: %2 c1")
+                  .arg(QString::fromStdString(reference_contact_speed_source(scene)))
+                  .arg(*reference_, 0, 'f', 4);
   gauge_->setMaterial(kappa_);
   gauge_->setSceneGeometry(scene.geometry);
   caption_->setText(gauge_->caption());
   gauge_->setSpeed(std::nullopt, reference_);
+  text_box_->levels()->setText(levels);
   text_->clear();
   text_box_->refit();
 }
@@ -164,7 +188,7 @@ void EdgeSpeedRow::showSpeed(const std::vector<double>& t, const std::vector<dou
   } else {
     text = tr("%1: —").arg(gauge_->speedSymbol());
   }
-  text_->setText(text + levels_text_);
+  text_->setText(text);
   text_box_->fit();
 }
 

@@ -26,7 +26,8 @@ class SpeedGauge;
 class SpeedTextBox;
 class StatusTextBox;
 
-/// Caption ("speed_caption"), gauge and text ("speed_readout") in a row
+/// Caption ("speed_caption"), gauge, the speed's line ("speed_readout") and
+/// under it the speeds it is read against ("speed_levels") in a row
 /// ("speed_row"); the text's changes do not relay out the window.
 class EdgeSpeedRow : public QWidget {
   Q_OBJECT
@@ -46,7 +47,6 @@ private:
   bool changing_ = false; ///< impact or table: the edge's speed changes through the run
   double dt_ = 0, dx_ = 0, kappa_ = 0.3;
   std::optional<double> reference_;
-  QString levels_text_; ///< the lines under the speed: cR, c2, c1 and the reference
   SpeedGauge* gauge_ = nullptr;
   QLabel *caption_ = nullptr, *text_ = nullptr;
   SpeedTextBox* text_box_ = nullptr; ///< holds text_ (readouts.cpp)
