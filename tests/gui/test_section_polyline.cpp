@@ -23,6 +23,7 @@
 #include <QPolygonF>
 
 #include "gui_harness.hpp"
+#include "indentlab/gui/polyline_clip.hpp"
 #include "indentlab/gui/section_polyline.hpp"
 
 namespace {
@@ -95,6 +96,61 @@ TEST(SectionPolyline, FlatRunsLoseTheirInnerVerticesAndTheStrokeStaysTheSame) {
   }
   EXPECT_EQ(cases, 120);
   EXPECT_LT(after, before / 2) << "the flat runs lost too few vertices to test anything";
+}
+
+/// A wave front as the view draws it (ui::front_polyline's form): 181
+/// points on the arc from angle a0 to a1 of radius r about (cx, cy), y down,
+/// thinned as the view thins them.
+QPolygonF front(double cx, double cy, double r, double a0, double a1) {
+  QPolygonF poly;
+  for (int k = 0; k <= 180; ++k) {
+    const double a = a0 + (a1 - a0) * k / 180;
+    append_thinned(poly, QPointF(cx + r * std::cos(a), cy + r * std::sin(a)));
+  }
+  return poly;
+}
+
+// The view strokes only the part of a line that can reach its clip
+// (polyline_span with polyline_margin): fronts that run out of the clip and
+// back, that lie wholly beyond it (nothing drawn), surfaces wider than a
+// zoomed view, with the view's pens (square caps and bevel joins but the
+// contact's flat caps). The reference: Qt's stroke of the whole line.
+TEST(SectionPolyline, LinesBeyondTheClipLoseTheirOuterSegmentsAndTheStrokeStaysTheSame) {
+  std::mt19937 rng(181);
+  std::uniform_real_distribution<double> u(0, 1);
+  long cases = 0, dropped = 0, empty = 0;
+  for (int t = 0; t < 80; ++t) {
+    const QRectF clip(3.3 + 5 * u(rng), 2.7 + 5 * u(rng), kW - 12.4, kH - 9.1);
+    QPolygonF whole;
+    if (t % 4 == 3) { // a surface of a view zoomed in: beyond both sides
+      whole = without_flat_interior(
+          surface(rng, 1601, -900 * u(rng), kW + 1800 * u(rng), 10 + 0.8 * kH * u(rng), (u(rng) - 0.5) * 60));
+    } else { // a front about the surface's centre, radius from inside the view to far beyond it
+      const double r = (t % 4 == 2 ? 2.0 + 4 * u(rng) : 0.1 + 1.2 * u(rng)) * kW;
+      whole = front(0.5 * kW + 40 * (u(rng) - 0.5), 8 + 20 * u(rng), r, 0.3 * u(rng), M_PI - 0.3 * u(rng));
+    }
+    QPen pen(QColor(140, 242, 217), 1.5);
+    switch (t % 5) {
+    case 1: pen = QPen(QColor(204, 212, 224), 2.0); break;
+    case 2: pen = QPen(QColor(255, 209, 64), 5.0), pen.setCapStyle(Qt::FlatCap); break;
+    case 3: pen = QPen(Qt::white, 2.5); break;
+    case 4: pen = QPen(QColor(250, 140, 217, 140), 1.5); break;
+    default: break;
+    }
+    const indentlab::gui::PolylineSpan span =
+        indentlab::gui::polyline_span(whole, clip, indentlab::gui::polyline_margin(pen));
+    const QPolygonF part = span.empty() ? QPolygonF() : whole.mid(span.first, span.last - span.first + 1);
+    dropped += whole.size() - part.size();
+    empty += part.isEmpty();
+    for (const QImage::Format format : {QImage::Format_RGB32, QImage::Format_ARGB32_Premultiplied}) {
+      EXPECT_EQ(differing_pixels(stroke(whole, pen, format, clip), stroke(part, pen, format, clip)), 0)
+          << "case " << t << " pen " << pen.widthF() << " format " << format;
+      ++cases;
+    }
+  }
+  EXPECT_EQ(cases, 160);
+  EXPECT_GT(empty, 10) << "too few lines wholly beyond the clip to test anything";
+  EXPECT_GT(dropped, 80 * 40) << "too few segments dropped to test anything";
 }
 
 TEST(SectionPolyline, KeepsTheEndsOfRunsAndEveryTurn) {

@@ -21,6 +21,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/plot.hpp"
+#include "indentlab/gui/polyline_clip.hpp"
 #include "indentlab/gui/section_polyline.hpp"
 #include "indentlab/ui/contact_bar.hpp"
 #include "indentlab/ui/field_style.hpp"
@@ -65,12 +66,13 @@ public:
                const QFontMetricsF& fm, DrawnTextLog& log)
       : p_(p), log_(log), f_(f), o_(o), v_(v), fm_(fm), h_(f.h > 0 ? f.h : 1.0), whole_(f.whole_width()),
         x0_(whole_ ? f.x0 : 0.0), nx_(f.nx), i0_(v.mirror ? -(f.nx - 1) : 0), rw_(v.rect[1] - v.rect[0]),
-        have_face_(static_cast<int>(f.face.size()) == f.nx) {}
+        have_face_(static_cast<int>(f.face.size()) == f.nx),
+        clip_(v.at(v.rect[0], v.rect[3]), v.at(v.rect[1], v.rect[2])) {}
 
   void draw() {
     p_.setRenderHint(QPainter::Antialiasing, true);
     p_.save();
-    p_.setClipRect(QRectF(v_.at(v_.rect[0], v_.rect[3]), v_.at(v_.rect[1], v_.rect[2])));
+    p_.setClipRect(clip_);
     surface();
     const double X = ui::shown_edge(f_);
     std::array<double, 2> lp{0, 0}, ls{0, 0};
@@ -101,13 +103,23 @@ public:
   }
 
 private:
+  /// The line through `pts` (world points) with `pen`: thinned, without the
+  /// inner vertices of flat runs, and without its leading and trailing
+  /// segments that lie beyond a side of the clip (polyline_span): a front
+  /// that has left the view is not stroked at all. The same pixels
+  /// (test_section_polyline): the square caps reach 0.71 of the pen's width
+  /// from an end, inside the margin (half the width and 2 px) for the
+  /// section's pens of at most 5 px.
   void polyline(const std::vector<std::array<double, 2>>& pts, const QPen& pen) {
-    p_.setPen(pen);
     QPolygonF poly;
     poly.reserve(static_cast<qsizetype>(pts.size()));
     for (const auto& q : pts)
       append_thinned(poly, v_.at(q[0], q[1]));
-    p_.drawPolyline(without_flat_interior(poly));
+    const QPolygonF line = without_flat_interior(poly);
+    const PolylineSpan s = polyline_span(line, clip_, polyline_margin(pen));
+    if (s.empty()) return;
+    p_.setPen(pen);
+    p_.drawPolyline(line.constData() + s.first, static_cast<int>(s.last - s.first + 1));
   }
 
   void label(const std::array<double, 2>& at, const QString& text, const QColor& c) {
@@ -241,6 +253,7 @@ private:
   const int nx_, i0_;
   const double rw_;
   const bool have_face_;
+  const QRectF clip_;                         // the data rectangle in widget pixels
   std::array<double, 2> lp_{0, 0}, ls_{0, 0}; // where the P and S letters go
   double xr_ = 0;                             // the Rayleigh point
   std::vector<ui::MachLine> mach_;            // a sliding punch's Mach lines, when shown
