@@ -673,7 +673,7 @@ int main(int argc, char** argv) {
     paced_scene.time.t_end = std::min(g.t_end, 120 * scene.dt());
     for (const Size& s : sizes) {
       std::vector<double> idle, cpu, gms, xms, paced, unpaced, ucpu, wall_share, whole_share, cpu_share,
-          gui_load, a, b, c, d;
+          gui_load, a, b, c, d, batch_steps, window_steps;
       for (int r = 0; r < reps; ++r) {
         if (run_unpaced) {
           nlohmann::json summary;
@@ -698,6 +698,8 @@ int main(int argc, char** argv) {
           // CPU ms per redraw while running: the GUI thread's (the solver's is the rest).
           ucpu.push_back(1e3 * u.gui_cpu / static_cast<double>(std::max(1L, u.redraws)));
           wall_share.push_back(100 * head / u.stepping_seconds);
+          batch_steps.push_back(head);
+          window_steps.push_back(u.stepping_seconds);
           whole_share.push_back(100 * head_process / u.seconds);
           cpu_share.push_back(100 * head_cpu / u.solver_cpu);
           gui_load.push_back(100 * u.gui_cpu / u.seconds);
@@ -715,13 +717,19 @@ int main(int argc, char** argv) {
           d.push_back(i.plots_paint_ms);
         }
       }
-      if (run_unpaced)
+      if (run_unpaced) {
         std::printf(
             "  => %s %dx%d: the GUI's solver at %.0f %% of indentlab-batch (stepping wall, median of %d; "
             "target >= 90 %%), the whole run at %.0f %%, %.0f %% by CPU time, %.1f redraws a second "
             "unpaced; load %.1f\n",
             g.name, s.w, s.h, median(wall_share), reps, median(whole_share), median(cpu_share),
             median(unpaced), load_average());
+        // Batch's own time can move between runs (the machine's cores change
+        // state): the medians of each set the one against the other too.
+        std::printf("  => %s %dx%d: medians of the steps' wall time, batch %.3f s, window %.3f s: %.0f %%\n",
+                    g.name, s.w, s.h, median(batch_steps), median(window_steps),
+                    100 * median(batch_steps) / median(window_steps));
+      }
       char window[32];
       std::snprintf(window, sizeof window, "%dx%d", s.w, s.h);
       std::printf(
