@@ -269,6 +269,66 @@ TEST_F(OutputTest, DestructorWithoutFinishLeavesReadablePartial) {
   expect_snapshots(r, path + ".partial", 1);
 }
 
+// The writer gathers stored steps and writes them a block at a time (a
+// surface chunk's rows: 3 at nx = 2049; 1024 at most), and every flush
+// writes what it holds first: a copy of the partial file's bytes taken
+// right after each flush, read as a file of its own, holds every step
+// given by then with its values, whether the flush came inside a block, at
+// a block's end or with nothing pending, and so do the destructor's and
+// finish's files.
+TEST_F(OutputTest, EveryFlushPutsEveryStepGivenOnDisk) {
+  constexpr int wide = 2049; // 8192 / 2049: blocks of 3 rows
+  std::vector<double> x(wide), y = {0.0, 0.5};
+  for (int i = 0; i < wide; ++i)
+    x[i] = 0.5 * i;
+  const auto surface_row = [](int step, int kind) {
+    std::vector<double> r(wide);
+    for (int i = 0; i < wide; ++i)
+      r[i] = value(step, kind, i);
+    return r;
+  };
+  const auto expect_given = [&](const RunFile& r, int n, const std::string& what) {
+    ASSERT_EQ(r.t.size(), static_cast<std::size_t>(n)) << what;
+    ASSERT_EQ(r.sigma_yy.size(), static_cast<std::size_t>(n) * wide) << what;
+    for (int s = 0; s < n; ++s) {
+      EXPECT_EQ(r.t[s], value(s, 0, 0)) << what << ", step " << s;
+      EXPECT_EQ(r.X[s], value(s, 1, 0)) << what << ", step " << s;
+      EXPECT_EQ(r.p[s], value(s, 4, 0)) << what << ", step " << s;
+      for (int i : {0, 1, wide / 2, wide - 1}) {
+        EXPECT_EQ(r.sigma_yy[static_cast<std::size_t>(s) * wide + i], value(s, 5, i))
+            << what << ", step " << s;
+        EXPECT_EQ(r.u[static_cast<std::size_t>(s) * wide + i], value(s, 7, i)) << what << ", step " << s;
+      }
+    }
+  };
+  const auto write = [&](RunWriter& w, int from, int to) {
+    for (int s = from; s < to; ++s)
+      w.append_step(value(s, 0, 0), value(s, 1, 0), value(s, 2, 0), value(s, 3, 0), value(s, 4, 0),
+                    surface_row(s, 5), surface_row(s, 6), surface_row(s, 7));
+  };
+  const std::string path = file("blocks.h5");
+  {
+    RunWriter w(path, kScene, flat(), x, y);
+    int given = 0;
+    for (int to : {2, 3, 3, 10, 12, 13}) { // inside a block, at its end, nothing new, ...
+      write(w, given, to);
+      given = to;
+      w.flush(given);
+      const std::string copy = file("blocks_at_" + std::to_string(given) + ".h5");
+      fs::copy_file(path + ".partial", copy, fs::copy_options::overwrite_existing);
+      expect_given(read_run_file(copy), given, "flushed at " + std::to_string(given));
+    }
+    write(w, given, 17); // given, never flushed: the destructor's
+  }
+  expect_given(read_run_file(path + ".partial"), 17, "the destructor's file");
+  {
+    RunWriter w(path, kScene, flat(), x, y);
+    write(w, 0, 5);
+    w.finish("{}", true, 5);
+  }
+  expect_given(read_run_file(path), 5, "finished");
+}
+
 TEST_F(OutputTest, PartialFileIsReadableAfterFlushOnly) {
   const std::string path = file("flushed.h5");
   RunWriter w(path, kScene, flat(), grid_x(), grid_y());

@@ -130,23 +130,28 @@ Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type, const s
 
 /// Appends one row (row_size values of mem_type) at index `rows` of an
 /// extendible dataset of rank `rank` (row dims = `row`).
-void append_row(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hid_t mem_type, const void* data,
-                const std::string& path, const std::string& name) {
+void append_rows(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hsize_t count, hid_t mem_type,
+                 const void* data, const std::string& path, const std::string& name) {
   const std::string what = "dataset '" + name + "'";
-  std::vector<hsize_t> ext{rows + 1}, start{rows}, count{1};
+  std::vector<hsize_t> ext{rows + count}, start{rows}, counts{count};
   for (hsize_t d : row) {
     ext.push_back(d);
     start.push_back(0);
-    count.push_back(d);
+    counts.push_back(d);
   }
   const int rank = static_cast<int>(ext.size());
   check(H5Dset_extent(dset, ext.data()), path, "H5Dset_extent " + what);
   Hid fspace = make(H5Dget_space(dset), H5Sclose, path, "H5Dget_space " + what);
-  check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), path,
-        "H5Sselect_hyperslab " + what);
+  check(H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start.data(), nullptr, counts.data(), nullptr),
+        path, "H5Sselect_hyperslab " + what);
   Hid mspace =
-      make(H5Screate_simple(rank, count.data(), nullptr), H5Sclose, path, "H5Screate_simple " + what);
+      make(H5Screate_simple(rank, counts.data(), nullptr), H5Sclose, path, "H5Screate_simple " + what);
   check(H5Dwrite(dset, mem_type, mspace.get(), fspace.get(), h5_default(), data), path, "H5Dwrite " + what);
+}
+
+void append_row(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hid_t mem_type, const void* data,
+                const std::string& path, const std::string& name) {
+  append_rows(dset, row, rows, 1, mem_type, data, path, name);
 }
 
 /// Appends one row, already filtered (all of the dataset's filters applied),

@@ -47,6 +47,10 @@ Hid make_extendible(hid_t loc, const std::string& name, hid_t file_type, const s
 /// `rows` of an extendible dataset; `name` is the dataset's for errors.
 void append_row(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hid_t mem_type, const void* data,
                 const std::string& path, const std::string& name);
+/// Appends `count` rows (count x the values of `row`'s shape, row after
+/// row) at index `rows`: the dataset extended to rows + count in one call.
+void append_rows(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows, hsize_t count, hid_t mem_type,
+                 const void* data, const std::string& path, const std::string& name);
 /// Appends one row, already filtered (all of the dataset's filters applied),
 /// as the chunk at index `rows` (the chunk holds exactly one row).
 void append_chunk(hid_t dset, const std::vector<hsize_t>& row, hsize_t rows,

@@ -126,6 +126,7 @@ RunWriter::~RunWriter() {
     Impl& m = *impl_;
     m.release_memory(); // closing: what the reserve held is for this
     try {
+      if (!m.broken) m.write_pending_steps();
       const std::int64_t done = m.steps_done;
       update_attr(m.file.get(), "steps_done", native_int64(), &done, m.partial);
       check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.partial, "H5Fflush");
@@ -151,25 +152,55 @@ void RunWriter::append_step(double t, double X, double X_subgrid, double P, doub
     if (surf[i]->size() != m.nx)
       throw IoError("'" + m.partial + "': append_step: " + surface_names[i] + " has " +
                     std::to_string(surf[i]->size()) + " values, expected nx = " + std::to_string(m.nx));
+  // Room for a whole block first (what can throw, before any buffer
+  // changes): the appends below then never reallocate.
+  if (m.pending_steps == 0) {
+    for (auto& rows : m.pending_surface)
+      rows.reserve(m.block_rows() * m.nx);
+    for (auto& values : m.pending_series)
+      values.reserve(m.block_rows());
+  }
+  for (int i = 0; i < 3; ++i)
+    m.pending_surface[i].insert(m.pending_surface[i].end(), surf[i]->begin(), surf[i]->end());
+  const double vals[kSeries] = {t, X, X_subgrid, P, p, p_dot, std::isnan(t_P) ? t : t_P};
+  for (int i = 0; i < kSeries; ++i)
+    m.pending_series[i].push_back(vals[i]);
+  ++m.pending_steps;
+  if (m.pending_steps >= m.block_rows()) m.write_pending_steps();
+}
+
+hsize_t RunWriter::Impl::block_rows() const {
+  return std::clamp<hsize_t>(layout::surface_chunk_rows(nx), 1, 1024);
+}
+
+void RunWriter::Impl::write_pending_steps() {
+  if (pending_steps == 0) return;
   // HDF5 writes a whole chunk the first time a row lands in it; later rows
-  // of that chunk are rewritten in place (no new space).
-  const hsize_t surface_rows = layout::surface_chunk_rows(m.nx);
-  m.reserve((m.n_steps % surface_rows == 0 ? 3 * 8 * surface_rows * m.nx : 0) +
-            (m.n_steps % 1024 == 0 ? kSeries * 8 * 1024 : 0) + 256);
+  // of that chunk are rewritten in place (no new space). Chunks begun by
+  // rows n .. n + k - 1: those whose first row c j lies in that range.
+  const hsize_t n = n_steps, k = pending_steps;
+  const auto begun = [n, k](hsize_t c) { return (n + k + c - 1) / c - (n + c - 1) / c; };
+  const hsize_t surface_rows = layout::surface_chunk_rows(nx);
+  const hsize_t surface_chunks = begun(surface_rows), series_chunks = begun(1024);
+  reserve(surface_chunks * 3 * 8 * surface_rows * nx + series_chunks * kSeries * 8 * 1024 + 256 * k);
   // HDF5 allocates when a row starts a new chunk; the rows after it are
   // copied into the cached chunk, so the check (an mmap) is made then.
-  if (m.n_steps % surface_rows == 0 || m.n_steps % 1024 == 0) m.require_memory(m.headroom(2));
-  m.guarded([&] {
+  if (surface_chunks + series_chunks > 0) require_memory(headroom(2));
+  guarded([&] {
     // Surface first and t last: a reader truncates to the shortest series.
     for (int i = 0; i < 3; ++i)
-      append_row(m.surface[i].get(), {m.nx}, m.n_steps, native_double(), surf[i]->data(), m.partial,
-                 std::string("surface/") + surface_names[i]);
-    const double vals[kSeries] = {t, X, X_subgrid, P, p, p_dot, std::isnan(t_P) ? t : t_P};
+      append_rows(surface[i].get(), {nx}, n, k, native_double(), pending_surface[i].data(), partial,
+                  std::string("surface/") + surface_names[i]);
     for (int i = kSeries - 1; i >= 0; --i)
-      append_row(m.series[i].get(), {}, m.n_steps, native_double(), &vals[i], m.partial,
-                 std::string("series/") + series_names[i]);
+      append_rows(series[i].get(), {}, n, k, native_double(), pending_series[i].data(), partial,
+                  std::string("series/") + series_names[i]);
   });
-  ++m.n_steps;
+  n_steps += k;
+  pending_steps = 0;
+  for (auto& v : pending_surface)
+    v.clear();
+  for (auto& v : pending_series)
+    v.clear();
 }
 
 void RunWriter::append_snapshot(
@@ -291,6 +322,7 @@ void RunWriter::flush(long steps_done) {
   H5Scope scope;
   Impl& m = *impl_;
   m.require_open("flush");
+  m.write_pending_steps();
   m.require_memory(m.headroom(2));
   m.guarded([&] {
     const std::int64_t v = steps_done;
@@ -311,6 +343,7 @@ void RunWriter::finish(const std::string& summary_json, bool complete, long step
   H5Scope scope;
   Impl& m = *impl_;
   m.require_open("finish");
+  m.write_pending_steps();
   // 1. Everything but the complete flag, flushed: a failure here leaves the
   //    partial file with complete = 0 (the writer is parked).
   // 2. complete written in place (no allocation), then the file closed.

@@ -36,7 +36,15 @@ struct RunWriter::Impl {
   std::uint64_t since_fstat = 0;  ///< bytes appended since then
   std::uint64_t since_flush = 0;  ///< bytes appended since the last flush
   long steps_done = 0;
-  hsize_t n_steps = 0, n_snaps = 0;
+  hsize_t n_steps = 0, n_snaps = 0; ///< rows of the step datasets in the file; snapshots
+  /// Stored steps given to append_step and not yet in the file, row after
+  /// row: the surface rows (nx values each) and the series' values. Written
+  /// together when they fill a block (block_rows) and before every flush,
+  /// finish and close (write_pending_steps), so that a flushed file holds
+  /// every step given.
+  std::vector<double> pending_surface[3];
+  std::vector<double> pending_series[layout::kSeries];
+  hsize_t pending_steps = 0;
   /// Address space held back for closing the file after an allocation
   /// failure (release_memory_reserve): a mapping never touched, so it costs
   /// no resident memory. Sized in create() from the largest chunk.
@@ -87,6 +95,13 @@ struct RunWriter::Impl {
   void append_snapshot(double t, const std::vector<std::string>& names,
                        const std::vector<const std::vector<float>*>& values,
                        const std::vector<std::vector<unsigned char>>* chunks);
+
+  /// Rows of the step datasets written at once: a surface chunk's (at
+  /// least 1, at most 1024, the series' chunk).
+  hsize_t block_rows() const;
+  /// Writes the pending steps (surface first, t last), if any; parks the
+  /// writer if HDF5 fails.
+  void write_pending_steps();
 
   // --- guards (write_guards.cpp)
   void release_memory() noexcept;
