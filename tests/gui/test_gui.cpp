@@ -403,6 +403,43 @@ TEST(Gui, SpeedLevelsAreShownWholeUnderTheSpeed) {
   }
 }
 
+// The speed's line is laid out when its text is set and painted from that
+// layout (QLabel lays rich text out inside its paint, and the layout then
+// asks for a second paint and flush): its picture is QLabel's own, pixel
+// for pixel, for the texts of a run's frames.
+TEST(Gui, SpeedLineIsPaintedAsQLabelPaintsIt) {
+  auto w = open_window(scene_from_preset("fig2"));
+  for (int k = 0; k < 6; ++k)
+    ASSERT_TRUE(w->runSteps(25));
+  pump(50);
+  auto* speed = w->findChild<QLabel*>("speed_readout");
+  ASSERT_NE(speed, nullptr);
+  QLabel qt_label;
+  qt_label.setTextFormat(Qt::RichText);
+  qt_label.setFont(speed->font());
+  qt_label.setPalette(speed->palette());
+  qt_label.setAlignment(speed->alignment());
+  qt_label.resize(speed->size());
+  QSlider* slider = w->timeSlider();
+  QStringList texts;
+  for (int k = 1; k <= slider->maximum(); ++k) {
+    slider->setValue(k);
+    QApplication::processEvents();
+    qt_label.setText(speed->text());
+    const QImage mine = speed->grab().toImage(), qt = qt_label.grab().toImage();
+    ASSERT_EQ(mine.size(), qt.size());
+    long differ = 0;
+    for (int y = 0; y < mine.height(); ++y)
+      for (int x = 0; x < mine.width(); ++x)
+        differ += mine.pixel(x, y) != qt.pixel(x, y);
+    EXPECT_EQ(differ, 0) << speed->text().toStdString();
+    texts << speed->text();
+  }
+  texts.removeDuplicates();
+  EXPECT_GE(texts.size(), 3); // the text did change
+  EXPECT_TRUE(texts.join(QString()).contains(QStringLiteral("<b>")));
+}
+
 TEST(Gui, FieldViewGrabIsNotBlank) {
   Scene scene = scene_from_preset("fig2");
   auto w = open_window(scene);

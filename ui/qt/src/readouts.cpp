@@ -7,11 +7,14 @@
 #include <initializer_list>
 #include <optional>
 
+#include <QAbstractTextDocumentLayout>
 #include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPainter>
 #include <QResizeEvent>
 #include <QStatusBar>
+#include <QTextDocument>
 
 #include "indentlab/analytic.hpp"
 #include "indentlab/diagnostics.hpp"
@@ -19,6 +22,74 @@
 #include "indentlab/gui/speed_gauge.hpp"
 
 namespace indentlab::gui {
+
+/// A label of one line of rich text that lays the text out when it is set
+/// (or the label's size or font change) and paints that layout as QLabel
+/// paints its own (Gui.SpeedLineIsPaintedAsQLabelPaintsIt compares them
+/// pixel for pixel). QLabel lays its rich text out inside its paintEvent,
+/// and the document's layout then asks for a repaint of the label after
+/// the paint under way: a second paint and flush to the X server (a round
+/// trip) in most redraws while a run goes. text() is the rich text shown;
+/// QLabel's own document is built only when its size hint is asked for.
+class RichTextLine : public QLabel {
+public:
+  explicit RichTextLine(QWidget* parent) : QLabel(parent) {
+    setTextFormat(Qt::RichText);
+    doc_.setUndoRedoEnabled(false);
+    doc_.setDocumentMargin(0); // the root frame's margin, as QLabel sets it
+    lay_out();
+  }
+  /// Shows `html`, laid out now.
+  void showText(const QString& html) {
+    if (html == text()) return;
+    setText(html);
+    doc_.setHtml(html);
+  }
+
+protected:
+  void resizeEvent(QResizeEvent* event) override {
+    QLabel::resizeEvent(event);
+    lay_out();
+  }
+  void changeEvent(QEvent* event) override {
+    QLabel::changeEvent(event);
+    if (event->type() == QEvent::FontChange) lay_out();
+  }
+  // As QLabel::paintEvent draws rich text: the document in the contents
+  // rectangle less the margin, centred vertically, clipped to that
+  // rectangle, the palette's Text the label's foreground colour.
+  void paintEvent(QPaintEvent*) override {
+    QPainter p(this);
+    const QRectF cr = document_rect();
+    const qreal h = doc_.documentLayout()->documentSize().height();
+    const qreal yo = alignment() & Qt::AlignVCenter  ? std::max((cr.height() - h) / 2, qreal(0))
+                     : alignment() & Qt::AlignBottom ? std::max(cr.height() - h, qreal(0))
+                                                     : qreal(0);
+    const QRect lr = QRectF(cr.x(), cr.y() + yo, cr.width(), cr.height()).toAlignedRect();
+    QAbstractTextDocumentLayout::PaintContext context;
+    context.palette = palette();
+    if (foregroundRole() != QPalette::Text && isEnabled())
+      context.palette.setColor(QPalette::Text, context.palette.color(foregroundRole()));
+    p.translate(lr.topLeft());
+    p.setClipRect(lr.translated(-lr.x(), -lr.y()));
+    doc_.documentLayout()->draw(&p, context);
+  }
+
+private:
+  QRectF document_rect() const {
+    return QRectF(contentsRect().adjusted(margin(), margin(), -margin(), -margin()));
+  }
+  // What the layout depends on besides the text: the font, the alignment, the width.
+  void lay_out() {
+    doc_.setDefaultFont(font());
+    QTextOption option = doc_.defaultTextOption();
+    option.setAlignment(alignment());
+    option.setWrapMode(QTextOption::ManualWrap);
+    doc_.setDefaultTextOption(option);
+    doc_.setTextWidth(document_rect().width());
+  }
+  QTextDocument doc_;
+};
 
 /// The speed readout's labels in a box of a size of its own: the speed's
 /// line ("speed_readout", rich text: the number and the regime's word in
@@ -36,11 +107,11 @@ namespace indentlab::gui {
 class SpeedTextBox : public QWidget {
 public:
   explicit SpeedTextBox(QWidget* parent)
-      : QWidget(parent), label_(new QLabel(this)), levels_(new QLabel(this)) {
+      : QWidget(parent), label_(new RichTextLine(this)), levels_(new QLabel(this)) {
     levels_->setObjectName("speed_levels");
     levels_->setTextFormat(Qt::PlainText);
   }
-  QLabel* label() const { return label_; }
+  RichTextLine* label() const { return label_; }
   QLabel* levels() const { return levels_; }
   QSize sizeHint() const override { return hint_; }
   QSize minimumSizeHint() const override { return hint_; }
@@ -78,7 +149,7 @@ private:
     label_->setGeometry(0, 0, width(), std::min(height(), line_h_));
     levels_->setGeometry(0, label_->height(), width(), std::max(0, height() - label_->height()));
   }
-  QLabel* label_;
+  RichTextLine* label_;
   QLabel* levels_;
   QSize hint_;
   int line_h_ = 0; ///< the speed line's height, the largest asked for since the scene was set
@@ -162,7 +233,7 @@ void EdgeSpeedRow::setScene(const Scene& scene) {
   caption_->setText(gauge_->caption());
   gauge_->setSpeed(std::nullopt, reference_);
   text_box_->levels()->setText(levels);
-  text_->clear();
+  text_box_->label()->showText(QString());
   text_box_->refit();
 }
 
@@ -188,7 +259,7 @@ void EdgeSpeedRow::showSpeed(const std::vector<double>& t, const std::vector<dou
   } else {
     text = tr("%1: —").arg(gauge_->speedSymbol());
   }
-  text_->setText(text);
+  text_box_->label()->showText(text);
   text_box_->fit();
 }
 
