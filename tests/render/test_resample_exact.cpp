@@ -7,7 +7,9 @@
 // beyond the nodes on every side, mirror on and off, odd and even fields,
 // the signed and the sequential table, whole-width frames, axisymmetric
 // frames, NaN and infinite values, ranges of zero width, reversed and huge
-// ranges, a frame without values, and fewer rows shown than stored.
+// ranges, a frame without values, and fewer rows shown than stored; and
+// each CPU version of the rows this machine runs (portable, AVX2, AVX-512)
+// over all of it, with every width of the vectors' last group.
 // (test_resample checks the picture against the analytic field.)
 
 #include <algorithm>
@@ -22,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include "indentlab/frame.hpp"
+#include "indentlab/row_kernel.hpp"
 #include "indentlab/ui/field_style.hpp"
 
 namespace {
@@ -129,16 +132,31 @@ struct Case {
 };
 
 /// Both resamplings into images with a stride wider than the picture
-/// (the gaps hold a marker neither writes): the words that differ.
+/// (the gaps hold a marker neither writes): the words that differ, summed
+/// over resample_field and each CPU version this machine runs
+/// (resample_field_with).
 long differing_words(const Case& c) {
   const std::ptrdiff_t stride = c.grid.width + 3;
   const size_t n = static_cast<size_t>(stride) * static_cast<size_t>(std::max(c.grid.height, 0)) + 1;
-  std::vector<std::uint32_t> want(n, 0x12345678u), got(n, 0x12345678u);
+  std::vector<std::uint32_t> want(n, 0x12345678u);
   reference_resample(c.frame, c.mirror, c.rows, c.range, c.is_signed, c.grid, want.data(), stride);
+  auto differing = [&](const std::vector<std::uint32_t>& got) {
+    long differ = 0;
+    for (size_t i = 0; i < n; ++i)
+      differ += want[i] != got[i];
+    return differ;
+  };
+  std::vector<std::uint32_t> got(n, 0x12345678u);
   ui::resample_field(c.frame, c.mirror, c.rows, c.range, c.is_signed, c.grid, got.data(), stride);
-  long differ = 0;
-  for (size_t i = 0; i < n; ++i)
-    differ += want[i] != got[i];
+  long differ = differing(got);
+  for (const RowKernel kernel : supported_row_kernels()) {
+    std::vector<std::uint32_t> by(n, 0x12345678u);
+    ui::resample_field_with(kernel, c.frame, c.mirror, c.rows, c.range, c.is_signed, c.grid, by.data(),
+                            stride);
+    const long d = differing(by);
+    EXPECT_EQ(d, 0) << c.name << ", version " << to_string(kernel);
+    differ += d;
+  }
   return differ;
 }
 
@@ -186,6 +204,29 @@ TEST(ResampleExact, SameBytesAsTheReferenceOverSizesGridsAndViews) {
         }
       }
   EXPECT_EQ(cases, 5 * 3 * 2 * 6);
+}
+
+// The vector versions take 8 or 16 pixels at once and store the last
+// partial group under a mask: every width from 1 to 49 px (tails of every
+// length, the stride's gaps must keep their marker), mirrored and not, an
+// odd field, NaN and infinite nodes, values beyond both ends of the range.
+TEST(ResampleExact, SameBytesForEveryWidthOfTheVectorRows) {
+  std::mt19937 rng(11);
+  long cases = 0;
+  for (int width = 1; width <= 49; ++width)
+    for (const bool mirror : {true, false}) {
+      Case c;
+      c.frame = frame_of(FieldKind::U, 37, 19, 0.05, 0.0, true, rng);
+      c.mirror = mirror;
+      c.rows = 19;
+      c.range = {-0.3, 0.3}; // the field reaches about +-1: both ends saturate
+      const double left = mirror ? -1.8 : 0.0;
+      c.grid = grid_of(left - 0.07, 0.03, (1.95 - left) / width, width, 23);
+      c.name = "width " + std::to_string(width) + (mirror ? " mirrored" : "");
+      EXPECT_EQ(differing_words(c), 0) << c.name;
+      ++cases;
+    }
+  EXPECT_EQ(cases, 98);
 }
 
 TEST(ResampleExact, SameBytesForWholeWidthAndAxisymmetricFrames) {

@@ -12,6 +12,8 @@ add_library(indentlab_render STATIC
   src/colour_maps.cpp
   src/colour_legend.cpp
   src/field_style.cpp
+  src/resample_rows.cpp
+  src/resample_rows.hpp
   src/contact_bar.cpp
   src/mach_lines.cpp
   src/follow_view.cpp
@@ -35,6 +37,9 @@ add_library(indentlab_render STATIC
   src/paper_figure_defs.hpp
   src/regime_map.cpp)
 add_library(IndentLab::render ALIAS indentlab_render)
+# The resampling's vector rows repeat the portable path's operations: no FMA
+# contraction, so that every version gives the same bytes.
+set_source_files_properties(src/resample_rows.cpp src/field_style.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(indentlab_render PUBLIC include PRIVATE src)
 target_link_libraries(indentlab_render PUBLIC IndentLab::solver PRIVATE ${VTK_LIBRARIES} ${CMAKE_DL_LIBS})
 if(INDENTLAB_OSMESA_LIBRARY AND INDENTLAB_OSMESA_INCLUDE_DIR)

@@ -12,7 +12,9 @@
 #include <vtkLookupTable.h>
 
 #include "colour_maps.hpp"
+#include "indentlab/error.hpp"
 #include "indentlab/geometry_words.hpp"
+#include "resample_rows.hpp"
 
 namespace indentlab::ui {
 
@@ -218,10 +220,51 @@ void colour_indices(const float* __restrict value, std::size_t n, float lo, floa
   }
 }
 
+/// The taps of each pixel column as node columns of a node row, with their
+/// signs (resample_rows.hpp), from the columns of the mirrored line: c <
+/// c_axis is the node c_axis - c taken with `sign`, c >= c_axis the node c -
+/// c_axis, and the pad c = cols the node of cols - 1.
+detail::PixelTaps pixel_taps(const ColumnTaps& t, int c_axis, int cols, float sign) {
+  const size_t width = t.c0.size();
+  const size_t padded =
+      (width + detail::kResampleLanes - 1) / detail::kResampleLanes * detail::kResampleLanes;
+  detail::PixelTaps p;
+  p.n0.assign(padded, 0);
+  p.n1.assign(padded, 0);
+  p.s0.assign(padded, 1.0f);
+  p.s1.assign(padded, 1.0f);
+  p.w.assign(padded, 0.0f);
+  for (size_t q = 0; q < width; ++q) {
+    const int c0 = t.c0[q], c1 = std::min(c0 + 1, cols - 1);
+    p.n0[q] = c0 >= c_axis ? c0 - c_axis : c_axis - c0;
+    p.n1[q] = c1 >= c_axis ? c1 - c_axis : c_axis - c1;
+    p.s0[q] = c0 >= c_axis ? 1.0f : sign;
+    p.s1[q] = c1 >= c_axis ? 1.0f : sign;
+    p.w[q] = t.w[q];
+  }
+  return p;
+}
+
 } // namespace
 
 void resample_field(const Frame& f, bool mirror, int rows, const std::array<double, 2>& range, bool is_signed,
                     const PixelGrid& g, std::uint32_t* out, std::ptrdiff_t stride) {
+  // The solver's version (a value of INDENTLAB_ROW_KERNEL it refuses, the
+  // solver reports when a run starts; a picture drawn before is drawn by the
+  // portable version, the same bytes).
+  static const RowKernel kernel = [] {
+    try {
+      return row_kernel_in_use();
+    } catch (const InputError&) {
+      return RowKernel::portable;
+    }
+  }();
+  resample_field_with(kernel, f, mirror, rows, range, is_signed, g, out, stride);
+}
+
+void resample_field_with(RowKernel kernel, const Frame& f, bool mirror, int rows,
+                         const std::array<double, 2>& range, bool is_signed, const PixelGrid& g,
+                         std::uint32_t* out, std::ptrdiff_t stride) {
   if (g.width <= 0 || g.height <= 0) return;
   const int nx = std::max(f.nx, 1), ny = std::max(f.ny, 1);
   rows = std::clamp(rows, 1, ny);
@@ -245,11 +288,21 @@ void resample_field(const Frame& f, bool mirror, int rows, const std::array<doub
   const int c_axis = mirror ? nx - 1 : 0;
   const ColumnTaps taps = column_taps(g, x_shift, h, c_axis, cols);
   const size_t width = static_cast<size_t>(g.width);
+  // The vector versions gather each pixel's nodes from the node rows; the
+  // portable one below interpolates the nodes read into a line first. A
+  // frame without values is drawn as zeros, by the portable one.
+#ifdef INDENTLAB_RESAMPLE_ROWS_SIMD
+  const bool vectors = have_values && (kernel == RowKernel::avx2 || kernel == RowKernel::avx512);
+#else
+  const bool vectors = false;
+#endif
+  const detail::PixelTaps pixels = vectors ? pixel_taps(taps, c_axis, cols, sign) : detail::PixelTaps{};
+  const detail::RowColours row_colours{lo, k, colours.data()};
   // One row of the image: the two node rows interpolated in depth (the
   // mirrored half by parity) at the columns read, then across at each
   // pixel, then the colour index of each value, then its colour.
-  std::vector<float> line(static_cast<size_t>(cols) + 1, 0.0f), value(width);
-  std::vector<std::int32_t> index(width);
+  std::vector<float> line(vectors ? 0 : static_cast<size_t>(cols) + 1, 0.0f), value(vectors ? 0 : width);
+  std::vector<std::int32_t> index(vectors ? 0 : width);
   for (int m = 0; m < g.height; ++m) {
     const double r = -(g.Y0 - m * g.step) / h; // node row (depth j), fractional
     int r0 = static_cast<int>(std::floor(r));
@@ -262,16 +315,28 @@ void resample_field(const Frame& f, bool mirror, int rows, const std::array<doub
       wr = 0;
     }
     const int r1 = std::min(rows - 1, r0 + 1);
+    std::uint32_t* dst = out + static_cast<std::ptrdiff_t>(m) * stride;
+    const float* a =
+        have_values ? f.values.data() + static_cast<size_t>(r0) * static_cast<size_t>(nx) : nullptr;
+    const float* b =
+        have_values ? f.values.data() + static_cast<size_t>(r1) * static_cast<size_t>(nx) : nullptr;
+#ifdef INDENTLAB_RESAMPLE_ROWS_SIMD
+    if (vectors && kernel == RowKernel::avx512) {
+      detail::resample_row_avx512(a, b, static_cast<float>(wr), pixels, g.width, row_colours, dst);
+      continue;
+    }
+    if (vectors && kernel == RowKernel::avx2) {
+      detail::resample_row_avx2(a, b, static_cast<float>(wr), pixels, g.width, row_colours, dst);
+      continue;
+    }
+#endif
     if (have_values)
-      row_line(f.values.data() + static_cast<size_t>(r0) * static_cast<size_t>(nx),
-               f.values.data() + static_cast<size_t>(r1) * static_cast<size_t>(nx), static_cast<float>(wr),
-               sign, c_axis, cols, taps.lo, taps.hi, line.data());
+      row_line(a, b, static_cast<float>(wr), sign, c_axis, cols, taps.lo, taps.hi, line.data());
     for (size_t q = 0; q < width; ++q) {
       const float* l = line.data() + taps.c0[q];
       value[q] = l[0] + taps.w[q] * (l[1] - l[0]);
     }
     colour_indices(value.data(), width, lo, k, index.data());
-    std::uint32_t* dst = out + static_cast<std::ptrdiff_t>(m) * stride;
     for (size_t q = 0; q < width; ++q)
       dst[q] = colours[static_cast<size_t>(index[q])];
   }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "indentlab/frame.hpp"
+#include "indentlab/row_kernel.hpp"
 
 namespace indentlab::ui {
 
@@ -79,6 +80,16 @@ struct PixelGrid {
 /// without colour mapping every node first (docs/engineering/gui.md).
 void resample_field(const Frame& frame, bool mirror, int rows, const std::array<double, 2>& range,
                     bool is_signed, const PixelGrid& grid, std::uint32_t* out, std::ptrdiff_t stride);
+
+/// resample_field with the given CPU version of its rows (row_kernel.hpp;
+/// resample_field takes the solver's, row_kernel_in_use()): the portable one
+/// interpolates the nodes read into a line a row, the AVX2 and AVX-512 ones
+/// gather each pixel's four nodes, 8 or 16 pixels at once. Every version
+/// gives the same bytes. `kernel`: one of supported_row_kernels(); for
+/// tests comparing the versions.
+void resample_field_with(RowKernel kernel, const Frame& frame, bool mirror, int rows,
+                         const std::array<double, 2>& range, bool is_signed, const PixelGrid& grid,
+                         std::uint32_t* out, std::ptrdiff_t stride);
 
 /// A wave front of speed c at time t from a contact region of half-width X
 /// (d): the circle c t about the origin while X <= c t, else the circle plus
