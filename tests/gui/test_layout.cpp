@@ -9,6 +9,7 @@
 // where it was. A receiver placed on purpose under the time label must make
 // the check fail (the check sees the real widgets' texts).
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -110,7 +111,11 @@ std::vector<std::string> layout_problems(MainWindow& w) {
                         .toStdString());
   for (QLabel* l : w.findChildren<QLabel*>()) {
     if (!l->isVisible() || l->wordWrap() || l->text().isEmpty() || Qt::mightBeRichText(l->text())) continue;
-    const int need = l->fontMetrics().horizontalAdvance(l->text()), room = l->contentsRect().width();
+    // Plain text is cut where its widest line is wider than the label.
+    int need = 0;
+    for (const QString& line : l->text().split(QLatin1Char('\n')))
+      need = std::max(need, l->fontMetrics().horizontalAdvance(line));
+    const int room = l->contentsRect().width();
     if (need > room + 1)
       out.push_back((where(l) + ": '" + l->text() + "' cut (" + QString::number(need) + " px in " +
                      QString::number(room) + ")")
@@ -237,6 +242,30 @@ TEST(Layout, AnOverlapPutInOnPurposeIsFound) {
   for (const auto& p : problems)
     found = found || (p.find("overlap") != std::string::npos && p.find("'R9'") != std::string::npos);
   EXPECT_TRUE(found) << joined(problems);
+}
+
+// A plain-text label is cut where its widest line does not fit: two lines
+// that each fit are not reported, a second line wider than the label is
+// (the text as one line would be wider than the label either way).
+TEST(Layout, ALabelsLineCutOnPurposeIsFound) {
+  auto w = open_window(scene_from_preset("fig3"), 1500, 950);
+  ASSERT_TRUE(w->runSteps(20));
+  settle(*w);
+  auto* probe = new QLabel(w.get());
+  probe->setTextFormat(Qt::PlainText);
+  const QString line = QStringLiteral("cR = 0.5067, c2 = 0.5477");
+  const int width = probe->fontMetrics().horizontalAdvance(line) + 4;
+  probe->setGeometry(10, 10, width, 3 * probe->fontMetrics().height());
+  probe->show();
+  const auto cut = [&] {
+    for (const auto& p : layout_problems(*w))
+      if (p.find("cut") != std::string::npos && p.find("cR = 0.5067") != std::string::npos) return true;
+    return false;
+  };
+  probe->setText(line + QStringLiteral("\n") + line);
+  EXPECT_FALSE(cut()) << "two lines that each fit";
+  probe->setText(line + QStringLiteral("\n") + line + QStringLiteral(", c1 = 1, and more"));
+  EXPECT_TRUE(cut()) << "a second line wider than the label";
 }
 
 // Presenter mode scales the field view's labels with the window's font.

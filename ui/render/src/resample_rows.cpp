@@ -17,8 +17,8 @@
 namespace indentlab::ui::detail {
 
 __attribute__((target("arch=x86-64-v3"))) void resample_row_avx2(const float* a, const float* b, float vr,
-                                                                  const PixelTaps& taps, int width,
-                                                                  const RowColours& c, std::uint32_t* dst) {
+                                                                 const PixelTaps& taps, int width,
+                                                                 const RowColours& c, std::uint32_t* dst) {
   const __m256 vr8 = _mm256_set1_ps(vr), lo = _mm256_set1_ps(c.lo), k = _mm256_set1_ps(c.k);
   const __m256 zero = _mm256_setzero_ps(), top = _mm256_set1_ps(255.0f);
   const __m256i magnitude = _mm256_set1_epi32(0x7fffffff), exponent = _mm256_set1_epi32(0x7f800000);
@@ -33,7 +33,8 @@ __attribute__((target("arch=x86-64-v3"))) void resample_row_avx2(const float* a,
     const __m256 h1 = _mm256_add_ps(a1, _mm256_mul_ps(vr8, _mm256_sub_ps(b1, a1)));
     const __m256 l0 = _mm256_mul_ps(_mm256_loadu_ps(taps.s0.data() + q), h0);
     const __m256 l1 = _mm256_mul_ps(_mm256_loadu_ps(taps.s1.data() + q), h1);
-    const __m256 v = _mm256_add_ps(l0, _mm256_mul_ps(_mm256_loadu_ps(taps.w.data() + q), _mm256_sub_ps(l1, l0)));
+    const __m256 v =
+        _mm256_add_ps(l0, _mm256_mul_ps(_mm256_loadu_ps(taps.w.data() + q), _mm256_sub_ps(l1, l0)));
     __m256 t = _mm256_mul_ps(_mm256_sub_ps(v, lo), k);
     t = _mm256_max_ps(t, zero); // t > zero ? t : zero
     t = _mm256_min_ps(t, top);  // t < top ? t : top
@@ -51,8 +52,8 @@ __attribute__((target("arch=x86-64-v3"))) void resample_row_avx2(const float* a,
 }
 
 __attribute__((target("arch=x86-64-v4"))) void resample_row_avx512(const float* a, const float* b, float vr,
-                                                                    const PixelTaps& taps, int width,
-                                                                    const RowColours& c, std::uint32_t* dst) {
+                                                                   const PixelTaps& taps, int width,
+                                                                   const RowColours& c, std::uint32_t* dst) {
   const __m512 vr16 = _mm512_set1_ps(vr), lo = _mm512_set1_ps(c.lo), k = _mm512_set1_ps(c.k);
   const __m512 zero = _mm512_setzero_ps(), top = _mm512_set1_ps(255.0f);
   const __m512i magnitude = _mm512_set1_epi32(0x7fffffff), exponent = _mm512_set1_epi32(0x7f800000);
@@ -65,7 +66,8 @@ __attribute__((target("arch=x86-64-v4"))) void resample_row_avx512(const float* 
     const __m512 h1 = _mm512_add_ps(a1, _mm512_mul_ps(vr16, _mm512_sub_ps(b1, a1)));
     const __m512 l0 = _mm512_mul_ps(_mm512_loadu_ps(taps.s0.data() + q), h0);
     const __m512 l1 = _mm512_mul_ps(_mm512_loadu_ps(taps.s1.data() + q), h1);
-    const __m512 v = _mm512_add_ps(l0, _mm512_mul_ps(_mm512_loadu_ps(taps.w.data() + q), _mm512_sub_ps(l1, l0)));
+    const __m512 v =
+        _mm512_add_ps(l0, _mm512_mul_ps(_mm512_loadu_ps(taps.w.data() + q), _mm512_sub_ps(l1, l0)));
     __m512 t = _mm512_mul_ps(_mm512_sub_ps(v, lo), k);
     t = _mm512_max_ps(t, zero); // t > zero ? t : zero
     t = _mm512_min_ps(t, top);  // t < top ? t : top
