@@ -33,6 +33,8 @@ build_run=(
 # What the tests and CI need in addition.
 tests_ci=(
   libgtest-dev libgmock-dev
+  # zlib's inflate, the independent reader of the snapshot chunks (tests/test_snapshot_codec.cpp).
+  zlib1g-dev
   xvfb xauth
   python3-h5py python3-matplotlib python3-scipy
   python3-pytest jupyter-notebook python3-nbconvert python3-ipykernel

@@ -101,6 +101,11 @@ indentlab_add_test(test_snapshot_writer quick test_snapshot_writer.cpp)
 indentlab_add_test(test_snapshot_compressor quick test_snapshot_compressor.cpp)
 # The recorder's compressor threads are internal to solver/src/run.
 target_include_directories(test_snapshot_compressor PRIVATE ${PROJECT_SOURCE_DIR}/solver/src/run)
+# FieldCompressor's chunks read by zlib's own inflate (zlib1g-dev), and
+# libdeflate's allocator made to refuse memory.
+find_package(ZLIB REQUIRED)
+indentlab_add_test(test_snapshot_codec quick test_snapshot_codec.cpp)
+target_link_libraries(test_snapshot_codec PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLATE)
 indentlab_add_test(test_run_memory quick test_run_memory.cpp)
 indentlab_add_test(test_replay quick test_replay.cpp)
 # accuracy/: float or double chosen by an accuracy target.

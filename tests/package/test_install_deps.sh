@@ -39,7 +39,7 @@ asked() { grep '^install ' "$STUB_APT_LOG" | tr ' ' '\n'; }
 # Nothing installed: the users' group has the build and run packages only.
 : > "$work/installed"
 deps || fail "the users' group failed: $(cat "$work/out")"
-for p in cmake libhdf5-dev libvtk9-dev qt6-base-dev ffmpeg pybind11-dev; do
+for p in cmake pkg-config libhdf5-dev libdeflate-dev libvtk9-dev qt6-base-dev ffmpeg pybind11-dev; do
   asked | grep -qx "$p" || fail "the users' group lacks $p"
 done
 for p in clang libclang-rt-14-dev slurmd slurmctld munge xvfb libgtest-dev python3-pytest python3-nbconvert; do
@@ -47,7 +47,7 @@ for p in clang libclang-rt-14-dev slurmd slurmctld munge xvfb libgtest-dev pytho
 done
 asked | grep -qx -- --no-remove || fail "apt may remove packages on its own: $(cat "$STUB_APT_LOG")"
 deps --tests || fail "the tests' group failed: $(cat "$work/out")"
-for p in cmake libvtk9-dev clang libclang-rt-14-dev slurmd munge xvfb libgtest-dev python3-pytest python3-nbconvert; do
+for p in cmake libdeflate-dev libvtk9-dev clang libclang-rt-14-dev slurmd munge xvfb libgtest-dev zlib1g-dev python3-pytest python3-nbconvert; do
   asked | grep -qx "$p" || fail "the tests' group lacks $p"
 done
 
