@@ -139,7 +139,8 @@ TEST(FieldCompressor, EachChunkIsOneZlibStreamOfTheShuffledFloatsAndNothingAfter
     FieldCompressor c;
     expect_stream_of(c.compress(v), v, "wave " + std::to_string(nx) + " x " + std::to_string(ny));
   }
-  for (const std::size_t n : {std::size_t{1}, std::size_t{1250}, std::size_t{257 * 131}, std::size_t{512 * 512}}) {
+  for (const std::size_t n :
+       {std::size_t{1}, std::size_t{1250}, std::size_t{257 * 131}, std::size_t{512 * 512}}) {
     const std::vector<float> v = random_bits(n, 7);
     FieldCompressor c;
     const std::vector<unsigned char> chunk = c.compress(v);
@@ -185,7 +186,8 @@ TEST(CompressSnapshot, OnSeveralThreadsAtOnceEachGetsItsOwnFieldsChunks) {
   std::vector<std::vector<std::vector<unsigned char>>> alone(kThreads);
   for (int t = 0; t < kThreads; ++t)
     for (int f = 0; f < kFields; ++f) {
-      fields[t].push_back(f == 1 ? random_bits(257 * 131, static_cast<unsigned>(100 + t)) : wave(257, 131, t + f));
+      fields[t].push_back(f == 1 ? random_bits(257 * 131, static_cast<unsigned>(100 + t))
+                                 : wave(257, 131, t + f));
       FieldCompressor c;
       alone[t].push_back(c.compress(fields[t].back()));
     }
@@ -204,8 +206,8 @@ TEST(CompressSnapshot, OnSeveralThreadsAtOnceEachGetsItsOwnFieldsChunks) {
     for (int s = 0; s < kSnapshots; ++s) {
       ASSERT_EQ(made[t][s].chunks.size(), static_cast<std::size_t>(kFields));
       for (int f = 0; f < kFields; ++f) {
-        const std::string what =
-            "thread " + std::to_string(t) + ", snapshot " + std::to_string(s) + ", field " + std::to_string(f);
+        const std::string what = "thread " + std::to_string(t) + ", snapshot " + std::to_string(s) +
+                                 ", field " + std::to_string(f);
         EXPECT_TRUE(made[t][s].chunks[f] == alone[t][f]) << what;
         if (s == 0) expect_stream_of(made[t][s].chunks[f], fields[t][f], what);
       }
