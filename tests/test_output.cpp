@@ -22,6 +22,7 @@ hid_t test_h5e_default() {
 } // namespace
 #pragma GCC diagnostic pop
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -578,6 +579,49 @@ TEST_F(OutputTest, PrecompressedSnapshotsReadBackThroughHdf5sFilters) {
         EXPECT_EQ(std::memcmp(back.data(), given.data(), 4 * given.size()), 0) << names[f] << " " << k;
       }
     }
+  }
+}
+
+// After the first snapshot a snapshot may give its fields in another order
+// (the names say which is which): each field goes under its own name,
+// written through HDF5's filters or as compressed chunks alike.
+TEST_F(OutputTest, SnapshotFieldsInAnotherOrderGoUnderTheirNames) {
+  const std::vector<std::vector<std::string>> order = {{"u", "sigma_yy", "v"}, {"v", "u", "sigma_yy"}};
+  const std::vector<std::string> declared = order[0];
+  // A field of its own for each name and snapshot: field_like(seed(name, k)).
+  const auto seed = [&](const std::string& name, int k) {
+    return 1 + 3 * k + static_cast<int>(std::find(declared.begin(), declared.end(), name) - declared.begin());
+  };
+  const std::string piped = file("order_piped.h5"), direct = file("order_direct.h5");
+  for (const std::string& path : {piped, direct}) {
+    RunWriter w(path, kScene, flat(), big_axis(kBigNx), big_axis(kBigNy));
+    for (int k = 0; k < 2; ++k) {
+      const std::vector<std::string>& names = order[k];
+      std::vector<std::vector<float>> values;
+      for (const std::string& name : names)
+        values.push_back(field_like(seed(name, k)));
+      if (path == piped) {
+        std::vector<std::pair<std::string, const std::vector<float>*>> named;
+        for (std::size_t f = 0; f < names.size(); ++f)
+          named.emplace_back(names[f], &values[f]);
+        w.append_snapshot(0.1 * k, named);
+      } else {
+        w.append_snapshot(indentlab::compress_snapshot(0.1 * k, names, values));
+      }
+    }
+    w.finish("{}", true, 2);
+  }
+  for (const std::string& path : {piped, direct}) {
+    SCOPED_TRACE(path);
+    const RunFile r = read_run_file(path);
+    ASSERT_EQ(r.snapshot_t.size(), 2u);
+    for (int k = 0; k < 2; ++k)
+      for (const std::string& name : declared) {
+        const std::vector<float> back = r.read_snapshot(path, name, k), given = field_like(seed(name, k));
+        ASSERT_EQ(back.size(), given.size());
+        EXPECT_EQ(std::memcmp(back.data(), given.data(), 4 * given.size()), 0)
+            << name << " of snapshot " << k;
+      }
   }
 }
 

@@ -1,17 +1,21 @@
 /// @file test_snapshot_writer.cpp
 /// RunRecorder with the snapshots compressed on their own thread against
 /// the snapshots compressed where they are made, and both against the
-/// fields an independent Simulation of the same scene holds in memory.
+/// fields an independent Simulation of the same scene holds in memory, and
+/// the chunks both store.
 
 #include "indentlab/error.hpp"
 #include "indentlab/output.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
+#include "indentlab/snapshot_codec.hpp"
 #include "support/snapshot_scene.hpp"
+#include "support/stored_chunk.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -83,6 +87,56 @@ TEST(SnapshotWriter, CompressedApartEqualsInlineAndTheSolversFields) {
     }
     ++k;
   }
+}
+
+// Without compressor threads the recorder compresses the snapshots itself
+// into the chunks the threads make (compress_snapshot), not through HDF5's
+// own pipeline on the solver's thread: every stored chunk of the inline
+// file is the apart file's, both filters applied, and the bytes one
+// FieldCompressor makes of the field an independent Simulation computes.
+TEST(SnapshotWriter, InlineStoresTheChunksTheCompressorThreadsStore) {
+  const fs::path dir = fresh_dir("chunks");
+  const Scene scene = indentlab::testing::snapshot_scene();
+  const std::string apart = (dir / "apart.h5").string(), inline_ = (dir / "inline.h5").string();
+  const std::vector<std::string> names = {"u", "v", "sigma_yy", "div"};
+  std::vector<std::vector<std::vector<unsigned char>>> expected; // [snapshot][field]
+  {
+    Simulation a(scene), b(scene), ref(scene);
+    RunRecorder ra(a, apart, true), rb(b, inline_, false);
+    while (!ref.finished()) {
+      a.step();
+      ra.record(a);
+      b.step();
+      rb.record(b);
+      ref.step();
+      if (ref.step_index() % ra.snapshot_every() != 0) continue;
+      expected.emplace_back();
+      for (const std::string& name : names) {
+        std::vector<float> values;
+        ref.compute_field(field_from_string(name), values);
+        FieldCompressor alone;
+        expected.back().push_back(alone.compress(values));
+      }
+    }
+    ra.finish(ra.summary(a, 1.0));
+    rb.finish(rb.summary(b, 1.0));
+  }
+  ASSERT_EQ(read_run_file(inline_).snapshot_t.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    for (std::size_t f = 0; f < names.size(); ++f) {
+      std::uint32_t mask_apart = 99, mask_inline = 99;
+      const auto from_threads =
+          indentlab::testing::stored_chunk(apart, names[f], static_cast<int>(k), mask_apart);
+      const auto from_inline =
+          indentlab::testing::stored_chunk(inline_, names[f], static_cast<int>(k), mask_inline);
+      EXPECT_EQ(mask_apart, 0u);
+      EXPECT_EQ(mask_inline, 0u) << "both filters applied";
+      EXPECT_FALSE(from_inline.empty()) << names[f] << " of snapshot " << k;
+      EXPECT_TRUE(from_inline == from_threads)
+          << names[f] << " of snapshot " << k << ": " << from_inline.size() << " bytes inline, "
+          << from_threads.size() << " from the threads";
+      EXPECT_TRUE(from_inline == expected[k][f]) << names[f] << " of snapshot " << k;
+    }
 }
 
 // A recorder given up without finish() (an error on the way out) right
