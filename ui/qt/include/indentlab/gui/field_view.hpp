@@ -14,9 +14,10 @@
 ///
 /// Why not a QOpenGLWidget: under Mesa's llvmpipe (laptops without a usable
 /// GPU, CI) one makes Qt compose the whole window through OpenGL on every
-/// repaint, which alone held a 1500 x 950 window to about 15 repaints a
-/// second (measured: bench_gui, docs/engineering/redraw_rate.md); a raster window repaints only
-/// what changed.
+/// repaint: a bare test window repainted 13-18 times a second with an empty
+/// one against 170-260 without, and the window drew 3.7 idle redraws a second
+/// with one (docs/engineering/redraw_rate.md, "No QOpenGLWidget"); a raster window
+/// repaints only what changed.
 ///
 /// Axisymmetric scenes: setRevolved(true) shows the solid
 /// revolved about the axis with a quarter cut away (ui::RevolvedScene) in
@@ -90,7 +91,7 @@ public:
   /// context: chosen when that context renders in software (Mesa's llvmpipe,
   /// softpipe, swrast) and no backend was asked for (Backend::Auto without
   /// INDENTLAB_FIELD_GL=egl|glx). Under llvmpipe VTK's render of the section
-  /// costs 15-25 ms of CPU a redraw, the painter's about a tenth of that
+  /// costs 13-22 ms of CPU a redraw, the painter's 1.0-1.5 ms
   /// (docs/engineering/redraw_rate.md); the revolved 3-D view stays VTK's.
   bool sectionPainted() const { return painter_ || paint_section_; }
   /// Whether an OpenGL renderer string names a software rasteriser.
