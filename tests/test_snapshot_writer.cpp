@@ -40,6 +40,28 @@ bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), 4 * a.size()) == 0;
 }
 
+/// The scene recorded twice side by side, to `apart` with compressor threads
+/// and to `inline_` without, and stepped a third time alone (the
+/// reference): `at_snapshot` sees the reference at each step the recorders
+/// take a snapshot. Returns the steps between snapshots.
+template <class AtSnapshot>
+int record_side_by_side(const Scene& scene, const std::string& apart, const std::string& inline_,
+                        AtSnapshot&& at_snapshot) {
+  Simulation a(scene), b(scene), ref(scene);
+  RunRecorder ra(a, apart, true), rb(b, inline_, false);
+  while (!ref.finished()) {
+    a.step();
+    ra.record(a);
+    b.step();
+    rb.record(b);
+    ref.step();
+    if (ref.step_index() % ra.snapshot_every() == 0) at_snapshot(ref);
+  }
+  ra.finish(ra.summary(a, 1.0));
+  rb.finish(rb.summary(b, 1.0));
+  return ra.snapshot_every();
+}
+
 } // namespace
 
 TEST(SnapshotWriter, CompressedApartEqualsInlineAndTheSolversFields) {
@@ -49,25 +71,12 @@ TEST(SnapshotWriter, CompressedApartEqualsInlineAndTheSolversFields) {
   // The reference: the fields an independent Simulation holds at each snapshot step.
   std::map<int, std::map<std::string, std::vector<float>>> expected;
   std::vector<double> expected_t;
-  {
-    Simulation a(scene), b(scene), ref(scene);
-    RunRecorder ra(a, apart, true), rb(b, inline_, false);
-    ASSERT_EQ(ra.snapshot_every(), 5);
-    while (!ref.finished()) {
-      a.step();
-      ra.record(a);
-      b.step();
-      rb.record(b);
-      ref.step();
-      if (ref.step_index() % 5 == 0) {
-        expected_t.push_back(ref.time());
-        for (const char* f : {"u", "v", "sigma_yy", "div"})
-          ref.compute_field(field_from_string(f), expected[ref.step_index()][f]);
-      }
-    }
-    ra.finish(ra.summary(a, 1.0));
-    rb.finish(rb.summary(b, 1.0));
-  }
+  const int every = record_side_by_side(scene, apart, inline_, [&](const Simulation& ref) {
+    expected_t.push_back(ref.time());
+    for (const char* f : {"u", "v", "sigma_yy", "div"})
+      ref.compute_field(field_from_string(f), expected[ref.step_index()][f]);
+  });
+  ASSERT_EQ(every, 5);
   const RunFile fa = read_run_file(apart), fb = read_run_file(inline_);
   EXPECT_TRUE(fa.complete);
   EXPECT_EQ(fa.steps_done, fb.steps_done);
@@ -100,27 +109,15 @@ TEST(SnapshotWriter, InlineStoresTheChunksTheCompressorThreadsStore) {
   const std::string apart = (dir / "apart.h5").string(), inline_ = (dir / "inline.h5").string();
   const std::vector<std::string> names = {"u", "v", "sigma_yy", "div"};
   std::vector<std::vector<std::vector<unsigned char>>> expected; // [snapshot][field]
-  {
-    Simulation a(scene), b(scene), ref(scene);
-    RunRecorder ra(a, apart, true), rb(b, inline_, false);
-    while (!ref.finished()) {
-      a.step();
-      ra.record(a);
-      b.step();
-      rb.record(b);
-      ref.step();
-      if (ref.step_index() % ra.snapshot_every() != 0) continue;
-      expected.emplace_back();
-      for (const std::string& name : names) {
-        std::vector<float> values;
-        ref.compute_field(field_from_string(name), values);
-        FieldCompressor alone;
-        expected.back().push_back(alone.compress(values));
-      }
+  record_side_by_side(scene, apart, inline_, [&](const Simulation& ref) {
+    expected.emplace_back();
+    for (const std::string& name : names) {
+      std::vector<float> values;
+      ref.compute_field(field_from_string(name), values);
+      FieldCompressor alone;
+      expected.back().push_back(alone.compress(values));
     }
-    ra.finish(ra.summary(a, 1.0));
-    rb.finish(rb.summary(b, 1.0));
-  }
+  });
   ASSERT_EQ(read_run_file(inline_).snapshot_t.size(), expected.size());
   for (std::size_t k = 0; k < expected.size(); ++k)
     for (std::size_t f = 0; f < names.size(); ++f) {
