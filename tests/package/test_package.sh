@@ -27,7 +27,7 @@ echo "package: built $(basename "$deb") ($(du -k "$deb" | cut -f1) kB)"
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "package: Depends: $depends"
 # From dpkg-shlibdeps (the libraries the binaries link) and the hand-listed runtime ones.
-want=(libc6 libstdc++6 libhdf5 libosmesa6 libvtk9 libgl1-mesa-dri qt6-qpa-plugins fonts-dejavu-core)
+want=(libc6 libstdc++6 libhdf5 libdeflate0 libosmesa6 libvtk9 libgl1-mesa-dri qt6-qpa-plugins fonts-dejavu-core)
 gui=0
 [ -x "$build/app/indentlab" ] && gui=1 && want+=(libqt6widgets6)
 for d in "${want[@]}"; do
