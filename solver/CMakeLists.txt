@@ -37,8 +37,10 @@ add_library(indentlab_solver STATIC
   src/io/run_writer_series.cpp
   src/io/run_writer_friction.cpp
   src/io/snapshot_codec.cpp
+  src/io/stored_planes.cpp
   src/io/write_guards.cpp
   src/io/xdmf.cpp
+  src/io/zlib_planes.cpp
   src/punch.cpp
   src/run/receivers.cpp
   src/run/events.cpp

@@ -15,7 +15,7 @@ namespace indentlab {
 
 /// One snapshot made ready for the file away from the writer's thread
 /// (compress_snapshot): each field's ny*nx floats, and each as its chunk
-/// (HDF5's shuffle, then a zlib stream at level 1: what the snapshot
+/// (HDF5's shuffle, then a zlib stream at the fastest level: what the snapshot
 /// datasets' shuffle and deflate filters read back as those floats).
 struct CompressedSnapshot {
   double t = 0;
@@ -39,15 +39,21 @@ public:
   /// The chunk of `field` for a dataset with HDF5's shuffle and deflate
   /// filters (no HDF5 call): HDF5's shuffle for 4-byte elements
   /// (H5Zshuffle.c: byte j of element i goes to j * n + i), then one zlib
-  /// stream (RFC 1950) at compression level 1, made by libdeflate, exactly
-  /// its size long; HDF5's deflate filter inflates it to the shuffled bytes.
+  /// stream (RFC 1950) of those bytes, exactly its size long, whose header
+  /// says the fastest level; HDF5's deflate filter inflates it to the
+  /// shuffled bytes. The leading byte planes that look incompressible
+  /// (leading_stored_planes in src/io/stored_planes.hpp: the low mantissa
+  /// bytes of a field the waves fill) go in it as stored deflate blocks and
+  /// the rest as libdeflate's deflate at level 1 (src/io/zlib_planes.hpp);
+  /// with none, it is libdeflate's zlib stream of the whole at level 1.
   /// Deterministic: the same field gives the same bytes. Throws
   /// std::bad_alloc when a buffer or the compressor cannot get memory.
   std::vector<unsigned char> compress(const std::vector<float>& field);
   /// Bytes the buffers hold between fields: 4 n for the largest field so
-  /// far (n floats) and libdeflate's bound of its stream for it
-  /// (libdeflate_zlib_compress_bound: 4 n, 5 bytes a block of at least 5000
-  /// bytes, and a header: about 1.001 times 4 n).
+  /// far (n floats) and the largest bound of a stream so far
+  /// (zlib_planes_bound; with nothing stored libdeflate_zlib_compress_bound:
+  /// 4 n, 5 bytes a block of at least 5000 bytes, and a header: about 1.001
+  /// times 4 n).
   std::size_t held_bytes() const { return shuffled_size_ + deflated_size_; }
 
 private:

@@ -5,6 +5,8 @@
 
 #include "indentlab/snapshot_codec.hpp"
 #include "indentlab/error.hpp"
+#include "stored_planes.hpp"
+#include "zlib_planes.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -39,33 +41,37 @@ FieldCompressor::FieldCompressor() = default;
 FieldCompressor::~FieldCompressor() = default;
 
 std::vector<unsigned char> FieldCompressor::compress(const std::vector<float>& field) {
-  const std::size_t bytes = 4 * field.size();
+  const std::size_t n = field.size(), bytes = 4 * n;
   if (!deflater_) {
     deflater_.reset(libdeflate_alloc_compressor(1));
     if (!deflater_) throw std::bad_alloc();
   }
-  // The zlib stream of the shuffled bytes at level 1: what HDF5's deflate
-  // filter reads (H5Zdeflate.c inflates any zlib stream), made by libdeflate,
-  // about twice as fast as zlib's deflate at level 1 on the snapshots and
-  // as small (docs/engineering/output.md, "Who compresses"). Its output
-  // space must hold the whole stream (no streaming): the buffer kept is the
-  // bound for the largest field so far, written once and reused.
-  const std::size_t bound = libdeflate_zlib_compress_bound(deflater_.get(), bytes);
   if (shuffled_size_ < bytes) {
     shuffled_.reset();
     shuffled_size_ = 0;
     shuffled_ = std::make_unique_for_overwrite<unsigned char[]>(bytes);
     shuffled_size_ = bytes;
   }
+  shuffle4(field.data(), n, shuffled_.get());
+  // The zlib stream of the shuffled bytes at level 1: what HDF5's deflate
+  // filter reads (H5Zdeflate.c inflates any zlib stream), made by libdeflate,
+  // about twice as fast as zlib's deflate at level 1 on the snapshots and
+  // as small; the leading byte planes deflate could not shrink go out
+  // stored, the rest deflated (zlib_planes.hpp; with none stored, the
+  // stream is libdeflate_zlib_compress's: docs/engineering/output.md, "Who
+  // compresses"). Its output space must hold the whole stream (no
+  // streaming): the buffer kept is the bound for the largest field so far,
+  // written once and reused.
+  const std::size_t stored = n * leading_stored_planes(shuffled_.get(), n);
+  const std::size_t bound = zlib_planes_bound(deflater_.get(), bytes, stored);
   if (deflated_size_ < bound) {
     deflated_.reset();
     deflated_size_ = 0;
     deflated_ = std::make_unique_for_overwrite<unsigned char[]>(bound);
     deflated_size_ = bound;
   }
-  shuffle4(field.data(), field.size(), shuffled_.get());
   const std::size_t size =
-      libdeflate_zlib_compress(deflater_.get(), shuffled_.get(), bytes, deflated_.get(), deflated_size_);
+      write_zlib_planes(deflater_.get(), shuffled_.get(), bytes, stored, deflated_.get(), deflated_size_);
   // Within the bound libdeflate always fits (libdeflate.h).
   if (size == 0) throw IoError("compressing a snapshot: the deflate stream exceeded its bound");
   return std::vector<unsigned char>(deflated_.get(), deflated_.get() + size);
