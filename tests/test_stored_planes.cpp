@@ -180,7 +180,8 @@ void expect_chunk_stores(const std::vector<float>& field, std::size_t planes, co
     EXPECT_EQ(blocks[b].len, last ? total - 65535 * b : 65535u) << what << ", block " << b;
     EXPECT_EQ(blocks[b].final, last && planes == 4) << what << ", block " << b;
   }
-  EXPECT_TRUE(stored == std::vector<unsigned char>(want.begin(), want.begin() + static_cast<std::ptrdiff_t>(total)))
+  EXPECT_TRUE(stored ==
+              std::vector<unsigned char>(want.begin(), want.begin() + static_cast<std::ptrdiff_t>(total)))
       << what << ": the stored bytes are not the leading planes";
 }
 
@@ -255,9 +256,9 @@ TEST(ZlibPlanes, AnyStoredPrefixIsOneZlibStreamWithinItsBound) {
     EXPECT_EQ(len, stored);
     // Too little room: no stream rather than a cut one.
     std::vector<unsigned char> short_of(out.size() - 1);
-    EXPECT_EQ(indentlab::write_zlib_planes(c, bytes.data(), bytes.size(), stored, short_of.data(),
-                                           short_of.size()),
-              0u)
+    EXPECT_EQ(
+        indentlab::write_zlib_planes(c, bytes.data(), bytes.size(), stored, short_of.data(), short_of.size()),
+        0u)
         << stored << " stored";
   }
   libdeflate_free_compressor(c);
@@ -272,7 +273,8 @@ TEST(StoredPlanes, ChunksAreDeterministic) {
   for (int round = 0; round < 2; ++round)
     for (std::size_t k = 0; k < fields.size(); ++k) {
       FieldCompressor fresh;
-      EXPECT_TRUE(kept.compress(fields[k]) == fresh.compress(fields[k])) << "field " << k << ", round " << round;
+      EXPECT_TRUE(kept.compress(fields[k]) == fresh.compress(fields[k]))
+          << "field " << k << ", round " << round;
     }
 }
 
@@ -282,7 +284,8 @@ TEST(StoredPlanes, ChunksAreDeterministic) {
 // HDF5's filters and h5py read back the floats given, bit for bit.
 TEST(StoredPlanes, Hdf5AndH5pyReadTheStoredPlanesBack) {
   constexpr int kNx = 201, kNy = 201;
-  const fs::path dir = fs::path(::testing::TempDir()) / ("indentlab_stored_planes_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("indentlab_stored_planes_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "run.h5").string();
@@ -330,7 +333,8 @@ TEST(StoredPlanes, Hdf5AndH5pyReadTheStoredPlanesBack) {
                              "assert (got == want).all(), int((got != want).sum())\n";
   const std::string script_path = (dir / "check.py").string();
   std::ofstream(script_path) << script;
-  const std::string cmd = "/usr/bin/python3 '" + script_path + "' '" + path + "' '" + (dir / "u1.f32").string() + "'";
+  const std::string cmd =
+      "/usr/bin/python3 '" + script_path + "' '" + path + "' '" + (dir / "u1.f32").string() + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   fs::remove_all(dir);
 }
