@@ -87,6 +87,12 @@ indentlab_add_gui_test(test_axisym_gui test_axisym_gui.cpp BATCH TEST_INCLUDES L
 # picture drawn directly, rebuilt when a range, style or size changes; a
 # curve stroked without its points beyond the clip is the whole curve's stroke.
 indentlab_add_gui_test(test_plot_cache test_plot_cache.cpp test_polyline_clip.cpp test_plot_trail.cpp)
+# The plots' dense curves thinned to their device pixel columns: the thinning
+# against a brute-force cut, and the presets' own curves against Qt's stroke
+# of every point (the same picture on the default grid, bounded differences
+# and the same column extents on the 4x finer one).
+indentlab_add_gui_test(test_polyline_thin test_polyline_thin.cpp)
+indentlab_add_gui_test(test_thinned_plots test_thinned_plots.cpp LABELS gui slow TIMEOUT 600)
 # The field view's lines without the inner vertices of their flat runs: the
 # same stroke as the whole lines, pixel for pixel.
 indentlab_add_gui_test(test_section_polyline test_section_polyline.cpp)

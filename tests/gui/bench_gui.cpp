@@ -16,6 +16,9 @@
 // without (QPainter under llvmpipe).
 //   ... bench_gui [reps] --views   (axisymmetric: the section against the revolved 3-D view)
 //   ... bench_gui [reps] --plots   (the plots' CPU per frame, background cache on and off)
+//   ... --exact-curves: the plots stroke every point of their curves, not
+//       thinned to the pixel columns (Plot::setCurveThinning(false)), for a
+//       before/after in one build
 // The machine may be shared: every figure is the median of `reps` runs
 // (default 3), and the GUI runs are interleaved with the batch runs so that
 // the load of the machine hits both alike.
@@ -207,9 +210,14 @@ Scene bench_scene(const Grid& g) {
   return s;
 }
 
+bool g_exact_curves = false; // --exact-curves: the plots stroke every point (Plot::setCurveThinning)
+
 struct Window {
   gui::MainWindow w;
   Window(const Scene& scene, Size size) : w(scene, options()) {
+    if (g_exact_curves)
+      for (gui::Plot* p : w.plots()->plots())
+        p->setCurveThinning(false);
     w.resize(size.w, size.h);
     w.show();
     pump(300);
@@ -511,9 +519,10 @@ void plots_in_window(const Scene& scene, Size size, const char* grid) {
   int shown = 0;
   for (gui::Plot* p : plots)
     shown += p->isVisible();
-  std::printf("%dx%d window, %s, %d frames in order, %d plots of %dx%d: GUI-thread CPU ms per frame "
-              "(medians)\n",
-              size.w, size.h, grid, n, shown, plots[0]->width(), plots[0]->height());
+  std::printf("%dx%d window, %s, %d frames in order, %d plots of %dx%d, curves %s: GUI-thread CPU ms per "
+              "frame (medians)\n",
+              size.w, size.h, grid, n, shown, plots[0]->width(), plots[0]->height(),
+              g_exact_curves ? "with every point" : "thinned to the pixel columns");
   std::printf("  cache off: update %.3f, repaint %.3f, paint into an image %.3f\n"
               "  cache on:  update %.3f, repaint %.3f, paint into an image %.3f\n"
               "  (background rebuilt %ld times in %d frames, all plots, window's own repaints included)\n",
@@ -596,6 +605,8 @@ int main(int argc, char** argv) {
       views = true;
     } else if (a == "--plots") {
       plots = true;
+    } else if (a == "--exact-curves") {
+      g_exact_curves = true;
     } else if (a == "--contexts") {
       contexts = true;
     } else if (a == "--size" && k + 1 < argc) {

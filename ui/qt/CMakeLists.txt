@@ -15,6 +15,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/plot.hpp
   include/indentlab/gui/plots.hpp
   include/indentlab/gui/polyline_clip.hpp
+  include/indentlab/gui/polyline_thin.hpp
   include/indentlab/gui/regime_tab.hpp
   include/indentlab/gui/section_polyline.hpp
   include/indentlab/gui/punch_history.hpp
@@ -78,6 +79,7 @@ add_library(indentlab_gui STATIC
   src/plot_trail.cpp
   src/plots.cpp
   src/polyline_clip.cpp
+  src/polyline_thin.cpp
   src/section_polyline.cpp
   src/shear_plot.cpp
   src/regime_tab.cpp

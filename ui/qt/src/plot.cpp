@@ -226,6 +226,12 @@ void Plot::setBackgroundCache(bool on) {
   update();
 }
 
+void Plot::setCurveThinning(bool on) {
+  if (on == thin_curves_) return;
+  thin_curves_ = on;
+  restyled(); // the background's solid series and the trail are drawn again
+}
+
 std::array<double, 2> Plot::xRange() {
   update_ranges();
   return x_;

@@ -12,6 +12,7 @@
 
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/polyline_clip.hpp"
+#include "indentlab/gui/polyline_thin.hpp"
 #include "plot_layout.hpp"
 
 namespace indentlab::gui {
@@ -160,7 +161,7 @@ void Plot::paint_background(QPainter& p, const Layout& L) {
     const double x = px(mk.x);
     p.drawLine(QPointF(x, a.top()), QPointF(x, a.bottom()));
   }
-  draw_lines(p, m, 0, background_series_, a.adjusted(-1, -1, 1, 1));
+  draw_lines(p, m, 0, background_series_, a.adjusted(-1, -1, 1, 1), thin_curves_);
   p.restore();
 }
 
@@ -189,17 +190,22 @@ void Plot::paint_legend(QPainter& p, const Layout& L) {
   p.setRenderHint(QPainter::Antialiasing, false);
 }
 
-void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, const QRectF& clip) {
+void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, const QRectF& clip, bool thin) {
   QPolygonF poly;
+  DeviceColumns columns;
+  thin = thin && DeviceColumns::of(p.combinedTransform(), columns);
   for (size_t k = from; k < to; ++k) {
     const PlotSeries& s = *series_[k];
     if (!s.visible_ || s.points_.isEmpty()) continue;
     p.setPen(s.pen_);
     poly.clear();
     poly.reserve(s.points_.size());
-    // Points far beyond the clip are not stroked.
+    // Points far beyond the clip are not stroked; a dense solid line is
+    // thinned to its device columns (a dashed pen's pattern follows the
+    // length of the line: it is stroked whole).
+    const bool thin_this = thin && s.pen_.style() == Qt::SolidLine;
     auto flush = [&] {
-      if (poly.size() >= 2) draw_clipped_polyline(p, poly, clip);
+      if (poly.size() >= 2) draw_clipped_polyline(p, thin_this ? thin_to_columns(poly, columns) : poly, clip);
       poly.clear();
     };
     for (const QPointF& q : s.points_) {
@@ -227,7 +233,7 @@ void Plot::paint_curves(QPainter& p, const Layout& L, size_t first) {
   p.save();
   p.setClipRect(a.adjusted(-1, -1, 1, 1));
   p.setRenderHint(QPainter::Antialiasing, true);
-  draw_lines(p, mp, first, series_.size(), a.adjusted(-1, -1, 1, 1));
+  draw_lines(p, mp, first, series_.size(), a.adjusted(-1, -1, 1, 1), thin_curves_);
   for (const auto& s : series_) { // dots over every line
     if (!s->visible_ || s->point_radius_ <= 0) continue;
     p.setPen(Qt::NoPen);

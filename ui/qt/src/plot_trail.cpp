@@ -14,8 +14,13 @@
 // draw_clipped_polyline, whose stroke inside its clip is pixel for pixel
 // the whole polyline's (polyline_clip.hpp). Pens outside that set (dashed:
 // their pattern runs from the first point; miter joins and square caps,
-// which reach further) are not kept in a trail. test_plot_trail compares
-// the trail with the whole stroke over runs of frames.
+// which reach further) are not kept in a trail. A curve thinned to its
+// device columns (polyline_thin.hpp) keeps the same argument: which points
+// of a column are kept depends on that column's points alone, so new points
+// change at most the run of point k - 1's column, whose first point lies
+// less than a device pixel left of it, inside the columns restored.
+// test_plot_trail compares the trail with the whole stroke over runs of
+// frames.
 
 #include <algorithm>
 #include <cmath>
@@ -74,7 +79,7 @@ void Plot::update_trail(const Layout& L, size_t end) {
     tp.setCompositionMode(QPainter::CompositionMode_SourceOver);
     tp.setClipRect(clip);
     tp.setRenderHint(QPainter::Antialiasing, true);
-    draw_lines(tp, m, from, end, clip);
+    draw_lines(tp, m, from, end, clip, thin_curves_);
     trail_background_ = background_builds_;
     ++trail_builds_;
   } else {
@@ -109,7 +114,7 @@ void Plot::update_trail(const Layout& L, size_t end) {
       tp.drawPixmap(0, 0, background_);
       tp.setCompositionMode(QPainter::CompositionMode_SourceOver);
       tp.setRenderHint(QPainter::Antialiasing, true);
-      draw_lines(tp, m, from, end, strip);
+      draw_lines(tp, m, from, end, strip, thin_curves_);
     }
   }
   trail_series_.resize(end - from);

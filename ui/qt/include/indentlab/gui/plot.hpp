@@ -224,6 +224,13 @@ public:
   /// again, as before the cache (tests, benchmarks).
   void setBackgroundCache(bool on);
   bool backgroundCache() const { return cache_on_; }
+  /// Stroke the dense solid curves (five points or more to a device pixel
+  /// column) thinned to the points their columns show (polyline_thin.hpp:
+  /// the same extremes in every column, a few pixels some grey levels off
+  /// Qt's stroke of every point), default on; off: every point (tests,
+  /// benchmarks). Dashed and dotted curves are stroked whole either way.
+  void setCurveThinning(bool on);
+  bool curveThinning() const { return thin_curves_; }
   /// Times the layout was computed and the background pixmap drawn (tests:
   /// a range change rebuilds them, new points inside the ranges do not).
   long layoutBuilds() const { return layout_builds_; }
@@ -274,8 +281,9 @@ private:
   void paint_legend(QPainter& p, const Layout& L);
   struct Mapper;
   /// The lines of series_[from, to) (visible, two points or more), the
-  /// painter clipped to `clip` (widget pixels).
-  void draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, const QRectF& clip);
+  /// painter clipped to `clip` (widget pixels); `thin`: the dense solid ones
+  /// thinned to the painter's device pixel columns (polyline_thin.hpp).
+  void draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, const QRectF& clip, bool thin);
   /// The end of the live series that go into the trail: series_[background_series_, end)
   /// are solid lines whose last change was an extension (or invisible).
   size_t trail_end() const;
@@ -298,6 +306,7 @@ private:
   bool ranges_dirty_ = true;
   long paints_ = 0;
   bool cache_on_ = true;
+  bool thin_curves_ = true;
   unsigned long style_ = 0;      // bumped by restyled()
   unsigned long still_ = 0;      // bumped when the points of a static series or the markers change
   size_t background_series_ = 0; // series_[0, this) are drawn into the background
