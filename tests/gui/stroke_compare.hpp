@@ -40,8 +40,8 @@ inline int reach(const QPen& pen, qreal dpr) {
 /// device pixel ratio `dpr`: with every point (QPainter::drawPolyline, the
 /// reference) or thinned to the painter's device columns and clipped as
 /// Plot::draw_lines strokes a solid curve.
-inline QImage stroke_curve(const QPolygonF& poly, const QPen& pen, int w, int h, qreal dpr, const QRectF& clip,
-                           bool thinned) {
+inline QImage stroke_curve(const QPolygonF& poly, const QPen& pen, int w, int h, qreal dpr,
+                           const QRectF& clip, bool thinned) {
   QImage img(static_cast<int>(w * dpr), static_cast<int>(h * dpr), QImage::Format_ARGB32_Premultiplied);
   img.setDevicePixelRatio(dpr);
   img.fill(Qt::white);
@@ -127,7 +127,8 @@ inline int extent_excess(const QImage& a, const QImage& b, int level, int radius
         bottom = std::max(bottom, other[static_cast<size_t>(k)].bottom);
       }
       if (top > bottom) return a.height();
-      worst = std::max({worst, top - one[static_cast<size_t>(x)].top, one[static_cast<size_t>(x)].bottom - bottom});
+      worst = std::max(
+          {worst, top - one[static_cast<size_t>(x)].top, one[static_cast<size_t>(x)].bottom - bottom});
     }
   }
   return worst;

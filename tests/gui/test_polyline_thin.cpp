@@ -89,7 +89,8 @@ QPolygonF random_polyline(Walk kind, int n, double x_span, unsigned seed) {
     case Walk::TurningBack: x += (u(rng) - 0.35) * 3 * x_span / n; break;
     case Walk::Spiky: x += x_span / n * (k % 7 == 0 ? 0 : 1); break; // some points at one x
     }
-    y = kind == Walk::Spiky ? 100 + 30 * std::sin(0.05 * k) + (k % 13 == 0 ? 60 * g(rng) : 0) : y + 4 * g(rng);
+    y = kind == Walk::Spiky ? 100 + 30 * std::sin(0.05 * k) + (k % 13 == 0 ? 60 * g(rng) : 0)
+                            : y + 4 * g(rng);
     if (k % 29 == 0) y = std::round(y); // exact ties of y within a column
     poly.append(QPointF(x, y));
   }
@@ -206,12 +207,15 @@ TEST(PolylineThin, SyntheticStrokesMatchQtsStrokeOfEveryPoint) {
         const QImage exact = gt::stroke_curve(poly, pen, size.width(), size.height(), dpr, clip, false);
         const QImage thin = gt::stroke_curve(poly, pen, size.width(), size.height(), dpr, clip, true);
         const double columns = exact.width();
-        const double faint = static_cast<double>(gt::pixel_difference(exact, thin, gt::kFaintLevel).over) / columns;
-        const double clear = static_cast<double>(gt::pixel_difference(exact, thin, gt::kClearLevel).over) / columns;
+        const double faint =
+            static_cast<double>(gt::pixel_difference(exact, thin, gt::kFaintLevel).over) / columns;
+        const double clear =
+            static_cast<double>(gt::pixel_difference(exact, thin, gt::kClearLevel).over) / columns;
         const int excess = gt::extent_excess(exact, thin, gt::kInkLevel, gt::reach(pen, dpr));
-        std::printf("synthetic %d, %dx%d, dpr %.0f: a device column %.2f pixels beyond %d levels, %.2f beyond %d; "
-                    "extent excess %d px\n",
-                    kind, size.width(), size.height(), dpr, faint, gt::kFaintLevel, clear, gt::kClearLevel, excess);
+        std::printf(
+            "synthetic %d, %dx%d, dpr %.0f: a device column %.2f pixels beyond %d levels, %.2f beyond %d; "
+            "extent excess %d px\n",
+            kind, size.width(), size.height(), dpr, faint, gt::kFaintLevel, clear, gt::kClearLevel, excess);
         SCOPED_TRACE("synthetic " + std::to_string(kind) + ", " + std::to_string(size.width()) + " px, dpr " +
                      std::to_string(dpr));
         EXPECT_LE(excess, gt::kExtentSlack) << "a column's extreme dropped";

@@ -149,7 +149,8 @@ void compare_plots(gui::PlotPanel& panel, const std::string& what, bool fine, Wo
       for (qreal dpr : {1.0, 2.0}) {
         const QImage exact = shot(plot, dpr, false), thin = shot(plot, dpr, true);
         const double columns = exact.width();
-        const double faint = static_cast<double>(gt::pixel_difference(exact, thin, gt::kFaintLevel).over) / columns;
+        const double faint =
+            static_cast<double>(gt::pixel_difference(exact, thin, gt::kFaintLevel).over) / columns;
         const auto clear_difference = gt::pixel_difference(exact, thin, gt::kClearLevel);
         const double clear = static_cast<double>(clear_difference.over) / columns;
         const long changed = gt::differing_pixels(exact, thin);
@@ -164,12 +165,13 @@ void compare_plots(gui::PlotPanel& panel, const std::string& what, bool fine, Wo
           const QImage t = gt::stroke_curve(piece, pen, size.width(), size.height(), dpr, clip, true);
           extents = std::max<long>(extents, gt::extent_excess(e, t, gt::kInkLevel, gt::reach(pen, dpr)));
         }
-        std::printf("%s plot %zu %dx%d dpr %.0f: %.1f points/column, %ld pixels changed; a device column: %.2f "
-                    "beyond %d levels, %.2f beyond %d; worst %d; extent excess %ld px\n",
-                    what.c_str(), k, size.width(), size.height(), dpr, density(plot, dense[k], dpr), changed, faint,
-                    gt::kFaintLevel, clear, gt::kClearLevel, clear_difference.worst, extents);
-        SCOPED_TRACE(what + ", plot " + std::to_string(k) + ", " + std::to_string(size.width()) + " px, dpr " +
-                     std::to_string(dpr));
+        std::printf(
+            "%s plot %zu %dx%d dpr %.0f: %.1f points/column, %ld pixels changed; a device column: %.2f "
+            "beyond %d levels, %.2f beyond %d; worst %d; extent excess %ld px\n",
+            what.c_str(), k, size.width(), size.height(), dpr, density(plot, dense[k], dpr), changed, faint,
+            gt::kFaintLevel, clear, gt::kClearLevel, clear_difference.worst, extents);
+        SCOPED_TRACE(what + ", plot " + std::to_string(k) + ", " + std::to_string(size.width()) +
+                     " px, dpr " + std::to_string(dpr));
         EXPECT_LE(extents, gt::kExtentSlack) << "a column's extreme dropped";
         if (!fine) {
           EXPECT_EQ(changed, 0) << "the default grid's curves are stroked as before";
