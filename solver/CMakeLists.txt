@@ -41,6 +41,7 @@ add_library(indentlab_solver STATIC
   src/io/write_guards.cpp
   src/io/xdmf.cpp
   src/io/zlib_planes.cpp
+  src/io/zero_run_block.cpp
   src/punch.cpp
   src/run/receivers.cpp
   src/run/events.cpp

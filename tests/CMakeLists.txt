@@ -109,6 +109,9 @@ target_link_libraries(test_snapshot_codec PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLA
 indentlab_add_test(test_stored_planes quick test_stored_planes.cpp)
 target_include_directories(test_stored_planes PRIVATE ${PROJECT_SOURCE_DIR}/solver/src/io)
 target_link_libraries(test_stored_planes PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLATE)
+indentlab_add_test(test_zero_run_planes quick test_zero_run_planes.cpp)
+target_include_directories(test_zero_run_planes PRIVATE ${PROJECT_SOURCE_DIR}/solver/src/io)
+target_link_libraries(test_zero_run_planes PRIVATE ZLIB::ZLIB PkgConfig::LIBDEFLATE)
 indentlab_add_test(test_run_memory quick test_run_memory.cpp)
 indentlab_add_test(test_replay quick test_replay.cpp)
 # accuracy/: float or double chosen by an accuracy target.

@@ -194,16 +194,21 @@ std::vector<double> axis(int n) {
 
 } // namespace
 
-// The kinds of field: filled (two low planes stored), all zero and half
-// zero (none), a random low byte only (one), a random second byte over a
-// constant low one (none: only a prefix of planes is stored), random bits
-// (all four, the last block final, nothing deflated).
+// The kinds of field: filled (two low planes stored), all zero (none),
+// half zero (none stored: its two low planes are random up to one zero
+// run, so they open the chunk in a dynamic-Huffman zero-run block,
+// test_zero_run_planes.cpp), a random low byte only (one), a random second
+// byte over a constant low one (none: only a prefix of planes is stored),
+// random bits (all four, the last block final, nothing deflated).
 TEST(StoredPlanes, EachKindOfFieldStoresItsIncompressibleLeadingPlanes) {
   expect_chunk_stores(filled(201 * 201, 1), 2, "filled 201 x 201");
   expect_chunk_stores(std::vector<float>(201 * 201, 0.0f), 0, "zero 201 x 201");
   std::vector<float> half = filled(201 * 201, 2);
   std::fill(half.begin() + 201 * 100, half.end(), 0.0f);
-  expect_chunk_stores(half, 0, "half filled, half zero");
+  const std::vector<unsigned char> half_chunk = FieldCompressor().compress(half);
+  expect_inflates_to(half_chunk, shuffled(half), "half filled, half zero");
+  EXPECT_EQ(indentlab::leading_stored_planes(shuffled(half).data(), half.size()), 0u);
+  EXPECT_EQ((half_chunk[2] >> 1) & 3, 2) << "half filled, half zero: no zero-run block first (BTYPE 10)";
   expect_chunk_stores(low_byte_random(40000, 3), 1, "random low byte");
   std::vector<std::uint32_t> second(40000);
   std::mt19937 gen(4);

@@ -42,16 +42,19 @@ public:
   /// stream (RFC 1950) of those bytes, exactly its size long, whose header
   /// says the fastest level; HDF5's deflate filter inflates it to the
   /// shuffled bytes. The leading byte planes that look incompressible
-  /// (leading_stored_planes in src/io/stored_planes.hpp: the low mantissa
-  /// bytes of a field the waves fill) go in it as stored deflate blocks and
-  /// the rest as libdeflate's deflate at level 1 (src/io/zlib_planes.hpp);
-  /// with none, it is libdeflate's zlib stream of the whole at level 1.
+  /// (leading_raw_planes in src/io/stored_planes.hpp: the low mantissa
+  /// bytes of a field the waves fill) go in it as stored deflate blocks,
+  /// or, when they are random stretches between zero runs (the waves not
+  /// yet everywhere), as literals and zero-run matches in one compressed
+  /// block of a fixed code (src/io/zero_run_block.hpp); the rest as
+  /// libdeflate's deflate at level 1 (src/io/zlib_planes.hpp); with no such
+  /// plane, it is libdeflate's zlib stream of the whole at level 1.
   /// Deterministic: the same field gives the same bytes. Throws
   /// std::bad_alloc when a buffer or the compressor cannot get memory.
   std::vector<unsigned char> compress(const std::vector<float>& field);
   /// Bytes the buffers hold between fields: 4 n for the largest field so
   /// far (n floats) and the largest bound of a stream so far
-  /// (zlib_planes_bound; with nothing stored libdeflate_zlib_compress_bound:
+  /// (zlib_raw_planes_bound; with no raw plane libdeflate_zlib_compress_bound:
   /// 4 n, 5 bytes a block of at least 5000 bytes, and a header: about 1.001
   /// times 4 n).
   std::size_t held_bytes() const { return shuffled_size_ + deflated_size_; }

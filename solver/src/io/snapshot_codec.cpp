@@ -57,13 +57,14 @@ std::vector<unsigned char> FieldCompressor::compress(const std::vector<float>& f
   // filter reads (H5Zdeflate.c inflates any zlib stream), made by libdeflate,
   // about twice as fast as zlib's deflate at level 1 on the snapshots and
   // as small; the leading byte planes deflate could not shrink go out
-  // stored, the rest deflated (zlib_planes.hpp; with none stored, the
+  // stored, or coded in a zero-run block when they are random between zero
+  // runs, the rest deflated (zlib_planes.hpp; with no raw plane, the
   // stream is libdeflate_zlib_compress's: docs/engineering/output.md, "Who
-  // compresses"). Its output space must hold the whole stream (no
+  // compresses" and "Part-zero planes"). Its output space must hold the whole stream (no
   // streaming): the buffer kept is the bound for the largest field so far,
   // written once and reused.
-  const std::size_t stored = n * leading_stored_planes(shuffled_.get(), n);
-  const std::size_t bound = zlib_planes_bound(deflater_.get(), bytes, stored);
+  const LeadingPlanes raw = leading_raw_planes(shuffled_.get(), n);
+  const std::size_t bound = zlib_raw_planes_bound(deflater_.get(), n, raw);
   if (deflated_size_ < bound) {
     deflated_.reset();
     deflated_size_ = 0;
@@ -71,7 +72,7 @@ std::vector<unsigned char> FieldCompressor::compress(const std::vector<float>& f
     deflated_size_ = bound;
   }
   const std::size_t size =
-      write_zlib_planes(deflater_.get(), shuffled_.get(), bytes, stored, deflated_.get(), deflated_size_);
+      write_zlib_raw_planes(deflater_.get(), shuffled_.get(), n, raw, deflated_.get(), deflated_size_);
   // Within the bound libdeflate always fits (libdeflate.h).
   if (size == 0) throw IoError("compressing a snapshot: the deflate stream exceeded its bound");
   return std::vector<unsigned char>(deflated_.get(), deflated_.get() + size);
