@@ -262,3 +262,48 @@ TEST(PathSelector, SimulationSwitchesPathsWithTheSameBits) {
     expect_switches_with_the_same_bits(threads);
   }
 }
+
+// The time the caller spends after each step (on_step: the recording, a
+// snapshot's fields) is not charged to the path that stepped: a clock that
+// moves only inside on_step (a second each call) leaves every window of
+// both paths at zero seconds, so neither finishes a window, however many
+// steps go by, and the run stays on the blocked pass it starts on. Charging
+// the callbacks to the blocked pass, as the pass did before, finishes its
+// windows at 1/T of the step path's rate, and the selector then leaves it.
+TEST(PathSelector, TheCallersTimeAfterEachStepIsNotThePaths) {
+  Scene s;
+  s.grid.dx = 0.005; // 401 x 251: two threads go parallel
+  s.grid.width = 2.0;
+  s.grid.depth = 1.25;
+  s.time.t_end = 200 * s.grid.courant * s.grid.dx;
+  s.scheme.active_region = false;
+  s.scheme.threads = 2;
+  s.output.snapshot_interval = 0;
+  s.motion.V = 0.02;
+  Simulation sim(s);
+  PathSelector::Settings small;
+  small.window_cells = 2e5; // two steps a window
+  small.exploit_windows = 3;
+  small.warmup_windows = 0;
+  small.max_exploit_windows = 3;
+  SimulationTestAccess::set_path_selector(sim, small);
+  double now = 0;
+  SimulationTestAccess::set_path_clock(sim, [&now] { return now; });
+  auto caller = [&now] { now += 1.0; };
+  int blocked_passes = 0, single_steps = 0;
+  while (!sim.finished()) {
+    const int T = sim.time_block();
+    if (T > 1) {
+      ++blocked_passes;
+      sim.advance(T, caller);
+    } else {
+      ++single_steps;
+      sim.step();
+      caller();
+    }
+  }
+  EXPECT_GT(blocked_passes, 10);
+  EXPECT_EQ(single_steps, 0);
+  EXPECT_EQ(SimulationTestAccess::path_windows(sim), 0);
+  EXPECT_EQ(SimulationTestAccess::path_rate(sim, PathSelector::Path::Blocked), 0.0);
+}

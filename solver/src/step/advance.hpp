@@ -14,11 +14,11 @@ namespace indentlab {
 
 template <typename Real, typename Geometry> void Engine<Real, Geometry>::advance() {
   const bool timed = path_timed;
-  const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  const double start = timed ? path_seconds() : 0.0;
   advance_step();
   if (timed)
     path_selector.record(PathSelector::Path::StepByStep, static_cast<double>(ia) * static_cast<double>(ja),
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                         path_seconds() - start);
 }
 
 template <typename Real, typename Geometry> void Engine<Real, Geometry>::advance_step() {

@@ -114,7 +114,7 @@ template <typename Real, typename Geometry> int Engine<Real, Geometry>::block_le
 // and arrays), the tiles swept, then the levels handed over as advance() would.
 template <typename Real, typename Geometry>
 void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& on_step) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = path_timed ? path_seconds() : 0.0;
   const double updates_before = updates;
   BlockPlan b;
   b.T = T;
@@ -188,10 +188,14 @@ void Engine<Real, Geometry>::advance_block(int T, const std::function<void()>& o
   if (T % 2 == 1) {
     levels.swap_levels();
   }
-  block_hand_over(b, on_step);
+  // The caller's work after each level (on_step: the recording, a snapshot's
+  // fields) is not the path's: step by step it falls outside the measured
+  // step as well (advance), and a snapshot in a window would make whichever
+  // path it fell to look slower.
+  const double callers_seconds = block_hand_over(b, on_step);
   if (path_timed)
     path_selector.record(PathSelector::Path::Blocked, updates - updates_before,
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                         path_seconds() - start - callers_seconds);
 }
 
 // The tiles (cut_tiles: their left edges at level 1 and their lean) and
@@ -332,7 +336,7 @@ void Engine<Real, Geometry>::block_sweep_tile(const BlockPlan& b, int m, bool te
 
 // Hand the levels over, as advance() would have after each step.
 template <typename Real, typename Geometry>
-void Engine<Real, Geometry>::block_hand_over(const BlockPlan& b, const std::function<void()>& on_step) {
+double Engine<Real, Geometry>::block_hand_over(const BlockPlan& b, const std::function<void()>& on_step) {
   const int T = b.T, step0 = b.step0;
   const size_t per = static_cast<size_t>(nx);
   bool field_check = false;
@@ -342,6 +346,7 @@ void Engine<Real, Geometry>::block_hand_over(const BlockPlan& b, const std::func
     int& level;
     ~Outside() { level = -1; }
   } outside{probe_level};
+  double callers_seconds = 0;
   for (int k = 1; k <= T; ++k) {
     step = step0 + k;
     ia = b.ia_k[k];
@@ -359,8 +364,13 @@ void Engine<Real, Geometry>::block_hand_over(const BlockPlan& b, const std::func
     finish_step(punch.penetration(step * dt), k == T && field_check);
     solves = 1;
     probe_level = k - 1;
-    if (on_step) on_step();
+    if (on_step) {
+      const double t0 = path_timed ? path_seconds() : 0.0;
+      on_step();
+      if (path_timed) callers_seconds += path_seconds() - t0;
+    }
   }
+  return callers_seconds;
 }
 
 } // namespace indentlab

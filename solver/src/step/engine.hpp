@@ -146,7 +146,9 @@ private:
   void block_finish_surface(const BlockPlan& b, int k, int m);
   void block_sweep_tile(const BlockPlan& b, int m, bool team);
   void block_fetch_seam(const BlockPlan& b, int m, int w) const;
-  void block_hand_over(const BlockPlan& b, const std::function<void()>& on_step);
+  /// Hands the T levels over as advance() would, calling on_step after each;
+  /// the seconds spent in on_step when the path is measured (else 0).
+  double block_hand_over(const BlockPlan& b, const std::function<void()>& on_step);
   void block_plan_probes(BlockPlan& b) const;
   void block_sample_probes(const BlockPlan& b, int w);
 

@@ -6,6 +6,7 @@
 /// contact/load.cpp).
 /// Internal header.
 
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <utility>
@@ -68,6 +69,14 @@ struct Simulation::Impl {
   // whether the path is being measured now (set where the path is chosen).
   PathSelector path_selector;
   mutable bool path_timed = false;
+  // The clock of the path's measurement, in seconds: steady_clock, or a
+  // test's (SimulationTestAccess::set_path_clock).
+  std::function<double()> path_clock;
+  double path_seconds() const {
+    return path_clock
+               ? path_clock()
+               : std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
   // Nodes read at every step (Simulation::set_probes), their values at each
   // level of a blocked pass ([level - 1][probe]), and the level handed to
   // on_step() (-1 outside a pass's hand-over: node_value computes).

@@ -34,6 +34,14 @@ void SimulationTestAccess::set_path_selector(Simulation& sim, const PathSelector
   sim.impl_->path_selector = PathSelector(settings);
 }
 
+void SimulationTestAccess::set_path_clock(Simulation& sim, std::function<double()> seconds) {
+  sim.impl_->path_clock = std::move(seconds);
+}
+
+double SimulationTestAccess::path_rate(const Simulation& sim, PathSelector::Path path) {
+  return sim.impl_->path_selector.rate(path);
+}
+
 long long SimulationTestAccess::path_windows(const Simulation& sim) {
   return sim.impl_->path_selector.windows();
 }

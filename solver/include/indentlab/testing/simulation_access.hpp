@@ -7,6 +7,7 @@
 /// Arrays are ny*nx, x fastest (index j*nx + i), in double, in the units of
 /// simulation.hpp (displacements in d).
 
+#include <functional>
 #include <vector>
 
 #include "indentlab/path_selector.hpp"
@@ -46,6 +47,11 @@ public:
   static void set_path_selector(Simulation& sim, const PathSelector::Settings& settings);
   /// Measuring windows the path selector has finished.
   static long long path_windows(const Simulation& sim);
+  /// The clock the path selector's windows are timed by, in seconds (empty:
+  /// steady_clock): tests that charge time to chosen moments.
+  static void set_path_clock(Simulation& sim, std::function<double()> seconds);
+  /// Cell updates a second of the path's last finished window (0: none yet).
+  static double path_rate(const Simulation& sim, PathSelector::Path path);
 };
 
 } // namespace indentlab
