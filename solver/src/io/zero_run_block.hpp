@@ -17,7 +17,7 @@
 /// The code table (3.2.2, canonical codes from the code lengths):
 ///  - literal/length alphabet, HLIT 29 (all 286 codes): every literal 8
 ///    bits but one, `rare`, of 9 bits; length 258 (code 285) 10 bits;
-///    codes 281-283 (lengths 163-226, the likeliest remainders of long
+///    codes 281-283 (lengths 131-226, the likeliest remainders of long
 ///    runs) 14 bits; the end of block and the other 26 length codes 15
 ///    bits (the Kraft sum exactly 1: 255/256 + 1/512 + 1/1024 + 3/16384
 ///    + 26/32768);
