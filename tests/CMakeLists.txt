@@ -42,6 +42,7 @@ endfunction()
 # {plane, r-z} x {double, float} (support/geometry_cases.hpp).
 # support/: the shared helpers' own test.
 indentlab_add_test(test_convergence_order quick support/test_convergence_order.cpp)
+indentlab_add_test(test_scratch_dir quick support/test_scratch_dir.cpp)
 # analytic/: the closed-form references.
 indentlab_add_test(test_analytic quick analytic/test_analytic.cpp)
 indentlab_add_test(test_analytic_axisym quick analytic/test_analytic_axisym.cpp)

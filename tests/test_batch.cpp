@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "indentlab/output.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,11 +25,7 @@ struct Result {
 };
 
 fs::path temp_dir() {
-  const fs::path d =
-      fs::temp_directory_path() / ("indentlab_batch_" + std::to_string(::getpid()) + "_" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(d);
-  return d;
+  return indentlab::testing::scratch_dir_for_test("indentlab_batch");
 }
 
 std::string slurp(const fs::path& p) {

@@ -19,6 +19,7 @@
 #include "indentlab/error.hpp"
 #include "indentlab/scene.hpp"
 #include "scene_args.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace indentlab;
@@ -178,8 +179,8 @@ Result run(const std::string& exe, const std::string& args, const fs::path& dir)
 // code (2) and the same one line after "indentlab-batch: " / "indentlab: ".
 // The visualiser exits before it opens a window, so no display is needed.
 TEST(CommandLine, BatchAndVisualiserRefuseTheSameWayWithTheSameMessage) {
-  const fs::path dir = fs::temp_directory_path() / ("indentlab_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const indentlab::testing::ScratchDir scratch("indentlab_cli");
+  const fs::path& dir = scratch.path();
   std::ofstream(dir / "s.json") << R"({"name": "s", "grid": {"dx": 0.05}})";
   std::ofstream(dir / "bad.json") << "{bad";
   const std::vector<std::string> cases = {"--bogus",
@@ -273,6 +274,5 @@ TEST(CommandLine, BatchAndVisualiserRefuseTheSameWayWithTheSameMessage) {
   EXPECT_EQ(painter.find("fallback"), std::string::npos) << painter;
   for (const char* said : {"no OpenGL", "anyway on a", "software renderer", "llvmpipe", "INDENTLAB_FIELD_GL"})
     EXPECT_NE(painter.find(said), std::string::npos) << said << " in:\n" << painter;
-  fs::remove_all(dir);
 }
 #endif

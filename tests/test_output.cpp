@@ -5,6 +5,7 @@
 #include "indentlab/error.hpp"
 #include "indentlab/output.hpp"
 #include "indentlab/xml.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/stored_chunk.hpp"
 
 #include <gtest/gtest.h>
@@ -23,7 +24,6 @@ hid_t test_h5e_default() {
 #pragma GCC diagnostic pop
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -47,24 +47,14 @@ namespace {
 constexpr int kNx = 7, kNy = 5, kSteps = 10, kSnaps = 2;
 const char* const kScene = R"({"grid":{"dx":0.5,"nx":7},"material":{"kappa":1.7}})";
 
-/// A fresh directory per test, removed at the end.
+/// A fresh directory per test, removed at the end unless the test failed.
 class OutputTest : public ::testing::Test {
 protected:
-  void SetUp() override {
-    static std::atomic<int> counter{0};
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) / ("indentlab_output_" + std::to_string(::getpid()) + "_" +
-                                             std::to_string(counter++) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  void SetUp() override { dir_ = std::make_unique<indentlab::testing::ScratchDir>("indentlab_output"); }
+  void TearDown() override { dir_.reset(); }
+  std::string file(const std::string& name) const { return (*dir_ / name).string(); }
 
-  fs::path dir_;
+  std::unique_ptr<indentlab::testing::ScratchDir> dir_;
 };
 
 std::vector<double> grid_x() {
@@ -424,7 +414,7 @@ TEST_F(OutputTest, XdmfSidecar) {
   EXPECT_NE(x.find("Dimensions=\"1 5 7\""), std::string::npos);
   EXPECT_NE(x.find("ItemType=\"HyperSlab\""), std::string::npos);
   EXPECT_NE(x.find(">run.h5:/snapshots/sigma_xx<"), std::string::npos);
-  EXPECT_EQ(x.find(dir_.string()), std::string::npos); // relative reference only
+  EXPECT_EQ(x.find(dir_->string()), std::string::npos); // relative reference only
   // Balanced elements (cheap well-formedness check).
   auto count = [&](const std::string& s) {
     std::size_t n = 0;

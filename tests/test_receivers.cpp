@@ -24,6 +24,7 @@
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace indentlab;
@@ -58,11 +59,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path temp_dir() {
-  const fs::path d =
-      fs::temp_directory_path() / ("indentlab_receivers_" + std::to_string(::getpid()) + "_" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(d);
-  return d;
+  return indentlab::testing::scratch_dir_for_test("indentlab_receivers");
 }
 
 } // namespace

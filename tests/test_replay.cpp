@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
 #include <filesystem>
 #include <map>
 #include <string>
@@ -33,9 +34,8 @@ struct Recorded {
 const Recorded& recorded() {
   static const Recorded r = [] {
     Recorded out;
-    const fs::path dir = fs::path(::testing::TempDir()) / ("indentlab_replay_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    // Read by every test after the first: removed when the program ends.
+    static const indentlab::testing::ScratchDir dir("indentlab_replay");
     out.path = (dir / "run.h5").string();
     const Scene scene = indentlab::testing::snapshot_scene();
     RunOptions options;
@@ -107,10 +107,7 @@ TEST(Replay, ImpactFacesFollowTheStoredPenetration) {
   Scene scene = scene_from_preset("impact_cylinder");
   for (const char* set : {"grid.dx=0.05", "time.t_end=0.5", "scheme.threads=1"})
     apply_set(scene, set);
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("indentlab_replay_impact_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const indentlab::testing::ScratchDir dir("indentlab_replay_impact");
   RunOptions options;
   options.output = (dir / "run.h5").string();
   run_scene(scene, options);
@@ -130,7 +127,6 @@ TEST(Replay, ImpactFacesFollowTheStoredPenetration) {
   }
   EXPECT_EQ(compared, file.t.size());
   EXPECT_GT(with_contact, compared / 2) << "the punch must be in contact for most of the run";
-  fs::remove_all(dir);
 }
 
 TEST(Replay, FieldComesFromTheLastSnapshotAtOrBeforeTheStep) {

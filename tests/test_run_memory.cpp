@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/scratch_dir.hpp"
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -36,9 +37,7 @@ template <class T> bool same_bits(const std::vector<T>& a, const std::vector<T>&
 
 /// The file's run (read back into `file`) and the memory's, compared member by member.
 void expect_same_as_file(const Scene& scene, const std::string& name, RunFile& file) {
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("indentlab_run_memory_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const indentlab::testing::ScratchDir dir("indentlab_run_memory_" + name);
   const std::string path = (dir / (name + ".h5")).string();
   RunOptions to_file;
   to_file.output = path;
@@ -108,7 +107,6 @@ void expect_same_as_file(const Scene& scene, const std::string& name, RunFile& f
           << file.snapshot_fields[k] << " snapshot " << i;
     }
   }
-  fs::remove_all(dir);
 }
 
 } // namespace

@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include "support/scratch_dir.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -179,9 +180,7 @@ TEST(SceneJson, IntegralFloatAcceptedForIntegers) {
 }
 
 TEST(SceneJson, FileAndNameFromStem) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("indentlab_test_scene_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const indentlab::testing::ScratchDir dir("indentlab_test_scene");
   const auto path = dir / "my_case.json";
   {
     std::ofstream f(path);
@@ -206,7 +205,6 @@ TEST(SceneJson, FileAndNameFromStem) {
   }
   expect_input_error([&] { indentlab::scene_from_file(path.string()); }, "scene",
                      {"my_case.json", "not valid JSON at byte"}, "truncated file");
-  std::filesystem::remove_all(dir);
 }
 
 // ---------------------------------------------------------------------------

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -41,11 +42,7 @@ using indentlab::SnapshotCompressor;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::path(::testing::TempDir()) / ("indentlab_compressor_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return indentlab::testing::fresh_scratch_dir_for_test("indentlab_compressor_" + name);
 }
 
 std::vector<double> axis(int n) {

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -29,11 +30,7 @@ using namespace indentlab;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::path(::testing::TempDir()) / ("indentlab_snapwriter_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return indentlab::testing::fresh_scratch_dir_for_test("indentlab_snapwriter_" + name);
 }
 
 bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {

@@ -14,6 +14,7 @@
 #include "indentlab/run_writer.hpp"
 #include "indentlab/snapshot_codec.hpp"
 #include "stored_planes.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/stored_chunk.hpp"
 #include "zlib_planes.hpp"
 
@@ -289,10 +290,7 @@ TEST(StoredPlanes, ChunksAreDeterministic) {
 // HDF5's filters and h5py read back the floats given, bit for bit.
 TEST(StoredPlanes, Hdf5AndH5pyReadTheStoredPlanesBack) {
   constexpr int kNx = 201, kNy = 201;
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("indentlab_stored_planes_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const indentlab::testing::ScratchDir dir("indentlab_stored_planes");
   const std::string path = (dir / "run.h5").string();
   const std::vector<std::string> names = {"u", "v", "sigma_yy"};
   const auto values = [&](int k) {
@@ -341,5 +339,4 @@ TEST(StoredPlanes, Hdf5AndH5pyReadTheStoredPlanesBack) {
   const std::string cmd =
       "/usr/bin/python3 '" + script_path + "' '" + path + "' '" + (dir / "u1.f32").string() + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  fs::remove_all(dir);
 }

@@ -28,6 +28,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/error.hpp"
 #include "indentlab/sweep.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace indentlab;
@@ -35,12 +36,7 @@ using namespace indentlab;
 namespace {
 
 fs::path fresh_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() / ("indentlab_sweep_" + std::to_string(::getpid()) + "_" +
-                                                  info->test_suite_name() + "_" + info->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return indentlab::testing::fresh_scratch_dir_for_test("indentlab_sweep");
 }
 
 std::string slurp(const fs::path& p) {

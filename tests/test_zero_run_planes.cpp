@@ -13,6 +13,7 @@
 #include "indentlab/output.hpp"
 #include "indentlab/run_writer.hpp"
 #include "indentlab/snapshot_codec.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/stored_chunk.hpp"
 #include "zero_run_block.hpp"
 
@@ -397,9 +398,7 @@ TEST(ZeroRunPlanes, ChunksAreDeterministic) {
 TEST(ZeroRunPlanes, Hdf5AndH5pyReadTheZeroRunPlanesBack) {
   constexpr int kNx = 201, kNy = 201;
   constexpr std::size_t n = kNx * kNy;
-  const fs::path dir = fs::path(::testing::TempDir()) / ("indentlab_zero_runs_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const indentlab::testing::ScratchDir dir("indentlab_zero_runs");
   const std::string path = (dir / "run.h5").string();
   const std::vector<std::string> names = {"u", "v"};
   const auto values = [&](int k) {
@@ -449,5 +448,4 @@ TEST(ZeroRunPlanes, Hdf5AndH5pyReadTheZeroRunPlanesBack) {
   const std::string cmd =
       "/usr/bin/python3 '" + script_path + "' '" + path + "' '" + (dir / "u1.f32").string() + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  fs::remove_all(dir);
 }

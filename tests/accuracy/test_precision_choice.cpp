@@ -26,6 +26,7 @@
 
 #include "accuracy/float_runs.hpp"
 
+#include "support/scratch_dir.hpp"
 #include <nlohmann/json.hpp>
 
 using namespace indentlab;
@@ -338,7 +339,8 @@ namespace {
 
 /// indentlab-batch ARGS --summary FILE --quiet: the summary and the exit code.
 nlohmann::json batch_summary(const std::string& args, int* code = nullptr) {
-  const std::string path = testing::TempDir() + "precision_choice_summary.json";
+  const std::string path =
+      (indentlab::testing::scratch_dir_for_test("indentlab_precision_choice") / "summary.json").string();
   std::remove(path.c_str());
   const int status = std::system(
       (std::string(INDENTLAB_BATCH_EXE) + " " + args + " --summary " + path + " --quiet").c_str());

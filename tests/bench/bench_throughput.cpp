@@ -145,7 +145,10 @@ double runner_rate(const Scene& s, const std::string& output, double* cpu_rate) 
   const double cpu0 = cpu_now();
   const RunSummary r = run_scene(s, o);
   *cpu_rate = r.cell_updates_per_second * (r.wall_seconds - r.setup_seconds) / (cpu_now() - cpu0);
-  if (!output.empty()) std::filesystem::remove(output);
+  if (!output.empty()) {
+    std::filesystem::remove(output);
+    std::filesystem::remove(std::filesystem::path(output).replace_extension(".xdmf"));
+  }
   return r.cell_updates_per_second;
 }
 

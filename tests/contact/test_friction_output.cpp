@@ -18,6 +18,7 @@
 #include "indentlab/runner.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
+#include "support/scratch_dir.hpp"
 
 using namespace indentlab;
 namespace fs = std::filesystem;
@@ -25,11 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path temp_dir() {
-  const fs::path d =
-      fs::temp_directory_path() / ("indentlab_friction_" + std::to_string(::getpid()) + "_" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(d);
-  return d;
+  return indentlab::testing::scratch_dir_for_test("indentlab_friction");
 }
 
 // The Fig. 2 wedge at d/25 to t = 0.8 (X about 6 cells), friction mu = 0.3.

@@ -17,16 +17,16 @@ set(_xvfb ${INDENTLAB_XVFB_RUN} -a -s "-screen 0 1600x1200x24")
 
 # indentlab_add_gui_test(<name> <sources...> [LABELS <labels>] [TIMEOUT <s>]
 #     [PASSIVE_OMP] [EGL_VIEW] [BATCH] [SWEEP] [LIBS <libs>] [DEFINES <defs>]
-#     [TEST_INCLUDES] [SCREEN <Xvfb screen>]): a GUI test program run through
+#     [SCREEN <Xvfb screen>]): a GUI test program run through
 # xvfb-run (one at a time: RESOURCE_LOCK xvfb), its GoogleTest cases
 # registered with the labels (default gui) and the timeout (default 120 s).
 # PASSIVE_OMP: OMP_WAIT_POLICY=passive, as the indentlab executable runs the
 # solver; EGL_VIEW: the field view on surfaceless EGL where it works, as the
 # application draws it; BATCH, SWEEP: INDENTLAB_BATCH_EXE, INDENTLAB_SWEEP_EXE
-# defined and built first; TEST_INCLUDES: tests/ on the include path (the
-# helpers of tests/support/); SCREEN: the Xvfb screen instead of 1600x1200x24.
+# defined and built first; SCREEN: the Xvfb screen instead of 1600x1200x24.
+# tests/ is on the include path (the helpers of tests/support/).
 function(indentlab_add_gui_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "PASSIVE_OMP;EGL_VIEW;BATCH;SWEEP;TEST_INCLUDES"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "PASSIVE_OMP;EGL_VIEW;BATCH;SWEEP"
                         "TIMEOUT;SCREEN" "LABELS;LIBS;DEFINES")
   if(NOT arg_LABELS)
     set(arg_LABELS gui)
@@ -48,9 +48,7 @@ function(indentlab_add_gui_test name)
   if(defines)
     target_compile_definitions(${name} PRIVATE ${defines})
   endif()
-  if(arg_TEST_INCLUDES)
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   indentlab_set_warnings(${name})
   if(arg_SCREEN)
     set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${INDENTLAB_XVFB_RUN};-a;-s;${arg_SCREEN}")
@@ -81,7 +79,7 @@ indentlab_add_gui_test(test_regime test_regime.cpp SWEEP PASSIVE_OMP EGL_VIEW)
 indentlab_add_gui_test(test_impact_gui test_impact_gui.cpp BATCH LABELS gui render TIMEOUT 180 PASSIVE_OMP EGL_VIEW)
 # The GUI of an axisymmetric run: geometry switch, hoop
 # stress, revolved 3-D view, Hertz and Sneddon overlays.
-indentlab_add_gui_test(test_axisym_gui test_axisym_gui.cpp BATCH TEST_INCLUDES LABELS gui render PASSIVE_OMP
+indentlab_add_gui_test(test_axisym_gui test_axisym_gui.cpp BATCH LABELS gui render PASSIVE_OMP
                        EGL_VIEW)
 # The plots' background cache: the cached picture is the
 # picture drawn directly, rebuilt when a range, style or size changes; a
@@ -130,7 +128,7 @@ indentlab_add_gui_test(test_window_keys test_window_keys.cpp LIBS Qt6::Test PASS
 
 # The field view's EGL context against its GLX one: the
 # same picture within the render tests' thresholds.
-indentlab_add_gui_test(test_field_view_gl test_field_view_gl.cpp TEST_INCLUDES LABELS gui render EGL_VIEW)
+indentlab_add_gui_test(test_field_view_gl test_field_view_gl.cpp LABELS gui render EGL_VIEW)
 
 # Benchmark (not a test): solver throughput with the GUI attached against
 # run_scene headless, and the redraw rate at the default grid.
@@ -156,4 +154,4 @@ indentlab_add_gui_test(test_friction_gui test_friction_gui.cpp BATCH LABELS gui 
                        EGL_VIEW)
 
 # The field view of a sliding punch: the painted Mach lines against asin(c/U).
-indentlab_add_gui_test(test_slide_view test_slide_view.cpp TEST_INCLUDES)
+indentlab_add_gui_test(test_slide_view test_slide_view.cpp)

@@ -51,6 +51,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <dirent.h>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -561,7 +562,8 @@ double batch_seconds(const Scene& scene, nlohmann::json& summary, double* cpu, d
   }
   *process = seconds_since(t0);
   summary = nlohmann::json::parse(batch.readAllStandardOutput().toStdString());
-  std::remove(tmp.c_str());
+  std::filesystem::remove(tmp);
+  std::filesystem::remove(std::filesystem::path(tmp).replace_extension(".xdmf"));
   *cpu = children_cpu_seconds() - c0;
   return summary["wall_seconds"].get<double>();
 }

@@ -45,6 +45,7 @@
 
 #include "gui_harness.hpp"
 #include "support/image_match.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -200,8 +201,7 @@ TEST(AxisymGui, PainterModeShowsTheRevolvedViewAsTheExporterDraws) {
     const uchar* row = shown.constScanLine(y);
     painter.rgba.insert(painter.rgba.end(), row, row + 4 * shown.width());
   }
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("indentlab_painter_revolved_" + std::to_string(::getpid()));
+  const indentlab::testing::ScratchDir dir("indentlab_painter_revolved");
   char t_end[64];
   std::snprintf(t_end, sizeof t_end, "%.17g", cone.time.t_end);
   const std::string cmd = std::string(INDENTLAB_BATCH_EXE) +
@@ -211,7 +211,6 @@ TEST(AxisymGui, PainterModeShowsTheRevolvedViewAsTheExporterDraws) {
                           " --view revolved --quiet";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const ui::RgbaImage exported = ui::read_png((dir / "sigma_zz_00020.png").string());
-  std::filesystem::remove_all(dir);
   const ui::ImageDifference d = ui::compare_images(painter, exported);
   std::printf("painter revolved against the exporter's: %dx%d, mean abs %.3f, differing %.3f %%\n",
               painter.width, painter.height, d.mean_abs, 100 * d.differing_fraction);
@@ -233,9 +232,8 @@ TEST(AxisymGui, PainterModeShowsTheRevolvedViewAsTheExporterDraws) {
 }
 
 TEST(AxisymGui, SavedRunReplaysAsAxisymmetric) {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("indentlab_axisym_gui_" + std::to_string(::getpid()) + ".h5"))
-                               .string();
+  const indentlab::testing::ScratchDir dir("indentlab_axisym_gui");
+  const std::string path = (dir / "run.h5").string();
   const std::string cmd =
       std::string(INDENTLAB_BATCH_EXE) +
       " --preset indent_cone --set grid.dx=0.05 --set time.t_end=1 --set output.snapshot_interval=0.25"
@@ -408,8 +406,8 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_axisym_gui_config";
-  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  const indentlab::testing::ScratchDir config("indentlab_test_axisym_gui_config");
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
   QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

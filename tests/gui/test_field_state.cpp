@@ -25,6 +25,7 @@
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
 #include "indentlab/ui/field_style.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -34,10 +35,7 @@ using gui::MainWindow;
 using gui::RunState;
 
 std::string scratch_dir() {
-  const std::string dir = QDir::tempPath().toStdString() + "/indentlab_test_field_state_" +
-                          std::to_string(QCoreApplication::applicationPid());
-  std::filesystem::create_directories(dir);
-  return dir;
+  return indentlab::testing::scratch_dir_for_test("indentlab_test_field_state").string();
 }
 
 /// As a user picks from a list: the item with `data` made current, then activated.
@@ -133,7 +131,6 @@ TEST(FieldState, SaveOpenThenAPresetShowTheListedField) {
   ASSERT_TRUE(w->runSteps(20));
   expect_one_field(*w, FieldKind::V, "preset fig3 after the replay");
   expect_values_of(*w, fig3, FieldKind::V);
-  std::filesystem::remove_all(scratch_dir());
 }
 
 TEST(FieldState, ResetAndAGeometryChangeKeepOneField) {
@@ -151,7 +148,6 @@ TEST(FieldState, ResetAndAGeometryChangeKeepOneField) {
   ASSERT_TRUE(w->runSteps(10));
   expect_one_field(*w, FieldKind::SigmaYY, "plane preset after sigma_tt");
   expect_values_of(*w, scene_from_preset("fig4"), FieldKind::SigmaYY);
-  std::filesystem::remove_all(scratch_dir());
 }
 
 TEST(FieldState, APinnedReferenceOfAnotherFieldLeavesTheFieldShown) {
@@ -173,7 +169,6 @@ TEST(FieldState, APinnedReferenceOfAnotherFieldLeavesTheFieldShown) {
   pick(field_list(*w), static_cast<int>(FieldKind::SigmaYY));
   expect_one_field(*w, FieldKind::SigmaYY, "the reference's field", true);
   EXPECT_TRUE(w->differenceShown());
-  std::filesystem::remove_all(scratch_dir());
 }
 
 TEST(FieldState, AnOlderFrameOfAnotherFieldSaysSo) {
@@ -190,7 +185,6 @@ TEST(FieldState, AnOlderFrameOfAnotherFieldSaysSo) {
       << "the bar names what is drawn";
   EXPECT_TRUE(w->fieldView()->caption().contains(QStringLiteral("before the field changed")))
       << w->fieldView()->caption().toStdString();
-  std::filesystem::remove_all(scratch_dir());
 }
 
 } // namespace

@@ -53,6 +53,7 @@
 #include "indentlab/ui/contact_bar.hpp"
 
 #include "gui_harness.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -61,9 +62,7 @@ using namespace indentlab;
 using gui::FieldView;
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("indentlab_friction_gui_" + std::to_string(::getpid()) + "_" + name))
-      .string();
+  return (indentlab::testing::scratch_dir_for_test("indentlab_friction_gui") / name).string();
 }
 
 /// A slow punch pressed with friction mu = 0.3 on a coarse grid to t = 1.2:
@@ -463,8 +462,8 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_friction_gui_config";
-  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  const indentlab::testing::ScratchDir config("indentlab_test_friction_gui_config");
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
   QSurfaceFormat::setDefaultFormat(FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

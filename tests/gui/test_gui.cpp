@@ -48,6 +48,7 @@
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -690,9 +691,7 @@ TEST(Gui, SaveOpenAndReplayARun) {
   wait_until([&] { return w->shownFrame() && w->shownFrame()->step == scene.steps(); });
   ASSERT_NE(w->shownFrame(), nullptr);
   ASSERT_EQ(w->shownFrame()->step, scene.steps()) << "the final frame is shown once the run ends";
-  const std::string dir = QDir::tempPath().toStdString() + "/indentlab_test_gui_" +
-                          std::to_string(QCoreApplication::applicationPid());
-  std::filesystem::create_directories(dir);
+  const std::string dir = indentlab::testing::scratch_dir_for_test("indentlab_test_gui").string();
   const QString path = QString::fromStdString(dir + "/run.h5");
   ASSERT_TRUE(w->saveRun(path)) << w->bannerText().toStdString();
   ASSERT_TRUE(std::filesystem::exists(path.toStdString()));
@@ -723,7 +722,6 @@ TEST(Gui, SaveOpenAndReplayARun) {
   std::string first;
   std::getline(csv, first);
   EXPECT_NE(first.find("IndentLab"), std::string::npos);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Gui, FieldChangeWhilePausedShowsTheNewField) {
@@ -841,7 +839,7 @@ TEST(Gui, FileMenuPaperFigureRunsTheBatch) {
   ASSERT_NE(file, nullptr);
   EXPECT_TRUE(file->actions().contains(act));
   // What the action starts once the figure and directory are chosen.
-  const std::string dir = QDir::tempPath().toStdString() + "/indentlab_test_gui_fig4";
+  const std::string dir = (indentlab::testing::scratch_dir_for_test("indentlab_test_gui") / "fig4").string();
   std::filesystem::remove_all(dir);
   bool done = false;
   int code = -1;
@@ -868,8 +866,8 @@ int main(int argc, char** argv) {
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
   // Settings of the tests stay out of the user's configuration.
-  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_gui_config";
-  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  const indentlab::testing::ScratchDir config("indentlab_test_gui_config");
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
   QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

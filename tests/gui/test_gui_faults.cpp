@@ -34,6 +34,7 @@
 #include "indentlab/gui/run_controller.hpp"
 #include "indentlab/output.hpp"
 #include "indentlab/scene.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -65,11 +66,7 @@ bool mount_namespace() {
 }
 
 fs::path fresh(const std::string& name) {
-  const fs::path d =
-      QDir::tempPath().toStdString() + "/indentlab_gui_faults_" + std::to_string(::getpid()) + "_" + name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return indentlab::testing::fresh_scratch_dir_for_test("indentlab_gui_faults_" + name);
 }
 
 /// Only `allowed` (file names) in dir.
@@ -119,7 +116,6 @@ TEST(GuiFaults, SaveAndExportToAFullPlaceShowTheCauseAndKeepTheRun) {
   expect_refused_and_run_kept(*w, full, "No space left on device", good);
   expect_only(full, {"filler"});
   ::umount2(full.c_str(), MNT_DETACH);
-  fs::remove_all(dir);
 }
 
 TEST(GuiFaults, SaveAndExportToAReadOnlyPlaceShowTheCauseAndKeepTheRun) {
@@ -144,7 +140,6 @@ TEST(GuiFaults, SaveAndExportToAReadOnlyPlaceShowTheCauseAndKeepTheRun) {
   expect_only(ro, {});
   if (mounted) ::umount2(ro.c_str(), MNT_DETACH);
   ::chmod(ro.c_str(), 0755);
-  fs::remove_all(dir);
 }
 
 TEST(GuiFaults, APartialRunFileOpensAndADamagedOneSaysWhy) {
@@ -184,15 +179,14 @@ TEST(GuiFaults, APartialRunFileOpensAndADamagedOneSaysWhy) {
   EXPECT_NE(w->bannerText().indexOf(QString::fromStdString(damaged.string())), -1)
       << w->bannerText().toStdString();
   std::printf("  damaged partial: %s\n", w->bannerText().toStdString().c_str());
-  fs::remove_all(dir);
 }
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_gui_config";
-  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  const indentlab::testing::ScratchDir config("indentlab_test_gui_config");
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
   QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

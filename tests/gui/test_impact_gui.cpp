@@ -40,6 +40,7 @@
 #include "indentlab/scene.hpp"
 
 #include "gui_harness.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -50,9 +51,7 @@ using namespace indentlab;
 using gui::MainWindow;
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("indentlab_impact_gui_" + std::to_string(::getpid()) + "_" + name))
-      .string();
+  return (indentlab::testing::scratch_dir_for_test("indentlab_impact_gui") / name).string();
 }
 
 /// indentlab-batch on a preset: the run file and the summary.
@@ -229,8 +228,8 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_impact_gui_config";
-  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  const indentlab::testing::ScratchDir config("indentlab_test_impact_gui_config");
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
   QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

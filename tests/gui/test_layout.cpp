@@ -39,6 +39,7 @@
 #include "indentlab/scene.hpp"
 
 #include "gui_harness.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -206,14 +207,20 @@ TEST(Layout, ComparisonWithItsDifference) {
 }
 
 TEST(Layout, RegimeTabWithASavedSweep) {
-  const fs::path out = fs::path(QDir::tempPath().toStdString()) / "indentlab_test_layout_three";
+  const fs::path out = indentlab::testing::scratch_dir_for_test("indentlab_test_layout") / "three";
   fs::remove_all(out);
   const std::string cmd = std::string(INDENTLAB_SWEEP_EXE) + " " + INDENTLAB_SOURCE_DIR +
                           "/resources/sweeps/wedge_three_regimes.json --out " + out.string() + " --quiet";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   auto w = open_window(scene_from_preset("fig2"), 1500, 950);
-  ASSERT_TRUE(w->regimeTab()->load(QString::fromStdString(out.string())))
-      << w->regimeTab()->statusText().toStdString();
+  // Loaded by its name from its parent: the status line names the path as
+  // given, and a scratch directory's path (70 characters and more; ctest's
+  // TMPDIR alone is 60) is wider than the dock, which /tmp/NAME was not.
+  const fs::path here = fs::current_path();
+  fs::current_path(out.parent_path());
+  const bool loaded = w->regimeTab()->load(QStringLiteral("three"));
+  fs::current_path(here);
+  ASSERT_TRUE(loaded) << w->regimeTab()->statusText().toStdString();
   w->regimeTab()->dock()->raise();
   settle(*w);
   ASSERT_TRUE(w->regimeTab()->plot()->isVisible());
@@ -295,8 +302,8 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_layout_config";
-  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  const indentlab::testing::ScratchDir config("indentlab_test_layout_config");
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
   QSurfaceFormat::setDefaultFormat(FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

@@ -44,6 +44,7 @@
 #include "indentlab/gui/scene_panel.hpp"
 #include "indentlab/scene.hpp"
 #include "indentlab/sweep.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -77,7 +78,7 @@ Scene small_fig2() {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(QDir::tempPath().toStdString()) / ("indentlab_test_regime_" + name);
+  const fs::path d = indentlab::testing::scratch_dir_for_test("indentlab_test_regime") / name;
   fs::remove_all(d);
   return d;
 }
@@ -336,8 +337,8 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_regime_config";
-  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  const indentlab::testing::ScratchDir config("indentlab_test_regime_config");
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
   QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

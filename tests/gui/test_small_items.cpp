@@ -27,6 +27,7 @@
 #include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/gui/trace_plot.hpp"
 #include "indentlab/scene.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -199,9 +200,7 @@ TEST(SmallItems, ARunSavedWithoutASuffixGetsH5) {
   validate(s);
   auto w = open_window(s);
   ASSERT_TRUE(w->runSteps(s.steps()));
-  const std::string dir = QDir::tempPath().toStdString() + "/indentlab_test_small_items_" +
-                          std::to_string(QCoreApplication::applicationPid());
-  std::filesystem::create_directories(dir);
+  const std::string dir = indentlab::testing::scratch_dir_for_test("indentlab_test_small_items").string();
   ASSERT_TRUE(w->saveRun(QString::fromStdString(dir + "/lecture"))) << w->bannerText().toStdString();
   EXPECT_TRUE(std::filesystem::exists(dir + "/lecture.h5"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/lecture"));
@@ -209,7 +208,6 @@ TEST(SmallItems, ARunSavedWithoutASuffixGetsH5) {
   // A suffix the user gave is kept.
   ASSERT_TRUE(w->saveRun(QString::fromStdString(dir + "/copy.hdf5")));
   EXPECT_TRUE(std::filesystem::exists(dir + "/copy.hdf5"));
-  std::filesystem::remove_all(dir);
 }
 
 } // namespace

@@ -25,6 +25,7 @@
 #include "indentlab/scene.hpp"
 
 #include "gui_harness.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -68,9 +69,7 @@ TEST(WindowExport, PngAtTheSizeAsked) {
   auto w = open_window(scene_from_preset("fig3"));
   ASSERT_TRUE(w->runSteps(20));
   const QSize shown = w->fieldView()->size();
-  const fs::path dir = fs::path(QDir::tempPath().toStdString()) / "indentlab_test_export_size";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const indentlab::testing::ScratchDir dir("indentlab_test_export_size");
   for (const QSize asked : {shown * 2, QSize(1920, 1080)}) {
     const std::string path = (dir / "view.png").string();
     ASSERT_TRUE(w->exportView(QString::fromStdString(path), asked));
@@ -90,7 +89,6 @@ TEST(WindowExport, PngAtTheSizeAsked) {
   EXPECT_EQ(sizes[0].second, shown);
   EXPECT_EQ(sizes[1].second, shown * 2);
   EXPECT_EQ(sizes[3].second, QSize(1920, 1080));
-  fs::remove_all(dir);
 }
 
 } // namespace
@@ -99,8 +97,8 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   for (int k = 1; k < argc; ++k)
     if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const std::string config = QDir::tempPath().toStdString() + "/indentlab_test_keys_config";
-  setenv("XDG_CONFIG_HOME", config.c_str(), 1);
+  const indentlab::testing::ScratchDir config("indentlab_test_keys_config");
+  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
   QSurfaceFormat::setDefaultFormat(FieldView::surfaceFormat());
   QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
   QApplication app(argc, argv);

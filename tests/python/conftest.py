@@ -3,8 +3,10 @@ compared with (their paths from ctest's environment, tests/python/CMakeLists.txt
 and small scenes that run in a fraction of a second."""
 import json
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +19,32 @@ sys.path.insert(0, str(ROOT / "scripts"))
 # with a receiver so that every part of the run file is there.
 SMALL_FIG2 = {"grid.dx": 0.04, "boundary.layer_cells": 12, "receivers": [[0.3, 0.2]],
               "output.receiver_fields": ["sigma_yy"]}
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_configure(config):
+    """tmp_path's directories in one base directory per session under TMPDIR
+    (pytest's own default keeps a user's last three sessions in
+    pytest-of-USER), unless --basetemp names one."""
+    if config.option.basetemp is None:
+        config.option.basetemp = str(Path(tempfile.gettempdir()) / f"indentlab_pytest_{os.getpid()}")
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _base_temp_removed_after_a_pass(request, tmp_path_factory):
+    """The session's base directory removed when every test passed, kept (and
+    its path printed) when one failed, as tests/support/scratch_dir.hpp does:
+    BASE.scratch-held beside it until then tells tests/support/check_test_tmp.py
+    that a failed or killed session left it."""
+    base = tmp_path_factory.getbasetemp()
+    held = Path(f"{base}.scratch-held")
+    held.write_text("held by a running pytest session\n")
+    yield
+    if request.session.testsfailed:
+        print(f"\na test failed; its temporary directories are kept: {base}", file=sys.stderr)
+        return
+    shutil.rmtree(base, onerror=lambda _f, path, err: print(f"cannot remove {path}: {err[1]}", file=sys.stderr))
+    held.unlink()
 
 
 def _program(variable):

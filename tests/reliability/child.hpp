@@ -20,6 +20,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 namespace reliability {
 
 namespace fs = std::filesystem;
@@ -43,16 +45,11 @@ inline std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-/// A fresh, empty directory per test (removed first if left over).
+/// A fresh, empty directory per test and tag, alive until the test ends (so
+/// past every child the test starts) and removed then unless the test failed
+/// (tests/support/scratch_dir.hpp).
 inline fs::path fresh_dir(const std::string& tag = "") {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string(info->test_suite_name()) + "_" + info->name() + tag;
-  for (char& c : name)
-    if (c == '/') c = '_';
-  const fs::path d = fs::temp_directory_path() / ("indentlab_rel_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return indentlab::testing::fresh_scratch_dir_for_test("indentlab_rel" + tag);
 }
 
 /// Extra settings of a child (the fault table, test_faults.cpp).

@@ -21,6 +21,7 @@
 #include "indentlab/analytic.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/sweep.hpp"
+#include "support/scratch_dir.hpp"
 
 using namespace indentlab;
 
@@ -55,7 +56,7 @@ Scene sliding_scene(double U) {
 }
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("indentlab_sliding_" + name + ".h5")).string();
+  return (indentlab::testing::scratch_dir_for_test("indentlab_sliding") / (name + ".h5")).string();
 }
 
 } // namespace

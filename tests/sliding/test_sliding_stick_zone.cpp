@@ -26,6 +26,7 @@
 #include "indentlab/events.hpp"
 #include "indentlab/runner.hpp"
 #include "indentlab/simulation.hpp"
+#include "support/scratch_dir.hpp"
 
 using namespace indentlab;
 
@@ -86,7 +87,7 @@ std::pair<double, double> longest_stick_run(const double* state, const std::vect
 }
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("indentlab_stick_zone_" + name + ".h5")).string();
+  return (indentlab::testing::scratch_dir_for_test("indentlab_stick_zone") / (name + ".h5")).string();
 }
 
 bool same(double a, double b) {

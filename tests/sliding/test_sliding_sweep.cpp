@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "indentlab/sweep.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace indentlab;
@@ -75,11 +76,7 @@ constexpr const char* kSpec = R"({
 } // namespace
 
 TEST(SlidingSweep, UMuMapRowsAreTheirSingleRuns) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path d = fs::temp_directory_path() /
-                     ("indentlab_sliding_sweep_" + std::to_string(::getpid()) + "_" + info->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const indentlab::testing::ScratchDir d("indentlab_sliding_sweep");
   std::ofstream(d / "spec.json") << kSpec;
   ASSERT_EQ(run(std::string(INDENTLAB_SWEEP_EXE) + " " + (d / "spec.json").string() + " --out " +
                 (d / "out").string() + " --jobs 2 2> " + (d / "stderr").string()),
@@ -111,5 +108,4 @@ TEST(SlidingSweep, UMuMapRowsAreTheirSingleRuns) {
     EXPECT_NEAR(*row.contact_speed, single.at("contact_speed").get<double>(),
                 1e-9 * std::abs(*row.contact_speed));
   }
-  fs::remove_all(d);
 }

@@ -29,6 +29,7 @@
 #include "indentlab/scene.hpp"
 #include "indentlab/simulation.hpp"
 #include "indentlab/testing/row_kernel_access.hpp"
+#include "support/scratch_dir.hpp"
 
 using namespace indentlab;
 
@@ -159,9 +160,7 @@ TEST(RowKernelChoice, RefusesAnUnknownName) {
 // The override as a program sees it: the batch runner takes each supported
 // version and refuses a bad value with exit code 2 and the message on stderr.
 TEST(RowKernelChoice, BatchRunnerTakesTheVariable) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("indentlab_row_kernel_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const indentlab::testing::ScratchDir dir("indentlab_row_kernel");
   const auto batch = [&](const std::string& value) {
     const std::string cmd = "INDENTLAB_ROW_KERNEL=" + value + " " + INDENTLAB_BATCH_EXE +
                             " --preset fig2 --set time.t_end=0.05 --quiet 2> " + (dir / "err").string();
@@ -176,5 +175,4 @@ TEST(RowKernelChoice, BatchRunnerTakesTheVariable) {
   err << in.rdbuf();
   EXPECT_NE(err.str().find("INDENTLAB_ROW_KERNEL = sse4: not a row-kernel version"), std::string::npos)
       << err.str();
-  std::filesystem::remove_all(dir);
 }
