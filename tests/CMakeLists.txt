@@ -5,6 +5,10 @@
 #   gui     - the Qt GUI under Xvfb
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Every test's TMPDIR its own, and the check that passed tests leave it empty.
+include(${PROJECT_SOURCE_DIR}/cmake/TestTmp.cmake)
+indentlab_isolate_test_tmp()
+indentlab_add_test_tmp_check()
 
 # Each test's TIMEOUT: without one ctest waits 1e7 s, so a deadlock (a tile
 # of a blocked pass waiting for a wave its neighbour never publishes, or for

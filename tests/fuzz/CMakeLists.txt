@@ -4,6 +4,7 @@
 #                  corpus/ once; any compiler; ctest label quick.
 #   fuzz_scene   - the libFuzzer binary; clang only (scripts/fuzz.sh builds it
 #                  with -fsanitize=fuzzer,address,undefined and runs it).
+indentlab_isolate_test_tmp() # cmake/TestTmp.cmake
 add_executable(fuzz_replay fuzz_scene.cpp replay_main.cpp)
 target_link_libraries(fuzz_replay PRIVATE IndentLab::solver)
 indentlab_set_warnings(fuzz_replay)

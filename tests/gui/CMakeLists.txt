@@ -1,6 +1,13 @@
 # GUI tests (label gui): the main window under Xvfb. Qt's offscreen platform
 # has no QOpenGLWidget, so every test command runs through xvfb-run (the
 # CROSSCOMPILING_EMULATOR is used for discovery and for the test commands).
+# Qt's runtime directory one for all of them, in this build tree: without
+# XDG_RUNTIME_DIR Qt makes TMPDIR/runtime-USER and keeps it for the next
+# program (as it keeps /tmp/runtime-USER), which the leak check would report.
+set(xdg_runtime ${CMAKE_CURRENT_BINARY_DIR}/xdg-runtime)
+file(MAKE_DIRECTORY ${xdg_runtime})
+file(CHMOD ${xdg_runtime} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+indentlab_isolate_test_tmp(XDG_RUNTIME_DIR=set:${xdg_runtime}) # cmake/TestTmp.cmake
 # The plots' tick algorithm, the hand-off, frame buffers (no display needed).
 add_executable(test_plot_ticks test_plot_ticks.cpp test_plot_markers.cpp test_speed_readout.cpp test_drawn_text.cpp
                                test_worker_hand_off.cpp test_frame_buffer.cpp test_frame_stock.cpp)

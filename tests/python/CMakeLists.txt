@@ -1,5 +1,6 @@
 # The Python module against the programs (pytest, label quick): one ctest per
 # file, the module from the build tree, /usr/bin/python3 (Python_EXECUTABLE).
+indentlab_isolate_test_tmp() # cmake/TestTmp.cmake
 set(python_test_env
   "PYTHONPATH=${INDENTLAB_PYTHON_BUILD_DIR}"
   "INDENTLAB_BATCH_EXE=$<TARGET_FILE:indentlab-batch>"

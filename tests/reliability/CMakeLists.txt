@@ -1,5 +1,6 @@
 # Reliability tests: bad inputs through the real batch runner,
 # numerical stress, long runs, crash and interrupt safety of the run file.
+indentlab_isolate_test_tmp() # cmake/TestTmp.cmake
 indentlab_add_test(test_bad_inputs quick test_bad_inputs.cpp)
 add_dependencies(test_bad_inputs indentlab-batch)
 indentlab_add_test(test_stress quick test_stress.cpp)

@@ -1,5 +1,6 @@
 # Render tests: offscreen frames through OSMesa and EGL, without an
 # X server. Label "render".
+indentlab_isolate_test_tmp() # cmake/TestTmp.cmake
 add_executable(test_render test_render.cpp)
 indentlab_use_offscreen(test_render)
 target_link_libraries(test_render PRIVATE IndentLab::solver GTest::gtest_main)
