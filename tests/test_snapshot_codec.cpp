@@ -10,6 +10,7 @@
 /// refusing memory, and compress_snapshot on several threads at once.
 
 #include "indentlab/snapshot_codec.hpp"
+#include "support/chunk_reference.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,6 +34,8 @@ using indentlab::CompressedSnapshot;
 using indentlab::FieldCompressor;
 
 namespace {
+
+using indentlab::testing::shuffled;
 
 /// n floats of uniformly random bit patterns (std::mt19937, whose sequence
 /// the C++ standard fixes): every byte plane incompressible, so deflate
@@ -61,20 +64,6 @@ std::vector<float> wave(int nx, int ny, int seed) {
     v[6] = -0.0f;
   }
   return v;
-}
-
-/// HDF5's shuffle of 4-byte elements by its definition (H5Zshuffle.c):
-/// byte j of element i at j * n + i.
-std::vector<unsigned char> shuffled(const std::vector<float>& v) {
-  const std::size_t n = v.size();
-  std::vector<unsigned char> out(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    unsigned char b[4];
-    std::memcpy(b, &v[i], 4);
-    for (std::size_t j = 0; j < 4; ++j)
-      out[j * n + i] = b[j];
-  }
-  return out;
 }
 
 /// What zlib's inflate makes of a chunk: its status after Z_FINISH into

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/chunk_reference.hpp"
 #include "support/scratch_dir.hpp"
 #include <algorithm>
 #include <chrono>
@@ -41,15 +42,10 @@ using indentlab::SnapshotCompressor;
 
 namespace {
 
+using indentlab::testing::axis;
+
 fs::path fresh_dir(const std::string& name) {
   return indentlab::testing::fresh_scratch_dir_for_test("indentlab_compressor_" + name);
-}
-
-std::vector<double> axis(int n) {
-  std::vector<double> v(n);
-  for (int i = 0; i < n; ++i)
-    v[i] = 0.01 * i;
-  return v;
 }
 
 /// Field f of snapshot s on an nx x ny grid, of one of three kinds: a

@@ -14,6 +14,7 @@
 #include "indentlab/run_writer.hpp"
 #include "indentlab/snapshot_codec.hpp"
 #include "stored_planes.hpp"
+#include "support/chunk_reference.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/stored_chunk.hpp"
 #include "zlib_planes.hpp"
@@ -39,6 +40,10 @@ namespace fs = std::filesystem;
 using indentlab::FieldCompressor;
 
 namespace {
+
+using indentlab::testing::axis;
+using indentlab::testing::shuffled;
+using indentlab::testing::whole_chunk;
 
 /// A field the waves fill, of n nodes on rows of 256: smooth (a product of
 /// slow sines) with noise of about 1e-6 of its size, so that its two low
@@ -79,30 +84,6 @@ std::vector<float> random_bits(std::size_t n, unsigned seed) {
   for (std::uint32_t& b : bits)
     b = static_cast<std::uint32_t>(gen());
   return of_bits(bits);
-}
-
-/// HDF5's shuffle by its definition (H5Zshuffle.c): byte j of float i at
-/// j * n + i.
-std::vector<unsigned char> shuffled(const std::vector<float>& v) {
-  const std::size_t n = v.size();
-  std::vector<unsigned char> out(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    unsigned char b[4];
-    std::memcpy(b, &v[i], 4);
-    for (std::size_t j = 0; j < 4; ++j)
-      out[j * n + i] = b[j];
-  }
-  return out;
-}
-
-/// libdeflate's zlib stream of `bytes` at level 1: the chunk as it was
-/// made before any plane went out stored.
-std::vector<unsigned char> whole_chunk(const std::vector<unsigned char>& bytes) {
-  libdeflate_compressor* c = libdeflate_alloc_compressor(1);
-  std::vector<unsigned char> out(libdeflate_zlib_compress_bound(c, bytes.size()));
-  out.resize(libdeflate_zlib_compress(c, bytes.data(), bytes.size(), out.data(), out.size()));
-  libdeflate_free_compressor(c);
-  return out;
 }
 
 /// The stream is one zlib stream (zlib checks the header, every block and
@@ -184,13 +165,6 @@ void expect_chunk_stores(const std::vector<float>& field, std::size_t planes, co
   EXPECT_TRUE(stored ==
               std::vector<unsigned char>(want.begin(), want.begin() + static_cast<std::ptrdiff_t>(total)))
       << what << ": the stored bytes are not the leading planes";
-}
-
-std::vector<double> axis(int n) {
-  std::vector<double> v(n);
-  for (int i = 0; i < n; ++i)
-    v[i] = 0.01 * i;
-  return v;
 }
 
 } // namespace

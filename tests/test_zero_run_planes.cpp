@@ -13,6 +13,7 @@
 #include "indentlab/output.hpp"
 #include "indentlab/run_writer.hpp"
 #include "indentlab/snapshot_codec.hpp"
+#include "support/chunk_reference.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/stored_chunk.hpp"
 #include "zero_run_block.hpp"
@@ -41,6 +42,10 @@ using indentlab::FieldCompressor;
 using indentlab::kMinZeroRun;
 
 namespace {
+
+using indentlab::testing::axis;
+using indentlab::testing::shuffled;
+using indentlab::testing::whole_chunk;
 
 using Plane = std::vector<unsigned char>;
 
@@ -88,17 +93,6 @@ std::vector<float> field_of(const std::vector<Plane>& planes) {
     std::memcpy(&v[i], &bits, 4);
   }
   return v;
-}
-std::vector<unsigned char> shuffled(const std::vector<float>& v) {
-  const std::size_t n = v.size();
-  std::vector<unsigned char> out(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    unsigned char b[4];
-    std::memcpy(b, &v[i], 4);
-    for (std::size_t j = 0; j < 4; ++j)
-      out[j * n + i] = b[j];
-  }
-  return out;
 }
 
 /// One deflate block as zlib's inflate found it: BTYPE (0 stored, 1 fixed,
@@ -159,16 +153,6 @@ std::vector<Block> inflate_blocks(const std::vector<unsigned char>& stream,
   EXPECT_TRUE(got == want) << what << ": " << got.size() << " bytes inflated of " << want.size();
   inflateEnd(&z);
   return blocks;
-}
-
-/// libdeflate's zlib stream of `bytes` at level 1: the chunk with no raw
-/// plane.
-std::vector<unsigned char> whole_chunk(const std::vector<unsigned char>& bytes) {
-  libdeflate_compressor* c = libdeflate_alloc_compressor(1);
-  std::vector<unsigned char> out(libdeflate_zlib_compress_bound(c, bytes.size()));
-  out.resize(libdeflate_zlib_compress(c, bytes.data(), bytes.size(), out.data(), out.size()));
-  libdeflate_free_compressor(c);
-  return out;
 }
 
 /// The bits a zero-run block of these planes may take at most if its runs
@@ -241,13 +225,6 @@ Plane plane_and_run(std::size_t n, std::size_t start, std::size_t length, unsign
     runs.emplace_back(at, 700);
   runs.emplace_back(start, length);
   return plane_with_runs(n, runs, seed);
-}
-
-std::vector<double> axis(int n) {
-  std::vector<double> v(n);
-  for (int i = 0; i < n; ++i)
-    v[i] = 0.01 * i;
-  return v;
 }
 
 } // namespace
