@@ -16,6 +16,7 @@
 #include "stored_planes.hpp"
 #include "support/chunk_reference.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/snapshot_read_back.hpp"
 #include "support/stored_chunk.hpp"
 #include "zlib_planes.hpp"
 
@@ -249,13 +250,7 @@ TEST(ZlibPlanes, AnyStoredPrefixIsOneZlibStreamWithinItsBound) {
 TEST(StoredPlanes, ChunksAreDeterministic) {
   const std::vector<std::vector<float>> fields = {filled(201 * 201, 12), random_bits(20000, 13),
                                                   std::vector<float>(5000, 0.0f)};
-  FieldCompressor kept;
-  for (int round = 0; round < 2; ++round)
-    for (std::size_t k = 0; k < fields.size(); ++k) {
-      FieldCompressor fresh;
-      EXPECT_TRUE(kept.compress(fields[k]) == fresh.compress(fields[k]))
-          << "field " << k << ", round " << round;
-    }
+  indentlab::testing::expect_same_chunk_from_fresh_and_kept_compressors(fields);
 }
 
 // A run file of chunks with stored planes (written as the recorder writes
@@ -280,7 +275,6 @@ TEST(StoredPlanes, Hdf5AndH5pyReadTheStoredPlanesBack) {
   }
   const indentlab::RunFile r = indentlab::read_run_file(path);
   ASSERT_EQ(r.snapshot_t.size(), 2u);
-  std::ofstream raw((dir / "u1.f32").string(), std::ios::binary);
   for (int k = 0; k < 2; ++k) {
     const std::vector<std::vector<float>> given = values(k);
     for (std::size_t f = 0; f < names.size(); ++f) {
@@ -297,20 +291,5 @@ TEST(StoredPlanes, Hdf5AndH5pyReadTheStoredPlanesBack) {
     const std::vector<unsigned char> u = shuffled(given[0]);
     EXPECT_EQ(indentlab::leading_stored_planes(u.data(), given[0].size()), 2u) << "u holds stored planes";
   }
-  const std::vector<float> u1 = values(1)[0];
-  raw.write(reinterpret_cast<const char*>(u1.data()), static_cast<std::streamsize>(4 * u1.size()));
-  raw.close();
-  if (std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
-  const std::string script = "import h5py, numpy, sys\n"
-                             "d = h5py.File(sys.argv[1], 'r')['snapshots/u']\n"
-                             "assert d.compression == 'gzip' and d.shuffle\n"
-                             "want = numpy.fromfile(sys.argv[2], dtype='<u4').reshape(201, 201)\n"
-                             "got = d[1].view('<u4')\n"
-                             "assert (got == want).all(), int((got != want).sum())\n";
-  const std::string script_path = (dir / "check.py").string();
-  std::ofstream(script_path) << script;
-  const std::string cmd =
-      "/usr/bin/python3 '" + script_path + "' '" + path + "' '" + (dir / "u1.f32").string() + "'";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  indentlab::testing::expect_h5py_reads_snapshot_1_of_u(dir.path(), path, values(1)[0], kNx, kNy);
 }

@@ -15,6 +15,7 @@
 #include "indentlab/snapshot_codec.hpp"
 #include "support/chunk_reference.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/snapshot_read_back.hpp"
 #include "support/stored_chunk.hpp"
 #include "zero_run_block.hpp"
 
@@ -358,13 +359,7 @@ TEST(ZeroRunPlanes, ChunksAreDeterministic) {
                 smooth_plane(n, 0x3f)}),
       field_of({random_plane(n, 72), random_plane(n, 73), random_plane(n, 74), random_plane(n, 75)}),
       std::vector<float>(5000, 0.0f)};
-  FieldCompressor kept;
-  for (int round = 0; round < 2; ++round)
-    for (std::size_t k = 0; k < fields.size(); ++k) {
-      FieldCompressor fresh;
-      EXPECT_TRUE(kept.compress(fields[k]) == fresh.compress(fields[k]))
-          << "field " << k << ", round " << round;
-    }
+  indentlab::testing::expect_same_chunk_from_fresh_and_kept_compressors(fields);
 }
 
 // A run file of chunks with zero-run planes (written as the recorder writes
@@ -409,20 +404,5 @@ TEST(ZeroRunPlanes, Hdf5AndH5pyReadTheZeroRunPlanesBack) {
       EXPECT_EQ(std::memcmp(back.data(), given[f].data(), 4 * back.size()), 0) << what;
     }
   }
-  const std::vector<float> u1 = values(1)[0];
-  std::ofstream((dir / "u1.f32").string(), std::ios::binary)
-      .write(reinterpret_cast<const char*>(u1.data()), static_cast<std::streamsize>(4 * u1.size()));
-  if (std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "/usr/bin/python3 with h5py not available";
-  const std::string script = "import h5py, numpy, sys\n"
-                             "d = h5py.File(sys.argv[1], 'r')['snapshots/u']\n"
-                             "assert d.compression == 'gzip' and d.shuffle\n"
-                             "want = numpy.fromfile(sys.argv[2], dtype='<u4').reshape(201, 201)\n"
-                             "got = d[1].view('<u4')\n"
-                             "assert (got == want).all(), int((got != want).sum())\n";
-  const std::string script_path = (dir / "check.py").string();
-  std::ofstream(script_path) << script;
-  const std::string cmd =
-      "/usr/bin/python3 '" + script_path + "' '" + path + "' '" + (dir / "u1.f32").string() + "'";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  indentlab::testing::expect_h5py_reads_snapshot_1_of_u(dir.path(), path, values(1)[0], kNx, kNy);
 }
