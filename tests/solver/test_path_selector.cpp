@@ -205,26 +205,39 @@ TEST(PathSelector, FindsTheOtherPathGrownFaster) {
 
 namespace {
 
-// A Simulation on `threads` threads lets the selector choose (small
-// windows, so that it switches often): every step's surface, edge and load
-// equal step by step's, and both paths were taken.
-void expect_switches_with_the_same_bits(int threads) {
+// The Simulations' scene: `steps` steps on `threads` threads, 401 x 251
+// nodes (two threads go parallel), the whole grid active, no snapshots.
+Scene selector_scene(int steps, int threads) {
   Scene s;
-  s.grid.dx = 0.005; // 401 x 251: two threads go parallel
+  s.grid.dx = 0.005;
   s.grid.width = 2.0;
   s.grid.depth = 1.25;
-  s.time.t_end = 400 * s.grid.courant * s.grid.dx;
+  s.time.t_end = steps * s.grid.courant * s.grid.dx;
   s.scheme.active_region = false;
   s.scheme.threads = threads;
   s.output.snapshot_interval = 0;
   s.motion.V = 0.02;
-  Simulation ref(s), chosen(s);
+  return s;
+}
+
+// Windows of two steps on that grid, three of them on the faster path
+// between measurements of the other: a Simulation switches often.
+PathSelector::Settings two_step_windows() {
   PathSelector::Settings small;
-  small.window_cells = 2e5; // two steps a window
+  small.window_cells = 2e5;
   small.exploit_windows = 3;
   small.warmup_windows = 0;
   small.max_exploit_windows = 3;
-  SimulationTestAccess::set_path_selector(chosen, small);
+  return small;
+}
+
+// A Simulation on `threads` threads lets the selector choose (small
+// windows, so that it switches often): every step's surface, edge and load
+// equal step by step's, and both paths were taken.
+void expect_switches_with_the_same_bits(int threads) {
+  const Scene s = selector_scene(400, threads);
+  Simulation ref(s), chosen(s);
+  SimulationTestAccess::set_path_selector(chosen, two_step_windows());
   ASSERT_GT(chosen.time_block(), 1) << "starts blocked";
   int blocked_passes = 0, single_steps = 0, mismatches = 0;
   auto compare = [&] {
@@ -271,22 +284,8 @@ TEST(PathSelector, SimulationSwitchesPathsWithTheSameBits) {
 // the callbacks to the blocked pass, as the pass did before, finishes its
 // windows at 1/T of the step path's rate, and the selector then leaves it.
 TEST(PathSelector, TheCallersTimeAfterEachStepIsNotThePaths) {
-  Scene s;
-  s.grid.dx = 0.005; // 401 x 251: two threads go parallel
-  s.grid.width = 2.0;
-  s.grid.depth = 1.25;
-  s.time.t_end = 200 * s.grid.courant * s.grid.dx;
-  s.scheme.active_region = false;
-  s.scheme.threads = 2;
-  s.output.snapshot_interval = 0;
-  s.motion.V = 0.02;
-  Simulation sim(s);
-  PathSelector::Settings small;
-  small.window_cells = 2e5; // two steps a window
-  small.exploit_windows = 3;
-  small.warmup_windows = 0;
-  small.max_exploit_windows = 3;
-  SimulationTestAccess::set_path_selector(sim, small);
+  Simulation sim(selector_scene(200, 2));
+  SimulationTestAccess::set_path_selector(sim, two_step_windows());
   double now = 0;
   SimulationTestAccess::set_path_clock(sim, [&now] { return now; });
   auto caller = [&now] { now += 1.0; };
