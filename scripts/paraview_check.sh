@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # CI's last step: ParaView opens a run's XDMF sidecar and sees the
-# time steps, points and arrays as written (tests/paraview/check_xdmf.py).
+# time steps, points and arrays as written (tests/paraview/check_xdmf.py),
+# in a run whose chunks take the snapshot compressor's stored-plane and
+# zero-run-block paths.
 #
 # Debian's python3-paraview conflicts with python3-vtk9 and so takes
 # libvtk9-dev with it: apt REMOVES both. Run this only after everything that
@@ -19,8 +21,12 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 # The run file first, while the build's VTK libraries are certainly there.
-"$build/app/indentlab-batch" --preset fig2 --set grid.dx=0.04 --set boundary.layer_cells=10 \
-  --set output.snapshot_interval=0.25 --output "$work/run.h5" --quiet
+# 101 x 101 (planes of 10 201 bytes, above the compressor's 8192) until
+# t = 2.5: the early snapshots mostly zero (deflated whole), from t = 1.5
+# planes 0 and 1 random between zero runs (the zero-run block), then random
+# whole (stored blocks); check_xdmf.py fails unless both paths are taken.
+"$build/app/indentlab-batch" --preset fig2 --set grid.dx=0.02 --set boundary.layer_cells=10 \
+  --set time.t_end=2.5 --set output.snapshot_interval=0.25 --output "$work/run.h5" --quiet
 
 if [ -n "${PARAVIEW_ROOT:-}" ]; then
   export LD_LIBRARY_PATH="$PARAVIEW_ROOT/usr/lib/x86_64-linux-gnu${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
