@@ -3,7 +3,8 @@
 and the list of tests CI expects to run (.ci/expected_to_run.txt), prints
 every test that was skipped (GTEST_SKIP or a ctest skip) with its reason, and
 fails (exit 1) if a listed test was skipped, was not run, or is missing from
-the run, so that a test cannot stop running without CI saying so.
+the run, so that a test cannot stop running without CI saying so, or if two
+tests of the run have one name (their outcomes cannot be told apart).
 
 usage: check_skips.py JUNIT.xml EXPECTED.txt
   EXPECTED.txt: one ctest test name a line; '#' starts a comment.
@@ -37,8 +38,11 @@ def main():
                 expected.append(name)
     status = {}
     reasons = {}
+    twice = set()
     for case in ET.parse(junit).getroot().iter("testcase"):
         name = case.get("name")
+        if name in status:
+            twice.add(name)
         s = case.get("status", "run")
         if case.find("skipped") is not None and s == "run":
             s = "skipped"
@@ -54,8 +58,11 @@ def main():
     bad = [n for n in expected if n in status and status[n] in ("skipped", "notrun", "disabled")]
     for n in missing:
         print(f"  missing  {n}: listed in {expected_path} but not in the run  [EXPECTED TO RUN]")
+    for n in sorted(twice):
+        print(f"  twice    {n}: two tests of one name, of which only the last outcome is read")
     if bad or missing:
         print(f"check_skips: {len(bad) + len(missing)} of the {len(expected)} tests CI expects to run did not run")
+    if bad or missing or twice:
         sys.exit(1)
     print(f"check_skips: all {len(expected)} tests CI expects to run ran")
 

@@ -169,6 +169,14 @@ add_test(NAME docs.LinksCitationsAndGallery
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.LinksCitationsAndGallery PROPERTIES LABELS quick)
 
+# Every test ctest lists has a name of its own (label quick): a case compiled
+# into two programs would run twice and share its temporary directory and its
+# JUnit entry (.ci/check_skips.py).
+add_test(NAME ctest.EveryTestNamedOnce
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/check_test_names.py ${CMAKE_CTEST_COMMAND}
+                 ${PROJECT_BINARY_DIR})
+set_tests_properties(ctest.EveryTestNamedOnce PROPERTIES LABELS quick)
+
 # The screenshots of README.md and docs/ against the commands the pages
 # print (label quick): scripts/screenshots.py runs exactly those.
 add_test(NAME docs.ScreenshotCommandsArePrinted

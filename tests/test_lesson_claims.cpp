@@ -4,8 +4,10 @@
 // on purpose (another regime, a number 5 % off, an event moved 5 % or its
 // presence flipped) reported as failing; the claims' numbers quoted in the
 // lesson's text; and the reader's errors on malformed claims. Built twice:
-// the plane presets (quick) and, with INDENTLAB_LESSON_CLAIMS_RZ, the r-z
-// ones (slow: about 20 s of runs on one core).
+// the plane presets (quick, LessonClaims) and, with
+// INDENTLAB_LESSON_CLAIMS_RZ, the r-z ones (slow: about 20 s of runs on one
+// core, LessonClaimsRz); the checks of scenes alone and of the reader, the
+// same in both, in the first only.
 
 #include <gtest/gtest.h>
 
@@ -103,7 +105,13 @@ std::string shortest(double v) {
 
 } // namespace
 
-TEST(LessonClaims, EveryPresetClaimHoldsInItsRun) {
+#ifdef INDENTLAB_LESSON_CLAIMS_RZ
+#define PRESET_CLAIMS LessonClaimsRz
+#else
+#define PRESET_CLAIMS LessonClaims
+#endif
+
+TEST(PRESET_CLAIMS, EveryPresetClaimHoldsInItsRun) {
   for (const auto& name : presets_here()) {
     const PresetRun r = run_preset(name);
     ASSERT_TRUE(r.summary.complete) << name;
@@ -123,7 +131,7 @@ TEST(LessonClaims, EveryPresetClaimHoldsInItsRun) {
   }
 }
 
-TEST(LessonClaims, NumbersClaimedAreTheNumbersQuoted) {
+TEST(PRESET_CLAIMS, NumbersClaimedAreTheNumbersQuoted) {
   // The text and the data say the same: every claimed number (and event
   // time) is written in the lesson as it stands in the claim, and its
   // tolerance is below 5 % of it (so that a quote 5 % off cannot pass).
@@ -138,6 +146,7 @@ TEST(LessonClaims, NumbersClaimedAreTheNumbersQuoted) {
   }
 }
 
+#ifndef INDENTLAB_LESSON_CLAIMS_RZ
 TEST(LessonClaims, SceneDecidesTheRegimeWithoutARun) {
   // Relation (19) and alpha0 (docs/method.md 6.1) decide a constant-speed
   // smooth wedge's regime from the scene alone: Fig. 2 below V_R = 0.0467,
@@ -197,3 +206,4 @@ TEST(LessonClaims, ReaderRefusesMalformedClaims) {
   ASSERT_EQ(again.claims.size(), s.claims.size());
   EXPECT_EQ(scene_to_json_text(again), scene_to_json_text(s));
 }
+#endif
