@@ -31,7 +31,13 @@ set(_xvfb ${INDENTLAB_XVFB_RUN} -a -s "-screen 0 1600x1200x24")
 # solver; EGL_VIEW: the field view on surfaceless EGL where it works, as the
 # application draws it; BATCH, SWEEP: INDENTLAB_BATCH_EXE, INDENTLAB_SWEEP_EXE
 # defined and built first; SCREEN: the Xvfb screen instead of 1600x1200x24.
-# tests/ is on the include path (the helpers of tests/support/).
+# tests/ is on the include path (the helpers of tests/support/). Every
+# program's main is gui_test_main.cpp: a QApplication set up as the
+# application's, the settings in a scratch directory of the program's own.
+add_library(indentlab_gui_test_main OBJECT gui_test_main.cpp)
+target_link_libraries(indentlab_gui_test_main PRIVATE IndentLab::gui GTest::gtest)
+target_include_directories(indentlab_gui_test_main PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+indentlab_set_warnings(indentlab_gui_test_main)
 function(indentlab_add_gui_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "PASSIVE_OMP;EGL_VIEW;BATCH;SWEEP"
                         "TIMEOUT;SCREEN" "LABELS;LIBS;DEFINES")
@@ -42,7 +48,7 @@ function(indentlab_add_gui_test name)
     set(arg_TIMEOUT 120)
   endif()
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE IndentLab::gui GTest::gtest ${arg_LIBS})
+  target_link_libraries(${name} PRIVATE indentlab_gui_test_main IndentLab::gui GTest::gtest ${arg_LIBS})
   set(defines ${arg_DEFINES})
   if(arg_BATCH)
     list(PREPEND defines INDENTLAB_BATCH_EXE="$<TARGET_FILE:indentlab-batch>")
@@ -106,7 +112,7 @@ indentlab_add_gui_test(test_gui_faults test_gui_faults.cpp PASSIVE_OMP EGL_VIEW)
 # What the window shows: one field state, the plots' ranges, zoom
 # and pan, the colour range's clipping, the status readouts, receivers; the
 # worker's passes and frames.
-indentlab_add_gui_test(test_view test_view_main.cpp test_field_state.cpp test_plot_view.cpp test_worker_passes.cpp
+indentlab_add_gui_test(test_view test_field_state.cpp test_plot_view.cpp test_worker_passes.cpp
                        test_colour_clip.cpp test_small_items.cpp PASSIVE_OMP EGL_VIEW)
 # The headless screenshot path of the executable (--screenshot).
 add_test(NAME gui.ScreenshotOption

@@ -401,15 +401,3 @@ TEST(AxisymGui, ReadoutsNameTheContactRadiusAndTheForce) {
   EXPECT_EQ(component->itemText(1).toStdString(), "v (into the solid)");
   EXPECT_EQ(contact->itemText(0).toStdString(), "smooth (σyx = 0)");
 }
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  for (int k = 1; k < argc; ++k)
-    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const indentlab::testing::ScratchDir config("indentlab_test_axisym_gui_config");
-  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
-  QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

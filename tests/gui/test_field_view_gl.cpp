@@ -322,13 +322,3 @@ TEST(FieldViewGl, CachedColourBarIsTheBarDrawnBinByBin) {
 }
 
 } // namespace
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  for (int k = 1; k < argc; ++k)
-    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  QSurfaceFormat::setDefaultFormat(FieldView::surfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -457,15 +457,3 @@ TEST(FrictionGui, ScenePanelSetsMuWithItsRange) {
 }
 
 } // namespace
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  for (int k = 1; k < argc; ++k)
-    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const indentlab::testing::ScratchDir config("indentlab_test_friction_gui_config");
-  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
-  QSurfaceFormat::setDefaultFormat(FieldView::surfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

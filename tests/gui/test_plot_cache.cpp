@@ -202,11 +202,3 @@ TEST(PlotCache, ALiveSeriesEmptyAtFirstIsDrawnWhenItsPointsCome) {
 }
 
 } // namespace
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  for (int k = 1; k < argc; ++k)
-    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -223,11 +223,3 @@ TEST(PolylineThin, SyntheticStrokesMatchQtsStrokeOfEveryPoint) {
         EXPECT_LE(clear, kClearPerColumn[kind]);
       }
 }
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  for (int k = 1; k < argc; ++k)
-    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

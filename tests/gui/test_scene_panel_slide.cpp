@@ -53,9 +53,3 @@ TEST(ScenePanelSlide, RefusesASlidingAxisymmetricPunch) {
   EXPECT_NE(error.find("geometry = plane"), std::string::npos) << error;
   EXPECT_FALSE(panel.scene().motion.U.has_value());
 }
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

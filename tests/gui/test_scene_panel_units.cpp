@@ -106,15 +106,3 @@ TEST(ScenePanelUnits, TheLessonDocksMaterialReachesThePanel) {
   ASSERT_TRUE(w->scenePanel()->enter("motion.V", "120m/s")) << w->scenePanel()->lastError().toStdString();
   EXPECT_DOUBLE_EQ(w->scenePanel()->scene().motion.V, 0.020338983050847458);
 }
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  for (int k = 1; k < argc; ++k)
-    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  const indentlab::testing::ScratchDir config("indentlab_test_scene_panel_units_config");
-  setenv("XDG_CONFIG_HOME", config.path().c_str(), 1);
-  QSurfaceFormat::setDefaultFormat(indentlab::gui::FieldView::surfaceFormat());
-  QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

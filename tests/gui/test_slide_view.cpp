@@ -213,9 +213,3 @@ TEST(SlideView, FollowIsOnForASlidingRunOffOtherwise) {
     EXPECT_EQ(view->options().follow_punch, slides) << preset;
   }
 }
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -232,11 +232,3 @@ TEST(ThinnedPlots, PresetsCurvesOnTheFinerGridDifferOnlyWithinTheBounds) {
               "extent excess %ld px\n",
               w.faint, gt::kFaintLevel, w.clear, gt::kClearLevel, w.worst, w.extents);
 }
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  for (int k = 1; k < argc; ++k)
-    if (std::strcmp(argv[k], "--gtest_list_tests") == 0) return RUN_ALL_TESTS();
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}
