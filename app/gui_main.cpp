@@ -18,6 +18,7 @@
 #include "indentlab/error.hpp"
 #include "indentlab/gui/field_view.hpp"
 #include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/quit_on_signals.hpp"
 #include "indentlab/gui/regime_tab.hpp"
 #include "indentlab/gui/teach_tools.hpp"
 #include "indentlab/scene.hpp"
@@ -213,6 +214,10 @@ int start_window(int argc, char** argv, const Args& args, const Prepared& p) {
   QApplication::setApplicationVersion("0.1.0");
 
   const bool shot = !args.screenshot.empty();
+  // SIGINT, SIGTERM, SIGHUP: close the windows (the run's temporary file is
+  // removed with them) and exit 128 + the signal. A screenshot keeps the
+  // default actions: it has no event loop to end.
+  if (!shot) gui::quit_on_signals(app);
   gui::MainWindowOptions options;
   options.use_settings = !shot;
   options.autostart = !shot && !args.paused;

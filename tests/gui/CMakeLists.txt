@@ -127,6 +127,11 @@ set_tests_properties(gui.BadInputExitsTwo PROPERTIES LABELS gui)
 add_test(NAME gui.BadSweepExitsTwo
   COMMAND sh -c "$<TARGET_FILE:indentlab> --sweep /nonexistent/sweep 2>&1 | grep -q -- '--sweep.*nonexistent/sweep' && { $<TARGET_FILE:indentlab> --sweep /nonexistent/sweep 2>/dev/null; test $? -eq 2; }")
 set_tests_properties(gui.BadSweepExitsTwo PROPERTIES LABELS gui)
+# The visualiser ended by SIGTERM or SIGINT mid-run: its temporary run file
+# removed, exit 128 + the signal.
+indentlab_add_gui_test(test_quit_signals test_quit_signals.cpp DEFINES INDENTLAB_GUI_EXE="$<TARGET_FILE:indentlab>"
+                       PASSIVE_OMP)
+add_dependencies(test_quit_signals indentlab)
 
 # Layouts that hold: the window at three sizes and in presenter mode, every
 # drawn text checked for overlap and clipping. Its own screen of 1920 x 1080

@@ -20,6 +20,7 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/section_polyline.hpp
   include/indentlab/gui/punch_history.hpp
   include/indentlab/gui/readouts.hpp
+  include/indentlab/gui/quit_on_signals.hpp
   include/indentlab/gui/redraw_budget.hpp
   include/indentlab/gui/reference_pin.hpp
   include/indentlab/gui/run_replay.hpp
@@ -56,6 +57,7 @@ add_library(indentlab_gui STATIC
   src/main_window_field.cpp
   src/main_window_files.cpp
   src/readouts.cpp
+  src/quit_on_signals.cpp
   src/redraw_budget.cpp
   src/reference_pin.cpp
   src/run_replay.cpp
