@@ -107,6 +107,7 @@ indentlab_add_gui_test(test_thinned_plots test_thinned_plots.cpp LABELS gui slow
 # The field view's lines without the inner vertices of their flat runs: the
 # same stroke as the whole lines, pixel for pixel.
 indentlab_add_gui_test(test_section_polyline test_section_polyline.cpp)
+indentlab_add_gui_test(test_straightened test_straightened.cpp)
 # The GUI under faults of the machine: full and read-only places, .partial files.
 indentlab_add_gui_test(test_gui_faults test_gui_faults.cpp PASSIVE_OMP EGL_VIEW)
 # What the window shows: one field state, the plots' ranges, zoom

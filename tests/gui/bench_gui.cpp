@@ -19,6 +19,8 @@
 //   ... --exact-curves: the plots stroke every point of their curves, not
 //       thinned to the pixel columns (Plot::setCurveThinning(false)), for a
 //       before/after in one build
+//   ... --exact-lines: the section's lines stroked through every vertex the
+//       view's thinning keeps, not straightened (FieldView::setLineStraightening(false))
 // The machine may be shared: every figure is the median of `reps` runs
 // (default 3), and the GUI runs are interleaved with the batch runs so that
 // the load of the machine hits both alike.
@@ -212,6 +214,8 @@ Scene bench_scene(const Grid& g) {
 }
 
 bool g_exact_curves = false; // --exact-curves: the plots stroke every point (Plot::setCurveThinning)
+bool g_exact_lines =
+    false; // --exact-lines: the section's lines not straightened (FieldView::setLineStraightening)
 
 struct Window {
   gui::MainWindow w;
@@ -219,6 +223,7 @@ struct Window {
     if (g_exact_curves)
       for (gui::Plot* p : w.plots()->plots())
         p->setCurveThinning(false);
+    if (g_exact_lines) w.fieldView()->setLineStraightening(false);
     w.resize(size.w, size.h);
     w.show();
     pump(300);
@@ -609,6 +614,8 @@ int main(int argc, char** argv) {
       plots = true;
     } else if (a == "--exact-curves") {
       g_exact_curves = true;
+    } else if (a == "--exact-lines") {
+      g_exact_lines = true;
     } else if (a == "--contexts") {
       contexts = true;
     } else if (a == "--size" && k + 1 < argc) {
@@ -671,11 +678,12 @@ int main(int argc, char** argv) {
     gui::FieldView probe; // which context the field view gets here
     const char* lp = std::getenv("LP_NUM_THREADS");
     const char* env = std::getenv("INDENTLAB_FIELD_GL");
-    std::printf(
-        "field view: %s (GL renderer %s), section drawn by %s; INDENTLAB_FIELD_GL %s; LP_NUM_THREADS %s\n",
-        probe.backendName().toStdString().c_str(),
-        probe.glRenderer().isEmpty() ? "none" : probe.glRenderer().toStdString().c_str(),
-        probe.sectionPainted() ? "QPainter" : "VTK", env ? env : "unset", lp ? lp : "unset");
+    std::printf("field view: %s (GL renderer %s), section drawn by %s, its lines %s; INDENTLAB_FIELD_GL %s; "
+                "LP_NUM_THREADS %s\n",
+                probe.backendName().toStdString().c_str(),
+                probe.glRenderer().isEmpty() ? "none" : probe.glRenderer().toStdString().c_str(),
+                probe.sectionPainted() ? "QPainter" : "VTK",
+                g_exact_lines ? "not straightened" : "straightened", env ? env : "unset", lp ? lp : "unset");
   }
   std::printf("%-10s %-17s %6s %6s %6s %5s %7s %7s %7s %7s %6s %5s | %5s %5s %5s %5s\n", "window", "grid",
               "idle/s", "cpu ms", "gui ms", "X ms", "paced/s", "unpaced", "u-cpu", "solver", "cpu %", "gui %",

@@ -343,6 +343,12 @@ void FieldView::setColourBarCache(bool on) {
   update();
 }
 
+void FieldView::setLineStraightening(bool on) {
+  if (straighten_lines_ == on) return;
+  straighten_lines_ = on;
+  update();
+}
+
 void FieldView::wheelEvent(QWheelEvent* event) {
   const double steps = event->angleDelta().y() / 120.0;
   if (steps == 0) return;

@@ -63,10 +63,10 @@ struct SectionView {
 class SectionLines {
 public:
   SectionLines(QPainter& p, const Frame& f, const ui::ViewOptions& o, const SectionView& v,
-               const QFontMetricsF& fm, DrawnTextLog& log)
-      : p_(p), log_(log), f_(f), o_(o), v_(v), fm_(fm), h_(f.h > 0 ? f.h : 1.0), whole_(f.whole_width()),
-        x0_(whole_ ? f.x0 : 0.0), nx_(f.nx), i0_(v.mirror ? -(f.nx - 1) : 0), rw_(v.rect[1] - v.rect[0]),
-        have_face_(static_cast<int>(f.face.size()) == f.nx),
+               const QFontMetricsF& fm, DrawnTextLog& log, bool straighten)
+      : p_(p), log_(log), straighten_(straighten), f_(f), o_(o), v_(v), fm_(fm), h_(f.h > 0 ? f.h : 1.0),
+        whole_(f.whole_width()), x0_(whole_ ? f.x0 : 0.0), nx_(f.nx), i0_(v.mirror ? -(f.nx - 1) : 0),
+        rw_(v.rect[1] - v.rect[0]), have_face_(static_cast<int>(f.face.size()) == f.nx),
         clip_(v.at(v.rect[0], v.rect[3]), v.at(v.rect[1], v.rect[2])) {}
 
   void draw() {
@@ -115,7 +115,8 @@ private:
     poly.reserve(static_cast<qsizetype>(pts.size()));
     for (const auto& q : pts)
       append_thinned(poly, v_.at(q[0], q[1]));
-    const QPolygonF line = without_flat_interior(poly);
+    const QPolygonF line =
+        straightened(without_flat_interior(poly), straighten_ ? kStraightenTolerance : 0.0);
     const PolylineSpan s = polyline_span(line, clip_, polyline_margin(pen));
     if (s.empty()) return;
     p_.setPen(pen);
@@ -243,6 +244,7 @@ private:
 
   QPainter& p_;
   DrawnTextLog& log_;
+  const bool straighten_; // the lines straightened (section_polyline.hpp)
   const Frame& f_;
   const ui::ViewOptions& o_;
   const SectionView& v_;
@@ -284,7 +286,7 @@ void FieldView::draw(QPainter& p) {
   font.setBold(true);
   p.setFont(font);
   const QFontMetricsF fm(font);
-  SectionLines lines(p, frame_, o, view, fm, text_log_);
+  SectionLines lines(p, frame_, o, view, fm, text_log_, straighten_lines_);
   lines.draw();
   draw_labels(p);
   p.setFont(font);

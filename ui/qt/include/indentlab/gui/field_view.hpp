@@ -147,6 +147,10 @@ public:
   void setColourBarCache(bool on);
   /// Times the colour bar's image was made so far.
   long colourBarBuilds() const { return bar_builds_; }
+  /// The section's lines lose the vertices within kStraightenTolerance of
+  /// the segment that replaces them (straightened(), default); false
+  /// strokes them as before (tests and bench_gui compare the two).
+  void setLineStraightening(bool on);
 
   /// The scene is axisymmetric (the 3-D view may be shown); false also
   /// leaves the 3-D view. `sphere_radius` > 0: the punch is a ball of that
@@ -260,6 +264,7 @@ private:
   // The colour bar's bins, drawn once into bar_image_ (at bar_at_, device
   // pixels / ratio) for the table and rectangle in bar_key_.
   bool bar_cache_ = true;
+  bool straighten_lines_ = true;
   QImage bar_image_;
   QPointF bar_at_;
   const void* bar_table_ = nullptr;

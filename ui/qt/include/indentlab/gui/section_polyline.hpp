@@ -1,7 +1,9 @@
 #pragma once
 /// @file section_polyline.hpp
 /// The vertices of the field view's lines (the displaced surface, the punch
-/// face, the contact, the fronts), fewer without changing their stroke.
+/// face, the contact, the fronts), fewer: without changing their stroke
+/// (flat runs, the thinning below a pixel the view has always had), and
+/// straightened within 1/64 px (a few grey levels of its edges' pixels).
 ///
 /// Qt's antialiased stroker costs per vertex (a segment and a join each):
 /// the surface of the 4x finer grid has 1601 nodes across ~500 px, and where
@@ -28,5 +30,26 @@ void append_thinned(QPolygonF& poly, QPointF q);
 /// edge that a horizontal scan crosses (test_section_polyline checks the
 /// strokes of the field view's pens against those of the whole polyline).
 QPolygonF without_flat_interior(const QPolygonF& poly);
+
+/// The tolerance of straightened() for the field view's lines: 1/64 px,
+/// the step of the coordinates Qt's rasteriser takes (26.6 fixed point).
+constexpr qreal kStraightenTolerance = 1.0 / 64;
+
+/// The polyline without the inner vertices that lie within `tolerance`
+/// (pixels) of the segment that replaces them: of each run of consecutive
+/// vertices, from the last vertex kept, the farthest one whose segment
+/// passes within `tolerance` of every vertex between and reaches as far as
+/// each of them (so that the nearest point of the line to each lies on the
+/// segment) is kept, and the run starts again there (one pass: the cone of
+/// directions that pass within the tolerance of the run's vertices,
+/// narrowed vertex by vertex). The first and last vertex stay; the output
+/// is a subsequence of `poly`; `poly` itself for tolerance <= 0.
+///
+/// Not the same pixels: the outline the stroker makes moves by up to about
+/// the tolerance, and an antialiased edge's pixels by a few grey levels
+/// (test_section_polyline bounds it). What it saves: the stroker's cost per
+/// vertex; the fronts (arcs of radius r px, a vertex a pixel) keep about one
+/// vertex in sqrt(8 r tolerance), the surface beyond the waves' reach fewer.
+QPolygonF straightened(const QPolygonF& poly, qreal tolerance);
 
 } // namespace indentlab::gui
