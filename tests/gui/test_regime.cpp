@@ -33,6 +33,8 @@
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSurfaceFormat>
 
@@ -402,4 +404,46 @@ TEST(Regime, AnOpenedCaseIsNotTakenAsTheNextBase) {
   const SweepSpec spec = tab->specFromControls();
   EXPECT_NEAR(spec.base.punch.tan_theta, std::tan(8 * M_PI / 180), 1e-12);
   EXPECT_EQ(spec.base.motion.V, 0.05);
+}
+
+TEST(Regime, StatusLineElidesALongPathAndHoldsItWholeInItsTooltip) {
+  // A status naming a path far wider than the tab: one line, elided in the
+  // middle, the whole text in its tooltip; neither the label nor the tab asks
+  // for more room than with a short status, so the tab's scroll area does
+  // not scroll sideways and the window keeps its size.
+  auto w = open_window(small_fig2());
+  RegimeTab* tab = w->regimeTab();
+  auto* label = tab->findChild<QLabel*>("regime_status");
+  ASSERT_NE(label, nullptr);
+  auto* scroll = qobject_cast<QScrollArea*>(tab->dock()->widget());
+  ASSERT_NE(scroll, nullptr);
+  ASSERT_FALSE(tab->load(QStringLiteral("/nonexistent")));
+  QApplication::processEvents(); // the layout requests posted by the text
+  const QSize hint = label->sizeHint(), least = label->minimumSizeHint(), tab_least = tab->minimumSizeHint();
+  const QSize window = w->size();
+  const int height = label->height();
+
+  QString path = QStringLiteral("/nonexistent");
+  for (int k = 0; k < 30; ++k)
+    path += QStringLiteral("/a-rather-long-folder-name-%1").arg(k);
+  ASSERT_FALSE(tab->load(path));
+  QApplication::processEvents();
+  const QString whole = tab->statusText();
+  ASSERT_TRUE(whole.startsWith("Cannot load the sweep")) << whole.toStdString();
+  EXPECT_NE(whole.indexOf(path), -1) << whole.toStdString();
+  EXPECT_EQ(label->toolTip(), whole);
+  EXPECT_EQ(label->sizeHint(), hint);
+  EXPECT_EQ(label->minimumSizeHint(), least);
+  EXPECT_EQ(tab->minimumSizeHint(), tab_least);
+  EXPECT_EQ(label->height(), height);
+  EXPECT_EQ(w->size(), window);
+  EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible());
+  // Shown: the start and the end of the whole text about one ellipsis, in the label's width.
+  const QString shown = label->text();
+  const qsizetype dots = shown.indexOf(QChar(0x2026));
+  ASSERT_GT(dots, 0) << shown.toStdString();
+  EXPECT_TRUE(whole.startsWith(shown.left(dots))) << shown.toStdString();
+  EXPECT_TRUE(whole.endsWith(shown.mid(dots + 1))) << shown.toStdString();
+  EXPECT_GT(shown.size() - 1, 20) << "the label shows next to nothing: " << shown.toStdString();
+  EXPECT_LE(label->fontMetrics().horizontalAdvance(shown), label->contentsRect().width());
 }

@@ -36,6 +36,8 @@ add_library(indentlab_gui STATIC
   include/indentlab/gui/shear_plot.hpp
   include/indentlab/gui/drawn_text.hpp
   src/drawn_text.cpp
+  src/elided_label.cpp
+  src/elided_label.hpp
   src/flow_layout.cpp
   src/flow_layout.hpp
   src/lesson_panel.cpp

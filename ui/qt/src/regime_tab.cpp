@@ -1,5 +1,7 @@
 #include "indentlab/gui/regime_tab.hpp"
 
+#include "elided_label.hpp"
+
 #include "indentlab/gui/readouts.hpp"
 #include "indentlab/gui/scene_panel.hpp"
 
@@ -144,9 +146,8 @@ void RegimeTab::build() {
   build_axes(top);
   build_options(top);
   build_buttons(top);
-  status_ = new QLabel;
+  status_ = new ElidedLabel;
   status_->setObjectName("regime_status");
-  status_->setWordWrap(true);
   top->addWidget(status_);
   plot_ = new Plot(tr("contact-edge speed and regime"), tr("axis"), tr("alpha / c1"));
   plot_->setObjectName("regime_plot");
@@ -461,11 +462,11 @@ void RegimeTab::update_buttons() {
 }
 
 void RegimeTab::set_status(const QString& text) {
-  status_->setText(text);
+  status_->setFullText(text);
 }
 
 QString RegimeTab::statusText() const {
-  return status_->text();
+  return status_->fullText();
 }
 
 QString RegimeTab::workingDirectory() const {

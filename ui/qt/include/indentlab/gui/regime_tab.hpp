@@ -45,6 +45,7 @@ class QVBoxLayout;
 
 namespace indentlab::gui {
 
+class ElidedLabel;
 class MainWindow;
 class Plot;
 
@@ -92,6 +93,8 @@ public:
   bool waitUntilDone(int timeout_ms);
 
   Plot* plot() const { return plot_; }
+  /// The status line's whole text (shown on one line, elided in the
+  /// middle to the tab's width; whole in its tooltip).
   QString statusText() const;
   QDockWidget* dock() const { return dock_; }
   QComboBox* keyBox(int axis) const { return axis_[axis].key; }
@@ -162,7 +165,8 @@ private:
   QSpinBox* jobs_ = nullptr;
   QPushButton *run_button_ = nullptr, *cancel_button_ = nullptr, *continue_button_ = nullptr,
               *save_button_ = nullptr, *load_button_ = nullptr;
-  QLabel *status_ = nullptr, *notes_ = nullptr;
+  ElidedLabel* status_ = nullptr; // one line, elided in the middle, whole in its tooltip
+  QLabel* notes_ = nullptr;
   Plot* plot_ = nullptr;
 };
 
