@@ -13,6 +13,7 @@
 #include "indentlab/gui/plot.hpp"
 #include "indentlab/gui/polyline_clip.hpp"
 #include "indentlab/gui/polyline_thin.hpp"
+#include "indentlab/gui/section_polyline.hpp"
 #include "plot_layout.hpp"
 
 namespace indentlab::gui {
@@ -204,8 +205,16 @@ void Plot::draw_lines(QPainter& p, const Mapper& m, size_t from, size_t to, cons
     // thinned to its device columns (a dashed pen's pattern follows the
     // length of the line: it is stroked whole).
     const bool thin_this = thin && s.pen_.style() == Qt::SolidLine;
+    // A thinned curve that is redrawn whole every frame (not one that grows:
+    // the trail's argument needs each column's points alone) is also
+    // straightened within the rasteriser's step (section_polyline.hpp).
     auto flush = [&] {
-      if (poly.size() >= 2) draw_clipped_polyline(p, thin_this ? thin_to_columns(poly, columns) : poly, clip);
+      if (poly.size() >= 2 && !thin_this) draw_clipped_polyline(p, poly, clip);
+      if (poly.size() >= 2 && thin_this) {
+        const QPolygonF thinned = thin_to_columns(poly, columns);
+        const bool straighten = !s.grows_ && thinned.size() < poly.size();
+        draw_clipped_polyline(p, straighten ? straightened(thinned, kStraightenTolerance) : thinned, clip);
+      }
       poly.clear();
     };
     for (const QPointF& q : s.points_) {
