@@ -118,21 +118,41 @@ TEST(SmallItems, ShowingAFrameRelaysOutNothing) {
   Scene s = scene_from_preset("fig2");
   s.grid.dx = 0.02;
   auto w = open_window(s);
-  ASSERT_TRUE(w->runSteps(30));
+  // Three budgets of 10 steps, each waited for until its last frame is
+  // shown: the history holds the frames of steps 0, 10, 20 and 30 at least
+  // (one budget of 30 gives as few as two on a loaded machine, the frames
+  // of its passes replacing one another in the hand-off until the window
+  // takes one).
+  for (int k = 0; k < 3; ++k)
+    ASSERT_TRUE(w->runSteps(10));
   QSlider* slider = w->timeSlider();
   const int last = slider->maximum();
-  ASSERT_GE(last, 2);
+  ASSERT_GE(last, 3);
+  // Every event posted so far delivered (the layout requests of a text's
+  // new width, and those their relayout posts in turn): how many layout
+  // requests the window and its status bar received.
+  LayoutRequests window(w.get()), bar(w->statusBar());
+  const auto delivered = [&] {
+    QCoreApplication::sendPostedEvents();
+    QApplication::processEvents();
+    return window.count + bar.count;
+  };
   auto show = [&](int index) {
     slider->setValue(index);
-    QApplication::processEvents();
+    return delivered();
   };
   show(last / 2);
   show(last);
-  indentlab::gui::testing::pump(100);
-  LayoutRequests window(w.get()), bar(w->statusBar());
+  // Settled: a round of delivering posted events that brings no new layout request.
+  for (long seen = -1, round = 0;; ++round) {
+    const long now = delivered();
+    if (now == seen) break;
+    ASSERT_LT(round, 100) << "the window keeps relaying itself out";
+    seen = now;
+  }
+  window.count = bar.count = 0;
   for (int k = 0; k < 10; ++k)
     show(k % 2 ? last : last / 2);
-  indentlab::gui::testing::pump(50);
   EXPECT_EQ(window.count, 0);
   EXPECT_EQ(bar.count, 0);
 }
