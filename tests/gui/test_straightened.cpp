@@ -221,4 +221,59 @@ TEST(Straightened, TheStrokeDiffersFromTheWholeLinesByAFewGreyLevels) {
               100 * worst_share);
 }
 
+/// The punch body as the view fills it: the face (n nodes of a parabola
+/// or of a flat face with rounded edges, thinned as the view thins them)
+/// and the view's top.
+QPolygonF body(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> u(0, 1);
+  const double x0 = -20 + 40 * u(rng), width = 480 + 80 * u(rng), tip = 30 + 0.7 * kH * u(rng),
+               a = 200 * u(rng);
+  const bool flat = u(rng) < 0.5;
+  QPolygonF poly;
+  for (int i = 0; i < n; ++i) {
+    const double s = 2.0 * i / (n - 1) - 1, e = std::max(0.0, std::fabs(s) - 0.6);
+    const double y = flat ? tip - a * e * e * e : tip - a * s * s;
+    append_thinned(poly, QPointF(x0 + width * 0.5 * (s + 1), std::max(y, 0.0)));
+  }
+  poly.append(QPointF(x0 + width, 0));
+  poly.append(QPointF(x0, 0));
+  return poly;
+}
+
+QImage fill(const QPolygonF& poly, const QColor& colour, QImage::Format format) {
+  QImage img = background(format);
+  QPainter p(&img);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setPen(Qt::NoPen);
+  p.setBrush(colour);
+  p.drawPolygon(poly);
+  p.end();
+  return img;
+}
+
+// The punch body's outline is straightened as the lines are, and moves by
+// at most the tolerance: a pixel its one edge crosses by 255 / 64, 4
+// levels; asserted 8 (two edges in one pixel). Measured over these 80 fills:
+// the largest difference 4 levels.
+TEST(Straightened, TheFilledBodyDiffersFromTheWholeOnesByAFewGreyLevels) {
+  std::mt19937 rng(85);
+  using indentlab::gui::testing::pixel_difference;
+  int worst = 0;
+  long fewer_vertices = 0;
+  for (int t = 0; t < 40; ++t) {
+    const QPolygonF whole = body(rng, t % 2 ? 1601 : 401);
+    const QPolygonF fewer = straightened(whole, kStraightenTolerance);
+    EXPECT_LE(largest_deviation(whole, fewer), kStraightenTolerance) << "case " << t;
+    fewer_vertices += fewer.size() < whole.size() / 2;
+    for (const QImage::Format format : {QImage::Format_RGB32, QImage::Format_ARGB32_Premultiplied}) {
+      const auto d = pixel_difference(fill(whole, QColor(117, 128, 148, 217), format),
+                                      fill(fewer, QColor(117, 128, 148, 217), format), 0);
+      EXPECT_LE(d.worst, 8) << "case " << t << " format " << format;
+      worst = std::max(worst, d.worst);
+    }
+  }
+  EXPECT_EQ(fewer_vertices, 40) << "every body loses most of its vertices";
+  std::printf("the body's fill: largest difference %d levels\n", worst);
+}
+
 } // namespace

@@ -167,7 +167,7 @@ private:
     body.append(v_.at(x0_ + i0_ * h_, top));
     p_.setPen(Qt::NoPen);
     p_.setBrush(kPunchBody);
-    p_.drawPolygon(body);
+    p_.drawPolygon(straighten_ ? straightened(body, kStraightenTolerance) : body); // its outline, as a line's
     p_.setBrush(Qt::NoBrush);
     polyline(face, QPen(kPunchFace, 2.0));
   }

@@ -4,21 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 namespace indentlab::gui {
-
-void append_thinned(QPolygonF& poly, QPointF q) {
-  if (poly.size() < 2) {
-    poly.append(q);
-    return;
-  }
-  const QPointF d = q - poly[poly.size() - 2];
-  if (std::fabs(d.x()) < 1.0 && std::fabs(d.y()) < 1.0)
-    poly.back() = q; // the last point stays the newest
-  else
-    poly.append(q);
-}
 
 QPolygonF without_flat_interior(const QPolygonF& poly) {
   QPolygonF out;

@@ -10,6 +10,8 @@
 /// the waves have not reached it, it lies flat (v exactly 0), so that most
 /// of its vertices sit on one horizontal line.
 
+#include <cmath>
+
 #include <QPointF>
 #include <QPolygonF>
 
@@ -20,7 +22,19 @@ namespace indentlab::gui {
 /// keeps its last point and loses detail below a pixel (before it, the
 /// stroker of the surface and the punch face, 1601 points each at d/400,
 /// took 9.5 M of the field view's 18 M instructions a redraw, callgrind).
-void append_thinned(QPolygonF& poly, QPointF q);
+/// Inline: the view calls it for every node of its lines (about 5000 a
+/// redraw at d/400).
+inline void append_thinned(QPolygonF& poly, QPointF q) {
+  const qsizetype n = poly.size();
+  if (n >= 2) {
+    const QPointF d = q - poly[n - 2];
+    if (std::fabs(d.x()) < 1.0 && std::fabs(d.y()) < 1.0) {
+      poly[n - 1] = q; // the last point stays the newest
+      return;
+    }
+  }
+  poly.append(q);
+}
 
 /// The polyline without the inner vertices of each run of three or more
 /// consecutive vertices of exactly the same y whose x goes one way (its
