@@ -24,13 +24,14 @@ set(_xvfb ${INDENTLAB_XVFB_RUN} -a -s "-screen 0 1600x1200x24")
 
 # indentlab_add_gui_test(<name> <sources...> [LABELS <labels>] [TIMEOUT <s>]
 #     [PASSIVE_OMP] [EGL_VIEW] [BATCH] [SWEEP] [LIBS <libs>] [DEFINES <defs>]
-#     [SCREEN <Xvfb screen>]): a GUI test program run through
+#     [SCREEN <Xvfb screen>] [ENV <VAR=value>]): a GUI test program run through
 # xvfb-run (one at a time: RESOURCE_LOCK xvfb), its GoogleTest cases
 # registered with the labels (default gui) and the timeout (default 120 s).
 # PASSIVE_OMP: OMP_WAIT_POLICY=passive, as the indentlab executable runs the
 # solver; EGL_VIEW: the field view on surfaceless EGL where it works, as the
 # application draws it; BATCH, SWEEP: INDENTLAB_BATCH_EXE, INDENTLAB_SWEEP_EXE
-# defined and built first; SCREEN: the Xvfb screen instead of 1600x1200x24.
+# defined and built first; SCREEN: the Xvfb screen instead of 1600x1200x24;
+# ENV: one variable set in the test's environment (not with PASSIVE_OMP).
 # tests/ is on the include path (the helpers of tests/support/). Every
 # program's main is gui_test_main.cpp: a QApplication set up as the
 # application's, the settings in a scratch directory of the program's own.
@@ -40,7 +41,7 @@ target_include_directories(indentlab_gui_test_main PRIVATE ${PROJECT_SOURCE_DIR}
 indentlab_set_warnings(indentlab_gui_test_main)
 function(indentlab_add_gui_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "PASSIVE_OMP;EGL_VIEW;BATCH;SWEEP"
-                        "TIMEOUT;SCREEN" "LABELS;LIBS;DEFINES")
+                        "TIMEOUT;SCREEN;ENV" "LABELS;LIBS;DEFINES")
   if(NOT arg_LABELS)
     set(arg_LABELS gui)
   endif()
@@ -75,8 +76,14 @@ function(indentlab_add_gui_test name)
   foreach(label IN LISTS arg_LABELS)
     list(APPEND properties LABELS ${label})
   endforeach()
+  if(arg_PASSIVE_OMP AND arg_ENV)
+    message(FATAL_ERROR "indentlab_add_gui_test(${name}): ENV and PASSIVE_OMP together")
+  endif()
   if(arg_PASSIVE_OMP)
     list(APPEND properties ENVIRONMENT OMP_WAIT_POLICY=passive)
+  endif()
+  if(arg_ENV)
+    list(APPEND properties ENVIRONMENT ${arg_ENV})
   endif()
   gtest_discover_tests(${name} PROPERTIES ${properties} DISCOVERY_TIMEOUT 60)
   if(arg_EGL_VIEW)
@@ -108,6 +115,9 @@ indentlab_add_gui_test(test_thinned_plots test_thinned_plots.cpp LABELS gui slow
 # same stroke as the whole lines, pixel for pixel.
 indentlab_add_gui_test(test_section_polyline test_section_polyline.cpp)
 indentlab_add_gui_test(test_straightened test_straightened.cpp)
+# The painted field on a HiDPI screen (device pixel ratio 2): resampled at
+# the device pixels, against the same view at ratio 1 and twice the size.
+indentlab_add_gui_test(test_field_view_hidpi test_field_view_hidpi.cpp ENV QT_SCALE_FACTOR=2)
 # The GUI under faults of the machine: full and read-only places, .partial files.
 indentlab_add_gui_test(test_gui_faults test_gui_faults.cpp PASSIVE_OMP EGL_VIEW)
 # What the window shows: one field state, the plots' ranges, zoom

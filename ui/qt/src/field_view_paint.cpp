@@ -309,34 +309,42 @@ void FieldView::draw_painter_revolved(QPainter& p) {
   p.drawImage(0, 0, pr.image);
 }
 
-// The field at the pixels whose centres lie in the data rectangle `area` (and
-// in the widget), each the bilinear interpolant of the nodes at its centre:
-// one colour lookup a pixel shown, whatever the grid.
+// The field at the device pixels whose centres lie in the data rectangle
+// `area` (widget pixels, and in the widget), each the bilinear interpolant of
+// the nodes at its centre: one colour lookup a device pixel shown, whatever
+// the grid. At a device pixel ratio r (a HiDPI screen) device pixel (q, m)
+// has its centre at widget ((q + 1/2) / r, (m + 1/2) / r): the image is r
+// times the widget pixels across, drawn at 1/r, so the screen shows the
+// field at its own resolution rather than an r-fold upscale (at r = 1 the
+// same arithmetic as before, to the bit).
 void FieldView::draw_field_image(QPainter& p, const QRectF& area) {
   const Frame& f = frame_;
+  const double dpr = p.device() ? p.device()->devicePixelRatioF() : 1.0;
   const double vw = width(), vh = height();
-  const int q0 = std::max(0, static_cast<int>(std::ceil(area.left() - 0.5)));
-  const int q1 = std::min(width() - 1, static_cast<int>(std::floor(area.right() - 0.5)));
-  const int m0 = std::max(0, static_cast<int>(std::ceil(area.top() - 0.5)));
-  const int m1 = std::min(height() - 1, static_cast<int>(std::floor(area.bottom() - 0.5)));
+  const int dw = static_cast<int>(std::ceil(vw * dpr)), dh = static_cast<int>(std::ceil(vh * dpr));
+  const int q0 = std::max(0, static_cast<int>(std::ceil(area.left() * dpr - 0.5)));
+  const int q1 = std::min(dw - 1, static_cast<int>(std::floor(area.right() * dpr - 0.5)));
+  const int m0 = std::max(0, static_cast<int>(std::ceil(area.top() * dpr - 0.5)));
+  const int m1 = std::min(dh - 1, static_cast<int>(std::floor(area.bottom() * dpr - 0.5)));
   if (q1 < q0 || m1 < m0) return;
-  const std::array<double, 6> key{
+  const std::array<double, 7> key{
       static_cast<double>(frame_serial_), scale_, focus_x_, focus_y_, vw + 1e5 * q0 + 1e10 * q1,
-      vh + 1e5 * m0 + 1e10 * m1};
+      vh + 1e5 * m0 + 1e10 * m1,          dpr};
   if (key != image_key_ || image_.isNull()) {
     image_key_ = key;
     if (image_.width() != q1 - q0 + 1 || image_.height() != m1 - m0 + 1)
       image_ = QImage(q1 - q0 + 1, m1 - m0 + 1, QImage::Format_RGB32);
+    image_.setDevicePixelRatio(dpr);
     ui::PixelGrid g;
-    g.step = 1.0 / scale_;
-    g.x0 = focus_x_ + (q0 + 0.5 - 0.5 * vw) / scale_;
-    g.Y0 = focus_y_ - (m0 + 0.5 - 0.5 * vh) / scale_;
+    g.step = 1.0 / (scale_ * dpr);
+    g.x0 = focus_x_ + ((q0 + 0.5) / dpr - 0.5 * vw) / scale_;
+    g.Y0 = focus_y_ - ((m0 + 0.5) / dpr - 0.5 * vh) / scale_;
     g.width = image_.width();
     g.height = image_.height();
     ui::resample_field(f, mirror_, rows_shown_, range_, field_is_signed(f.field) || difference_mode_, g,
                        reinterpret_cast<std::uint32_t*>(image_.bits()), image_.bytesPerLine() / 4);
   }
-  image_at_ = QPoint(q0, m0);
+  image_at_ = QPointF(q0 / dpr, m0 / dpr);
   p.drawImage(image_at_, image_);
 }
 

@@ -30,10 +30,11 @@
 /// Painter (painter = true, `indentlab --painter-view`, or when no OpenGL
 /// 3.2 context can be made; and the section by default where the context
 /// renders in software, sectionPainted()): the same picture drawn with
-/// QPainter, the field resampled at the pixels it covers
+/// QPainter, the field resampled at the device pixels it covers
 /// (ui::resample_field: the bilinear interpolant of the nodes at each
-/// pixel centre, colour mapped through the same table), so that its cost
-/// follows the view's size, not the grid's.
+/// device pixel centre, colour mapped through the same table; on a HiDPI
+/// screen, device pixel ratio r, r x r of them a widget pixel), so that its
+/// cost follows the view's size in device pixels, not the grid's.
 
 #include <array>
 #include <memory>
@@ -229,12 +230,14 @@ private:
   ui::ViewOptions scene_options_; // options_ with the range chosen here, as the VTK scenes take them
   Frame frame_;
   bool has_frame_ = false;
-  // Painter: the field resampled at the pixels it covers (ui::resample_field),
-  // placed at image_at_; redone when the frame or the view changed.
+  // Painter: the field resampled at the device pixels it covers
+  // (ui::resample_field), its device pixel ratio the paint device's, placed
+  // at image_at_ (widget pixels); redone when the frame, the view or the
+  // ratio changed.
   QImage image_;
-  QPoint image_at_;
+  QPointF image_at_;
   long frame_serial_ = 0;
-  std::array<double, 6> image_key_{};
+  std::array<double, 7> image_key_{};
   std::array<double, 2> range_{-1, 1};
   QString clip_note_;
   std::array<double, 4> rect_{-1, 1, -1, 0.1}; // world data rectangle xmin, xmax, Ymin, Ymax
