@@ -16,6 +16,7 @@
 
 #include "indentlab/gui/polyline_clip.hpp"
 #include "indentlab/gui/polyline_thin.hpp"
+#include "indentlab/gui/section_polyline.hpp"
 
 namespace indentlab::gui::testing {
 
@@ -33,6 +34,56 @@ constexpr int kExtentSlack = 2;
 /// Device columns a stroke of `pen` inks either side of its points' column: half its width.
 inline int reach(const QPen& pen, qreal dpr) {
   return static_cast<int>(std::ceil(0.5 * pen.widthF() * dpr));
+}
+
+/// One of the field view's section pens, by k % 5: the surface, the
+/// punch face, the contact (flat caps), a front and a translucent front.
+inline QPen section_pen(int k) {
+  QPen pen(QColor(184, 189, 199), 1.5);
+  switch (k % 5) {
+  case 1: pen = QPen(QColor(204, 212, 224), 2.0); break;
+  case 2: pen = QPen(QColor(255, 209, 64), 5.0), pen.setCapStyle(Qt::FlatCap); break;
+  case 3: pen = QPen(Qt::white, 2.5); break;
+  case 4: pen = QPen(QColor(140, 242, 217, 140), 1.5); break;
+  default: break;
+  }
+  return pen;
+}
+
+/// A wave front as the field view draws it (ui::front_polyline's form):
+/// 181 points on the arc from angle a0 to a1 of radius r about (cx, cy),
+/// pixels, y down, thinned as the view thins them (append_thinned).
+inline QPolygonF thinned_front(double cx, double cy, double r, double a0, double a1) {
+  QPolygonF poly;
+  for (int k = 0; k <= 180; ++k) {
+    const double a = a0 + (a1 - a0) * k / 180;
+    append_thinned(poly, QPointF(cx + r * std::cos(a), cy + r * std::sin(a)));
+  }
+  return poly;
+}
+
+/// A w x h image of `format` under a pattern of every colour, so that a
+/// stroke's antialiased edges blend with something other than white.
+inline QImage patterned_background(int w, int h, QImage::Format format) {
+  QImage img(w, h, format);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      img.setPixel(x, y, qRgb((x * 7) & 255, (y * 5) & 255, ((x + y) * 3) & 255));
+  return img;
+}
+
+/// `poly` stroked whole by QPainter (antialiased, clipped to `clip`) on
+/// patterned_background(w, h, format).
+inline QImage stroke_on_pattern(const QPolygonF& poly, const QPen& pen, int w, int h, QImage::Format format,
+                                const QRectF& clip) {
+  QImage img = patterned_background(w, h, format);
+  QPainter p(&img);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setClipRect(clip);
+  p.setPen(pen);
+  p.drawPolyline(poly);
+  p.end();
+  return img;
 }
 
 /// `poly` (logical pixels) stroked with `pen` on white, antialiased, the

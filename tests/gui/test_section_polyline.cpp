@@ -25,12 +25,14 @@
 #include "gui_harness.hpp"
 #include "indentlab/gui/polyline_clip.hpp"
 #include "indentlab/gui/section_polyline.hpp"
+#include "stroke_compare.hpp"
 
 namespace {
 
 using indentlab::gui::append_thinned;
 using indentlab::gui::without_flat_interior;
 using indentlab::gui::testing::differing_pixels;
+using indentlab::gui::testing::thinned_front;
 
 constexpr int kW = 514, kH = 258; // the section of bench_gui's 1500 x 950 window at d/400
 
@@ -50,23 +52,8 @@ QPolygonF surface(std::mt19937& rng, int n, double x0, double width, double y0, 
   return poly;
 }
 
-QImage background(QImage::Format format) {
-  QImage img(kW, kH, format);
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x)
-      img.setPixel(x, y, qRgb((x * 7) & 255, (y * 5) & 255, ((x + y) * 3) & 255));
-  return img;
-}
-
 QImage stroke(const QPolygonF& poly, const QPen& pen, QImage::Format format, const QRectF& clip) {
-  QImage img = background(format);
-  QPainter p(&img);
-  p.setRenderHint(QPainter::Antialiasing, true);
-  p.setClipRect(clip);
-  p.setPen(pen);
-  p.drawPolyline(poly);
-  p.end();
-  return img;
+  return indentlab::gui::testing::stroke_on_pattern(poly, pen, kW, kH, format, clip);
 }
 
 TEST(SectionPolyline, FlatRunsLoseTheirInnerVerticesAndTheStrokeStaysTheSame) {
@@ -79,14 +66,7 @@ TEST(SectionPolyline, FlatRunsLoseTheirInnerVerticesAndTheStrokeStaysTheSame) {
     const QPolygonF fewer = without_flat_interior(whole);
     before += whole.size();
     after += fewer.size();
-    QPen pen(QColor(184, 189, 199), 1.5);
-    switch (t % 5) {
-    case 1: pen = QPen(QColor(204, 212, 224), 2.0); break;
-    case 2: pen = QPen(QColor(255, 209, 64), 5.0), pen.setCapStyle(Qt::FlatCap); break;
-    case 3: pen = QPen(Qt::white, 2.5); break;
-    case 4: pen = QPen(QColor(140, 242, 217, 140), 1.5); break;
-    default: break;
-    }
+    const QPen pen = indentlab::gui::testing::section_pen(t);
     const QRectF clip(3.3 + 5 * u(rng), 2.7 + 5 * u(rng), kW - 12.4, kH - 9.1);
     for (const QImage::Format format : {QImage::Format_RGB32, QImage::Format_ARGB32_Premultiplied}) {
       EXPECT_EQ(differing_pixels(stroke(whole, pen, format, clip), stroke(fewer, pen, format, clip)), 0)
@@ -96,18 +76,6 @@ TEST(SectionPolyline, FlatRunsLoseTheirInnerVerticesAndTheStrokeStaysTheSame) {
   }
   EXPECT_EQ(cases, 120);
   EXPECT_LT(after, before / 2) << "the flat runs lost too few vertices to test anything";
-}
-
-/// A wave front as the view draws it (ui::front_polyline's form): 181
-/// points on the arc from angle a0 to a1 of radius r about (cx, cy), y down,
-/// thinned as the view thins them.
-QPolygonF front(double cx, double cy, double r, double a0, double a1) {
-  QPolygonF poly;
-  for (int k = 0; k <= 180; ++k) {
-    const double a = a0 + (a1 - a0) * k / 180;
-    append_thinned(poly, QPointF(cx + r * std::cos(a), cy + r * std::sin(a)));
-  }
-  return poly;
 }
 
 // The view strokes only the part of a line that can reach its clip
@@ -127,7 +95,8 @@ TEST(SectionPolyline, LinesBeyondTheClipLoseTheirOuterSegmentsAndTheStrokeStaysT
           surface(rng, 1601, -900 * u(rng), kW + 1800 * u(rng), 10 + 0.8 * kH * u(rng), (u(rng) - 0.5) * 60));
     } else { // a front about the surface's centre, radius from inside the view to far beyond it
       const double r = (t % 4 == 2 ? 2.0 + 4 * u(rng) : 0.1 + 1.2 * u(rng)) * kW;
-      whole = front(0.5 * kW + 40 * (u(rng) - 0.5), 8 + 20 * u(rng), r, 0.3 * u(rng), M_PI - 0.3 * u(rng));
+      whole = thinned_front(0.5 * kW + 40 * (u(rng) - 0.5), 8 + 20 * u(rng), r, 0.3 * u(rng),
+                            M_PI - 0.3 * u(rng));
     }
     QPen pen(QColor(140, 242, 217), 1.5);
     switch (t % 5) {

@@ -27,6 +27,7 @@ using indentlab::gui::append_thinned;
 using indentlab::gui::kStraightenTolerance;
 using indentlab::gui::straightened;
 using indentlab::gui::without_flat_interior;
+using indentlab::gui::testing::thinned_front;
 
 constexpr int kW = 514, kH = 258; // the section of bench_gui's 1500 x 950 window at d/400
 
@@ -71,17 +72,6 @@ QPolygonF surface(std::mt19937& rng, int n, double x0, double width, double y0, 
   return without_flat_interior(poly);
 }
 
-/// A wave front (ui::front_polyline's form): 181 points on an arc of radius r
-/// about (cx, cy), y down, thinned as the view thins it.
-QPolygonF front(double cx, double cy, double r, double a0, double a1) {
-  QPolygonF poly;
-  for (int k = 0; k <= 180; ++k) {
-    const double a = a0 + (a1 - a0) * k / 180;
-    append_thinned(poly, QPointF(cx + r * std::cos(a), cy + r * std::sin(a)));
-  }
-  return poly;
-}
-
 /// A line with spikes and turns back: a random walk that reverses now and then.
 QPolygonF jagged(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0, 1);
@@ -105,8 +95,8 @@ QPolygonF line_of_case(std::mt19937& rng, int t) {
     return surface(rng, 1601, -20 + 40 * u(rng), 480 + 80 * u(rng), 10 + 0.8 * kH * u(rng),
                    (u(rng) - 0.5) * 60);
   case 1:
-    return front(0.5 * kW + 40 * (u(rng) - 0.5), 8 + 20 * u(rng), (0.02 + 1.2 * u(rng)) * kW, 0.3 * u(rng),
-                 M_PI - 0.3 * u(rng));
+    return thinned_front(0.5 * kW + 40 * (u(rng) - 0.5), 8 + 20 * u(rng), (0.02 + 1.2 * u(rng)) * kW,
+                         0.3 * u(rng), M_PI - 0.3 * u(rng));
   case 2:
     return surface(rng, 201, -20 + 40 * u(rng), 480 + 80 * u(rng), 10 + 0.8 * kH * u(rng),
                    (u(rng) - 0.5) * 8);
@@ -114,35 +104,12 @@ QPolygonF line_of_case(std::mt19937& rng, int t) {
   }
 }
 
-QPen pen_of_case(int t) {
-  QPen pen(QColor(184, 189, 199), 1.5);
-  switch (t % 5) {
-  case 1: pen = QPen(QColor(204, 212, 224), 2.0); break;
-  case 2: pen = QPen(QColor(255, 209, 64), 5.0), pen.setCapStyle(Qt::FlatCap); break;
-  case 3: pen = QPen(Qt::white, 2.5); break;
-  case 4: pen = QPen(QColor(140, 242, 217, 140), 1.5); break;
-  default: break;
-  }
-  return pen;
-}
-
 QImage background(QImage::Format format) {
-  QImage img(kW, kH, format);
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x)
-      img.setPixel(x, y, qRgb((x * 7) & 255, (y * 5) & 255, ((x + y) * 3) & 255));
-  return img;
+  return indentlab::gui::testing::patterned_background(kW, kH, format);
 }
 
 QImage stroke(const QPolygonF& poly, const QPen& pen, QImage::Format format, const QRectF& clip) {
-  QImage img = background(format);
-  QPainter p(&img);
-  p.setRenderHint(QPainter::Antialiasing, true);
-  p.setClipRect(clip);
-  p.setPen(pen);
-  p.drawPolyline(poly);
-  p.end();
-  return img;
+  return indentlab::gui::testing::stroke_on_pattern(poly, pen, kW, kH, format, clip);
 }
 
 TEST(Straightened, EveryVertexLeftOutLiesWithinTheToleranceOfItsSegment) {
@@ -201,7 +168,7 @@ TEST(Straightened, TheStrokeDiffersFromTheWholeLinesByAFewGreyLevels) {
     const QPolygonF whole = line_of_case(rng, t);
     const QPolygonF fewer = straightened(whole, kStraightenTolerance);
     changed += whole.size() != fewer.size();
-    const QPen pen = pen_of_case(t);
+    const QPen pen = indentlab::gui::testing::section_pen(t);
     const QRectF clip(3.3 + 5 * u(rng), 2.7 + 5 * u(rng), kW - 12.4, kH - 9.1);
     for (const QImage::Format format : {QImage::Format_RGB32, QImage::Format_ARGB32_Premultiplied}) {
       const QImage a = stroke(whole, pen, format, clip), b = stroke(fewer, pen, format, clip);
