@@ -50,7 +50,8 @@ Frame sine_frame(double L) {
 
 /// Per pixel the largest difference of the R, G, B values (0-255).
 int channel_difference(QRgb a, QRgb b) {
-  return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
+  return std::max(
+      {std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
 }
 
 struct Difference {
@@ -118,21 +119,24 @@ TEST(FieldViewHiDpi, TheFieldIsResampledAtDevicePixels) {
   ASSERT_DOUBLE_EQ(reference.devicePixelRatio(), 1.0);
   // What the view showed before: resampled at the widget's pixels, each
   // drawn as 2 x 2 device pixels.
-  const QImage upscaled = view.grabView().scaled(2 * kW, 2 * kH, Qt::IgnoreAspectRatio, Qt::FastTransformation)
+  const QImage upscaled = view.grabView()
+                              .scaled(2 * kW, 2 * kH, Qt::IgnoreAspectRatio, Qt::FastTransformation)
                               .convertToFormat(QImage::Format_RGB32);
 
   // The field's rectangle, x in [-2, 2], depth [0, 1], less 3 widget pixels
   // a side (the surface line's pen of 1.5 px, antialiased, along the top).
   const QPointF tl = 2.0 * view.widgetAt(-2, 0), br = 2.0 * view.widgetAt(2, 1);
-  const QRect region(QPoint(static_cast<int>(std::ceil(tl.x())) + 6, static_cast<int>(std::ceil(tl.y())) + 6),
-                     QPoint(static_cast<int>(std::floor(br.x())) - 7, static_cast<int>(std::floor(br.y())) - 7));
+  const QRect region(
+      QPoint(static_cast<int>(std::ceil(tl.x())) + 6, static_cast<int>(std::ceil(tl.y())) + 6),
+      QPoint(static_cast<int>(std::floor(br.x())) - 7, static_cast<int>(std::floor(br.y())) - 7));
   ASSERT_GT(region.width(), 400);
   ASSERT_GT(region.height(), 100);
 
   const Difference now = compare(shown, reference, region), before = compare(upscaled, reference, region);
   std::printf("period %.2f device px; %ld pixels: at device pixels %ld differ (%ld by more than a colour "
               "bin of %d); the 2x upscale %ld (mean %.1f)\n",
-              L * px_per_d, now.pixels, now.unequal, now.differing, bin_step(), before.differing, before.mean);
+              L * px_per_d, now.pixels, now.unequal, now.differing, bin_step(), before.differing,
+              before.mean);
   // The tolerance: each pixel within one colour bin of the reference's, and
   // at most 1 in 1000 differing at all. The two views give resample_field
   // the same pixel centres (measured: no pixel differs); an arithmetic that
