@@ -7,7 +7,9 @@
 // the same world point at every device pixel centre and the same colours. The
 // picture the view gave before, the field resampled at the widget's pixels
 // and drawn twice as large, is checked to differ grossly from it (what the
-// test tells apart).
+// test tells apart). A second reference, of the view's own code free: the
+// bilinear interpolant of the nodes evaluated here at each device pixel's
+// centre (worldAt of it), through the colour table's 256 bins.
 
 #include <algorithm>
 #include <cmath>
@@ -97,6 +99,47 @@ void set_up(gui::FieldView& view, int w, int h) {
   view.options().range_max = 1;
 }
 
+/// The colour of the bilinear interpolant of f's nodes at (x, depth) (x
+/// mirrored: sigma_yy is even in x), 256 bins over [-1, 1], the ends saturating.
+int bin_at(const Frame& f, double x, double depth) {
+  const double s = std::fabs(x) / f.h, t = depth / f.h;
+  const int i = std::min(f.nx - 2, static_cast<int>(s)), j = std::min(f.ny - 2, static_cast<int>(t));
+  const double a = s - i, b = t - j;
+  auto at = [&](int ii, int jj) {
+    return static_cast<double>(
+        f.values[static_cast<size_t>(jj) * static_cast<size_t>(f.nx) + static_cast<size_t>(ii)]);
+  };
+  const double v =
+      (1 - b) * ((1 - a) * at(i, j) + a * at(i + 1, j)) + b * ((1 - a) * at(i, j + 1) + a * at(i + 1, j + 1));
+  return std::clamp(static_cast<int>(std::floor((v + 1) * 128)), 0, 255);
+}
+
+/// How many pixels of `image` in `region` (device pixels, ratio 2) have not
+/// the colour of the interpolant at their centre, nor that of a neighbouring
+/// bin; `inexact`: how many have not that colour.
+long off_the_interpolant(const QImage& image, const QRect& region, const gui::FieldView& view, const Frame& f,
+                         long& inexact) {
+  inexact = 0;
+  const auto& table = ui::colour_table(true);
+  long off = 0;
+  for (int y = region.top(); y <= region.bottom(); ++y)
+    for (int x = region.left(); x <= region.right(); ++x) {
+      const auto w = view.worldAt(QPointF(0.5 * (x + 0.5), 0.5 * (y + 0.5)));
+      if (!w) {
+        ++off;
+        continue;
+      }
+      const int k = bin_at(f, (*w)[0], (*w)[1]);
+      const QRgb got = image.pixel(x, y) & 0xffffffu;
+      inexact += got != (table[static_cast<size_t>(k)] & 0xffffffu);
+      bool near = false;
+      for (int n = std::max(0, k - 1); n <= std::min(255, k + 1); ++n)
+        near = near || got == (table[static_cast<size_t>(n)] & 0xffffffu);
+      off += !near;
+    }
+  return off;
+}
+
 TEST(FieldViewHiDpi, TheFieldIsResampledAtDevicePixels) {
   gui::FieldView view(nullptr, true), twice(nullptr, true);
   set_up(view, kW, kH);
@@ -145,6 +188,17 @@ TEST(FieldViewHiDpi, TheFieldIsResampledAtDevicePixels) {
   EXPECT_EQ(now.differing, 0) << "the field as the reference shows it, to a colour bin";
   EXPECT_LE(now.unequal, now.pixels / 1000);
   EXPECT_GT(before.differing, now.pixels / 2) << "the old picture (a 2x upscale) is told apart";
+  // Against the interpolant: every pixel in its bin or the next (a value
+  // within rounding of a bin edge; the view's float arithmetic differs from
+  // this double one), as test_resample checks resample_field itself.
+  long inexact_now = 0, inexact_before = 0;
+  const long off_now = off_the_interpolant(shown, region, view, f, inexact_now),
+             off_before = off_the_interpolant(upscaled, region, view, f, inexact_before);
+  std::printf("against the interpolant at device pixel centres: %ld pixels not in its bin, %ld off by more "
+              "than a bin (the 2x upscale %ld, %ld)\n",
+              inexact_now, off_now, inexact_before, off_before);
+  EXPECT_EQ(off_now, 0);
+  EXPECT_GT(off_before, now.pixels / 2);
 }
 
 } // namespace
