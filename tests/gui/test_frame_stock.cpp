@@ -4,6 +4,7 @@
 // buffer holds the same values as one filled into fresh memory (fill_frame
 // writes every node, whatever the buffer held).
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -73,6 +74,33 @@ TEST(FrameStock, NothingReadyLeavesTheBufferAlone) {
   EXPECT_FALSE(none.refill(v));
   EXPECT_EQ(v.size(), 10u);
   EXPECT_EQ(none.ready(), 0u);
+}
+
+TEST(FrameStock, WritesTheStartsLotAheadThenKeepsToItsDepth) {
+  // Six buffers written before any is taken (a run's first frames, while the
+  // window waits for Run), then no more than the depth of two kept ready.
+  constexpr std::size_t kDepth = 2, kAhead = 6;
+  FrameStock stock(kNodes, kDepth, kAhead);
+  ASSERT_TRUE(stock.wait_ready(kAhead, kPatience));
+  EXPECT_EQ(stock.ready(), kAhead);
+  std::vector<std::vector<float>> taken(kAhead);
+  for (std::size_t k = 0; k < kAhead; ++k) {
+    ASSERT_TRUE(stock.refill(taken[k])) << "buffer " << k;
+    ASSERT_EQ(taken[k].size(), kNodes);
+    EXPECT_TRUE(all_pages_resident(taken[k].data(), kNodes * sizeof(float))) << "buffer " << k;
+    EXPECT_EQ(taken[k].front(), 0.0f);
+    EXPECT_EQ(taken[k].back(), 0.0f);
+    // While the start's lot lasts, nothing beyond it is written: the stock
+    // holds what is left of the lot (or the depth, once the lot is down to it).
+    EXPECT_LE(stock.ready(), std::max(kDepth, kAhead - (k + 1)));
+  }
+  // Past the lot the stock refills to its depth, and never beyond it.
+  ASSERT_TRUE(stock.wait_ready(kDepth, kPatience));
+  EXPECT_EQ(stock.ready(), kDepth);
+  std::vector<float> one_more;
+  ASSERT_TRUE(stock.refill(one_more));
+  ASSERT_TRUE(stock.wait_ready(kDepth, kPatience));
+  EXPECT_EQ(stock.ready(), kDepth);
 }
 
 TEST(FrameStock, RunsAtIdlePriority) {

@@ -30,8 +30,8 @@ double FrameStock::cpu_seconds_all() {
   return 1e-9 * static_cast<double>(g_stock_cpu_ns.load(std::memory_order_relaxed));
 }
 
-FrameStock::FrameStock(std::size_t floats, std::size_t depth)
-    : floats_(floats), depth_(depth), thread_([this] { run(); }) {}
+FrameStock::FrameStock(std::size_t floats, std::size_t depth, std::size_t ahead)
+    : floats_(floats), depth_(depth), ahead_(ahead), thread_([this] { run(); }) {}
 
 FrameStock::~FrameStock() {
   {
@@ -49,6 +49,7 @@ bool FrameStock::refill(std::vector<float>& values) {
     if (ready_.empty()) return false;
     values.swap(ready_.back());
     ready_.pop_back();
+    ++taken_;
   }
   cv_.notify_all();
   return true;
@@ -79,7 +80,7 @@ void FrameStock::run() {
   std::unique_lock lock(mutex_);
   idle_priority_ = idle;
   for (;;) {
-    cv_.wait(lock, [&] { return stop_ || ready_.size() < depth_; });
+    cv_.wait(lock, [&] { return stop_ || ready_.size() < wanted(); });
     if (stop_) return;
     lock.unlock();
     // Mapped in one call where the kernel offers it, then written from

@@ -2,7 +2,9 @@
 
 #include "indentlab/files.hpp"
 #include "indentlab/gui/frame_buffer.hpp"
+#include "indentlab/gui/frame_history.hpp"
 #include "indentlab/gui/frame_stock.hpp"
+#include "indentlab/gui/redraw_budget.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +24,23 @@ namespace indentlab::gui {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// New frame buffers written ahead while the window waits for Run: the
+// frames of the run's first second (the window takes at most
+// RedrawBudget::kMaxRunningRate a second), within half the slider's
+// history, and no more than the run has steps. On two cores at d/400 no
+// core is free once the run goes, and every new buffer the worker filled
+// was new memory (docs/engineering/gui.md, "Frames in fresh memory").
+std::size_t frames_written_ahead(std::size_t nodes, int steps) {
+  const double frame_bytes = static_cast<double>(sizeof(float) * nodes);
+  const double n =
+      std::min({RedrawBudget::kMaxRunningRate, 0.5 * FrameHistory::kBytes / frame_bytes, steps + 1.0});
+  return static_cast<std::size_t>(std::max(0.0, n));
+}
+
+std::size_t nodes_of(const Simulation& sim) {
+  return static_cast<std::size_t>(sim.nx()) * static_cast<std::size_t>(sim.ny());
+}
 
 void remove_quietly(const std::string& path) {
   std::error_code ec;
@@ -225,7 +244,7 @@ void RunController::post_state(std::uint64_t generation, RunState state, const Q
 struct RunController::WorkerRun {
   WorkerRun(const Scene& scene, const std::string& path)
       : sim(scene), recorder(sim, path),
-        stock(static_cast<std::size_t>(sim.nx()) * static_cast<std::size_t>(sim.ny())) {
+        stock(nodes_of(sim), 2, frames_written_ahead(nodes_of(sim), sim.steps())) {
     // Receivers read the field at their nodes every step: a blocked pass
     // samples those nodes at each level (Simulation::set_probes).
     sim.set_probes(recorder.receivers().probes(sim));

@@ -9,8 +9,12 @@
 /// pays that on a thread the scheduler runs only where a core would
 /// otherwise idle (SCHED_IDLE), so that the worker takes a buffer whose
 /// pages are already written. Where the stock has none ready (every core
-/// busy), the worker allocates as before (reserve_prefaulted). No Qt.
+/// busy), the worker allocates as before (reserve_prefaulted). A stock may
+/// also write a larger number ahead once, at its start (the frames of a
+/// run's first second, written while the window waits for Run: on two
+/// cores at d/400 no core is free once the run goes). No Qt.
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
@@ -22,8 +26,12 @@ namespace indentlab::gui {
 class FrameStock {
 public:
   /// Keeps up to `depth` buffers of `floats` floats ready (every float
-  /// written: zero), refilling as they are taken. The thread starts here.
-  explicit FrameStock(std::size_t floats, std::size_t depth = 2);
+  /// written: zero), refilling as they are taken. Where `ahead` > `depth`,
+  /// it first writes `ahead` buffers and keeps up to `ahead` minus the
+  /// buffers taken so far ready, until that falls to `depth`: `ahead`
+  /// buffers in all are written before any is refilled. The thread starts
+  /// here.
+  explicit FrameStock(std::size_t floats, std::size_t depth = 2, std::size_t ahead = 0);
   /// Stops the thread (within one buffer) and frees what is left.
   ~FrameStock();
   FrameStock(const FrameStock&) = delete;
@@ -50,8 +58,11 @@ public:
 
 private:
   void run();
+  /// Buffers to keep ready now: the start's lot less those taken, at least depth_ (under mutex_).
+  std::size_t wanted() const { return taken_ < ahead_ ? std::max(depth_, ahead_ - taken_) : depth_; }
 
-  const std::size_t floats_, depth_;
+  const std::size_t floats_, depth_, ahead_;
+  std::size_t taken_ = 0; ///< buffers handed over so far (under mutex_)
   mutable std::mutex mutex_;
   mutable std::condition_variable cv_;
   std::vector<std::vector<float>> ready_;
