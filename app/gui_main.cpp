@@ -215,9 +215,9 @@ int start_window(int argc, char** argv, const Args& args, const Prepared& p) {
 
   const bool shot = !args.screenshot.empty();
   // SIGINT, SIGTERM, SIGHUP: close the windows (the run's temporary file is
-  // removed with them) and exit 128 + the signal. A screenshot keeps the
-  // default actions: it has no event loop to end.
-  if (!shot) gui::quit_on_signals(app);
+  // removed with them) and exit 128 + the signal; a screenshot's own loop
+  // ends with the window, and no PNG is written.
+  gui::quit_on_signals(app);
   gui::MainWindowOptions options;
   options.use_settings = !shot;
   options.autostart = !shot && !args.paused;
@@ -248,7 +248,9 @@ int start_window(int argc, char** argv, const Args& args, const Prepared& p) {
   }
   if (shot) {
     const int steps = args.steps >= 0 ? args.steps : p.scene.steps();
-    if (!window.screenshot(QString::fromStdString(args.screenshot), steps)) {
+    const bool written = window.screenshot(QString::fromStdString(args.screenshot), steps);
+    if (const int sig = gui::quit_signal()) return 128 + sig;
+    if (!written) {
       std::cerr << "indentlab: screenshot failed\n";
       return 1;
     }

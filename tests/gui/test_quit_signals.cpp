@@ -1,7 +1,8 @@
 // The visualiser ended by a signal mid-run (SIGTERM, as a session's end or
-// `kill` sends; SIGINT, Ctrl+C in its terminal): it closes its window, which
-// removes the run's temporary file, and exits 128 + the signal, not killed
-// by it. Its TMPDIR, its own here, must be left empty.
+// `kill` sends; SIGINT, Ctrl+C in its terminal), in its window and in
+// --screenshot mode: it closes its window, which removes the run's temporary
+// file, and exits 128 + the signal, not killed by it. Its TMPDIR, its own
+// here, must be left empty.
 
 #include <signal.h>
 #include <spawn.h>
@@ -78,42 +79,69 @@ std::vector<char*> pointers(std::vector<std::string>& words) {
   return p;
 }
 
+/// How the visualiser ended after `sig`, sent once its run file is in TMPDIR.
+struct Ending {
+  bool started = false; ///< the run file appeared before the program exited or 60 s passed
+  bool early = false;   ///< the program exited before its run file appeared
+  bool gone = false;    ///< it exited within 60 s of the signal
+  int status = 0;       ///< waitpid's status
+};
+
+Ending run_until_signalled(std::vector<std::string> args, int sig, const fs::path& tmp,
+                           const fs::path& home) {
+  std::vector<std::string> env = environment(tmp, home);
+  auto argv = pointers(args);
+  auto envp = pointers(env);
+  Ending e;
+  pid_t pid = -1;
+  if (posix_spawn(&pid, INDENTLAB_GUI_EXE, nullptr, nullptr, argv.data(), envp.data()) != 0) return e;
+  const auto exited = [&] { return ::waitpid(pid, &e.status, WNOHANG) == pid; };
+  // The run has started when its file is in TMPDIR.
+  e.started = wait_for([&] { return (e.early = exited()) || has_run_file(tmp); }, std::chrono::seconds(60)) &&
+              !e.early;
+  if (e.early) return e;
+  if (::kill(pid, e.started ? sig : SIGKILL) != 0) return e;
+  e.gone = wait_for(exited, std::chrono::seconds(60));
+  if (!e.gone) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &e.status, 0);
+  }
+  return e;
+}
+
+void expect_a_clean_exit(const Ending& e, int sig, const fs::path& tmp) {
+  ASSERT_TRUE(e.started) << "no indentlab-gui-* run file appeared in " << tmp << " before the visualiser "
+                         << (e.early ? "exited" : "had run 60 s");
+  ASSERT_TRUE(e.gone) << "the visualiser did not exit within 60 s of " << strsignal(sig);
+  EXPECT_TRUE(WIFEXITED(e.status)) << "ended by signal " << (WIFSIGNALED(e.status) ? WTERMSIG(e.status) : 0);
+  if (WIFEXITED(e.status)) {
+    EXPECT_EQ(WEXITSTATUS(e.status), 128 + sig);
+  }
+  EXPECT_EQ(entries(tmp), std::vector<std::string>{}) << "left in TMPDIR after " << strsignal(sig);
+}
+
+// 801 x 801 until t = 5 (4000 steps): minutes of run, so the signal comes mid-run.
+const std::vector<std::string> kLongRun = {INDENTLAB_GUI_EXE, "--preset", "fig2",        "--set",
+                                           "grid.dx=0.0025",  "--set",    "time.t_end=5"};
+
 class QuitSignal : public ::testing::TestWithParam<int> {};
 
 TEST_P(QuitSignal, MidRunRemovesTheRunFileAndExits128PlusTheSignal) {
   const int sig = GetParam();
   const indentlab::testing::ScratchDir tmp("indentlab_quit_tmp"), home("indentlab_quit_home");
-  // 801 x 801 until t = 5 (4000 steps): minutes of run, so the signal comes mid-run.
-  std::vector<std::string> args = {INDENTLAB_GUI_EXE, "--preset", "fig2",        "--set",
-                                   "grid.dx=0.0025",  "--set",    "time.t_end=5"};
-  std::vector<std::string> env = environment(tmp.path(), home.path());
-  auto argv = pointers(args);
-  auto envp = pointers(env);
-  pid_t pid = -1;
-  ASSERT_EQ(posix_spawn(&pid, INDENTLAB_GUI_EXE, nullptr, nullptr, argv.data(), envp.data()), 0);
-  int status = 0;
-  const auto exited = [&] { return ::waitpid(pid, &status, WNOHANG) == pid; };
-  // The run has started when its file is in TMPDIR.
-  bool early = false, gone = false;
-  const bool started =
-      wait_for([&] { return (early = exited()) || has_run_file(tmp.path()); }, std::chrono::seconds(60)) &&
-      !early;
-  if (!early) {
-    ASSERT_EQ(::kill(pid, started ? sig : SIGKILL), 0);
-    gone = wait_for(exited, std::chrono::seconds(60));
-    if (!gone) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-    }
-  }
-  ASSERT_TRUE(started) << "no indentlab-gui-* run file appeared in " << tmp.path()
-                       << " before the visualiser " << (early ? "exited" : "had run 60 s");
-  ASSERT_TRUE(gone) << "the visualiser did not exit within 60 s of " << strsignal(sig);
-  EXPECT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  if (WIFEXITED(status)) {
-    EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
-  }
-  EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{}) << "left in TMPDIR after " << strsignal(sig);
+  expect_a_clean_exit(run_until_signalled(kLongRun, sig, tmp.path(), home.path()), sig, tmp.path());
+}
+
+// --screenshot runs its steps in a loop of its own, outside the event loop:
+// the signal ends that loop too, and no picture of the closed window is written.
+TEST_P(QuitSignal, MidScreenshotRemovesTheRunFileWritesNoPictureAndExits128PlusTheSignal) {
+  const int sig = GetParam();
+  const indentlab::testing::ScratchDir tmp("indentlab_quit_tmp"), home("indentlab_quit_home");
+  const fs::path shot = home.path() / "shot.png";
+  std::vector<std::string> args = kLongRun;
+  args.insert(args.end(), {"--screenshot", shot.string(), "--steps", "4000", "--size", "800x600"});
+  expect_a_clean_exit(run_until_signalled(args, sig, tmp.path(), home.path()), sig, tmp.path());
+  EXPECT_FALSE(fs::exists(shot)) << shot << " written after " << strsignal(sig);
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, QuitSignal, ::testing::Values(SIGTERM, SIGINT),

@@ -2,6 +2,7 @@
 // frames from the worker through them.
 
 #include "indentlab/gui/main_window.hpp"
+#include "indentlab/gui/quit_on_signals.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -311,7 +312,7 @@ bool MainWindow::runSteps(int steps, int timeout_ms) {
     QApplication::processEvents(QEventLoop::AllEvents, 10);
     const Frame* f = shownFrame();
     if (f && f->step == target && !coalesce_.isActive()) return true;
-    if (controller_.state() == RunState::Failed) return false;
+    if (controller_.state() == RunState::Failed || quit_signal() != 0) return false; // failed, or quitting
   }
   return false;
 }
@@ -322,12 +323,13 @@ bool MainWindow::screenshot(const QString& path, int steps) {
   auto settle = [](int ms) {
     QElapsedTimer clock;
     clock.start();
-    while (clock.elapsed() < ms)
+    while (clock.elapsed() < ms && quit_signal() == 0)
       QApplication::processEvents(QEventLoop::AllEvents, 20);
   };
   settle(300);
   if (steps > 0 && !runSteps(steps)) return false;
   settle(300);
+  if (quit_signal() != 0) return false; // closed by a quit signal meanwhile: no picture
   const QPixmap shot = grab();
   return !shot.isNull() && shot.save(path, "PNG");
 }

@@ -15,6 +15,8 @@ namespace {
 
 /// The self-pipe: [0] read by the GUI thread, [1] written by the handler.
 int g_quit_pipe[2] = {-1, -1};
+/// The signal read from the pipe (GUI thread only).
+int g_quit_signal = 0;
 
 extern "C" void on_quit_signal(int sig) {
   const int saved_errno = errno;
@@ -33,6 +35,7 @@ bool quit_on_signals(QApplication& app) {
     unsigned char number = 0;
     if (::read(g_quit_pipe[0], &number, 1) != 1) return;
     notifier->setEnabled(false);
+    g_quit_signal = number;
     QApplication::closeAllWindows();
     QCoreApplication::exit(128 + number);
   });
@@ -44,6 +47,10 @@ bool quit_on_signals(QApplication& app) {
   for (const int sig : {SIGINT, SIGTERM, SIGHUP})
     sigaction(sig, &action, nullptr);
   return true;
+}
+
+int quit_signal() {
+  return g_quit_signal;
 }
 
 } // namespace indentlab::gui

@@ -88,10 +88,12 @@ public:
 
   /// Run exactly `steps` more steps (pausing the run first) and wait, with
   /// events processed, until the frame of that step is shown. False on
-  /// timeout or failure. For tests and the --screenshot path.
+  /// timeout, failure or a quit signal (quit_on_signals.hpp). For tests and
+  /// the --screenshot path.
   bool runSteps(int steps, int timeout_ms = 30000);
   /// The headless screenshot path (--screenshot): run `steps` steps, let the
-  /// window settle, grab it and write a PNG. False on failure.
+  /// window settle, grab it and write a PNG. False on failure or a quit
+  /// signal (then no PNG is written).
   bool screenshot(const QString& path, int steps);
   /// Wait (events processed) until the run has left Running. For tests.
   bool waitUntilStopped(int timeout_ms);

@@ -19,4 +19,9 @@ namespace indentlab::gui {
 /// cannot be made.
 bool quit_on_signals(QApplication& app);
 
+/// The signal that has asked the visualiser to quit (its windows are closed
+/// by then), 0 while none has: for code that runs its own loop of
+/// processEvents() rather than the event loop (--screenshot).
+int quit_signal();
+
 } // namespace indentlab::gui
