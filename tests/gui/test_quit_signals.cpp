@@ -81,6 +81,7 @@ std::vector<char*> pointers(std::vector<std::string>& words) {
 
 /// How the visualiser ended after `sig`, sent once its run file is in TMPDIR.
 struct Ending {
+  bool spawned = false; ///< posix_spawn started the program
   bool started = false; ///< the run file appeared before the program exited or 60 s passed
   bool early = false;   ///< the program exited before its run file appeared
   bool gone = false;    ///< it exited within 60 s of the signal
@@ -94,7 +95,8 @@ Ending run_until_signalled(std::vector<std::string> args, int sig, const fs::pat
   auto envp = pointers(env);
   Ending e;
   pid_t pid = -1;
-  if (posix_spawn(&pid, INDENTLAB_GUI_EXE, nullptr, nullptr, argv.data(), envp.data()) != 0) return e;
+  e.spawned = posix_spawn(&pid, INDENTLAB_GUI_EXE, nullptr, nullptr, argv.data(), envp.data()) == 0;
+  if (!e.spawned) return e;
   const auto exited = [&] { return ::waitpid(pid, &e.status, WNOHANG) == pid; };
   // The run has started when its file is in TMPDIR.
   e.started = wait_for([&] { return (e.early = exited()) || has_run_file(tmp); }, std::chrono::seconds(60)) &&
@@ -110,6 +112,7 @@ Ending run_until_signalled(std::vector<std::string> args, int sig, const fs::pat
 }
 
 void expect_a_clean_exit(const Ending& e, int sig, const fs::path& tmp) {
+  ASSERT_TRUE(e.spawned) << "posix_spawn of " << INDENTLAB_GUI_EXE << " failed";
   ASSERT_TRUE(e.started) << "no indentlab-gui-* run file appeared in " << tmp << " before the visualiser "
                          << (e.early ? "exited" : "had run 60 s");
   ASSERT_TRUE(e.gone) << "the visualiser did not exit within 60 s of " << strsignal(sig);
