@@ -51,6 +51,7 @@ add_library(indentlab_solver STATIC
   src/scene/unit_input.cpp
   src/xml.cpp
   src/run/frame.cpp
+  src/run/idle_priority.cpp
   src/run/recorder.cpp
   src/run/run_memory.cpp
   src/run/run_scene.cpp

@@ -5,9 +5,10 @@
 /// H5Dwrite_chunk) must read back through HDF5's shuffle and deflate
 /// filters as the floats given, bit for bit, and be the bytes one
 /// FieldCompressor makes of each field alone, whichever worker made them.
-/// Also: the fields of one snapshot are compressed side by side, and a
-/// field whose compression throws reaches the caller once and costs only
-/// that snapshot.
+/// Also: the fields of one snapshot are compressed side by side, a field
+/// whose compression throws reaches the caller once and costs only that
+/// snapshot, and workers made at idle priority compress at it (as the
+/// kernel reports their policy) into the same bytes.
 
 #include "indentlab/output.hpp"
 #include "indentlab/run_writer.hpp"
@@ -19,6 +20,7 @@
 
 #include "support/chunk_reference.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/thread_policies.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,6 +31,7 @@
 #include <mutex>
 #include <new>
 #include <optional>
+#include <sched.h>
 #include <string>
 #include <tuple>
 #include <unistd.h>
@@ -314,4 +317,46 @@ TEST(SnapshotCompressor, AFailedSnapshotIsTakenOnlyOnceEveryFieldIsDone) {
   for (int f = 0; f < 3; ++f)
     EXPECT_TRUE(next->chunks[f] == alone.compress(field(61, 37, 1, f))) << "field " << f;
   EXPECT_EQ(next->t, 0.1);
+}
+
+// Workers made at idle priority: every field is compressed on a thread the
+// kernel reports as SCHED_IDLE (its /proc stat, read in the codec, on the
+// thread that compresses), the workers named as the compressor says; the
+// chunks are the bytes one FieldCompressor makes of each field alone. Made
+// at normal priority, the same codec sees the test's own policy.
+TEST(SnapshotCompressor, IdleWorkersCompressAtIdlePriorityIntoTheSameBytes) {
+  const int mine = indentlab::testing::policy_of_this_thread();
+  ASSERT_NE(mine, SCHED_IDLE) << "the test itself runs at normal priority";
+  for (const auto priority : {SnapshotCompressor::Priority::Idle, SnapshotCompressor::Priority::Normal}) {
+    const bool idle = priority == SnapshotCompressor::Priority::Idle;
+    SCOPED_TRACE(idle ? "idle" : "normal");
+    std::mutex m;
+    std::vector<int> policies;
+    const SnapshotCompressor::FieldCodec codec = [&](FieldCompressor& c, const std::vector<float>& v) {
+      const int policy = indentlab::testing::policy_of_this_thread();
+      std::lock_guard lock(m);
+      policies.push_back(policy);
+      return c.compress(v);
+    };
+    SnapshotCompressor compressor(3, codec, priority);
+    ASSERT_EQ(compressor.threads(), 3u);
+    const std::vector<int> named = indentlab::testing::wait_for_threads_named(SnapshotCompressor::kThreadName,
+                                                                              idle ? SCHED_IDLE : mine, 3);
+    EXPECT_EQ(named.size(), 3u) << "threads named " << SnapshotCompressor::kThreadName;
+    for (int p : named)
+      EXPECT_EQ(p, idle ? SCHED_IDLE : mine);
+    FieldCompressor alone;
+    for (int s = 0; s < 4; ++s) {
+      compressor.submit(0.1 * s, names_of(5), snapshot(61, 37, s, 5));
+      const std::optional<CompressedSnapshot> done = compressor.take();
+      ASSERT_TRUE(done.has_value());
+      ASSERT_EQ(done->chunks.size(), 5u);
+      for (int f = 0; f < 5; ++f)
+        EXPECT_TRUE(done->chunks[f] == alone.compress(field(61, 37, s, f)))
+            << "snapshot " << s << " field " << f;
+    }
+    ASSERT_EQ(policies.size(), 20u);
+    for (int p : policies)
+      EXPECT_EQ(p, idle ? SCHED_IDLE : mine) << "the policy a field was compressed at";
+  }
 }

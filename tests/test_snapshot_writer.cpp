@@ -1,8 +1,8 @@
 /// @file test_snapshot_writer.cpp
-/// RunRecorder with the snapshots compressed on their own thread against
-/// the snapshots compressed where they are made, and both against the
-/// fields an independent Simulation of the same scene holds in memory, and
-/// the chunks both store.
+/// RunRecorder with the snapshots compressed on their own threads (at
+/// normal and at idle priority) against the snapshots compressed where they
+/// are made, and both against the fields an independent Simulation of the
+/// same scene holds in memory, and the chunks both store.
 
 #include "indentlab/error.hpp"
 #include "indentlab/output.hpp"
@@ -16,10 +16,12 @@
 #include <gtest/gtest.h>
 
 #include "support/scratch_dir.hpp"
+#include "support/thread_policies.hpp"
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <sched.h>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -38,14 +40,15 @@ bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
 }
 
 /// The scene recorded twice side by side, to `apart` with compressor threads
-/// and to `inline_` without, and stepped a third time alone (the
-/// reference): `at_snapshot` sees the reference at each step the recorders
-/// take a snapshot. Returns the steps between snapshots.
+/// (at normal priority, or at idle priority as the window's runs) and to
+/// `inline_` without, and stepped a third time alone (the reference):
+/// `at_snapshot` sees the reference at each step the recorders take a
+/// snapshot. Returns the steps between snapshots.
 template <class AtSnapshot>
 int record_side_by_side(const Scene& scene, const std::string& apart, const std::string& inline_,
-                        AtSnapshot&& at_snapshot) {
+                        AtSnapshot&& at_snapshot, SnapshotCompression threads = SnapshotCompression::Apart) {
   Simulation a(scene), b(scene), ref(scene);
-  RunRecorder ra(a, apart, true), rb(b, inline_, false);
+  RunRecorder ra(a, apart, threads), rb(b, inline_, SnapshotCompression::InCaller);
   while (!ref.finished()) {
     a.step();
     ra.record(a);
@@ -95,26 +98,39 @@ TEST(SnapshotWriter, CompressedApartEqualsInlineAndTheSolversFields) {
   }
 }
 
-// Without compressor threads the recorder compresses the snapshots itself
-// into the chunks the threads make (compress_snapshot), not through HDF5's
-// own pipeline on the solver's thread: every stored chunk of the inline
-// file is the apart file's, both filters applied, and the bytes one
-// FieldCompressor makes of the field an independent Simulation computes.
-TEST(SnapshotWriter, InlineStoresTheChunksTheCompressorThreadsStore) {
-  const fs::path dir = fresh_dir("chunks");
+namespace {
+
+// The chunks of both files of record_side_by_side (compressor threads of
+// the given priority against inline), and one FieldCompressor's of the
+// independent Simulation's field. At idle priority the threads are also
+// seen at it, as the kernel reports them, while the run goes.
+void expect_inline_chunks_are_the_threads(SnapshotCompression threads) {
+  const bool idle = threads == SnapshotCompression::ApartAtIdlePriority;
+  SCOPED_TRACE(idle ? "threads at idle priority" : "threads at normal priority");
+  const int expected_policy = idle ? SCHED_IDLE : indentlab::testing::policy_of_this_thread();
+  const fs::path dir = fresh_dir(idle ? "chunks_idle" : "chunks");
   const Scene scene = indentlab::testing::snapshot_scene();
   const std::string apart = (dir / "apart.h5").string(), inline_ = (dir / "inline.h5").string();
   const std::vector<std::string> names = {"u", "v", "sigma_yy", "div"};
   std::vector<std::vector<std::vector<unsigned char>>> expected; // [snapshot][field]
-  record_side_by_side(scene, apart, inline_, [&](const Simulation& ref) {
-    expected.emplace_back();
-    for (const std::string& name : names) {
-      std::vector<float> values;
-      ref.compute_field(field_from_string(name), values);
-      FieldCompressor alone;
-      expected.back().push_back(alone.compress(values));
-    }
-  });
+  std::vector<int> policies;
+  record_side_by_side(
+      scene, apart, inline_,
+      [&](const Simulation& ref) {
+        if (expected.empty())
+          policies = indentlab::testing::wait_for_threads_named("il-compress", expected_policy);
+        expected.emplace_back();
+        for (const std::string& name : names) {
+          std::vector<float> values;
+          ref.compute_field(field_from_string(name), values);
+          FieldCompressor alone;
+          expected.back().push_back(alone.compress(values));
+        }
+      },
+      threads);
+  EXPECT_FALSE(policies.empty()) << "no compressor thread seen";
+  for (int p : policies)
+    EXPECT_EQ(p, expected_policy) << "a compressor thread's policy";
   ASSERT_EQ(read_run_file(inline_).snapshot_t.size(), expected.size());
   for (std::size_t k = 0; k < expected.size(); ++k)
     for (std::size_t f = 0; f < names.size(); ++f) {
@@ -133,6 +149,19 @@ TEST(SnapshotWriter, InlineStoresTheChunksTheCompressorThreadsStore) {
     }
 }
 
+} // namespace
+
+// Without compressor threads the recorder compresses the snapshots itself
+// into the chunks the threads make (compress_snapshot), not through HDF5's
+// own pipeline on the solver's thread: every stored chunk of the inline
+// file is the apart file's, both filters applied, and the bytes one
+// FieldCompressor makes of the field an independent Simulation computes.
+TEST(SnapshotWriter, InlineStoresTheChunksTheCompressorThreadsStore) {
+  for (const SnapshotCompression threads :
+       {SnapshotCompression::Apart, SnapshotCompression::ApartAtIdlePriority})
+    expect_inline_chunks_are_the_threads(threads);
+}
+
 // A recorder given up without finish() (an error on the way out) right
 // after a snapshot: that snapshot, handed to the compressor and written
 // only at the next one, is in the partial file (written by the recorder's
@@ -145,7 +174,7 @@ TEST(SnapshotWriter, AbandonedRightAfterASnapshotKeepsIt) {
   double last_t = 0;
   {
     Simulation sim(scene);
-    RunRecorder rec(sim, path, true);
+    RunRecorder rec(sim, path, indentlab::SnapshotCompression::Apart);
     while (sim.step_index() < 10) {
       sim.step();
       rec.record(sim);

@@ -122,9 +122,9 @@ indentlab_add_gui_test(test_field_view_hidpi test_field_view_hidpi.cpp ENV QT_SC
 indentlab_add_gui_test(test_gui_faults test_gui_faults.cpp PASSIVE_OMP EGL_VIEW)
 # What the window shows: one field state, the plots' ranges, zoom
 # and pan, the colour range's clipping, the status readouts, receivers; the
-# worker's passes and frames.
+# worker's passes and frames; the window's background threads.
 indentlab_add_gui_test(test_view test_field_state.cpp test_plot_view.cpp test_worker_passes.cpp
-                       test_colour_clip.cpp test_small_items.cpp PASSIVE_OMP EGL_VIEW)
+                       test_window_background.cpp test_colour_clip.cpp test_small_items.cpp PASSIVE_OMP EGL_VIEW)
 # The headless screenshot path of the executable (--screenshot).
 add_test(NAME gui.ScreenshotOption
   COMMAND ${_xvfb} $<TARGET_FILE:indentlab> --preset fig3 --screenshot

@@ -70,22 +70,33 @@ struct RunSummary {
 
 nlohmann::json summary_to_json(const RunSummary& s);
 
+/// Where a recorder compresses its snapshots. The file's data are the same
+/// whichever (tests/test_snapshot_writer.cpp).
+enum class SnapshotCompression {
+  /// By the record() that makes them, which also writes them.
+  InCaller,
+  /// On threads of their own while the caller steps on; written (then
+  /// flushed) by the record() of the next snapshot, or by finish() (or the
+  /// destructor). indentlab-batch and sweeps.
+  Apart,
+  /// Apart, on threads of idle priority (indentlab/idle_priority.hpp), so
+  /// that the solver's and the GUI's threads come first: the window's runs
+  /// (docs/engineering/output.md, "Who compresses").
+  ApartAtIdlePriority,
+};
+
 /// Records a run as it goes: time series in memory, the HDF5 file on disk,
 /// and on request what the file holds in a RunFile in memory.
 class RunRecorder {
 public:
   /// output_path empty: no file. Throws IoError if the file cannot be created.
-  /// compress_apart: snapshots are compressed on threads of their own
-  /// while the caller steps on, and written (then flushed) by the record()
-  /// of the next snapshot, or by finish() (or the destructor); false:
-  /// compressed and written by the record() that makes them. The file's
-  /// data are the same (tests/test_snapshot_writer.cpp).
+  /// compression: where snapshots are compressed (SnapshotCompression).
   /// results (not owned; null: none): filled, file or not, with what
   /// read_run_file would read from the run's file, the snapshots' values
   /// included (RunFile::snapshot_values); the summary, complete and
   /// steps_done by finish(). Snapshots are then made without a file too.
-  RunRecorder(const Simulation& sim, const std::string& output_path, bool compress_apart = true,
-              RunFile* results = nullptr);
+  RunRecorder(const Simulation& sim, const std::string& output_path,
+              SnapshotCompression compression = SnapshotCompression::Apart, RunFile* results = nullptr);
   ~RunRecorder();
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;

@@ -41,8 +41,8 @@ double wall_now() {
 
 } // namespace
 
-RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, bool compress_apart,
-                         RunFile* results)
+RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path,
+                         SnapshotCompression compression, RunFile* results)
     : receivers_(sim.scene()), path_(output_path) {
   const Scene& s = sim.scene();
   // Snapshots are written or kept, so only made with an output file or results.
@@ -91,12 +91,15 @@ RunRecorder::RunRecorder(const Simulation& sim, const std::string& output_path, 
     writer_->add_step_series("sliding", {"x_p", "X_left", "X_right"});
   if (snapshot_every_ > 0 && !snapshot_fields_.empty()) {
     writer_->declare_snapshot_fields(snapshot_names_);
-    if (compress_apart) {
+    if (compression != SnapshotCompression::InCaller) {
       try {
         // One worker per core and one more, up to the fields: a snapshot's
         // fields are compressed side by side (docs/engineering/output.md).
         const std::size_t cores = std::thread::hardware_concurrency();
-        compressor_ = std::make_unique<SnapshotCompressor>(std::min(snapshot_fields_.size(), cores + 1));
+        compressor_ = std::make_unique<SnapshotCompressor>(
+            std::min(snapshot_fields_.size(), cores + 1), SnapshotCompressor::plain_codec,
+            compression == SnapshotCompression::ApartAtIdlePriority ? SnapshotCompressor::Priority::Idle
+                                                                    : SnapshotCompressor::Priority::Normal);
       } catch (const std::system_error&) {
         // No thread to be had (a process or thread limit): compressed here.
       }

@@ -19,7 +19,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   const auto start = Clock::now();
   const auto warnings = validate(scene);
   Simulation sim(scene);
-  RunRecorder recorder(sim, options.output, true, options.results);
+  RunRecorder recorder(sim, options.output, SnapshotCompression::Apart, options.results);
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   // Validation, allocation and the file's creation are timed apart from the
   // stepping: the stepping rate is that of the steps (with their recording).

@@ -16,6 +16,9 @@
 #include <utility>
 #include <vector>
 
+#include <pthread.h>
+
+#include "indentlab/idle_priority.hpp"
 #include "indentlab/snapshot_codec.hpp"
 
 namespace indentlab {
@@ -34,10 +37,23 @@ public:
   /// a test puts something else in between.
   using FieldCodec = std::function<std::vector<unsigned char>(FieldCompressor&, const std::vector<float>&)>;
 
-  /// Starts up to `threads` workers (at least one); throws
-  /// std::system_error only when not even one can be started.
-  explicit SnapshotCompressor(std::size_t threads, FieldCodec codec = plain_codec)
-      : codec_(std::move(codec)) {
+  /// How the workers are scheduled.
+  enum class Priority {
+    Normal, ///< as the thread that makes the compressor
+    Idle,   ///< idle priority (idle_priority.hpp): where no other thread wants the core
+  };
+
+  /// What a worker does with a field by default: FieldCompressor::compress.
+  static std::vector<unsigned char> plain_codec(FieldCompressor& c, const std::vector<float>& field) {
+    return c.compress(field);
+  }
+
+  /// Starts up to `threads` workers (at least one), each named
+  /// kThreadName (as ps -L and top -H show it); throws std::system_error
+  /// only when not even one can be started.
+  explicit SnapshotCompressor(std::size_t threads, FieldCodec codec = plain_codec,
+                              Priority priority = Priority::Normal)
+      : codec_(std::move(codec)), priority_(priority) {
     threads = std::max<std::size_t>(threads, 1);
     threads_.reserve(threads);
     for (std::size_t k = 0; k < threads; ++k) {
@@ -92,15 +108,16 @@ public:
     return done;
   }
 
-private:
-  static std::vector<unsigned char> plain_codec(FieldCompressor& c, const std::vector<float>& field) {
-    return c.compress(field);
-  }
+  /// The workers' thread name.
+  static constexpr const char* kThreadName = "il-compress";
 
+private:
   // One worker: takes the next field not started, compresses it unlocked
   // (job_.values is not touched by anyone until every field is done), and
   // puts the chunk in its place.
   void work() {
+    pthread_setname_np(pthread_self(), kThreadName);
+    if (priority_ == Priority::Idle) enter_idle_priority();
     FieldCompressor compressor;
     std::unique_lock lock(mutex_);
     for (;;) {
@@ -124,6 +141,7 @@ private:
   }
 
   FieldCodec codec_;
+  Priority priority_;
   std::mutex mutex_;
   std::condition_variable work_cv_, done_cv_;
   bool stop_ = false, pending_ = false;

@@ -7,10 +7,8 @@
 #include <ctime>
 #include <utility>
 
-#include <pthread.h>
-#include <sched.h>
-
 #include "indentlab/gui/frame_buffer.hpp"
+#include "indentlab/idle_priority.hpp"
 
 namespace indentlab::gui {
 
@@ -71,12 +69,7 @@ bool FrameStock::idle_priority() const {
 }
 
 void FrameStock::run() {
-  bool idle = false;
-#ifdef SCHED_IDLE
-  // Idle priority needs no privilege (Linux >= 2.6.39).
-  sched_param none{};
-  idle = pthread_setschedparam(pthread_self(), SCHED_IDLE, &none) == 0;
-#endif
+  const bool idle = enter_idle_priority();
   std::unique_lock lock(mutex_);
   idle_priority_ = idle;
   for (;;) {

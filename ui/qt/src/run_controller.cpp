@@ -243,7 +243,10 @@ void RunController::post_state(std::uint64_t generation, RunState state, const Q
 /// What the worker keeps between its steps (worker_main's run).
 struct RunController::WorkerRun {
   WorkerRun(const Scene& scene, const std::string& path)
-      : sim(scene), recorder(sim, path),
+      : sim(scene),
+        // The recording's compressors at idle priority: the solver and the
+        // GUI thread come first (docs/engineering/output.md, "Who compresses").
+        recorder(sim, path, SnapshotCompression::ApartAtIdlePriority),
         stock(nodes_of(sim), 2, frames_written_ahead(nodes_of(sim), sim.steps())) {
     // Receivers read the field at their nodes every step: a blocked pass
     // samples those nodes at each level (Simulation::set_probes).
