@@ -15,7 +15,4 @@ namespace indentlab {
 /// a thread that stays in the background for its whole life.
 bool enter_idle_priority() noexcept;
 
-/// Whether the calling thread runs at idle priority (SCHED_IDLE) now.
-bool at_idle_priority() noexcept;
-
 } // namespace indentlab

@@ -16,14 +16,4 @@ bool enter_idle_priority() noexcept {
 #endif
 }
 
-bool at_idle_priority() noexcept {
-#ifdef SCHED_IDLE
-  int policy = 0;
-  sched_param param{};
-  return pthread_getschedparam(pthread_self(), &policy, &param) == 0 && policy == SCHED_IDLE;
-#else
-  return false;
-#endif
-}
-
 } // namespace indentlab
